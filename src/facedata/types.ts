@@ -1,0 +1,200 @@
+// The face definition: Facedata XML parsed, validated and merged into plain typed data.
+// Every ref is resolved (a point carries the coordinates of the point it names) and every
+// default is filled in, so later stages never look at XML again.
+
+/** Where an element came from, for error messages. `file` is the URL or `#n` (1-based). */
+export interface SourceLocation {
+  readonly file: string;
+  readonly line: number;
+  readonly column: number;
+}
+
+/**
+ * A colour: 24-bit RGB, optionally themable. A themable colour (`skin:0xF1C27D` in Facedata,
+ * a grimace-face extension) names a slot that page authors override with the CSS custom
+ * property `--grimace-<theme>`; `rgb` is its fallback.
+ */
+export interface Color {
+  readonly rgb: number;
+  readonly theme?: string;
+}
+
+export type SplineType = 'line' | 'quadraticbezier' | 'cubicbezier' | 'joiner';
+
+/** Points per spline type as written in the file. */
+export const POINT_COUNT: Readonly<Record<SplineType, number>> = {
+  line: 2,
+  quadraticbezier: 3,
+  cubicbezier: 4,
+  joiner: 4,
+};
+
+/**
+ * A spline point. `node` identifies the node it is: the point's own `id`, the `ref` it names,
+ * or a generated key for an anonymous point. Two points with the same `node` are one node.
+ */
+export interface PointDef {
+  readonly x: number;
+  readonly y: number;
+  readonly node: string;
+}
+
+export interface SplineDef {
+  readonly id?: string;
+  readonly type: SplineType;
+  readonly points: readonly PointDef[];
+}
+
+export type MappingDef =
+  | { readonly type: 'sine'; readonly x0: number; readonly x1: number; readonly y0: number; readonly y1: number }
+  | { readonly type: 'gauss'; readonly mean: number; readonly variance: number; readonly value: number }
+  | { readonly type: 'polynomial'; readonly x0: number; readonly terms: readonly { readonly exponent: number; readonly value: number }[] };
+
+export interface MuscleDef {
+  readonly id: string;
+  readonly group: string;
+  readonly label?: string;
+  readonly initTension: number;
+  readonly spline: SplineDef;
+  readonly loc: SourceLocation;
+}
+
+export interface MuscleGroupDef {
+  readonly id: string;
+  readonly color: Color;
+  readonly width: number;
+  readonly alpha: number;
+  readonly visible: boolean;
+  readonly zindex: number;
+  readonly muscles: readonly MuscleDef[];
+  readonly loc: SourceLocation;
+}
+
+/** A muscle moving one node of a segment (or, with `node` undefined, every node). */
+export interface NodeMuscleDef {
+  readonly group: string;
+  readonly muscle: string;
+  /** nodenum: index into the segment's nodes (0–5 for a joiner); undefined = all nodes. */
+  readonly node?: number;
+  readonly weight: number;
+}
+
+export interface BrushDef {
+  readonly startWidth: number;
+  readonly maxWidth: number;
+  readonly endWidth: number;
+  readonly color: Color;
+  readonly alpha: number;
+}
+
+export interface AlphaMappingDef {
+  readonly group: string;
+  readonly muscle: string;
+  readonly mapping: MappingDef;
+}
+
+export interface SegmentDef {
+  readonly id: string;
+  readonly label?: string;
+  readonly color: Color;
+  readonly width: number;
+  readonly alpha: number;
+  readonly spline: SplineDef;
+  readonly brush?: BrushDef;
+  readonly alphaMapping?: AlphaMappingDef;
+  readonly muscles: readonly NodeMuscleDef[];
+  readonly loc: SourceLocation;
+}
+
+export type DrawCommand =
+  | { readonly op: 'beginFill'; readonly color: Color; readonly alpha: number }
+  | { readonly op: 'endFill' }
+  | { readonly op: 'lineStyle'; readonly thickness: number; readonly color: Color; readonly alpha: number }
+  | { readonly op: 'moveTo'; readonly x: number; readonly y: number }
+  | { readonly op: 'lineTo'; readonly x: number; readonly y: number }
+  | { readonly op: 'curveTo'; readonly controlX: number; readonly controlY: number; readonly anchorX: number; readonly anchorY: number }
+  | { readonly op: 'drawCircle'; readonly x: number; readonly y: number; readonly radius: number }
+  /** x, y: the top-left corner of the ellipse's bounding box (as in Flash). */
+  | { readonly op: 'drawEllipse'; readonly x: number; readonly y: number; readonly width: number; readonly height: number }
+  | { readonly op: 'drawRect'; readonly x: number; readonly y: number; readonly width: number; readonly height: number };
+
+export interface FillDef {
+  readonly commands: readonly DrawCommand[];
+  /** The muscle that moves the whole fill (its pivot starts at 0,0). */
+  readonly muscle?: { readonly group: string; readonly muscle: string; readonly weight: number };
+  readonly loc: SourceLocation;
+}
+
+export interface FeatureDef {
+  readonly stroked: boolean;
+  readonly filled: boolean;
+  readonly mirrored: boolean;
+  readonly static: boolean;
+  readonly zindex: number;
+  readonly segments: readonly SegmentDef[];
+  readonly fills: readonly FillDef[];
+  readonly loc: SourceLocation;
+}
+
+export interface InfluenceDef {
+  readonly group: string;
+  readonly muscle: string;
+  readonly priority: number;
+  readonly mapping: MappingDef;
+  readonly loc: SourceLocation;
+}
+
+export interface EmotionDef {
+  readonly id: string;
+  /** The name page authors use (joy, surprise, …); the id when the file gives no label. */
+  readonly label: string;
+  /** One per muscle: a later influence on the same muscle replaced the earlier one. */
+  readonly influences: readonly InfluenceDef[];
+  readonly loc: SourceLocation;
+}
+
+export interface OverlayDef {
+  readonly id: string;
+  /** As written in the file (2009 files omit the extension). */
+  readonly url: string;
+  /** The file's own URL, to resolve `url` against; undefined for sources given as strings. */
+  readonly baseUrl?: string;
+  readonly x: number;
+  readonly y: number;
+  readonly scale: number;
+  readonly alpha: number;
+  /** Extension: the image's size in face units before `scale` (else its natural size). */
+  readonly width?: number;
+  readonly height?: number;
+  /** Extension: multiply the image by this colour (themable), so light-gray art takes it on. */
+  readonly tint?: Color;
+  readonly loc: SourceLocation;
+}
+
+/** An image under the face (read for completeness; 2009 faces used them as tracing guides). */
+export interface UnderlayImageDef {
+  readonly id: string;
+  readonly url: string;
+  readonly dx: number;
+  readonly dy: number;
+  readonly alpha: number;
+  readonly scale: number;
+}
+
+export interface UnderlayGroupDef {
+  readonly id: string;
+  readonly baseUrl: string;
+  readonly images: readonly UnderlayImageDef[];
+  readonly loc: SourceLocation;
+}
+
+/** Everything the files define, as one face, in document order (files in the order given). */
+export interface FaceDefinition {
+  readonly muscleGroups: readonly MuscleGroupDef[];
+  readonly features: readonly FeatureDef[];
+  readonly emotions: readonly EmotionDef[];
+  readonly overlays: readonly OverlayDef[];
+  readonly underlays: readonly UnderlayGroupDef[];
+  /** The sources' names (URL or `#n`), in order. */
+  readonly files: readonly string[];
+}

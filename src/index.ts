@@ -1,0 +1,25 @@
+// grimace-face: the package's one entry. Everything here works in Node (no DOM); the
+// <grimace-face> element registers itself only where customElements exists.
+import { compileFace } from './core/compile.js';
+import type { Face } from './core/types.js';
+import { readFacedata, type FacedataSource } from './facedata/read.js';
+import { fetchSources, type LoadOptions } from './facedata/load.js';
+
+export type * from './core/types.js';
+export type * from './facedata/types.js';
+export { FacedataError } from './facedata/errors.js';
+export type { FacedataProblem } from './facedata/errors.js';
+export { readFacedata } from './facedata/read.js';
+export type { FacedataSource } from './facedata/read.js';
+export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry } from './core/index.js';
+export { getDefaultFace } from './core/default-face.js';
+
+/** Parses Facedata sources (XML strings or { xml, url }), in order, into one compiled face. */
+export function parseFacedata(sources: readonly FacedataSource[]): Face {
+  return compileFace(readFacedata(sources));
+}
+
+/** Fetches Facedata files (resolved against urlPrefix) and parses them as one face. */
+export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
+  return parseFacedata(await fetchSources(urls, options));
+}
