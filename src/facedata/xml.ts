@@ -35,7 +35,8 @@ export interface XmlResult {
   readonly problems: FacedataProblem[];
 }
 
-const META = XMLParser.getMetaDataSymbol();
+// The library types this as the Symbol wrapper; it is a plain symbol.
+const META = XMLParser.getMetaDataSymbol() as unknown as symbol;
 
 const PARSER_OPTIONS = {
   preserveOrder: true,
@@ -92,7 +93,7 @@ export function parseXml(text: string, file: string): XmlResult {
   const start: SourceLocation = { file, line: 1, column: 1 };
   let root: XmlElement | undefined;
   const build = (node: RawNode, name: string, parentLoc: SourceLocation): XmlElement => {
-    const offset = node[META]?.startIndex;
+    const offset = (node as unknown as Record<symbol, { startIndex?: number } | undefined>)[META]?.startIndex;
     const loc = offset === undefined ? parentLoc : locate(offset);
     const attrs = new Map<string, string>();
     for (const [attr, raw] of Object.entries(node[':@'] ?? {})) {
@@ -138,7 +139,6 @@ export function parseXml(text: string, file: string): XmlResult {
 interface RawNode {
   [key: string]: unknown;
   ':@'?: Record<string, string>;
-  [META]?: { startIndex?: number };
 }
 
 // With preserveOrder, a node is { tagName: children, ':@': attributes }.

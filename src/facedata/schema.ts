@@ -1,0 +1,62 @@
+// What each Facedata element may hold: its attributes and its children.
+// dtd/facedata.dtd says the same for xmllint; keep the two in step.
+
+export interface ElementSpec {
+  readonly required?: readonly string[];
+  readonly optional?: readonly string[];
+  /** Child element name -> [min, max] count. Absent: the element is empty. */
+  readonly children?: Readonly<Record<string, readonly [number, number]>>;
+}
+
+const ANY = [0, Infinity] as const;
+const ONE = [1, 1] as const;
+const OPTIONAL = [0, 1] as const;
+
+export const DRAW_COMMANDS: Readonly<Record<string, readonly string[]>> = {
+  beginFill: ['color', 'alpha'],
+  endFill: [],
+  lineStyle: ['thickness', 'color', 'alpha'],
+  moveTo: ['x', 'y'],
+  lineTo: ['x', 'y'],
+  curveTo: ['controlX', 'controlY', 'anchorX', 'anchorY'],
+  drawCircle: ['x', 'y', 'radius'],
+  drawEllipse: ['x', 'y', 'width', 'height'],
+  drawRect: ['x', 'y', 'width', 'height'],
+};
+
+export const SPEC: Readonly<Record<string, ElementSpec>> = {
+  facedata: { children: { musclegroup: ANY, feature: ANY, emotion: ANY, overlay: ANY, underlays: ANY } },
+  musclegroup: { required: ['id', 'color', 'width', 'alpha', 'visible'], optional: ['zindex'], children: { muscle: ANY } },
+  muscle: { required: ['id'], optional: ['label', 'inittension'], children: { spline: ONE } },
+  spline: { required: ['type'], optional: ['id'], children: { point: [1, Infinity] } },
+  point: { optional: ['id', 'ref', 'x', 'y'] },
+  feature: { optional: ['stroked', 'filled', 'mirrored', 'static', 'zindex'], children: { segment: ANY, fill: ANY } },
+  segment: {
+    required: ['id', 'color', 'width', 'alpha'],
+    optional: ['label'],
+    children: { spline: ONE, strokestyle: OPTIONAL, alphamapping: OPTIONAL, addmuscle: ANY },
+  },
+  strokestyle: { required: ['type'], children: { values: ONE } },
+  alphamapping: { required: ['group', 'sourcemuscle'], children: { mapping: ONE } },
+  // nodenum is listed so that a fill's addmuscle gets a specific message, not "unknown attribute".
+  addmuscle: { required: ['group', 'muscle', 'weight'], optional: ['nodenum'] },
+  fill: { children: { draw: ONE, addmuscle: OPTIONAL } },
+  draw: { children: Object.fromEntries(Object.keys(DRAW_COMMANDS).map((op) => [op, ANY])) },
+  ...Object.fromEntries(Object.entries(DRAW_COMMANDS).map(([op, attrs]) => [op, { required: attrs }])),
+  emotion: { required: ['id'], optional: ['label'], children: { addinfluence: ANY } },
+  addinfluence: { required: ['group', 'muscle'], optional: ['priority'], children: { mapping: ONE } },
+  mapping: { required: ['type'], children: { values: ONE, param: ANY } },
+  param: { required: ['exponent', 'value'] },
+  overlay: { required: ['id', 'url'], optional: ['x', 'y', 'scale', 'alpha'] },
+  underlays: { children: { underlaygroup: ANY } },
+  underlaygroup: { required: ['id', 'base_url'], children: { image: ANY } },
+  image: { required: ['id', 'url'], optional: ['dx', 'dy', 'alpha', 'scale'] },
+};
+
+/** `<values>` means different things in different parents; its attributes depend on which. */
+export const VALUES_SPEC: Readonly<Record<string, ElementSpec>> = {
+  brush: { optional: ['startwidth', 'maxwidth', 'endwidth', 'color', 'alpha'] },
+  sine: { required: ['x0', 'x1', 'y0', 'y1'] },
+  gauss: { required: ['mean', 'variance', 'value'] },
+  polynomial: { optional: ['x0'] },
+};
