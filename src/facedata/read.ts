@@ -87,8 +87,13 @@ interface PendingRef {
 class Reader {
   private readonly problems: FacedataProblem[] = [];
   private readonly fileOrder = new Map<string, number>();
-  /** One namespace for the ids of groups, muscles, splines, points, segments, emotions, overlays. */
-  private readonly ids = new Map<string, XmlElement>();
+  /**
+   * Ids by element kind (musclegroup, muscle, spline, point, segment, emotion, overlay): each
+   * kind is one namespace across all files. Nothing names an id of one kind where another is
+   * meant, and results are keyed by kind (segments[id], muscles[id]), so a segment may share
+   * its id with a muscle group.
+   */
+  private readonly ids = new Map<string, Map<string, XmlElement>>();
   private readonly points = new Map<string, PointDef>();
   private readonly groupMuscles = new Map<string, Set<string>>();
   private readonly muscleGroup = new Map<string, string>();
@@ -189,20 +194,28 @@ class Reader {
     return new Attrs(el, this);
   }
 
-  /** Registers a global id; false (and a problem naming both places) when it is taken or malformed. */
-  private defineId(el: XmlElement, id: string | undefined, ids = this.ids): boolean {
+  /** Registers an id of el's kind; false (and a problem naming both places) when taken or malformed. */
+  private defineId(el: XmlElement, id: string | undefined): boolean {
     if (id === undefined) return false;
     if (!ID.test(id)) {
       this.report(el, `has id ${show(id)}, which is not a name (letters, digits, _ . -; starting with a letter or _)`);
       return false;
     }
+    let ids = this.ids.get(el.name);
+    if (!ids) this.ids.set(el.name, (ids = new Map()));
     const earlier = ids.get(id);
     if (earlier) {
-      this.report(el, `has id "${id}", which <${earlier.name}> at ${where(earlier.loc)} already uses`);
+      this.report(el, `has id "${id}", which the <${earlier.name}> at ${where(earlier.loc)} already has`);
       return false;
     }
     ids.set(id, el);
     return true;
+  }
+
+  /** The element of another kind with this id, for messages like "names a <segment>, not a <point>". */
+  private otherKind(id: string, kind: string): XmlElement | undefined {
+    for (const [name, ids] of this.ids) if (name !== kind && ids.has(id)) return ids.get(id);
+    return undefined;
   }
 
   // ---- muscles -----------------------------------------------------------------------------
@@ -488,6 +501,10 @@ class Reader {
       y: a.num('y'),
       scale: a.num('scale', 1),
       alpha: a.num('alpha', 1),
+      // Extensions: a size in face units, and a tint colour.
+      ...(a.has('width') && { width: a.num('width') }),
+      ...(a.has('height') && { height: a.num('height') }),
+      ...(a.has('tint') && { tint: a.color('tint') }),
       loc: el.loc,
     };
   }
@@ -530,16 +547,17 @@ class Reader {
 
   private checkPendingRefs(): void {
     for (const { el, ref } of this.pendingPoints) {
-      const target = this.ids.get(ref);
-      if (!target) this.report(el, `has ref "${ref}", which names no point`);
-      else if (target.name !== 'point') this.report(el, `has ref "${ref}", which names a <${target.name}>, not a <point>`);
+      const target = this.ids.get('point')?.get(ref);
+      const other = this.otherKind(ref, 'point');
+      if (!target && other) this.report(el, `has ref "${ref}", which names a <${other.name}>, not a <point>`);
+      else if (!target) this.report(el, `has ref "${ref}", which names no point`);
       else this.report(el, `has ref "${ref}", but that point is defined later, at ${where(target.loc)}; a ref must come after the point it names`);
     }
     for (const { el, group, muscle } of this.pendingMuscles) {
       const muscles = this.groupMuscles.get(group);
       const actual = this.muscleGroup.get(muscle);
       if (!muscles) {
-        const other = this.ids.get(group);
+        const other = this.otherKind(group, 'musclegroup');
         this.report(el, other
           ? `names group "${group}", which is a <${other.name}>, not a <musclegroup>`
           : `names group "${group}", which is not defined`);

@@ -47,7 +47,7 @@ export const SPEC: Readonly<Record<string, ElementSpec>> = {
   addinfluence: { required: ['group', 'muscle'], optional: ['priority'], children: { mapping: ONE } },
   mapping: { required: ['type'], children: { values: ONE, param: ANY } },
   param: { required: ['exponent', 'value'] },
-  overlay: { required: ['id', 'url'], optional: ['x', 'y', 'scale', 'alpha'] },
+  overlay: { required: ['id', 'url'], optional: ['x', 'y', 'scale', 'alpha', 'width', 'height', 'tint'] },
   underlays: { children: { underlaygroup: ANY } },
   underlaygroup: { required: ['id', 'base_url'], children: { image: ANY } },
   image: { required: ['id', 'url'], optional: ['dx', 'dy', 'alpha', 'scale'] },

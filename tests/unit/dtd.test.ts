@@ -1,0 +1,50 @@
+// Every shipped face and every valid fixture must validate against the project's DTD, so the
+// DTD stays a true description of what grimace-face reads.
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, readdirSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+
+const DTD = 'dtd/facedata.dtd';
+
+function xmlFiles(dir: string): string[] {
+  // Only the directory itself: tests/fixtures/invalid/ holds files meant to fail.
+  return readdirSync(dir).filter((name) => name.endsWith('.xml')).map((name) => join(dir, name)).sort();
+}
+
+/** xmllint's verdict; --nonet so a DOCTYPE's http:// DTD is never fetched. */
+function validate(file: string): { ok: boolean; output: string } {
+  try {
+    execFileSync('xmllint', ['--noout', '--nonet', '--dtdvalid', DTD, file], { stdio: 'pipe' });
+    return { ok: true, output: '' };
+  } catch (e) {
+    const err = e as { stderr?: Buffer; message: string };
+    return { ok: false, output: err.stderr?.toString() ?? err.message };
+  }
+}
+
+const files = [...xmlFiles('facedata'), ...xmlFiles('tests/fixtures')];
+
+describe('dtd/facedata.dtd', () => {
+  it('finds the fixtures', () => {
+    expect(files).toContain('tests/fixtures/full.xml');
+    expect(files).not.toContain('tests/fixtures/invalid/billion-laughs.xml');
+  });
+
+  it.each(files)('validates %s', (file) => {
+    const { ok, output } = validate(file);
+    expect(output.split('\n').filter((line) => /error/.test(line))).toEqual([]);
+    expect(ok).toBe(true);
+  });
+
+  it('rejects what the reader rejects: an unknown element and a bad spline type', () => {
+    const dir = mkdtempSync(join(tmpdir(), 'facedata-dtd-'));
+    const file = join(dir, 'bad.xml');
+    writeFileSync(file, '<facedata><feature><bogus/></feature><musclegroup id="g" color="0x0" width="1" alpha="1" visible="true"><muscle id="m"><spline type="spiral"><point x="0" y="0"/></spline></muscle></musclegroup></facedata>');
+    const { ok, output } = validate(file);
+    expect(ok).toBe(false);
+    expect(output).toMatch(/bogus/);
+    expect(output).toMatch(/spiral/);
+  });
+});
