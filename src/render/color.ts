@@ -1,0 +1,68 @@
+// Colours as SVG paint: `#rrggbb`, or for themable colours in 'css' mode a CSS custom property
+// with the colour as fallback. Custom properties do not work in presentation attributes, so
+// those go into a `style` declaration. Everything written here comes from a safe grammar.
+import type { Color } from '../facedata/types.js';
+
+/**
+ * 'resolved': every colour a fixed value (standalone documents, PNG export).
+ * 'css': themable colours as `var(--grimace-<theme>, <colour>)`, so CSS on the page themes them.
+ */
+export type ColorMode = 'resolved' | 'css';
+
+export type Attr = readonly [name: string, value: string];
+
+export interface PaintContext {
+  readonly mode: ColorMode;
+  /** Validated theme values by theme name. */
+  readonly theme: ReadonlyMap<string, string>;
+}
+
+const THEME_NAME = /^[a-z][a-z0-9-]*$/;
+const SAFE_COLOR = /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,%\s/+-]*\)|[a-z]{1,40})$/i;
+
+/** True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a name of letters only. */
+export function isSafeCssColor(v: unknown): v is string {
+  return typeof v === 'string' && v.length <= 100 && SAFE_COLOR.test(v);
+}
+
+export function isThemeName(v: string): boolean {
+  return THEME_NAME.test(v);
+}
+
+export function hexColor(rgb: number): string {
+  const v = Number.isInteger(rgb) && rgb >= 0 ? rgb & 0xffffff : 0;
+  return '#' + v.toString(16).padStart(6, '0');
+}
+
+/**
+ * Validates a `theme` option ({ skin: '#f1c27d', … }). Bad names or values are left out and
+ * reported through `warn`, never written.
+ */
+export function themeMap(theme: Readonly<Record<string, string>> | undefined, warn: (m: string) => void): Map<string, string> {
+  const out = new Map<string, string>();
+  if (!theme) return out;
+  for (const name of Object.keys(theme).sort()) {
+    const value = theme[name];
+    if (!isThemeName(name)) warn(`theme: ignoring the slot name ${JSON.stringify(name)} (lowercase letters, digits and '-' only)`);
+    else if (!isSafeCssColor(value)) warn(`theme: ignoring the value of "${name}": not a plain CSS colour (#hex, rgb(), hsl() or a colour name)`);
+    else out.set(name, value.toLowerCase());
+  }
+  return out;
+}
+
+/** The colour as a value for `prop` (fill, stroke, flood-color): an attribute, or a style declaration. */
+export function paint(prop: 'fill' | 'stroke' | 'flood-color', color: Color, ctx: PaintContext): Attr {
+  const theme = color.theme !== undefined && isThemeName(color.theme) ? color.theme : undefined;
+  const value = (theme !== undefined && ctx.theme.get(theme)) || hexColor(color.rgb);
+  if (theme !== undefined && ctx.mode === 'css') return ['style', `${prop}:var(--grimace-${theme}, ${value})`];
+  return [prop, value];
+}
+
+/** Joins several `style` attributes into one (declarations in order). */
+export function mergeStyles(attrs: Attr[]): Attr[] {
+  const styles = attrs.filter((a) => a[0] === 'style');
+  if (styles.length < 2) return attrs;
+  const rest = attrs.filter((a) => a[0] !== 'style');
+  rest.push(['style', styles.map((s) => s[1]).join(';')]);
+  return rest;
+}

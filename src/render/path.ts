@@ -1,0 +1,66 @@
+// One path-writing interface for every renderer (as in d3-path): geometry code writes to a
+// PathSink and never knows whether it feeds an SVG `d` string or a canvas context.
+
+/** The canvas-like subset of path commands the renderers use. */
+export interface PathSink {
+  moveTo(x: number, y: number): void;
+  lineTo(x: number, y: number): void;
+  quadraticCurveTo(cx: number, cy: number, x: number, y: number): void;
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void;
+  closePath(): void;
+}
+
+/**
+ * A number as SVG writes it: rounded to `decimals` places, shortest form, never "-0".
+ * A non-finite number is a bug upstream (the core keeps geometry finite), so it throws a
+ * RangeError instead of reaching the output as "NaN" or being silently replaced.
+ */
+export function formatNumber(v: number, decimals = 2): string {
+  const k = decimals === 2 ? 100 : 10 ** decimals;
+  const r = Math.round(v * k) / k;
+  if (!Number.isFinite(r)) throw new RangeError(`grimace-face: cannot write the non-finite number ${v} into SVG`);
+  return r === 0 ? '0' : String(r); // r === 0 also catches -0
+}
+
+/** A PathSink writing SVG path data (`M0 0L10 0Q…C…Z`), coordinates rounded to 2 decimals. */
+export class SVGPathBuilder implements PathSink {
+  private d = '';
+
+  moveTo(x: number, y: number): void {
+    this.d += 'M' + formatNumber(x) + ' ' + formatNumber(y);
+  }
+
+  lineTo(x: number, y: number): void {
+    this.d += 'L' + formatNumber(x) + ' ' + formatNumber(y);
+  }
+
+  quadraticCurveTo(cx: number, cy: number, x: number, y: number): void {
+    this.d += 'Q' + formatNumber(cx) + ' ' + formatNumber(cy) + ' ' + formatNumber(x) + ' ' + formatNumber(y);
+  }
+
+  bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
+    this.d += 'C' + formatNumber(c1x) + ' ' + formatNumber(c1y) + ' ' + formatNumber(c2x) + ' ' + formatNumber(c2y) + ' ' + formatNumber(x) + ' ' + formatNumber(y);
+  }
+
+  closePath(): void {
+    this.d += 'Z';
+  }
+
+  /** The path data written so far. */
+  toString(): string {
+    return this.d;
+  }
+
+  /** Empties the builder for reuse. */
+  reset(): this {
+    this.d = '';
+    return this;
+  }
+}
+
+/** Path data from a drawing function: `pathData((p) => { p.moveTo(0, 0); … })`. */
+export function pathData(draw: (sink: PathSink) => void): string {
+  const b = new SVGPathBuilder();
+  draw(b);
+  return b.toString();
+}

@@ -1,0 +1,384 @@
+// The scene: what both renderers draw, as a tree of elements with static attributes, some of
+// which carry a `dyn` — the per-frame part (`d`, `opacity`, `transform`) computed by
+// `evaluateDyn` from a Frame. The string renderer serialises the tree once; the live renderer
+// creates the elements once and writes only changed dynamic values. No drawing logic lives
+// anywhere else.
+//
+// Decisions:
+// - Features in face.drawOrder (zindex, then document order). Inside a feature: fills first,
+//   then its segments on top (unless stroked="false": then the segments only outline the clip).
+// - A filled feature's segments, joined end to start and closed, are a clip path for its fills.
+//   The outline is not painted: the fills give the colour. The fills sit in
+//   <g clip-path><g transform="translate(dx,dy)">…</g></g>, so the clip does not move.
+// - Mirrored features: each segment's path `d` holds the original subpaths followed by the
+//   mirrored ones (x → −x) in one element, so the halves meet without an anti-aliasing seam.
+//   Filled shapes (brush outlines, clip outlines) are mirrored in reverse order, so both halves
+//   wind the same way and add up where they touch. Fills are NOT mirrored: they are drawn once,
+//   clipped to both halves (the 2009 format draws both eyes' irises in the fill, so that they
+//   look the same way).
+// - Static features use the neutral frame (initial nodes), whatever frame is given.
+// - Segment opacity is frame.opacities[s] (already the segment's or brush's alpha, or its
+//   alpha mapping); at 0 the segment is not drawn.
+import type { Face, Frame } from '../core/types.js';
+import { evaluateFrame } from '../core/evaluate.js';
+import type { Color } from '../facedata/types.js';
+import { brushOutlineInto, writeBrushOutline, type BrushOutline } from './brush.js';
+import { type Attr, type ColorMode, type PaintContext, hexColor, mergeStyles, paint, themeMap } from './color.js';
+import { type CurveType, CURVE_POINTS, writeCurve, writeCurvePath } from './curve.js';
+import { fillShapes, lineAttrs, writeEllipse } from './fill.js';
+import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
+import { type OverlaySource, overlaySource } from './url.js';
+
+export type Dyn =
+  /** A stroked or brush segment: `d` and `opacity`; not drawn at opacity 0. */
+  | { readonly kind: 'segment'; readonly segment: number; readonly brush: boolean; readonly mirrored: boolean; readonly frozen: boolean }
+  /** A filled feature's closed outline (the clip path): `d`. */
+  | { readonly kind: 'outline'; readonly feature: number; readonly mirrored: boolean; readonly frozen: boolean }
+  /** A fill's offset: `transform`. */
+  | { readonly kind: 'fill'; readonly fill: number; readonly frozen: boolean }
+  /** A muscle's current point (debug): `transform`. */
+  | { readonly kind: 'tension'; readonly muscle: number }
+  /** Dots at every feature node (debug): `d`. */
+  | { readonly kind: 'nodes'; readonly radius: number };
+
+export interface SceneElement {
+  readonly tag: string;
+  /** Static attributes; values are plain strings (escaped when serialised). */
+  readonly attrs: readonly Attr[];
+  readonly children: readonly SceneElement[];
+  readonly text?: string;
+  readonly dyn?: Dyn;
+  /** Drawn only with the debug option (muscle groups with visible="true" are always drawn). */
+  readonly debugOnly?: boolean;
+  /** For overlay images: where to load from (the live renderer retries `fallback`). */
+  readonly source?: OverlaySource;
+}
+
+export interface Bounds {
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+export interface SceneOptions {
+  /** 'resolved' (default) writes fixed colours; 'css' writes themable ones as var(--grimace-*). */
+  readonly colorMode?: ColorMode;
+  /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only. */
+  readonly theme?: Readonly<Record<string, string>>;
+  /** Prefix of clipPath and filter ids (letters, digits, '-', '_'; default 'g'). */
+  readonly idPrefix?: string;
+  /** Receives what was left out: unsafe overlay URLs, bad theme values. */
+  readonly onWarning?: (message: string) => void;
+}
+
+export interface Scene {
+  readonly face: Face;
+  readonly bounds: Bounds;
+  /** The children of the <svg> element, in order. */
+  readonly elements: readonly SceneElement[];
+}
+
+const ID_PREFIX = /^[A-Za-z_][A-Za-z0-9_-]*$/;
+
+const neutralFrames = new WeakMap<Face, Frame>();
+/** The face at rest (no emotions): initial nodes. Cached per face; do not modify. */
+export function neutralFrame(face: Face): Frame {
+  let f = neutralFrames.get(face);
+  if (!f) neutralFrames.set(face, (f = evaluateFrame(face, {})));
+  return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Geometry from a frame.
+
+const pts = new Float64Array(8);
+const upper = new Float64Array(8), lower = new Float64Array(8);
+
+/** The drawn control points of segment s (a joiner: its cubic R0..R3) into `out`; returns the curve type. */
+export function segmentCurve(face: Face, s: number, nodes: Float64Array, out: Float64Array): CurveType {
+  const seg = face.segments[s]!;
+  const type: CurveType = seg.type === 'joiner' ? 'cubicbezier' : seg.type;
+  const first = seg.type === 'joiner' ? 1 : 0;
+  const n = CURVE_POINTS[type];
+  for (let i = 0; i < n; i++) {
+    const node = seg.nodes[first + i]!;
+    out[2 * i] = nodes[2 * node]!;
+    out[2 * i + 1] = nodes[2 * node + 1]!;
+  }
+  return type;
+}
+
+/** A stroked segment (with its mirrored copy as a second subpath). */
+export function writeSegmentStroke(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
+  const type = segmentCurve(face, s, nodes, pts);
+  writeCurvePath(sink, type, pts);
+  if (mirrored) writeCurvePath(sink, type, pts, -1);
+}
+
+/** A brush segment's filled outline (with its mirrored copy, same winding). */
+export function writeSegmentBrush(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
+  const brush = face.segments[s]!.def.brush!;
+  const type = segmentCurve(face, s, nodes, pts);
+  brushOutlineInto(type, pts, brush, upper, lower);
+  const o: BrushOutline = { type, upper, lower };
+  writeBrushOutline(sink, o, 1);
+  if (mirrored) writeBrushOutline(sink, o, -1);
+}
+
+/**
+ * A feature's closed outline: its segments in order, each joined to the previous one's end by
+ * a line when they do not meet, closed back to the start. Mirrored: the mirrored copy follows,
+ * traversed backwards so it winds the same way.
+ */
+export function writeFeatureOutline(sink: PathSink, face: Face, feature: number, nodes: Float64Array, mirrored: boolean): void {
+  writeChain(sink, face, feature, nodes, 1, false);
+  if (mirrored) writeChain(sink, face, feature, nodes, -1, true);
+}
+
+function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64Array, sx: number, reverse: boolean): void {
+  const segs = face.features[feature]!.segments;
+  let first = true, cx = 0, cy = 0;
+  for (let k = 0; k < segs.length; k++) {
+    const s = segs[reverse ? segs.length - 1 - k : k]!;
+    const type = segmentCurve(face, s, nodes, pts);
+    const last = CURVE_POINTS[type] - 1;
+    const a = reverse ? last : 0, b = reverse ? 0 : last;
+    const ax = sx * pts[2 * a]!, ay = pts[2 * a + 1]!;
+    if (first) sink.moveTo(ax, ay);
+    else if (Math.abs(ax - cx) > 1e-6 || Math.abs(ay - cy) > 1e-6) sink.lineTo(ax, ay);
+    writeCurve(sink, type, pts, sx, reverse);
+    cx = sx * pts[2 * b]!;
+    cy = pts[2 * b + 1]!;
+    first = false;
+  }
+  if (!first) sink.closePath();
+}
+
+/** Small dots at every feature node (mirrored features: both halves). */
+export function writeNodeDots(sink: PathSink, face: Face, frame: Frame, radius: number): void {
+  const neutral = neutralFrame(face);
+  for (const s of face.segments) {
+    const def = face.features[s.feature]!.def;
+    const nodes = def.static ? neutral.nodes : frame.nodes;
+    for (const n of s.nodes) {
+      const x = nodes[2 * n]!, y = nodes[2 * n + 1]!;
+      writeEllipse(sink, x, y, radius, radius);
+      if (def.mirrored) writeEllipse(sink, -x, y, radius, radius);
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Dynamic values.
+
+/** What a Dyn gives for one frame. Fields not applicable to the Dyn's kind are null. */
+export interface DynValues {
+  /** False: the element is not drawn (a segment at opacity 0); d is then not computed. */
+  visible: boolean;
+  d: string | null;
+  opacity: string | null;
+  transform: string | null;
+}
+
+export function createDynValues(): DynValues {
+  return { visible: true, d: null, opacity: null, transform: null };
+}
+
+const builder = new SVGPathBuilder();
+
+/** Computes the dynamic attributes of `dyn` for `frame` into `out`. */
+export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
+  out.visible = true;
+  out.d = out.opacity = out.transform = null;
+  const f = 'frozen' in dyn && dyn.frozen ? neutralFrame(face) : frame;
+  switch (dyn.kind) {
+    case 'segment': {
+      const o = f.opacities[dyn.segment]!;
+      if (!(o > 0)) { out.visible = false; break; }
+      out.opacity = formatNumber(o > 1 ? 1 : o, 3);
+      builder.reset();
+      if (dyn.brush) writeSegmentBrush(builder, face, dyn.segment, f.nodes, dyn.mirrored);
+      else writeSegmentStroke(builder, face, dyn.segment, f.nodes, dyn.mirrored);
+      out.d = builder.toString();
+      break;
+    }
+    case 'outline':
+      builder.reset();
+      writeFeatureOutline(builder, face, dyn.feature, f.nodes, dyn.mirrored);
+      out.d = builder.toString();
+      break;
+    case 'fill':
+      out.transform = 'translate(' + formatNumber(f.fillOffsets[2 * dyn.fill]!) + ',' + formatNumber(f.fillOffsets[2 * dyn.fill + 1]!) + ')';
+      break;
+    case 'tension': {
+      const m = face.muscles[dyn.muscle]!;
+      const t = f.tensions[dyn.muscle]!;
+      // The muscle's point at its tension (as core's musclePoint, without allocating).
+      const p = m.points, s = 1 - t;
+      let x: number, y: number;
+      if (m.type === 'line') { x = p[0]! * s + p[2]! * t; y = p[1]! * s + p[3]! * t; }
+      else if (m.type === 'quadraticbezier') {
+        const a = s * s, b = 2 * s * t, c = t * t;
+        x = a * p[0]! + b * p[2]! + c * p[4]!; y = a * p[1]! + b * p[3]! + c * p[5]!;
+      } else {
+        const a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
+        x = a * p[0]! + b * p[2]! + c * p[4]! + d * p[6]!; y = a * p[1]! + b * p[3]! + c * p[5]! + d * p[7]!;
+      }
+      out.transform = 'translate(' + formatNumber(x) + ',' + formatNumber(y) + ')';
+      break;
+    }
+    case 'nodes':
+      builder.reset();
+      writeNodeDots(builder, face, f, dyn.radius);
+      out.d = builder.toString();
+      break;
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Bounds.
+
+/**
+ * The face's drawing box, from the NEUTRAL face, so every expression of a face gets the same
+ * viewBox: every node (mirrored copies too), overlays with a known width/height × scale, grown
+ * by half the largest stroke width and a 2% margin. A face with nothing to measure gets
+ * (−50, −50, 100, 100).
+ */
+export function faceBounds(face: Face): Bounds {
+  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  const add = (x: number, y: number): void => {
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    if (x < x0) x0 = x;
+    if (x > x1) x1 = x;
+    if (y < y0) y0 = y;
+    if (y > y1) y1 = y;
+  };
+  const nodes = face.initialNodes;
+  let stroke = 0;
+  for (const s of face.segments) {
+    const mirrored = face.features[s.feature]!.def.mirrored;
+    for (const n of s.nodes) {
+      add(nodes[2 * n]!, nodes[2 * n + 1]!);
+      if (mirrored) add(-nodes[2 * n]!, nodes[2 * n + 1]!);
+    }
+    const b = s.def.brush;
+    stroke = Math.max(stroke, b ? Math.max(b.startWidth, b.maxWidth, b.endWidth) : s.def.width);
+  }
+  for (const o of face.definition.overlays) {
+    add(o.x, o.y);
+    if (o.width !== undefined && o.height !== undefined) add(o.x + o.width * o.scale, o.y + o.height * o.scale);
+  }
+  if (x0 > x1) return { x: -50, y: -50, width: 100, height: 100 };
+  const pad = (Number.isFinite(stroke) ? stroke / 2 : 0) + 0.02 * Math.max(x1 - x0, y1 - y0, 1);
+  return { x: x0 - pad, y: y0 - pad, width: x1 - x0 + 2 * pad, height: y1 - y0 + 2 * pad };
+}
+
+// ---------------------------------------------------------------------------------------------
+// Building the scene.
+
+const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], extra: Partial<SceneElement> = {}): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
+
+/** The scene of a face: built once per face and options, drawn for any number of frames. */
+export function buildScene(face: Face, options: SceneOptions = {}): Scene {
+  const warn = options.onWarning ?? (() => {});
+  const prefix = options.idPrefix ?? 'g';
+  if (!ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
+  const ctx: PaintContext = { mode: options.colorMode ?? 'resolved', theme: themeMap(options.theme, warn) };
+  const bounds = faceBounds(face);
+  const defs: SceneElement[] = [];
+
+  // Features.
+  const features: SceneElement[] = face.drawOrder.map((fi) => {
+    const feature = face.features[fi]!;
+    const def = feature.def;
+    const frozen = def.static;
+    const children: SceneElement[] = [];
+    if (feature.fills.length > 0) {
+      const fills = feature.fills.map((k) => el('g', [['data-fill', String(k)]], fillShapes(face.fills[k]!.def.commands, ctx).map((sh) => el('path', [...sh.attrs, ['d', sh.d]])), { dyn: { kind: 'fill', fill: k, frozen } }));
+      if (def.filled) {
+        const id = `${prefix}-clip-${fi}`;
+        children.push(el('clipPath', [['id', id]], [el('path', [], [], { dyn: { kind: 'outline', feature: fi, mirrored: def.mirrored, frozen } })]));
+        children.push(el('g', [['class', 'grimace-fills'], ['clip-path', `url(#${id})`]], fills));
+      } else children.push(el('g', [['class', 'grimace-fills']], fills));
+    }
+    if (def.stroked) {
+      for (const s of feature.segments) {
+        const seg = face.segments[s]!.def;
+        const attrs: Attr[] = [['class', seg.brush ? 'grimace-segment grimace-brush' : 'grimace-segment'], ['data-segment', seg.id]];
+        if (seg.brush) attrs.push(paint('fill', seg.brush.color, ctx));
+        else {
+          attrs.push(['fill', 'none'], paint('stroke', seg.color, ctx));
+          lineAttrs(seg.width, attrs);
+        }
+        children.push(el('path', attrs, [], { dyn: { kind: 'segment', segment: s, brush: !!seg.brush, mirrored: def.mirrored, frozen } }));
+      }
+    }
+    return el('g', [['class', 'grimace-feature'], ['data-feature', String(fi)]], children);
+  });
+
+  // Overlays, on top of the features.
+  let tints = 0;
+  const overlays: SceneElement[] = [];
+  for (const o of face.definition.overlays) {
+    const src = overlaySource(o.url, o.baseUrl);
+    if ('error' in src) { warn(`overlay "${o.id}": ${src.error}; not drawn`); continue; }
+    const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id], ['href', src.href]];
+    if (o.width !== undefined && o.width > 0) attrs.push(['width', formatNumber(o.width)]);
+    if (o.height !== undefined && o.height > 0) attrs.push(['height', formatNumber(o.height)]);
+    attrs.push(['transform', `translate(${formatNumber(o.x)},${formatNumber(o.y)}) scale(${formatNumber(o.scale, 4)})`]);
+    if (o.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, o.alpha), 3)]);
+    if (o.tint) {
+      const id = `${prefix}-tint-${tints++}`;
+      defs.push(tintFilter(id, o.tint, ctx));
+      attrs.push(['filter', `url(#${id})`]);
+    }
+    overlays.push(el('image', attrs, [], { source: src }));
+  }
+
+  // Debug: muscles (groups with visible="true" always), tension dots, feature nodes.
+  const dot = Math.max(bounds.width, bounds.height) / 200;
+  const groups: SceneElement[] = face.definition.muscleGroups.map((g) => {
+    const children: SceneElement[] = [];
+    for (const m of g.muscles) {
+      const mi = face.muscleIndex.get(m.id);
+      if (mi === undefined) continue;
+      const cm = face.muscles[mi]!;
+      const d = new SVGPathBuilder();
+      writeCurvePath(d, cm.type, cm.points);
+      children.push(el('path', [['data-muscle', m.id], ['fill', 'none'], ['d', d.toString()]]));
+      children.push(el('circle', [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], fillOf(g.color, ctx)], [], { dyn: { kind: 'tension', muscle: mi } }));
+    }
+    const attrs: Attr[] = [['class', 'grimace-muscle-group'], ['data-group', g.id], paint('stroke', g.color, ctx)];
+    lineAttrs(g.width, attrs);
+    if (g.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, g.alpha), 3)]);
+    return el('g', attrs, children, { debugOnly: !g.visible });
+  });
+  const nodes = el('path', [['class', 'grimace-nodes'], ['fill', '#e0218a'], ['stroke', 'none']], [], { dyn: { kind: 'nodes', radius: dot }, debugOnly: true });
+
+  const elements: SceneElement[] = [];
+  if (defs.length) elements.push(el('defs', [], defs));
+  elements.push(el('g', [['class', 'grimace-features']], features));
+  if (overlays.length) elements.push(el('g', [['class', 'grimace-overlays']], overlays));
+  elements.push(el('g', [['class', 'grimace-debug']], [...groups, nodes]));
+  return { face, bounds, elements };
+}
+
+function fillOf(color: Color, ctx: PaintContext): Attr {
+  return paint('fill', color, ctx);
+}
+
+/**
+ * Multiplies an image by a colour, keeping its alpha: the flood colour times the source,
+ * channel by channel on premultiplied values (arithmetic k1 = 1), so the result is
+ * (S·C, α). The colour is themable (flood-color accepts var() in a style declaration).
+ */
+function tintFilter(id: string, color: Color, ctx: PaintContext): SceneElement {
+  return el('filter', [['id', id], ['x', '0'], ['y', '0'], ['width', '1'], ['height', '1'], ['color-interpolation-filters', 'sRGB']], [
+    el('feFlood', [paint('flood-color', color, ctx), ['result', 'tint']]),
+    el('feComposite', [['in', 'SourceGraphic'], ['in2', 'tint'], ['operator', 'arithmetic'], ['k1', '1'], ['k2', '0'], ['k3', '0'], ['k4', '0']]),
+  ]);
+}
+
+export { hexColor };

@@ -1,0 +1,74 @@
+// The string renderer: a complete standalone SVG document for a face and an emotion set
+// (or a precomputed Frame). Works in Node with no DOM; same input → same bytes.
+import type { EmotionSet, Face, Frame } from '../core/types.js';
+import { evaluateFrame } from '../core/evaluate.js';
+import { formatNumber } from './path.js';
+import { type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
+
+export interface RenderOptions extends SceneOptions {
+  /** The document's width/height attributes (user units or CSS lengths like '300px'); default: the viewBox size. */
+  readonly width?: number | string;
+  readonly height?: number | string;
+  /** Draw every muscle, its tension and the feature nodes on top. */
+  readonly debug?: boolean;
+  /** A <title> for the document (escaped). */
+  readonly title?: string;
+}
+
+const XML_ESCAPES: Record<string, string> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&apos;' };
+
+/** Escapes text for XML attribute values and character data. */
+export function escapeXml(s: string): string {
+  return s.replace(/[&<>"']/g, (c) => XML_ESCAPES[c]!);
+}
+
+const LENGTH = /^(?:\d+(?:\.\d+)?|\.\d+)(?:px|em|rem|%|pt|cm|mm|in|vw|vh)?$/;
+
+function length(v: number | string | undefined, fallback: number, name: string): string {
+  if (v === undefined) return formatNumber(fallback);
+  if (typeof v === 'number' && Number.isFinite(v) && v > 0) return formatNumber(v);
+  if (typeof v === 'string' && LENGTH.test(v)) return v;
+  throw new TypeError(`${name} must be a positive number or a CSS length like '300px'; got ${JSON.stringify(v)}`);
+}
+
+/** The face for an emotion set as a standalone SVG document. */
+export function renderSVG(face: Face, emotions: EmotionSet = {}, options: RenderOptions = {}): string {
+  return renderSVGFrame(face, evaluateFrame(face, emotions), options);
+}
+
+/** The face for a precomputed frame (from evaluateFrame) as a standalone SVG document. */
+export function renderSVGFrame(face: Face, frame: Frame, options: RenderOptions = {}): string {
+  return renderScene(buildScene(face, options), frame, options);
+}
+
+/** A built scene for a frame as a standalone SVG document. */
+export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {}): string {
+  const b = scene.bounds;
+  const viewBox = `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`;
+  let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBox}" width="${escapeXml(length(options.width, b.width, 'width'))}" height="${escapeXml(length(options.height, b.height, 'height'))}">`;
+  if (options.title !== undefined) out += `<title>${escapeXml(String(options.title))}</title>`;
+  const values = createDynValues();
+  const debug = !!options.debug;
+  const write = (e: SceneElement): void => {
+    if (e.debugOnly && !debug) return;
+    let attrs = '';
+    for (const [k, v] of e.attrs) attrs += ` ${k}="${escapeXml(v)}"`;
+    if (e.dyn) {
+      evaluateDyn(scene.face, frame, e.dyn, values);
+      if (!values.visible) return;
+      if (values.d !== null) attrs += ` d="${values.d}"`;
+      if (values.opacity !== null && values.opacity !== '1') attrs += ` opacity="${values.opacity}"`;
+      if (values.transform !== null) attrs += ` transform="${values.transform}"`;
+    }
+    if (e.children.length === 0 && e.text === undefined) {
+      out += `<${e.tag}${attrs}/>`;
+      return;
+    }
+    out += `<${e.tag}${attrs}>`;
+    if (e.text !== undefined) out += escapeXml(e.text);
+    for (const c of e.children) write(c);
+    out += `</${e.tag}>`;
+  };
+  for (const e of scene.elements) write(e);
+  return out + '</svg>';
+}

@@ -1,0 +1,45 @@
+import { describe, expect, it } from 'vitest';
+import { SVGPathBuilder, formatNumber, pathData } from '../../src/render/path.js';
+
+describe('formatNumber', () => {
+  it('rounds to two decimals in the shortest form', () => {
+    expect(formatNumber(1.23456)).toBe('1.23');
+    expect(formatNumber(1.235)).toBe('1.24');
+    expect(formatNumber(0.1 + 0.2)).toBe('0.3');
+    expect(formatNumber(10)).toBe('10');
+    expect(formatNumber(-2.5)).toBe('-2.5');
+    expect(formatNumber(0.12345, 3)).toBe('0.123');
+  });
+  it('never writes -0', () => {
+    expect(formatNumber(-0)).toBe('0');
+    expect(formatNumber(-0.001)).toBe('0');
+    expect(formatNumber(-0.004)).toBe('0');
+  });
+  it('throws on non-finite numbers instead of writing NaN', () => {
+    expect(() => formatNumber(NaN)).toThrow(RangeError);
+    expect(() => formatNumber(Infinity)).toThrow(RangeError);
+    expect(() => formatNumber(1.7e308)).toThrow(RangeError); // overflows while rounding
+  });
+});
+
+describe('SVGPathBuilder', () => {
+  it('writes canvas-like commands as SVG path data', () => {
+    const d = pathData((p) => {
+      p.moveTo(0, -0.0001);
+      p.lineTo(10.005, 2);
+      p.quadraticCurveTo(1, 2, 3, 4);
+      p.bezierCurveTo(1, 2, 3, 4, 5, 6.666);
+      p.closePath();
+    });
+    expect(d).toBe('M0 0L10.01 2Q1 2 3 4C1 2 3 4 5 6.67Z');
+  });
+  it('can be reset and reused', () => {
+    const b = new SVGPathBuilder();
+    b.moveTo(1, 1);
+    b.reset().moveTo(2, 2);
+    expect(b.toString()).toBe('M2 2');
+  });
+  it('refuses NaN coordinates', () => {
+    expect(() => pathData((p) => p.moveTo(NaN, 0))).toThrow(/non-finite/);
+  });
+});
