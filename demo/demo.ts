@@ -4,8 +4,8 @@
 import { FacedataError, getDefaultFace, parseFacedata } from '../src/index.js';
 import type { Face, FacedataProblem } from '../src/index.js';
 import {
-  TINTS, describe, formatHash, fromEmotionSet, orderLabels, parseHash, presets, sameValues, slug,
-  snippet, toEmotionSet, type Percents,
+  THEME_LABELS, TINTS, describe, formatHash, fromEmotionSet, orderLabels, parseHash, presets, sameValues, slug,
+  snippet, themeDefaults, orderThemes, toEmotionSet, type Percents,
 } from './state.js';
 
 /** What the demo uses of the element (see src/element). */
@@ -13,7 +13,8 @@ interface FaceElement extends HTMLElement {
   setEmotion(set: Record<string, number>, fadeTime?: number): void;
   getEmotion(): Record<string, number>;
   resetEmotion(fadeTime?: number): void;
-  setRandomEmotion(fadeTime?: number): void;
+  setRandomEmotion(fadeTime?: number): Record<string, number> | void;
+  setFace?(face: Face): void;
   loadFacedata(urls: readonly string[], urlPrefix?: string): Promise<unknown>;
   capture(format: 'svg' | 'png'): Promise<Blob>;
   face?: Face;
@@ -121,8 +122,8 @@ fadeInput.addEventListener('input', () => {
 });
 
 $('#random').addEventListener('click', () => {
-  faceEl.setRandomEmotion(fade());
-  values = fromEmotionSet(faceEl.getEmotion(), labels);
+  const set = faceEl.setRandomEmotion(fade()) ?? faceEl.getEmotion();
+  values = fromEmotionSet(set, labels);
   refresh();
 });
 
@@ -154,14 +155,13 @@ function buildPresets(): void {
 
 // ---------------------------------------------------------------- theme
 
-const DEFAULT_COLOURS = { skin: '#f2c7a5', hair: '#4a3728', iris: '#4f7fae' };
-const skinSelect = $<HTMLSelectElement>('#skin-tone');
-const skinInput = $<HTMLInputElement>('#skin');
-const hairInput = $<HTMLInputElement>('#hair');
-const irisInput = $<HTMLInputElement>('#iris');
+const themeGrid = $('#theme-grid');
 const debugInput = $<HTMLInputElement>('#debug');
+/** Named skin tones offered next to the skin colour picker (name → colour). */
+const SKIN_TONES: Readonly<Record<string, string>> = {};
 /** Custom properties the user changed (set on the page's wrapper, inherited by every face). */
 const themed: Record<string, string> = {};
+let skinTone = '';
 
 function setProperty(name: string, value: string | undefined): void {
   if (value === undefined) {
@@ -174,20 +174,60 @@ function setProperty(name: string, value: string | undefined): void {
   refresh();
 }
 
-skinSelect.append(new Option('Default', ''));
-skinInput.addEventListener('input', () => setProperty('--grimace-skin', skinInput.value));
-hairInput.addEventListener('input', () => setProperty('--grimace-hair', hairInput.value));
-irisInput.addEventListener('input', () => setProperty('--grimace-iris', irisInput.value));
+/** One colour picker per themable colour of the current face, showing the face's defaults. */
+function buildTheme(): void {
+  const defaults = themeDefaults((customFace?.face ?? getDefaultFace()).definition);
+  themeGrid.replaceChildren(...orderThemes(Object.keys(defaults)).flatMap((slot) => {
+    const property = `--grimace-${slot}`;
+    const id = `theme-${slot}`;
+    const label = document.createElement('label');
+    label.htmlFor = id;
+    label.textContent = THEME_LABELS[slot] ?? slot[0]!.toUpperCase() + slot.slice(1);
+    const row = document.createElement('div');
+    row.className = 'row';
+    const picker = document.createElement('input');
+    picker.type = 'color';
+    picker.id = id;
+    picker.dataset.slot = slot;
+    picker.value = themed[property] ?? defaults[slot]!;
+    picker.addEventListener('input', () => {
+      if (slot === 'skin') skinTone = '';
+      setProperty(property, picker.value);
+      syncToneSelect();
+    });
+    if (slot === 'skin' && Object.keys(SKIN_TONES).length) {
+      const select = document.createElement('select');
+      select.id = 'skin-tone';
+      select.setAttribute('aria-label', 'Skin tone');
+      select.append(new Option('Custom', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
+      select.addEventListener('change', () => {
+        skinTone = select.value;
+        if (skinTone) {
+          picker.value = SKIN_TONES[skinTone]!;
+          setProperty(property, SKIN_TONES[skinTone]);
+        }
+      });
+      row.append(select);
+    }
+    row.append(picker);
+    return [label, row];
+  }));
+  syncToneSelect();
+}
+
+function syncToneSelect(): void {
+  const select = themeGrid.querySelector<HTMLSelectElement>('#skin-tone');
+  if (select) select.value = skinTone;
+}
+
 debugInput.addEventListener('change', () => {
   faceEl.toggleAttribute('debug', debugInput.checked);
   refresh();
 });
 $('#theme-reset').addEventListener('click', () => {
-  skinInput.value = DEFAULT_COLOURS.skin;
-  hairInput.value = DEFAULT_COLOURS.hair;
-  irisInput.value = DEFAULT_COLOURS.iris;
-  skinSelect.value = '';
+  skinTone = '';
   for (const name of Object.keys(themed)) setProperty(name, undefined);
+  buildTheme();
 });
 
 function themeForSnippet() {
@@ -238,7 +278,12 @@ copyButton.addEventListener('click', async () => {
 
 /** Points an element at the page's current face (custom or built-in). */
 function useFace(el: FaceElement): void {
-  if (customFace) el.face = customFace.face;
+  if (customFace) showFace(el, customFace.face);
+}
+
+function showFace(el: FaceElement, face: Face): void {
+  if (typeof el.setFace === 'function') el.setFace(face);
+  else el.face = face;
 }
 
 function showErrors(title: string, problems: readonly FacedataProblem[], error?: unknown): void {
@@ -290,12 +335,13 @@ function switchFace(next: { face: Face; names: string[] } | undefined): void {
   const kept = values;
   labels = orderLabels(face.emotions);
   values = Object.fromEntries(labels.map((l) => [l, kept[l] ?? 0]));
-  faceEl.face = face;
+  showFace(faceEl, face);
   faceEl.setEmotion(toEmotionSet(values, labels), 0);
   faceNameEl.textContent = next ? next.names.join(' + ') : 'the built-in face';
   builtinButton.hidden = !next;
   buildSliders();
   buildPresets();
+  buildTheme();
   refresh();
 }
 
@@ -333,6 +379,7 @@ window.addEventListener('hashchange', () => apply(parseHash(location.hash, label
 
 buildSliders();
 buildPresets();
+buildTheme();
 apply(parseHash(location.hash, labels), 0);
 fadeOutput.textContent = `${fade().toFixed(1)} s`;
 document.documentElement.dataset.ready = 'true';

@@ -138,3 +138,32 @@ export function presets(labels: readonly string[]): Preset[] {
 export function sameValues(a: Percents, b: Percents, labels: readonly string[]): boolean {
   return labels.every((l) => clampPercent(a[l] ?? 0) === clampPercent(b[l] ?? 0));
 }
+
+/** The face's themable colour slots and their default colours (the first one found), e.g. { skin: '#f4c9a6' }. */
+export function themeDefaults(definition: unknown): Record<string, string> {
+  const found: Record<string, string> = {};
+  const walk = (v: unknown): void => {
+    if (Array.isArray(v)) v.forEach(walk);
+    else if (v !== null && typeof v === 'object') {
+      const o = v as Record<string, unknown>;
+      if (typeof o.rgb === 'number' && typeof o.theme === 'string') {
+        found[o.theme] ??= `#${o.rgb.toString(16).padStart(6, '0')}`;
+      } else {
+        for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
+      }
+    }
+  };
+  walk(definition);
+  return found;
+}
+
+/** The order theme pickers are shown in; slots not listed follow, by name. */
+export function orderThemes(names: readonly string[]): string[] {
+  const preferred = ['skin', 'hair', 'iris', 'lips', 'line'];
+  const known = preferred.filter((n) => names.includes(n));
+  return [...known, ...names.filter((n) => !known.includes(n)).sort()];
+}
+
+export const THEME_LABELS: Readonly<Record<string, string>> = {
+  skin: 'Skin', hair: 'Hair', iris: 'Iris', lips: 'Lips', line: 'Lines',
+};

@@ -1,0 +1,127 @@
+// Shared by the demo's browser tests: the demo server, Debian's Chromium, a page that records
+// console errors and failed requests, and a small pixel comparison for the visual tests.
+import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+import { PNG } from 'pngjs';
+// @ts-expect-error: a plain .mjs script without type declarations
+import { startServer } from '../../scripts/serve.mjs';
+
+export interface DemoServer {
+  url: string;
+  close(): Promise<void>;
+}
+
+export function startDemoServer(): Promise<DemoServer> {
+  return startServer({ port: 0, build: 'demo' });
+}
+
+export function launchChromium(): Promise<Browser> {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
+      '--disable-sync', '--no-first-run', '--font-render-hinting=none'],
+  });
+}
+
+export interface DemoPage {
+  page: Page;
+  context: BrowserContext;
+  /** Console errors, page errors, failed requests and HTTP errors seen so far. */
+  problems: string[];
+  close(): Promise<void>;
+}
+
+/** Opens the demo (optionally with a hash or query) and waits until the face is drawn. */
+export async function openDemo(browser: Browser, base: string, suffix = '', options: {
+  viewport?: { width: number; height: number };
+} = {}): Promise<DemoPage> {
+  const context = await browser.newContext({
+    acceptDownloads: true,
+    reducedMotion: 'reduce',
+    viewport: options.viewport ?? { width: 1280, height: 900 },
+    deviceScaleFactor: 1,
+    colorScheme: 'light',
+  });
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => {
+    if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`);
+  });
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  await page.goto(base + suffix);
+  await page.waitForSelector('html[data-ready="true"]');
+  await page.waitForFunction(() => !!document.querySelector('#face')?.shadowRoot?.querySelector('svg path'));
+  return { page, context, problems, close: () => context.close() };
+}
+
+/** The big face's drawing: every path's `d` (and opacity), in document order. */
+export function facePaths(page: Page, selector = '#face'): Promise<string> {
+  return page.evaluate((sel) => {
+    const root = document.querySelector(sel)?.shadowRoot;
+    if (!root) return '';
+    return [...root.querySelectorAll('path')]
+      .map((p) => `${p.getAttribute('d') ?? ''}|${p.getAttribute('opacity') ?? ''}`)
+      .join('\n');
+  }, selector);
+}
+
+/** Slider values shown on the page, by emotion. */
+export function sliderValues(page: Page): Promise<Record<string, number>> {
+  return page.$$eval('#sliders .slider', (rows) => Object.fromEntries(rows.map((r) => [
+    (r as HTMLElement).dataset.emotion!,
+    (r.querySelector('input') as HTMLInputElement).valueAsNumber,
+  ])));
+}
+
+/** Waits until two consecutive screenshots of the locator are identical, then returns it. */
+export async function stableScreenshot(page: Page, selector: string): Promise<Buffer> {
+  const el = page.locator(selector);
+  let previous = await el.screenshot({ animations: 'disabled' });
+  for (let i = 0; i < 10; i++) {
+    await page.waitForTimeout(100);
+    const next = await el.screenshot({ animations: 'disabled' });
+    if (next.equals(previous)) return next;
+    previous = next;
+  }
+  return previous;
+}
+
+export interface PixelDiff {
+  /** Pixels whose largest channel difference exceeds the threshold. */
+  differing: number;
+  total: number;
+  /** The two images' sizes differ (then differing = total). */
+  sizeMismatch: boolean;
+  /** Red where pixels differ, a faded copy of the expected image elsewhere. */
+  diff: PNG;
+}
+
+/** Compares two PNGs pixel by pixel; a pixel differs when any channel differs by more than `threshold` (0–255). */
+export function comparePng(expected: Buffer, actual: Buffer, threshold = 40): PixelDiff {
+  const a = PNG.sync.read(expected);
+  const b = PNG.sync.read(actual);
+  const width = Math.max(a.width, b.width);
+  const height = Math.max(a.height, b.height);
+  const diff = new PNG({ width, height });
+  if (a.width !== b.width || a.height !== b.height) {
+    return { differing: width * height, total: width * height, sizeMismatch: true, diff };
+  }
+  let differing = 0;
+  for (let i = 0; i < a.data.length; i += 4) {
+    let d = 0;
+    for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(a.data[i + c]! - b.data[i + c]!));
+    if (d > threshold) {
+      differing++;
+      diff.data.set([255, 0, 0, 255], i);
+    } else {
+      const grey = 255 - (255 - (a.data[i]! + a.data[i + 1]! + a.data[i + 2]!) / 3) * 0.25;
+      diff.data.set([grey, grey, grey, 255], i);
+    }
+  }
+  return { differing, total: width * height, sizeMismatch: false, diff };
+}

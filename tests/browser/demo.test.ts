@@ -1,0 +1,207 @@
+// The demo page (demo/, served by scripts/serve.mjs) in Debian's Chromium, driven like a person.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Browser } from 'playwright-core';
+import { PNG } from 'pngjs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import {
+  facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
+} from './demo-support.js';
+
+const fixtures = join(import.meta.dirname, '../fixtures/demo');
+const PRIMARIES = ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'];
+
+let server: DemoServer;
+let browser: Browser;
+let demo: DemoPage;
+let neutral: string;
+
+beforeAll(async () => {
+  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
+  demo = await openDemo(browser, server.url);
+  neutral = await facePaths(demo.page);
+});
+
+afterAll(async () => {
+  await demo?.close();
+  await browser?.close();
+  await server?.close();
+});
+
+/** Sets fade to 0 so that buttons and presets change the face at once. */
+async function noFade(d: DemoPage): Promise<void> {
+  await d.page.locator('#fade').fill('0');
+}
+
+describe('demo page', () => {
+  it('loads with the six sliders, the presets, and no console errors or failed requests', async () => {
+    const d = await openDemo(browser, server.url);
+    await d.page.waitForTimeout(300);
+    expect(d.problems).toEqual([]);
+    expect(Object.keys(await sliderValues(d.page)).sort()).toEqual([...PRIMARIES].sort());
+    expect(await d.page.locator('#preset-grid .preset').count()).toBe(6 + 15);
+    expect(await d.page.locator('#expression').textContent()).toBe('neutral');
+    expect(neutral).toContain('M');
+    await d.close();
+  });
+
+  it('moves the face and the shown value with each slider', async () => {
+    const { page } = demo;
+    for (const emotion of PRIMARIES) {
+      const row = page.locator(`.slider[data-emotion="${emotion}"]`);
+      await row.locator('input').fill('80');
+      await expect.poll(() => row.locator('output').textContent()).toBe('80 %');
+      const moved = await facePaths(page);
+      expect(moved, emotion).not.toBe(neutral);
+      expect(await page.locator('#expression').textContent()).toBe(`${emotion} 80%`);
+      expect(await page.evaluate(() => location.hash)).toBe(`#${emotion}=80`);
+      await row.locator('input').fill('0');
+      expect(await facePaths(page), `${emotion} back to 0`).toBe(neutral);
+    }
+    expect(demo.problems).toEqual([]);
+  });
+
+  it('moves a slider with the keyboard', async () => {
+    const { page } = demo;
+    const input = page.locator('.slider[data-emotion="joy"] input');
+    await input.focus();
+    for (let i = 0; i < 5; i++) await page.keyboard.press('ArrowRight');
+    expect((await sliderValues(page)).joy).toBe(5);
+    expect(await page.locator('.slider[data-emotion="joy"] output').textContent()).toBe('5 %');
+    const five = await facePaths(page);
+    expect(five).not.toBe(neutral);
+    await page.keyboard.press('End');
+    expect((await sliderValues(page)).joy).toBe(100);
+    expect(await facePaths(page)).not.toBe(five);
+    await page.keyboard.press('Home');
+    expect((await sliderValues(page)).joy).toBe(0);
+    expect(await facePaths(page)).toBe(neutral);
+  });
+
+  it('shows a random expression of one or two emotions, and resets to neutral', async () => {
+    const { page } = demo;
+    await noFade(demo);
+    for (let i = 0; i < 3; i++) {
+      await page.locator('#random').click();
+      const values = await sliderValues(page);
+      const active = Object.values(values).filter((v) => v > 0);
+      expect(active.length).toBeGreaterThanOrEqual(1);
+      expect(active.length).toBeLessThanOrEqual(2);
+      await expect.poll(() => facePaths(page)).not.toBe(neutral);
+    }
+    await page.locator('#reset').click();
+    expect(Object.values(await sliderValues(page)).every((v) => v === 0)).toBe(true);
+    await expect.poll(() => facePaths(page)).toBe(neutral);
+    expect(await page.evaluate(() => location.hash)).toBe('');
+  });
+
+  it('shows a preset when it is clicked: sliders and face', async () => {
+    const { page } = demo;
+    await noFade(demo);
+    await page.locator('.preset[data-preset="joy + surprise"]').click();
+    const values = await sliderValues(page);
+    expect(values).toEqual({ joy: 100, surprise: 100, fear: 0, sadness: 0, disgust: 0, anger: 0 });
+    await expect.poll(() => page.locator('.preset[data-preset="joy + surprise"]').getAttribute('aria-pressed')).toBe('true');
+    const blended = await facePaths(page);
+    expect(blended).not.toBe(neutral);
+    // The same face as moving the two sliders by hand.
+    const other = await openDemo(browser, server.url);
+    await other.page.locator('.slider[data-emotion="joy"] input').fill('100');
+    await other.page.locator('.slider[data-emotion="surprise"] input').fill('100');
+    expect(await facePaths(other.page)).toBe(blended);
+    await other.close();
+    await page.locator('#reset').click();
+  });
+
+  it('round-trips the hash: a link with a hash opens with those sliders and that face', async () => {
+    const byHand = await openDemo(browser, server.url);
+    await byHand.page.locator('.slider[data-emotion="joy"] input').fill('75');
+    await byHand.page.locator('.slider[data-emotion="surprise"] input').fill('50');
+    const hash = await byHand.page.evaluate(() => location.hash);
+    expect(hash).toBe('#joy=75&surprise=50');
+    const expected = await facePaths(byHand.page);
+    await byHand.close();
+
+    const linked = await openDemo(browser, server.url, hash);
+    expect(await sliderValues(linked.page)).toEqual({ joy: 75, surprise: 50, fear: 0, sadness: 0, disgust: 0, anger: 0 });
+    expect(await linked.page.locator('#expression').textContent()).toBe('joy 75%, surprise 50%');
+    expect(await facePaths(linked.page)).toBe(expected);
+    const snippet = await linked.page.locator('#snippet').textContent();
+    expect(snippet).toContain('<grimace-face emotions="joy:0.75 surprise:0.5"></grimace-face>');
+    expect(snippet).toContain('face.setEmotion({ joy: 0.75, surprise: 0.5 }, 0.5);');
+    expect(linked.problems).toEqual([]);
+    await linked.close();
+  });
+
+  it('downloads the face as a standalone SVG', async () => {
+    const d = await openDemo(browser, server.url, '#anger=100');
+    const [download] = await Promise.all([d.page.waitForEvent('download'), d.page.locator('#download-svg').click()]);
+    expect(download.suggestedFilename()).toBe('grimace-anger100.svg');
+    const svg = readFileSync((await download.path())!, 'utf8');
+    expect(svg).toMatch(/<svg[^>]*xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+    expect(svg).toMatch(/viewBox="[-\d.]+ [-\d.]+ [\d.]+ [\d.]+"/);
+    expect(svg.trimEnd()).toMatch(/<\/svg>$/);
+    expect((svg.match(/<path /g) ?? []).length).toBeGreaterThan(10);
+    expect(svg).not.toContain('NaN');
+    // Well-formed: the browser's XML parser accepts it.
+    const parsed = await d.page.evaluate((text) => {
+      const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+      return doc.querySelector('parsererror') ? 'error' : doc.documentElement.localName;
+    }, svg);
+    expect(parsed).toBe('svg');
+    await d.close();
+  });
+
+  it('downloads the face as a decodable PNG', async () => {
+    const d = await openDemo(browser, server.url, '#joy=60');
+    const [download] = await Promise.all([d.page.waitForEvent('download'), d.page.locator('#download-png').click()]);
+    expect(download.suggestedFilename()).toBe('grimace-joy60.png');
+    const png = PNG.sync.read(readFileSync((await download.path())!));
+    expect(png.width).toBeGreaterThan(50);
+    expect(png.height).toBeGreaterThan(50);
+    // Not blank: some pixels are opaque.
+    let opaque = 0;
+    for (let i = 3; i < png.data.length; i += 4) if (png.data[i]! > 200) opaque++;
+    expect(opaque).toBeGreaterThan(png.width * png.height * 0.1);
+    await d.close();
+  });
+
+  it('shows the line of a broken facedata file and keeps the face', async () => {
+    const d = await openDemo(browser, server.url, '#joy=50');
+    const before = await facePaths(d.page);
+    await d.page.locator('#files').setInputFiles({
+      name: 'broken-face.xml', mimeType: 'application/xml', buffer: readFileSync(join(fixtures, 'broken-face.xml')),
+    });
+    const errors = d.page.locator('#errors');
+    await expect.poll(() => errors.isVisible()).toBe(true);
+    const text = await errors.textContent();
+    expect(text).toContain('broken-face.xml, line 66');
+    expect(text).toContain('corners_dwn');
+    expect(await facePaths(d.page)).toBe(before);
+    expect((await sliderValues(d.page)).joy).toBe(50);
+    expect(await d.page.locator('#face-name').textContent()).toBe('the built-in face');
+    await d.close();
+  });
+
+  it('loads a valid facedata file, then returns to the built-in face', async () => {
+    const d = await openDemo(browser, server.url);
+    await d.page.locator('#files').setInputFiles({
+      name: 'button-face.xml', mimeType: 'application/xml', buffer: readFileSync(join(fixtures, 'button-face.xml')),
+    });
+    await expect.poll(() => d.page.locator('#face-name').textContent()).toBe('button-face.xml');
+    expect(await d.page.locator('#errors').isVisible()).toBe(false);
+    const custom = await facePaths(d.page);
+    expect(custom).not.toBe(neutral);
+    expect(Object.keys(await sliderValues(d.page))).toEqual(['joy', 'sadness']);
+    expect(await d.page.locator('#preset-grid .preset').count()).toBe(3);
+    await d.page.locator('.slider[data-emotion="joy"] input').fill('100');
+    expect(await facePaths(d.page)).not.toBe(custom);
+
+    await d.page.locator('#builtin').click();
+    expect(Object.keys(await sliderValues(d.page)).length).toBe(6);
+    await d.page.locator('.slider[data-emotion="joy"] input').fill('0');
+    expect(await facePaths(d.page)).toBe(neutral);
+    expect(d.problems).toEqual([]);
+    await d.close();
+  });
+});
