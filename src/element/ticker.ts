@@ -1,0 +1,81 @@
+// One requestAnimationFrame loop shared by every face on the page. A face with something to
+// animate adds itself; its tick returns false when it is done and it leaves the loop. With no
+// faces in it the loop stops (no frame is requested).
+
+export interface TickerClient {
+  /** Called once per animation frame with the frame's timestamp (ms); false = done, leave the loop. */
+  tick(now: number): boolean;
+}
+
+export interface Ticker {
+  add(client: TickerClient): void;
+  remove(client: TickerClient): void;
+  has(client: TickerClient): boolean;
+  /** How many clients are in the loop. */
+  readonly size: number;
+  /** Whether an animation frame is requested. */
+  readonly running: boolean;
+}
+
+type RequestFrame = (cb: (now: number) => void) => number;
+type CancelFrame = (handle: number) => void;
+
+/** A ticker over the given frame functions (tests pass fakes; the page's is `ticker`). */
+export function createTicker(
+  request: RequestFrame = (cb) => globalThis.requestAnimationFrame(cb),
+  cancel: CancelFrame = (h) => globalThis.cancelAnimationFrame(h),
+  onError: (e: unknown) => void = (e) => queueMicrotask(() => { throw e; }),
+): Ticker {
+  const clients = new Set<TickerClient>();
+  let handle = 0;
+  let requested = false;
+
+  const loop = (now: number): void => {
+    requested = false;
+    // Set iteration visits clients added during the loop and skips removed ones.
+    for (const c of clients) {
+      let keep = false;
+      try {
+        keep = c.tick(now);
+      } catch (e) {
+        onError(e); // one face's bug must not stop the others
+      }
+      if (!keep) clients.delete(c);
+    }
+    if (clients.size > 0) {
+      requested = true;
+      handle = request(loop);
+    }
+  };
+
+  return {
+    add(client) {
+      clients.add(client);
+      if (!requested) {
+        requested = true;
+        handle = request(loop);
+      }
+    },
+    remove(client) {
+      clients.delete(client);
+      if (clients.size === 0 && requested) {
+        requested = false;
+        cancel(handle);
+      }
+    },
+    has: (client) => clients.has(client),
+    get size() {
+      return clients.size;
+    },
+    get running() {
+      return requested;
+    },
+  };
+}
+
+let shared: Ticker | undefined;
+
+/** The page's ticker, created on first use (importing this module touches no DOM). */
+export function sharedTicker(): Ticker {
+  return (shared ??= createTicker());
+}
