@@ -2,8 +2,9 @@
 <!--
   grimace-face built-in face, file 2 of 3: the features (needs muscles.xml).
 
-  Every feature is mirrored: it is drawn as written (the viewer's left half, x < 0) and again
-  at x -> -x. Features that cross the midline (head, nose tip, lips, mouth, chin) are halves
+  Every feature is mirrored: its segments are drawn as written (the viewer's left half, x < 0)
+  and again at x -> -x. Fills are not mirrored (as in 2009 files): they are drawn as written,
+  clipped to the outline and its mirror image, so they draw both sides (both irises). Features that cross the midline (head, nose tip, lips, mouth, chin) are halves
   that end on x = 0 with a horizontal tangent, so the two halves join without a seam.
 
   Draw order (zindex): ears 0, head 1, wrinkles 2, nose 3, mouth 4, lower lip 5, eyes 6,
@@ -20,6 +21,7 @@
 			<draw>
 				<beginFill color="skin:0xF4C9A6" alpha="1"/>
 				<drawRect x="-210" y="-60" width="70" height="130"/>
+				<drawRect x="140" y="-60" width="70" height="130"/>
 				<endFill/>
 			</draw>
 		</fill>
@@ -513,18 +515,21 @@
 		<fill>
 			<draw>
 				<beginFill color="0xFCFAF6" alpha="1"/>
-				<drawRect x="-112" y="-50" width="96" height="90"/>
+				<drawRect x="-112" y="-50" width="224" height="90"/>
 				<endFill/>
 				<lineStyle thickness="1.5" color="0x1F2A3A" alpha="0.6"/>
 				<beginFill color="iris:0x4A7BB7" alpha="1"/>
 				<drawCircle x="-64" y="3" radius="16"/>
+				<drawCircle x="64" y="3" radius="16"/>
 				<endFill/>
 				<lineStyle thickness="0" color="0x000000" alpha="0"/>
 				<beginFill color="0x1A1410" alpha="1"/>
 				<drawCircle x="-64" y="3" radius="7"/>
+				<drawCircle x="64" y="3" radius="7"/>
 				<endFill/>
 				<beginFill color="0xFFFFFF" alpha="0.95"/>
 				<drawCircle x="-58" y="-3" radius="3.2"/>
+				<drawCircle x="70" y="-3" radius="3.2"/>
 				<endFill/>
 			</draw>
 		</fill>
