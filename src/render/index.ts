@@ -12,3 +12,5 @@ export type { Bounds, Dyn, DynValues, Scene, SceneElement, SceneOptions } from '
 export { buildScene, evaluateDyn, faceBounds, neutralFrame, writeFeatureOutline, writeSegmentBrush, writeSegmentStroke } from './scene.js';
 export type { RenderOptions } from './svg-string.js';
 export { escapeXml, renderSVG, renderSVGFrame, renderScene } from './svg-string.js';
+export type { LiveRenderer, LiveRendererOptions } from './live.js';
+export { createLiveRenderer } from './live.js';

@@ -1,0 +1,149 @@
+// The live renderer: builds the scene's elements once in an <svg>, then per frame writes only
+// the dynamic attributes (`d`, `opacity`, `display`, `transform`) whose text changed since the
+// last write. Same scene and path code as the string renderer, so for one frame both give the
+// same path data.
+import type { Face, Frame } from '../core/types.js';
+import { type Bounds, type Dyn, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
+import { formatNumber } from './path.js';
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+
+export interface LiveRendererOptions extends SceneOptions {
+  /** Draw every muscle, its tension and the feature nodes (toggle later with setDebug). */
+  readonly debug?: boolean;
+}
+
+export interface LiveRenderer {
+  /** Draws the frame: writes only the attributes whose value changed. */
+  update(frame: Frame): void;
+  /** Shows or hides the debug drawing (muscle groups with visible="true" always show). */
+  setDebug(on: boolean): void;
+  /** Removes the renderer's elements and listeners from the <svg>. */
+  destroy(): void;
+  /** The <g class="grimace-face"> holding everything the renderer drew. */
+  readonly root: SVGGElement;
+  /** The face's bounds (the viewBox the renderer sets when the <svg> has none). */
+  readonly bounds: Bounds;
+}
+
+interface Entry {
+  readonly el: Element;
+  readonly dyn: Dyn;
+  /** Inside a debug-only subtree: not computed while debug is off. */
+  readonly debugOnly: boolean;
+  /** Drawn from the neutral face: written once. */
+  readonly frozen: boolean;
+  done: boolean;
+  d: string | null;
+  opacity: string | null;
+  transform: string | null;
+  hidden: boolean;
+}
+
+/**
+ * Draws `face` into `svg` (appending one <g class="grimace-face">). Colours default to 'css'
+ * mode, so `--grimace-<theme>` custom properties on the page theme the face. Sets the viewBox
+ * to faceBounds(face) only if the <svg> has none. Nothing is drawn until the first update.
+ */
+export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: LiveRendererOptions = {}): LiveRenderer {
+  const scene = buildScene(face, { ...options, colorMode: options.colorMode ?? 'css' });
+  const doc = svg.ownerDocument;
+  const root = doc.createElementNS(SVG_NS, 'g') as SVGGElement;
+  root.setAttribute('class', 'grimace-face');
+  const entries: Entry[] = [];
+  const debugEls: Element[] = [];
+  const cleanups: (() => void)[] = [];
+  let debug = !!options.debug;
+  let lastFrame: Frame | undefined;
+
+  const build = (e: SceneElement, parent: Element, inDebug: boolean): void => {
+    const el = doc.createElementNS(SVG_NS, e.tag);
+    for (const [k, v] of e.attrs) el.setAttribute(k, v);
+    if (e.text !== undefined) el.textContent = e.text;
+    const debugOnly = inDebug || !!e.debugOnly;
+    if (e.debugOnly) {
+      debugEls.push(el);
+      if (!debug) el.setAttribute('display', 'none');
+    }
+    const fallback = e.source?.fallback;
+    if (fallback !== undefined) {
+      // An overlay URL without extension: .svg first, once more as .png if that fails.
+      const onError = (): void => {
+        el.removeEventListener('error', onError);
+        el.setAttribute('href', fallback);
+      };
+      el.addEventListener('error', onError);
+      cleanups.push(() => el.removeEventListener('error', onError));
+    }
+    if (e.dyn) {
+      entries.push({ el, dyn: e.dyn, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false, d: null, opacity: null, transform: null, hidden: false });
+    }
+    for (const c of e.children) build(c, el, debugOnly);
+    parent.appendChild(el);
+  };
+  for (const e of scene.elements) build(e, root, false);
+  if (!svg.hasAttribute('viewBox')) {
+    const b = scene.bounds;
+    svg.setAttribute('viewBox', `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`);
+  }
+  svg.appendChild(root);
+
+  const values = createDynValues();
+  const write = (en: Entry, frame: Frame): void => {
+    evaluateDyn(face, frame, en.dyn, values);
+    en.done = true;
+    const el = en.el;
+    if (!values.visible) {
+      if (!en.hidden) { el.setAttribute('display', 'none'); en.hidden = true; }
+      return;
+    }
+    if (en.hidden) { el.removeAttribute('display'); en.hidden = false; }
+    if (values.d !== en.d) {
+      if (values.d === null) el.removeAttribute('d'); else el.setAttribute('d', values.d);
+      en.d = values.d;
+    }
+    // Opacity 1 is written as no attribute, as in the string renderer.
+    const opacity = values.opacity === '1' ? null : values.opacity;
+    if (opacity !== en.opacity) {
+      if (opacity === null) el.removeAttribute('opacity'); else el.setAttribute('opacity', opacity);
+      en.opacity = opacity;
+    }
+    if (values.transform !== en.transform) {
+      if (values.transform === null) el.removeAttribute('transform'); else el.setAttribute('transform', values.transform);
+      en.transform = values.transform;
+    }
+  };
+
+  let destroyed = false;
+  return {
+    root,
+    bounds: scene.bounds,
+    update(frame: Frame): void {
+      if (destroyed) return;
+      lastFrame = frame;
+      for (const en of entries) {
+        if (en.debugOnly && !debug) continue; // computed when debug is switched on
+        if (en.frozen && en.done) continue;
+        write(en, frame);
+      }
+    },
+    setDebug(on: boolean): void {
+      if (destroyed || on === debug) return;
+      debug = on;
+      for (const el of debugEls) {
+        if (on) el.removeAttribute('display'); else el.setAttribute('display', 'none');
+      }
+      if (on && lastFrame) for (const en of entries) if (en.debugOnly) write(en, lastFrame);
+    },
+    destroy(): void {
+      if (destroyed) return;
+      destroyed = true;
+      for (const c of cleanups) c();
+      cleanups.length = 0;
+      entries.length = 0;
+      debugEls.length = 0;
+      root.remove();
+      lastFrame = undefined;
+    },
+  };
+}

@@ -1,0 +1,155 @@
+// The live renderer in Chromium: elements built once, only changed attributes written, and the
+// same path data as the string renderer for the same frame.
+import { join } from 'node:path';
+import { build } from 'esbuild';
+import { chromium, type Browser, type Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+const root = join(import.meta.dirname, '../..');
+let browser: Browser;
+let page: Page;
+
+const ENTRY = `
+import { createLiveRenderer, renderSVGFrame } from './src/render/index.js';
+import { evaluateFrame } from './src/core/evaluate.js';
+import { testFace } from './tests/unit/render-helpers.js';
+window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace };
+`;
+
+beforeAll(async () => {
+  const bundle = await build({ stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' }, bundle: true, write: false, format: 'iife', logLevel: 'silent' });
+  browser = await chromium.launch({
+    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
+  });
+  page = await browser.newPage();
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.setContent('<!doctype html><body><svg id="s" xmlns="http://www.w3.org/2000/svg" width="300" height="360"></svg></body>');
+  await page.addScriptTag({ content: bundle.outputFiles[0]!.text });
+  expect(errors).toEqual([]);
+});
+
+afterAll(async () => {
+  await browser?.close();
+});
+
+type W = typeof window & { T: any; R: any; F: any; face: any; count: () => number; reset: () => void };
+
+describe('createLiveRenderer', () => {
+  it('builds the elements once, writes only what changed, and matches the string renderer', async () => {
+    const result = await page.evaluate(async () => {
+      const w = window as W;
+      const { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace } = w.T;
+      const face = testFace();
+      const svg = document.getElementById('s') as unknown as SVGSVGElement;
+      const r = createLiveRenderer(svg, face, { colorMode: 'resolved' });
+      const frame = evaluateFrame(face, {});
+      r.update(frame);
+      const nodesBefore = Array.from(svg.querySelectorAll('*'));
+      const paths = () => Object.fromEntries(Array.from(svg.querySelectorAll('[data-segment]'), (e) => [e.getAttribute('data-segment'), { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') }]));
+
+      let mutations: MutationRecord[] = [];
+      const mo = new MutationObserver((m) => mutations.push(...m));
+      mo.observe(svg, { attributes: true, childList: true, subtree: true });
+      const flush = async () => { await Promise.resolve(); const m = mutations.concat(mo.takeRecords()); mutations = []; return m; };
+
+      // Same frame again: nothing written.
+      r.update(frame);
+      const sameFrame = (await flush()).length;
+
+      // A new expression: only d/opacity/transform/display change, no child list changes.
+      const set = { joy: 0.9, look: 0.5, sleepy: 0.4 };
+      r.update(evaluateFrame(face, set, frame));
+      const changed = await flush();
+      const kinds = [...new Set(changed.map((m) => m.type === 'attributes' ? m.attributeName : m.type))].sort();
+      const perTarget = new Map<Node, Set<string>>();
+      for (const m of changed) { const s = perTarget.get(m.target) ?? new Set(); if (s.has(m.attributeName!)) return { error: 'attribute written twice' }; s.add(m.attributeName!); perTarget.set(m.target, s); }
+
+      const live = paths();
+      const ref = document.createElement('div');
+      ref.innerHTML = renderSVGFrame(face, frame, {});
+      const fromString = Object.fromEntries(Array.from(ref.querySelectorAll('[data-segment]'), (e) => [e.getAttribute('data-segment'), { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') }]));
+      const clipLive = svg.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');
+      const clipString = ref.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');
+      const fillLive = svg.querySelector('[data-fill="1"]')!.getAttribute('transform');
+      const fillString = ref.querySelector('[data-fill="1"]')!.getAttribute('transform');
+      const nodesAfter = Array.from(svg.querySelectorAll('*'));
+      const sameNodes = nodesBefore.length === nodesAfter.length && nodesBefore.every((n, i) => n === nodesAfter[i]);
+
+      // Back to neutral: the wrinkle (opacity 0) is hidden, not removed, and its d not rewritten.
+      const wrinkle = svg.querySelector('[data-segment="wrinkle"]')!;
+      r.update(evaluateFrame(face, {}, frame));
+      const back = await flush();
+      const wrinkleWrites = back.filter((m) => m.target === wrinkle).map((m) => m.attributeName);
+
+      mo.disconnect();
+      r.destroy();
+      return { sameFrame, kinds, live, fromString, clipLive, clipString, fillLive, fillString, sameNodes, wrinkleWrites, wrinkleHidden: wrinkle.getAttribute('display'), leftAfterDestroy: svg.childNodes.length };
+    });
+    expect(result).not.toHaveProperty('error');
+    expect(result.sameFrame).toBe(0);
+    expect(result.kinds.every((k: string) => ['d', 'opacity', 'transform', 'display'].includes(k))).toBe(true);
+    expect(result.kinds).toContain('d');
+    expect(result.live).toEqual(result.fromString);
+    expect(result.live.wrinkle.d).toBe(result.fromString.wrinkle.d);
+    expect(result.clipLive).toBe(result.clipString);
+    expect(result.fillLive).toBe(result.fillString);
+    expect(result.fillLive).toBe('translate(4,0)');
+    expect(result.sameNodes).toBe(true);
+    expect(result.wrinkleWrites).toEqual(['display']);
+    expect(result.wrinkleHidden).toBe('none');
+    expect(result.leftAfterDestroy).toBe(0);
+  });
+
+  it('themes through CSS custom properties by default; debug toggles without rebuilding', async () => {
+    const result = await page.evaluate(() => {
+      const w = window as W;
+      const { createLiveRenderer, evaluateFrame, testFace } = w.T;
+      const face = testFace();
+      const svg = document.getElementById('s') as unknown as SVGSVGElement;
+      svg.style.setProperty('--grimace-skin', 'rgb(1, 2, 3)');
+      const r = createLiveRenderer(svg, face);
+      r.update(evaluateFrame(face, { look: 1 }));
+      const skin = svg.querySelector('[data-fill="0"] path')!;
+      const computed = getComputedStyle(skin).fill;
+      const group = svg.querySelector('.grimace-muscle-group')!;
+      const nodes = svg.querySelector('.grimace-nodes')!;
+      const before = { group: group.getAttribute('display'), nodesD: nodes.getAttribute('d') };
+      r.setDebug(true);
+      const after = { group: group.getAttribute('display'), nodesD: (nodes.getAttribute('d') ?? '').length, dot: svg.querySelector('.grimace-muscle-group circle')!.getAttribute('transform') };
+      r.setDebug(false);
+      const off = group.getAttribute('display');
+      r.destroy();
+      svg.removeAttribute('style');
+      return { computed, before, after, off, viewBox: svg.getAttribute('viewBox') };
+    });
+    expect(result.computed).toBe('rgb(1, 2, 3)');
+    expect(result.before).toEqual({ group: 'none', nodesD: null });
+    expect(result.after.group).toBeNull();
+    expect(result.after.nodesD).toBeGreaterThan(100);
+    expect(result.after.dot).toBe('translate(0,0)'); // m_lid at rest (its tension is 0)
+    expect(result.off).toBe('none');
+    expect(result.viewBox).toBe('-108.7 -138.7 217.4 277.4');
+  });
+
+  it('an overlay URL without extension loads as .svg, then once as .png', async () => {
+    const hrefs = await page.evaluate(async () => {
+      const w = window as W;
+      const { createLiveRenderer, evaluateFrame, testFace } = w.T;
+      const face = testFace({ overlays: [{ id: 'hair', url: 'missing-hair', x: 0, y: 0, scale: 1, alpha: 1, loc: { file: '#1', line: 1, column: 1 } }] });
+      const svg = document.getElementById('s') as unknown as SVGSVGElement;
+      const r = createLiveRenderer(svg, face);
+      r.update(evaluateFrame(face, {}));
+      const img = svg.querySelector('image')!;
+      const seen = [img.getAttribute('href')];
+      await new Promise((res) => setTimeout(res, 300));
+      seen.push(img.getAttribute('href'));
+      await new Promise((res) => setTimeout(res, 300));
+      seen.push(img.getAttribute('href'));
+      r.destroy();
+      return seen;
+    });
+    expect(hrefs).toEqual(['missing-hair.svg', 'missing-hair.png', 'missing-hair.png']);
+  });
+});
