@@ -2,7 +2,7 @@
 // every default filled in, and every problem collected before anything is thrown.
 
 import { FacedataError, type FacedataProblem } from './errors.js';
-import { DRAW_COMMANDS, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
+import { DRAW_COMMANDS, own, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
 import type {
   AlphaMappingDef, BrushDef, Color, DrawCommand, EmotionDef, FaceDefinition, FeatureDef, FillDef,
   InfluenceDef, MappingDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
@@ -156,7 +156,7 @@ class Reader {
   // ---- structure -------------------------------------------------------------------------
 
   /** Checks an element's attributes and children against its spec; returns the allowed children. */
-  private check(el: XmlElement, spec: ElementSpec | undefined = SPEC[el.name]): XmlElement[] {
+  private check(el: XmlElement, spec: ElementSpec | undefined = own(SPEC, el.name)): XmlElement[] {
     const required = spec?.required ?? [];
     const known = new Set([...required, ...(spec?.optional ?? [])]);
     for (const name of el.attrs.keys()) {
@@ -169,9 +169,9 @@ class Reader {
     const counts = new Map<string, number>();
     const kept: XmlElement[] = [];
     for (const child of el.children) {
-      const range = allowed[child.name];
+      const range = own(allowed, child.name);
       if (!range) {
-        this.report(child, SPEC[child.name] || child.name === 'values'
+        this.report(child, own(SPEC, child.name) || child.name === 'values'
           ? `is not allowed inside <${el.name}>`
           : 'is not a Facedata element');
         continue;
@@ -425,7 +425,7 @@ class Reader {
     this.check(el);
     const a = this.attrs(el);
     const command: Record<string, unknown> = { op: el.name };
-    for (const name of DRAW_COMMANDS[el.name] ?? []) {
+    for (const name of own(DRAW_COMMANDS, el.name) ?? []) {
       command[name] = name === 'color' ? a.color(name) : a.num(name);
     }
     return command as unknown as DrawCommand;

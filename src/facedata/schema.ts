@@ -8,6 +8,11 @@ export interface ElementSpec {
   readonly children?: Readonly<Record<string, readonly [number, number]>>;
 }
 
+/** Looks a name up in one of these tables; element names like `constructor` must not find Object's. */
+export function own<T>(table: Readonly<Record<string, T>>, name: string): T | undefined {
+  return Object.hasOwn(table, name) ? table[name] : undefined;
+}
+
 const ANY = [0, Infinity] as const;
 const ONE = [1, 1] as const;
 const OPTIONAL = [0, 1] as const;

@@ -51,7 +51,22 @@ const PARSER_OPTIONS = {
   captureMetaData: true,
   trimValues: true,
   maxNestedTags: LIMITS.depth + 1,
-} as const;
+  // The library refuses these names with an unlocated exception; escaping them lets the
+  // reader report them as unknown elements or attributes, in place. Other names that are
+  // Object.prototype members (toString, …) are harmless as own properties: keep them as written.
+  transformTagName: escapeName,
+  transformAttributeName: escapeName,
+  onDangerousProperty: (name: string) => name,
+};
+
+const RESERVED = new Set(['__proto__', 'constructor', 'prototype']);
+// '~' cannot start an XML name, so an escaped name never meets a real one.
+function escapeName(name: string): string {
+  return RESERVED.has(name) ? `~${name}` : name;
+}
+function unescapeName(name: string): string {
+  return name.startsWith('~') ? name.slice(1) : name;
+}
 
 export function parseXml(text: string, file: string): XmlResult {
   const problems: FacedataProblem[] = [];
@@ -96,7 +111,8 @@ export function parseXml(text: string, file: string): XmlResult {
     const offset = (node as unknown as Record<symbol, { startIndex?: number } | undefined>)[META]?.startIndex;
     const loc = offset === undefined ? parentLoc : locate(offset);
     const attrs = new Map<string, string>();
-    for (const [attr, raw] of Object.entries(node[':@'] ?? {})) {
+    for (const [escaped, raw] of Object.entries(node[':@'] ?? {})) {
+      const attr = unescapeName(escaped);
       if (raw.length > LIMITS.attributeLength) {
         report(loc, name, `attribute ${attr} is ${raw.length} characters long; the limit is ${LIMITS.attributeLength}`);
         continue;
@@ -111,7 +127,7 @@ export function parseXml(text: string, file: string): XmlResult {
       if (childName === '#text') reportText(child, loc, name);
       else if (childName !== undefined && !childName.startsWith('?')) children.push(build(child, childName, loc));
     }
-    return { name, attrs, children, loc };
+    return { name: unescapeName(name), attrs, children, loc };
   };
   const reportText = (node: RawNode, loc: SourceLocation, name: string): void => {
     const content = String(node['#text'] ?? '').trim();
@@ -175,7 +191,7 @@ export function decodeReferences(raw: string): string | { error: string } {
     if (!/^(?:[A-Za-z_][\w.-]*|#\d+|#x[0-9a-fA-F]+)$/.test(name)) {
       return { error: 'has an "&" that starts no reference (write &amp;)' };
     }
-    let decoded = PREDEFINED[name];
+    let decoded = Object.hasOwn(PREDEFINED, name) ? PREDEFINED[name] : undefined;
     if (name.startsWith('#')) {
       const code = name[1] === 'x' ? parseInt(name.slice(2), 16) : parseInt(name.slice(1), 10);
       if (!isXmlChar(code)) return { error: `&${name}; is not a character XML allows` };
