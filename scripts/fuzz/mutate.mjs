@@ -1,0 +1,123 @@
+// Seeded mutations of Facedata files: each returns a new list of { xml, url } sources.
+// Text-level on purpose: the fuzzer must also produce what no XML library would write.
+
+/** A small, fast, seedable PRNG (mulberry32). */
+export function rng(seed) {
+  let a = seed >>> 0;
+  const next = () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+  next.int = (n) => Math.floor(next() * n);
+  next.pick = (list) => list[next.int(list.length)];
+  return next;
+}
+
+const NASTY_VALUES = [
+  '', ' ', '-1', '-1e308', '1e308', '1e999', 'NaN', 'Infinity', '-Infinity', '0x', '0xZZZZZZ', '#12', 'abc',
+  'ünïcødé', '日本', '\u202e', '9'.repeat(400), '1'.repeat(20000), '0.5.5', '+', '1e-400', 'true', 'null',
+  '&amp;', '&lt;script&gt;', 'javascript:alert(1)', 'data:text/html,<b>x</b>', '../../../etc/passwd', '7', '0', '2',
+];
+
+/** Start tags with their extents: { name, start, end (after '>'), selfClosing }. */
+function tags(xml) {
+  const out = [];
+  const re = /<([A-Za-z_][\w.-]*)\b[^<>]*?(\/?)>/g;
+  for (let m; (m = re.exec(xml)); ) out.push({ name: m[1], start: m.index, end: re.lastIndex, selfClosing: m[2] === '/' });
+  return out;
+}
+
+/** The extent of the element whose start tag is t: through its matching end tag. */
+function elementExtent(xml, t) {
+  if (t.selfClosing) return [t.start, t.end];
+  const re = new RegExp(`<(/?)${t.name}\\b[^<>]*?(/?)>`, 'g');
+  re.lastIndex = t.end;
+  let depth = 1;
+  for (let m; (m = re.exec(xml)); ) {
+    if (m[1]) depth--;
+    else if (!m[2]) depth++;
+    if (depth === 0) return [t.start, re.lastIndex];
+  }
+  return [t.start, t.end];
+}
+
+function randomElement(xml, r) {
+  const all = tags(xml).filter((t) => t.name !== 'facedata');
+  return all.length ? elementExtent(xml, r.pick(all)) : null;
+}
+
+const splice = (s, a, b, insert = '') => s.slice(0, a) + insert + s.slice(b);
+
+export const MUTATIONS = {
+  deleteElement(xml, r) {
+    const e = randomElement(xml, r);
+    return e ? splice(xml, e[0], e[1]) : xml;
+  },
+  duplicateElement(xml, r) {
+    const e = randomElement(xml, r);
+    return e ? splice(xml, e[1], e[1], xml.slice(e[0], e[1])) : xml;
+  },
+  moveElement(xml, r) {
+    const e = randomElement(xml, r);
+    if (!e) return xml;
+    const piece = xml.slice(e[0], e[1]);
+    const rest = splice(xml, e[0], e[1]);
+    const at = r.pick(tags(rest)) ?? { start: 0 };
+    return splice(rest, at.start, at.start, piece);
+  },
+  setAttribute(xml, r) {
+    const attrs = [...xml.matchAll(/\s([A-Za-z_][\w-]*)="([^"]*)"/g)];
+    if (!attrs.length) return xml;
+    const m = r.pick(attrs);
+    const value = r.pick(NASTY_VALUES).replace(/"/g, '&quot;').replace(/</g, '&lt;');
+    const at = m.index + m[0].indexOf('"') + 1;
+    return splice(xml, at, at + m[2].length, value);
+  },
+  // Valid but extreme numbers: these pass validation and reach evaluate and render.
+  perturbNumber(xml, r) {
+    const nums = [...xml.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
+    if (!nums.length) return xml;
+    const m = r.pick(nums);
+    const v = r.pick(['0', '-0', '1e6', '-1e6', '1e200', '-1e200', '1e-300', String(-Number(m[1])), String(Number(m[1]) * 1000)]);
+    const at = m.index + 2;
+    return splice(xml, at, at + m[1].length, v);
+  },
+  deleteAttribute(xml, r) {
+    const attrs = [...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)];
+    if (!attrs.length) return xml;
+    const m = r.pick(attrs);
+    return splice(xml, m.index, m.index + m[0].length);
+  },
+  dropRef(xml, r) {
+    const refs = [...xml.matchAll(/ref="([^"]*)"/g)];
+    if (!refs.length) return xml;
+    const m = r.pick(refs);
+    return splice(xml, m.index, m.index + m[0].length, r() < 0.5 ? 'ref="nowhere"' : 'x="1"');
+  },
+  cutShort(xml, r) {
+    return xml.slice(0, r.int(xml.length));
+  },
+  flipBytes(xml, r) {
+    const chars = [...xml];
+    for (let k = 1 + r.int(8); k > 0; k--) chars[r.int(chars.length)] = String.fromCharCode(r.int(0x3000));
+    return chars.join('');
+  },
+};
+
+const NAMES = Object.keys(MUTATIONS);
+
+/** 1–3 mutations on randomly chosen files. Returns { sources, applied: ['file: mutation', …] }. */
+export function mutate(sources, r) {
+  const out = sources.map((s) => ({ ...s }));
+  const applied = [];
+  for (let k = 1 + r.int(3); k > 0; k--) {
+    const i = r.int(out.length);
+    const name = r.pick(NAMES);
+    out[i].xml = MUTATIONS[name](out[i].xml, r);
+    applied.push(`${out[i].url ?? '#' + (i + 1)}: ${name}`);
+  }
+  return { sources: out, applied };
+}
