@@ -1,33 +1,52 @@
 <?xml version="1.0" encoding="UTF-8"?>
+<!--
+  grimace-face built-in face, file 3 of 3: the six emotions (needs muscles.xml).
+
+  Each influence maps the emotion's intensity (0..1) to a tension. For a muscle with an
+  inittension (the upper lid rests at 0.5) the mapping gives the change from that rest value,
+  so the lid closes with negative values and opens wide with positive ones.
+  When several emotions pull on one muscle, its tension is their average weighted by
+  intensity x priority: the higher priority wins the fight (surprise keeps the eyes wide,
+  joy keeps the mouth corners up, anger keeps the brows down).
+
+  Mapping shapes used here:
+  - polynomial a1 x + a2 x^2 with a2 = -0.375 a1: an ease-out, monotonic on 0..1, that ends
+    at 0.625 a1 and is already more than a third of the way there at 0.25, so a quarter
+    intensity reads;
+  - sine x0..x1: a late, smooth onset (teeth, an open mouth, crow's feet);
+  - a polynomial that rises and falls back (lips pressed in anger, then bared teeth).
+-->
 <facedata>
+	<!-- joy: cheeks up, lower lids pushed up (narrowed eyes, crow's feet), mouth corners up and back; the mouth parts to show the upper teeth from about 0.5 -->
 	<emotion id="e_joy" label="joy">
-		<addinfluence group="mouth" muscle="zygomaticus_major">
+		<addinfluence group="mouth" muscle="zygomaticus_major" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="orbicularis_oculi">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.96"/><param exponent="2" value="-0.36"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.88"/><param exponent="2" value="-0.33"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.192"/><param exponent="2" value="0.072"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.128"/><param exponent="2" value="0.048"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
 			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.35"/></mapping>
+			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.3"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="nasolabial_folds">
-			<mapping type="sine"><values x0="0" x1="0.85" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0" x1="0.9" y0="0" y1="1"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="crows_feet">
-			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0.35" x1="1" y0="0" y1="1"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="lowerlid_lines">
-			<mapping type="sine"><values x0="0.2" x1="1" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.8"/></mapping>
 		</addinfluence>
 	</emotion>
+	<!-- sadness: inner brow ends raised and drawn together, upper lids drooping, corners down, chin pushed up (pout, dimpled chin); from 0.8 the mouth opens to cry -->
 	<emotion id="e_sadness" label="sadness">
-		<addinfluence group="brow" muscle="frontalis_medial">
+		<addinfluence group="brow" muscle="frontalis_medial" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
@@ -36,17 +55,17 @@
 		<addinfluence group="eye" muscle="levator_palpebrae">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.4"/><param exponent="2" value="0.15"/></mapping>
 		</addinfluence>
-		<addinfluence group="mouth" muscle="depressor_anguli_oris">
+		<addinfluence group="mouth" muscle="depressor_anguli_oris" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="mentalis">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.4"/><param exponent="2" value="-1.8"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
-			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.45"/></mapping>
+			<mapping type="sine"><values x0="0.8" x1="1" y0="0" y1="0.45"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="sine"><values x0="0.6" x1="1" y0="0" y1="0.8"/></mapping>
+			<mapping type="sine"><values x0="0.75" x1="1" y0="0" y1="0.8"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
@@ -58,38 +77,40 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
 		</addinfluence>
 	</emotion>
+	<!-- surprise: brows high and arched, forehead lines, eyes wide with white above the iris, jaw dropped into a round relaxed mouth -->
 	<emotion id="e_surprise" label="surprise">
 		<addinfluence group="brow" muscle="frontalis_medial">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
-		<addinfluence group="brow" muscle="frontalis_lateral">
+		<addinfluence group="brow" muscle="frontalis_lateral" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae" priority="3">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.8"/><param exponent="2" value="-0.3"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.36"/><param exponent="2" value="-0.51"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.44"/><param exponent="2" value="-0.54"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="orbicularis_oris">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.44"/><param exponent="2" value="-0.54"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.24"/><param exponent="2" value="-0.09"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 	</emotion>
+	<!-- fear: brows raised but drawn together and flat, eyes wide with tense lower lids, lips stretched sideways, mouth open and tense -->
 	<emotion id="e_fear" label="fear">
 		<addinfluence group="brow" muscle="frontalis_medial">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="frontalis_lateral">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.32"/><param exponent="2" value="-0.12"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.12"/><param exponent="2" value="-0.42"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
@@ -97,7 +118,7 @@
 		<addinfluence group="eye" muscle="orbicularis_oculi">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
 		</addinfluence>
-		<addinfluence group="mouth" muscle="risorius">
+		<addinfluence group="mouth" muscle="risorius" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
@@ -110,43 +131,42 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.64"/><param exponent="2" value="-0.24"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.8"/><param exponent="2" value="-0.3"/></mapping>
 		</addinfluence>
 	</emotion>
+	<!-- anger: brows down and together (a V, lines between them), glaring eyes with tense lower lids, lips pressed thin; from 0.5 the lips part over clenched teeth -->
 	<emotion id="e_anger" label="anger">
-		<addinfluence group="brow" muscle="corrugator" priority="2">
+		<addinfluence group="brow" muscle="corrugator" priority="3">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
-		<addinfluence group="brow" muscle="frontalis_lateral">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.24"/><param exponent="2" value="-0.09"/></mapping>
-		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.24"/><param exponent="2" value="-0.09"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.16"/><param exponent="2" value="-0.06"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="orbicularis_oculi">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.56"/><param exponent="2" value="-0.21"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="orbicularis_oris">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.8"/><param exponent="2" value="-2.2"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.55" x1="1" y0="0" y1="0.9"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="sine"><values x0="0.55" x1="1" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="risorius">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.6"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_anguli_oris">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
 		</addinfluence>
-		<addinfluence group="wrinkle" muscle="glabella_lines">
+		<addinfluence group="wrinkle" muscle="glabella_lines" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 	</emotion>
+	<!-- disgust: nose wrinkled, upper lip raised, brows lowered, lower lids raised, deep nasolabial folds -->
 	<emotion id="e_disgust" label="disgust">
-		<addinfluence group="mouth" muscle="levator_labii">
+		<addinfluence group="mouth" muscle="levator_labii" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
@@ -167,7 +187,7 @@
 		<addinfluence group="wrinkle" muscle="nose_wrinkles">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
-		<addinfluence group="wrinkle" muscle="nasolabial_folds">
+		<addinfluence group="wrinkle" muscle="nasolabial_folds" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines">

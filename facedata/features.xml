@@ -584,7 +584,8 @@
 			<addmuscle group="brow" muscle="frontalis_lateral" nodenum="3" weight="0.8"/>
 			<addmuscle group="brow" muscle="corrugator" nodenum="0" weight="1"/>
 			<addmuscle group="brow" muscle="corrugator" nodenum="1" weight="0.65"/>
-			<addmuscle group="brow" muscle="corrugator" nodenum="2" weight="0.2"/>
+			<addmuscle group="brow" muscle="corrugator" nodenum="2" weight="0.35"/>
+			<addmuscle group="brow" muscle="corrugator" nodenum="3" weight="0.1"/>
 		</segment>
 	</feature>
 

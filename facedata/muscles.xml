@@ -30,7 +30,7 @@
 		<muscle id="corrugator" label="corrugator-supercilii">
 			<spline type="line">
 				<point x="-34" y="-50"/>
-				<point x="-23" y="-37"/>
+				<point x="-22" y="-33"/>
 			</spline>
 		</muscle>
 	</musclegroup>
@@ -92,7 +92,7 @@
 		<muscle id="orbicularis_oris" label="orbicularis-oris">
 			<spline type="line">
 				<point x="-50" y="146"/>
-				<point x="-40" y="147"/>
+				<point x="-37" y="147"/>
 			</spline>
 		</muscle>
 		<!-- lower lip down (anger's bared teeth, fear, crying) -->
