@@ -3,6 +3,8 @@
 // <grimace-face>), so the page needs no network beyond its own server.
 import { FacedataError, getDefaultFace, parseFacedata } from '../src/index.js';
 import type { Face, FacedataProblem } from '../src/index.js';
+// Registers <grimace-face>; SKIN_TONES are the element's named tones (its `skin` attribute).
+import { SKIN_TONES } from '../src/element/index.js';
 import {
   THEME_LABELS, TINTS, describe, formatHash, fromEmotionSet, orderLabels, parseHash, presets, sameValues, slug,
   snippet, themeDefaults, orderThemes, toEmotionSet, type Percents,
@@ -14,7 +16,8 @@ interface FaceElement extends HTMLElement {
   getEmotion(): Record<string, number>;
   resetEmotion(fadeTime?: number): void;
   setRandomEmotion(fadeTime?: number): Record<string, number> | void;
-  setFace?(face: Face): void;
+  /** The Grimace instance behind the element; its setFace(face) shows a compiled face. */
+  readonly grimace?: { setFace(face: Face): void };
   loadFacedata(urls: readonly string[], urlPrefix?: string): Promise<unknown>;
   capture(format: 'svg' | 'png'): Promise<Blob>;
   face?: Face;
@@ -83,6 +86,7 @@ function showSliderValues(): void {
     const v = values[label] ?? 0;
     const input = row.querySelector('input')!;
     if (input.valueAsNumber !== v) input.value = String(v);
+    input.style.setProperty('--fill', `${v}%`);
     input.setAttribute('aria-valuetext', `${v} %`);
     row.querySelector('output')!.textContent = `${v} %`;
     row.classList.toggle('active', v > 0);
@@ -117,9 +121,11 @@ function apply(next: Percents, fadeTime: number): void {
 
 // ---------------------------------------------------------------- buttons
 
-fadeInput.addEventListener('input', () => {
+function showFade(): void {
   fadeOutput.textContent = `${fade().toFixed(1)} s`;
-});
+  fadeInput.style.setProperty('--fill', `${(fade() / Number(fadeInput.max)) * 100}%`);
+}
+fadeInput.addEventListener('input', showFade);
 
 $('#random').addEventListener('click', () => {
   const set = faceEl.setRandomEmotion(fade()) ?? faceEl.getEmotion();
@@ -143,6 +149,7 @@ function buildPresets(): void {
     button.dataset.preset = preset.name;
     const face = document.createElement('grimace-face') as FaceElement;
     face.setAttribute('aria-hidden', 'true');
+    if (skinTone) face.setAttribute('skin', skinTone);
     useFace(face);
     face.setEmotion(toEmotionSet(preset.values, labels), 0);
     const caption = document.createElement('span');
@@ -157,8 +164,6 @@ function buildPresets(): void {
 
 const themeGrid = $('#theme-grid');
 const debugInput = $<HTMLInputElement>('#debug');
-/** Named skin tones offered next to the skin colour picker (name → colour). */
-const SKIN_TONES: Readonly<Record<string, string>> = {};
 /** Custom properties the user changed (set on the page's wrapper, inherited by every face). */
 const themed: Record<string, string> = {};
 let skinTone = '';
@@ -191,9 +196,8 @@ function buildTheme(): void {
     picker.dataset.slot = slot;
     picker.value = themed[property] ?? defaults[slot]!;
     picker.addEventListener('input', () => {
-      if (slot === 'skin') skinTone = '';
+      if (slot === 'skin') setSkinTone('');
       setProperty(property, picker.value);
-      syncToneSelect();
     });
     if (slot === 'skin' && Object.keys(SKIN_TONES).length) {
       const select = document.createElement('select');
@@ -201,17 +205,27 @@ function buildTheme(): void {
       select.setAttribute('aria-label', 'Skin tone');
       select.append(new Option('Custom', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
       select.addEventListener('change', () => {
-        skinTone = select.value;
-        if (skinTone) {
-          picker.value = SKIN_TONES[skinTone]!;
-          setProperty(property, SKIN_TONES[skinTone]);
-        }
+        if (!select.value) return;
+        picker.value = SKIN_TONES[select.value]!;
+        // The element's `skin` attribute sets --grimace-skin itself; the page's value would win.
+        setSkinTone(select.value);
+        setProperty(property, undefined);
       });
       row.append(select);
     }
     row.append(picker);
     return [label, row];
   }));
+  syncToneSelect();
+}
+
+/** Gives every face on the page the named tone ('' = none). */
+function setSkinTone(tone: string): void {
+  skinTone = tone;
+  for (const el of document.querySelectorAll('grimace-face')) {
+    if (tone) el.setAttribute('skin', tone);
+    else el.removeAttribute('skin');
+  }
   syncToneSelect();
 }
 
@@ -225,13 +239,13 @@ debugInput.addEventListener('change', () => {
   refresh();
 });
 $('#theme-reset').addEventListener('click', () => {
-  skinTone = '';
+  setSkinTone('');
   for (const name of Object.keys(themed)) setProperty(name, undefined);
   buildTheme();
 });
 
 function themeForSnippet() {
-  return { properties: { ...themed }, debug: debugInput.checked };
+  return { properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked };
 }
 
 // ---------------------------------------------------------------- export
@@ -282,8 +296,7 @@ function useFace(el: FaceElement): void {
 }
 
 function showFace(el: FaceElement, face: Face): void {
-  if (typeof el.setFace === 'function') el.setFace(face);
-  else el.face = face;
+  el.grimace!.setFace(face);
 }
 
 function showErrors(title: string, problems: readonly FacedataProblem[], error?: unknown): void {
@@ -381,5 +394,5 @@ buildSliders();
 buildPresets();
 buildTheme();
 apply(parseHash(location.hash, labels), 0);
-fadeOutput.textContent = `${fade().toFixed(1)} s`;
+showFade();
 document.documentElement.dataset.ready = 'true';

@@ -59,13 +59,19 @@ export async function openDemo(browser: Browser, base: string, suffix = '', opti
   return { page, context, problems, close: () => context.close() };
 }
 
-/** The big face's drawing: every path's `d` (and opacity), in document order. */
+/**
+ * The face's drawing as text: each visible element's `d`, `opacity` and `transform`, in
+ * document order. The live renderer hides what is invisible with display="none" (and keeps
+ * its last `d`), so hidden elements are left out.
+ */
 export function facePaths(page: Page, selector = '#face'): Promise<string> {
   return page.evaluate((sel) => {
-    const root = document.querySelector(sel)?.shadowRoot;
-    if (!root) return '';
-    return [...root.querySelectorAll('path')]
-      .map((p) => `${p.getAttribute('d') ?? ''}|${p.getAttribute('opacity') ?? ''}`)
+    const svg = document.querySelector(sel)?.shadowRoot?.querySelector('svg');
+    if (!svg) return '';
+    return [...svg.querySelectorAll('path, g, image, circle, ellipse, rect, use')]
+      .filter((el) => !el.closest('[display="none"]'))
+      .map((el) => ['d', 'opacity', 'transform'].map((a) => el.getAttribute(a) ?? '').join('|'))
+      .filter((line) => line !== '||')
       .join('\n');
   }, selector);
 }

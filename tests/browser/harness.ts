@@ -1,0 +1,139 @@
+// Shared helpers for the browser tests: Debian's Chromium driven by playwright-core, and a tiny
+// static server on 127.0.0.1 (random port) serving the repository root, so pages load
+// /dist/grimace-face.js and /facedata/*. Tests can add in-memory files (pages, broken XML).
+// Everything that goes wrong in a page is collected: console errors, page errors, failed
+// requests and HTTP errors — tests assert there are none (or only the ones they provoked).
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer, type Server } from 'node:http';
+import type { AddressInfo } from 'node:net';
+import { dirname, extname, join, normalize, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium, type Browser, type Page } from 'playwright-core';
+
+export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
+
+export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.css': 'text/css; charset=utf-8',
+  '.json': 'application/json; charset=utf-8',
+  '.xml': 'application/xml; charset=utf-8',
+  '.dtd': 'application/xml-dtd; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.png': 'image/png',
+};
+
+export interface StaticServer {
+  readonly url: string;
+  /** Serves `body` at `path` (from memory, ahead of the files). */
+  file(path: string, body: string, type?: string): void;
+  close(): Promise<void>;
+}
+
+/** A static server for the repository root on 127.0.0.1 with a random port. */
+export async function startServer(root = ROOT): Promise<StaticServer> {
+  const memory = new Map<string, { body: string; type: string }>();
+  const server: Server = createServer((req, res) => {
+    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    const mem = memory.get(path);
+    if (mem) {
+      res.writeHead(200, { 'content-type': mem.type, 'cache-control': 'no-store' });
+      res.end(mem.body);
+      return;
+    }
+    const file = normalize(join(root, path));
+    if (!file.startsWith(root + sep) || !existsSync(file) || !statSync(file).isFile()) {
+      res.writeHead(404, { 'content-type': 'text/plain' });
+      res.end('not found');
+      return;
+    }
+    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
+    createReadStream(file).pipe(res);
+  });
+  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
+  const { port } = server.address() as AddressInfo;
+  return {
+    url: `http://127.0.0.1:${port}`,
+    file(path, body, type = TYPES[extname(path)] ?? 'text/plain') {
+      memory.set(path, { body, type });
+    },
+    close: () => new Promise<void>((resolve) => {
+      server.closeAllConnections();
+      server.close(() => resolve());
+    }),
+  };
+}
+
+export function launchChromium(): Promise<Browser> {
+  return chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+}
+
+/** What went wrong in a page. */
+export interface Problem {
+  readonly kind: 'console' | 'pageerror' | 'requestfailed' | 'http';
+  readonly text: string;
+}
+
+export interface Harness {
+  readonly browser: Browser;
+  readonly server: StaticServer;
+  /** Problems seen so far in every page opened through the harness. */
+  readonly problems: Problem[];
+  /** console.warn messages seen so far. */
+  readonly warnings: string[];
+  /** A new page (viewport 800×600) that records its problems. */
+  newPage(): Promise<Page>;
+  /** A page that has loaded dist/grimace-face.js (as window.G) with `body` in it. */
+  open(body?: string, options?: { head?: string }): Promise<Page>;
+  /** The problems not matching any of `expected` (e.g. the 404 a test provoked). */
+  unexpected(expected?: readonly RegExp[]): Problem[];
+  close(): Promise<void>;
+}
+
+let pages = 0;
+
+export async function startHarness(): Promise<Harness> {
+  const [server, browser] = await Promise.all([startServer(), launchChromium()]);
+  const problems: Problem[] = [];
+  const warnings: string[] = [];
+  const newPage = async (): Promise<Page> => {
+    const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+    page.on('console', (m) => {
+      if (m.type() === 'error') problems.push({ kind: 'console', text: m.text() });
+      if (m.type() === 'warning') warnings.push(m.text());
+    });
+    page.on('pageerror', (e) => problems.push({ kind: 'pageerror', text: String(e.stack ?? e) }));
+    page.on('requestfailed', (r) => problems.push({ kind: 'requestfailed', text: `${r.url()}: ${r.failure()?.errorText ?? ''}` }));
+    page.on('response', (r) => {
+      if (r.status() >= 400) problems.push({ kind: 'http', text: `${r.status()} ${r.url()}` });
+    });
+    return page;
+  };
+  return {
+    browser,
+    server,
+    problems,
+    warnings,
+    newPage,
+    async open(body = '', { head = '' } = {}) {
+      const path = `/__test/page${++pages}.html`;
+      server.file(path, `<!doctype html><html><head><meta charset="utf-8">${head}
+<script type="module">import * as G from '/dist/grimace-face.js'; window.G = G; window.__ready = true;</script>
+</head><body>${body}</body></html>`);
+      const page = await newPage();
+      await page.goto(server.url + path);
+      await page.waitForFunction(() => (window as unknown as { __ready?: boolean }).__ready === true);
+      return page;
+    },
+    unexpected(expected = []) {
+      return problems.filter((p) => !expected.some((re) => re.test(p.text)));
+    },
+    async close() {
+      await browser.close();
+      await server.close();
+    },
+  };
+}
