@@ -319,7 +319,7 @@
 			</alphamapping>
 			<addmuscle group="wrinkle" muscle="chin_dimples" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" weight="0.7"/>
-			<addmuscle group="mouth" muscle="jaw" weight="1"/>
+			<addmuscle group="mouth" muscle="jaw" weight="0.45"/>
 		</segment>
 		<segment id="wr_dimple" label="chin dimple" color="line:0x3B2A20" width="2" alpha="1">
 			<spline type="quadraticbezier">
@@ -335,7 +335,7 @@
 			</alphamapping>
 			<addmuscle group="wrinkle" muscle="chin_dimples" weight="0.6"/>
 			<addmuscle group="mouth" muscle="mentalis" weight="0.5"/>
-			<addmuscle group="mouth" muscle="jaw" weight="0.9"/>
+			<addmuscle group="mouth" muscle="jaw" weight="0.3"/>
 		</segment>
 	</feature>
 

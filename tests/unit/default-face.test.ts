@@ -1,0 +1,250 @@
+// The built-in face (facedata/): it loads, getDefaultFace() is the same face, and each emotion
+// moves what it should. Checks on geometry, not pixels: points come from evaluate().
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
+import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
+
+const DIR = 'facedata';
+const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
+const face: Face = parseFacedata(files.map((f) => ({ xml: readFileSync(join(DIR, f), 'utf8'), url: f })));
+
+const EMOTIONS = ['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust'] as const;
+const LEVELS = [0.1, 0.25, 0.5, 0.75, 0.9, 1];
+const PAIRS: [string, string][] = EMOTIONS.flatMap((a, i) => EMOTIONS.slice(i + 1).map((b): [string, string] => [a, b]));
+
+/** Every emotion at several intensities, every pair at 0.75 and as uneven mixes. */
+const SETS: EmotionSet[] = [
+  {},
+  ...EMOTIONS.flatMap((e) => LEVELS.map((v) => ({ [e]: v }))),
+  ...PAIRS.flatMap(([a, b]) => [{ [a]: 0.75, [b]: 0.75 }, { [a]: 1, [b]: 0.35 }, { [a]: 0.35, [b]: 1 }, { [a]: 1, [b]: 1 }]),
+];
+const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
+
+const geo = (set: EmotionSet): Geometry => evaluate(face, set);
+const pts = (g: Geometry, id: string): Vec2[] => {
+  const s = g.segments[id];
+  if (!s) throw new Error(`no segment ${id}`);
+  return s.points;
+};
+const NEUTRAL = geo({});
+
+// Node numbers of the segments the tests look at (see facedata/features.xml).
+const corner = (g: Geometry): Vec2 => pts(g, 'lip_upper')[3]!;
+const browInner = (g: Geometry): Vec2 => pts(g, 'brow_line')[0]!;
+
+/** A point of a cubic Bézier given by its four points. */
+function cubic(p: Vec2[], t: number): Vec2 {
+  const u = 1 - t;
+  const [a, b, c, d] = p as [Vec2, Vec2, Vec2, Vec2];
+  return [
+    u * u * u * a[0] + 3 * u * u * t * b[0] + 3 * u * t * t * c[0] + t * t * t * d[0],
+    u * u * u * a[1] + 3 * u * u * t * b[1] + 3 * u * t * t * c[1] + t * t * t * d[1],
+  ];
+}
+const sample = (p: Vec2[], n = 48): Vec2[] => Array.from({ length: n + 1 }, (_, i) => cubic(p, i / n));
+
+/** y of a sampled curve (x monotonic) at x, by linear interpolation; undefined outside it. */
+function yAt(curve: Vec2[], x: number): number | undefined {
+  for (let i = 0; i + 1 < curve.length; i++) {
+    const [x0, y0] = curve[i]!;
+    const [x1, y1] = curve[i + 1]!;
+    if ((x0 - x) * (x1 - x) <= 0 && x0 !== x1) return y0 + ((x - x0) / (x1 - x0)) * (y1 - y0);
+  }
+  return undefined;
+}
+const monotonicX = (curve: Vec2[]): boolean => {
+  const sign = Math.sign(curve[curve.length - 1]![0] - curve[0]![0]);
+  return curve.every((p, i) => i === 0 || Math.sign(p[0] - curve[i - 1]![0]) !== -sign);
+};
+
+/** The largest gap (lower − upper) between two curves: how far the eye or mouth is open. */
+function maxGap(upper: Vec2[], lower: Vec2[]): number {
+  let gap = -Infinity;
+  for (const [x, y] of upper) {
+    const yl = yAt(lower, x);
+    if (yl !== undefined) gap = Math.max(gap, yl - y);
+  }
+  return gap;
+}
+
+/**
+ * The smallest gap (lower − upper) between two curves that share their end points, over the
+ * inner 90 % of their span; negative when they cross.
+ */
+function minGap(upper: Vec2[], lower: Vec2[]): number {
+  const xs = upper.map((p) => p[0]);
+  const lo = Math.min(...xs), hi = Math.max(...xs), margin = 0.05 * (hi - lo);
+  let gap = Infinity;
+  for (let i = 0; i <= 40; i++) {
+    const x = lo + margin + ((hi - lo - 2 * margin) * i) / 40;
+    const yu = yAt(upper, x), yl = yAt(lower, x);
+    if (yu !== undefined && yl !== undefined) gap = Math.min(gap, yl - yu);
+  }
+  return gap;
+}
+
+/** The head outline (both halves) as a polygon, from the neutral face. */
+const HEAD: Vec2[] = (() => {
+  const half = ['head_crown', 'head_cheek', 'head_jaw'].flatMap((id) => sample(pts(NEUTRAL, id), 24));
+  return [...half, ...half.slice().reverse().map(([x, y]): Vec2 => [-x, y])];
+})();
+function insideHead([x, y]: Vec2): boolean {
+  let inside = false;
+  for (let i = 0, j = HEAD.length - 1; i < HEAD.length; j = i++) {
+    const [xi, yi] = HEAD[i]!, [xj, yj] = HEAD[j]!;
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
+
+describe('the built-in face', () => {
+  it('loads from facedata/ in index.json order and defines the six emotions', () => {
+    expect(files.length).toBeGreaterThan(0);
+    expect([...face.emotions].sort()).toEqual([...EMOTIONS].sort());
+    expect(face.definition.overlays.map((o) => o.id)).toEqual(['hair']);
+  });
+
+  it('is what getDefaultFace() returns', () => {
+    const built = getDefaultFace();
+    expect(built.emotions).toEqual(face.emotions);
+    expect(built.muscles.map((m) => m.id)).toEqual(face.muscles.map((m) => m.id));
+    expect(built.segments.map((s) => s.id)).toEqual(face.segments.map((s) => s.id));
+    expect(Array.from(built.initialNodes)).toEqual(Array.from(face.initialNodes));
+    for (const set of SETS.filter((_, i) => i % 7 === 0)) expect(evaluate(built, set), name(set)).toEqual(evaluate(face, set));
+    const strip = ({ url, baseUrl, loc, ...o }: Record<string, unknown>) => o;
+    expect(built.definition.overlays.map((o) => strip({ ...o }))).toEqual(face.definition.overlays.map((o) => strip({ ...o })));
+  });
+
+  it('joy raises the mouth corners, more as it grows', () => {
+    let last = corner(NEUTRAL)[1];
+    for (const v of [0.25, 0.5, 0.75, 1]) {
+      const y = corner(geo({ joy: v }))[1];
+      expect(y, `joy ${v}`).toBeLessThan(last - 2);
+      last = y;
+    }
+    expect(corner(NEUTRAL)[1] - corner(geo({ joy: 1 }))[1]).toBeGreaterThan(15);
+  });
+
+  it('sadness lowers the mouth corners', () => {
+    let last = corner(NEUTRAL)[1];
+    for (const v of [0.25, 0.5, 0.75, 1]) {
+      const y = corner(geo({ sadness: v }))[1];
+      expect(y, `sadness ${v}`).toBeGreaterThan(last + 1);
+      last = y;
+    }
+  });
+
+  it('joy keeps the corners up against surprise and fear', () => {
+    for (const other of ['surprise', 'fear']) expect(corner(geo({ joy: 0.75, [other]: 0.75 }))[1]).toBeLessThan(corner(NEUTRAL)[1] - 8);
+  });
+
+  it('surprise raises the whole brow, and fear and sadness its inner end', () => {
+    const neutral = pts(NEUTRAL, 'brow_line');
+    for (const v of [0.25, 0.5, 0.75, 1]) {
+      const brow = pts(geo({ surprise: v }), 'brow_line');
+      brow.forEach((p, i) => expect(p[1], `surprise ${v}, brow node ${i}`).toBeLessThan(neutral[i]![1] - 2));
+    }
+    expect(pts(geo({ surprise: 1 }), 'brow_line')[1]![1]).toBeLessThan(neutral[1]![1] - 20);
+    for (const e of ['fear', 'sadness']) expect(browInner(geo({ [e]: 0.75 }))[1], e).toBeLessThan(browInner(NEUTRAL)[1] - 8);
+  });
+
+  it('anger lowers the inner brows and pulls them together', () => {
+    let last = browInner(NEUTRAL);
+    for (const v of [0.25, 0.5, 0.75, 1]) {
+      const p = browInner(geo({ anger: v }));
+      expect(p[1], `anger ${v}`).toBeGreaterThan(last[1] + 1);
+      expect(p[0], `anger ${v}`).toBeGreaterThan(last[0]);
+      last = p;
+    }
+    // a V: at full anger the inner end is well below the outer end
+    const brow = pts(geo({ anger: 1 }), 'brow_line');
+    expect(brow[0]![1] - brow[3]![1]).toBeGreaterThan(10);
+  });
+
+  it('surprise and fear open the eyes, joy narrows them', () => {
+    const opening = (g: Geometry): number => maxGap(sample(pts(g, 'lid_upper')), sample(pts(g, 'lid_lower')).reverse());
+    const neutral = opening(NEUTRAL);
+    expect(opening(geo({ surprise: 0.75 }))).toBeGreaterThan(neutral + 3);
+    expect(opening(geo({ fear: 0.75 }))).toBeGreaterThan(neutral + 3);
+    expect(opening(geo({ joy: 0.75 }))).toBeLessThan(neutral - 3);
+    expect(opening(geo({ surprise: 0.75, joy: 0.75 })), 'surprise keeps the eyes wide against joy').toBeGreaterThan(neutral);
+  });
+
+  it('surprise drops the jaw and opens the mouth', () => {
+    const gap = (g: Geometry): number => pts(g, 'lip_lower')[3]![1] - pts(g, 'lip_upper')[0]![1];
+    expect(gap(NEUTRAL)).toBeCloseTo(0, 5);
+    expect(gap(geo({ surprise: 0.5 }))).toBeGreaterThan(10);
+    expect(gap(geo({ surprise: 1 }))).toBeGreaterThan(25);
+  });
+
+  it('keeps the lids inside the eye, the brows above them and the lips from crossing, for every emotion and blend', () => {
+    for (const set of SETS) {
+      const g = geo(set);
+      const upper = sample(pts(g, 'lid_upper')), lower = sample(pts(g, 'lid_lower')).reverse();
+      expect(monotonicX(upper) && monotonicX(lower), `${name(set)}: a lid folds over`).toBe(true);
+      expect(minGap(upper, lower), `${name(set)}: lids cross`).toBeGreaterThanOrEqual(-0.01);
+      expect(minGap(sample(pts(g, 'brow_line')).reverse(), upper), `${name(set)}: brow on the lid`).toBeGreaterThan(4);
+      const lipU = sample(pts(g, 'lip_upper')), lipL = sample(pts(g, 'lip_lower')).reverse();
+      expect(monotonicX(lipU) && monotonicX(lipL), `${name(set)}: a lip folds over`).toBe(true);
+      expect(minGap(lipU, lipL), `${name(set)}: lips cross`).toBeGreaterThanOrEqual(-0.5);
+    }
+  });
+
+  it('has its wrinkles invisible in the neutral face and visible with their emotions', () => {
+    const wrinkles = face.segments.filter((s) => s.def.alphaMapping);
+    expect(wrinkles.length).toBeGreaterThanOrEqual(10);
+    for (const s of wrinkles) {
+      expect(s.def.alphaMapping!.group).toBe('wrinkle');
+      expect(NEUTRAL.segments[s.id]!.opacity, s.id).toBe(0);
+    }
+    const expected: Record<string, string[]> = {
+      wr_forehead_1: ['surprise', 'fear', 'sadness'],
+      wr_glabella: ['anger', 'disgust'],
+      wr_nasolabial: ['joy', 'disgust'],
+      wr_crowsfeet_2: ['joy'],
+      wr_lowerlid: ['joy'],
+      wr_nose_1: ['disgust'],
+      wr_chin: ['sadness'],
+    };
+    for (const [id, emotions] of Object.entries(expected)) {
+      for (const e of emotions) expect(geo({ [e]: 0.75 }).segments[id]!.opacity, `${id} with ${e}`).toBeGreaterThan(0.2);
+    }
+    // and not with emotions that do not make them
+    expect(geo({ surprise: 1 }).segments.wr_glabella!.opacity).toBe(0);
+    expect(geo({ anger: 1 }).segments.wr_crowsfeet_2!.opacity).toBe(0);
+  });
+
+  it('keeps every moving feature inside the head', () => {
+    const head = new Set(['head_crown', 'head_cheek', 'head_jaw']);
+    const moving = face.segments.filter((s) => !face.features[s.feature]!.def.static && !head.has(s.id));
+    expect(moving.length).toBeGreaterThan(10);
+    for (const set of SETS) {
+      const g = geo(set);
+      for (const s of moving) {
+        // a Bézier curve lies inside the hull of its points: checking the points is enough
+        for (const p of g.segments[s.id]!.points) {
+          expect(insideHead(p) && insideHead([-p[0], p[1]]), `${name(set)}: ${s.id} at ${p}`).toBe(true);
+        }
+      }
+    }
+  });
+
+  it('changes smoothly with intensity (nothing jumps)', () => {
+    for (const e of EMOTIONS) {
+      let prev = geo({});
+      for (let i = 1; i <= 40; i++) {
+        const g = geo({ [e]: i / 40 });
+        for (const id of Object.keys(g.segments)) {
+          g.segments[id]!.points.forEach((p, k) => {
+            const q = prev.segments[id]!.points[k]!;
+            expect(Math.hypot(p[0] - q[0], p[1] - q[1]), `${e} ${i / 40}: ${id} node ${k}`).toBeLessThan(6);
+          });
+          expect(Math.abs(g.segments[id]!.opacity - prev.segments[id]!.opacity), `${e} ${i / 40}: ${id} opacity`).toBeLessThan(0.25);
+        }
+        prev = g;
+      }
+    }
+  });
+});
