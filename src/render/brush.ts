@@ -12,6 +12,12 @@
 //   next − this, this − prev when the chord is degenerate;
 // - all points coincident (or a degenerate direction everywhere): the normal of the x axis.
 // So coincident points never give NaN; the outline then collapses to a bar of the given widths.
+//
+// Mirrored features (option `mirrorAxis`): an end lying on x = 0 meets its own mirror image
+// there. A cut perpendicular to the curve would leave a wedge-shaped gap on one side when the
+// curve crosses the axis at an angle, so such an end is cut along the axis instead: its offset
+// points are where the offset lines cross x = 0 (a mitre, limited to 4× the half width), and
+// both halves share them exactly.
 import { type CurveType, CURVE_POINTS, writeCurve } from './curve.js';
 import type { PathSink } from './path.js';
 
@@ -66,11 +72,19 @@ export function brushNormals(type: CurveType, p: ArrayLike<number>, out: Float64
 
 const normalScratch = new Float64Array(8);
 
+export interface BrushOptions {
+  /** The spline belongs to a mirrored feature: ends on x = 0 are mitred along the axis. */
+  readonly mirrorAxis?: boolean;
+}
+
+const AXIS_EPS = 1e-6;
+const MITRE_LIMIT = 4;
+
 /**
  * Writes the upper and lower offset control points of the brush outline into `upper` and
  * `lower` (each 2·n numbers). Widths below 0 count as 0. Allocates nothing.
  */
-export function brushOutlineInto(type: CurveType, p: ArrayLike<number>, w: BrushWidths, upper: Float64Array, lower: Float64Array): void {
+export function brushOutlineInto(type: CurveType, p: ArrayLike<number>, w: BrushWidths, upper: Float64Array, lower: Float64Array, options: BrushOptions = {}): void {
   const n = CURVE_POINTS[type];
   const nrm = brushNormals(type, p, normalScratch);
   for (let i = 0; i < n; i++) {
@@ -81,14 +95,22 @@ export function brushOutlineInto(type: CurveType, p: ArrayLike<number>, w: Brush
     upper[2 * i + 1] = y + h * ny;
     lower[2 * i] = x - h * nx;
     lower[2 * i + 1] = y - h * ny;
+    if (options.mirrorAxis && (i === 0 || i === n - 1) && Math.abs(x) < AXIS_EPS && ny !== 0) {
+      // The offset line through (x, y) + h·n along the tangent crosses x = 0 at y + h / ny.
+      const m = h / (Math.sign(ny) * Math.max(Math.abs(ny), 1 / MITRE_LIMIT));
+      upper[2 * i] = 0;
+      upper[2 * i + 1] = y + m;
+      lower[2 * i] = 0;
+      lower[2 * i + 1] = y - m;
+    }
   }
 }
 
 /** The brush outline of a spline (`p`: its control points, x,y interleaved). */
-export function brushOutline(type: CurveType, p: ArrayLike<number>, widths: BrushWidths): BrushOutline {
+export function brushOutline(type: CurveType, p: ArrayLike<number>, widths: BrushWidths, options: BrushOptions = {}): BrushOutline {
   const n = CURVE_POINTS[type];
   const upper = new Float64Array(2 * n), lower = new Float64Array(2 * n);
-  brushOutlineInto(type, p, widths, upper, lower);
+  brushOutlineInto(type, p, widths, upper, lower, options);
   return { type, upper, lower };
 }
 

@@ -3,7 +3,7 @@ export type { PathSink } from './path.js';
 export { SVGPathBuilder, formatNumber, pathData } from './path.js';
 export type { CurveType } from './curve.js';
 export { writeCurve, writeCurvePath } from './curve.js';
-export type { BrushOutline, BrushWidths } from './brush.js';
+export type { BrushOptions, BrushOutline, BrushWidths } from './brush.js';
 export { brushNormals, brushOutline, brushOutlineInto, writeBrushOutline } from './brush.js';
 export type { ColorMode } from './color.js';
 export { hexColor, isSafeCssColor } from './color.js';

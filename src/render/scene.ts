@@ -120,7 +120,7 @@ export function writeSegmentStroke(sink: PathSink, face: Face, s: number, nodes:
 export function writeSegmentBrush(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
   const brush = face.segments[s]!.def.brush!;
   const type = segmentCurve(face, s, nodes, pts);
-  brushOutlineInto(type, pts, brush, upper, lower);
+  brushOutlineInto(type, pts, brush, upper, lower, { mirrorAxis: mirrored });
   const o: BrushOutline = { type, upper, lower };
   writeBrushOutline(sink, o, 1);
   if (mirrored) writeBrushOutline(sink, o, -1);

@@ -51,3 +51,22 @@ describe('brush outline', () => {
     expect(pathData((p) => writeBrushOutline(p, o, -1))).toBe('M0 1L-10 2L-10 -2L0 -1Z');
   });
 });
+
+describe('brush ends on the mirror axis', () => {
+  it('are mitred along x = 0 so the mirrored half meets them exactly', () => {
+    // From (10, 0) to the axis at (0, 10), 45° down-left; width 2 at the axis end.
+    const o = brushOutline('line', [10, 0, 0, 10], widths(2, 2, 2), { mirrorAxis: true });
+    const r = Math.SQRT1_2;
+    // Start (not on the axis): perpendicular offsets as usual; the normal is (r, r).
+    expect(list(o.upper).slice(0, 2)).toEqual(list(Float64Array.from([10 + r, r])));
+    // End: the offset lines (distance 1) cross x = 0 at 10 ± √2.
+    expect(list(o.upper).slice(2)).toEqual(list(Float64Array.from([0, 10 + Math.SQRT2])));
+    expect(list(o.lower).slice(2)).toEqual(list(Float64Array.from([0, 10 - Math.SQRT2])));
+    // Without the option: a perpendicular cut.
+    expect(list(brushOutline('line', [10, 0, 0, 10], widths(2, 2, 2)).upper).slice(2)).toEqual(list(Float64Array.from([r, 10 + r])));
+  });
+  it('limit the mitre to 4× the half width when the curve runs along the axis', () => {
+    const o = brushOutline('line', [0, 0, 0.0000001, 10], widths(2, 2, 2), { mirrorAxis: true });
+    for (const v of [...o.upper, ...o.lower]) expect(Math.abs(v)).toBeLessThanOrEqual(14);
+  });
+});
