@@ -16,9 +16,11 @@ export interface PathSink {
  * RangeError instead of reaching the output as "NaN" or being silently replaced.
  */
 export function formatNumber(v: number, decimals = 2): string {
+  if (!Number.isFinite(v)) throw new RangeError(`grimace-face: cannot write the non-finite number ${v} into SVG`);
+  // Beyond 1e15 there are no decimals left to round (and v·100 could overflow).
+  if (v >= 1e15 || v <= -1e15) return String(v);
   const k = decimals === 2 ? 100 : 10 ** decimals;
   const r = Math.round(v * k) / k;
-  if (!Number.isFinite(r)) throw new RangeError(`grimace-face: cannot write the non-finite number ${v} into SVG`);
   return r === 0 ? '0' : String(r); // r === 0 also catches -0
 }
 

@@ -153,3 +153,43 @@ describe('createLiveRenderer', () => {
     expect(hrefs).toEqual(['missing-hair.svg', 'missing-hair.png', 'missing-hair.png']);
   });
 });
+
+describe('overlay tint', () => {
+  it('multiplies the image by the colour and keeps its alpha (resolved and CSS-themed)', async () => {
+    const { PNG } = await import('pngjs');
+    // A 40×40 image: left half light gray (#c0c0c0), right half transparent.
+    const img = 'data:image/svg+xml,' + encodeURIComponent('<svg xmlns="http://www.w3.org/2000/svg" width="40" height="40"><rect width="20" height="40" fill="#c0c0c0"/></svg>');
+    const shots: Buffer[] = [];
+    for (const mode of ['resolved', 'css'] as const) {
+      await page.evaluate(({ img, mode }) => {
+        const w = window as W;
+        const { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace } = w.T;
+        const loc = { file: '#1', line: 1, column: 1 };
+        const face = testFace({ features: [], overlays: [{ id: 'o', url: img, x: -20, y: -20, scale: 1, alpha: 1, width: 40, height: 40, tint: { rgb: 0x5a3825, theme: 'hair' }, loc }] });
+        document.body.innerHTML = '<div id="host" style="width:40px;height:40px;background:#fff"></div>';
+        const host = document.getElementById('host')!;
+        if (mode === 'resolved') {
+          host.innerHTML = renderSVGFrame(face, evaluateFrame(face, {}), { width: 40, height: 40 }).replace(/viewBox="[^"]*"/, 'viewBox="-20 -20 40 40"');
+        } else {
+          const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+          svg.setAttribute('viewBox', '-20 -20 40 40');
+          svg.setAttribute('width', '40');
+          svg.setAttribute('height', '40');
+          svg.style.setProperty('--grimace-hair', '#204080');
+          host.appendChild(svg);
+          createLiveRenderer(svg, face).update(evaluateFrame(face, {}));
+        }
+      }, { img, mode });
+      await page.waitForTimeout(100);
+      shots.push(await page.locator('#host').screenshot());
+    }
+    const px = (buf: Buffer, x: number, y: number) => { const p = PNG.sync.read(buf); const i = (y * p.width + x) * 4; return [p.data[i], p.data[i + 1], p.data[i + 2]]; };
+    const mul = (c: number, g = 0xc0) => Math.round((c * g) / 255);
+    const near = (a: (number | undefined)[], b: number[]) => a.every((v, i) => Math.abs(v! - b[i]!) <= 2);
+    // Left: gray × colour. Right: transparent stays transparent (white page shows).
+    expect(near(px(shots[0]!, 10, 20), [mul(0x5a), mul(0x38), mul(0x25)])).toBe(true);
+    expect(px(shots[0]!, 30, 20)).toEqual([255, 255, 255]);
+    expect(near(px(shots[1]!, 10, 20), [mul(0x20), mul(0x40), mul(0x80)])).toBe(true);
+    expect(px(shots[1]!, 30, 20)).toEqual([255, 255, 255]);
+  });
+});

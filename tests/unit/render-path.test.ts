@@ -18,7 +18,10 @@ describe('formatNumber', () => {
   it('throws on non-finite numbers instead of writing NaN', () => {
     expect(() => formatNumber(NaN)).toThrow(RangeError);
     expect(() => formatNumber(Infinity)).toThrow(RangeError);
-    expect(() => formatNumber(1.7e308)).toThrow(RangeError); // overflows while rounding
+  });
+  it('writes huge finite numbers as they are (no overflow while rounding)', () => {
+    expect(formatNumber(1.7e308)).toBe('1.7e+308');
+    expect(formatNumber(-1e20)).toBe('-100000000000000000000');
   });
 });
 
