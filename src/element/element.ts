@@ -1,0 +1,320 @@
+// <grimace-face>: a thin element over the Grimace API. Attributes are parsed here (through
+// emotions-attr.ts) and handed to one Grimace instance; everything else is Grimace's.
+//
+//   <grimace-face emotions="joy:0.75 surprise:50%" fade="0.4" skin="tan"></grimace-face>
+//
+// Attributes ↔ properties: emotions, facedata (space-separated URLs), fade (seconds),
+// scale-mode / scaleMode ('showAll' | 'noScale'), debug (boolean), skin (a named tone).
+// Styling: --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face).
+// The element does nothing until connected; disconnected it holds still and listens to nothing.
+import { getDefaultFace } from '../core/default-face.js';
+import type { EmotionSet, Face } from '../core/types.js';
+import { formatEmotions, parseEmotions, parseFadeTime } from './emotions-attr.js';
+import { Grimace, type CaptureFormat, type ScaleMode } from './grimace.js';
+import type { Bounds } from './render-adapter.js';
+
+/** The named skin tones of the `skin` attribute (each sets --grimace-skin; the page's own value still wins). */
+export const SKIN_TONES: Readonly<Record<string, string>> = Object.freeze({
+  porcelain: '#f8e1d4',
+  light: '#f1c7a3',
+  medium: '#dba77c',
+  tan: '#c08a5b',
+  brown: '#8f5b3a',
+  deep: '#5c3a26',
+});
+
+// In the order they are applied on connection: the face first, emotions last.
+const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'emotions'] as const;
+type AttributeName = (typeof ATTRIBUTES)[number];
+
+const CSS = `
+:host { display: inline-block; width: 300px; height: 360px; vertical-align: middle; }
+:host([hidden]) { display: none; }
+${Object.entries(SKIN_TONES).map(([name, value]) => `:host([skin="${name}"]) { --grimace-skin: ${value}; }`).join('\n')}
+`;
+
+let sheet: CSSStyleSheet | undefined;
+function styleInto(root: ShadowRoot): void {
+  if (typeof CSSStyleSheet === 'function' && 'adoptedStyleSheets' in root) {
+    try {
+      if (!sheet) {
+        sheet = new CSSStyleSheet();
+        sheet.replaceSync(CSS);
+      }
+      root.adoptedStyleSheets = [sheet];
+      return;
+    } catch {
+      // no constructable stylesheets: fall through to a <style> element
+    }
+  }
+  const style = root.ownerDocument.createElement('style');
+  style.textContent = CSS;
+  root.appendChild(style);
+}
+
+function parseScaleMode(value: string | null): ScaleMode {
+  if (value === null) return 'showAll';
+  const v = value.trim().toLowerCase().replace(/-/g, '');
+  if (v === 'showall') return 'showAll';
+  if (v === 'noscale') return 'noScale';
+  throw new TypeError(`scale-mode: ${JSON.stringify(value)} — the scale mode must be "showAll" or "noScale"`);
+}
+
+function isAbort(e: unknown): boolean {
+  return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
+}
+
+// In Node (no DOM) the class still loads, over an empty base; it is only registered where
+// customElements exists.
+const Base: typeof HTMLElement = typeof HTMLElement === 'undefined' ? (class {} as unknown as typeof HTMLElement) : HTMLElement;
+
+export class GrimaceFaceElement extends Base {
+  static readonly observedAttributes: readonly string[] = ATTRIBUTES;
+
+  #grimace: Grimace | undefined;
+  /** The attribute values Grimace has been given (absent = the defaults it starts with). */
+  readonly #applied = new Map<AttributeName, string | null>(ATTRIBUTES.map((a) => [a, null]));
+  #fade = 0;
+  /** The `emotions` attribute waits for a face that is loading. */
+  #deferred = false;
+  /** True while the first connection applies the attributes (the initial expression shows at once). */
+  #initial = true;
+
+  connectedCallback(): void {
+    const grimace = this.#ensure();
+    for (const name of ATTRIBUTES) this.#sync(name);
+    this.#initial = false;
+    grimace.resume();
+  }
+
+  disconnectedCallback(): void {
+    this.#grimace?.suspend();
+  }
+
+  attributeChangedCallback(name: string): void {
+    // Before the first connection (and while disconnected) changes wait for connectedCallback.
+    if (this.#grimace && this.isConnected) this.#sync(name as AttributeName);
+  }
+
+  // ── Properties mirroring the attributes ───────────────────────────────────────────────
+
+  /** The `emotions` attribute ("joy:0.75 surprise:0.5"). Assigning an object formats it. */
+  get emotions(): string {
+    return this.getAttribute('emotions') ?? '';
+  }
+  set emotions(value: string | EmotionSet) {
+    this.setAttribute('emotions', typeof value === 'object' && value !== null ? formatEmotions(value) : String(value));
+  }
+
+  /** Space-separated Facedata URLs; '' or null = the built-in face. */
+  get facedata(): string {
+    return this.getAttribute('facedata') ?? '';
+  }
+  set facedata(value: string | null) {
+    if (value === null || value === '') this.removeAttribute('facedata');
+    else this.setAttribute('facedata', String(value));
+  }
+
+  /** Seconds a change of `emotions` takes. */
+  get fade(): number {
+    return this.#fade;
+  }
+  set fade(value: number) {
+    this.setAttribute('fade', String(value));
+  }
+
+  get scaleMode(): ScaleMode {
+    try {
+      return parseScaleMode(this.getAttribute('scale-mode'));
+    } catch {
+      return this.#grimace?.getScaleMode() ?? 'showAll';
+    }
+  }
+  set scaleMode(value: ScaleMode) {
+    this.setAttribute('scale-mode', String(value));
+  }
+
+  get debug(): boolean {
+    return this.hasAttribute('debug');
+  }
+  set debug(on: boolean) {
+    this.toggleAttribute('debug', !!on);
+  }
+
+  /** A named skin tone (see SKIN_TONES), or null. */
+  get skin(): string | null {
+    return this.getAttribute('skin');
+  }
+  set skin(value: string | null) {
+    if (value === null || value === '') this.removeAttribute('skin');
+    else this.setAttribute('skin', String(value));
+  }
+
+  // ── The Grimace API ────────────────────────────────────────────────────────────────────
+
+  /** The Grimace instance behind the element. */
+  get grimace(): Grimace {
+    return this.#ensure();
+  }
+  get face(): Face {
+    return this.#ensure().face;
+  }
+  /** The emotion labels the face knows (Grimace's `emotions`; the element's `emotions` is the attribute). */
+  get emotionLabels(): readonly string[] {
+    return this.#ensure().emotions;
+  }
+  setEmotion(emotionSet: EmotionSet, fadeTime = 0): void {
+    this.#ensure().setEmotion(emotionSet, fadeTime);
+  }
+  getEmotion(): Record<string, number> {
+    return this.#ensure().getEmotion();
+  }
+  resetEmotion(fadeTime = 0): void {
+    this.#ensure().resetEmotion(fadeTime);
+  }
+  setRandomEmotion(fadeTime = 0): Record<string, number> {
+    return this.#ensure().setRandomEmotion(fadeTime);
+  }
+  loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
+    return this.#ensure().loadFacedata(urls, urlPrefix);
+  }
+  isReady(): boolean {
+    return !!this.#grimace && this.#grimace.isReady();
+  }
+  draw(): void {
+    this.#ensure().draw();
+  }
+  restart(): void {
+    this.#ensure().restart();
+  }
+  capture(format: CaptureFormat = 'png'): Promise<Blob> {
+    return this.#ensure().capture(format);
+  }
+  setScaleMode(mode: ScaleMode): void {
+    this.#ensure().setScaleMode(mode);
+    this.#reflect('scale-mode', mode);
+  }
+  setScale(scale: number): void {
+    this.#ensure().setScale(scale);
+    this.#reflect('scale-mode', 'noScale');
+  }
+  getScale(): number {
+    return this.#ensure().getScale();
+  }
+  setMaxBounds(width: number, height: number): void {
+    this.#ensure().setMaxBounds(width, height);
+  }
+  getMaxBounds(scaled = false): Bounds {
+    return this.#ensure().getMaxBounds(scaled);
+  }
+  setPosition(x: number, y: number): void {
+    this.#ensure().setPosition(x, y);
+  }
+  getPosition(): { x: number; y: number } {
+    return this.#ensure().getPosition();
+  }
+
+  // ── Internals ──────────────────────────────────────────────────────────────────────────
+
+  #ensure(): Grimace {
+    if (this.#grimace) return this.#grimace;
+    const root = this.shadowRoot ?? this.attachShadow({ mode: 'open' });
+    styleInto(root);
+    this.#grimace = new Grimace(root, {
+      eventTarget: this,
+      labelTarget: this,
+      svgAttributes: { part: 'face' },
+      // A face has loaded (or failed to): the `emotions` attribute applies to it, before the event.
+      onLoadEnd: (ok) => {
+        if (ok || this.#deferred) this.#applyEmotions(0);
+      },
+    });
+    if (!this.isConnected) this.#grimace.suspend();
+    return this.#grimace;
+  }
+
+  /** Sets an attribute to what the element already is, without applying it again. */
+  #reflect(name: AttributeName, value: string): void {
+    this.#applied.set(name, value);
+    this.setAttribute(name, value);
+  }
+
+  #sync(name: AttributeName): void {
+    const value = this.getAttribute(name);
+    if (this.#applied.get(name) === value) return;
+    this.#applied.set(name, value);
+    const grimace = this.#grimace!;
+    try {
+      switch (name) {
+        case 'emotions':
+          this.#applyEmotions(this.#initial ? 0 : this.#fade);
+          break;
+        case 'fade':
+          this.#fade = value === null ? 0 : parseFadeTime(value);
+          break;
+        case 'facedata':
+          this.#loadFace(value);
+          break;
+        case 'scale-mode':
+          grimace.setScaleMode(parseScaleMode(value));
+          break;
+        case 'debug':
+          grimace.setDebug(value !== null);
+          break;
+        case 'skin':
+          if (value !== null && !Object.prototype.hasOwnProperty.call(SKIN_TONES, value)) {
+            throw new TypeError(`skin: ${JSON.stringify(value)} — not a skin tone; use one of ${Object.keys(SKIN_TONES).join(', ')} (or set --grimace-skin in CSS)`);
+          }
+          break;
+      }
+    } catch (e) {
+      this.#report(e);
+    }
+  }
+
+  /** Applies the `emotions` attribute (if any) to the face; a bad one is reported and changes nothing. */
+  #applyEmotions(fadeTime: number): void {
+    const grimace = this.#grimace!;
+    this.#deferred = !grimace.isReady();
+    if (this.#deferred) return; // applied when the face has loaded (it may know other names)
+    const text = this.getAttribute('emotions');
+    if (text === null) return;
+    try {
+      grimace.setEmotion(parseEmotions(text), fadeTime);
+    } catch (e) {
+      this.#report(e);
+    }
+  }
+
+  #loadFace(value: string | null): void {
+    const grimace = this.#grimace!;
+    const urls = (value ?? '').split(/\s+/).filter((u) => u !== '');
+    if (urls.length === 0) {
+      if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
+      if (this.#deferred) this.#applyEmotions(0);
+      return;
+    }
+    grimace.loadFacedata(urls).catch((e: unknown) => {
+      // Grimace has dispatched the error event; the console says what was wrong.
+      if (!isAbort(e)) console.warn(`<grimace-face> facedata="${urls.join(' ')}": ${e instanceof Error ? e.message : String(e)}`, e);
+    });
+  }
+
+  #report(error: unknown): void {
+    const message = error instanceof Error ? error.message : String(error);
+    console.warn(`<grimace-face>: ${message}`);
+    this.dispatchEvent(new CustomEvent('error', { detail: error, bubbles: true, composed: true }));
+  }
+}
+
+declare global {
+  interface HTMLElementTagNameMap {
+    'grimace-face': GrimaceFaceElement;
+  }
+}
+
+/** Registers the element (done on import where customElements exists). */
+export function defineGrimaceFace(name = 'grimace-face'): void {
+  if (typeof customElements === 'undefined' || customElements.get(name)) return;
+  customElements.define(name, name === 'grimace-face' ? GrimaceFaceElement : class extends GrimaceFaceElement {});
+}

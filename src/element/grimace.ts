@@ -1,0 +1,582 @@
+// The Grimace API: a face drawn into a container, with the 2009 component's methods.
+//
+// State lives in a FaceState (face, target, fade, frame); this class adds the live SVG, the
+// placement in the container, the shared animation loop and the events. Nothing here runs at
+// import time, so the module loads in Node.
+import { compileFace } from '../core/compile.js';
+import { getDefaultFace } from '../core/default-face.js';
+import { toGeometry } from '../core/evaluate.js';
+import type { EmotionSet, Face, Geometry } from '../core/types.js';
+import { fetchSources, type LoadOptions } from '../facedata/load.js';
+import { readFacedata } from '../facedata/read.js';
+import { describeEmotions } from './emotions-attr.js';
+import { type Bounds, createLiveRenderer, renderSVGFrame } from './render-adapter.js';
+import { FaceState } from './state.js';
+import { sharedTicker, type TickerClient } from './ticker.js';
+
+export type ScaleMode = 'noScale' | 'showAll';
+export type CaptureFormat = 'svg' | 'png';
+export type GrimaceEventType = 'loadcomplete' | 'emotionset' | 'capturecomplete' | 'error';
+
+export interface GrimaceOptions {
+  /** The face to show first (default: the built-in face). */
+  readonly face?: Face;
+  /** The emotion set to show first. */
+  readonly emotions?: EmotionSet;
+  readonly scaleMode?: ScaleMode;
+  /** Draw muscles and nodes as the 2009 Facemap tool did. */
+  readonly debug?: boolean;
+  /** Where events are dispatched (default: an EventTarget of this instance). */
+  readonly eventTarget?: EventTarget;
+  /** The element that gets role="img" and the aria-label (default: the <svg>; null: none). */
+  readonly labelTarget?: Element | null;
+  /** Extra attributes for the <svg> (the element gives it part="face"). */
+  readonly svgAttributes?: Readonly<Record<string, string>>;
+  /** For loadFacedata (default: globalThis.fetch). */
+  readonly fetch?: LoadOptions['fetch'];
+  /** For setRandomEmotion (default: Math.random). */
+  readonly random?: () => number;
+  /** Called when the latest loadFacedata has ended (true: its face is shown), before its event. */
+  readonly onLoadEnd?: (ok: boolean) => void;
+}
+
+export interface LoadCompleteDetail {
+  readonly face: Face;
+  readonly urls: readonly string[];
+}
+export interface EmotionSetDetail {
+  readonly emotions: Record<string, number>;
+}
+export interface CaptureCompleteDetail {
+  readonly format: CaptureFormat;
+  readonly blob: Blob;
+}
+
+const SVG_NS = 'http://www.w3.org/2000/svg';
+let instances = 0;
+let reducedMotionQuery: MediaQueryList | null | undefined;
+
+function prefersReducedMotion(): boolean {
+  if (reducedMotionQuery === undefined) {
+    reducedMotionQuery = typeof globalThis.matchMedia === 'function' ? globalThis.matchMedia('(prefers-reduced-motion: reduce)') : null;
+  }
+  return reducedMotionQuery?.matches ?? false;
+}
+
+function abortError(message: string): Error {
+  return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
+}
+
+function isAbort(e: unknown): boolean {
+  return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
+}
+
+function finiteNumber(name: string, v: unknown): number {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${name} must be a finite number; got ${typeof v === 'number' ? String(v) : typeof v}`);
+  return v;
+}
+
+function fadeSeconds(v: unknown): number {
+  if (v === undefined) return 0;
+  if (typeof v !== 'number' || !(v >= 0) || !Number.isFinite(v)) {
+    throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${typeof v === 'number' ? String(v) : typeof v}`);
+  }
+  return v;
+}
+
+/** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
+const themeCache = new WeakMap<Face, readonly string[]>();
+export function faceThemes(face: Face): readonly string[] {
+  let names = themeCache.get(face);
+  if (!names) {
+    const found = new Set<string>();
+    const walk = (v: unknown): void => {
+      if (Array.isArray(v)) v.forEach(walk);
+      else if (v !== null && typeof v === 'object') {
+        const o = v as Record<string, unknown>;
+        if (typeof o.rgb === 'number' && typeof o.theme === 'string') found.add(o.theme);
+        else for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
+      }
+    };
+    walk(face.definition);
+    themeCache.set(face, (names = [...found].sort()));
+  }
+  return names;
+}
+
+interface Live {
+  readonly svg: SVGSVGElement;
+  readonly renderer: ReturnType<typeof createLiveRenderer>;
+  readonly bounds: Bounds;
+}
+
+export class Grimace {
+  readonly container: Element | ShadowRoot;
+  #state: FaceState;
+  #live: Live;
+  readonly #events: EventTarget;
+  readonly #labelTarget: Element | null | undefined;
+  readonly #options: GrimaceOptions;
+  readonly #idBase: string;
+  #builds = 0;
+  #mode: ScaleMode;
+  #scale = 1;
+  #maxBounds: [number, number] = [Infinity, Infinity];
+  #position: [number, number] = [0, 0];
+  #debug: boolean;
+  #suspended = false;
+  #destroyed = false;
+  #loadToken = 0;
+  /** The latest loadFacedata is in flight. */
+  #loading = false;
+  readonly #client: TickerClient = { tick: (now) => this.#tick(now) };
+
+  constructor(container: Element | ShadowRoot, options: GrimaceOptions = {}) {
+    if (!container || typeof (container as Node).appendChild !== 'function') {
+      throw new TypeError('new Grimace(container): the container must be an element');
+    }
+    this.container = container;
+    this.#options = options;
+    this.#events = options.eventTarget ?? new EventTarget();
+    this.#labelTarget = options.labelTarget;
+    this.#mode = options.scaleMode ?? 'showAll';
+    if (this.#mode !== 'showAll' && this.#mode !== 'noScale') throw new TypeError(`scaleMode must be "showAll" or "noScale"; got ${String(this.#mode)}`);
+    this.#debug = options.debug ?? false;
+    this.#idBase = `grimace${++instances}`;
+    this.#state = new FaceState(options.face ?? getDefaultFace(), options.emotions ?? {});
+    this.#live = this.#build(this.#state);
+    container.appendChild(this.#live.svg);
+    this.#updateLabel();
+  }
+
+  // ── The face ────────────────────────────────────────────────────────────────────────────
+
+  /** The face shown (immutable; see core/types). */
+  get face(): Face {
+    return this.#state.face;
+  }
+
+  /** The emotion labels the face knows, in document order. */
+  get emotions(): readonly string[] {
+    return this.#state.face.emotions;
+  }
+
+  /** The <svg> the face is drawn into (a new one after each loadFacedata or restart). */
+  get svg(): SVGSVGElement {
+    return this.#live.svg;
+  }
+
+  /**
+   * Loads Facedata files (resolved against urlPrefix) and shows that face, keeping the
+   * emotions it knows. Fires `loadcomplete`. On failure (network, HTTP status, XML, model)
+   * the previous face and emotions stay, `error` fires once and the promise rejects with the
+   * error (a FacedataError naming file and line). A later call supersedes an earlier one: the
+   * earlier promise then rejects with an AbortError and fires nothing.
+   */
+  async loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
+    const token = ++this.#loadToken;
+    this.#loading = true;
+    const current = (): boolean => token === this.#loadToken && !this.#destroyed;
+    let face: Face, state: FaceState, live: Live, list: string[];
+    try {
+      const given = typeof urls === 'string' ? [urls] : Array.isArray(urls) ? [...urls] : null;
+      if (!given || given.length === 0 || given.some((u) => typeof u !== 'string' || u === '')) {
+        throw new TypeError('loadFacedata(urls, urlPrefix): urls must be a non-empty list of URLs');
+      }
+      list = given;
+      const sources = await fetchSources(list, { urlPrefix, fetch: this.#options.fetch });
+      if (!current()) throw abortError('loadFacedata: superseded by a later call');
+      face = compileFace(readFacedata(sources));
+      state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
+      live = this.#build(state);
+    } catch (e) {
+      if (current()) {
+        this.#loading = false;
+        this.#options.onLoadEnd?.(false);
+        this.#emit('error', e);
+      } else if (!isAbort(e)) {
+        throw abortError('loadFacedata: superseded by a later call');
+      }
+      throw e;
+    }
+    this.#loading = false;
+    this.#swap(state, live);
+    this.#options.onLoadEnd?.(true);
+    this.#emit('loadcomplete', { face, urls: list } satisfies LoadCompleteDetail);
+    return face;
+  }
+
+  /** Shows a compiled face (e.g. getDefaultFace()), keeping the emotions it knows. A load in flight is dropped. Extension. */
+  setFace(face: Face): void {
+    const state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
+    const live = this.#build(state);
+    ++this.#loadToken;
+    this.#loading = false;
+    this.#swap(state, live);
+  }
+
+  /** True when a face is shown and no loadFacedata is in flight. */
+  isReady(): boolean {
+    return !this.#destroyed && !this.#loading;
+  }
+
+  // ── Emotions ────────────────────────────────────────────────────────────────────────────
+
+  /**
+   * Sets the expression: values are clamped to [0, 1], emotions left out go to 0. With
+   * fadeTime (seconds) the face morphs there, eased out, from wherever it is now. Fires
+   * `emotionset` once the face has arrived (at once when fadeTime is 0). Invalid input
+   * (unknown names, NaN, strings, null) throws a TypeError and changes nothing. With
+   * prefers-reduced-motion: reduce, fades are instant.
+   */
+  setEmotion(emotionSet: EmotionSet, fadeTime = 0): void {
+    const seconds = fadeSeconds(fadeTime);
+    const ms = prefersReducedMotion() ? 0 : seconds * 1000;
+    const progress = this.#state.setEmotion(emotionSet, ms, performance.now());
+    this.#updateLabel();
+    if (progress === 'arrived') {
+      sharedTicker().remove(this.#client);
+      this.#live.renderer.update(this.#state.frame);
+      this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
+    } else if (!this.#suspended) {
+      sharedTicker().add(this.#client);
+    }
+  }
+
+  /** The active emotions (value > 0), in the face's order. */
+  getEmotion(): Record<string, number> {
+    return this.#state.getEmotion();
+  }
+
+  /** The face as drawn now (mid-fade too), as plain JSON; once arrived it equals evaluate(face, getEmotion()). */
+  getGeometry(): Geometry {
+    return toGeometry(this.#state.face, this.#state.frame);
+  }
+
+  /** Back to the neutral face. */
+  resetEmotion(fadeTime = 0): void {
+    this.setEmotion({}, fadeTime);
+  }
+
+  /** One or two of the face's emotions at random intensities (0.25–1); returns the set. */
+  setRandomEmotion(fadeTime = 0): Record<string, number> {
+    const random = this.#options.random ?? Math.random;
+    const names = [...this.#state.face.emotions];
+    const set: Record<string, number> = {};
+    const count = Math.min(names.length, random() < 0.5 ? 1 : 2);
+    for (let i = 0; i < count; i++) {
+      const [name] = names.splice(Math.min(names.length - 1, Math.floor(random() * names.length)), 1);
+      set[name!] = Math.round((0.25 + 0.75 * random()) * 100) / 100;
+    }
+    this.setEmotion(set, fadeTime);
+    return set;
+  }
+
+  // ── Drawing ─────────────────────────────────────────────────────────────────────────────
+
+  /** Draws the current frame again (and re-applies the placement). */
+  draw(): void {
+    this.#layout();
+    this.#live.renderer.update(this.#state.frame);
+  }
+
+  /** Starts over: no fade, the neutral face, the SVG built anew. */
+  restart(): void {
+    sharedTicker().remove(this.#client);
+    const state = new FaceState(this.#state.face);
+    this.#swap(state, this.#build(state));
+  }
+
+  get debug(): boolean {
+    return this.#debug;
+  }
+
+  /** Shows muscles and nodes (the 2009 Facemap view). Extension. */
+  setDebug(on: boolean): void {
+    this.#debug = !!on;
+    this.#live.renderer.setDebug(this.#debug);
+  }
+
+  // ── Placement ───────────────────────────────────────────────────────────────────────────
+
+  /** 'showAll' (default): the face fits into the container and follows its size. 'noScale': drawn at getScale(). */
+  setScaleMode(mode: ScaleMode): void {
+    if (mode !== 'showAll' && mode !== 'noScale') throw new TypeError(`setScaleMode: the mode must be "showAll" or "noScale"; got ${JSON.stringify(String(mode))}`);
+    this.#mode = mode;
+    this.#layout();
+  }
+
+  getScaleMode(): ScaleMode {
+    return this.#mode;
+  }
+
+  /** Sets the scale (CSS px per face unit) and selects 'noScale' mode, where it applies. */
+  setScale(scale: number): void {
+    if (finiteNumber('setScale: the scale', scale) <= 0) throw new TypeError(`setScale: the scale must be > 0; got ${scale}`);
+    this.#scale = scale;
+    this.#mode = 'noScale';
+    this.#layout();
+  }
+
+  /** The scale the face is drawn at now (CSS px per face unit). */
+  getScale(): number {
+    if (this.#mode === 'noScale') return this.#scale;
+    const { width, height } = this.#live.bounds;
+    const svg = this.#live.svg;
+    let w = svg.clientWidth, h = svg.clientHeight;
+    if (!w && !h) ({ width: w, height: h } = svg.getBoundingClientRect());
+    if (!w || !h || !width || !height) return w && width ? w / width : h && height ? h / height : 1;
+    return Math.min(w / width, h / height);
+  }
+
+  /** In 'showAll' mode the face fits into at most width × height CSS px (Infinity: no limit). */
+  setMaxBounds(width: number, height: number): void {
+    for (const [n, v] of [['width', width], ['height', height]] as const) {
+      if (typeof v !== 'number' || !(v > 0)) throw new TypeError(`setMaxBounds: ${n} must be a number > 0 (or Infinity); got ${String(v)}`);
+    }
+    this.#maxBounds = [width, height];
+    this.#layout();
+  }
+
+  /** The face's bounds (the same for every expression): in face units, or with `scaled` in CSS px at the current scale. */
+  getMaxBounds(scaled = false): Bounds {
+    const b = this.#live.bounds;
+    if (!scaled) return { ...b };
+    const s = this.getScale();
+    return { x: b.x * s, y: b.y * s, width: b.width * s, height: b.height * s };
+  }
+
+  /** Moves the face by x, y CSS px from where its scale mode puts it. */
+  setPosition(x: number, y: number): void {
+    this.#position = [finiteNumber('setPosition: x', x), finiteNumber('setPosition: y', y)];
+    this.#layout();
+  }
+
+  getPosition(): { x: number; y: number } {
+    return { x: this.#position[0], y: this.#position[1] };
+  }
+
+  // ── Capture ─────────────────────────────────────────────────────────────────────────────
+
+  /**
+   * The face as it is now, as a standalone SVG file or a PNG at the size it is shown
+   * (getMaxBounds(true), rounded). Theme colours are resolved to the values the page's CSS
+   * gives them, overlays are inlined. Fires `capturecomplete` ({ format, blob }).
+   */
+  async capture(format: CaptureFormat = 'png'): Promise<Blob> {
+    try {
+      if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
+      const b = this.#live.bounds;
+      const s = this.getScale();
+      const width = Math.max(1, Math.round(b.width * s));
+      const height = Math.max(1, Math.round(b.height * s));
+      const text = await this.#standaloneSVG(width, height);
+      const blob = format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : await rasterise(text, width, height);
+      this.#emit('capturecomplete', { format, blob } satisfies CaptureCompleteDetail);
+      return blob;
+    } catch (e) {
+      this.#emit('error', e);
+      throw e;
+    }
+  }
+
+  // ── Events and lifecycle ────────────────────────────────────────────────────────────────
+
+  addEventListener(type: GrimaceEventType | (string & {}), listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void {
+    this.#events.addEventListener(type, listener, options);
+  }
+
+  removeEventListener(type: GrimaceEventType | (string & {}), listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void {
+    this.#events.removeEventListener(type, listener, options);
+  }
+
+  /** Whether the face is in the page's animation loop now. */
+  get animating(): boolean {
+    return sharedTicker().has(this.#client);
+  }
+
+  /** Stops animating (a fade in progress is held and resumes, on time, with resume()). */
+  suspend(): void {
+    this.#suspended = true;
+    sharedTicker().remove(this.#client);
+  }
+
+  resume(): void {
+    if (this.#destroyed) return;
+    this.#suspended = false;
+    if (this.#state.isFading) sharedTicker().add(this.#client);
+  }
+
+  /** Removes the face from the container and stops everything; loads in flight are dropped. */
+  destroy(): void {
+    if (this.#destroyed) return;
+    this.suspend();
+    this.#destroyed = true;
+    this.#live.renderer.destroy();
+    this.#live.svg.remove();
+  }
+
+  // ── Internals ───────────────────────────────────────────────────────────────────────────
+
+  #tick(now: number): boolean {
+    const progress = this.#state.step(now);
+    if (progress === undefined) return false;
+    this.#live.renderer.update(this.#state.frame);
+    if (progress === 'arrived') {
+      this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
+      return false;
+    }
+    return true;
+  }
+
+  #emit(type: GrimaceEventType, detail: unknown): void {
+    this.#events.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+  }
+
+  /** A new <svg> with a live renderer for the state, not yet in the page. Throws for a face that cannot be drawn. */
+  #build(state: FaceState): Live {
+    const doc = (this.container as Node).ownerDocument ?? document;
+    const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
+    for (const [k, v] of Object.entries(this.#options.svgAttributes ?? {})) svg.setAttribute(k, v);
+    const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
+    const bounds = renderer.bounds;
+    try {
+      renderer.update(state.frame);
+    } catch (e) {
+      renderer.destroy();
+      throw e;
+    }
+    const live = { svg, renderer, bounds };
+    this.#layout(live);
+    return live;
+  }
+
+  #swap(state: FaceState, live: Live): void {
+    if (this.#destroyed) {
+      live.renderer.destroy();
+      return;
+    }
+    const old = this.#live;
+    sharedTicker().remove(this.#client);
+    this.#state = state;
+    this.#live = live;
+    if (old.svg.parentNode) old.svg.replaceWith(live.svg);
+    else this.container.appendChild(live.svg);
+    old.renderer.destroy();
+    this.#updateLabel();
+  }
+
+  #layout(live: Live = this.#live): void {
+    const { svg, bounds: b } = live;
+    if (!svg.hasAttribute('viewBox')) svg.setAttribute('viewBox', `${b.x} ${b.y} ${b.width} ${b.height}`); // the renderer sets it
+    svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
+    const s = svg.style;
+    s.display = 'block';
+    s.position = 'relative';
+    s.left = `${this.#position[0]}px`;
+    s.top = `${this.#position[1]}px`;
+    if (this.#mode === 'showAll') {
+      // CSS does the fitting, so the face follows the container's size with no script.
+      s.width = '100%';
+      s.height = '100%';
+      s.maxWidth = Number.isFinite(this.#maxBounds[0]) ? `${this.#maxBounds[0]}px` : '';
+      s.maxHeight = Number.isFinite(this.#maxBounds[1]) ? `${this.#maxBounds[1]}px` : '';
+    } else {
+      s.width = `${b.width * this.#scale}px`;
+      s.height = `${b.height * this.#scale}px`;
+      s.maxWidth = s.maxHeight = '';
+    }
+  }
+
+  #updateLabel(): void {
+    const target = this.#labelTarget === undefined ? this.#live.svg : this.#labelTarget;
+    if (!target) return;
+    target.setAttribute('role', 'img');
+    target.setAttribute('aria-label', describeEmotions(this.getEmotion()));
+  }
+
+  /** The current frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
+  async #standaloneSVG(width: number, height: number): Promise<string> {
+    const face = this.#state.face;
+    const theme: Record<string, string> = {};
+    const style = getComputedStyle(this.#live.svg);
+    for (const name of faceThemes(face)) {
+      const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
+      if (v) theme[name] = v;
+    }
+    const text = renderSVGFrame(face, this.#state.frame, { theme, debug: this.#debug, width, height });
+    if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), inlineImage));
+    return new XMLSerializer().serializeToString(doc);
+  }
+}
+
+/** The emotions of `set` that `face` knows. */
+function carryOver(face: Face, set: Record<string, number>): Record<string, number> {
+  const out: Record<string, number> = {};
+  for (const name of Object.keys(set)) if (face.emotionIndex.has(name)) out[name] = set[name]!;
+  return out;
+}
+
+let colorProbe: CanvasRenderingContext2D | null | undefined;
+
+/** A CSS colour as the browser normalises it (#rrggbb or rgba(…)), or '' when it is not one. */
+function cssColor(value: string): string {
+  if (!value) return '';
+  colorProbe ??= document.createElement('canvas').getContext('2d');
+  if (!colorProbe) return '';
+  // An invalid value leaves fillStyle as it was: set it from two different colours and compare.
+  colorProbe.fillStyle = '#000';
+  colorProbe.fillStyle = value;
+  const a = String(colorProbe.fillStyle);
+  colorProbe.fillStyle = '#fff';
+  colorProbe.fillStyle = value;
+  return a === String(colorProbe.fillStyle) ? a : '';
+}
+
+const XLINK_NS = 'http://www.w3.org/1999/xlink';
+
+/** Replaces an <image>'s URL with a data: URL, so the file stands alone (an <img>-drawn SVG loads nothing). */
+async function inlineImage(img: Element): Promise<void> {
+  const href = img.getAttribute('href') ?? img.getAttributeNS(XLINK_NS, 'href');
+  if (!href || href.startsWith('data:')) return;
+  try {
+    const response = await fetch(new URL(href, document.baseURI).href);
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const data = await blobToDataURL(await response.blob());
+    if (!/^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(data)) throw new Error('not an image');
+    img.setAttribute('href', data);
+    img.removeAttributeNS(XLINK_NS, 'href');
+  } catch {
+    img.remove(); // it would not show in the file either; better absent than a broken link
+  }
+}
+
+function blobToDataURL(blob: Blob): Promise<string> {
+  return new Promise((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(String(reader.result));
+    reader.onerror = () => reject(reader.error);
+    reader.readAsDataURL(blob);
+  });
+}
+
+async function rasterise(svgText: string, width: number, height: number): Promise<Blob> {
+  const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
+  try {
+    const img = new Image(width, height);
+    img.src = url;
+    await img.decode();
+    const canvas = document.createElement('canvas');
+    canvas.width = width;
+    canvas.height = height;
+    const ctx = canvas.getContext('2d');
+    if (!ctx) throw new Error('capture: no 2D canvas context');
+    ctx.drawImage(img, 0, 0, width, height);
+    return await new Promise<Blob>((resolve, reject) =>
+      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture: the PNG could not be encoded'))), 'image/png'));
+  } finally {
+    URL.revokeObjectURL(url);
+  }
+}

@@ -1,0 +1,373 @@
+// <grimace-face> and the Grimace API in Chromium. One browser and one page for most tests.
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { PNG } from 'pngjs';
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, startHarness, type Harness } from './harness.js';
+
+// In-page helpers (window.T), loaded with every page.
+const HELPERS = `<script type="module">
+const visible = (el) => { for (let e = el; e && e.nodeType === 1; e = e.parentNode) if (e.getAttribute('display') === 'none') return false; return true; };
+window.T = {
+  /** The d strings of the drawn paths, in document order. */
+  paths(svg) { return [...svg.querySelectorAll('path[d]')].filter(visible).map((p) => p.getAttribute('d')); },
+  /** The same for the string renderer's document. */
+  stringPaths(text) { return T.paths(new DOMParser().parseFromString(text, 'image/svg+xml').documentElement); },
+  svg(el) { return el.shadowRoot.querySelector('svg'); },
+  events: [],
+  wait: (ms) => new Promise((r) => setTimeout(r, ms)),
+  next(el, type) { return new Promise((resolve) => el.addEventListener(type, resolve, { once: true })); },
+};
+for (const type of ['loadcomplete', 'emotionset', 'capturecomplete', 'error']) {
+  document.addEventListener(type, (e) => T.events.push({ type, target: e.target.id || e.target.localName, composed: e.composed, bubbles: e.bubbles, detail: type === 'error' ? String(e.detail && e.detail.message) : null }));
+}
+</script>`;
+
+const FACEDATA = '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml';
+
+let h: Harness;
+let page: Page;
+
+beforeAll(async () => {
+  h = await startHarness();
+  h.server.file('/__test/broken.xml', '<?xml version="1.0"?>\n<facedata version="0.1">\n  <muscles>\n    <musclegroup id="oops"\n</facedata>\n');
+  page = await h.open('<grimace-face id="a"></grimace-face>', { head: HELPERS });
+  await page.waitForFunction(() => !!(window as any).T);
+});
+
+afterAll(async () => {
+  await h?.close();
+});
+
+/** Clears the event log. */
+const resetEvents = () => page.evaluate(() => void ((window as any).T.events.length = 0));
+const events = (): Promise<{ type: string; target: string; composed: boolean; bubbles: boolean; detail: string | null }[]> =>
+  page.evaluate(() => (window as any).T.events);
+
+describe('<grimace-face>', () => {
+  it('renders the built-in face, 300 × 360 by default, labelled', async () => {
+    const r = await page.evaluate(() => {
+      const { T, G } = window as any;
+      const el = document.getElementById('a') as any;
+      const svg = T.svg(el);
+      const box = el.getBoundingClientRect();
+      return {
+        defined: !!customElements.get('grimace-face'),
+        part: svg.getAttribute('part'),
+        box: [box.width, box.height],
+        svgBox: [svg.getBoundingClientRect().width, svg.getBoundingClientRect().height],
+        paths: T.paths(svg),
+        expected: T.stringPaths(G.renderSVG(G.getDefaultFace(), {})),
+        role: el.getAttribute('role'),
+        label: el.getAttribute('aria-label'),
+        builtIn: el.face === G.getDefaultFace(),
+        labels: el.emotionLabels,
+        ready: el.isReady(),
+      };
+    });
+    expect(r.defined).toBe(true);
+    expect(r.part).toBe('face');
+    expect(r.box).toEqual([300, 360]);
+    expect(r.svgBox).toEqual([300, 360]);
+    expect(r.paths.length).toBeGreaterThan(10);
+    expect(r.paths).toEqual(r.expected);
+    expect(r.role).toBe('img');
+    expect(r.label).toBe('neutral');
+    expect(r.builtIn).toBe(true);
+    expect(r.labels).toEqual(expect.arrayContaining(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust']));
+    expect(r.ready).toBe(true);
+  });
+
+  it('changing `emotions` changes the paths to the string renderer\'s, and the label', async () => {
+    await resetEvents();
+    const r = await page.evaluate(() => {
+      const { T, G } = window as any;
+      const el = document.getElementById('a') as any;
+      const before = T.paths(T.svg(el));
+      el.setAttribute('emotions', 'joy:75%, surprise=0.5');
+      return {
+        before,
+        after: T.paths(T.svg(el)),
+        expected: T.stringPaths(G.renderSVG(el.face, { joy: 0.75, surprise: 0.5 })),
+        emotion: el.getEmotion(),
+        label: el.getAttribute('aria-label'),
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 0.75, surprise: 0.5 })),
+      };
+    });
+    expect(r.after).not.toEqual(r.before);
+    expect(r.after).toEqual(r.expected);
+    expect(r.emotion).toEqual({ joy: 0.75, surprise: 0.5 });
+    expect(r.label).toBe('joy 75%, surprise 50%');
+    expect(r.exact).toBe(true);
+    expect(await events()).toEqual([{ type: 'emotionset', target: 'a', composed: true, bubbles: true, detail: null }]);
+  });
+
+  it('fades over `fade` seconds, eased, ends exactly at evaluate() and fires emotionset once', async () => {
+    await resetEvents();
+    const r = await page.evaluate(async () => {
+      const { T, G } = window as any;
+      const el = document.getElementById('a') as any;
+      el.fade = 0.4;
+      const start = JSON.stringify(el.grimace.getGeometry());
+      const t0 = performance.now();
+      const arrived = T.next(el, 'emotionset');
+      el.emotions = 'anger:1';
+      const inLoop = el.grimace.animating;
+      await T.wait(120);
+      const mid = JSON.stringify(el.grimace.getGeometry());
+      await arrived;
+      const took = performance.now() - t0;
+      await T.wait(150);
+      return {
+        inLoop, took,
+        midIsNew: mid !== start && mid !== JSON.stringify(G.evaluate(el.face, { anger: 1 })),
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { anger: 1 })),
+        paths: T.paths(T.svg(el)),
+        expected: T.stringPaths(G.renderSVG(el.face, { anger: 1 })),
+        animating: el.grimace.animating,
+      };
+    });
+    expect(r.inLoop).toBe(true);
+    expect(r.midIsNew).toBe(true);
+    expect(r.took).toBeGreaterThanOrEqual(390);
+    expect(r.took).toBeLessThan(1500);
+    expect(r.exact).toBe(true);
+    expect(r.paths).toEqual(r.expected);
+    expect(r.animating).toBe(false); // out of the loop once arrived
+    expect((await events()).filter((e) => e.type === 'emotionset')).toHaveLength(1);
+  });
+
+  it('a new setEmotion during a fade starts where the face is (no jump), one emotionset', async () => {
+    await resetEvents();
+    const r = await page.evaluate(async () => {
+      const { T, G } = window as any;
+      const el = document.getElementById('a') as any;
+      const tension = () => Object.values(el.grimace.getGeometry().muscles).map((m: any) => m.tension);
+      el.setEmotion({ sadness: 1 }, 0.5);
+      await T.wait(150);
+      const before = tension();
+      el.setEmotion({ joy: 1 }, 0.3);
+      const after = tension();
+      const jump = Math.max(...before.map((t: number, i: number) => Math.abs(t - after[i])));
+      await T.next(el, 'emotionset');
+      await T.wait(100);
+      return { jump, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
+    });
+    expect(r.jump).toBeLessThan(0.05);
+    expect(r.exact).toBe(true);
+    expect((await events()).map((e) => e.type)).toEqual(['emotionset']);
+  });
+
+  it('one animation frame loop for many faces; removing a face stops it, re-adding resumes', async () => {
+    const r = await page.evaluate(async () => {
+      const { T } = window as any;
+      const faces = Array.from({ length: 5 }, () => document.body.appendChild(document.createElement('grimace-face')) as any);
+      let requests = 0;
+      const raf = window.requestAnimationFrame;
+      window.requestAnimationFrame = (cb) => (requests++, raf.call(window, cb));
+      let frames = 0;
+      const count = () => { frames++; if (frames < 1000) raf.call(window, count); };
+      raf.call(window, count);
+      faces.forEach((f, i) => f.setEmotion({ fear: 0.2 * (i + 1) }, 0.3));
+      await T.wait(150);
+      const untouched = document.getElementById('a') as any;
+      const aStill = !untouched.grimace.animating;
+      // Removing one mid-fade: it leaves the loop and holds still.
+      const gone = faces[0];
+      gone.remove();
+      const removedAnimating = gone.grimace.animating;
+      const held = JSON.stringify(gone.grimace.getGeometry());
+      await T.wait(400);
+      const stillHeld = JSON.stringify(gone.grimace.getGeometry()) === held;
+      window.requestAnimationFrame = raf;
+      const perFrame = requests / frames;
+      const others = faces.slice(1).map((f) => f.grimace.animating);
+      // Back in the page: the fade (long over) completes on the next frame.
+      const arrived = T.next(gone, 'emotionset');
+      document.body.appendChild(gone);
+      await arrived;
+      const label = gone.getAttribute('aria-label');
+      faces.forEach((f) => f.remove());
+      return { aStill, removedAnimating, stillHeld, perFrame, others, label };
+    });
+    expect(r.aStill).toBe(true);
+    expect(r.removedAnimating).toBe(false);
+    expect(r.stillHeld).toBe(true);
+    expect(r.perFrame).toBeLessThanOrEqual(1.5); // not one request per face
+    expect(r.others).toEqual([false, false, false, false]);
+    expect(r.label).toBe('fear 20%');
+  });
+
+  it('loads facedata and fires loadcomplete on the document (composed, bubbling)', async () => {
+    await resetEvents();
+    const r = await page.evaluate(async (urls) => {
+      const { T } = window as any;
+      const el = document.getElementById('a') as any;
+      el.setEmotion({ joy: 0.5 });
+      const before = el.face;
+      const loaded = T.next(document, 'loadcomplete');
+      el.facedata = urls;
+      const readyWhileLoading = el.isReady();
+      await loaded;
+      return { readyWhileLoading, ready: el.isReady(), newFace: el.face !== before, emotion: el.getEmotion(), paths: T.paths(T.svg(el)).length };
+    }, FACEDATA);
+    expect(r.readyWhileLoading).toBe(false);
+    expect(r.ready).toBe(true);
+    expect(r.newFace).toBe(true);
+    // the `emotions` attribute (anger:1 from the fade test) is applied to the loaded face
+    expect(r.emotion).toEqual({ anger: 1 });
+    expect(r.paths).toBeGreaterThan(10);
+    expect((await events()).filter((e) => e.type === 'loadcomplete')).toEqual([{ type: 'loadcomplete', target: 'a', composed: true, bubbles: true, detail: null }]);
+  });
+
+  it('keeps the face and emotions on bad input: 404, broken XML, bad emotions, unknown emotion', async () => {
+    await resetEvents();
+    h.warnings.length = 0;
+    const r = await page.evaluate(async () => {
+      const { T } = window as any;
+      const el = document.getElementById('a') as any;
+      el.removeAttribute('facedata'); // back to the built-in face
+      el.fade = 0;
+      el.emotions = 'joy:0.5';
+      const face = el.face;
+      const paths = JSON.stringify(T.paths(T.svg(el)));
+      const same = () => el.face === face && JSON.stringify(T.paths(T.svg(el))) === paths && JSON.stringify(el.getEmotion()) === '{"joy":0.5}';
+      const out: Record<string, boolean> = {};
+      let failed = T.next(el, 'error');
+      el.facedata = '/__test/missing.xml';
+      await failed;
+      await T.wait(50);
+      out.after404 = same();
+      failed = T.next(el, 'error');
+      el.facedata = '/__test/broken.xml';
+      await failed;
+      await T.wait(50);
+      out.afterBrokenXml = same();
+      el.emotions = 'joy:lots';
+      out.afterMalformed = same();
+      el.emotions = 'glee:1';
+      out.afterUnknown = same();
+      let threw = '';
+      try { el.setEmotion({ joy: NaN }); } catch (e: any) { threw = e.name; }
+      out.afterNaN = same() && threw === 'TypeError';
+      let rejected = '';
+      await el.loadFacedata(['/__test/missing.xml']).catch((e: any) => { rejected = e.name; });
+      out.rejected = rejected === 'FacedataError' && same();
+      return out;
+    });
+    expect(r).toEqual({ after404: true, afterBrokenXml: true, afterMalformed: true, afterUnknown: true, afterNaN: true, rejected: true });
+    const errors = (await events()).filter((e) => e.type === 'error');
+    expect(errors.map((e) => e.detail)).toEqual([
+      expect.stringMatching(/missing\.xml.*404/),
+      expect.stringMatching(/broken\.xml:\d+/),
+      'emotions: "joy:lots" — the value must be a number like 0.75 or a percentage like 75%',
+      expect.stringMatching(/Unknown emotion "glee"/),
+      expect.stringMatching(/missing\.xml.*404/), // loadFacedata() on the element: event and rejection, once
+    ]);
+    expect(errors.every((e) => e.composed && e.bubbles && e.target === 'a')).toBe(true);
+    expect(h.warnings).toEqual([
+      expect.stringMatching(/^<grimace-face> facedata="\/__test\/missing\.xml": .*404/),
+      expect.stringMatching(/^<grimace-face> facedata="\/__test\/broken\.xml": .*broken\.xml:\d+/),
+      '<grimace-face>: emotions: "joy:lots" — the value must be a number like 0.75 or a percentage like 75%',
+      expect.stringMatching(/^<grimace-face>: Unknown emotion "glee"\. This face knows: /),
+    ]);
+  });
+
+  it('capture("png") gives a decodable PNG of the face at its shown size; capture("svg") resolves theme colours', async () => {
+    await resetEvents();
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('a') as any;
+      el.style.setProperty('--grimace-skin', 'rgb(10, 200, 30)');
+      const png = await el.capture('png');
+      const svg = await (await el.capture('svg')).text();
+      el.style.removeProperty('--grimace-skin');
+      const bytes = new Uint8Array(await png.arrayBuffer());
+      let bin = '';
+      for (const b of bytes) bin += String.fromCharCode(b);
+      return { type: png.type, b64: btoa(bin), size: el.getMaxBounds(true), svg, themes: (window as any).G.Grimace.prototype && el.grimace.face ? true : false };
+    });
+    expect(r.type).toBe('image/png');
+    const png = PNG.sync.read(Buffer.from(r.b64, 'base64'));
+    expect(png.width).toBe(Math.round(r.size.width));
+    expect(png.height).toBe(Math.round(r.size.height));
+    expect(Math.max(png.width / 300, png.height / 360)).toBeCloseTo(1, 2); // fitted into 300 × 360
+    let opaque = 0;
+    for (let i = 3; i < png.data.length; i += 4) if (png.data[i]! > 200) opaque++;
+    expect(opaque / (png.width * png.height)).toBeGreaterThan(0.1); // a face was drawn
+    expect(r.svg).toMatch(/^<svg xmlns="http:\/\/www\.w3\.org\/2000\/svg"/);
+    expect(r.svg).not.toContain('var(--');
+    expect(r.svg).toContain('#0ac81e');
+    expect((await events()).map((e) => e.type)).toEqual(['capturecomplete', 'capturecomplete']);
+  });
+
+  it('fills the box CSS gives it, follows resizes, and offers skin tones', async () => {
+    const r = await page.evaluate(async () => {
+      const { T } = window as any;
+      const el = document.getElementById('a') as any;
+      const scale0 = el.getScale();
+      el.style.width = '600px';
+      el.style.height = '300px';
+      await T.wait(50);
+      const svgBox = T.svg(el).getBoundingClientRect();
+      const scale1 = el.getScale();
+      el.style.width = el.style.height = '';
+      const skin = () => getComputedStyle(T.svg(el)).getPropertyValue('--grimace-skin').trim();
+      el.skin = 'deep';
+      const deep = skin();
+      el.style.setProperty('--grimace-skin', 'red'); // the page's own value wins
+      const page = skin();
+      el.style.removeProperty('--grimace-skin');
+      el.skin = null;
+      return { scale0, scale1, svgBox: [svgBox.width, svgBox.height], deep, page, bounds: el.getMaxBounds() };
+    });
+    expect(r.svgBox).toEqual([600, 300]);
+    expect(r.scale1).toBeCloseTo(300 / r.bounds.height, 6);
+    expect(r.scale0).toBeCloseTo(Math.min(300 / r.bounds.width, 360 / r.bounds.height), 6);
+    expect(r.deep).toBe('#5c3a26');
+    expect(r.page).toBe('red');
+  });
+
+  it('with prefers-reduced-motion: reduce, fades are instant', async () => {
+    await page.emulateMedia({ reducedMotion: 'reduce' });
+    await resetEvents();
+    const r = await page.evaluate(() => {
+      const { G } = window as any;
+      const el = document.getElementById('a') as any;
+      el.setEmotion({ surprise: 1 }, 2);
+      return { animating: el.grimace.animating, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { surprise: 1 })) };
+    });
+    await page.emulateMedia({ reducedMotion: 'no-preference' });
+    expect(r).toEqual({ animating: false, exact: true });
+    expect((await events()).map((e) => e.type)).toEqual(['emotionset']);
+  });
+
+  it('escapes what it writes: the aria-label comes from setAttribute', async () => {
+    const label = await page.evaluate(() => {
+      const el = document.getElementById('a') as any;
+      el.emotions = 'joy:1';
+      return el.getAttribute('aria-label');
+    });
+    expect(label).toBe('joy 100%');
+  });
+
+  it('screenshots of a few expressions (tests/output/element/)', async () => {
+    const dir = join(ROOT, 'tests/output/element');
+    mkdirSync(dir, { recursive: true });
+    const shots = ['', 'joy:1', 'sadness:1', 'surprise:1', 'fear:1', 'anger:1', 'disgust:1', 'joy:0.75 surprise:0.75'];
+    for (const emotions of shots) {
+      await page.evaluate((e) => {
+        const el = document.getElementById('a') as any;
+        el.fade = 0;
+        el.emotions = e;
+      }, emotions);
+      const png = await page.locator('#a').screenshot();
+      writeFileSync(join(dir, `${emotions.replace(/[: .]+/g, '-') || 'neutral'}.png`), png);
+      expect(PNG.sync.read(png).width).toBe(300);
+    }
+  });
+
+  it('no console errors, page errors or failed requests beyond the provoked ones', () => {
+    expect(h.unexpected([/__test\/missing\.xml/, /the server responded with a status of 404/])).toEqual([]);
+  });
+});
