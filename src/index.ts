@@ -23,3 +23,7 @@ export function parseFacedata(sources: readonly FacedataSource[]): Face {
 export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
   return parseFacedata(await fetchSources(urls, options));
 }
+
+// The Grimace API and the <grimace-face> element (registered on import where customElements exists).
+export { Grimace, GrimaceFaceElement, SKIN_TONES, defineGrimaceFace, parseEmotions, formatEmotions, describeEmotions, parseFadeTime, EmotionsSyntaxError, easeOut } from './element/index.js';
+export type { GrimaceOptions, ScaleMode, CaptureFormat, GrimaceEventType, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail } from './element/index.js';
