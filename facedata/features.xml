@@ -67,7 +67,7 @@
 				<endFill/>
 			</draw>
 		</fill>
-		<segment id="head_crown" label="head, crown to temple" color="line:0x3B2A20" width="3.5" alpha="1">
+		<segment id="head_crown" label="head, crown to temple" color="line:0x3B2A20" width="4" alpha="1">
 			<spline type="cubicbezier">
 				<point x="0" y="-232"/>
 				<point x="-96" y="-232"/>
@@ -75,7 +75,7 @@
 				<point id="head_temple" x="-165" y="-30"/>
 			</spline>
 		</segment>
-		<segment id="head_cheek" label="head, cheek" color="line:0x3B2A20" width="3.5" alpha="1">
+		<segment id="head_cheek" label="head, cheek" color="line:0x3B2A20" width="4" alpha="1">
 			<spline type="cubicbezier">
 				<point ref="head_temple"/>
 				<point x="-165" y="40"/>
@@ -83,7 +83,7 @@
 				<point id="head_jawline" x="-128" y="152"/>
 			</spline>
 		</segment>
-		<segment id="head_jaw" label="head, jaw to chin" color="line:0x3B2A20" width="3.5" alpha="1">
+		<segment id="head_jaw" label="head, jaw to chin" color="line:0x3B2A20" width="4" alpha="1">
 			<spline type="cubicbezier">
 				<point ref="head_jawline"/>
 				<point x="-100" y="198"/>
@@ -349,7 +349,7 @@
 				<point id="nose_wingbase" x="-19" y="90"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="3" maxwidth="3.4" endwidth="2.6" color="line:0x3B2A20" alpha="1"/>
+				<values startwidth="3.4" maxwidth="3.8" endwidth="3" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="0" weight="0.15"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.2"/>
@@ -364,7 +364,7 @@
 				<point x="-21" y="67"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="2.6" maxwidth="3.6" endwidth="0.4" color="line:0x3B2A20" alpha="1"/>
+				<values startwidth="3" maxwidth="4" endwidth="0.5" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.45"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.45"/>
@@ -435,10 +435,10 @@
 				<point id="mouth_corner" x="-50" y="146"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="3.6" maxwidth="4.2" endwidth="1.6" color="line:0x3B2A20" alpha="1"/>
+				<values startwidth="4.6" maxwidth="5.2" endwidth="2" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.15"/>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.55"/>
+			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.06"/>
+			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.4"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.15"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.5"/>
@@ -465,10 +465,10 @@
 				<point id="mouth_bottom" x="0" y="148"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="1.2" maxwidth="2.4" endwidth="2.4" color="line:0x3B2A20" alpha="0.9"/>
+				<values startwidth="1.4" maxwidth="2.8" endwidth="2.8" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.45"/>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.12"/>
+			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
+			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.04"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.5"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.15"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.5"/>
@@ -480,8 +480,8 @@
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.5"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.9"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.6"/>
-			<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.95"/>
+			<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.85"/>
+			<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="1"/>
 		</segment>
 	</feature>
@@ -519,8 +519,8 @@
 				<endFill/>
 				<lineStyle thickness="1.5" color="0x1F2A3A" alpha="0.6"/>
 				<beginFill color="iris:0x4A7BB7" alpha="1"/>
-				<drawCircle x="-64" y="3" radius="16"/>
-				<drawCircle x="64" y="3" radius="16"/>
+				<drawCircle x="-64" y="3" radius="17"/>
+				<drawCircle x="64" y="3" radius="17"/>
 				<endFill/>
 				<lineStyle thickness="0" color="0x000000" alpha="0"/>
 				<beginFill color="0x1A1410" alpha="1"/>
@@ -541,7 +541,7 @@
 				<point id="eye_inner" x="-30" y="5"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="2.5" maxwidth="5" endwidth="1.4" color="line:0x3B2A20" alpha="1"/>
+				<values startwidth="3" maxwidth="6" endwidth="1.6" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="1" weight="1"/>
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="2" weight="1"/>
@@ -554,7 +554,7 @@
 				<point ref="eye_outer"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="1" maxwidth="2.2" endwidth="1.4" color="line:0x3B2A20" alpha="0.85"/>
+				<values startwidth="1.2" maxwidth="2.6" endwidth="1.6" color="line:0x3B2A20" alpha="0.85"/>
 			</strokestyle>
 			<addmuscle group="eye" muscle="orbicularis_oculi" nodenum="1" weight="1"/>
 			<addmuscle group="eye" muscle="orbicularis_oculi" nodenum="2" weight="1"/>
@@ -572,7 +572,7 @@
 				<point x="-106" y="-48"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="7" maxwidth="9" endwidth="1.5" color="line:0x3B2A20" alpha="1"/>
+				<values startwidth="8" maxwidth="11" endwidth="2" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="brow" muscle="frontalis_medial" nodenum="0" weight="1"/>
 			<addmuscle group="brow" muscle="frontalis_medial" nodenum="1" weight="0.8"/>
