@@ -175,7 +175,7 @@ describe('demo page', () => {
     const errors = d.page.locator('#errors');
     await expect.poll(() => errors.isVisible()).toBe(true);
     const text = await errors.textContent();
-    expect(text).toContain('broken-face.xml, line 66');
+    expect(text).toContain('broken-face.xml, line 67');
     expect(text).toContain('corners_dwn');
     expect(await facePaths(d.page)).toBe(before);
     expect((await sliderValues(d.page)).joy).toBe(50);
@@ -202,6 +202,36 @@ describe('demo page', () => {
     await d.page.locator('.slider[data-emotion="joy"] input').fill('0');
     expect(await facePaths(d.page)).toBe(neutral);
     expect(d.problems).toEqual([]);
+    await d.close();
+  });
+});
+
+describe('demo page, theme and drag-and-drop', () => {
+  it('applies a named skin tone and a hair colour, and puts them in the snippet', async () => {
+    const d = await openDemo(browser, server.url, '#joy=40');
+    await d.page.locator('#skin-tone').selectOption('tan');
+    expect(await d.page.locator('#face').getAttribute('skin')).toBe('tan');
+    expect(await d.page.locator('#theme-skin').inputValue()).toMatch(/^#[0-9a-f]{6}$/);
+    await d.page.locator('#theme-hair').fill('#d4a017');
+    const hair = await d.page.evaluate(() => getComputedStyle(document.querySelector('#face')!).getPropertyValue('--grimace-hair').trim());
+    expect(hair).toBe('#d4a017');
+    const snippet = await d.page.locator('#snippet').textContent();
+    expect(snippet).toContain('<grimace-face emotions="joy:0.4" skin="tan" style="--grimace-hair: #d4a017"></grimace-face>');
+    await d.page.locator('#theme-reset').click();
+    expect(await d.page.locator('#face').getAttribute('skin')).toBe(null);
+    expect(d.problems).toEqual([]);
+    await d.close();
+  });
+
+  it('loads a face dropped onto the drop zone', async () => {
+    const d = await openDemo(browser, server.url);
+    await d.page.evaluate((xml) => {
+      const data = new DataTransfer();
+      data.items.add(new File([xml], 'dropped-face.xml', { type: 'application/xml' }));
+      document.querySelector('#drop')!.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+    }, readFileSync(join(fixtures, 'button-face.xml'), 'utf8'));
+    await expect.poll(() => d.page.locator('#face-name').textContent()).toBe('dropped-face.xml');
+    expect(await facePaths(d.page)).not.toBe(neutral);
     await d.close();
   });
 });
