@@ -1,28 +1,14 @@
 // The grimace-face demo page: sliders, presets, theme, export, custom faces, shareable hash.
 // Bundled by scripts/serve.mjs with the project's own sources (importing them registers
 // <grimace-face>), so the page needs no network beyond its own server.
-import { FacedataError, getDefaultFace, parseFacedata } from '../src/index.js';
-import type { Face, FacedataProblem } from '../src/index.js';
-// Registers <grimace-face>; SKIN_TONES are the element's named tones (its `skin` attribute).
-import { SKIN_TONES } from '../src/element/index.js';
+import { FacedataError, SKIN_TONES, getDefaultFace, parseFacedata } from '../src/index.js';
+import type { Face, FacedataProblem, GrimaceFaceElement } from '../src/index.js';
 import {
   THEME_LABELS, TINTS, describe, formatHash, fromEmotionSet, orderLabels, parseHash, presets, sameValues, slug,
   snippet, themeDefaults, orderThemes, toEmotionSet, type Percents,
 } from './state.js';
 
-/** What the demo uses of the element (see src/element). */
-interface FaceElement extends HTMLElement {
-  setEmotion(set: Record<string, number>, fadeTime?: number): void;
-  getEmotion(): Record<string, number>;
-  resetEmotion(fadeTime?: number): void;
-  setRandomEmotion(fadeTime?: number): Record<string, number> | void;
-  /** The Grimace instance behind the element; its setFace(face) shows a compiled face. */
-  readonly grimace?: { setFace(face: Face): void };
-  loadFacedata(urls: readonly string[], urlPrefix?: string): Promise<unknown>;
-  capture(format: 'svg' | 'png'): Promise<Blob>;
-  face?: Face;
-  debug?: boolean;
-}
+type FaceElement = GrimaceFaceElement;
 
 const $ = <T extends Element = HTMLElement>(selector: string): T => {
   const el = document.querySelector<T>(selector);
@@ -128,7 +114,7 @@ function showFade(): void {
 fadeInput.addEventListener('input', showFade);
 
 $('#random').addEventListener('click', () => {
-  const set = faceEl.setRandomEmotion(fade()) ?? faceEl.getEmotion();
+  const set = faceEl.setRandomEmotion(fade());
   values = fromEmotionSet(set, labels);
   refresh();
 });
@@ -295,8 +281,9 @@ function useFace(el: FaceElement): void {
   if (customFace) showFace(el, customFace.face);
 }
 
+/** The element has no face setter; its Grimace instance shows a compiled face (setFace). */
 function showFace(el: FaceElement, face: Face): void {
-  el.grimace!.setFace(face);
+  el.grimace.setFace(face);
 }
 
 function showErrors(title: string, problems: readonly FacedataProblem[], error?: unknown): void {

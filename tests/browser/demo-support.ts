@@ -1,6 +1,7 @@
-// Shared by the demo's browser tests: the demo server, Debian's Chromium, a page that records
-// console errors and failed requests, and a small pixel comparison for the visual tests.
-import { chromium, type Browser, type BrowserContext, type Page } from 'playwright-core';
+// Shared by the demo's browser tests: the demo server (scripts/serve.mjs), a demo page that
+// records console errors and failed requests, and a small pixel comparison for the visual
+// tests. Chromium is launched by the shared harness.
+import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { startServer } from '../../scripts/serve.mjs';
@@ -14,13 +15,7 @@ export function startDemoServer(): Promise<DemoServer> {
   return startServer({ port: 0, build: 'demo' });
 }
 
-export function launchChromium(): Promise<Browser> {
-  return chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update',
-      '--disable-sync', '--no-first-run', '--font-render-hinting=none'],
-  });
-}
+export { launchChromium } from './harness.js';
 
 export interface DemoPage {
   page: Page;
