@@ -180,8 +180,8 @@
 			<spline type="cubicbezier">
 				<point x="-38" y="72"/>
 				<point x="-50" y="90"/>
-				<point x="-58" y="114"/>
-				<point x="-60" y="138"/>
+				<point x="-57" y="108"/>
+				<point x="-59" y="130"/>
 			</spline>
 			<strokestyle type="brush">
 				<values startwidth="1" maxwidth="2.6" endwidth="0.3" color="line:0x3B2A20" alpha="0.8"/>
