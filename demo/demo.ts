@@ -111,7 +111,10 @@ function showFade(): void {
   fadeOutput.textContent = `${fade().toFixed(1)} s`;
   fadeInput.style.setProperty('--fill', `${(fade() / Number(fadeInput.max)) * 100}%`);
 }
-fadeInput.addEventListener('input', showFade);
+fadeInput.addEventListener('input', () => {
+  showFade();
+  refresh();
+});
 
 $('#random').addEventListener('click', () => {
   const set = faceEl.setRandomEmotion(fade());
@@ -189,7 +192,7 @@ function buildTheme(): void {
       const select = document.createElement('select');
       select.id = 'skin-tone';
       select.setAttribute('aria-label', 'Skin tone');
-      select.append(new Option('Custom', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
+      select.append(new Option('Named tone…', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
       select.addEventListener('change', () => {
         if (!select.value) return;
         picker.value = SKIN_TONES[select.value]!;
@@ -231,7 +234,7 @@ $('#theme-reset').addEventListener('click', () => {
 });
 
 function themeForSnippet() {
-  return { properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked };
+  return { properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade() };
 }
 
 // ---------------------------------------------------------------- export

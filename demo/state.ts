@@ -86,6 +86,8 @@ export interface SnippetTheme {
   /** A named skin tone, if one is chosen. */
   readonly skin?: string;
   readonly debug?: boolean;
+  /** Seconds for the JavaScript call's fade. */
+  readonly fade?: number;
 }
 
 function escapeAttr(s: string): string {
@@ -104,14 +106,16 @@ export function snippet(values: Percents, labels: readonly string[], theme: Snip
   const html = `<grimace-face${attrs.map((a) => ' ' + a).join('')}></grimace-face>`;
 
   const set = active(values, labels).map(([l, v]) => `${/^[A-Za-z_$][\w$]*$/.test(l) ? l : JSON.stringify(l)}: ${fraction(v)}`);
+  const fade = Number((theme.fade ?? 0).toFixed(2));
+  const args = fade > 0 ? `, ${fade}` : '';
   const call = set.length
-    ? `face.setEmotion({ ${set.join(', ')} }, 0.5);`
-    : 'face.resetEmotion(0.5);';
+    ? `face.setEmotion({ ${set.join(', ')} }${args});`
+    : `face.resetEmotion(${fade > 0 ? fade : ''});`;
   return [
     '<!-- HTML -->',
     html,
     '',
-    '// JavaScript (fade over 0.5 s)',
+    fade > 0 ? `// JavaScript (fading over ${fade} s)` : '// JavaScript',
     "const face = document.querySelector('grimace-face');",
     call,
   ].join('\n');

@@ -128,7 +128,7 @@ describe('demo page', () => {
     expect(await facePaths(linked.page)).toBe(expected);
     const snippet = await linked.page.locator('#snippet').textContent();
     expect(snippet).toContain('<grimace-face emotions="joy:0.75 surprise:0.5"></grimace-face>');
-    expect(snippet).toContain('face.setEmotion({ joy: 0.75, surprise: 0.5 }, 0.5);');
+    expect(snippet).toContain('face.setEmotion({ joy: 0.75, surprise: 0.5 }, 0.6);');
     expect(linked.problems).toEqual([]);
     await linked.close();
   });
