@@ -13,24 +13,27 @@ import { formatEmotions, parseEmotions, parseFadeTime } from './emotions-attr.js
 import { Grimace, type CaptureFormat, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
 
-/** The named skin tones of the `skin` attribute (each sets --grimace-skin; the page's own value still wins). */
-export const SKIN_TONES: Readonly<Record<string, string>> = Object.freeze({
-  porcelain: '#f8e1d4',
-  light: '#f1c7a3',
-  medium: '#dba77c',
-  tan: '#c08a5b',
-  brown: '#8f5b3a',
-  deep: '#5c3a26',
+/**
+ * The named skin tones of the `skin` attribute. Each sets --grimace-skin; the darker ones also
+ * set a darker --grimace-line and --grimace-hair so the drawing still reads. CSS the page sets
+ * on the element itself still wins (these are :host rules).
+ */
+export const SKIN_TONES: Readonly<Record<string, Readonly<{ skin: string; line?: string; hair?: string }>>> = Object.freeze({
+  porcelain: { skin: '#f8e1d4' },
+  light: { skin: '#f1c7a3' },
+  medium: { skin: '#dba77c' },
+  tan: { skin: '#c08a5b', line: '#2e1f16' },
+  brown: { skin: '#8f5b3a', line: '#1c120c', hair: '#1f1712' },
+  deep: { skin: '#6b4430', line: '#140c08', hair: '#16100d' },
 });
 
-// In the order they are applied on connection: the face first, emotions last.
 const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'emotions'] as const;
 type AttributeName = (typeof ATTRIBUTES)[number];
 
 const CSS = `
 :host { display: inline-block; width: 300px; height: 360px; vertical-align: middle; }
 :host([hidden]) { display: none; }
-${Object.entries(SKIN_TONES).map(([name, value]) => `:host([skin="${name}"]) { --grimace-skin: ${value}; }`).join('\n')}
+${Object.entries(SKIN_TONES).map(([name, t]) => `:host([skin="${name}"]) { ${Object.entries(t).map(([k, v]) => `--grimace-${k}: ${v};`).join(' ')} }`).join('\n')}
 `;
 
 let sheet: CSSStyleSheet | undefined;
@@ -66,7 +69,7 @@ function isAbort(e: unknown): boolean {
 
 // In Node (no DOM) the class still loads, over an empty base; it is only registered where
 // customElements exists.
-const Base: typeof HTMLElement = typeof HTMLElement === 'undefined' ? (class {} as unknown as typeof HTMLElement) : HTMLElement;
+const Base: typeof HTMLElement = 'HTMLElement' in globalThis ? globalThis.HTMLElement : (class {} as unknown as typeof HTMLElement);
 
 export class GrimaceFaceElement extends Base {
   static readonly observedAttributes: readonly string[] = ATTRIBUTES;
@@ -315,6 +318,6 @@ declare global {
 
 /** Registers the element (done on import where customElements exists). */
 export function defineGrimaceFace(name = 'grimace-face'): void {
-  if (typeof customElements === 'undefined' || customElements.get(name)) return;
+  if (!('customElements' in globalThis) || customElements.get(name)) return;
   customElements.define(name, name === 'grimace-face' ? GrimaceFaceElement : class extends GrimaceFaceElement {});
 }

@@ -144,17 +144,20 @@ describe('<grimace-face>', () => {
       const { T, G } = window as any;
       const el = document.getElementById('a') as any;
       const tension = () => Object.values(el.grimace.getGeometry().muscles).map((m: any) => m.tension);
-      el.setEmotion({ sadness: 1 }, 0.5);
+      el.setEmotion({ sadness: 1 }, 3); // long enough not to arrive on a busy machine
       await T.wait(150);
       const before = tension();
       el.setEmotion({ joy: 1 }, 0.3);
       const after = tension();
-      const jump = Math.max(...before.map((t: number, i: number) => Math.abs(t - after[i])));
+      const target = Object.values(G.evaluate(el.face, { joy: 1 }).muscles).map((m: any) => m.tension);
+      const dist = (a: number[], b: number[]) => Math.max(...a.map((t, i) => Math.abs(t - b[i]!)));
+      const jump = dist(before, after), way = dist(before, target);
       await T.next(el, 'emotionset');
       await T.wait(100);
-      return { jump, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
+      return { jump, way, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
     });
-    expect(r.jump).toBeLessThan(0.05);
+    // Between the last drawn frame and the call the old fade moved on a little; the new one starts there.
+    expect(r.jump).toBeLessThan(0.1 * r.way);
     expect(r.exact).toBe(true);
     expect((await events()).map((e) => e.type)).toEqual(['emotionset']);
   });
@@ -324,7 +327,7 @@ describe('<grimace-face>', () => {
     expect(r.svgBox).toEqual([600, 300]);
     expect(r.scale1).toBeCloseTo(300 / r.bounds.height, 6);
     expect(r.scale0).toBeCloseTo(Math.min(300 / r.bounds.width, 360 / r.bounds.height), 6);
-    expect(r.deep).toBe('#5c3a26');
+    expect(r.deep).toBe('#6b4430');
     expect(r.page).toBe('red');
   });
 
@@ -351,6 +354,85 @@ describe('<grimace-face>', () => {
     expect(label).toBe('joy 100%');
   });
 
+  it('applies `emotions` given with `facedata` to the loaded face; debug shows the muscles', async () => {
+    const r = await page.evaluate(async (urls) => {
+      const { T, G } = window as any;
+      const box = document.body.appendChild(document.createElement('div'));
+      const loaded = T.next(box, 'loadcomplete');
+      box.innerHTML = `<grimace-face facedata="${urls}" emotions="sadness:0.5 disgust:25%"></grimace-face>`;
+      const el = box.firstElementChild as any;
+      await loaded;
+      const out = {
+        emotion: el.getEmotion(),
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { sadness: 0.5, disgust: 0.25 })),
+        label: el.getAttribute('aria-label'),
+        plain: T.paths(T.svg(el)).length,
+        debug: 0,
+      };
+      el.debug = true;
+      out.debug = T.paths(T.svg(el)).length;
+      el.debug = false;
+      box.remove();
+      return out;
+    }, FACEDATA);
+    expect(r.emotion).toEqual({ sadness: 0.5, disgust: 0.25 });
+    expect(r.exact).toBe(true);
+    expect(r.label).toBe('sadness 50%, disgust 25%');
+    expect(r.debug).toBeGreaterThan(r.plain);
+  });
+
+  it('the Grimace class: events on the instance, placement, loading, random emotions, restart, destroy', async () => {
+    const r = await page.evaluate(async (urls) => {
+      const { G } = window as any;
+      const div = document.body.appendChild(document.createElement('div'));
+      div.style.cssText = 'width: 400px; height: 200px';
+      const g = new G.Grimace(div);
+      const seen: string[] = [];
+      for (const t of ['loadcomplete', 'emotionset', 'capturecomplete', 'error']) g.addEventListener(t, (e: any) => seen.push(t));
+      const out: Record<string, unknown> = {};
+      out.label = g.svg.getAttribute('aria-label');
+      out.showAll = g.getScale() === Math.min(400 / g.getMaxBounds().width, 200 / g.getMaxBounds().height);
+      const loading = g.loadFacedata(urls.split(' ').map((u: string) => u.replace('/facedata/', '')), '/facedata/');
+      out.readyWhileLoading = g.isReady();
+      g.setEmotion({ fear: 0.5, anger: 2 }); // set during the load, clamped: applies to the loaded face
+      await loading;
+      out.carried = g.getEmotion();
+      g.setScale(2);
+      out.noScale = [g.getScaleMode(), g.svg.getBoundingClientRect().width === g.getMaxBounds().width * 2];
+      g.setPosition(10, 20);
+      out.position = g.getPosition();
+      const svgText = await (await g.capture('svg')).text();
+      out.inlined = !/<image\b[^>]*href="(?!data:)/.test(svgText) && /<image\b/.test(svgText);
+      let bad = '';
+      try { g.setEmotion(null); } catch (e: any) { bad = e.name; }
+      try { g.setScaleMode('fit'); } catch (e: any) { bad += ' ' + e.name; }
+      out.bad = bad;
+      const set = g.setRandomEmotion();
+      out.random = Object.keys(set).length >= 1 && Object.keys(set).length <= 2 && JSON.stringify(g.getEmotion()) === JSON.stringify(Object.fromEntries(g.emotions.filter((n: string) => n in set).map((n: string) => [n, set[n]])));
+      g.restart();
+      out.restarted = JSON.stringify(g.getEmotion());
+      g.destroy();
+      out.removed = div.querySelector('svg') === null;
+      out.seen = seen;
+      div.remove();
+      return out;
+    }, FACEDATA);
+    expect(r).toEqual({
+      label: 'neutral',
+      showAll: true,
+      readyWhileLoading: false,
+      carried: { fear: 0.5, anger: 1 },
+      noScale: ['noScale', true],
+      position: { x: 10, y: 20 },
+      inlined: true,
+      bad: 'TypeError TypeError',
+      random: true,
+      restarted: '{}',
+      removed: true,
+      seen: ['emotionset', 'loadcomplete', 'capturecomplete', 'emotionset'],
+    });
+  });
+
   it('screenshots of a few expressions (tests/output/element/)', async () => {
     const dir = join(ROOT, 'tests/output/element');
     mkdirSync(dir, { recursive: true });
@@ -365,6 +447,25 @@ describe('<grimace-face>', () => {
       writeFileSync(join(dir, `${emotions.replace(/[: .]+/g, '-') || 'neutral'}.png`), png);
       expect(PNG.sync.read(png).width).toBe(300);
     }
+    // capture('png') with each named skin tone, and the debug view
+    const captures: Record<string, string> = await page.evaluate(async () => {
+      const el = document.getElementById('a') as any;
+      el.emotions = 'joy:0.5';
+      const out: Record<string, string> = {};
+      for (const skin of Object.keys((window as any).G.SKIN_TONES)) {
+        el.skin = skin;
+        const bytes = new Uint8Array(await (await el.capture('png')).arrayBuffer());
+        let bin = '';
+        for (const b of bytes) bin += String.fromCharCode(b);
+        out[skin] = btoa(bin);
+      }
+      el.skin = null;
+      el.debug = true;
+      return out;
+    });
+    for (const [skin, b64] of Object.entries(captures)) writeFileSync(join(dir, `capture-${skin}.png`), Buffer.from(b64, 'base64'));
+    writeFileSync(join(dir, 'debug-joy-0-5.png'), await page.locator('#a').screenshot());
+    await page.evaluate(() => ((document.getElementById('a') as any).debug = false));
   });
 
   it('no console errors, page errors or failed requests beyond the provoked ones', () => {
