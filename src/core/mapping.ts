@@ -25,6 +25,9 @@ export function polynomial(x: number, x0: number, terms: readonly { exponent: nu
   return y;
 }
 
+/** The bound on a mapping's output. */
+export const MAX_OUTPUT = 1e6;
+
 export function evaluateMapping(m: MappingDef, x: number): number {
   let y: number;
   switch (m.type) {
@@ -38,6 +41,8 @@ export function evaluateMapping(m: MappingDef, x: number): number {
       y = polynomial(x, m.x0, m.terms);
       break;
   }
-  // Facedata numbers are finite, but a polynomial can still overflow: keep geometry finite.
-  return Number.isFinite(y) ? y : 0;
+  // Facedata numbers are bounded, but a polynomial or a narrow gauss can still overflow; no
+  // face needs tensions beyond a few units, so bound them and keep all geometry finite.
+  if (Number.isNaN(y)) return 0;
+  return y > MAX_OUTPUT ? MAX_OUTPUT : y < -MAX_OUTPUT ? -MAX_OUTPUT : y;
 }

@@ -10,7 +10,7 @@ import type {
 } from './types.js';
 import { POINT_COUNT } from './types.js';
 import { COLOR_FORMS, parseBoolean, parseColor, parseNumber } from './values.js';
-import { parseXml, type XmlElement } from './xml.js';
+import { LIMITS, parseXml, type XmlElement } from './xml.js';
 
 export type FacedataSource = string | { readonly xml: string; readonly url?: string };
 
@@ -58,6 +58,10 @@ class Attrs {
     if (text === undefined) return fallback;
     const value = parseNumber(text.trim());
     if (value === undefined) this.reader.report(this.el, `attribute ${name}=${show(text)} is not a number`);
+    else if (Math.abs(value) > LIMITS.magnitude) {
+      this.reader.report(this.el, `attribute ${name}=${show(text)} is out of range: numbers must lie within ±${LIMITS.magnitude}`);
+      return fallback;
+    }
     return value ?? fallback;
   }
 

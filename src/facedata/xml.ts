@@ -19,6 +19,9 @@ export const LIMITS = {
   attributeLength: 10_000,
   /** Elements per source. */
   elements: 50_000,
+  /** Largest magnitude of a number: faces are hundreds of units across; beyond this, splines at
+   *  extreme tensions overflow to Infinity. */
+  magnitude: 1_000_000,
 } as const;
 
 export interface XmlElement {

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { evaluateMapping, gauss, polynomial, sine } from '../../src/core/mapping.js';
+import { MAX_OUTPUT, evaluateMapping, gauss, polynomial, sine } from '../../src/core/mapping.js';
 
 describe('sine mapping', () => {
   it('holds y0 below x0 and y1 from x1 on', () => {
@@ -50,7 +50,11 @@ describe('evaluateMapping', () => {
     expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 0.5 }] }, 0.8)).toBeCloseTo(0.4, 12);
     expect(evaluateMapping({ type: 'gauss', mean: 0, variance: 1, value: 1 }, 0)).toBeCloseTo(1 / Math.sqrt(2 * Math.PI), 12);
   });
-  it('never returns a non-finite number', () => {
-    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 1e308 }, { exponent: 0, value: 1e308 }] }, 1)).toBe(0);
+  it('bounds its output so that geometry stays finite', () => {
+    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 1e308 }, { exponent: 0, value: 1e308 }] }, 1)).toBe(MAX_OUTPUT);
+    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: -1, value: -1 }] }, 0)).toBe(-MAX_OUTPUT);
+    expect(evaluateMapping({ type: 'gauss', mean: 0.5, variance: 1e-300, value: 1 }, 0.5)).toBe(MAX_OUTPUT);
+    // 0 · ∞ is NaN: no tension at all rather than NaN
+    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: -1, value: 0 }] }, 0)).toBe(0);
   });
 });

@@ -347,3 +347,20 @@ describe('malformed files', () => {
     }
   });
 });
+
+describe('number range', () => {
+  it('rejects numbers beyond ±1e6, which would overflow at extreme tensions (found by the fuzzer)', () => {
+    expect(problems(
+      '<facedata>',
+      '<feature>',
+      '  <segment id="s" color="0x0" width="1e200" alpha="1">',
+      '    <spline type="line"><point x="-2000000" y="0"/><point x="1000000" y="0"/></spline>',
+      '  </segment>',
+      '</feature>',
+      '</facedata>',
+    )).toEqual([
+      'features.xml:3:3: <segment> attribute width="1e200" is out of range: numbers must lie within ±1000000',
+      'features.xml:4:25: <point> attribute x="-2000000" is out of range: numbers must lie within ±1000000',
+    ]);
+  });
+});
