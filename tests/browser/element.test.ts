@@ -202,6 +202,26 @@ describe('<grimace-face>', () => {
     expect(r.label).toBe('fear 20%');
   });
 
+  it('removing a hundred fading faces leaves no animation frame running', async () => {
+    const requests = await page.evaluate(async () => {
+      const { T } = window as any;
+      const faces = Array.from({ length: 100 }, (_, i) => {
+        const f = document.body.appendChild(document.createElement('grimace-face')) as any;
+        f.setEmotion({ joy: (i % 10) / 10 + 0.1 }, 1);
+        return f;
+      });
+      await T.wait(50);
+      faces.forEach((f) => f.remove());
+      let requests = 0;
+      const raf = window.requestAnimationFrame;
+      window.requestAnimationFrame = (cb) => (requests++, raf.call(window, cb));
+      await T.wait(150);
+      window.requestAnimationFrame = raf;
+      return requests;
+    });
+    expect(requests).toBe(0);
+  });
+
   it('loads facedata and fires loadcomplete on the document (composed, bubbling)', async () => {
     await resetEvents();
     const r = await page.evaluate(async (urls) => {
