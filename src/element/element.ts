@@ -120,7 +120,12 @@ export class GrimaceFaceElement extends Base {
 
   /** Seconds a change of `emotions` takes. */
   get fade(): number {
-    return this.#fade;
+    const text = this.getAttribute('fade');
+    try {
+      return text === null ? 0 : parseFadeTime(text);
+    } catch {
+      return this.#fade; // the last good value, which is the one in use
+    }
   }
   set fade(value: number) {
     this.setAttribute('fade', String(value));
@@ -250,7 +255,7 @@ export class GrimaceFaceElement extends Base {
     try {
       switch (name) {
         case 'emotions':
-          this.#applyEmotions(this.#initial ? 0 : this.#fade);
+          this.#applyEmotions(this.#initial ? 0 : this.#fade, true);
           break;
         case 'fade':
           this.#fade = value === null ? 0 : parseFadeTime(value);
@@ -275,15 +280,19 @@ export class GrimaceFaceElement extends Base {
     }
   }
 
-  /** Applies the `emotions` attribute (if any) to the face; a bad one is reported and changes nothing. */
-  #applyEmotions(fadeTime: number): void {
+  /**
+   * Applies the `emotions` attribute to the face; a bad one is reported and changes nothing.
+   * An absent attribute means neutral when it was removed (`removed`), and leaves the face
+   * alone otherwise (a face that has just loaded keeps what setEmotion() gave it).
+   */
+  #applyEmotions(fadeTime: number, removed = false): void {
     const grimace = this.#grimace!;
     this.#deferred = !grimace.isReady();
     if (this.#deferred) return; // applied when the face has loaded (it may know other names)
     const text = this.getAttribute('emotions');
-    if (text === null) return;
+    if (text === null && !removed) return;
     try {
-      grimace.setEmotion(parseEmotions(text), fadeTime);
+      grimace.setEmotion(parseEmotions(text ?? ''), fadeTime);
     } catch (e) {
       this.#report(e);
     }

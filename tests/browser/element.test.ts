@@ -365,13 +365,16 @@ describe('<grimace-face>', () => {
     expect((await events()).map((e) => e.type)).toEqual(['emotionset']);
   });
 
-  it('escapes what it writes: the aria-label comes from setAttribute', async () => {
-    const label = await page.evaluate(() => {
+  it('keeps the aria-label up to date; removing `emotions` goes back to neutral', async () => {
+    const labels = await page.evaluate(() => {
       const el = document.getElementById('a') as any;
+      el.fade = 0;
       el.emotions = 'joy:1';
-      return el.getAttribute('aria-label');
+      const a = el.getAttribute('aria-label');
+      el.removeAttribute('emotions');
+      return [a, el.getAttribute('aria-label'), JSON.stringify(el.getEmotion())];
     });
-    expect(label).toBe('joy 100%');
+    expect(labels).toEqual(['joy 100%', 'neutral', '{}']);
   });
 
   it('applies `emotions` given with `facedata` to the loaded face; debug shows the muscles', async () => {
