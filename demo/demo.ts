@@ -130,7 +130,7 @@ let presetList = presets(labels);
 
 function buildPresets(): void {
   presetList = presets(labels);
-  presetGrid.replaceChildren(...presetList.map((preset, index) => {
+  const buttons = presetList.map((preset, index) => {
     const button = document.createElement('button');
     button.type = 'button';
     button.className = preset.primary ? 'preset primary-emotion' : 'preset';
@@ -138,7 +138,7 @@ function buildPresets(): void {
     button.dataset.preset = preset.name;
     const face = document.createElement('grimace-face') as FaceElement;
     face.setAttribute('aria-hidden', 'true');
-    if (skinTone) face.setAttribute('skin', skinTone);
+    themeFace(face);
     useFace(face);
     face.setEmotion(toEmotionSet(preset.values, labels), 0);
     const caption = document.createElement('span');
@@ -146,29 +146,55 @@ function buildPresets(): void {
     button.append(face, caption);
     button.addEventListener('click', () => apply(preset.values, fade()));
     return button;
-  }));
+  });
+  const blends = buttons.filter((b) => !b.classList.contains('primary-emotion'));
+  presetGrid.querySelector('.primaries')!.replaceChildren(...buttons.filter((b) => b.classList.contains('primary-emotion')));
+  presetGrid.querySelector('.blends')!.replaceChildren(...blends);
+  for (const el of presetGrid.querySelectorAll<HTMLElement>('h3, .blends')) el.hidden = blends.length === 0;
 }
 
 // ---------------------------------------------------------------- theme
 
 const themeGrid = $('#theme-grid');
 const debugInput = $<HTMLInputElement>('#debug');
-/** Custom properties the user changed (set on the page's wrapper, inherited by every face). */
+/**
+ * Custom properties the user picked. They go on every face's own style, as a page author's
+ * would: that beats the element's named tones (`skin="tan"`), as its documentation says.
+ */
 const themed: Record<string, string> = {};
 let skinTone = '';
 
+function allFaces(): FaceElement[] {
+  return [...document.querySelectorAll<FaceElement>('grimace-face')];
+}
+
+/** Gives one face the page's theme: the named tone and the picked colours. */
+function themeFace(el: FaceElement): void {
+  if (skinTone) el.setAttribute('skin', skinTone);
+  else el.removeAttribute('skin');
+  for (const name of [...el.style].filter((p) => p.startsWith('--grimace-'))) {
+    if (!themed[name]) el.style.removeProperty(name);
+  }
+  for (const [name, value] of Object.entries(themed)) el.style.setProperty(name, value);
+}
+
 function setProperty(name: string, value: string | undefined): void {
-  if (value === undefined) {
-    stage.style.removeProperty(name);
-    delete themed[name];
-  } else {
-    stage.style.setProperty(name, value);
-    themed[name] = value;
+  if (value === undefined) delete themed[name];
+  else themed[name] = value;
+  for (const el of allFaces()) {
+    if (value === undefined) el.style.removeProperty(name);
+    else el.style.setProperty(name, value);
   }
   refresh();
 }
 
-/** One colour picker per themable colour of the current face, showing the face's defaults. */
+/** The colour a slot shows now: the picked one, else the named tone's, else the face's default. */
+function shownColour(slot: string, defaults: Record<string, string>): string {
+  const tone = skinTone ? (SKIN_TONES[skinTone] as Record<string, string | undefined> | undefined) : undefined;
+  return themed[`--grimace-${slot}`] ?? tone?.[slot] ?? defaults[slot]!;
+}
+
+/** One colour picker per themable colour of the current face, showing what the face shows. */
 function buildTheme(): void {
   const defaults = themeDefaults((customFace?.face ?? getDefaultFace()).definition);
   themeGrid.replaceChildren(...orderThemes(Object.keys(defaults)).flatMap((slot) => {
@@ -183,44 +209,32 @@ function buildTheme(): void {
     picker.type = 'color';
     picker.id = id;
     picker.dataset.slot = slot;
-    picker.value = themed[property] ?? defaults[slot]!;
-    picker.addEventListener('input', () => {
-      if (slot === 'skin') setSkinTone('');
-      setProperty(property, picker.value);
-    });
+    picker.value = shownColour(slot, defaults);
+    picker.addEventListener('input', () => setProperty(property, picker.value));
     if (slot === 'skin' && Object.keys(SKIN_TONES).length) {
       const select = document.createElement('select');
       select.id = 'skin-tone';
       select.setAttribute('aria-label', 'Skin tone');
       select.append(new Option('Named tone…', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
-      select.addEventListener('change', () => {
-        if (!select.value) return;
-        picker.value = SKIN_TONES[select.value]!;
-        // The element's `skin` attribute sets --grimace-skin itself; the page's value would win.
-        setSkinTone(select.value);
-        setProperty(property, undefined);
-      });
+      select.value = skinTone;
+      select.addEventListener('change', () => setSkinTone(select.value));
       row.append(select);
     }
     row.append(picker);
     return [label, row];
   }));
-  syncToneSelect();
 }
 
-/** Gives every face on the page the named tone ('' = none). */
+/**
+ * Gives every face the named tone ('' = none). A tone sets skin (and some set line and hair)
+ * colours; the colours picked for those slots are dropped so that the tone shows.
+ */
 function setSkinTone(tone: string): void {
   skinTone = tone;
-  for (const el of document.querySelectorAll('grimace-face')) {
-    if (tone) el.setAttribute('skin', tone);
-    else el.removeAttribute('skin');
-  }
-  syncToneSelect();
-}
-
-function syncToneSelect(): void {
-  const select = themeGrid.querySelector<HTMLSelectElement>('#skin-tone');
-  if (select) select.value = skinTone;
+  for (const slot of Object.keys(SKIN_TONES[tone] ?? {})) delete themed[`--grimace-${slot}`];
+  for (const el of allFaces()) themeFace(el);
+  buildTheme();
+  refresh();
 }
 
 debugInput.addEventListener('change', () => {
@@ -228,9 +242,8 @@ debugInput.addEventListener('change', () => {
   refresh();
 });
 $('#theme-reset').addEventListener('click', () => {
+  for (const name of Object.keys(themed)) delete themed[name];
   setSkinTone('');
-  for (const name of Object.keys(themed)) setProperty(name, undefined);
-  buildTheme();
 });
 
 function themeForSnippet() {

@@ -209,16 +209,23 @@ describe('demo page', () => {
 describe('demo page, theme and drag-and-drop', () => {
   it('applies a named skin tone and a hair colour, and puts them in the snippet', async () => {
     const d = await openDemo(browser, server.url, '#joy=40');
-    await d.page.locator('#skin-tone').selectOption('tan');
-    expect(await d.page.locator('#face').getAttribute('skin')).toBe('tan');
-    expect(await d.page.locator('#theme-skin').inputValue()).toMatch(/^#[0-9a-f]{6}$/);
+    const style = (name: string, sel = '#face') => d.page.evaluate(([s, n]) =>
+      getComputedStyle(document.querySelector(s!)!).getPropertyValue(n!).trim(), [sel, name]);
+    await d.page.locator('#skin-tone').selectOption('brown');
+    expect(await d.page.locator('#face').getAttribute('skin')).toBe('brown');
+    expect(await d.page.locator('.preset grimace-face').first().getAttribute('skin')).toBe('brown');
+    const tone = await style('--grimace-skin');
+    expect(tone).toMatch(/^#[0-9a-f]{6}$/);
+    expect(await d.page.locator('#theme-skin').inputValue()).toBe(tone);
+    // A picked colour wins over the tone's own hair colour, on the big face and the presets.
     await d.page.locator('#theme-hair').fill('#d4a017');
-    const hair = await d.page.evaluate(() => getComputedStyle(document.querySelector('#face')!).getPropertyValue('--grimace-hair').trim());
-    expect(hair).toBe('#d4a017');
+    expect(await style('--grimace-hair')).toBe('#d4a017');
+    expect(await style('--grimace-hair', '.preset grimace-face')).toBe('#d4a017');
     const snippet = await d.page.locator('#snippet').textContent();
-    expect(snippet).toContain('<grimace-face emotions="joy:0.4" skin="tan" style="--grimace-hair: #d4a017"></grimace-face>');
+    expect(snippet).toContain('<grimace-face emotions="joy:0.4" skin="brown" style="--grimace-hair: #d4a017"></grimace-face>');
     await d.page.locator('#theme-reset').click();
     expect(await d.page.locator('#face').getAttribute('skin')).toBe(null);
+    expect(await style('--grimace-hair')).not.toBe('#d4a017');
     expect(d.problems).toEqual([]);
     await d.close();
   });
