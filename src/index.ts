@@ -13,6 +13,8 @@ export { readFacedata } from './facedata/read.js';
 export type { FacedataSource } from './facedata/read.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry } from './core/index.js';
 export { getDefaultFace } from './core/default-face.js';
+export { renderSVG, renderSVGFrame, faceBounds } from './render/index.js';
+export type { RenderOptions, Bounds } from './render/index.js';
 
 /** Parses Facedata sources (XML strings or { xml, url }), in order, into one compiled face. */
 export function parseFacedata(sources: readonly FacedataSource[]): Face {
