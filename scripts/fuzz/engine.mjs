@@ -31,9 +31,17 @@ export function checkCase(lib, sources) {
     }
     const bad = nonFinite(g);
     if (bad) return { failure: `non-finite geometry at ${bad} for ${JSON.stringify(set)}` };
-    if (/NaN|Infinity/.test(svg)) return { failure: `SVG contains NaN/Infinity for ${JSON.stringify(set)}` };
+    const bad2 = nonFiniteInSvg(svg);
+    if (bad2) return { failure: `SVG has a non-finite number in ${bad2} for ${JSON.stringify(set)}` };
   }
   return { outcome: 'accepted' };
+}
+
+// Geometry attributes only: an id or label may well be the word "Infinity".
+const NUMERIC_ATTRS = /\s(d|transform|viewBox|x|y|cx|cy|r|rx|ry|width|height|opacity|stroke-width|fill-opacity|stroke-opacity)="([^"]*)"/g;
+function nonFiniteInSvg(svg) {
+  for (const m of svg.matchAll(NUMERIC_ATTRS)) if (/NaN|Infinity/.test(m[2])) return `${m[1]}="${m[2].slice(0, 60)}"`;
+  return null;
 }
 
 function nonFinite(v, path = '') {
