@@ -352,7 +352,7 @@
 				<values startwidth="3.4" maxwidth="3.8" endwidth="3" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="0" weight="0.15"/>
-			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.2"/>
+			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.15"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.3"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.35"/>
 		</segment>
@@ -437,23 +437,20 @@
 			<strokestyle type="brush">
 				<values startwidth="4.6" maxwidth="5.2" endwidth="2" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.06"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.4"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.15"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.5"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.1"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.45"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="0" weight="0.8"/>
-			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="1"/>
+			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.8"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.85"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.2"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.5"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="1"/>
-			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.9"/>
+			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.5"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
 		</segment>
@@ -468,17 +465,14 @@
 				<values startwidth="1.4" maxwidth="2.8" endwidth="2.8" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.04"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.15"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.1"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.5"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.9"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.9"/>
+			<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.85"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="1"/>

@@ -192,6 +192,28 @@ describe('the built-in face', () => {
     }
   });
 
+  it('joins the mirrored halves smoothly on the midline in every pose (no tent, no notch)', () => {
+    // a mirrored segment that ends on x = 0 must keep that end on x = 0 and its neighbouring
+    // control point at the same y (a horizontal tangent), or the halves meet at a corner
+    const ends: { id: string; end: number; next: number }[] = [];
+    for (const s of face.segments) {
+      if (!face.features[s.feature]!.def.mirrored || s.type === 'line') continue;
+      const p = pts(NEUTRAL, s.id);
+      const last = p.length - 1;
+      if (p[0]![0] === 0) ends.push({ id: s.id, end: 0, next: s.type === 'joiner' ? 2 : 1 });
+      if (p[last]![0] === 0) ends.push({ id: s.id, end: last, next: s.type === 'joiner' ? 3 : last - 1 });
+    }
+    expect(ends.map((e) => e.id)).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'lip_lower_edge', 'nose_tip', 'wr_chin']));
+    for (const set of SETS) {
+      const g = geo(set);
+      for (const { id, end, next } of ends) {
+        const p = pts(g, id);
+        expect(Math.abs(p[end]![0]), `${name(set)}: ${id} leaves the midline`).toBeLessThan(1e-9);
+        if (Math.abs(p[next]![0]) > 1e-9) expect(p[next]![1], `${name(set)}: ${id} meets its mirror at a corner`).toBeCloseTo(p[end]![1], 6);
+      }
+    }
+  });
+
   it('has its wrinkles invisible in the neutral face and visible with their emotions', () => {
     const wrinkles = face.segments.filter((s) => s.def.alphaMapping);
     expect(wrinkles.length).toBeGreaterThanOrEqual(10);
