@@ -15,9 +15,9 @@ const baselines = join(import.meta.dirname, 'baselines');
 const output = join(import.meta.dirname, '../output/demo-visual');
 const update = !!process.env.UPDATE_BASELINES;
 /** A pixel differs when a channel is off by more than this (0–255)… */
-const THRESHOLD = 40;
+const THRESHOLD = 32;
 /** …and a screenshot fails when more than this share of its pixels differ. */
-const TOLERANCE = 0.002;
+const TOLERANCE = 0.0005;
 
 const STATES: [name: string, hash: string][] = [
   ['neutral', ''],
@@ -47,7 +47,13 @@ describe('demo face screenshots', () => {
   it.each(STATES)('%s matches its baseline', async (name, hash) => {
     // A fixed window and no motion: fades are instant, animations off.
     const d = await openDemo(browser, server.url, `?visual=${name}${hash}`, { viewport: { width: 1200, height: 900 } });
-    await d.page.addStyleTag({ content: '*, *::before, *::after { transition: none !important; animation: none !important; }' });
+    // The face alone at a fixed size on white, so that restyling the page leaves the baselines be.
+    await d.page.addStyleTag({
+      content: `*, *::before, *::after { transition: none !important; animation: none !important; }
+        .face-frame { background: #ffffff !important; }
+        #face { position: fixed !important; left: 0; top: 0; z-index: 10; background: #ffffff;
+          width: 400px !important; height: 480px !important; }`,
+    });
     const actual = await stableScreenshot(d.page, '#face');
     await d.close();
     expect(d.problems).toEqual([]);
