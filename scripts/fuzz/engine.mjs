@@ -1,9 +1,17 @@
 // One fuzz case: mutate the files, then parse + evaluate + renderSVG. Every outcome must be a
-// success with finite geometry and an SVG without NaN, or a FacedataError that names a file,
-// a line and a message. Anything else is a failure.
-import { mutate, rng } from './mutate.mjs';
+// success with finite geometry and a well-formed SVG without NaN, script or event handlers,
+// or a FacedataError that names a file, a line and a message. Anything else is a failure.
+// Shared by the CLI (scripts/fuzz.mjs, which runs cases in worker threads with a time and
+// memory limit) and the unit test (tests/unit/fuzz.test.ts, in-process).
+import { XMLValidator } from 'fast-xml-parser';
+import { MUTATIONS, mutate, rng } from './mutate.mjs';
 
-const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }];
+const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }, 'all'];
+
+/** The mutated sources of case `seed` (the same seed gives the same case). */
+export function caseFor(files, seed) {
+  return mutate(files, rng(seed));
+}
 
 /** Returns { outcome: 'accepted' | 'rejected' } or { failure: reason }. */
 export function checkCase(lib, sources) {
@@ -21,26 +29,32 @@ export function checkCase(lib, sources) {
     return { outcome: 'rejected' };
   }
   for (const base of EMOTION_SETS) {
-    const set = Object.fromEntries(Object.entries(base).filter(([k]) => face.emotions.includes(k)));
+    const set = base === 'all'
+      ? Object.fromEntries(face.emotions.map((k) => [k, 1]))
+      : Object.fromEntries(Object.entries(base).filter(([k]) => face.emotions.includes(k)));
     let g, svg;
     try {
       g = lib.evaluate(face, set);
-      svg = lib.renderSVG(face, set);
+      svg = lib.renderSVG(face, set, base === 'all' ? { debug: true } : {});
     } catch (err) {
       return { failure: `evaluate/render of ${JSON.stringify(set)} threw ${err?.name}: ${err?.message}` };
     }
     const bad = nonFinite(g);
     if (bad) return { failure: `non-finite geometry at ${bad} for ${JSON.stringify(set)}` };
-    const bad2 = nonFiniteInSvg(svg);
-    if (bad2) return { failure: `SVG has a non-finite number in ${bad2} for ${JSON.stringify(set)}` };
+    if (/NaN|Infinity/.test(svg)) return { failure: `SVG contains NaN/Infinity for ${JSON.stringify(set)}` };
+    const unsafe = unsafeSvg(svg);
+    if (unsafe) return { failure: `SVG ${unsafe} for ${JSON.stringify(set)}` };
   }
   return { outcome: 'accepted' };
 }
 
-// Geometry attributes only: an id or label may well be the word "Infinity".
-const NUMERIC_ATTRS = /\s(d|transform|viewBox|x|y|cx|cy|r|rx|ry|width|height|opacity|stroke-width|fill-opacity|stroke-opacity)="([^"]*)"/g;
-function nonFiniteInSvg(svg) {
-  for (const m of svg.matchAll(NUMERIC_ATTRS)) if (/NaN|Infinity/.test(m[2])) return `${m[1]}="${m[2].slice(0, 60)}"`;
+/** What is wrong with a rendered SVG document, or null: malformed, script, handlers, foreign content. */
+function unsafeSvg(svg) {
+  const valid = XMLValidator.validate(svg);
+  if (valid !== true) return `is not well-formed XML: ${valid.err.msg} (line ${valid.err.line})`;
+  if (/<(?:script|foreignObject|iframe|object|embed)\b/i.test(svg)) return 'contains a script or foreign element';
+  if (/\son[a-z]+\s*=/i.test(svg)) return 'contains an event handler attribute';
+  if (/url\(\s*(?!#)/i.test(svg)) return 'contains a url() that is not a local reference';
   return null;
 }
 
@@ -55,9 +69,14 @@ function nonFinite(v, path = '') {
   return null;
 }
 
+/** The failure reason for a finished case, or null (a case slower than maxCaseMs fails too). */
+export function judge(result, ms, maxCaseMs) {
+  return result.failure ?? (ms > maxCaseMs ? `took ${ms.toFixed(0)} ms (limit ${maxCaseMs})` : null);
+}
+
 /**
- * Runs `runs` cases from `seed`. Case i uses seed + i, so any case replays alone.
- * Returns { runs, ok, rejected, failures: [{ seed, applied, reason, sources }], slowest }.
+ * Runs `runs` cases from `seed`, in-process. Case i uses seed + i, so any case replays alone.
+ * Returns { runs, accepted, rejected, failures: [{ seed, applied, reason, sources }], slowest }.
  */
 export function fuzz(lib, files, { runs = 200, seed = 1, maxCaseMs = 2000 } = {}) {
   const failures = [];
@@ -65,14 +84,83 @@ export function fuzz(lib, files, { runs = 200, seed = 1, maxCaseMs = 2000 } = {}
   let slowest = 0;
   for (let i = 0; i < runs; i++) {
     const caseSeed = seed + i;
-    const { sources, applied } = mutate(files, rng(caseSeed));
+    const { sources, applied } = caseFor(files, caseSeed);
     const t0 = performance.now();
     const result = checkCase(lib, sources);
     const ms = performance.now() - t0;
     slowest = Math.max(slowest, ms);
-    const reason = result.failure ?? (ms > maxCaseMs ? `took ${ms.toFixed(0)} ms (limit ${maxCaseMs})` : null);
+    const reason = judge(result, ms, maxCaseMs);
     if (reason) failures.push({ seed: caseSeed, applied, reason, sources });
     else counts[result.outcome]++;
   }
   return { runs, ...counts, failures, slowest };
 }
+
+/** The kind of a failure, for minimising: its reason without numbers, names and quoted parts. */
+export function failureKind(reason) {
+  return String(reason).replace(/"[^"]*"|\{[^}]*\}|\d+(?:\.\d+)?/g, '…').slice(0, 80);
+}
+
+/**
+ * Shrinks a failing case while it still fails the same way: drops whole files (when the
+ * others still fail), then elements, then attributes, greedily. In-process: not for hangs.
+ * Returns the smaller sources (the input itself when nothing could go).
+ */
+export function minimize(lib, sources, reason, { maxChecks = 3000 } = {}) {
+  const kind = failureKind(reason);
+  let checks = 0;
+  const fails = (s) => {
+    checks++;
+    const r = checkCase(lib, s);
+    return r.failure !== undefined && failureKind(r.failure) === kind;
+  };
+  let cur = sources.map((s) => ({ ...s }));
+  for (let i = cur.length - 1; i >= 0 && cur.length > 1; i--) {
+    const without = cur.filter((_, k) => k !== i);
+    if (fails(without)) cur = without;
+  }
+  const pieces = (xml) => [
+    ...elementExtents(xml),
+    ...[...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)].map((m) => [m.index, m.index + m[0].length]),
+    ...[...xml.matchAll(/<!--[\s\S]*?-->|\n\s*\n/g)].map((m) => [m.index, m.index + m[0].length]),
+  ];
+  for (let changed = true; changed && checks < maxChecks; ) {
+    changed = false;
+    for (let i = 0; i < cur.length && checks < maxChecks; i++) {
+      // Largest pieces first: a dropped <feature> saves more checks than its points.
+      const cuts = pieces(cur[i].xml).sort((a, b) => (b[1] - b[0]) - (a[1] - a[0]));
+      for (const [a, b] of cuts) {
+        if (checks >= maxChecks) break;
+        const xml = cur[i].xml;
+        if (b > xml.length) continue;
+        const next = cur.map((s, k) => (k === i ? { ...s, xml: xml.slice(0, a) + xml.slice(b) } : s));
+        if (fails(next)) {
+          cur = next;
+          changed = true;
+          break; // offsets moved: recompute the pieces
+        }
+      }
+    }
+  }
+  return cur;
+}
+
+function elementExtents(xml) {
+  const out = [];
+  const re = /<([A-Za-z_][\w.-]*)\b[^<>]*?(\/?)>/g;
+  for (let m; (m = re.exec(xml)); ) {
+    if (m[1] === 'facedata') continue;
+    if (m[2] === '/') { out.push([m.index, re.lastIndex]); continue; }
+    const close = new RegExp(`<(/?)${m[1]}\\b[^<>]*?(/?)>`, 'g');
+    close.lastIndex = re.lastIndex;
+    let depth = 1;
+    for (let c; (c = close.exec(xml)); ) {
+      if (c[1]) depth--;
+      else if (!c[2]) depth++;
+      if (depth === 0) { out.push([m.index, close.lastIndex]); break; }
+    }
+  }
+  return out;
+}
+
+export { MUTATIONS };

@@ -100,6 +100,34 @@ export const MUTATIONS = {
   cutShort(xml, r) {
     return xml.slice(0, r.int(xml.length));
   },
+  swapAttributeValues(xml, r) {
+    const attrs = [...xml.matchAll(/\s[A-Za-z_][\w-]*="([^"]*)"/g)];
+    if (attrs.length < 2) return xml;
+    let [a, b] = [r.pick(attrs), r.pick(attrs)];
+    if (a.index > b.index) [a, b] = [b, a];
+    if (a.index === b.index) return xml;
+    const at = (m) => m.index + m[0].indexOf('"') + 1;
+    return splice(splice(xml, at(b), at(b) + b[1].length, a[1]), at(a), at(a) + a[1].length, b[1]);
+  },
+  // What hand-edited or hostile files contain: declarations, entities, deep nesting, long
+  // values, text, CDATA, comments, processing instructions, repeated attributes.
+  insertMarkup(xml, r) {
+    const at = r.pick(tags(xml)) ?? { start: 0, end: 0 };
+    const piece = r.pick([
+      () => '<!DOCTYPE facedata [<!ENTITY a "aaaaaaaaaa"><!ENTITY b "&a;&a;&a;&a;&a;">]>',
+      () => '<!DOCTYPE facedata SYSTEM "file:///etc/passwd">',
+      () => '<!DOCTYPE facedata [<!ENTITY x SYSTEM "http://127.0.0.1:9/x">]>',
+      () => '<x>'.repeat(20 + r.int(30)) + '</x>'.repeat(r.int(50)),
+      () => `<emotion id="long" label="${'x'.repeat(r.pick([9999, 10000, 10001, 100000]))}"/>`,
+      () => 'stray text &amp; more',
+      () => '<![CDATA[ ]]> <!-- ]]> --> <?pi data?>',
+      () => '&unknown; &#0; &#xD800; &',
+      () => '<feature zindex="1" zindex="2"/>',
+      () => '<overlay id="o" url="javascript:alert(1)"/><overlay id="p" url="data:text/html,&lt;script&gt;"/>',
+      () => '<emotion id="__proto__" label="constructor"/>',
+    ])();
+    return r() < 0.5 ? splice(xml, at.start, at.start, piece) : splice(xml, at.end, at.end, piece);
+  },
   flipBytes(xml, r) {
     const chars = [...xml];
     for (let k = 1 + r.int(8); k > 0; k--) chars[r.int(chars.length)] = String.fromCharCode(r.int(0x3000));

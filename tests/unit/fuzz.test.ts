@@ -1,19 +1,23 @@
 // A bounded, seeded fuzz run over the built-in face's files (the full fuzzer is `npm run fuzz`),
-// and the cases earlier runs found, kept as regression fixtures in tests/fixtures/fuzz/.
-import { existsSync, readdirSync, readFileSync } from 'node:fs';
+// the cases earlier runs found, kept as regression fixtures in tests/fixtures/fuzz/, and the
+// fuzzer itself: the CLI catches hangs, runaway allocation and exceptions, and what it saves replays.
+import { execFileSync } from 'node:child_process';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
+import { afterAll, describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module shared with scripts/fuzz.mjs
-import { checkCase, fuzz } from '../../scripts/fuzz/engine.mjs';
+import { caseFor, checkCase, fuzz, minimize } from '../../scripts/fuzz/engine.mjs';
 import * as lib from '../../src/index.js';
 
 const root = join(__dirname, '../..');
-const read = (dir: string, files: string[]) => files.map((url) => ({ url, xml: readFileSync(join(dir, url), 'utf8') }));
+type Source = { url: string; xml: string };
+const read = (dir: string, files: string[]): Source[] => files.map((url) => ({ url, xml: readFileSync(join(dir, url), 'utf8') }));
 const builtin = read(join(root, 'facedata'), JSON.parse(readFileSync(join(root, 'facedata/index.json'), 'utf8')).files);
 
 describe('fuzzing the loader, core and renderer', () => {
-  it('turns 150 mutated faces into clean faces or located FacedataErrors', () => {
-    const r = fuzz(lib, builtin, { runs: 150, seed: 20261212 });
+  it('turns 300 mutated faces into clean faces or located FacedataErrors', () => {
+    const r = fuzz(lib, builtin, { runs: 300, seed: 20261212 });
     const report = r.failures.map((f: { seed: number; applied: string[]; reason: string }) => `seed ${f.seed} (${f.applied.join('; ')}): ${f.reason}`);
     expect(report).toEqual([]);
     // The run exercised both paths: some mutants still load, some are rejected.
@@ -28,4 +32,69 @@ describe('fuzzing the loader, core and renderer', () => {
     const result = checkCase(lib, read(dir, JSON.parse(readFileSync(join(dir, 'files.json'), 'utf8'))));
     expect(result.failure).toBeUndefined();
   });
+});
+
+describe('the fuzzer', () => {
+  const tmp = mkdtempSync(join(tmpdir(), 'grimace-fuzz-'));
+  afterAll(() => rmSync(tmp, { recursive: true, force: true }));
+  // A stand-in library: hangs, allocates without bound or throws a TypeError on cue.
+  const fake = join(tmp, 'lib.mjs');
+  writeFileSync(fake, `export class FacedataError extends Error {}
+export function parseFacedata(sources) {
+  const all = sources.map((s) => s.xml).join('');
+  if (all.includes('HANG')) for (;;);
+  if (all.includes('GROW')) { const a = []; for (;;) a.push(new Array(1e5).fill(1.5)); }
+  throw new TypeError('not a real library');
+}
+export const evaluate = () => ({}), renderSVG = () => '<svg/>';
+`);
+  const cli = (...args: string[]): { code: number; out: string } => {
+    try {
+      return { code: 0, out: execFileSync(process.execPath, [join(root, 'scripts/fuzz.mjs'), '--lib', fake, ...args], { encoding: 'utf8', stdio: 'pipe' }) };
+    } catch (e) {
+      const err = e as { status: number; stdout: string };
+      return { code: err.status, out: err.stdout };
+    }
+  };
+  const caseDir = (name: string, xml: string): string => {
+    const dir = join(tmp, name);
+    mkdirSync(dir, { recursive: true });
+    writeFileSync(join(dir, 'files.json'), '["a.xml"]');
+    writeFileSync(join(dir, 'a.xml'), xml);
+    return dir;
+  };
+
+  it('reports a hang and an unbounded allocation as failures, in a worker with limits', () => {
+    const hang = cli('--replay', caseDir('hang', '<facedata><!-- HANG --></facedata>'), '--timeout', '1000');
+    expect(hang).toEqual({ code: 1, out: 'FAIL: hang: no result within 1000 ms\n' });
+    const grow = cli('--replay', caseDir('grow', '<facedata><!-- GROW --></facedata>'), '--memory', '64');
+    expect(grow).toEqual({ code: 1, out: 'FAIL: unbounded allocation: the case used more than the 64 MB heap limit\n' });
+  }, 30_000);
+
+  it('saves each failing case so that it replays, byte for byte', () => {
+    const out = join(tmp, 'failures');
+    const run = cli('--runs', '3', '--seed', '41', '--workers', '1', '--out', out);
+    expect(run.code).toBe(1);
+    expect(run.out).toMatch(/FAIL seed 41 \(.*\): threw TypeError: not a real library/);
+    expect(run.out).toContain('3 failures');
+    for (const seed of [41, 42, 43]) {
+      const dir = join(out, String(seed));
+      const saved = read(dir, JSON.parse(readFileSync(join(dir, 'files.json'), 'utf8')));
+      expect(saved).toEqual(caseFor(builtin, seed).sources);
+      expect(cli('--replay', dir)).toEqual({ code: 1, out: 'FAIL: threw TypeError: not a real library\n' });
+    }
+  }, 30_000);
+
+  it('minimises a failing case to the part that fails', () => {
+    // A face whose overlay URL is not refused by a (deliberately) broken check would fail; here
+    // the failure is a thrown TypeError for any face containing a <segment>.
+    const picky = { ...lib, parseFacedata: (s: Source[]) => {
+      if (s.some((x) => x.xml.includes('<segment'))) throw new TypeError('segment');
+      return lib.parseFacedata(s);
+    } };
+    const small = minimize(picky, builtin, 'threw TypeError: segment');
+    expect(small).toHaveLength(1);
+    expect(small[0]!.xml.length).toBeLessThan(300);
+    expect(checkCase(picky, small).failure).toBe('threw TypeError: segment');
+  }, 60_000);
 });
