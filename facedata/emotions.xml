@@ -9,12 +9,14 @@
   intensity x priority: the higher priority wins the fight (surprise keeps the eyes wide,
   joy keeps the mouth corners up, anger keeps the brows down).
 
-  Mapping shapes used here:
-  - polynomial a1 x + a2 x^2 with a2 = -0.375 a1: an ease-out, monotonic on 0..1, that ends
-    at 0.625 a1 and is already more than a third of the way there at 0.25, so a quarter
-    intensity reads;
+  Mapping shapes used here (every mapping is 0 at intensity 0, so nothing jumps):
+  - polynomial 1.6a x - 0.6a x^2: an ease-out, monotonic on 0..1, that ends at a and is
+    already 36 % of the way there at 0.25, so a quarter intensity reads;
   - sine x0..x1: a late, smooth onset (teeth, an open mouth, crow's feet);
-  - a polynomial that rises and falls back (lips pressed in anger, then bared teeth).
+  - cubic polynomials fitted through key poses, some rising and falling back (lips pressed in
+    anger, then bared teeth; the chin pushed up in sadness, then let go as the mouth opens to cry).
+  Negative tensions run a muscle backwards (levator labii < 0 presses the upper lip down over
+  the teeth: crying, fear).
 -->
 <facedata>
 	<!-- joy: cheeks up, lower lids pushed up (narrowed eyes, crow's feet), mouth corners up and back; the mouth parts to show the upper teeth from about 0.5 -->
@@ -32,7 +34,7 @@
 			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.3"/></mapping>
+			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.22"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="nasolabial_folds">
 			<mapping type="sine"><values x0="0" x1="0.9" y0="0" y1="1"/></mapping>
@@ -43,14 +45,17 @@
 		<addinfluence group="wrinkle" muscle="lowerlid_lines">
 			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.8"/></mapping>
 		</addinfluence>
+		<addinfluence group="mouth" muscle="depressor_anguli_oris" priority="3">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
+		</addinfluence>
 	</emotion>
-	<!-- sadness: inner brow ends raised and drawn together, upper lids drooping, corners down, chin pushed up (pout, dimpled chin); from 0.8 the mouth opens to cry -->
+	<!-- sadness: inner brow ends raised and drawn together (oblique brows), upper lids drooping, corners down, chin pushed up (pout, dimpled chin); from 0.7 the mouth opens wide to cry, the lower lip stretched down, the upper lip pressed over the teeth -->
 	<emotion id="e_sadness" label="sadness">
 		<addinfluence group="brow" muscle="frontalis_medial" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.64"/><param exponent="2" value="-0.24"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.4"/><param exponent="2" value="-0.15"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.4"/><param exponent="2" value="0.15"/></mapping>
@@ -59,13 +64,19 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="mentalis">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.4"/><param exponent="2" value="-1.8"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.4333"/><param exponent="2" value="-1.6"/><param exponent="3" value="-0.5333"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
-			<mapping type="sine"><values x0="0.8" x1="1" y0="0" y1="0.45"/></mapping>
+			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="sine"><values x0="0.75" x1="1" y0="0" y1="0.8"/></mapping>
+			<mapping type="sine"><values x0="0.6" x1="1" y0="0" y1="1"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="risorius">
+			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="levator_labii">
+			<mapping type="sine"><values x0="0.55" x1="1" y0="0" y1="-0.5"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
@@ -101,13 +112,13 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 	</emotion>
-	<!-- fear: brows raised but drawn together and flat, eyes wide with tense lower lids, lips stretched sideways, mouth open and tense -->
+	<!-- fear: brows raised but drawn together and flat, eyes wide with tense lower lids, lips stretched sideways with the corners back and a little down, the upper lip pressed on the teeth, the lower lip pulled down over the lower teeth -->
 	<emotion id="e_fear" label="fear">
 		<addinfluence group="brow" muscle="frontalis_medial">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="frontalis_lateral">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.8"/><param exponent="2" value="-0.3"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
@@ -121,11 +132,17 @@
 		<addinfluence group="mouth" muscle="risorius" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
+		<addinfluence group="mouth" muscle="depressor_anguli_oris">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.56"/><param exponent="2" value="-0.21"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="levator_labii">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.4"/><param exponent="2" value="0.15"/></mapping>
+		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
-			<mapping type="sine"><values x0="0.2" x1="1" y0="0" y1="0.4"/></mapping>
+			<mapping type="sine"><values x0="0.2" x1="1" y0="0" y1="0.5"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.12"/><param exponent="2" value="-0.42"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
@@ -134,10 +151,16 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.8"/><param exponent="2" value="-0.3"/></mapping>
 		</addinfluence>
 	</emotion>
-	<!-- anger: brows down and together (a V, lines between them), glaring eyes with tense lower lids, lips pressed thin; from 0.5 the lips part over clenched teeth -->
+	<!-- anger: brows down and together (a V, lines between them), glaring eyes with tense lower lids, lips pressed thin; from 0.5 the lips part over clenched teeth in a squared mouth -->
 	<emotion id="e_anger" label="anger">
 		<addinfluence group="brow" muscle="corrugator" priority="3">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="brow" muscle="procerus" priority="2">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.96"/><param exponent="2" value="-0.36"/></mapping>
+		</addinfluence>
+		<addinfluence group="brow" muscle="frontalis_lateral">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.4"/><param exponent="2" value="-0.15"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.16"/><param exponent="2" value="-0.06"/></mapping>
@@ -146,31 +169,34 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="orbicularis_oris">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.8"/><param exponent="2" value="-2.2"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="3.05"/><param exponent="2" value="-2.5"/><param exponent="3" value="-0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.8"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
 			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="risorius">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.7"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.9"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_anguli_oris">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.72"/><param exponent="2" value="-0.27"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.32"/><param exponent="2" value="-0.12"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 	</emotion>
-	<!-- disgust: nose wrinkled, upper lip raised, brows lowered, lower lids raised, deep nasolabial folds -->
+	<!-- disgust: nose wrinkled, upper lip raised into a square arch over the upper teeth, lower lip pushed up, brows lowered, lower lids raised, deep nasolabial folds -->
 	<emotion id="e_disgust" label="disgust">
 		<addinfluence group="mouth" muscle="levator_labii" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.88"/><param exponent="2" value="-0.33"/></mapping>
+		</addinfluence>
+		<addinfluence group="brow" muscle="procerus">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="orbicularis_oculi">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.88"/><param exponent="2" value="-0.33"/></mapping>

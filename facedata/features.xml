@@ -406,11 +406,11 @@
 			<draw>
 				<lineStyle thickness="1.2" color="0x9A8A80" alpha="1"/>
 				<beginFill color="0xEEE8DC" alpha="1"/>
-				<moveTo x="-72" y="160"/>
-				<curveTo controlX="0" controlY="146" anchorX="72" anchorY="160"/>
+				<moveTo x="-72" y="147"/>
+				<curveTo controlX="0" controlY="161" anchorX="72" anchorY="147"/>
 				<lineTo x="72" y="215"/>
 				<lineTo x="-72" y="215"/>
-				<lineTo x="-72" y="160"/>
+				<lineTo x="-72" y="147"/>
 				<endFill/>
 			</draw>
 			<addmuscle group="mouth" muscle="jaw" weight="1"/>
@@ -421,8 +421,8 @@
 				<beginFill color="0xFFFFFF" alpha="1"/>
 				<moveTo x="-72" y="100"/>
 				<lineTo x="72" y="100"/>
-				<lineTo x="72" y="148"/>
-				<curveTo controlX="0" controlY="168" anchorX="-72" anchorY="148"/>
+				<lineTo x="72" y="146"/>
+				<curveTo controlX="0" controlY="162" anchorX="-72" anchorY="146"/>
 				<lineTo x="-72" y="100"/>
 				<endFill/>
 			</draw>
@@ -431,7 +431,7 @@
 			<spline type="cubicbezier">
 				<point id="mouth_top" x="0" y="148"/>
 				<point x="-16" y="148"/>
-				<point x="-36" y="148"/>
+				<point x="-40" y="148"/>
 				<point id="mouth_corner" x="-50" y="146"/>
 			</spline>
 			<strokestyle type="brush">
@@ -439,9 +439,9 @@
 			</strokestyle>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.4"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.5"/>
+			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.8"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.45"/>
+			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.3"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="0" weight="0.8"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.8"/>
@@ -457,7 +457,7 @@
 		<segment id="lip_lower" label="lower lip, inner edge" color="line:0x3B2A20" width="2" alpha="1">
 			<spline type="cubicbezier">
 				<point ref="mouth_corner"/>
-				<point x="-36" y="148"/>
+				<point x="-40" y="148"/>
 				<point x="-16" y="148"/>
 				<point id="mouth_bottom" x="0" y="148"/>
 			</spline>
@@ -465,10 +465,10 @@
 				<values startwidth="1.4" maxwidth="2.8" endwidth="2.8" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.5"/>
+			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.8"/>
+			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.9"/>
+			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.7"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.5"/>
@@ -539,6 +539,7 @@
 			</strokestyle>
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="1" weight="1"/>
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="2" weight="1"/>
+			<addmuscle group="brow" muscle="corrugator" nodenum="2" weight="0.4"/>
 		</segment>
 		<segment id="lid_lower" label="lower lid" color="line:0x3B2A20" width="2" alpha="1">
 			<spline type="cubicbezier">
@@ -569,9 +570,8 @@
 				<values startwidth="8" maxwidth="11" endwidth="2" color="line:0x3B2A20" alpha="1"/>
 			</strokestyle>
 			<addmuscle group="brow" muscle="frontalis_medial" nodenum="0" weight="1"/>
-			<addmuscle group="brow" muscle="frontalis_medial" nodenum="1" weight="0.8"/>
-			<addmuscle group="brow" muscle="frontalis_medial" nodenum="2" weight="0.35"/>
-			<addmuscle group="brow" muscle="frontalis_medial" nodenum="3" weight="0.1"/>
+			<addmuscle group="brow" muscle="frontalis_medial" nodenum="1" weight="0.6"/>
+			<addmuscle group="brow" muscle="frontalis_medial" nodenum="2" weight="0.15"/>
 			<addmuscle group="brow" muscle="frontalis_lateral" nodenum="0" weight="0.15"/>
 			<addmuscle group="brow" muscle="frontalis_lateral" nodenum="1" weight="0.5"/>
 			<addmuscle group="brow" muscle="frontalis_lateral" nodenum="2" weight="0.9"/>
@@ -580,6 +580,10 @@
 			<addmuscle group="brow" muscle="corrugator" nodenum="1" weight="0.65"/>
 			<addmuscle group="brow" muscle="corrugator" nodenum="2" weight="0.35"/>
 			<addmuscle group="brow" muscle="corrugator" nodenum="3" weight="0.1"/>
+			<addmuscle group="brow" muscle="procerus" nodenum="0" weight="1"/>
+			<addmuscle group="brow" muscle="procerus" nodenum="1" weight="0.85"/>
+			<addmuscle group="brow" muscle="procerus" nodenum="2" weight="0.6"/>
+			<addmuscle group="brow" muscle="procerus" nodenum="3" weight="0.4"/>
 		</segment>
 	</feature>
 

@@ -26,6 +26,14 @@
 				<point x="-86" y="-82"/>
 			</spline>
 		</muscle>
+		<!-- whole brow down, inner end most (disgust, anger): with the corrugator it makes the
+		     lowered, frowning brow -->
+		<muscle id="procerus" label="procerus">
+			<spline type="line">
+				<point x="-30" y="-44"/>
+				<point x="-30" y="-34"/>
+			</spline>
+		</muscle>
 		<!-- brow lowerer: inner ends down and toward the midline (anger, disgust, fear) -->
 		<muscle id="corrugator" label="corrugator-supercilii">
 			<spline type="line">
@@ -85,7 +93,7 @@
 		<muscle id="levator_labii" label="levator-labii-superioris">
 			<spline type="line">
 				<point x="-24" y="146"/>
-				<point x="-24" y="130"/>
+				<point x="-24" y="124"/>
 			</spline>
 		</muscle>
 		<!-- lips pressed together and narrowed (anger) or rounded (surprise) -->
