@@ -19,6 +19,8 @@ export const LIMITS = {
   attributeLength: 10_000,
   /** Elements per source. */
   elements: 50_000,
+  /** Attributes per element; Facedata needs at most 8 (a <values> of a brush). */
+  attributes: 100,
   /** Largest magnitude of a number: faces are hundreds of units across; beyond this, splines at
    *  extreme tensions overflow to Infinity. */
   magnitude: 1_000_000,
@@ -246,6 +248,8 @@ function prescan(text: string): { offset: number; message: string } | undefined 
       if (m[1]) depth--;
       else {
         if (++elements > LIMITS.elements) return { offset: i, message: `is element number ${elements}; the limit is ${LIMITS.elements} elements per file` };
+        const attributes = countValues(m[0]);
+        if (attributes > LIMITS.attributes) return { offset: i, message: `has ${attributes} attributes; the limit is ${LIMITS.attributes} per element` };
         if (!m[0].endsWith('/>') && ++depth > LIMITS.depth) return { offset: i, message: `is nested ${depth} deep; the limit is ${LIMITS.depth}` };
       }
     }
@@ -253,6 +257,20 @@ function prescan(text: string): { offset: number; message: string } | undefined 
     i = text.indexOf('<', next);
   }
   return undefined;
+}
+
+/** The quoted values in a start tag: one per attribute. */
+function countValues(tag: string): number {
+  let n = 0;
+  for (let i = 0; i < tag.length; i++) {
+    const c = tag[i];
+    if (c !== '"' && c !== "'") continue;
+    const close = tag.indexOf(c, i + 1);
+    if (close === -1) break;
+    n++;
+    i = close;
+  }
+  return n;
 }
 
 function after(text: string, end: string, from: number): number {

@@ -1,7 +1,13 @@
-// Hostile XML (issue 6): entities, external DTDs, deep nesting, huge values and files.
+// Hostile XML (issue 6): entities, external DTDs, deep nesting, huge values and files. Each is
+// rejected with a located FacedataError, quickly (a generous bound that only catches a hang or
+// an expansion), with bounded memory, and nothing is fetched.
 import { readFileSync } from 'node:fs';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { FacedataError, formatProblem, LIMITS, readFacedata } from '../../src/facedata/index.js';
+import { loadFacedata } from '../../src/index.js';
+
+/** Far above any real rejection (milliseconds), far below what a hang or an expansion costs. */
+const QUICK_MS = 2000;
 
 function problems(xml: string): string[] {
   try {
@@ -42,13 +48,98 @@ describe('entities', () => {
   it('rejects billion laughs quickly, at the first entity declaration', () => {
     const { problems: found, ms } = timed(readFileSync('tests/fixtures/invalid/billion-laughs.xml', 'utf8'));
     expect(found).toEqual([`#1:3:3: ${ENTITY_MESSAGE}`]);
-    expect(ms).toBeLessThan(100);
+    expect(ms).toBeLessThan(QUICK_MS);
   });
 
   it('rejects external and parameter entities', () => {
     expect(problems(readFileSync('tests/fixtures/invalid/external-entity.xml', 'utf8'))).toEqual([`#1:3:3: ${ENTITY_MESSAGE}`]);
     expect(problems('<!DOCTYPE facedata [\n <!ENTITY % ext SYSTEM "http://example.com/evil.dtd"> %ext;\n]>\n<facedata/>')).toEqual([
       `#1:2:2: ${ENTITY_MESSAGE}`,
+    ]);
+  });
+});
+
+describe('external entities and DTDs: nothing is fetched or read', () => {
+  afterEach(() => vi.unstubAllGlobals());
+
+  const entity = (decl: string): string => `<?xml version="1.0"?>\n<!DOCTYPE facedata [\n  ${decl}\n]>\n<facedata>\n  <emotion id="e1" label="&x;"/>\n</facedata>`;
+  const hostile = [
+    entity('<!ENTITY x SYSTEM "file:///etc/passwd">'),
+    entity('<!ENTITY x SYSTEM "http://127.0.0.1:9/secret">'),
+    entity('<!ENTITY x PUBLIC "-//evil//EN" "https://example.com/x.xml">'),
+    entity('<!ENTITY % p SYSTEM "http://example.com/evil.dtd"> %p;'),
+    entity('<!ENTITY x SYSTEM "data:text/plain,pwned">'),
+  ];
+
+  it('rejects SYSTEM and PUBLIC entities (file:, http:, https:, data:) at the declaration, fetching nothing', () => {
+    const fetch = vi.fn(() => Promise.reject(new Error('no network in tests')));
+    vi.stubGlobal('fetch', fetch);
+    for (const xml of hostile) {
+      const { problems: found, ms } = timed(xml);
+      expect(found).toEqual([`#1:3:3: ${ENTITY_MESSAGE}`]);
+      expect(ms).toBeLessThan(QUICK_MS);
+    }
+    expect(fetch).not.toHaveBeenCalled();
+  });
+
+  it('loadFacedata fetches the listed files and nothing they name (DTDs, entities)', async () => {
+    const files: Record<string, string> = {
+      'https://faces.test/dtd.xml': '<!DOCTYPE facedata SYSTEM "https://evil.test/facedata.dtd">\n<facedata><feature/></facedata>',
+      'https://faces.test/public.xml': '<!DOCTYPE facedata PUBLIC "-//x//EN" "file:///etc/passwd">\n<facedata><feature/></facedata>',
+      'https://faces.test/entity.xml': hostile[1]!,
+    };
+    const fetch = vi.fn(async (url: string) => {
+      const body = files[url];
+      return { ok: body !== undefined, status: body === undefined ? 404 : 200, statusText: '', text: async () => body ?? '' };
+    });
+    vi.stubGlobal('fetch', fetch);
+    const face = await loadFacedata(['dtd.xml', 'public.xml'], { urlPrefix: 'https://faces.test/' });
+    expect(face.definition.features).toHaveLength(2);
+    const error = await loadFacedata(['entity.xml'], { urlPrefix: 'https://faces.test/' }).catch((e: unknown) => e);
+    expect(error).toBeInstanceOf(FacedataError);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`https://faces.test/entity.xml:3:3: ${ENTITY_MESSAGE}`]);
+    expect(fetch.mock.calls.map((c) => c[0])).toEqual(['https://faces.test/dtd.xml', 'https://faces.test/public.xml', 'https://faces.test/entity.xml']);
+  });
+
+  it('never puts what an entity names into the face or the error', () => {
+    let error: unknown;
+    try {
+      readFacedata([hostile[0]!]);
+    } catch (e) {
+      error = e;
+    }
+    expect(error).toBeInstanceOf(FacedataError);
+    const { errors, message } = error as FacedataError;
+    expect(JSON.stringify(errors) + message).not.toMatch(/root:|passwd|secret/);
+  });
+});
+
+describe('memory stays bounded', () => {
+  // Heap growth while rejecting: an expansion (billion laughs is 3 GB) or a copy per level
+  // would show; 64 MB is far above the few MB a rejection allocates.
+  const growth = (f: () => void): number => {
+    const before = process.memoryUsage().heapUsed;
+    f();
+    return process.memoryUsage().heapUsed - before;
+  };
+
+  it('billion laughs and a quadratic blow-up (one big entity, referenced many times)', () => {
+    const laughs = readFileSync('tests/fixtures/invalid/billion-laughs.xml', 'utf8');
+    const quadratic = `<!DOCTYPE facedata [<!ENTITY a "${'a'.repeat(100_000)}">]>\n<facedata>${'<emotion id="e" label="&a;&a;&a;&a;&a;&a;&a;&a;&a;&a;"/>'.repeat(1000)}</facedata>`;
+    for (const xml of [laughs, quadratic]) {
+      let found: string[] = [];
+      expect(growth(() => (found = problems(xml)))).toBeLessThan(64 * 2 ** 20);
+      expect(found).toHaveLength(1);
+      expect(found[0]).toContain(ENTITY_MESSAGE);
+    }
+  });
+
+  it('undeclared entities, referenced many times, are located problems, not expansions', () => {
+    const xml = `<facedata>\n${[1, 2, 3].map((i) => `<emotion id="e${i}" label="&lol9;"/>\n`).join('')}</facedata>`;
+    expect(problems(xml)).toEqual([
+      expect.stringMatching(/^#1:2:1: <emotion> attribute label: uses the entity &lol9;/),
+      expect.stringMatching(/^#1:3:1: <emotion> attribute label: uses the entity &lol9;/),
+      expect.stringMatching(/^#1:4:1: <emotion> attribute label: uses the entity &lol9;/),
     ]);
   });
 });
@@ -91,7 +182,7 @@ describe('limits', () => {
   it('rejects a million levels quickly', () => {
     const { problems: found, ms } = timed('<x>'.repeat(1_000_000));
     expect(found).toEqual(['#1:1:97: is nested 33 deep; the limit is 32']);
-    expect(ms).toBeLessThan(500);
+    expect(ms).toBeLessThan(QUICK_MS);
   });
 
   it('rejects a huge attribute value', () => {
@@ -99,10 +190,27 @@ describe('limits', () => {
     expect(problems(label('x'.repeat(10_001)))).toEqual(['#1:1:11: <emotion> attribute label is 10001 characters long; the limit is 10000']);
   });
 
+  it('rejects a huge attribute value quickly, even one of megabytes', () => {
+    const { problems: found, ms } = timed(label('x'.repeat(4_000_000)));
+    expect(found).toEqual(['#1:1:11: <emotion> attribute label is 4000000 characters long; the limit is 10000']);
+    expect(ms).toBeLessThan(QUICK_MS);
+  });
+
+  it('rejects an element with too many attributes before parsing, at the element', () => {
+    const attrs = (n: number): string => Array.from({ length: n }, (_, i) => ` a${i}="${i}"`).join('');
+    expect(LIMITS.attributes).toBe(100);
+    expect(problems(`<facedata><feature${attrs(100)}/></facedata>`)).toHaveLength(100); // each an unknown attribute
+    expect(problems(`<facedata>\n<feature${attrs(101)}/></facedata>`)).toEqual(['#1:2:1: has 101 attributes; the limit is 100 per element']);
+    // 300,000 attributes in one tag (about 4 MB) took seconds to parse; now refused at once.
+    const { problems: found, ms } = timed(`<facedata><feature${attrs(300_000)}/></facedata>`);
+    expect(found).toEqual(['#1:1:11: has 300000 attributes; the limit is 100 per element']);
+    expect(ms).toBeLessThan(QUICK_MS);
+  });
+
   it('rejects a huge file without parsing it', () => {
     const { problems: found, ms } = timed(`<facedata>${' '.repeat(5_000_000)}</facedata>`);
     expect(found).toEqual(['#1: is 5000021 characters long; the limit is 5000000']);
-    expect(ms).toBeLessThan(100);
+    expect(ms).toBeLessThan(QUICK_MS);
   });
 
   it('rejects too many elements, at the first one over the limit', () => {
