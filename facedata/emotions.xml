@@ -58,7 +58,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.4"/><param exponent="2" value="-0.15"/></mapping>
 		</addinfluence>
 		<addinfluence group="eye" muscle="levator_palpebrae">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.4"/><param exponent="2" value="0.15"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.29"/><param exponent="2" value="0.11"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_anguli_oris" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
@@ -76,13 +76,16 @@
 			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.55" x1="1" y0="0" y1="-0.5"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="-0.5"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="chin_dimples">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="2.4"/><param exponent="2" value="-1.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="eye" muscle="orbicularis_oculi">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
@@ -157,7 +160,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="procerus" priority="2">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.96"/><param exponent="2" value="-0.36"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.44"/><param exponent="2" value="-0.54"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="frontalis_lateral">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.4"/><param exponent="2" value="-0.15"/></mapping>
@@ -185,6 +188,9 @@
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="brow" muscle="frontalis_medial" priority="2">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>
 	<!-- disgust: nose wrinkled, upper lip raised into a square arch over the upper teeth, lower lip pushed up, brows lowered, lower lids raised, deep nasolabial folds -->
