@@ -439,7 +439,7 @@
 			</strokestyle>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.4"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.8"/>
+			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.3"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
@@ -465,7 +465,7 @@
 				<values startwidth="1.4" maxwidth="2.8" endwidth="2.8" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.8"/>
+			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.5"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.7"/>

@@ -179,6 +179,52 @@ describe('the built-in face', () => {
     expect(gap(geo({ surprise: 1 }))).toBeGreaterThan(25);
   });
 
+  it('gives each emotion its own mouth: crying, pressed or clenched, stretched, raised upper lip', () => {
+    const gap = (g: Geometry): number => pts(g, 'lip_lower')[3]![1] - pts(g, 'lip_upper')[0]![1];
+    const c0 = corner(NEUTRAL);
+    // sadness: closed or barely open up to 0.75, an open crying mouth with the corners well down at 1
+    for (const v of [0.25, 0.5]) expect(gap(geo({ sadness: v })), `sadness ${v}`).toBeLessThan(2);
+    expect(gap(geo({ sadness: 0.75 }))).toBeLessThan(8);
+    const cry = geo({ sadness: 1 });
+    expect(gap(cry)).toBeGreaterThan(25);
+    expect(corner(cry)[1] - c0[1]).toBeGreaterThan(20);
+    expect(corner(cry)[0]).toBeLessThan(c0[0] - 4); // wide
+    // the lower lip is a flat, low edge (a trapezoid, not a lens): its side control point is
+    // about as low as its middle
+    const low = pts(cry, 'lip_lower');
+    expect(Math.abs(low[1]![1] - low[3]![1])).toBeLessThan(6);
+    // anger: lips pressed at 0.25-0.5, then parted over clenched teeth (the jaw stays shut)
+    for (const v of [0.25, 0.5]) expect(gap(geo({ anger: v })), `anger ${v}`).toBeLessThan(2);
+    const mad = geo({ anger: 1 });
+    expect(gap(mad)).toBeGreaterThan(20);
+    expect(mad.muscles.jaw!.tension).toBe(0);
+    // fear: corners stretched out and never up (it must not read as a grin), mouth open
+    for (const v of [0.25, 0.5, 0.75, 1]) {
+      const c = corner(geo({ fear: v }));
+      expect(c[1], `fear ${v}`).toBeGreaterThanOrEqual(c0[1]);
+      expect(c[0], `fear ${v}`).toBeLessThan(c0[0] - 3);
+    }
+    expect(gap(geo({ fear: 1 }))).toBeGreaterThan(20);
+    // disgust: the middle of the upper lip goes up, the corners stay low
+    const yuck = geo({ disgust: 1 });
+    expect(pts(NEUTRAL, 'lip_upper')[0]![1] - pts(yuck, 'lip_upper')[0]![1]).toBeGreaterThan(12);
+    expect(corner(yuck)[1]).toBeGreaterThan(pts(yuck, 'lip_upper')[0]![1] + 8);
+  });
+
+  it('draws the brows of anger as a V and those of fear flat and raised', () => {
+    const angry = pts(geo({ anger: 1 }), 'brow_line');
+    expect(angry[0]![1] - angry[3]![1], 'inner end well below the outer end').toBeGreaterThan(15);
+    expect(angry[0]![0], 'inner end close to the nose bridge').toBeGreaterThan(-22);
+    // anger keeps its V against sadness
+    const both = pts(geo({ anger: 0.75, sadness: 0.75 }), 'brow_line');
+    expect(both[0]![1]).toBeGreaterThan(both[3]![1] + 4);
+    // fear: every brow node up, the inner end drawn in
+    const n = pts(NEUTRAL, 'brow_line');
+    const afraid = pts(geo({ fear: 1 }), 'brow_line');
+    afraid.forEach((p, i) => expect(p[1], `fear brow node ${i}`).toBeLessThan(n[i]![1] - 4));
+    expect(afraid[0]![0]).toBeGreaterThan(n[0]![0]);
+  });
+
   it('keeps the lids inside the eye, the brows above them and the lips from crossing, for every emotion and blend', () => {
     for (const set of SETS) {
       const g = geo(set);
