@@ -75,7 +75,7 @@
 		<addinfluence group="mouth" muscle="risorius">
 			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
-		<addinfluence group="mouth" muscle="levator_labii">
+		<addinfluence group="mouth" muscle="levator_labii" priority="2">
 			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="-0.5"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
@@ -108,11 +108,11 @@
 		<addinfluence group="mouth" muscle="orbicularis_oris">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.44"/><param exponent="2" value="-0.54"/></mapping>
 		</addinfluence>
-		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.24"/><param exponent="2" value="-0.09"/></mapping>
-		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="mentalis" priority="2">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>
 	<!-- fear: brows raised but drawn together and flat, eyes wide with tense lower lids, lips stretched sideways with the corners back and a little down, the upper lip pressed on the teeth, the lower lip pulled down over the lower teeth -->

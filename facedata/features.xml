@@ -422,7 +422,7 @@
 				<moveTo x="-72" y="100"/>
 				<lineTo x="72" y="100"/>
 				<lineTo x="72" y="146"/>
-				<curveTo controlX="0" controlY="162" anchorX="-72" anchorY="146"/>
+				<curveTo controlX="0" controlY="158" anchorX="-72" anchorY="146"/>
 				<lineTo x="-72" y="100"/>
 				<endFill/>
 			</draw>
