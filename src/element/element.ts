@@ -167,6 +167,13 @@ export class GrimaceFaceElement extends Base {
   get face(): Face {
     return this.#ensure().face;
   }
+  /** Shows a Face parsed by the page (e.g. parseFacedata of files the user picked). */
+  set face(face: Face) {
+    this.setFace(face);
+  }
+  setFace(face: Face): void {
+    this.#ensure().setFace(face);
+  }
   /** The emotion labels the face knows (Grimace's `emotions`; the element's `emotions` is the attribute). */
   get emotionLabels(): readonly string[] {
     return this.#ensure().emotions;

@@ -404,6 +404,41 @@ describe('<grimace-face>', () => {
     expect(r.debug).toBeGreaterThan(r.plain);
   });
 
+  it('shows a Face the page parsed itself through the `face` property, keeping known emotions', async () => {
+    const r = await page.evaluate(async () => {
+      const { T, G } = window as any;
+      const box = document.body.appendChild(document.createElement('div'));
+      box.innerHTML = '<grimace-face emotions="joy:0.5"></grimace-face>';
+      const el = box.firstElementChild as any;
+      const xml = `<facedata>
+        <musclegroup id="g" color="0x000000" width="1" alpha="1" visible="false">
+          <muscle id="m"><spline type="line"><point x="0" y="0"/><point x="0" y="-20"/></spline></muscle>
+        </musclegroup>
+        <feature stroked="true"><segment id="s" color="0x000000" width="2" alpha="1">
+          <spline type="line"><point x="-30" y="0"/><point x="30" y="0"/></spline>
+          <addmuscle group="g" muscle="m" nodenum="1" weight="1"/>
+        </segment></feature>
+        <emotion id="e" label="joy"><addinfluence group="g" muscle="m"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence></emotion>
+      </facedata>`;
+      const face = G.parseFacedata([{ xml, url: 'picked.xml' }]);
+      el.face = face;
+      const out = {
+        same: el.face === face,
+        labels: [...el.emotionLabels],
+        emotion: el.getEmotion(),
+        paths: T.paths(T.svg(el)),
+        expected: T.stringPaths(G.renderSVG(face, { joy: 0.5 })),
+      };
+      box.remove();
+      return out;
+    });
+    expect(r.same).toBe(true);
+    expect(r.labels).toEqual(['joy']);
+    expect(r.emotion).toEqual({ joy: 0.5 });
+    expect(r.paths).toEqual(r.expected);
+    expect(r.paths.length).toBeGreaterThan(0);
+  });
+
   it('the Grimace class: events on the instance, placement, loading, random emotions, restart, destroy', async () => {
     const r = await page.evaluate(async (urls) => {
       const { G } = window as any;
