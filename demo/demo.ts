@@ -294,12 +294,7 @@ copyButton.addEventListener('click', async () => {
 
 /** Points an element at the page's current face (custom or built-in). */
 function useFace(el: FaceElement): void {
-  if (customFace) showFace(el, customFace.face);
-}
-
-/** The element has no face setter; its Grimace instance shows a compiled face (setFace). */
-function showFace(el: FaceElement, face: Face): void {
-  el.grimace.setFace(face);
+  if (customFace) el.face = customFace.face;
 }
 
 function showErrors(title: string, problems: readonly FacedataProblem[], error?: unknown): void {
@@ -351,7 +346,7 @@ function switchFace(next: { face: Face; names: string[] } | undefined): void {
   const kept = values;
   labels = orderLabels(face.emotions);
   values = Object.fromEntries(labels.map((l) => [l, kept[l] ?? 0]));
-  showFace(faceEl, face);
+  faceEl.face = face;
   faceEl.setEmotion(toEmotionSet(values, labels), 0);
   faceNameEl.textContent = next ? next.names.join(' + ') : 'the built-in face';
   builtinButton.hidden = !next;
