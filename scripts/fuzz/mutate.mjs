@@ -85,6 +85,21 @@ export const MUTATIONS = {
     const at = m.index + 2;
     return splice(xml, at, at + m[1].length, v);
   },
+  // Edge values inside the accepted range (±1e6): zero-length splines, zero widths and
+  // variances, x0 = x1, denormals, negative exponents. These reach the core and the renderer.
+  edgeNumber(xml, r) {
+    const nums = [...xml.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
+    if (!nums.length) return xml;
+    const v = r.pick(['0', '-0', '1e6', '-1e6', '999999.9999999', '1e-300', '5e-324', '-5e-324', '1e-7', '-1', '0.5', '1', '2', '-2', '3']);
+    // Several at once, so that neighbours (x0 and x1, a point and the next) can coincide.
+    let out = xml;
+    for (let k = 1 + r.int(4); k > 0; k--) {
+      const all = [...out.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
+      const m = all[Math.min(all.length - 1, r.int(all.length))];
+      out = splice(out, m.index + 2, m.index + 2 + m[1].length, v);
+    }
+    return out;
+  },
   deleteAttribute(xml, r) {
     const attrs = [...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)];
     if (!attrs.length) return xml;
