@@ -424,7 +424,8 @@ export class Grimace {
     this.#live.renderer.update(this.#state.frame);
     if (progress === 'arrived') {
       this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
-      return false;
+      // A listener may have started the next fade (chained animations): stay in the loop then.
+      return this.#state.isFading && !this.#suspended;
     }
     return true;
   }

@@ -11,18 +11,36 @@ export interface PathSink {
 }
 
 /**
- * A number as SVG writes it: rounded to `decimals` places, shortest form, never "-0".
+ * A number as SVG writes it: rounded to `decimals` places (0–6), shortest form, never "-0".
  * A non-finite number is a bug upstream (the core keeps geometry finite), so it throws a
  * RangeError instead of reaching the output as "NaN" or being silently replaced.
+ *
+ * This runs for every coordinate of every frame, so the usual case is written with integers
+ * only: round to n = v·10^decimals, then print n's whole and fractional parts. Printing small
+ * integers is cheap in JS engines; printing a double (String(1.23)) is not — it was the top
+ * self-time function of the live renderer's CPU profile. Same text as String(round(v)).
  */
 export function formatNumber(v: number, decimals = 2): string {
   if (!Number.isFinite(v)) throw new RangeError(`grimace-face: cannot write the non-finite number ${v} into SVG`);
   // Beyond 1e15 there are no decimals left to round (and v·100 could overflow).
   if (v >= 1e15 || v <= -1e15) return String(v);
   const k = decimals === 2 ? 100 : 10 ** decimals;
-  const r = Math.round(v * k) / k;
-  return r === 0 ? '0' : String(r); // r === 0 also catches -0
+  const n = Math.round(v * k);
+  if (n === 0) return '0'; // also catches -0
+  if (n <= -2147483648 || n >= 2147483648 || decimals > 6) return String(n / k);
+  const a = n < 0 ? -n : n;
+  const whole = Math.floor(a / k);
+  let frac = a - whole * k;
+  const sign = n < 0 ? '-' : '';
+  if (frac === 0) return sign + whole;
+  let digits = decimals;
+  while (frac % 10 === 0) { frac /= 10; digits--; }
+  const f = '' + frac;
+  return sign + whole + (f.length < digits ? ZEROS[digits - f.length] : '.') + f;
 }
+
+/** The decimal point and the zeros between it and the first non-zero digit: ZEROS[2] = '.00'. */
+const ZEROS = ['.', '.0', '.00', '.000', '.0000', '.00000'];
 
 /** A PathSink writing SVG path data (`M0 0L10 0Q…C…Z`), coordinates rounded to 2 decimals. */
 export class SVGPathBuilder implements PathSink {
