@@ -119,9 +119,10 @@ export function minimize(lib, sources, reason, { maxChecks = 3000 } = {}) {
     const without = cur.filter((_, k) => k !== i);
     if (fails(without)) cur = without;
   }
+  // Elements, attributes (not the XML declaration's), comments and blank lines.
   const pieces = (xml) => [
     ...elementExtents(xml),
-    ...[...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)].map((m) => [m.index, m.index + m[0].length]),
+    ...[...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)].filter((m) => xml.lastIndexOf('<?', m.index) <= xml.lastIndexOf('>', m.index)).map((m) => [m.index, m.index + m[0].length]),
     ...[...xml.matchAll(/<!--[\s\S]*?-->|\n\s*\n/g)].map((m) => [m.index, m.index + m[0].length]),
   ];
   for (let changed = true; changed && checks < maxChecks; ) {
