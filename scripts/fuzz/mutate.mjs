@@ -94,8 +94,9 @@ export const MUTATIONS = {
     // Several at once, so that neighbours (x0 and x1, a point and the next) can coincide.
     let out = xml;
     for (let k = 1 + r.int(4); k > 0; k--) {
-      const all = [...out.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
-      const m = all[Math.min(all.length - 1, r.int(all.length))];
+      const all = [...out.matchAll(/="(-?\d+(?:\.\d+)?)"/g)]; // fewer each time: '1e-7' is not matched
+      if (!all.length) break;
+      const m = all[r.int(all.length)];
       out = splice(out, m.index + 2, m.index + 2 + m[1].length, v);
     }
     return out;
