@@ -1,12 +1,16 @@
 // Fetching Facedata files. Kept apart from reading so that reading stays synchronous and pure.
 
 import { FacedataError } from './errors.js';
+import { LIMITS } from './xml.js';
+
+/** What the loader uses of a fetch Response; with a `body` stream, an oversized file is not read to the end. */
+export type LoadResponse = Pick<Response, 'ok' | 'status' | 'statusText' | 'text'> & Partial<Pick<Response, 'body' | 'headers'>>;
 
 export interface LoadOptions {
   /** Prepended to (resolved against) every URL: a directory, ending in '/'. */
   readonly urlPrefix?: string;
   /** Defaults to globalThis.fetch. */
-  readonly fetch?: (url: string) => Promise<Pick<Response, 'ok' | 'status' | 'statusText' | 'text'>>;
+  readonly fetch?: (url: string) => Promise<LoadResponse>;
 }
 
 /** Fetches the files in order; a failure is a FacedataError naming the URL (line 0). */
@@ -27,8 +31,40 @@ export async function fetchSources(
     if (!response.ok) {
       throw fail(`could not be fetched: HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
     }
-    return { xml: await response.text(), url };
+    try {
+      return { xml: await readText(response, fail), url };
+    } catch (e) {
+      if (e instanceof FacedataError) throw e;
+      throw fail(`could not be read: ${e instanceof Error ? e.message : String(e)}`); // e.g. the connection dropped
+    }
   }));
+}
+
+/**
+ * The body as text, refusing files over LIMITS.sourceLength characters without reading them
+ * whole: by Content-Length when given, else by stopping the stream (a hostile server may send
+ * without end). Decodes UTF-8, as Response.text() does.
+ */
+async function readText(response: LoadResponse, fail: (message: string) => FacedataError): Promise<string> {
+  const limit = LIMITS.sourceLength;
+  const tooLong = `is longer than ${limit} characters (the limit); not read further`;
+  const bytes = Number(response.headers?.get('content-length') ?? NaN);
+  // UTF-8 takes at most 4 bytes per character (counted in UTF-16 units, as the limit is).
+  if (bytes > 4 * limit) throw fail(tooLong);
+  const body = response.body;
+  if (!body || typeof body.getReader !== 'function' || typeof TextDecoder !== 'function') return response.text();
+  const reader = body.getReader();
+  const decoder = new TextDecoder();
+  let text = '';
+  for (;;) {
+    const { done, value } = await reader.read();
+    text += done ? decoder.decode() : decoder.decode(value, { stream: true });
+    if (text.length > limit) {
+      reader.cancel().catch(() => {});
+      throw fail(tooLong);
+    }
+    if (done) return text;
+  }
 }
 
 /**

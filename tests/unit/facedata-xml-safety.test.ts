@@ -144,6 +144,59 @@ describe('memory stays bounded', () => {
   });
 });
 
+describe('huge responses from a server', () => {
+  const ok = (init: { body?: ReadableStream<Uint8Array> | string; headers?: Record<string, string> }): Response =>
+    new Response(init.body ?? '', { status: 200, headers: init.headers });
+
+  it('an endless body is cut off at the limit: a FacedataError, the stream cancelled, memory bounded', async () => {
+    let pulls = 0;
+    let cancelled = false;
+    const chunk = new TextEncoder().encode('<!-- ' + 'x'.repeat(65_530) + ' -->');
+    const endless = new ReadableStream<Uint8Array>({
+      pull(c) { pulls++; c.enqueue(chunk); },
+      cancel() { cancelled = true; },
+    });
+    const start = performance.now();
+    const error = await loadFacedata(['endless.xml'], { urlPrefix: 'https://faces.test/', fetch: async () => ok({ body: endless }) }).catch((e: unknown) => e);
+    expect(performance.now() - start).toBeLessThan(QUICK_MS);
+    expect(error).toBeInstanceOf(FacedataError);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`https://faces.test/endless.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`]);
+    expect(cancelled).toBe(true);
+    // About the limit's worth of 64 KB chunks were read, not more.
+    expect(pulls).toBeLessThan(LIMITS.sourceLength / 65_536 + 4);
+  });
+
+  it('a Content-Length over the limit is refused without reading the body', async () => {
+    let pulls = 0;
+    const body = new ReadableStream<Uint8Array>({ pull(c) { pulls++; c.enqueue(new Uint8Array(1024)); } });
+    const error = await loadFacedata(['big.xml'], { fetch: async () => ok({ body, headers: { 'content-length': String(100_000_000) } }) }).catch((e: unknown) => e);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`big.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`]);
+    expect(pulls).toBeLessThanOrEqual(1); // the stream may prefetch one chunk; nothing is read
+  });
+
+  it('a connection that drops mid-body is a FacedataError naming the file, not a bare TypeError', async () => {
+    let sent = false;
+    const body = new ReadableStream<Uint8Array>({
+      pull(c) {
+        if (sent) c.error(new TypeError('network error'));
+        else { sent = true; c.enqueue(new TextEncoder().encode('<facedata>')); }
+      },
+    });
+    const error = await loadFacedata(['drop.xml'], { fetch: async () => ok({ body }) }).catch((e: unknown) => e);
+    expect(error).toBeInstanceOf(FacedataError);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual(['drop.xml: could not be read: network error']);
+  });
+
+  it('a file under the limit streams in whole, multi-byte characters split across chunks included', async () => {
+    const xml = new TextEncoder().encode('<facedata><emotion id="e" label="日本 😀"/></facedata>');
+    const body = new ReadableStream<Uint8Array>({
+      start(c) { for (let i = 0; i < xml.length; i += 3) c.enqueue(xml.slice(i, i + 3)); c.close(); },
+    });
+    const face = await loadFacedata(['ok.xml'], { fetch: async () => ok({ body }) });
+    expect(face.emotions).toEqual(['日本 😀']);
+  });
+});
+
 describe('DOCTYPE', () => {
   afterEach(() => vi.unstubAllGlobals());
 
