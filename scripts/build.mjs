@@ -1,5 +1,6 @@
 // Build: (1) compile the built-in face from facedata/ into src/generated/default-face.ts,
-// (2) bundle src/index.ts into dist/grimace-face.js, (3) emit .d.ts types into dist/types.
+// (2) bundle src/index.ts into dist/grimace-face.js and the light entry src/element/entry.ts into
+// dist/grimace-face.element.js (+ its lazily loaded files), (3) emit .d.ts types into dist/types.
 import { build } from 'esbuild';
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, rmSync } from 'node:fs';
@@ -14,9 +15,7 @@ await writeDefaultFace(root);
 
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
-await build({
-  entryPoints: [join(root, 'src/index.ts')],
-  outfile: join(root, 'dist/grimace-face.js'),
+const common = {
   bundle: true,
   format: 'esm',
   platform: 'neutral',
@@ -24,6 +23,24 @@ await build({
   mainFields: ['module', 'main'],
   legalComments: 'none',
   logLevel: 'warning',
-});
+};
+// The full module: everything in one self-contained file (dynamic imports are inlined).
+await build({ ...common, entryPoints: [join(root, 'src/index.ts')], outfile: join(root, 'dist/grimace-face.js') });
+
+// The light entry: the element with the built-in face, minified. The Facedata reader and the
+// capture code, which it imports dynamically, become files of their own next to it (each
+// self-contained), so the page loads them only when loadFacedata() or capture() is called.
+const lazy = { './facedata-reader.js': 'grimace-face.reader.js', './capture.js': 'grimace-face.capture.js' };
+const lazyFiles = {
+  name: 'lazy-files',
+  setup(b) {
+    b.onResolve({ filter: /^\.\/(facedata-reader|capture)\.js$/ }, (a) => (a.kind === 'dynamic-import' ? { path: './' + lazy[a.path], external: true } : undefined));
+  },
+};
+const light = { ...common, minify: true };
+await build({ ...light, entryPoints: [join(root, 'src/element/entry.ts')], outfile: join(root, 'dist/grimace-face.element.js'), plugins: [lazyFiles] });
+for (const [source, file] of Object.entries(lazy)) {
+  await build({ ...light, entryPoints: [join(root, 'src/element', source.replace(/\.js$/, '.ts'))], outfile: join(root, 'dist', file) });
+}
 execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'], { stdio: 'inherit' });
-console.log(`built dist/grimace-face.js in ${Math.round(performance.now() - t0)} ms`);
+console.log(`built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`);

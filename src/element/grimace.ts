@@ -7,10 +7,9 @@ import { compileFace } from '../core/compile.js';
 import { getDefaultFace } from '../core/default-face.js';
 import { toGeometry } from '../core/evaluate.js';
 import type { EmotionSet, Face, Geometry } from '../core/types.js';
-import { fetchSources, type LoadOptions } from '../facedata/load.js';
-import { readFacedata } from '../facedata/read.js';
+import type { LoadOptions } from '../facedata/load.js';
 import { describeEmotions } from './emotions-attr.js';
-import { type Bounds, createLiveRenderer, renderSVGFrame } from './render-adapter.js';
+import { type Bounds, createLiveRenderer } from './render-adapter.js';
 import { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
 
@@ -184,6 +183,8 @@ export class Grimace {
         throw new TypeError('loadFacedata(urls, urlPrefix): urls must be a non-empty list of URLs');
       }
       list = given;
+      // The Facedata reader (fetching, the XML parser) loads with the first loadFacedata, not with the element.
+      const { fetchSources, readFacedata } = await import('./facedata-reader.js');
       const sources = await fetchSources(list, { urlPrefix, fetch: this.#options.fetch });
       if (!current()) throw abortError('loadFacedata: superseded by a later call');
       face = compileFace(readFacedata(sources));
@@ -370,8 +371,10 @@ export class Grimace {
       const s = this.getScale();
       const width = Math.max(1, Math.round(b.width * s));
       const height = Math.max(1, Math.round(b.height * s));
-      const text = await this.#standaloneSVG(width, height);
-      const blob = format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : await rasterise(text, width, height);
+      // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
+      const { captureFile } = await import('./capture.js');
+      const face = this.#state.face;
+      const blob = await captureFile({ face, frame: this.#state.frame, themes: faceThemes(face), svg: this.#live.svg, debug: this.#debug, width, height, format });
       this.#emit('capturecomplete', { format, blob } satisfies CaptureCompleteDetail);
       return blob;
     } catch (e) {
@@ -495,22 +498,6 @@ export class Grimace {
     target.setAttribute('role', 'img');
     target.setAttribute('aria-label', describeEmotions(this.getEmotion()));
   }
-
-  /** The current frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
-  async #standaloneSVG(width: number, height: number): Promise<string> {
-    const face = this.#state.face;
-    const theme: Record<string, string> = {};
-    const style = getComputedStyle(this.#live.svg);
-    for (const name of faceThemes(face)) {
-      const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
-      if (v) theme[name] = v;
-    }
-    const text = renderSVGFrame(face, this.#state.frame, { theme, debug: this.#debug, width, height });
-    if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
-    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-    await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), inlineImage));
-    return new XMLSerializer().serializeToString(doc);
-  }
 }
 
 /** The emotions of `set` that `face` knows. */
@@ -518,66 +505,4 @@ function carryOver(face: Face, set: Record<string, number>): Record<string, numb
   const out: Record<string, number> = {};
   for (const name of Object.keys(set)) if (face.emotionIndex.has(name)) out[name] = set[name]!;
   return out;
-}
-
-let colorProbe: CanvasRenderingContext2D | null | undefined;
-
-/** A CSS colour as the browser normalises it (#rrggbb or rgba(…)), or '' when it is not one. */
-function cssColor(value: string): string {
-  if (!value) return '';
-  colorProbe ??= document.createElement('canvas').getContext('2d');
-  if (!colorProbe) return '';
-  // An invalid value leaves fillStyle as it was: set it from two different colours and compare.
-  colorProbe.fillStyle = '#000';
-  colorProbe.fillStyle = value;
-  const a = String(colorProbe.fillStyle);
-  colorProbe.fillStyle = '#fff';
-  colorProbe.fillStyle = value;
-  return a === String(colorProbe.fillStyle) ? a : '';
-}
-
-const XLINK_NS = 'http://www.w3.org/1999/xlink';
-
-/** Replaces an <image>'s URL with a data: URL, so the file stands alone (an <img>-drawn SVG loads nothing). */
-async function inlineImage(img: Element): Promise<void> {
-  const href = img.getAttribute('href') ?? img.getAttributeNS(XLINK_NS, 'href');
-  if (!href || href.startsWith('data:')) return;
-  try {
-    const response = await fetch(new URL(href, document.baseURI).href);
-    if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    const data = await blobToDataURL(await response.blob());
-    if (!/^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(data)) throw new Error('not an image');
-    img.setAttribute('href', data);
-    img.removeAttributeNS(XLINK_NS, 'href');
-  } catch {
-    img.remove(); // it would not show in the file either; better absent than a broken link
-  }
-}
-
-function blobToDataURL(blob: Blob): Promise<string> {
-  return new Promise((resolve, reject) => {
-    const reader = new FileReader();
-    reader.onload = () => resolve(String(reader.result));
-    reader.onerror = () => reject(reader.error);
-    reader.readAsDataURL(blob);
-  });
-}
-
-async function rasterise(svgText: string, width: number, height: number): Promise<Blob> {
-  const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
-  try {
-    const img = new Image(width, height);
-    img.src = url;
-    await img.decode();
-    const canvas = document.createElement('canvas');
-    canvas.width = width;
-    canvas.height = height;
-    const ctx = canvas.getContext('2d');
-    if (!ctx) throw new Error('capture: no 2D canvas context');
-    ctx.drawImage(img, 0, 0, width, height);
-    return await new Promise<Blob>((resolve, reject) =>
-      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture: the PNG could not be encoded'))), 'image/png'));
-  } finally {
-    URL.revokeObjectURL(url);
-  }
 }

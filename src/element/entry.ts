@@ -1,0 +1,20 @@
+// The light entry, dist/grimace-face.element.js: <grimace-face> and the Grimace API with the
+// built-in face, the core and the live renderer — what a page needs to show faces. The
+// Facedata reader (with its XML parser) and the capture code are separate files, loaded on the
+// first loadFacedata() or capture(). The full module (dist/grimace-face.js) has everything in
+// one file, including the synchronous parseFacedata and the string renderer.
+import { compileFace } from '../core/compile.js';
+import type { Face } from '../core/types.js';
+import type { LoadOptions } from '../facedata/load.js';
+
+export type * from '../core/types.js';
+export type * from '../facedata/types.js';
+export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry } from '../core/index.js';
+export { getDefaultFace } from '../core/default-face.js';
+export * from './index.js';
+
+/** Fetches Facedata files (resolved against urlPrefix) and parses them as one face; loads the reader first. */
+export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
+  const { fetchSources, readFacedata } = await import('./facedata-reader.js');
+  return compileFace(readFacedata(await fetchSources(urls, options)));
+}
