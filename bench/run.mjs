@@ -1,18 +1,29 @@
 // npm run bench: prints what grimace-face costs on this machine, and writes bench/results.json.
-import { readFileSync, writeFileSync } from 'node:fs';
+// Node (parse, compile, evaluate), sizes of the built modules, then Chromium (bench/browser.mjs).
+//   node bench/run.mjs            everything
+//   node bench/run.mjs --node     the Node part only
+//   node bench/run.mjs --profile  also CPU profiles (Node: evaluate; Chromium: 100 faces) in bench/profiles/
+import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import os from 'node:os';
 import { dirname, join } from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import { gzipSync } from 'node:zlib';
+import { transform } from 'esbuild';
 import { formatRow, timeRounds } from './stats.mjs';
 import { syntheticFace } from './synthetic-face.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const lib = await import(join(root, 'dist/grimace-face.js'));
-const results = { machine: { cpus: os.cpus().length, model: os.cpus()[0]?.model, node: process.version, date: new Date().toISOString() }, node: {} };
-const rows = [];
-const record = (key, name, r) => { results.node[key] = r; rows.push(formatRow(name, r)); };
+const args = new Set(process.argv.slice(2));
+const profileDir = args.has('--profile') ? join(root, 'bench/profiles') : undefined;
+const lib = await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href);
+const results = { machine: { cpus: os.cpus().length, model: os.cpus()[0]?.model, memoryGB: Math.round(os.totalmem() / 2 ** 30), node: process.version, date: new Date().toISOString() }, node: {}, size: {} };
+const sections = [];
+const section = (title) => { const rows = []; sections.push({ title, rows }); return rows; };
 
-// Parse + compile.
+// ── Node ──────────────────────────────────────────────────────────────────────────────────
+const nodeRows = section('Node');
+const record = (key, name, r) => { results.node[key] = r; nodeRows.push(formatRow(name, r)); };
+
 const builtinFiles = JSON.parse(readFileSync(join(root, 'facedata/index.json'), 'utf8')).files
   .map((f) => ({ xml: readFileSync(join(root, 'facedata', f), 'utf8'), url: f }));
 const synthetic = syntheticFace();
@@ -24,19 +35,74 @@ record('compileBuiltin', 'compile built-in face (from its bundled definition)',
   timeRounds(() => lib.compileFace(lib.getDefaultFace().definition), { rounds: 20, iterations: 20 }));
 
 // evaluate: the JSON-returning call, and the allocation-free frame path a live face uses.
+const single = { joy: 0.75 }, blend = { joy: 0.75, surprise: 0.5 };
+const sweep = Array.from({ length: 64 }, (_, i) => ({ anger: i / 63, sadness: 1 - i / 63 }));
 for (const [label, face] of [['built-in', lib.getDefaultFace()], ['synthetic', lib.parseFacedata([synthetic])]]) {
-  const single = { joy: 0.75 }, blend = { joy: 0.75, surprise: 0.5 };
-  const sweep = Array.from({ length: 64 }, (_, i) => ({ anger: i / 63, sadness: 1 - i / 63 }));
   const frame = lib.createFrame(face);
   const opts = { rounds: 15, iterations: 2000, unit: 'µs' };
   record(`evaluate_${label}_single`, `evaluate ${label}: one emotion (JSON geometry)`, timeRounds(() => lib.evaluate(face, single), opts));
   record(`evaluate_${label}_blend`, `evaluate ${label}: two-emotion blend (JSON geometry)`, timeRounds(() => lib.evaluate(face, blend), opts));
+  record(`evaluate_${label}_sweep`, `evaluate ${label}: animation sweep (JSON geometry)`, timeRounds((k) => lib.evaluate(face, sweep[k % 64]), opts));
   record(`frame_${label}_single`, `evaluateFrame ${label}: one emotion (frame)`, timeRounds(() => lib.evaluateFrame(face, single, frame), opts));
   record(`frame_${label}_sweep`, `evaluateFrame ${label}: animation sweep (frame)`, timeRounds((k) => lib.evaluateFrame(face, sweep[k % 64], frame), opts));
 }
+if (profileDir) {
+  // The same calls under the V8 CPU profiler (what `node --cpu-prof` records), for a look at where evaluate spends its time.
+  const { Session } = await import('node:inspector/promises');
+  const session = new Session();
+  session.connect();
+  await session.post('Profiler.enable');
+  await session.post('Profiler.setSamplingInterval', { interval: 50 });
+  await session.post('Profiler.start');
+  const face = lib.getDefaultFace();
+  for (let k = 0; k < 50000; k++) lib.evaluate(face, sweep[k % 64]);
+  const { profile } = await session.post('Profiler.stop');
+  mkdirSync(profileDir, { recursive: true });
+  writeFileSync(join(profileDir, 'node-evaluate.cpuprofile'), JSON.stringify(profile));
+  session.disconnect();
+}
 
-console.log(`grimace-face benchmark — ${results.machine.cpus} × ${results.machine.model}, Node ${process.version}`);
-console.log(`${'Node'.padEnd(58)} ${'median'.padStart(8)} ${'p95'.padStart(8)}   ${'min–max'.padStart(15)}`);
-for (const r of rows) console.log(r);
+// ── Sizes ─────────────────────────────────────────────────────────────────────────────────
+const sizeRows = section('Size (bytes)');
+const gzip = (buf) => gzipSync(buf, { level: 9 }).length;
+for (const [key, file, what] of [['full', 'dist/grimace-face.js', 'the full module'], ['element', 'dist/grimace-face.element.js', 'element + built-in face']]) {
+  const path = join(root, file);
+  if (!existsSync(path)) continue;
+  const code = readFileSync(path, 'utf8');
+  // The published file may be readable; what a page would ship is it minified.
+  const min = (await transform(code, { minify: true, format: 'esm', target: 'es2022', legalComments: 'none' })).code;
+  results.size[key] = { file, bytes: Buffer.byteLength(code), minified: Buffer.byteLength(min), gzip: gzip(min) };
+  sizeRows.push(`${`${file}: ${what}`.padEnd(58)} ${'raw ' + results.size[key].bytes}  min ${results.size[key].minified}  gzip ${results.size[key].gzip}`);
+}
+for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js']]) {
+  const path = join(root, file);
+  if (!existsSync(path)) continue;
+  const code = readFileSync(path);
+  results.size[key] = { file, minified: code.length, gzip: gzip(code) };
+  sizeRows.push(`${`${file}: loaded on demand by the element entry`.padEnd(58)} min ${code.length}  gzip ${gzip(code)}`);
+}
+
+// ── Chromium ──────────────────────────────────────────────────────────────────────────────
+if (!args.has('--node')) {
+  const { runBrowser } = await import('./browser.mjs');
+  const { results: browser, rows } = await runBrowser(root, { profileDir });
+  results.browser = browser;
+  const browserRows = section(`Chromium ${browser.chromium} (headless, ${browser.raster}, viewport 1280×960)`);
+  for (const [key, label, r] of rows) {
+    browserRows.push(formatRow(label, r));
+    if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
+  }
+  const mt = browser.mainThread_100;
+  browserRows.push(`${'  100 faces, main thread per frame (trace):'.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
+  const m = browser.memory;
+  browserRows.push(formatRow(`memory per face (JS heap after GC, ${m.faces} faces)`, m.jsHeapKB));
+  browserRows.push(formatRow(`DOM nodes per face`, m.domNodes));
+}
+
+console.log(`grimace-face benchmark — ${results.machine.cpus} × ${results.machine.model}, ${results.machine.memoryGB} GB, Node ${process.version}`);
+for (const { title, rows } of sections) {
+  console.log(`\n${title.padEnd(58)} ${title.startsWith('Size') ? '' : `${'median'.padStart(8)} ${'p95'.padStart(8)}   ${'min–max'.padStart(15)}`}`);
+  for (const r of rows) console.log(r);
+}
 writeFileSync(join(root, 'bench/results.json'), JSON.stringify(results, null, 2) + '\n');
-console.log('\nwritten: bench/results.json');
+console.log('\nwritten: bench/results.json' + (profileDir ? ', bench/profiles/' : ''));

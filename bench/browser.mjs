@@ -1,0 +1,135 @@
+// The Chromium half of `npm run bench`: Debian's Chromium through playwright-core, pages served
+// from a tiny local server, the measurements themselves in bench/page.js. Chromium runs with
+// --disable-gpu, so everything is rastered in software on the CPU.
+import { writeFileSync, mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { chromium } from 'playwright-core';
+import { startServer } from './server.mjs';
+import { summarize } from './stats.mjs';
+
+export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
+
+const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>body{margin:0;background:#fff}</style>
+<script type="module">import * as bench from '/bench/page.js'; window.bench = bench; window.__ready = true;</script>
+</head><body><div id="stage"></div></body></html>`;
+
+/** Samples → summary with a unit. */
+const stats = (samples, unit) => ({ unit, ...summarize(samples) });
+/** Frames per second from frame intervals (ms): per round of `per` frames. */
+const fpsRounds = (intervals, per) => {
+  const out = [];
+  for (let i = 0; i + per <= intervals.length; i += per) out.push(1000 / (intervals.slice(i, i + per).reduce((a, b) => a + b, 0) / per));
+  return out;
+};
+
+/**
+ * Runs the browser measurements; returns { results, rows } where rows are [key, label, summary].
+ * With `profileDir`, also writes a CPU profile and a trace of 100 animating faces there.
+ */
+export async function runBrowser(root, { profileDir } = {}) {
+  const server = await startServer(root);
+  server.file('/bench/index.html', PAGE);
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const rows = [];
+  const results = { chromium: browser.version(), raster: 'software (--disable-gpu)' };
+  const record = (key, label, summary) => { results[key] = summary; rows.push([key, label, summary]); };
+  try {
+    const open = async () => {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 960 } });
+      page.on('pageerror', (e) => { throw e; });
+      await page.goto(server.url + '/bench/index.html');
+      await page.waitForFunction(() => window.__ready === true);
+      return page;
+    };
+
+    // One live frame, JavaScript only.
+    let page = await open();
+    const js = await page.evaluate(() => window.bench.liveFrameJs(15, 200));
+    record('liveFrameJs', 'one live frame, JS only (setEmotion + attribute writes)', stats(js, 'µs'));
+
+    // A full frame of one animating face vs the floor (same SVG, precomputed d strings).
+    const ROUND = 30;
+    const one = await page.evaluate((n) => window.bench.oneFace(n), 15 * ROUND + 1);
+    const perRound = (costs) => { const out = []; for (let i = 0; i + ROUND <= costs.length; i += ROUND) out.push(costs.slice(i, i + ROUND).reduce((a, b) => a + b, 0) / ROUND); return out; };
+    const ours = stats(perRound(one.ours.costs.slice(2)), 'ms');
+    const floor = stats(perRound(one.floor.costs.slice(2)), 'ms');
+    record('fullFrameOneFace', `full frame, one fading face (main thread: JS+style+layout+paint)`, ours);
+    record('fullFrameFloor', `floor: ${one.dWrites} precomputed d strings into the same SVG`, floor);
+    results.fullFrameRatio = ours.median / floor.median;
+    results.oneFaceElements = { svgElements: one.elements, paths: one.paths, dWritesPerFrame: one.dWrites };
+    record('fpsOneFaceAlone', 'fps, the one fading face', stats(fpsRounds(one.ours.intervals.slice(2), ROUND), 'fps'));
+    await page.close();
+
+    // Many faces at once.
+    for (const count of [1, 10, 50, 100]) {
+      page = await open();
+      const t = await page.evaluate((n) => window.bench.manyFaces(...n), [count, 10 * ROUND + 2]);
+      record(`fps_${count}`, `fps, ${count} face${count > 1 ? 's' : ''} fading at once (96 px)`, stats(fpsRounds(t.intervals.slice(2), ROUND), 'fps'));
+      record(`frameCost_${count}`, `  main-thread time per frame, ${count} face${count > 1 ? 's' : ''}`, stats(t.costs.slice(2), 'ms'));
+      if (count === 100) results.mainThread_100 = await breakdown(browser, page, profileDir);
+      await page.close();
+    }
+
+    // Memory per face: JS heap and DOM nodes for 100 faces, after GC.
+    page = await open();
+    results.memory = await memoryPerFace(page, 100, 5);
+    await page.close();
+  } finally {
+    await browser.close();
+    await server.close();
+  }
+  return { results, rows };
+}
+
+async function memoryPerFace(page, count, rounds) {
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send('Performance.enable');
+  const metrics = async () => {
+    await cdp.send('HeapProfiler.collectGarbage');
+    const { metrics } = await cdp.send('Performance.getMetrics');
+    return Object.fromEntries(metrics.map((m) => [m.name, m.value]));
+  };
+  const heap = [], nodes = [];
+  for (let r = 0; r < rounds; r++) {
+    const before = await metrics();
+    await page.evaluate((n) => window.bench.createFaces(n), count);
+    const after = await metrics();
+    heap.push((after.JSHeapUsedSize - before.JSHeapUsedSize) / count / 1024);
+    nodes.push((after.Nodes - before.Nodes) / count);
+    await page.evaluate(() => window.bench.clear());
+  }
+  return { faces: count, jsHeapKB: stats(heap, 'KB'), domNodes: stats(nodes, 'nodes') };
+}
+
+/**
+ * Where the main thread's time goes with 100 faces fading: a trace of ~2 s, summed by event
+ * (script, style, layout, paint…), per frame. With profileDir, also a CPU profile of the same.
+ */
+async function breakdown(browser, page, profileDir) {
+  await page.evaluate((n) => window.bench.startFaces(n), 100);
+  const cdp = await page.context().newCDPSession(page);
+  if (profileDir) { await cdp.send('Profiler.enable'); await cdp.send('Profiler.start'); }
+  await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
+  const t = await page.evaluate(() => window.bench.frameTiming(40));
+  const trace = JSON.parse((await browser.stopTracing()).toString());
+  await page.evaluate(() => window.bench.stopFaces());
+  if (profileDir) {
+    const { profile } = await cdp.send('Profiler.stop');
+    mkdirSync(profileDir, { recursive: true });
+    writeFileSync(join(profileDir, 'chromium-100-faces.cpuprofile'), JSON.stringify(profile));
+    writeFileSync(join(profileDir, 'chromium-100-faces.trace.json'), JSON.stringify(trace));
+  }
+  const events = trace.traceEvents ?? trace;
+  const main = events.find((e) => e.name === 'thread_name' && e.args?.name === 'CrRendererMain');
+  const names = { FunctionCall: 'script', FireAnimationFrame: 'script', EvaluateScript: 'script', UpdateLayoutTree: 'style', Layout: 'layout', PrePaint: 'prepaint', Paint: 'paint', Layerize: 'layerize', UpdateLayer: 'paint', Commit: 'commit' };
+  const sums = {};
+  // Top-level events only (nested events are already in their parent's duration).
+  let end = -1;
+  for (const e of events.filter((e) => e.ph === 'X' && e.pid === main?.pid && e.tid === main?.tid && names[e.name]).sort((a, b) => a.ts - b.ts)) {
+    if (e.ts < end) continue;
+    end = e.ts + e.dur;
+    sums[names[e.name]] = (sums[names[e.name]] ?? 0) + e.dur / 1000;
+  }
+  const frames = t.costs.length;
+  return Object.fromEntries(Object.entries(sums).map(([k, v]) => [k, +(v / frames).toFixed(2)]));
+}

@@ -1,0 +1,151 @@
+// The in-page half of the browser benchmark (loaded by bench/browser.mjs as a module; it
+// drives these functions through page.evaluate). Each function returns raw samples; the
+// statistics are done in Node with bench/stats.mjs.
+import * as G from '/dist/grimace-face.js';
+
+/** 64 emotion sets sweeping through blends of every emotion: a face that keeps moving. */
+const names = G.getDefaultFace().emotions;
+export const SWEEP = Array.from({ length: 64 }, (_, k) => {
+  const a = names[k % names.length], b = names[(k * 5 + 1) % names.length];
+  const u = (k % 16) / 15;
+  return a === b ? { [a]: u } : { [a]: 1 - u * 0.75, [b]: 0.25 + u * 0.75 };
+});
+
+/**
+ * Frame timing over `frames` animation frames. In each frame, `work(n)` runs in the frame's
+ * first requestAnimationFrame callback, which also posts a MessageChannel message: that
+ * message is delivered only after the frame's remaining callbacks (the faces' shared ticker),
+ * style, layout, paint and commit, so `cost` is the frame's main-thread time. `interval` is
+ * the time between consecutive frames (rAF timestamps): the frame rate the page gets.
+ * Our callback stays first because it is requested before any face starts animating and then
+ * re-requests itself first thing in each frame.
+ */
+export function frameTiming(frames, work = () => {}) {
+  return new Promise((resolve) => {
+    const channel = new MessageChannel();
+    const costs = [], intervals = [];
+    let n = 0, start = 0, last = 0;
+    channel.port1.onmessage = () => {
+      costs.push(performance.now() - start);
+      if (n === frames) { channel.port1.close(); resolve({ costs, intervals }); }
+    };
+    const tick = (timestamp) => {
+      start = performance.now();
+      if (++n < frames) requestAnimationFrame(tick);
+      if (last) intervals.push(timestamp - last);
+      last = timestamp;
+      work(n);
+      channel.port2.postMessage(0);
+    };
+    requestAnimationFrame(tick);
+  });
+}
+
+const nextFrame = () => new Promise((r) => requestAnimationFrame(() => r()));
+
+/** A stage of `count` faces (`size` px wide, 6:5 tall) in a grid, all in the viewport. */
+export async function stage(count, { size = 96, element = true } = {}) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = 'display:flex;flex-wrap:wrap;gap:0;align-content:flex-start';
+  const faces = [];
+  for (let i = 0; i < count; i++) {
+    const el = document.createElement(element ? 'grimace-face' : 'div');
+    el.style.cssText = `width:${size}px;height:${Math.round(size * 1.2)}px;display:inline-block`;
+    root.appendChild(el);
+    faces.push(element ? el : new G.Grimace(el));
+  }
+  await nextFrame();
+  await nextFrame();
+  return faces;
+}
+
+/** JS only: `iterations` calls of setEmotion (no fade) on one face, which evaluates and writes the changed attributes. */
+export async function liveFrameJs(rounds, iterations) {
+  const [g] = await stage(1, { size: 300, element: false });
+  const samples = [];
+  for (let r = -2; r < rounds; r++) {
+    const t0 = performance.now();
+    for (let k = 0; k < iterations; k++) g.setEmotion(SWEEP[k % 64]);
+    if (r >= 0) samples.push(((performance.now() - t0) / iterations) * 1000);
+    await nextFrame(); // let the page render between rounds (style, layout and paint are not in this figure)
+  }
+  return samples;
+}
+
+/** Keeps every face fading: each arrival starts a fade to the next sweep state. Returns stop(). */
+function animate(faces, fadeSeconds) {
+  let on = true;
+  faces.forEach((el, i) => {
+    let k = (i * 7) % 64;
+    const next = () => { if (on) el.setEmotion(SWEEP[(k = (k + 1) % 64)], fadeSeconds); };
+    el.addEventListener('emotionset', next);
+    next();
+  });
+  return () => { on = false; };
+}
+
+/**
+ * One animating face (300 px wide): frames of a continuous fade through the shared ticker,
+ * then the floor: the same number of `d` attributes written per frame into a copy of the same
+ * SVG (same elements), from strings precomputed for the sweep, with no evaluation at all.
+ */
+export async function oneFace(frames) {
+  const [el] = await stage(1, { size: 300 });
+  const svg = el.shadowRoot.querySelector('svg');
+  // The path elements our renderer writes per frame, and their `d` for each sweep state.
+  const paths = [...svg.querySelectorAll('path[d]')];
+  const precomputed = SWEEP.map((set) => { el.setEmotion(set); return paths.map((p) => p.getAttribute('d')); });
+  const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
+  el.setEmotion({});
+  await nextFrame();
+
+  let stop = () => {};
+  const ours = await frameTiming(frames, (n) => { if (n === 1) stop = animate([el], 0.5); });
+  stop();
+  await nextFrame();
+
+  // The floor: the same <svg> (cloned into a plain element of the same size), our renderer gone.
+  const holder = document.createElement('div');
+  holder.style.cssText = el.style.cssText;
+  const copy = svg.cloneNode(true);
+  holder.appendChild(copy);
+  el.replaceWith(holder);
+  const copyPaths = [...copy.querySelectorAll('path[d]')];
+  const targets = copyPaths.filter((_, i) => changing[i]);
+  const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
+  await nextFrame();
+  const floor = await frameTiming(frames, (n) => {
+    const ds = strings[n % 64];
+    for (let i = 0; i < targets.length; i++) targets[i].setAttribute('d', ds[i]);
+  });
+  return { ours, floor, dWrites: targets.length, paths: paths.length, elements: svg.querySelectorAll('*').length };
+}
+
+/** `count` faces fading at once: frame intervals and main-thread frame costs. */
+export async function manyFaces(count, frames) {
+  const faces = await stage(count);
+  let stop = () => {};
+  const timing = await frameTiming(frames, (n) => { if (n === 1) stop = animate(faces, 0.5); });
+  stop();
+  return timing;
+}
+
+/** Starts `count` faces fading (for a trace or profile of the main thread); returns when they all move. */
+export async function startFaces(count) {
+  window.__stop = animate(await stage(count), 0.5);
+  await nextFrame();
+}
+export function stopFaces() {
+  window.__stop?.();
+}
+
+/** Creates `count` faces (built-in face, not animating) for the memory figure; removes them with clear(). */
+export async function createFaces(count) {
+  await stage(count);
+  return document.querySelectorAll('#stage *').length;
+}
+export async function clear() {
+  document.getElementById('stage').replaceChildren();
+  await nextFrame();
+}
