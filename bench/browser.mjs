@@ -17,6 +17,7 @@ const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>body{margi
 const stats = (samples, unit) => ({ unit, ...summarize(samples) });
 /** Frames per second from frame intervals (ms): per round of `per` frames. */
 const fpsRounds = (intervals, per) => {
+  per = Math.max(1, Math.min(per, Math.floor(intervals.length / 5))); // at least 5 rounds when frames are few
   const out = [];
   for (let i = 0; i + per <= intervals.length; i += per) out.push(1000 / (intervals.slice(i, i + per).reduce((a, b) => a + b, 0) / per));
   return out;

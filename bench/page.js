@@ -18,20 +18,22 @@ export const SWEEP = Array.from({ length: 64 }, (_, k) => {
  * style, layout, paint and commit, so `cost` is the frame's main-thread time. `interval` is
  * the time between consecutive frames (rAF timestamps): the frame rate the page gets.
  * Our callback stays first because it is requested before any face starts animating and then
- * re-requests itself first thing in each frame.
+ * re-requests itself first thing in each frame. Stops after `maxMs` even if fewer frames ran.
  */
-export function frameTiming(frames, work = () => {}) {
+export function frameTiming(frames, work = () => {}, maxMs = 10000) {
   return new Promise((resolve) => {
     const channel = new MessageChannel();
     const costs = [], intervals = [];
-    let n = 0, start = 0, last = 0;
+    let n = 0, start = 0, last = 0, done = false;
+    const end = performance.now() + maxMs; // a slow page gets fewer frames, not a longer wait
     channel.port1.onmessage = () => {
       costs.push(performance.now() - start);
-      if (n === frames) { channel.port1.close(); resolve({ costs, intervals }); }
+      if (done) { channel.port1.close(); resolve({ costs, intervals }); }
     };
     const tick = (timestamp) => {
       start = performance.now();
-      if (++n < frames) requestAnimationFrame(tick);
+      done = ++n >= frames || start > end;
+      if (!done) requestAnimationFrame(tick);
       if (last) intervals.push(timestamp - last);
       last = timestamp;
       work(n);
