@@ -31,6 +31,8 @@ export function readFacedata(sources: readonly FacedataSource[]): FaceDefinition
 const BLACK: Color = { rgb: 0 };
 // XML Name characters as grimace-face allows them in ids (no colon: ids are not namespaced).
 const ID = /^[\p{L}_][\p{L}\p{N}_.-]*$/u;
+/** Not an id or label: assigned as an object key it sets the prototype, so the entry would vanish. */
+const RESERVED = '__proto__';
 
 /** Shows an attribute value in a message without letting a huge one swamp it. */
 function show(value: string): string {
@@ -203,6 +205,11 @@ class Reader {
     if (id === undefined) return false;
     if (!ID.test(id)) {
       this.report(el, `has id ${show(id)}, which is not a name (letters, digits, _ . -; starting with a letter or _)`);
+      return false;
+    }
+    if (id === RESERVED) {
+      // Ids are keys of the geometry (and labels of getEmotion()): this one would set a prototype there.
+      this.report(el, `has id "${RESERVED}", which is reserved`);
       return false;
     }
     let ids = this.ids.get(el.name);
@@ -444,7 +451,8 @@ class Reader {
     this.defineId(el, a.str('id'));
     const label = a.str('label') ?? id;
     const earlier = this.emotionLabels.get(label);
-    if (earlier) this.report(el, `has label "${label}", which the <emotion> at ${where(earlier.loc)} already has`);
+    if (label === RESERVED && a.has('label')) this.report(el, `has label "${RESERVED}", which is reserved`);
+    else if (earlier) this.report(el, `has label "${label}", which the <emotion> at ${where(earlier.loc)} already has`);
     else if (label) this.emotionLabels.set(label, el);
     // A later influence on the same muscle replaces the earlier one (2009 files rely on this);
     // Map.set keeps the earlier one's position.

@@ -4,7 +4,8 @@
 import { readFileSync } from 'node:fs';
 import { afterEach, describe, expect, it, vi } from 'vitest';
 import { FacedataError, formatProblem, LIMITS, readFacedata } from '../../src/facedata/index.js';
-import { loadFacedata } from '../../src/index.js';
+import { FaceState } from '../../src/element/state.js';
+import { evaluate, loadFacedata, parseFacedata } from '../../src/index.js';
 
 /** Far above any real rejection (milliseconds), far below what a hang or an expansion costs. */
 const QUICK_MS = 2000;
@@ -289,5 +290,28 @@ describe('names that could reach JavaScript objects', () => {
       '#1:2:56: <toString> is not a Facedata element',
     ]);
     expect(({} as Record<string, unknown>).x).toBeUndefined();
+  });
+  it('refuses __proto__ as an id or an emotion label: as a key of the geometry or getEmotion() it would vanish', () => {
+    const minimal = readFileSync('tests/fixtures/minimal.xml', 'utf8');
+    const named = (name: string, label?: string): string => minimal
+      .replace('id="e1" label="joy"', label === undefined ? `id="${name}"` : `id="e1" label="${label}"`)
+      .replace('muscle id="smile"', `muscle id="${name}"`).replace(/muscle="smile"/g, `muscle="${name}"`)
+      .replace('segment id="lip"', `segment id="${name}"`);
+    // (References to the refused muscle are reported too: it is not defined.)
+    expect(problems(named('__proto__')).filter((p) => p.includes('reserved'))).toEqual([
+      '#1:7:5: <muscle> has id "__proto__", which is reserved',
+      '#1:15:5: <segment> has id "__proto__", which is reserved',
+      '#1:23:3: <emotion> has id "__proto__", which is reserved',
+    ]);
+    expect(problems(named('m', '__proto__'))).toEqual(['#1:23:3: <emotion> has label "__proto__", which is reserved']);
+    // Other Object.prototype names are plain own keys: they work throughout.
+    for (const name of ['constructor', 'toString', 'hasOwnProperty']) {
+      const face = parseFacedata([named(name)]);
+      const geometry = evaluate(face, { [name]: 1 });
+      expect(Object.keys(geometry.muscles)).toEqual([name]);
+      expect(Object.keys(geometry.segments)).toEqual([name]);
+      expect(geometry.muscles[name]!.tension).toBe(1);
+      expect(new FaceState(face, { [name]: 0.5 }).getEmotion()).toEqual({ [name]: 0.5 });
+    }
   });
 });
