@@ -41,11 +41,19 @@ export function checkCase(lib, sources) {
     }
     const bad = nonFinite(g);
     if (bad) return { failure: `non-finite geometry at ${bad} for ${JSON.stringify(set)}` };
-    if (/NaN|Infinity/.test(svg)) return { failure: `SVG contains NaN/Infinity for ${JSON.stringify(set)}` };
+    const notFinite = numericText(svg).match(/NaN|Infinity/);
+    if (notFinite) return { failure: `SVG contains ${notFinite[0]} for ${JSON.stringify(set)}` };
     const unsafe = unsafeSvg(svg);
     if (unsafe) return { failure: `SVG ${unsafe} for ${JSON.stringify(set)}` };
   }
   return { outcome: 'accepted' };
+}
+
+/** The attribute values that hold numbers (not ids, classes, URLs or the face's names: a segment may be called "Infinity"). */
+function numericText(svg) {
+  let out = '';
+  for (const m of svg.matchAll(/\s([\w:-]+)="([^"]*)"/g)) if (!/^(?:data-.*|href|class|id)$/.test(m[1])) out += ` ${m[2]}`;
+  return out;
 }
 
 /** What is wrong with a rendered SVG document, or null: malformed, script, handlers, foreign content. */

@@ -85,6 +85,18 @@ export const evaluate = () => ({}), renderSVG = () => '<svg/>';
     }
   }, 30_000);
 
+  it('judges the rendered SVG: non-finite numbers, script and malformed markup fail; names that look like numbers do not', () => {
+    const face = [{ url: 'a.xml', xml: readFileSync(join(root, 'tests/fixtures/minimal.xml'), 'utf8') }];
+    const rendering = (svg: string) => checkCase({ ...lib, renderSVG: () => svg }, face);
+    expect(rendering('<svg><path data-segment="Infinity" class="NaN" d="M0 0"/></svg>')).toEqual({ outcome: 'accepted' });
+    expect(rendering('<svg><path d="M0 NaN"/></svg>').failure).toMatch(/^SVG contains NaN/);
+    expect(rendering('<svg><g transform="scale(Infinity)"/></svg>').failure).toMatch(/^SVG contains Infinity/);
+    expect(rendering('<svg><script>alert(1)</script></svg>').failure).toMatch(/script/);
+    expect(rendering('<svg><path onload="x"/></svg>').failure).toMatch(/event handler/);
+    expect(rendering('<svg><path style="fill:url(http://x)"/></svg>').failure).toMatch(/url\(\)/);
+    expect(rendering('<svg><path d="M0 0"></svg>').failure).toMatch(/not well-formed/);
+  });
+
   it('minimises a failing case to the part that fails', () => {
     // A face whose overlay URL is not refused by a (deliberately) broken check would fail; here
     // the failure is a thrown TypeError for any face containing a <segment>.
