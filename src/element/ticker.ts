@@ -29,9 +29,11 @@ export function createTicker(
   const clients = new Set<TickerClient>();
   let handle = 0;
   let requested = false;
+  /** Inside the loop, add/remove leave the next frame request to the end of the loop. */
+  let looping = false;
 
   const loop = (now: number): void => {
-    requested = false;
+    looping = true;
     // Set iteration visits clients added during the loop and skips removed ones.
     for (const c of clients) {
       let keep = false;
@@ -42,23 +44,25 @@ export function createTicker(
       }
       if (!keep) clients.delete(c);
     }
-    if (clients.size > 0) {
-      requested = true;
-      handle = request(loop);
-    }
+    looping = false;
+    // Exactly one request per frame: a face that starts a fade during the loop (from an event
+    // listener) must not request a second loop, or every frame would run all faces twice, then
+    // three times… (the 100-face benchmark showed it).
+    requested = clients.size > 0;
+    if (requested) handle = request(loop);
   };
 
   return {
     add(client) {
       clients.add(client);
-      if (!requested) {
+      if (!requested && !looping) {
         requested = true;
         handle = request(loop);
       }
     },
     remove(client) {
       clients.delete(client);
-      if (clients.size === 0 && requested) {
+      if (clients.size === 0 && requested && !looping) {
         requested = false;
         cancel(handle);
       }

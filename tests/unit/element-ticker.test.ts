@@ -38,6 +38,24 @@ describe('ticker', () => {
     expect(ticker.running).toBe(false);
     expect(frames.count).toBe(0);
   });
+  it('requests one frame per frame when a client leaves and another joins during the loop', () => {
+    const frames = fakeFrames();
+    const ticker = createTicker(frames.request, frames.cancel);
+    const b: TickerClient = { tick: () => true };
+    // a arrives and, from its "arrived" event, starts b: still one loop, with b in it.
+    const a: TickerClient = { tick: () => (ticker.add(b), false) };
+    ticker.add(a);
+    frames.run(16);
+    expect(frames.count).toBe(1);
+    expect(ticker.has(b)).toBe(true);
+    // the last client leaves and another joins within one loop: still exactly one request.
+    const c: TickerClient = { tick: () => true };
+    const d: TickerClient = { tick: () => (ticker.remove(b), ticker.remove(d), ticker.add(c), true) };
+    ticker.add(d);
+    frames.run(32);
+    expect(frames.count).toBe(1);
+    expect(ticker.size).toBe(1);
+  });
   it('cancels the frame when the last client is removed', () => {
     const frames = fakeFrames();
     const ticker = createTicker(frames.request, frames.cancel);
