@@ -42,8 +42,10 @@ export async function fetchSources(
 
 /**
  * The body as text, refusing files over LIMITS.sourceLength characters without reading them
- * whole: by Content-Length when given, else by stopping the stream (a hostile server may send
- * without end). Decodes UTF-8, as Response.text() does.
+ * whole: by Content-Length when given, and outside a page also by stopping the stream (a
+ * hostile server may send without end). In a page the body is read with text(): Chromium
+ * reports a fetch whose body a script streamed to the end as failed (net::ERR_ABORTED), often.
+ * Decodes UTF-8, as Response.text() does.
  */
 async function readText(response: LoadResponse, fail: (message: string) => FacedataError): Promise<string> {
   const limit = LIMITS.sourceLength;
@@ -52,7 +54,7 @@ async function readText(response: LoadResponse, fail: (message: string) => Faced
   // UTF-8 takes at most 4 bytes per character (counted in UTF-16 units, as the limit is).
   if (bytes > 4 * limit) throw fail(tooLong);
   const body = response.body;
-  if (!body || typeof body.getReader !== 'function' || typeof TextDecoder !== 'function') return response.text();
+  if (!body || typeof body.getReader !== 'function' || typeof TextDecoder !== 'function' || typeof document !== 'undefined') return response.text();
   const reader = body.getReader();
   const decoder = new TextDecoder();
   let text = '';

@@ -314,6 +314,50 @@ describe('invalid setEmotion input', () => {
   });
 });
 
+describe('calls from inside event listeners', () => {
+  it('an emotionset listener may start the next fade (chained expressions), also from the emotions attribute', async () => {
+    const r = await page.evaluate(async () => {
+      const { S, G } = window as any;
+      const el = document.getElementById('a') as any;
+      el.removeAttribute('facedata');
+      el.removeAttribute('emotions');
+      el.setEmotion({});
+      await S.settle(el);
+      const chain: Record<string, number>[] = [{ joy: 1 }, { surprise: 0.8 }, { anger: 0.6 }];
+      const seen: string[] = [];
+      const next = (e: any) => {
+        seen.push(JSON.stringify(e.detail.emotions));
+        const set = chain.shift();
+        if (set) el.setEmotion(set, 0.05);
+      };
+      el.addEventListener('emotionset', next);
+      el.setEmotion({ sadness: 1 }, 0.05);
+      const end = performance.now() + 3000;
+      while (seen.length < 4 && performance.now() < end) await S.frames(1);
+      await S.settle(el);
+      el.removeEventListener('emotionset', next);
+      const viaMethod = { seen, emotion: el.getEmotion(), check: S.check(el), fading: el.grimace.animating };
+      // The same through the attribute, with a fade attribute.
+      el.setAttribute('fade', '0.05');
+      const steps = ['fear:0.5', 'disgust:0.7'];
+      const seen2: string[] = [];
+      const next2 = (e: any) => { seen2.push(JSON.stringify(e.detail.emotions)); const v = steps.shift(); if (v) el.setAttribute('emotions', v); };
+      el.addEventListener('emotionset', next2);
+      el.setAttribute('emotions', 'joy:0.3');
+      const end2 = performance.now() + 3000;
+      while (seen2.length < 3 && performance.now() < end2) await S.frames(1);
+      await S.settle(el);
+      el.removeEventListener('emotionset', next2);
+      el.removeAttribute('fade');
+      return { viaMethod, viaAttribute: { seen: seen2, emotion: el.getEmotion(), check: S.check(el) }, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { disgust: 0.7 })) };
+    });
+    expect(r.viaMethod).toEqual({ seen: ['{"sadness":1}', '{"joy":1}', '{"surprise":0.8}', '{"anger":0.6}'], emotion: { anger: 0.6 }, check: [], fading: false });
+    expect(r.viaAttribute).toEqual({ seen: ['{"joy":0.3}', '{"fear":0.5}', '{"disgust":0.7}'], emotion: { disgust: 0.7 }, check: [] });
+    expect(r.exact).toBe(true);
+    expect(await escaped()).toEqual([]);
+  });
+});
+
 describe('a seeded run of random calls', () => {
   const SEED = Number(process.env.STATE_SEED ?? 20261212);
   const STEPS = Number(process.env.STATE_STEPS ?? 2500);
@@ -373,6 +417,7 @@ describe('a seeded run of random calls', () => {
         [1, 'emotions property', () => { el.emotions = randomSet(true); }],
         [1, 'capture', () => el.capture(pick(['svg', 'png'])).then(() => {}, (e: any) => problems.push(`capture rejected: ${e?.name}: ${e?.message}`))],
         [1, 'bounds', () => (rnd() < 0.5 ? el.setMaxBounds(50 + int(300), rnd() < 0.5 ? Infinity : 50 + int(300)) : el.setScale(0.2 + rnd()))],
+        [2, 'chain from emotionset', () => el.addEventListener('emotionset', () => { try { el.setEmotion(randomSet(true), fade()); } catch (e: any) { problems.push(`setEmotion in a listener threw ${e?.name}: ${e?.message}`); } }, { once: true })],
         [6, 'wait frames', () => S.frames(1 + int(3))],
         [1, 'wait loads', () => S.wait(20)],
       ];
