@@ -127,7 +127,16 @@ const slots = Array.from({ length: Number(values.workers) }, () => ({}));
 await Promise.all(slots.map(async (slot) => {
   while (next < runs) {
     const caseSeed = seed + next++;
-    const { sources, applied } = caseFor(builtin, caseSeed);
+    let mutated;
+    try {
+      mutated = caseFor(builtin, caseSeed);
+    } catch (e) {
+      // A bug in the fuzzer itself: report it and go on with the other cases.
+      console.log(`FUZZER BUG seed ${caseSeed}: a mutation threw ${e?.stack ?? e}`);
+      failures.push({ seed: caseSeed, reason: 'the mutation threw', sources: [], dir: '' });
+      continue;
+    }
+    const { sources, applied } = mutated;
     const r = await checkInWorker(slot, sources);
     slowest = Math.max(slowest, r.ms);
     if (r.failure) {
@@ -144,7 +153,7 @@ await Promise.all(slots.map((s) => s.w?.close()));
 if (values.minimize && failures.length) {
   const lib = await import(libUrl);
   for (const f of failures) {
-    if (/^hang|^unbounded|^the worker/.test(f.reason)) continue; // in-process would hang or die
+    if (!f.dir || /^hang|^unbounded|^the worker/.test(f.reason)) continue; // in-process would hang or die
     const small = minimize(lib, f.sources, f.reason);
     const again = checkCase(lib, small);
     saveCase(join(f.dir, 'min'), small, `seed ${f.seed}, minimised: ${again.failure}`);
