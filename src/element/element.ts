@@ -28,6 +28,8 @@ export const SKIN_TONES: Readonly<Record<string, Readonly<{ skin: string; line?:
 });
 
 const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'emotions'] as const;
+/** Properties a page may have set before the element was defined (in this order: emotions last). */
+const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'emotions'] as const;
 type AttributeName = (typeof ATTRIBUTES)[number];
 
 const CSS = `
@@ -82,6 +84,18 @@ export class GrimaceFaceElement extends Base {
   #deferred = false;
   /** True while the first connection applies the attributes (the initial expression shows at once). */
   #initial = true;
+
+  constructor() {
+    super();
+    // A page may set properties before <grimace-face> is defined: they are own properties of
+    // the element then, which would hide the setters for good. Hand them to the setters.
+    for (const name of UPGRADED_PROPERTIES) {
+      if (!Object.prototype.hasOwnProperty.call(this, name)) continue;
+      const value: unknown = (this as Record<string, unknown>)[name];
+      delete (this as Record<string, unknown>)[name];
+      (this as Record<string, unknown>)[name] = value;
+    }
+  }
 
   connectedCallback(): void {
     const grimace = this.#ensure();

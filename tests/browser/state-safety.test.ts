@@ -314,6 +314,37 @@ describe('invalid setEmotion input', () => {
   });
 });
 
+describe('properties set before the element is defined', () => {
+  it('are not lost: on upgrade they go through the element\'s setters', async () => {
+    h.server.file('/__ss/early.html', `<!doctype html><html><head><meta charset="utf-8"></head><body>
+<grimace-face id="early" style="width:100px;height:120px"></grimace-face>
+<script>
+  // A page script that runs before the (deferred) module defines <grimace-face>.
+  const el = document.getElementById('early');
+  el.emotions = 'joy:0.5';
+  el.debug = true;
+  el.skin = 'tan';
+  el.fade = 0.25;
+</script>
+<script type="module">import * as G from '/dist/grimace-face.js'; window.G = G; window.__ready = true;</script>
+</body></html>`);
+    const early = await h.newPage();
+    await early.goto(h.server.url + '/__ss/early.html');
+    await early.waitForFunction(() => (window as any).__ready === true);
+    const r = await early.evaluate(async () => {
+      const el = document.getElementById('early') as any;
+      await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
+      const own = ['emotions', 'debug', 'skin', 'fade'].filter((p) => Object.prototype.hasOwnProperty.call(el, p));
+      const before = { emotion: el.getEmotion(), attrs: ['emotions', 'debug', 'skin', 'fade'].map((a) => el.getAttribute(a)), own };
+      el.emotions = 'surprise:1'; // and later sets still reach the element
+      await new Promise((res) => setTimeout(res, 400));
+      return { ...before, later: el.getEmotion(), label: el.getAttribute('aria-label') };
+    });
+    await early.close();
+    expect(r).toEqual({ emotion: { joy: 0.5 }, attrs: ['joy:0.5', '', 'tan', '0.25'], own: [], later: { surprise: 1 }, label: 'surprise 100%' });
+  });
+});
+
 describe('calls from inside event listeners', () => {
   it('an emotionset listener may start the next fade (chained expressions), also from the emotions attribute', async () => {
     const r = await page.evaluate(async () => {
