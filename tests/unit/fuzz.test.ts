@@ -8,6 +8,8 @@ import { join } from 'node:path';
 import { afterAll, describe, expect, it } from 'vitest';
 // @ts-expect-error: plain ES module shared with scripts/fuzz.mjs
 import { caseFor, checkCase, fuzz, minimize } from '../../scripts/fuzz/engine.mjs';
+// @ts-expect-error: plain ES module shared with scripts/fuzz.mjs
+import { rng } from '../../scripts/fuzz/mutate.mjs';
 import * as lib from '../../src/index.js';
 
 const root = join(__dirname, '../..');
@@ -31,6 +33,39 @@ describe('fuzzing the loader, core and renderer', () => {
     const dir = join(fixtures, name);
     const result = checkCase(lib, read(dir, JSON.parse(readFileSync(join(dir, 'files.json'), 'utf8'))));
     expect(result.failure).toBeUndefined();
+  });
+});
+
+describe('fuzzing the attribute grammars (emotions, fade)', () => {
+  const PIECES = ['joy', 'anger', 'x', '__proto__', 'constructor', ':', '=', '%', '0', '1', '0.5', '.5', '1e-3', '1e999', '-', '+', 'NaN', 'Infinity',
+    ' ', ',', ';', '\t', '\n', '\u00a0', '日本', '<b>', '"', "'", '&', 's', 'ms', '1e308', '0x1', '', '100%', '50%'];
+
+  it('5000 random texts: a plain set of finite values in [0, 1], or an EmotionsSyntaxError; never anything else', () => {
+    const r = rng(20261213);
+    const bad: string[] = [];
+    for (let i = 0; i < 5000; i++) {
+      let text = '';
+      for (let k = r.int(12); k > 0; k--) text += r.pick(PIECES);
+      try {
+        const set = lib.parseEmotions(text);
+        if (Object.getPrototypeOf(set) !== Object.prototype) bad.push(`${JSON.stringify(text)}: not a plain object`);
+        for (const [name, v] of Object.entries(set)) {
+          if (!(typeof v === 'number' && v >= 0 && v <= 1)) bad.push(`${JSON.stringify(text)}: ${name} = ${v}`);
+          if (name === '' || /[\s,;:=%]/.test(name) || name === '__proto__') bad.push(`${JSON.stringify(text)}: name ${JSON.stringify(name)}`);
+        }
+        // What formats parses back to the same set.
+        expect(lib.parseEmotions(lib.formatEmotions(set))).toEqual(Object.fromEntries(Object.entries(set).filter(([, v]) => v > 0)));
+      } catch (e) {
+        if (!(e instanceof lib.EmotionsSyntaxError)) bad.push(`${JSON.stringify(text)}: threw ${(e as Error)?.name}: ${(e as Error)?.message}`);
+      }
+      try {
+        const seconds = lib.parseFadeTime(text);
+        if (!(Number.isFinite(seconds) && seconds >= 0)) bad.push(`fade ${JSON.stringify(text)}: ${seconds}`);
+      } catch (e) {
+        if (!(e instanceof TypeError)) bad.push(`fade ${JSON.stringify(text)}: threw ${(e as Error)?.name}`);
+      }
+    }
+    expect(bad).toEqual([]);
   });
 });
 
