@@ -572,7 +572,12 @@ describe('text the element writes', () => {
       el.setEmotion({ [img]: 0.25, [script]: 1 }, 0.05);
       await S.settle(el);
       const label3 = el.getAttribute('aria-label');
+      // Hostile theme values in the page's CSS do not reach the captured file either.
+      el.style.setProperty('--grimace-skin', 'url(javascript:alert(3))');
+      el.style.setProperty('--grimace-line', 'red;background:url(https://evil.test/x)');
+      el.style.setProperty('--grimace-hair', '"/><script>alert(4)</script>');
       const svgText = await (await el.capture('svg')).text();
+      for (const p of ['--grimace-skin', '--grimace-line', '--grimace-hair']) el.style.removeProperty(p);
       const doc = new DOMParser().parseFromString(svgText, 'image/svg+xml');
       await S.wait(50);
       const out = {
@@ -581,7 +586,7 @@ describe('text the element writes', () => {
           el.shadowRoot.querySelectorAll('img, script, foreignObject, [onerror], [onload]').length,
         xss: (window as any).__xss ?? null,
         shadowHtml: el.shadowRoot.innerHTML.includes('<img') || el.shadowRoot.innerHTML.includes('<script'),
-        capture: doc.querySelectorAll('parsererror, script, foreignObject, [onerror], [onload]').length,
+        capture: doc.querySelectorAll('parsererror, script, foreignObject, [onerror], [onload]').length + (/javascript|evil\.test|alert\(/.test(svgText) ? 100 : 0),
         check: S.check(el),
       };
       el.removeAttribute('emotions');
