@@ -25,6 +25,13 @@ const ATTRS = new Set([
 ]);
 const SAFE_STYLE = /^(?:(?:fill|stroke|flood-color):var\(--grimace-[a-z][a-z0-9-]*, #[0-9a-f]{6}\);?)+$/;
 
+/** The test's own idea of an image URL that cannot run script (independent of src/render/url.ts). */
+function safeHref(v: string): boolean {
+  if (v === '' || /[\u0000-\u0020\u007f-\u009f\\]/.test(v)) return false;
+  const scheme = /^([^/?#]*):/.exec(v)?.[1]?.toLowerCase();
+  return scheme === undefined || scheme === 'http' || scheme === 'https' || /^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(v);
+}
+
 interface Node { tag: string; attrs: Record<string, string>; children: Node[]; text: string[] }
 
 /** Parses an SVG document strictly; throws when it is not well-formed or not one <svg>. */
@@ -63,7 +70,7 @@ function audit(svg: string): string[] {
     for (const [name, value] of Object.entries(n.attrs)) {
       if (/^on/i.test(name)) found.push(`handler ${name} on <${n.tag}>`);
       else if (!ATTRS.has(name)) found.push(`attribute ${name} on <${n.tag}>`);
-      if (name === 'href' && (n.tag !== 'image' || !isAllowedImageUrl(value))) found.push(`href ${JSON.stringify(value)} on <${n.tag}>`);
+      if (name === 'href' && (n.tag !== 'image' || !safeHref(value))) found.push(`href ${JSON.stringify(value)} on <${n.tag}>`);
       if (name === 'style' && !SAFE_STYLE.test(value)) found.push(`style ${JSON.stringify(value)}`);
       if (name !== 'href' && /url\(\s*(?!#[A-Za-z_][\w-]*\))/i.test(value)) found.push(`url() in ${name}: ${value}`);
       if (name !== 'href' && /javascript:|expression\(|@import/i.test(value)) found.push(`${name}=${JSON.stringify(value)}`);
@@ -264,6 +271,14 @@ describe('overlay URLs', () => {
       const images = [...walk(parseSvg(s))].filter((n) => n.tag === 'image');
       expect(images.map((n) => n.attrs.href)).toEqual([href]);
     }
+  });
+
+  it('the library\'s URL check agrees with this test\'s on every case above', () => {
+    const decode = (u: string): string => u.replace(/&#x([0-9a-f]+);/gi, (_, h) => String.fromCodePoint(parseInt(h, 16))).replace(/&#(\d+);/g, (_, d) => String.fromCodePoint(Number(d)))
+      .replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
+    for (const u of refused) expect(isAllowedImageUrl(decode(u)), u).toBe(false);
+    for (const u of refused) expect(safeHref(decode(u)), u).toBe(false);
+    for (const [, , href] of allowed) expect([isAllowedImageUrl(href), safeHref(href)], href).toEqual([true, true]);
   });
 
   it('a file URL that is itself hostile cannot make a relative overlay unsafe', () => {
