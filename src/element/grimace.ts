@@ -461,6 +461,8 @@ export class Grimace {
       return;
     }
     const old = this.#live;
+    // A fade cut short by the new face still arrives: the new face shows its target at once.
+    const wasFading = this.animating;
     sharedTicker().remove(this.#client);
     this.#state = state;
     this.#live = live;
@@ -468,6 +470,7 @@ export class Grimace {
     else this.container.appendChild(live.svg);
     old.renderer.destroy();
     this.#updateLabel();
+    if (wasFading) this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
   }
 
   #layout(live: Live = this.#live): void {

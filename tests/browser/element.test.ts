@@ -439,6 +439,29 @@ describe('<grimace-face>', () => {
     expect(r.paths.length).toBeGreaterThan(0);
   });
 
+  it('a new face during a fade still fires emotionset once, at the target', async () => {
+    const r = await page.evaluate(async () => {
+      const { T, G } = window as any;
+      const box = document.body.appendChild(document.createElement('div'));
+      box.innerHTML = '<grimace-face></grimace-face>';
+      const el = box.firstElementChild as any;
+      const arrived: unknown[] = [];
+      el.addEventListener('emotionset', (e: CustomEvent) => arrived.push(e.detail.emotions));
+      el.setEmotion({ joy: 1 }, 1);
+      await T.wait(100);
+      const midway = el.grimace.animating;
+      el.face = G.compileFace(G.getDefaultFace().definition); // a new Face, same drawing
+      await T.wait(1200);
+      const out = { midway, arrived, animating: el.grimace.animating, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
+      box.remove();
+      return out;
+    });
+    expect(r.midway).toBe(true);
+    expect(r.arrived).toEqual([{ joy: 1 }]);
+    expect(r.animating).toBe(false);
+    expect(r.exact).toBe(true);
+  });
+
   it('the Grimace class: events on the instance, placement, loading, random emotions, restart, destroy', async () => {
     const r = await page.evaluate(async (urls) => {
       const { G } = window as any;
