@@ -23,34 +23,70 @@ export async function writeDefaultFace(root) {
 }
 
 /**
- * The definition in the form the bundle carries, expanded again by src/core/default-face.ts:
+ * The definition in the form the bundle carries, decoded again by src/core/default-face.ts
+ * (which documents the layout): positional arrays instead of objects with keys, and
  * - no `loc` (source locations serve error messages; the built-in face was checked here);
  * - no muscle or segment `label` (documentation in the XML; nothing at runtime reads them);
- * - node keys renumbered ('~jaw.0' → 'a'): only their identity matters to compileFace;
+ * - muscles named by their index (the group follows from the muscle);
+ * - node keys implicit: a point that starts a node gets the next number, a point on a node
+ *   seen before lists its number; only their identity matters to compileFace;
  * - overlay images inlined as data: URLs, SVG minified and percent-encoded (it gzips, base64 does not).
+ * Numbers are written as the reader gives them.
  */
 export function compactDefinition(def, dir) {
+  const muscleIds = def.muscleGroups.flatMap((g) => g.muscles.map((m) => m.id));
+  const muscle = (id) => {
+    const i = muscleIds.indexOf(id);
+    if (i < 0) throw new Error(`default face: unknown muscle ${id}`);
+    return i;
+  };
+  const color = (c) => (c.theme === undefined ? c.rgb : [c.rgb, c.theme]);
+  const mapping = (m) =>
+    m.type === 'sine' ? [0, m.x0, m.x1, m.y0, m.y1]
+    : m.type === 'gauss' ? [1, m.mean, m.variance, m.value]
+    : [2, m.x0, ...m.terms.flatMap((t) => [t.exponent, t.value])];
   const keys = new Map();
-  const node = (key) => {
-    if (!keys.has(key)) keys.set(key, keys.size.toString(36));
-    return keys.get(key);
+  const spline = (s) => {
+    if (s.id !== undefined) throw new Error('default face: spline ids are not encoded');
+    const shared = [];
+    s.points.forEach((p, i) => {
+      if (keys.has(p.node)) shared.push(i, keys.get(p.node));
+      else keys.set(p.node, keys.size);
+    });
+    const out = [SPLINE_TYPES.indexOf(s.type), s.points.flatMap((p) => [p.x, p.y])];
+    if (shared.length) out.push(shared);
+    return out;
   };
-  const spline = (s) => ({ ...s, points: s.points.map((p) => ({ ...p, node: node(p.node) })) });
-  const drop = ({ loc, label, ...rest }) => rest;
+  const command = (c) => [DRAW_OPS.findIndex(([op]) => op === c.op), ...DRAW_OPS.find(([op]) => op === c.op).slice(1).map((k) => (k === 'color' ? color(c[k]) : c[k]))];
+  const segment = (s) => {
+    const out = [s.id, color(s.color), s.width, s.alpha, spline(s.spline), s.muscles.flatMap((m) => [muscle(m.muscle), m.node ?? -1, m.weight])];
+    if (s.brush || s.alphaMapping) out.push(s.brush ? [s.brush.startWidth, s.brush.maxWidth, s.brush.endWidth, color(s.brush.color), s.brush.alpha] : 0);
+    if (s.alphaMapping) out.push([muscle(s.alphaMapping.muscle), mapping(s.alphaMapping.mapping)]);
+    return out;
+  };
+  const fill = (f) => {
+    const out = [f.commands.flatMap(command)];
+    if (f.muscle) out.push([muscle(f.muscle.muscle), f.muscle.weight]);
+    return out;
+  };
   const noLoc = ({ loc, ...rest }) => rest;
-  return {
-    muscleGroups: def.muscleGroups.map((g) => ({ ...noLoc(g), muscles: g.muscles.map((m) => ({ ...drop(m), spline: spline(m.spline) })) })),
-    features: def.features.map((f) => ({
-      ...noLoc(f),
-      segments: f.segments.map((s) => ({ ...drop(s), spline: spline(s.spline) })),
-      fills: f.fills.map(noLoc),
-    })),
-    emotions: def.emotions.map((e) => ({ ...noLoc(e), influences: e.influences.map(noLoc) })),
-    overlays: def.overlays.map(({ baseUrl, ...o }) => ({ ...noLoc(o), url: inlineImage(dir, o.url) })),
-    underlays: def.underlays.map(noLoc),
-    files: def.files,
-  };
+  return [
+    def.muscleGroups.map((g) => [g.id, color(g.color), g.width, g.alpha, g.visible ? 1 : 0, g.zindex, g.muscles.map((m) => [m.id, m.initTension, spline(m.spline)])]),
+    def.features.map((f) => [(f.stroked ? 1 : 0) | (f.filled ? 2 : 0) | (f.mirrored ? 4 : 0) | (f.static ? 8 : 0), f.zindex, f.segments.map(segment), f.fills.map(fill)]),
+    def.emotions.map((e) => [e.id, e.label, e.influences.flatMap((i) => [muscle(i.muscle), i.priority, mapping(i.mapping)])]),
+    def.overlays.map(({ baseUrl, ...o }) => ({ ...noLoc(o), url: inlineImage(dir, o.url) })),
+    def.underlays.map(noLoc),
+    def.files,
+  ];
 }
+
+// Must match src/core/default-face.ts.
+const SPLINE_TYPES = ['line', 'quadraticbezier', 'cubicbezier', 'joiner'];
+const DRAW_OPS = [
+  ['beginFill', 'color', 'alpha'], ['endFill'], ['lineStyle', 'thickness', 'color', 'alpha'],
+  ['moveTo', 'x', 'y'], ['lineTo', 'x', 'y'], ['curveTo', 'controlX', 'controlY', 'anchorX', 'anchorY'],
+  ['drawCircle', 'x', 'y', 'radius'], ['drawEllipse', 'x', 'y', 'width', 'height'], ['drawRect', 'x', 'y', 'width', 'height'],
+];
 
 function inlineImage(dir, url) {
   if (/^(data:|https?:)/.test(url)) return url;

@@ -4,6 +4,9 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
+import { readFacedata } from '../../src/facedata/read.js';
+import { expandDefinition } from '../../src/core/default-face.js';
+import compact from '../../src/generated/default-face.js';
 import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
 
 const DIR = 'facedata';
@@ -115,6 +118,27 @@ describe('the built-in face', () => {
     for (const set of SETS.filter((_, i) => i % 7 === 0)) expect(evaluate(built, set), name(set)).toEqual(evaluate(face, set));
     const strip = ({ url, baseUrl, loc, ...o }: Record<string, unknown>) => o;
     expect(built.definition.overlays.map((o) => strip({ ...o }))).toEqual(face.definition.overlays.map((o) => strip({ ...o })));
+  });
+
+  it('decodes its compact form to the definition read from facedata/ (less locations, labels, node key names)', () => {
+    const read = readFacedata(files.map((f) => ({ xml: readFileSync(join(DIR, f), 'utf8'), url: f })));
+    // node keys numbered in order of first appearance, as the compact form does
+    const keys = new Map<string, string>();
+    const normal = (v: unknown, key = ''): unknown => {
+      if (Array.isArray(v)) return v.map((x) => normal(x));
+      if (!v || typeof v !== 'object') return v;
+      const o: Record<string, unknown> = {};
+      for (const [k, x] of Object.entries(v)) {
+        if (k === 'loc' || k === 'baseUrl' || k === 'url' || (k === 'label' && key !== 'emotions')) continue;
+        if (k === 'node' && typeof x === 'string') {
+          if (!keys.has(x)) keys.set(x, String(keys.size));
+          o[k] = keys.get(x);
+        } else o[k] = normal(x, k);
+      }
+      return o;
+    };
+    const normalTop = (d: object) => { keys.clear(); return Object.fromEntries(Object.entries(d).map(([k, v]) => [k, k === 'emotions' ? v.map((e: object) => normal(e, 'emotions')) : normal(v)])); };
+    expect(normalTop(expandDefinition(compact))).toEqual(normalTop(read));
   });
 
   it('joy raises the mouth corners, more as it grows', () => {
