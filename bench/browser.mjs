@@ -70,6 +70,13 @@ export async function runBrowser(root, { profileDir } = {}) {
       if (count === 100) results.mainThread_100 = await breakdown(browser, page, profileDir);
       await page.close();
     }
+    // The floor at 100 faces: the same page writing precomputed d strings into 100 copies of the SVG.
+    page = await open();
+    const f100 = await page.evaluate((n) => window.bench.manyFloor(...n), [100, 10 * ROUND + 2]);
+    record('fpsFloor_100', 'floor: fps, 100 SVG copies given precomputed d strings', stats(fpsRounds(f100.intervals.slice(2), ROUND), 'fps'));
+    record('frameCostFloor_100', '  main-thread time per frame, floor at 100', stats(f100.costs.slice(2), 'ms'));
+    results.mainThreadFloor_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100));
+    await page.close();
 
     // Memory per face: JS heap and DOM nodes for 100 faces, after GC.
     page = await open();
@@ -106,8 +113,8 @@ async function memoryPerFace(page, count, rounds) {
  * Where the main thread's time goes with 100 faces fading: a trace of ~2 s, summed by event
  * (script, style, layout, paint…), per frame. With profileDir, also a CPU profile of the same.
  */
-async function breakdown(browser, page, profileDir) {
-  await page.evaluate((n) => window.bench.startFaces(n), 100);
+async function breakdown(browser, page, profileDir, start = () => window.bench.startFaces(100)) {
+  await page.evaluate(start);
   const cdp = await page.context().newCDPSession(page);
   if (profileDir) { await cdp.send('Profiler.enable'); await cdp.send('Profiler.start'); }
   await browser.startTracing(page, { categories: ['devtools.timeline', 'disabled-by-default-devtools.timeline'] });
@@ -131,6 +138,9 @@ async function breakdown(browser, page, profileDir) {
     end = e.ts + e.dur;
     sums[names[e.name]] = (sums[names[e.name]] ?? 0) + e.dur / 1000;
   }
+  // Off the main thread: rasterisation (software, on the tile workers), summed over all of them.
+  const workers = new Set(events.filter((e) => e.name === 'thread_name' && /^CompositorTileWorker/.test(e.args?.name ?? '')).map((e) => `${e.pid}:${e.tid}`));
+  for (const e of events) if (e.ph === 'X' && e.name === 'RasterTask' && workers.has(`${e.pid}:${e.tid}`)) sums.raster = (sums.raster ?? 0) + e.dur / 1000;
   const frames = t.costs.length;
   return Object.fromEntries(Object.entries(sums).map(([k, v]) => [k, +(v / frames).toFixed(2)]));
 }

@@ -133,6 +133,49 @@ export async function manyFaces(count, frames) {
   return timing;
 }
 
+/**
+ * The floor for `count` faces: the same stage, each face replaced by a plain element holding a
+ * copy of its <svg> (same elements, same size), and per frame the `d` strings our renderer
+ * would write, precomputed for the sweep (each face at its own point of it): the page's cost
+ * of showing that many changing SVGs, with no evaluation, fading or diffing at all.
+ */
+async function floorStage(count) {
+  const faces = await stage(count);
+  const svg = faces[0].shadowRoot.querySelector('svg');
+  const paths = [...svg.querySelectorAll('path[d]')];
+  const precomputed = SWEEP.map((set) => { faces[0].setEmotion(set); return paths.map((p) => p.getAttribute('d')); });
+  const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
+  const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
+  faces[0].setEmotion({});
+  const targets = faces.map((el) => {
+    const holder = document.createElement('div');
+    holder.style.cssText = el.style.cssText;
+    const copy = el.shadowRoot.querySelector('svg').cloneNode(true);
+    holder.appendChild(copy);
+    el.replaceWith(holder);
+    return [...copy.querySelectorAll('path[d]')].filter((_, i) => changing[i]);
+  });
+  await nextFrame();
+  return (n) => {
+    for (let f = 0; f < targets.length; f++) {
+      const ds = strings[(n + f * 7) % 64], t = targets[f];
+      for (let i = 0; i < t.length; i++) t[i].setAttribute('d', ds[i]);
+    }
+  };
+}
+export async function manyFloor(count, frames) {
+  return frameTiming(frames, await floorStage(count));
+}
+/** The floor running until stopFaces() (for a trace). */
+export async function startFloor(count) {
+  const write = await floorStage(count);
+  let on = true, n = 0;
+  const loop = () => { if (!on) return; write(++n); requestAnimationFrame(loop); };
+  requestAnimationFrame(loop);
+  window.__stop = () => { on = false; };
+  await nextFrame();
+}
+
 /** Starts `count` faces fading (for a trace or profile of the main thread); returns when they all move. */
 export async function startFaces(count) {
   window.__stop = animate(await stage(count), 0.5);

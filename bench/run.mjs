@@ -92,8 +92,9 @@ if (!args.has('--node')) {
     browserRows.push(formatRow(label, r));
     if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
   }
-  const mt = browser.mainThread_100;
-  browserRows.push(`${'  100 faces, main thread per frame (trace):'.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
+  const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
+  trace('  100 faces, main thread per frame (trace):', browser.mainThread_100);
+  trace('  floor at 100, main thread per frame (trace):', browser.mainThreadFloor_100);
   const m = browser.memory;
   browserRows.push(formatRow(`memory per face (JS heap after GC, ${m.faces} faces)`, m.jsHeapKB));
   browserRows.push(formatRow(`DOM nodes per face`, m.domNodes));
