@@ -88,6 +88,23 @@ function animate(faces, fadeSeconds) {
 }
 
 /**
+ * The `d` of every path of a face's <svg> in each sweep state, and which paths change: every
+ * path our renderer writes during the sweep, wrinkles too (at rest they have no `d` yet).
+ * A hidden path keeps the `d` it had, so the floor writes it too (more work than ours).
+ */
+function sweepPaths(el, svg) {
+  const paths = [...svg.querySelectorAll('path')];
+  const precomputed = SWEEP.map((set) => { el.setEmotion(set); return paths.map((p) => p.getAttribute('d') ?? ''); });
+  // A path with no d yet takes the first one it gets, so the floor never writes an empty d.
+  paths.forEach((_, i) => {
+    const first = precomputed.find((ds) => ds[i] !== '')?.[i] ?? '';
+    for (const ds of precomputed) { if (ds[i] !== '') break; ds[i] = first; }
+  });
+  const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
+  return { paths, precomputed, changing };
+}
+
+/**
  * One animating face (300 px wide): frames of a continuous fade through the shared ticker,
  * then the floor: the same number of `d` attributes written per frame into a copy of the same
  * SVG (same elements), from strings precomputed for the sweep, with no evaluation at all.
@@ -96,9 +113,7 @@ export async function oneFace(frames) {
   const [el] = await stage(1, { size: 300 });
   const svg = el.shadowRoot.querySelector('svg');
   // The path elements our renderer writes per frame, and their `d` for each sweep state.
-  const paths = [...svg.querySelectorAll('path[d]')];
-  const precomputed = SWEEP.map((set) => { el.setEmotion(set); return paths.map((p) => p.getAttribute('d')); });
-  const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
+  const { paths, precomputed, changing } = sweepPaths(el, svg);
   el.setEmotion({});
   await nextFrame();
 
@@ -113,7 +128,7 @@ export async function oneFace(frames) {
   const copy = svg.cloneNode(true);
   holder.appendChild(copy);
   el.replaceWith(holder);
-  const copyPaths = [...copy.querySelectorAll('path[d]')];
+  const copyPaths = [...copy.querySelectorAll('path')];
   const targets = copyPaths.filter((_, i) => changing[i]);
   const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
   await nextFrame();
@@ -141,10 +156,7 @@ export async function manyFaces(count, frames) {
  */
 async function floorStage(count) {
   const faces = await stage(count);
-  const svg = faces[0].shadowRoot.querySelector('svg');
-  const paths = [...svg.querySelectorAll('path[d]')];
-  const precomputed = SWEEP.map((set) => { faces[0].setEmotion(set); return paths.map((p) => p.getAttribute('d')); });
-  const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
+  const { precomputed, changing } = sweepPaths(faces[0], faces[0].shadowRoot.querySelector('svg'));
   const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
   faces[0].setEmotion({});
   const targets = faces.map((el) => {
@@ -153,7 +165,7 @@ async function floorStage(count) {
     const copy = el.shadowRoot.querySelector('svg').cloneNode(true);
     holder.appendChild(copy);
     el.replaceWith(holder);
-    return [...copy.querySelectorAll('path[d]')].filter((_, i) => changing[i]);
+    return [...copy.querySelectorAll('path')].filter((_, i) => changing[i]);
   });
   await nextFrame();
   return (n) => {

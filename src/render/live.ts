@@ -34,6 +34,13 @@ interface Entry {
   /** Drawn from the neutral face: written once. */
   readonly frozen: boolean;
   done: boolean;
+  /**
+   * The nodes the entry's geometry is made of (a segment's, or a feature outline's), and the
+   * frame values it was last drawn from: the opacity or the fill offset, then x, y of each node.
+   * When none changed, the entry is skipped without building its path string.
+   */
+  readonly nodes: Int32Array | null;
+  readonly last: Float64Array | null;
   d: string | null;
   opacity: string | null;
   transform: string | null;
@@ -76,7 +83,11 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       cleanups.push(() => el.removeEventListener('error', onError));
     }
     if (e.dyn) {
-      entries.push({ el, dyn: e.dyn, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false, d: null, opacity: null, transform: null, hidden: false });
+      const nodes = inputNodes(face, e.dyn);
+      entries.push({
+        el, dyn: e.dyn, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false,
+        nodes, last: nodes && new Float64Array(2 + 2 * nodes.length), d: null, opacity: null, transform: null, hidden: false,
+      });
     }
     for (const c of e.children) build(c, el, debugOnly);
     parent.appendChild(el);
@@ -124,6 +135,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       for (const en of entries) {
         if (en.debugOnly && !debug) continue; // computed when debug is switched on
         if (en.frozen && en.done) continue;
+        if (sameInputs(en, frame) && en.done) continue;
         write(en, frame);
       }
     },
@@ -146,4 +158,37 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       lastFrame = undefined;
     },
   };
+}
+
+/** The nodes an entry's drawing depends on; null for entries that are not checked (debug). */
+function inputNodes(face: Face, dyn: Dyn): Int32Array | null {
+  if (dyn.kind === 'segment') return face.segments[dyn.segment]!.nodes;
+  if (dyn.kind === 'outline') {
+    const list: number[] = [];
+    for (const s of face.features[dyn.feature]!.segments) list.push(...face.segments[s]!.nodes);
+    return Int32Array.from(list);
+  }
+  if (dyn.kind === 'fill') return new Int32Array(0);
+  return null;
+}
+
+/**
+ * Compares the entry's inputs in `frame` with those it was last drawn from and records them;
+ * true when all are the same. (No closures or arrays: this runs for every entry every frame.)
+ */
+function sameInputs(en: Entry, frame: Frame): boolean {
+  const { nodes, last, dyn } = en;
+  if (!nodes || !last) return false;
+  let a = 0, b = 0;
+  if (dyn.kind === 'segment') a = frame.opacities[dyn.segment]!;
+  else if (dyn.kind === 'fill') { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
+  let same = last[0] === a && last[1] === b;
+  last[0] = a;
+  last[1] = b;
+  const xy = frame.nodes;
+  for (let i = 0, k = 2; i < nodes.length; i++, k += 2) {
+    const x = xy[2 * nodes[i]!]!, y = xy[2 * nodes[i]! + 1]!;
+    if (last[k] !== x || last[k + 1] !== y) { same = false; last[k] = x; last[k + 1] = y; }
+  }
+  return same;
 }
