@@ -10,7 +10,7 @@
 import { getDefaultFace } from '../core/default-face.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseFadeTime } from './emotions-attr.js';
-import { Grimace, type CaptureFormat, type ScaleMode } from './grimace.js';
+import { Grimace, isAbort, type CaptureFormat, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
 
 /**
@@ -63,10 +63,6 @@ function parseScaleMode(value: string | null): ScaleMode {
   if (v === 'showall') return 'showAll';
   if (v === 'noscale') return 'noScale';
   throw new TypeError(`scale-mode: ${JSON.stringify(value)} — the scale mode must be "showAll" or "noScale"`);
-}
-
-function isAbort(e: unknown): boolean {
-  return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
 }
 
 // In Node (no DOM) the class still loads, over an empty base; it is only registered where

@@ -62,11 +62,12 @@ function prefersReducedMotion(): boolean {
   return reducedMotionQuery?.matches ?? false;
 }
 
+const SUPERSEDED = 'loadFacedata: superseded by a later call';
 function abortError(message: string): Error {
   return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
 }
 
-function isAbort(e: unknown): boolean {
+export function isAbort(e: unknown): boolean {
   return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
 }
 
@@ -186,7 +187,7 @@ export class Grimace {
       // The Facedata reader (fetching, the XML parser) loads with the first loadFacedata, not with the element.
       const { fetchSources, readFacedata } = await import('./facedata-reader.js');
       const sources = await fetchSources(list, { urlPrefix, fetch: this.#options.fetch });
-      if (!current()) throw abortError('loadFacedata: superseded by a later call');
+      if (!current()) throw abortError(SUPERSEDED);
       face = compileFace(readFacedata(sources));
       state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
       live = this.#build(state);
@@ -196,7 +197,7 @@ export class Grimace {
         this.#options.onLoadEnd?.(false);
         this.#emit('error', e);
       } else if (!isAbort(e)) {
-        throw abortError('loadFacedata: superseded by a later call');
+        throw abortError(SUPERSEDED);
       }
       throw e;
     }

@@ -62,11 +62,6 @@ export class FaceState {
     return done ? 'arrived' : 'fading';
   }
 
-  /** Ends a fade at once, at its target. */
-  finish(): void {
-    if (this.fading) this.jump();
-  }
-
   /** The active emotions (value > 0), in the face's order. */
   getEmotion(): Record<string, number> {
     const out: Record<string, number> = {};
@@ -75,19 +70,6 @@ export class FaceState {
       if (v > 0) out[name] = v;
     });
     return out;
-  }
-
-  /** Shows another face, keeping the emotions it knows (the others go to 0); no fade. */
-  setFace(face: Face): void {
-    const keep: Record<string, number> = {};
-    const now = this.getEmotion();
-    for (const name of Object.keys(now)) if (face.emotionIndex.has(name)) keep[name] = now[name]!;
-    this.face = face;
-    this.values = emotionValues(face, keep);
-    this.target = computeTensions(face, this.values, new Float64Array(face.muscles.length));
-    this.frame = createFrame(face);
-    this.fade = new TensionFade(face.muscles.length);
-    this.jump();
   }
 
   private jump(): void {
