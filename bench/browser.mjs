@@ -138,9 +138,6 @@ async function breakdown(browser, page, profileDir, start = () => window.bench.s
     end = e.ts + e.dur;
     sums[names[e.name]] = (sums[names[e.name]] ?? 0) + e.dur / 1000;
   }
-  // Off the main thread: rasterisation (software, on the tile workers), summed over all of them.
-  const workers = new Set(events.filter((e) => e.name === 'thread_name' && /^CompositorTileWorker/.test(e.args?.name ?? '')).map((e) => `${e.pid}:${e.tid}`));
-  for (const e of events) if (e.ph === 'X' && e.name === 'RasterTask' && workers.has(`${e.pid}:${e.tid}`)) sums.raster = (sums.raster ?? 0) + e.dur / 1000;
   const frames = t.costs.length;
   return Object.fromEntries(Object.entries(sums).map(([k, v]) => [k, +(v / frames).toFixed(2)]));
 }
