@@ -27,20 +27,26 @@ const common = {
 // The full module: everything in one self-contained file (dynamic imports are inlined).
 await build({ ...common, entryPoints: [join(root, 'src/index.ts')], outfile: join(root, 'dist/grimace-face.js') });
 
-// The light entry: the element with the built-in face, minified. The Facedata reader and the
-// capture code, which it imports dynamically, become files of their own next to it (each
-// self-contained), so the page loads them only when loadFacedata() or capture() is called.
-const lazy = { './facedata-reader.js': 'grimace-face.reader.js', './capture.js': 'grimace-face.capture.js' };
+// The light entry: the element with the built-in face, minified. The Facedata reader, the
+// capture code and the debug drawing, which it imports dynamically, become files of their own
+// next to it (each self-contained), so the page loads them only when loadFacedata() or
+// capture() is called or the debug drawing is shown.
+const lazy = {
+  // import specifier → [source, file]
+  './facedata-reader.js': ['src/element/facedata-reader.ts', 'grimace-face.reader.js'],
+  './capture.js': ['src/element/capture.ts', 'grimace-face.capture.js'],
+  './scene-debug.js': ['src/render/scene-debug.ts', 'grimace-face.debug.js'],
+};
 const lazyFiles = {
   name: 'lazy-files',
   setup(b) {
-    b.onResolve({ filter: /^\.\/(facedata-reader|capture)\.js$/ }, (a) => (a.kind === 'dynamic-import' ? { path: './' + lazy[a.path], external: true } : undefined));
+    b.onResolve({ filter: /^\.\/(facedata-reader|capture|scene-debug)\.js$/ }, (a) => (a.kind === 'dynamic-import' ? { path: './' + lazy[a.path][1], external: true } : undefined));
   },
 };
 const light = { ...common, minify: true };
 await build({ ...light, entryPoints: [join(root, 'src/element/entry.ts')], outfile: join(root, 'dist/grimace-face.element.js'), plugins: [lazyFiles] });
-for (const [source, file] of Object.entries(lazy)) {
-  await build({ ...light, entryPoints: [join(root, 'src/element', source.replace(/\.js$/, '.ts'))], outfile: join(root, 'dist', file) });
+for (const [source, file] of Object.values(lazy)) {
+  await build({ ...light, entryPoints: [join(root, source)], outfile: join(root, 'dist', file) });
 }
 execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'], { stdio: 'inherit' });
 console.log(`built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`);

@@ -1,4 +1,10 @@
-// The renderer's public pieces.
+// The renderer's public pieces. Importing this module makes the debug drawing available to
+// live renderers at once (the light element entry, which does not import it, loads it on demand).
+import { provideDebugDrawing } from './live.js';
+import { debugElement, evaluateDebugDyn } from './scene-debug.js';
+
+provideDebugDrawing({ debugElement, evaluateDebugDyn });
+
 export type { PathSink } from './path.js';
 export { SVGPathBuilder, formatNumber, pathData } from './path.js';
 export type { CurveType } from './curve.js';
@@ -10,7 +16,8 @@ export { hexColor, isSafeCssColor } from './color.js';
 export { isAllowedImageUrl, overlaySource, resolveUrl } from './url.js';
 export type { Bounds, Dyn, DynValues, Scene, SceneElement, SceneOptions } from './scene.js';
 export { buildScene, evaluateDyn, faceBounds, neutralFrame, writeFeatureOutline, writeSegmentBrush, writeSegmentStroke } from './scene.js';
+export { debugElement, evaluateDebugDyn, writeNodeDots } from './scene-debug.js';
 export type { RenderOptions } from './svg-string.js';
-export { escapeXml, renderSVG, renderSVGFrame, renderScene } from './svg-string.js';
+export { buildDebugScene, escapeXml, evaluateAnyDyn, renderSVG, renderSVGFrame, renderScene } from './svg-string.js';
 export type { LiveRenderer, LiveRendererOptions } from './live.js';
-export { createLiveRenderer } from './live.js';
+export { createLiveRenderer, provideDebugDrawing } from './live.js';

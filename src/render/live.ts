@@ -2,9 +2,33 @@
 // the dynamic attributes (`d`, `opacity`, `display`, `transform`) whose text changed since the
 // last write. Same scene and path code as the string renderer, so for one frame both give the
 // same path data.
+//
+// The debug drawing (scene-debug.ts) is added when it is available: at once where it was
+// provided (the full module does so), otherwise it is loaded on demand, when debug is switched
+// on or the face has a muscle group with visible="true", and drawn once it has loaded.
 import type { Face, Frame } from '../core/types.js';
 import { type Bounds, type Dyn, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
 import { formatNumber } from './path.js';
+
+type DebugDrawing = Pick<typeof import('./scene-debug.js'), 'debugElement' | 'evaluateDebugDyn'>;
+let debugDrawing: DebugDrawing | Promise<DebugDrawing | undefined> | undefined;
+
+/** Makes the debug drawing available without loading it (every renderer then builds it at once). */
+export function provideDebugDrawing(drawing: DebugDrawing): void {
+  debugDrawing = drawing;
+}
+
+/** The debug drawing, loaded on first call (undefined if that failed; a later call tries again). */
+function loadDebugDrawing(warn: (message: string) => void): DebugDrawing | Promise<DebugDrawing | undefined> {
+  return (debugDrawing ??= import('./scene-debug.js').then(
+    (m) => (debugDrawing = m),
+    (e: unknown) => {
+      debugDrawing = undefined;
+      warn(`debug drawing: could not be loaded (${e instanceof Error ? e.message : String(e)})`);
+      return undefined;
+    },
+  ));
+}
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -29,6 +53,8 @@ export interface LiveRenderer {
 interface Entry {
   readonly el: Element;
   readonly dyn: Dyn;
+  /** evaluateDyn, or the debug drawing's evaluateDebugDyn. */
+  readonly evaluate: typeof evaluateDyn;
   /** Inside a debug-only subtree: not computed while debug is off. */
   readonly debugOnly: boolean;
   /** Drawn from the neutral face: written once. */
@@ -63,7 +89,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   let debug = !!options.debug;
   let lastFrame: Frame | undefined;
 
-  const build = (e: SceneElement, parent: Element, inDebug: boolean): void => {
+  const build = (e: SceneElement, parent: Element, inDebug: boolean, evaluate: typeof evaluateDyn): void => {
     const el = doc.createElementNS(SVG_NS, e.tag);
     for (const [k, v] of e.attrs) el.setAttribute(k, v);
     if (e.text !== undefined) el.textContent = e.text;
@@ -85,14 +111,14 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     if (e.dyn) {
       const nodes = inputNodes(face, e.dyn);
       entries.push({
-        el, dyn: e.dyn, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false,
+        el, dyn: e.dyn, evaluate, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false,
         nodes, last: nodes && new Float64Array(2 + 2 * nodes.length), d: null, opacity: null, transform: null, hidden: false,
       });
     }
-    for (const c of e.children) build(c, el, debugOnly);
+    for (const c of e.children) build(c, el, debugOnly, evaluate);
     parent.appendChild(el);
   };
-  for (const e of scene.elements) build(e, root, false);
+  for (const e of scene.elements) build(e, root, false, evaluateDyn);
   if (!svg.hasAttribute('viewBox')) {
     const b = scene.bounds;
     svg.setAttribute('viewBox', `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`);
@@ -101,7 +127,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
 
   const values = createDynValues();
   const write = (en: Entry, frame: Frame): void => {
-    evaluateDyn(face, frame, en.dyn, values);
+    en.evaluate(face, frame, en.dyn, values);
     en.done = true;
     const el = en.el;
     if (!values.visible) {
@@ -126,7 +152,21 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   };
 
   let destroyed = false;
-  return {
+  let debugBuilt = false;
+  const addDebug = (drawing: DebugDrawing | undefined): void => {
+    if (!drawing || debugBuilt || destroyed) return;
+    debugBuilt = true;
+    build(drawing.debugElement(scene), root, false, drawing.evaluateDebugDyn);
+    if (lastFrame) renderer.update(lastFrame);
+  };
+  /** Builds the debug drawing now if it is at hand; with `load`, loads it first if need be. */
+  const wantDebug = (load: boolean): void => {
+    if (debugBuilt) return;
+    const d = debugDrawing === undefined && load ? loadDebugDrawing(options.onWarning ?? console.warn) : debugDrawing;
+    if (d instanceof Promise) void d.then(addDebug);
+    else addDebug(d);
+  };
+  const renderer: LiveRenderer = {
     root,
     bounds: scene.bounds,
     update(frame: Frame): void {
@@ -142,6 +182,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     setDebug(on: boolean): void {
       if (destroyed || on === debug) return;
       debug = on;
+      if (on) wantDebug(true);
       for (const el of debugEls) {
         if (on) el.removeAttribute('display'); else el.setAttribute('display', 'none');
       }
@@ -158,6 +199,8 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       lastFrame = undefined;
     },
   };
+  wantDebug(debug || face.definition.muscleGroups.some((g) => g.visible));
+  return renderer;
 }
 
 /** The nodes an entry's drawing depends on; null for entries that are not checked (debug). */

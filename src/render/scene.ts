@@ -19,13 +19,15 @@
 // - Static features use the neutral frame (initial nodes), whatever frame is given.
 // - Segment opacity is frame.opacities[s] (already the segment's or brush's alpha, or its
 //   alpha mapping); at 0 the segment is not drawn.
+// - The debug drawing (muscles, tension dots, nodes) is scene-debug.ts's: the live renderer
+//   loads it only when a page asks for it (or the face has a visible muscle group).
 import type { Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import type { Color } from '../facedata/types.js';
 import { brushOutlineInto, writeBrushOutline, type BrushOutline } from './brush.js';
 import { type Attr, type ColorMode, type PaintContext, hexColor, mergeStyles, paint, themeMap } from './color.js';
 import { type CurveType, CURVE_POINTS, writeCurve, writeCurvePath } from './curve.js';
-import { fillShapes, lineAttrs, writeEllipse } from './fill.js';
+import { fillShapes, lineAttrs } from './fill.js';
 import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
 import { type OverlaySource, overlaySource } from './url.js';
 
@@ -75,8 +77,10 @@ export interface SceneOptions {
 export interface Scene {
   readonly face: Face;
   readonly bounds: Bounds;
-  /** The children of the <svg> element, in order. */
+  /** The children of the <svg> element, in order (the debug drawing is added by scene-debug.ts). */
   readonly elements: readonly SceneElement[];
+  /** How colours are written (the debug drawing paints with it too). */
+  readonly ctx: PaintContext;
 }
 
 const ID_PREFIX = /^[A-Za-z_][A-Za-z0-9_-]*$/;
@@ -155,20 +159,6 @@ function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64A
   if (!first) sink.closePath();
 }
 
-/** Small dots at every feature node (mirrored features: both halves). */
-export function writeNodeDots(sink: PathSink, face: Face, frame: Frame, radius: number): void {
-  const neutral = neutralFrame(face);
-  for (const s of face.segments) {
-    const def = face.features[s.feature]!.def;
-    const nodes = def.static ? neutral.nodes : frame.nodes;
-    for (const n of s.nodes) {
-      const x = nodes[2 * n]!, y = nodes[2 * n + 1]!;
-      writeEllipse(sink, x, y, radius, radius);
-      if (def.mirrored) writeEllipse(sink, -x, y, radius, radius);
-    }
-  }
-}
-
 // ---------------------------------------------------------------------------------------------
 // Dynamic values.
 
@@ -187,7 +177,7 @@ export function createDynValues(): DynValues {
 
 const builder = new SVGPathBuilder();
 
-/** Computes the dynamic attributes of `dyn` for `frame` into `out`. */
+/** Computes the dynamic attributes of `dyn` for `frame` into `out` (debug kinds: evaluateDebugDyn in scene-debug.ts). */
 export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
   out.visible = true;
   out.d = out.opacity = out.transform = null;
@@ -210,28 +200,6 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
       break;
     case 'fill':
       out.transform = 'translate(' + formatNumber(f.fillOffsets[2 * dyn.fill]!) + ',' + formatNumber(f.fillOffsets[2 * dyn.fill + 1]!) + ')';
-      break;
-    case 'tension': {
-      const m = face.muscles[dyn.muscle]!;
-      const t = f.tensions[dyn.muscle]!;
-      // The muscle's point at its tension (as core's musclePoint, without allocating).
-      const p = m.points, s = 1 - t;
-      let x: number, y: number;
-      if (m.type === 'line') { x = p[0]! * s + p[2]! * t; y = p[1]! * s + p[3]! * t; }
-      else if (m.type === 'quadraticbezier') {
-        const a = s * s, b = 2 * s * t, c = t * t;
-        x = a * p[0]! + b * p[2]! + c * p[4]!; y = a * p[1]! + b * p[3]! + c * p[5]!;
-      } else {
-        const a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
-        x = a * p[0]! + b * p[2]! + c * p[4]! + d * p[6]!; y = a * p[1]! + b * p[3]! + c * p[5]! + d * p[7]!;
-      }
-      out.transform = 'translate(' + formatNumber(x) + ',' + formatNumber(y) + ')';
-      break;
-    }
-    case 'nodes':
-      builder.reset();
-      writeNodeDots(builder, face, f, dyn.radius);
-      out.d = builder.toString();
       break;
   }
   return out;
@@ -278,7 +246,7 @@ export function faceBounds(face: Face): Bounds {
 // ---------------------------------------------------------------------------------------------
 // Building the scene.
 
-const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], extra: Partial<SceneElement> = {}): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
+export const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], extra: Partial<SceneElement> = {}): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
 
 /** The scene of a face: built once per face and options, drawn for any number of frames. */
 export function buildScene(face: Face, options: SceneOptions = {}): Scene {
@@ -337,36 +305,11 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
     overlays.push(el('image', attrs, [], { source: src }));
   }
 
-  // Debug: muscles (groups with visible="true" always), tension dots, feature nodes.
-  const dot = Math.max(bounds.width, bounds.height) / 200;
-  const groups: SceneElement[] = face.definition.muscleGroups.map((g) => {
-    const children: SceneElement[] = [];
-    for (const m of g.muscles) {
-      const mi = face.muscleIndex.get(m.id);
-      if (mi === undefined) continue;
-      const cm = face.muscles[mi]!;
-      const d = new SVGPathBuilder();
-      writeCurvePath(d, cm.type, cm.points);
-      children.push(el('path', [['data-muscle', m.id], ['fill', 'none'], ['d', d.toString()]]));
-      children.push(el('circle', [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], fillOf(g.color, ctx)], [], { dyn: { kind: 'tension', muscle: mi } }));
-    }
-    const attrs: Attr[] = [['class', 'grimace-muscle-group'], ['data-group', g.id], paint('stroke', g.color, ctx)];
-    lineAttrs(g.width, attrs);
-    if (g.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, g.alpha), 3)]);
-    return el('g', attrs, children, { debugOnly: !g.visible });
-  });
-  const nodes = el('path', [['class', 'grimace-nodes'], ['fill', '#e0218a'], ['stroke', 'none']], [], { dyn: { kind: 'nodes', radius: dot }, debugOnly: true });
-
   const elements: SceneElement[] = [];
   if (defs.length) elements.push(el('defs', [], defs));
   elements.push(el('g', [['class', 'grimace-features']], features));
   if (overlays.length) elements.push(el('g', [['class', 'grimace-overlays']], overlays));
-  elements.push(el('g', [['class', 'grimace-debug']], [...groups, nodes]));
-  return { face, bounds, elements };
-}
-
-function fillOf(color: Color, ctx: PaintContext): Attr {
-  return paint('fill', color, ctx);
+  return { face, bounds, elements, ctx };
 }
 
 /**

@@ -3,7 +3,8 @@
 import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import { formatNumber } from './path.js';
-import { type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
+import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
+import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
 export interface RenderOptions extends SceneOptions {
   /** The document's width/height attributes (user units or CSS lengths like '300px'); default: the viewBox size. */
@@ -31,6 +32,17 @@ function length(v: number | string | undefined, fallback: number, name: string):
   throw new TypeError(`${name} must be a positive number or a CSS length like '300px'; got ${JSON.stringify(v)}`);
 }
 
+/** The scene with its debug drawing (last, on top of everything). */
+export function buildDebugScene(face: Face, options: SceneOptions = {}): Scene {
+  const scene = buildScene(face, options);
+  return { ...scene, elements: [...scene.elements, debugElement(scene)] };
+}
+
+/** evaluateDyn for every kind of Dyn, the debug ones included. */
+export function evaluateAnyDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
+  return isDebugDyn(dyn) ? evaluateDebugDyn(face, frame, dyn, out) : evaluateDyn(face, frame, dyn, out);
+}
+
 /** The face for an emotion set as a standalone SVG document. */
 export function renderSVG(face: Face, emotions: EmotionSet = {}, options: RenderOptions = {}): string {
   return renderSVGFrame(face, evaluateFrame(face, emotions), options);
@@ -38,10 +50,10 @@ export function renderSVG(face: Face, emotions: EmotionSet = {}, options: Render
 
 /** The face for a precomputed frame (from evaluateFrame) as a standalone SVG document. */
 export function renderSVGFrame(face: Face, frame: Frame, options: RenderOptions = {}): string {
-  return renderScene(buildScene(face, options), frame, options);
+  return renderScene(buildDebugScene(face, options), frame, options);
 }
 
-/** A built scene for a frame as a standalone SVG document. */
+/** A built scene (with its debug drawing: buildDebugScene) for a frame as a standalone SVG document. */
 export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {}): string {
   const b = scene.bounds;
   const viewBox = `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`;
@@ -54,7 +66,7 @@ export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOpti
     let attrs = '';
     for (const [k, v] of e.attrs) attrs += ` ${k}="${escapeXml(v)}"`;
     if (e.dyn) {
-      evaluateDyn(scene.face, frame, e.dyn, values);
+      evaluateAnyDyn(scene.face, frame, e.dyn, values);
       if (!values.visible) return;
       if (values.d !== null) attrs += ` d="${values.d}"`;
       if (values.opacity !== null && values.opacity !== '1') attrs += ` opacity="${values.opacity}"`;

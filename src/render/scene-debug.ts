@@ -1,0 +1,85 @@
+// The debug drawing of a scene, as the 2009 Facemap tool showed it: every muscle's path with
+// a dot at its current tension, and dots at every feature node. Muscle groups with
+// visible="true" are drawn always, the rest only with the debug option. Kept out of scene.ts
+// so the live renderer loads it on demand (the element's bundle does not carry it); the
+// string renderer imports it directly. This file imports from scene.ts only what it draws with,
+// so the file loaded on demand stays small.
+import type { Face, Frame } from '../core/types.js';
+import type { Attr } from './color.js';
+import { paint } from './color.js';
+import { writeCurvePath } from './curve.js';
+import { lineAttrs, writeEllipse } from './fill.js';
+import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
+import { type Dyn, type DynValues, type Scene, type SceneElement, createDynValues, el, neutralFrame } from './scene.js';
+
+/** <g class="grimace-debug">: the muscle groups, then the node dots. */
+export function debugElement(scene: Scene): SceneElement {
+  const { face, bounds, ctx } = scene;
+  const dot = Math.max(bounds.width, bounds.height) / 200;
+  const groups: SceneElement[] = face.definition.muscleGroups.map((g) => {
+    const children: SceneElement[] = [];
+    for (const m of g.muscles) {
+      const mi = face.muscleIndex.get(m.id);
+      if (mi === undefined) continue;
+      const cm = face.muscles[mi]!;
+      const d = new SVGPathBuilder();
+      writeCurvePath(d, cm.type, cm.points);
+      children.push(el('path', [['data-muscle', m.id], ['fill', 'none'], ['d', d.toString()]]));
+      children.push(el('circle', [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], paint('fill', g.color, ctx)], [], { dyn: { kind: 'tension', muscle: mi } }));
+    }
+    const attrs: Attr[] = [['class', 'grimace-muscle-group'], ['data-group', g.id], paint('stroke', g.color, ctx)];
+    lineAttrs(g.width, attrs);
+    if (g.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, g.alpha), 3)]);
+    return el('g', attrs, children, { debugOnly: !g.visible });
+  });
+  const nodes = el('path', [['class', 'grimace-nodes'], ['fill', '#e0218a'], ['stroke', 'none']], [], { dyn: { kind: 'nodes', radius: dot }, debugOnly: true });
+  return el('g', [['class', 'grimace-debug']], [...groups, nodes]);
+}
+
+/** True for the Dyn kinds of the debug drawing (evaluated by evaluateDebugDyn). */
+export function isDebugDyn(dyn: Dyn): boolean {
+  return dyn.kind === 'tension' || dyn.kind === 'nodes';
+}
+
+const builder = new SVGPathBuilder();
+
+/** Computes the dynamic attributes of a debug Dyn ('tension', 'nodes') for `frame` into `out`. */
+export function evaluateDebugDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
+  out.visible = true;
+  out.d = out.opacity = out.transform = null;
+  if (dyn.kind === 'tension') {
+    const m = face.muscles[dyn.muscle]!;
+    const t = frame.tensions[dyn.muscle]!;
+    // The muscle's point at its tension (as core's musclePoint, without allocating).
+    const p = m.points, s = 1 - t;
+    let x: number, y: number;
+    if (m.type === 'line') { x = p[0]! * s + p[2]! * t; y = p[1]! * s + p[3]! * t; }
+    else if (m.type === 'quadraticbezier') {
+      const a = s * s, b = 2 * s * t, c = t * t;
+      x = a * p[0]! + b * p[2]! + c * p[4]!; y = a * p[1]! + b * p[3]! + c * p[5]!;
+    } else {
+      const a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
+      x = a * p[0]! + b * p[2]! + c * p[4]! + d * p[6]!; y = a * p[1]! + b * p[3]! + c * p[5]! + d * p[7]!;
+    }
+    out.transform = 'translate(' + formatNumber(x) + ',' + formatNumber(y) + ')';
+  } else if (dyn.kind === 'nodes') {
+    builder.reset();
+    writeNodeDots(builder, face, frame, dyn.radius);
+    out.d = builder.toString();
+  }
+  return out;
+}
+
+/** Small dots at every feature node (mirrored features: both halves; static ones at rest). */
+export function writeNodeDots(sink: PathSink, face: Face, frame: Frame, radius: number): void {
+  const neutral = neutralFrame(face);
+  for (const s of face.segments) {
+    const def = face.features[s.feature]!.def;
+    const nodes = def.static ? neutral.nodes : frame.nodes;
+    for (const n of s.nodes) {
+      const x = nodes[2 * n]!, y = nodes[2 * n + 1]!;
+      writeEllipse(sink, x, y, radius, radius);
+      if (def.mirrored) writeEllipse(sink, -x, y, radius, radius);
+    }
+  }
+}
