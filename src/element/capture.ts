@@ -8,8 +8,6 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 export interface CaptureRequest {
   readonly face: Face;
   readonly frame: Frame;
-  /** The theme slots the face uses (faceThemes). */
-  readonly themes: readonly string[];
   /** The live <svg>: its computed style gives the theme colours the page's CSS sets. */
   readonly svg: SVGSVGElement;
   readonly debug: boolean;
@@ -23,11 +21,31 @@ export async function captureFile(r: CaptureRequest): Promise<Blob> {
   return r.format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, r.width, r.height);
 }
 
+/** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
+const themeCache = new WeakMap<Face, readonly string[]>();
+function faceThemes(face: Face): readonly string[] {
+  let names = themeCache.get(face);
+  if (!names) {
+    const found = new Set<string>();
+    const walk = (v: unknown): void => {
+      if (Array.isArray(v)) v.forEach(walk);
+      else if (v !== null && typeof v === 'object') {
+        const o = v as Record<string, unknown>;
+        if (typeof o.rgb === 'number' && typeof o.theme === 'string') found.add(o.theme);
+        else for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
+      }
+    };
+    walk(face.definition);
+    themeCache.set(face, (names = [...found].sort()));
+  }
+  return names;
+}
+
 /** The frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
-async function standaloneSVG({ face, frame, themes, svg, debug, width, height }: CaptureRequest): Promise<string> {
+async function standaloneSVG({ face, frame, svg, debug, width, height }: CaptureRequest): Promise<string> {
   const theme: Record<string, string> = {};
   const style = getComputedStyle(svg);
-  for (const name of themes) {
+  for (const name of faceThemes(face)) {
     const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
     if (v) theme[name] = v;
   }

@@ -84,26 +84,6 @@ function fadeSeconds(v: unknown): number {
   return v;
 }
 
-/** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
-const themeCache = new WeakMap<Face, readonly string[]>();
-export function faceThemes(face: Face): readonly string[] {
-  let names = themeCache.get(face);
-  if (!names) {
-    const found = new Set<string>();
-    const walk = (v: unknown): void => {
-      if (Array.isArray(v)) v.forEach(walk);
-      else if (v !== null && typeof v === 'object') {
-        const o = v as Record<string, unknown>;
-        if (typeof o.rgb === 'number' && typeof o.theme === 'string') found.add(o.theme);
-        else for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
-      }
-    };
-    walk(face.definition);
-    themeCache.set(face, (names = [...found].sort()));
-  }
-  return names;
-}
-
 interface Live {
   readonly svg: SVGSVGElement;
   readonly renderer: ReturnType<typeof createLiveRenderer>;
@@ -374,8 +354,7 @@ export class Grimace {
       const height = Math.max(1, Math.round(b.height * s));
       // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
       const { captureFile } = await import('./capture.js');
-      const face = this.#state.face;
-      const blob = await captureFile({ face, frame: this.#state.frame, themes: faceThemes(face), svg: this.#live.svg, debug: this.#debug, width, height, format });
+      const blob = await captureFile({ face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, format });
       this.#emit('capturecomplete', { format, blob } satisfies CaptureCompleteDetail);
       return blob;
     } catch (e) {

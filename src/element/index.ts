@@ -1,5 +1,5 @@
 // The element and the Grimace API. Importing registers <grimace-face> where customElements exists.
-export { Grimace, faceThemes } from './grimace.js';
+export { Grimace } from './grimace.js';
 export type { GrimaceOptions, ScaleMode, CaptureFormat, GrimaceEventType, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail } from './grimace.js';
 export { GrimaceFaceElement, SKIN_TONES, defineGrimaceFace } from './element.js';
 export { parseEmotions, formatEmotions, describeEmotions, parseFadeTime, EmotionsSyntaxError } from './emotions-attr.js';
