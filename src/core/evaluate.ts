@@ -1,6 +1,6 @@
 // Evaluation: emotion set → muscle tensions → node positions, opacities, fill offsets.
-// The Frame path allocates nothing, so a live renderer can run it every animation frame;
-// `evaluate` wraps it and returns plain JSON.
+// computeTensions + applyTensions write into a Frame and allocate nothing, so a live face can
+// run them every animation frame; `evaluate` wraps them and returns plain JSON.
 import type { EmotionSet, Face, Frame, Geometry, Vec2 } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
 import { evaluateMapping } from './mapping.js';
@@ -94,11 +94,13 @@ const dispCache = new WeakMap<Face, Float64Array>();
 function displacement(face: Face, tensions: Float64Array): Float64Array {
   let d = dispCache.get(face);
   if (!d) dispCache.set(face, (d = new Float64Array(face.muscles.length * 2)));
-  face.muscles.forEach((m, i) => {
+  const muscles = face.muscles;
+  for (let i = 0; i < muscles.length; i++) {
+    const m = muscles[i]!;
     splineAt(m.type, m.points, 0, tensions[i]!, scratch, 0);
-    d![2 * i] = scratch[0]! - m.rest[0]!;
-    d![2 * i + 1] = scratch[1]! - m.rest[1]!;
-  });
+    d[2 * i] = scratch[0]! - m.rest[0]!;
+    d[2 * i + 1] = scratch[1]! - m.rest[1]!;
+  }
   return d;
 }
 

@@ -494,7 +494,11 @@ class Reader {
     const terms = children.filter((c) => c.name === 'param').map((p) => {
       this.check(p);
       const pa = this.attrs(p);
-      return { exponent: pa.num('exponent'), value: pa.num('value') };
+      const exponent = pa.num('exponent');
+      // (x − x0)^k is a polynomial only for whole k ≥ 0: a fraction is NaN below x0, a negative
+      // power infinite at x0.
+      if (!Number.isInteger(exponent) || exponent < 0) this.report(p, `has exponent ${exponent}; an exponent must be a whole number 0, 1, 2, …`);
+      return { exponent, value: pa.num('value') };
     });
     return { type: 'polynomial', x0: v.num('x0'), terms };
   }

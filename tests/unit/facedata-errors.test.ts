@@ -364,3 +364,23 @@ describe('number range', () => {
     ]);
   });
 });
+
+describe('polynomial exponents', () => {
+  it('must be whole numbers ≥ 0 (a fraction is NaN below x0, a negative power infinite at x0)', () => {
+    const emotion = (exponent: string) => [
+      '<facedata>',
+      '<emotion id="e" label="joy">',
+      '  <addinfluence group="g" muscle="m">',
+      '    <mapping type="polynomial">',
+      '      <values x0="0.5"/>',
+      `      <param exponent="${exponent}" value="1"/>`,
+      '    </mapping>',
+      '  </addinfluence>',
+      '</emotion>',
+      '</facedata>',
+    ];
+    expect(problems(...emotion('0.5'))).toEqual(['features.xml:6:7: <param> has exponent 0.5; an exponent must be a whole number 0, 1, 2, …']);
+    expect(problems(...emotion('-1'))).toEqual(['features.xml:6:7: <param> has exponent -1; an exponent must be a whole number 0, 1, 2, …']);
+    expect(() => readFacedata([{ xml: MUSCLES, url: 'muscles.xml' }, { xml: emotion('2').join('\n'), url: 'features.xml' }])).not.toThrow();
+  });
+});
