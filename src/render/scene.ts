@@ -25,7 +25,7 @@ import type { Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import type { Color } from '../facedata/types.js';
 import { brushOutlineInto, writeBrushOutline, type BrushOutline } from './brush.js';
-import { type Attr, type ColorMode, type PaintContext, hexColor, mergeStyles, paint, themeMap } from './color.js';
+import { type Attr, type ColorMode, type PaintContext, hexColor, mergeStyles, paint } from './color.js';
 import { type CurveType, CURVE_POINTS, writeCurve, writeCurvePath } from './curve.js';
 import { fillShapes, lineAttrs } from './fill.js';
 import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
@@ -66,8 +66,11 @@ export interface Bounds {
 export interface SceneOptions {
   /** 'resolved' (default) writes fixed colours; 'css' writes themable ones as var(--grimace-*). */
   readonly colorMode?: ColorMode;
-  /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only. */
-  readonly theme?: Readonly<Record<string, string>>;
+  /**
+   * Values for themable colour slots, already validated by themeMap (the string renderer's
+   * `theme` option; the live renderer themes through CSS instead).
+   */
+  readonly themeValues?: ReadonlyMap<string, string>;
   /** Prefix of clipPath and filter ids (letters, digits, '-', '_'; default 'g'). */
   readonly idPrefix?: string;
   /** Receives what was left out: unsafe overlay URLs, bad theme values. */
@@ -253,7 +256,7 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
   const warn = options.onWarning ?? (() => {});
   const prefix = options.idPrefix ?? 'g';
   if (!ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
-  const ctx: PaintContext = { mode: options.colorMode ?? 'resolved', theme: themeMap(options.theme, warn) };
+  const ctx: PaintContext = { mode: options.colorMode ?? 'resolved', theme: options.themeValues ?? new Map() };
   const bounds = faceBounds(face);
   const defs: SceneElement[] = [];
 

@@ -2,11 +2,14 @@
 // (or a precomputed Frame). Works in Node with no DOM; same input → same bytes.
 import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
+import { themeMap } from './color.js';
 import { formatNumber } from './path.js';
 import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
 import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
-export interface RenderOptions extends SceneOptions {
+export interface RenderOptions extends Omit<SceneOptions, 'themeValues'> {
+  /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only (others are reported and left out). */
+  readonly theme?: Readonly<Record<string, string>>;
   /** The document's width/height attributes (user units or CSS lengths like '300px'); default: the viewBox size. */
   readonly width?: number | string;
   readonly height?: number | string;
@@ -50,7 +53,8 @@ export function renderSVG(face: Face, emotions: EmotionSet = {}, options: Render
 
 /** The face for a precomputed frame (from evaluateFrame) as a standalone SVG document. */
 export function renderSVGFrame(face: Face, frame: Frame, options: RenderOptions = {}): string {
-  return renderScene(buildDebugScene(face, options), frame, options);
+  const themeValues = themeMap(options.theme, options.onWarning ?? (() => {}));
+  return renderScene(buildDebugScene(face, { ...options, themeValues }), frame, options);
 }
 
 /** A built scene (with its debug drawing: buildDebugScene) for a frame as a standalone SVG document. */
