@@ -15,23 +15,23 @@ export class FaceState {
   face: Face;
   frame: Frame;
   /** Target emotion values, one per face emotion. */
-  private values: Float64Array;
+  #values: Float64Array;
   /** Target tensions (computeTensions of `values`). */
-  private target: Float64Array;
-  private fade: TensionFade;
-  private fading = false;
+  #target: Float64Array;
+  #fade: TensionFade;
+  #fading = false;
 
   constructor(face: Face, set: EmotionSet = {}) {
     this.face = face;
-    this.values = emotionValues(face, set);
-    this.target = computeTensions(face, this.values, new Float64Array(face.muscles.length));
+    this.#values = emotionValues(face, set);
+    this.#target = computeTensions(face, this.#values, new Float64Array(face.muscles.length));
     this.frame = createFrame(face);
-    this.fade = new TensionFade(face.muscles.length);
-    this.jump();
+    this.#fade = new TensionFade(face.muscles.length);
+    this.#jump();
   }
 
   get isFading(): boolean {
-    return this.fading;
+    return this.#fading;
   }
 
   /**
@@ -41,24 +41,24 @@ export class FaceState {
   setEmotion(set: EmotionSet, fadeMs: number, now: number): Progress {
     const values = emotionValues(this.face, set); // throws before anything changes
     if (!(fadeMs >= 0)) throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${String(fadeMs)}`);
-    if (this.fading) this.step(now); // start from where the face is now
-    this.values = values;
-    computeTensions(this.face, values, this.target);
+    if (this.#fading) this.step(now); // start from where the face is now
+    this.#values = values;
+    computeTensions(this.face, values, this.#target);
     if (fadeMs > 0 && Number.isFinite(fadeMs)) {
-      this.fade.begin(this.frame.tensions, this.target, now, fadeMs);
-      this.fading = true;
+      this.#fade.begin(this.frame.tensions, this.#target, now, fadeMs);
+      this.#fading = true;
       return 'fading';
     }
-    this.jump();
+    this.#jump();
     return 'arrived';
   }
 
   /** Advances a fade to `now`. 'arrived' once, when the fade ends; undefined when nothing is fading. */
   step(now: number): Progress | undefined {
-    if (!this.fading) return undefined;
-    const done = this.fade.step(now, this.frame.tensions);
+    if (!this.#fading) return undefined;
+    const done = this.#fade.step(now, this.frame.tensions);
     applyTensions(this.face, this.frame);
-    if (done) this.fading = false;
+    if (done) this.#fading = false;
     return done ? 'arrived' : 'fading';
   }
 
@@ -66,15 +66,15 @@ export class FaceState {
   getEmotion(): Record<string, number> {
     const out: Record<string, number> = {};
     this.face.emotions.forEach((name, i) => {
-      const v = this.values[i]!;
+      const v = this.#values[i]!;
       if (v > 0) out[name] = v;
     });
     return out;
   }
 
-  private jump(): void {
-    this.fading = false;
-    this.frame.tensions.set(this.target);
+  #jump(): void {
+    this.#fading = false;
+    this.frame.tensions.set(this.#target);
     applyTensions(this.face, this.frame);
   }
 }
