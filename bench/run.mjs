@@ -74,7 +74,7 @@ for (const [key, file, what] of [['full', 'dist/grimace-face.js', 'the full modu
   results.size[key] = { file, bytes: Buffer.byteLength(code), minified: Buffer.byteLength(min), gzip: gzip(min) };
   sizeRows.push(`${`${file}: ${what}`.padEnd(58)} ${'raw ' + results.size[key].bytes}  min ${results.size[key].minified}  gzip ${results.size[key].gzip}`);
 }
-for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js']]) {
+for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js'], ['debug', 'dist/grimace-face.debug.js']]) {
   const path = join(root, file);
   if (!existsSync(path)) continue;
   const code = readFileSync(path);
