@@ -111,7 +111,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     if (e.dyn) {
       const nodes = inputNodes(face, e.dyn);
       entries.push({
-        el, dyn: e.dyn, evaluate, debugOnly, frozen: 'frozen' in e.dyn && e.dyn.frozen, done: false,
+        el, dyn: e.dyn, evaluate, debugOnly, frozen: isStill(face, e.dyn), done: false,
         nodes, last: nodes && new Float64Array(2 + 2 * nodes.length), d: null, opacity: null, transform: null, hidden: false,
       });
     }
@@ -201,6 +201,13 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   };
   wantDebug(debug || face.definition.muscleGroups.some((g) => g.visible));
   return renderer;
+}
+
+/** A static feature's part that never changes once drawn: its nodes stay neutral, and a
+ *  static segment's opacity is constant unless an alpha mapping fades it. */
+function isStill(face: Face, dyn: Dyn): boolean {
+  if (!('frozen' in dyn) || !dyn.frozen) return false;
+  return dyn.kind !== 'segment' || face.segments[dyn.segment]!.alphaMuscle < 0;
 }
 
 /** The nodes an entry's drawing depends on; null for entries that are not checked (debug). */

@@ -184,10 +184,11 @@ const builder = new SVGPathBuilder();
 export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
   out.visible = true;
   out.d = out.opacity = out.transform = null;
+  // Static features keep their neutral shape; their opacity still comes from the frame.
   const f = 'frozen' in dyn && dyn.frozen ? neutralFrame(face) : frame;
   switch (dyn.kind) {
     case 'segment': {
-      const o = f.opacities[dyn.segment]!;
+      const o = frame.opacities[dyn.segment]!;
       if (!(o > 0)) { out.visible = false; break; }
       out.opacity = formatNumber(o > 1 ? 1 : o, 3);
       builder.reset();

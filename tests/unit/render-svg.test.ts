@@ -187,6 +187,21 @@ describe('renderSVG: drawing rules', () => {
     expect(segmentPath(renderSVG(mk(true), { e: 1 }), 's')!.attrs.d).toBe('M0 0L10 0');
     expect(segmentPath(renderSVG(mk(false), { e: 1 }), 's')!.attrs.d).toBe('M0 10L10 10');
   });
+
+  it('a static segment with an alpha mapping keeps its shape but still fades with its muscle', () => {
+    const f = face({
+      muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0), P(0, 10)] }])],
+      features: [feature([segment('s', 'line', [P(0, 0), P(10, 0)], {
+        muscles: [addMuscle('g', 'm')],
+        alphaMapping: { group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) },
+      })], { static: true })],
+      emotions: [emotion('e', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }])],
+    });
+    expect(segmentPath(renderSVG(f, {}), 's')).toBeUndefined(); // opacity 0: not drawn
+    const half = segmentPath(renderSVG(f, { e: 0.5 }), 's')!;
+    expect(half.attrs.d).toBe('M0 0L10 0');
+    expect(Number(half.attrs.opacity)).toBeCloseTo(evaluate(f, { e: 0.5 }).segments.s!.opacity, 3);
+  });
 });
 
 describe('renderSVG: colours and themes', () => {
