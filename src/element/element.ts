@@ -183,6 +183,7 @@ export class GrimaceFaceElement extends Base {
   }
   setFace(face: Face): void {
     this.#ensure().setFace(face);
+    if (this.#deferred) this.#applyEmotions(0, true); // a load it cut short held the attribute back
   }
   /** The emotion labels the face knows (Grimace's `emotions`; the element's `emotions` is the attribute). */
   get emotionLabels(): readonly string[] {
@@ -250,8 +251,10 @@ export class GrimaceFaceElement extends Base {
       labelTarget: this,
       svgAttributes: { part: 'face' },
       // A face has loaded (or failed to): the `emotions` attribute applies to it, before the event.
+      // A change of the attribute that waited for the load counts as a change (removed = neutral).
       onLoadEnd: (ok) => {
-        if (ok || this.#deferred) this.#applyEmotions(0);
+        if (this.#deferred) this.#applyEmotions(0, true);
+        else if (ok) this.#applyEmotions(0);
       },
     });
     if (!this.isConnected) this.#grimace.suspend();
@@ -320,7 +323,7 @@ export class GrimaceFaceElement extends Base {
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== '');
     if (urls.length === 0) {
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
-      if (this.#deferred) this.#applyEmotions(0);
+      if (this.#deferred) this.#applyEmotions(0, true);
       return;
     }
     grimace.loadFacedata(urls).catch((e: unknown) => {

@@ -462,6 +462,29 @@ describe('<grimace-face>', () => {
     expect(r.exact).toBe(true);
   });
 
+  it('an `emotions` change made while a face loads applies to it, also when removed or when a face is set instead', async () => {
+    const r = await page.evaluate(async (urls) => {
+      const { T, G } = window as any;
+      const box = document.body.appendChild(document.createElement('div'));
+      box.innerHTML = '<grimace-face emotions="joy:0.5"></grimace-face>';
+      const el = box.firstElementChild as any;
+      const loaded = T.next(el, 'loadcomplete');
+      el.setAttribute('facedata', urls);
+      el.removeAttribute('emotions'); // while loading
+      await loaded;
+      const removed = el.getEmotion();
+      el.setAttribute('emotions', 'fear:0.5');
+      el.setAttribute('facedata', urls + ' '); // the same files, loaded again
+      el.setAttribute('emotions', 'anger:0.25'); // while loading …
+      el.face = G.getDefaultFace(); // … which this cuts short
+      const cut = el.getEmotion();
+      box.remove();
+      return { removed, cut };
+    }, FACEDATA);
+    expect(r.removed).toEqual({});
+    expect(r.cut).toEqual({ anger: 0.25 });
+  });
+
   it('the Grimace class: events on the instance, placement, loading, random emotions, restart, destroy', async () => {
     const r = await page.evaluate(async (urls) => {
       const { G } = window as any;
