@@ -163,7 +163,9 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   const wantDebug = (load: boolean): void => {
     if (debugBuilt) return;
     const d = debugDrawing === undefined && load ? loadDebugDrawing(options.onWarning ?? console.warn) : debugDrawing;
-    if (d instanceof Promise) void d.then(addDebug);
+    if (d instanceof Promise) {
+      d.then(addDebug).catch((e: unknown) => (options.onWarning ?? console.warn)(`debug drawing: ${e instanceof Error ? e.message : String(e)}`));
+    }
     else addDebug(d);
   };
   const renderer: LiveRenderer = {
