@@ -78,16 +78,25 @@ const XLINK_NS = 'http://www.w3.org/1999/xlink';
 async function inlineImage(img: Element): Promise<void> {
   const href = img.getAttribute('href') ?? img.getAttributeNS(XLINK_NS, 'href');
   if (!href || href.startsWith('data:')) return;
-  try {
-    const response = await fetch(new URL(href, document.baseURI).href);
-    if (!response.ok) throw new Error(`HTTP ${response.status}`);
-    const data = await blobToDataURL(await response.blob());
-    if (!/^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(data)) throw new Error('not an image');
-    img.setAttribute('href', data);
-    img.removeAttributeNS(XLINK_NS, 'href');
-  } catch {
-    img.remove(); // it would not show in the file either; better absent than a broken link
+  const fallback = img.getAttribute('data-fallback');
+  img.removeAttribute('data-fallback');
+  const failures: string[] = [];
+  for (const url of fallback ? [href, fallback] : [href]) {
+    try {
+      const response = await fetch(new URL(url, document.baseURI).href);
+      if (!response.ok) throw new Error(`HTTP ${response.status}`);
+      const data = await blobToDataURL(await response.blob());
+      if (!/^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(data)) throw new Error('not an image');
+      img.setAttribute('href', data);
+      img.removeAttributeNS(XLINK_NS, 'href');
+      return;
+    } catch (e) {
+      failures.push(`${url}: ${e instanceof Error ? e.message : String(e)}`);
+    }
   }
+  // It would not show in the file either: better absent than a broken link, and said so.
+  console.warn(`grimace-face capture: overlay image left out (${failures.join('; ')})`);
+  img.remove();
 }
 
 function blobToDataURL(blob: Blob): Promise<string> {

@@ -297,6 +297,8 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
     const src = overlaySource(o.url, o.baseUrl);
     if ('error' in src) { warn(`overlay "${o.id}": ${src.error}; not drawn`); continue; }
     const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id], ['href', src.href]];
+    // An URL written without extension is tried as .svg, then as this (live renderer, capture).
+    if (src.fallback !== undefined) attrs.push(['data-fallback', src.fallback]);
     if (o.width !== undefined && o.width > 0) attrs.push(['width', formatNumber(o.width)]);
     if (o.height !== undefined && o.height > 0) attrs.push(['height', formatNumber(o.height)]);
     attrs.push(['transform', `translate(${formatNumber(o.x)},${formatNumber(o.y)}) scale(${formatNumber(o.scale, 4)})`]);

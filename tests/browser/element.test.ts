@@ -324,6 +324,32 @@ describe('<grimace-face>', () => {
     expect((await events()).map((e) => e.type)).toEqual(['capturecomplete', 'capturecomplete']);
   });
 
+  it('capture inlines an overlay written without extension from its .png when there is no .svg', async () => {
+    const png = new PNG({ width: 2, height: 2 });
+    png.data.fill(255);
+    h.server.file('/__test/fb/hat.png', PNG.sync.write(png), 'image/png');
+    h.server.file('/__test/fb/face.xml', `<facedata>
+      <feature stroked="true"><segment id="s" color="0x000000" width="2" alpha="1">
+        <spline type="line"><point x="0" y="0"/><point x="40" y="40"/></spline>
+      </segment></feature>
+      <overlay id="hat" url="hat" x="0" y="0" width="10" height="10" scale="1" alpha="1"/>
+    </facedata>`);
+    const svg = await page.evaluate(async () => {
+      const { T } = window as any;
+      const box = document.body.appendChild(document.createElement('div'));
+      const el = document.createElement('grimace-face') as any;
+      const loaded = T.next(el, 'loadcomplete');
+      el.setAttribute('facedata', '/__test/fb/face.xml');
+      box.appendChild(el);
+      await loaded;
+      const text = await (await el.capture('svg')).text();
+      box.remove();
+      return text;
+    });
+    expect(svg).toMatch(/<image[^>]*href="data:image\/png;base64,/);
+    expect(svg).not.toContain('data-fallback');
+  });
+
   it('fills the box CSS gives it, follows resizes, and offers skin tones', async () => {
     const r = await page.evaluate(async () => {
       const { T } = window as any;
@@ -573,6 +599,6 @@ describe('<grimace-face>', () => {
   });
 
   it('no console errors, page errors or failed requests beyond the provoked ones', () => {
-    expect(h.unexpected([/__test\/missing\.xml/, /the server responded with a status of 404/])).toEqual([]);
+    expect(h.unexpected([/__test\/missing\.xml/, /__test\/fb\/hat\.svg/, /the server responded with a status of 404/])).toEqual([]);
   });
 });

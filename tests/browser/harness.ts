@@ -29,13 +29,13 @@ const TYPES: Record<string, string> = {
 export interface StaticServer {
   readonly url: string;
   /** Serves `body` at `path` (from memory, ahead of the files). */
-  file(path: string, body: string, type?: string): void;
+  file(path: string, body: string | Buffer, type?: string): void;
   close(): Promise<void>;
 }
 
 /** A static server for the repository root on 127.0.0.1 with a random port. */
 export async function startServer(root = ROOT): Promise<StaticServer> {
-  const memory = new Map<string, { body: string; type: string }>();
+  const memory = new Map<string, { body: string | Buffer; type: string }>();
   const server: Server = createServer((req, res) => {
     const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
     const mem = memory.get(path);

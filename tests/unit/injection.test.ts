@@ -22,6 +22,7 @@ const ATTRS = new Set([
   'x', 'y', 'r', 'cx', 'cy', 'display', 'color-interpolation-filters', 'flood-color', 'flood-opacity', 'in', 'in2', 'operator', 'result',
   'k1', 'k2', 'k3', 'k4',
   'data-feature', 'data-segment', 'data-fill', 'data-overlay', 'data-group', 'data-muscle', 'vector-effect', 'clipPathUnits',
+  'data-fallback',
 ]);
 const SAFE_STYLE = /^(?:(?:fill|stroke|flood-color):var\(--grimace-[a-z][a-z0-9-]*, #[0-9a-f]{6}\);?)+$/;
 
@@ -70,7 +71,8 @@ function audit(svg: string): string[] {
     for (const [name, value] of Object.entries(n.attrs)) {
       if (/^on/i.test(name)) found.push(`handler ${name} on <${n.tag}>`);
       else if (!ATTRS.has(name)) found.push(`attribute ${name} on <${n.tag}>`);
-      if (name === 'href' && (n.tag !== 'image' || !safeHref(value))) found.push(`href ${JSON.stringify(value)} on <${n.tag}>`);
+      // data-fallback: the .png an extensionless overlay URL is retried as; held to the href rules.
+      if ((name === 'href' || name === 'data-fallback') && (n.tag !== 'image' || !safeHref(value))) found.push(`${name} ${JSON.stringify(value)} on <${n.tag}>`);
       if (name === 'style' && !SAFE_STYLE.test(value)) found.push(`style ${JSON.stringify(value)}`);
       if (name !== 'href' && /url\(\s*(?!#[A-Za-z_][\w-]*\))/i.test(value)) found.push(`url() in ${name}: ${value}`);
       if (name !== 'href' && /javascript:|expression\(|@import/i.test(value)) found.push(`${name}=${JSON.stringify(value)}`);
