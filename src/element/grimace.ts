@@ -455,7 +455,6 @@ export class Grimace {
 
   #layout(live: Live = this.#live): void {
     const { svg, bounds: b } = live;
-    if (!svg.hasAttribute('viewBox')) svg.setAttribute('viewBox', `${b.x} ${b.y} ${b.width} ${b.height}`); // the renderer sets it
     svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
     const s = svg.style;
     s.display = 'block';

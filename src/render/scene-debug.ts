@@ -4,6 +4,7 @@
 // so the live renderer loads it on demand (the element's bundle does not carry it); the
 // string renderer imports it directly. This file imports from scene.ts only what it draws with,
 // so the file loaded on demand stays small.
+import { splineAt } from '../core/spline.js';
 import type { Face, Frame } from '../core/types.js';
 import type { Attr } from './color.js';
 import { paint } from './color.js';
@@ -42,6 +43,7 @@ export function isDebugDyn(dyn: Dyn): boolean {
 }
 
 const builder = new SVGPathBuilder();
+const point = new Float64Array(2); // a muscle's point at its tension, reused
 
 /** Computes the dynamic attributes of a debug Dyn ('tension', 'nodes') for `frame` into `out`. */
 export function evaluateDebugDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
@@ -49,19 +51,8 @@ export function evaluateDebugDyn(face: Face, frame: Frame, dyn: Dyn, out: DynVal
   out.d = out.opacity = out.transform = null;
   if (dyn.kind === 'tension') {
     const m = face.muscles[dyn.muscle]!;
-    const t = frame.tensions[dyn.muscle]!;
-    // The muscle's point at its tension (as core's musclePoint, without allocating).
-    const p = m.points, s = 1 - t;
-    let x: number, y: number;
-    if (m.type === 'line') { x = p[0]! * s + p[2]! * t; y = p[1]! * s + p[3]! * t; }
-    else if (m.type === 'quadraticbezier') {
-      const a = s * s, b = 2 * s * t, c = t * t;
-      x = a * p[0]! + b * p[2]! + c * p[4]!; y = a * p[1]! + b * p[3]! + c * p[5]!;
-    } else {
-      const a = s * s * s, b = 3 * s * s * t, c = 3 * s * t * t, d = t * t * t;
-      x = a * p[0]! + b * p[2]! + c * p[4]! + d * p[6]!; y = a * p[1]! + b * p[3]! + c * p[5]! + d * p[7]!;
-    }
-    out.transform = 'translate(' + formatNumber(x) + ',' + formatNumber(y) + ')';
+    splineAt(m.type, m.points, 0, frame.tensions[dyn.muscle]!, point, 0);
+    out.transform = 'translate(' + formatNumber(point[0]!) + ',' + formatNumber(point[1]!) + ')';
   } else if (dyn.kind === 'nodes') {
     builder.reset();
     writeNodeDots(builder, face, frame, dyn.radius);
