@@ -70,7 +70,7 @@
 			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="sine"><values x0="0.6" x1="1" y0="0" y1="1"/></mapping>
+			<mapping type="sine"><values x0="0.6" x1="1" y0="0" y1="0.8"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="risorius">
 			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
@@ -114,6 +114,9 @@
 		<addinfluence group="mouth" muscle="mentalis" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
+		<addinfluence group="mouth" muscle="platysma">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
+		</addinfluence>
 	</emotion>
 	<!-- fear: brows raised but drawn together and flat, eyes wide with tense lower lids, lips stretched sideways with the corners back and a little down, the upper lip pressed on the teeth, the lower lip pulled down over the lower teeth -->
 	<emotion id="e_fear" label="fear">
@@ -145,7 +148,7 @@
 			<mapping type="sine"><values x0="0.2" x1="1" y0="0" y1="0.5"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
@@ -175,7 +178,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="3.05"/><param exponent="2" value="-2.5"/><param exponent="3" value="-0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.8"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.95"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
 			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
@@ -185,6 +188,9 @@
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_anguli_oris">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.32"/><param exponent="2" value="-0.12"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="platysma" priority="2">
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.9"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="glabella_lines" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>

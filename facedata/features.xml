@@ -448,6 +448,8 @@
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.85"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.2"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.5"/>
+			<addmuscle group="mouth" muscle="platysma" nodenum="1" weight="2.5"/>
+			<addmuscle group="mouth" muscle="platysma" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="1"/>
@@ -468,7 +470,9 @@
 			<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.5"/>
-			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.7"/>
+			<addmuscle group="mouth" muscle="platysma" nodenum="1" weight="1"/>
+			<addmuscle group="mouth" muscle="platysma" nodenum="2" weight="2.5"/>
+			<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.9"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="depressor_labii" nodenum="3" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.5"/>
@@ -493,7 +497,7 @@
 				<values startwidth="2.4" maxwidth="2.6" endwidth="0.3" color="line:0x3B2A20" alpha="0.75"/>
 			</strokestyle>
 			<addmuscle group="mouth" muscle="jaw" weight="1"/>
-			<addmuscle group="mouth" muscle="depressor_labii" weight="0.9"/>
+			<addmuscle group="mouth" muscle="depressor_labii" weight="0.85"/>
 			<addmuscle group="mouth" muscle="mentalis" weight="1.1"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.15"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="0.3"/>

@@ -107,7 +107,7 @@
 		<muscle id="depressor_labii" label="depressor-labii-inferioris">
 			<spline type="line">
 				<point x="-24" y="150"/>
-				<point x="-24" y="166"/>
+				<point x="-24" y="170"/>
 			</spline>
 		</muscle>
 		<!-- chin up, pushing both lips up into a pout (sadness) -->
@@ -115,6 +115,15 @@
 			<spline type="line">
 				<point x="-12" y="196"/>
 				<point x="-12" y="186"/>
+			</spline>
+		</muscle>
+		<!-- squares the mouth: pulls the lips' side control points out toward the corners, so the
+		     opening gets steep ends instead of a lens (anger's bared teeth, disgust's square
+		     arch). It moves no corner, only the lip sides next to it. -->
+		<muscle id="platysma" label="platysma">
+			<spline type="line">
+				<point x="-40" y="150"/>
+				<point x="-48" y="150"/>
 			</spline>
 		</muscle>
 		<!-- jaw drop: the lower lip, the lower teeth and the tongue follow it -->

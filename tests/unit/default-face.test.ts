@@ -222,6 +222,17 @@ describe('the built-in face', () => {
     const mad = geo({ anger: 1 });
     expect(gap(mad)).toBeGreaterThan(20);
     expect(mad.muscles.jaw!.tension).toBe(0);
+    // ... in a squared opening, not a lens: each lip's side control point sits almost straight
+    // above (below) the corner, so the ends are steep, and the one next to the midline is far
+    // out, so the middle is flat
+    for (const v of [0.9, 1]) {
+      const g = geo({ anger: v }), up = pts(g, 'lip_upper'), lo = pts(g, 'lip_lower'), c = corner(g);
+      expect(Math.abs(up[2]![0] - c[0]), `anger ${v}: upper lip end steep`).toBeLessThan(4);
+      expect(Math.abs(lo[1]![0] - c[0]), `anger ${v}: lower lip end steep`).toBeLessThan(4);
+      expect(c[1] - up[2]![1], `anger ${v}: upper side up`).toBeGreaterThan(10);
+      expect(lo[1]![1] - c[1], `anger ${v}: lower side down`).toBeGreaterThan(10);
+      expect(up[1]![0], `anger ${v}: flat top`).toBeLessThan(c[0] / 2);
+    }
     // fear: corners stretched out and never up (it must not read as a grin), mouth open
     for (const v of [0.25, 0.5, 0.75, 1]) {
       const c = corner(geo({ fear: v }));
