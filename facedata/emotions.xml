@@ -34,7 +34,7 @@
 			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.22"/></mapping>
+			<mapping type="sine"><values x0="0.3" x1="1" y0="0" y1="0.16"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="nasolabial_folds">
 			<mapping type="sine"><values x0="0" x1="0.9" y0="0" y1="1"/></mapping>
@@ -76,7 +76,7 @@
 			<mapping type="sine"><values x0="0.65" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii" priority="2">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="-0.5"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="-0.37"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="forehead_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.28"/><param exponent="2" value="-0.48"/></mapping>
@@ -114,7 +114,7 @@
 		<addinfluence group="mouth" muscle="mentalis" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
-		<addinfluence group="mouth" muscle="platysma">
+		<addinfluence group="mouth" muscle="platysma" priority="3">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>
@@ -142,7 +142,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.56"/><param exponent="2" value="-0.21"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.4"/><param exponent="2" value="0.15"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="-0.293"/><param exponent="2" value="0.11"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="jaw">
 			<mapping type="sine"><values x0="0.2" x1="1" y0="0" y1="0.5"/></mapping>
@@ -163,7 +163,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="procerus" priority="2">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.44"/><param exponent="2" value="-0.54"/></mapping>
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.03"/><param exponent="2" value="-0.386"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="frontalis_lateral">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.4"/><param exponent="2" value="-0.15"/></mapping>
@@ -178,7 +178,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="3.05"/><param exponent="2" value="-2.5"/><param exponent="3" value="-0.4"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="levator_labii">
-			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.95"/></mapping>
+			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="0.7"/></mapping>
 		</addinfluence>
 		<addinfluence group="mouth" muscle="depressor_labii">
 			<mapping type="sine"><values x0="0.5" x1="1" y0="0" y1="1"/></mapping>
@@ -221,6 +221,9 @@
 		</addinfluence>
 		<addinfluence group="mouth" muscle="mentalis">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.48"/><param exponent="2" value="-0.18"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="platysma">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.36"/><param exponent="2" value="-0.51"/></mapping>
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="nose_wrinkles">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>

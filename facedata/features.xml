@@ -184,10 +184,10 @@
 				<point x="-59" y="130"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="1" maxwidth="2.6" endwidth="0.3" color="line:0x3B2A20" alpha="0.8"/>
+				<values startwidth="1.2" maxwidth="3.2" endwidth="0.3" color="line:0x3B2A20" alpha="0.8"/>
 			</strokestyle>
 			<alphamapping group="wrinkle" sourcemuscle="nasolabial_folds">
-				<mapping type="sine"><values x0="0.05" x1="0.7" y0="0" y1="0.75"/></mapping>
+				<mapping type="sine"><values x0="0.05" x1="0.7" y0="0" y1="0.9"/></mapping>
 			</alphamapping>
 			<addmuscle group="wrinkle" muscle="nasolabial_folds" weight="1"/>
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.2"/>
@@ -279,7 +279,7 @@
 				<point x="-18" y="26"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="0.3" maxwidth="2" endwidth="0.5" color="line:0x3B2A20" alpha="0.8"/>
+				<values startwidth="0.4" maxwidth="2.8" endwidth="0.6" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
 			<alphamapping group="wrinkle" sourcemuscle="nose_wrinkles">
 				<mapping type="sine"><values x0="0.05" x1="0.6" y0="0" y1="0.8"/></mapping>
@@ -293,7 +293,7 @@
 				<point x="-19" y="37"/>
 			</spline>
 			<strokestyle type="brush">
-				<values startwidth="0.3" maxwidth="2" endwidth="0.5" color="line:0x3B2A20" alpha="0.8"/>
+				<values startwidth="0.4" maxwidth="2.8" endwidth="0.6" color="line:0x3B2A20" alpha="0.9"/>
 			</strokestyle>
 			<alphamapping group="wrinkle" sourcemuscle="nose_wrinkles">
 				<mapping type="sine"><values x0="0.2" x1="0.8" y0="0" y1="0.75"/></mapping>
@@ -446,7 +446,7 @@
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="0" weight="0.8"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.8"/>
 			<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.85"/>
-			<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.2"/>
+			<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 			<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.5"/>
 			<addmuscle group="mouth" muscle="platysma" nodenum="1" weight="2.5"/>
 			<addmuscle group="mouth" muscle="platysma" nodenum="2" weight="1"/>

@@ -31,7 +31,7 @@
 		<muscle id="procerus" label="procerus">
 			<spline type="line">
 				<point x="-30" y="-44"/>
-				<point x="-30" y="-34"/>
+				<point x="-30" y="-30"/>
 			</spline>
 		</muscle>
 		<!-- brow lowerer: inner ends down and toward the midline (anger, disgust, fear) -->
@@ -93,7 +93,7 @@
 		<muscle id="levator_labii" label="levator-labii-superioris">
 			<spline type="line">
 				<point x="-24" y="146"/>
-				<point x="-24" y="124"/>
+				<point x="-24" y="116"/>
 			</spline>
 		</muscle>
 		<!-- lips pressed together and narrowed (anger) or rounded (surprise) -->

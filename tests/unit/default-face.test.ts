@@ -242,8 +242,16 @@ describe('the built-in face', () => {
     expect(gap(geo({ fear: 1 }))).toBeGreaterThan(20);
     // disgust: the middle of the upper lip goes up, the corners stay low
     const yuck = geo({ disgust: 1 });
-    expect(pts(NEUTRAL, 'lip_upper')[0]![1] - pts(yuck, 'lip_upper')[0]![1]).toBeGreaterThan(12);
-    expect(corner(yuck)[1]).toBeGreaterThan(pts(yuck, 'lip_upper')[0]![1] + 8);
+    expect(pts(NEUTRAL, 'lip_upper')[0]![1] - pts(yuck, 'lip_upper')[0]![1]).toBeGreaterThan(22);
+    expect(corner(yuck)[1]).toBeGreaterThan(pts(yuck, 'lip_upper')[0]![1] + 20);
+    // ... into a square arch (steep sides by the corners), big enough to read at 64 px, with
+    // the folds and the nose wrinkles already strong at half intensity
+    const arch = pts(yuck, 'lip_upper');
+    expect(corner(yuck)[1] - arch[2]![1]).toBeGreaterThan(20);
+    expect(Math.abs(arch[2]![0] - corner(yuck)[0])).toBeLessThan(6);
+    const half = geo({ disgust: 0.5 });
+    expect(half.segments.wr_nasolabial!.opacity).toBeGreaterThan(0.6);
+    expect(half.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
   });
 
   it('draws the brows of anger as a V and those of fear flat and raised', () => {
