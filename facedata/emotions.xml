@@ -159,7 +159,7 @@
 	</emotion>
 	<!-- anger: brows down and together (a V, lines between them), glaring eyes with tense lower lids, lips pressed thin; from 0.5 the lips part over clenched teeth in a squared mouth -->
 	<emotion id="e_anger" label="anger">
-		<addinfluence group="brow" muscle="corrugator" priority="3">
+		<addinfluence group="brow" muscle="corrugator" priority="5">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="procerus" priority="2">
@@ -195,7 +195,7 @@
 		<addinfluence group="wrinkle" muscle="glabella_lines" priority="2">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
-		<addinfluence group="brow" muscle="frontalis_medial" priority="2">
+		<addinfluence group="brow" muscle="frontalis_medial" priority="5">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>

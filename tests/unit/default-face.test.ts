@@ -260,7 +260,8 @@ describe('the built-in face', () => {
     expect(angry[0]![0], 'inner end close to the nose bridge').toBeGreaterThan(-22);
     // anger keeps its V against sadness
     const both = pts(geo({ anger: 0.75, sadness: 0.75 }), 'brow_line');
-    expect(both[0]![1]).toBeGreaterThan(both[3]![1] + 4);
+    expect(both[0]![1], 'a clear V against sadness').toBeGreaterThan(both[3]![1] + 10);
+    expect(both[0]![1], 'the inner ends below their rest').toBeGreaterThan(pts(NEUTRAL, 'brow_line')[0]![1] + 8);
     // fear: every brow node up, the inner end drawn in
     const n = pts(NEUTRAL, 'brow_line');
     const afraid = pts(geo({ fear: 1 }), 'brow_line');
