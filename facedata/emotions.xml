@@ -201,7 +201,7 @@
 	</emotion>
 	<!-- disgust: nose wrinkled, upper lip raised into a square arch over the upper teeth, lower lip pushed up, brows lowered, lower lids raised, deep nasolabial folds -->
 	<emotion id="e_disgust" label="disgust">
-		<addinfluence group="mouth" muscle="levator_labii" priority="2">
+		<addinfluence group="mouth" muscle="levator_labii" priority="4">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
 		</addinfluence>
 		<addinfluence group="brow" muscle="corrugator">
@@ -236,6 +236,11 @@
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="lowerlid_lines">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.64"/><param exponent="2" value="-0.24"/></mapping>
+		</addinfluence>
+		<!-- held still, so that joy + disgust is a sneering, lopsided-looking smile rather than a
+		     plain grin: the corners rise only part of the way -->
+		<addinfluence group="mouth" muscle="zygomaticus_major">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>
 </facedata>

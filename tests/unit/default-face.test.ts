@@ -254,6 +254,15 @@ describe('the built-in face', () => {
     expect(half.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
   });
 
+  it('lets disgust show through joy: lowered brows, raised upper lip, nose wrinkles, corners less high', () => {
+    const mix = geo({ joy: 0.75, disgust: 0.75 }), happy = geo({ joy: 0.75 });
+    expect(browInner(mix)[1]).toBeGreaterThan(browInner(NEUTRAL)[1] + 8);
+    expect(pts(NEUTRAL, 'lip_upper')[0]![1] - pts(mix, 'lip_upper')[0]![1]).toBeGreaterThan(15);
+    expect(mix.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
+    expect(corner(mix)[1]).toBeGreaterThan(corner(happy)[1] + 2);
+    expect(corner(mix)[1]).toBeLessThan(corner(NEUTRAL)[1]); // still a smile
+  });
+
   it('draws the brows of anger as a V and those of fear flat and raised', () => {
     const angry = pts(geo({ anger: 1 }), 'brow_line');
     expect(angry[0]![1] - angry[3]![1], 'inner end well below the outer end').toBeGreaterThan(15);
