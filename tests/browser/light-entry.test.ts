@@ -1,0 +1,71 @@
+// The light entry, dist/grimace-face.element.js: the element with the built-in face, whose
+// Facedata reader, capture and debug drawing load only when first used.
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { startHarness, type Harness } from './harness.js';
+
+let h: Harness;
+let page: Page;
+const requested: string[] = [];
+
+beforeAll(async () => {
+  h = await startHarness();
+  h.server.file('/favicon.ico', '', 'image/x-icon'); // Chromium asks for it; a 404 would be noise
+  h.server.file('/__light/index.html', `<!doctype html><html><head><meta charset="utf-8">
+<script type="module">import * as L from '/dist/grimace-face.element.js'; window.L = L; window.__ready = true;</script>
+</head><body><grimace-face id="f" emotions="joy:0.75"></grimace-face></body></html>`);
+  page = await h.newPage();
+  page.on('request', (r) => requested.push(new URL(r.url()).pathname));
+  await page.goto(h.server.url + '/__light/index.html');
+  await page.waitForFunction(() => (window as any).__ready === true);
+});
+
+afterAll(async () => {
+  await h?.close();
+});
+
+const scripts = () => requested.filter((p) => p.startsWith('/dist/'));
+
+describe('the light entry', () => {
+  it('shows the built-in face with nothing but its own file loaded', async () => {
+    const r = await page.evaluate(() => {
+      const el = document.getElementById('f') as any;
+      return { paths: el.shadowRoot.querySelectorAll('path[d]').length, label: el.getAttribute('aria-label'), emotion: el.getEmotion() };
+    });
+    expect(r.paths).toBeGreaterThan(20);
+    expect(r.label).toBe('joy 75%');
+    expect(r.emotion).toEqual({ joy: 0.75 });
+    expect(scripts()).toEqual(['/dist/grimace-face.element.js']);
+    expect(await page.evaluate(() => typeof (window as any).L.parseFacedata)).toBe('undefined');
+  });
+
+  it('loads the reader on the first loadFacedata, the capture code on the first capture, the debug drawing with debug', async () => {
+    const r = await page.evaluate(async () => {
+      const el = document.getElementById('f') as any;
+      const face = await el.loadFacedata(['muscles.xml', 'features.xml', 'emotions.xml'], '/facedata/');
+      const png = await el.capture('png');
+      const before = el.shadowRoot.querySelectorAll('path[d]').length;
+      el.debug = true;
+      for (let i = 0; i < 50 && el.shadowRoot.querySelectorAll('path[d]').length === before; i++) await new Promise((res) => setTimeout(res, 20));
+      return {
+        emotions: face.emotions.length,
+        shown: el.face === face,
+        emotion: el.getEmotion(),
+        png: [png.type, png.size > 1000],
+        debugAdded: el.shadowRoot.querySelectorAll('path[d]').length - before,
+      };
+    });
+    expect(r.emotions).toBe(6);
+    expect(r.shown).toBe(true);
+    expect(r.emotion).toEqual({ joy: 0.75 });
+    expect(r.png).toEqual(['image/png', true]);
+    expect(r.debugAdded).toBeGreaterThan(0);
+    expect(scripts()).toEqual([
+      '/dist/grimace-face.element.js', '/dist/grimace-face.reader.js', '/dist/grimace-face.capture.js', '/dist/grimace-face.debug.js',
+    ]);
+  });
+
+  it('no console errors, page errors or failed requests', () => {
+    expect(h.unexpected()).toEqual([]);
+  });
+});
