@@ -76,6 +76,11 @@ function finiteNumber(name: string, v: unknown): number {
   return v;
 }
 
+function scaleMode(v: unknown, who: string): ScaleMode {
+  if (v !== 'showAll' && v !== 'noScale') throw new TypeError(`${who}: the mode must be "showAll" or "noScale"; got ${JSON.stringify(String(v))}`);
+  return v;
+}
+
 function fadeSeconds(v: unknown): number {
   if (v === undefined) return 0;
   if (typeof v !== 'number' || !(v >= 0) || !Number.isFinite(v)) {
@@ -119,8 +124,7 @@ export class Grimace {
     this.#options = options;
     this.#events = options.eventTarget ?? new EventTarget();
     this.#labelTarget = options.labelTarget;
-    this.#mode = options.scaleMode ?? 'showAll';
-    if (this.#mode !== 'showAll' && this.#mode !== 'noScale') throw new TypeError(`scaleMode must be "showAll" or "noScale"; got ${String(this.#mode)}`);
+    this.#mode = scaleMode(options.scaleMode ?? 'showAll', 'scaleMode');
     this.#debug = options.debug ?? false;
     this.#idBase = `grimace${++instances}`;
     this.#state = new FaceState(options.face ?? getDefaultFace(), options.emotions ?? {});
@@ -283,8 +287,7 @@ export class Grimace {
 
   /** 'showAll' (default): the face fits into the container and follows its size. 'noScale': drawn at getScale(). */
   setScaleMode(mode: ScaleMode): void {
-    if (mode !== 'showAll' && mode !== 'noScale') throw new TypeError(`setScaleMode: the mode must be "showAll" or "noScale"; got ${JSON.stringify(String(mode))}`);
-    this.#mode = mode;
+    this.#mode = scaleMode(mode, 'setScaleMode');
     this.#layout();
   }
 
