@@ -18,7 +18,7 @@ export async function fetchSources(
   urls: readonly string[],
   { urlPrefix, fetch = globalThis.fetch }: LoadOptions = {},
 ): Promise<{ xml: string; url: string }[]> {
-  const resolved = urls.map((url) => resolveUrl(url, urlPrefix));
+  const resolved = urls.map((url) => applyUrlPrefix(url, urlPrefix));
   return Promise.all(resolved.map(async (url) => {
     const fail = (message: string): FacedataError =>
       new FacedataError([{ file: url, line: 0, column: 0, element: '', message }]);
@@ -70,10 +70,11 @@ async function readText(response: LoadResponse, fail: (message: string) => Faced
 }
 
 /**
- * Resolves like a browser would. Without an absolute base (in Node, a relative prefix) the
- * prefix is simply prepended, so 'facedata/' + 'eyes.xml' stays 'facedata/eyes.xml'.
+ * urlPrefix + url, resolved as a browser would (render/url.ts resolveUrl, by contrast, resolves
+ * against a file's URL). Without an absolute prefix (in Node, a relative one) the prefix is
+ * simply prepended, so 'facedata/' + 'eyes.xml' stays 'facedata/eyes.xml'.
  */
-export function resolveUrl(url: string, prefix: string | undefined): string {
+export function applyUrlPrefix(url: string, prefix: string | undefined): string {
   if (prefix === undefined || prefix === '') return url;
   try {
     return new URL(url, prefix).href;

@@ -1,6 +1,6 @@
 // fetchSources with a fake fetch: URL resolution, order, and failures as FacedataErrors.
 import { describe, expect, it } from 'vitest';
-import { FacedataError, fetchSources, resolveUrl } from '../../src/facedata/index.js';
+import { FacedataError, fetchSources, applyUrlPrefix } from '../../src/facedata/index.js';
 
 type FakeResponse = { ok: boolean; status: number; statusText: string; text: () => Promise<string> };
 
@@ -61,18 +61,18 @@ describe('fetchSources', () => {
   });
 });
 
-describe('resolveUrl', () => {
+describe('applyUrlPrefix', () => {
   it('resolves like a browser against an absolute prefix', () => {
-    expect(resolveUrl('a.xml', 'https://example.com/faces/')).toBe('https://example.com/faces/a.xml');
-    expect(resolveUrl('../a.xml', 'https://example.com/faces/x/')).toBe('https://example.com/faces/a.xml');
-    expect(resolveUrl('/a.xml', 'https://example.com/faces/')).toBe('https://example.com/a.xml');
-    expect(resolveUrl('https://other.org/a.xml', 'https://example.com/faces/')).toBe('https://other.org/a.xml');
+    expect(applyUrlPrefix('a.xml', 'https://example.com/faces/')).toBe('https://example.com/faces/a.xml');
+    expect(applyUrlPrefix('../a.xml', 'https://example.com/faces/x/')).toBe('https://example.com/faces/a.xml');
+    expect(applyUrlPrefix('/a.xml', 'https://example.com/faces/')).toBe('https://example.com/a.xml');
+    expect(applyUrlPrefix('https://other.org/a.xml', 'https://example.com/faces/')).toBe('https://other.org/a.xml');
   });
 
   it('prepends a relative prefix, and leaves absolute URLs alone', () => {
-    expect(resolveUrl('a.xml', 'facedata/')).toBe('facedata/a.xml');
-    expect(resolveUrl('https://other.org/a.xml', 'facedata/')).toBe('https://other.org/a.xml');
-    expect(resolveUrl('/a.xml', 'facedata/')).toBe('/a.xml');
-    expect(resolveUrl('a.xml', '')).toBe('a.xml');
+    expect(applyUrlPrefix('a.xml', 'facedata/')).toBe('facedata/a.xml');
+    expect(applyUrlPrefix('https://other.org/a.xml', 'facedata/')).toBe('https://other.org/a.xml');
+    expect(applyUrlPrefix('/a.xml', 'facedata/')).toBe('/a.xml');
+    expect(applyUrlPrefix('a.xml', '')).toBe('a.xml');
   });
 });
