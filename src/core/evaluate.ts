@@ -113,24 +113,26 @@ export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = create
 /** The muscle's point at a tension. */
 export function musclePoint(face: Face, muscle: number, tension: number): Vec2 {
   const m = face.muscles[muscle]!;
-  const out = new Float64Array(2);
-  splineAt(m.type, m.points, 0, tension, out, 0);
-  return [out[0]!, out[1]!];
+  splineAt(m.type, m.points, 0, tension, scratch, 0);
+  return [scratch[0]!, scratch[1]!];
 }
 
 /** A frame as plain JSON geometry. */
 export function toGeometry(face: Face, frame: Frame): Geometry {
+  const { tensions, nodes, opacities, fillOffsets } = frame;
   const muscles: Geometry['muscles'] = {};
-  face.muscles.forEach((m, i) => {
-    const t = frame.tensions[i]!;
-    muscles[m.id] = { tension: t, point: musclePoint(face, i, t) };
-  });
+  for (let i = 0; i < face.muscles.length; i++) {
+    muscles[face.muscles[i]!.id] = { tension: tensions[i]!, point: musclePoint(face, i, tensions[i]!) };
+  }
   const segments: Geometry['segments'] = {};
-  face.segments.forEach((s, i) => {
-    const points: Vec2[] = Array.from(s.nodes, (n) => [frame.nodes[2 * n]!, frame.nodes[2 * n + 1]!]);
-    segments[s.id] = { points, opacity: frame.opacities[i]! };
-  });
-  const fills = face.fills.map((_, i) => ({ offset: [frame.fillOffsets[2 * i]!, frame.fillOffsets[2 * i + 1]!] as Vec2 }));
+  for (let i = 0; i < face.segments.length; i++) {
+    const s = face.segments[i]!;
+    const points: Vec2[] = new Array(s.nodes.length);
+    for (let k = 0; k < s.nodes.length; k++) points[k] = [nodes[2 * s.nodes[k]!]!, nodes[2 * s.nodes[k]! + 1]!];
+    segments[s.id] = { points, opacity: opacities[i]! };
+  }
+  const fills: Geometry['fills'] = new Array(face.fills.length);
+  for (let i = 0; i < face.fills.length; i++) fills[i] = { offset: [fillOffsets[2 * i]!, fillOffsets[2 * i + 1]!] };
   return { muscles, segments, fills };
 }
 
