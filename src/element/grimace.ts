@@ -92,7 +92,6 @@ function fadeSeconds(v: unknown): number {
 interface Live {
   readonly svg: SVGSVGElement;
   readonly renderer: ReturnType<typeof createLiveRenderer>;
-  readonly bounds: Bounds;
 }
 
 export class Grimace {
@@ -306,7 +305,7 @@ export class Grimace {
   /** The scale the face is drawn at now (CSS px per face unit). */
   getScale(): number {
     if (this.#mode === 'noScale') return this.#scale;
-    const { width, height } = this.#live.bounds;
+    const { width, height } = this.#live.renderer.bounds;
     const svg = this.#live.svg;
     let w = svg.clientWidth, h = svg.clientHeight;
     if (!w && !h) ({ width: w, height: h } = svg.getBoundingClientRect());
@@ -325,7 +324,7 @@ export class Grimace {
 
   /** The face's bounds (the same for every expression): in face units, or with `scaled` in CSS px at the current scale. */
   getMaxBounds(scaled = false): Bounds {
-    const b = this.#live.bounds;
+    const b = this.#live.renderer.bounds;
     if (!scaled) return { ...b };
     const s = this.getScale();
     return { x: b.x * s, y: b.y * s, width: b.width * s, height: b.height * s };
@@ -351,7 +350,7 @@ export class Grimace {
   async capture(format: CaptureFormat = 'png'): Promise<Blob> {
     try {
       if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
-      const b = this.#live.bounds;
+      const b = this.#live.renderer.bounds;
       const s = this.getScale();
       const width = Math.max(1, Math.round(b.width * s));
       const height = Math.max(1, Math.round(b.height * s));
@@ -426,14 +425,13 @@ export class Grimace {
     const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
     for (const [k, v] of Object.entries(this.#options.svgAttributes ?? {})) svg.setAttribute(k, v);
     const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
-    const bounds = renderer.bounds;
     try {
       renderer.update(state.frame);
     } catch (e) {
       renderer.destroy();
       throw e;
     }
-    const live = { svg, renderer, bounds };
+    const live = { svg, renderer };
     this.#layout(live);
     return live;
   }
@@ -457,7 +455,7 @@ export class Grimace {
   }
 
   #layout(live: Live = this.#live): void {
-    const { svg, bounds: b } = live;
+    const { svg, renderer: { bounds: b } } = live;
     svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
     const s = svg.style;
     s.display = 'block';

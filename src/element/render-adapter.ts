@@ -1,4 +1,3 @@
 // Everything the API needs from the renderer (src/render/), in one place.
 export { createLiveRenderer, type LiveRenderer } from '../render/live.js';
-export { renderSVGFrame } from '../render/svg-string.js';
 export type { Bounds } from '../render/scene.js';
