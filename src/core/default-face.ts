@@ -3,11 +3,12 @@
 // objects with keys, no source locations, no muscle or segment labels, muscles by index,
 // implicit node keys — so showing it needs neither the network nor the XML parser, and the
 // bundle stays small. expandDefinition gives it back its full type.
+import { DRAW_OPS, SPLINE_TYPES } from './compact-format.js';
 import { compileFace } from './compile.js';
 import type { Face } from './types.js';
 import type {
   Color, DrawCommand, FaceDefinition, FeatureDef, FillDef, MappingDef, MuscleGroupDef, NodeMuscleDef,
-  OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, SplineType, UnderlayGroupDef,
+  OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, UnderlayGroupDef,
 } from '../facedata/types.js';
 import compact from '../generated/default-face.js';
 
@@ -44,14 +45,6 @@ type CEmotion = readonly [string, string, readonly (number | CMapping)[]];
 export type CompactDefinition = readonly [
   readonly CGroup[], readonly CFeature[], readonly CEmotion[],
   readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[], readonly Omit<UnderlayGroupDef, 'loc'>[], readonly string[],
-];
-
-const SPLINE_TYPES: readonly SplineType[] = ['line', 'quadraticbezier', 'cubicbezier', 'joiner'];
-/** Each drawing command's op and fields, in their compact order (as in scripts/default-face.mjs). */
-const DRAW_OPS: readonly (readonly string[])[] = [
-  ['beginFill', 'color', 'alpha'], ['endFill'], ['lineStyle', 'thickness', 'color', 'alpha'],
-  ['moveTo', 'x', 'y'], ['lineTo', 'x', 'y'], ['curveTo', 'controlX', 'controlY', 'anchorX', 'anchorY'],
-  ['drawCircle', 'x', 'y', 'radius'], ['drawEllipse', 'x', 'y', 'width', 'height'], ['drawRect', 'x', 'y', 'width', 'height'],
 ];
 
 /** Where the built-in face's parts come from, for any message that names a location. */
