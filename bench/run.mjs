@@ -69,8 +69,9 @@ for (const [key, file, what] of [['full', 'dist/grimace-face.js', 'the full modu
   const path = join(root, file);
   if (!existsSync(path)) continue;
   const code = readFileSync(path, 'utf8');
-  // The published file may be readable; what a page would ship is it minified.
-  const min = (await transform(code, { minify: true, format: 'esm', target: 'es2022', legalComments: 'none' })).code;
+  // The full module is published readable; what a page would ship is it minified. The element
+  // bundle is built minified (esbuild, then terser): measured as it is.
+  const min = key === 'full' ? (await transform(code, { minify: true, format: 'esm', target: 'es2022', legalComments: 'none' })).code : code;
   results.size[key] = { file, bytes: Buffer.byteLength(code), minified: Buffer.byteLength(min), gzip: gzip(min) };
   sizeRows.push(`${`${file}: ${what}`.padEnd(58)} ${'raw ' + results.size[key].bytes}  min ${results.size[key].minified}  gzip ${results.size[key].gzip}`);
 }

@@ -2,8 +2,9 @@
 // (2) bundle src/index.ts into dist/grimace-face.js and the light entry src/element/entry.ts into
 // dist/grimace-face.element.js (+ its lazily loaded files), (3) emit .d.ts types into dist/types.
 import { build } from 'esbuild';
+import { minify } from 'terser';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, rmSync } from 'node:fs';
+import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
 import { writeDefaultFace } from './default-face.mjs';
@@ -45,8 +46,20 @@ const lazyFiles = {
 };
 const light = { ...common, minify: true };
 await build({ ...light, entryPoints: [join(root, 'src/element/entry.ts')], outfile: join(root, 'dist/grimace-face.element.js'), plugins: [lazyFiles] });
+await shrink(join(root, 'dist/grimace-face.element.js'));
 for (const [source, file] of Object.values(lazy)) {
   await build({ ...light, entryPoints: [join(root, source)], outfile: join(root, 'dist', file) });
+  await shrink(join(root, 'dist', file));
 }
+/**
+ * A second pass with terser over esbuild's minified output: its compressor (two passes) and
+ * mangler find what esbuild's single pass leaves, about 0.6 KB gzip of the element bundle.
+ * esbuild stays the bundler (fast, TypeScript); terser only rewrites the finished file.
+ */
+async function shrink(file) {
+  const { code } = await minify(readFileSync(file, 'utf8'), { module: true, ecma: 2020, compress: { passes: 2 }, mangle: true });
+  writeFileSync(file, code);
+}
+
 execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'], { stdio: 'inherit' });
 console.log(`built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`);
