@@ -11,6 +11,7 @@ import { gzipSync } from 'node:zlib';
 import { transform } from 'esbuild';
 import { formatRow, timeRounds } from './stats.mjs';
 import { syntheticFace } from './synthetic-face.mjs';
+import { elementBreakdown } from './size-breakdown.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const args = new Set(process.argv.slice(2));
@@ -81,6 +82,14 @@ for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture'
   const code = readFileSync(path);
   results.size[key] = { file, minified: code.length, gzip: gzip(code) };
   sizeRows.push(`${`${file}: loaded on demand by the element entry`.padEnd(58)} min ${code.length}  gzip ${gzip(code)}`);
+}
+
+// Where the element bundle's gzip bytes go (before the terser pass, which takes ~3 % off all of it).
+sizeRows.push('  dist/grimace-face.element.js by stage:                    min    gzip share');
+results.size.elementBreakdown = [];
+for (const [label, min, share] of await elementBreakdown(root)) {
+  results.size.elementBreakdown.push({ stage: label, minified: min, gzipShare: share });
+  sizeRows.push(`    ${label.padEnd(54)} ${String(min).padStart(6)}  ${String(share).padStart(6)}`);
 }
 
 // ── Chromium ──────────────────────────────────────────────────────────────────────────────
