@@ -3,7 +3,8 @@
 import { compileFace } from './core/compile.js';
 import type { Face } from './core/types.js';
 import { readFacedata, type FacedataSource } from './facedata/read.js';
-import { fetchSources, type LoadOptions } from './facedata/load.js';
+import type { LoadOptions } from './facedata/load.js';
+import { fetchFacedata } from './element/facedata-reader.js';
 
 export type * from './core/types.js';
 export type * from './facedata/types.js';
@@ -23,7 +24,7 @@ export function parseFacedata(sources: readonly FacedataSource[]): Face {
 
 /** Fetches Facedata files (resolved against urlPrefix) and parses them as one face. */
 export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
-  return parseFacedata(await fetchSources(urls, options));
+  return compileFace(await fetchFacedata(urls, options));
 }
 
 // The Grimace API and the <grimace-face> element (registered on import where customElements exists).

@@ -15,6 +15,6 @@ export * from './index.js';
 
 /** Fetches Facedata files (resolved against urlPrefix) and parses them as one face; loads the reader first. */
 export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
-  const { fetchSources, readFacedata } = await import('./facedata-reader.js');
-  return compileFace(readFacedata(await fetchSources(urls, options)));
+  const { fetchFacedata } = await import('./facedata-reader.js');
+  return compileFace(await fetchFacedata(urls, options));
 }

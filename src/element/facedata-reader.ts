@@ -1,5 +1,18 @@
-// What loadFacedata needs to read Facedata files: fetching and the XML reader (with its XML
-// parser, the largest part of the full module). Grimace imports this module dynamically, so the
-// light entry (dist/grimace-face.element.js) loads it only when a page calls loadFacedata.
-export { fetchSources } from '../facedata/load.js';
-export { readFacedata } from '../facedata/read.js';
+// Reading Facedata files into a face definition: fetching and the XML reader (with its XML
+// parser, the largest part of the full module). The element entry and Grimace import this
+// module dynamically, so dist/grimace-face.element.js loads it only when a page calls
+// loadFacedata. Compiling stays with the caller: the element bundle has compileFace already
+// (for the built-in face), and this file is self-contained, so it would carry a second copy.
+import type { FaceDefinition } from '../facedata/types.js';
+import { fetchSources, type LoadOptions } from '../facedata/load.js';
+import { readFacedata } from '../facedata/read.js';
+
+/**
+ * Fetches Facedata files (resolved against urlPrefix) and reads them as one face definition.
+ * An abort of `signal` after the files have arrived still rejects (with an AbortError).
+ */
+export async function fetchFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<FaceDefinition> {
+  const sources = await fetchSources(urls, options);
+  options.signal?.throwIfAborted();
+  return readFacedata(sources);
+}

@@ -62,7 +62,6 @@ function prefersReducedMotion(): boolean {
   return reducedMotionQuery?.matches ?? false;
 }
 
-const SUPERSEDED = 'loadFacedata: superseded by a later call';
 function abortError(message: string): Error {
   return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
 }
@@ -110,7 +109,8 @@ export class Grimace {
   #debug: boolean;
   #suspended = false;
   #destroyed = false;
-  #loadToken = 0;
+  /** Aborts the loadFacedata in flight (its fetches, its promise). */
+  #abortLoad: AbortController | undefined;
   /** The latest loadFacedata is in flight. */
   #loading = false;
   readonly #client: TickerClient = { tick: (now) => this.#tick(now) };
@@ -153,13 +153,14 @@ export class Grimace {
    * Loads Facedata files (resolved against urlPrefix) and shows that face, keeping the
    * emotions it knows. Fires `loadcomplete`. On failure (network, HTTP status, XML, model)
    * the previous face and emotions stay, `error` fires once and the promise rejects with the
-   * error (a FacedataError naming file and line). A later call supersedes an earlier one: the
-   * earlier promise then rejects with an AbortError and fires nothing.
+   * error (a FacedataError naming file and line), also when the files have not arrived within
+   * 30 s. A later call (or setFace, destroy) supersedes an earlier one: its fetches are
+   * cancelled, and its promise rejects with an AbortError and fires nothing.
    */
   async loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
-    const token = ++this.#loadToken;
+    this.#dropLoad();
+    const { signal } = (this.#abortLoad = new AbortController());
     this.#loading = true;
-    const current = (): boolean => token === this.#loadToken && !this.#destroyed;
     let face: Face, state: FaceState, live: Live, list: string[];
     try {
       const given = typeof urls === 'string' ? [urls] : Array.isArray(urls) ? [...urls] : null;
@@ -168,19 +169,20 @@ export class Grimace {
       }
       list = given;
       // The Facedata reader (fetching, the XML parser) loads with the first loadFacedata, not with the element.
-      const { fetchSources, readFacedata } = await import('./facedata-reader.js');
-      const sources = await fetchSources(list, { urlPrefix, fetch: this.#options.fetch });
-      if (!current()) throw abortError(SUPERSEDED);
-      face = compileFace(readFacedata(sources));
+      const { fetchFacedata } = await import('./facedata-reader.js');
+      signal.throwIfAborted();
+      const definition = await fetchFacedata(list, { urlPrefix, fetch: this.#options.fetch, signal });
+      signal.throwIfAborted();
+      face = compileFace(definition);
       state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
       live = this.#build(state);
     } catch (e) {
-      if (current()) {
+      if (!signal.aborted) {
         this.#loading = false;
         this.#options.onLoadEnd?.(false);
         this.#emit('error', e);
       } else if (!isAbort(e)) {
-        throw abortError(SUPERSEDED);
+        throw signal.reason; // it failed after being superseded: say only that
       }
       throw e;
     }
@@ -195,7 +197,7 @@ export class Grimace {
   setFace(face: Face): void {
     const state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
     const live = this.#build(state);
-    ++this.#loadToken;
+    this.#dropLoad();
     this.#loading = false;
     this.#swap(state, live);
   }
@@ -397,6 +399,7 @@ export class Grimace {
     if (this.#destroyed) return;
     this.suspend();
     this.#destroyed = true;
+    this.#dropLoad();
     this.#live.renderer.destroy();
     this.#live.svg.remove();
   }
@@ -413,6 +416,12 @@ export class Grimace {
       return this.#state.isFading && !this.#suspended;
     }
     return true;
+  }
+
+  /** Drops the load in flight, if any: its fetches are cancelled, its promise rejects with an AbortError. */
+  #dropLoad(): void {
+    this.#abortLoad?.abort(abortError(this.#destroyed ? 'loadFacedata: the face was destroyed' : 'loadFacedata: superseded by a later call'));
+    this.#abortLoad = undefined;
   }
 
   #emit(type: GrimaceEventType, detail: unknown): void {

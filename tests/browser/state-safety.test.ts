@@ -110,8 +110,9 @@ const BAD_MODEL = '/__ss/bad-model.xml';
 const MISSING = '/__ss/missing.xml';
 const UNREACHABLE = 'http://127.0.0.1:9/unreachable.xml';
 const MARKUP = '/__ss/markup.xml';
-// Requests the tests provoke on purpose (Chromium logs them as console errors).
-const PROVOKED = [/missing\.xml/, /unreachable\.xml/, /127\.0\.0\.1:9\b/, /ERR_CONNECTION_REFUSED|ERR_UNSAFE_PORT/, /status of 404/];
+// Requests the tests provoke on purpose (Chromium logs them as console errors), and Facedata
+// fetches cancelled because their load was superseded (the random run does that often).
+const PROVOKED = [/missing\.xml/, /unreachable\.xml/, /127\.0\.0\.1:9\b/, /ERR_CONNECTION_REFUSED|ERR_UNSAFE_PORT/, /status of 404/, /\.xml: net::ERR_ABORTED$/];
 
 let h: Harness;
 let page: Page;
@@ -228,6 +229,50 @@ describe('a failed loadFacedata', () => {
       return { results, events, labels, check: S.check(el) };
     }, { MISSING, MINIMAL });
     expect(r).toEqual({ results: ['AbortError', 'resolved'], events: ['loadcomplete'], labels: ['joy'], check: [] });
+    expect(await escaped()).toEqual([]);
+  });
+
+  it('a load dropped by a later load, setFace or destroy has its fetch aborted, and says nothing', async () => {
+    const r = await page.evaluate(async () => {
+      const { G } = window as any;
+      // A server that never answers: each fetch waits until its signal aborts.
+      const signals: AbortSignal[] = [];
+      const fetch = (_url: string, init?: { signal?: AbortSignal }) => new Promise((_, reject) => {
+        const signal = init!.signal!;
+        signals.push(signal);
+        signal.addEventListener('abort', () => reject(signal.reason));
+      });
+      const div = document.createElement('div');
+      document.body.append(div);
+      const g = new G.Grimace(div, { fetch });
+      const events: string[] = [];
+      for (const type of ['error', 'loadcomplete']) g.addEventListener(type, (e: Event) => events.push(e.type));
+      const outcome = (p: Promise<unknown>) => p.then(() => 'resolved', (e: any) => `${e.name}: ${e.message}`);
+      const until = async (n: number) => { while (signals.length < n) await new Promise((f) => setTimeout(f, 5)); };
+      const first = outcome(g.loadFacedata('a.xml'));
+      await until(1);
+      const second = outcome(g.loadFacedata('b.xml')); // supersedes the first
+      await until(2);
+      const afterLoad = [signals[0]!.aborted, signals[1]!.aborted];
+      g.setFace(G.getDefaultFace()); // drops the second
+      const afterSetFace = signals[1]!.aborted;
+      const third = outcome(g.loadFacedata('c.xml'));
+      await until(3);
+      g.destroy(); // drops the third
+      const results = [await first, await second, await third];
+      div.remove();
+      return { afterLoad, afterSetFace, afterDestroy: signals[2]!.aborted, results, events, ready: g.isReady() };
+    });
+    expect(r.afterLoad).toEqual([true, false]);
+    expect(r.afterSetFace).toBe(true);
+    expect(r.afterDestroy).toBe(true);
+    expect(r.results).toEqual([
+      'AbortError: loadFacedata: superseded by a later call',
+      'AbortError: loadFacedata: superseded by a later call',
+      'AbortError: loadFacedata: the face was destroyed',
+    ]);
+    expect(r.events).toEqual([]);
+    expect(r.ready).toBe(false);
     expect(await escaped()).toEqual([]);
   });
 });
