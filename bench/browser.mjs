@@ -57,6 +57,9 @@ export async function runBrowser(root, { profileDir } = {}) {
     record('fullFrameOneFace', `full frame, one fading face (main thread: JS+style+layout+paint)`, ours);
     record('fullFrameFloor', `floor: ${one.dWrites} precomputed d strings into the same SVG`, floor);
     results.fullFrameRatio = ours.median / floor.median;
+    const floorFrames = stats(perRound(one.floorFrames.costs.slice(2)), 'ms');
+    record('fullFrameFloorFrames', `floor, same pictures: ${one.attributeWrites} precomputed attributes (d, opacity, display)`, floorFrames);
+    results.fullFrameRatioFrames = ours.median / floorFrames.median;
     results.oneFaceElements = { svgElements: one.elements, paths: one.paths, dWritesPerFrame: one.dWrites };
     record('fpsOneFaceAlone', 'fps, the one fading face', stats(fpsRounds(one.ours.intervals.slice(2), ROUND), 'fps'));
     await page.close();
@@ -75,7 +78,14 @@ export async function runBrowser(root, { profileDir } = {}) {
     const f100 = await page.evaluate((n) => window.bench.manyFloor(...n), [100, 10 * ROUND + 2]);
     record('fpsFloor_100', 'floor: fps, 100 SVG copies given precomputed d strings', stats(fpsRounds(f100.intervals.slice(2), ROUND), 'fps'));
     record('frameCostFloor_100', '  main-thread time per frame, floor at 100', stats(f100.costs.slice(2), 'ms'));
-    results.mainThreadFloor_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100));
+    results.mainThreadFloor_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100, 'd'));
+    await page.close();
+    // …and writing every attribute that changes (the same pictures as ours: wrinkles too).
+    page = await open();
+    const g100 = await page.evaluate((n) => window.bench.manyFloor(...n), [100, 10 * ROUND + 2, 'frames']);
+    record('fpsFloorFrames_100', 'floor, same pictures: fps, 100 SVG copies given precomputed attributes', stats(fpsRounds(g100.intervals.slice(2), ROUND), 'fps'));
+    record('frameCostFloorFrames_100', '  main-thread time per frame, same-pictures floor at 100', stats(g100.costs.slice(2), 'ms'));
+    results.mainThreadFloorFrames_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100, 'frames'));
     await page.close();
 
     // Memory per face: JS heap and DOM nodes for 100 faces, after GC.
@@ -139,5 +149,6 @@ async function breakdown(browser, page, profileDir, start = () => window.bench.s
     sums[names[e.name]] = (sums[names[e.name]] ?? 0) + e.dur / 1000;
   }
   const frames = t.costs.length;
-  return Object.fromEntries(Object.entries(sums).map(([k, v]) => [k, +(v / frames).toFixed(2)]));
+  const order = ['script', 'style', 'layout', 'prepaint', 'paint', 'layerize', 'commit'];
+  return Object.fromEntries(order.filter((k) => k in sums).map((k) => [k, +(sums[k] / frames).toFixed(2)]));
 }

@@ -104,6 +104,41 @@ function sweepPaths(el, svg) {
   return { paths, precomputed, changing };
 }
 
+/** The attributes the live renderer changes from frame to frame. */
+const DYNAMIC = ['d', 'opacity', 'display', 'transform'];
+
+/**
+ * The whole frame, not only the `d` strings: every dynamic attribute of every element of a
+ * face's <svg> in each sweep state (null: absent), for the (element, attribute) pairs that
+ * change during the sweep. Written into a copy of the SVG, it shows the same pictures as our
+ * renderer (wrinkles fading in, shown and hidden), with no evaluation, fading or diffing.
+ */
+function sweepFrames(el, svg) {
+  const els = [...svg.querySelectorAll('*')];
+  const states = SWEEP.map((set) => { el.setEmotion(set); return els.flatMap((e) => DYNAMIC.map((a) => e.getAttribute(a))); });
+  const changing = states[0].map((_, j) => states.some((st) => st[j] !== states[0][j]));
+  const pairs = changing.flatMap((c, j) => (c ? [[Math.floor(j / DYNAMIC.length), DYNAMIC[j % DYNAMIC.length]]] : []));
+  return { pairs, states: states.map((st) => st.filter((_, j) => changing[j])) };
+}
+
+/** Writes sweep state `values` into the targets ([element, attribute] pairs) of a copy. */
+function writeFrame(targets, values) {
+  for (let i = 0; i < targets.length; i++) {
+    const [e, a] = targets[i], v = values[i];
+    if (v === null) e.removeAttribute(a); else e.setAttribute(a, v);
+  }
+}
+
+/** A plain element of the face's size holding a copy of its <svg>, in the face's place. */
+function replaceWithCopy(el) {
+  const holder = document.createElement('div');
+  holder.style.cssText = el.style.cssText;
+  const copy = el.shadowRoot.querySelector('svg').cloneNode(true);
+  holder.appendChild(copy);
+  el.replaceWith(holder);
+  return copy;
+}
+
 /**
  * One animating face (300 px wide): frames of a continuous fade through the shared ticker,
  * then the floor: the same number of `d` attributes written per frame into a copy of the same
@@ -114,6 +149,7 @@ export async function oneFace(frames) {
   const svg = el.shadowRoot.querySelector('svg');
   // The path elements our renderer writes per frame, and their `d` for each sweep state.
   const { paths, precomputed, changing } = sweepPaths(el, svg);
+  const whole = sweepFrames(el, svg);
   el.setEmotion({});
   await nextFrame();
 
@@ -136,7 +172,16 @@ export async function oneFace(frames) {
     const ds = strings[n % 64];
     for (let i = 0; i < targets.length; i++) targets[i].setAttribute('d', ds[i]);
   });
-  return { ours, floor, dWrites: targets.length, paths: paths.length, elements: svg.querySelectorAll('*').length };
+  await nextFrame();
+
+  // The floor of the same pictures: every attribute that changes, precomputed, into a fresh copy.
+  const copy2 = svg.cloneNode(true);
+  holder.replaceChildren(copy2);
+  const els = [...copy2.querySelectorAll('*')];
+  const frameTargets = whole.pairs.map(([i, a]) => [els[i], a]);
+  await nextFrame();
+  const floorFrames = await frameTiming(frames, (n) => writeFrame(frameTargets, whole.states[n % 64]));
+  return { ours, floor, floorFrames, dWrites: targets.length, attributeWrites: frameTargets.length, paths: paths.length, elements: svg.querySelectorAll('*').length };
 }
 
 /** `count` faces fading at once: frame intervals and main-thread frame costs. */
@@ -150,37 +195,42 @@ export async function manyFaces(count, frames) {
 
 /**
  * The floor for `count` faces: the same stage, each face replaced by a plain element holding a
- * copy of its <svg> (same elements, same size), and per frame the `d` strings our renderer
- * would write, precomputed for the sweep (each face at its own point of it): the page's cost
- * of showing that many changing SVGs, with no evaluation, fading or diffing at all.
+ * copy of its <svg> (same elements, same size), and per frame the values our renderer would
+ * write, precomputed for the sweep (each face at its own point of it): the page's cost of
+ * showing that many changing SVGs, with no evaluation, fading or diffing at all. `what`: 'd',
+ * the `d` strings only (the issue's floor; wrinkles stay hidden as at rest), or 'frames', every
+ * changing attribute (the same pictures as ours).
  */
-async function floorStage(count) {
+async function floorStage(count, what = 'd') {
   const faces = await stage(count);
-  const { precomputed, changing } = sweepPaths(faces[0], faces[0].shadowRoot.querySelector('svg'));
-  const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
-  faces[0].setEmotion({});
-  const targets = faces.map((el) => {
-    const holder = document.createElement('div');
-    holder.style.cssText = el.style.cssText;
-    const copy = el.shadowRoot.querySelector('svg').cloneNode(true);
-    holder.appendChild(copy);
-    el.replaceWith(holder);
-    return [...copy.querySelectorAll('path')].filter((_, i) => changing[i]);
-  });
+  const svg = faces[0].shadowRoot.querySelector('svg');
+  let write;
+  if (what === 'd') {
+    const { precomputed, changing } = sweepPaths(faces[0], svg);
+    const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
+    faces[0].setEmotion({});
+    const targets = faces.map((el) => [...replaceWithCopy(el).querySelectorAll('path')].filter((_, i) => changing[i]));
+    write = (n) => {
+      for (let f = 0; f < targets.length; f++) {
+        const ds = strings[(n + f * 7) % 64], t = targets[f];
+        for (let i = 0; i < t.length; i++) t[i].setAttribute('d', ds[i]);
+      }
+    };
+  } else {
+    const { pairs, states } = sweepFrames(faces[0], svg);
+    faces[0].setEmotion({});
+    const targets = faces.map((el) => { const els = [...replaceWithCopy(el).querySelectorAll('*')]; return pairs.map(([i, a]) => [els[i], a]); });
+    write = (n) => { for (let f = 0; f < targets.length; f++) writeFrame(targets[f], states[(n + f * 7) % 64]); };
+  }
   await nextFrame();
-  return (n) => {
-    for (let f = 0; f < targets.length; f++) {
-      const ds = strings[(n + f * 7) % 64], t = targets[f];
-      for (let i = 0; i < t.length; i++) t[i].setAttribute('d', ds[i]);
-    }
-  };
+  return write;
 }
-export async function manyFloor(count, frames) {
-  return frameTiming(frames, await floorStage(count));
+export async function manyFloor(count, frames, what) {
+  return frameTiming(frames, await floorStage(count, what));
 }
 /** The floor running until stopFaces() (for a trace). */
-export async function startFloor(count) {
-  const write = await floorStage(count);
+export async function startFloor(count, what) {
+  const write = await floorStage(count, what);
   let on = true, n = 0;
   const loop = () => { if (!on) return; write(++n); requestAnimationFrame(loop); };
   requestAnimationFrame(loop);

@@ -101,10 +101,12 @@ if (!args.has('--node')) {
   for (const [key, label, r] of rows) {
     browserRows.push(formatRow(label, r));
     if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
+    if (key === 'fullFrameFloorFrames') browserRows.push(`${'  ratio: our full frame / same-pictures floor'.padEnd(58)} ${browser.fullFrameRatioFrames.toFixed(2).padStart(8)} ×`);
   }
   const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
   trace('  100 faces, main thread per frame (trace):', browser.mainThread_100);
   trace('  floor at 100, main thread per frame (trace):', browser.mainThreadFloor_100);
+  trace('  same-pictures floor at 100, per frame (trace):', browser.mainThreadFloorFrames_100);
   const m = browser.memory;
   browserRows.push(formatRow(`memory per face (JS heap after GC, ${m.faces} faces)`, m.jsHeapKB));
   browserRows.push(formatRow(`DOM nodes per face`, m.domNodes));
