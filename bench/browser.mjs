@@ -65,28 +65,46 @@ export async function runBrowser(root, { profileDir } = {}) {
     await page.close();
 
     // Many faces at once.
-    for (const count of [1, 10, 50, 100]) {
+    for (const count of [1, 10, 50]) {
       page = await open();
       const t = await page.evaluate((n) => window.bench.manyFaces(...n), [count, 10 * ROUND + 2]);
       record(`fps_${count}`, `fps, ${count} face${count > 1 ? 's' : ''} fading at once (96 px)`, stats(fpsRounds(t.intervals.slice(2), ROUND), 'fps'));
       record(`frameCost_${count}`, `  main-thread time per frame, ${count} face${count > 1 ? 's' : ''}`, stats(t.costs.slice(2), 'ms'));
-      if (count === 100) results.mainThread_100 = await breakdown(browser, page, profileDir);
       await page.close();
     }
-    // The floor at 100 faces: the same page writing precomputed d strings into 100 copies of the SVG.
-    page = await open();
-    const f100 = await page.evaluate((n) => window.bench.manyFloor(...n), [100, 10 * ROUND + 2]);
-    record('fpsFloor_100', 'floor: fps, 100 SVG copies given precomputed d strings', stats(fpsRounds(f100.intervals.slice(2), ROUND), 'fps'));
-    record('frameCostFloor_100', '  main-thread time per frame, floor at 100', stats(f100.costs.slice(2), 'ms'));
-    results.mainThreadFloor_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100, 'd'));
-    await page.close();
-    // …and writing every attribute that changes (the same pictures as ours: wrinkles too).
-    page = await open();
-    const g100 = await page.evaluate((n) => window.bench.manyFloor(...n), [100, 10 * ROUND + 2, 'frames']);
-    record('fpsFloorFrames_100', 'floor, same pictures: fps, 100 SVG copies given precomputed attributes', stats(fpsRounds(g100.intervals.slice(2), ROUND), 'fps'));
-    record('frameCostFloorFrames_100', '  main-thread time per frame, same-pictures floor at 100', stats(g100.costs.slice(2), 'ms'));
-    results.mainThreadFloorFrames_100 = await breakdown(browser, page, undefined, () => window.bench.startFloor(100, 'frames'));
-    await page.close();
+    // 100 faces and the two floors at 100 (100 copies of the SVG given precomputed `d` strings,
+    // or every changing attribute), in interleaved rounds, so that the machine's drift between
+    // runs (other virtual machines on the same cores) falls on all three alike.
+    const kinds = [
+      ['', 'fps, 100 faces fading at once (96 px)', 'main-thread time per frame, 100 faces', (n) => window.bench.manyFaces(100, n)],
+      ['Floor', 'floor: fps, 100 SVG copies given precomputed d strings', 'main-thread time per frame, floor at 100', (n) => window.bench.manyFloor(100, n, 'd')],
+      ['FloorFrames', 'floor, same pictures: fps, 100 SVG copies given precomputed attributes', 'main-thread time per frame, same-pictures floor at 100', (n) => window.bench.manyFloor(100, n, 'frames')],
+    ];
+    const fps100 = kinds.map(() => []), cost100 = kinds.map(() => []);
+    for (let round = 0; round < 3; round++) {
+      for (const [k, [, , , run]] of kinds.entries()) {
+        page = await open();
+        const t = await page.evaluate(run, 4 * ROUND + 2);
+        fps100[k].push(...fpsRounds(t.intervals.slice(2), ROUND));
+        cost100[k].push(...t.costs.slice(2));
+        await page.close();
+      }
+    }
+    for (const [k, [key, fpsLabel, costLabel]] of kinds.entries()) {
+      record(`fps${key}_100`, fpsLabel, stats(fps100[k], 'fps'));
+      record(`frameCost${key}_100`, `  ${costLabel}`, stats(cost100[k], 'ms'));
+    }
+    results.fps100Ratio = results.fps_100.median / results.fpsFloorFrames_100.median;
+    // Where the main thread's time goes, for each of the three.
+    for (const [name, start] of [
+      ['mainThread_100', () => window.bench.startFaces(100)],
+      ['mainThreadFloor_100', () => window.bench.startFloor(100, 'd')],
+      ['mainThreadFloorFrames_100', () => window.bench.startFloor(100, 'frames')],
+    ]) {
+      page = await open();
+      results[name] = await breakdown(browser, page, name === 'mainThread_100' ? profileDir : undefined, start);
+      await page.close();
+    }
 
     // Memory per face: JS heap and DOM nodes for 100 faces, after GC.
     page = await open();

@@ -102,6 +102,7 @@ if (!args.has('--node')) {
     browserRows.push(formatRow(label, r));
     if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameFloorFrames') browserRows.push(`${'  ratio: our full frame / same-pictures floor'.padEnd(58)} ${browser.fullFrameRatioFrames.toFixed(2).padStart(8)} ×`);
+    if (key === 'frameCostFloorFrames_100') browserRows.push(`${'  ratio at 100: our fps / same-pictures floor fps'.padEnd(58)} ${browser.fps100Ratio.toFixed(2).padStart(8)} ×`);
   }
   const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
   trace('  100 faces, main thread per frame (trace):', browser.mainThread_100);
