@@ -160,6 +160,7 @@ export class Grimace {
   async loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
     this.#dropLoad();
     const { signal } = (this.#abortLoad = new AbortController());
+    if (this.#destroyed) this.#dropLoad(); // nothing to load into: rejects as dropped
     this.#loading = true;
     let face: Face, state: FaceState, live: Live, list: string[];
     try {

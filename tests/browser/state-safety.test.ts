@@ -259,9 +259,10 @@ describe('a failed loadFacedata', () => {
       const third = outcome(g.loadFacedata('c.xml'));
       await until(3);
       g.destroy(); // drops the third
-      const results = [await first, await second, await third];
+      const fourth = outcome(g.loadFacedata('d.xml')); // after destroy: nothing to load into
+      const results = [await first, await second, await third, await fourth];
       div.remove();
-      return { afterLoad, afterSetFace, afterDestroy: signals[2]!.aborted, results, events, ready: g.isReady() };
+      return { afterLoad, afterSetFace, afterDestroy: signals[2]!.aborted, fetches: signals.length, results, events, ready: g.isReady() };
     });
     expect(r.afterLoad).toEqual([true, false]);
     expect(r.afterSetFace).toBe(true);
@@ -270,7 +271,9 @@ describe('a failed loadFacedata', () => {
       'AbortError: loadFacedata: superseded by a later call',
       'AbortError: loadFacedata: superseded by a later call',
       'AbortError: loadFacedata: the face was destroyed',
+      'AbortError: loadFacedata: the face was destroyed',
     ]);
+    expect(r.fetches).toBe(3);
     expect(r.events).toEqual([]);
     expect(r.ready).toBe(false);
     expect(await escaped()).toEqual([]);
