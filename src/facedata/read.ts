@@ -2,13 +2,13 @@
 // every default filled in, and every problem collected before anything is thrown.
 
 import { FacedataError, type FacedataProblem } from './errors.js';
-import { DRAW_COMMANDS, own, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
+import { own, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
 import type {
   AlphaMappingDef, BrushDef, Color, DrawCommand, EmotionDef, FaceDefinition, FeatureDef, FillDef,
   InfluenceDef, MappingDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
   SegmentDef, SourceLocation, SplineDef, SplineType, UnderlayGroupDef, UnderlayImageDef,
 } from './types.js';
-import { POINT_COUNT } from './types.js';
+import { DRAW_COMMANDS, POINT_COUNT } from './types.js';
 import { COLOR_FORMS, parseBoolean, parseColor, parseNumber } from './values.js';
 import { LIMITS, parseXml, type XmlElement } from './xml.js';
 

@@ -1,5 +1,6 @@
 // What each Facedata element may hold: its attributes and its children.
 // dtd/facedata.dtd says the same for xmllint; keep the two in step.
+import { DRAW_COMMANDS } from './types.js';
 
 export interface ElementSpec {
   readonly required?: readonly string[];
@@ -16,18 +17,6 @@ export function own<T>(table: Readonly<Record<string, T>>, name: string): T | un
 const ANY = [0, Infinity] as const;
 const ONE = [1, 1] as const;
 const OPTIONAL = [0, 1] as const;
-
-export const DRAW_COMMANDS: Readonly<Record<string, readonly string[]>> = {
-  beginFill: ['color', 'alpha'],
-  endFill: [],
-  lineStyle: ['thickness', 'color', 'alpha'],
-  moveTo: ['x', 'y'],
-  lineTo: ['x', 'y'],
-  curveTo: ['controlX', 'controlY', 'anchorX', 'anchorY'],
-  drawCircle: ['x', 'y', 'radius'],
-  drawEllipse: ['x', 'y', 'width', 'height'],
-  drawRect: ['x', 'y', 'width', 'height'],
-};
 
 export const SPEC: Readonly<Record<string, ElementSpec>> = {
   facedata: { children: { musclegroup: ANY, feature: ANY, emotion: ANY, overlay: ANY, underlays: ANY } },

@@ -29,6 +29,19 @@ export const POINT_COUNT: Readonly<Record<SplineType, number>> = {
   joiner: 4,
 };
 
+/** The drawing commands of a <fill>'s <draw>, each with its attributes in order. */
+export const DRAW_COMMANDS: Readonly<Record<string, readonly string[]>> = {
+  beginFill: ['color', 'alpha'],
+  endFill: [],
+  lineStyle: ['thickness', 'color', 'alpha'],
+  moveTo: ['x', 'y'],
+  lineTo: ['x', 'y'],
+  curveTo: ['controlX', 'controlY', 'anchorX', 'anchorY'],
+  drawCircle: ['x', 'y', 'radius'],
+  drawEllipse: ['x', 'y', 'width', 'height'],
+  drawRect: ['x', 'y', 'width', 'height'],
+};
+
 /**
  * A spline point. `node` identifies the node it is: the point's own `id`, the `ref` it names,
  * or a generated key for an anonymous point. Two points with the same `node` are one node.
