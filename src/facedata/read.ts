@@ -101,7 +101,6 @@ class Reader {
    */
   private readonly ids = new Map<string, Map<string, XmlElement>>();
   private readonly points = new Map<string, PointDef>();
-  private readonly groupMuscles = new Map<string, Set<string>>();
   private readonly muscleGroup = new Map<string, string>();
   private readonly emotionLabels = new Map<string, XmlElement>();
   private readonly underlayIds = new Map<string, XmlElement>();
@@ -235,7 +234,7 @@ class Reader {
     const children = this.check(el);
     const a = this.attrs(el);
     const id = a.str('id') ?? '';
-    if (this.defineId(el, a.str('id'))) this.groupMuscles.set(id, new Set());
+    this.defineId(el, a.str('id'));
     return {
       id,
       color: a.color('color'),
@@ -252,10 +251,7 @@ class Reader {
     const [spline] = this.check(el);
     const a = this.attrs(el);
     const id = a.str('id') ?? '';
-    if (this.defineId(el, a.str('id'))) {
-      this.groupMuscles.get(group)?.add(id);
-      this.muscleGroup.set(id, group);
-    }
+    if (this.defineId(el, a.str('id'))) this.muscleGroup.set(id, group);
     const label = a.str('label');
     return {
       id,
@@ -381,12 +377,9 @@ class Reader {
 
   private readAlphaMapping(el: XmlElement): AlphaMappingDef | undefined {
     const [mappingEl] = this.check(el);
-    const a = this.attrs(el);
-    const group = a.str('group');
-    const muscle = a.str('sourcemuscle');
-    if (group !== undefined && muscle !== undefined) this.pendingMuscles.push({ el, group, muscle });
+    const ref = this.muscleRef(el, this.attrs(el), 'sourcemuscle');
     const mapping = mappingEl && this.readMapping(mappingEl);
-    return mapping && { group: group ?? '', muscle: muscle ?? '', mapping };
+    return mapping && { ...ref, mapping };
   }
 
   private readSegmentMuscle(el: XmlElement, type: SplineType): NodeMuscleDef {
@@ -407,9 +400,10 @@ class Reader {
     return { ...ref, node: node ?? 0, weight: a.num('weight') };
   }
 
-  private muscleRef(el: XmlElement, a: Attrs): { group: string; muscle: string } {
+  /** A group + muscle reference (checked once every file is read); `attr` names the muscle attribute. */
+  private muscleRef(el: XmlElement, a: Attrs, attr = 'muscle'): { group: string; muscle: string } {
     const group = a.str('group');
-    const muscle = a.str('muscle');
+    const muscle = a.str(attr);
     if (group !== undefined && muscle !== undefined) this.pendingMuscles.push({ el, group, muscle });
     return { group: group ?? '', muscle: muscle ?? '' };
   }
@@ -570,14 +564,13 @@ class Reader {
       else this.report(el, `has ref "${ref}", but that point is defined later, at ${where(target.loc)}; a ref must come after the point it names`);
     }
     for (const { el, group, muscle } of this.pendingMuscles) {
-      const muscles = this.groupMuscles.get(group);
       const actual = this.muscleGroup.get(muscle);
-      if (!muscles) {
+      if (!this.ids.get('musclegroup')?.has(group)) {
         const other = this.otherKind(group, 'musclegroup');
         this.report(el, other
           ? `names group "${group}", which is a <${other.name}>, not a <musclegroup>`
           : `names group "${group}", which is not defined`);
-      } else if (muscles.has(muscle)) continue;
+      } else if (actual === group) continue;
       else if (actual !== undefined) this.report(el, `names muscle "${muscle}" in group "${group}", but that muscle is in group "${actual}"`);
       else this.report(el, `names muscle "${muscle}" in group "${group}", which is not defined`);
     }
