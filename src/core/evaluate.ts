@@ -111,7 +111,7 @@ export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = create
 }
 
 /** The muscle's point at a tension. */
-export function musclePoint(face: Face, muscle: number, tension: number): Vec2 {
+function musclePoint(face: Face, muscle: number, tension: number): Vec2 {
   const m = face.muscles[muscle]!;
   splineAt(m.type, m.points, 0, tension, scratch, 0);
   return [scratch[0]!, scratch[1]!];

@@ -186,7 +186,7 @@ function locator(text: string, file: string): (offset: number) => SourceLocation
 const PREDEFINED: Readonly<Record<string, string>> = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
 
 /** Decodes the five predefined entities and character references; anything else is an error. */
-export function decodeReferences(raw: string): string | { error: string } {
+function decodeReferences(raw: string): string | { error: string } {
   if (raw.includes('<')) return { error: `"<" is not allowed in an attribute value (write &lt;)` };
   let out = '';
   let last = 0;
