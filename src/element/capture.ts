@@ -2,6 +2,7 @@
 // Grimace.capture() call (a dynamic import), so pages that never capture do not download it.
 import type { Face, Frame } from '../core/types.js';
 import { renderSVGFrame } from '../render/svg-string.js';
+import { isImageDataUrl } from '../render/url.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -86,7 +87,7 @@ async function inlineImage(img: Element): Promise<void> {
       const response = await fetch(new URL(url, document.baseURI).href);
       if (!response.ok) throw new Error(`HTTP ${response.status}`);
       const data = await blobToDataURL(await response.blob());
-      if (!/^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(data)) throw new Error('not an image');
+      if (!isImageDataUrl(data)) throw new Error('not an image');
       img.setAttribute('href', data);
       img.removeAttributeNS(XLINK_NS, 'href');
       return;

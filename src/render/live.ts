@@ -7,8 +7,7 @@
 // provided (the full module does so), otherwise it is loaded on demand, when debug is switched
 // on or the face has a muscle group with visible="true", and drawn once it has loaded.
 import type { Face, Frame } from '../core/types.js';
-import { type Bounds, type Dyn, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
-import { formatNumber } from './path.js';
+import { type Bounds, type Dyn, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
 
 type DebugDrawing = Pick<typeof import('./scene-debug.js'), 'debugElement' | 'evaluateDebugDyn'>;
 let debugDrawing: DebugDrawing | Promise<DebugDrawing | undefined> | undefined;
@@ -92,7 +91,6 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   const build = (e: SceneElement, parent: Element, inDebug: boolean, evaluate: typeof evaluateDyn): void => {
     const el = doc.createElementNS(SVG_NS, e.tag);
     for (const [k, v] of e.attrs) el.setAttribute(k, v);
-    if (e.text !== undefined) el.textContent = e.text;
     const debugOnly = inDebug || !!e.debugOnly;
     if (e.debugOnly) {
       debugEls.push(el);
@@ -121,7 +119,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   for (const e of scene.elements) build(e, root, false, evaluateDyn);
   if (!svg.hasAttribute('viewBox')) {
     const b = scene.bounds;
-    svg.setAttribute('viewBox', `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`);
+    svg.setAttribute('viewBox', viewBoxOf(b));
   }
   svg.appendChild(root);
 
@@ -139,8 +137,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       if (values.d === null) el.removeAttribute('d'); else el.setAttribute('d', values.d);
       en.d = values.d;
     }
-    // Opacity 1 is written as no attribute, as in the string renderer.
-    const opacity = values.opacity === '1' ? null : values.opacity;
+    const opacity = values.opacity;
     if (opacity !== en.opacity) {
       if (opacity === null) el.removeAttribute('opacity'); else el.setAttribute('opacity', opacity);
       en.opacity = opacity;
@@ -218,7 +215,7 @@ function inputNodes(face: Face, dyn: Dyn): Int32Array | null {
   if (dyn.kind === 'outline') {
     const list: number[] = [];
     for (const s of face.features[dyn.feature]!.segments) list.push(...face.segments[s]!.nodes);
-    return Int32Array.from(list);
+    return Int32Array.from(new Set(list)); // neighbouring segments share their end nodes: compare each once
   }
   if (dyn.kind === 'fill') return new Int32Array(0);
   return null;

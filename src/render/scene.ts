@@ -25,7 +25,7 @@ import type { Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import type { Color } from '../facedata/types.js';
 import { brushOutlineInto, writeBrushOutline, type BrushOutline } from './brush.js';
-import { type Attr, type ColorMode, type PaintContext, hexColor, mergeStyles, paint } from './color.js';
+import { type Attr, type ColorMode, type PaintContext, mergeStyles, paint } from './color.js';
 import { type CurveType, CURVE_POINTS, writeCurve, writeCurvePath } from './curve.js';
 import { fillShapes, lineAttrs } from './fill.js';
 import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
@@ -48,7 +48,6 @@ export interface SceneElement {
   /** Static attributes; values are plain strings (escaped when serialised). */
   readonly attrs: readonly Attr[];
   readonly children: readonly SceneElement[];
-  readonly text?: string;
   readonly dyn?: Dyn;
   /** Drawn only with the debug option (muscle groups with visible="true" are always drawn). */
   readonly debugOnly?: boolean;
@@ -170,6 +169,7 @@ export interface DynValues {
   /** False: the element is not drawn (a segment at opacity 0); d is then not computed. */
   visible: boolean;
   d: string | null;
+  /** null also when the segment is fully opaque (no attribute is written then). */
   opacity: string | null;
   transform: string | null;
 }
@@ -190,7 +190,8 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
     case 'segment': {
       const o = frame.opacities[dyn.segment]!;
       if (!(o > 0)) { out.visible = false; break; }
-      out.opacity = formatNumber(o > 1 ? 1 : o, 3);
+      const opacity = formatNumber(o > 1 ? 1 : o, 3);
+      out.opacity = opacity === '1' ? null : opacity; // fully opaque: no attribute, in both renderers
       builder.reset();
       if (dyn.brush) writeSegmentBrush(builder, face, dyn.segment, f.nodes, dyn.mirrored);
       else writeSegmentStroke(builder, face, dyn.segment, f.nodes, dyn.mirrored);
@@ -245,6 +246,11 @@ export function faceBounds(face: Face): Bounds {
   if (x0 > x1) return { x: -50, y: -50, width: 100, height: 100 };
   const pad = (Number.isFinite(stroke) ? stroke / 2 : 0) + 0.02 * Math.max(x1 - x0, y1 - y0, 1);
   return { x: x0 - pad, y: y0 - pad, width: x1 - x0 + 2 * pad, height: y1 - y0 + 2 * pad };
+}
+
+/** The viewBox attribute for the bounds (both renderers write the same). */
+export function viewBoxOf(b: Bounds): string {
+  return `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -330,4 +336,3 @@ function tintFilter(id: string, color: Color, ctx: PaintContext): SceneElement {
   ]);
 }
 
-export { hexColor };

@@ -4,7 +4,7 @@ import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import { themeMap } from './color.js';
 import { formatNumber } from './path.js';
-import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn } from './scene.js';
+import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
 import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
 export interface RenderOptions extends Omit<SceneOptions, 'themeValues'> {
@@ -60,8 +60,7 @@ export function renderSVGFrame(face: Face, frame: Frame, options: RenderOptions 
 /** A built scene (with its debug drawing: buildDebugScene) for a frame as a standalone SVG document. */
 export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {}): string {
   const b = scene.bounds;
-  const viewBox = `${formatNumber(b.x)} ${formatNumber(b.y)} ${formatNumber(b.width)} ${formatNumber(b.height)}`;
-  let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBox}" width="${escapeXml(length(options.width, b.width, 'width'))}" height="${escapeXml(length(options.height, b.height, 'height'))}">`;
+  let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBoxOf(b)}" width="${escapeXml(length(options.width, b.width, 'width'))}" height="${escapeXml(length(options.height, b.height, 'height'))}">`;
   if (options.title !== undefined) out += `<title>${escapeXml(String(options.title))}</title>`;
   const values = createDynValues();
   const debug = !!options.debug;
@@ -73,15 +72,14 @@ export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOpti
       evaluateAnyDyn(scene.face, frame, e.dyn, values);
       if (!values.visible) return;
       if (values.d !== null) attrs += ` d="${values.d}"`;
-      if (values.opacity !== null && values.opacity !== '1') attrs += ` opacity="${values.opacity}"`;
+      if (values.opacity !== null) attrs += ` opacity="${values.opacity}"`;
       if (values.transform !== null) attrs += ` transform="${values.transform}"`;
     }
-    if (e.children.length === 0 && e.text === undefined) {
+    if (e.children.length === 0) {
       out += `<${e.tag}${attrs}/>`;
       return;
     }
     out += `<${e.tag}${attrs}>`;
-    if (e.text !== undefined) out += escapeXml(e.text);
     for (const c of e.children) write(c);
     out += `</${e.tag}>`;
   };

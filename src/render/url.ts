@@ -4,6 +4,11 @@
 
 const SCHEME = /^([a-z][a-z0-9+.-]*):/i;
 const DATA_IMAGE = /^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i;
+
+/** True for a data: URL of one of the image types an overlay may be (capture checks what it inlines). */
+export function isImageDataUrl(url: string): boolean {
+  return DATA_IMAGE.test(url);
+}
 // Whitespace and control characters are stripped or ignored by URL parsers ("java\tscript:"),
 // backslashes count as slashes: a URL containing any of them is refused outright.
 const UNSAFE_CHARS = /[\u0000-\u0020\u007f-\u009f\\]/;
@@ -22,7 +27,7 @@ export function isAllowedImageUrl(url: string): boolean {
   if (!m) return true; // relative, or scheme-relative (//host/…: the page's http/https)
   const scheme = m[1]!.toLowerCase();
   if (scheme === 'http' || scheme === 'https') return true;
-  return scheme === 'data' && DATA_IMAGE.test(url);
+  return scheme === 'data' && isImageDataUrl(url);
 }
 
 /** Resolves `url` against `base` (absolute or relative); data: and absolute URLs stay as they are. */
