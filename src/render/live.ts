@@ -56,13 +56,12 @@ interface Entry {
   readonly evaluate: typeof evaluateDyn;
   /** Inside a debug-only subtree: not computed while debug is off. */
   readonly debugOnly: boolean;
-  /** Drawn from the neutral face: written once. */
-  readonly frozen: boolean;
   done: boolean;
   /**
-   * The nodes the entry's geometry is made of (a segment's, or a feature outline's), and the
-   * frame values it was last drawn from: the opacity or the fill offset, then x, y of each node.
-   * When none changed, the entry is skipped without building its path string.
+   * The nodes the entry's geometry is made of (a segment's, or a feature outline's; none for a
+   * static feature's, drawn from the neutral face), and the frame values it was last drawn
+   * from: the opacity or the fill offset, then x, y of each node. When none changed, the entry
+   * is skipped without building its path string.
    */
   readonly nodes: Int32Array | null;
   readonly last: Float64Array | null;
@@ -109,7 +108,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     if (e.dyn) {
       const nodes = inputNodes(face, e.dyn);
       entries.push({
-        el, dyn: e.dyn, evaluate, debugOnly, frozen: isStill(face, e.dyn), done: false,
+        el, dyn: e.dyn, evaluate, debugOnly, done: false,
         nodes, last: nodes && new Float64Array(2 + 2 * nodes.length), d: null, opacity: null, transform: null, hidden: false,
       });
     }
@@ -173,7 +172,6 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       lastFrame = frame;
       for (const en of entries) {
         if (en.debugOnly && !debug) continue; // computed when debug is switched on
-        if (en.frozen && en.done) continue;
         if (sameInputs(en, frame) && en.done) continue;
         write(en, frame);
       }
@@ -202,15 +200,9 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   return renderer;
 }
 
-/** A static feature's part that never changes once drawn: its nodes stay neutral, and a
- *  static segment's opacity is constant unless an alpha mapping fades it. */
-function isStill(face: Face, dyn: Dyn): boolean {
-  if (!('frozen' in dyn) || !dyn.frozen) return false;
-  return dyn.kind !== 'segment' || face.segments[dyn.segment]!.alphaMuscle < 0;
-}
-
 /** The nodes an entry's drawing depends on; null for entries that are not checked (debug). */
 function inputNodes(face: Face, dyn: Dyn): Int32Array | null {
+  if ('frozen' in dyn && dyn.frozen) return new Int32Array(0);
   if (dyn.kind === 'segment') return face.segments[dyn.segment]!.nodes;
   if (dyn.kind === 'outline') {
     const list: number[] = [];
@@ -230,7 +222,7 @@ function sameInputs(en: Entry, frame: Frame): boolean {
   if (!nodes || !last) return false;
   let a = 0, b = 0;
   if (dyn.kind === 'segment') a = frame.opacities[dyn.segment]!;
-  else if (dyn.kind === 'fill') { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
+  else if (dyn.kind === 'fill' && !dyn.frozen) { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
   let same = last[0] === a && last[1] === b;
   last[0] = a;
   last[1] = b;

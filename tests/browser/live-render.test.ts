@@ -12,8 +12,8 @@ let page: Page;
 const ENTRY = `
 import { createLiveRenderer, renderSVGFrame } from './src/render/index.js';
 import { evaluateFrame } from './src/core/evaluate.js';
-import { testFace } from './tests/unit/render-helpers.js';
-window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace };
+import * as H from './tests/unit/render-helpers.js';
+window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace: H.testFace, H };
 `;
 
 beforeAll(async () => {
@@ -100,6 +100,59 @@ describe('createLiveRenderer', () => {
     expect(result.wrinkleWrites).toEqual(['display']);
     expect(result.wrinkleHidden).toBe('none');
     expect(result.leftAfterDestroy).toBe(0);
+  });
+
+  it('a static feature stays neutral: only its alpha-mapped opacity is written, as the string renderer has it', async () => {
+    const result = await page.evaluate(async () => {
+      const w = window as W;
+      const { createLiveRenderer, renderSVGFrame, evaluateFrame, H } = w.T;
+      // A static feature whose segment, clip outline and fill all name a muscle, and whose
+      // segment fades with it: none may move; the opacity must follow the muscle.
+      const f = H.face({
+        muscleGroups: [H.group('g', [{ id: 'm', type: 'line', points: [H.P(0, 0), H.P(0, 20)] }])],
+        features: [H.feature([
+          H.segment('crease', 'line', [H.P(-20, 0), H.P(20, 0)], {
+            width: 1.5, muscles: [H.addMuscle('g', 'm')], alphaMapping: { group: 'g', muscle: 'm', mapping: H.sineMap(0, 1, 0, 1) },
+          }),
+          H.segment('crease_back', 'line', [H.P(20, 0), H.P(-20, 10)], { width: 1.5, muscles: [H.addMuscle('g', 'm')] }),
+        ], {
+          static: true, filled: true,
+          fills: [H.fill([{ op: 'beginFill', color: H.rgb(0xff0000), alpha: 1 }, { op: 'drawRect', x: -30, y: -30, width: 60, height: 60 }, { op: 'endFill' }], { group: 'g', muscle: 'm', weight: 1 })],
+        })],
+        emotions: [H.emotion('e', [{ group: 'g', muscle: 'm', mapping: H.sineMap(0, 1, 0, 1) }])],
+      });
+      const svg = document.getElementById('s') as unknown as SVGSVGElement;
+      const r = createLiveRenderer(svg, f, { colorMode: 'resolved' });
+      const frame = evaluateFrame(f, { e: 0.2 });
+      r.update(frame);
+      const crease = svg.querySelector('[data-segment="crease"]')!;
+      const state = () => ({
+        d: crease.getAttribute('d'), opacity: crease.getAttribute('opacity'),
+        clip: svg.querySelector('clipPath path')!.getAttribute('d'), fill: svg.querySelector('[data-fill="0"]')!.getAttribute('transform'),
+      });
+      const first = state();
+      const writes: string[] = [];
+      const mo = new MutationObserver((m) => writes.push(...m.map((x) => `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`)));
+      mo.observe(svg, { attributes: true, subtree: true });
+      r.update(evaluateFrame(f, { e: 0.9 }, frame));
+      await Promise.resolve();
+      writes.push(...mo.takeRecords().map((x) => `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`));
+      mo.disconnect();
+      const second = state();
+      const ref = document.createElement('div');
+      ref.innerHTML = renderSVGFrame(f, frame, {});
+      const refCrease = ref.querySelector('[data-segment="crease"]')!;
+      r.destroy();
+      return { first, second, writes, refD: refCrease.getAttribute('d'), refOpacity: refCrease.getAttribute('opacity') };
+    });
+    expect(result.second.d).toBe(result.first.d);
+    expect(result.second.clip).toBe(result.first.clip);
+    expect(result.second.fill).toBe(result.first.fill);
+    expect(result.first.fill).toBe('translate(0,0)');
+    expect(Number(result.first.opacity)).toBeLessThan(Number(result.second.opacity));
+    expect(result.writes).toEqual(['crease:opacity']);
+    expect(result.second.d).toBe(result.refD);
+    expect(result.second.opacity).toBe(result.refOpacity);
   });
 
   it('themes through CSS custom properties by default; debug toggles without rebuilding', async () => {
