@@ -81,7 +81,6 @@ function scaleMode(v: unknown, who: string): ScaleMode {
 }
 
 function fadeSeconds(v: unknown): number {
-  if (v === undefined) return 0;
   if (typeof v !== 'number' || !(v >= 0) || !Number.isFinite(v)) {
     throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${typeof v === 'number' ? String(v) : typeof v}`);
   }
@@ -109,10 +108,8 @@ export class Grimace {
   #debug: boolean;
   #suspended = false;
   #destroyed = false;
-  /** Aborts the loadFacedata in flight (its fetches, its promise). */
+  /** The loadFacedata in flight, if any: aborting it cancels its fetches and rejects its promise. */
   #abortLoad: AbortController | undefined;
-  /** The latest loadFacedata is in flight. */
-  #loading = false;
   readonly #client: TickerClient = { tick: (now) => this.#tick(now) };
 
   constructor(container: Element | ShadowRoot, options: GrimaceOptions = {}) {
@@ -161,7 +158,6 @@ export class Grimace {
     this.#dropLoad();
     const { signal } = (this.#abortLoad = new AbortController());
     if (this.#destroyed) this.#dropLoad(); // nothing to load into: rejects as dropped
-    this.#loading = true;
     let face: Face, state: FaceState, live: Live, list: string[];
     try {
       const given = typeof urls === 'string' ? [urls] : Array.isArray(urls) ? [...urls] : null;
@@ -179,7 +175,7 @@ export class Grimace {
       live = this.#build(state);
     } catch (e) {
       if (!signal.aborted) {
-        this.#loading = false;
+        this.#abortLoad = undefined;
         this.#options.onLoadEnd?.(false);
         this.#emit('error', e);
       } else if (!isAbort(e)) {
@@ -187,7 +183,7 @@ export class Grimace {
       }
       throw e;
     }
-    this.#loading = false;
+    this.#abortLoad = undefined;
     this.#swap(state, live);
     this.#options.onLoadEnd?.(true);
     this.#emit('loadcomplete', { face, urls: list } satisfies LoadCompleteDetail);
@@ -199,13 +195,12 @@ export class Grimace {
     const state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
     const live = this.#build(state);
     this.#dropLoad();
-    this.#loading = false;
     this.#swap(state, live);
   }
 
   /** True when a face is shown and no loadFacedata is in flight. */
   isReady(): boolean {
-    return !this.#destroyed && !this.#loading;
+    return !this.#destroyed && !this.#abortLoad;
   }
 
   // ── Emotions ────────────────────────────────────────────────────────────────────────────
@@ -353,10 +348,9 @@ export class Grimace {
   async capture(format: CaptureFormat = 'png'): Promise<Blob> {
     try {
       if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
-      const b = this.#live.renderer.bounds;
-      const s = this.getScale();
-      const width = Math.max(1, Math.round(b.width * s));
-      const height = Math.max(1, Math.round(b.height * s));
+      const shown = this.getMaxBounds(true);
+      const width = Math.max(1, Math.round(shown.width));
+      const height = Math.max(1, Math.round(shown.height));
       // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
       const { captureFile } = await import('./capture.js');
       const blob = await captureFile({ face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, format });

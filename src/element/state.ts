@@ -41,10 +41,10 @@ export class FaceState {
   setEmotion(set: EmotionSet, fadeMs: number, now: number): Progress {
     const values = emotionValues(this.face, set); // throws before anything changes
     if (!(fadeMs >= 0)) throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${String(fadeMs)}`);
-    if (this.#fading) this.step(now); // start from where the face is now
     this.#values = values;
     computeTensions(this.face, values, this.#target);
     if (fadeMs > 0 && Number.isFinite(fadeMs)) {
+      if (this.#fading) this.step(now); // a new fade starts from where the face is now
       this.#fade.begin(this.frame.tensions, this.#target, now, fadeMs);
       this.#fading = true;
       return 'fading';
