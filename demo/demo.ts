@@ -99,9 +99,7 @@ function refresh(): void {
 /** Shows an expression: on the sliders at once, on the face over `fadeTime` seconds. */
 function apply(next: Percents, fadeTime: number): void {
   values = Object.fromEntries(labels.map((l) => [l, next[l] ?? 0]));
-  const set = toEmotionSet(values, labels);
-  if (Object.keys(set).length) faceEl.setEmotion(set, fadeTime);
-  else faceEl.resetEmotion(fadeTime);
+  faceEl.setEmotion(toEmotionSet(values, labels), fadeTime); // an empty set is the neutral face
   refresh();
 }
 

@@ -1,5 +1,6 @@
 // The demo's pure parts: emotion order and tints, the URL hash, the reproduction snippet and
 // the presets. No DOM here, so each is easy to reason about (and to test from Node).
+import { hexColor, themeColors } from '../src/render/color.js';
 
 /** Slider values: emotion label → integer percent, 0–100. */
 export type Percents = Record<string, number>;
@@ -145,20 +146,7 @@ export function sameValues(a: Percents, b: Percents, labels: readonly string[]):
 
 /** The face's themable colour slots and their default colours (the first one found), e.g. { skin: '#f4c9a6' }. */
 export function themeDefaults(definition: unknown): Record<string, string> {
-  const found: Record<string, string> = {};
-  const walk = (v: unknown): void => {
-    if (Array.isArray(v)) v.forEach(walk);
-    else if (v !== null && typeof v === 'object') {
-      const o = v as Record<string, unknown>;
-      if (typeof o.rgb === 'number' && typeof o.theme === 'string') {
-        found[o.theme] ??= `#${o.rgb.toString(16).padStart(6, '0')}`;
-      } else {
-        for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
-      }
-    }
-  };
-  walk(definition);
-  return found;
+  return Object.fromEntries([...themeColors(definition)].map(([slot, rgb]) => [slot, hexColor(rgb)]));
 }
 
 /** The order theme pickers are shown in; slots not listed follow, by name. */

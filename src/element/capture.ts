@@ -2,6 +2,7 @@
 // Grimace.capture() call (a dynamic import), so pages that never capture do not download it.
 import type { Face, Frame } from '../core/types.js';
 import { renderSVGFrame } from '../render/svg-string.js';
+import { themeColors } from '../render/color.js';
 import { isImageDataUrl } from '../render/url.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -26,19 +27,7 @@ export async function captureFile(r: CaptureRequest): Promise<Blob> {
 const themeCache = new WeakMap<Face, readonly string[]>();
 function faceThemes(face: Face): readonly string[] {
   let names = themeCache.get(face);
-  if (!names) {
-    const found = new Set<string>();
-    const walk = (v: unknown): void => {
-      if (Array.isArray(v)) v.forEach(walk);
-      else if (v !== null && typeof v === 'object') {
-        const o = v as Record<string, unknown>;
-        if (typeof o.rgb === 'number' && typeof o.theme === 'string') found.add(o.theme);
-        else for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
-      }
-    };
-    walk(face.definition);
-    themeCache.set(face, (names = [...found].sort()));
-  }
+  if (!names) themeCache.set(face, (names = [...themeColors(face.definition).keys()].sort()));
   return names;
 }
 

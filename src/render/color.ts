@@ -66,3 +66,22 @@ export function mergeStyles(attrs: Attr[]): Attr[] {
   rest.push(['style', styles.map((s) => s[1]).join(';')]);
   return rest;
 }
+
+/**
+ * The themable colour slots a face definition uses (colours like `skin:0xF1C27D`), each with
+ * the first colour given for it, in the order found. Source locations are not looked into.
+ */
+export function themeColors(definition: unknown): Map<string, number> {
+  const found = new Map<string, number>();
+  const walk = (v: unknown): void => {
+    if (Array.isArray(v)) v.forEach(walk);
+    else if (v !== null && typeof v === 'object') {
+      const o = v as Record<string, unknown>;
+      if (typeof o.rgb === 'number' && typeof o.theme === 'string') {
+        if (!found.has(o.theme)) found.set(o.theme, o.rgb);
+      } else for (const k of Object.keys(o)) if (k !== 'loc') walk(o[k]);
+    }
+  };
+  walk(definition);
+  return found;
+}
