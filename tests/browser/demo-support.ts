@@ -11,8 +11,9 @@ export interface DemoServer {
   close(): Promise<void>;
 }
 
+/** The demo server; the demo bundle is already built (tests/global-setup.ts). */
 export function startDemoServer(): Promise<DemoServer> {
-  return startServer({ port: 0, build: 'demo' });
+  return startServer({ port: 0, build: false });
 }
 
 export { launchChromium } from './harness.js';
