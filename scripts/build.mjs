@@ -7,6 +7,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
+import { common, lazy, lazyFiles } from './build-config.mjs';
 import { writeDefaultFace } from './default-face.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
@@ -16,34 +17,10 @@ await writeDefaultFace(root);
 
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
-const common = {
-  bundle: true,
-  format: 'esm',
-  platform: 'neutral',
-  target: 'es2022',
-  mainFields: ['module', 'main'],
-  legalComments: 'none',
-  logLevel: 'warning',
-};
 // The full module: everything in one self-contained file (dynamic imports are inlined).
 await build({ ...common, entryPoints: [join(root, 'src/index.ts')], outfile: join(root, 'dist/grimace-face.js') });
 
-// The light entry: the element with the built-in face, minified. The Facedata reader, the
-// capture code and the debug drawing, which it imports dynamically, become files of their own
-// next to it (each self-contained), so the page loads them only when loadFacedata() or
-// capture() is called or the debug drawing is shown.
-const lazy = {
-  // import specifier → [source, file]
-  './facedata-reader.js': ['src/element/facedata-reader.ts', 'grimace-face.reader.js'],
-  './capture.js': ['src/element/capture.ts', 'grimace-face.capture.js'],
-  './scene-debug.js': ['src/render/scene-debug.ts', 'grimace-face.debug.js'],
-};
-const lazyFiles = {
-  name: 'lazy-files',
-  setup(b) {
-    b.onResolve({ filter: /^\.\/(facedata-reader|capture|scene-debug)\.js$/ }, (a) => (a.kind === 'dynamic-import' ? { path: './' + lazy[a.path][1], external: true } : undefined));
-  },
-};
+// The light entry: the element with the built-in face, minified, and its lazily loaded files.
 const light = { ...common, minify: true };
 await build({ ...light, entryPoints: [join(root, 'src/element/entry.ts')], outfile: join(root, 'dist/grimace-face.element.js'), plugins: [lazyFiles] });
 await shrink(join(root, 'dist/grimace-face.element.js'));

@@ -1,0 +1,33 @@
+// How the bundles are built, shared by the build (scripts/build.mjs) and the benchmark's size
+// breakdown (bench/size-breakdown.mjs), so the breakdown measures the bundle the build makes.
+
+/** esbuild options every bundle shares. */
+export const common = {
+  bundle: true,
+  format: 'esm',
+  platform: 'neutral',
+  target: 'es2022',
+  mainFields: ['module', 'main'],
+  legalComments: 'none',
+  logLevel: 'warning',
+};
+
+/**
+ * The light entry's lazily loaded parts: import specifier → [source, file]. The Facedata
+ * reader, the capture code and the debug drawing, which it imports dynamically, become files
+ * of their own next to it (each self-contained), so the page loads them only when
+ * loadFacedata() or capture() is called or the debug drawing is shown.
+ */
+export const lazy = {
+  './facedata-reader.js': ['src/element/facedata-reader.ts', 'grimace-face.reader.js'],
+  './capture.js': ['src/element/capture.ts', 'grimace-face.capture.js'],
+  './scene-debug.js': ['src/render/scene-debug.ts', 'grimace-face.debug.js'],
+};
+
+/** An esbuild plugin: the dynamic imports of `lazy` stay imports, of the files next to the bundle. */
+export const lazyFiles = {
+  name: 'lazy-files',
+  setup(b) {
+    b.onResolve({ filter: /^\.\/[\w-]+\.js$/ }, (a) => (a.kind === 'dynamic-import' && Object.hasOwn(lazy, a.path) ? { path: './' + lazy[a.path][1], external: true } : undefined));
+  },
+};
