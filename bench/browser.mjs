@@ -3,11 +3,9 @@
 // --disable-gpu, so everything is rastered in software on the CPU.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { chromium } from 'playwright-core';
+import { launchChromium } from '../scripts/chromium.mjs';
 import { startServer } from './server.mjs';
 import { summarize } from './stats.mjs';
-
-export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--enable-precise-memory-info'];
 
 const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>body{margin:0;background:#fff}</style>
 <script type="module">import * as bench from '/bench/page.js'; window.bench = bench; window.__ready = true;</script>
@@ -30,7 +28,7 @@ const fpsRounds = (intervals, per) => {
 export async function runBrowser(root, { profileDir } = {}) {
   const server = await startServer(root);
   server.file('/bench/index.html', PAGE);
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const browser = await launchChromium(['--enable-precise-memory-info']);
   const rows = [];
   const results = { chromium: browser.version(), raster: 'software (--disable-gpu)' };
   const record = (key, label, summary) => { results[key] = summary; rows.push([key, label, summary]); };

@@ -15,6 +15,7 @@
 import { readFileSync, mkdirSync, existsSync } from 'node:fs';
 import { dirname, join, resolve, extname } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
+import { launchChromium } from './chromium.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const HOST = 'http://grimace-sheet.invalid';
@@ -91,11 +92,7 @@ const sheets = {
   small: grid([[{}], ...[0.5, 0.75, 1].map((v) => emotions.map((e) => ({ [e]: v })))], 64, 'at 64 px: neutral; every emotion at 0.5, 0.75, 1'),
 };
 
-const { chromium } = await import('playwright-core');
-const browser = await chromium.launch({
-  executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-});
+const browser = await launchChromium();
 try {
   const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
   // Serve the --face files' directories (overlay images); the 2009 convention of URLs without an

@@ -2,8 +2,9 @@
 // same path data as the string renderer for the same frame.
 import { join } from 'node:path';
 import { build } from 'esbuild';
-import { chromium, type Browser, type Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchChromium } from './harness.js';
 
 const root = join(import.meta.dirname, '../..');
 let browser: Browser;
@@ -18,10 +19,7 @@ window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace: H.test
 
 beforeAll(async () => {
   const bundle = await build({ stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' }, bundle: true, write: false, format: 'iife', logLevel: 'silent' });
-  browser = await chromium.launch({
-    executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-    args: ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'],
-  });
+  browser = await launchChromium();
   page = await browser.newPage();
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
