@@ -1,10 +1,10 @@
 // The Chromium half of `npm run bench`: Debian's Chromium through playwright-core, pages served
-// from a tiny local server, the measurements themselves in bench/page.js. Chromium runs with
-// --disable-gpu, so everything is rastered in software on the CPU.
+// by the project's static server (scripts/static-server.mjs), the measurements themselves in
+// bench/page.js. Chromium runs with --disable-gpu, so everything is rastered in software.
 import { writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { launchChromium } from '../scripts/chromium.mjs';
-import { startServer } from './server.mjs';
+import { startStaticServer } from '../scripts/static-server.mjs';
 import { summarize } from './stats.mjs';
 
 const PAGE = `<!doctype html><html><head><meta charset="utf-8"><style>body{margin:0;background:#fff}</style>
@@ -26,7 +26,7 @@ const fpsRounds = (intervals, per) => {
  * With `profileDir`, also writes a CPU profile and a trace of 100 animating faces there.
  */
 export async function runBrowser(root, { profileDir } = {}) {
-  const server = await startServer(root);
+  const server = await startStaticServer({ mounts: [['/', root]] });
   server.file('/bench/index.html', PAGE);
   const browser = await launchChromium(['--enable-precise-memory-info']);
   const rows = [];

@@ -5,28 +5,12 @@
 // Tests import startServer({ port: 0 }) and get { url, close } back.
 import { build, context } from 'esbuild';
 import { execFileSync } from 'node:child_process';
-import { createReadStream, existsSync, statSync } from 'node:fs';
-import { createServer } from 'node:http';
-import { dirname, extname, join, normalize, sep } from 'node:path';
+import { dirname, join, normalize } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { writeDefaultFace } from './default-face.mjs';
+import { startStaticServer } from './static-server.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-
-const TYPES = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.json': 'application/json; charset=utf-8',
-  '.map': 'application/json; charset=utf-8',
-  '.xml': 'application/xml; charset=utf-8',
-  '.dtd': 'application/xml-dtd; charset=utf-8',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
-  '.ico': 'image/x-icon',
-  '.txt': 'text/plain; charset=utf-8',
-};
 
 /** URL prefix → directory. The first match wins; everything else comes from demo/. */
 const MOUNTS = [
@@ -64,72 +48,21 @@ export async function buildDemo({ full = false } = {}) {
 /** Serves the demo. Options: port (0 = any free port), host, build ('full' | 'demo' | false), watch. */
 export async function startServer({ port = 0, host = '127.0.0.1', build: mode = 'demo', watch = false } = {}) {
   if (mode) await buildDemo({ full: mode === 'full' });
+  // The port first: a busy one (main() then tries the next) must not leave a watcher behind.
+  const server = await startStaticServer({ mounts: MOUNTS, port, host, index: true });
   let ctx;
   if (watch) {
     ctx = await context(demoBuildOptions);
     await ctx.watch();
   }
-  const server = createServer((req, res) => serveFile(req, res));
-  const actualPort = await listen(server, port, host);
-  const url = `http://${host}:${actualPort}/`;
   return {
-    url,
-    port: actualPort,
+    url: `${server.url}/`,
+    port: server.port,
     async close() {
       await ctx?.dispose();
-      server.closeAllConnections?.();
-      await new Promise((resolve) => server.close(() => resolve()));
+      await server.close();
     },
   };
-}
-
-function listen(server, port, host) {
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(port, host, () => {
-      server.off('error', reject);
-      resolve(server.address().port);
-    });
-  });
-}
-
-function serveFile(req, res) {
-  if (req.method !== 'GET' && req.method !== 'HEAD') {
-    res.writeHead(405, { Allow: 'GET, HEAD' }).end();
-    return;
-  }
-  let path;
-  try {
-    path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-  } catch {
-    res.writeHead(400).end('bad request');
-    return;
-  }
-  if (path.endsWith('/')) path += 'index.html';
-  const file = resolveFile(path);
-  if (!file) {
-    res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' }).end(`not found: ${path}\n`);
-    return;
-  }
-  res.writeHead(200, {
-    'Content-Type': TYPES[extname(file).toLowerCase()] ?? 'application/octet-stream',
-    'Content-Length': statSync(file).size,
-    'Cache-Control': 'no-store',
-  });
-  if (req.method === 'HEAD') res.end();
-  else createReadStream(file).pipe(res);
-}
-
-/** Maps a URL path to a file inside one of the mounts, never outside them. */
-function resolveFile(path) {
-  for (const [prefix, dir] of MOUNTS) {
-    if (!path.startsWith(prefix)) continue;
-    const file = normalize(join(dir, path.slice(prefix.length)));
-    if (file !== dir && !file.startsWith(dir + sep)) return undefined;
-    if (existsSync(file) && statSync(file).isFile()) return file;
-    if (prefix !== '/') return undefined;
-  }
-  return undefined;
 }
 
 async function main() {

@@ -3,29 +3,15 @@
 // /dist/grimace-face.js and /facedata/*. Tests can add in-memory files (pages, broken XML).
 // Everything that goes wrong in a page is collected: console errors, page errors, failed
 // requests and HTTP errors — tests assert there are none (or only the ones they provoked).
-import { createReadStream, existsSync, statSync } from 'node:fs';
-import { createServer, type Server } from 'node:http';
-import type { AddressInfo } from 'node:net';
-import { dirname, extname, join, normalize, sep } from 'node:path';
+import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { launchChromium as launch } from '../../scripts/chromium.mjs';
+// @ts-expect-error: a plain .mjs script without type declarations
+import { startStaticServer } from '../../scripts/static-server.mjs';
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..');
-
-
-const TYPES: Record<string, string> = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.css': 'text/css; charset=utf-8',
-  '.json': 'application/json; charset=utf-8',
-  '.xml': 'application/xml; charset=utf-8',
-  '.dtd': 'application/xml-dtd; charset=utf-8',
-  '.svg': 'image/svg+xml',
-  '.png': 'image/png',
-};
 
 export interface StaticServer {
   readonly url: string;
@@ -35,37 +21,8 @@ export interface StaticServer {
 }
 
 /** A static server for the repository root on 127.0.0.1 with a random port. */
-export async function startServer(root = ROOT): Promise<StaticServer> {
-  const memory = new Map<string, { body: string | Buffer; type: string }>();
-  const server: Server = createServer((req, res) => {
-    const path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
-    const mem = memory.get(path);
-    if (mem) {
-      res.writeHead(200, { 'content-type': mem.type, 'cache-control': 'no-store' });
-      res.end(mem.body);
-      return;
-    }
-    const file = normalize(join(root, path));
-    if (!file.startsWith(root + sep) || !existsSync(file) || !statSync(file).isFile()) {
-      res.writeHead(404, { 'content-type': 'text/plain' });
-      res.end('not found');
-      return;
-    }
-    res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-store' });
-    createReadStream(file).pipe(res);
-  });
-  await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
-  const { port } = server.address() as AddressInfo;
-  return {
-    url: `http://127.0.0.1:${port}`,
-    file(path, body, type = TYPES[extname(path)] ?? 'text/plain') {
-      memory.set(path, { body, type });
-    },
-    close: () => new Promise<void>((resolve) => {
-      server.closeAllConnections();
-      server.close(() => resolve());
-    }),
-  };
+export function startServer(root = ROOT): Promise<StaticServer> {
+  return startStaticServer({ mounts: [['/', root]] });
 }
 
 export function launchChromium(): Promise<Browser> {
