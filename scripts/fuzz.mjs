@@ -73,7 +73,7 @@ function startWorker() {
           worker.terminate();
         }, timeoutMs);
         pending = { resolve, timer };
-        worker.postMessage({ id: 0, sources });
+        worker.postMessage({ sources });
       });
     },
     close: () => worker.terminate(),

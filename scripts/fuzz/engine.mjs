@@ -4,7 +4,7 @@
 // Shared by the CLI (scripts/fuzz.mjs, which runs cases in worker threads with a time and
 // memory limit) and the unit test (tests/unit/fuzz.test.ts, in-process).
 import { XMLValidator } from 'fast-xml-parser';
-import { MUTATIONS, mutate, rng } from './mutate.mjs';
+import { elementExtent, mutate, rng, tags } from './mutate.mjs';
 
 const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }, 'all'];
 
@@ -154,22 +154,7 @@ export function minimize(lib, sources, reason, { maxChecks = 3000 } = {}) {
   return cur;
 }
 
+/** Every element's extent but the root's, in document order (unclosed ones left out). */
 function elementExtents(xml) {
-  const out = [];
-  const re = /<([A-Za-z_][\w.-]*)\b[^<>]*?(\/?)>/g;
-  for (let m; (m = re.exec(xml)); ) {
-    if (m[1] === 'facedata') continue;
-    if (m[2] === '/') { out.push([m.index, re.lastIndex]); continue; }
-    const close = new RegExp(`<(/?)${m[1]}\\b[^<>]*?(/?)>`, 'g');
-    close.lastIndex = re.lastIndex;
-    let depth = 1;
-    for (let c; (c = close.exec(xml)); ) {
-      if (c[1]) depth--;
-      else if (!c[2]) depth++;
-      if (depth === 0) { out.push([m.index, close.lastIndex]); break; }
-    }
-  }
-  return out;
+  return tags(xml).filter((t) => t.name !== 'facedata').map((t) => elementExtent(xml, t)).filter((e) => e !== null);
 }
-
-export { MUTATIONS };

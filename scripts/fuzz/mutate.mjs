@@ -23,15 +23,15 @@ const NASTY_VALUES = [
 ];
 
 /** Start tags with their extents: { name, start, end (after '>'), selfClosing }. */
-function tags(xml) {
+export function tags(xml) {
   const out = [];
   const re = /<([A-Za-z_][\w.-]*)\b[^<>]*?(\/?)>/g;
   for (let m; (m = re.exec(xml)); ) out.push({ name: m[1], start: m.index, end: re.lastIndex, selfClosing: m[2] === '/' });
   return out;
 }
 
-/** The extent of the element whose start tag is t: through its matching end tag. */
-function elementExtent(xml, t) {
+/** The extent of the element whose start tag is t: through its matching end tag (null: unclosed). */
+export function elementExtent(xml, t) {
   if (t.selfClosing) return [t.start, t.end];
   const re = new RegExp(`<(/?)${t.name}\\b[^<>]*?(/?)>`, 'g');
   re.lastIndex = t.end;
@@ -41,12 +41,15 @@ function elementExtent(xml, t) {
     else if (!m[2]) depth++;
     if (depth === 0) return [t.start, re.lastIndex];
   }
-  return [t.start, t.end];
+  return null;
 }
 
+/** A random element's extent (an unclosed one: its start tag). */
 function randomElement(xml, r) {
   const all = tags(xml).filter((t) => t.name !== 'facedata');
-  return all.length ? elementExtent(xml, r.pick(all)) : null;
+  if (!all.length) return null;
+  const t = r.pick(all);
+  return elementExtent(xml, t) ?? [t.start, t.end];
 }
 
 const splice = (s, a, b, insert = '') => s.slice(0, a) + insert + s.slice(b);

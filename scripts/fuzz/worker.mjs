@@ -5,9 +5,9 @@ import { parentPort, workerData } from 'node:worker_threads';
 import { checkCase } from './engine.mjs';
 
 const lib = await import(workerData.lib);
-parentPort.on('message', ({ id, sources }) => {
+parentPort.on('message', ({ sources }) => {
   const t0 = performance.now();
   const result = checkCase(lib, sources);
-  parentPort.postMessage({ id, result, ms: performance.now() - t0 });
+  parentPort.postMessage({ result, ms: performance.now() - t0 });
 });
 parentPort.postMessage({ ready: true });
