@@ -139,7 +139,7 @@ async function memoryPerFace(page, count, rounds) {
  * Where the main thread's time goes with 100 faces fading: a trace of ~2 s, summed by event
  * (script, style, layout, paint…), per frame. With profileDir, also a CPU profile of the same.
  */
-async function breakdown(browser, page, profileDir, start = () => window.bench.startFaces(100)) {
+async function breakdown(browser, page, profileDir, start) {
   await page.evaluate(start);
   const cdp = await page.context().newCDPSession(page);
   if (profileDir) { await cdp.send('Profiler.enable'); await cdp.send('Profiler.start'); }

@@ -159,11 +159,8 @@ export async function oneFace(frames) {
   await nextFrame();
 
   // The floor: the same <svg> (cloned into a plain element of the same size), our renderer gone.
-  const holder = document.createElement('div');
-  holder.style.cssText = el.style.cssText;
-  const copy = svg.cloneNode(true);
-  holder.appendChild(copy);
-  el.replaceWith(holder);
+  const copy = replaceWithCopy(el);
+  const holder = copy.parentNode;
   const copyPaths = [...copy.querySelectorAll('path')];
   const targets = copyPaths.filter((_, i) => changing[i]);
   const strings = precomputed.map((ds) => ds.filter((_, i) => changing[i]));
@@ -250,7 +247,6 @@ export function stopFaces() {
 /** Creates `count` faces (built-in face, not animating) for the memory figure; removes them with clear(). */
 export async function createFaces(count) {
   await stage(count);
-  return document.querySelectorAll('#stage *').length;
 }
 export async function clear() {
   document.getElementById('stage').replaceChildren();
