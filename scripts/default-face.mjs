@@ -34,7 +34,7 @@ export async function writeDefaultFace(root) {
  * - overlay images inlined as data: URLs, SVG minified and percent-encoded (it gzips, base64 does not).
  * Numbers are written as the reader gives them.
  */
-export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS }) {
+export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS, SIDE_CODES }) {
   const muscleIds = def.muscleGroups.flatMap((g) => g.muscles.map((m) => m.id));
   const muscle = (id) => {
     const i = muscleIds.indexOf(id);
@@ -71,13 +71,16 @@ export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS }) {
     return out;
   };
   const noLoc = ({ loc, ...rest }) => rest;
+  const influences = (list) => list.flatMap((i) => [muscle(i.muscle), i.priority, mapping(i.mapping), SIDE_CODES.indexOf(i.side)]);
   return [
     def.muscleGroups.map((g) => [g.id, color(g.color), g.width, g.alpha, g.visible ? 1 : 0, g.zindex, g.muscles.map((m) => [m.id, m.initTension, spline(m.spline)])]),
     def.features.map((f) => [(f.stroked ? 1 : 0) | (f.filled ? 2 : 0) | (f.mirrored ? 4 : 0) | (f.static ? 8 : 0), f.zindex, f.segments.map(segment), f.fills.map(fill)]),
-    def.emotions.map((e) => [e.id, e.label, e.influences.flatMap((i) => [muscle(i.muscle), i.priority, mapping(i.mapping)])]),
+    def.emotions.map((e) => [e.id, e.label, influences(e.influences)]),
     def.overlays.map(({ baseUrl, ...o }) => ({ ...noLoc(o), url: inlineImage(dir, o.url) })),
     def.underlays.map(noLoc),
     def.files,
+    def.actions.map((a) => [a.id, a.label ?? 0, influences(a.influences)]),
+    def.expressions.map((e) => [e.id, e.label ?? 0, e.set.flatMap((v) => [v.channel, SIDE_CODES.indexOf(v.side), v.value])]),
   ];
 }
 

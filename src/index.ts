@@ -12,7 +12,7 @@ export { FacedataError } from './facedata/errors.js';
 export type { FacedataProblem } from './facedata/errors.js';
 export { readFacedata } from './facedata/read.js';
 export type { FacedataSource } from './facedata/read.js';
-export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry } from './core/index.js';
+export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from './core/index.js';
 export { getDefaultFace } from './core/default-face.js';
 export { renderSVG, renderSVGFrame, faceBounds } from './render/index.js';
 export type { RenderOptions, Bounds } from './render/index.js';
@@ -28,5 +28,5 @@ export async function loadFacedata(urls: readonly string[], options: LoadOptions
 }
 
 // The Grimace API and the <grimace-face> element (registered on import where customElements exists).
-export { Grimace, GrimaceFaceElement, SKIN_TONES, defineGrimaceFace, parseEmotions, formatEmotions, describeEmotions, parseFadeTime, EmotionsSyntaxError, easeOut } from './element/index.js';
+export { Grimace, GrimaceFaceElement, SKIN_TONES, defineGrimaceFace, parseEmotions, formatEmotions, describeEmotions, parseFadeTime, parseMood, EmotionsSyntaxError, easeOut } from './element/index.js';
 export type { GrimaceOptions, ScaleMode, CaptureFormat, GrimaceEventType, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail } from './element/index.js';

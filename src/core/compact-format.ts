@@ -7,3 +7,6 @@ export const SPLINE_TYPES = Object.keys(POINT_COUNT) as readonly SplineType[];
 
 /** Each drawing command's op and fields, in their compact order. */
 export const DRAW_OPS: readonly (readonly string[])[] = Object.entries(DRAW_COMMANDS).map(([op, fields]) => [op, ...fields]);
+
+/** The side of an influence or an expression entry: both, the face's left, its right. */
+export const SIDE_CODES = [undefined, 'left', 'right'] as const;

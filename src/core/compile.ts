@@ -1,7 +1,16 @@
 // compileFace: the face definition becomes flat index arrays, so evaluation is loops over
 // numbers. The definition is already validated (every name resolves), so this cannot fail.
-import type { FaceDefinition, NodeMuscleDef, SplineDef } from '../facedata/types.js';
-import type { CompiledFeature, CompiledFill, CompiledInfluence, CompiledMuscle, CompiledSegment, Face } from './types.js';
+//
+// Two concepts are settled here, once, so no later stage needs to know them:
+// - static features: their nodes get no muscles (and their fills none), so every frame draws
+//   them at rest; a node a static feature shares with a moving one is given its own copy.
+// - sides: each node, segment and muscle gets the side it rests on (types.ts: LEFT, RIGHT,
+//   MIDLINE); mirrored features list their nodes, whose mirror half evaluate writes.
+import type { ChannelValueDef, FaceDefinition, InfluenceDef, NodeMuscleDef, SplineDef } from '../facedata/types.js';
+import {
+  type CompiledFeature, type CompiledFill, type CompiledGroup, type CompiledInfluence, type CompiledMuscle,
+  type CompiledSegment, type Face, LEFT, MIDLINE, RIGHT,
+} from './types.js';
 import { joinerControl, splineAt } from './spline.js';
 
 /** Sparse node → muscle weights, in the compressed layout evaluation walks. */
@@ -20,7 +29,17 @@ export interface Joiner {
 export interface CompiledFace extends Face {
   readonly nodeMuscles: NodeMuscles;
   readonly joiners: readonly Joiner[];
+  /** The joiners of mirrored features (derived again in the mirror half). */
+  readonly mirrorJoiners: readonly Joiner[];
+  /** Per node: the side it rests on. */
+  readonly nodeSides: Int8Array;
+  /** The nodes of mirrored features, each once. */
+  readonly mirrorNodeList: Int32Array;
 }
+
+/** Points closer to x = 0 than this lie on the midline. */
+const MIDLINE_EPS = 1e-9;
+export const sideOf = (x: number): number => (x > MIDLINE_EPS ? LEFT : x < -MIDLINE_EPS ? RIGHT : MIDLINE);
 
 export function compileFace(def: FaceDefinition): CompiledFace {
   const muscleIndex = new Map<string, number>();
@@ -28,16 +47,29 @@ export function compileFace(def: FaceDefinition): CompiledFace {
   muscleDefs.forEach((m, i) => muscleIndex.set(m.id, i));
 
   const emotions = def.emotions.map((e) => e.label);
-  const emotionIndex = new Map(emotions.map((label, i) => [label, i] as const));
+  const actions = (def.actions ?? []).map((a) => a.id);
+  const channels = [...emotions, ...actions];
+  const channelIndex = new Map(channels.map((name, i) => [name, i] as const));
   const influences: CompiledInfluence[][] = muscleDefs.map(() => []);
-  def.emotions.forEach((e, ei) => {
-    for (const inf of e.influences) {
-      influences[muscleIndex.get(inf.muscle)!]!.push({ emotion: ei, priority: inf.priority, mapping: inf.mapping });
+  const addInfluences = (list: readonly InfluenceDef[], channel: number): void => {
+    for (const inf of list) {
+      const sides = inf.side === 'left' ? 1 : inf.side === 'right' ? 2 : 3;
+      influences[muscleIndex.get(inf.muscle)!]!.push({ channel, sides, priority: inf.priority, mapping: inf.mapping });
     }
-  });
+  };
+  def.emotions.forEach((e, i) => addInfluences(e.influences, i));
+  (def.actions ?? []).forEach((a, i) => addInfluences(a.influences, emotions.length + i));
   const muscles: CompiledMuscle[] = muscleDefs.map((m, i) => compileMuscle(m.id, m.group, m.initTension, m.spline, influences[i]!));
+  let mi = 0;
+  const groups: CompiledGroup[] = def.muscleGroups.map((g) => ({
+    id: g.id, color: g.color, width: g.width, alpha: g.alpha, visible: g.visible, muscles: g.muscles.map(() => mi++),
+  }));
 
-  // Nodes: one per distinct point key, plus two derived control points per joiner.
+  const expressionValues = new Map<string, Float64Array>();
+  for (const e of def.expressions ?? []) expressionValues.set(e.id, setValues(e.set, channelIndex, channels.length));
+
+  // Nodes: one per distinct point key (per static feature, its own), plus two derived control
+  // points per joiner.
   const nodeKeys = new Map<string, number>();
   const initial: number[] = [];
   const nodeWeights: Map<number, number>[] = [];
@@ -56,46 +88,84 @@ export function compileFace(def: FaceDefinition): CompiledFace {
   const fills: CompiledFill[] = [];
   const features: CompiledFeature[] = [];
   const joiners: Joiner[] = [];
+  const mirrorJoiners: Joiner[] = [];
+  const mirrorNodes = new Set<number>();
   def.features.forEach((f, fi) => {
     const segIdx: number[] = [];
     for (const s of f.segments) {
-      const pts = s.spline.points.map((p) => nodeOf(p.node, p.x, p.y));
+      const pts = s.spline.points.map((p) => nodeOf(f.static ? `static ${fi} ${p.node}` : p.node, p.x, p.y));
       let nodes: number[] = pts;
       if (s.spline.type === 'joiner') {
         const [a, r0, r3, b] = pts as [number, number, number, number];
         const r1 = newNode(0, 0), r2 = newNode(0, 0);
         nodes = [a, r0, r1, r2, r3, b];
         joiners.push({ a, r0, r1, r2, r3, b });
+        if (f.mirrored) mirrorJoiners.push(joiners[joiners.length - 1]!);
       }
-      addNodeMuscles(s.muscles, nodes, s.spline.type === 'joiner', muscleIndex, nodeWeights);
+      if (!f.static) addNodeMuscles(s.muscles, nodes, s.spline.type === 'joiner', muscleIndex, nodeWeights);
+      if (f.mirrored) for (const n of nodes) mirrorNodes.add(n);
       const alphaMuscle = s.alphaMapping ? muscleIndex.get(s.alphaMapping.muscle)! : -1;
       segIdx.push(segments.length);
       segments.push({
-        id: s.id, def: s, feature: fi, type: s.spline.type, nodes: Int32Array.from(nodes),
-        alphaMuscle, baseOpacity: clamp01(s.brush ? s.brush.alpha : s.alpha),
+        id: s.id, feature: fi, type: s.spline.type, nodes: Int32Array.from(nodes),
+        color: s.color, width: s.width,
+        ...(s.brush && { brush: { startWidth: s.brush.startWidth, maxWidth: s.brush.maxWidth, endWidth: s.brush.endWidth, color: s.brush.color } }),
+        alphaMuscle,
+        ...(s.alphaMapping && { alphaMapping: s.alphaMapping.mapping }),
+        baseOpacity: clamp01(s.brush ? s.brush.alpha : s.alpha),
+        side: sideOf(s.spline.points.reduce((sum, p) => sum + p.x, 0)),
       });
     }
     const fillIdx: number[] = [];
     for (const fl of f.fills) {
       fillIdx.push(fills.length);
+      const moves = fl.muscle !== undefined && !f.static;
       fills.push({
-        def: fl, feature: fi,
-        muscle: fl.muscle ? muscleIndex.get(fl.muscle.muscle)! : -1,
-        weight: fl.muscle ? fl.muscle.weight : 0,
+        commands: fl.commands, feature: fi,
+        muscle: moves ? muscleIndex.get(fl.muscle!.muscle)! : -1,
+        weight: moves ? fl.muscle!.weight : 0,
       });
     }
-    features.push({ def: f, index: fi, segments: segIdx, fills: fillIdx });
+    features.push({
+      index: fi, stroked: f.stroked, filled: f.filled, mirrored: f.mirrored, zindex: f.zindex,
+      segments: segIdx, fills: fillIdx,
+    });
   });
 
   const initialNodes = Float64Array.from(initial);
   for (const j of joiners) deriveJoiner(initialNodes, j);
+  const nodeSides = new Int8Array(nodeWeights.length);
+  for (let n = 0; n < nodeSides.length; n++) nodeSides[n] = sideOf(initialNodes[2 * n]!);
+  // A joiner's derived points take the side of the point they continue.
+  for (const j of joiners) { nodeSides[j.r1] = nodeSides[j.r0]!; nodeSides[j.r2] = nodeSides[j.r3]!; }
 
-  const drawOrder = features.map((_, i) => i).sort((a, b) => features[a]!.def.zindex - features[b]!.def.zindex || a - b);
+  const drawOrder = features.map((_, i) => i).sort((a, b) => features[a]!.zindex - features[b]!.zindex || a - b);
   return {
-    definition: def, emotions, muscles, nodeCount: nodeWeights.length, initialNodes,
-    segments, fills, features, drawOrder, muscleIndex, emotionIndex,
-    nodeMuscles: packNodeMuscles(nodeWeights), joiners,
+    definition: def, emotions, actions, channels, channelIndex,
+    expressions: [...expressionValues.keys()], expressionValues,
+    muscles, groups, nodeCount: nodeWeights.length, initialNodes,
+    segments, fills, features, drawOrder,
+    overlays: def.overlays.map(({ loc: _loc, ...o }) => o),
+    muscleIndex,
+    nodeMuscles: packNodeMuscles(nodeWeights), joiners, mirrorJoiners, nodeSides,
+    mirrorNodeList: Int32Array.from([...mirrorNodes].sort((a, b) => a - b)),
   };
+}
+
+/** An expression's entries as values at intensity 1: [left side of each channel, right side of each]. */
+function setValues(set: readonly ChannelValueDef[], channelIndex: ReadonlyMap<string, number>, count: number): Float64Array {
+  const out = new Float64Array(2 * count);
+  // Plain entries first, then side entries override their side (as in an emotion set).
+  for (const pass of [false, true]) {
+    for (const e of set) {
+      if ((e.side !== undefined) !== pass) continue;
+      const c = channelIndex.get(e.channel)!;
+      const v = clamp01(e.value);
+      if (e.side !== 'right') out[c] = v;
+      if (e.side !== 'left') out[count + c] = v;
+    }
+  }
+  return out;
 }
 
 function compileMuscle(id: string, group: string, initTension: number, spline: SplineDef, influences: CompiledInfluence[]): CompiledMuscle {
@@ -114,7 +184,7 @@ function compileMuscle(id: string, group: string, initTension: number, spline: S
   const t = type as CompiledMuscle['type'];
   const rest = new Float64Array(2);
   splineAt(t, points, 0, initTension, rest, 0);
-  return { id, group, initTension, type: t, points, rest, influences };
+  return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences };
 }
 
 function addNodeMuscles(defs: readonly NodeMuscleDef[], nodes: number[], joiner: boolean, muscleIndex: ReadonlyMap<string, number>, weights: Map<number, number>[]): void {

@@ -3,11 +3,11 @@
 // objects with keys, no source locations, no muscle or segment labels, muscles by index,
 // implicit node keys — so showing it needs neither the network nor the XML parser, and the
 // bundle stays small. expandDefinition gives it back its full type.
-import { DRAW_OPS, SPLINE_TYPES } from './compact-format.js';
+import { DRAW_OPS, SIDE_CODES, SPLINE_TYPES } from './compact-format.js';
 import { compileFace } from './compile.js';
 import type { Face } from './types.js';
 import type {
-  Color, DrawCommand, FaceDefinition, FeatureDef, FillDef, MappingDef, MuscleGroupDef, NodeMuscleDef,
+  ChannelValueDef, Color, DrawCommand, InfluenceDef, FaceDefinition, FeatureDef, FillDef, MappingDef, MuscleGroupDef, NodeMuscleDef,
   OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, UnderlayGroupDef,
 } from '../facedata/types.js';
 import compact from '../generated/default-face.js';
@@ -37,21 +37,28 @@ type CSegment = readonly [string, CColor, number, number, CSpline, readonly numb
 type CFill = readonly [readonly (number | CColor)[], (readonly [number, number])?];
 /** [flags (1 stroked, 2 filled, 4 mirrored, 8 static), zindex, segments, fills] */
 type CFeature = readonly [number, number, readonly CSegment[], readonly CFill[]];
-/** [id, label, [muscle, priority, mapping, …]] */
-type CEmotion = readonly [string, string, readonly (number | CMapping)[]];
+/** [muscle, priority, mapping, side (0 both, 1 left, 2 right), …] */
+type CInfluences = readonly (number | CMapping)[];
+/** [id, label, influences] */
+type CEmotion = readonly [string, string, CInfluences];
+/** [id, label (0: none), influences] */
+type CAction = readonly [string, string | 0, CInfluences];
+/** [id, label (0: none), [channel, side (0 both, 1 left, 2 right), value, …]] */
+type CExpression = readonly [string, string | 0, readonly (string | number)[]];
 
-
-/** What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files]. */
+/** What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files, actions, expressions]. */
 export type CompactDefinition = readonly [
   readonly CGroup[], readonly CFeature[], readonly CEmotion[],
   readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[], readonly Omit<UnderlayGroupDef, 'loc'>[], readonly string[],
+  readonly CAction[], readonly CExpression[],
 ];
+
 
 /** Where the built-in face's parts come from, for any message that names a location. */
 const BUILT_IN: SourceLocation = Object.freeze({ file: 'built-in face', line: 0, column: 0 });
 
 /** The compact definition as a FaceDefinition, with a location on every part that has one. */
-export function expandDefinition([groups, features, emotions, overlays, underlays, files]: CompactDefinition): FaceDefinition {
+export function expandDefinition([groups, features, emotions, overlays, underlays, files, actions, expressions]: CompactDefinition): FaceDefinition {
   const loc = BUILT_IN;
   const color = (c: CColor): Color => (typeof c === 'number' ? { rgb: c } : { rgb: c[0], theme: c[1] });
   const mapping = (m: CMapping): MappingDef => {
@@ -103,15 +110,28 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     zindex, segments: segments.map(segment), fills: fills.map(fill), loc,
   }));
 
+  const influences = (flat: CInfluences): InfluenceDef[] => {
+    const out: InfluenceDef[] = [];
+    for (let i = 0; i < flat.length; i += 4) {
+      const side = SIDE_CODES[flat[i + 3] as number];
+      out.push({ ...muscle(flat[i] as number), priority: flat[i + 1] as number, mapping: mapping(flat[i + 2] as CMapping), ...(side && { side }), loc });
+    }
+    return out;
+  };
+  const label = (l: string | 0): { label?: string } => (l === 0 ? {} : { label: l });
+
   return {
     muscleGroups,
     features: featureDefs,
-    emotions: emotions.map(([id, label, flat]) => {
-      const influences = [];
+    emotions: emotions.map(([id, l, flat]) => ({ id, label: l, influences: influences(flat), loc })),
+    actions: actions.map(([id, l, flat]) => ({ id, ...label(l), influences: influences(flat), loc })),
+    expressions: expressions.map(([id, l, flat]) => {
+      const set: ChannelValueDef[] = [];
       for (let i = 0; i < flat.length; i += 3) {
-        influences.push({ ...muscle(flat[i] as number), priority: flat[i + 1] as number, mapping: mapping(flat[i + 2] as CMapping), loc });
+        const side = SIDE_CODES[flat[i + 1] as number];
+        set.push({ channel: flat[i] as string, ...(side && { side }), value: flat[i + 2] as number });
       }
-      return { id, label, influences, loc };
+      return { id, ...label(l), set, loc };
     }),
     overlays: overlays.map((o) => ({ ...o, loc })),
     underlays: underlays.map((u) => ({ ...u, loc })),

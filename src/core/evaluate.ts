@@ -1,135 +1,293 @@
-// Evaluation: emotion set → muscle tensions → node positions, opacities, fill offsets.
-// computeTensions + applyTensions write into a Frame and allocate nothing, so a live face can
-// run them every animation frame; `evaluate` wraps them and returns plain JSON.
-import type { EmotionSet, Face, Frame, Geometry, Vec2 } from './types.js';
+// Evaluation: emotion set → channel values per side → muscle tensions per side → node
+// positions (both halves of mirrored features), opacities, fill offsets. computeTensions and
+// applyTensions write into a Frame and allocate nothing, so a live face can run them every
+// animation frame; `evaluate` wraps them and returns plain JSON.
+import { type EmotionSet, type EvaluateOptions, type Face, type Frame, type Geometry, type MuscleGeometry, type SegmentGeometry, type Vec2, LEFT, MIDLINE } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
 
 export function createFrame(face: Face): Frame {
   return {
-    tensions: new Float64Array(face.muscles.length),
+    tensions: new Float64Array(face.muscles.length * 2),
     nodes: new Float64Array(face.nodeCount * 2),
+    mirrorNodes: new Float64Array(face.nodeCount * 2),
     opacities: new Float64Array(face.segments.length),
+    mirrorOpacities: new Float64Array(face.segments.length),
     fillOffsets: new Float64Array(face.fills.length * 2),
+    symmetric: true,
   };
 }
 
+/** What the face knows, for messages. */
+function known(face: Face): string {
+  const parts = [`emotions ${face.emotions.join(', ') || '(none)'}`];
+  if (face.actions.length) parts.push(`actions ${face.actions.join(', ')}`);
+  if (face.expressions.length) parts.push(`expressions ${face.expressions.join(', ')}`);
+  return `This face knows: ${parts.join('; ')} (any emotion or action also as NAME.left / NAME.right)`;
+}
+
+/** Whether `name` is a key the face takes in an emotion set: a channel, a channel's side, or an expression. */
+export function isKnownName(face: Face, name: string): boolean {
+  if (face.channelIndex.has(name) || face.expressionValues.has(name)) return true;
+  const dot = name.lastIndexOf('.');
+  const side = name.slice(dot + 1);
+  return dot > 0 && (side === 'left' || side === 'right') && face.channelIndex.has(name.slice(0, dot));
+}
+
 /**
- * The emotion set as one value per face emotion, clamped to [0, 1]. Throws a TypeError for
- * anything that is not an object of known names with finite numbers, listing the known names.
+ * The emotion set as given, checked and normalised: values clamped to [0, 1], entries at 0
+ * left out unless they are side keys (which switch a side off). What getEmotion() returns.
  */
-export function emotionValues(face: Face, set: EmotionSet, out = new Float64Array(face.emotions.length)): Float64Array {
-  if (set === null || typeof set !== 'object' || Array.isArray(set)) {
-    throw new TypeError(`An emotion set is an object like { joy: 0.75 }; got ${describe(set)}. This face knows: ${face.emotions.join(', ')}`);
-  }
-  out.fill(0);
+export function normalizeSet(face: Face, set: EmotionSet): Record<string, number> {
+  emotionValues(face, set); // throws for anything the face does not take
+  const out: Record<string, number> = {};
   for (const name of Object.keys(set)) {
-    const i = face.emotionIndex.get(name);
-    if (i === undefined) throw new TypeError(`Unknown emotion "${name}". This face knows: ${face.emotions.join(', ')}`);
-    const v = set[name];
-    if (typeof v !== 'number' || !Number.isFinite(v)) {
-      throw new TypeError(`Emotion "${name}" needs a finite number in [0, 1]; got ${describe(v)}. This face knows: ${face.emotions.join(', ')}`);
-    }
-    out[i] = clamp01(v);
+    const v = clamp01(set[name]!);
+    if (v > 0 || name.endsWith('.left') || name.endsWith('.right')) out[name] = v;
   }
   return out;
 }
 
-/** Muscle tensions: initTension plus the priority-weighted blend of the active influences. */
-export function computeTensions(face: Face, values: Float64Array, out: Float64Array): Float64Array {
-  const muscles = face.muscles;
-  for (let m = 0; m < muscles.length; m++) {
-    const muscle = muscles[m]!;
-    let num = 0, den = 0;
-    for (const inf of muscle.influences) {
-      const v = values[inf.emotion]!;
-      if (v > 0) {
-        const w = v * inf.priority;
-        num += w * evaluateMapping(inf.mapping, v);
-        den += w;
+/**
+ * The emotion set as one value per channel and side, clamped to [0, 1]: [0, C) the face's
+ * left side, [C, 2C) its right (C = face.channels.length). Expressions apply first (several
+ * share a channel by the larger value), then plain names (both sides), then side keys. Throws
+ * a TypeError for anything that is not a plain object of known names with finite numbers.
+ */
+export function emotionValues(face: Face, set: EmotionSet, out = new Float64Array(face.channels.length * 2)): Float64Array {
+  if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
+    throw new TypeError(`An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`);
+  }
+  const c = face.channels.length;
+  out.fill(0);
+  const keys = Object.keys(set);
+  const value = (name: string): number => {
+    const v = set[name];
+    if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
+    return clamp01(v);
+  };
+  // Validate everything before the first write, so a bad entry changes nothing.
+  const kinds = keys.map((name) => {
+    value(name);
+    if (face.channelIndex.has(name)) return 1;
+    if (face.expressionValues.has(name)) return 0;
+    if (isKnownName(face, name)) return 2;
+    const dot = name.lastIndexOf('.');
+    const what = dot > 0 && face.expressionValues.has(name.slice(0, dot)) ? `Unknown name "${name}": an expression has no sides` : `Unknown emotion "${name}"`;
+    throw new TypeError(`${what}. ${known(face)}`);
+  });
+  for (let pass = 0; pass < 3; pass++) {
+    keys.forEach((name, k) => {
+      if (kinds[k] !== pass) return;
+      const v = value(name);
+      if (pass === 0) {
+        const e = face.expressionValues.get(name)!;
+        for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
+      } else if (pass === 1) {
+        const i = face.channelIndex.get(name)!;
+        out[i] = out[c + i] = v;
+      } else {
+        const dot = name.lastIndexOf('.');
+        out[(name.slice(dot + 1) === 'left' ? 0 : c) + face.channelIndex.get(name.slice(0, dot))!] = v;
       }
-    }
-    out[m] = muscle.initTension + (den > 0 ? num / den : 0);
+    });
   }
   return out;
+}
+
+/**
+ * Muscle tensions per side (out: [0, M) left, [M, 2M) right): initTension plus the
+ * priority-weighted blend of the active influences of that side. With `exaggeration` ≠ 1, each
+ * tension's offset from initTension is scaled, within the muscle's range (see EvaluateOptions).
+ */
+export function computeTensions(face: Face, values: Float64Array, out: Float64Array, exaggeration = 1): Float64Array {
+  const muscles = face.muscles;
+  const m = muscles.length, c = face.channels.length;
+  for (let side = 0; side < 2; side++) {
+    const vo = side * c, mask = side === LEFT ? 1 : 2;
+    for (let i = 0; i < m; i++) {
+      const muscle = muscles[i]!;
+      let num = 0, den = 0;
+      for (const inf of muscle.influences) {
+        if ((inf.sides & mask) === 0) continue;
+        const v = values[vo + inf.channel]!;
+        if (v > 0) {
+          const w = v * inf.priority;
+          num += w * evaluateMapping(inf.mapping, v);
+          den += w;
+        }
+      }
+      const t = muscle.initTension + (den > 0 ? num / den : 0);
+      out[side * m + i] = exaggeration === 1 ? t : exaggerate(muscle.initTension, t, exaggeration);
+    }
+  }
+  return out;
+}
+
+function exaggerate(rest: number, t: number, k: number): number {
+  const e = rest + k * (t - rest);
+  if (k <= 1) return e;
+  const lo = t < 0 ? t : 0, hi = t > 1 ? t : 1;
+  return e < lo ? lo : e > hi ? hi : e;
+}
+
+/** The exaggeration option, checked: a number from 0 to 2. */
+export function exaggerationOf(options: EvaluateOptions | undefined): number {
+  const k = options?.exaggeration ?? 1;
+  if (typeof k !== 'number' || !(k >= 0 && k <= 2)) throw new TypeError(`exaggeration must be a number from 0 to 2; got ${describe(k)}`);
+  return k;
 }
 
 const scratch = new Float64Array(2);
 
-/** From frame.tensions, fills in node positions, segment opacities and fill offsets. */
+/** From frame.tensions, fills in both halves' node positions, opacities and fill offsets. */
 export function applyTensions(face: Face, frame: Frame): Frame {
   const f = face as CompiledFace;
-  const { tensions, nodes, opacities, fillOffsets } = frame;
-  // Each muscle's displacement from its rest point, once per muscle.
-  const disp = displacement(f, tensions);
-  const { start, muscle, weight } = f.nodeMuscles;
-  const init = f.initialNodes;
-  for (let n = 0; n < f.nodeCount; n++) {
-    let x = init[2 * n]!, y = init[2 * n + 1]!;
-    for (let k = start[n]!; k < start[n + 1]!; k++) {
-      const mi = muscle[k]!, w = weight[k]!;
-      x += w * disp[2 * mi]!;
-      y += w * disp[2 * mi + 1]!;
-    }
-    nodes[2 * n] = x;
-    nodes[2 * n + 1] = y;
-  }
+  const { tensions, nodes, mirrorNodes, opacities, mirrorOpacities, fillOffsets } = frame;
+  const m = f.muscles.length;
+  let symmetric = true;
+  for (let i = 0; i < m; i++) if (tensions[i] !== tensions[m + i]) { symmetric = false; break; }
+  frame.symmetric = symmetric;
+  // Each muscle's displacement from its rest point, once per muscle and side: [left…, right…].
+  const disp = displacement(f, tensions, symmetric);
+  const r = symmetric ? 0 : 2 * m; // where the right side's displacements start
+  moveNodes(f, disp, r, false, nodes);
   for (const j of f.joiners) deriveJoiner(nodes, j);
+  // The mirror halves: the same nodes under the other side's tensions, then reflected.
+  const list = f.mirrorNodeList;
+  if (symmetric) {
+    for (let k = 0; k < list.length; k++) {
+      const n = list[k]!;
+      mirrorNodes[2 * n] = -nodes[2 * n]!;
+      mirrorNodes[2 * n + 1] = nodes[2 * n + 1]!;
+    }
+  } else {
+    moveNodes(f, disp, r, true, mirrorNodes);
+    for (const j of f.mirrorJoiners) deriveJoiner(mirrorNodes, j);
+    for (let k = 0; k < list.length; k++) mirrorNodes[2 * list[k]!] = -mirrorNodes[2 * list[k]!]!;
+  }
   const segs = f.segments;
   for (let s = 0; s < segs.length; s++) {
     const seg = segs[s]!;
-    opacities[s] = seg.alphaMuscle < 0 ? seg.baseOpacity : clamp01(evaluateMapping(seg.def.alphaMapping!.mapping, tensions[seg.alphaMuscle]!));
+    if (seg.alphaMuscle < 0) {
+      opacities[s] = mirrorOpacities[s] = seg.baseOpacity;
+      continue;
+    }
+    const a = seg.alphaMuscle;
+    const own = seg.side === MIDLINE ? 0.5 * (tensions[a]! + tensions[m + a]!) : tensions[seg.side * m + a]!;
+    opacities[s] = clamp01(evaluateMapping(seg.alphaMapping!, own));
+    mirrorOpacities[s] = symmetric || seg.side === MIDLINE ? opacities[s]! : clamp01(evaluateMapping(seg.alphaMapping!, tensions[(1 - seg.side) * m + a]!));
   }
+  // A fill is drawn once for both halves: it moves by the mean of the two sides.
   const fills = f.fills;
   for (let i = 0; i < fills.length; i++) {
     const fl = fills[i]!;
-    fillOffsets[2 * i] = fl.muscle < 0 ? 0 : fl.weight * disp[2 * fl.muscle]!;
-    fillOffsets[2 * i + 1] = fl.muscle < 0 ? 0 : fl.weight * disp[2 * fl.muscle + 1]!;
+    const k = fl.muscle;
+    fillOffsets[2 * i] = k < 0 ? 0 : fl.weight * 0.5 * (disp[2 * k]! + disp[r + 2 * k]!);
+    fillOffsets[2 * i + 1] = k < 0 ? 0 : fl.weight * 0.5 * (disp[2 * k + 1]! + disp[r + 2 * k + 1]!);
   }
   return frame;
 }
 
+/**
+ * Node positions from the displacements: each node under the tensions of the side it rests
+ * on (`flip`: of the other side, for mirror halves); a midline node by the mean of both.
+ */
+function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean, out: Float64Array): void {
+  const { start, muscle, weight } = f.nodeMuscles;
+  const init = f.initialNodes, sides = f.nodeSides;
+  for (let n = 0; n < f.nodeCount; n++) {
+    let x = init[2 * n]!, y = init[2 * n + 1]!;
+    const side = sides[n]!;
+    if (r === 0 || side !== MIDLINE) {
+      const o = r === 0 || (side === LEFT) !== flip ? 0 : r;
+      for (let k = start[n]!; k < start[n + 1]!; k++) {
+        const mi = muscle[k]!, w = weight[k]!;
+        x += w * disp[o + 2 * mi]!;
+        y += w * disp[o + 2 * mi + 1]!;
+      }
+    } else {
+      for (let k = start[n]!; k < start[n + 1]!; k++) {
+        const mi = muscle[k]!, w = 0.5 * weight[k]!;
+        x += w * (disp[2 * mi]! + disp[r + 2 * mi]!);
+        y += w * (disp[2 * mi + 1]! + disp[r + 2 * mi + 1]!);
+      }
+    }
+    out[2 * n] = x;
+    out[2 * n + 1] = y;
+  }
+}
+
 const dispCache = new WeakMap<Face, Float64Array>();
-function displacement(face: Face, tensions: Float64Array): Float64Array {
+function displacement(face: Face, tensions: Float64Array, symmetric: boolean): Float64Array {
   let d = dispCache.get(face);
-  if (!d) dispCache.set(face, (d = new Float64Array(face.muscles.length * 2)));
+  const m = face.muscles.length;
+  if (!d) dispCache.set(face, (d = new Float64Array(m * 4)));
   const muscles = face.muscles;
-  for (let i = 0; i < muscles.length; i++) {
-    const m = muscles[i]!;
-    splineAt(m.type, m.points, 0, tensions[i]!, scratch, 0);
-    d[2 * i] = scratch[0]! - m.rest[0]!;
-    d[2 * i + 1] = scratch[1]! - m.rest[1]!;
+  for (let side = 0; side < (symmetric ? 1 : 2); side++) {
+    for (let i = 0; i < m; i++) {
+      const mu = muscles[i]!;
+      splineAt(mu.type, mu.points, 0, tensions[side * m + i]!, scratch, 0);
+      d[side * 2 * m + 2 * i] = scratch[0]! - mu.rest[0]!;
+      d[side * 2 * m + 2 * i + 1] = scratch[1]! - mu.rest[1]!;
+    }
   }
   return d;
 }
 
 /** Evaluates an emotion set into a frame (a new one unless given). */
-export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = createFrame(face)): Frame {
-  computeTensions(face, emotionValues(face, set), frame.tensions);
+export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = createFrame(face), options?: EvaluateOptions): Frame {
+  computeTensions(face, emotionValues(face, set), frame.tensions, exaggerationOf(options));
   return applyTensions(face, frame);
 }
 
 /** The muscle's point at a tension. */
-function musclePoint(face: Face, muscle: number, tension: number): Vec2 {
+function musclePoint(face: Face, muscle: number, tension: number, sx = 1): Vec2 {
   const m = face.muscles[muscle]!;
   splineAt(m.type, m.points, 0, tension, scratch, 0);
-  return [scratch[0]!, scratch[1]!];
+  return [sx * scratch[0]!, scratch[1]!];
 }
 
-/** A frame as plain JSON geometry. */
+function points(nodes: Float64Array, list: Int32Array): Vec2[] {
+  const out: Vec2[] = new Array(list.length);
+  for (let k = 0; k < list.length; k++) out[k] = [nodes[2 * list[k]!]!, nodes[2 * list[k]! + 1]!];
+  return out;
+}
+
+/** The tension of muscle i on the side it is drawn on (on the midline: the mean of both sides). */
+export function drawnTension(face: Face, frame: Frame, i: number): number {
+  const m = face.muscles.length, side = face.muscles[i]!.side;
+  const l = frame.tensions[i]!, r = frame.tensions[m + i]!;
+  return side === MIDLINE ? 0.5 * (l + r) : side === LEFT ? l : r;
+}
+
+/** A frame as plain JSON geometry (mirror halves and sides only where the sides differ). */
 export function toGeometry(face: Face, frame: Frame): Geometry {
-  const { tensions, nodes, opacities, fillOffsets } = frame;
+  const { tensions, nodes, mirrorNodes, opacities, mirrorOpacities, fillOffsets } = frame;
+  const m = face.muscles.length;
   const muscles: Geometry['muscles'] = {};
-  for (let i = 0; i < face.muscles.length; i++) {
-    muscles[face.muscles[i]!.id] = { tension: tensions[i]!, point: musclePoint(face, i, tensions[i]!) };
+  for (let i = 0; i < m; i++) {
+    const mu = face.muscles[i]!;
+    const l = tensions[i]!, r = tensions[m + i]!;
+    const tension = drawnTension(face, frame, i);
+    const g: { -readonly [K in keyof MuscleGeometry]: MuscleGeometry[K] } = { tension, point: musclePoint(face, i, tension) };
+    if (l !== r && mu.side !== MIDLINE) {
+      const other = mu.side === LEFT ? r : l;
+      g.mirror = { tension: other, point: musclePoint(face, i, other, -1) };
+    }
+    muscles[mu.id] = g;
   }
   const segments: Geometry['segments'] = {};
   for (let i = 0; i < face.segments.length; i++) {
     const s = face.segments[i]!;
-    const points: Vec2[] = new Array(s.nodes.length);
-    for (let k = 0; k < s.nodes.length; k++) points[k] = [nodes[2 * s.nodes[k]!]!, nodes[2 * s.nodes[k]! + 1]!];
-    segments[s.id] = { points, opacity: opacities[i]! };
+    const g: { -readonly [K in keyof SegmentGeometry]: SegmentGeometry[K] } = { points: points(nodes, s.nodes), opacity: opacities[i]! };
+    if (!frame.symmetric && face.features[s.feature]!.mirrored) {
+      const mirror = { points: points(mirrorNodes, s.nodes), opacity: mirrorOpacities[i]! };
+      const same = mirror.opacity === g.opacity && mirror.points.every(([x, y], k) => x === -g.points[k]![0] && y === g.points[k]![1]);
+      if (!same) g.mirror = mirror;
+    }
+    segments[s.id] = g;
   }
   const fills: Geometry['fills'] = new Array(face.fills.length);
   for (let i = 0; i < face.fills.length; i++) fills[i] = { offset: [fillOffsets[2 * i]!, fillOffsets[2 * i + 1]!] };
@@ -137,13 +295,22 @@ export function toGeometry(face: Face, frame: Frame): Geometry {
 }
 
 /** The face for an emotion set, as plain JSON. Does not change the face. */
-export function evaluate(face: Face, set: EmotionSet): Geometry {
-  return toGeometry(face, evaluateFrame(face, set));
+export function evaluate(face: Face, set: EmotionSet, options?: EvaluateOptions): Geometry {
+  return toGeometry(face, evaluateFrame(face, set, undefined, options));
+}
+
+function isPlain(v: object): boolean {
+  const proto = Object.getPrototypeOf(v);
+  return proto === Object.prototype || proto === null;
 }
 
 function describe(v: unknown): string {
   if (typeof v === 'string') return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
   if (v === null) return 'null';
   if (Array.isArray(v)) return 'an array';
+  if (typeof v === 'object') {
+    const name = (Object.getPrototypeOf(v) as { constructor?: { name?: string } } | null)?.constructor?.name;
+    return name ? `a ${name}` : 'an object';
+  }
   return typeof v === 'number' ? String(v) : typeof v;
 }

@@ -1,13 +1,32 @@
-// The compiled face and what evaluating it gives. A Face is immutable after compileFace; all
-// per-evaluation numbers live in a Frame (flat typed arrays) so a live renderer can reuse one
-// Frame per face and allocate nothing per animation frame.
-import type { FaceDefinition, FeatureDef, FillDef, MappingDef, SegmentDef, SplineType } from '../facedata/types.js';
+// The compiled face and what evaluating it gives. A Face is immutable after compileFace and
+// holds everything evaluation and rendering need in types of its own (the definition it was
+// compiled from stays beside it for tools, but no stage below reads it). All per-evaluation
+// numbers live in a Frame (flat typed arrays), so a live renderer can reuse one Frame per face
+// and allocate nothing per animation frame.
+//
+// Sides: every channel (emotion or action) has a value per side of the face, and every muscle
+// a tension per side. The face's own left is x > 0 (the viewer's right), its right x < 0. A
+// node takes the tensions of the side it rests on; a node on the midline (x = 0) moves by the
+// mean of both sides. A mirrored feature is evaluated twice, once per half: the core writes
+// its mirror half already reflected (x → −x), so renderers draw what they are given.
+import type { Color, DrawCommand, MappingDef, SplineType } from '../facedata/types.js';
 
-/** An emotion set: emotion label → intensity in [0, 1] (values are clamped). */
+/**
+ * An emotion set: names → intensity in [0, 1] (values are clamped). A name is a channel (an
+ * emotion label such as `joy`, an action id such as `AU12`), a channel on one side of the face
+ * (`AU12.left`, `AU12.right`: that side's value, overriding the plain name), or a named
+ * expression (`doubt`: each of its channels at the expression's values times this one).
+ */
 export type EmotionSet = Readonly<Record<string, number>>;
 
+/** Side codes: 0 the face's left (x > 0), 1 its right (x < 0), 2 the midline (both, averaged). */
+export const LEFT = 0, RIGHT = 1, MIDLINE = 2;
+
 export interface CompiledInfluence {
-  readonly emotion: number; // index into face.emotions
+  /** Index into face.channels. */
+  readonly channel: number;
+  /** Bit 1: acts on the face's left side, bit 2: on its right (3: both). */
+  readonly sides: number;
   readonly priority: number;
   readonly mapping: MappingDef;
 }
@@ -22,42 +41,96 @@ export interface CompiledMuscle {
   readonly points: Float64Array;
   /** The muscle's point at initTension: nodes move by (point at tension − this). */
   readonly rest: Float64Array;
+  /** The side the spline is drawn on (LEFT, RIGHT or MIDLINE), from its rest point. */
+  readonly side: number;
   readonly influences: readonly CompiledInfluence[];
+}
+
+/** A muscle group, for the debug drawing. */
+export interface CompiledGroup {
+  readonly id: string;
+  readonly color: Color;
+  readonly width: number;
+  readonly alpha: number;
+  readonly visible: boolean;
+  /** Indices into face.muscles. */
+  readonly muscles: readonly number[];
+}
+
+export interface CompiledBrush {
+  readonly startWidth: number;
+  readonly maxWidth: number;
+  readonly endWidth: number;
+  readonly color: Color;
 }
 
 export interface CompiledSegment {
   readonly id: string;
-  readonly def: SegmentDef;
   readonly feature: number; // index into face.features
   readonly type: SplineType;
   /** Node indices in nodenum order: 2, 3, 4, or 6 for a joiner (A, R0, R1, R2, R3, B). */
   readonly nodes: Int32Array;
+  readonly color: Color;
+  readonly width: number;
+  /** Drawn as a filled, tapering outline instead of a line. */
+  readonly brush?: CompiledBrush;
   /** Muscle index of the alpha mapping's source, or -1 (opacity is then constant). */
   readonly alphaMuscle: number;
+  readonly alphaMapping?: MappingDef;
   /** Opacity when there is no alpha mapping. */
   readonly baseOpacity: number;
+  /** The side the segment (its defined half, in a mirrored feature) lies on: whose tensions set its opacity. */
+  readonly side: number;
 }
 
 export interface CompiledFill {
-  readonly def: FillDef;
+  readonly commands: readonly DrawCommand[];
   readonly feature: number;
   readonly muscle: number; // -1: the fill does not move
   readonly weight: number;
 }
 
 export interface CompiledFeature {
-  readonly def: FeatureDef;
   /** Document order (files in order, then position in file). */
   readonly index: number;
+  readonly stroked: boolean;
+  readonly filled: boolean;
+  /** Drawn twice: as defined and reflected at x = 0 (the frame has both halves). */
+  readonly mirrored: boolean;
+  readonly zindex: number;
   readonly segments: readonly number[]; // indices into face.segments, in order
   readonly fills: readonly number[]; // indices into face.fills, in order
 }
 
+export interface CompiledOverlay {
+  readonly id: string;
+  readonly url: string;
+  readonly baseUrl?: string;
+  readonly x: number;
+  readonly y: number;
+  readonly scale: number;
+  readonly alpha: number;
+  readonly width?: number;
+  readonly height?: number;
+  readonly tint?: Color;
+}
+
 export interface Face {
-  readonly definition: FaceDefinition;
+  /** The definition the face was compiled from, for tools (editors, writers); evaluation and rendering do not read it. */
+  readonly definition: import('../facedata/types.js').FaceDefinition;
   /** The emotion labels the face defines, in document order. */
   readonly emotions: readonly string[];
+  /** The action ids (FACS action units such as AU12), in document order. */
+  readonly actions: readonly string[];
+  /** Every channel: the emotions, then the actions. Values and influences index this list. */
+  readonly channels: readonly string[];
+  readonly channelIndex: ReadonlyMap<string, number>;
+  /** The named expressions, in document order. */
+  readonly expressions: readonly string[];
+  /** Per expression: its values at intensity 1, laid out like emotionValues' result. */
+  readonly expressionValues: ReadonlyMap<string, Float64Array>;
   readonly muscles: readonly CompiledMuscle[];
+  readonly groups: readonly CompiledGroup[];
   readonly nodeCount: number;
   /** Initial node positions, x,y interleaved. */
   readonly initialNodes: Float64Array;
@@ -66,24 +139,58 @@ export interface Face {
   /** In document order; `drawOrder` lists them by zindex (stable). */
   readonly features: readonly CompiledFeature[];
   readonly drawOrder: readonly number[];
+  readonly overlays: readonly CompiledOverlay[];
   readonly muscleIndex: ReadonlyMap<string, number>;
-  readonly emotionIndex: ReadonlyMap<string, number>;
 }
 
 /** The evaluated numbers of one face state. Reused across evaluations by live renderers. */
 export interface Frame {
-  readonly tensions: Float64Array; // per muscle
-  readonly nodes: Float64Array; // x,y per node
-  readonly opacities: Float64Array; // per segment, in [0, 1]
+  /** Per muscle and side: [0, M) the face's left side, [M, 2M) its right (M muscles). */
+  readonly tensions: Float64Array;
+  /** x,y per node; in a mirrored feature, the half as defined. */
+  readonly nodes: Float64Array;
+  /** x,y per node of a mirrored feature: its other half, reflected (x → −x), ready to draw. Unused for other nodes. */
+  readonly mirrorNodes: Float64Array;
+  /** Per segment, in [0, 1]. */
+  readonly opacities: Float64Array;
+  /** Per segment of a mirrored feature: the other half's opacity. */
+  readonly mirrorOpacities: Float64Array;
   readonly fillOffsets: Float64Array; // x,y per fill
+  /** Both sides have the same tensions: every mirror half is the exact reflection of its half. */
+  symmetric: boolean;
 }
 
 export type Vec2 = [number, number];
 
+export interface MuscleGeometry {
+  /** The tension on the side the muscle is drawn on (on the midline: the mean of both sides). */
+  readonly tension: number;
+  readonly point: Vec2;
+  /** Only when the sides differ: the other side's tension, and its point reflected (x → −x). */
+  readonly mirror?: { readonly tension: number; readonly point: Vec2 };
+}
+
+export interface SegmentGeometry {
+  /** Every node as [x, y], in nodenum order (in a mirrored feature: the half as defined). */
+  readonly points: Vec2[];
+  readonly opacity: number;
+  /** Only for a mirrored feature whose halves differ: the other half, reflected (x → −x). */
+  readonly mirror?: { readonly points: Vec2[]; readonly opacity: number };
+}
+
 /** The evaluated face as plain JSON. */
 export interface Geometry {
-  readonly muscles: Record<string, { readonly tension: number; readonly point: Vec2 }>;
-  readonly segments: Record<string, { readonly points: Vec2[]; readonly opacity: number }>;
+  readonly muscles: Record<string, MuscleGeometry>;
+  readonly segments: Record<string, SegmentGeometry>;
   /** In face.fills order (features in document order, fills in order). */
   readonly fills: { readonly offset: Vec2 }[];
+}
+
+export interface EvaluateOptions {
+  /**
+   * Scales every tension's offset from its rest (initTension), within each muscle's range
+   * (0…1, or the unscaled tension where that lies outside): 1 = as defined, 0 = neutral,
+   * 1.5 a caricature of the same expression. 0…2, default 1.
+   */
+  readonly exaggeration?: number;
 }

@@ -3,13 +3,14 @@
 //
 //   <grimace-face emotions="joy:0.75 surprise:50%" fade="0.4" skin="tan"></grimace-face>
 //
-// Attributes ↔ properties: emotions, facedata (space-separated URLs), fade (seconds),
-// scale-mode / scaleMode ('showAll' | 'noScale'), debug (boolean), skin (a named tone).
+// Attributes ↔ properties: emotions, mood ("valence arousal"), exaggeration, facedata
+// (space-separated URLs), fade (seconds), scale-mode / scaleMode ('showAll' | 'noScale'),
+// debug (boolean), skin (a named tone). `emotions` wins over `mood` when both are given.
 // Styling: --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face).
 // The element does nothing until connected; disconnected it holds still and listens to nothing.
 import { getDefaultFace } from '../core/default-face.js';
 import type { EmotionSet, Face } from '../core/types.js';
-import { formatEmotions, parseEmotions, parseFadeTime } from './emotions-attr.js';
+import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
 import { Grimace, isAbort, type CaptureFormat, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
 
@@ -27,9 +28,9 @@ export const SKIN_TONES: Readonly<Record<string, Readonly<{ skin: string; line?:
   deep: { skin: '#6b4430', line: '#140c08', hair: '#16100d' },
 });
 
-const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'emotions'] as const;
+const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'mood', 'emotions'] as const;
 /** Properties a page may have set before the element was defined (in this order: emotions last). */
-const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'emotions'] as const;
+const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'exaggeration', 'mood', 'emotions'] as const;
 type AttributeName = (typeof ATTRIBUTES)[number];
 
 const CSS = `
@@ -119,6 +120,23 @@ export class GrimaceFaceElement extends Base {
     this.setAttribute('emotions', typeof value === 'object' && value !== null ? formatEmotions(value) : String(value));
   }
 
+  /** The `mood` attribute: "valence arousal", each −1…1 (e.g. "0.6 -0.2"); used when `emotions` is absent or empty. */
+  get mood(): string {
+    return this.getAttribute('mood') ?? '';
+  }
+  set mood(value: string | null) {
+    if (value === null || value === '') this.removeAttribute('mood');
+    else this.setAttribute('mood', String(value));
+  }
+
+  /** The `exaggeration` attribute: 0…2, 1 as defined (the default). */
+  get exaggeration(): number {
+    return this.#grimace?.getExaggeration() ?? 1;
+  }
+  set exaggeration(value: number) {
+    this.setAttribute('exaggeration', String(value));
+  }
+
   /** Space-separated Facedata URLs; '' or null = the built-in face. */
   get facedata(): string {
     return this.getAttribute('facedata') ?? '';
@@ -188,6 +206,23 @@ export class GrimaceFaceElement extends Base {
   /** The emotion labels the face knows (Grimace's `emotions`; the element's `emotions` is the attribute). */
   get emotionLabels(): readonly string[] {
     return this.#ensure().emotions;
+  }
+  /** The face's action ids (FACS action units such as AU12). */
+  get actions(): readonly string[] {
+    return this.#ensure().actions;
+  }
+  /** The face's named expressions. */
+  get expressions(): readonly string[] {
+    return this.#ensure().expressions;
+  }
+  setMood(valence: number, arousal: number, fadeTime = 0): void {
+    this.#ensure().setMood(valence, arousal, fadeTime);
+  }
+  setExaggeration(exaggeration: number, fadeTime = 0): void {
+    this.#ensure().setExaggeration(exaggeration, fadeTime);
+  }
+  getExaggeration(): number {
+    return this.#ensure().getExaggeration();
   }
   setEmotion(emotionSet: EmotionSet, fadeTime = 0): void {
     this.#ensure().setEmotion(emotionSet, fadeTime);
@@ -275,7 +310,11 @@ export class GrimaceFaceElement extends Base {
     try {
       switch (name) {
         case 'emotions':
+        case 'mood':
           this.#applyEmotions(this.#initial ? 0 : this.#fade, true);
+          break;
+        case 'exaggeration':
+          grimace.setExaggeration(value === null ? 1 : parseExaggeration(value), this.#initial ? 0 : this.#fade);
           break;
         case 'fade':
           this.#fade = value === null ? 0 : parseFadeTime(value);
@@ -310,9 +349,14 @@ export class GrimaceFaceElement extends Base {
     this.#deferred = !grimace.isReady();
     if (this.#deferred) return; // applied when the face has loaded (it may know other names)
     const text = this.getAttribute('emotions');
-    if (text === null && !removed) return;
+    const mood = this.getAttribute('mood');
+    if (text === null && mood === null && !removed) return;
     try {
-      grimace.setEmotion(parseEmotions(text ?? ''), fadeTime);
+      const set = parseEmotions(text ?? '');
+      if (Object.keys(set).length === 0 && mood !== null && mood.trim() !== '') {
+        const [valence, arousal] = parseMood(mood);
+        grimace.setMood(valence, arousal, fadeTime);
+      } else grimace.setEmotion(set, fadeTime);
     } catch (e) {
       this.#report(e);
     }

@@ -1,64 +1,9 @@
-// The `emotions="…"` attribute grammar, in one place: parsing, formatting, and the text of
-// the aria-label. Pure functions, no DOM.
-//
-//   emotions  = [ entry *( separator entry ) ]      ; empty (or only separators) = neutral
-//   separator = 1*( whitespace / "," / ";" )
-//   entry     = name ( ":" / "=" ) value             ; spaces around ":" or "=" are allowed
-//   value     = number / number "%"                  ; 0 … 1, or 0% … 100%
-//
-// Examples: "joy:0.75 surprise:0.5", "joy=75%, surprise=50%", "anger: .3; disgust: 20%".
-// Names are the face's emotion labels; whether the face knows a name is checked by the face.
+// The element's attribute texts: the emotion set grammar (facedata/emotion-syntax.ts, shared
+// with Facedata's expressions), the aria-label, and fade times. Pure functions, no DOM.
 import type { EmotionSet } from '../core/types.js';
+import { NUMBER, clip } from '../facedata/emotion-syntax.js';
 
-/** A malformed `emotions` attribute; `token` is the part that is wrong. */
-export class EmotionsSyntaxError extends SyntaxError {
-  override readonly name = 'EmotionsSyntaxError';
-  constructor(readonly token: string, what: string) {
-    super(`emotions: ${JSON.stringify(clip(token))} — ${what}`);
-  }
-}
-
-const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
-const NAME = /^[^\s,;:=%]+$/;
-
-/** Parses the attribute into an emotion set (names in the order given). Throws EmotionsSyntaxError. */
-export function parseEmotions(text: string): Record<string, number> {
-  const set: Record<string, number> = Object.create(null);
-  const entries = String(text).replace(/\s*([:=])\s*/g, '$1').split(/[\s,;]+/).filter((t) => t !== '');
-  for (const token of entries) {
-    const sep = token.search(/[:=]/);
-    if (sep < 0) {
-      throw new EmotionsSyntaxError(token, `an entry is a name and a value, like "${NAME.test(token) ? token : 'joy'}:0.75"`);
-    }
-    const name = token.slice(0, sep);
-    const raw = token.slice(sep + 1);
-    if (name === '') throw new EmotionsSyntaxError(token, 'the emotion name is missing before the ":" (like "joy:0.75")');
-    if (!NAME.test(name)) throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is not an emotion name`);
-    if (name === '__proto__') throw new EmotionsSyntaxError(token, `${JSON.stringify(name)} is not an emotion name`);
-    if (raw === '') throw new EmotionsSyntaxError(token, `the value is missing (like "${name}:0.75" or "${name}:75%")`);
-    const percent = raw.endsWith('%');
-    const num = percent ? raw.slice(0, -1) : raw;
-    if (!NUMBER.test(num)) {
-      throw new EmotionsSyntaxError(token, 'the value must be a number like 0.75 or a percentage like 75%');
-    }
-    const value = percent ? Number(num) / 100 : Number(num);
-    if (!(value >= 0 && value <= 1)) {
-      throw new EmotionsSyntaxError(token, percent ? 'a percentage must be between 0% and 100%' : 'the value must be between 0 and 1 (or 0% and 100%)');
-    }
-    if (Object.prototype.hasOwnProperty.call(set, name)) throw new EmotionsSyntaxError(token, `"${name}" is given twice`);
-    set[name] = value;
-  }
-  // A plain object from here on (callers may spread or JSON it).
-  return { ...set };
-}
-
-/** The set as attribute text, active emotions only ("joy:0.75 surprise:0.5"; "" = neutral). Round-trips through parseEmotions. */
-export function formatEmotions(set: EmotionSet): string {
-  return Object.keys(set)
-    .filter((k) => set[k]! > 0)
-    .map((k) => `${k}:${String(Math.min(1, set[k]!))}`)
-    .join(' ');
-}
+export { EmotionsSyntaxError, parseEmotions, formatEmotions } from '../facedata/emotion-syntax.js';
 
 /** The aria-label text: "joy 75%, surprise 50%", or "neutral" when nothing is active. */
 export function describeEmotions(set: EmotionSet): string {
@@ -83,6 +28,19 @@ export function parseFadeTime(text: string): number {
   return seconds;
 }
 
-function clip(s: string): string {
-  return s.length > 60 ? s.slice(0, 60) + '…' : s;
+/** The `mood` attribute: "valence arousal" (two numbers, spaces or a comma between; moodToEmotions clamps them to −1…1, as for setMood). */
+export function parseMood(text: string): [number, number] {
+  const parts = String(text).trim().split(/[\s,]+/);
+  const nums = parts.map((p) => (NUMBER.test(p) ? Number(p) : NaN));
+  if (parts.length !== 2 || !nums.every(Number.isFinite)) {
+    throw new TypeError(`mood: ${JSON.stringify(clip(String(text)))} — a mood is two numbers from -1 to 1, valence then arousal, like "0.6 -0.2"`);
+  }
+  return [nums[0]!, nums[1]!];
+}
+
+/** The `exaggeration` attribute: a number (0…2 is checked by the face, like the API's). */
+export function parseExaggeration(text: string): number {
+  const t = String(text).trim();
+  if (!NUMBER.test(t)) throw new TypeError(`exaggeration: ${JSON.stringify(clip(t))} — the exaggeration must be a number from 0 to 2, like 1.5`);
+  return Number(t);
 }

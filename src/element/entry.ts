@@ -9,7 +9,7 @@ import type { LoadOptions } from '../facedata/load.js';
 
 export type * from '../core/types.js';
 export type * from '../facedata/types.js';
-export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry } from '../core/index.js';
+export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from '../core/index.js';
 export { getDefaultFace } from '../core/default-face.js';
 export * from './index.js';
 

@@ -5,7 +5,8 @@
 // import time, so the module loads in Node.
 import { compileFace } from '../core/compile.js';
 import { getDefaultFace } from '../core/default-face.js';
-import { toGeometry } from '../core/evaluate.js';
+import { isKnownName, toGeometry } from '../core/evaluate.js';
+import { moodToEmotions } from '../core/mood.js';
 import type { EmotionSet, Face, Geometry } from '../core/types.js';
 import type { LoadOptions } from '../facedata/load.js';
 import { describeEmotions } from './emotions-attr.js';
@@ -22,6 +23,8 @@ export interface GrimaceOptions {
   readonly face?: Face;
   /** The emotion set to show first. */
   readonly emotions?: EmotionSet;
+  /** Scales every movement from neutral: 1 as defined (default), 0 neutral, up to 2 (a caricature). */
+  readonly exaggeration?: number;
   readonly scaleMode?: ScaleMode;
   /** Draw muscles and nodes as the 2009 Facemap tool did. */
   readonly debug?: boolean;
@@ -80,11 +83,12 @@ function scaleMode(v: unknown, who: string): ScaleMode {
   return v;
 }
 
-function fadeSeconds(v: unknown): number {
+/** A fade time in seconds, checked, as the milliseconds to fade (none with prefers-reduced-motion). */
+function fadeMs(v: unknown): number {
   if (typeof v !== 'number' || !(v >= 0) || !Number.isFinite(v)) {
     throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${typeof v === 'number' ? String(v) : typeof v}`);
   }
-  return v;
+  return prefersReducedMotion() ? 0 : v * 1000;
 }
 
 interface Live {
@@ -123,7 +127,7 @@ export class Grimace {
     this.#mode = scaleMode(options.scaleMode ?? 'showAll', 'scaleMode');
     this.#debug = options.debug ?? false;
     this.#idBase = `grimace${++instances}`;
-    this.#state = new FaceState(options.face ?? getDefaultFace(), options.emotions ?? {});
+    this.#state = new FaceState(options.face ?? getDefaultFace(), options.emotions ?? {}, options.exaggeration ?? 1);
     this.#live = this.#build(this.#state);
     container.appendChild(this.#live.svg);
     this.#updateLabel();
@@ -139,6 +143,16 @@ export class Grimace {
   /** The emotion labels the face knows, in document order. */
   get emotions(): readonly string[] {
     return this.#state.face.emotions;
+  }
+
+  /** The face's action ids (FACS action units such as AU12), in document order. */
+  get actions(): readonly string[] {
+    return this.#state.face.actions;
+  }
+
+  /** The face's named expressions, in document order. */
+  get expressions(): readonly string[] {
+    return this.#state.face.expressions;
   }
 
   /** The <svg> the face is drawn into (a new one after each loadFacedata or restart). */
@@ -171,7 +185,7 @@ export class Grimace {
       const definition = await fetchFacedata(list, { urlPrefix, fetch: this.#options.fetch, signal });
       signal.throwIfAborted();
       face = compileFace(definition);
-      state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
+      state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
       live = this.#build(state);
     } catch (e) {
       if (!signal.aborted) {
@@ -192,7 +206,7 @@ export class Grimace {
 
   /** Shows a compiled face (e.g. getDefaultFace()), keeping the emotions it knows. A load in flight is dropped. Extension. */
   setFace(face: Face): void {
-    const state = new FaceState(face, carryOver(face, this.#state.getEmotion()));
+    const state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
     const live = this.#build(state);
     this.#dropLoad();
     this.#swap(state, live);
@@ -213,9 +227,31 @@ export class Grimace {
    * prefers-reduced-motion: reduce, fades are instant.
    */
   setEmotion(emotionSet: EmotionSet, fadeTime = 0): void {
-    const seconds = fadeSeconds(fadeTime);
-    const ms = prefersReducedMotion() ? 0 : seconds * 1000;
-    const progress = this.#state.setEmotion(emotionSet, ms, performance.now());
+    const ms = fadeMs(fadeTime);
+    this.#arrive(this.#state.setEmotion(emotionSet, ms, performance.now()));
+  }
+
+  /**
+   * Sets the expression from a mood on the circumplex (valence, arousal: −1…1; see
+   * moodToEmotions), fading like setEmotion. Emotions the face does not define are left out.
+   */
+  setMood(valence: number, arousal: number, fadeTime = 0): void {
+    const set = moodToEmotions(valence, arousal);
+    for (const name of Object.keys(set)) if (!this.#state.face.channelIndex.has(name)) delete set[name];
+    this.setEmotion(set, fadeTime);
+  }
+
+  /** Scales every movement from neutral (0…2; 1 as defined), fading there like setEmotion. Extension. */
+  setExaggeration(exaggeration: number, fadeTime = 0): void {
+    const ms = fadeMs(fadeTime);
+    this.#arrive(this.#state.setExaggeration(exaggeration, ms, performance.now()));
+  }
+
+  getExaggeration(): number {
+    return this.#state.exaggeration;
+  }
+
+  #arrive(progress: 'arrived' | 'fading'): void {
     this.#updateLabel();
     if (progress === 'arrived') {
       sharedTicker().remove(this.#client);
@@ -226,7 +262,7 @@ export class Grimace {
     }
   }
 
-  /** The active emotions (value > 0), in the face's order. */
+  /** The emotion set as it was set: values clamped, entries at 0 left out (side keys kept, they switch a side off). */
   getEmotion(): Record<string, number> {
     return this.#state.getEmotion();
   }
@@ -266,7 +302,7 @@ export class Grimace {
   /** Starts over: no fade, the neutral face, the SVG built anew. */
   restart(): void {
     sharedTicker().remove(this.#client);
-    const state = new FaceState(this.#state.face);
+    const state = new FaceState(this.#state.face, {}, this.#state.exaggeration);
     this.#swap(state, this.#build(state));
   }
 
@@ -487,9 +523,9 @@ export class Grimace {
   }
 }
 
-/** The emotions of `set` that `face` knows. */
+/** The entries of `set` that `face` knows. */
 function carryOver(face: Face, set: Record<string, number>): Record<string, number> {
   const out: Record<string, number> = {};
-  for (const name of Object.keys(set)) if (face.emotionIndex.has(name)) out[name] = set[name]!;
+  for (const name of Object.keys(set)) if (isKnownName(face, name)) out[name] = set[name]!;
   return out;
 }

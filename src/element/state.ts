@@ -1,10 +1,11 @@
-// The state of one shown face, with no DOM: the face, its target emotion set, the frame being
-// drawn and the fade towards the target. Grimace adds drawing, layout, events and the ticker.
+// The state of one shown face, with no DOM: the face, its target emotion set and exaggeration,
+// the frame being drawn and the fade towards the target. Grimace adds drawing, layout, events
+// and the ticker.
 //
 // One rule keeps it consistent: the frame is only ever written here, from tensions — either
 // the target's (exactly computeTensions' numbers, so an arrived face is evaluate()'s
 // geometry) or a fade's interpolation between where the face was and the target.
-import { applyTensions, computeTensions, createFrame, emotionValues } from '../core/evaluate.js';
+import { applyTensions, computeTensions, createFrame, emotionValues, exaggerationOf, normalizeSet } from '../core/evaluate.js';
 import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { TensionFade } from './fade.js';
 
@@ -14,24 +15,33 @@ export type Progress = 'arrived' | 'fading';
 export class FaceState {
   face: Face;
   frame: Frame;
-  /** Target emotion values, one per face emotion. */
+  /** The target set as given (normalised), for getEmotion. */
+  #set: Record<string, number>;
+  /** Target values, per channel and side. */
   #values: Float64Array;
+  #exaggeration: number;
   /** Target tensions (computeTensions of `values`). */
   #target: Float64Array;
   #fade: TensionFade;
   #fading = false;
 
-  constructor(face: Face, set: EmotionSet = {}) {
+  constructor(face: Face, set: EmotionSet = {}, exaggeration = 1) {
     this.face = face;
+    this.#set = normalizeSet(face, set);
     this.#values = emotionValues(face, set);
-    this.#target = computeTensions(face, this.#values, new Float64Array(face.muscles.length));
+    this.#exaggeration = exaggerationOf({ exaggeration });
+    this.#target = computeTensions(face, this.#values, new Float64Array(face.muscles.length * 2), this.#exaggeration);
     this.frame = createFrame(face);
-    this.#fade = new TensionFade(face.muscles.length);
+    this.#fade = new TensionFade(face.muscles.length * 2);
     this.#jump();
   }
 
   get isFading(): boolean {
     return this.#fading;
+  }
+
+  get exaggeration(): number {
+    return this.#exaggeration;
   }
 
   /**
@@ -40,17 +50,19 @@ export class FaceState {
    */
   setEmotion(set: EmotionSet, fadeMs: number, now: number): Progress {
     const values = emotionValues(this.face, set); // throws before anything changes
-    if (!(fadeMs >= 0)) throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${String(fadeMs)}`);
+    const normal = normalizeSet(this.face, set);
+    checkFade(fadeMs);
+    this.#set = normal;
     this.#values = values;
-    computeTensions(this.face, values, this.#target);
-    if (fadeMs > 0 && Number.isFinite(fadeMs)) {
-      if (this.#fading) this.step(now); // a new fade starts from where the face is now
-      this.#fade.begin(this.frame.tensions, this.#target, now, fadeMs);
-      this.#fading = true;
-      return 'fading';
-    }
-    this.#jump();
-    return 'arrived';
+    return this.#retarget(fadeMs, now);
+  }
+
+  /** Sets the exaggeration (0…2; a TypeError otherwise, and nothing changes), fading like setEmotion. */
+  setExaggeration(exaggeration: number, fadeMs: number, now: number): Progress {
+    const k = exaggerationOf({ exaggeration });
+    checkFade(fadeMs);
+    this.#exaggeration = k;
+    return this.#retarget(fadeMs, now);
   }
 
   /** Advances a fade to `now`. 'arrived' once, when the fade ends; undefined when nothing is fading. */
@@ -62,14 +74,21 @@ export class FaceState {
     return done ? 'arrived' : 'fading';
   }
 
-  /** The active emotions (value > 0), in the face's order. */
+  /** The emotion set as it was set (values clamped; entries at 0 left out, except side keys). */
   getEmotion(): Record<string, number> {
-    const out: Record<string, number> = {};
-    this.face.emotions.forEach((name, i) => {
-      const v = this.#values[i]!;
-      if (v > 0) out[name] = v;
-    });
-    return out;
+    return { ...this.#set };
+  }
+
+  #retarget(fadeMs: number, now: number): Progress {
+    computeTensions(this.face, this.#values, this.#target, this.#exaggeration);
+    if (fadeMs > 0 && Number.isFinite(fadeMs)) {
+      if (this.#fading) this.step(now); // a new fade starts from where the face is now
+      this.#fade.begin(this.frame.tensions, this.#target, now, fadeMs);
+      this.#fading = true;
+      return 'fading';
+    }
+    this.#jump();
+    return 'arrived';
   }
 
   #jump(): void {
@@ -77,4 +96,8 @@ export class FaceState {
     this.frame.tensions.set(this.#target);
     applyTensions(this.face, this.frame);
   }
+}
+
+function checkFade(fadeMs: number): void {
+  if (!(fadeMs >= 0)) throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${String(fadeMs)}`);
 }

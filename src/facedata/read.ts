@@ -4,11 +4,12 @@
 import { FacedataError, type FacedataProblem } from './errors.js';
 import { own, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
 import type {
-  AlphaMappingDef, BrushDef, Color, DrawCommand, EmotionDef, FaceDefinition, FeatureDef, FillDef,
-  InfluenceDef, MappingDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
+  ActionDef, AlphaMappingDef, BrushDef, ChannelValueDef, Color, DrawCommand, EmotionDef, ExpressionDef,
+  FaceDefinition, FeatureDef, FillDef, InfluenceDef, MappingDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
   SegmentDef, SourceLocation, SplineDef, SplineType, UnderlayGroupDef, UnderlayImageDef,
 } from './types.js';
 import { DRAW_COMMANDS, POINT_COUNT } from './types.js';
+import { EmotionsSyntaxError, parseEmotions } from './emotion-syntax.js';
 import { COLOR_FORMS, parseBoolean, parseColor, parseNumber } from './values.js';
 import { LIMITS, parseXml, type XmlElement } from './xml.js';
 
@@ -102,7 +103,8 @@ class Reader {
   private readonly ids = new Map<string, Map<string, XmlElement>>();
   private readonly points = new Map<string, PointDef>();
   private readonly muscleGroup = new Map<string, string>();
-  private readonly emotionLabels = new Map<string, XmlElement>();
+  /** Channel names (emotion labels, action ids) and expression names: one namespace, as pages use them. */
+  private readonly channelNames = new Map<string, XmlElement>();
   private readonly underlayIds = new Map<string, XmlElement>();
   private readonly pendingPoints: { el: XmlElement; ref: string }[] = [];
   private readonly pendingMuscles: PendingRef[] = [];
@@ -113,6 +115,8 @@ class Reader {
   private readonly muscleGroups: MuscleGroupDef[] = [];
   private readonly features: FeatureDef[] = [];
   private readonly emotions: EmotionDef[] = [];
+  private readonly actions: ActionDef[] = [];
+  private readonly expressions: { def: ExpressionDef; el: XmlElement; set: Record<string, number> | undefined }[] = [];
   private readonly overlays: OverlayDef[] = [];
   private readonly underlays: UnderlayGroupDef[] = [];
   private readonly files: string[] = [];
@@ -136,6 +140,8 @@ class Reader {
       if (el.name === 'musclegroup') this.muscleGroups.push(this.readMuscleGroup(el));
       else if (el.name === 'feature') this.features.push(this.readFeature(el));
       else if (el.name === 'emotion') this.readEmotion(el);
+      else if (el.name === 'action') this.readAction(el);
+      else if (el.name === 'expression') this.readExpression(el);
       else if (el.name === 'overlay') this.overlays.push(this.readOverlay(el));
       else if (el.name === 'underlays') this.readUnderlays(el);
     }
@@ -143,6 +149,7 @@ class Reader {
 
   finish(): FaceDefinition {
     if (!this.incomplete) this.checkPendingRefs();
+    const expressions = this.expressions.map((e) => this.resolveExpression(e));
     if (this.problems.length > 0) {
       const order = (p: FacedataProblem): number => this.fileOrder.get(p.file) ?? 0;
       const sorted = [...this.problems].sort((a, b) => order(a) - order(b) || a.line - b.line || a.column - b.column);
@@ -152,6 +159,8 @@ class Reader {
       muscleGroups: this.muscleGroups,
       features: this.features,
       emotions: this.emotions,
+      actions: this.actions,
+      expressions,
       overlays: this.overlays,
       underlays: this.underlays,
       files: this.files,
@@ -444,18 +453,76 @@ class Reader {
     const id = a.str('id') ?? '';
     this.defineId(el, a.str('id'));
     const label = a.str('label') ?? id;
-    const earlier = this.emotionLabels.get(label);
     if (label === RESERVED && a.has('label')) this.report(el, `has label "${RESERVED}", which is reserved`);
-    else if (earlier) this.report(el, `has label "${label}", which the <emotion> at ${where(earlier.loc)} already has`);
-    else if (label) this.emotionLabels.set(label, el);
-    // A later influence on the same muscle replaces the earlier one (2009 files rely on this);
-    // Map.set keeps the earlier one's position.
+    else this.nameChannel(el, label, 'label');
+    this.emotions.push({ id, label, influences: this.readInfluences(children), loc: el.loc });
+  }
+
+  /** Extension: a FACS action unit (or any other action), a channel named by its id. */
+  private readAction(el: XmlElement): void {
+    const children = this.check(el);
+    const a = this.attrs(el);
+    const id = a.str('id') ?? '';
+    if (this.defineId(el, a.str('id'))) this.nameChannel(el, id, 'id');
+    const label = a.str('label');
+    this.actions.push({ id, ...(label !== undefined && { label }), influences: this.readInfluences(children), loc: el.loc });
+  }
+
+  /** Extension: a named set of channels; its names are checked once every file is read. */
+  private readExpression(el: XmlElement): void {
+    this.check(el);
+    const a = this.attrs(el);
+    const id = a.str('id') ?? '';
+    if (this.defineId(el, a.str('id'))) this.nameChannel(el, id, 'id');
+    const label = a.str('label');
+    let set: Record<string, number> | undefined;
+    try {
+      set = parseEmotions(a.str('set') ?? '');
+    } catch (e) {
+      if (!(e instanceof EmotionsSyntaxError)) throw e;
+      this.report(el, `has set=${show(a.str('set') ?? '')}: ${e.message.replace(/^emotions: /, '')}`);
+    }
+    this.expressions.push({ def: { id, ...(label !== undefined && { label }), set: [], loc: el.loc }, el, set });
+  }
+
+  /** Pages set channels and expressions by name, so no two may share one (".left"/".right" are the sides). */
+  private nameChannel(el: XmlElement, name: string, attr: string): void {
+    if (name === '') return;
+    const earlier = this.channelNames.get(name);
+    if (earlier) this.report(el, `has ${attr} "${name}", which the <${earlier.name}> at ${where(earlier.loc)} already has${earlier.name === el.name ? '' : ' as its name'}`);
+    else if (/\.(left|right)$/.test(name)) this.report(el, `has ${attr} "${name}"; a name may not end in .left or .right, which name the sides`);
+    else this.channelNames.set(name, el);
+  }
+
+  private resolveExpression({ def, el, set }: { def: ExpressionDef; el: XmlElement; set: Record<string, number> | undefined }): ExpressionDef {
+    const entries: ChannelValueDef[] = [];
+    for (const key of Object.keys(set ?? {})) {
+      const m = /^(.*)\.(left|right)$/.exec(key);
+      const channel = m && this.isChannel(m[1]!) ? m[1]! : key;
+      const side = m && channel === m[1] ? (m[2] as 'left' | 'right') : undefined;
+      if (!this.isChannel(channel)) {
+        const what = this.channelNames.get(channel)?.name === 'expression' ? 'another expression (an expression is made of emotions and actions)' : 'no emotion or action of this face';
+        if (!this.incomplete) this.report(el, `has set entry "${key}", which names ${what}`);
+        continue;
+      }
+      entries.push({ channel, ...(side && { side }), value: set![key]! });
+    }
+    return { ...def, set: entries };
+  }
+
+  private isChannel(name: string): boolean {
+    const el = this.channelNames.get(name);
+    return el !== undefined && el.name !== 'expression';
+  }
+
+  /** A later influence on the same muscle and side replaces the earlier one (2009 files rely on this); Map.set keeps its position. */
+  private readInfluences(children: readonly XmlElement[]): InfluenceDef[] {
     const influences = new Map<string, InfluenceDef>();
     for (const add of children) {
       const influence = this.readInfluence(add);
-      if (influence) influences.set(`${influence.group}\0${influence.muscle}`, influence);
+      if (influence) influences.set(`${influence.group}\0${influence.muscle}\0${influence.side ?? ''}`, influence);
     }
-    this.emotions.push({ id, label, influences: [...influences.values()], loc: el.loc });
+    return [...influences.values()];
   }
 
   private readInfluence(el: XmlElement): InfluenceDef | undefined {
@@ -464,8 +531,10 @@ class Reader {
     const ref = this.muscleRef(el, a);
     const priority = a.num('priority', 1);
     if (priority <= 0) this.report(el, `has priority ${priority}; a priority must be greater than 0`);
+    const side = a.str('side');
+    if (side !== undefined && side !== 'left' && side !== 'right') this.report(el, `has side=${show(side)}; a side is "left" or "right" (the face's own)`);
     const mapping = mappingEl && this.readMapping(mappingEl);
-    return mapping && { ...ref, priority, mapping, loc: el.loc };
+    return mapping && { ...ref, priority, mapping, ...((side === 'left' || side === 'right') && { side }), loc: el.loc };
   }
 
   private readMapping(el: XmlElement): MappingDef | undefined {

@@ -19,7 +19,7 @@ const ONE = [1, 1] as const;
 const OPTIONAL = [0, 1] as const;
 
 export const SPEC: Readonly<Record<string, ElementSpec>> = {
-  facedata: { children: { musclegroup: ANY, feature: ANY, emotion: ANY, overlay: ANY, underlays: ANY } },
+  facedata: { children: { musclegroup: ANY, feature: ANY, emotion: ANY, action: ANY, expression: ANY, overlay: ANY, underlays: ANY } },
   musclegroup: { required: ['id', 'color', 'width', 'alpha', 'visible'], optional: ['zindex'], children: { muscle: ANY } },
   muscle: { required: ['id'], optional: ['label', 'inittension'], children: { spline: ONE } },
   spline: { required: ['type'], optional: ['id'], children: { point: [1, Infinity] } },
@@ -38,7 +38,9 @@ export const SPEC: Readonly<Record<string, ElementSpec>> = {
   draw: { children: Object.fromEntries(Object.keys(DRAW_COMMANDS).map((op) => [op, ANY])) },
   ...Object.fromEntries(Object.entries(DRAW_COMMANDS).map(([op, attrs]) => [op, { required: attrs }])),
   emotion: { required: ['id'], optional: ['label'], children: { addinfluence: ANY } },
-  addinfluence: { required: ['group', 'muscle'], optional: ['priority'], children: { mapping: ONE } },
+  action: { required: ['id'], optional: ['label'], children: { addinfluence: ANY } },
+  expression: { required: ['id', 'set'], optional: ['label'] },
+  addinfluence: { required: ['group', 'muscle'], optional: ['priority', 'side'], children: { mapping: ONE } },
   mapping: { required: ['type'], children: { values: ONE, param: ANY } },
   param: { required: ['exponent', 'value'] },
   overlay: { required: ['id', 'url'], optional: ['x', 'y', 'scale', 'alpha', 'width', 'height', 'tint'] },

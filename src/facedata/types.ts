@@ -149,11 +149,16 @@ export interface FeatureDef {
   readonly loc: SourceLocation;
 }
 
+/** The face's own sides (as in FACS): its left is the viewer's right. */
+export type Side = 'left' | 'right';
+
 export interface InfluenceDef {
   readonly group: string;
   readonly muscle: string;
   readonly priority: number;
   readonly mapping: MappingDef;
+  /** Extension: the influence acts on this side only (absent: both). */
+  readonly side?: Side;
   readonly loc: SourceLocation;
 }
 
@@ -161,8 +166,34 @@ export interface EmotionDef {
   readonly id: string;
   /** The name page authors use (joy, surprise, …); the id when the file gives no label. */
   readonly label: string;
-  /** One per muscle: a later influence on the same muscle replaced the earlier one. */
+  /** One per muscle and side: a later influence on the same muscle and side replaced the earlier one. */
   readonly influences: readonly InfluenceDef[];
+  readonly loc: SourceLocation;
+}
+
+/**
+ * Extension: an action (a FACS action unit such as AU12). A channel like an emotion, named by
+ * its id; the label describes it ("lip corner puller").
+ */
+export interface ActionDef {
+  readonly id: string;
+  readonly label?: string;
+  readonly influences: readonly InfluenceDef[];
+  readonly loc: SourceLocation;
+}
+
+/** One entry of an expression's set: a channel (emotion label or action id), on both sides or one. */
+export interface ChannelValueDef {
+  readonly channel: string;
+  readonly side?: Side;
+  readonly value: number;
+}
+
+/** Extension: a named expression, a set of channels (`set="AU1.left:0.4 AU14.right:0.5"`). */
+export interface ExpressionDef {
+  readonly id: string;
+  readonly label?: string;
+  readonly set: readonly ChannelValueDef[];
   readonly loc: SourceLocation;
 }
 
@@ -206,6 +237,8 @@ export interface FaceDefinition {
   readonly muscleGroups: readonly MuscleGroupDef[];
   readonly features: readonly FeatureDef[];
   readonly emotions: readonly EmotionDef[];
+  readonly actions: readonly ActionDef[];
+  readonly expressions: readonly ExpressionDef[];
   readonly overlays: readonly OverlayDef[];
   readonly underlays: readonly UnderlayGroupDef[];
   /** The sources' names (URL or `#n`), in order. */

@@ -50,7 +50,10 @@ export interface LiveRenderer {
 }
 
 interface Entry {
-  readonly el: Element;
+  /** Null for a lazy element not drawn yet: created after `anchor` when first visible. */
+  el: Element | null;
+  readonly scene: SceneElement;
+  readonly anchor: Element | null;
   readonly dyn: Dyn;
   /** evaluateDyn, or the debug drawing's evaluateDebugDyn. */
   readonly evaluate: typeof evaluateDyn;
@@ -58,12 +61,13 @@ interface Entry {
   readonly debugOnly: boolean;
   done: boolean;
   /**
-   * The nodes the entry's geometry is made of (a segment's, or a feature outline's; none for a
-   * static feature's, drawn from the neutral face), and the frame values it was last drawn
-   * from: the opacity or the fill offset, then x, y of each node. When none changed, the entry
-   * is skipped without building its path string.
+   * The nodes the entry's geometry is made of (a segment's, or a feature outline's), and the
+   * frame values it was last drawn from: the opacities or the fill offset, then x, y of each
+   * node (and of its mirror half, in a mirrored feature). When none changed, the entry is
+   * skipped without building its path string.
    */
   readonly nodes: Int32Array | null;
+  readonly mirrored: boolean;
   readonly last: Float64Array | null;
   d: string | null;
   opacity: string | null;
@@ -87,8 +91,19 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   let debug = !!options.debug;
   let lastFrame: Frame | undefined;
 
+  let previous: Element | null = null;
   const build = (e: SceneElement, parent: Element, inDebug: boolean, evaluate: typeof evaluateDyn): void => {
+    if (e.lazy && e.dyn) {
+      const nodes = inputNodes(face, e.dyn);
+      const mirrored = isMirrored(face, e.dyn);
+      entries.push({
+        el: null, scene: e, anchor: previous, dyn: e.dyn, evaluate, debugOnly: inDebug, done: false, nodes, mirrored,
+        last: nodes && new Float64Array(2 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: true,
+      });
+      return;
+    }
     const el = doc.createElementNS(SVG_NS, e.tag);
+    previous = el;
     for (const [k, v] of e.attrs) el.setAttribute(k, v);
     const debugOnly = inDebug || !!e.debugOnly;
     if (e.debugOnly) {
@@ -107,9 +122,10 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     }
     if (e.dyn) {
       const nodes = inputNodes(face, e.dyn);
+      const mirrored = isMirrored(face, e.dyn);
       entries.push({
-        el, dyn: e.dyn, evaluate, debugOnly, done: false,
-        nodes, last: nodes && new Float64Array(2 + 2 * nodes.length), d: null, opacity: null, transform: null, hidden: false,
+        el, scene: e, anchor: null, dyn: e.dyn, evaluate, debugOnly, done: false, nodes, mirrored,
+        last: nodes && new Float64Array(2 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: false,
       });
     }
     for (const c of e.children) build(c, el, debugOnly, evaluate);
@@ -126,11 +142,18 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   const write = (en: Entry, frame: Frame): void => {
     en.evaluate(face, frame, en.dyn, values);
     en.done = true;
-    const el = en.el;
     if (!values.visible) {
-      if (!en.hidden) { el.setAttribute('display', 'none'); en.hidden = true; }
+      if (!en.hidden) { en.el!.setAttribute('display', 'none'); en.hidden = true; }
       return;
     }
+    if (!en.el) {
+      const created = doc.createElementNS(SVG_NS, en.scene.tag);
+      for (const [k, v] of en.scene.attrs) created.setAttribute(k, v);
+      en.anchor!.after(created);
+      en.el = created;
+      en.hidden = false;
+    }
+    const el = en.el;
     if (en.hidden) { el.removeAttribute('display'); en.hidden = false; }
     if (values.d !== en.d) {
       if (values.d === null) el.removeAttribute('d'); else el.setAttribute('d', values.d);
@@ -196,14 +219,17 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       lastFrame = undefined;
     },
   };
-  wantDebug(debug || face.definition.muscleGroups.some((g) => g.visible));
+  wantDebug(debug || face.groups.some((g) => g.visible));
   return renderer;
+}
+
+function isMirrored(face: Face, dyn: Dyn): boolean {
+  return dyn.kind === 'mirror' || ((dyn.kind === 'segment' || dyn.kind === 'outline') && dyn.mirrored);
 }
 
 /** The nodes an entry's drawing depends on; null for entries that are not checked (debug). */
 function inputNodes(face: Face, dyn: Dyn): Int32Array | null {
-  if ('frozen' in dyn && dyn.frozen) return new Int32Array(0);
-  if (dyn.kind === 'segment') return face.segments[dyn.segment]!.nodes;
+  if (dyn.kind === 'segment' || dyn.kind === 'mirror') return face.segments[dyn.segment]!.nodes;
   if (dyn.kind === 'outline') {
     const list: number[] = [];
     for (const s of face.features[dyn.feature]!.segments) list.push(...face.segments[s]!.nodes);
@@ -221,15 +247,18 @@ function sameInputs(en: Entry, frame: Frame): boolean {
   const { nodes, last, dyn } = en;
   if (!nodes || !last) return false;
   let a = 0, b = 0;
-  if (dyn.kind === 'segment') a = frame.opacities[dyn.segment]!;
-  else if (dyn.kind === 'fill' && !dyn.frozen) { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
+  if (dyn.kind === 'segment' || dyn.kind === 'mirror') { a = frame.opacities[dyn.segment]!; b = frame.mirrorOpacities[dyn.segment]!; }
+  else if (dyn.kind === 'fill') { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
   let same = last[0] === a && last[1] === b;
   last[0] = a;
   last[1] = b;
-  const xy = frame.nodes;
-  for (let i = 0, k = 2; i < nodes.length; i++, k += 2) {
-    const x = xy[2 * nodes[i]!]!, y = xy[2 * nodes[i]! + 1]!;
-    if (last[k] !== x || last[k + 1] !== y) { same = false; last[k] = x; last[k + 1] = y; }
+  let k = 2;
+  for (let half = 0; half < (en.mirrored ? 2 : 1); half++) {
+    const xy = half === 0 ? frame.nodes : frame.mirrorNodes;
+    for (let i = 0; i < nodes.length; i++, k += 2) {
+      const x = xy[2 * nodes[i]!]!, y = xy[2 * nodes[i]! + 1]!;
+      if (last[k] !== x || last[k + 1] !== y) { same = false; last[k] = x; last[k + 1] = y; }
+    }
   }
   return same;
 }

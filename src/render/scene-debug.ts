@@ -11,21 +11,20 @@ import { paint } from './color.js';
 import { writeCurvePath } from './curve.js';
 import { lineAttrs, writeEllipse } from './fill.js';
 import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
-import { type Dyn, type DynValues, type Scene, type SceneElement, createDynValues, el, neutralFrame } from './scene.js';
+import { type Dyn, type DynValues, type Scene, type SceneElement, createDynValues, el } from './scene.js';
+import { drawnTension } from '../core/evaluate.js';
 
 /** <g class="grimace-debug">: the muscle groups, then the node dots. */
 export function debugElement(scene: Scene): SceneElement {
   const { face, bounds, ctx } = scene;
   const dot = Math.max(bounds.width, bounds.height) / 200;
-  const groups: SceneElement[] = face.definition.muscleGroups.map((g) => {
+  const groups: SceneElement[] = face.groups.map((g) => {
     const children: SceneElement[] = [];
-    for (const m of g.muscles) {
-      const mi = face.muscleIndex.get(m.id);
-      if (mi === undefined) continue;
+    for (const mi of g.muscles) {
       const cm = face.muscles[mi]!;
       const d = new SVGPathBuilder();
       writeCurvePath(d, cm.type, cm.points);
-      children.push(el('path', [['data-muscle', m.id], ['fill', 'none'], ['d', d.toString()]]));
+      children.push(el('path', [['data-muscle', cm.id], ['fill', 'none'], ['d', d.toString()]]));
       children.push(el('circle', [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], paint('fill', g.color, ctx)], [], { dyn: { kind: 'tension', muscle: mi } }));
     }
     const attrs: Attr[] = [['class', 'grimace-muscle-group'], ['data-group', g.id], paint('stroke', g.color, ctx)];
@@ -51,7 +50,7 @@ export function evaluateDebugDyn(face: Face, frame: Frame, dyn: Dyn, out: DynVal
   out.d = out.opacity = out.transform = null;
   if (dyn.kind === 'tension') {
     const m = face.muscles[dyn.muscle]!;
-    splineAt(m.type, m.points, 0, frame.tensions[dyn.muscle]!, point, 0);
+    splineAt(m.type, m.points, 0, drawnTension(face, frame, dyn.muscle), point, 0);
     out.transform = 'translate(' + formatNumber(point[0]!) + ',' + formatNumber(point[1]!) + ')';
   } else if (dyn.kind === 'nodes') {
     builder.reset();
@@ -61,16 +60,14 @@ export function evaluateDebugDyn(face: Face, frame: Frame, dyn: Dyn, out: DynVal
   return out;
 }
 
-/** Small dots at every feature node (mirrored features: both halves; static ones at rest). */
+/** Small dots at every feature node (mirrored features: both halves). */
 export function writeNodeDots(sink: PathSink, face: Face, frame: Frame, radius: number): void {
-  const neutral = neutralFrame(face);
+  const { nodes, mirrorNodes } = frame;
   for (const s of face.segments) {
-    const def = face.features[s.feature]!.def;
-    const nodes = def.static ? neutral.nodes : frame.nodes;
+    const mirrored = face.features[s.feature]!.mirrored;
     for (const n of s.nodes) {
-      const x = nodes[2 * n]!, y = nodes[2 * n + 1]!;
-      writeEllipse(sink, x, y, radius, radius);
-      if (def.mirrored) writeEllipse(sink, -x, y, radius, radius);
+      writeEllipse(sink, nodes[2 * n]!, nodes[2 * n + 1]!, radius, radius);
+      if (mirrored) writeEllipse(sink, mirrorNodes[2 * n]!, mirrorNodes[2 * n + 1]!, radius, radius);
     }
   }
 }

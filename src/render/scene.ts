@@ -10,13 +10,14 @@
 // - A filled feature's segments, joined end to start and closed, are a clip path for its fills.
 //   The outline is not painted: the fills give the colour. The fills sit in
 //   <g clip-path><g transform="translate(dx,dy)">…</g></g>, so the clip does not move.
-// - Mirrored features: each segment's path `d` holds the original subpaths followed by the
-//   mirrored ones (x → −x) in one element, so the halves meet without an anti-aliasing seam.
-//   Filled shapes (brush outlines, clip outlines) are mirrored in reverse order, so both halves
-//   wind the same way and add up where they touch. Fills are NOT mirrored: they are drawn once,
-//   clipped to both halves (the 2009 format draws both eyes' irises in the fill, so that they
-//   look the same way).
-// - Static features use the neutral frame (initial nodes), whatever frame is given.
+// - Mirrored features: the frame holds both halves (the mirror half already reflected). Each
+//   segment's path `d` holds its half followed by the mirror half, in one element, so the
+//   halves meet without an anti-aliasing seam. Only when the two halves' opacities differ
+//   (one side's wrinkle, say) does the mirror half move to an element of its own, right after.
+//   Filled shapes (clip outlines) take the mirror half in reverse order, so both halves wind
+//   the same way and add up where they touch; a brush outline computed from the reflected
+//   points already does. Fills are drawn once, clipped to both halves (the 2009 format draws
+//   both eyes' irises in the fill, so that they look the same way).
 // - Segment opacity is frame.opacities[s] (already the segment's or brush's alpha, or its
 //   alpha mapping); at 0 the segment is not drawn.
 // - The debug drawing (muscles, tension dots, nodes) is scene-debug.ts's: the live renderer
@@ -32,12 +33,14 @@ import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
 import { type OverlaySource, overlaySource } from './url.js';
 
 export type Dyn =
-  /** A stroked or brush segment: `d` and `opacity`; not drawn at opacity 0. */
-  | { readonly kind: 'segment'; readonly segment: number; readonly brush: boolean; readonly mirrored: boolean; readonly frozen: boolean }
+  /** A stroked or brush segment (in a mirrored feature, with the mirror half while both share an opacity): `d` and `opacity`; not drawn at opacity 0. */
+  | { readonly kind: 'segment'; readonly segment: number; readonly brush: boolean; readonly mirrored: boolean }
+  /** A mirrored segment's mirror half, drawn on its own only while its opacity differs from its half's. */
+  | { readonly kind: 'mirror'; readonly segment: number; readonly brush: boolean }
   /** A filled feature's closed outline (the clip path): `d`. */
-  | { readonly kind: 'outline'; readonly feature: number; readonly mirrored: boolean; readonly frozen: boolean }
+  | { readonly kind: 'outline'; readonly feature: number; readonly mirrored: boolean }
   /** A fill's offset: `transform`. */
-  | { readonly kind: 'fill'; readonly fill: number; readonly frozen: boolean }
+  | { readonly kind: 'fill'; readonly fill: number }
   /** A muscle's current point (debug): `transform`. */
   | { readonly kind: 'tension'; readonly muscle: number }
   /** Dots at every feature node (debug): `d`. */
@@ -53,6 +56,8 @@ export interface SceneElement {
   readonly debugOnly?: boolean;
   /** For overlay images: where to load from (the live renderer retries `fallback`). */
   readonly source?: OverlaySource;
+  /** Hidden in most frames (a mirror half of its own): the live renderer creates it when first drawn. */
+  readonly lazy?: boolean;
 }
 
 export interface Bounds {
@@ -115,34 +120,29 @@ export function segmentCurve(face: Face, s: number, nodes: Float64Array, out: Fl
   return type;
 }
 
-/** A stroked segment (with its mirrored copy as a second subpath). */
-export function writeSegmentStroke(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
-  const type = segmentCurve(face, s, nodes, pts);
-  writeCurvePath(sink, type, pts);
-  if (mirrored) writeCurvePath(sink, type, pts, -1);
+/** A stroked segment from `nodes` (one half, or a mirror half, already reflected). */
+export function writeSegmentStroke(sink: PathSink, face: Face, s: number, nodes: Float64Array): void {
+  writeCurvePath(sink, segmentCurve(face, s, nodes, pts), pts);
 }
 
-/** A brush segment's filled outline (with its mirrored copy, same winding). */
+/** A brush segment's filled outline from `nodes`. */
 export function writeSegmentBrush(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
-  const brush = face.segments[s]!.def.brush!;
   const type = segmentCurve(face, s, nodes, pts);
-  brushOutlineInto(type, pts, brush, upper, lower, { mirrorAxis: mirrored });
-  const o: BrushOutline = { type, upper, lower };
-  writeBrushOutline(sink, o, 1);
-  if (mirrored) writeBrushOutline(sink, o, -1);
+  brushOutlineInto(type, pts, face.segments[s]!.brush!, upper, lower, { mirrorAxis: mirrored });
+  writeBrushOutline(sink, { type, upper, lower });
 }
 
 /**
  * A feature's closed outline: its segments in order, each joined to the previous one's end by
- * a line when they do not meet, closed back to the start. Mirrored: the mirrored copy follows,
+ * a line when they do not meet, closed back to the start. Mirrored: the mirror half follows,
  * traversed backwards so it winds the same way.
  */
-export function writeFeatureOutline(sink: PathSink, face: Face, feature: number, nodes: Float64Array, mirrored: boolean): void {
-  writeChain(sink, face, feature, nodes, 1, false);
-  if (mirrored) writeChain(sink, face, feature, nodes, -1, true);
+export function writeFeatureOutline(sink: PathSink, face: Face, feature: number, frame: Frame, mirrored: boolean): void {
+  writeChain(sink, face, feature, frame.nodes, false);
+  if (mirrored) writeChain(sink, face, feature, frame.mirrorNodes, true);
 }
 
-function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64Array, sx: number, reverse: boolean): void {
+function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64Array, reverse: boolean): void {
   const segs = face.features[feature]!.segments;
   let first = true, cx = 0, cy = 0;
   for (let k = 0; k < segs.length; k++) {
@@ -150,15 +150,22 @@ function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64A
     const type = segmentCurve(face, s, nodes, pts);
     const last = CURVE_POINTS[type] - 1;
     const a = reverse ? last : 0, b = reverse ? 0 : last;
-    const ax = sx * pts[2 * a]!, ay = pts[2 * a + 1]!;
+    const ax = pts[2 * a]!, ay = pts[2 * a + 1]!;
     if (first) sink.moveTo(ax, ay);
     else if (Math.abs(ax - cx) > 1e-6 || Math.abs(ay - cy) > 1e-6) sink.lineTo(ax, ay);
-    writeCurve(sink, type, pts, sx, reverse);
-    cx = sx * pts[2 * b]!;
+    writeCurve(sink, type, pts, 1, reverse);
+    cx = pts[2 * b]!;
     cy = pts[2 * b + 1]!;
     first = false;
   }
   if (!first) sink.closePath();
+}
+
+/** A segment's half (or, with `mirror`, its mirror half) into the sink. */
+function writeHalf(sink: PathSink, face: Face, s: number, frame: Frame, brush: boolean, mirrored: boolean, mirror: boolean): void {
+  const nodes = mirror ? frame.mirrorNodes : frame.nodes;
+  if (brush) writeSegmentBrush(sink, face, s, nodes, mirrored);
+  else writeSegmentStroke(sink, face, s, nodes);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -180,31 +187,44 @@ export function createDynValues(): DynValues {
 
 const builder = new SVGPathBuilder();
 
+/** An opacity attribute: none when fully opaque (in both renderers). */
+function opacityText(o: number): string | null {
+  const opacity = formatNumber(o > 1 ? 1 : o, 3);
+  return opacity === '1' ? null : opacity;
+}
+
 /** Computes the dynamic attributes of `dyn` for `frame` into `out` (debug kinds: evaluateDebugDyn in scene-debug.ts). */
 export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
   out.visible = true;
   out.d = out.opacity = out.transform = null;
-  // Static features keep their neutral shape; their opacity still comes from the frame.
-  const f = 'frozen' in dyn && dyn.frozen ? neutralFrame(face) : frame;
   switch (dyn.kind) {
     case 'segment': {
       const o = frame.opacities[dyn.segment]!;
+      const together = dyn.mirrored && frame.mirrorOpacities[dyn.segment] === o;
       if (!(o > 0)) { out.visible = false; break; }
-      const opacity = formatNumber(o > 1 ? 1 : o, 3);
-      out.opacity = opacity === '1' ? null : opacity; // fully opaque: no attribute, in both renderers
+      out.opacity = opacityText(o);
       builder.reset();
-      if (dyn.brush) writeSegmentBrush(builder, face, dyn.segment, f.nodes, dyn.mirrored);
-      else writeSegmentStroke(builder, face, dyn.segment, f.nodes, dyn.mirrored);
+      writeHalf(builder, face, dyn.segment, frame, dyn.brush, dyn.mirrored, false);
+      if (together) writeHalf(builder, face, dyn.segment, frame, dyn.brush, true, true);
+      out.d = builder.toString();
+      break;
+    }
+    case 'mirror': {
+      const o = frame.mirrorOpacities[dyn.segment]!;
+      if (!(o > 0) || o === frame.opacities[dyn.segment]) { out.visible = false; break; }
+      out.opacity = opacityText(o);
+      builder.reset();
+      writeHalf(builder, face, dyn.segment, frame, dyn.brush, true, true);
       out.d = builder.toString();
       break;
     }
     case 'outline':
       builder.reset();
-      writeFeatureOutline(builder, face, dyn.feature, f.nodes, dyn.mirrored);
+      writeFeatureOutline(builder, face, dyn.feature, frame, dyn.mirrored);
       out.d = builder.toString();
       break;
     case 'fill':
-      out.transform = 'translate(' + formatNumber(f.fillOffsets[2 * dyn.fill]!) + ',' + formatNumber(f.fillOffsets[2 * dyn.fill + 1]!) + ')';
+      out.transform = 'translate(' + formatNumber(frame.fillOffsets[2 * dyn.fill]!) + ',' + formatNumber(frame.fillOffsets[2 * dyn.fill + 1]!) + ')';
       break;
   }
   return out;
@@ -228,18 +248,18 @@ export function faceBounds(face: Face): Bounds {
     if (y < y0) y0 = y;
     if (y > y1) y1 = y;
   };
-  const nodes = face.initialNodes;
+  const { nodes, mirrorNodes } = neutralFrame(face);
   let stroke = 0;
   for (const s of face.segments) {
-    const mirrored = face.features[s.feature]!.def.mirrored;
+    const mirrored = face.features[s.feature]!.mirrored;
     for (const n of s.nodes) {
       add(nodes[2 * n]!, nodes[2 * n + 1]!);
-      if (mirrored) add(-nodes[2 * n]!, nodes[2 * n + 1]!);
+      if (mirrored) add(mirrorNodes[2 * n]!, mirrorNodes[2 * n + 1]!);
     }
-    const b = s.def.brush;
-    stroke = Math.max(stroke, b ? Math.max(b.startWidth, b.maxWidth, b.endWidth) : s.def.width);
+    const b = s.brush;
+    stroke = Math.max(stroke, b ? Math.max(b.startWidth, b.maxWidth, b.endWidth) : s.width);
   }
-  for (const o of face.definition.overlays) {
+  for (const o of face.overlays) {
     add(o.x, o.y);
     if (o.width !== undefined && o.height !== undefined) add(o.x + o.width * o.scale, o.y + o.height * o.scale);
   }
@@ -270,27 +290,28 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
   // Features.
   const features: SceneElement[] = face.drawOrder.map((fi) => {
     const feature = face.features[fi]!;
-    const def = feature.def;
-    const frozen = def.static;
+    const { mirrored } = feature;
     const children: SceneElement[] = [];
     if (feature.fills.length > 0) {
-      const fills = feature.fills.map((k) => el('g', [['data-fill', String(k)]], fillShapes(face.fills[k]!.def.commands, ctx).map((sh) => el('path', [...sh.attrs, ['d', sh.d]])), { dyn: { kind: 'fill', fill: k, frozen } }));
-      if (def.filled) {
+      const fills = feature.fills.map((k) => el('g', [['data-fill', String(k)]], fillShapes(face.fills[k]!.commands, ctx).map((sh) => el('path', [...sh.attrs, ['d', sh.d]])), { dyn: { kind: 'fill', fill: k } }));
+      if (feature.filled) {
         const id = `${prefix}-clip-${fi}`;
-        children.push(el('clipPath', [['id', id]], [el('path', [], [], { dyn: { kind: 'outline', feature: fi, mirrored: def.mirrored, frozen } })]));
+        children.push(el('clipPath', [['id', id]], [el('path', [], [], { dyn: { kind: 'outline', feature: fi, mirrored } })]));
         children.push(el('g', [['class', 'grimace-fills'], ['clip-path', `url(#${id})`]], fills));
       } else children.push(el('g', [['class', 'grimace-fills']], fills));
     }
-    if (def.stroked) {
+    if (feature.stroked) {
       for (const s of feature.segments) {
-        const seg = face.segments[s]!.def;
+        const seg = face.segments[s]!;
         const attrs: Attr[] = [['class', seg.brush ? 'grimace-segment grimace-brush' : 'grimace-segment'], ['data-segment', seg.id]];
         if (seg.brush) attrs.push(paint('fill', seg.brush.color, ctx));
         else {
           attrs.push(['fill', 'none'], paint('stroke', seg.color, ctx));
           lineAttrs(seg.width, attrs);
         }
-        children.push(el('path', attrs, [], { dyn: { kind: 'segment', segment: s, brush: !!seg.brush, mirrored: def.mirrored, frozen } }));
+        const brush = !!seg.brush;
+        children.push(el('path', attrs, [], { dyn: { kind: 'segment', segment: s, brush, mirrored } }));
+        if (mirrored) children.push(el('path', [...attrs, ['data-half', 'mirror']], [], { dyn: { kind: 'mirror', segment: s, brush }, lazy: true }));
       }
     }
     return el('g', [['class', 'grimace-feature'], ['data-feature', String(fi)]], children);
@@ -299,7 +320,7 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
   // Overlays, on top of the features.
   let tints = 0;
   const overlays: SceneElement[] = [];
-  for (const o of face.definition.overlays) {
+  for (const o of face.overlays) {
     const src = overlaySource(o.url, o.baseUrl);
     if ('error' in src) { warn(`overlay "${o.id}": ${src.error}; not drawn`); continue; }
     const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id], ['href', src.href]];

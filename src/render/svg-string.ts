@@ -1,13 +1,13 @@
 // The string renderer: a complete standalone SVG document for a face and an emotion set
 // (or a precomputed Frame). Works in Node with no DOM; same input → same bytes.
-import type { EmotionSet, Face, Frame } from '../core/types.js';
+import type { EmotionSet, EvaluateOptions, Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
 import { themeMap } from './color.js';
 import { formatNumber } from './path.js';
 import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
 import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
-export interface RenderOptions extends Omit<SceneOptions, 'themeValues'> {
+export interface RenderOptions extends Omit<SceneOptions, 'themeValues'>, EvaluateOptions {
   /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only (others are reported and left out). */
   readonly theme?: Readonly<Record<string, string>>;
   /** The document's width/height attributes (user units or CSS lengths like '300px'); default: the viewBox size. */
@@ -48,7 +48,7 @@ export function evaluateAnyDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValue
 
 /** The face for an emotion set as a standalone SVG document. */
 export function renderSVG(face: Face, emotions: EmotionSet = {}, options: RenderOptions = {}): string {
-  return renderSVGFrame(face, evaluateFrame(face, emotions), options);
+  return renderSVGFrame(face, evaluateFrame(face, emotions, undefined, options), options);
 }
 
 /** The face for a precomputed frame (from evaluateFrame) as a standalone SVG document. */

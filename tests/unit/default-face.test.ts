@@ -296,7 +296,7 @@ describe('the built-in face', () => {
     // control point at the same y (a horizontal tangent), or the halves meet at a corner
     const ends: { id: string; end: number; next: number }[] = [];
     for (const s of face.segments) {
-      if (!face.features[s.feature]!.def.mirrored || s.type === 'line') continue;
+      if (!face.features[s.feature]!.mirrored || s.type === 'line') continue;
       const p = pts(NEUTRAL, s.id);
       const last = p.length - 1;
       if (p[0]![0] === 0) ends.push({ id: s.id, end: 0, next: s.type === 'joiner' ? 2 : 1 });
@@ -314,10 +314,10 @@ describe('the built-in face', () => {
   });
 
   it('has its wrinkles invisible in the neutral face and visible with their emotions', () => {
-    const wrinkles = face.segments.filter((s) => s.def.alphaMapping);
+    const wrinkles = face.segments.filter((s) => s.alphaMapping);
     expect(wrinkles.length).toBeGreaterThanOrEqual(10);
     for (const s of wrinkles) {
-      expect(s.def.alphaMapping!.group).toBe('wrinkle');
+      expect(face.muscles[s.alphaMuscle]!.group).toBe('wrinkle');
       expect(NEUTRAL.segments[s.id]!.opacity, s.id).toBe(0);
     }
     const expected: Record<string, string[]> = {
@@ -339,7 +339,7 @@ describe('the built-in face', () => {
 
   it('keeps every moving feature inside the head', () => {
     const head = new Set(['head_crown', 'head_cheek', 'head_jaw']);
-    const moving = face.segments.filter((s) => !face.features[s.feature]!.def.static && !head.has(s.id));
+    const moving = face.segments.filter((s) => !face.definition.features[s.feature]!.static && !head.has(s.id));
     expect(moving.length).toBeGreaterThan(10);
     for (const set of SETS) {
       const g = geo(set);
