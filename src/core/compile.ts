@@ -47,7 +47,7 @@ export function compileFace(def: FaceDefinition): CompiledFace {
   muscleDefs.forEach((m, i) => muscleIndex.set(m.id, i));
 
   const emotions = def.emotions.map((e) => e.label);
-  const actions = (def.actions ?? []).map((a) => a.id);
+  const actions = def.actions.map((a) => a.id);
   const channels = [...emotions, ...actions];
   const channelIndex = new Map(channels.map((name, i) => [name, i] as const));
   const influences: CompiledInfluence[][] = muscleDefs.map(() => []);
@@ -58,7 +58,7 @@ export function compileFace(def: FaceDefinition): CompiledFace {
     }
   };
   def.emotions.forEach((e, i) => addInfluences(e.influences, i));
-  (def.actions ?? []).forEach((a, i) => addInfluences(a.influences, emotions.length + i));
+  def.actions.forEach((a, i) => addInfluences(a.influences, emotions.length + i));
   const muscles: CompiledMuscle[] = muscleDefs.map((m, i) => compileMuscle(m.id, m.group, m.initTension, m.spline, influences[i]!));
   let mi = 0;
   const groups: CompiledGroup[] = def.muscleGroups.map((g) => ({
@@ -66,7 +66,7 @@ export function compileFace(def: FaceDefinition): CompiledFace {
   }));
 
   const expressionValues = new Map<string, Float64Array>();
-  for (const e of def.expressions ?? []) expressionValues.set(e.id, setValues(e.set, channelIndex, channels.length));
+  for (const e of def.expressions) expressionValues.set(e.id, setValues(e.set, channelIndex, channels.length));
 
   // Nodes: one per distinct point key (per static feature, its own), plus two derived control
   // points per joiner.

@@ -310,8 +310,11 @@ export class GrimaceFaceElement extends Base {
     try {
       switch (name) {
         case 'emotions':
-        case 'mood':
           this.#applyEmotions(this.#initial ? 0 : this.#fade, true);
+          break;
+        case 'mood':
+          if (value !== null && value.trim() !== '') parseMood(value); // a bad mood is reported even while emotions wins
+          if ((this.getAttribute('emotions') ?? '').trim() === '') this.#applyEmotions(this.#initial ? 0 : this.#fade, true);
           break;
         case 'exaggeration':
           grimace.setExaggeration(value === null ? 1 : parseExaggeration(value), this.#initial ? 0 : this.#fade);

@@ -15,7 +15,7 @@ export function segment(id: string, type: SplineType, points: ReturnType<typeof 
 export const linear = (y0: number, y1: number): MappingDef => ({ type: 'polynomial', x0: 0, terms: [{ exponent: 0, value: y0 }, { exponent: 1, value: y1 - y0 }] });
 
 export function face(parts: Partial<FaceDefinition>): FaceDefinition {
-  return { muscleGroups: [], features: [], emotions: [], overlays: [], underlays: [], files: ['test'], ...parts };
+  return { muscleGroups: [], features: [], emotions: [], actions: [], expressions: [], overlays: [], underlays: [], files: ["test"], ...parts };
 }
 
 /** A muscle group "g" of line muscles: id → [x0, y0, x1, y1, initTension?]. */
