@@ -43,8 +43,15 @@ export async function runBrowser(root, { profileDir } = {}) {
 
     // One live frame, JavaScript only.
     let page = await open();
-    const js = await page.evaluate(() => window.bench.liveFrameJs(15, 200));
+    // Symmetric and asymmetric (the sweep's two emotions on opposite sides) in interleaved rounds.
+    const js = [], jsSides = [];
+    for (let round = 0; round < 3; round++) {
+      js.push(...await page.evaluate(() => window.bench.liveFrameJs(5, 200)));
+      jsSides.push(...await page.evaluate(() => window.bench.liveFrameJs(5, 200, true)));
+    }
     record('liveFrameJs', 'one live frame, JS only (setEmotion + attribute writes)', stats(js, 'µs'));
+    record('liveFrameJsSides', 'one live frame, JS only, the two sides different', stats(jsSides, 'µs'));
+    results.liveFrameSidesRatio = results.liveFrameJsSides.median / results.liveFrameJs.median;
 
     // A full frame of one animating face vs the floor (same SVG, precomputed d strings).
     const ROUND = 30;

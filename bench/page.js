@@ -11,6 +11,9 @@ export const SWEEP = Array.from({ length: 64 }, (_, k) => {
   return a === b ? { [a]: u } : { [a]: 1 - u * 0.75, [b]: 0.25 + u * 0.75 };
 });
 
+/** The same sweep with its two emotions on opposite sides of the face: every frame asymmetric. */
+export const SWEEP_SIDES = SWEEP.map((set) => Object.fromEntries(Object.entries(set).map(([k, v], i) => [`${k}.${i === 0 ? 'left' : 'right'}`, v])));
+
 /**
  * Frame timing over `frames` animation frames. In each frame, `work(n)` runs in the frame's
  * first requestAnimationFrame callback, which also posts a MessageChannel message: that
@@ -63,12 +66,13 @@ export async function stage(count, { size = 96, element = true } = {}) {
 }
 
 /** JS only: `iterations` calls of setEmotion (no fade) on one face, which evaluates and writes the changed attributes. */
-export async function liveFrameJs(rounds, iterations) {
+export async function liveFrameJs(rounds, iterations, sides = false) {
   const [g] = await stage(1, { size: 300, element: false });
+  const sweep = sides ? SWEEP_SIDES : SWEEP;
   const samples = [];
   for (let r = -2; r < rounds; r++) {
     const t0 = performance.now();
-    for (let k = 0; k < iterations; k++) g.setEmotion(SWEEP[k % 64]);
+    for (let k = 0; k < iterations; k++) g.setEmotion(sweep[k % 64]);
     if (r >= 0) samples.push(((performance.now() - t0) / iterations) * 1000);
     await nextFrame(); // let the page render between rounds (style, layout and paint are not in this figure)
   }

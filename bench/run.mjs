@@ -38,6 +38,8 @@ record('compileBuiltin', 'compile built-in face (from its bundled definition)',
 // evaluate: the JSON-returning call, and the allocation-free frame path a live face uses.
 const single = { joy: 0.75 }, blend = { joy: 0.75, surprise: 0.5 };
 const sweep = Array.from({ length: 64 }, (_, i) => ({ anger: i / 63, sadness: 1 - i / 63 }));
+// The same sweep with the two emotions on opposite sides of the face: both halves evaluated.
+const sweepSides = sweep.map(({ anger, sadness }) => ({ 'anger.left': anger, 'sadness.right': sadness }));
 for (const [label, face] of [['built-in', lib.getDefaultFace()], ['synthetic', lib.parseFacedata([synthetic])]]) {
   const frame = lib.createFrame(face);
   const opts = { rounds: 15, iterations: 2000, unit: 'µs' };
@@ -46,6 +48,9 @@ for (const [label, face] of [['built-in', lib.getDefaultFace()], ['synthetic', l
   record(`evaluate_${label}_sweep`, `evaluate ${label}: animation sweep (JSON geometry)`, timeRounds((k) => lib.evaluate(face, sweep[k % 64]), opts));
   record(`frame_${label}_single`, `evaluateFrame ${label}: one emotion (frame)`, timeRounds(() => lib.evaluateFrame(face, single, frame), opts));
   record(`frame_${label}_sweep`, `evaluateFrame ${label}: animation sweep (frame)`, timeRounds((k) => lib.evaluateFrame(face, sweep[k % 64], frame), opts));
+  record(`frame_${label}_sweepSides`, `evaluateFrame ${label}: the sweep, sides different`, timeRounds((k) => lib.evaluateFrame(face, sweepSides[k % 64], frame), opts));
+  results.node[`frame_${label}_sidesRatio`] = results.node[`frame_${label}_sweepSides`].median / results.node[`frame_${label}_sweep`].median;
+  nodeRows.push(`${'  ratio: sides different / symmetric'.padEnd(58)} ${results.node[`frame_${label}_sidesRatio`].toFixed(2).padStart(8)} ×`);
 }
 if (profileDir) {
   // The same calls under the V8 CPU profiler (what `node --cpu-prof` records), for a look at where evaluate spends its time.
@@ -100,6 +105,7 @@ if (!args.has('--node')) {
   const browserRows = section(`Chromium ${browser.chromium} (headless, ${browser.raster}, viewport 1280×960)`);
   for (const [key, label, r] of rows) {
     browserRows.push(formatRow(label, r));
+    if (key === 'liveFrameJsSides') browserRows.push(`${'  ratio: sides different / symmetric'.padEnd(58)} ${browser.liveFrameSidesRatio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameFloorFrames') browserRows.push(`${'  ratio: our full frame / same-pictures floor'.padEnd(58)} ${browser.fullFrameRatioFrames.toFixed(2).padStart(8)} ×`);
     if (key === 'frameCostFloorFrames_100') browserRows.push(`${'  ratio at 100: our fps / same-pictures floor fps'.padEnd(58)} ${browser.fps100Ratio.toFixed(2).padStart(8)} ×`);

@@ -13,7 +13,7 @@ const GROUPS = [
   ['core (compile, evaluate, mappings, splines)', /^src\/core\//],
   ['render (scene, live renderer, brush, fills, paths)', /^src\/render\//],
   ['Grimace API (grimace, state, fade, ticker)', /^src\/element\/(grimace|state|fade|ticker|render-adapter)\.ts$/],
-  ['<grimace-face> element and attribute parsing', /^src\/element\//],
+  ['<grimace-face> element and attribute parsing', /^src\/element\/|^src\/facedata\/emotion-syntax\.ts$/],
 ];
 
 /** Rows [label, minified bytes, gzip share] for the element entry, built as the build does (esbuild stage). */

@@ -6,7 +6,7 @@
 import { XMLValidator } from 'fast-xml-parser';
 import { elementExtent, mutate, rng, tags } from './mutate.mjs';
 
-const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }, 'all'];
+const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }, 'all', 'sides', 'expressions'];
 
 /** The mutated sources of case `seed` (the same seed gives the same case). */
 export function caseFor(files, seed) {
@@ -29,13 +29,16 @@ export function checkCase(lib, sources) {
     return { outcome: 'rejected' };
   }
   for (const base of EMOTION_SETS) {
-    const set = base === 'all'
-      ? Object.fromEntries(face.emotions.map((k) => [k, 1]))
+    // Every channel at once; each channel on alternating sides (exaggerated); every expression.
+    const set = base === 'all' ? Object.fromEntries(face.channels.map((k) => [k, 1]))
+      : base === 'sides' ? Object.fromEntries(face.channels.map((k, i) => [`${k}.${i % 2 ? 'left' : 'right'}`, 1 - i / (2 * face.channels.length)]))
+      : base === 'expressions' ? Object.fromEntries(face.expressions.map((k) => [k, 1]))
       : Object.fromEntries(Object.entries(base).filter(([k]) => face.emotions.includes(k)));
+    const options = base === 'all' ? { debug: true } : base === 'sides' ? { exaggeration: 2 } : {};
     let g, svg;
     try {
-      g = lib.evaluate(face, set);
-      svg = lib.renderSVG(face, set, base === 'all' ? { debug: true } : {});
+      g = lib.evaluate(face, set, options);
+      svg = lib.renderSVG(face, set, options);
     } catch (err) {
       return { failure: `evaluate/render of ${JSON.stringify(set)} threw ${err?.name}: ${err?.message}` };
     }

@@ -144,6 +144,11 @@ export const MUTATIONS = {
       () => '<feature zindex="1" zindex="2"/>',
       () => '<overlay id="o" url="javascript:alert(1)"/><overlay id="p" url="data:text/html,&lt;script&gt;"/>',
       () => '<emotion id="__proto__" label="constructor"/>',
+      // The extensions: actions, expressions, sides.
+      () => `<action id="${r.pick(['AU12', 'AU1', 'joy', 'x.left', '__proto__', 'a'])}" label="${r.pick(NASTY_VALUES)}"/>`,
+      () => `<expression id="${r.pick(['doubt', 'wink', 'joy', 'e.right', 'x'])}" set="${r.pick(['AU12.left:1', 'joy:2', 'doubt:1', 'AU12.up:1', 'x:1 x:1', ' '.repeat(5000), 'joy:1,'.repeat(2000), r.pick(NASTY_VALUES)]).replace(/"/g, '&quot;').replace(/</g, '&lt;')}"/>`,
+      () => '<action id="s"><addinfluence group="mouth" muscle="jaw" side="both"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence></action>',
+      () => '<action id="t"><addinfluence group="mouth" muscle="jaw" side="left"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1e6"/></mapping></addinfluence></action>',
     ])();
     return r() < 0.5 ? splice(xml, at.start, at.start, piece) : splice(xml, at.end, at.end, piece);
   },

@@ -184,7 +184,7 @@ function compileMuscle(id: string, group: string, initTension: number, spline: S
   const t = type as CompiledMuscle['type'];
   const rest = new Float64Array(2);
   splineAt(t, points, 0, initTension, rest, 0);
-  return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences };
+  return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences, oneSided: influences.some((i) => i.sides !== 3) };
 }
 
 function addNodeMuscles(defs: readonly NodeMuscleDef[], nodes: number[], joiner: boolean, muscleIndex: ReadonlyMap<string, number>, weights: Map<number, number>[]): void {

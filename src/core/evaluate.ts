@@ -36,11 +36,11 @@ export function isKnownName(face: Face, name: string): boolean {
 }
 
 /**
- * The emotion set as given, checked and normalised: values clamped to [0, 1], entries at 0
- * left out unless they are side keys (which switch a side off). What getEmotion() returns.
+ * An emotion set that emotionValues accepted, as given but normalised: values clamped to
+ * [0, 1], entries at 0 left out unless they are side keys (which switch a side off). What
+ * getEmotion() returns.
  */
-export function normalizeSet(face: Face, set: EmotionSet): Record<string, number> {
-  emotionValues(face, set); // throws for anything the face does not take
+export function normalizeSet(set: EmotionSet): Record<string, number> {
   const out: Record<string, number> = {};
   for (const name of Object.keys(set)) {
     const v = clamp01(set[name]!);
@@ -59,41 +59,47 @@ export function emotionValues(face: Face, set: EmotionSet, out = new Float64Arra
   if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
     throw new TypeError(`An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`);
   }
-  const c = face.channels.length;
-  out.fill(0);
+  const c = face.channels.length, index = face.channelIndex;
   const keys = Object.keys(set);
-  const value = (name: string): number => {
-    const v = set[name];
-    if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
-    return clamp01(v);
-  };
-  // Validate everything before the first write, so a bad entry changes nothing.
-  const kinds = keys.map((name) => {
-    value(name);
-    if (face.channelIndex.has(name)) return 1;
-    if (face.expressionValues.has(name)) return 0;
-    if (isKnownName(face, name)) return 2;
-    const dot = name.lastIndexOf('.');
-    const what = dot > 0 && face.expressionValues.has(name.slice(0, dot)) ? `Unknown name "${name}": an expression has no sides` : `Unknown emotion "${name}"`;
-    throw new TypeError(`${what}. ${known(face)}`);
-  });
-  for (let pass = 0; pass < 3; pass++) {
-    keys.forEach((name, k) => {
-      if (kinds[k] !== pass) return;
-      const v = value(name);
-      if (pass === 0) {
-        const e = face.expressionValues.get(name)!;
-        for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
-      } else if (pass === 1) {
-        const i = face.channelIndex.get(name)!;
-        out[i] = out[c + i] = v;
-      } else {
-        const dot = name.lastIndexOf('.');
-        out[(name.slice(dot + 1) === 'left' ? 0 : c) + face.channelIndex.get(name.slice(0, dot))!] = v;
-      }
-    });
+  // Check everything before the first write, so a bad entry changes nothing.
+  let expressions = false, sides = false;
+  for (let k = 0; k < keys.length; k++) {
+    const name = keys[k]!;
+    checkValue(face, name, set[name]);
+    if (index.has(name)) continue;
+    if (face.expressionValues.has(name)) expressions = true;
+    else if (isKnownName(face, name)) sides = true;
+    else {
+      const dot = name.lastIndexOf('.');
+      const what = dot > 0 && face.expressionValues.has(name.slice(0, dot)) ? `Unknown name "${name}": an expression has no sides` : `Unknown emotion "${name}"`;
+      throw new TypeError(`${what}. ${known(face)}`);
+    }
+  }
+  out.fill(0);
+  if (expressions) {
+    for (const name of keys) {
+      const e = face.expressionValues.get(name);
+      if (!e) continue;
+      const v = clamp01(set[name]!);
+      for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
+    }
+  }
+  for (let k = 0; k < keys.length; k++) {
+    const i = index.get(keys[k]!);
+    if (i !== undefined) out[i] = out[c + i] = clamp01(set[keys[k]!]!);
+  }
+  if (sides) {
+    for (const name of keys) {
+      if (index.has(name) || face.expressionValues.has(name)) continue;
+      const dot = name.lastIndexOf('.');
+      out[(name.slice(dot + 1) === 'left' ? 0 : c) + index.get(name.slice(0, dot))!] = clamp01(set[name]!);
+    }
   }
   return out;
+}
+
+function checkValue(face: Face, name: string, v: unknown): void {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
 }
 
 /**
@@ -104,10 +110,14 @@ export function emotionValues(face: Face, set: EmotionSet, out = new Float64Arra
 export function computeTensions(face: Face, values: Float64Array, out: Float64Array, exaggeration = 1): Float64Array {
   const muscles = face.muscles;
   const m = muscles.length, c = face.channels.length;
+  let same = true;
+  for (let i = 0; i < c; i++) if (values[i] !== values[c + i]) { same = false; break; }
   for (let side = 0; side < 2; side++) {
     const vo = side * c, mask = side === LEFT ? 1 : 2;
     for (let i = 0; i < m; i++) {
       const muscle = muscles[i]!;
+      // Both sides alike: the right side's tension is the left's (unless a one-sided influence pulls it).
+      if (side === 1 && same && !muscle.oneSided) { out[m + i] = out[i]!; continue; }
       let num = 0, den = 0;
       for (const inf of muscle.influences) {
         if ((inf.sides & mask) === 0) continue;
@@ -196,22 +206,40 @@ export function applyTensions(face: Face, frame: Frame): Frame {
  */
 function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean, out: Float64Array): void {
   const { start, muscle, weight } = f.nodeMuscles;
-  const init = f.initialNodes, sides = f.nodeSides;
-  for (let n = 0; n < f.nodeCount; n++) {
+  const init = f.initialNodes, sides = f.nodeSides, count = f.nodeCount;
+  if (r === 0) {
+    // Both sides alike: one displacement per muscle for every node.
+    for (let n = 0; n < count; n++) {
+      let x = init[2 * n]!, y = init[2 * n + 1]!;
+      for (let k = start[n]!, end = start[n + 1]!; k < end; k++) {
+        const d = 2 * muscle[k]!, w = weight[k]!;
+        x += w * disp[d]!;
+        y += w * disp[d + 1]!;
+      }
+      out[2 * n] = x;
+      out[2 * n + 1] = y;
+    }
+    return;
+  }
+  // One side at a time: each node under its own side's displacements (mirror halves: the
+  // other side's, and only the nodes of mirrored features).
+  const list = flip ? f.mirrorNodeList : null;
+  for (let j = 0, end = list ? list.length : count; j < end; j++) {
+    const n = list ? list[j]! : j;
     let x = init[2 * n]!, y = init[2 * n + 1]!;
     const side = sides[n]!;
-    if (r === 0 || side !== MIDLINE) {
-      const o = r === 0 || (side === LEFT) !== flip ? 0 : r;
-      for (let k = start[n]!; k < start[n + 1]!; k++) {
-        const mi = muscle[k]!, w = weight[k]!;
-        x += w * disp[o + 2 * mi]!;
-        y += w * disp[o + 2 * mi + 1]!;
+    if (side !== MIDLINE) {
+      const o = (side === LEFT) !== flip ? 0 : r;
+      for (let k = start[n]!, e = start[n + 1]!; k < e; k++) {
+        const d = o + 2 * muscle[k]!, w = weight[k]!;
+        x += w * disp[d]!;
+        y += w * disp[d + 1]!;
       }
     } else {
-      for (let k = start[n]!; k < start[n + 1]!; k++) {
-        const mi = muscle[k]!, w = 0.5 * weight[k]!;
-        x += w * (disp[2 * mi]! + disp[r + 2 * mi]!);
-        y += w * (disp[2 * mi + 1]! + disp[r + 2 * mi + 1]!);
+      for (let k = start[n]!, e = start[n + 1]!; k < e; k++) {
+        const d = 2 * muscle[k]!, w = 0.5 * weight[k]!;
+        x += w * (disp[d]! + disp[r + d]!);
+        y += w * (disp[d + 1]! + disp[r + d + 1]!);
       }
     }
     out[2 * n] = x;
@@ -236,9 +264,13 @@ function displacement(face: Face, tensions: Float64Array, symmetric: boolean): F
   return d;
 }
 
+const valuesCache = new WeakMap<Face, Float64Array<ArrayBuffer>>();
+
 /** Evaluates an emotion set into a frame (a new one unless given). */
 export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = createFrame(face), options?: EvaluateOptions): Frame {
-  computeTensions(face, emotionValues(face, set), frame.tensions, exaggerationOf(options));
+  let values = valuesCache.get(face);
+  if (!values) valuesCache.set(face, (values = new Float64Array(face.channels.length * 2)));
+  computeTensions(face, emotionValues(face, set, values), frame.tensions, exaggerationOf(options));
   return applyTensions(face, frame);
 }
 

@@ -44,6 +44,8 @@ export interface CompiledMuscle {
   /** The side the spline is drawn on (LEFT, RIGHT or MIDLINE), from its rest point. */
   readonly side: number;
   readonly influences: readonly CompiledInfluence[];
+  /** Some influence acts on one side only. */
+  readonly oneSided: boolean;
 }
 
 /** A muscle group, for the debug drawing. */

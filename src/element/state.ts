@@ -27,8 +27,8 @@ export class FaceState {
 
   constructor(face: Face, set: EmotionSet = {}, exaggeration = 1) {
     this.face = face;
-    this.#set = normalizeSet(face, set);
     this.#values = emotionValues(face, set);
+    this.#set = normalizeSet(set);
     this.#exaggeration = exaggerationOf({ exaggeration });
     this.#target = computeTensions(face, this.#values, new Float64Array(face.muscles.length * 2), this.#exaggeration);
     this.frame = createFrame(face);
@@ -50,7 +50,7 @@ export class FaceState {
    */
   setEmotion(set: EmotionSet, fadeMs: number, now: number): Progress {
     const values = emotionValues(this.face, set); // throws before anything changes
-    const normal = normalizeSet(this.face, set);
+    const normal = normalizeSet(set);
     checkFade(fadeMs);
     this.#set = normal;
     this.#values = values;

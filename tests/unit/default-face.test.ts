@@ -103,9 +103,9 @@ function insideHead([x, y]: Vec2): boolean {
 }
 
 describe('the built-in face', () => {
-  it('loads from facedata/ in index.json order and defines the six emotions', () => {
+  it('loads from facedata/ in index.json order and defines the six emotions, then contempt', () => {
     expect(files.length).toBeGreaterThan(0);
-    expect([...face.emotions].sort()).toEqual([...EMOTIONS].sort());
+    expect([...face.emotions].sort()).toEqual([...EMOTIONS, 'contempt'].sort());
     expect(face.definition.overlays.map((o) => o.id)).toEqual(['hair']);
   });
 

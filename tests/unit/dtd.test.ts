@@ -1,7 +1,7 @@
 // Every shipped face and every valid fixture must validate against the project's DTD, so the
 // DTD stays a true description of what grimace-face reads.
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readdirSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdtempSync, readdirSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -34,6 +34,14 @@ describe('dtd/facedata.dtd', () => {
 
   it.each(files)('validates %s', (file) => {
     const { ok, output } = validate(file);
+    expect(output.split('\n').filter((line) => /error/.test(line))).toEqual([]);
+    expect(ok).toBe(true);
+  });
+
+  // The 2009 documentation's example (CC BY-NC-SA, so it is read from beside the project, never copied into it).
+  const reference = join(import.meta.dirname, '../../../shared/reference/facedataexample.xml');
+  it.skipIf(!existsSync(reference))(`validates the 2009 example unchanged${existsSync(reference) ? '' : ' (skipped: ../shared/reference/ is not beside this checkout)'}`, () => {
+    const { ok, output } = validate(reference);
     expect(output.split('\n').filter((line) => /error/.test(line))).toEqual([]);
     expect(ok).toBe(true);
   });

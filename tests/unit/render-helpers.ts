@@ -50,7 +50,7 @@ export function overlay(id: string, url: string, more: Partial<OverlayDef> = {})
 }
 
 export function definition(parts: Partial<FaceDefinition>): FaceDefinition {
-  return { muscleGroups: [], features: [], emotions: [], overlays: [], underlays: [], files: ['#1'], ...parts };
+  return { muscleGroups: [], features: [], emotions: [], actions: [], expressions: [], overlays: [], underlays: [], files: ['#1'], ...parts };
 }
 
 export const face = (parts: Partial<FaceDefinition>): Face => compileFace(definition(parts));
