@@ -6,11 +6,12 @@
 //   them at rest; a node a static feature shares with a moving one is given its own copy.
 // - sides: each node, segment and muscle gets the side it rests on (types.ts: LEFT, RIGHT,
 //   MIDLINE); mirrored features list their nodes, whose mirror half evaluate writes.
-import type { ChannelValueDef, FaceDefinition, InfluenceDef, NodeMuscleDef, SplineDef } from '../facedata/types.js';
+import type { ChannelValueDef, FaceDefinition, InfluenceDef, MappingDef, NodeMuscleDef, SplineDef } from '../facedata/types.js';
 import {
   type CompiledFeature, type CompiledFill, type CompiledGroup, type CompiledInfluence, type CompiledMuscle,
   type CompiledSegment, type Face, LEFT, MIDLINE, RIGHT,
 } from './types.js';
+import { evaluateMapping } from './mapping.js';
 import { joinerControl, splineAt } from './spline.js';
 
 /** Sparse node → muscle weights, in the compressed layout evaluation walks. */
@@ -54,7 +55,7 @@ export function compileFace(def: FaceDefinition): CompiledFace {
   const addInfluences = (list: readonly InfluenceDef[], channel: number): void => {
     for (const inf of list) {
       const sides = inf.side === 'left' ? 1 : inf.side === 'right' ? 2 : 3;
-      influences[muscleIndex.get(inf.muscle)!]!.push({ channel, sides, priority: inf.priority, mapping: inf.mapping });
+      influences[muscleIndex.get(inf.muscle)!]!.push({ channel, sides, priority: inf.priority, mapping: inf.mapping, range: mappingRange(inf.mapping) });
     }
   };
   def.emotions.forEach((e, i) => addInfluences(e.influences, i));
@@ -186,6 +187,18 @@ function compileMuscle(id: string, group: string, initTension: number, spline: S
   splineAt(t, points, 0, initTension, rest, 0);
   return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences, oneSided: influences.some((i) => i.sides !== 3) };
 }
+
+/** The lowest and highest output of a mapping over 0…1, sampled (and 0, its value at rest). */
+function mappingRange(mapping: MappingDef): [number, number] {
+  let lo = 0, hi = 0;
+  for (let k = 1; k <= RANGE_STEPS; k++) {
+    const y = evaluateMapping(mapping, k / RANGE_STEPS);
+    if (y < lo) lo = y;
+    if (y > hi) hi = y;
+  }
+  return [lo, hi];
+}
+const RANGE_STEPS = 64;
 
 function addNodeMuscles(defs: readonly NodeMuscleDef[], nodes: number[], joiner: boolean, muscleIndex: ReadonlyMap<string, number>, weights: Map<number, number>[]): void {
   for (const m of defs) {

@@ -104,10 +104,52 @@ function checkValue(face: Face, name: string, v: unknown): void {
 
 /**
  * Muscle tensions per side (out: [0, M) left, [M, 2M) right): initTension plus the
- * priority-weighted blend of the active influences of that side. With `exaggeration` ≠ 1, each
- * tension's offset from initTension is scaled, within the muscle's range (see EvaluateOptions).
+ * priority-weighted blend of the active influences of that side (a muscle on the midline takes
+ * the mean of both). With `exaggeration` k ≠ 1 the expression is made k times as strong: each
+ * value v becomes k·v, as far as 1 (the face as drawn at that intensity); past 1, the tensions'
+ * offsets from rest are scaled on by the largest k·v (less when a second channel is strong, see
+ * below), each muscle no further than its active channels take it over their whole range.
  */
 export function computeTensions(face: Face, values: Float64Array, out: Float64Array, exaggeration = 1): Float64Array {
+  if (exaggeration === 1) return blendTensions(face, values, out);
+  let scaled = scaledCache.get(face);
+  if (!scaled) scaledCache.set(face, (scaled = new Float64Array(values.length)));
+  // How far past full intensity: the largest k·v, less the stronger a second channel is, and
+  // not at all once it reaches half (a blend of strong channels is already the face's
+  // strongest, and pushing it on folds the lips).
+  let first = 0, second = 0;
+  const c = face.channels.length;
+  for (let i = 0; i < values.length; i++) {
+    const u = exaggeration * values[i]!;
+    scaled[i] = u < 1 ? u : 1;
+  }
+  for (let i = 0; i < c; i++) {
+    const u = exaggeration * Math.max(values[i]!, values[c + i]!);
+    if (u > first) { second = first; first = u; } else if (u > second) second = u;
+  }
+  const beyond = first > 1 && second < 0.5 ? 1 + (first - 1) * (1 - 2 * second) : 1;
+  blendTensions(face, scaled, out);
+  if (beyond > 1) {
+    const muscles = face.muscles, m = muscles.length;
+    for (let side = 0; side < 2; side++) {
+      for (let i = 0; i < m; i++) {
+        const muscle = muscles[i]!, t = out[side * m + i]!, rest = muscle.initTension;
+        // Past full intensity a muscle goes no further than any of the face's channels takes it.
+        let lo = t < rest ? t : rest, hi = t > rest ? t : rest;
+        for (const inf of muscle.influences) {
+          if (rest + inf.range[0] < lo) lo = rest + inf.range[0];
+          if (rest + inf.range[1] > hi) hi = rest + inf.range[1];
+        }
+        const e = rest + beyond * (t - rest);
+        out[side * m + i] = e < lo ? lo : e > hi ? hi : e;
+      }
+    }
+  }
+  return out;
+}
+const scaledCache = new WeakMap<Face, Float64Array>();
+
+function blendTensions(face: Face, values: Float64Array, out: Float64Array): Float64Array {
   const muscles = face.muscles;
   const m = muscles.length, c = face.channels.length;
   let same = true;
@@ -128,18 +170,14 @@ export function computeTensions(face: Face, values: Float64Array, out: Float64Ar
           den += w;
         }
       }
-      const t = muscle.initTension + (den > 0 ? num / den : 0);
-      out[side * m + i] = exaggeration === 1 ? t : exaggerate(muscle.initTension, t, exaggeration);
+      out[side * m + i] = muscle.initTension + (den > 0 ? num / den : 0);
     }
   }
+  // A muscle on the midline (a jaw) is one muscle for both sides: it takes their mean.
+  for (let i = 0; i < m; i++) {
+    if (muscles[i]!.side === MIDLINE && out[i] !== out[m + i]) out[i] = out[m + i] = 0.5 * (out[i]! + out[m + i]!);
+  }
   return out;
-}
-
-function exaggerate(rest: number, t: number, k: number): number {
-  const e = rest + k * (t - rest);
-  if (k <= 1) return e;
-  const lo = t < 0 ? t : 0, hi = t > 1 ? t : 1;
-  return e < lo ? lo : e > hi ? hi : e;
 }
 
 /** The exaggeration option, checked: a number from 0 to 2. */

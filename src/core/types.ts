@@ -7,7 +7,7 @@
 // Sides: every channel (emotion or action) has a value per side of the face, and every muscle
 // a tension per side. The face's own left is x > 0 (the viewer's right), its right x < 0. A
 // node takes the tensions of the side it rests on; a node on the midline (x = 0) moves by the
-// mean of both sides. A mirrored feature is evaluated twice, once per half: the core writes
+// mean of both sides, and a muscle on the midline (a jaw) has the mean of both as its tension. A mirrored feature is evaluated twice, once per half: the core writes
 // its mirror half already reflected (x → −x), so renderers draw what they are given.
 import type { Color, DrawCommand, MappingDef, SplineType } from '../facedata/types.js';
 
@@ -29,6 +29,8 @@ export interface CompiledInfluence {
   readonly sides: number;
   readonly priority: number;
   readonly mapping: MappingDef;
+  /** The lowest and highest output of the mapping over 0…1 (sampled): how far exaggeration may take its muscle. */
+  readonly range: readonly [number, number];
 }
 
 export interface CompiledMuscle {
@@ -190,9 +192,11 @@ export interface Geometry {
 
 export interface EvaluateOptions {
   /**
-   * Scales every tension's offset from its rest (initTension), within each muscle's range
-   * (0…1, or the unscaled tension where that lies outside): 1 = as defined, 0 = neutral,
-   * 1.5 a caricature of the same expression. 0…2, default 1.
+   * Makes the expression k times as strong: every value times k, as far as 1 (the face as
+   * drawn at that intensity); past 1, each muscle's offset from rest is scaled on, up to where
+   * its active channels take it over their whole range, for an expression led by one channel
+   * (a blend whose second channel is at half or more is already the face's strongest). 1 = as
+   * defined, 0 = neutral, 1.5 a caricature of the same expression. 0…2, default 1.
    */
   readonly exaggeration?: number;
 }

@@ -25,7 +25,15 @@ const SETS: EmotionSet[] = [
 ];
 const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
 
-const geo = (set: EmotionSet): Geometry => evaluate(face, set);
+/** The exaggeration the geometry-rule tests evaluate at (they run at 1, 1.5 and 2). */
+let exaggeration = 1;
+const geo = (set: EmotionSet): Geometry => evaluate(face, set, { exaggeration });
+/** Runs a rule test at each exaggeration: the rules hold for caricatures too. */
+const atEveryExaggeration = (test: () => void) => (k: number) => {
+  exaggeration = k;
+  try { test(); } finally { exaggeration = 1; }
+};
+const EXAGGERATIONS = [1, 1.5, 2];
 const pts = (g: Geometry, id: string): Vec2[] => {
   const s = g.segments[id];
   if (!s) throw new Error(`no segment ${id}`);
@@ -216,7 +224,7 @@ describe('the built-in face', () => {
     // the lower lip is a flat, low edge (a trapezoid, not a lens): its side control point is
     // about as low as its middle
     const low = pts(cry, 'lip_lower');
-    expect(Math.abs(low[1]![1] - low[3]![1])).toBeLessThan(6);
+    expect(Math.abs(low[1]![1] - low[3]![1])).toBeLessThan(6 * exaggeration);
     // anger: lips pressed at 0.25-0.5, then parted over clenched teeth (the jaw stays shut)
     for (const v of [0.25, 0.5]) expect(gap(geo({ anger: v })), `anger ${v}`).toBeLessThan(2);
     const mad = geo({ anger: 1 });
@@ -248,7 +256,7 @@ describe('the built-in face', () => {
     // the folds and the nose wrinkles already strong at half intensity
     const arch = pts(yuck, 'lip_upper');
     expect(corner(yuck)[1] - arch[2]![1]).toBeGreaterThan(20);
-    expect(Math.abs(arch[2]![0] - corner(yuck)[0])).toBeLessThan(6);
+    expect(Math.abs(arch[2]![0] - corner(yuck)[0])).toBeLessThan(6 * exaggeration);
     const half = geo({ disgust: 0.5 });
     expect(half.segments.wr_nasolabial!.opacity).toBeGreaterThan(0.6);
     expect(half.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
@@ -278,7 +286,7 @@ describe('the built-in face', () => {
     expect(afraid[0]![0]).toBeGreaterThan(n[0]![0]);
   });
 
-  it('keeps the lids inside the eye, the brows above them and the lips from crossing, for every emotion and blend', () => {
+  it.each(EXAGGERATIONS)('keeps the lids inside the eye, the brows above them and the lips from crossing, for every emotion and blend (exaggeration %s)', atEveryExaggeration(() => {
     for (const set of SETS) {
       const g = geo(set);
       const upper = sample(pts(g, 'lid_upper')), lower = sample(pts(g, 'lid_lower')).reverse();
@@ -289,7 +297,7 @@ describe('the built-in face', () => {
       expect(monotonicX(lipU) && monotonicX(lipL), `${name(set)}: a lip folds over`).toBe(true);
       expect(minGap(lipU, lipL), `${name(set)}: lips cross`).toBeGreaterThanOrEqual(-0.5);
     }
-  });
+  }));
 
   it('joins the mirrored halves smoothly on the midline in every pose (no tent, no notch)', () => {
     // a mirrored segment that ends on x = 0 must keep that end on x = 0 and its neighbouring
@@ -337,7 +345,7 @@ describe('the built-in face', () => {
     expect(geo({ anger: 1 }).segments.wr_crowsfeet_2!.opacity).toBe(0);
   });
 
-  it('keeps every moving feature inside the head', () => {
+  it.each(EXAGGERATIONS)('keeps every moving feature inside the head (exaggeration %s)', atEveryExaggeration(() => {
     const head = new Set(['head_crown', 'head_cheek', 'head_jaw']);
     const moving = face.segments.filter((s) => !face.definition.features[s.feature]!.static && !head.has(s.id));
     expect(moving.length).toBeGreaterThan(10);
@@ -350,9 +358,9 @@ describe('the built-in face', () => {
         }
       }
     }
-  });
+  }));
 
-  it('changes smoothly with intensity (nothing jumps)', () => {
+  it.each(EXAGGERATIONS)('changes smoothly with intensity (nothing jumps) (exaggeration %s)', atEveryExaggeration(() => {
     for (const e of EMOTIONS) {
       let prev = geo({});
       for (let i = 1; i <= 40; i++) {
@@ -360,12 +368,12 @@ describe('the built-in face', () => {
         for (const id of Object.keys(g.segments)) {
           g.segments[id]!.points.forEach((p, k) => {
             const q = prev.segments[id]!.points[k]!;
-            expect(Math.hypot(p[0] - q[0], p[1] - q[1]), `${e} ${i / 40}: ${id} node ${k}`).toBeLessThan(6);
+            expect(Math.hypot(p[0] - q[0], p[1] - q[1]), `${e} ${i / 40}: ${id} node ${k}`).toBeLessThan(6 * exaggeration);
           });
           expect(Math.abs(g.segments[id]!.opacity - prev.segments[id]!.opacity), `${e} ${i / 40}: ${id} opacity`).toBeLessThan(0.25);
         }
         prev = g;
       }
     }
-  });
+  }));
 });
