@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  grimace-face built-in face, file 3 of 3: the six emotions (needs muscles.xml).
+  grimace-face built-in face, file 3 of 5: the seven emotions (needs muscles.xml); contempt, the last, acts on one side of the face.
 
   Each influence maps the emotion's intensity (0..1) to a tension. For a muscle with an
   inittension (the upper lid rests at 0.5) the mapping gives the change from that rest value,
@@ -241,6 +241,21 @@
 		     plain grin: the corners rise only part of the way -->
 		<addinfluence group="mouth" muscle="zygomaticus_major">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
+		</addinfluence>
+	</emotion>
+	<!-- contempt, all on the face's left: the mouth corner raised a little and tightened into the cheek, with a crease beside it (AU12+AU14), and the lid on that side lowered (looking down on someone): a one-sided smirk of superiority, not a smile (no cheeks, no crow's feet, the other corner stays) -->
+	<emotion id="e_contempt" label="contempt">
+		<addinfluence group="mouth" muscle="zygomaticus_major" side="left">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.96"/><param exponent="2" value="-0.36"/></mapping>
+		</addinfluence>
+		<addinfluence group="mouth" muscle="buccinator" side="left">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="wrinkle" muscle="corner_dimples" side="left">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
+		</addinfluence>
+		<addinfluence group="eye" muscle="orbicularis_oculi_palpebralis" side="left">
+			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.64"/><param exponent="2" value="-0.24"/></mapping>
 		</addinfluence>
 	</emotion>
 </facedata>

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  grimace-face built-in face, file 2 of 3: the features (needs muscles.xml).
+  grimace-face built-in face, file 2 of 5: the features (needs muscles.xml).
 
   Every feature is mirrored: its segments are drawn as written (the viewer's left half, x < 0)
   and again at x -> -x. Fills are not mirrored (as in 2009 files): they are drawn as written,
@@ -199,6 +199,30 @@
 			<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.3"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="0.7"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.15"/>
+			<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="0.6"/>
+		</segment>
+		<!-- the crease beside a tucked-in mouth corner (AU14, contempt): it stays beside the
+		     corner, whatever moves the corner -->
+		<segment id="wr_corner_dimple" label="crease beside the mouth corner" color="line:0x3B2A20" width="2" alpha="1">
+			<spline type="quadraticbezier">
+				<point x="-54" y="139"/>
+				<point x="-59.5" y="146"/>
+				<point x="-55" y="153"/>
+			</spline>
+			<strokestyle type="brush">
+				<values startwidth="0.3" maxwidth="2.2" endwidth="0.3" color="line:0x3B2A20" alpha="0.85"/>
+			</strokestyle>
+			<alphamapping group="wrinkle" sourcemuscle="corner_dimples">
+				<mapping type="sine"><values x0="0.05" x1="0.7" y0="0" y1="0.85"/></mapping>
+			</alphamapping>
+			<addmuscle group="wrinkle" muscle="corner_dimples" weight="1"/>
+			<addmuscle group="mouth" muscle="buccinator" weight="0.75"/>
+			<addmuscle group="mouth" muscle="zygomaticus_major" weight="0.95"/>
+			<addmuscle group="mouth" muscle="risorius" weight="1"/>
+			<addmuscle group="mouth" muscle="depressor_anguli_oris" weight="0.9"/>
+			<addmuscle group="mouth" muscle="orbicularis_oris" weight="0.8"/>
+			<addmuscle group="mouth" muscle="levator_labii" weight="0.12"/>
+			<addmuscle group="mouth" muscle="jaw" weight="0.25"/>
 		</segment>
 	</feature>
 
@@ -455,6 +479,8 @@
 			<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="1"/>
 			<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.5"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
+			<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.5"/>
+			<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
 		</segment>
 		<segment id="lip_lower" label="lower lip, inner edge" color="line:0x3B2A20" width="2" alpha="1">
 			<spline type="cubicbezier">
@@ -481,6 +507,7 @@
 			<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.85"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="1"/>
 			<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="1"/>
+			<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.5"/>
 		</segment>
 	</feature>
 
@@ -503,6 +530,11 @@
 			<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="0.3"/>
 			<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="0.3"/>
 			<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="0.3"/>
+			<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="0.3"/>
+			<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="1"/>
+			<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="1"/>
+			<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.95"/>
+			<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="3" weight="0.8"/>
 		</segment>
 	</feature>
 
@@ -544,6 +576,8 @@
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="1" weight="1"/>
 			<addmuscle group="eye" muscle="levator_palpebrae" nodenum="2" weight="1"/>
 			<addmuscle group="brow" muscle="corrugator" nodenum="2" weight="0.4"/>
+			<addmuscle group="eye" muscle="orbicularis_oculi_palpebralis" nodenum="1" weight="0.8333"/>
+			<addmuscle group="eye" muscle="orbicularis_oculi_palpebralis" nodenum="2" weight="0.9857"/>
 		</segment>
 		<segment id="lid_lower" label="lower lid" color="line:0x3B2A20" width="2" alpha="1">
 			<spline type="cubicbezier">
@@ -558,6 +592,8 @@
 			<addmuscle group="eye" muscle="orbicularis_oculi" nodenum="1" weight="1"/>
 			<addmuscle group="eye" muscle="orbicularis_oculi" nodenum="2" weight="1"/>
 			<addmuscle group="eye" muscle="orbicularis_oculi" nodenum="3" weight="0.15"/>
+			<addmuscle group="eye" muscle="orbicularis_oculi_palpebralis" nodenum="1" weight="-0.06"/>
+			<addmuscle group="eye" muscle="orbicularis_oculi_palpebralis" nodenum="2" weight="-0.06"/>
 		</segment>
 	</feature>
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!--
-  grimace-face built-in face, file 1 of 3: the muscles.
+  grimace-face built-in face, file 1 of 5: the muscles.
 
   Coordinates: x to the right, y down, x = 0 is the midline, y = 0 is eye level.
   Everything is modelled on the viewer's left half (x < 0) and mirrored.
@@ -61,6 +61,17 @@
 			<spline type="line">
 				<point x="-64" y="22"/>
 				<point x="-64" y="-2"/>
+			</spline>
+		</muscle>
+		<!-- closes the lids (actions only: AU7 a little, AU43, AU45, AU46): the upper lid comes
+		     down onto the lower lid, which rises a little to meet it. At tension 1 the lids
+		     meet without crossing; the levator alone cannot close the eye (at tension 0 it
+		     lays the upper lid across the lower one), and a closing action built on it
+		     would cross when exaggerated. -->
+		<muscle id="orbicularis_oculi_palpebralis" label="orbicularis-oculi-pars-palpebralis">
+			<spline type="line">
+				<point x="-64" y="-22"/>
+				<point x="-64" y="20"/>
 			</spline>
 		</muscle>
 	</musclegroup>
@@ -133,6 +144,23 @@
 				<point x="0" y="200"/>
 			</spline>
 		</muscle>
+		<!-- dimpler (actions only: AU14, contempt): pulls the corner inward and back into the
+		     cheek and tightens it, so the corner tucks in a little and rises slightly; the
+		     corner_dimples wrinkle draws the crease beside it -->
+		<muscle id="buccinator" label="buccinator">
+			<spline type="line">
+				<point x="-50" y="146"/>
+				<point x="-43" y="143.5"/>
+			</spline>
+		</muscle>
+		<!-- lip tightener and pressor (actions only: AU23, AU24): rolls the red of the lips in,
+		     so the lower lip's outer edge comes up toward the mouth line (thinner lips) -->
+		<muscle id="orbicularis_oris_marginalis" label="orbicularis-oris-pars-marginalis">
+			<spline type="line">
+				<point x="-12" y="170"/>
+				<point x="-12" y="158"/>
+			</spline>
+		</muscle>
 	</musclegroup>
 
 	<!-- Wrinkle muscles: the emotions contract them, the wrinkles' alpha mappings read their
@@ -178,6 +206,13 @@
 			<spline type="line">
 				<point x="-12" y="204"/>
 				<point x="-12" y="200"/>
+			</spline>
+		</muscle>
+		<!-- the crease beside a tucked-in mouth corner (AU14, contempt) -->
+		<muscle id="corner_dimples" label="corner-dimples">
+			<spline type="line">
+				<point x="-56" y="146"/>
+				<point x="-58" y="146"/>
 			</spline>
 		</muscle>
 	</musclegroup>

@@ -8,6 +8,11 @@
 //   pairs.png     every pair of two emotions, both at 0.75
 //   mixes.png     every pair as an uneven mix, 1 + 0.35 and 0.35 + 1
 //   small.png     neutral and every emotion at 0.5, 0.75 and 1, at 64 px (avatar size)
+//   actions.png   (a face with actions) every action at 1: both sides, .left, .right, a row each
+//   expressions.png (a face with expressions) neutral, contempt at 0.5 and 1 (if the face has
+//                 it), each named expression at 1
+//   mood.png      (a face with the six basic emotions) the mood wheel: moodToEmotions at 12
+//                 angles, at radius 1 and 0.5, neutral in the centre, the quadrants named
 // --debug draws the renderer's debug layer (muscles, nodes) and adds "-debug" to the names.
 // --face renders another face: its Facedata files, in load order (overlay images are read from
 // next to the files). Without it, the built-in face (getDefaultFace) is used.
@@ -49,7 +54,7 @@ function parseArgs(argv) {
 const opts = parseArgs(process.argv.slice(2));
 const modulePath = join(root, 'dist/grimace-face.js');
 if (!existsSync(modulePath)) usage('dist/grimace-face.js is missing: run `npm run build` first');
-const { parseFacedata, getDefaultFace, renderSVG } = await import(pathToFileURL(modulePath).href);
+const { parseFacedata, getDefaultFace, renderSVG, moodToEmotions } = await import(pathToFileURL(modulePath).href);
 
 // The face. Files given with --face get http URLs on a private host, which the page serves from
 // disk, so overlays given relative to their Facedata file load like they would on a web page.
@@ -63,7 +68,9 @@ try {
   process.exit(1);
 }
 const emotions = [...face.emotions];
-if (emotions.length === 0) usage('the face defines no emotions');
+const actions = [...(face.actions ?? [])];
+const expressions = [...(face.expressions ?? [])];
+if (emotions.length === 0 && actions.length === 0) usage('the face defines no emotions and no actions');
 
 const escape = (s) => s.replace(/[&<>"]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;' })[c]);
 const label = (set) => {
@@ -71,14 +78,55 @@ const label = (set) => {
   return parts.length ? parts.join(' + ') : 'neutral';
 };
 let cellId = 0;
-function cell(set, size) {
+function cell(set, size, caption = label(set), style = '') {
   const svg = renderSVG(face, set, { debug: opts.debug, idPrefix: `c${cellId++}`, onWarning: (m) => console.warn(`sheet: ${m}`) });
-  return `<figure style="width:${size}px"><div class="face" style="height:${Math.round(size * 1.2)}px">${svg}</div>` +
-    `<figcaption${size < 100 ? ' class="small"' : ''}>${escape(label(set))}</figcaption></figure>`;
+  return `<figure style="width:${size}px${style}"><div class="face" style="height:${Math.round(size * 1.2)}px">${svg}</div>` +
+    `<figcaption${size < 100 ? ' class="small"' : ''}>${escape(caption)}</figcaption></figure>`;
 }
 function grid(rows, size, title) {
   const body = rows.map((row) => `<div class="row">${row.map((set) => cell(set, size)).join('')}</div>`).join('');
   return `<section><h1>${escape(title)}</h1>${body}</section>`;
+}
+/** Rows with a caption of their own: [{ caption, cells: [[set, caption?], ...] }]. */
+function table(rows, size, title) {
+  const body = rows.map((r) => `<div class="row"><div class="rowcap">${r.caption}</div>${r.cells.map(([set, cap]) => cell(set, size, cap)).join('')}</div>`).join('');
+  return `<section><h1>${escape(title)}</h1>${body}</section>`;
+}
+/** An expression's set as text, from the definition. */
+function expressionText(name) {
+  const def = face.definition.expressions?.find((x) => (x.label ?? x.id) === name || x.id === name);
+  return def ? def.set.map((e) => `${e.channel}${e.side ? '.' + e.side : ''}:${+e.value.toFixed(3)}`).join(' ') : '';
+}
+/**
+ * The mood wheel: moodToEmotions(valence, arousal) at 12 angles (0° = pleasant, 90° = aroused),
+ * at radius 1 and 0.5, with the neutral face in the centre and the four quadrants named.
+ */
+function moodWheel(size) {
+  const h = Math.round(size * 1.2) + 34; // a cell's height with its two-line caption
+  const inner = Math.ceil((h * 1.1) / (2 * Math.sin(Math.PI / 12))); // neighbours on the inner ring do not overlap
+  const outer = 2 * inner, half = outer + Math.ceil(h / 2) + 50;
+  const round = (set) => Object.fromEntries(Object.entries(set).map(([k, v]) => [k, +v.toFixed(2)]));
+  const at = (x, y, set, caption) => cell(set, size, caption, `;position:absolute;left:${Math.round(half + x - size / 2)}px;top:${Math.round(half - y - h / 2)}px;height:${h}px;box-sizing:border-box`);
+  let body = `<div style="position:absolute;left:0;top:${half}px;width:${2 * half}px;border-top:1px solid #ccc"></div>` +
+    `<div style="position:absolute;top:0;left:${half}px;height:${2 * half}px;border-left:1px solid #ccc"></div>` +
+    `<div class="axis" style="right:4px;top:${half + h / 2 + 4}px">pleasant (valence +1) &rarr;</div>` +
+    `<div class="axis" style="left:4px;top:${half + h / 2 + 4}px">&larr; unpleasant (valence &minus;1)</div>` +
+    `<div class="axis" style="left:${half + 6}px;top:4px">&uarr; aroused (arousal +1)</div>` +
+    `<div class="axis" style="left:${half + 6}px;bottom:4px">&darr; calm (arousal &minus;1)</div>`;
+  const quads = [['excited, elated', 'pleasant, aroused', 2 * half - 230, 24], ['tense, distressed', 'unpleasant, aroused', 16, 24],
+    ['sad, depressed', 'unpleasant, calm', 16, 2 * half - 60], ['calm, content', 'pleasant, calm', 2 * half - 230, 2 * half - 60]];
+  for (const [name, sub, x, y] of quads) body += `<div class="quad" style="left:${x}px;top:${y}px"><b>${name}</b><br>${sub}</div>`;
+  body += at(0, 0, {}, 'neutral');
+  for (const r of [0.5, 1]) {
+    for (let k = 0; k < 12; k++) {
+      const deg = k * 30, a = (deg * Math.PI) / 180;
+      const set = round(moodToEmotions(r * Math.cos(a), r * Math.sin(a)));
+      const px = r === 1 ? outer : inner;
+      body += at(px * Math.cos(a), px * Math.sin(a), set, `${deg}°, r ${r}\n${Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' ')}`);
+    }
+  }
+  return `<section class="mood"><h1>mood wheel: moodToEmotions(valence, arousal) at 12 angles, radius 1 (outer) and 0.5 (inner)</h1>` +
+    `<div style="position:relative;width:${2 * half}px;height:${2 * half}px">${body}</div></section>`;
 }
 
 const pairs = [];
@@ -91,6 +139,25 @@ const sheets = {
   mixes: grid(chunk(pairs.flatMap(([a, b]) => [{ [a]: 1, [b]: 0.35 }, { [a]: 0.35, [b]: 1 }]), 6), opts.size, 'uneven mixes: 1 + 0.35'),
   small: grid([[{}], ...[0.5, 0.75, 1].map((v) => emotions.map((e) => ({ [e]: v })))], 64, 'at 64 px: neutral; every emotion at 0.5, 0.75, 1'),
 };
+if (emotions.length === 0) for (const k of ['emotions', 'pairs', 'mixes', 'small']) delete sheets[k];
+if (actions.length) {
+  const labelOf = (id) => face.definition.actions?.find((a) => a.id === id)?.label ?? '';
+  sheets.actions = table(actions.map((a) => ({
+    caption: `<b>${escape(a)}</b><br>${escape(labelOf(a))}`,
+    cells: [[{ [a]: 1 }, `${a} 1 (both sides)`], [{ [`${a}.left`]: 1 }, `${a}.left 1`], [{ [`${a}.right`]: 1 }, `${a}.right 1`]],
+  })), opts.size, "every action at 1: both sides, .left (the face's own left: the viewer's right), .right");
+}
+if (expressions.length || emotions.includes('contempt')) {
+  const first = [[{}, 'neutral']];
+  if (emotions.includes('contempt')) first.push([{ contempt: 0.5 }, 'contempt 0.5'], [{ contempt: 1 }, 'contempt 1']);
+  const rows = [{ caption: 'neutral, contempt', cells: first }];
+  for (const row of chunk(expressions, 4)) {
+    rows.push({ caption: '', cells: row.map((x) => [{ [x]: 1 }, `${x} 1: ${expressionText(x)}`]) });
+  }
+  sheets.expressions = table(rows, opts.size, 'neutral, contempt at 0.5 and 1, each named expression at 1');
+}
+const PRIMARIES = ['joy', 'surprise', 'anger', 'fear', 'disgust', 'sadness'];
+if (typeof moodToEmotions === 'function' && PRIMARIES.every((e) => emotions.includes(e))) sheets.mood = moodWheel(Math.min(opts.size, 120));
 
 const browser = await launchChromium();
 try {
@@ -112,7 +179,9 @@ try {
     section{display:inline-block;padding:8px}h1{font-size:14px;margin:0 0 6px}
     .row{display:flex;gap:6px;margin-bottom:6px}figure{margin:0;border:1px solid #ddd;background:#fff}
     .face svg{width:100%;height:100%;display:block}figcaption{text-align:center;padding:2px 0 4px}
-    figcaption.small{font-size:9px;white-space:nowrap;overflow:hidden}`;
+    figcaption.small{font-size:9px;white-space:nowrap;overflow:hidden}
+    .rowcap{width:130px;flex:none;font-size:13px;padding-top:40px}
+    .axis{position:absolute;font-size:12px;color:#666}.mood figcaption{font-size:10px;white-space:pre;line-height:1.25}.quad{position:absolute;font-size:15px;width:214px;color:#444}`;
   for (const [name, html] of Object.entries(sheets)) {
     await page.setContent(`<!doctype html><html><head><style>${style}</style></head><body>${html}</body></html>`, { waitUntil: 'load' });
     await page.evaluate(() => document.fonts.ready);

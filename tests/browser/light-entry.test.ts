@@ -42,20 +42,22 @@ describe('the light entry', () => {
   it('loads the reader on the first loadFacedata, the capture code on the first capture, the debug drawing with debug', async () => {
     const r = await page.evaluate(async () => {
       const el = document.getElementById('f') as any;
-      const face = await el.loadFacedata(['muscles.xml', 'features.xml', 'emotions.xml'], '/facedata/');
+      const face = await el.loadFacedata(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml'], '/facedata/');
       const png = await el.capture('png');
       const before = el.shadowRoot.querySelectorAll('path[d]').length;
       el.debug = true;
       for (let i = 0; i < 50 && el.shadowRoot.querySelectorAll('path[d]').length === before; i++) await new Promise((res) => setTimeout(res, 20));
       return {
         emotions: face.emotions.length,
+        actions: face.actions.length,
+        expressions: face.expressions.length,
         shown: el.face === face,
         emotion: el.getEmotion(),
         png: [png.type, png.size > 1000],
         debugAdded: el.shadowRoot.querySelectorAll('path[d]').length - before,
       };
     });
-    expect(r.emotions).toBe(6);
+    expect([r.emotions, r.actions, r.expressions]).toEqual([7, 21, 6]);
     expect(r.shown).toBe(true);
     expect(r.emotion).toEqual({ joy: 0.75 });
     expect(r.png).toEqual(['image/png', true]);

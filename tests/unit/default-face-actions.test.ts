@@ -1,0 +1,475 @@
+// The built-in face's FACS actions, its one-sided emotion (contempt) and its named expressions
+// (facedata/actions.xml, emotions.xml, expressions.xml): each action moves what FACS describes
+// for it and nothing else, on both sides or on one, and the face's geometry rules hold for every
+// action, every expression and their exaggeration. Checks on geometry, not pixels.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
+import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
+
+const DIR = 'facedata';
+const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
+const face: Face = parseFacedata(files.map((f) => ({ xml: readFileSync(join(DIR, f), 'utf8'), url: f })));
+const geo = (set: EmotionSet, options?: EvaluateOptions): Geometry => evaluate(face, set, options);
+const NEUTRAL = geo({});
+const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
+
+// ---------------------------------------------------------------------------------------------
+// What each action moves, from the FACS manual (Ekman, Friesen & Hager 2002): `moves` must move
+// visibly, `may` may move too (a node shared with a moving segment, a minor appearance change
+// FACS lists), and every other segment must stay where it is.
+
+const FOREHEAD = ['wr_forehead_1', 'wr_forehead_2', 'wr_forehead_3'];
+const CROWS_FEET = ['wr_crowsfeet_1', 'wr_crowsfeet_2', 'wr_crowsfeet_3'];
+
+interface ActionSpec { label: string; moves: string[]; may?: string[] }
+const ACTIONS: Record<string, ActionSpec> = {
+  AU1: { label: 'inner brow raiser', moves: ['brow_line', 'wr_forehead_1'], may: FOREHEAD },
+  AU2: { label: 'outer brow raiser', moves: ['brow_line', 'wr_forehead_1'], may: FOREHEAD },
+  // the lowered brow pushes the inner half of the upper lid down (FACS: narrows the eye)
+  AU4: { label: 'brow lowerer', moves: ['brow_line', 'wr_glabella', 'lid_upper'] },
+  AU5: { label: 'upper lid raiser', moves: ['lid_upper'] },
+  // the upper lid's outer corner is the lower lid's: it rises with it
+  AU6: { label: 'cheek raiser', moves: ['lid_lower', 'wr_lowerlid', ...CROWS_FEET], may: ['lid_upper'] },
+  AU7: { label: 'lid tightener', moves: ['lid_lower', 'lid_upper'] },
+  // FACS AU9: nose wrinkles, nostril wings and upper lip up, inner brows lowered, lower lids
+  // pushed up (infraorbital furrow), nasolabial furrow deepened
+  AU9: {
+    label: 'nose wrinkler',
+    moves: ['wr_nose_1', 'wr_nose_2', 'nose_tip', 'nose_wing', 'lip_upper', 'wr_nasolabial', 'brow_line', 'lid_lower'],
+    may: ['nose_side', 'lip_lower', 'lid_upper', 'wr_lowerlid'],
+  },
+  AU10: { label: 'upper lip raiser', moves: ['lip_upper', 'nose_wing', 'wr_nasolabial'], may: ['nose_tip', 'nose_side', 'lip_lower'] },
+  AU12: { label: 'lip corner puller', moves: ['lip_upper', 'lip_lower', 'wr_nasolabial'], may: ['lip_lower_edge'] },
+  AU14: { label: 'dimpler', moves: ['lip_upper', 'lip_lower', 'wr_corner_dimple'], may: ['lip_lower_edge'] },
+  AU15: { label: 'lip corner depressor', moves: ['lip_upper', 'lip_lower'], may: ['lip_lower_edge'] },
+  AU17: { label: 'chin raiser', moves: ['lip_lower', 'lip_lower_edge', 'wr_chin'], may: ['lip_upper', 'wr_dimple'] },
+  AU20: { label: 'lip stretcher', moves: ['lip_upper', 'lip_lower'], may: ['lip_lower_edge'] },
+  AU23: { label: 'lip tightener', moves: ['lip_upper', 'lip_lower', 'lip_lower_edge'] },
+  AU24: { label: 'lip pressor', moves: ['lip_lower_edge'], may: ['lip_upper', 'lip_lower'] },
+  AU25: { label: 'lips part', moves: ['lip_lower'], may: ['lip_lower_edge'] },
+  // the corner follows the jaw a little, and the corner is the upper lip's too
+  AU26: { label: 'jaw drop', moves: ['lip_lower', 'lip_lower_edge'], may: ['lip_upper'] },
+  AU27: { label: 'mouth stretch', moves: ['lip_lower', 'lip_lower_edge'], may: ['lip_upper'] },
+  AU43: { label: 'eyes closed', moves: ['lid_upper'], may: ['lid_lower'] },
+  AU45: { label: 'blink', moves: ['lid_upper'], may: ['lid_lower'] },
+  AU46: { label: 'wink', moves: ['lid_upper', 'wr_lowerlid', ...CROWS_FEET], may: ['lid_lower'] },
+};
+const AUS = Object.keys(ACTIONS);
+
+/** The named expressions, as facedata/expressions.xml defines them. */
+const EXPRESSIONS: Record<string, EmotionSet> = {
+  doubt: { 'AU1.left': 0.4, 'AU2.left': 0.9, 'AU4.right': 0.3, 'AU14.right': 0.6, AU17: 0.3 },
+  wink: { 'AU46.left': 1, 'AU12.left': 0.6 },
+  smirk: { 'AU12.right': 0.65, 'AU14.right': 0.6 },
+  sleepy: { AU43: 0.65, AU1: 0.2, AU26: 0.3 },
+  thinking: { AU4: 0.4, AU7: 0.35, AU17: 0.5, AU24: 0.45, 'AU14.left': 0.45 },
+  pain: { AU4: 0.9, AU6: 0.8, AU7: 0.7, AU9: 0.6, AU10: 0.5, AU20: 0.6, AU25: 0.5 },
+};
+
+// ---------------------------------------------------------------------------------------------
+// Halves. The face is modelled on x < 0, the face's RIGHT (`points`); its left is the mirror
+// half (`mirror.points`, drawn at x > 0; absent when the halves are the same).
+
+type Half = 'right' | 'left';
+const reflect = (p: readonly Vec2[]): Vec2[] => p.map(([x, y]): Vec2 => [-x, y]);
+/** A segment's half, in drawn coordinates. */
+function half(g: Geometry, id: string, side: Half): { points: Vec2[]; opacity: number } {
+  const s = g.segments[id];
+  if (!s) throw new Error(`no segment ${id}`);
+  if (side === 'right') return { points: s.points, opacity: s.opacity };
+  return s.mirror ? { points: s.mirror.points, opacity: s.mirror.opacity } : { points: reflect(s.points), opacity: s.opacity };
+}
+/** A half as if it were the defined one (x < 0), so that one set of rules checks both. */
+const asDefined = (g: Geometry, id: string, side: Half): Vec2[] => (side === 'right' ? half(g, id, side).points : reflect(half(g, id, side).points));
+const mirrored = (id: string): boolean => face.features[face.segments.find((s) => s.id === id)!.feature]!.mirrored;
+const SEGMENTS = face.segments.map((s) => s.id);
+/** Node indices of a segment that rest on the midline (x = 0): they move by the mean of both sides. */
+const MIDLINE = new Map(SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]));
+
+const EPS = 0.05; // px: movement below this is not movement
+/** How far a segment's half has moved from neutral (0 when it is invisible in both), and its opacity change. */
+function change(g: Geometry, id: string, side: Half, skipMidline = false): { move: number; alpha: number } {
+  const a = half(g, id, side), b = half(NEUTRAL, id, side);
+  const mid = skipMidline ? MIDLINE.get(id)! : [];
+  let move = 0;
+  a.points.forEach((p, k) => {
+    if (!mid.includes(k)) move = Math.max(move, Math.hypot(p[0] - b.points[k]![0], p[1] - b.points[k]![1]));
+  });
+  return { move: a.opacity > 0 || b.opacity > 0 ? move : 0, alpha: Math.abs(a.opacity - b.opacity) };
+}
+const changed = (c: { move: number; alpha: number }): boolean => c.move > EPS || c.alpha > 0.01;
+/** The segments whose `side` half visibly changed. */
+const movedOn = (g: Geometry, side: Half): string[] => SEGMENTS.filter((id) => changed(change(g, id, side)));
+
+// ---------------------------------------------------------------------------------------------
+// The geometry rules of tests/unit/default-face.test.ts, for one half of a geometry.
+
+function cubic(p: Vec2[], t: number): Vec2 {
+  const u = 1 - t;
+  const [a, b, c, d] = p as [Vec2, Vec2, Vec2, Vec2];
+  return [
+    u * u * u * a[0] + 3 * u * u * t * b[0] + 3 * u * t * t * c[0] + t * t * t * d[0],
+    u * u * u * a[1] + 3 * u * u * t * b[1] + 3 * u * t * t * c[1] + t * t * t * d[1],
+  ];
+}
+const sample = (p: Vec2[], n = 48): Vec2[] => Array.from({ length: n + 1 }, (_, i) => cubic(p, i / n));
+function yAt(curve: Vec2[], x: number): number | undefined {
+  for (let i = 0; i + 1 < curve.length; i++) {
+    const [x0, y0] = curve[i]!;
+    const [x1, y1] = curve[i + 1]!;
+    if ((x0 - x) * (x1 - x) <= 0 && x0 !== x1) return y0 + ((x - x0) / (x1 - x0)) * (y1 - y0);
+  }
+  return undefined;
+}
+const monotonicX = (curve: Vec2[]): boolean => {
+  const sign = Math.sign(curve[curve.length - 1]![0] - curve[0]![0]);
+  return curve.every((p, i) => i === 0 || Math.sign(p[0] - curve[i - 1]![0]) !== -sign);
+};
+/** The smallest gap (lower − upper) over the inner 90 % of the curves' span; negative when they cross. */
+function minGap(upper: Vec2[], lower: Vec2[]): number {
+  const xs = upper.map((p) => p[0]);
+  const lo = Math.min(...xs), hi = Math.max(...xs), margin = 0.05 * (hi - lo);
+  let gap = Infinity;
+  for (let i = 0; i <= 40; i++) {
+    const x = lo + margin + ((hi - lo - 2 * margin) * i) / 40;
+    const yu = yAt(upper, x), yl = yAt(lower, x);
+    if (yu !== undefined && yl !== undefined) gap = Math.min(gap, yl - yu);
+  }
+  return gap;
+}
+/** The largest gap (lower − upper): how far an eye is open. */
+function maxGap(upper: Vec2[], lower: Vec2[]): number {
+  let gap = -Infinity;
+  for (const [x, y] of upper) {
+    const yl = yAt(lower, x);
+    if (yl !== undefined) gap = Math.max(gap, yl - y);
+  }
+  return gap;
+}
+const eyeOpening = (g: Geometry, side: Half): number => maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
+
+const HEAD: Vec2[] = (() => {
+  const h = ['head_crown', 'head_cheek', 'head_jaw'].flatMap((id) => sample(NEUTRAL.segments[id]!.points, 24));
+  return [...h, ...h.slice().reverse().map(([x, y]): Vec2 => [-x, y])];
+})();
+function insideHead([x, y]: Vec2): boolean {
+  let inside = false;
+  for (let i = 0, j = HEAD.length - 1; i < HEAD.length; j = i++) {
+    const [xi, yi] = HEAD[i]!, [xj, yj] = HEAD[j]!;
+    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
+  }
+  return inside;
+}
+const MOVING = face.segments.filter((s) => !face.definition.features[s.feature]!.static).map((s) => s.id);
+/** Mirrored segments that end on the midline: [id, end node, its neighbouring control point]. */
+const MIDLINE_ENDS: [string, number, number][] = face.segments.flatMap((s): [string, number, number][] => {
+  if (!mirrored(s.id) || s.type === 'line' || face.definition.features[s.feature]!.static) return [];
+  const p = NEUTRAL.segments[s.id]!.points, last = p.length - 1, joiner = s.type === 'joiner';
+  const out: [string, number, number][] = [];
+  if (p[0]![0] === 0) out.push([s.id, 0, joiner ? 2 : 1]);
+  if (p[last]![0] === 0) out.push([s.id, last, joiner ? 3 : last - 1]);
+  return out;
+});
+
+/** Every rule broken by a geometry, on both halves, as messages (empty when all hold). */
+function broken(g: Geometry): string[] {
+  const out: string[] = [];
+  for (const side of ['right', 'left'] as const) {
+    const upper = sample(asDefined(g, 'lid_upper', side)), lower = sample(asDefined(g, 'lid_lower', side)).reverse();
+    if (!monotonicX(upper) || !monotonicX(lower)) out.push(`${side}: a lid folds over`);
+    if (minGap(upper, lower) < -0.01) out.push(`${side}: lids cross (${minGap(upper, lower).toFixed(2)})`);
+    if (!(minGap(sample(asDefined(g, 'brow_line', side)).reverse(), upper) > 4)) out.push(`${side}: brow on the lid`);
+    const lipU = sample(asDefined(g, 'lip_upper', side)), lipL = sample(asDefined(g, 'lip_lower', side)).reverse();
+    if (!monotonicX(lipU) || !monotonicX(lipL)) out.push(`${side}: a lip folds over`);
+    if (minGap(lipU, lipL) < -0.5) out.push(`${side}: lips cross (${minGap(lipU, lipL).toFixed(2)})`);
+    // the lower lip keeps some red: its outer edge stays below its inner edge
+    const inner = sample(asDefined(g, 'lip_lower', side));
+    for (const p of asDefined(g, 'lip_lower_edge', side)) {
+      const y = yAt(inner, p[0]);
+      if (y !== undefined && p[1] < y + 3) out.push(`${side}: the lower lip's outer edge at ${p} meets its inner edge`);
+    }
+    for (const id of MOVING) {
+      for (const p of half(g, id, side).points) if (!insideHead(p)) out.push(`${side}: ${id} leaves the head at ${p}`);
+    }
+  }
+  // the halves meet on the midline: the end stays on x = 0, both halves share it, and it lies
+  // between the two neighbouring control points (no tent, no notch), which for a symmetric pose
+  // is the horizontal tangent of default-face.test.ts
+  for (const [id, end, next] of MIDLINE_ENDS) {
+    const r = half(g, id, 'right').points, l = half(g, id, 'left').points;
+    if (Math.abs(r[end]![0]) > 1e-9 || Math.abs(l[end]![0]) > 1e-9) out.push(`${id} leaves the midline`);
+    if (Math.abs(r[end]![1] - l[end]![1]) > 1e-9) out.push(`${id}: the halves do not meet`);
+    const m = r[end]!, a = r[next]!, b = l[next]!;
+    const ua: Vec2 = [a[0] - m[0], a[1] - m[1]], ub: Vec2 = [b[0] - m[0], b[1] - m[1]];
+    const la = Math.hypot(...ua), lb = Math.hypot(...ub);
+    if (la > 1e-6 && lb > 1e-6 && Math.abs(ua[0] * ub[1] - ua[1] * ub[0]) / (la * lb) > 0.01) out.push(`${id} meets its mirror at a corner`);
+  }
+  return out;
+}
+
+const SIDES = [['', 'both sides'], ['.left', 'left'], ['.right', 'right']] as const;
+
+// ---------------------------------------------------------------------------------------------
+
+describe('the built-in face: FACS actions', () => {
+  it('defines the action units with their FACS names', () => {
+    expect([...face.actions]).toEqual(AUS);
+    for (const a of face.definition.actions) expect(a.label, a.id).toBe(ACTIONS[a.id]!.label);
+    expect(getDefaultFace().actions).toEqual(face.actions);
+  });
+
+  it.each(AUS)('%s moves what FACS describes for it and nothing else', (au) => {
+    const { moves, may = [] } = ACTIONS[au]!;
+    for (const v of [0.25, 0.5, 1]) {
+      const g = geo({ [au]: v });
+      for (const side of ['right', 'left'] as const) {
+        const moved = movedOn(g, side);
+        expect(moved.filter((id) => !moves.includes(id) && !may.includes(id)), `${au} ${v}, ${side}: moves what it should not`).toEqual([]);
+        expect(moves.filter((id) => !moved.includes(id)), `${au} ${v}, ${side}: does not move`).toEqual([]);
+      }
+    }
+    // and 0.25 is already visible: a node of something it moves goes 2 px, or a wrinkle fades in
+    const quarter = geo({ [au]: 0.25 });
+    const seen = moves.some((id) => { const c = change(quarter, id, 'right'); return c.move > 2 || c.alpha > 0.25; });
+    expect(seen, `${au} 0.25 is visible`).toBe(true);
+  });
+
+  // The jaw lies on the midline: it is one muscle for both sides, so one side of AU26 or AU27
+  // opens the mouth half as far, evenly (no lopsided mouth).
+  const JAW = ['AU26', 'AU27'];
+  it.each(JAW)('%s on one side drops the jaw half as far, evenly', (au) => {
+    for (const side of ['left', 'right']) {
+      const g = geo({ [`${au}.${side}`]: 1 });
+      expect(Object.values(g.segments).filter((s) => s.mirror).length, `${au}.${side}`).toBe(0);
+      expect(g.muscles.jaw!.tension).toBeCloseTo(geo({ [au]: 1 }).muscles.jaw!.tension / 2, 12);
+    }
+  });
+
+  it.each(AUS.filter((au) => !JAW.includes(au)))('%s: .left moves only the face\'s left half, .right only its right; the midline by half', (au) => {
+    const both = geo({ [au]: 1 });
+    for (const [key, mine, other] of [[`${au}.left`, 'left', 'right'], [`${au}.right`, 'right', 'left']] as const) {
+      const g = geo({ [key]: 1 });
+      // its own half moves like with both sides (the midline aside)
+      for (const id of SEGMENTS) {
+        const p = half(g, id, mine).points, q = half(both, id, mine).points, mid = MIDLINE.get(id)!;
+        p.forEach((pt, k) => {
+          if (!mid.includes(k)) expect(Math.hypot(pt[0] - q[k]![0], pt[1] - q[k]![1]), `${key}: ${id} node ${k}`).toBeLessThan(1e-9);
+        });
+        expect(half(g, id, mine).opacity, `${key}: ${id} opacity`).toBeCloseTo(half(both, id, mine).opacity, 12);
+      }
+      // the other half stays, except the midline nodes, which move half as far as with both sides
+      expect(SEGMENTS.filter((id) => changed(change(g, id, other, true))), `${key} moves the ${other} half`).toEqual([]);
+      for (const id of SEGMENTS) {
+        const n = NEUTRAL.segments[id]!.points, p = g.segments[id]!.points, q = both.segments[id]!.points;
+        for (const k of MIDLINE.get(id)!) {
+          expect(p[k]![0], `${key}: ${id} node ${k} on the midline`).toBeCloseTo(0, 9);
+          expect(p[k]![1] - n[k]![1], `${key}: ${id} node ${k} moves by the mean of the sides`).toBeCloseTo((q[k]![1] - n[k]![1]) / 2, 9);
+        }
+      }
+      // one side set is what FACS draws for that side
+      expect(movedOn(g, mine).filter((id) => !ACTIONS[au]!.moves.includes(id) && !(ACTIONS[au]!.may ?? []).includes(id)), key).toEqual([]);
+    }
+  });
+
+  it('moves each action the way FACS says', () => {
+    const N = NEUTRAL;
+    const P = (g: Geometry, id: string, k: number): Vec2 => g.segments[id]!.points[k]!;
+    const dy = (g: Geometry, id: string, k: number): number => P(g, id, k)[1] - P(N, id, k)[1];
+    const dx = (g: Geometry, id: string, k: number): number => P(g, id, k)[0] - P(N, id, k)[0];
+    const a = (au: string): Geometry => geo({ [au]: 1 });
+    const open = (g: Geometry): number => eyeOpening(g, 'right');
+    const mouth = (g: Geometry): number => P(g, 'lip_lower', 3)[1] - P(g, 'lip_upper', 0)[1];
+    const op = (g: Geometry, id: string): number => g.segments[id]!.opacity;
+    // brows: AU1 raises the inner end most (oblique), AU2 the outer end most (arched), AU4 lowers the inner end and pulls it in
+    expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(-15);
+    expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(dy(a('AU1'), 'brow_line', 3) - 10);
+    expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(-12);
+    expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(dy(a('AU2'), 'brow_line', 0) - 10);
+    expect(dy(a('AU4'), 'brow_line', 0)).toBeGreaterThan(15);
+    expect(dx(a('AU4'), 'brow_line', 0)).toBeGreaterThan(5);
+    expect(op(a('AU4'), 'wr_glabella')).toBeGreaterThan(0.5);
+    for (const au of ['AU1', 'AU2']) expect(op(a(au), 'wr_forehead_1'), au).toBeGreaterThan(0.4);
+    // eyes: AU5 opens wide, AU6 and AU7 narrow from below (AU6 with crow's feet, AU7 without), AU43/45/46 close
+    expect(open(a('AU5'))).toBeGreaterThan(open(N) + 8);
+    for (const au of ['AU6', 'AU7']) {
+      expect(open(a(au)), au).toBeLessThan(open(N) - 8);
+      expect(dy(a(au), 'lid_lower', 1), au).toBeLessThan(-8);
+    }
+    expect(op(a('AU6'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
+    expect(op(a('AU7'), 'wr_crowsfeet_2')).toBe(0);
+    for (const au of ['AU43', 'AU45', 'AU46']) {
+      expect(open(a(au)), `${au} closes the eye (what is left is under the lids' strokes)`).toBeLessThan(2);
+      expect(open(geo({ [au]: 0.5 })), `${au} 0.5 half closes it`).toBeLessThan(open(N) / 2);
+    }
+    expect(op(a('AU46'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
+    // nose and upper lip: AU9 wrinkles the nose and lowers the inner brow, AU10 lifts the upper lip more and leaves nose and brows smooth
+    expect(op(a('AU9'), 'wr_nose_1')).toBeGreaterThan(0.6);
+    expect(dy(a('AU9'), 'brow_line', 0)).toBeGreaterThan(3);
+    expect(dy(a('AU9'), 'nose_wing', 2)).toBeLessThan(-3);
+    expect(op(a('AU10'), 'wr_nose_1')).toBe(0);
+    expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(dy(a('AU9'), 'lip_upper', 0) - 5);
+    expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(-15);
+    // mouth corner: AU12 up and out, AU14 in (and a crease beside it), AU15 down, AU20 straight out, AU23 in
+    const c = (g: Geometry): Vec2 => [dx(g, 'lip_upper', 3), dy(g, 'lip_upper', 3)];
+    expect(c(a('AU12'))[1]).toBeLessThan(-18);
+    expect(c(a('AU12'))[0]).toBeLessThan(-8);
+    expect(c(a('AU14'))[0]).toBeGreaterThan(3);
+    expect(Math.abs(c(a('AU14'))[1])).toBeLessThan(5);
+    expect(op(a('AU14'), 'wr_corner_dimple')).toBeGreaterThan(0.5);
+    expect(c(a('AU15'))[1]).toBeGreaterThan(15);
+    expect(c(a('AU20'))[0]).toBeLessThan(-12);
+    expect(Math.abs(c(a('AU20'))[1])).toBeLessThan(5);
+    expect(c(a('AU23'))[0]).toBeGreaterThan(5);
+    expect(Math.abs(c(a('AU24'))[0])).toBeLessThan(2);
+    // thinner lips: AU23 and AU24 bring the lower lip's outer edge up, AU24 most
+    expect(dy(a('AU23'), 'lip_lower_edge', 0)).toBeLessThan(-4);
+    expect(dy(a('AU24'), 'lip_lower_edge', 0)).toBeLessThan(dy(a('AU23'), 'lip_lower_edge', 0) - 3);
+    // AU17 pushes the lower lip up with a wrinkled chin
+    expect(dy(a('AU17'), 'lip_lower', 3)).toBeLessThan(-6);
+    expect(op(a('AU17'), 'wr_chin')).toBeGreaterThan(0.5);
+    // opening: AU25 parts the lips with the jaw shut, AU26 drops the jaw, AU27 further
+    expect(a('AU25').muscles.jaw!.tension).toBe(0);
+    expect(mouth(a('AU25'))).toBeGreaterThan(6);
+    expect(mouth(a('AU26'))).toBeGreaterThan(15);
+    expect(mouth(a('AU27'))).toBeGreaterThan(mouth(a('AU26')) + 12);
+  });
+
+  it.each(AUS)('%s keeps the face\'s geometry rules at 0.25, 0.5 and 1, on both sides and on one, also exaggerated', (au) => {
+    for (const [suffix] of SIDES) {
+      for (const v of [0.25, 0.5, 1]) {
+        const set = { [au + suffix]: v };
+        expect(broken(geo(set)), name(set)).toEqual([]);
+        expect(broken(geo(set, { exaggeration: 2 })), `${name(set)}, exaggeration 2`).toEqual([]);
+      }
+    }
+  });
+
+  it('keeps a closed eye closed in blends: the closing actions hold the lower lid and the levator', () => {
+    const lids = (g: Geometry, side: Half): number => minGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
+    for (const closing of ['AU43', 'AU45', 'AU46', 'wink', 'sleepy']) {
+      for (const e of face.emotions) {
+        const g = geo({ [closing]: 1, [e]: 1 });
+        for (const side of ['right', 'left'] as const) {
+          // the corrugator of anger, disgust, fear and sadness still presses the inner upper
+          // lid down a little (under the lid's stroke); every other emotion leaves the lids apart
+          const limit = ['anger', 'disgust', 'fear', 'sadness'].includes(e) ? -3 : -0.01;
+          expect(lids(g, side), `${closing} + ${e}, ${side}`).toBeGreaterThanOrEqual(limit);
+        }
+      }
+    }
+  });
+
+  it.each(AUS)('%s changes smoothly with intensity (nothing jumps)', (au) => {
+    for (const [suffix] of SIDES) expect(jumps({ [au + suffix]: 1 }), au + suffix).toEqual([]);
+  });
+});
+
+/** Where a set, raised from 0 to its values in 40 steps, jumps: a node by 6 px or more, an opacity by 0.25. */
+function jumps(set: EmotionSet): string[] {
+  const out: string[] = [];
+  let prev = NEUTRAL;
+  for (let i = 1; i <= 40; i++) {
+    const g = geo(Object.fromEntries(Object.entries(set).map(([k, v]) => [k, (v * i) / 40])));
+    for (const id of SEGMENTS) {
+      for (const side of ['right', 'left'] as const) {
+        const p = half(g, id, side), q = half(prev, id, side);
+        p.points.forEach((pt, k) => {
+          if (Math.hypot(pt[0] - q.points[k]![0], pt[1] - q.points[k]![1]) >= 6) out.push(`${i}/40: ${id} node ${k} (${side})`);
+        });
+        if (Math.abs(p.opacity - q.opacity) >= 0.25) out.push(`${i}/40: ${id} opacity (${side})`);
+      }
+    }
+    prev = g;
+  }
+  return out;
+}
+
+describe('the built-in face: contempt', () => {
+  it('is the seventh emotion, after the six', () => {
+    expect([...face.emotions]).toEqual(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust', 'contempt']);
+  });
+
+  it('is one-sided: the face\'s left mouth corner raised and tucked in, the lid on that side lowered; the right half stays', () => {
+    for (const v of [0.25, 0.5, 1]) {
+      const g = geo({ contempt: v });
+      expect(movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))), `contempt ${v}: the right half`).toEqual([]);
+      expect(movedOn(g, 'left'), `contempt ${v}: the left half`).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'wr_corner_dimple', 'lid_upper']));
+    }
+    expect(geo({ 'contempt.right': 1 })).toEqual(NEUTRAL);
+    expect(geo({ 'contempt.left': 0.7 })).toEqual(geo({ contempt: 0.7 }));
+  });
+
+  it('reads as a smirk, not a smile: one corner up and in, no cheeks, no crow\'s feet, no folds', () => {
+    const g = geo({ contempt: 1 }), n = half(NEUTRAL, 'lip_upper', 'left').points[3]!, c = half(g, 'lip_upper', 'left').points[3]!;
+    expect(n[1] - c[1], 'the corner goes up').toBeGreaterThan(8);
+    expect(c[0], 'and hardly outward (a smile pulls it out as far as up)').toBeLessThan(n[0] + 3);
+    expect(half(g, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.5);
+    for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid']) expect(half(g, id, 'left').opacity, id).toBe(0);
+    expect(eyeOpening(g, 'left'), 'the lid on that side comes down').toBeLessThan(eyeOpening(g, 'right') - 5);
+  });
+
+  it('keeps the geometry rules and changes smoothly', () => {
+    for (const v of [0.25, 0.5, 1]) {
+      expect(broken(geo({ contempt: v })), `contempt ${v}`).toEqual([]);
+      expect(broken(geo({ contempt: v }, { exaggeration: 2 })), `contempt ${v}, exaggeration 2`).toEqual([]);
+    }
+    expect(jumps({ contempt: 1 })).toEqual([]);
+  });
+});
+
+describe('the built-in face: expressions', () => {
+  it('lists every expression, each evaluating to its channels scaled by its value', () => {
+    expect([...face.expressions]).toEqual(Object.keys(EXPRESSIONS));
+    for (const [x, set] of Object.entries(EXPRESSIONS)) {
+      expect(geo({ [x]: 1 }), x).toEqual(geo(set));
+      const half = Object.fromEntries(Object.entries(set).map(([k, v]) => [k, v * 0.5]));
+      expect(geo({ [x]: 0.5 }), `${x} 0.5`).toEqual(geo(half));
+    }
+  });
+
+  it('keeps the geometry rules at 0.5 and 1, also exaggerated, and changes smoothly', () => {
+    for (const x of Object.keys(EXPRESSIONS)) {
+      for (const v of [0.5, 1]) {
+        expect(broken(geo({ [x]: v })), `${x} ${v}`).toEqual([]);
+        expect(broken(geo({ [x]: v }, { exaggeration: 2 })), `${x} ${v}, exaggeration 2`).toEqual([]);
+      }
+      expect(jumps({ [x]: 1 }), x).toEqual([]);
+    }
+  });
+
+  it('puts the one-sided expressions on their side', () => {
+    const brow = (g: Geometry, side: Half, k: number): number => half(g, 'brow_line', side).points[k]![1];
+    const corner = (g: Geometry, side: Half): Vec2 => half(g, 'lip_upper', side).points[3]!;
+    const N = NEUTRAL;
+    // doubt: the left brow up, the right one a little down
+    const doubt = geo({ doubt: 1 });
+    expect(brow(doubt, 'left', 2)).toBeLessThan(brow(N, 'left', 2) - 12);
+    expect(brow(doubt, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 3);
+    // wink: the left eye shut, the right one open, the left corner up
+    const wink = geo({ wink: 1 });
+    expect(eyeOpening(wink, 'left')).toBeLessThan(2);
+    expect(eyeOpening(wink, 'right')).toBeCloseTo(eyeOpening(N, 'right'), 9);
+    expect(corner(wink, 'left')[1]).toBeLessThan(corner(N, 'left')[1] - 10);
+    expect(corner(wink, 'right')).toEqual(corner(N, 'right'));
+    // smirk: the right corner up, the left one stays, the eyes stay
+    const smirk = geo({ smirk: 1 });
+    expect(corner(smirk, 'right')[1]).toBeLessThan(corner(N, 'right')[1] - 10);
+    expect(corner(smirk, 'left')).toEqual(corner(N, 'left'));
+    for (const side of ['left', 'right'] as const) expect(eyeOpening(smirk, side)).toBeCloseTo(eyeOpening(N, side), 9);
+    // sleepy: heavy lids on both sides; pain: brows down, eyes narrowed, nose wrinkled
+    for (const side of ['left', 'right'] as const) {
+      expect(eyeOpening(geo({ sleepy: 1 }), side), `sleepy ${side}`).toBeLessThan(eyeOpening(N, side) / 2);
+      const pain = geo({ pain: 1 });
+      expect(brow(pain, side, 0), `pain ${side}`).toBeGreaterThan(brow(N, side, 0) + 15);
+      expect(eyeOpening(pain, side), `pain ${side}`).toBeLessThan(eyeOpening(N, side) - 8);
+      expect(half(pain, 'wr_nose_1', side).opacity).toBeGreaterThan(0.5);
+    }
+    // thinking: brows drawn down, the mouth pushed to the left
+    const thinking = geo({ thinking: 1 });
+    expect(brow(thinking, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 5);
+    expect(half(thinking, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.3);
+    expect(half(thinking, 'wr_corner_dimple', 'right').opacity).toBe(0);
+  });
+});
