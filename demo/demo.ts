@@ -1,11 +1,13 @@
-// The grimace-face demo page: sliders, presets, theme, export, custom faces, shareable hash.
+// The grimace-face demo page: emotion and action sliders, the mood pad, exaggeration, presets,
+// theme, export, custom faces, shareable hash.
 // Bundled by scripts/serve.mjs with the project's own sources (importing them registers
 // <grimace-face>), so the page needs no network beyond its own server.
-import { FacedataError, SKIN_TONES, getDefaultFace, parseFacedata } from '../src/index.js';
+import { FacedataError, MOOD_ANGLES, SKIN_TONES, getDefaultFace, moodToEmotions, parseFacedata } from '../src/index.js';
 import type { Face, FacedataProblem, GrimaceFaceElement } from '../src/index.js';
 import {
-  THEME_LABELS, TINTS, describe, formatHash, fromEmotionSet, orderLabels, parseHash, presets, sameValues, slug,
-  snippet, themeDefaults, orderThemes, toEmotionSet, type Percents,
+  THEME_LABELS, TINTS, active, channelKeys, clampExaggeration, describe, formatLink, fromEmotionSet, moodAt, moodKey,
+  moodText, orderLabels, parseLink, presets, sameValues, sideKey, sidedPercents, sideValues, slug, snippet, themeDefaults,
+  orderThemes, toEmotionSet, type Mood, type Percents, type Side,
 } from './state.js';
 
 type FaceElement = GrimaceFaceElement;
@@ -30,10 +32,34 @@ const stage = $('#stage');
 
 /** The face every <grimace-face> on the page shows; undefined = the built-in one. */
 let customFace: { face: Face; names: string[] } | undefined;
-let labels: string[] = orderLabels(getDefaultFace().emotions);
-let values: Percents = Object.fromEntries(labels.map((l) => [l, 0]));
+const currentFace = (): Face => customFace?.face ?? getDefaultFace();
+/** The emotion labels, in slider order. */
+let labels: string[] = [];
+/** The action ids, in document order. */
+let actions: string[] = [];
+/** Every key the values hold: each emotion and action, and their sides (see state.ts). */
+let keys: string[] = [];
+let values: Percents = {};
+/** Which side each action's slider sets. */
+const sides: Record<string, Side> = {};
+/** The mood pad's point when it was the last thing used (the emotions are its set); else undefined. */
+let mood: Mood | undefined;
+/** Where the pad's marker is: the last mood used (dimmed once something else changed the face). */
+let padPoint: Mood = { valence: 0, arousal: 0 };
+
+function useChannels(face: Face): void {
+  labels = orderLabels(face.emotions);
+  actions = [...face.actions];
+  keys = [...channelKeys(labels), ...channelKeys(actions)];
+}
+useChannels(getDefaultFace());
+values = Object.fromEntries(keys.map((k) => [k, 0]));
 
 const fade = (): number => fadeInput.valueAsNumber || 0;
+const exaggerationInput = $<HTMLInputElement>('#exaggeration');
+const exaggerationOutput = $<HTMLOutputElement>('#exaggeration-value');
+/** Percent, 0–200. */
+const exaggeration = (): number => clampExaggeration(exaggerationInput.valueAsNumber);
 
 // ---------------------------------------------------------------- sliders
 
@@ -58,12 +84,18 @@ function buildSliders(): void {
     output.htmlFor.add(id);
     input.addEventListener('input', () => {
       values[label] = input.valueAsNumber;
-      faceEl.setEmotion(toEmotionSet(values, labels), 0);
-      refresh();
+      changed();
     });
     row.append(name, input, output);
     return row;
   }));
+}
+
+/** "60 %", or "L 60 · R 30" when the sides differ (the face's own left and right). */
+function shownValue(channel: string): { text: string; label: string; on: boolean } {
+  const { left, right, sided } = sideValues(values, channel);
+  if (!sided) return { text: `${left} %`, label: `${left} %`, on: left > 0 };
+  return { text: `L ${left} · R ${right}`, label: `left ${left} %, right ${right} %`, on: true };
 }
 
 function showSliderValues(): void {
@@ -73,34 +105,237 @@ function showSliderValues(): void {
     const input = row.querySelector('input')!;
     if (input.valueAsNumber !== v) input.value = String(v);
     input.style.setProperty('--fill', `${v}%`);
-    input.setAttribute('aria-valuetext', `${v} %`);
-    row.querySelector('output')!.textContent = `${v} %`;
-    row.classList.toggle('active', v > 0);
+    const shown = shownValue(label);
+    input.setAttribute('aria-valuetext', shown.label);
+    row.querySelector('output')!.textContent = shown.text;
+    row.classList.toggle('active', shown.on);
   }
+  for (const row of actionList.querySelectorAll<HTMLElement>('.au')) {
+    const id = row.dataset.action!;
+    const side = sides[id] ?? 'both';
+    const v = values[sideKey(id, side)] ?? 0;
+    const input = row.querySelector<HTMLInputElement>('input[type="range"]')!;
+    if (input.valueAsNumber !== v) input.value = String(v);
+    input.style.setProperty('--fill', `${v}%`);
+    const shown = shownValue(id);
+    input.setAttribute('aria-valuetext', `${v} % ${SIDE_TEXT[side]}; the face shows ${shown.label}`);
+    row.querySelector('output')!.textContent = shown.text;
+    row.classList.toggle('active', shown.on);
+    for (const radio of row.querySelectorAll<HTMLInputElement>('input[type="radio"]')) radio.checked = radio.value === side;
+  }
+  const count = actions.filter((id) => shownValue(id).on).length;
+  actionCount.textContent = count ? `${count} active` : '';
 }
+
+// ---------------------------------------------------------------- actions
+
+const actionsCard = $<HTMLDetailsElement>('#actions-card');
+const actionList = $('#action-list');
+const actionCount = $('#action-count');
+const SIDE_TEXT: Record<Side, string> = { left: "on the face's left", both: 'on both sides', right: "on the face's right" };
+
+/** One row per action of the face: its name, a left / both / right choice, and a slider. */
+function buildActions(): void {
+  const face = currentFace();
+  const labelOf = new Map(face.definition.actions.map((a) => [a.id, a.label]));
+  actionsCard.hidden = actions.length === 0;
+  actionList.replaceChildren(...actions.map((id) => {
+    const safe = id.replace(/[^\w-]/g, '_');
+    const row = document.createElement('div');
+    row.className = 'au';
+    row.dataset.action = id;
+    const inputId = `action-${safe}`;
+    const name = document.createElement('label');
+    name.className = 'au-name';
+    name.htmlFor = inputId;
+    const code = document.createElement('b');
+    code.textContent = id;
+    const text = labelOf.get(id);
+    name.append(code, ...(text && text !== id ? [' ', text] : []));
+    name.title = text && text !== id ? `${id} ${text}` : id;
+    const output = document.createElement('output');
+    output.htmlFor.add(inputId);
+
+    const group = document.createElement('div');
+    group.className = 'sides';
+    group.setAttribute('role', 'radiogroup');
+    group.setAttribute('aria-label', `${id}: which side the slider sets`);
+    for (const [side, short, title] of [
+      ['left', 'L', "the face's left (on your right)"],
+      ['both', 'both', 'both sides'],
+      ['right', 'R', "the face's right (on your left)"],
+    ] as const) {
+      const option = document.createElement('label');
+      option.title = title;
+      const radio = document.createElement('input');
+      radio.type = 'radio';
+      radio.name = `side-${safe}`;
+      radio.value = side;
+      radio.className = 'visually-hidden';
+      radio.setAttribute('aria-label', title);
+      radio.checked = (sides[id] ?? 'both') === side;
+      radio.addEventListener('change', () => {
+        if (!radio.checked) return;
+        sides[id] = side;
+        showSliderValues();
+      });
+      const span = document.createElement('span');
+      span.textContent = short;
+      span.setAttribute('aria-hidden', 'true');
+      option.append(radio, span);
+      group.append(option);
+    }
+
+    const input = document.createElement('input');
+    input.type = 'range';
+    input.id = inputId;
+    input.min = '0';
+    input.max = '100';
+    input.step = '1';
+    input.addEventListener('input', () => {
+      values[sideKey(id, sides[id] ?? 'both')] = input.valueAsNumber;
+      changed();
+    });
+    row.append(name, output, group, input);
+    return row;
+  }));
+}
+
+$('#actions-clear').addEventListener('click', () => {
+  for (const k of channelKeys(actions)) values[k] = 0;
+  changed();
+});
+
+// ---------------------------------------------------------------- mood pad
+
+const pad = $('#mood-pad');
+const padThumb = $('#mood-thumb');
+const padReadout = $('#mood-readout');
+
+function showMood(): void {
+  padThumb.style.left = `${((padPoint.valence + 1) / 2) * 100}%`;
+  padThumb.style.top = `${((1 - padPoint.arousal) / 2) * 100}%`;
+  pad.classList.toggle('stale', !mood);
+  const text = moodText(padPoint);
+  pad.setAttribute('aria-valuenow', String(padPoint.valence));
+  pad.setAttribute('aria-valuetext', mood ? text : `${text}; the sliders have changed since`);
+  padReadout.textContent = mood ? text : 'Drag the dot, or focus the pad and use the arrow keys.';
+}
+
+/** Colours the pad like the circumplex: each emotion's tint at its angle (see MOOD_ANGLES), fading to the centre. */
+function paintPad(): void {
+  const stops = Object.entries(MOOD_ANGLES)
+    .filter(([l]) => labels.includes(l) && TINTS[l])
+    .map(([l, deg]) => [((90 - deg) % 360 + 360) % 360, TINTS[l]!] as const)
+    .sort((a, b) => a[0] - b[0]);
+  if (stops.length < 2) {
+    pad.style.removeProperty('--wheel');
+    return;
+  }
+  // Wrap: the colour at 0° lies between the last stop and the first.
+  const [first, last] = [stops[0]!, stops[stops.length - 1]!];
+  const t = (360 - last[0]) / (360 - last[0] + first[0]);
+  const wrap = `color-mix(in srgb, ${last[1]} ${Math.round((1 - t) * 100)}%, ${first[1]})`;
+  const list = [`${wrap} 0deg`, ...stops.map(([deg, c]) => `${c} ${deg.toFixed(1)}deg`), `${wrap} 360deg`];
+  pad.style.setProperty('--wheel', `conic-gradient(${list.join(', ')})`);
+}
+
+/** Shows the mood's emotion set on the sliders and the face, at once; the actions stay. */
+function useMood(next: Mood): void {
+  padPoint = next;
+  const emotions = fromEmotionSet(moodToEmotions(next.valence, next.arousal), labels);
+  const kept = Object.fromEntries(channelKeys(actions).map((k) => [k, values[k] ?? 0]));
+  apply({ ...emotions, ...kept }, 0, next);
+}
+
+pad.addEventListener('pointerdown', (e) => {
+  if (e.button !== 0) return;
+  e.preventDefault();
+  pad.focus({ preventScroll: true });
+  pad.setPointerCapture(e.pointerId);
+  pad.classList.add('dragging');
+  const move = (ev: PointerEvent): void => {
+    const box = pad.getBoundingClientRect();
+    useMood(moodAt(ev.clientX - box.left, ev.clientY - box.top, box.width, box.height));
+  };
+  move(e);
+  const end = (): void => {
+    pad.classList.remove('dragging');
+    pad.removeEventListener('pointermove', move);
+    pad.removeEventListener('pointerup', end);
+    pad.removeEventListener('pointercancel', end);
+  };
+  pad.addEventListener('pointermove', move);
+  pad.addEventListener('pointerup', end);
+  pad.addEventListener('pointercancel', end);
+});
+
+pad.addEventListener('keydown', (e) => {
+  if (e.altKey || e.ctrlKey || e.metaKey) return;
+  const next = moodKey(padPoint, e.key, e.shiftKey);
+  if (!next) return;
+  e.preventDefault();
+  useMood(next);
+});
 
 // ---------------------------------------------------------------- state → page
 
 /** Brings everything that shows the current expression up to date. */
 function refresh(): void {
   showSliderValues();
-  expressionEl.textContent = describe(values, labels);
-  const hash = formatHash(values, labels);
+  showMood();
+  expressionEl.textContent = describe(values, keys);
+  const hash = formatLink({ values, mood, exaggeration: exaggeration() }, keys);
   if (hash !== location.hash && !(hash === '' && location.hash === '')) {
     history.replaceState(null, '', hash || location.pathname + location.search);
   }
-  snippetEl.textContent = snippet(values, labels, themeForSnippet());
+  snippetEl.textContent = snippet(values, keys, themeForSnippet());
   for (const button of presetGrid.querySelectorAll<HTMLButtonElement>('.preset')) {
     const preset = presetList[Number(button.dataset.index)];
-    button.setAttribute('aria-pressed', String(!!preset && sameValues(preset.values, values, labels)));
+    button.setAttribute('aria-pressed', String(!!preset && sameValues(preset.values, values, keys)));
   }
 }
 
-/** Shows an expression: on the sliders at once, on the face over `fadeTime` seconds. */
-function apply(next: Percents, fadeTime: number): void {
-  values = Object.fromEntries(labels.map((l) => [l, next[l] ?? 0]));
-  faceEl.setEmotion(toEmotionSet(values, labels), fadeTime); // an empty set is the neutral face
+/** The values changed by hand (a slider): the face follows at once, and the mood pad no longer says what it shows. */
+function changed(): void {
+  mood = undefined;
+  faceEl.setEmotion(toEmotionSet(values, keys), 0);
   refresh();
+}
+
+/** Shows an expression: on the sliders at once, on the face over `fadeTime` seconds. `from` is the mood it came from, if any. */
+function apply(next: Percents, fadeTime: number, from?: Mood): void {
+  values = Object.fromEntries(keys.map((k) => [k, next[k] ?? 0]));
+  mood = from;
+  for (const id of actions) sides[id] = sideShowing(id);
+  faceEl.setEmotion(toEmotionSet(values, keys), fadeTime); // an empty set is the neutral face
+  refresh();
+}
+
+/**
+ * The side an action's slider had best show for values that came from elsewhere (a preset, a
+ * link): the one key set alone (a wink's left), else the choice as it was.
+ */
+function sideShowing(id: string): Side {
+  const set = (['both', 'left', 'right'] as const).filter((side) => (values[sideKey(id, side)] ?? 0) > 0);
+  return set.length === 1 ? set[0]! : sides[id] ?? 'both';
+}
+
+/** Shows what a share link holds: the exaggeration, the values, and the mood pad where it was. */
+function applyLink(hash: string, fadeTime: number): void {
+  const link = parseLink(hash, keys);
+  setExaggeration(link.exaggeration, fadeTime);
+  let next = link.values;
+  let from: Mood | undefined;
+  if (link.mood) {
+    padPoint = link.mood;
+    const moodValues = fromEmotionSet(moodToEmotions(link.mood.valence, link.mood.arousal), labels);
+    // A link with a mood and no emotions (typed by hand: #mood=0.6,-0.2) shows the mood's set.
+    if (active(next, channelKeys(labels)).length === 0) next = { ...next, ...moodValues };
+    // The pad says what the face shows only while the emotions are its set.
+    if (sameValues(moodValues, next, channelKeys(labels))) from = link.mood;
+  }
+  apply(next, fadeTime, from);
 }
 
 // ---------------------------------------------------------------- buttons
@@ -114,9 +349,34 @@ fadeInput.addEventListener('input', () => {
   refresh();
 });
 
+function showExaggeration(): void {
+  const x = exaggeration();
+  exaggerationOutput.textContent = `${x} %`;
+  exaggerationInput.style.setProperty('--fill', `${(x / Number(exaggerationInput.max)) * 100}%`);
+  exaggerationInput.setAttribute('aria-valuetext', `${x} %`);
+}
+
+/** Sets the exaggeration (percent) on the big face, and on the presets' faces. */
+function setExaggeration(percent: number, fadeTime = 0): void {
+  const x = clampExaggeration(percent);
+  if (exaggerationInput.valueAsNumber !== x) exaggerationInput.value = String(x);
+  faceEl.setExaggeration(x / 100, fadeTime);
+  for (const el of presetGrid.querySelectorAll<FaceElement>('grimace-face')) el.setExaggeration(x / 100, 0);
+  showExaggeration();
+}
+
+exaggerationInput.addEventListener('input', () => {
+  faceEl.setExaggeration(exaggeration() / 100, 0);
+  showExaggeration();
+  refresh();
+});
+// The presets' small faces follow when the slider is let go (not at every step of a drag).
+exaggerationInput.addEventListener('change', () => setExaggeration(exaggeration()));
+
 $('#random').addEventListener('click', () => {
   const set = faceEl.setRandomEmotion(fade());
-  values = fromEmotionSet(set, labels);
+  values = fromEmotionSet(set, keys);
+  mood = undefined;
   refresh();
 });
 
@@ -126,29 +386,44 @@ $('#reset').addEventListener('click', () => apply({}, fade()));
 
 let presetList = presets(labels);
 
+/** The face's named expressions, each as its values at intensity 1. */
+function expressionPresets(face: Face) {
+  const labelOf = new Map(face.definition.expressions.map((e) => [e.id, e.label]));
+  return face.expressions.flatMap((name) => {
+    const sided = face.expressionValues.get(name);
+    return sided ? [{ name, label: labelOf.get(name), values: sidedPercents(sided, face.channels) }] : [];
+  });
+}
+
 function buildPresets(): void {
-  presetList = presets(labels);
+  presetList = presets(labels, expressionPresets(currentFace()));
   const buttons = presetList.map((preset, index) => {
     const button = document.createElement('button');
     button.type = 'button';
     button.className = preset.primary ? 'preset primary-emotion' : 'preset';
     button.dataset.index = String(index);
     button.dataset.preset = preset.name;
+    button.dataset.kind = preset.kind;
     const face = document.createElement('grimace-face') as FaceElement;
     face.setAttribute('aria-hidden', 'true');
     themeFace(face);
     useFace(face);
-    face.setEmotion(toEmotionSet(preset.values, labels), 0);
+    face.setExaggeration(exaggeration() / 100, 0);
+    face.setEmotion(toEmotionSet(preset.values, keys), 0);
     const caption = document.createElement('span');
-    caption.textContent = preset.name;
+    caption.textContent = preset.caption;
     button.append(face, caption);
     button.addEventListener('click', () => apply(preset.values, fade()));
     return button;
   });
-  const blends = buttons.filter((b) => !b.classList.contains('primary-emotion'));
-  presetGrid.querySelector('.primaries')!.replaceChildren(...buttons.filter((b) => b.classList.contains('primary-emotion')));
-  presetGrid.querySelector('.blends')!.replaceChildren(...blends);
-  for (const el of presetGrid.querySelectorAll<HTMLElement>('h3, .blends')) el.hidden = blends.length === 0;
+  const of = (kind: string) => buttons.filter((b) => b.dataset.kind === kind);
+  const rows = { primaries: of('primary'), blends: of('blend'), expressions: of('expression') };
+  for (const [name, list] of Object.entries(rows)) {
+    const row = presetGrid.querySelector<HTMLElement>(`.preset-row.${name}`)!;
+    row.replaceChildren(...list);
+    row.hidden = list.length === 0;
+    (row.previousElementSibling as HTMLElement).hidden = list.length === 0 || (name === 'primaries' && rows.blends.length === 0 && rows.expressions.length === 0);
+  }
 }
 
 // ---------------------------------------------------------------- theme
@@ -245,7 +520,12 @@ $('#theme-reset').addEventListener('click', () => {
 });
 
 function themeForSnippet() {
-  return { properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade() };
+  // setMood sets emotions only: the snippet offers it only when the face is the mood's set alone.
+  const moodOnly = mood && active(values, channelKeys(actions)).length === 0 ? mood : undefined;
+  return {
+    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(),
+    exaggeration: exaggeration(), mood: moodOnly,
+  };
 }
 
 // ---------------------------------------------------------------- export
@@ -263,7 +543,7 @@ function download(blob: Blob, name: string): void {
 
 async function exportAs(format: 'svg' | 'png'): Promise<void> {
   try {
-    download(await faceEl.capture(format), `grimace-${slug(values, labels)}.${format}`);
+    download(await faceEl.capture(format), `grimace-${slug(values, keys)}.${format}`);
   } catch (e) {
     showErrors('Export failed', [], e);
   }
@@ -340,17 +620,21 @@ async function openFiles(files: readonly File[]): Promise<void> {
 
 function switchFace(next: { face: Face; names: string[] } | undefined): void {
   customFace = next;
-  const face = next?.face ?? getDefaultFace();
+  const face = currentFace();
   const kept = values;
-  labels = orderLabels(face.emotions);
-  values = Object.fromEntries(labels.map((l) => [l, kept[l] ?? 0]));
+  useChannels(face);
+  values = Object.fromEntries(keys.map((k) => [k, kept[k] ?? 0]));
+  for (const id of Object.keys(sides)) if (!actions.includes(id)) delete sides[id];
+  if (mood && !sameValues(fromEmotionSet(moodToEmotions(mood.valence, mood.arousal), labels), values, channelKeys(labels))) mood = undefined;
   faceEl.face = face;
-  faceEl.setEmotion(toEmotionSet(values, labels), 0);
+  faceEl.setEmotion(toEmotionSet(values, keys), 0);
   faceNameEl.textContent = next ? next.names.join(' + ') : 'the built-in face';
   builtinButton.hidden = !next;
   buildSliders();
+  buildActions();
   buildPresets();
   buildTheme();
+  paintPad();
   refresh();
 }
 
@@ -384,11 +668,16 @@ faceEl.addEventListener('error', (e) => {
   showErrors('The face reported an error', error instanceof FacedataError ? error.errors : [], error);
 });
 
-window.addEventListener('hashchange', () => apply(parseHash(location.hash, labels), fade()));
+window.addEventListener('hashchange', () => applyLink(location.hash, fade()));
 
 buildSliders();
+buildActions();
 buildPresets();
 buildTheme();
-apply(parseHash(location.hash, labels), 0);
+paintPad();
+applyLink(location.hash, 0);
+// A link that sets actions opens their panel.
+if (actions.some((id) => shownValue(id).on)) actionsCard.open = true;
 showFade();
+showExaggeration();
 document.documentElement.dataset.ready = 'true';

@@ -10,6 +10,11 @@ import {
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
 const PRIMARIES = ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'];
+/** The built-in face's emotions (the six primaries and any others, such as contempt) and named expressions. */
+let EMOTIONS: string[];
+let EXPRESSIONS: string[];
+/** Every emotion slider at 0 except these. */
+const sliders = (set: Record<string, number>) => ({ ...Object.fromEntries(EMOTIONS.map((e) => [e, 0])), ...set });
 
 let server: DemoServer;
 let browser: Browser;
@@ -20,6 +25,10 @@ beforeAll(async () => {
   [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
   demo = await openDemo(browser, server.url);
   neutral = await facePaths(demo.page);
+  [EMOTIONS, EXPRESSIONS] = await demo.page.evaluate(() => {
+    const el = document.querySelector<HTMLElement & { emotionLabels: string[]; expressions: string[] }>('#face')!;
+    return [[...el.emotionLabels], [...el.expressions]];
+  });
 });
 
 afterAll(async () => {
@@ -34,12 +43,14 @@ async function noFade(d: DemoPage): Promise<void> {
 }
 
 describe('demo page', () => {
-  it('loads with the six sliders, the presets, and no console errors or failed requests', async () => {
+  it('loads with a slider per emotion, the presets, and no console errors or failed requests', async () => {
     const d = await openDemo(browser, server.url);
     await d.page.waitForTimeout(300);
     expect(d.problems).toEqual([]);
-    expect(Object.keys(await sliderValues(d.page)).sort()).toEqual([...PRIMARIES].sort());
-    expect(await d.page.locator('#preset-grid .preset').count()).toBe(6 + 15);
+    expect(EMOTIONS).toEqual(expect.arrayContaining(PRIMARIES));
+    expect(Object.keys(await sliderValues(d.page)).sort()).toEqual([...EMOTIONS].sort());
+    // The six primaries, their fifteen blends, then the other emotions and the named expressions.
+    expect(await d.page.locator('#preset-grid .preset').count()).toBe(6 + 15 + (EMOTIONS.length - 6) + EXPRESSIONS.length);
     expect(await d.page.locator('#expression').textContent()).toBe('neutral');
     expect(neutral).toContain('M');
     await d.close();
@@ -47,7 +58,7 @@ describe('demo page', () => {
 
   it('moves the face and the shown value with each slider', async () => {
     const { page } = demo;
-    for (const emotion of PRIMARIES) {
+    for (const emotion of EMOTIONS) {
       const row = page.locator(`.slider[data-emotion="${emotion}"]`);
       await row.locator('input').fill('80');
       await expect.poll(() => row.locator('output').textContent()).toBe('80 %');
@@ -100,7 +111,7 @@ describe('demo page', () => {
     await noFade(demo);
     await page.locator('.preset[data-preset="joy + surprise"]').click();
     const values = await sliderValues(page);
-    expect(values).toEqual({ joy: 100, surprise: 100, fear: 0, sadness: 0, disgust: 0, anger: 0 });
+    expect(values).toEqual(sliders({ joy: 100, surprise: 100 }));
     await expect.poll(() => page.locator('.preset[data-preset="joy + surprise"]').getAttribute('aria-pressed')).toBe('true');
     const blended = await facePaths(page);
     expect(blended).not.toBe(neutral);
@@ -123,7 +134,7 @@ describe('demo page', () => {
     await byHand.close();
 
     const linked = await openDemo(browser, server.url, hash);
-    expect(await sliderValues(linked.page)).toEqual({ joy: 75, surprise: 50, fear: 0, sadness: 0, disgust: 0, anger: 0 });
+    expect(await sliderValues(linked.page)).toEqual(sliders({ joy: 75, surprise: 50 }));
     expect(await linked.page.locator('#expression').textContent()).toBe('joy 75%, surprise 50%');
     expect(await facePaths(linked.page)).toBe(expected);
     const snippet = await linked.page.locator('#snippet').textContent();
@@ -198,7 +209,7 @@ describe('demo page', () => {
     expect(await facePaths(d.page)).not.toBe(custom);
 
     await d.page.locator('#builtin').click();
-    expect(Object.keys(await sliderValues(d.page)).length).toBe(6);
+    expect(Object.keys(await sliderValues(d.page)).length).toBe(EMOTIONS.length);
     await d.page.locator('.slider[data-emotion="joy"] input').fill('0');
     expect(await facePaths(d.page)).toBe(neutral);
     expect(d.problems).toEqual([]);
