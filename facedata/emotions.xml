@@ -243,7 +243,7 @@
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0"/><param exponent="2" value="0"/></mapping>
 		</addinfluence>
 	</emotion>
-	<!-- contempt, all on the face's left: the mouth corner raised a little and tightened into the cheek, with a crease beside it (AU12+AU14), and the lid on that side lowered (looking down on someone): a one-sided smirk of superiority, not a smile (no cheeks, no crow's feet, the other corner stays) -->
+	<!-- contempt, all on the face's left: the mouth corner raised a little and tightened into the cheek, with a crease beside it (AU12+AU14), the eyes left still and unimpressed: one-sided superiority, not a smile (no cheeks, no crow's feet, the other corner stays). A lowered lid made it read as a sly smirk in a blind test, so the eyes stay out of it. -->
 	<emotion id="e_contempt" label="contempt">
 		<addinfluence group="mouth" muscle="zygomaticus_major" side="left">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.96"/><param exponent="2" value="-0.36"/></mapping>
@@ -253,9 +253,6 @@
 		</addinfluence>
 		<addinfluence group="wrinkle" muscle="corner_dimples" side="left">
 			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="1.6"/><param exponent="2" value="-0.6"/></mapping>
-		</addinfluence>
-		<addinfluence group="eye" muscle="orbicularis_oculi_palpebralis" side="left">
-			<mapping type="polynomial"><values x0="0"/><param exponent="1" value="0.64"/><param exponent="2" value="-0.24"/></mapping>
 		</addinfluence>
 	</emotion>
 </facedata>

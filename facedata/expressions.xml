@@ -10,12 +10,12 @@
 	<expression id="doubt" label="doubt" set="AU1.left:0.4 AU2.left:0.9 AU4.right:0.3 AU14.right:0.6 AU17:0.3"/>
 	<!-- wink: the left eye squeezed shut (AU46) with a smile pulled up on the same side (AU12): a one-sided, knowing wink -->
 	<expression id="wink" label="wink" set="AU46.left:1 AU12.left:0.6"/>
-	<!-- smirk: a half smile on the face's right: the corner pulled up (AU12) and tucked in (AU14), the rest of the face still -->
-	<expression id="smirk" label="smirk" set="AU12.right:0.65 AU14.right:0.6"/>
+	<!-- smirk: a sly half smile on the face's right: the corner pulled up (AU12), a little tucked in (AU14), and the eye on that side narrowed (AU6+AU7), which is what makes it knowing rather than contemptuous (contempt keeps the eyes still) -->
+	<expression id="smirk" label="smirk" set="AU12.right:0.75 AU14.right:0.3 AU6.right:0.3 AU7.right:0.5"/>
 	<!-- sleepy: heavy, half-closed lids (AU43), the inner brows lifted a little as if to keep the eyes open (AU1), the jaw hanging slack (AU26) -->
 	<expression id="sleepy" label="sleepy" set="AU43:0.65 AU1:0.2 AU26:0.3"/>
 	<!-- thinking: brows drawn down in concentration (AU4), lids narrowed (AU7), the mouth pushed up and pressed (AU17+AU24) and pulled to one side (AU14 on the left) -->
 	<expression id="thinking" label="thinking" set="AU4:0.4 AU7:0.35 AU17:0.5 AU24:0.45 AU14.left:0.45"/>
-	<!-- pain: the pain face of the FACS literature (Prkachin): brows lowered (AU4), eyes squeezed to slits (AU6+AU7), nose wrinkled and upper lip raised (AU9+AU10), lips stretched and parted over the teeth (AU20+AU25) -->
-	<expression id="pain" label="pain" set="AU4:0.9 AU6:0.8 AU7:0.7 AU9:0.6 AU10:0.5 AU20:0.6 AU25:0.5"/>
+	<!-- pain: the pain face of the FACS literature (Prkachin): brows lowered (AU4), eyes squeezed (AU6+AU7) and mostly shut (AU43: what tells it from anger's glare at 64 px), nose wrinkled and upper lip raised (AU9+AU10), lips stretched and parted over the teeth (AU20+AU25) -->
+	<expression id="pain" label="pain" set="AU4:0.9 AU6:0.8 AU7:0.7 AU9:0.6 AU10:0.5 AU20:0.7 AU25:0.5 AU43:0.6"/>
 </facedata>

@@ -7,6 +7,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
 import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
+import { headPolygon, insidePolygon, maxGap, minGap, monotonicX, sample, yAt } from './helpers/curves.js';
 
 const DIR = 'facedata';
 const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
@@ -62,10 +63,10 @@ const AUS = Object.keys(ACTIONS);
 const EXPRESSIONS: Record<string, EmotionSet> = {
   doubt: { 'AU1.left': 0.4, 'AU2.left': 0.9, 'AU4.right': 0.3, 'AU14.right': 0.6, AU17: 0.3 },
   wink: { 'AU46.left': 1, 'AU12.left': 0.6 },
-  smirk: { 'AU12.right': 0.65, 'AU14.right': 0.6 },
+  smirk: { 'AU12.right': 0.75, 'AU14.right': 0.3, 'AU6.right': 0.3, 'AU7.right': 0.5 },
   sleepy: { AU43: 0.65, AU1: 0.2, AU26: 0.3 },
   thinking: { AU4: 0.4, AU7: 0.35, AU17: 0.5, AU24: 0.45, 'AU14.left': 0.45 },
-  pain: { AU4: 0.9, AU6: 0.8, AU7: 0.7, AU9: 0.6, AU10: 0.5, AU20: 0.6, AU25: 0.5 },
+  pain: { AU4: 0.9, AU6: 0.8, AU7: 0.7, AU9: 0.6, AU10: 0.5, AU20: 0.7, AU25: 0.5, AU43: 0.6 },
 };
 
 // ---------------------------------------------------------------------------------------------
@@ -106,62 +107,10 @@ const movedOn = (g: Geometry, side: Half): string[] => SEGMENTS.filter((id) => c
 // ---------------------------------------------------------------------------------------------
 // The geometry rules of tests/unit/default-face.test.ts, for one half of a geometry.
 
-function cubic(p: Vec2[], t: number): Vec2 {
-  const u = 1 - t;
-  const [a, b, c, d] = p as [Vec2, Vec2, Vec2, Vec2];
-  return [
-    u * u * u * a[0] + 3 * u * u * t * b[0] + 3 * u * t * t * c[0] + t * t * t * d[0],
-    u * u * u * a[1] + 3 * u * u * t * b[1] + 3 * u * t * t * c[1] + t * t * t * d[1],
-  ];
-}
-const sample = (p: Vec2[], n = 48): Vec2[] => Array.from({ length: n + 1 }, (_, i) => cubic(p, i / n));
-function yAt(curve: Vec2[], x: number): number | undefined {
-  for (let i = 0; i + 1 < curve.length; i++) {
-    const [x0, y0] = curve[i]!;
-    const [x1, y1] = curve[i + 1]!;
-    if ((x0 - x) * (x1 - x) <= 0 && x0 !== x1) return y0 + ((x - x0) / (x1 - x0)) * (y1 - y0);
-  }
-  return undefined;
-}
-const monotonicX = (curve: Vec2[]): boolean => {
-  const sign = Math.sign(curve[curve.length - 1]![0] - curve[0]![0]);
-  return curve.every((p, i) => i === 0 || Math.sign(p[0] - curve[i - 1]![0]) !== -sign);
-};
-/** The smallest gap (lower − upper) over the inner 90 % of the curves' span; negative when they cross. */
-function minGap(upper: Vec2[], lower: Vec2[]): number {
-  const xs = upper.map((p) => p[0]);
-  const lo = Math.min(...xs), hi = Math.max(...xs), margin = 0.05 * (hi - lo);
-  let gap = Infinity;
-  for (let i = 0; i <= 40; i++) {
-    const x = lo + margin + ((hi - lo - 2 * margin) * i) / 40;
-    const yu = yAt(upper, x), yl = yAt(lower, x);
-    if (yu !== undefined && yl !== undefined) gap = Math.min(gap, yl - yu);
-  }
-  return gap;
-}
-/** The largest gap (lower − upper): how far an eye is open. */
-function maxGap(upper: Vec2[], lower: Vec2[]): number {
-  let gap = -Infinity;
-  for (const [x, y] of upper) {
-    const yl = yAt(lower, x);
-    if (yl !== undefined) gap = Math.max(gap, yl - y);
-  }
-  return gap;
-}
 const eyeOpening = (g: Geometry, side: Half): number => maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
 
-const HEAD: Vec2[] = (() => {
-  const h = ['head_crown', 'head_cheek', 'head_jaw'].flatMap((id) => sample(NEUTRAL.segments[id]!.points, 24));
-  return [...h, ...h.slice().reverse().map(([x, y]): Vec2 => [-x, y])];
-})();
-function insideHead([x, y]: Vec2): boolean {
-  let inside = false;
-  for (let i = 0, j = HEAD.length - 1; i < HEAD.length; j = i++) {
-    const [xi, yi] = HEAD[i]!, [xj, yj] = HEAD[j]!;
-    if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
-  }
-  return inside;
-}
+const HEAD = headPolygon((id) => NEUTRAL.segments[id]!.points);
+const insideHead = (p: Vec2): boolean => insidePolygon(HEAD, p);
 const MOVING = face.segments.filter((s) => !face.definition.features[s.feature]!.static).map((s) => s.id);
 /** Mirrored segments that end on the midline: [id, end node, its neighbouring control point]. */
 const MIDLINE_ENDS: [string, number, number][] = face.segments.flatMap((s): [string, number, number][] => {
@@ -391,23 +340,24 @@ describe('the built-in face: contempt', () => {
     expect([...face.emotions]).toEqual(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust', 'contempt']);
   });
 
-  it('is one-sided: the face\'s left mouth corner raised and tucked in, the lid on that side lowered; the right half stays', () => {
+  it('is one-sided: the face\'s left mouth corner raised and tucked in; the right half stays', () => {
     for (const v of [0.25, 0.5, 1]) {
       const g = geo({ contempt: v });
       expect(movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))), `contempt ${v}: the right half`).toEqual([]);
-      expect(movedOn(g, 'left'), `contempt ${v}: the left half`).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'wr_corner_dimple', 'lid_upper']));
+      expect(movedOn(g, 'left'), `contempt ${v}: the left half`).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'wr_corner_dimple']));
     }
     expect(geo({ 'contempt.right': 1 })).toEqual(NEUTRAL);
     expect(geo({ 'contempt.left': 0.7 })).toEqual(geo({ contempt: 0.7 }));
   });
 
-  it('reads as a smirk, not a smile: one corner up and in, no cheeks, no crow\'s feet, no folds', () => {
+  // In a blind test, a lowered lid made contempt read as a sly smirk: its eyes stay still.
+  it('reads as superiority, not a smile or a smirk: one corner up and in, no cheeks, no crow\'s feet, no folds, the eyes still', () => {
     const g = geo({ contempt: 1 }), n = half(NEUTRAL, 'lip_upper', 'left').points[3]!, c = half(g, 'lip_upper', 'left').points[3]!;
     expect(n[1] - c[1], 'the corner goes up').toBeGreaterThan(8);
     expect(c[0], 'and hardly outward (a smile pulls it out as far as up)').toBeLessThan(n[0] + 3);
     expect(half(g, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.5);
     for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid']) expect(half(g, id, 'left').opacity, id).toBe(0);
-    expect(eyeOpening(g, 'left'), 'the lid on that side comes down').toBeLessThan(eyeOpening(g, 'right') - 5);
+    for (const side of ['left', 'right'] as const) expect(eyeOpening(g, side), `the ${side} eye stays`).toBeCloseTo(eyeOpening(NEUTRAL, side), 9);
   });
 
   it('keeps the geometry rules and changes smoothly', () => {
@@ -453,11 +403,12 @@ describe('the built-in face: expressions', () => {
     expect(eyeOpening(wink, 'right')).toBeCloseTo(eyeOpening(N, 'right'), 9);
     expect(corner(wink, 'left')[1]).toBeLessThan(corner(N, 'left')[1] - 10);
     expect(corner(wink, 'right')).toEqual(corner(N, 'right'));
-    // smirk: the right corner up, the left one stays, the eyes stay
+    // smirk: the right corner up and the eye on that side narrowed (knowing); the left half stays
     const smirk = geo({ smirk: 1 });
     expect(corner(smirk, 'right')[1]).toBeLessThan(corner(N, 'right')[1] - 10);
     expect(corner(smirk, 'left')).toEqual(corner(N, 'left'));
-    for (const side of ['left', 'right'] as const) expect(eyeOpening(smirk, side)).toBeCloseTo(eyeOpening(N, side), 9);
+    expect(eyeOpening(smirk, 'right')).toBeLessThan(eyeOpening(N, 'right') - 3);
+    expect(eyeOpening(smirk, 'left')).toBeCloseTo(eyeOpening(N, 'left'), 9);
     // sleepy: heavy lids on both sides; pain: brows down, eyes narrowed, nose wrinkled
     for (const side of ['left', 'right'] as const) {
       expect(eyeOpening(geo({ sleepy: 1 }), side), `sleepy ${side}`).toBeLessThan(eyeOpening(N, side) / 2);
