@@ -3,8 +3,8 @@
 // statistics are done in Node with bench/stats.mjs.
 import * as G from '/dist/grimace-face.js';
 
-/** 64 emotion sets sweeping through blends of every emotion: a face that keeps moving. */
-const names = G.getDefaultFace().emotions;
+/** 64 emotion sets sweeping through blends of the six primaries: a face that keeps moving, both sides alike (contempt is one-sided). */
+const names = G.getDefaultFace().emotions.filter((n) => n !== 'contempt');
 export const SWEEP = Array.from({ length: 64 }, (_, k) => {
   const a = names[k % names.length], b = names[(k * 5 + 1) % names.length];
   const u = (k % 16) / 15;

@@ -3,6 +3,8 @@
 //   node bench/run.mjs            everything
 //   node bench/run.mjs --node     the Node part only
 //   node bench/run.mjs --profile  also CPU profiles (Node: evaluate; Chromium: 100 faces) in bench/profiles/
+//   node bench/run.mjs --before REV  compare with the build of REV (default: the last commit before
+//                                    faces were evaluated per side; --before none skips it)
 import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import os from 'node:os';
 import { dirname, join } from 'node:path';
@@ -14,7 +16,9 @@ import { syntheticFace } from './synthetic-face.mjs';
 import { elementBreakdown } from './size-breakdown.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const args = new Set(process.argv.slice(2));
+const argv = process.argv.slice(2);
+const args = new Set(argv);
+const beforeRev = argv.includes('--before') ? argv[argv.indexOf('--before') + 1] : undefined;
 const profileDir = args.has('--profile') ? join(root, 'bench/profiles') : undefined;
 const lib = await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href);
 const results = { machine: { cpus: os.cpus().length, model: os.cpus()[0]?.model, memoryGB: Math.round(os.totalmem() / 2 ** 30), node: process.version, date: new Date().toISOString() }, node: {}, size: {} };
@@ -117,6 +121,24 @@ if (!args.has('--node')) {
   const m = browser.memory;
   browserRows.push(formatRow(`memory per face (JS heap after GC, ${m.faces} faces)`, m.jsHeapKB));
   browserRows.push(formatRow(`DOM nodes per face`, m.domNodes));
+}
+
+// ── Before and after ──────────────────────────────────────────────────────────────────────
+if (!args.has('--node') && beforeRev !== 'none') {
+  const { BEFORE_SIDES, compareBefore } = await import('./before.mjs');
+  const rev = beforeRev ?? BEFORE_SIDES;
+  const rows = section(`This build against ${rev} (interleaved rounds, same run)`);
+  try {
+    results.before = { rev, rows: [] };
+    for (const [label, before, after] of await compareBefore(root, rev)) {
+      results.before.rows.push({ label, before, after, ratio: after.median / before.median });
+      rows.push(formatRow(`before: ${label}`, before));
+      rows.push(formatRow(`now:    ${label}`, after));
+      rows.push(`${'  ratio: now / before'.padEnd(58)} ${(after.median / before.median).toFixed(2).padStart(8)} ×`);
+    }
+  } catch (e) {
+    rows.push(`  not measured: ${rev} could not be checked out or built here (${String(e?.message ?? e).split('\n')[0]})`);
+  }
 }
 
 console.log(`grimace-face benchmark — ${results.machine.cpus} × ${results.machine.model}, ${results.machine.memoryGB} GB, Node ${process.version}`);

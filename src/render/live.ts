@@ -62,9 +62,10 @@ interface Entry {
   done: boolean;
   /**
    * The nodes the entry's geometry is made of (a segment's, or a feature outline's), and the
-   * frame values it was last drawn from: the opacities or the fill offset, then x, y of each
-   * node (and of its mirror half, in a mirrored feature). When none changed, the entry is
-   * skipped without building its path string.
+   * frame values it was last drawn from: the opacities or the fill offset, whether the frame
+   * was symmetric, then x, y of each node (and of its mirror half, in a mirrored feature, unless
+   * the frame was symmetric). When none changed, the entry is skipped without building its path
+   * string.
    */
   readonly nodes: Int32Array | null;
   readonly mirrored: boolean;
@@ -98,7 +99,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       const mirrored = isMirrored(face, e.dyn);
       entries.push({
         el: null, scene: e, anchor: previous, dyn: e.dyn, evaluate, debugOnly: inDebug, done: false, nodes, mirrored,
-        last: nodes && new Float64Array(2 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: true,
+        last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: true,
       });
       return;
     }
@@ -125,7 +126,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       const mirrored = isMirrored(face, e.dyn);
       entries.push({
         el, scene: e, anchor: null, dyn: e.dyn, evaluate, debugOnly, done: false, nodes, mirrored,
-        last: nodes && new Float64Array(2 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: false,
+        last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: false,
       });
     }
     for (const c of e.children) build(c, el, debugOnly, evaluate);
@@ -252,8 +253,13 @@ function sameInputs(en: Entry, frame: Frame): boolean {
   let same = last[0] === a && last[1] === b;
   last[0] = a;
   last[1] = b;
-  let k = 2;
-  for (let half = 0; half < (en.mirrored ? 2 : 1); half++) {
+  // A symmetric frame's mirror halves are the reflections of their halves: comparing these is
+  // enough, once the entry was last drawn from a symmetric frame too (last[2] records that).
+  const reflection = en.mirrored && frame.symmetric;
+  if (last[2] !== (reflection ? 1 : 0)) same = false;
+  last[2] = reflection ? 1 : 0;
+  let k = 3;
+  for (let half = 0; half < (en.mirrored && !reflection ? 2 : 1); half++) {
     const xy = half === 0 ? frame.nodes : frame.mirrorNodes;
     for (let i = 0; i < nodes.length; i++, k += 2) {
       const x = xy[2 * nodes[i]!]!, y = xy[2 * nodes[i]! + 1]!;

@@ -127,10 +127,13 @@ export function writeSegmentStroke(sink: PathSink, face: Face, s: number, nodes:
 
 /** A brush segment's filled outline from `nodes`. */
 export function writeSegmentBrush(sink: PathSink, face: Face, s: number, nodes: Float64Array, mirrored: boolean): void {
-  const type = segmentCurve(face, s, nodes, pts);
-  brushOutlineInto(type, pts, face.segments[s]!.brush!, upper, lower, { mirrorAxis: mirrored });
+  const type = (lastType = segmentCurve(face, s, nodes, pts));
+  brushOutlineInto(type, pts, face.segments[s]!.brush!, upper, lower, mirrored ? MIRROR_AXIS : NO_AXIS);
   writeBrushOutline(sink, { type, upper, lower });
 }
+/** The curve type of the outline last written into `upper`, `lower`. */
+let lastType: CurveType = 'line';
+const MIRROR_AXIS = { mirrorAxis: true }, NO_AXIS = { mirrorAxis: false };
 
 /**
  * A feature's closed outline: its segments in order, each joined to the previous one's end by
@@ -204,8 +207,14 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
       if (!(o > 0)) { out.visible = false; break; }
       out.opacity = opacityText(o);
       builder.reset();
-      writeHalf(builder, face, dyn.segment, frame, dyn.brush, dyn.mirrored, false);
-      if (together) writeHalf(builder, face, dyn.segment, frame, dyn.brush, true, true);
+      if (together && frame.symmetric && dyn.brush) {
+        // The mirror half is the exact reflection: its outline is this one reflected (the same numbers).
+        writeSegmentBrush(builder, face, dyn.segment, frame.nodes, true);
+        writeBrushOutline(builder, { type: lastType, upper, lower }, -1);
+      } else {
+        writeHalf(builder, face, dyn.segment, frame, dyn.brush, dyn.mirrored, false);
+        if (together) writeHalf(builder, face, dyn.segment, frame, dyn.brush, true, true);
+      }
       out.d = builder.toString();
       break;
     }

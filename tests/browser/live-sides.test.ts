@@ -40,7 +40,7 @@ describe('live renderer, one side at a time', () => {
   for (const which of ['sides fixture', 'built-in face'] as const) {
     it(`matches the string renderer frame by frame (${which})`, async () => {
       const sets = [
-        {}, { 'joy.left': 1 }, { joy: 0.6, 'joy.right': 0 }, { 'surprise.left': 0.7, anger: 0.3 }, { joy: 1 }, {},
+        {}, { 'joy.left': 1 }, {}, { 'joy.left': 1 }, { joy: 0.6, 'joy.right': 0 }, { 'surprise.left': 0.7, anger: 0.3 }, { joy: 1 }, {},
         { 'AU1.left': 0.5 }, { AU1: 0.5 }, { 'AU1.right': 1, AU12: 0.4 }, { doubt: 1 }, { smirk: 1 }, {},
       ];
       const result = await page.evaluate(({ xml, which, sets }) => {
