@@ -125,6 +125,7 @@ export function applyUrlPrefix(url: string, prefix: string | undefined): string 
   try {
     return new URL(url, prefix).href;
   } catch {
+    // Safe: both branches anchored, one class under one quantifier, ended by ":" (not in it): linear.
     return /^[a-z][a-z0-9+.-]*:|^\//i.test(url) ? url : prefix + url;
   }
 }

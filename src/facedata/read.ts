@@ -1,7 +1,7 @@
 // Facedata XML files to one FaceDefinition: every element checked, every ref resolved,
 // every default filled in, and every problem collected before anything is thrown.
 
-import { FacedataError, type FacedataProblem } from './errors.js';
+import { clip, FacedataError, ProblemList, quote, type FacedataProblem } from './errors.js';
 import { own, SPEC, VALUES_SPEC, type ElementSpec } from './schema.js';
 import type {
   ActionDef, AlphaMappingDef, BrushDef, ChannelValueDef, Color, DrawCommand, EmotionDef, ExpressionDef,
@@ -9,8 +9,8 @@ import type {
   SegmentDef, SourceLocation, SplineDef, SplineType, UnderlayGroupDef, UnderlayImageDef,
 } from './types.js';
 import { DRAW_COMMANDS, POINT_COUNT } from './types.js';
-import { EmotionsSyntaxError, parseEmotions } from './emotion-syntax.js';
-import { COLOR_FORMS, parseBoolean, parseColor, parseNumber } from './values.js';
+import { EmotionsSyntaxError, isSideKey, parseEmotions } from './emotion-syntax.js';
+import { COLOR_FORMS, parseBoolean, parseColor, parseNumber, trimXmlSpace } from './values.js';
 import { LIMITS, parseXml, type XmlElement } from './xml.js';
 
 export type FacedataSource = string | { readonly xml: string; readonly url?: string };
@@ -18,27 +18,67 @@ export type FacedataSource = string | { readonly xml: string; readonly url?: str
 /**
  * Reads Facedata files, in order, as one face. IDs are global across the files; a point's
  * `ref` names a point defined before it (possibly in an earlier file); muscles may be named
- * before or after they are defined. Throws a FacedataError listing every problem.
+ * before or after they are defined. Throws a FacedataError listing the problems (the first
+ * MAX_PROBLEMS of them, with the total), or a TypeError when `sources` is not an array of XML
+ * strings and { xml, url? } objects.
  */
 export function readFacedata(sources: readonly FacedataSource[]): FaceDefinition {
+  const files = checkSources(sources);
   const reader = new Reader();
-  sources.forEach((source, i) => {
-    const { xml, url } = typeof source === 'string' ? { xml: source, url: undefined } : source;
-    reader.readFile(xml, url ?? `#${i + 1}`, url);
-  });
+  files.forEach(({ xml, url }, i) => reader.readFile(xml, url ?? `#${i + 1}`, url));
   return reader.finish();
+}
+
+const SOURCE_FORMS = 'an XML string or an object { xml: string, url?: string }';
+
+/** The sources as { xml, url }; a TypeError naming the first that is neither form. */
+function checkSources(sources: unknown): { xml: string; url: string | undefined }[] {
+  if (!Array.isArray(sources)) {
+    throw new TypeError(`Facedata sources must be an array, each item ${SOURCE_FORMS}; got ${describe(sources)}`);
+  }
+  const files: { xml: string; url: string | undefined }[] = [];
+  // A for loop, not forEach: a hole in the array is a missing source, not one to skip.
+  for (let i = 0; i < sources.length; i++) {
+    const source: unknown = sources[i];
+    if (typeof source === 'string') {
+      files.push({ xml: source, url: undefined });
+      continue;
+    }
+    const bytes = source instanceof Uint8Array || source instanceof ArrayBuffer;
+    if (typeof source !== 'object' || source === null || bytes || Array.isArray(source)) {
+      throw new TypeError(`Facedata source ${i} (sources[${i}]) must be ${SOURCE_FORMS}; got ${describe(source)}${bytes ? ' (decode it first, e.g. new TextDecoder().decode(bytes))' : ''}`);
+    }
+    const { xml, url } = source as { xml?: unknown; url?: unknown };
+    if (typeof xml !== 'string') {
+      throw new TypeError(`Facedata source ${i} (sources[${i}]) must be ${SOURCE_FORMS}; its xml is ${describe(xml)}`);
+    }
+    if (url !== undefined && typeof url !== 'string') {
+      throw new TypeError(`Facedata source ${i} (sources[${i}]) has a url that is ${describe(url)}; a url is a string, or left out`);
+    }
+    files.push({ xml, url });
+  }
+  return files;
+}
+
+/** What a wrong argument is, for a TypeError: its type, never its (possibly huge) content. */
+function describe(value: unknown): string {
+  if (value === null) return 'null';
+  if (Array.isArray(value)) return 'an array';
+  if (value instanceof Uint8Array) return `a ${value.constructor.name} of bytes`;
+  if (value instanceof ArrayBuffer) return 'an ArrayBuffer';
+  if (typeof value === 'object') return `an object${value.constructor && value.constructor !== Object ? ` (${clip(String(value.constructor.name), 30)})` : ''}`;
+  return typeof value === 'undefined' ? 'undefined' : `a ${typeof value}`; // number, string, boolean, bigint, symbol, function
 }
 
 const BLACK: Color = { rgb: 0 };
 // XML Name characters as grimace-face allows them in ids (no colon: ids are not namespaced).
+// Safe: anchored at both ends, one class under one quantifier: linear.
 const ID = /^[\p{L}_][\p{L}\p{N}_.-]*$/u;
 /** Not an id or label: assigned as an object key it sets the prototype, so the entry would vanish. */
 const RESERVED = '__proto__';
 
 /** Shows an attribute value in a message without letting a huge one swamp it. */
-function show(value: string): string {
-  return JSON.stringify(value.length > 40 ? `${value.slice(0, 40)}…` : value);
-}
+const show = (value: string): string => quote(value);
 
 function where(loc: SourceLocation): string {
   return `${loc.file}:${loc.line}:${loc.column}`;
@@ -59,7 +99,7 @@ class Attrs {
   num(name: string, fallback = 0): number {
     const text = this.str(name);
     if (text === undefined) return fallback;
-    const value = parseNumber(text.trim());
+    const value = parseNumber(trimXmlSpace(text));
     if (value === undefined) this.reader.report(this.el, `attribute ${name}=${show(text)} is not a number`);
     else if (Math.abs(value) > LIMITS.magnitude) {
       this.reader.report(this.el, `attribute ${name}=${show(text)} is out of range: numbers must lie within ±${LIMITS.magnitude}`);
@@ -71,7 +111,7 @@ class Attrs {
   bool(name: string, fallback = false): boolean {
     const text = this.str(name);
     if (text === undefined) return fallback;
-    const value = parseBoolean(text.trim());
+    const value = parseBoolean(trimXmlSpace(text));
     if (value === undefined) this.reader.report(this.el, `attribute ${name}=${show(text)} is not true or false`);
     return value ?? fallback;
   }
@@ -79,10 +119,24 @@ class Attrs {
   color(name: string, fallback: Color = BLACK): Color {
     const text = this.str(name);
     if (text === undefined) return fallback;
-    const value = parseColor(text.trim());
+    const value = parseColor(trimXmlSpace(text));
     if (value === undefined) this.reader.report(this.el, `attribute ${name}=${show(text)} is not a colour (${COLOR_FORMS})`);
     return value ?? fallback;
   }
+}
+
+/** A sine or gauss <mapping> (or one of no known type): one <values>, no <param>. */
+const MAPPING_WITHOUT_PARAMS: ElementSpec = { ...SPEC.mapping, children: { values: [1, 1] } };
+
+const KNOWN = new WeakMap<ElementSpec, ReadonlySet<string>>();
+const NOTHING: ReadonlySet<string> = new Set();
+
+/** The attributes a spec allows, made once per spec (check() runs for every element). */
+function knownAttributes(spec: ElementSpec | undefined): ReadonlySet<string> {
+  if (!spec) return NOTHING;
+  let known = KNOWN.get(spec);
+  if (!known) KNOWN.set(spec, (known = new Set([...(spec.required ?? []), ...(spec.optional ?? [])])));
+  return known;
 }
 
 interface PendingRef {
@@ -92,7 +146,7 @@ interface PendingRef {
 }
 
 class Reader {
-  private readonly problems: FacedataProblem[] = [];
+  private readonly problems = new ProblemList();
   private readonly fileOrder = new Map<string, number>();
   /**
    * Ids by element kind (musclegroup, muscle, spline, point, segment, emotion, overlay): each
@@ -123,15 +177,14 @@ class Reader {
   private url: string | undefined;
 
   report(el: XmlElement, message: string): void {
-    this.problems.push({ ...el.loc, element: el.name, message });
+    this.problems.add({ ...el.loc, element: clip(el.name), message });
   }
 
   readFile(xml: string, file: string, url: string | undefined): void {
     this.files.push(file);
     this.fileOrder.set(file, this.files.length);
     this.url = url;
-    const { root, problems } = parseXml(xml, file);
-    this.problems.push(...problems);
+    const root = parseXml(xml, file, this.problems);
     if (!root) {
       this.incomplete = true;
       return;
@@ -150,10 +203,10 @@ class Reader {
   finish(): FaceDefinition {
     if (!this.incomplete) this.checkPendingRefs();
     const expressions = this.expressions.map((e) => this.resolveExpression(e));
-    if (this.problems.length > 0) {
+    if (this.problems.total > 0) {
       const order = (p: FacedataProblem): number => this.fileOrder.get(p.file) ?? 0;
-      const sorted = [...this.problems].sort((a, b) => order(a) - order(b) || a.line - b.line || a.column - b.column);
-      throw new FacedataError(sorted);
+      const sorted = [...this.problems.kept].sort((a, b) => order(a) - order(b) || a.line - b.line || a.column - b.column);
+      throw new FacedataError(sorted, this.problems.total);
     }
     return {
       muscleGroups: this.muscleGroups,
@@ -172,9 +225,9 @@ class Reader {
   /** Checks an element's attributes and children against its spec; returns the allowed children. */
   private check(el: XmlElement, spec: ElementSpec | undefined = own(SPEC, el.name)): XmlElement[] {
     const required = spec?.required ?? [];
-    const known = new Set([...required, ...(spec?.optional ?? [])]);
+    const known = knownAttributes(spec);
     for (const name of el.attrs.keys()) {
-      if (!known.has(name)) this.report(el, `has an unknown attribute ${name}`);
+      if (!known.has(name)) this.report(el, `has an unknown attribute ${clip(name)}`);
     }
     const missing = required.filter((name) => !el.attrs.has(name));
     if (missing.length > 0) this.report(el, `needs attribute${missing.length > 1 ? 's' : ''} ${missing.join(', ')}`);
@@ -224,7 +277,7 @@ class Reader {
     if (!ids) this.ids.set(el.name, (ids = new Map()));
     const earlier = ids.get(id);
     if (earlier) {
-      this.report(el, `has id "${id}", which the <${earlier.name}> at ${where(earlier.loc)} already has`);
+      this.report(el, `has id ${show(id)}, which the <${earlier.name}> at ${where(earlier.loc)} already has`);
       return false;
     }
     ids.set(id, el);
@@ -397,7 +450,7 @@ class Reader {
     const ref = this.muscleRef(el, a);
     const nodenum = a.str('nodenum');
     if (nodenum === undefined) return { ...ref, weight: a.num('weight') };
-    const node = parseNumber(nodenum.trim());
+    const node = parseNumber(trimXmlSpace(nodenum));
     const count = type === 'joiner' ? 6 : POINT_COUNT[type];
     if (node === undefined || !Number.isInteger(node)) {
       this.report(el, `attribute nodenum=${show(nodenum)} is not a node number (a whole number from 0)`);
@@ -480,7 +533,7 @@ class Reader {
       set = parseEmotions(a.str('set') ?? '');
     } catch (e) {
       if (!(e instanceof EmotionsSyntaxError)) throw e;
-      this.report(el, `has set=${show(a.str('set') ?? '')}: ${e.message.replace(/^emotions: /, '')}`);
+      this.report(el, `has set=${show(a.str('set') ?? '')}: ${e.message.replace(/^emotions: /, '') /* anchored literal: constant time */}`);
     }
     this.expressions.push({ def: { id, ...(label !== undefined && { label }), set: [], loc: el.loc }, el, set });
   }
@@ -489,20 +542,22 @@ class Reader {
   private nameChannel(el: XmlElement, name: string, attr: string): void {
     if (name === '') return;
     const earlier = this.channelNames.get(name);
-    if (earlier) this.report(el, `has ${attr} "${name}", which the <${earlier.name}> at ${where(earlier.loc)} already has${earlier.name === el.name ? '' : ' as its name'}`);
-    else if (/\.(left|right)$/.test(name)) this.report(el, `has ${attr} "${name}"; a name may not end in .left or .right, which name the sides`);
+    if (earlier) this.report(el, `has ${attr} ${show(name)}, which the <${earlier.name}> at ${where(earlier.loc)} already has${earlier.name === el.name ? '' : ' as its name'}`);
+    else if (isSideKey(name)) this.report(el, `has ${attr} ${show(name)}; a name may not end in .left or .right, which name the sides`);
     else this.channelNames.set(name, el);
   }
 
   private resolveExpression({ def, el, set }: { def: ExpressionDef; el: XmlElement; set: Record<string, number> | undefined }): ExpressionDef {
     const entries: ChannelValueDef[] = [];
     for (const key of Object.keys(set ?? {})) {
-      const m = /^(.*)\.(left|right)$/.exec(key);
-      const channel = m && this.isChannel(m[1]!) ? m[1]! : key;
-      const side = m && channel === m[1] ? (m[2] as 'left' | 'right') : undefined;
+      // "AU12.left" is a side of AU12 when AU12 is a channel (endsWith, not a regex: plainly linear).
+      const suffix = key.endsWith('.left') ? 'left' : key.endsWith('.right') ? 'right' : undefined;
+      const base = suffix && key.slice(0, -(suffix.length + 1));
+      const channel = base && this.isChannel(base) ? base : key;
+      const side = channel === base ? suffix : undefined;
       if (!this.isChannel(channel)) {
         const what = this.channelNames.get(channel)?.name === 'expression' ? 'another expression (an expression is made of emotions and actions)' : 'no emotion or action of this face';
-        if (!this.incomplete) this.report(el, `has set entry "${key}", which names ${what}`);
+        if (!this.incomplete) this.report(el, `has set entry ${show(key)}, which names ${what}`);
         continue;
       }
       entries.push({ channel, ...(side && { side }), value: set![key]! });
@@ -540,7 +595,7 @@ class Reader {
   private readMapping(el: XmlElement): MappingDef | undefined {
     const type = this.attrs(el).str('type');
     const spec = type !== undefined && Object.hasOwn(VALUES_SPEC, type) && type !== 'brush' ? type : undefined;
-    const children = this.check(el, spec === 'polynomial' ? SPEC.mapping : { ...SPEC.mapping, children: { values: [1, 1] } });
+    const children = this.check(el, spec === 'polynomial' ? SPEC.mapping : MAPPING_WITHOUT_PARAMS);
     if (type !== undefined && !spec) {
       this.report(el, `has type ${show(type)}; the mapping types are sine, gauss and polynomial`);
     }
@@ -595,7 +650,7 @@ class Reader {
       const a = this.attrs(group);
       const id = a.str('id') ?? '';
       const earlier = this.underlayIds.get(id);
-      if (earlier) this.report(group, `has id "${id}", which the <underlaygroup> at ${where(earlier.loc)} already uses`);
+      if (earlier) this.report(group, `has id ${show(id)}, which the <underlaygroup> at ${where(earlier.loc)} already uses`);
       else this.underlayIds.set(id, group);
       const imageIds = new Map<string, XmlElement>();
       this.underlays.push({
@@ -606,7 +661,7 @@ class Reader {
           const ia = this.attrs(img);
           const imageId = ia.str('id') ?? '';
           const twin = imageIds.get(imageId);
-          if (twin) this.report(img, `has id "${imageId}", which the <image> at ${where(twin.loc)} in this group already uses`);
+          if (twin) this.report(img, `has id ${show(imageId)}, which the <image> at ${where(twin.loc)} in this group already uses`);
           else imageIds.set(imageId, img);
           return {
             id: imageId,
@@ -628,20 +683,20 @@ class Reader {
     for (const { el, ref } of this.pendingPoints) {
       const target = this.ids.get('point')?.get(ref);
       const other = this.otherKind(ref, 'point');
-      if (!target && other) this.report(el, `has ref "${ref}", which names a <${other.name}>, not a <point>`);
-      else if (!target) this.report(el, `has ref "${ref}", which names no point`);
-      else this.report(el, `has ref "${ref}", but that point is defined later, at ${where(target.loc)}; a ref must come after the point it names`);
+      if (!target && other) this.report(el, `has ref ${show(ref)}, which names a <${other.name}>, not a <point>`);
+      else if (!target) this.report(el, `has ref ${show(ref)}, which names no point`);
+      else this.report(el, `has ref ${show(ref)}, but that point is defined later, at ${where(target.loc)}; a ref must come after the point it names`);
     }
     for (const { el, group, muscle } of this.pendingMuscles) {
       const actual = this.muscleGroup.get(muscle);
       if (!this.ids.get('musclegroup')?.has(group)) {
         const other = this.otherKind(group, 'musclegroup');
         this.report(el, other
-          ? `names group "${group}", which is a <${other.name}>, not a <musclegroup>`
-          : `names group "${group}", which is not defined`);
+          ? `names group ${show(group)}, which is a <${other.name}>, not a <musclegroup>`
+          : `names group ${show(group)}, which is not defined`);
       } else if (actual === group) continue;
-      else if (actual !== undefined) this.report(el, `names muscle "${muscle}" in group "${group}", but that muscle is in group "${actual}"`);
-      else this.report(el, `names muscle "${muscle}" in group "${group}", which is not defined`);
+      else if (actual !== undefined) this.report(el, `names muscle ${show(muscle)} in group ${show(group)}, but that muscle is in group ${show(actual)}`);
+      else this.report(el, `names muscle ${show(muscle)} in group ${show(group)}, which is not defined`);
     }
   }
 }
