@@ -1,5 +1,6 @@
 // grimace-face: the package's one entry. Everything here works in Node (no DOM); the
 // <grimace-face> element registers itself only where customElements exists.
+import { checkLoadArguments } from './core/check.js';
 import { compileFace } from './core/compile.js';
 import type { Face } from './core/types.js';
 import { readFacedata, type FacedataSource } from './facedata/read.js';
@@ -22,8 +23,9 @@ export function parseFacedata(sources: readonly FacedataSource[]): Face {
   return compileFace(readFacedata(sources));
 }
 
-/** Fetches Facedata files (resolved against urlPrefix) and parses them as one face. */
+/** Fetches Facedata files (resolved against urlPrefix) and parses them as one face. Wrong arguments reject with a TypeError. */
 export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
+  checkLoadArguments('loadFacedata(urls, options)', urls, options);
   return compileFace(await fetchFacedata(urls, options));
 }
 

@@ -1,5 +1,6 @@
 // compileFace: the face definition becomes flat index arrays, so evaluation is loops over
-// numbers. The definition is already validated (every name resolves), so this cannot fail.
+// numbers. The definition is checked first (check-definition.ts: a hand-built one can carry
+// anything); past that check every name resolves, so compiling cannot fail.
 //
 // Two concepts are settled here, once, so no later stage needs to know them:
 // - static features: their nodes get no muscles (and their fills none), so every frame draws
@@ -11,6 +12,8 @@ import {
   type CompiledFeature, type CompiledFill, type CompiledGroup, type CompiledInfluence, type CompiledMuscle,
   type CompiledSegment, type Face, LEFT, MIDLINE, RIGHT,
 } from './types.js';
+import { registerFace } from './check.js';
+import { checkDefinition } from './check-definition.js';
 import { evaluateMapping } from './mapping.js';
 import { joinerControl, splineAt } from './spline.js';
 
@@ -42,7 +45,14 @@ export interface CompiledFace extends Face {
 const MIDLINE_EPS = 1e-9;
 export const sideOf = (x: number): number => (x > MIDLINE_EPS ? LEFT : x < -MIDLINE_EPS ? RIGHT : MIDLINE);
 
-export function compileFace(def: FaceDefinition): CompiledFace {
+/** Compiles a face definition (from readFacedata, or built by hand) into a Face. Throws a TypeError naming the first problem of a definition that is not one. */
+export function compileFace(definition: FaceDefinition): CompiledFace {
+  const face = compile(checkDefinition(definition));
+  registerFace(face);
+  return face;
+}
+
+function compile(def: FaceDefinition): CompiledFace {
   const muscleIndex = new Map<string, number>();
   const muscleDefs = def.muscleGroups.flatMap((g) => g.muscles);
   muscleDefs.forEach((m, i) => muscleIndex.set(m.id, i));

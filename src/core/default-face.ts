@@ -4,6 +4,7 @@
 // implicit node keys — so showing it needs neither the network nor the XML parser, and the
 // bundle stays small. expandDefinition gives it back its full type.
 import { DRAW_OPS, SIDE_CODES, SPLINE_TYPES } from './compact-format.js';
+import { fail } from './check.js';
 import { compileFace } from './compile.js';
 import type { Face } from './types.js';
 import type {
@@ -141,6 +142,9 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
 
 let face: Face | undefined;
 
+/** The built-in face, compiled on first use. Takes no arguments (it is one face): any given is a TypeError. */
 export function getDefaultFace(): Face {
+  // eslint-disable-next-line prefer-rest-params
+  if (arguments.length > 0) fail('getDefaultFace()', 'the argument list', 'empty (there is one built-in face; parseFacedata or loadFacedata read others)', arguments.length, `${arguments.length} argument${arguments.length > 1 ? 's' : ''}`);
   return (face ??= compileFace(expandDefinition(compact)));
 }

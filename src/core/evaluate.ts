@@ -1,14 +1,23 @@
 // Evaluation: emotion set → channel values per side → muscle tensions per side → node
 // positions (both halves of mirrored features), opacities, fill offsets. computeTensions and
 // applyTensions write into a Frame and allocate nothing, so a live face can run them every
-// animation frame; `evaluate` wraps them and returns plain JSON.
+// animation frame; `evaluate` wraps them and returns plain JSON. Each exported function checks
+// its arguments (check.ts) and then runs an unchecked one, which the others share.
 import { type EmotionSet, type EvaluateOptions, type Face, type Frame, type Geometry, type MuscleGeometry, type SegmentGeometry, type Vec2, LEFT, MIDLINE } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
+import { checkArray, checkExaggeration, checkFace, checkFrame, checkOptions, describe, registerFrame } from './check.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
 
+/** A frame for the face: typed arrays of its sizes, to evaluate into again and again. */
 export function createFrame(face: Face): Frame {
-  return {
+  checkFace('createFrame(face)', face);
+  return newFrame(face);
+}
+
+/** createFrame for a face already checked. */
+export function newFrame(face: Face): Frame {
+  const frame: Frame = {
     tensions: new Float64Array(face.muscles.length * 2),
     nodes: new Float64Array(face.nodeCount * 2),
     mirrorNodes: new Float64Array(face.nodeCount * 2),
@@ -17,6 +26,8 @@ export function createFrame(face: Face): Frame {
     fillOffsets: new Float64Array(face.fills.length * 2),
     symmetric: true,
   };
+  registerFrame(frame, face);
+  return frame;
 }
 
 /** What the face knows, for messages. */
@@ -55,9 +66,20 @@ export function normalizeSet(set: EmotionSet): Record<string, number> {
  * share a channel by the larger value), then plain names (both sides), then side keys. Throws
  * a TypeError for anything that is not a plain object of known names with finite numbers.
  */
-export function emotionValues(face: Face, set: EmotionSet, out = new Float64Array(face.channels.length * 2)): Float64Array {
+export function emotionValues(face: Face, set: EmotionSet, out?: Float64Array): Float64Array {
+  const fn = 'emotionValues(face, emotionSet, out)';
+  checkFace(fn, face);
+  if (out === undefined) out = new Float64Array(face.channels.length * 2);
+  else checkArray(fn, 'out', out, face.channels.length * 2, 'two per channel of the face');
+  // The emotion set's messages carry no function name here: the element shows them as they are.
+  return readSet(face, set, out, '');
+}
+
+/** emotionValues, unchecked but for the set; `fn` (when not '') starts each message. */
+function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: string): Float64Array {
+  const p = fn === '' ? '' : `${fn}: `;
   if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
-    throw new TypeError(`An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`);
+    throw new TypeError(`${p}An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`);
   }
   const c = face.channels.length, index = face.channelIndex;
   const keys = Object.keys(set);
@@ -65,14 +87,14 @@ export function emotionValues(face: Face, set: EmotionSet, out = new Float64Arra
   let expressions = false, sides = false;
   for (let k = 0; k < keys.length; k++) {
     const name = keys[k]!;
-    checkValue(face, name, set[name]);
+    checkValue(face, name, set[name], p);
     if (index.has(name)) continue;
     if (face.expressionValues.has(name)) expressions = true;
     else if (isKnownName(face, name)) sides = true;
     else {
       const dot = name.lastIndexOf('.');
       const what = dot > 0 && face.expressionValues.has(name.slice(0, dot)) ? `Unknown name "${name}": an expression has no sides` : `Unknown emotion "${name}"`;
-      throw new TypeError(`${what}. ${known(face)}`);
+      throw new TypeError(`${p}${what}. ${known(face)}`);
     }
   }
   out.fill(0);
@@ -98,8 +120,8 @@ export function emotionValues(face: Face, set: EmotionSet, out = new Float64Arra
   return out;
 }
 
-function checkValue(face: Face, name: string, v: unknown): void {
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
+function checkValue(face: Face, name: string, v: unknown, p: string): void {
+  if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${p}"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
 }
 
 /**
@@ -111,6 +133,15 @@ function checkValue(face: Face, name: string, v: unknown): void {
  * below), each muscle no further than its active channels take it over their whole range.
  */
 export function computeTensions(face: Face, values: Float64Array, out: Float64Array, exaggeration = 1): Float64Array {
+  const fn = 'computeTensions(face, values, out, exaggeration)';
+  checkFace(fn, face);
+  checkArray(fn, 'values', values, face.channels.length * 2, 'emotionValues(face, emotionSet)');
+  checkArray(fn, 'out', out, face.muscles.length * 2, 'two per muscle of the face, like frame.tensions');
+  checkExaggeration(fn, exaggeration, 'exaggeration');
+  return tensionsOf(face, values, out, exaggeration);
+}
+
+function tensionsOf(face: Face, values: Float64Array, out: Float64Array, exaggeration: number): Float64Array {
   if (exaggeration === 1) return blendTensions(face, values, out);
   let scaled = scaledCache.get(face);
   if (!scaled) scaledCache.set(face, (scaled = new Float64Array(values.length)));
@@ -191,6 +222,13 @@ const scratch = new Float64Array(2);
 
 /** From frame.tensions, fills in both halves' node positions, opacities and fill offsets. */
 export function applyTensions(face: Face, frame: Frame): Frame {
+  const fn = 'applyTensions(face, frame)';
+  checkFace(fn, face);
+  checkFrame(fn, face, frame);
+  return apply(face, frame);
+}
+
+function apply(face: Face, frame: Frame): Frame {
   const f = face as CompiledFace;
   const { tensions, nodes, mirrorNodes, opacities, mirrorOpacities, fillOffsets } = frame;
   const m = f.muscles.length;
@@ -305,11 +343,28 @@ function displacement(face: Face, tensions: Float64Array, symmetric: boolean): F
 const valuesCache = new WeakMap<Face, Float64Array<ArrayBuffer>>();
 
 /** Evaluates an emotion set into a frame (a new one unless given). */
-export function evaluateFrame(face: Face, set: EmotionSet, frame: Frame = createFrame(face), options?: EvaluateOptions): Frame {
+export function evaluateFrame(face: Face, set: EmotionSet, frame?: Frame, options?: EvaluateOptions): Frame {
+  const fn = 'evaluateFrame(face, emotionSet, frame, options)';
+  checkFace(fn, face);
+  if (frame !== undefined) checkFrame(fn, face, frame);
+  return evaluateInto(face, set, frame ?? newFrame(face), checkEvaluateOptions(fn, options), fn);
+}
+
+/** The evaluate options, checked (`fn` names the caller); returns the exaggeration. */
+export function checkEvaluateOptions(fn: string, options: EvaluateOptions | undefined): number {
+  checkOptions(fn, options);
+  const k = options?.exaggeration;
+  if (k === undefined) return 1;
+  checkExaggeration(fn, k);
+  return k;
+}
+
+/** evaluateFrame for a checked face, frame and exaggeration; the set is checked, its messages start with `fn`. */
+export function evaluateInto(face: Face, set: EmotionSet, frame: Frame, exaggeration: number, fn: string): Frame {
   let values = valuesCache.get(face);
   if (!values) valuesCache.set(face, (values = new Float64Array(face.channels.length * 2)));
-  computeTensions(face, emotionValues(face, set, values), frame.tensions, exaggerationOf(options));
-  return applyTensions(face, frame);
+  tensionsOf(face, readSet(face, set, values, fn), frame.tensions, exaggeration);
+  return apply(face, frame);
 }
 
 /** The muscle's point at a tension. */
@@ -334,6 +389,13 @@ export function drawnTension(face: Face, frame: Frame, i: number): number {
 
 /** A frame as plain JSON geometry (mirror halves and sides only where the sides differ). */
 export function toGeometry(face: Face, frame: Frame): Geometry {
+  const fn = 'toGeometry(face, frame)';
+  checkFace(fn, face);
+  checkFrame(fn, face, frame);
+  return geometry(face, frame);
+}
+
+function geometry(face: Face, frame: Frame): Geometry {
   const { tensions, nodes, mirrorNodes, opacities, mirrorOpacities, fillOffsets } = frame;
   const m = face.muscles.length;
   const muscles: Geometry['muscles'] = {};
@@ -366,21 +428,12 @@ export function toGeometry(face: Face, frame: Frame): Geometry {
 
 /** The face for an emotion set, as plain JSON. Does not change the face. */
 export function evaluate(face: Face, set: EmotionSet, options?: EvaluateOptions): Geometry {
-  return toGeometry(face, evaluateFrame(face, set, undefined, options));
+  const fn = 'evaluate(face, emotionSet, options)';
+  checkFace(fn, face);
+  return geometry(face, evaluateInto(face, set, newFrame(face), checkEvaluateOptions(fn, options), fn));
 }
 
 function isPlain(v: object): boolean {
   const proto = Object.getPrototypeOf(v);
   return proto === Object.prototype || proto === null;
-}
-
-function describe(v: unknown): string {
-  if (typeof v === 'string') return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
-  if (v === null) return 'null';
-  if (Array.isArray(v)) return 'an array';
-  if (typeof v === 'object') {
-    const name = (Object.getPrototypeOf(v) as { constructor?: { name?: string } } | null)?.constructor?.name;
-    return name ? `a ${name}` : 'an object';
-  }
-  return typeof v === 'number' ? String(v) : typeof v;
 }

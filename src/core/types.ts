@@ -119,6 +119,11 @@ export interface CompiledOverlay {
   readonly tint?: Color;
 }
 
+/**
+ * A compiled face. Only compileFace makes one (parseFacedata, loadFacedata and getDefaultFace
+ * call it): the public functions refuse any other object with a TypeError, a copy of a Face
+ * included (core/check.ts).
+ */
 export interface Face {
   /** The definition the face was compiled from, for tools (editors, writers); evaluation and rendering do not read it. */
   readonly definition: import('../facedata/types.js').FaceDefinition;

@@ -23,19 +23,25 @@ export const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
 const NAME = /^[^\s,;:=%]+$/;
 const SPACE = /\s/;
 
-/** The entries of the text: whitespace next to ":" or "=" joins, other runs of separators split. */
+/**
+ * The entries of the text: whitespace next to ":" or "=" joins, other runs of separators split.
+ * One pass that keeps the last character kept (reading it back from a growing string would
+ * flatten that string every time: quadratic); the split's class has no quantified overlap: linear.
+ */
 function tokens(text: string): string[] {
-  let joined = '';
+  const parts: string[] = [];
+  let last = '', start = 0;
   for (let i = 0; i < text.length;) {
-    const c = text[i]!;
-    if (!SPACE.test(c)) { joined += c; i++; continue; }
+    if (!SPACE.test(text[i]!)) { last = text[i++]!; continue; }
+    parts.push(text.slice(start, i));
     let j = i + 1;
     while (j < text.length && SPACE.test(text[j]!)) j++;
-    const before = joined[joined.length - 1], after = text[j];
-    if (before !== ':' && before !== '=' && after !== ':' && after !== '=') joined += ' ';
-    i = j;
+    const after = text[j];
+    if (last !== ':' && last !== '=' && after !== ':' && after !== '=') parts.push(' ');
+    i = start = j;
   }
-  return joined.split(/[\s,;]+/).filter((t) => t !== '');
+  parts.push(text.slice(start));
+  return parts.join('').split(/[\s,;]+/).filter((t) => t !== '');
 }
 
 /** Parses the text into an emotion set (names in the order given). Throws EmotionsSyntaxError. */
@@ -61,7 +67,7 @@ export function parseEmotions(text: string): Record<string, number> {
     if (!(value >= 0 && value <= 1)) {
       throw new EmotionsSyntaxError(token, percent ? 'a percentage must be between 0% and 100%' : 'the value must be between 0 and 1 (or 0% and 100%)');
     }
-    if (Object.prototype.hasOwnProperty.call(set, name)) throw new EmotionsSyntaxError(token, `"${name}" is given twice`);
+    if (Object.prototype.hasOwnProperty.call(set, name)) throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is given twice`);
     set[name] = value;
   }
   // A plain object from here on (callers may spread or JSON it).

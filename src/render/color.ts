@@ -17,8 +17,15 @@ export interface PaintContext {
   readonly theme: ReadonlyMap<string, string>;
 }
 
+// One letter, then one repeated class, anchored at both ends: linear.
 const THEME_NAME = /^[a-z][a-z0-9-]*$/;
-const SAFE_COLOR = /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,%\s/+-]*\)|[a-z]{1,40})$/i;
+// Anchored alternatives that differ in their first character ('#', a function name, a name);
+// the only unbounded repetition is one class that cannot hold ')', so a failing match gives
+// it back once: linear (and isSafeCssColor tests at most 100 characters). Whitespace is
+// space, tab, newline or carriage return only: a theme value is refused (reported and left
+// out, like any value outside this grammar) rather than cleaned, and the other whitespace
+// \s would take (form feed, vertical tab, U+2028, …) is not CSS's or cannot be written into XML.
+const SAFE_COLOR = /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,% \t\n\r/+-]*\)|[a-z]{1,40})$/i;
 
 /** True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a name of letters only. */
 export function isSafeCssColor(v: unknown): v is string {

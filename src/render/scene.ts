@@ -24,6 +24,7 @@
 //   loads it only when a page asks for it (or the face has a visible muscle group).
 import type { Face, Frame } from '../core/types.js';
 import { evaluateFrame } from '../core/evaluate.js';
+import { checkFace } from '../core/check.js';
 import type { Color } from '../facedata/types.js';
 import { brushOutlineInto, writeBrushOutline, type BrushOutline } from './brush.js';
 import { type Attr, type ColorMode, type PaintContext, mergeStyles, paint } from './color.js';
@@ -90,7 +91,8 @@ export interface Scene {
   readonly ctx: PaintContext;
 }
 
-const ID_PREFIX = /^[A-Za-z_][A-Za-z0-9_-]*$/;
+// One letter class, then one repeated class, anchored at both ends: linear.
+export const ID_PREFIX = /^[A-Za-z_][A-Za-z0-9_-]*$/;
 
 const neutralFrames = new WeakMap<Face, Frame>();
 /** The face at rest (no emotions): initial nodes. Cached per face; do not modify. */
@@ -249,6 +251,11 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
  * (−50, −50, 100, 100).
  */
 export function faceBounds(face: Face): Bounds {
+  checkFace('faceBounds(face)', face);
+  return boundsOf(face);
+}
+
+function boundsOf(face: Face): Bounds {
   let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
   const add = (x: number, y: number): void => {
     if (!Number.isFinite(x) || !Number.isFinite(y)) return;
@@ -291,9 +298,9 @@ export const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], ex
 export function buildScene(face: Face, options: SceneOptions = {}): Scene {
   const warn = options.onWarning ?? (() => {});
   const prefix = options.idPrefix ?? 'g';
-  if (!ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
+  if (typeof prefix !== 'string' || !ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
   const ctx: PaintContext = { mode: options.colorMode ?? 'resolved', theme: options.themeValues ?? new Map() };
-  const bounds = faceBounds(face);
+  const bounds = boundsOf(face);
   const defs: SceneElement[] = [];
 
   // Features.

@@ -4,13 +4,14 @@
 // href but allowed image URLs, no url() but local references, nothing outside the tree.
 // (The element's side, aria-label and attributes written in the page, is tested in Chromium:
 // tests/browser/state-safety.test.ts.)
+import { execFileSync } from 'node:child_process';
 import { XMLParser, XMLValidator } from 'fast-xml-parser';
 import { describe, expect, it } from 'vitest';
 import { FacedataError, formatProblem } from '../../src/facedata/index.js';
-import { isAllowedImageUrl, overlaySource } from '../../src/render/url.js';
+import { hasExtension, isAllowedImageUrl, overlaySource, resolveUrl } from '../../src/render/url.js';
 import { isSafeCssColor } from '../../src/render/color.js';
-import { parseFacedata, renderSVG, type Face } from '../../src/index.js';
-import { face as defFace, feature, overlay, P, rgb, segment, testFace } from './render-helpers.js';
+import { compileFace, parseFacedata, renderSVG, renderSVGFrame, evaluateFrame, type Face } from '../../src/index.js';
+import { definition, face as defFace, feature, fill, group, emotion, overlay, P, rgb, segment, sineMap, testFace } from './render-helpers.js';
 
 // ── Inspecting a rendered document ───────────────────────────────────────────────────────
 
@@ -265,6 +266,11 @@ describe('overlay URLs', () => {
     ['  data:image/png;base64,AAAA ', '', 'data:image/png;base64,AAAA'],
     ['data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E', '', 'data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E'],
     ['hair.png?a=1&amp;b=&quot;2&quot;', '', 'hair.png?a=1&b="2"'],
+    // Schemes in any case (issue 13: a DATA: URL was given an extension, "…AAAA.svg").
+    ['DATA:image/png;base64,AAAA', 'https://faces.example/f/features.xml', 'DATA:image/png;base64,AAAA'],
+    ['Data:image/svg+xml,%3Csvg%2F%3E', '', 'Data:image/svg+xml,%3Csvg%2F%3E'],
+    ['HTTPS://cdn.example/img/hair', 'https://faces.example/f/features.xml', 'HTTPS://cdn.example/img/hair.svg'],
+    ['Http://cdn.example/hair.png', '', 'Http://cdn.example/hair.png'],
   ];
   it.each(allowed)('url="%s" (in %s) is drawn as an <image> of %s, escaped', (url, base, href) => {
     const face = parseFacedata([base ? { xml: facedata({ url }), url: base } : facedata({ url })]);
@@ -342,5 +348,154 @@ describe('numbers', () => {
       const found = problemsOf(() => parseFacedata([xml]));
       expect(found, n).toEqual([expect.stringMatching(/^#1:\d+:\d+: <point> attribute x=.* (?:is not a number|is out of range)/)]);
     }
+  });
+});
+
+describe('schemes in any case (issue 13)', () => {
+  it('data: in any case needs no extension and is never given one', () => {
+    for (const url of ['DATA:image/png;base64,AAAA', 'Data:image/png;base64,AAAA', 'dAtA:image/jpeg;base64,AAAA', 'data:image/png;base64,AAAA']) {
+      expect(hasExtension(url), url).toBe(true);
+      expect(overlaySource(url), url).toEqual({ href: url });
+      expect(overlaySource(url, 'https://faces.example/f/features.xml'), url).toEqual({ href: url });
+      expect(resolveUrl(url, 'https://faces.example/f/'), url).toBe(url);
+    }
+  });
+
+  it('http: and https: in any case are absolute, allowed, and get an extension like lowercase ones', () => {
+    for (const scheme of ['https', 'HTTPS', 'Https', 'http', 'HTTP']) {
+      expect(isAllowedImageUrl(`${scheme}://cdn.example/hair`)).toBe(true);
+      expect(resolveUrl(`${scheme}://cdn.example/hair.png`, 'https://faces.example/f/')).toBe(`${scheme}://cdn.example/hair.png`);
+      expect(overlaySource(`${scheme}://cdn.example/img/hair?v=1`)).toEqual({ href: `${scheme}://cdn.example/img/hair.svg?v=1`, fallback: `${scheme}://cdn.example/img/hair.png?v=1` });
+    }
+  });
+
+  it('data: URLs that are not images stay refused in any case', () => {
+    for (const url of ['DATA:text/html,x', 'Data:image/svg,x', 'DATA:,x', 'JAVASCRIPT:alert(1)']) {
+      expect(isAllowedImageUrl(url), url).toBe(false);
+      expect(overlaySource(url)).toHaveProperty('error');
+    }
+  });
+});
+
+// ── Control characters (issue 13) ────────────────────────────────────────────────────────
+
+// XML 1.0's Char production: tab, newline, carriage return, U+0020–U+D7FF, U+E000–U+FFFD, and
+// U+10000 and above (a surrogate pair). fast-xml-parser's validator does not check it.
+const NOT_XML_CHAR = /[^\t\n\r\u0020-\ud7ff\ue000-\ufffd\u{10000}-\u{10ffff}]/u;
+const hasXmllint = ((): boolean => {
+  try {
+    execFileSync('xmllint', ['--version'], { stdio: 'pipe' });
+    return true;
+  } catch {
+    return false;
+  }
+})();
+
+/** Throws unless the document is well-formed XML: fast-xml-parser's validator, the Char production, and xmllint where installed. */
+function wellFormed(svg: string): void {
+  const valid = XMLValidator.validate(svg);
+  if (valid !== true) throw new Error(`not well-formed: ${valid.err.msg}`);
+  const bad = NOT_XML_CHAR.exec(svg);
+  if (bad) throw new Error(`not well-formed: U+${bad[0].codePointAt(0)!.toString(16).padStart(4, '0')} at ${bad.index}: ${JSON.stringify(svg.slice(Math.max(0, bad.index - 30), bad.index + 10))}`);
+  if (hasXmllint) execFileSync('xmllint', ['--noout', '-'], { input: svg, stdio: ['pipe', 'pipe', 'pipe'] });
+}
+
+/** Every character an XML document cannot hold, and the other controls (DEL, C1). */
+const CONTROLS = ['\u0000', '\u0001', '\u0008', '\u000b', '\u000c', '\u000e', '\u001b', '\u001f', '\u007f', '\u0080', '\u0085', '\u009f', '\udfff', '\ud800', '\ufffe', '\uffff']; // the surrogates: low, then high, so they are no pair
+const nasty = (s: string): string => `${s}${CONTROLS.join('')}\t\n\r${s}`;
+
+describe('control characters never make the SVG malformed (issue 13)', () => {
+  it('the check itself catches what the validator lets through', () => {
+    expect(XMLValidator.validate('<svg><title>a\u0000b</title></svg>')).toBe(true); // why the Char check is needed
+    expect(() => wellFormed('<svg><title>a\u0000b</title></svg>')).toThrow(/U\+0000/);
+    expect(() => wellFormed('<svg a="\ud800"/>')).toThrow(/U\+d800/);
+    expect(() => wellFormed('<svg><title>a\u{1F600}\t\n</title></svg>')).not.toThrow();
+  });
+
+  it('renderSVG(face, {}, { title: "a\\u0000b" }) is well-formed: a title is text, what XML cannot hold is dropped', () => {
+    const svg = renderSVG(testFace(), {}, { title: 'a\u0000b' });
+    wellFormed(svg);
+    expect(svg).toContain('<title>ab</title>');
+    // Tab, newline, carriage return and characters beyond U+FFFF (a surrogate pair) stay.
+    const all = renderSVG(testFace(), {}, { title: nasty('x<&>\u{1F600}') });
+    wellFormed(all);
+    expect(parseSvg(all).children[0]!.text.join('')).toBe('x<&>\u{1F600}\t\n\nx<&>\u{1F600}'); // the parser normalises \r\n to \n
+  });
+
+  // Ids are names, written as attributes: a hand-built definition with one is refused (a cleaned id would name something else).
+  const withIds = (id: string) => definition({
+    muscleGroups: [group(`g${id}`, [{ id: `m${id}`, type: 'line', points: [P(0, 0), P(0, 10)] }])],
+  });
+  it.each(CONTROLS.concat(['\t', '\n', '\r']).map((c) => [JSON.stringify(c), c]))('an id holding %s is refused by compileFace', (_shown, c) => {
+    const cases: [string, () => unknown][] = [
+      ['muscleGroups[0].id', () => compileFace(withIds(c))],
+      ['features[0].segments[0].id', () => defFace({ features: [feature([segment(`s${c}`, 'line', [P(0, 0), P(1, 0)])])] })],
+      ['overlays[0].id', () => defFace({ overlays: [overlay(`o${c}`, 'hair.png')] })],
+      ['emotions[0].label', () => defFace({ emotions: [emotion(`joy${c}`, [])] })],
+    ];
+    for (const [path, build] of cases) expect(build, path).toThrow(new RegExp(`^compileFace\\(definition\\): definition\\.${path.replace(/[.[\]]/g, '\\$&')} must be a non-empty name without control characters`));
+  });
+
+  it('a hand-built face full of them, everywhere else a string can go, renders well-formed in every way', () => {
+    const c = nasty('');
+    const face = defFace({
+      files: [`file${c}`],
+      muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0, `node${c}`), P(0, 10)] }], { visible: true, color: rgb(0x00ff00, `theme${c}`) })],
+      features: [feature([
+        segment('s', 'line', [P(0, 0, `node${c}`), P(10, 0)], { label: `label${c}`, color: rgb(0x123456, `x${c}`), muscles: [{ group: 'g', muscle: 'm', weight: 1 }] }),
+        segment('t', 'line', [P(10, 0), P(10, 10)], { color: rgb(0x111111, 'iris') }),
+      ], { filled: true, mirrored: true, fills: [fill([{ op: 'beginFill', color: rgb(0xabcdef, `skin${c}`), alpha: 1 }, { op: 'drawCircle', x: 0, y: 0, radius: 5 }])] })],
+      emotions: [{ ...emotion('joy', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }]), id: `e${c}` }],
+      overlays: [
+        overlay('o1', `hair${c}.png`),
+        overlay('o2', `data:image/png;base64,AA${c}AA`),
+        overlay('o3', 'hair.png', { baseUrl: `https://faces.example/${c}/features.xml` }),
+        overlay('o4', 'hair.png', { baseUrl: `faces${c}/features.xml`, tint: rgb(0x808080, `tint${c}`) }),
+        overlay('o5', `hair\ud83d.png`), // a lone high surrogate
+      ],
+    });
+    const warnings: string[] = [];
+    const options = { title: `t${c}`, theme: { skin: `#fff${c}`, hair: `rgb(1,${c}2,3)`, [`line${c}`]: '#000', iris: '#ABCDEF' }, onWarning: (m: string) => warnings.push(m) };
+    const svgs = [...renderings(face, options), renderSVGFrame(face, evaluateFrame(face, { joy: 1, 'joy.left': 0.2 }), { ...options, colorMode: 'css', debug: true })];
+    for (const svg of svgs) {
+      wellFormed(svg);
+      expect(audit(svg), svg).toEqual([]);
+      expect(NOT_XML_CHAR.test(svg) || /[\u007f-\u009f]/.test(svg)).toBe(false);
+    }
+    // Overlay URLs are refused (reported, not drawn), never cleaned: o3 resolves through new URL, which percent-encodes.
+    const drawn = [...walk(parseSvg(svgs[0]!))].filter((n) => n.tag === 'image').map((n) => n.attrs['data-overlay']);
+    expect(drawn).not.toContain('o1');
+    expect(drawn).not.toContain('o2');
+    expect(drawn).not.toContain('o4');
+    expect(drawn).not.toContain('o5');
+    for (const id of ['o1', 'o2', 'o4', 'o5']) expect(warnings.some((w) => w.startsWith(`overlay "${id}": overlay URL`)), id).toBe(true);
+    // Theme values and names are refused (reported and left out); plain whitespace in rgb() is fine.
+    expect(new Set(warnings.filter((w) => w.startsWith('theme: ignoring'))).size).toBe(3);
+    expect(svgs[0]).toContain('stroke="#abcdef"');
+    // Plain whitespace in rgb() is kept (as the CSS it is).
+    const spaced = renderSVG(face, {}, { theme: { iris: 'RGB(1,\t2,\n3)' } });
+    wellFormed(spaced);
+    expect(spaced).toContain('stroke="rgb(1,\t2,\n3)"');
+  });
+
+  it('even an id changed after compiling (past every check) cannot break the document: escapeXml drops what XML cannot hold', () => {
+    const face = testFace();
+    (face.segments[0] as { id: string }).id = nasty('head');
+    const svg = renderSVG(face, {}, { debug: true });
+    wellFormed(svg);
+  });
+
+  it('idPrefix is a name: refused, with its control characters', () => {
+    for (const idPrefix of CONTROLS.concat('\t').map((c) => `g${c}`)) expect(() => renderSVG(testFace(), {}, { idPrefix })).toThrow(TypeError);
+  });
+
+  it('the theme grammar takes no whitespace but space, tab, newline, carriage return', () => {
+    for (const w of ['\u000b', '\u000c', '\u00a0', '\u2028', '\ufeff', '\u0000']) expect(isSafeCssColor(`rgb(1,${w}2,3)`), JSON.stringify(w)).toBe(false);
+    for (const w of [' ', '\t', '\n', '\r']) expect(isSafeCssColor(`rgb(1,${w}2,3)`), JSON.stringify(w)).toBe(true);
+  });
+
+  it('overlay URLs with lone surrogates or U+FFFE/U+FFFF are refused; a surrogate pair is fine', () => {
+    for (const u of ['a\ud800.png', 'a\udc00.png', 'a\ufffe.png', 'a\uffff.png', 'https://x/\ud83d']) expect(isAllowedImageUrl(u), JSON.stringify(u)).toBe(false);
+    expect(isAllowedImageUrl('https://x/\u{1F600}.png')).toBe(true);
   });
 });
