@@ -16,11 +16,36 @@ export interface CaptureRequest {
   readonly width: number;
   readonly height: number;
   readonly format: 'svg' | 'png';
+  /** Aborting it (Grimace's timeout, destroy, the element leaving the page) cancels the fetches and rejects with its reason. */
+  readonly signal: AbortSignal;
+  /** What the capture is waiting for now ("the overlay image <url>"), kept up to date here, for the timeout's message. */
+  readonly waiting: Set<string>;
 }
 
 export async function captureFile(r: CaptureRequest): Promise<Blob> {
   const text = await standaloneSVG(r);
-  return r.format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, r.width, r.height);
+  r.signal.throwIfAborted();
+  return r.format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, r);
+}
+
+/** `promise`, or the abort's reason as soon as `signal` aborts, for work that cannot be cancelled itself (grimace.ts has a copy). */
+function untilAborted<T>(promise: Promise<T>, signal: AbortSignal): Promise<T> {
+  if (signal.aborted) return Promise.reject(signal.reason);
+  return new Promise<T>((resolve, reject) => {
+    const onAbort = (): void => reject(signal.reason);
+    signal.addEventListener('abort', onAbort, { once: true });
+    promise.then(resolve, reject).finally(() => signal.removeEventListener('abort', onAbort));
+  });
+}
+
+/** Runs `work` with `what` in the request's `waiting` set. */
+async function waitingFor<T>({ waiting }: CaptureRequest, what: string, work: () => Promise<T>): Promise<T> {
+  waiting.add(what);
+  try {
+    return await work();
+  } finally {
+    waiting.delete(what);
+  }
 }
 
 /** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
@@ -32,7 +57,8 @@ function faceThemes(face: Face): readonly string[] {
 }
 
 /** The frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
-async function standaloneSVG({ face, frame, svg, debug, width, height }: CaptureRequest): Promise<string> {
+async function standaloneSVG(r: CaptureRequest): Promise<string> {
+  const { face, frame, svg, debug, width, height } = r;
   const theme: Record<string, string> = {};
   const style = getComputedStyle(svg);
   for (const name of faceThemes(face)) {
@@ -42,7 +68,7 @@ async function standaloneSVG({ face, frame, svg, debug, width, height }: Capture
   const text = renderSVGFrame(face, frame, { theme, debug, width, height });
   if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
   const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
-  await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), inlineImage));
+  await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), (img) => inlineImage(img, r)));
   return new XMLSerializer().serializeToString(doc);
 }
 
@@ -64,23 +90,33 @@ function cssColor(value: string): string {
 
 const XLINK_NS = 'http://www.w3.org/1999/xlink';
 
-/** Replaces an <image>'s URL with a data: URL, so the file stands alone (an <img>-drawn SVG loads nothing). */
-async function inlineImage(img: Element): Promise<void> {
+/**
+ * Replaces an <image>'s URL with a data: URL, so the file stands alone (an <img>-drawn SVG loads
+ * nothing). An image that fails (HTTP error, not an image) is left out, said on the console; an
+ * abort of the request's signal (the timeout among them) rejects the capture instead.
+ */
+async function inlineImage(img: Element, r: CaptureRequest): Promise<void> {
+  const { signal } = r;
   const href = img.getAttribute('href') ?? img.getAttributeNS(XLINK_NS, 'href');
   if (!href || href.startsWith('data:')) return;
   const fallback = img.getAttribute('data-fallback');
   img.removeAttribute('data-fallback');
   const failures: string[] = [];
   for (const url of fallback ? [href, fallback] : [href]) {
+    const absolute = new URL(url, document.baseURI).href;
     try {
-      const response = await fetch(new URL(url, document.baseURI).href);
-      if (!response.ok) throw new Error(`HTTP ${response.status}`);
-      const data = await blobToDataURL(await response.blob());
+      const data = await waitingFor(r, `the overlay image ${absolute}`, async () => {
+        // The signal cancels the request and the reading of its body.
+        const response = await untilAborted(fetch(absolute, { signal }), signal);
+        if (!response.ok) throw new Error(`HTTP ${response.status}`);
+        return blobToDataURL(await untilAborted(response.blob(), signal), signal);
+      });
       if (!isImageDataUrl(data)) throw new Error('not an image');
       img.setAttribute('href', data);
       img.removeAttributeNS(XLINK_NS, 'href');
       return;
     } catch (e) {
+      if (signal.aborted) throw signal.reason;
       failures.push(`${url}: ${e instanceof Error ? e.message : String(e)}`);
     }
   }
@@ -89,30 +125,36 @@ async function inlineImage(img: Element): Promise<void> {
   img.remove();
 }
 
-function blobToDataURL(blob: Blob): Promise<string> {
-  return new Promise((resolve, reject) => {
-    const reader = new FileReader();
+function blobToDataURL(blob: Blob, signal: AbortSignal): Promise<string> {
+  const reader = new FileReader();
+  const read = new Promise<string>((resolve, reject) => {
     reader.onload = () => resolve(String(reader.result));
     reader.onerror = () => reject(reader.error);
     reader.readAsDataURL(blob);
   });
+  const stop = (): void => reader.abort();
+  signal.addEventListener('abort', stop, { once: true });
+  return untilAborted(read, signal).finally(() => signal.removeEventListener('abort', stop));
 }
 
-async function rasterise(svgText: string, width: number, height: number): Promise<Blob> {
+async function rasterise(svgText: string, r: CaptureRequest): Promise<Blob> {
+  const { width, height, signal } = r;
   const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
+  const img = new Image(width, height);
   try {
-    const img = new Image(width, height);
     img.src = url;
-    await img.decode();
+    await waitingFor(r, 'the image to decode', () => untilAborted(img.decode(), signal));
     const canvas = document.createElement('canvas');
     canvas.width = width;
     canvas.height = height;
     const ctx = canvas.getContext('2d');
     if (!ctx) throw new Error('capture: no 2D canvas context');
     ctx.drawImage(img, 0, 0, width, height);
-    return await new Promise<Blob>((resolve, reject) =>
+    const encoded = new Promise<Blob>((resolve, reject) =>
       canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture: the PNG could not be encoded'))), 'image/png'));
+    return await waitingFor(r, 'the PNG to be encoded', () => untilAborted(encoded, signal));
   } finally {
+    if (signal.aborted) img.removeAttribute('src'); // stop decoding what nobody waits for
     URL.revokeObjectURL(url);
   }
 }

@@ -7,7 +7,8 @@
 // (space-separated URLs), fade (seconds), scale-mode / scaleMode ('showAll' | 'noScale'),
 // debug (boolean), skin (a named tone). `emotions` wins over `mood` when both are given.
 // Styling: --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face).
-// The element does nothing until connected; disconnected it holds still and listens to nothing.
+// The element does nothing until connected; disconnected it holds still and listens to nothing,
+// and once it has left the page its loads and captures in flight are dropped.
 import { getDefaultFace } from '../core/default-face.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
@@ -81,6 +82,14 @@ export class GrimaceFaceElement extends Base {
   #deferred = false;
   /** True while the first connection applies the attributes (the initial expression shows at once). */
   #initial = true;
+  /** The load the `facedata` attribute started, while it is in flight. */
+  #facedataLoad: object | undefined;
+  /**
+   * The bad attribute values already reported, by attribute. A value is reported once, when it
+   * is first checked: applying it again (the `emotions` attribute re-applied to a face that has
+   * loaded, `mood` applied because `emotions` changed) does not report it again.
+   */
+  readonly #reported = new Map<AttributeName, string | null>();
 
   constructor() {
     super();
@@ -98,11 +107,26 @@ export class GrimaceFaceElement extends Base {
     const grimace = this.#ensure();
     for (const name of ATTRIBUTES) this.#sync(name);
     this.#initial = false;
+    // The `emotions` attribute waited for a load that was dropped when the element left the page.
+    if (this.#deferred && grimace.isReady()) this.#applyEmotions(0, true);
     grimace.resume();
   }
 
   disconnectedCallback(): void {
     this.#grimace?.suspend();
+    // Once the element has really left the page (not when it is only moved: removed and put
+    // back in the same task), the work in flight is dropped, so that a removed element holds
+    // no fetches, responses or captures. A `facedata` load it drops loads again when the
+    // element is connected again.
+    queueMicrotask(() => {
+      const grimace = this.#grimace;
+      if (this.isConnected || !grimace) return;
+      if (this.#facedataLoad) {
+        this.#facedataLoad = undefined;
+        this.#applied.delete('facedata'); // not loaded: connectedCallback loads it
+      }
+      grimace.abort('the element was removed from the page');
+    });
   }
 
   attributeChangedCallback(name: string): void {
@@ -201,6 +225,7 @@ export class GrimaceFaceElement extends Base {
   }
   setFace(face: Face): void {
     this.#ensure().setFace(face);
+    this.#facedataLoad = undefined; // dropped, if in flight
     if (this.#deferred) this.#applyEmotions(0, true); // a load it cut short held the attribute back
   }
   /** The emotion labels the face knows (Grimace's `emotions`; the element's `emotions` is the attribute). */
@@ -237,7 +262,9 @@ export class GrimaceFaceElement extends Base {
     return this.#ensure().setRandomEmotion(fadeTime);
   }
   loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
-    return this.#ensure().loadFacedata(urls, urlPrefix);
+    const loading = this.#ensure().loadFacedata(urls, urlPrefix);
+    this.#facedataLoad = undefined; // superseded, if in flight
+    return loading;
   }
   isReady(): boolean {
     return !!this.#grimace && this.#grimace.isReady();
@@ -306,6 +333,7 @@ export class GrimaceFaceElement extends Base {
     const value = this.getAttribute(name);
     if (this.#applied.get(name) === value) return;
     this.#applied.set(name, value);
+    this.#reported.delete(name); // a new value: its own report, if it is bad
     const grimace = this.#grimace!;
     try {
       switch (name) {
@@ -338,7 +366,7 @@ export class GrimaceFaceElement extends Base {
           break;
       }
     } catch (e) {
-      this.#report(e);
+      this.#report(name, e);
     }
   }
 
@@ -356,12 +384,20 @@ export class GrimaceFaceElement extends Base {
     if (text === null && mood === null && !removed) return;
     try {
       const set = parseEmotions(text ?? '');
-      if (Object.keys(set).length === 0 && mood !== null && mood.trim() !== '') {
-        const [valence, arousal] = parseMood(mood);
-        grimace.setMood(valence, arousal, fadeTime);
-      } else grimace.setEmotion(set, fadeTime);
+      if (Object.keys(set).length > 0 || mood === null || mood.trim() === '') {
+        grimace.setEmotion(set, fadeTime);
+        return;
+      }
     } catch (e) {
-      this.#report(e);
+      this.#report('emotions', e);
+      return;
+    }
+    // The emotion set is empty: the mood shows (a bad one was reported when it was set).
+    try {
+      const [valence, arousal] = parseMood(mood);
+      grimace.setMood(valence, arousal, fadeTime);
+    } catch (e) {
+      this.#report('mood', e);
     }
   }
 
@@ -369,17 +405,32 @@ export class GrimaceFaceElement extends Base {
     const grimace = this.#grimace!;
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== '');
     if (urls.length === 0) {
+      this.#facedataLoad = undefined;
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
       if (this.#deferred) this.#applyEmotions(0, true);
       return;
     }
-    grimace.loadFacedata(urls).catch((e: unknown) => {
-      // Grimace has dispatched the error event; the console says what was wrong.
-      if (!isAbort(e)) console.warn(`<grimace-face> facedata="${urls.join(' ')}": ${e instanceof Error ? e.message : String(e)}`, e);
-    });
+    const token = {};
+    grimace.loadFacedata(urls).then(
+      () => this.#loadEnded(token),
+      (e: unknown) => {
+        this.#loadEnded(token);
+        // Grimace has dispatched the error event; the console says what was wrong.
+        if (!isAbort(e)) console.warn(`<grimace-face> facedata="${urls.join(' ')}": ${e instanceof Error ? e.message : String(e)}`, e);
+      },
+    );
+    this.#facedataLoad = token;
   }
 
-  #report(error: unknown): void {
+  #loadEnded(token: object): void {
+    if (this.#facedataLoad === token) this.#facedataLoad = undefined;
+  }
+
+  /** Reports a bad value of the attribute `name`: a console.warn and one `error` event, once per value. */
+  #report(name: AttributeName, error: unknown): void {
+    const value = this.getAttribute(name);
+    if (this.#reported.has(name) && this.#reported.get(name) === value) return; // said already
+    this.#reported.set(name, value);
     const message = error instanceof Error ? error.message : String(error);
     console.warn(`<grimace-face>: ${message}`);
     this.dispatchEvent(new CustomEvent('error', { detail: error, bubbles: true, composed: true }));

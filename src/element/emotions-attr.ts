@@ -2,6 +2,7 @@
 // with Facedata's expressions), the aria-label, and fade times. Pure functions, no DOM.
 import type { EmotionSet } from '../core/types.js';
 import { NUMBER, clip } from '../facedata/emotion-syntax.js';
+import { FADE_TIME_RULE, isFadeTime } from './fade.js';
 
 export { EmotionsSyntaxError, parseEmotions, formatEmotions } from '../facedata/emotion-syntax.js';
 
@@ -15,15 +16,16 @@ export function describeEmotions(set: EmotionSet): string {
 
 /**
  * A fade time: a number of seconds ("0.5"), or a CSS time ("0.5s", "300ms"). Returns seconds,
- * or throws a TypeError saying what was wrong.
+ * or throws a TypeError saying what was wrong. The range is fade.ts's isFadeTime, the rule
+ * setEmotion's fadeTime follows too: 0 to MAX_FADE_SECONDS (60).
  */
 export function parseFadeTime(text: string): number {
   const t = String(text).trim();
   const m = /^(.*?)(ms|s)?$/i.exec(t)!;
   const num = m[1]!;
   const seconds = NUMBER.test(num) ? Number(num) / (m[2]?.toLowerCase() === 'ms' ? 1000 : 1) : NaN;
-  if (!(seconds >= 0) || !Number.isFinite(seconds)) {
-    throw new TypeError(`fade: ${JSON.stringify(clip(t))} — the fade time must be a number of seconds ≥ 0, like 0.5 (or a CSS time like 0.5s or 500ms)`);
+  if (!isFadeTime(seconds)) {
+    throw new TypeError(`fade: ${JSON.stringify(clip(t))} — ${FADE_TIME_RULE}, like 0.5 (or a CSS time like 0.5s or 500ms)`);
   }
   return seconds;
 }

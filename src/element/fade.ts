@@ -39,3 +39,26 @@ export class TensionFade {
     return false;
   }
 }
+
+/**
+ * The longest fade, in seconds. A fade is a morph from one expression to the next: the 2009
+ * component's were fractions of a second, the demo's slider ends at 3 s, and well before a
+ * minute a change of expression no longer reads as one (each frame would move the face by less
+ * than a thousandth of the way). A slower drift is a chain of fades, started from `emotionset`.
+ * The bound is what guarantees that a face leaves the animation loop: a minute after the last
+ * call at most, where `fade="1e305"` used to keep it there for good.
+ */
+export const MAX_FADE_SECONDS = 60;
+
+/** What a fade time must be, for the messages of every check of one (see isFadeTime). */
+export const FADE_TIME_RULE = `the fade time must be a number of seconds from 0 to ${MAX_FADE_SECONDS}`;
+
+/**
+ * The one rule for fade times, in seconds: the `fade` attribute (parseFadeTime), setEmotion's
+ * fadeTime and every other fading call of Grimace, and FaceState (which takes milliseconds)
+ * all check with it, so they accept and refuse exactly the same values: 0 to MAX_FADE_SECONDS,
+ * both included (NaN, Infinity and non-numbers are refused).
+ */
+export function isFadeTime(seconds: unknown): seconds is number {
+  return typeof seconds === 'number' && seconds >= 0 && seconds <= MAX_FADE_SECONDS;
+}

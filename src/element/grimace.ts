@@ -10,6 +10,7 @@ import { moodToEmotions } from '../core/mood.js';
 import type { EmotionSet, Face, Geometry } from '../core/types.js';
 import type { LoadOptions } from '../facedata/load.js';
 import { describeEmotions } from './emotions-attr.js';
+import { FADE_TIME_RULE, isFadeTime } from './fade.js';
 import { type Bounds, createLiveRenderer } from './render-adapter.js';
 import { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
@@ -69,6 +70,19 @@ function abortError(message: string): Error {
   return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
 }
 
+/** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
+export const CAPTURE_TIMEOUT_MS = 10_000;
+
+/** `promise`, or the abort's reason as soon as `signal` aborts (capture.ts, a file of its own in the light entry, has a copy). */
+function untilAborted<T>(promise: Promise<T>, signal: AbortSignal): Promise<T> {
+  if (signal.aborted) return Promise.reject(signal.reason);
+  return new Promise<T>((resolve, reject) => {
+    const onAbort = (): void => reject(signal.reason);
+    signal.addEventListener('abort', onAbort, { once: true });
+    promise.then(resolve, reject).finally(() => signal.removeEventListener('abort', onAbort));
+  });
+}
+
 export function isAbort(e: unknown): boolean {
   return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
 }
@@ -83,11 +97,12 @@ function scaleMode(v: unknown, who: string): ScaleMode {
   return v;
 }
 
-/** A fade time in seconds, checked, as the milliseconds to fade (none with prefers-reduced-motion). */
+/**
+ * A fade time in seconds, checked by the rule the `fade` attribute follows too (fade.ts
+ * isFadeTime: 0 to MAX_FADE_SECONDS), as the milliseconds to fade (none with prefers-reduced-motion).
+ */
 function fadeMs(v: unknown): number {
-  if (typeof v !== 'number' || !(v >= 0) || !Number.isFinite(v)) {
-    throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${typeof v === 'number' ? String(v) : typeof v}`);
-  }
+  if (!isFadeTime(v)) throw new TypeError(`fadeTime: ${typeof v === 'number' ? String(v) : typeof v} — ${FADE_TIME_RULE}`);
   return prefersReducedMotion() ? 0 : v * 1000;
 }
 
@@ -114,6 +129,8 @@ export class Grimace {
   #destroyed = false;
   /** The loadFacedata in flight, if any: aborting it cancels its fetches and rejects its promise. */
   #abortLoad: AbortController | undefined;
+  /** The captures in flight: aborting one cancels its overlay fetches and rejects its promise. */
+  readonly #captures = new Set<AbortController>();
   readonly #client: TickerClient = { tick: (now) => this.#tick(now) };
 
   constructor(container: Element | ShadowRoot, options: GrimaceOptions = {}) {
@@ -380,21 +397,48 @@ export class Grimace {
    * The face as it is now, as a standalone SVG file or a PNG at the size it is shown
    * (getMaxBounds(true), rounded). Theme colours are resolved to the values the page's CSS
    * gives them, overlays are inlined. Fires `capturecomplete` ({ format, blob }).
+   *
+   * A capture has CAPTURE_TIMEOUT_MS (10 s) in all: when its overlay images (or the capture
+   * code, or the PNG's decoding) have not arrived by then, it rejects with an Error (name
+   * 'TimeoutError') saying what it was still waiting for, e.g. the overlay's URL, and fires
+   * `error` once. destroy() and abort() (the element calls it when it leaves the page) drop the
+   * captures in flight: their fetches are cancelled and they reject with an AbortError, firing
+   * nothing; so does a capture of a destroyed face.
    */
   async capture(format: CaptureFormat = 'png'): Promise<Blob> {
+    const controller = new AbortController();
+    const { signal } = controller;
+    if (this.#destroyed) controller.abort(abortError('capture: the face was destroyed'));
+    /** What the capture is waiting for now ("the overlay image <url>"), for the timeout's message. */
+    const waiting = new Set<string>();
+    const timer = setTimeout(() => {
+      const what = waiting.size ? [...waiting].join(', ') : 'the capture to finish';
+      controller.abort(Object.assign(new Error(`capture: not done within ${CAPTURE_TIMEOUT_MS / 1000} s, still waiting for ${what}`), { name: 'TimeoutError' }));
+    }, CAPTURE_TIMEOUT_MS);
+    this.#captures.add(controller);
     try {
+      signal.throwIfAborted();
       if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
       const shown = this.getMaxBounds(true);
       const width = Math.max(1, Math.round(shown.width));
       const height = Math.max(1, Math.round(shown.height));
+      const request = { face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, format, signal, waiting };
       // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
-      const { captureFile } = await import('./capture.js');
-      const blob = await captureFile({ face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, format });
+      waiting.add('the capture code');
+      const { captureFile } = await untilAborted(import('./capture.js'), signal);
+      waiting.delete('the capture code');
+      const blob = await captureFile(request);
+      signal.throwIfAborted();
       this.#emit('capturecomplete', { format, blob } satisfies CaptureCompleteDetail);
       return blob;
     } catch (e) {
-      this.#emit('error', e);
-      throw e;
+      // Once aborted, the abort's reason is the outcome (whatever the work failed with after it).
+      const error: unknown = signal.aborted ? signal.reason : e;
+      if (!isAbort(error)) this.#emit('error', error);
+      throw error;
+    } finally {
+      clearTimeout(timer);
+      this.#captures.delete(controller);
     }
   }
 
@@ -425,12 +469,23 @@ export class Grimace {
     if (this.#state.isFading) sharedTicker().add(this.#client);
   }
 
-  /** Removes the face from the container and stops everything; loads in flight are dropped. */
+  /**
+   * Drops the work in flight, and nothing else: a loadFacedata and the captures reject with an
+   * AbortError (its message ends in `why`) and fire nothing, their fetches cancelled; the face
+   * shown stays. The element calls it when it leaves the page. Extension.
+   */
+  abort(why = 'aborted'): void {
+    this.#dropLoad(why);
+    for (const c of [...this.#captures]) c.abort(abortError(`capture: ${why}`));
+    this.#captures.clear();
+  }
+
+  /** Removes the face from the container and stops everything; loads and captures in flight are dropped. */
   destroy(): void {
     if (this.#destroyed) return;
     this.suspend();
     this.#destroyed = true;
-    this.#dropLoad();
+    this.abort('the face was destroyed');
     this.#live.renderer.destroy();
     this.#live.svg.remove();
   }
@@ -450,8 +505,8 @@ export class Grimace {
   }
 
   /** Drops the load in flight, if any: its fetches are cancelled, its promise rejects with an AbortError. */
-  #dropLoad(): void {
-    this.#abortLoad?.abort(abortError(this.#destroyed ? 'loadFacedata: the face was destroyed' : 'loadFacedata: superseded by a later call'));
+  #dropLoad(why = this.#destroyed ? 'the face was destroyed' : 'superseded by a later call'): void {
+    this.#abortLoad?.abort(abortError(`loadFacedata: ${why}`));
     this.#abortLoad = undefined;
   }
 

@@ -7,7 +7,7 @@
 // geometry) or a fade's interpolation between where the face was and the target.
 import { applyTensions, computeTensions, createFrame, emotionValues, exaggerationOf, normalizeSet } from '../core/evaluate.js';
 import type { EmotionSet, Face, Frame } from '../core/types.js';
-import { TensionFade } from './fade.js';
+import { FADE_TIME_RULE, isFadeTime, TensionFade } from './fade.js';
 
 /** What a call did: the face is at its target now ('arrived') or fading towards it. */
 export type Progress = 'arrived' | 'fading';
@@ -81,7 +81,7 @@ export class FaceState {
 
   #retarget(fadeMs: number, now: number): Progress {
     computeTensions(this.face, this.#values, this.#target, this.#exaggeration);
-    if (fadeMs > 0 && Number.isFinite(fadeMs)) {
+    if (fadeMs > 0) {
       if (this.#fading) this.step(now); // a new fade starts from where the face is now
       this.#fade.begin(this.frame.tensions, this.#target, now, fadeMs);
       this.#fading = true;
@@ -98,6 +98,7 @@ export class FaceState {
   }
 }
 
+/** The fade rule (fade.ts isFadeTime), in milliseconds: whatever Grimace accepts in seconds passes here too. */
 function checkFade(fadeMs: number): void {
-  if (!(fadeMs >= 0)) throw new TypeError(`fadeTime must be a number of seconds ≥ 0; got ${String(fadeMs)}`);
+  if (typeof fadeMs !== 'number' || !isFadeTime(fadeMs / 1000)) throw new TypeError(`fadeTime: ${String(fadeMs)} ms — ${FADE_TIME_RULE}`);
 }

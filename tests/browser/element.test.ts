@@ -538,7 +538,9 @@ describe('<grimace-face>', () => {
       try { g.setScaleMode('fit'); } catch (e: any) { bad += ' ' + e.name; }
       out.bad = bad;
       const set = g.setRandomEmotion();
-      out.random = Object.keys(set).length >= 1 && Object.keys(set).length <= 2 && JSON.stringify(g.getEmotion()) === JSON.stringify(Object.fromEntries(g.emotions.filter((n: string) => n in set).map((n: string) => [n, set[n]])));
+      // (getEmotion keeps the set's order, which is the order the names were drawn in: compare sorted.)
+      const sorted = (o: Record<string, number>) => JSON.stringify(Object.entries(o).sort());
+      out.random = Object.keys(set).length >= 1 && Object.keys(set).length <= 2 && sorted(g.getEmotion()) === sorted(Object.fromEntries(g.emotions.filter((n: string) => n in set).map((n: string) => [n, set[n]])));
       g.restart();
       out.restarted = JSON.stringify(g.getEmotion());
       g.destroy();

@@ -494,7 +494,8 @@ describe('a seeded run of random calls', () => {
         [1, 'setFace', () => el.grimace.setFace(rnd() < 0.5 ? G.getDefaultFace() : el.face)],
         [1, 'suspend, resume', async () => { el.grimace.suspend(); await S.frames(int(3)); el.grimace.resume(); }],
         [1, 'emotions property', () => { el.emotions = randomSet(true); }],
-        [1, 'capture', () => el.capture(pick(['svg', 'png'])).then(() => {}, (e: any) => problems.push(`capture rejected: ${e?.name}: ${e?.message}`))],
+        // A capture still in flight when the element leaves the page is dropped (an AbortError).
+        [1, 'capture', () => el.capture(pick(['svg', 'png'])).then(() => {}, (e: any) => { if (e?.name !== 'AbortError' || el.isConnected) problems.push(`capture rejected: ${e?.name}: ${e?.message}`); })],
         [1, 'bounds', () => (rnd() < 0.5 ? el.setMaxBounds(50 + int(300), rnd() < 0.5 ? Infinity : 50 + int(300)) : el.setScale(0.2 + rnd()))],
         [2, 'chain from emotionset', () => el.addEventListener('emotionset', () => { try { el.setEmotion(randomSet(true), fade()); } catch (e: any) { problems.push(`setEmotion in a listener threw ${e?.name}: ${e?.message}`); } }, { once: true })],
         [6, 'wait frames', () => S.frames(1 + int(3))],

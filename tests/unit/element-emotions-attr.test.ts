@@ -84,9 +84,10 @@ describe('parseFadeTime', () => {
     expect(parseFadeTime('0')).toBe(0);
   });
   it('refuses the rest', () => {
-    for (const t of ['', 'slow', '-1', 'NaN', '1e999', '1 s', '5min']) {
+    for (const t of ['', 'slow', '-1', 'NaN', '1e999', '1 s', '5min', '61', '1e305', '60001ms']) {
       expect(() => parseFadeTime(t), t).toThrow(TypeError);
     }
-    expect(() => parseFadeTime('slow')).toThrow('fade: "slow" — the fade time must be a number of seconds ≥ 0, like 0.5 (or a CSS time like 0.5s or 500ms)');
+    expect(() => parseFadeTime('slow')).toThrow('fade: "slow" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)');
+    expect(() => parseFadeTime('1e305')).toThrow('fade: "1e305" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)');
   });
 });
