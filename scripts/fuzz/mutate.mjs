@@ -152,6 +152,43 @@ export const MUTATIONS = {
     ])();
     return r() < 0.5 ? splice(xml, at.start, at.start, piece) : splice(xml, at.end, at.end, piece);
   },
+  // Inputs that grow: what a quadratic pass or a limit that can be bypassed shows at once (a
+  // case must stay fast: the fuzzer's per-case time limit catches super-linear reading).
+  growRun(xml, r) {
+    const at = r.int(xml.length + 1);
+    const unit = r.pick(['<', 'a', ' ', '&', '"', "'", '=', '/', '<a', '<!', '<?', '&#', '0', '.', ':', '\u00a0', '\u0000']);
+    return splice(xml, at, at, unit.repeat(r.pick([1000, 20000, 100000, 400000]) / unit.length));
+  },
+  growName(xml, r) {
+    const at = r.pick(tags(xml)) ?? { end: 0 };
+    const name = 'a'.repeat(r.pick([5000, 80000, 300000]));
+    return splice(xml, at.end, at.end, r.pick([`<${name}`, `<${name}>`, `</${name}>`, `<feature ${name}="1"/>`, `<point id="${name}"/>`]));
+  },
+  growNesting(xml, r) {
+    const at = r.pick(tags(xml)) ?? { end: 0 };
+    const depth = r.pick([31, 32, 33, 1000, 100000]);
+    return splice(xml, at.end, at.end, '<feature>'.repeat(depth) + (r() < 0.5 ? '</feature>'.repeat(depth) : ''));
+  },
+  growAttributes(xml, r) {
+    const at = r.pick(tags(xml)) ?? { end: 0 };
+    const count = r.pick([99, 100, 101, 5000, 100000]);
+    return splice(xml, at.end, at.end, `<segment${Array.from({ length: count }, (_, i) => ` a${i}="${i}"`).join('')}/>`);
+  },
+  growElements(xml, r) {
+    const at = xml.lastIndexOf('</facedata>');
+    const count = r.pick([49990, 50010, 200000]);
+    const piece = r.pick(['<feature/>', '<overlay id="o" url="x.png"/>', '<!x/>', '<![x[ ]]>']);
+    return at < 0 ? xml + piece.repeat(count) : splice(xml, at, at, piece.repeat(count));
+  },
+  unclosedConstruct(xml, r) {
+    const at = r.int(xml.length + 1);
+    return splice(xml, at, at, r.pick(['<!--', '<![CDATA[', '<?xml', '<!DOCTYPE facedata [', '<feature id="', "<feature id='", '<', '&amp', '<![', '<!']) + r.pick(['', 'x'.repeat(100000), ' '.repeat(100000)]));
+  },
+  growSet(xml, r) {
+    const at = r.pick(tags(xml)) ?? { end: 0 };
+    const count = r.pick([1000, 50000]);
+    return splice(xml, at.end, at.end, `<expression id="big" set="${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%'])}${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%']).repeat(count)}"/>`);
+  },
   flipBytes(xml, r) {
     const chars = [...xml];
     for (let k = 1 + r.int(8); k > 0; k--) chars[r.int(chars.length)] = String.fromCharCode(r.int(0x3000));
