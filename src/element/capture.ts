@@ -66,6 +66,7 @@ async function standaloneSVG(r: CaptureRequest): Promise<string> {
     if (v) theme[name] = v;
   }
   const text = renderSVGFrame(face, frame, { theme, debug, width, height });
+  // Our own serialised SVG, not input: [^>]* stops at each tag's end.
   if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
   const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
   await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), (img) => inlineImage(img, r)));

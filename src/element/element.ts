@@ -403,7 +403,7 @@ export class GrimaceFaceElement extends Base {
 
   #loadFace(value: string | null): void {
     const grimace = this.#grimace!;
-    const urls = (value ?? '').split(/\s+/).filter((u) => u !== '');
+    const urls = (value ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
     if (urls.length === 0) {
       this.#facedataLoad = undefined;
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());

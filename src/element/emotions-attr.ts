@@ -21,6 +21,7 @@ export function describeEmotions(set: EmotionSet): string {
  */
 export function parseFadeTime(text: string): number {
   const t = String(text).trim();
+  // Linear: each step of the lazy .*? tries a fixed-length suffix and the anchor.
   const m = /^(.*?)(ms|s)?$/i.exec(t)!;
   const num = m[1]!;
   const seconds = NUMBER.test(num) ? Number(num) / (m[2]?.toLowerCase() === 'ms' ? 1000 : 1) : NaN;
@@ -32,7 +33,7 @@ export function parseFadeTime(text: string): number {
 
 /** The `mood` attribute: "valence arousal" (two numbers, spaces or a comma between; moodToEmotions clamps them to −1…1, as for setMood). */
 export function parseMood(text: string): [number, number] {
-  const parts = String(text).trim().split(/[\s,]+/);
+  const parts = String(text).trim().split(/[\s,]+/); // one character class, nothing to backtrack: linear
   const nums = parts.map((p) => (NUMBER.test(p) ? Number(p) : NaN));
   if (parts.length !== 2 || !nums.every(Number.isFinite)) {
     throw new TypeError(`mood: ${JSON.stringify(clip(String(text)))} — a mood is two numbers from -1 to 1, valence then arousal, like "0.6 -0.2"`);

@@ -19,6 +19,8 @@ export class EmotionsSyntaxError extends SyntaxError {
   }
 }
 
+// Linear, all three: anchored, the alternatives start differently (a digit or a dot), and no
+// quantified group can match the same characters as its neighbour.
 export const NUMBER = /^[+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:e[+-]?\d+)?$/i;
 const NAME = /^[^\s,;:=%]+$/;
 const SPACE = /\s/;
