@@ -176,7 +176,9 @@ export const MUTATIONS = {
   },
   growElements(xml, r) {
     const at = xml.lastIndexOf('</facedata>');
-    const count = r.pick([49990, 50010, 200000]);
+    // Past the limit (refused at once) and well under it: a face at the limit itself is valid and
+    // takes seconds to render seven times over (tests/unit/facedata-hostile.test.ts reads one).
+    const count = r.pick([20000, 50010, 200000]);
     const piece = r.pick(['<feature/>', '<overlay id="o" url="x.png"/>', '<!x/>', '<![x[ ]]>']);
     return at < 0 ? xml + piece.repeat(count) : splice(xml, at, at, piece.repeat(count));
   },
