@@ -4,6 +4,7 @@ import type { Face, Frame } from '../core/types.js';
 import { renderSVGFrame } from '../render/svg-string.js';
 import { themeColors } from '../render/color.js';
 import { isImageDataUrl } from '../render/url.js';
+import { untilAborted } from './until-aborted.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 
@@ -28,15 +29,6 @@ export async function captureFile(r: CaptureRequest): Promise<Blob> {
   return r.format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, r);
 }
 
-/** `promise`, or the abort's reason as soon as `signal` aborts, for work that cannot be cancelled itself (grimace.ts has a copy). */
-function untilAborted<T>(promise: Promise<T>, signal: AbortSignal): Promise<T> {
-  if (signal.aborted) return Promise.reject(signal.reason);
-  return new Promise<T>((resolve, reject) => {
-    const onAbort = (): void => reject(signal.reason);
-    signal.addEventListener('abort', onAbort, { once: true });
-    promise.then(resolve, reject).finally(() => signal.removeEventListener('abort', onAbort));
-  });
-}
 
 /** Runs `work` with `what` in the request's `waiting` set. */
 async function waitingFor<T>({ waiting }: CaptureRequest, what: string, work: () => Promise<T>): Promise<T> {

@@ -14,6 +14,7 @@ import { FADE_TIME_RULE, isFadeTime } from './fade.js';
 import { type Bounds, createLiveRenderer } from './render-adapter.js';
 import { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
+import { untilAborted } from './until-aborted.js';
 
 export type ScaleMode = 'noScale' | 'showAll';
 export type CaptureFormat = 'svg' | 'png';
@@ -73,15 +74,6 @@ function abortError(message: string): Error {
 /** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
 export const CAPTURE_TIMEOUT_MS = 10_000;
 
-/** `promise`, or the abort's reason as soon as `signal` aborts (capture.ts, a file of its own in the light entry, has a copy). */
-function untilAborted<T>(promise: Promise<T>, signal: AbortSignal): Promise<T> {
-  if (signal.aborted) return Promise.reject(signal.reason);
-  return new Promise<T>((resolve, reject) => {
-    const onAbort = (): void => reject(signal.reason);
-    signal.addEventListener('abort', onAbort, { once: true });
-    promise.then(resolve, reject).finally(() => signal.removeEventListener('abort', onAbort));
-  });
-}
 
 export function isAbort(e: unknown): boolean {
   return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
