@@ -7,7 +7,7 @@
 //   them at rest; a node a static feature shares with a moving one is given its own copy.
 // - sides: each node, segment and muscle gets the side it rests on (types.ts: LEFT, RIGHT,
 //   MIDLINE); mirrored features list their nodes, whose mirror half evaluate writes.
-import type { ChannelValueDef, FaceDefinition, InfluenceDef, MappingDef, NodeMuscleDef, SplineDef } from '../facedata/types.js';
+import type { ChannelValueDef, FaceDefinition, InfluenceDef, NodeMuscleDef, SplineDef } from '../facedata/types.js';
 import {
   type CompiledFeature, type CompiledFill, type CompiledGroup, type CompiledInfluence, type CompiledMuscle,
   type CompiledSegment, type Face, LEFT, MIDLINE, RIGHT,
@@ -65,7 +65,7 @@ function compile(def: FaceDefinition): CompiledFace {
   const addInfluences = (list: readonly InfluenceDef[], channel: number): void => {
     for (const inf of list) {
       const sides = inf.side === 'left' ? 1 : inf.side === 'right' ? 2 : 3;
-      influences[muscleIndex.get(inf.muscle)!]!.push({ channel, sides, priority: inf.priority, mapping: inf.mapping, range: mappingRange(inf.mapping) });
+      influences[muscleIndex.get(inf.muscle)!]!.push({ channel, sides, priority: inf.priority, mapping: inf.mapping });
     }
   };
   def.emotions.forEach((e, i) => addInfluences(e.influences, i));
@@ -195,16 +195,18 @@ function compileMuscle(id: string, group: string, initTension: number, spline: S
   const t = type as CompiledMuscle['type'];
   const rest = new Float64Array(2);
   splineAt(t, points, 0, initTension, rest, 0);
-  return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences, oneSided: influences.some((i) => i.sides !== 3) };
+  return { id, group, initTension, type: t, points, rest, side: sideOf(rest[0]!), influences, oneSided: influences.some((i) => i.sides !== 3), range: tensionRange(initTension, influences) };
 }
 
-/** The lowest and highest output of a mapping over 0…1, sampled (and 0, its value at rest). */
-function mappingRange(mapping: MappingDef): [number, number] {
-  let lo = 0, hi = 0;
-  for (let k = 1; k <= RANGE_STEPS; k++) {
-    const y = evaluateMapping(mapping, k / RANGE_STEPS);
-    if (y < lo) lo = y;
-    if (y > hi) hi = y;
+/** The lowest and highest tension any one influence gives the muscle, sampled over 0…1, and its rest. */
+function tensionRange(rest: number, influences: readonly CompiledInfluence[]): [number, number] {
+  let lo = rest, hi = rest;
+  for (const inf of influences) {
+    for (let k = 1; k <= RANGE_STEPS; k++) {
+      const t = rest + evaluateMapping(inf.mapping, k / RANGE_STEPS);
+      if (t < lo) lo = t;
+      if (t > hi) hi = t;
+    }
   }
   return [lo, hi];
 }

@@ -6,6 +6,7 @@
 import { type EmotionSet, type EvaluateOptions, type Face, type Frame, type Geometry, type MuscleGeometry, type SegmentGeometry, type Vec2, LEFT, MIDLINE } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
 import { checkArray, checkExaggeration, checkFace, checkFrame, checkOptions, describe, registerFrame } from './check.js';
+import { isSideKey } from '../facedata/emotion-syntax.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
 
@@ -55,7 +56,7 @@ export function normalizeSet(set: EmotionSet): Record<string, number> {
   const out: Record<string, number> = {};
   for (const name of Object.keys(set)) {
     const v = clamp01(set[name]!);
-    if (v > 0 || name.endsWith('.left') || name.endsWith('.right')) out[name] = v;
+    if (v > 0 || isSideKey(name)) out[name] = v;
   }
   return out;
 }
@@ -130,7 +131,7 @@ function checkValue(face: Face, name: string, v: unknown, p: string): void {
  * the mean of both). With `exaggeration` k ≠ 1 the expression is made k times as strong: each
  * value v becomes k·v, as far as 1 (the face as drawn at that intensity); past 1, the tensions'
  * offsets from rest are scaled on by the largest k·v (less when a second channel is strong, see
- * below), each muscle no further than its active channels take it over their whole range.
+ * below), each muscle no further than the channels that pull it take it over their whole range.
  */
 export function computeTensions(face: Face, values: Float64Array, out: Float64Array, exaggeration = 1): Float64Array {
   const fn = 'computeTensions(face, values, out, exaggeration)';
@@ -165,12 +166,8 @@ function tensionsOf(face: Face, values: Float64Array, out: Float64Array, exagger
     for (let side = 0; side < 2; side++) {
       for (let i = 0; i < m; i++) {
         const muscle = muscles[i]!, t = out[side * m + i]!, rest = muscle.initTension;
-        // Past full intensity a muscle goes no further than any of the face's channels takes it.
-        let lo = t < rest ? t : rest, hi = t > rest ? t : rest;
-        for (const inf of muscle.influences) {
-          if (rest + inf.range[0] < lo) lo = rest + inf.range[0];
-          if (rest + inf.range[1] > hi) hi = rest + inf.range[1];
-        }
+        // Past full intensity a muscle goes no further than any of its channels takes it.
+        const lo = t < muscle.range[0] ? t : muscle.range[0], hi = t > muscle.range[1] ? t : muscle.range[1];
         const e = rest + beyond * (t - rest);
         out[side * m + i] = e < lo ? lo : e > hi ? hi : e;
       }
@@ -209,13 +206,6 @@ function blendTensions(face: Face, values: Float64Array, out: Float64Array): Flo
     if (muscles[i]!.side === MIDLINE && out[i] !== out[m + i]) out[i] = out[m + i] = 0.5 * (out[i]! + out[m + i]!);
   }
   return out;
-}
-
-/** The exaggeration option, checked: a number from 0 to 2. */
-export function exaggerationOf(options: EvaluateOptions | undefined): number {
-  const k = options?.exaggeration ?? 1;
-  if (typeof k !== 'number' || !(k >= 0 && k <= 2)) throw new TypeError(`exaggeration must be a number from 0 to 2; got ${describe(k)}`);
-  return k;
 }
 
 const scratch = new Float64Array(2);

@@ -9,7 +9,7 @@
 // node takes the tensions of the side it rests on; a node on the midline (x = 0) moves by the
 // mean of both sides, and a muscle on the midline (a jaw) has the mean of both as its tension. A mirrored feature is evaluated twice, once per half: the core writes
 // its mirror half already reflected (x → −x), so renderers draw what they are given.
-import type { Color, DrawCommand, MappingDef, SplineType } from '../facedata/types.js';
+import type { Color, DrawCommand, MappingDef, OverlayDef, SplineType } from '../facedata/types.js';
 
 /**
  * An emotion set: names → intensity in [0, 1] (values are clamped). A name is a channel (an
@@ -29,8 +29,6 @@ export interface CompiledInfluence {
   readonly sides: number;
   readonly priority: number;
   readonly mapping: MappingDef;
-  /** The lowest and highest output of the mapping over 0…1 (sampled): how far exaggeration may take its muscle. */
-  readonly range: readonly [number, number];
 }
 
 export interface CompiledMuscle {
@@ -48,6 +46,11 @@ export interface CompiledMuscle {
   readonly influences: readonly CompiledInfluence[];
   /** Some influence acts on one side only. */
   readonly oneSided: boolean;
+  /**
+   * The lowest and highest tension any of the muscle's influences gives it alone over 0…1 (and
+   * its rest): how far exaggeration past full intensity may take it.
+   */
+  readonly range: readonly [number, number];
 }
 
 /** A muscle group, for the debug drawing. */
@@ -106,18 +109,8 @@ export interface CompiledFeature {
   readonly fills: readonly number[]; // indices into face.fills, in order
 }
 
-export interface CompiledOverlay {
-  readonly id: string;
-  readonly url: string;
-  readonly baseUrl?: string;
-  readonly x: number;
-  readonly y: number;
-  readonly scale: number;
-  readonly alpha: number;
-  readonly width?: number;
-  readonly height?: number;
-  readonly tint?: Color;
-}
+/** An overlay as the definition has it, less its source location. */
+export type CompiledOverlay = Omit<OverlayDef, 'loc'>;
 
 /**
  * A compiled face. Only compileFace makes one (parseFacedata, loadFacedata and getDefaultFace
@@ -199,7 +192,7 @@ export interface EvaluateOptions {
   /**
    * Makes the expression k times as strong: every value times k, as far as 1 (the face as
    * drawn at that intensity); past 1, each muscle's offset from rest is scaled on, up to where
-   * its active channels take it over their whole range, for an expression led by one channel
+   * the channels that pull it take it over their whole range, for an expression led by one channel
    * (a blend whose second channel is at half or more is already the face's strongest). 1 = as
    * defined, 0 = neutral, 1.5 a caricature of the same expression. 0…2, default 1.
    */

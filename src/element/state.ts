@@ -5,7 +5,8 @@
 // One rule keeps it consistent: the frame is only ever written here, from tensions — either
 // the target's (exactly computeTensions' numbers, so an arrived face is evaluate()'s
 // geometry) or a fade's interpolation between where the face was and the target.
-import { applyTensions, computeTensions, createFrame, emotionValues, exaggerationOf, normalizeSet } from '../core/evaluate.js';
+import { checkExaggeration } from '../core/check.js';
+import { applyTensions, computeTensions, createFrame, emotionValues, normalizeSet } from '../core/evaluate.js';
 import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { FADE_TIME_RULE, isFadeTime, TensionFade } from './fade.js';
 
@@ -29,7 +30,8 @@ export class FaceState {
     this.face = face;
     this.#values = emotionValues(face, set);
     this.#set = normalizeSet(set);
-    this.#exaggeration = exaggerationOf({ exaggeration });
+    checkExaggeration('new Grimace(container, options)', exaggeration, 'options.exaggeration');
+    this.#exaggeration = exaggeration;
     this.#target = computeTensions(face, this.#values, new Float64Array(face.muscles.length * 2), this.#exaggeration);
     this.frame = createFrame(face);
     this.#fade = new TensionFade(face.muscles.length * 2);
@@ -59,9 +61,9 @@ export class FaceState {
 
   /** Sets the exaggeration (0…2; a TypeError otherwise, and nothing changes), fading like setEmotion. */
   setExaggeration(exaggeration: number, fadeMs: number, now: number): Progress {
-    const k = exaggerationOf({ exaggeration });
+    checkExaggeration('setExaggeration(exaggeration, fadeTime)', exaggeration, 'exaggeration');
     checkFade(fadeMs);
-    this.#exaggeration = k;
+    this.#exaggeration = exaggeration;
     return this.#retarget(fadeMs, now);
   }
 
