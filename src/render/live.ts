@@ -92,20 +92,29 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   let debug = !!options.debug;
   let lastFrame: Frame | undefined;
 
+  /** A scene element's DOM element, with its static attributes. */
+  const create = (e: SceneElement): Element => {
+    const el = doc.createElementNS(SVG_NS, e.tag);
+    for (const [k, v] of e.attrs) el.setAttribute(k, v);
+    return el;
+  };
+  /** An entry for a scene element with a dyn: drawn into `el`, or (lazy, el null) created after `anchor` when first visible. */
+  const addEntry = (e: SceneElement, dyn: Dyn, el: Element | null, anchor: Element | null, evaluate: typeof evaluateDyn, debugOnly: boolean): void => {
+    const nodes = inputNodes(face, dyn);
+    const mirrored = isMirrored(face, dyn);
+    entries.push({
+      el, scene: e, anchor, dyn, evaluate, debugOnly, done: false, nodes, mirrored,
+      last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: el === null,
+    });
+  };
   let previous: Element | null = null;
   const build = (e: SceneElement, parent: Element, inDebug: boolean, evaluate: typeof evaluateDyn): void => {
     if (e.lazy && e.dyn) {
-      const nodes = inputNodes(face, e.dyn);
-      const mirrored = isMirrored(face, e.dyn);
-      entries.push({
-        el: null, scene: e, anchor: previous, dyn: e.dyn, evaluate, debugOnly: inDebug, done: false, nodes, mirrored,
-        last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: true,
-      });
+      addEntry(e, e.dyn, null, previous, evaluate, inDebug);
       return;
     }
-    const el = doc.createElementNS(SVG_NS, e.tag);
+    const el = create(e);
     previous = el;
-    for (const [k, v] of e.attrs) el.setAttribute(k, v);
     const debugOnly = inDebug || !!e.debugOnly;
     if (e.debugOnly) {
       debugEls.push(el);
@@ -121,14 +130,7 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       el.addEventListener('error', onError);
       cleanups.push(() => el.removeEventListener('error', onError));
     }
-    if (e.dyn) {
-      const nodes = inputNodes(face, e.dyn);
-      const mirrored = isMirrored(face, e.dyn);
-      entries.push({
-        el, scene: e, anchor: null, dyn: e.dyn, evaluate, debugOnly, done: false, nodes, mirrored,
-        last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: false,
-      });
-    }
+    if (e.dyn) addEntry(e, e.dyn, el, null, evaluate, debugOnly);
     for (const c of e.children) build(c, el, debugOnly, evaluate);
     parent.appendChild(el);
   };
@@ -148,10 +150,8 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       return;
     }
     if (!en.el) {
-      const created = doc.createElementNS(SVG_NS, en.scene.tag);
-      for (const [k, v] of en.scene.attrs) created.setAttribute(k, v);
-      en.anchor!.after(created);
-      en.el = created;
+      en.el = create(en.scene);
+      en.anchor!.after(en.el);
       en.hidden = false;
     }
     const el = en.el;
