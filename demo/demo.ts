@@ -18,6 +18,17 @@ const $ = <T extends Element = HTMLElement>(selector: string): T => {
   return el;
 };
 
+/** A 0–100 % slider (the emotion and action sliders). */
+function percentSlider(id: string): HTMLInputElement {
+  const input = document.createElement('input');
+  input.type = 'range';
+  input.id = id;
+  input.min = '0';
+  input.max = '100';
+  input.step = '1';
+  return input;
+}
+
 const faceEl = $<FaceElement>('#face');
 const slidersEl = $('#sliders');
 const expressionEl = $('#expression');
@@ -73,12 +84,7 @@ function buildSliders(): void {
     const name = document.createElement('label');
     name.htmlFor = id;
     name.textContent = label[0]!.toUpperCase() + label.slice(1);
-    const input = document.createElement('input');
-    input.type = 'range';
-    input.id = id;
-    input.min = '0';
-    input.max = '100';
-    input.step = '1';
+    const input = percentSlider(id);
     input.value = String(values[label] ?? 0);
     const output = document.createElement('output');
     output.htmlFor.add(id);
@@ -186,12 +192,7 @@ function buildActions(): void {
       group.append(option);
     }
 
-    const input = document.createElement('input');
-    input.type = 'range';
-    input.id = inputId;
-    input.min = '0';
-    input.max = '100';
-    input.step = '1';
+    const input = percentSlider(inputId);
     input.addEventListener('input', () => {
       values[sideKey(id, sides[id] ?? 'both')] = input.valueAsNumber;
       changed();
