@@ -149,8 +149,7 @@ export class GrimaceFaceElement extends Base {
     return this.getAttribute('mood') ?? '';
   }
   set mood(value: string | null) {
-    if (value === null || value === '') this.removeAttribute('mood');
-    else this.setAttribute('mood', String(value));
+    this.#setOptional('mood', value);
   }
 
   /** The `exaggeration` attribute: 0…2, 1 as defined (the default). */
@@ -166,8 +165,7 @@ export class GrimaceFaceElement extends Base {
     return this.getAttribute('facedata') ?? '';
   }
   set facedata(value: string | null) {
-    if (value === null || value === '') this.removeAttribute('facedata');
-    else this.setAttribute('facedata', String(value));
+    this.#setOptional('facedata', value);
   }
 
   /** Seconds a change of `emotions` takes. */
@@ -206,8 +204,7 @@ export class GrimaceFaceElement extends Base {
     return this.getAttribute('skin');
   }
   set skin(value: string | null) {
-    if (value === null || value === '') this.removeAttribute('skin');
-    else this.setAttribute('skin', String(value));
+    this.#setOptional('skin', value);
   }
 
   // ── The Grimace API ────────────────────────────────────────────────────────────────────
@@ -321,6 +318,12 @@ export class GrimaceFaceElement extends Base {
     });
     if (!this.isConnected) this.#grimace.suspend();
     return this.#grimace;
+  }
+
+  /** Sets a string attribute; null or '' removes it. */
+  #setOptional(name: AttributeName, value: string | null): void {
+    if (value === null || value === '') this.removeAttribute(name);
+    else this.setAttribute(name, String(value));
   }
 
   /** Sets an attribute to what the element already is, without applying it again. */
