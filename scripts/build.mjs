@@ -1,10 +1,12 @@
 // Build: (1) compile the built-in face from facedata/ into src/generated/default-face.ts,
-// (2) bundle src/index.ts into dist/grimace-face.js and the light entry src/element/entry.ts into
-// dist/grimace-face.element.js (+ its lazily loaded files), (3) emit .d.ts types into dist/types.
+// (2) every module as its own file in dist/esm/ (what the package exports: bundlers tree-shake
+// it and split the lazily loaded parts), (3) the one-file builds for a page without a bundler:
+// src/bundle.ts into dist/grimace-face.js and the light entry src/element/entry.ts into
+// dist/grimace-face.element.js (+ its lazily loaded files), (4) .d.ts types into dist/types.
 import { build } from 'esbuild';
 import { minify } from 'terser';
 import { execFileSync } from 'node:child_process';
-import { mkdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
 import { common, lazy, lazyFiles } from './build-config.mjs';
@@ -17,8 +19,10 @@ await writeDefaultFace(root);
 
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
+// The package's modules, one file each, so that importing a few functions costs only those.
+await build({ ...common, bundle: false, entryPoints: sourceFiles(join(root, 'src')), outbase: join(root, 'src'), outdir: join(root, 'dist/esm') });
 // The full module: everything in one self-contained file (dynamic imports are inlined).
-await build({ ...common, entryPoints: [join(root, 'src/index.ts')], outfile: join(root, 'dist/grimace-face.js') });
+await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js') });
 
 // The light entry: the element with the built-in face, minified, and its lazily loaded files.
 const light = { ...common, minify: true };
@@ -28,6 +32,10 @@ for (const [source, file] of Object.values(lazy)) {
   await build({ ...light, entryPoints: [join(root, source)], outfile: join(root, 'dist', file) });
   await shrink(join(root, 'dist', file));
 }
+function sourceFiles(dir) {
+  return readdirSync(dir, { recursive: true }).filter((f) => f.endsWith('.ts') && !f.endsWith('.d.ts') && f !== 'bundle.ts').map((f) => join(dir, f));
+}
+
 /**
  * A second pass with terser over esbuild's minified output: its compressor (two passes) and
  * mangler find what esbuild's single pass leaves, about 0.6 KB gzip of the element bundle.

@@ -3,8 +3,8 @@
 // the whole built-in face and never parses XML or fetches anything to show it.
 import { build } from 'esbuild';
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
-import { join } from 'node:path';
-import { pathToFileURL } from 'node:url';
+import { dirname, join } from 'node:path';
+import { fileURLToPath, pathToFileURL } from 'node:url';
 
 const IMAGE_TYPES = [['.svg', 'image/svg+xml'], ['.png', 'image/png']];
 
@@ -119,4 +119,9 @@ export async function importTs(root, entry) {
   const out = join(root, 'node_modules/.cache/grimace', entry.replace(/[\/.]/g, '_') + '.mjs');
   await build({ entryPoints: [join(root, entry)], outfile: out, bundle: true, format: 'esm', platform: 'node', logLevel: 'warning' });
   return import(pathToFileURL(out).href + '?t=' + Date.now());
+}
+
+// Run as a script (`npm run typecheck` does, before tsc): writes the module for this checkout.
+if (import.meta.url === pathToFileURL(process.argv[1] ?? '').href) {
+  await writeDefaultFace(join(dirname(fileURLToPath(import.meta.url)), '..'));
 }

@@ -1,5 +1,6 @@
-// grimace-face: the package's one entry. Everything here works in Node (no DOM); the
-// <grimace-face> element registers itself only where customElements exists.
+// grimace-face: the package's main entry. Everything here works in Node (no DOM) and importing
+// it registers nothing, so a bundle that uses only the core carries only the core. Pages call
+// defineGrimaceFace() or import grimace-face/element, which registers <grimace-face>.
 import { checkLoadArguments } from './core/check.js';
 import { compileFace } from './core/compile.js';
 import type { Face } from './core/types.js';
@@ -29,6 +30,6 @@ export async function loadFacedata(urls: readonly string[], options: LoadOptions
   return compileFace(await fetchFacedata(urls, options));
 }
 
-// The Grimace API and the <grimace-face> element (registered on import where customElements exists).
+// The Grimace API and the <grimace-face> element class.
 export { Grimace, GrimaceFaceElement, SKIN_TONES, defineGrimaceFace, parseEmotions, formatEmotions, describeEmotions, parseFadeTime, parseMood, EmotionsSyntaxError, easeOut } from './element/index.js';
-export type { GrimaceOptions, ScaleMode, CaptureFormat, GrimaceEventType, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail } from './element/index.js';
+export type { GrimaceOptions, ScaleMode, CaptureFormat, CaptureOptions, GrimaceEventType, GrimaceEventMap, GrimaceFaceElementEventMap, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail, Skin, SkinTone } from './element/index.js';

@@ -14,8 +14,10 @@ export interface CaptureRequest {
   /** The live <svg>: its computed style gives the theme colours the page's CSS sets. */
   readonly svg: SVGSVGElement;
   readonly debug: boolean;
+  /** The size in CSS pixels; a PNG has pixelRatio pixels per CSS pixel. */
   readonly width: number;
   readonly height: number;
+  readonly pixelRatio: number;
   readonly format: 'svg' | 'png';
   /** Aborting it (Grimace's timeout, destroy, the element leaving the page) cancels the fetches and rejects with its reason. */
   readonly signal: AbortSignal;
@@ -131,7 +133,9 @@ function blobToDataURL(blob: Blob, signal: AbortSignal): Promise<string> {
 }
 
 async function rasterise(svgText: string, r: CaptureRequest): Promise<Blob> {
-  const { width, height, signal } = r;
+  const { signal } = r;
+  const width = Math.round(r.width * r.pixelRatio);
+  const height = Math.round(r.height * r.pixelRatio);
   const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
   const img = new Image(width, height);
   try {

@@ -12,15 +12,20 @@
 import { getDefaultFace } from '../core/default-face.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
-import { Grimace, isAbort, type CaptureFormat, type ScaleMode } from './grimace.js';
+import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
+
+/** The names of the `skin` attribute's tones. */
+export type SkinTone = 'porcelain' | 'light' | 'medium' | 'tan' | 'brown' | 'deep';
+/** What `skin` takes: a named tone, or a skin colour as #rgb or #rrggbb. */
+export type Skin = SkinTone | `#${string}`;
 
 /**
  * The named skin tones of the `skin` attribute. Each sets --grimace-skin; the darker ones also
  * set a darker --grimace-line and --grimace-hair so the drawing still reads. CSS the page sets
  * on the element itself still wins (these are :host rules).
  */
-export const SKIN_TONES: Readonly<Record<string, Readonly<{ skin: string; line?: string; hair?: string }>>> = Object.freeze({
+export const SKIN_TONES: Readonly<Record<SkinTone, Readonly<{ skin: string; line?: string; hair?: string }>>> = Object.freeze({
   porcelain: { skin: '#f8e1d4' },
   light: { skin: '#f1c7a3' },
   medium: { skin: '#dba77c' },
@@ -28,6 +33,14 @@ export const SKIN_TONES: Readonly<Record<string, Readonly<{ skin: string; line?:
   brown: { skin: '#8f5b3a', line: '#1c120c', hair: '#1f1712' },
   deep: { skin: '#6b4430', line: '#140c08', hair: '#16100d' },
 });
+
+/** The :host rule for a `skin` value ('' for none); a value that is neither a tone nor a colour throws. */
+function skinRule(value: string | null): string {
+  if (value === null) return '';
+  const tone = Object.prototype.hasOwnProperty.call(SKIN_TONES, value) ? SKIN_TONES[value as SkinTone] : /^#(?:[0-9a-f]{3}|[0-9a-f]{6})$/i.test(value) ? { skin: value } : null;
+  if (!tone) throw new TypeError(`skin: ${JSON.stringify(value)} — not a skin tone; use one of ${Object.keys(SKIN_TONES).join(', ')}, a colour such as #c08a5b, or set --grimace-skin in CSS`);
+  return `:host { ${Object.entries(tone).map(([k, v]) => `--grimace-${k}: ${v};`).join(' ')} }`;
+}
 
 const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'mood', 'emotions'] as const;
 /** Properties a page may have set before the element was defined (in this order: emotions last). */
@@ -37,7 +50,6 @@ type AttributeName = (typeof ATTRIBUTES)[number];
 const CSS = `
 :host { display: inline-block; width: 300px; height: 360px; vertical-align: middle; }
 :host([hidden]) { display: none; }
-${Object.entries(SKIN_TONES).map(([name, t]) => `:host([skin="${name}"]) { ${Object.entries(t).map(([k, v]) => `--grimace-${k}: ${v};`).join(' ')} }`).join('\n')}
 `;
 
 let sheet: CSSStyleSheet | undefined;
@@ -70,6 +82,9 @@ function parseScaleMode(value: string | null): ScaleMode {
 // In Node (no DOM) the class still loads, over an empty base; it is only registered where
 // customElements exists.
 const Base: typeof HTMLElement = 'HTMLElement' in globalThis ? globalThis.HTMLElement : (class {} as unknown as typeof HTMLElement);
+
+/** The element's events: the platform's, with Grimace's (`error` among them: a CustomEvent, the Error in `detail`). */
+export type GrimaceFaceElementEventMap = Omit<HTMLElementEventMap, keyof GrimaceEventMap> & GrimaceEventMap;
 
 export class GrimaceFaceElement extends Base {
   static readonly observedAttributes: readonly string[] = ATTRIBUTES;
@@ -199,12 +214,26 @@ export class GrimaceFaceElement extends Base {
     this.toggleAttribute('debug', !!on);
   }
 
-  /** A named skin tone (see SKIN_TONES), or null. */
-  get skin(): string | null {
-    return this.getAttribute('skin');
+  /** A named skin tone (see SKIN_TONES) or a colour (#rgb, #rrggbb), or null. */
+  get skin(): Skin | null {
+    return this.getAttribute('skin') as Skin | null;
   }
-  set skin(value: string | null) {
+  set skin(value: Skin | null) {
     this.#setOptional('skin', value);
+  }
+
+  // ── Events ─────────────────────────────────────────────────────────────────────────────
+
+  override addEventListener<K extends keyof GrimaceFaceElementEventMap>(type: K, listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
+  override addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
+  override addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void {
+    super.addEventListener(type, listener, options);
+  }
+
+  override removeEventListener<K extends keyof GrimaceFaceElementEventMap>(type: K, listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
+  override removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
+  override removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void {
+    super.removeEventListener(type, listener, options);
   }
 
   // ── The Grimace API ────────────────────────────────────────────────────────────────────
@@ -272,8 +301,8 @@ export class GrimaceFaceElement extends Base {
   restart(): void {
     this.#ensure().restart();
   }
-  capture(format: CaptureFormat = 'png'): Promise<Blob> {
-    return this.#ensure().capture(format);
+  capture(format: CaptureFormat = 'png', options?: CaptureOptions): Promise<Blob> {
+    return this.#ensure().capture(format, options);
   }
   setScaleMode(mode: ScaleMode): void {
     this.#ensure().setScaleMode(mode);
@@ -320,6 +349,18 @@ export class GrimaceFaceElement extends Base {
     return this.#grimace;
   }
 
+  /** The shadow root's <style> for the `skin` attribute, made on first use. */
+  #skinStyle(): HTMLStyleElement {
+    const root = this.shadowRoot!;
+    let style = root.querySelector<HTMLStyleElement>('style[data-skin]');
+    if (!style) {
+      style = root.ownerDocument.createElement('style');
+      style.setAttribute('data-skin', '');
+      root.prepend(style);
+    }
+    return style;
+  }
+
   /** Sets a string attribute; null or '' removes it. */
   #setOptional(name: AttributeName, value: string | null): void {
     if (value === null || value === '') this.removeAttribute(name);
@@ -363,9 +404,8 @@ export class GrimaceFaceElement extends Base {
           grimace.setDebug(value !== null);
           break;
         case 'skin':
-          if (value !== null && !Object.prototype.hasOwnProperty.call(SKIN_TONES, value)) {
-            throw new TypeError(`skin: ${JSON.stringify(value)} — not a skin tone; use one of ${Object.keys(SKIN_TONES).join(', ')} (or set --grimace-skin in CSS)`);
-          }
+          // Its own rule, written only for a good value: a bad one keeps the skin that shows.
+          this.#skinStyle().textContent = skinRule(value);
           break;
       }
     } catch (e) {
@@ -434,9 +474,10 @@ export class GrimaceFaceElement extends Base {
     const value = this.getAttribute(name);
     if (this.#reported.has(name) && this.#reported.get(name) === value) return; // said already
     this.#reported.set(name, value);
-    const message = error instanceof Error ? error.message : String(error);
-    console.warn(`<grimace-face>: ${message}`);
-    this.dispatchEvent(new CustomEvent('error', { detail: error, bubbles: true, composed: true }));
+    const detail = asError(error);
+    console.warn(`<grimace-face>: ${detail.message}`);
+    // Like an element's own error event in the platform, it does not bubble to window's error trackers.
+    this.dispatchEvent(new CustomEvent('error', { detail }));
   }
 }
 

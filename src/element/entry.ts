@@ -7,6 +7,7 @@ import { checkLoadArguments } from '../core/check.js';
 import { compileFace } from '../core/compile.js';
 import type { Face } from '../core/types.js';
 import type { LoadOptions } from '../facedata/load.js';
+import { defineGrimaceFace } from './element.js';
 
 export type * from '../core/types.js';
 export type * from '../facedata/types.js';
@@ -20,3 +21,5 @@ export async function loadFacedata(urls: readonly string[], options: LoadOptions
   const { fetchFacedata } = await import('./facedata-reader.js');
   return compileFace(await fetchFacedata(urls, options));
 }
+
+defineGrimaceFace();

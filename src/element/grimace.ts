@@ -18,7 +18,7 @@ import { untilAborted } from './until-aborted.js';
 
 export type ScaleMode = 'noScale' | 'showAll';
 export type CaptureFormat = 'svg' | 'png';
-export type GrimaceEventType = 'loadcomplete' | 'emotionset' | 'capturecomplete' | 'error';
+export type GrimaceEventType = keyof GrimaceEventMap;
 
 export interface GrimaceOptions {
   /** The face to show first (default: the built-in face). */
@@ -56,6 +56,26 @@ export interface CaptureCompleteDetail {
   readonly blob: Blob;
 }
 
+/**
+ * The events of Grimace and of <grimace-face>, by name. `error` carries the Error in `detail`
+ * (a FacedataError for a face that did not load, a TypeError for a bad value) and, like an
+ * element's own error event in the platform, does not bubble; the others bubble and are composed.
+ */
+export interface GrimaceEventMap {
+  loadcomplete: CustomEvent<LoadCompleteDetail>;
+  emotionset: CustomEvent<EmotionSetDetail>;
+  capturecomplete: CustomEvent<CaptureCompleteDetail>;
+  error: CustomEvent<Error>;
+}
+
+/** capture()'s options: the size in CSS pixels (default: the face's box as shown) and the PNG's pixels per CSS pixel. */
+export interface CaptureOptions {
+  readonly width?: number;
+  readonly height?: number;
+  /** PNG only: 2 gives a picture sharp on a 2× display (default 1). */
+  readonly pixelRatio?: number;
+}
+
 const SVG_NS = 'http://www.w3.org/2000/svg';
 let instances = 0;
 let reducedMotionQuery: MediaQueryList | null | undefined;
@@ -73,10 +93,17 @@ function abortError(message: string): Error {
 
 /** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
 export const CAPTURE_TIMEOUT_MS = 10_000;
+/** The largest side of a capture, in CSS pixels and in PNG pixels (canvases fail past about this). */
+const MAX_CAPTURE_SIZE = 8192;
 
 
 export function isAbort(e: unknown): boolean {
   return typeof e === 'object' && e !== null && (e as { name?: unknown }).name === 'AbortError';
+}
+
+/** What an `error` event carries: the Error itself, or one saying what was thrown. */
+export function asError(e: unknown): Error {
+  return e instanceof Error ? e : new Error(String(e));
 }
 
 function finiteNumber(name: string, v: unknown): number {
@@ -109,6 +136,8 @@ export class Grimace {
   #live: Live;
   readonly #events: EventTarget;
   readonly #labelTarget: Element | null | undefined;
+  /** The aria-label this instance wrote last. */
+  #label: string | null = null;
   readonly #options: GrimaceOptions;
   readonly #idBase: string;
   #builds = 0;
@@ -140,6 +169,12 @@ export class Grimace {
     this.#live = this.#build(this.#state);
     container.appendChild(this.#live.svg);
     this.#updateLabel();
+    // The first face has loaded too: said once listeners added in this task can hear it,
+    // unless a load or another face has come first (that one says so when it is shown).
+    const first = this.#state;
+    queueMicrotask(() => {
+      if (this.#state === first && !this.#abortLoad && !this.#destroyed) this.#emit('loadcomplete', { face: first.face, urls: [] });
+    });
   }
 
   // ── The face ────────────────────────────────────────────────────────────────────────────
@@ -200,7 +235,7 @@ export class Grimace {
       if (!signal.aborted) {
         this.#abortLoad = undefined;
         this.#options.onLoadEnd?.(false);
-        this.#emit('error', e);
+        this.#emit('error', asError(e));
       } else if (!isAbort(e)) {
         throw signal.reason; // it failed after being superseded: say only that
       }
@@ -213,12 +248,16 @@ export class Grimace {
     return face;
   }
 
-  /** Shows a compiled face (e.g. getDefaultFace()), keeping the emotions it knows. A load in flight is dropped. Extension. */
+  /**
+   * Shows a compiled face (e.g. getDefaultFace()), keeping the emotions it knows, and fires
+   * `loadcomplete` ({ face, urls: [] }). A load in flight is dropped. Extension.
+   */
   setFace(face: Face): void {
     const state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
     const live = this.#build(state);
     this.#dropLoad();
     this.#swap(state, live);
+    this.#emit('loadcomplete', { face, urls: [] });
   }
 
   /** True when a face is shown and no loadFacedata is in flight. */
@@ -386,9 +425,11 @@ export class Grimace {
   // ── Capture ─────────────────────────────────────────────────────────────────────────────
 
   /**
-   * The face as it is now, as a standalone SVG file or a PNG at the size it is shown
-   * (getMaxBounds(true), rounded). Theme colours are resolved to the values the page's CSS
-   * gives them, overlays are inlined. Fires `capturecomplete` ({ format, blob }).
+   * The face as it is now, as a standalone SVG file or a PNG. Its size is the face's box as it
+   * is shown (for the element, the element's size; the face fits it as on the page), or
+   * `options.width` / `options.height` (one alone keeps the box's proportions); a PNG has
+   * `options.pixelRatio` (default 1) pixels per CSS pixel. Theme colours are resolved to the
+   * values the page's CSS gives them, overlays are inlined. Fires `capturecomplete` ({ format, blob }).
    *
    * A capture has CAPTURE_TIMEOUT_MS (10 s) in all: when its overlay images (or the capture
    * code, or the PNG's decoding) have not arrived by then, it rejects with an Error (name
@@ -397,7 +438,7 @@ export class Grimace {
    * captures in flight: their fetches are cancelled and they reject with an AbortError, firing
    * nothing; so does a capture of a destroyed face.
    */
-  async capture(format: CaptureFormat = 'png'): Promise<Blob> {
+  async capture(format: CaptureFormat = 'png', options: CaptureOptions = {}): Promise<Blob> {
     const controller = new AbortController();
     const { signal } = controller;
     if (this.#destroyed) controller.abort(abortError('capture: the face was destroyed'));
@@ -411,10 +452,8 @@ export class Grimace {
     try {
       signal.throwIfAborted();
       if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
-      const shown = this.getMaxBounds(true);
-      const width = Math.max(1, Math.round(shown.width));
-      const height = Math.max(1, Math.round(shown.height));
-      const request = { face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, format, signal, waiting };
+      const { width, height, pixelRatio } = this.#captureSize(options);
+      const request = { face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, pixelRatio, format, signal, waiting };
       // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
       waiting.add('the capture code');
       const { captureFile } = await untilAborted(import('./capture.js'), signal);
@@ -426,7 +465,7 @@ export class Grimace {
     } catch (e) {
       // Once aborted, the abort's reason is the outcome (whatever the work failed with after it).
       const error: unknown = signal.aborted ? signal.reason : e;
-      if (!isAbort(error)) this.#emit('error', error);
+      if (!isAbort(error)) this.#emit('error', asError(error));
       throw error;
     } finally {
       clearTimeout(timer);
@@ -434,13 +473,43 @@ export class Grimace {
     }
   }
 
+  /** The capture's size: the options, checked, over the face's box as shown. */
+  #captureSize(options: CaptureOptions): { width: number; height: number; pixelRatio: number } {
+    if (typeof options !== 'object' || options === null) throw new TypeError('capture(format, options): options must be an object');
+    const size = (name: 'width' | 'height'): number | undefined => {
+      const v = options[name];
+      if (v === undefined) return undefined;
+      if (typeof v !== 'number' || !(v >= 1 && v <= MAX_CAPTURE_SIZE)) throw new TypeError(`capture: ${name} must be a number of CSS pixels from 1 to ${MAX_CAPTURE_SIZE}; got ${String(v)}`);
+      return v;
+    };
+    const pixelRatio = options.pixelRatio ?? 1;
+    if (typeof pixelRatio !== 'number' || !(pixelRatio > 0 && pixelRatio <= 8)) throw new TypeError(`capture: pixelRatio must be a number above 0 and at most 8; got ${String(pixelRatio)}`);
+    const box = this.#live.svg.getBoundingClientRect?.();
+    const shown = box && box.width > 0 && box.height > 0 ? box : this.getMaxBounds(true);
+    let width = size('width');
+    let height = size('height');
+    if (width === undefined && height === undefined) [width, height] = [shown.width, shown.height];
+    else if (height === undefined) height = (width! * shown.height) / shown.width;
+    else if (width === undefined) width = (height * shown.width) / shown.height;
+    width = Math.max(1, Math.round(width!));
+    height = Math.max(1, Math.round(height!));
+    if (Math.round(width * pixelRatio) > MAX_CAPTURE_SIZE || Math.round(height * pixelRatio) > MAX_CAPTURE_SIZE) {
+      throw new TypeError(`capture: ${width} × ${height} at pixelRatio ${pixelRatio} is more than ${MAX_CAPTURE_SIZE} pixels on a side`);
+    }
+    return { width, height, pixelRatio };
+  }
+
   // ── Events and lifecycle ────────────────────────────────────────────────────────────────
 
-  addEventListener(type: GrimaceEventType | (string & {}), listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void {
+  addEventListener<K extends GrimaceEventType>(type: K, listener: (event: GrimaceEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void {
     this.#events.addEventListener(type, listener, options);
   }
 
-  removeEventListener(type: GrimaceEventType | (string & {}), listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void {
+  removeEventListener<K extends GrimaceEventType>(type: K, listener: (event: GrimaceEventMap[K]) => void, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void;
+  removeEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void {
     this.#events.removeEventListener(type, listener, options);
   }
 
@@ -502,8 +571,9 @@ export class Grimace {
     this.#abortLoad = undefined;
   }
 
-  #emit(type: GrimaceEventType, detail: unknown): void {
-    this.#events.dispatchEvent(new CustomEvent(type, { detail, bubbles: true, composed: true }));
+  #emit<K extends GrimaceEventType>(type: K, detail: GrimaceEventMap[K]['detail']): void {
+    const spreads = type !== 'error';
+    this.#events.dispatchEvent(new CustomEvent(type, { detail, bubbles: spreads, composed: spreads }));
   }
 
   /** A new <svg> with a live renderer for the state, not yet in the page. Throws for a face that cannot be drawn. */
@@ -511,6 +581,8 @@ export class Grimace {
     const doc = (this.container as Node).ownerDocument ?? document;
     const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
     for (const [k, v] of Object.entries(this.#options.svgAttributes ?? {})) svg.setAttribute(k, v);
+    // Labelled elsewhere (the element's host): the <svg> is not a second, unnamed image.
+    if (this.#labelTarget !== undefined) svg.setAttribute('aria-hidden', 'true');
     const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
     try {
       renderer.update(state.frame);
@@ -562,11 +634,18 @@ export class Grimace {
     }
   }
 
+  /**
+   * The live label describes the expression; an aria-label the page wrote itself (one that is
+   * not the label set here last) is the author's and stays.
+   */
   #updateLabel(): void {
     const target = this.#labelTarget === undefined ? this.#live.svg : this.#labelTarget;
     if (!target) return;
-    target.setAttribute('role', 'img');
-    target.setAttribute('aria-label', describeEmotions(this.getEmotion()));
+    if (!target.hasAttribute('role')) target.setAttribute('role', 'img');
+    const current = target.getAttribute('aria-label');
+    if (current !== null && current !== this.#label) return;
+    this.#label = describeEmotions(this.getEmotion());
+    target.setAttribute('aria-label', this.#label);
   }
 }
 

@@ -20,7 +20,8 @@ window.T = {
   next(el, type) { return new Promise((resolve) => el.addEventListener(type, resolve, { once: true })); },
 };
 for (const type of ['loadcomplete', 'emotionset', 'capturecomplete', 'error']) {
-  document.addEventListener(type, (e) => T.events.push({ type, target: e.target.id || e.target.localName, composed: e.composed, bubbles: e.bubbles, detail: type === 'error' ? String(e.detail && e.detail.message) : null }));
+  // In the capture phase, which also sees the events that do not bubble (error).
+  document.addEventListener(type, (e) => T.events.push({ type, target: e.target.id || e.target.localName, composed: e.composed, bubbles: e.bubbles, detail: type === 'error' ? String(e.detail && e.detail.message) : null }), true);
 }
 </script>`;
 
@@ -288,7 +289,7 @@ describe('<grimace-face>', () => {
       expect.stringMatching(/Unknown emotion "glee"/),
       expect.stringMatching(/missing\.xml.*404/), // loadFacedata() on the element: event and rejection, once
     ]);
-    expect(errors.every((e) => e.composed && e.bubbles && e.target === 'a')).toBe(true);
+    expect(errors.every((e) => !e.composed && !e.bubbles && e.target === 'a')).toBe(true); // the platform's rule for an element's error
     expect(h.warnings).toEqual([
       expect.stringMatching(/^<grimace-face> facedata="\/__test\/missing\.xml": .*404/),
       expect.stringMatching(/^<grimace-face> facedata="\/__test\/broken\.xml": .*broken\.xml:\d+/),
@@ -297,7 +298,7 @@ describe('<grimace-face>', () => {
     ]);
   });
 
-  it('capture("png") gives a decodable PNG of the face at its shown size; capture("svg") resolves theme colours', async () => {
+  it('capture("png") gives a decodable PNG of the element\'s size; capture("svg") resolves theme colours', async () => {
     await resetEvents();
     const r = await page.evaluate(async () => {
       const el = document.getElementById('a') as any;
@@ -308,13 +309,14 @@ describe('<grimace-face>', () => {
       const bytes = new Uint8Array(await png.arrayBuffer());
       let bin = '';
       for (const b of bytes) bin += String.fromCharCode(b);
-      return { type: png.type, b64: btoa(bin), size: el.getMaxBounds(true), svg, themes: (window as any).G.Grimace.prototype && el.grimace.face ? true : false };
+      const box = el.getBoundingClientRect();
+      return { type: png.type, b64: btoa(bin), size: { width: box.width, height: box.height }, svg };
     });
     expect(r.type).toBe('image/png');
     const png = PNG.sync.read(Buffer.from(r.b64, 'base64'));
     expect(png.width).toBe(Math.round(r.size.width));
     expect(png.height).toBe(Math.round(r.size.height));
-    expect(Math.max(png.width / 300, png.height / 360)).toBeCloseTo(1, 2); // fitted into 300 × 360
+    expect([png.width, png.height]).toEqual([300, 360]); // the element's default size
     let opaque = 0;
     for (let i = 3; i < png.data.length; i += 4) if (png.data[i]! > 200) opaque++;
     expect(opaque / (png.width * png.height)).toBeGreaterThan(0.1); // a face was drawn

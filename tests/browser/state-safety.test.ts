@@ -62,7 +62,7 @@ const INSTRUMENT = `<script>
 
   // What escapes: uncaught errors and unhandled rejections.
   const escaped = [];
-  // (Only ErrorEvents: the element's own 'error' CustomEvents bubble here too, composed.)
+  // (Only ErrorEvents: the element's own 'error' CustomEvents do not bubble, but a page's own may.)
   window.addEventListener('error', (e) => { if (e instanceof ErrorEvent) escaped.push('error: ' + (e.error && e.error.stack || e.message)); });
   window.alert = (m) => { window.__xss = 'alert(' + m + ')'; };
   window.addEventListener('unhandledrejection', (e) => escaped.push('unhandledrejection: ' + (e.reason && e.reason.stack || e.reason)));
@@ -232,7 +232,7 @@ describe('a failed loadFacedata', () => {
     expect(await escaped()).toEqual([]);
   });
 
-  it('a load dropped by a later load, setFace or destroy has its fetch aborted, and says nothing', async () => {
+  it('a load dropped by a later load, setFace or destroy has its fetch aborted, and says nothing (only setFace\'s own face says loadcomplete)', async () => {
     const r = await page.evaluate(async () => {
       const { G } = window as any;
       // A server that never answers: each fetch waits until its signal aborts.
@@ -274,7 +274,7 @@ describe('a failed loadFacedata', () => {
       'AbortError: loadFacedata: the face was destroyed',
     ]);
     expect(r.fetches).toBe(3);
-    expect(r.events).toEqual([]);
+    expect(r.events).toEqual(['loadcomplete']); // setFace's face, shown
     expect(r.ready).toBe(false);
     expect(await escaped()).toEqual([]);
   });
