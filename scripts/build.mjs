@@ -2,7 +2,8 @@
 // (2) every module as its own file in dist/esm/ (what the package exports: bundlers tree-shake
 // it and split the lazily loaded parts), (3) the one-file builds for a page without a bundler:
 // src/bundle.ts into dist/grimace-face.js and the light entry src/element/entry.ts into
-// dist/grimace-face.element.js (+ its lazily loaded files), (4) .d.ts types into dist/types.
+// dist/grimace-face.element.js (+ its lazily loaded files), (4) custom-elements.json from the
+// element's source, (5) .d.ts types into dist/types.
 import { build } from 'esbuild';
 import { minify } from 'terser';
 import { execFileSync } from 'node:child_process';
@@ -11,6 +12,7 @@ import { fileURLToPath } from 'node:url';
 import { dirname, join } from 'node:path';
 import { common, lazy, lazyFiles } from './build-config.mjs';
 import { writeDefaultFace } from './default-face.mjs';
+import { writeCustomElementsManifest } from './custom-elements.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const t0 = performance.now();
@@ -46,5 +48,6 @@ async function shrink(file) {
   writeFileSync(file, code);
 }
 
+writeCustomElementsManifest(root);
 execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'], { stdio: 'inherit' });
 console.log(`built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`);

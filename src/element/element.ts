@@ -86,6 +86,14 @@ const Base: typeof HTMLElement = 'HTMLElement' in globalThis ? globalThis.HTMLEl
 /** The element's events: the platform's, with Grimace's (`error` among them: a CustomEvent, the Error in `detail`). */
 export type GrimaceFaceElementEventMap = Omit<HTMLElementEventMap, keyof GrimaceEventMap> & GrimaceEventMap;
 
+/**
+ * A face showing an emotion set, drawn as SVG in its shadow root, over the Grimace API.
+ * @cssprop --grimace-skin - the skin colour
+ * @cssprop --grimace-hair - the hair colour
+ * @cssprop --grimace-iris - the iris colour
+ * @cssprop --grimace-line - the ink lines
+ * @csspart face - the <svg> the face is drawn in
+ */
 export class GrimaceFaceElement extends Base {
   static readonly observedAttributes: readonly string[] = ATTRIBUTES;
 

@@ -62,9 +62,13 @@ export interface CaptureCompleteDetail {
  * element's own error event in the platform, does not bubble; the others bubble and are composed.
  */
 export interface GrimaceEventMap {
+  /** A face is shown: the first one, one loaded, or one given to setFace (`urls` is [] then). */
   loadcomplete: CustomEvent<LoadCompleteDetail>;
+  /** The face has arrived at a new emotion set (after its fade). */
   emotionset: CustomEvent<EmotionSetDetail>;
+  /** capture() is done. */
   capturecomplete: CustomEvent<CaptureCompleteDetail>;
+  /** Bad input or a face that failed to load: the face stays as it was. Does not bubble. */
   error: CustomEvent<Error>;
 }
 
