@@ -1,12 +1,52 @@
-// Debian's Chromium through playwright-core, launched the same way by the browser tests, the
-// benchmark and the contact sheets. Browser downloads do not work here; CHROMIUM_PATH points at
-// another Chromium.
+// Chromium (or Chrome) through playwright-core, launched the same way by the browser tests, the
+// benchmark and the contact sheets. The browser is found, in this order: CHROMIUM_PATH; the
+// system's Chromium or Chrome (Linux packages, macOS applications, Windows installs);
+// Playwright's own Chromium when `npx playwright install chromium` has put one in its cache.
+import { existsSync, readdirSync } from 'node:fs';
+import { homedir } from 'node:os';
+import { join } from 'node:path';
 
 /** Headless flags for a container: no sandbox, software raster, nothing phoning home. */
 export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
 
+/** Where a system browser is installed, per platform. */
+export function systemBrowserPaths(platform = process.platform, env = process.env) {
+  if (platform === 'darwin') {
+    return ['Google Chrome', 'Chromium', 'Google Chrome Canary', 'Microsoft Edge'].map((app) => `/Applications/${app}.app/Contents/MacOS/${app}`);
+  }
+  if (platform === 'win32') {
+    const roots = [env.LOCALAPPDATA, env.PROGRAMFILES, env['PROGRAMFILES(X86)']].filter(Boolean);
+    return roots.flatMap((r) => [join(r, 'Google/Chrome/Application/chrome.exe'), join(r, 'Chromium/Application/chrome.exe'), join(r, 'Microsoft/Edge/Application/msedge.exe')]);
+  }
+  return ['/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome', '/usr/bin/google-chrome-stable', '/snap/bin/chromium', '/opt/google/chrome/chrome'];
+}
+
+/** Playwright's downloaded Chromium builds, newest first. */
+export function playwrightBrowserPaths(platform = process.platform, env = process.env) {
+  const cache = env.PLAYWRIGHT_BROWSERS_PATH || (platform === 'darwin' ? join(homedir(), 'Library/Caches/ms-playwright') : platform === 'win32' ? join(env.LOCALAPPDATA ?? homedir(), 'ms-playwright') : join(homedir(), '.cache/ms-playwright'));
+  if (!existsSync(cache)) return [];
+  const inside = platform === 'darwin' ? ['chrome-mac/Chromium.app/Contents/MacOS/Chromium', 'chrome-mac-arm64/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing', 'chrome-mac/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing']
+    : platform === 'win32' ? ['chrome-win/chrome.exe', 'chrome-win64/chrome.exe'] : ['chrome-linux/chrome', 'chrome-linux64/chrome'];
+  return readdirSync(cache).filter((d) => /^chromium-\d+$/.test(d)).sort((a, b) => Number(b.slice(9)) - Number(a.slice(9)))
+    .flatMap((d) => inside.map((p) => join(cache, d, p)));
+}
+
+/** The browser to drive: the first that exists, or an Error that says what to install. */
+export function findChromium({ platform = process.platform, env = process.env, exists = existsSync } = {}) {
+  if (env.CHROMIUM_PATH) {
+    if (exists(env.CHROMIUM_PATH)) return env.CHROMIUM_PATH;
+    throw new Error(`CHROMIUM_PATH is ${env.CHROMIUM_PATH}, which does not exist`);
+  }
+  const tried = [...systemBrowserPaths(platform, env), ...playwrightBrowserPaths(platform, env)];
+  const found = tried.find((p) => exists(p));
+  if (found) return found;
+  const install = platform === 'darwin' ? 'install Google Chrome (or `brew install --cask chromium`)'
+    : platform === 'win32' ? 'install Google Chrome' : 'install Chromium (Debian/Ubuntu: `apt-get install chromium`)';
+  throw new Error(`No Chromium or Chrome found for the browser tests: ${install}, or run \`npx playwright install chromium\`, or set CHROMIUM_PATH to a Chromium-based browser. Looked in: ${tried.join(', ')}`);
+}
+
 /** Launches Chromium with CHROMIUM_ARGS and `extraArgs`. */
 export async function launchChromium(extraArgs = []) {
   const { chromium } = await import('playwright-core');
-  return chromium.launch({ executablePath: process.env.CHROMIUM_PATH || '/usr/bin/chromium', args: [...CHROMIUM_ARGS, ...extraArgs] });
+  return chromium.launch({ executablePath: findChromium(), args: [...CHROMIUM_ARGS, ...extraArgs] });
 }
