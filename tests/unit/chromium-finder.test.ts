@@ -1,5 +1,5 @@
 // The browser tests find a browser on Linux, macOS and Windows, or say what to install.
-import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -28,7 +28,7 @@ describe('findChromium', () => {
         mkdirSync(join(cache, build, 'chrome-linux64'), { recursive: true });
         writeFileSync(join(cache, build, 'chrome-linux64/chrome'), '');
       }
-      expect(findChromium({ platform: 'linux', env: { PLAYWRIGHT_BROWSERS_PATH: cache }, exists: (p: string) => p.startsWith(cache) })).toBe(join(cache, 'chromium-1200/chrome-linux64/chrome'));
+      expect(findChromium({ platform: 'linux', env: { PLAYWRIGHT_BROWSERS_PATH: cache }, exists: (p: string) => p.startsWith(cache) && existsSync(p) })).toBe(join(cache, 'chromium-1200/chrome-linux64/chrome'));
     } finally {
       rmSync(cache, { recursive: true, force: true });
     }
