@@ -1,8 +1,8 @@
 // The grimace-face demo page: emotion and action sliders, the mood pad, exaggeration, presets,
 // theme, export, custom faces, shareable hash.
-// Bundled by scripts/serve.mjs with the project's own sources (importing them registers
-// <grimace-face>), so the page needs no network beyond its own server.
-import { FacedataError, MOOD_ANGLES, SKIN_TONES, getDefaultFace, moodToEmotions, parseFacedata } from '../src/index.js';
+// Bundled by scripts/serve.mjs with the project's own sources, so the page needs no network
+// beyond its own server.
+import { FacedataError, MOOD_ANGLES, SKIN_TONES, defineGrimaceFace, getDefaultFace, moodToEmotions, parseFacedata } from '../src/index.js';
 import type { Face, FacedataProblem, GrimaceFaceElement } from '../src/index.js';
 import {
   THEME_LABELS, TINTS, active, channelKeys, clampExaggeration, describe, formatLink, fromEmotionSet, moodAt, moodKey,
@@ -11,6 +11,8 @@ import {
 } from './state.js';
 
 type FaceElement = GrimaceFaceElement;
+
+defineGrimaceFace();
 
 const $ = <T extends Element = HTMLElement>(selector: string): T => {
   const el = document.querySelector<T>(selector);
