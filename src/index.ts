@@ -13,6 +13,7 @@ export type * from './facedata/types.js';
 export { FacedataError } from './facedata/errors.js';
 export type { FacedataProblem } from './facedata/errors.js';
 export { readFacedata } from './facedata/read.js';
+export { writeFacedata, type WriteOptions, type FacedataFile } from './facedata/write.js';
 export type { FacedataSource } from './facedata/read.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from './core/index.js';
 export { getDefaultFace } from './core/default-face.js';
