@@ -1,7 +1,7 @@
 // Capture: the face as it is now as a standalone SVG file or a PNG. Loaded on the first
 // Grimace.capture() call (a dynamic import), so pages that never capture do not download it.
 import type { Face, Frame } from '../core/types.js';
-import { renderSVGFrame } from '../render/svg-string.js';
+import { renderFrameDocument } from '../render/svg-string.js';
 import { themeColors } from '../render/color.js';
 import { isImageDataUrl } from '../render/url.js';
 import { untilAborted } from './until-aborted.js';
@@ -59,7 +59,7 @@ async function standaloneSVG(r: CaptureRequest): Promise<string> {
     const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
     if (v) theme[name] = v;
   }
-  const text = renderSVGFrame(face, frame, { theme, debug, width, height });
+  const text = renderFrameDocument(face, frame, { theme, debug, width, height });
   // Our own serialised SVG, not input: [^>]* stops at each tag's end.
   if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
   const doc = new DOMParser().parseFromString(text, 'image/svg+xml');

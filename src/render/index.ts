@@ -1,5 +1,6 @@
 // The renderer's public pieces. Importing this module makes the debug drawing available to
-// live renderers at once (the light element entry, which does not import it, loads it on demand).
+// live renderers at once (the light element entry, which does not import it, loads it on
+// demand; so does a bundle that tree-shakes this module away: the package marks it pure).
 import { provideDebugDrawing } from './live.js';
 import { debugElement, evaluateDebugDyn } from './scene-debug.js';
 
@@ -18,6 +19,7 @@ export type { Bounds, Dyn, DynValues, Scene, SceneElement, SceneOptions } from '
 export { buildScene, evaluateDyn, faceBounds, neutralFrame, writeFeatureOutline, writeSegmentBrush, writeSegmentStroke } from './scene.js';
 export { debugElement, evaluateDebugDyn, writeNodeDots } from './scene-debug.js';
 export type { RenderOptions } from './svg-string.js';
-export { buildDebugScene, escapeXml, evaluateAnyDyn, renderSVG, renderSVGFrame, renderScene } from './svg-string.js';
+export { buildDebugScene, escapeXml, evaluateAnyDyn, renderScene } from './svg-string.js';
+export { renderSVG, renderSVGFrame } from './render-svg.js';
 export type { LiveRenderer, LiveRendererOptions } from './live.js';
 export { createLiveRenderer, provideDebugDrawing } from './live.js';

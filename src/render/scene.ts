@@ -31,6 +31,7 @@ import { type Attr, type ColorMode, type PaintContext, mergeStyles, paint } from
 import { type CurveType, CURVE_POINTS, writeCurve, writeCurvePath } from './curve.js';
 import { fillShapes, lineAttrs } from './fill.js';
 import { SVGPathBuilder, type PathSink, formatNumber } from './path.js';
+import type { OverlayInliner } from './overlay-inline.js';
 import { type OverlaySource, overlaySource } from './url.js';
 
 export type Dyn =
@@ -76,7 +77,7 @@ export interface SceneOptions {
    * `theme` option; the live renderer themes through CSS instead).
    */
   readonly themeValues?: ReadonlyMap<string, string>;
-  /** Prefix of clipPath and filter ids (letters, digits, '-', '_'; default 'g'). */
+  /** Prefix of the scene's ids: clip paths, filters, an inline overlay's own (letters, digits, '-', '_'; default 'g'; renderSVG's default is one per call). */
   readonly idPrefix?: string;
   /** Receives what was left out: unsafe overlay URLs, bad theme values. */
   readonly onWarning?: (message: string) => void;
@@ -294,8 +295,12 @@ export function viewBoxOf(b: Bounds): string {
 
 export const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], extra: Partial<SceneElement> = {}): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
 
-/** The scene of a face: built once per face and options, drawn for any number of frames. */
-export function buildScene(face: Face, options: SceneOptions = {}): Scene {
+/**
+ * The scene of a face: built once per face and options, drawn for any number of frames.
+ * `inline` (the string renderer's `overlays: 'inline'`, overlay-inline.ts) draws SVG overlays
+ * as markup instead of images; the live renderer never passes it, so it never loads that code.
+ */
+export function buildScene(face: Face, options: SceneOptions = {}, inline?: OverlayInliner): Scene {
   const warn = options.onWarning ?? (() => {});
   const prefix = options.idPrefix ?? 'g';
   if (typeof prefix !== 'string' || !ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
@@ -336,23 +341,31 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
   // Overlays, on top of the features.
   let tints = 0;
   const overlays: SceneElement[] = [];
-  for (const o of face.overlays) {
+  face.overlays.forEach((o, k) => {
     const src = overlaySource(o.url, o.baseUrl);
-    if ('error' in src) { warn(`overlay "${o.id}": ${src.error}; not drawn`); continue; }
-    const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id], ['href', src.href]];
-    // An URL written without extension is tried as .svg, then as this (live renderer, capture).
-    if (src.fallback !== undefined) attrs.push(['data-fallback', src.fallback]);
-    if (o.width !== undefined && o.width > 0) attrs.push(['width', formatNumber(o.width)]);
-    if (o.height !== undefined && o.height > 0) attrs.push(['height', formatNumber(o.height)]);
+    if ('error' in src) { warn(`overlay "${o.id}": ${src.error}; not drawn`); return; }
+    const drawn = inline ? inlineOverlayElement(o, src.href, `${prefix}-overlay${k}-`, inline, (m) => warn(`overlay "${o.id}": ${m}`)) : undefined;
+    if (drawn === null) return;
+    // Placed, faded and tinted the same way, as an image or as inline markup.
+    const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id]];
+    if (!drawn) {
+      attrs.push(['href', src.href]);
+      // An URL written without extension is tried as .svg, then as this (live renderer, capture).
+      if (src.fallback !== undefined) attrs.push(['data-fallback', src.fallback]);
+      if (o.width !== undefined && o.width > 0) attrs.push(['width', formatNumber(o.width)]);
+      if (o.height !== undefined && o.height > 0) attrs.push(['height', formatNumber(o.height)]);
+    }
     attrs.push(['transform', `translate(${formatNumber(o.x)},${formatNumber(o.y)}) scale(${formatNumber(o.scale, 4)})`]);
     if (o.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, o.alpha), 3)]);
     if (o.tint) {
       const id = `${prefix}-tint-${tints++}`;
-      defs.push(tintFilter(id, o.tint, ctx));
+      // An image's bounding box is its rectangle; a group's is only its shapes' (no strokes),
+      // so the inline form gives the filter the same rectangle in user units.
+      defs.push(tintFilter(id, o.tint, ctx, drawn?.size));
       attrs.push(['filter', `url(#${id})`]);
     }
-    overlays.push(el('image', attrs, [], { source: src }));
-  }
+    overlays.push(drawn ? el('g', attrs, [drawn.svg]) : el('image', attrs, [], { source: src }));
+  });
 
   const elements: SceneElement[] = [];
   if (defs.length) elements.push(el('defs', [], defs));
@@ -366,10 +379,35 @@ export function buildScene(face: Face, options: SceneOptions = {}): Scene {
  * channel by channel on premultiplied values (arithmetic k1 = 1), so the result is
  * (S·C, α). The colour is themable (flood-color accepts var() in a style declaration).
  */
-function tintFilter(id: string, color: Color, ctx: PaintContext): SceneElement {
-  return el('filter', [['id', id], ['x', '0'], ['y', '0'], ['width', '1'], ['height', '1'], ['color-interpolation-filters', 'sRGB']], [
+function tintFilter(id: string, color: Color, ctx: PaintContext, size?: { readonly width: number; readonly height: number }): SceneElement {
+  const region: Attr[] = size
+    ? [['filterUnits', 'userSpaceOnUse'], ['x', '0'], ['y', '0'], ['width', formatNumber(size.width)], ['height', formatNumber(size.height)]]
+    : [['x', '0'], ['y', '0'], ['width', '1'], ['height', '1']];
+  return el('filter', [['id', id], ...region, ['color-interpolation-filters', 'sRGB']], [
     el('feFlood', [paint('flood-color', color, ctx), ['result', 'tint']]),
     el('feComposite', [['in', 'SourceGraphic'], ['in2', 'tint'], ['operator', 'arithmetic'], ['k1', '1'], ['k2', '0'], ['k3', '0'], ['k4', '0']]),
   ]);
 }
 
+
+/**
+ * An overlay's inline form: a nested <svg> of the overlay's size (its width and height in the
+ * Facedata, else its own; one of them given: the other in its aspect ratio) holding its markup.
+ * undefined: the overlay stays an image (not SVG data, or its size is unknown: said); null: it
+ * is not drawn (markup that cannot be read, as an image of it would show nothing; said).
+ */
+function inlineOverlayElement(o: Face['overlays'][number], href: string, idPrefix: string, inline: OverlayInliner, warn: (m: string) => void):
+  { readonly svg: SceneElement; readonly size: { readonly width: number; readonly height: number } } | null | undefined {
+  const markup = inline(href, idPrefix, warn);
+  if (!markup) return undefined;
+  if ('error' in markup) { warn(`${markup.error}; not drawn`); return null; }
+  const given = (v: number | undefined): number | undefined => (v !== undefined && v > 0 ? v : undefined);
+  const ratio = markup.width !== undefined && markup.height !== undefined ? markup.width / markup.height : undefined;
+  const gw = given(o.width), gh = given(o.height);
+  const width = gw ?? (gh !== undefined && ratio !== undefined ? gh * ratio : markup.width);
+  const height = gh ?? (gw !== undefined && ratio !== undefined ? gw / ratio : markup.height);
+  if (width === undefined || height === undefined) { warn('its size is unknown (no width and height in the Facedata or in its <svg>); drawn as an image'); return undefined; }
+  const attrs: Attr[] = [['width', formatNumber(width)], ['height', formatNumber(height)]];
+  if (markup.viewBox !== undefined) attrs.push(['viewBox', markup.viewBox]);
+  return { svg: el('svg', [...attrs, ...markup.attrs], [...markup.children]), size: { width, height } };
+}

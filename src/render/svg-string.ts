@@ -1,19 +1,40 @@
 // The string renderer: a complete standalone SVG document for a face and an emotion set
-// (or a precomputed Frame). Works in Node with no DOM; same input → same bytes.
+// (or a precomputed Frame). Works in Node with no DOM; same input and idPrefix → same bytes.
 import type { EmotionSet, EvaluateOptions, Face, Frame } from '../core/types.js';
-import { checkEvaluateOptions, evaluateInto, newFrame } from '../core/evaluate.js';
+import { checkEvaluateOptions } from '../core/evaluate.js';
 import { UNWRITABLE, checkFace, checkField, checkFrame, fail, isBoolean, isFunction, isObject, isString } from '../core/check.js';
 import { themeMap } from './color.js';
+import type { OverlayInliner } from './overlay-inline.js';
 import { formatNumber } from './path.js';
-import { type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, ID_PREFIX, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
+import { type Bounds, type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, ID_PREFIX, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
 import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
-export interface RenderOptions extends Omit<SceneOptions, 'themeValues'>, EvaluateOptions {
+export interface RenderOptions extends Omit<SceneOptions, 'themeValues' | 'idPrefix'>, EvaluateOptions {
   /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only (others are reported and left out). */
   readonly theme?: Readonly<Record<string, string>>;
-  /** The document's width/height attributes (user units or CSS lengths like '300px'); default: the viewBox size. */
+  /**
+   * The document's width/height attributes (user units or CSS lengths like '300px'). Both
+   * given: as given (the face is centred in that box). One alone: the other follows the face's
+   * aspect ratio, in the same unit (a percentage alone: the other is left out, for the page to
+   * size from the viewBox). Neither: the viewBox size.
+   */
   readonly width?: number | string;
   readonly height?: number | string;
+  /**
+   * Prefix of the document's ids (clip paths, filters, an inline overlay's own ids): letters,
+   * digits, '-' and '_', starting with a letter or '_'. Default: a new one per call
+   * ('grimace-svg1', 'grimace-svg2', …), so documents inlined in one page never share an id;
+   * give one for output that is the same bytes on every call.
+   */
+  readonly idPrefix?: string;
+  /**
+   * How overlays (the hair) are drawn: 'image' (default) as <image> elements; 'inline' as SVG
+   * markup in the document, for tools that cannot draw an SVG inside an <image> (ImageMagick,
+   * some PDF converters). Only overlays that are SVG data: URLs can be inlined (the built-in
+   * face's are); the others stay images. The markup is checked (overlay-inline.ts): what is
+   * not on its allowlist is left out and reported through onWarning.
+   */
+  readonly overlays?: 'image' | 'inline';
   /** Draw every muscle, its tension and the feature nodes on top. */
   readonly debug?: boolean;
   /** A <title> for the document (escaped). */
@@ -39,21 +60,39 @@ export function escapeXml(s: string): string {
 // Digits, an optional fraction, an optional unit; anchored at both ends. The only repetition
 // is \d+ and the character after a run of digits decides the branch ('.', a unit letter or the
 // end), so a failing match gives back at most one run of digits once: linear.
-const LENGTH = /^(?:\d+(?:\.\d+)?|\.\d+)(?:px|em|rem|%|pt|cm|mm|in|vw|vh)?$/;
+const LENGTH = /^(\d+(?:\.\d+)?|\.\d+)(px|em|rem|%|pt|cm|mm|in|vw|vh)?$/;
 const isLength = (v: unknown): boolean => (typeof v === 'number' && Number.isFinite(v) && v > 0) || (typeof v === 'string' && LENGTH.test(v));
 const LENGTH_RULE = "a positive number or a CSS length like '300px'";
 
-function length(v: number | string | undefined, fallback: number, name: string): string {
-  if (v === undefined) return formatNumber(fallback);
-  if (!isLength(v)) fail('renderScene(scene, frame, options)', `options.${name}`, LENGTH_RULE, v);
-  return typeof v === 'number' ? formatNumber(v) : v;
+/**
+ * The document's width and height attributes, the one rule for them: both given, as given; one
+ * given, the other in the bounds' aspect ratio, in its unit (undefined for a percentage alone,
+ * which is of the other axis); neither, the bounds' size.
+ */
+export function documentSize(b: Bounds, width?: number | string, height?: number | string): { readonly width?: string; readonly height?: string } {
+  const fn = 'renderScene(scene, frame, options)';
+  for (const [name, v] of [['width', width], ['height', height]] as const) {
+    if (v !== undefined && !isLength(v)) fail(fn, `options.${name}`, LENGTH_RULE, v);
+  }
+  const text = (v: number | string): string => (typeof v === 'number' ? formatNumber(v) : v);
+  /** `v` times `k`, in v's unit; undefined for a percentage. */
+  const scaled = (v: number | string, k: number): string | undefined => {
+    if (typeof v === 'number') return formatNumber(v * k);
+    const [, n, unit = ''] = LENGTH.exec(v)!; // its number and its unit
+    return unit === '%' ? undefined : formatNumber(Number(n) * k) + unit;
+  };
+  if (width !== undefined && height !== undefined) return { width: text(width), height: text(height) };
+  if (width !== undefined) return { width: text(width), height: scaled(width, b.height / b.width) };
+  if (height !== undefined) return { width: scaled(height, b.width / b.height), height: text(height) };
+  return { width: formatNumber(b.width), height: formatNumber(b.height) };
 }
 
 const isColorMode = (v: unknown): boolean => v === 'resolved' || v === 'css';
+const isOverlayMode = (v: unknown): boolean => v === 'image' || v === 'inline';
 const isIdPrefix = (v: unknown): boolean => typeof v === 'string' && ID_PREFIX.test(v);
 
 /** The render options, checked: fields of the right types (theme values are checked by themeMap, which reports and drops bad ones). */
-function checkRenderOptions(fn: string, options: RenderOptions | undefined): number {
+export function checkRenderOptions(fn: string, options: RenderOptions | undefined): number {
   const k = checkEvaluateOptions(fn, options);
   const o = options as Readonly<Record<string, unknown>> | undefined;
   checkField(fn, o, 'width', isLength, LENGTH_RULE);
@@ -64,12 +103,13 @@ function checkRenderOptions(fn: string, options: RenderOptions | undefined): num
   checkField(fn, o, 'colorMode', isColorMode, "'resolved' or 'css'");
   checkField(fn, o, 'idPrefix', isIdPrefix, "a string that starts with a letter or '_' and holds only letters, digits, '-' and '_'");
   checkField(fn, o, 'onWarning', isFunction, 'a function (message: string) => void');
+  checkField(fn, o, 'overlays', isOverlayMode, "'image' or 'inline'");
   return k;
 }
 
 /** The scene with its debug drawing (last, on top of everything). */
-export function buildDebugScene(face: Face, options: SceneOptions = {}): Scene {
-  const scene = buildScene(face, options);
+export function buildDebugScene(face: Face, options: SceneOptions = {}, inline?: Parameters<typeof buildScene>[2]): Scene {
+  const scene = buildScene(face, options, inline);
   return { ...scene, elements: [...scene.elements, debugElement(scene)] };
 }
 
@@ -78,32 +118,30 @@ export function evaluateAnyDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValue
   return isDebugDyn(dyn) ? evaluateDebugDyn(face, frame, dyn, out) : evaluateDyn(face, frame, dyn, out);
 }
 
-/** The face for an emotion set as a standalone SVG document. */
-export function renderSVG(face: Face, emotions: EmotionSet = {}, options: RenderOptions = {}): string {
-  const fn = 'renderSVG(face, emotionSet, options)';
-  checkFace(fn, face);
-  const k = checkRenderOptions(fn, options);
-  return render(face, evaluateInto(face, emotions, newFrame(face), k, fn), options);
-}
+/** Documents rendered without an idPrefix, for the next default prefix. */
+let documents = 0;
 
-/** The face for a precomputed frame (from evaluateFrame) as a standalone SVG document. */
-export function renderSVGFrame(face: Face, frame: Frame, options: RenderOptions = {}): string {
-  const fn = 'renderSVGFrame(face, frame, options)';
-  checkFace(fn, face);
-  checkFrame(fn, face, frame);
-  checkRenderOptions(fn, options);
-  return render(face, frame, options);
-}
-
-function render(face: Face, frame: Frame, options: RenderOptions): string {
-  const themeValues = themeMap(options.theme, options.onWarning ?? (() => {}));
-  return renderScene(buildDebugScene(face, { ...options, themeValues }), frame, options);
+/**
+ * A frame as a standalone SVG document, its options checked by the caller (checkRenderOptions).
+ * `inline` draws SVG overlays as markup (`overlays: 'inline'`); without it they are images.
+ * renderSVG passes it (render-svg.ts); the element's capture file does not, so it does not
+ * carry the markup reader (about 8 KB gzip).
+ */
+export function renderFrameDocument(face: Face, frame: Frame, options: RenderOptions, inline?: OverlayInliner): string {
+  const warn = options.onWarning ?? (() => {});
+  const themeValues = themeMap(options.theme, warn);
+  const idPrefix = options.idPrefix ?? `grimace-svg${++documents}`;
+  return renderScene(buildDebugScene(face, { ...options, themeValues, idPrefix }, options.overlays === 'inline' ? inline : undefined), frame, options);
 }
 
 /** A built scene (with its debug drawing: buildDebugScene) for a frame as a standalone SVG document. */
 export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {}): string {
   const b = scene.bounds;
-  let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBoxOf(b)}" width="${escapeXml(length(options.width, b.width, 'width'))}" height="${escapeXml(length(options.height, b.height, 'height'))}">`;
+  const size = documentSize(b, options.width, options.height);
+  let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBoxOf(b)}"`;
+  if (size.width !== undefined) out += ` width="${escapeXml(size.width)}"`;
+  if (size.height !== undefined) out += ` height="${escapeXml(size.height)}"`;
+  out += '>';
   // The title is text: what XML cannot carry is dropped (escapeXml), the rest written as given.
   if (options.title !== undefined) out += `<title>${escapeXml(String(options.title))}</title>`;
   const values = createDynValues();

@@ -66,7 +66,7 @@ describe('createLiveRenderer', () => {
 
       const live = paths();
       const ref = document.createElement('div');
-      ref.innerHTML = renderSVGFrame(face, frame, {});
+      ref.innerHTML = renderSVGFrame(face, frame, { idPrefix: 'g' });
       const fromString = Object.fromEntries(Array.from(ref.querySelectorAll('[data-segment]'), (e) => [e.getAttribute('data-segment'), { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') }]));
       const clipLive = svg.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');
       const clipString = ref.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');

@@ -92,8 +92,8 @@ export function goldenSuites(lib, root) {
   return { suites, reference };
 }
 
-/** One case's SVG. */
-export const render = (lib, face, k) => lib.renderSVG(face, k.set, k.options);
+/** One case's SVG, with the ids the goldens were made with (renderSVG's default prefix is new on every call). */
+export const render = (lib, face, k) => lib.renderSVG(face, k.set, { idPrefix: 'g', ...k.options });
 
 /** The hex SHA-256 of a render's UTF-8 bytes (what reference-2009.json holds). */
 export const sha256 = (svg) => createHash('sha256').update(svg, 'utf8').digest('hex');

@@ -180,7 +180,7 @@ describe('emotion sets: the checks emotionValues always made, named by the funct
   });
 
   it('renderSVG without a set is the neutral face; a set left out elsewhere is an error', () => {
-    expect(lib.renderSVG(small)).toBe(lib.renderSVG(small, {}));
+    expect(lib.renderSVG(small, undefined, { idPrefix: 'g' })).toBe(lib.renderSVG(small, {}, { idPrefix: 'g' }));
     expect(typeError(() => lib.evaluate(small, undefined as never)).message).toMatch(/^evaluate\(face, emotionSet, options\): An emotion set is a plain object .*; got undefined/);
   });
 });
@@ -277,7 +277,7 @@ describe('compileFace: the definition', () => {
   });
 
   it('a definition the reader made, and the built-in one, pass unchanged', () => {
-    expect(lib.renderSVG(lib.compileFace(f.definition), { joy: 1 })).toBe(lib.renderSVG(f, { joy: 1 }));
+    expect(lib.renderSVG(lib.compileFace(f.definition), { joy: 1 }, { idPrefix: 'g' })).toBe(lib.renderSVG(f, { joy: 1 }, { idPrefix: 'g' }));
     expect(lib.renderSVG(defFace(base()), {})).toContain('<svg');
   });
 });

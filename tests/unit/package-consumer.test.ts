@@ -172,6 +172,16 @@ describe('from esbuild', () => {
     expect(gzipSync(core!.contents).length).toBeLessThan(gzipSync(all!.contents).length * 0.45);
   });
 
+  it('a tree-shaken bundle keeps every option of what it imports (inline overlays of renderSVG)', async () => {
+    const [out] = await bundle(`import { renderSVG, getDefaultFace } from 'grimace-face'; console.log(renderSVG(getDefaultFace(), { joy: 1 }, { overlays: 'inline' }));`, { platform: 'node' });
+    const file = join(dir, 'inline-bundle.mjs');
+    writeFileSync(file, out!.text);
+    const svg = execFileSync(process.execPath, [file], { encoding: 'utf8' });
+    expect(svg).toMatch(/^<svg/);
+    expect(svg).not.toContain('<image');
+    expect(svg.split('<svg').length - 1).toBeGreaterThan(1); // the hair, inline as a nested <svg>
+  });
+
   it('with --splitting, the light entry loads the Facedata reader only on demand (plain --bundle inlines it, as documented)', async () => {
     const code = `import 'grimace-face/element';`;
     const split = await bundle(code, { splitting: true });

@@ -50,12 +50,20 @@ describe('renderSVG: document', () => {
     expect(() => renderSVG(f, {}, { idPrefix: 'a"b' })).toThrow(TypeError);
   });
 
-  it('is deterministic: same input, same bytes; equals the frame variant', () => {
+  it('is deterministic with an idPrefix: same input, same bytes; equals the frame variant', () => {
     const set = { joy: 0.75, look: 0.3 };
-    const a = renderSVG(f, set, { debug: true });
-    expect(renderSVG(f, set, { debug: true })).toBe(a);
-    expect(renderSVGFrame(f, evaluateFrame(f, set), { debug: true })).toBe(a);
-    expect(renderSVG(testFace(), set, { debug: true })).toBe(a);
+    const a = renderSVG(f, set, { debug: true, idPrefix: 'g' });
+    expect(renderSVG(f, set, { debug: true, idPrefix: 'g' })).toBe(a);
+    expect(renderSVGFrame(f, evaluateFrame(f, set), { debug: true, idPrefix: 'g' })).toBe(a);
+    expect(renderSVG(testFace(), set, { debug: true, idPrefix: 'g' })).toBe(a);
+  });
+
+  it('without an idPrefix, each call has ids of its own, and is otherwise the same', () => {
+    const a = renderSVG(f, { joy: 0.5 }), b = renderSVGFrame(f, evaluateFrame(f, { joy: 0.5 }));
+    const prefix = (svg: string) => /id="(grimace-svg\d+)-clip-/.exec(svg)![1]!;
+    expect(prefix(a)).not.toBe(prefix(b));
+    expect(a.replaceAll(prefix(a), 'g')).toBe(renderSVG(f, { joy: 0.5 }, { idPrefix: 'g' }));
+    expect(b.replaceAll(prefix(b), 'g')).toBe(renderSVG(f, { joy: 0.5 }, { idPrefix: 'g' }));
   });
 
   it('coordinates have at most two decimals and never NaN or -0', () => {
@@ -110,14 +118,14 @@ describe('renderSVG: drawing rules', () => {
   });
 
   it('fills: clipped to the feature outline, moved by the fill offset inside the clip', () => {
-    const svg = renderSVG(f, { look: 1 }); // m_iris: line (0,0)→(8,0), tension 1 → offset (8, 0)
+    const svg = renderSVG(f, { look: 1 }, { idPrefix: 'g' }); // m_iris: line (0,0)→(8,0), tension 1 → offset (8, 0)
     const clip = elements(svg, 'clipPath').find((e) => e.attrs.id === 'g-clip-1')!;
     const clipD = elements(svg.slice(clip.index), 'path')[0]!.attrs.d!;
     // The eye outline: upper lid then lower lid, closed; the mirrored half reversed.
     expect(clipD).toBe('M65 -20C55 -45 25 -45 15 -20C25 0 55 0 65 -20ZM-65 -20C-55 0 -25 0 -15 -20C-25 -45 -55 -45 -65 -20Z');
     expect(svg).toContain('<g class="grimace-fills" clip-path="url(#g-clip-1)"><g data-fill="1" transform="translate(8,0)">');
     // Neutral: no offset. The lids closing move the clip, not the fill.
-    const sleepy = renderSVG(f, { sleepy: 1 });
+    const sleepy = renderSVG(f, { sleepy: 1 }, { idPrefix: 'g' });
     expect(sleepy).toContain('<g data-fill="1" transform="translate(0,0)">');
     expect(sleepy).toContain('<clipPath id="g-clip-1"><path d="M65 -20C55 -33 25 -33 15 -20');
     // The clip is defined before the clipped group; the segments are drawn after the fills.
@@ -154,7 +162,7 @@ describe('renderSVG: drawing rules', () => {
 
   it('stroked="false": the segments only outline the clip', () => {
     const g = face({ features: [feature([segment('s', 'line', [P(0, 0), P(10, 0)]), segment('t', 'line', [P(10, 0), P(0, 10)])], { stroked: false, filled: true, fills: [fill([{ op: 'beginFill', color: rgb(0), alpha: 1 }, { op: 'drawRect', x: 0, y: 0, width: 9, height: 9 }])] })] });
-    const svg = renderSVG(g, {});
+    const svg = renderSVG(g, {}, { idPrefix: 'g' });
     expect(svg).not.toContain('data-segment');
     expect(svg).toContain('<clipPath id="g-clip-0"><path d="M0 0L10 0L0 10Z"/></clipPath>');
   });
@@ -264,7 +272,7 @@ describe('renderSVG: escaping and unsafe input', () => {
         overlay('d', 'http://example.com/x.webp'),
       ],
     });
-    const svg = renderSVG(g, {});
+    const svg = renderSVG(g, {}, { idPrefix: 'g' });
     const imgs = elements(svg, 'image');
     expect(imgs.map((i) => i.attrs.href)).toEqual(['https://example.com/faces/hairdo.svg', 'facedata/img/hair.png', 'data:image/png;base64,AAAA', 'http://example.com/x.webp']);
     expect(imgs[0]!.attrs).toMatchObject({ transform: 'translate(-239,-87) scale(0.93)', opacity: '0.5' });
