@@ -17,8 +17,8 @@ export { writeFacedata, type WriteOptions, type FacedataFile } from './facedata/
 export type { FacedataSource } from './facedata/read.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from './core/index.js';
 export { getDefaultFace } from './core/default-face.js';
-export { renderSVG, renderSVGFrame, faceBounds } from './render/index.js';
-export type { RenderOptions, Bounds } from './render/index.js';
+export { renderSVG, renderSVGFrame, faceBounds, createCanvasRenderer, FrameCache, sharedFrameCache } from './render/index.js';
+export type { RenderOptions, Bounds, CanvasBox, CanvasRenderer, CanvasRendererOptions, FrameCacheStats } from './render/index.js';
 
 /** Parses Facedata sources (XML strings or { xml, url }), in order, into one compiled face. */
 export function parseFacedata(sources: readonly FacedataSource[]): Face {
@@ -31,6 +31,10 @@ export async function loadFacedata(urls: readonly string[], options: LoadOptions
   return compileFace(await fetchFacedata(urls, options));
 }
 
+// Many faces on one canvas.
+export { createCrowd } from './element/crowd.js';
+export type { Crowd, CrowdFace, CrowdFaceOptions, CrowdOptions, CrowdStats } from './element/crowd.js';
+
 // The Grimace API and the <grimace-face> element class.
 export { Grimace, GrimaceFaceElement, SKIN_TONES, defineGrimaceFace, parseEmotions, formatEmotions, describeEmotions, parseFadeTime, parseMood, EmotionsSyntaxError, easeOut } from './element/index.js';
-export type { GrimaceOptions, ScaleMode, CaptureFormat, CaptureOptions, GrimaceEventType, GrimaceEventMap, GrimaceFaceElementEventMap, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail, Skin, SkinTone } from './element/index.js';
+export type { GrimaceOptions, ScaleMode, CaptureFormat, CaptureOptions, GrimaceEventType, GrimaceEventMap, GrimaceFaceElementEventMap, LoadCompleteDetail, EmotionSetDetail, CaptureCompleteDetail, Skin, SkinTone, RendererKind } from './element/index.js';

@@ -3,6 +3,7 @@
 //
 // The rule: the two primaries around the point's angle share it (linearly by angle: at a
 // primary's own angle it alone is active); the distance from the centre is the intensity.
+import type { Face } from './types.js';
 
 type Primary = 'joy' | 'surprise' | 'anger' | 'fear' | 'disgust' | 'sadness';
 
@@ -109,4 +110,11 @@ export function moodToEmotions(valence: number, arousal: number): Record<string,
     if (x !== undefined && x > 0) out[p] = x;
   }
   return out;
+}
+
+/** moodToEmotions, less the emotions `face` does not define (what a face can show of the mood). */
+export function moodForFace(face: Face, valence: number, arousal: number): Record<string, number> {
+  const set = moodToEmotions(valence, arousal);
+  for (const name of Object.keys(set)) if (!face.channelIndex.has(name)) delete set[name];
+  return set;
 }

@@ -2,8 +2,8 @@
 // Grimace.capture() call (a dynamic import), so pages that never capture do not download it.
 import type { Face, Frame } from '../core/types.js';
 import { renderFrameDocument } from '../render/svg-string.js';
-import { themeColors } from '../render/color.js';
 import { isImageDataUrl } from '../render/url.js';
+import { cssTheme } from './css-theme.js';
 import { untilAborted } from './until-aborted.js';
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
@@ -11,8 +11,8 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 export interface CaptureRequest {
   readonly face: Face;
   readonly frame: Frame;
-  /** The live <svg>: its computed style gives the theme colours the page's CSS sets. */
-  readonly svg: SVGSVGElement;
+  /** The element the face is drawn in: its computed style gives the theme colours the page's CSS sets. */
+  readonly svg: Element;
   readonly debug: boolean;
   /** The size in CSS pixels; a PNG has pixelRatio pixels per CSS pixel. */
   readonly width: number;
@@ -42,45 +42,16 @@ async function waitingFor<T>({ waiting }: CaptureRequest, what: string, work: ()
   }
 }
 
-/** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
-const themeCache = new WeakMap<Face, readonly string[]>();
-function faceThemes(face: Face): readonly string[] {
-  let names = themeCache.get(face);
-  if (!names) themeCache.set(face, (names = [...themeColors(face.definition).keys()].sort()));
-  return names;
-}
-
 /** The frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
 async function standaloneSVG(r: CaptureRequest): Promise<string> {
   const { face, frame, svg, debug, width, height } = r;
-  const theme: Record<string, string> = {};
-  const style = getComputedStyle(svg);
-  for (const name of faceThemes(face)) {
-    const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
-    if (v) theme[name] = v;
-  }
+  const theme = cssTheme(svg, face);
   const text = renderFrameDocument(face, frame, { theme, debug, width, height });
   // Our own serialised SVG, not input: [^>]* stops at each tag's end.
   if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
   const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
   await Promise.all(Array.from(doc.getElementsByTagNameNS(SVG_NS, 'image'), (img) => inlineImage(img, r)));
   return new XMLSerializer().serializeToString(doc);
-}
-
-let colorProbe: CanvasRenderingContext2D | null | undefined;
-
-/** A CSS colour as the browser normalises it (#rrggbb or rgba(…)), or '' when it is not one. */
-function cssColor(value: string): string {
-  if (!value) return '';
-  colorProbe ??= document.createElement('canvas').getContext('2d');
-  if (!colorProbe) return '';
-  // An invalid value leaves fillStyle as it was: set it from two different colours and compare.
-  colorProbe.fillStyle = '#000';
-  colorProbe.fillStyle = value;
-  const a = String(colorProbe.fillStyle);
-  colorProbe.fillStyle = '#fff';
-  colorProbe.fillStyle = value;
-  return a === String(colorProbe.fillStyle) ? a : '';
 }
 
 const XLINK_NS = 'http://www.w3.org/1999/xlink';

@@ -12,7 +12,7 @@
 import { getDefaultFace } from '../core/default-face.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
-import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type ScaleMode } from './grimace.js';
+import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type RendererKind, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
 
 /** The names of the `skin` attribute's tones. */
@@ -42,9 +42,9 @@ function skinRule(value: string | null): string {
   return `:host { ${Object.entries(tone).map(([k, v]) => `--grimace-${k}: ${v};`).join(' ')} }`;
 }
 
-const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'mood', 'emotions'] as const;
+const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
 /** Properties a page may have set before the element was defined (in this order: emotions last). */
-const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'exaggeration', 'mood', 'emotions'] as const;
+const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
 type AttributeName = (typeof ATTRIBUTES)[number];
 
 const CSS = `
@@ -230,6 +230,19 @@ export class GrimaceFaceElement extends Base {
     this.#setOptional('skin', value);
   }
 
+  /** 'svg' (default) or 'canvas': the picture drawn on a canvas, for pages with many faces (loaded on first use). */
+  get renderer(): RendererKind {
+    return this.getAttribute('renderer') === 'canvas' ? 'canvas' : 'svg';
+  }
+  set renderer(value: RendererKind) {
+    this.setAttribute('renderer', String(value));
+  }
+
+  /** Reads the page's --grimace-* colours again (a canvas face; an SVG face follows CSS by itself). */
+  refreshTheme(): void {
+    this.#ensure().refreshTheme();
+  }
+
   // ── Events ─────────────────────────────────────────────────────────────────────────────
 
   override addEventListener<K extends keyof GrimaceFaceElementEventMap>(type: K, listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
@@ -357,6 +370,16 @@ export class GrimaceFaceElement extends Base {
     return this.#grimace;
   }
 
+  #themeObserver: MutationObserver | null = null;
+  /** A canvas face reads its colours from CSS: again when the element's style or class changes. */
+  #watchTheme(on: boolean): void {
+    this.#themeObserver?.disconnect();
+    this.#themeObserver = null;
+    if (!on || typeof MutationObserver !== 'function') return;
+    this.#themeObserver = new MutationObserver(() => this.#grimace?.refreshTheme());
+    this.#themeObserver.observe(this, { attributes: true, attributeFilter: ['style', 'class'] });
+  }
+
   /** The shadow root's <style> for the `skin` attribute, made on first use. */
   #skinStyle(): HTMLStyleElement {
     const root = this.shadowRoot!;
@@ -414,7 +437,14 @@ export class GrimaceFaceElement extends Base {
         case 'skin':
           // Its own rule, written only for a good value: a bad one keeps the skin that shows.
           this.#skinStyle().textContent = skinRule(value);
+          grimace.refreshTheme();
           break;
+        case 'renderer': {
+          const kind = value === null ? 'svg' : value.trim().toLowerCase();
+          if (kind !== 'svg' && kind !== 'canvas') throw new TypeError(`renderer: ${JSON.stringify(value)} — the renderer must be "svg" or "canvas"`);
+          grimace.setRenderer(kind).then(() => this.#watchTheme(kind === 'canvas'), (e: unknown) => this.#report('renderer', e));
+          break;
+        }
       }
     } catch (e) {
       this.#report(name, e);

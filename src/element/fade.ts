@@ -62,3 +62,21 @@ export const FADE_TIME_RULE = `the fade time must be a number of seconds from 0 
 export function isFadeTime(seconds: unknown): seconds is number {
   return typeof seconds === 'number' && seconds >= 0 && seconds <= MAX_FADE_SECONDS;
 }
+
+let reducedMotionQuery: MediaQueryList | null | undefined;
+
+function prefersReducedMotion(): boolean {
+  if (reducedMotionQuery === undefined) {
+    reducedMotionQuery = typeof globalThis.matchMedia === 'function' ? globalThis.matchMedia('(prefers-reduced-motion: reduce)') : null;
+  }
+  return reducedMotionQuery?.matches ?? false;
+}
+
+/**
+ * A fade time in seconds, checked by the rule the `fade` attribute follows too (fade.ts
+ * isFadeTime: 0 to MAX_FADE_SECONDS), as the milliseconds to fade (none with prefers-reduced-motion).
+ */
+export function fadeMs(v: unknown): number {
+  if (!isFadeTime(v)) throw new TypeError(`fadeTime: ${typeof v === 'number' ? String(v) : typeof v} — ${FADE_TIME_RULE}`);
+  return prefersReducedMotion() ? 0 : v * 1000;
+}

@@ -6,11 +6,11 @@
 import { compileFace } from '../core/compile.js';
 import { getDefaultFace } from '../core/default-face.js';
 import { isKnownName, toGeometry } from '../core/evaluate.js';
-import { moodToEmotions } from '../core/mood.js';
-import type { EmotionSet, Face, Geometry } from '../core/types.js';
+import { moodForFace } from '../core/mood.js';
+import type { EmotionSet, Face, Frame, Geometry } from '../core/types.js';
 import type { LoadOptions } from '../facedata/load.js';
 import { describeEmotions } from './emotions-attr.js';
-import { FADE_TIME_RULE, isFadeTime } from './fade.js';
+import { fadeMs } from './fade.js';
 import { type Bounds, createLiveRenderer } from './render-adapter.js';
 import { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
@@ -30,6 +30,8 @@ export interface GrimaceOptions {
   readonly scaleMode?: ScaleMode;
   /** Draw muscles and nodes as the 2009 Facemap tool did. */
   readonly debug?: boolean;
+  /** 'svg' (default) or 'canvas' (loaded on first use; the SVG shows until it has): see setRenderer. */
+  readonly renderer?: RendererKind;
   /** Where events are dispatched (default: an EventTarget of this instance). */
   readonly eventTarget?: EventTarget;
   /** The element that gets role="img" and the aria-label (default: the <svg>; null: none). */
@@ -82,14 +84,6 @@ export interface CaptureOptions {
 
 const SVG_NS = 'http://www.w3.org/2000/svg';
 let instances = 0;
-let reducedMotionQuery: MediaQueryList | null | undefined;
-
-function prefersReducedMotion(): boolean {
-  if (reducedMotionQuery === undefined) {
-    reducedMotionQuery = typeof globalThis.matchMedia === 'function' ? globalThis.matchMedia('(prefers-reduced-motion: reduce)') : null;
-  }
-  return reducedMotionQuery?.matches ?? false;
-}
 
 function abortError(message: string): Error {
   return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
@@ -120,19 +114,25 @@ function scaleMode(v: unknown, who: string): ScaleMode {
   return v;
 }
 
-/**
- * A fade time in seconds, checked by the rule the `fade` attribute follows too (fade.ts
- * isFadeTime: 0 to MAX_FADE_SECONDS), as the milliseconds to fade (none with prefers-reduced-motion).
- */
-function fadeMs(v: unknown): number {
-  if (!isFadeTime(v)) throw new TypeError(`fadeTime: ${typeof v === 'number' ? String(v) : typeof v} — ${FADE_TIME_RULE}`);
-  return prefersReducedMotion() ? 0 : v * 1000;
+
+/** What draws the face: the live SVG renderer, or the canvas view (renderer: 'canvas'). */
+interface View {
+  update(frame: Frame): void;
+  setDebug(on: boolean): void;
+  destroy(): void;
+  refreshTheme(): void;
+  readonly bounds: Bounds;
 }
 
 interface Live {
-  readonly svg: SVGSVGElement;
-  readonly renderer: ReturnType<typeof createLiveRenderer>;
+  /** The <svg> or the <canvas> in the container. */
+  readonly svg: SVGSVGElement | HTMLCanvasElement;
+  readonly renderer: View;
 }
+
+export type RendererKind = 'svg' | 'canvas';
+type CanvasViewModule = typeof import('./canvas-view.js');
+let canvasViews: Promise<CanvasViewModule> | undefined;
 
 export class Grimace {
   readonly container: Element | ShadowRoot;
@@ -140,6 +140,10 @@ export class Grimace {
   #live: Live;
   readonly #events: EventTarget;
   readonly #labelTarget: Element | null | undefined;
+  /** The canvas view's module while the face is drawn on a canvas. */
+  #canvas: CanvasViewModule | null = null;
+  /** The renderer asked for last (setRenderer may still be loading it). */
+  #wanted: RendererKind = 'svg';
   /** The aria-label this instance wrote last. */
   #label: string | null = null;
   readonly #options: GrimaceOptions;
@@ -173,6 +177,9 @@ export class Grimace {
     this.#live = this.#build(this.#state);
     container.appendChild(this.#live.svg);
     this.#updateLabel();
+    if (options.renderer !== undefined && options.renderer !== 'svg') {
+      this.setRenderer(options.renderer).catch((e: unknown) => this.#emit('error', asError(e)));
+    }
     // The first face has loaded too: said once listeners added in this task can hear it,
     // unless a load or another face has come first (that one says so when it is shown).
     const first = this.#state;
@@ -203,9 +210,44 @@ export class Grimace {
     return this.#state.face.expressions;
   }
 
-  /** The <svg> the face is drawn into (a new one after each loadFacedata or restart). */
-  get svg(): SVGSVGElement {
+  /** The <svg> the face is drawn into (a new one after each loadFacedata or restart); null while it is drawn on a canvas. */
+  get svg(): SVGSVGElement | null {
+    return this.#canvas ? null : (this.#live.svg as SVGSVGElement);
+  }
+
+  /** The <svg> or <canvas> the face is drawn into. */
+  get element(): SVGSVGElement | HTMLCanvasElement {
     return this.#live.svg;
+  }
+
+  // ── The renderer ────────────────────────────────────────────────────────────────────────
+
+  /** Which renderer draws the face now. */
+  getRenderer(): RendererKind {
+    return this.#canvas ? 'canvas' : 'svg';
+  }
+
+  /**
+   * Draws the face with the SVG renderer (the default: exact, styleable, printable) or on a
+   * canvas (for many faces: see createCrowd). The canvas renderer loads on first use; until
+   * it has, the SVG stays. The debug drawing is the SVG renderer's only. Extension.
+   */
+  async setRenderer(kind: RendererKind): Promise<void> {
+    if (kind !== 'svg' && kind !== 'canvas') throw new TypeError(`setRenderer: the renderer must be "svg" or "canvas"; got ${JSON.stringify(String(kind))}`);
+    this.#wanted = kind;
+    if (kind === 'canvas' && !this.#canvas) {
+      const module = await (canvasViews ??= import('./canvas-view.js'));
+      if (this.#wanted !== 'canvas' || this.#destroyed) return;
+      this.#canvas = module;
+    } else if (kind === 'svg' && this.#canvas) {
+      this.#canvas = null;
+    } else return;
+    this.#swap(this.#state, this.#build(this.#state));
+  }
+
+  /** Reads the page's --grimace-* colours again, for a face on a canvas (an SVG face follows CSS by itself). */
+  refreshTheme(): void {
+    this.#live.renderer.refreshTheme();
   }
 
   /**
@@ -288,9 +330,7 @@ export class Grimace {
    * moodToEmotions), fading like setEmotion. Emotions the face does not define are left out.
    */
   setMood(valence: number, arousal: number, fadeTime = 0): void {
-    const set = moodToEmotions(valence, arousal);
-    for (const name of Object.keys(set)) if (!this.#state.face.channelIndex.has(name)) delete set[name];
-    this.setEmotion(set, fadeTime);
+    this.setEmotion(moodForFace(this.#state.face, valence, arousal), fadeTime);
   }
 
   /** Scales every movement from neutral (0…2; 1 as defined), fading there like setEmotion. Extension. */
@@ -580,21 +620,27 @@ export class Grimace {
     this.#events.dispatchEvent(new CustomEvent(type, { detail, bubbles: spreads, composed: spreads }));
   }
 
-  /** A new <svg> with a live renderer for the state, not yet in the page. Throws for a face that cannot be drawn. */
+  /** A new <svg> (or <canvas>) with its renderer for the state, not yet in the page. Throws for a face that cannot be drawn. */
   #build(state: FaceState): Live {
     const doc = (this.container as Node).ownerDocument ?? document;
-    const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
-    for (const [k, v] of Object.entries(this.#options.svgAttributes ?? {})) svg.setAttribute(k, v);
-    // Labelled elsewhere (the element's host): the <svg> is not a second, unnamed image.
-    if (this.#labelTarget !== undefined) svg.setAttribute('aria-hidden', 'true');
-    const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
+    let live: Live;
+    if (this.#canvas) {
+      const view = this.#canvas.createCanvasView(doc, state.face, (m) => console.warn(`grimace-face: ${m}`));
+      live = { svg: view.element, renderer: { update: (f) => view.update(f), setDebug: () => {}, destroy: () => view.destroy(), refreshTheme: () => view.refreshTheme(), bounds: view.bounds } };
+    } else {
+      const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
+      const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
+      live = { svg, renderer: { update: (f) => renderer.update(f), setDebug: (on) => renderer.setDebug(on), destroy: () => renderer.destroy(), refreshTheme: () => {}, bounds: renderer.bounds } };
+    }
+    for (const [k, v] of Object.entries(this.#options.svgAttributes ?? {})) live.svg.setAttribute(k, v);
+    // Labelled elsewhere (the element's host): the picture is not a second, unnamed image.
+    if (this.#labelTarget !== undefined) live.svg.setAttribute('aria-hidden', 'true');
     try {
-      renderer.update(state.frame);
+      live.renderer.update(state.frame);
     } catch (e) {
-      renderer.destroy();
+      live.renderer.destroy();
       throw e;
     }
-    const live = { svg, renderer };
     this.#layout(live);
     return live;
   }
@@ -619,7 +665,7 @@ export class Grimace {
 
   #layout(live: Live = this.#live): void {
     const { svg, renderer: { bounds: b } } = live;
-    svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
+    if (!this.#canvas) svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
     const s = svg.style;
     s.display = 'block';
     s.position = 'relative';

@@ -21,5 +21,8 @@ export { debugElement, evaluateDebugDyn, writeNodeDots } from './scene-debug.js'
 export type { RenderOptions } from './svg-string.js';
 export { buildDebugScene, escapeXml, evaluateAnyDyn, renderScene } from './svg-string.js';
 export { renderSVG, renderSVGFrame } from './render-svg.js';
+export type { CanvasBox, CanvasRenderer, CanvasRendererOptions } from './canvas.js';
+export { createCanvasRenderer } from './canvas.js';
+export { FrameCache, sharedFrameCache, type FrameCacheStats } from './frame-cache.js';
 export type { LiveRenderer, LiveRendererOptions } from './live.js';
 export { createLiveRenderer, provideDebugDrawing } from './live.js';

@@ -134,6 +134,14 @@ export function writeSegmentBrush(sink: PathSink, face: Face, s: number, nodes: 
   brushOutlineInto(type, pts, face.segments[s]!.brush!, upper, lower, mirrored ? MIRROR_AXIS : NO_AXIS);
   writeBrushOutline(sink, { type, upper, lower });
 }
+/**
+ * A mirrored brush segment in a symmetric frame: its half, then the mirror half as the exact
+ * reflection of that outline (the same numbers, x negated) instead of a second computation.
+ */
+export function writeSymmetricBrush(sink: PathSink, face: Face, s: number, nodes: Float64Array): void {
+  writeSegmentBrush(sink, face, s, nodes, true);
+  writeBrushOutline(sink, { type: lastType, upper, lower }, -1);
+}
 /** The curve type of the outline last written into `upper`, `lower`. */
 let lastType: CurveType = 'line';
 const MIRROR_AXIS = { mirrorAxis: true }, NO_AXIS = { mirrorAxis: false };
@@ -211,9 +219,7 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
       out.opacity = opacityText(o);
       builder.reset();
       if (together && frame.symmetric && dyn.brush) {
-        // The mirror half is the exact reflection: its outline is this one reflected (the same numbers).
-        writeSegmentBrush(builder, face, dyn.segment, frame.nodes, true);
-        writeBrushOutline(builder, { type: lastType, upper, lower }, -1);
+        writeSymmetricBrush(builder, face, dyn.segment, frame.nodes);
       } else {
         writeHalf(builder, face, dyn.segment, frame, dyn.brush, dyn.mirrored, false);
         if (together) writeHalf(builder, face, dyn.segment, frame, dyn.brush, true, true);

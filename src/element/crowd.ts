@@ -1,0 +1,222 @@
+// Many faces on one canvas: createCrowd(canvas) draws any number of faces, each in a box of
+// its own, with the canvas renderer and its shared frame cache, in the page's one animation
+// loop. Each face has the emotion API of Grimace (setEmotion with fades, setMood,
+// setExaggeration, getEmotion) and an `emotionset` event; the canvas has role="img" and a
+// label that says how many faces it shows (a page can give its own).
+import { getDefaultFace } from '../core/default-face.js';
+import { moodForFace } from '../core/mood.js';
+import type { EmotionSet, Face } from '../core/types.js';
+import { type CanvasBox, type CanvasRenderer, createCanvasRenderer } from '../render/canvas.js';
+import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
+import { cssTheme } from './css-theme.js';
+import { fadeMs } from './fade.js';
+import { FaceState } from './state.js';
+import { sharedTicker, type TickerClient } from './ticker.js';
+
+export interface CrowdFaceOptions {
+  /** The face (default: the built-in face). */
+  readonly face?: Face;
+  readonly emotions?: EmotionSet;
+  readonly exaggeration?: number;
+  /** Where in the canvas, in CSS pixels: the face is fitted into this box, centred. */
+  readonly x: number;
+  readonly y: number;
+  readonly width: number;
+  readonly height: number;
+  /** Colours for this face's themable slots; others come from the canvas's CSS (--grimace-*). */
+  readonly theme?: Readonly<Record<string, string>>;
+}
+
+export interface CrowdFace extends EventTarget {
+  readonly face: Face;
+  readonly box: CanvasBox;
+  setEmotion(set: EmotionSet, fadeTime?: number): void;
+  getEmotion(): Record<string, number>;
+  setMood(valence: number, arousal: number, fadeTime?: number): void;
+  setExaggeration(exaggeration: number, fadeTime?: number): void;
+  /** Moves or resizes the face's box (CSS pixels). */
+  setBox(box: CanvasBox): void;
+  /** Takes the face out of the crowd. */
+  remove(): void;
+}
+
+export interface CrowdOptions {
+  /** The frame cache (default: the page's shared one); false: none. */
+  readonly cache?: FrameCache | false;
+  /** Device pixels per CSS pixel (default: the display's, followed when it changes). */
+  readonly pixelRatio?: number;
+}
+
+export interface CrowdStats {
+  /** Canvas repaints so far. */
+  readonly frames: number;
+  /** Faces drawn from the frame cache, and drawn in full. */
+  readonly cached: number;
+  readonly drawn: number;
+}
+
+export interface Crowd {
+  readonly canvas: HTMLCanvasElement;
+  readonly faces: readonly CrowdFace[];
+  add(options: CrowdFaceOptions): CrowdFace;
+  /** Reads the canvas's CSS colours (--grimace-*) again and repaints. */
+  refreshTheme(): void;
+  readonly stats: CrowdStats;
+  /** Stops drawing, empties the crowd and releases the canvas. */
+  destroy(): void;
+}
+
+function checkBox(fn: string, box: CanvasBox): CanvasBox {
+  if (typeof box !== 'object' || box === null) throw new TypeError(`${fn}: the box must be an object { x, y, width, height }`);
+  for (const k of ['x', 'y', 'width', 'height'] as const) {
+    const v = box[k];
+    if (typeof v !== 'number' || !Number.isFinite(v) || ((k === 'width' || k === 'height') && !(v > 0))) {
+      throw new TypeError(`${fn}: ${k} must be a finite number${k === 'width' || k === 'height' ? ' above 0' : ''}; got ${String(v)}`);
+    }
+  }
+  return { x: box.x, y: box.y, width: box.width, height: box.height };
+}
+
+/** A crowd drawn on `canvas` (its CSS size is the drawing's size; the pixels follow it). */
+export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {}): Crowd {
+  if (!canvas || typeof canvas.getContext !== 'function') throw new TypeError('createCrowd(canvas, options): canvas must be a <canvas> element');
+  const ctx = canvas.getContext('2d');
+  if (!ctx) throw new Error('createCrowd: no 2D canvas context');
+  const cache = options.cache ?? sharedFrameCache;
+  const members: Member[] = [];
+  let dirty = true;
+  let destroyed = false;
+  let frames = 0, cached = 0, drawn = 0;
+  const ratio = (): number => options.pixelRatio ?? ((canvas.ownerDocument.defaultView?.devicePixelRatio ?? 1) || 1);
+  const authorLabel = canvas.hasAttribute('aria-label');
+  if (!canvas.hasAttribute('role')) canvas.setAttribute('role', 'img');
+
+  interface Member {
+    readonly api: CrowdFace;
+    readonly state: FaceState;
+    readonly renderer: CanvasRenderer;
+    box: CanvasBox;
+    readonly theme: Readonly<Record<string, string>> | undefined;
+  }
+
+  const client: TickerClient = {
+    tick: (now) => {
+      if (destroyed) return false;
+      let fading = false;
+      for (const m of members) {
+        const progress = m.state.step(now);
+        if (progress === undefined) continue;
+        dirty = true;
+        if (progress === 'arrived') m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));
+        else fading = true;
+      }
+      if (dirty) paint();
+      return fading || members.some((m) => m.state.isFading);
+    },
+  };
+  const wake = (): void => {
+    dirty = true;
+    if (!destroyed) sharedTicker().add(client);
+  };
+
+  function paint(): void {
+    dirty = false;
+    const pr = ratio();
+    const rect = canvas.getBoundingClientRect();
+    const w = Math.max(1, Math.round(rect.width * pr)), h = Math.max(1, Math.round(rect.height * pr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    ctx!.setTransform(1, 0, 0, 1, 0, 0);
+    ctx!.clearRect(0, 0, w, h);
+    frames++;
+    for (const m of members) {
+      if (m.renderer.draw(ctx!, m.state.frame, m.box, pr) === 'cache') cached++;
+      else drawn++;
+    }
+  }
+
+  function label(): void {
+    if (!authorLabel) canvas.setAttribute('aria-label', members.length === 1 ? '1 face' : `${members.length} faces`);
+  }
+
+  function themeFor(face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> {
+    return { ...(canvas.isConnected ? cssTheme(canvas, face) : {}), ...own };
+  }
+
+  const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => wake()) : null;
+  resize?.observe(canvas);
+
+  const crowd: Crowd = {
+    canvas,
+    get faces() {
+      return members.map((m) => m.api);
+    },
+    add(o) {
+      if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
+      if (typeof o !== 'object' || o === null) throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
+      let box = checkBox('crowd.add(options)', o);
+      const face = o.face ?? getDefaultFace();
+      const state = new FaceState(face, o.emotions ?? {}, o.exaggeration ?? 1);
+      const renderer = createCanvasRenderer(face, { cache, theme: themeFor(face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
+      const events = new EventTarget();
+      const arrive = (progress: 'arrived' | 'fading'): void => {
+        wake();
+        if (progress === 'arrived') events.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: state.getEmotion() } }));
+      };
+      const api: CrowdFace = Object.assign(events, {
+        face,
+        get box() {
+          return box;
+        },
+        setEmotion(set: EmotionSet, fadeTime = 0) {
+          arrive(state.setEmotion(set, fadeMs(fadeTime), performance.now()));
+        },
+        getEmotion: () => state.getEmotion(),
+        setMood(valence: number, arousal: number, fadeTime = 0) {
+          api.setEmotion(moodForFace(face, valence, arousal), fadeTime);
+        },
+        setExaggeration(k: number, fadeTime = 0) {
+          arrive(state.setExaggeration(k, fadeMs(fadeTime), performance.now()));
+        },
+        setBox(next: CanvasBox) {
+          box = checkBox('face.setBox(box)', next);
+          member.box = box;
+          wake();
+        },
+        remove() {
+          const i = members.indexOf(member);
+          if (i < 0) return;
+          members.splice(i, 1);
+          renderer.destroy();
+          label();
+          wake();
+        },
+      });
+      const member: Member = { api, state, renderer, box, theme: o.theme };
+      members.push(member);
+      label();
+      wake();
+      return api;
+    },
+    refreshTheme() {
+      for (const m of members) m.renderer.setTheme(themeFor(m.state.face, m.theme));
+      wake();
+    },
+    get stats() {
+      return { frames, cached, drawn };
+    },
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      sharedTicker().remove(client);
+      resize?.disconnect();
+      for (const m of members) m.renderer.destroy();
+      members.length = 0;
+      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.clearRect(0, 0, canvas.width, canvas.height);
+    },
+  };
+  return crowd;
+}
