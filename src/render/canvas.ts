@@ -56,6 +56,15 @@ interface Program {
   readonly id: string;
 }
 
+/** Where a face's pixels go: the scale, the sub-pixel shift inside its bitmaps, their size. */
+interface Placement {
+  readonly k: number;
+  readonly fx: number;
+  readonly fy: number;
+  readonly w: number;
+  readonly h: number;
+}
+
 export interface CanvasBox {
   /** The box the face is fitted into (centred, proportions kept), in CSS pixels of the canvas. */
   readonly x: number;
@@ -326,15 +335,15 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
   });
   const overlaysPending = (): boolean => program.over.some((_, i) => loaded[i] === undefined);
 
-  function layerBitmaps(w: number, h: number, k: number): NonNullable<typeof layers> {
-    const key = `${w}x${h}@${k}`;
+  function layerBitmaps(p: Placement): NonNullable<typeof layers> {
+    const key = `${p.w}x${p.h}@${p.k}+${p.fx},${p.fy}`;
     if (layers?.key === key) return layers;
     const { bounds: b } = program;
     const make = (draw: (ctx: Ctx) => void, empty: boolean): Bitmap | null => {
       if (empty) return null;
-      const bmp = newBitmap(w, h);
+      const bmp = newBitmap(p.w, p.h);
       const ctx = context(bmp);
-      ctx.setTransform(k, 0, 0, k, -k * b.x, -k * b.y);
+      ctx.setTransform(p.k, 0, 0, p.k, p.fx - p.k * b.x, p.fy - p.k * b.y);
       draw(ctx);
       return bmp;
     };
@@ -342,20 +351,20 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
     const neutral = neutralFrame(face);
     layers = {
       key,
-      under: make((ctx) => drawOps(ctx, face, neutral, program.under, k), program.under.length === 0),
-      over: make((ctx) => program.over.forEach((op, i) => { const img = loaded[i]; if (img) drawOverlay(ctx, op, img, k); }), !program.over.some((_, i) => loaded[i])),
+      under: make((ctx) => drawOps(ctx, face, neutral, program.under, p.k), program.under.length === 0),
+      over: make((ctx) => program.over.forEach((op, i) => { const img = loaded[i]; if (img) drawOverlay(ctx, op, img, p.k); }), !program.over.some((_, i) => loaded[i])),
     };
     return layers;
   }
 
-  /** The whole face at the origin of `ctx` (a bitmap of w × h pixels, or a place in a canvas). */
-  function drawFace(ctx: Ctx, frame: Frame, ox: number, oy: number, w: number, h: number, k: number): void {
-    const l = layerBitmaps(w, h, k);
+  /** The whole face with its pixel box at (ox, oy) of `ctx` (a bitmap of its own, or a place in a canvas). */
+  function drawFace(ctx: Ctx, frame: Frame, p: Placement, ox: number, oy: number): void {
+    const l = layerBitmaps(p);
     const { bounds: b } = program;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (l.under) ctx.drawImage(l.under, ox, oy);
-    ctx.setTransform(k, 0, 0, k, ox - k * b.x, oy - k * b.y);
-    drawOps(ctx, face, frame, program.moving, k);
+    ctx.setTransform(p.k, 0, 0, p.k, ox + p.fx - p.k * b.x, oy + p.fy - p.k * b.y);
+    drawOps(ctx, face, frame, program.moving, p.k);
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     if (l.over) ctx.drawImage(l.over, ox, oy);
   }
@@ -368,15 +377,17 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
       const { bounds: b } = program;
       const s = Math.min(box.width / b.width, box.height / b.height);
       const k = s * pixelRatio;
-      const w = Math.max(1, Math.ceil(b.width * k)), h = Math.max(1, Math.ceil(b.height * k));
-      // The face's pixel box starts on a whole device pixel, so bitmaps and paths line up.
-      const ox = Math.round((box.x + (box.width - b.width * s) / 2) * pixelRatio);
-      const oy = Math.round((box.y + (box.height - b.height * s) / 2) * pixelRatio);
+      // Where the SVG would put the face (centred in the box), as a whole device pixel (ox, oy)
+      // for the bitmaps plus the fraction (in 1/16 px) the drawing inside them is shifted by.
+      const x = (box.x + (box.width - b.width * s) / 2) * pixelRatio;
+      const y = (box.y + (box.height - b.height * s) / 2) * pixelRatio;
+      const ox = Math.floor(x), oy = Math.floor(y);
+      const p: Placement = { k, fx: Math.round((x - ox) * 16) / 16, fy: Math.round((y - oy) * 16) / 16, w: Math.max(1, Math.ceil(b.width * k) + 1), h: Math.max(1, Math.ceil(b.height * k) + 1) };
       if (!cache || overlaysPending()) {
-        drawFace(ctx, frame, ox, oy, w, h, k);
+        drawFace(ctx, frame, p, ox, oy);
         return 'drawn';
       }
-      const key = cache.key(program.id, w, h, k, frame.tensions);
+      const key = cache.key(`${program.id}+${p.fx},${p.fy}`, p.w, p.h, k, frame.tensions);
       const hit = cache.get(key);
       ctx.setTransform(1, 0, 0, 1, 0, 0);
       if (hit) {
@@ -384,12 +395,12 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
         return 'cache';
       }
       if (cache.admit(key)) {
-        const bmp = newBitmap(w, h);
-        drawFace(context(bmp), frame, 0, 0, w, h, k);
-        cache.set(key, bmp, w * h * 4);
+        const bmp = newBitmap(p.w, p.h);
+        drawFace(context(bmp), frame, p, 0, 0);
+        cache.set(key, bmp, p.w * p.h * 4);
         ctx.setTransform(1, 0, 0, 1, 0, 0);
         ctx.drawImage(bmp, ox, oy);
-      } else drawFace(ctx, frame, ox, oy, w, h, k);
+      } else drawFace(ctx, frame, p, ox, oy);
       return 'drawn';
     },
     setTheme(theme) {

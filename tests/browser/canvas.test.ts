@@ -1,0 +1,256 @@
+// The canvas renderer, the frame cache and the crowd in Chromium: the same pictures as the SVG
+// renderer (every emotion, a blend, one side, 1× and 2×), cache hits and eviction within the
+// budget, theming from CSS, the element's API, events and accessibility with renderer="canvas",
+// and many faces added and removed with nothing left behind.
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { startHarness, type Harness } from './harness.js';
+
+let h: Harness;
+let page: Page;
+
+beforeAll(async () => {
+  h = await startHarness();
+  page = await h.open('<div id="box"></div>');
+});
+
+afterAll(async () => {
+  await h?.close();
+});
+
+/** SVG (renderSVGFrame drawn as an image) and canvas pictures of the same frame, compared. */
+const compare = (set: Record<string, number>, ratio: number) => page.evaluate(async ([set, ratio]) => {
+  const G = (window as any).G;
+  const face = G.getDefaultFace();
+  const frame = G.evaluateFrame(face, set);
+  const W = 200, H = 240, w = W * ratio, h = H * ratio;
+  const img = new Image();
+  img.src = URL.createObjectURL(new Blob([G.renderSVGFrame(face, frame, { width: w, height: h })], { type: 'image/svg+xml' }));
+  await img.decode();
+  const a = document.createElement('canvas');
+  a.width = w; a.height = h;
+  a.getContext('2d')!.drawImage(img, 0, 0, w, h);
+  const b = document.createElement('canvas');
+  b.width = w; b.height = h;
+  const renderer = G.createCanvasRenderer(face, { cache: false });
+  // The hair overlay loads first (an image): wait for the renderer to say so.
+  await new Promise<void>((resolve) => {
+    const r2 = G.createCanvasRenderer(face, { cache: false, onChange: () => resolve() });
+    r2.draw(b.getContext('2d'), frame, { x: 0, y: 0, width: W, height: H }, ratio);
+    setTimeout(resolve, 1000);
+  });
+  renderer.draw(b.getContext('2d'), frame, { x: 0, y: 0, width: W, height: H }, ratio);
+  const da = a.getContext('2d')!.getImageData(0, 0, w, h).data;
+  const db = b.getContext('2d')!.getImageData(0, 0, w, h).data;
+  let sum = 0, off = 0, opaque = 0;
+  for (let i = 0; i < da.length; i += 4) {
+    let d = 0;
+    for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(da[i + c]! - db[i + c]!));
+    sum += d;
+    if (d > 96) off++;
+    if (db[i + 3]! > 200) opaque++;
+  }
+  return { mean: sum / (w * h), off: off / (w * h), opaque: opaque / (w * h) };
+}, [set, ratio] as const);
+
+describe('the canvas renderer draws what the SVG renderer draws', () => {
+  const sets: Record<string, number>[] = [
+    {}, { joy: 1 }, { sadness: 1 }, { surprise: 1 }, { fear: 1 }, { anger: 1 }, { disgust: 1 }, { contempt: 1 },
+    { joy: 0.75, surprise: 0.75 }, { 'AU2.left': 1, 'AU12.right': 0.8 }, { wink: 1 },
+  ];
+  for (const ratio of [1, 2]) {
+    for (const set of sets) {
+      it(`${JSON.stringify(set)} at ${ratio}×`, async () => {
+        const r = await compare(set, ratio);
+        expect(r.opaque).toBeGreaterThan(0.4); // a face was drawn
+        expect(r.mean).toBeLessThan(1.5); // of 255, over every pixel
+        expect(r.off).toBeLessThan(0.003); // pixels that differ clearly: antialiasing at edges only
+      });
+    }
+  }
+
+  it('the comparison can fail: another expression differs clearly', async () => {
+    const r = await page.evaluate(async () => {
+      const G = (window as any).G;
+      const face = G.getDefaultFace();
+      const draw = (set: object) => {
+        const c = document.createElement('canvas');
+        c.width = 200; c.height = 240;
+        G.createCanvasRenderer(face, { cache: false }).draw(c.getContext('2d'), G.evaluateFrame(face, set), { x: 0, y: 0, width: 200, height: 240 }, 1);
+        return c.getContext('2d')!.getImageData(0, 0, 200, 240).data;
+      };
+      const a = draw({ joy: 1 }), b = draw({ anger: 1 });
+      let off = 0;
+      for (let i = 0; i < a.length; i += 4) if (Math.abs(a[i]! - b[i]!) > 96) off++;
+      return off / (200 * 240);
+    });
+    expect(r).toBeGreaterThan(0.003);
+  });
+});
+
+describe('the frame cache', () => {
+  it('keeps a frame asked for twice, draws it from the cache after that, and evicts the oldest past its budget', async () => {
+    const r = await page.evaluate(async () => {
+      const G = (window as any).G;
+      const face = G.getDefaultFace();
+      const cache = new G.FrameCache();
+      const c = document.createElement('canvas');
+      c.width = 100; c.height = 120;
+      const ctx = c.getContext('2d');
+      const renderer = G.createCanvasRenderer(face, { cache });
+      const plain = G.createCanvasRenderer(face, { cache: false });
+      await new Promise((f) => setTimeout(f, 100)); // the hair image: frames are cached once it is in
+      const box = { x: 0, y: 0, width: 100, height: 120 };
+      const joy = G.evaluateFrame(face, { joy: 1 });
+      const first = [1, 2, 3, 4].map(() => renderer.draw(ctx, joy, box, 1));
+      const picture = (f: unknown) => {
+        ctx.clearRect(0, 0, 100, 120);
+        renderer.draw(ctx, f, box, 1);
+        return ctx.getImageData(0, 0, 100, 120).data;
+      };
+      const fromCache = picture(joy);
+      const direct = (() => {
+        ctx.clearRect(0, 0, 100, 120);
+        plain.draw(ctx, joy, box, 1);
+        return ctx.getImageData(0, 0, 100, 120).data;
+      })();
+      // The same picture, but for rounding where a bitmap is composited (antialiased edges).
+      let sum = 0, off = 0;
+      for (let i = 0; i < direct.length; i++) {
+        const d = Math.abs(direct[i]! - fromCache[i]!);
+        sum += d;
+        if (d > 32) off++;
+      }
+      const most = { mean: sum / direct.length, off: off / direct.length };
+      const afterJoy = cache.stats;
+      // A budget of two pictures: a third evicts the least recently used.
+      const bytes = afterJoy.bytes;
+      cache.maxBytes = bytes * 2;
+      for (const set of [{ anger: 1 }, { fear: 1 }]) for (let i = 0; i < 2; i++) renderer.draw(ctx, G.evaluateFrame(face, set), box, 1);
+      const afterThree = cache.stats;
+      const again = renderer.draw(ctx, joy, box, 1); // evicted: drawn again
+      return { first, most, afterJoy, afterThree, again };
+    });
+    expect(r.first).toEqual(['drawn', 'drawn', 'cache', 'cache']);
+    expect(r.most.mean).toBeLessThan(0.5);
+    expect(r.most.off).toBeLessThan(0.003);
+    expect(r.afterJoy.entries).toBe(1);
+    expect(r.afterThree.entries).toBe(2);
+    expect(r.afterThree.evictions).toBe(1);
+    expect(r.afterThree.bytes).toBeLessThanOrEqual(r.afterThree.maxBytes);
+    expect(r.again).toBe('drawn');
+  });
+
+  it('a new theme or size is another picture, never a stale one', async () => {
+    const r = await page.evaluate(() => {
+      const G = (window as any).G;
+      const face = G.getDefaultFace();
+      const cache = new G.FrameCache();
+      const c = document.createElement('canvas');
+      c.width = 200; c.height = 240;
+      const ctx = c.getContext('2d');
+      const renderer = G.createCanvasRenderer(face, { cache });
+      const frame = G.evaluateFrame(face, { joy: 1 });
+      const skinAt = () => Array.from(ctx.getImageData(100, 150, 1, 1).data.slice(0, 3));
+      for (let i = 0; i < 3; i++) renderer.draw(ctx, frame, { x: 0, y: 0, width: 200, height: 240 }, 1);
+      const before = skinAt();
+      renderer.setTheme({ skin: '#00ff00' });
+      ctx.clearRect(0, 0, 200, 240);
+      const drawn = renderer.draw(ctx, frame, { x: 0, y: 0, width: 200, height: 240 }, 1);
+      const after = skinAt();
+      const smaller = renderer.draw(ctx, frame, { x: 0, y: 0, width: 100, height: 120 }, 1);
+      return { before, after, drawn, smaller };
+    });
+    expect(r.drawn).toBe('drawn');
+    expect(r.smaller).toBe('drawn');
+    expect(r.after).toEqual([0, 255, 0]);
+    expect(r.before).not.toEqual(r.after);
+  });
+});
+
+describe('<grimace-face renderer="canvas">', () => {
+  it('keeps the API, events, accessibility and theming; switches back to SVG', async () => {
+    const r = await page.evaluate(async () => {
+      const box = document.getElementById('box')!;
+      box.innerHTML = '<grimace-face id="c" renderer="canvas" emotions="joy:0.5" aria-label="Sam" style="width: 200px; height: 240px"></grimace-face>';
+      const el = box.firstElementChild as any;
+      const events: string[] = [];
+      el.addEventListener('emotionset', (e: any) => events.push('emotionset ' + JSON.stringify(e.detail.emotions)));
+      const until = async (test: () => boolean) => { for (let i = 0; i < 100 && !test(); i++) await new Promise((f) => setTimeout(f, 20)); };
+      await until(() => el.shadowRoot.querySelector('canvas'));
+      const canvas = el.shadowRoot.querySelector('canvas') as HTMLCanvasElement;
+      await new Promise((f) => setTimeout(f, 300));
+      const pixel = () => Array.from(canvas.getContext('2d')!.getImageData(canvas.width / 2, canvas.height * 0.62, 1, 1).data.slice(0, 3));
+      const out: Record<string, unknown> = {
+        size: [canvas.width, canvas.height],
+        hidden: canvas.getAttribute('aria-hidden'),
+        label: el.getAttribute('aria-label'),
+        role: el.getAttribute('role'),
+        svg: el.shadowRoot.querySelector('svg') === null,
+      };
+      el.setEmotion({ anger: 1 });
+      out.emotion = el.getEmotion();
+      const skinBefore = pixel();
+      el.style.setProperty('--grimace-skin', '#00ff00');
+      await new Promise((f) => setTimeout(f, 50));
+      out.themed = pixel();
+      out.skinBefore = skinBefore;
+      el.setAttribute('renderer', 'svg');
+      await until(() => el.shadowRoot.querySelector('svg'));
+      out.back = [el.grimace.getRenderer(), el.shadowRoot.querySelector('canvas') === null, el.getEmotion()];
+      el.setAttribute('renderer', 'webgl');
+      await new Promise((f) => setTimeout(f, 20));
+      out.afterBad = el.grimace.getRenderer();
+      out.events = events;
+      box.replaceChildren();
+      return out;
+    });
+    expect(r.size).toEqual([200, 240]);
+    expect(r.hidden).toBe('true');
+    expect(r.label).toBe('Sam');
+    expect(r.role).toBe('img');
+    expect(r.svg).toBe(true);
+    expect(r.emotion).toEqual({ anger: 1 });
+    expect(r.themed).toEqual([0, 255, 0]);
+    expect(r.skinBefore).not.toEqual([0, 255, 0]);
+    expect(r.back).toEqual(['svg', true, { anger: 1 }]);
+    expect(r.afterBad).toBe('svg');
+    expect(r.events).toEqual(['emotionset {"anger":1}']);
+  });
+});
+
+describe('createCrowd', () => {
+  it('draws many faces, fades them, says when each arrives, and leaves nothing behind when they go', async () => {
+    const r = await page.evaluate(async () => {
+      const G = (window as any).G;
+      const canvas = document.createElement('canvas');
+      canvas.style.cssText = 'width: 500px; height: 240px; display: block';
+      document.getElementById('box')!.append(canvas);
+      const crowd = G.createCrowd(canvas, { cache: new G.FrameCache() });
+      const faces = Array.from({ length: 20 }, (_, i) => crowd.add({ x: (i % 10) * 50, y: Math.floor(i / 10) * 120, width: 50, height: 120 }));
+      const label = canvas.getAttribute('aria-label');
+      const arrived: string[] = [];
+      faces[3].addEventListener('emotionset', (e: any) => arrived.push(JSON.stringify(e.detail.emotions)));
+      faces[3].setEmotion({ fear: 1 }, 0.2);
+      await new Promise((f) => setTimeout(f, 450));
+      const inked = () => { const d = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data; let n = 0; for (let i = 3; i < d.length; i += 4) if (d[i]! > 0) n++; return n; };
+      const drawnWith20 = inked();
+      const statsFading = crowd.stats;
+      for (const f of faces) f.remove();
+      await new Promise((f) => setTimeout(f, 50));
+      const afterRemove = { faces: crowd.faces.length, inked: inked(), label: canvas.getAttribute('aria-label') };
+      let bad = '';
+      try { crowd.add({ x: 0, y: 0, width: 0, height: 10 }); } catch (e: any) { bad = e.message; }
+      crowd.destroy();
+      canvas.remove();
+      return { label, arrived, drawnWith20, statsFading, afterRemove, bad };
+    });
+    expect(r.label).toBe('20 faces');
+    expect(r.arrived).toEqual(['{"fear":1}']);
+    expect(r.drawnWith20).toBeGreaterThan(1000);
+    expect(r.statsFading.frames).toBeGreaterThan(2);
+    expect(r.statsFading.cached).toBeGreaterThan(0); // the 19 faces that stood still
+    expect(r.afterRemove).toEqual({ faces: 0, inked: 0, label: '0 faces' });
+    expect(r.bad).toMatch(/^crowd\.add\(options\): width must be a finite number above 0; got 0/);
+  });
+});
