@@ -27,7 +27,7 @@ export function customElementsManifest(root) {
     readme: 'README.md',
     modules: [{
       kind: 'javascript-module',
-      path: ELEMENT,
+      path: 'dist/esm/element/element.js',
       declarations: [{
         kind: 'class',
         name: 'GrimaceFaceElement',
@@ -45,8 +45,8 @@ export function customElementsManifest(root) {
         cssParts: tagged('csspart'),
       }],
       exports: [
-        { kind: 'js', name: 'GrimaceFaceElement', declaration: { name: 'GrimaceFaceElement', module: ELEMENT } },
-        { kind: 'custom-element-definition', name: 'grimace-face', declaration: { name: 'GrimaceFaceElement', module: ELEMENT } },
+        { kind: 'js', name: 'GrimaceFaceElement', declaration: { name: 'GrimaceFaceElement', module: 'dist/esm/element/element.js' } },
+        { kind: 'custom-element-definition', name: 'grimace-face', declaration: { name: 'GrimaceFaceElement', module: 'dist/esm/element/element.js' } },
       ],
     }],
   };

@@ -1,6 +1,6 @@
-// `npm start`: builds the package (scripts/build.mjs) and the demo page (demo/demo.ts bundled
-// with the project's own sources into demo/build/), then serves demo/, dist/ and facedata/ on
-// 127.0.0.1. PORT picks the port; without it the first free one from 8080 up is used.
+// `npm start`: builds the package (scripts/build.mjs) and the demo pages (demo/demo.ts and the
+// face editor, demo/editor/main.ts, bundled with the project's own sources into demo/build/),
+// then serves demo/, dist/ and facedata/ on 127.0.0.1 (the editor at /editor.html). PORT picks the port; without it the first free one from 8080 up is used.
 //
 // Tests import startServer({ port: 0 }) and get { url, close } back.
 import { build, context } from 'esbuild';
@@ -20,9 +20,14 @@ const MOUNTS = [
   ['/', join(root, 'demo')],
 ];
 
+// The demo page, the face editor (demo/editor.html) and the editor's checks worker.
 const demoBuildOptions = {
-  entryPoints: [join(root, 'demo/demo.ts')],
-  outfile: join(root, 'demo/build/demo.js'),
+  entryPoints: {
+    demo: join(root, 'demo/demo.ts'),
+    editor: join(root, 'demo/editor/main.ts'),
+    'editor-checks': join(root, 'demo/editor/checks-worker.ts'),
+  },
+  outdir: join(root, 'demo/build'),
   bundle: true,
   format: 'esm',
   platform: 'browser',
@@ -79,10 +84,15 @@ async function main() {
     }
   }
   console.log(`grimace-face demo ready in ${Math.round(performance.now() - t0)} ms: ${server.url}`);
+  console.log(`the face editor: ${server.url}editor.html`);
   console.log('(demo/ is rebuilt on change; Ctrl+C stops)');
   const stop = () => server.close().then(() => process.exit(0));
   process.on('SIGINT', stop);
   process.on('SIGTERM', stop);
+  // npm does not pass every way of stopping it on (a kill of npm itself): when the process that
+  // started this one is gone, stop too, rather than keep the port.
+  const parent = process.ppid;
+  setInterval(() => { if (process.ppid !== parent) stop(); }, 1000).unref();
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === normalize(process.argv[1])) {

@@ -95,7 +95,8 @@ export type GrimaceFaceElementEventMap = Omit<HTMLElementEventMap, keyof Grimace
  * @csspart face - the <svg> the face is drawn in
  */
 export class GrimaceFaceElement extends Base {
-  static readonly observedAttributes: readonly string[] = ATTRIBUTES;
+  // aria-label too: when the author's label is removed, the live one comes back at once.
+  static readonly observedAttributes: readonly string[] = [...ATTRIBUTES, 'aria-label'];
 
   #grimace: Grimace | undefined;
   /** The attribute values Grimace has been given (absent = the defaults it starts with). */
@@ -128,8 +129,18 @@ export class GrimaceFaceElement extends Base {
 
   connectedCallback(): void {
     const grimace = this.#ensure();
+    // The first connection applies every attribute, which may arrive at the expression in
+    // several steps (exaggeration, then emotions): one emotionset says where it arrived, after
+    // the loadcomplete of the face (Grimace says that in a microtask).
+    const first = this.#initial;
+    if (first) this.#held = null;
     for (const name of ATTRIBUTES) this.#sync(name);
     this.#initial = false;
+    if (first) {
+      const held = this.#held;
+      this.#held = undefined;
+      if (held) queueMicrotask(() => super.dispatchEvent(held));
+    }
     // The `emotions` attribute waited for a load that was dropped when the element left the page.
     if (this.#deferred && grimace.isReady()) this.#applyEmotions(0, true);
     grimace.resume();
@@ -152,9 +163,27 @@ export class GrimaceFaceElement extends Base {
     });
   }
 
-  attributeChangedCallback(name: string): void {
+  attributeChangedCallback(name: string, old: string | null, value: string | null): void {
+    if (name === 'aria-label') {
+      if (value === null) this.#grimace?.updateLabel();
+      return;
+    }
     // Before the first connection (and while disconnected) changes wait for connectedCallback.
-    if (this.#grimace && this.isConnected) this.#sync(name as AttributeName);
+    if (!this.#grimace || !this.isConnected) return;
+    // The same expression set again applies again: setEmotion() may have moved the face since.
+    if (old === value && (name === 'emotions' || name === 'mood' || name === 'exaggeration')) this.#applied.delete(name);
+    this.#sync(name as AttributeName);
+  }
+
+  /** While the first connection applies the attributes: the last emotionset, held (undefined: not holding). */
+  #held: Event | null | undefined;
+
+  override dispatchEvent(event: Event): boolean {
+    if (this.#held !== undefined && event.type === 'emotionset') {
+      this.#held = event;
+      return true;
+    }
+    return super.dispatchEvent(event);
   }
 
   // ── Properties mirroring the attributes ───────────────────────────────────────────────
@@ -222,9 +251,9 @@ export class GrimaceFaceElement extends Base {
     this.toggleAttribute('debug', !!on);
   }
 
-  /** A named skin tone (see SKIN_TONES) or a colour (#rgb, #rrggbb), or null. */
+  /** The skin in use: a named tone (see SKIN_TONES) or a colour (#rgb, #rrggbb), or null. A bad value set keeps the one before. */
   get skin(): Skin | null {
-    return this.getAttribute('skin') as Skin | null;
+    return this.#skin;
   }
   set skin(value: Skin | null) {
     this.#setOptional('skin', value);
@@ -370,6 +399,7 @@ export class GrimaceFaceElement extends Base {
     return this.#grimace;
   }
 
+  #skin: Skin | null = null;
   #themeObserver: MutationObserver | null = null;
   /** A canvas face reads its colours from CSS: again when the element's style or class changes. */
   #watchTheme(on: boolean): void {
@@ -408,7 +438,7 @@ export class GrimaceFaceElement extends Base {
     const value = this.getAttribute(name);
     if (this.#applied.get(name) === value) return;
     this.#applied.set(name, value);
-    this.#reported.delete(name); // a new value: its own report, if it is bad
+    if (this.#reported.get(name) !== value) this.#reported.delete(name); // a new value: its own report, if it is bad
     const grimace = this.#grimace!;
     try {
       switch (name) {
@@ -437,6 +467,7 @@ export class GrimaceFaceElement extends Base {
         case 'skin':
           // Its own rule, written only for a good value: a bad one keeps the skin that shows.
           this.#skinStyle().textContent = skinRule(value);
+          this.#skin = value as Skin | null;
           grimace.refreshTheme();
           break;
         case 'renderer': {
@@ -527,6 +558,10 @@ declare global {
 
 /** Registers the element (done on import where customElements exists). */
 export function defineGrimaceFace(name = 'grimace-face'): void {
+  // A valid custom element name: lowercase, starting with a letter, with a hyphen (one class each side: linear).
+  if (typeof name !== 'string' || !/^[a-z][a-z0-9._]*-[a-z0-9._-]*$/.test(name)) {
+    throw new TypeError(`defineGrimaceFace(name): name must be a custom element name, lowercase with a hyphen, like "my-face"; got ${typeof name === 'string' ? JSON.stringify(name) : typeof name}`);
+  }
   if (!('customElements' in globalThis) || customElements.get(name)) return;
   customElements.define(name, name === 'grimace-face' ? GrimaceFaceElement : class extends GrimaceFaceElement {});
 }

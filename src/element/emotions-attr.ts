@@ -1,13 +1,14 @@
 // The element's attribute texts: the emotion set grammar (facedata/emotion-syntax.ts, shared
 // with Facedata's expressions), the aria-label, and fade times. Pure functions, no DOM.
 import type { EmotionSet } from '../core/types.js';
-import { NUMBER, clip } from '../facedata/emotion-syntax.js';
+import { NUMBER, checkSet, clip } from '../facedata/emotion-syntax.js';
 import { FADE_TIME_RULE, isFadeTime } from './fade.js';
 
 export { EmotionsSyntaxError, parseEmotions, formatEmotions } from '../facedata/emotion-syntax.js';
 
 /** The aria-label text: "joy 75%, surprise 50%", or "neutral" when nothing is active. */
 export function describeEmotions(set: EmotionSet): string {
+  checkSet('describeEmotions(set)', set);
   const parts = Object.keys(set)
     .filter((k) => set[k]! > 0)
     .map((k) => `${k} ${Math.max(1, Math.round(Math.min(1, set[k]!) * 100))}%`);
@@ -15,7 +16,7 @@ export function describeEmotions(set: EmotionSet): string {
 }
 
 /**
- * A fade time: a number of seconds ("0.5"), or a CSS time ("0.5s", "300ms"). Returns seconds,
+ * A fade time: a number of seconds ("0.5", or 0.5), or a CSS time ("0.5s", "300ms"). Returns seconds,
  * or throws a TypeError saying what was wrong. The range is fade.ts's isFadeTime, the rule
  * setEmotion's fadeTime follows too: 0 to MAX_FADE_SECONDS (60).
  */
@@ -44,6 +45,8 @@ export function parseMood(text: string): [number, number] {
 /** The `exaggeration` attribute: a number (0…2 is checked by the face, like the API's). */
 export function parseExaggeration(text: string): number {
   const t = String(text).trim();
-  if (!NUMBER.test(t)) throw new TypeError(`exaggeration: ${JSON.stringify(clip(t))} — the exaggeration must be a number from 0 to 2, like 1.5`);
-  return Number(t);
+  const k = Number(t);
+  // One message for a malformed value and one out of range, as the other attributes have.
+  if (!NUMBER.test(t) || !(k >= 0 && k <= 2)) throw new TypeError(`exaggeration: ${JSON.stringify(clip(t))} — the exaggeration must be a number from 0 to 2, like 1.5`);
+  return k;
 }

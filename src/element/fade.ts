@@ -2,6 +2,7 @@
 
 /** Ease-out: fast at first, slowing into the target. easeOut(0) = 0, easeOut(1) = 1. */
 export function easeOut(x: number): number {
+  if (typeof x !== 'number') throw new TypeError(`easeOut(x): x must be a number from 0 to 1; got ${typeof x}`);
   const u = 1 - x;
   return 1 - u * u;
 }

@@ -685,6 +685,15 @@ export class Grimace {
   }
 
   /**
+   * Writes the live label (role="img", an aria-label describing the expression) now, unless
+   * the page gave the label target one of its own. The element calls it when the author's
+   * label is removed. Extension.
+   */
+  updateLabel(): void {
+    this.#updateLabel();
+  }
+
+  /**
    * The live label describes the expression; an aria-label the page wrote itself (one that is
    * not the label set here last) is the author's and stays.
    */

@@ -86,6 +86,7 @@ export function isSideKey(name: string): boolean {
  * 0 (they switch a side off). Round-trips through parseEmotions.
  */
 export function formatEmotions(set: EmotionSet): string {
+  checkSet('formatEmotions(set)', set);
   return Object.keys(set)
     .filter((k) => set[k]! > 0 || (set[k] === 0 && isSideKey(k)))
     .map((k) => `${k}:${String(Math.min(1, set[k]!))}`)
@@ -94,4 +95,12 @@ export function formatEmotions(set: EmotionSet): string {
 
 export function clip(s: string): string {
   return s.length > 60 ? s.slice(0, 60) + '…' : s;
+}
+
+/** A set argument of the text functions: a plain object of numbers, or a TypeError naming `fn`. */
+export function checkSet(fn: string, set: unknown): void {
+  const plain = typeof set === 'object' && set !== null && !Array.isArray(set) && [Object.prototype, null].includes(Object.getPrototypeOf(set));
+  if (!plain || !Object.values(set as object).every((v) => typeof v === 'number')) {
+    throw new TypeError(`${fn}: set must be an emotion set, a plain object of numbers like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`);
+  }
 }

@@ -52,7 +52,19 @@ export interface FacedataFile {
  * Throws a TypeError when a number is not finite or beyond the reader's ±1e6, a colour is not
  * one, a text holds a character XML cannot carry, or a shared node has two positions.
  */
+/** The shape writeFacedata reads; what readFacedata returns has it. A Face is named as the easy mistake it is. */
+function checkDefinitionArgument(definition: unknown): asserts definition is FaceDefinition {
+  const d = definition as Partial<Record<string, unknown>> | null;
+  if (typeof d !== 'object' || d === null) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata, or a face's face.definition); got ${d === null ? 'null' : typeof d}`);
+  if ('definition' in d && typeof d.definition === 'object') throw new TypeError(`${FN}: definition must be a FaceDefinition; got a compiled Face: pass face.definition`);
+  for (const key of ['files', 'muscleGroups', 'features', 'emotions', 'actions', 'expressions', 'overlays', 'underlays']) {
+    if (!Array.isArray(d[key])) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
+  }
+}
+
 export function writeFacedata(definition: FaceDefinition, options: WriteOptions = {}): FacedataFile[] {
+  checkDefinitionArgument(definition);
+  if (typeof options !== 'object' || options === null) throw new TypeError(`${FN}: options must be an object like { split: 'original' }; got ${options === null ? 'null' : typeof options}`);
   const { split = 'one', name = 'facedata.xml' } = options;
   if (split !== 'one' && split !== 'original') throw new TypeError(`${FN}: options.split must be 'one' or 'original'; got ${String(split)}`);
   if (typeof name !== 'string' || name === '') throw new TypeError(`${FN}: options.name must be a non-empty string`);
@@ -68,7 +80,7 @@ export function writeFacedata(definition: FaceDefinition, options: WriteOptions 
   return roots.map((children, i) => ({ name: files[i]!.name, xml: print(children) }));
 }
 
-const FN = 'writeFacedata(definition)';
+const FN = 'writeFacedata(definition, options)';
 
 // ---- files and order ------------------------------------------------------------------------
 

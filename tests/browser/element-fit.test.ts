@@ -44,6 +44,14 @@ describe('accessibility', () => {
       return { live, kept, back, role: el.getAttribute('role'), svgHidden: el.shadowRoot.querySelector('svg').getAttribute('aria-hidden') };
     }, id);
     expect(r).toEqual({ live: 'joy 50%', kept: 'Our guide, Sam', back: 'anger 25%', role: 'img', svgHidden: 'true' });
+    // Removing the author's label brings the live one back at once, not at the next change.
+    const back = await page.evaluate((id) => {
+      const el = document.getElementById(id)!;
+      el.setAttribute('aria-label', 'Sam');
+      el.removeAttribute('aria-label');
+      return el.getAttribute('aria-label');
+    }, id);
+    expect(back).toBe('anger 25%');
     // The accessibility tree has exactly one image for the element, named by the author's label.
     await page.evaluate((id) => document.getElementById(id)!.setAttribute('aria-label', 'Our guide, Sam'), id);
     const tree = await page.locator('#box').ariaSnapshot();
@@ -135,6 +143,49 @@ describe('a bad value of any attribute keeps the face exactly as it was', () => 
     expect((await colours())[0]).toBe('#a1b2c3');
     await page.evaluate((id) => { (document.getElementById(id) as any).skin = null; }, id);
     expect((await colours())[0]).toBe('');
+    await drop();
+  });
+});
+
+describe('what the element says and holds', () => {
+  it('the first connection says loadcomplete, then one emotionset for where it arrived', async () => {
+    const log = await page.evaluate(async () => {
+      const log: string[] = [];
+      const el = document.createElement('grimace-face') as any;
+      for (const t of ['loadcomplete', 'emotionset']) el.addEventListener(t, (e: any) => log.push(t + (t === 'emotionset' ? ' ' + JSON.stringify(e.detail.emotions) : '')));
+      el.exaggeration = 1.3; // as a framework sets properties before connecting
+      el.setAttribute('emotions', 'joy:0.75');
+      document.getElementById('box')!.append(el);
+      await new Promise((f) => setTimeout(f, 30));
+      el.remove();
+      return log;
+    });
+    expect(log).toEqual(['loadcomplete', 'emotionset {"joy":0.75}']);
+  });
+
+  it('setting the emotions attribute again applies it again, after setEmotion moved the face', async () => {
+    const id = await make({ emotions: 'joy:1' });
+    const r = await page.evaluate((id) => {
+      const el = document.getElementById(id) as any;
+      el.setEmotion({ anger: 1 });
+      const moved = el.getEmotion();
+      el.setAttribute('emotions', 'joy:1');
+      return { moved, back: el.getEmotion() };
+    }, id);
+    expect(r).toEqual({ moved: { anger: 1 }, back: { joy: 1 } });
+    await drop();
+  });
+
+  it('the skin property is the skin in use: a bad value set keeps the one before', async () => {
+    const id = await make({ skin: 'tan' });
+    const r = await page.evaluate((id) => {
+      const el = document.getElementById(id) as any;
+      el.skin = 'nope';
+      const bad = [el.skin, el.getAttribute('skin')];
+      el.skin = 'deep';
+      return { bad, good: el.skin };
+    }, id);
+    expect(r).toEqual({ bad: ['tan', 'nope'], good: 'deep' });
     await drop();
   });
 });

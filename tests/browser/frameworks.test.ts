@@ -89,8 +89,8 @@ for (const [name, source] of [['react', REACT_APP], ['vue', VUE_APP]] as const) 
       const after = await page.evaluate(() => ({ log: (window as any).log, emotion: (document.getElementById('f') as any).getEmotion() }));
       expect(after.emotion).toEqual({ sadness: 0.75 }); // the bad value changed nothing
       expect(after.log).toEqual([
-        'emotionset {"joy":0.5}', // the first expression, shown at once
         'loadcomplete 0', // the built-in face, said once listeners can hear it
+        'emotionset {"joy":0.5}', // then where the first expression arrived
         'emotionset {"sadness":0.75}',
         'error emotions: "joy:lots" — the value must be a number like 0.75 or a percentage like 75%',
       ]);

@@ -1,6 +1,5 @@
-// Issue 13, finding 1: every public function of the core and the string renderer checks its
-// arguments, and a wrong one is a TypeError that names the function, the argument, what was
-// expected and what it got: "renderSVG(face, emotionSet, options): face must be a Face from …;
+// Every public function checks its arguments, and a wrong one is a TypeError that names the
+// function, the argument, what was expected and what it got: "renderSVG(face, emotionSet, options): face must be a Face from …;
 // got null". The checks live in src/core/check.ts (and check-definition.ts for compileFace).
 import { describe, expect, it } from 'vitest';
 import * as lib from '../../src/index.js';
@@ -328,5 +327,25 @@ describe('the other public functions', () => {
       expect(seen).toEqual(['https://faces.example/a.xml']);
       expect(() => lib.renderSVG(face)).not.toThrow();
     });
+  });
+});
+
+describe('the writer and the text helpers check their arguments too', () => {
+  it('writeFacedata names what it got: nothing, something else, or a compiled Face', () => {
+    expect(typeError(() => lib.writeFacedata(null as never)).message).toMatch(/^writeFacedata\(definition, options\): definition must be a FaceDefinition .*; got null/);
+    expect(typeError(() => lib.writeFacedata({} as never)).message).toMatch(/^writeFacedata\(definition, options\): definition must be a FaceDefinition .*its files is not a list/);
+    expect(typeError(() => lib.writeFacedata(lib.getDefaultFace() as never)).message).toMatch(/got a compiled Face: pass face\.definition/);
+    expect(typeError(() => lib.writeFacedata(lib.getDefaultFace().definition, null as never)).message).toMatch(/options must be an object/);
+  });
+
+  it('formatEmotions, describeEmotions, easeOut and defineGrimaceFace refuse what they cannot use', () => {
+    expect(typeError(() => lib.formatEmotions(null as never)).message).toMatch(/^formatEmotions\(set\): set must be an emotion set, a plain object of numbers like \{ joy: 0\.75 \}; got null/);
+    expect(typeError(() => lib.describeEmotions(['joy'] as never)).message).toMatch(/^describeEmotions\(set\): .*; got an array/);
+    expect(typeError(() => lib.formatEmotions({ joy: '1' } as never)).message).toMatch(/plain object of numbers/);
+    expect(typeError(() => lib.easeOut('x' as never)).message).toMatch(/^easeOut\(x\): x must be a number/);
+    expect(typeError(() => lib.defineGrimaceFace(5 as never)).message).toMatch(/^defineGrimaceFace\(name\): name must be a custom element name.*; got number/);
+    expect(typeError(() => lib.defineGrimaceFace('Face')).message).toMatch(/got "Face"/);
+    expect(lib.formatEmotions({ joy: 0.5, anger: 0 })).toBe('joy:0.5');
+    expect(lib.easeOut(0.5)).toBe(0.75);
   });
 });
