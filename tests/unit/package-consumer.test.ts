@@ -24,7 +24,7 @@ beforeAll(() => {
   mkdirSync(target, { recursive: true });
   execFileSync('tar', ['-xzf', join(dir, packed.filename), '-C', target, '--strip-components=1']);
   // What a React app has installed beside it (types only; the runtime test is in the browser).
-  for (const dep of ['@types/react', 'csstype']) {
+  for (const dep of ['@types/react', 'csstype', 'preact']) {
     mkdirSync(join(dir, 'node_modules', dirname(dep)), { recursive: true });
     symlinkSync(join(ROOT, 'node_modules', dep), join(dir, 'node_modules', dep));
   }
@@ -42,7 +42,7 @@ function dirname(path: string): string {
 describe('npm pack', () => {
   it('has what a consumer needs, and nothing of the repository besides', () => {
     for (const f of ['LICENSE', 'README.md', 'package.json', 'custom-elements.json', 'dist/esm/index.js', 'dist/esm/element/entry.js', 'dist/types/index.d.ts', 'dist/types/element/entry.d.ts',
-      'dist/grimace-face.js', 'dist/grimace-face.element.js', 'dist/grimace-face.reader.js', 'types/react.d.ts', 'types/jsx.d.ts', 'dtd/facedata.dtd', 'facedata/index.json', 'facedata/emotions.xml']) {
+      'dist/grimace-face.js', 'dist/grimace-face.element.js', 'dist/grimace-face.reader.js', 'dist/grimace-face.canvas.js', 'types/react.d.ts', 'types/jsx.d.ts', 'types/preact.d.ts', 'dtd/facedata.dtd', 'facedata/index.json', 'facedata/emotions.xml']) {
       expect(files).toContain(f);
     }
     expect(files.filter((f) => /^(src|tests|study|demo|bench|scripts|node_modules)\//.test(f))).toEqual([]);
@@ -64,6 +64,11 @@ describe('npm pack', () => {
 });
 
 describe('from Node', () => {
+  it('CommonJS code can require it (Node 20.19 and later load an ES module through require)', () => {
+    const out = execFileSync(process.execPath, ['-e', `const { evaluate, getDefaultFace } = require('grimace-face'); console.log(Object.keys(evaluate(getDefaultFace(), { joy: 1 }).segments).length > 10)`], { cwd: dir, encoding: 'utf8', env: { ...process.env, NODE_NO_WARNINGS: '1' } });
+    expect(out.trim()).toBe('true');
+  });
+
   it('imports, evaluates, renders, and registers nothing', () => {
     const script = `import { evaluate, getDefaultFace, renderSVG } from 'grimace-face';
       const g = evaluate(getDefaultFace(), { joy: 1 });
@@ -133,6 +138,12 @@ function tsc(name: string, compilerOptions: Record<string, unknown>, sources: Re
   }
 }
 
+const PREACT_TSX = `import type {} from 'grimace-face/preact';
+export const face = <grimace-face emotions="joy:0.5" onloadcomplete={(e) => e.detail.face} />;
+// @ts-expect-error: fade is a number or a string
+export const bad = <grimace-face fade={[1]} />;
+`;
+
 describe('from TypeScript', () => {
   it.each([
     ['bundler', { module: 'ESNext', moduleResolution: 'bundler' }],
@@ -148,6 +159,10 @@ describe('from TypeScript', () => {
 
   it('types <grimace-face> in a JSX with the global namespace', () => {
     expect(tsc('ts-jsx', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react', jsxFactory: 'h' }, { 'generic.tsx': GENERIC_TSX })).toBe('');
+  }, 60_000);
+
+  it('types <grimace-face> in Preact TSX (its own JSX namespace)', () => {
+    expect(tsc('ts-preact', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx', jsxImportSource: 'preact' }, { 'app.tsx': PREACT_TSX })).toBe('');
   }, 60_000);
 
   it('the checks can fail: a wrong event detail is an error', () => {
