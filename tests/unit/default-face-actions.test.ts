@@ -7,7 +7,7 @@ import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
 import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
-import { headPolygon, insidePolygon, maxGap, minGap, monotonicX, sample, yAt } from './helpers/curves.js';
+import { asDefined, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
 
 const DIR = 'facedata';
 const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
@@ -71,20 +71,9 @@ const EXPRESSIONS: Record<string, EmotionSet> = {
 
 // ---------------------------------------------------------------------------------------------
 // Halves. The face is modelled on x < 0, the face's RIGHT (`points`); its left is the mirror
-// half (`mirror.points`, drawn at x > 0; absent when the halves are the same).
+// half (`mirror.points`, drawn at x > 0; absent when the halves are the same): `half` and
+// `asDefined` of src/core/geometry-rules.ts.
 
-type Half = 'right' | 'left';
-const reflect = (p: readonly Vec2[]): Vec2[] => p.map(([x, y]): Vec2 => [-x, y]);
-/** A segment's half, in drawn coordinates. */
-function half(g: Geometry, id: string, side: Half): { points: Vec2[]; opacity: number } {
-  const s = g.segments[id];
-  if (!s) throw new Error(`no segment ${id}`);
-  if (side === 'right') return { points: s.points, opacity: s.opacity };
-  return s.mirror ? { points: s.mirror.points, opacity: s.mirror.opacity } : { points: reflect(s.points), opacity: s.opacity };
-}
-/** A half as if it were the defined one (x < 0), so that one set of rules checks both. */
-const asDefined = (g: Geometry, id: string, side: Half): Vec2[] => (side === 'right' ? half(g, id, side).points : reflect(half(g, id, side).points));
-const mirrored = (id: string): boolean => face.features[face.segments.find((s) => s.id === id)!.feature]!.mirrored;
 const SEGMENTS = face.segments.map((s) => s.id);
 /** Node indices of a segment that rest on the midline (x = 0): they move by the mean of both sides. */
 const MIDLINE = new Map(SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]));
@@ -105,58 +94,14 @@ const changed = (c: { move: number; alpha: number }): boolean => c.move > EPS ||
 const movedOn = (g: Geometry, side: Half): string[] => SEGMENTS.filter((id) => changed(change(g, id, side)));
 
 // ---------------------------------------------------------------------------------------------
-// The geometry rules of tests/unit/default-face.test.ts, for one half of a geometry.
+// The face's geometry rules (src/core/geometry-rules.ts, shared with the face editor), for both
+// halves of a geometry.
 
 const eyeOpening = (g: Geometry, side: Half): number => maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
 
-const HEAD = headPolygon((id) => NEUTRAL.segments[id]!.points);
-const insideHead = (p: Vec2): boolean => insidePolygon(HEAD, p);
-const MOVING = face.segments.filter((s) => !face.definition.features[s.feature]!.static).map((s) => s.id);
-/** Mirrored segments that end on the midline: [id, end node, its neighbouring control point]. */
-const MIDLINE_ENDS: [string, number, number][] = face.segments.flatMap((s): [string, number, number][] => {
-  if (!mirrored(s.id) || s.type === 'line' || face.definition.features[s.feature]!.static) return [];
-  const p = NEUTRAL.segments[s.id]!.points, last = p.length - 1, joiner = s.type === 'joiner';
-  const out: [string, number, number][] = [];
-  if (p[0]![0] === 0) out.push([s.id, 0, joiner ? 2 : 1]);
-  if (p[last]![0] === 0) out.push([s.id, last, joiner ? 3 : last - 1]);
-  return out;
-});
-
-/** Every rule broken by a geometry, on both halves, as messages (empty when all hold). */
-function broken(g: Geometry): string[] {
-  const out: string[] = [];
-  for (const side of ['right', 'left'] as const) {
-    const upper = sample(asDefined(g, 'lid_upper', side)), lower = sample(asDefined(g, 'lid_lower', side)).reverse();
-    if (!monotonicX(upper) || !monotonicX(lower)) out.push(`${side}: a lid folds over`);
-    if (minGap(upper, lower) < -0.01) out.push(`${side}: lids cross (${minGap(upper, lower).toFixed(2)})`);
-    if (!(minGap(sample(asDefined(g, 'brow_line', side)).reverse(), upper) > 4)) out.push(`${side}: brow on the lid`);
-    const lipU = sample(asDefined(g, 'lip_upper', side)), lipL = sample(asDefined(g, 'lip_lower', side)).reverse();
-    if (!monotonicX(lipU) || !monotonicX(lipL)) out.push(`${side}: a lip folds over`);
-    if (minGap(lipU, lipL) < -0.5) out.push(`${side}: lips cross (${minGap(lipU, lipL).toFixed(2)})`);
-    // the lower lip keeps some red: its outer edge stays below its inner edge
-    const inner = sample(asDefined(g, 'lip_lower', side));
-    for (const p of asDefined(g, 'lip_lower_edge', side)) {
-      const y = yAt(inner, p[0]);
-      if (y !== undefined && p[1] < y + 3) out.push(`${side}: the lower lip's outer edge at ${p} meets its inner edge`);
-    }
-    for (const id of MOVING) {
-      for (const p of half(g, id, side).points) if (!insideHead(p)) out.push(`${side}: ${id} leaves the head at ${p}`);
-    }
-  }
-  // the halves meet on the midline: the end stays on x = 0, both halves share it, and it lies
-  // between the two neighbouring control points (no tent, no notch), which for a symmetric pose
-  // is the horizontal tangent of default-face.test.ts
-  for (const [id, end, next] of MIDLINE_ENDS) {
-    const r = half(g, id, 'right').points, l = half(g, id, 'left').points;
-    if (Math.abs(r[end]![0]) > 1e-9 || Math.abs(l[end]![0]) > 1e-9) out.push(`${id} leaves the midline`);
-    if (Math.abs(r[end]![1] - l[end]![1]) > 1e-9) out.push(`${id}: the halves do not meet`);
-    const m = r[end]!, a = r[next]!, b = l[next]!;
-    const ua: Vec2 = [a[0] - m[0], a[1] - m[1]], ub: Vec2 = [b[0] - m[0], b[1] - m[1]];
-    const la = Math.hypot(...ua), lb = Math.hypot(...ub);
-    if (la > 1e-6 && lb > 1e-6 && Math.abs(ua[0] * ub[1] - ua[1] * ub[0]) / (la * lb) > 0.01) out.push(`${id} meets its mirror at a corner`);
-  }
-  return out;
-}
+const RULES = ruleChecker(face);
+/** Every rule broken by a geometry, on both halves, as messages (empty when all hold): src/core/geometry-rules.ts. */
+const broken = (g: Geometry): string[] => RULES.broken(g);
 
 const SIDES = [['', 'both sides'], ['.left', 'left'], ['.right', 'right']] as const;
 
@@ -316,24 +261,7 @@ describe('the built-in face: FACS actions', () => {
 });
 
 /** Where a set, raised from 0 to its values in 40 steps, jumps: a node by 6 px or more, an opacity by 0.25. */
-function jumps(set: EmotionSet): string[] {
-  const out: string[] = [];
-  let prev = NEUTRAL;
-  for (let i = 1; i <= 40; i++) {
-    const g = geo(Object.fromEntries(Object.entries(set).map(([k, v]) => [k, (v * i) / 40])));
-    for (const id of SEGMENTS) {
-      for (const side of ['right', 'left'] as const) {
-        const p = half(g, id, side), q = half(prev, id, side);
-        p.points.forEach((pt, k) => {
-          if (Math.hypot(pt[0] - q.points[k]![0], pt[1] - q.points[k]![1]) >= 6) out.push(`${i}/40: ${id} node ${k} (${side})`);
-        });
-        if (Math.abs(p.opacity - q.opacity) >= 0.25) out.push(`${i}/40: ${id} opacity (${side})`);
-      }
-    }
-    prev = g;
-  }
-  return out;
-}
+const jumps = (set: EmotionSet): string[] => RULES.jumps(set);
 
 describe('the built-in face: contempt', () => {
   it('is the seventh emotion, after the six', () => {

@@ -8,7 +8,7 @@ import { readFacedata } from '../../src/facedata/read.js';
 import { expandDefinition } from '../../src/core/default-face.js';
 import compact from '../../src/generated/default-face.js';
 import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
-import { headPolygon, insidePolygon, maxGap, minGap, monotonicX, sample, yAt } from './helpers/curves.js';
+import { maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
 
 const DIR = 'facedata';
 const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
@@ -46,9 +46,8 @@ const NEUTRAL = geo({});
 const corner = (g: Geometry): Vec2 => pts(g, 'lip_upper')[3]!;
 const browInner = (g: Geometry): Vec2 => pts(g, 'brow_line')[0]!;
 
-/** The head outline (both halves) as a polygon, from the neutral face. */
-const HEAD = headPolygon((id) => pts(NEUTRAL, id));
-const insideHead = (p: Vec2): boolean => insidePolygon(HEAD, p);
+/** The face's geometry rules (src/core/geometry-rules.ts, shared with the face editor). */
+const RULES = ruleChecker(face);
 
 describe('the built-in face', () => {
   it('loads from facedata/ in index.json order and defines the six emotions, then contempt', () => {
@@ -226,17 +225,8 @@ describe('the built-in face', () => {
     expect(afraid[0]![0]).toBeGreaterThan(n[0]![0]);
   });
 
-  it.each(EXAGGERATIONS)('keeps the lids inside the eye, the brows above them and the lips from crossing, for every emotion and blend (exaggeration %s)', atEveryExaggeration(() => {
-    for (const set of SETS) {
-      const g = geo(set);
-      const upper = sample(pts(g, 'lid_upper')), lower = sample(pts(g, 'lid_lower')).reverse();
-      expect(monotonicX(upper) && monotonicX(lower), `${name(set)}: a lid folds over`).toBe(true);
-      expect(minGap(upper, lower), `${name(set)}: lids cross`).toBeGreaterThanOrEqual(-0.01);
-      expect(minGap(sample(pts(g, 'brow_line')).reverse(), upper), `${name(set)}: brow on the lid`).toBeGreaterThan(4);
-      const lipU = sample(pts(g, 'lip_upper')), lipL = sample(pts(g, 'lip_lower')).reverse();
-      expect(monotonicX(lipU) && monotonicX(lipL), `${name(set)}: a lip folds over`).toBe(true);
-      expect(minGap(lipU, lipL), `${name(set)}: lips cross`).toBeGreaterThanOrEqual(-0.5);
-    }
+  it.each(EXAGGERATIONS)('keeps the lids inside the eye, the brows above them, the lips from crossing and every moving feature inside the head, for every emotion and blend (exaggeration %s)', atEveryExaggeration(() => {
+    for (const set of SETS) expect(RULES.broken(geo(set)), name(set)).toEqual([]);
   }));
 
   it('joins the mirrored halves smoothly on the midline in every pose (no tent, no notch)', () => {
@@ -285,35 +275,7 @@ describe('the built-in face', () => {
     expect(geo({ anger: 1 }).segments.wr_crowsfeet_2!.opacity).toBe(0);
   });
 
-  it.each(EXAGGERATIONS)('keeps every moving feature inside the head (exaggeration %s)', atEveryExaggeration(() => {
-    const head = new Set(['head_crown', 'head_cheek', 'head_jaw']);
-    const moving = face.segments.filter((s) => !face.definition.features[s.feature]!.static && !head.has(s.id));
-    expect(moving.length).toBeGreaterThan(10);
-    for (const set of SETS) {
-      const g = geo(set);
-      for (const s of moving) {
-        // a Bézier curve lies inside the hull of its points: checking the points is enough
-        for (const p of g.segments[s.id]!.points) {
-          expect(insideHead(p) && insideHead([-p[0], p[1]]), `${name(set)}: ${s.id} at ${p}`).toBe(true);
-        }
-      }
-    }
-  }));
-
   it.each(EXAGGERATIONS)('changes smoothly with intensity (nothing jumps) (exaggeration %s)', atEveryExaggeration(() => {
-    for (const e of EMOTIONS) {
-      let prev = geo({});
-      for (let i = 1; i <= 40; i++) {
-        const g = geo({ [e]: i / 40 });
-        for (const id of Object.keys(g.segments)) {
-          g.segments[id]!.points.forEach((p, k) => {
-            const q = prev.segments[id]!.points[k]!;
-            expect(Math.hypot(p[0] - q[0], p[1] - q[1]), `${e} ${i / 40}: ${id} node ${k}`).toBeLessThan(6 * exaggeration);
-          });
-          expect(Math.abs(g.segments[id]!.opacity - prev.segments[id]!.opacity), `${e} ${i / 40}: ${id} opacity`).toBeLessThan(0.25);
-        }
-        prev = g;
-      }
-    }
+    for (const e of EMOTIONS) expect(RULES.jumps({ [e]: 1 }, { exaggeration, limits: { move: 6 * exaggeration } }), e).toEqual([]);
   }));
 });

@@ -1,0 +1,75 @@
+// Declarative form fields over the definition: each reads its value from the present
+// definition and turns an input into an edit. The inspector builds a form from a list of them
+// once per selection (and again when the list's shape changes), and refreshes the values of
+// fields not being typed in after every change, so a drag or an undo shows at once.
+import type { Color, FaceDefinition, MappingDef } from '../../src/facedata/types.js';
+import { evaluateMapping } from '../../src/core/mapping.js';
+import { convertMapping, getIn, setIn } from './edits.js';
+import { hex, num } from './dom.js';
+
+export type Path = readonly (string | number)[];
+
+export interface Field {
+  readonly label: string;
+  readonly type: 'number' | 'text' | 'checkbox' | 'color' | 'select' | 'readonly';
+  readonly options?: readonly (readonly [string, string])[];
+  readonly step?: number;
+  readonly get: (def: FaceDefinition) => string | number | boolean;
+  /** The definition with the field set to the input's text (or checked state); omitted for read-only fields. */
+  readonly set?: (def: FaceDefinition, value: string | boolean) => FaceDefinition;
+}
+
+const toNumber = (v: string | boolean): number => {
+  const n = typeof v === 'string' ? Number(v.trim()) : NaN;
+  if (!Number.isFinite(n)) throw new RangeError(`${String(v)} is not a number`);
+  return n;
+};
+
+export function numberField(label: string, path: Path, step = 1): Field {
+  return { label, type: 'number', step, get: (d) => num(getIn(d, path) as number), set: (d, v) => setIn(d, path, toNumber(v)) };
+}
+
+export function checkField(label: string, path: Path): Field {
+  return { label, type: 'checkbox', get: (d) => getIn(d, path) === true, set: (d, v) => setIn(d, path, v === true) };
+}
+
+export function textField(label: string, path: Path, { optional = false } = {}): Field {
+  return { label, type: 'text', get: (d) => (getIn(d, path) as string | undefined) ?? '', set: (d, v) => setIn(d, path, optional && v === '' ? undefined : String(v)) };
+}
+
+export function readonlyField(label: string, get: (d: FaceDefinition) => string | number): Field {
+  return { label, type: 'readonly', get };
+}
+
+/** A colour: its RGB value and its theme slot name (empty: not themable). */
+export function colorFields(label: string, path: Path): Field[] {
+  return [
+    { label, type: 'color', get: (d) => hex((getIn(d, path) as Color).rgb), set: (d, v) => setIn(d, [...path, 'rgb'], parseInt(String(v).slice(1), 16)) },
+    { label: `${label} theme`, type: 'text', get: (d) => (getIn(d, path) as Color).theme ?? '', set: (d, v) => setIn(d, [...path, 'theme'], String(v).trim() === '' ? undefined : String(v).trim()) },
+  ];
+}
+
+const MAPPING_TYPES = [['polynomial', 'polynomial'], ['sine', 'sine'], ['gauss', 'gauss']] as const;
+
+/** A mapping's type and values (for a polynomial, each term's exponent and value). */
+export function mappingFields(path: Path, m: MappingDef): Field[] {
+  const type: Field = {
+    label: 'mapping', type: 'select', options: MAPPING_TYPES,
+    get: (d) => (getIn(d, path) as MappingDef).type,
+    set: (d, v) => {
+      const cur = getIn(d, path) as MappingDef;
+      return setIn(d, path, convertMapping(cur, v as MappingDef['type'], (x) => evaluateMapping(cur, x)));
+    },
+  };
+  switch (m.type) {
+    case 'sine':
+      return [type, numberField('x0', [...path, 'x0'], 0.05), numberField('x1', [...path, 'x1'], 0.05), numberField('y0', [...path, 'y0'], 0.05), numberField('y1', [...path, 'y1'], 0.05)];
+    case 'gauss':
+      return [type, numberField('mean', [...path, 'mean'], 0.05), numberField('variance', [...path, 'variance'], 0.01), numberField('value', [...path, 'value'], 0.05)];
+    case 'polynomial':
+      return [type, numberField('x0', [...path, 'x0'], 0.05), ...m.terms.flatMap((_, i) => [
+        numberField(`term ${i + 1} exponent`, [...path, 'terms', i, 'exponent'], 1),
+        numberField(`term ${i + 1} value`, [...path, 'terms', i, 'value'], 0.05),
+      ])];
+  }
+}

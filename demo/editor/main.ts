@@ -1,0 +1,208 @@
+// The face editor (demo/editor.html): one EditorState, and views that each render from it
+// after every change: canvas with handles, outline, inspector, emotions table, preview
+// sliders and strip, checks. This file makes them and wires the toolbar, the keys and the
+// browser's storage; each view is a module of its own.
+import type { FaceDefinition } from '../../src/facedata/types.js';
+import { getDefaultFace } from '../../src/index.js';
+import { EditorState, type ChangeKind } from './state.js';
+import { createCanvas } from './canvas.js';
+import { createOutline } from './outline.js';
+import { createInspector } from './inspector.js';
+import { createTable } from './table.js';
+import { createPreview } from './preview.js';
+import { createChecks } from './checks.js';
+import { OpenError, download, facedataFiles, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, type Opened } from './io.js';
+import { $, h, perFrame } from './dom.js';
+import { findMuscle, nodePosition } from '../../src/core/node-identity.js';
+
+const messages = $('#messages');
+/** Shows a message (an error of an edit, of opening a face, a note). */
+function report(message: string, problems: readonly { file: string; line: number; column: number; message: string }[] = [], kind: 'error' | 'note' = 'error'): void {
+  messages.replaceChildren(h('div', { class: `message ${kind}`, role: kind === 'error' ? 'alert' : 'status' },
+    h('p', {}, message),
+    problems.length ? h('ul', {}, ...problems.map((p) => h('li', {}, `${p.file}:${p.line}:${p.column}: ${p.message}`))) : '',
+    h('button', { type: 'button', class: 'link', onclick: () => messages.replaceChildren() }, 'Dismiss')));
+}
+
+async function start(): Promise<void> {
+  const stored = restore();
+  let first: Opened & { dirty?: boolean };
+  if (stored) first = stored;
+  else {
+    try {
+      first = await openBuiltin();
+    } catch {
+      const def = getDefaultFace().definition as FaceDefinition;
+      first = { definition: def, names: ['face.xml'] };
+    }
+  }
+  const state = new EditorState(first.definition, first.names, { dirty: first.dirty ?? false });
+
+  const canvas = createCanvas($('#canvas'), state, report);
+  const outline = createOutline($('#outline'), state);
+  const inspector = createInspector($('#inspector'), state, report);
+  const table = createTable($('#table'), state, report);
+  const preview = createPreview($('#preview-sliders'), $('#strip'), state);
+  const checks = createChecks($('#checks'), state, new URL('build/editor-checks.js', location.href).href);
+
+  const undoButton = $<HTMLButtonElement>('#undo'), redoButton = $<HTMLButtonElement>('#redo');
+  const debugBox = $<HTMLInputElement>('#debug');
+  const title = $('#face-title');
+  const selectionStatus = $('#selection-status');
+  const unsaved = $('#unsaved');
+
+  function toolbar(): void {
+    undoButton.disabled = !state.history.canUndo;
+    redoButton.disabled = !state.history.canRedo;
+    undoButton.title = state.history.undoLabel ? `Undo: ${state.history.undoLabel} (Ctrl+Z)` : 'Nothing to undo';
+    redoButton.title = state.history.redoLabel ? `Redo: ${state.history.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo';
+    debugBox.checked = state.debug;
+    title.textContent = state.names.join(', ');
+    unsaved.hidden = !state.dirty;
+    document.documentElement.dataset.dirty = String(state.dirty);
+    document.documentElement.dataset.revision = String(state.history.depth.past);
+    // what is selected, and where a node is, for screen readers (the canvas is one control)
+    const sel = state.selection;
+    let text = '';
+    if (sel?.kind === 'node') {
+      const p = nodePosition(state.definition, sel.key);
+      text = `${sel.address}${sel.mirror ? ' (mirror half)' : ''} at ${p ? `${sel.mirror ? -p.x : p.x}, ${p.y}` : '?'}`;
+    } else if (sel?.kind === 'musclePoint') {
+      const p = findMuscle(state.definition, sel.muscle)?.muscle.spline.points[sel.point];
+      text = `muscle ${sel.muscle} point ${sel.point}${p ? ` at ${p.x}, ${p.y}` : ''}`;
+    }
+    if (selectionStatus.textContent !== text) selectionStatus.textContent = text;
+  }
+
+  // The work goes to the browser's storage once the edits pause (and when the page is left).
+  let storeTimer: ReturnType<typeof setTimeout> | undefined;
+  const keep = (): void => {
+    clearTimeout(storeTimer);
+    storeTimer = undefined;
+    const problem = store({ definition: state.definition, names: [...state.names], dirty: state.dirty });
+    if (problem) report(problem);
+    document.documentElement.dataset.stored = String(state.history.depth.past);
+  };
+
+  // Each view renders from the state; the canvas and the small faces once per frame at most.
+  const drawFrame = perFrame(() => {
+    canvas.render();
+    preview.renderStrip();
+  });
+  const pending = new Set<ChangeKind>();
+  const renderViews = perFrame(() => {
+    const kinds = new Set(pending);
+    pending.clear();
+    if (kinds.has('face') || kinds.has('selection')) { outline.render(); inspector.render(); table.render(); }
+    if (kinds.has('face') || kinds.has('preview')) preview.render();
+    if (kinds.has('face')) checks.render();
+    toolbar();
+  });
+  state.subscribe((kinds) => {
+    for (const k of kinds) pending.add(k);
+    drawFrame();
+    renderViews();
+    if (kinds.has('face') || kinds.has('view')) {
+      clearTimeout(storeTimer);
+      storeTimer = setTimeout(keep, 250);
+    }
+  });
+
+  function use(opened: Opened): void {
+    state.open(opened.definition, opened.names);
+    canvas.fit();
+    messages.replaceChildren();
+    keep();
+  }
+  async function open(what: () => Promise<Opened>, confirmLoss = true): Promise<void> {
+    if (confirmLoss && state.dirty && !confirm('Open another face? The changes to this one have not been saved.')) return;
+    try {
+      use(await what());
+    } catch (e) {
+      if (e instanceof OpenError) report(`The face could not be opened; the face you had stays. ${e.problems.length ? '' : e.message}`, e.problems);
+      else report(`The face could not be opened: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  }
+
+  // ---- toolbar
+  $('#open-builtin').addEventListener('click', () => void open(openBuiltin));
+  const fileInput = $<HTMLInputElement>('#open-files');
+  fileInput.addEventListener('change', () => {
+    const files = [...(fileInput.files ?? [])];
+    fileInput.value = '';
+    if (files.length) void open(() => openFiles(files, imageBaseOf(state.definition)));
+  });
+  $('#open-url-form').addEventListener('submit', (e) => {
+    e.preventDefault();
+    const urls = $<HTMLInputElement>('#open-url').value.trim().split(/\s+/).filter(Boolean);
+    if (urls.length) void open(() => openUrls(urls));
+  });
+  document.addEventListener('dragover', (e) => {
+    if (e.dataTransfer?.types.includes('Files')) { e.preventDefault(); document.body.classList.add('dropping'); }
+  });
+  document.addEventListener('dragleave', (e) => { if (!e.relatedTarget) document.body.classList.remove('dropping'); });
+  document.addEventListener('drop', (e) => {
+    e.preventDefault();
+    document.body.classList.remove('dropping');
+    const files = [...(e.dataTransfer?.files ?? [])];
+    if (files.length) void open(() => openFiles(files, imageBaseOf(state.definition)));
+  });
+  undoButton.addEventListener('click', () => state.undo());
+  redoButton.addEventListener('click', () => state.redo());
+  debugBox.addEventListener('change', () => state.setDebug(debugBox.checked));
+
+  const snippetEl = $('#snippet');
+  const save = (split: 'one' | 'original'): void => {
+    try {
+      const files = facedataFiles(state.definition, split);
+      for (const f of files) download(f);
+      snippetEl.textContent = snippet(files);
+      state.markSaved();
+      keep();
+      report(`Saved ${files.map((f) => f.name).join(', ')}.`, [], 'note');
+    } catch (e) {
+      report(`The face could not be written: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  };
+  $('#save-one').addEventListener('click', () => save('one'));
+  $('#save-split').addEventListener('click', () => save('original'));
+  $('#copy-snippet').addEventListener('click', async () => {
+    const text = snippet(facedataFiles(state.definition, 'original'));
+    snippetEl.textContent = text;
+    try {
+      await navigator.clipboard.writeText(text);
+      report('The snippet is on the clipboard.', [], 'note');
+    } catch {
+      getSelection()?.selectAllChildren(snippetEl);
+      report('Copy the selected snippet (Ctrl+C).', [], 'note');
+    }
+  });
+
+  // ---- keys: undo and redo anywhere but in a text field (which has its own)
+  document.addEventListener('keydown', (e) => {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const t = e.target as HTMLElement;
+    if (t instanceof HTMLInputElement && (t.type === 'text' || t.type === 'number') || t instanceof HTMLTextAreaElement) return;
+    const k = e.key.toLowerCase();
+    if (k === 'z' && !e.shiftKey) { e.preventDefault(); state.undo(); }
+    else if ((k === 'z' && e.shiftKey) || k === 'y') { e.preventDefault(); state.redo(); }
+  });
+
+  addEventListener('beforeunload', (e) => {
+    if (storeTimer !== undefined) keep();
+    if (!state.dirty) return;
+    e.preventDefault();
+    e.returnValue = '';
+  });
+  addEventListener('pagehide', () => { if (storeTimer !== undefined) keep(); });
+
+  for (const k of ['face', 'selection', 'preview', 'view'] as const) pending.add(k);
+  canvas.render();
+  preview.renderStrip();
+  renderViews();
+  if (!stored) keep();
+  (window as unknown as { editor: EditorState }).editor = state;
+  requestAnimationFrame(() => { document.documentElement.dataset.ready = 'true'; });
+}
+
+start().catch((e) => report(`The editor could not start: ${e instanceof Error ? e.message : String(e)}`));

@@ -1,0 +1,357 @@
+// The face editor (demo/editor.html, served by scripts/serve.mjs) in Debian's Chromium, driven
+// like a person: drag a node and see the face change, undo it and see it back exactly, edit an
+// influence and see the emotion change, save, open the saved files again and get the same face,
+// keep the work over a reload, and do it all with the keyboard only; no console errors.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Browser, BrowserContext, Download, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launchChromium, startDemoServer, type DemoServer } from './demo-support.js';
+
+const fixtures = join(import.meta.dirname, '../fixtures/demo');
+
+let server: DemoServer;
+let browser: Browser;
+
+beforeAll(async () => {
+  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+interface EditorPage {
+  page: Page;
+  context: BrowserContext;
+  problems: string[];
+  close(): Promise<void>;
+}
+
+async function openEditor(options: { context?: BrowserContext; width?: number } = {}): Promise<EditorPage> {
+  const context = options.context ?? await browser.newContext({ acceptDownloads: true, viewport: { width: options.width ?? 1440, height: 1000 }, deviceScaleFactor: 1, reducedMotion: 'reduce' });
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => { if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()}`); });
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  await page.goto(`${server.url}editor.html`);
+  await page.waitForSelector('html[data-ready="true"]');
+  await page.waitForSelector('.face-layer path', { state: 'attached' });
+  return { page, context, problems, close: () => context.close() };
+}
+
+/** The face as drawn on the canvas (every element of the drawing, as markup). */
+const drawing = (page: Page): Promise<string> => page.locator('svg.canvas .face-layer').innerHTML();
+/** Waits a frame or two, for the views to render. */
+const frames = (page: Page): Promise<void> => page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+
+async function dragBy(page: Page, selector: string, dx: number, dy: number): Promise<void> {
+  const box = (await page.locator(selector).boundingBox())!;
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(x + (dx * i) / 5, y + (dy * i) / 5);
+  await page.mouse.up();
+  await frames(page);
+}
+
+/** A definition value read in the page (window.editor is the editor's state). */
+function nodeAt(page: Page, segment: string, point: number): Promise<{ x: number; y: number }> {
+  return page.evaluate(([seg, p]) => {
+    const def = (window as unknown as { editor: { definition: { features: { segments: { id: string; spline: { points: { x: number; y: number }[] } }[] }[] } } }).editor.definition;
+    const s = def.features.flatMap((f) => f.segments).find((x) => x.id === seg)!;
+    const { x, y } = s.spline.points[p as number]!;
+    return { x, y };
+  }, [segment, point] as const);
+}
+
+/** Clicks a save button and reads the `count` files it downloads. */
+async function saved(page: Page, button: string, count: number): Promise<{ name: string; xml: string }[]> {
+  const downloads: Download[] = [];
+  const onDownload = (d: Download) => downloads.push(d);
+  page.on('download', onDownload);
+  await page.locator(button).click();
+  await expect.poll(() => downloads.length, { timeout: 10_000 }).toBe(count);
+  page.off('download', onDownload);
+  return Promise.all(downloads.map(async (d) => ({ name: d.suggestedFilename(), xml: readFileSync((await d.path())!, 'utf8') })));
+}
+
+describe('face editor', () => {
+  it('opens the built-in face in its files, with a handle per node, the outline, the table, the strip, and no console errors', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, expressions.xml');
+    expect(await page.locator('.handle.node[data-node="lip_upper:3"]').count()).toBe(2); // both halves
+    expect(await page.locator('.handle.muscle-point').count()).toBeGreaterThan(30);
+    // a shared node is one handle that lists every segment using it
+    const shared = await page.locator('.handle.node:not([data-half])').evaluateAll((els) => els.map((el) => el.getAttribute('data-uses')!).filter((u) => u.includes(' ')));
+    expect(shared.length).toBeGreaterThan(0);
+    expect(await page.locator('#table .cell').count()).toBeGreaterThan(28 * 20);
+    expect(await page.locator('#strip .strip-face').count()).toBe(2 * 7);
+    await expect.poll(() => page.locator('#checks .status').textContent(), { timeout: 15_000 }).toMatch(/^Every rule holds/);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('drags a node and the face changes; undo gives it back exactly, redo again', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const before = await drawing(page);
+    const rest = await nodeAt(page, 'lip_upper', 3);
+    await dragBy(page, '.handle.node[data-node="lip_upper:3"]:not([data-half])', -12, 16);
+    const after = await drawing(page);
+    expect(after).not.toBe(before);
+    const moved = await nodeAt(page, 'lip_upper', 3);
+    expect(moved.x).toBeLessThan(rest.x - 3);
+    expect(moved.y).toBeGreaterThan(rest.y + 3);
+    // the inspector shows the node
+    expect(await page.locator('#inspector h3').first().textContent()).toBe('Node lip_upper:3');
+    // one drag is one undo step
+    await page.locator('svg.canvas').focus();
+    await page.keyboard.press('Control+z');
+    await frames(page);
+    expect(await drawing(page)).toBe(before);
+    expect(await nodeAt(page, 'lip_upper', 3)).toEqual(rest);
+    expect(await page.locator('#undo').isDisabled()).toBe(true);
+    await page.locator('#redo').click();
+    await frames(page);
+    expect(await drawing(page)).toBe(after);
+    await page.keyboard.press('Control+Shift+z'); // nothing more to redo: no change
+    await page.locator('#undo').click();
+    await frames(page);
+    expect(await drawing(page)).toBe(before);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('moves mirrored halves together, and a shared node once for every segment using it', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const rest = await nodeAt(page, 'lip_upper', 3);
+    // the mirror half's handle: dragging it right moves the defined half left (x → −x)
+    await dragBy(page, '.handle.node[data-node="lip_upper:3"][data-half="mirror"]', 15, 0);
+    const moved = await nodeAt(page, 'lip_upper', 3);
+    expect(moved.x).toBeLessThan(rest.x - 5);
+    const [a, b] = await page.locator('.handle.node[data-node="lip_upper:3"]').evaluateAll((els) => els.map((el) => Number(el.getAttribute('cx'))));
+    expect(a! + b!).toBeCloseTo(0, 0);
+    // a node shared by two segments: both have it moved
+    const uses = (await page.locator('.handle.node:not([data-half])').evaluateAll((els) => els.map((el) => el.getAttribute('data-uses')!).filter((u) => u.includes(' ') && u.startsWith('lid_'))))[0]!;
+    const [first, second] = uses.split(' ') as [string, string];
+    await dragBy(page, `.handle.node[data-node="${first}"]:not([data-half])`, 0, -6);
+    const positions = await page.evaluate((addresses) => {
+      const def = (window as unknown as { editor: { definition: { features: { segments: { id: string; spline: { type: string; points: { x: number; y: number }[] } }[] }[] } } }).editor.definition;
+      return addresses.map((addr) => {
+        const [id, n] = addr.split(':') as [string, string];
+        const s = def.features.flatMap((f) => f.segments).find((x) => x.id === id)!;
+        const p = s.spline.type === 'joiner' ? [0, 1, -1, -1, 2, 3][Number(n)]! : Number(n);
+        return s.spline.points[p];
+      });
+    }, [first, second]);
+    expect(positions[0]).toEqual(positions[1]);
+    // one step each
+    await page.locator('svg.canvas').focus();
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    expect(await nodeAt(page, 'lip_upper', 3)).toEqual(rest);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('edits an influence in the table and the emotion changes, with the plot following', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const cell = page.locator('#table .cell[data-channel="joy"][data-muscle="zygomaticus_major"]');
+    const joyFace = page.locator('#strip .strip-face[data-emotion="joy"][data-value="1"]');
+    const beforeFace = await joyFace.innerHTML();
+    const beforePlot = await cell.locator('polyline').getAttribute('points');
+    await cell.click();
+    await frames(page);
+    expect(await page.locator('#inspector h3').first().textContent()).toBe('joy → zygomaticus_major');
+    const value = page.locator('#inspector input[id$="term_1_value"]');
+    await value.fill('0.2');
+    await frames(page);
+    await expect.poll(() => joyFace.innerHTML()).not.toBe(beforeFace);
+    expect(await page.locator('#table .cell[data-channel="joy"][data-muscle="zygomaticus_major"] polyline').getAttribute('points')).not.toBe(beforePlot);
+    const plot = await page.locator('#inspector [data-plot="influence"] polyline').getAttribute('points');
+    await value.fill('1.2');
+    await frames(page);
+    expect(await page.locator('#inspector [data-plot="influence"] polyline').getAttribute('points')).not.toBe(plot);
+    // typing in one field is one undo step
+    await page.locator('#undo').click();
+    await frames(page);
+    expect(await joyFace.innerHTML()).toBe(beforeFace);
+    // add an influence in an empty cell, then remove it
+    const empty = page.locator('#table .cell.empty').first();
+    const [channel, muscle] = [await empty.getAttribute('data-channel'), await empty.getAttribute('data-muscle')];
+    await empty.click();
+    await frames(page);
+    const added = page.locator(`#table .cell[data-channel="${channel}"][data-muscle="${muscle}"]`);
+    expect(await added.getAttribute('class')).toContain('full');
+    await page.locator('#inspector button.danger').click();
+    await frames(page);
+    expect(await added.getAttribute('class')).toContain('empty');
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('saves one file and the split, and opening the saved files gives the same face', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    await dragBy(page, '.handle.node[data-node="brow_line:0"]:not([data-half])', 0, -8);
+    const edited = await drawing(page);
+    expect(await page.locator('#unsaved').isVisible()).toBe(true);
+    const split = await saved(page, '#save-split', 5);
+    expect(split.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml']);
+    expect(await page.locator('#unsaved').isVisible()).toBe(false);
+    expect(await page.locator('#snippet').textContent()).toContain('<grimace-face facedata="muscles.xml features.xml emotions.xml actions.xml expressions.xml">');
+    const one = await saved(page, '#save-one', 1);
+    expect(one).toHaveLength(1);
+    // back to the built-in face, then the saved files again
+    await page.locator('#open-builtin').click(); // fetched: wait for it
+    await expect.poll(() => drawing(page)).not.toBe(edited);
+    await page.locator('#open-files').setInputFiles(split.map((f) => ({ name: f.name, mimeType: 'application/xml', buffer: Buffer.from(f.xml) })));
+    await expect.poll(() => page.locator('#face-title').textContent()).toBe(split.map((f) => f.name).join(', '));
+    await frames(page);
+    expect(await drawing(page)).toBe(edited);
+    await page.locator('#open-files').setInputFiles(one.map((f) => ({ name: f.name, mimeType: 'application/xml', buffer: Buffer.from(f.xml) })));
+    await expect.poll(() => page.locator('#face-title').textContent()).toBe('face.xml');
+    await frames(page);
+    expect(await drawing(page)).toBe(edited);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('shows the located errors of a broken file and keeps the face on screen', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const before = await drawing(page);
+    await page.locator('#open-files').setInputFiles({ name: 'broken-face.xml', mimeType: 'application/xml', buffer: readFileSync(join(fixtures, 'broken-face.xml')) });
+    await expect.poll(() => page.locator('#messages li').first().textContent()).toMatch(/^broken-face\.xml:67:\d+: /);
+    expect(await drawing(page)).toBe(before);
+    expect(await page.locator('#face-title').textContent()).toContain('features.xml');
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('opens a face from URLs, and a URL that fails is an error that keeps the face', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const before = await drawing(page);
+    await page.locator('#open-url').fill('facedata/no-such-face.xml');
+    await page.locator('#open-url-form button').click();
+    await expect.poll(() => page.locator('#messages').textContent()).toMatch(/no-such-face\.xml.*404/);
+    expect(await drawing(page)).toBe(before);
+    await page.locator('#open-url').fill('facedata/muscles.xml facedata/features.xml facedata/emotions.xml');
+    await page.locator('#open-url-form button').click();
+    await expect.poll(() => page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml');
+    expect(await page.locator('#table thead th').count()).toBe(1 + 7); // no actions in these files
+    expect(e.problems.filter((p) => !/404|no-such-face/.test(p)), e.problems.join('\n')).toEqual([]);
+    await e.close();
+  });
+
+  it('keeps the work over a reload, and warns before leaving with unsaved changes', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    await dragBy(page, '.handle.node[data-node="brow_line:0"]:not([data-half])', 10, 0);
+    const edited = await drawing(page);
+    await expect.poll(() => page.evaluate(() => document.documentElement.dataset.stored)).toBe('1');
+    // (the checks' worker loaded first, so that leaving does not cut its request short)
+    const checked = () => page.locator('#checks[data-state="done"]').waitFor({ state: 'attached', timeout: 15_000 });
+    await checked();
+    await page.reload();
+    await page.waitForSelector('html[data-ready="true"]');
+    await frames(page);
+    expect(await drawing(page)).toBe(edited);
+    await checked();
+    expect(await page.locator('#unsaved').isVisible()).toBe(true);
+    const dialogs: string[] = [];
+    page.on('dialog', (d) => { dialogs.push(d.type()); void d.dismiss(); });
+    await page.mouse.click(5, 5); // beforeunload needs a user gesture on the page
+    await page.close({ runBeforeUnload: true });
+    await expect.poll(() => dialogs).toEqual(['beforeunload']);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('points the checks at the emotion and intensity that breaks a rule', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    await expect.poll(() => page.locator('#checks .status').textContent(), { timeout: 15_000 }).toMatch(/^Every rule holds/);
+    // the lower lid pulled up through the upper lid
+    await page.locator('svg.canvas').focus();
+    await dragBy(page, '.handle.node[data-node="lid_lower:1"]:not([data-half])', 0, -60);
+    await dragBy(page, '.handle.node[data-node="lid_lower:2"]:not([data-half])', 0, -60);
+    await expect.poll(() => page.locator('#checks .status').textContent(), { timeout: 15_000 }).toMatch(/rules? broken/);
+    const first = page.locator('#checks .violations button').first();
+    expect(await first.textContent()).toMatch(/^\S+ at [\d.]+$/);
+    expect(await page.locator('#checks .violations li').first().textContent()).toMatch(/lids cross|folds over|brow on the lid/);
+    await first.click(); // shows that set on the canvas
+    const channel = await first.getAttribute('data-channel');
+    if (!channel!.includes(' + ')) await expect.poll(() => page.locator(`#preview-sliders input[data-channel="${channel}"]`).inputValue()).not.toBe('0');
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('works with the keyboard only: select and move a node, undo, add an influence in the table', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    const before = await drawing(page);
+    // Tab from the start of the page to the canvas
+    let onCanvas = false;
+    for (let i = 0; i < 60 && !onCanvas; i++) {
+      await page.keyboard.press('Tab');
+      onCanvas = await page.evaluate(() => document.activeElement?.classList.contains('canvas') ?? false);
+    }
+    expect(onCanvas).toBe(true);
+    await page.keyboard.press('n');
+    await frames(page);
+    const selected = page.locator('.handle.selected');
+    expect(await selected.count()).toBeGreaterThan(0);
+    const address = (await selected.first().getAttribute('data-node'))!;
+    const [seg, n] = address.split(':') as [string, string];
+    const rest = await nodeAt(page, seg, Number(n));
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('Shift+ArrowDown');
+    await frames(page);
+    expect(await nodeAt(page, seg, Number(n))).toEqual({ x: rest.x + 1, y: rest.y + 10 });
+    expect(await drawing(page)).not.toBe(before);
+    expect(await page.locator('#inspector input[id$="-x"]').inputValue()).toBe(String(rest.x + 1));
+    await page.keyboard.press('Control+z');
+    await page.keyboard.press('Control+z');
+    await frames(page);
+    expect(await drawing(page)).toBe(before);
+    // on to the table: Tab until a cell has the focus, move with the arrows, add with Enter
+    let inTable = false;
+    for (let i = 0; i < 400 && !inTable; i++) {
+      await page.keyboard.press('Tab');
+      inTable = await page.evaluate(() => document.activeElement?.classList.contains('cell') ?? false);
+    }
+    expect(inTable).toBe(true);
+    for (let i = 0; i < 40; i++) {
+      if (await page.evaluate(() => document.activeElement?.classList.contains('empty') ?? false)) break;
+      await page.keyboard.press('ArrowRight');
+    }
+    const cell = await page.evaluate(() => [document.activeElement!.getAttribute('data-channel'), document.activeElement!.getAttribute('data-muscle')]);
+    await page.keyboard.press('Enter');
+    await frames(page);
+    const added = page.locator(`#table .cell[data-channel="${cell[0]}"][data-muscle="${cell[1]}"]`);
+    expect(await added.getAttribute('class')).toContain('full');
+    expect(await page.evaluate(() => document.activeElement?.getAttribute('data-muscle'))).toBe(cell[1]);
+    await page.keyboard.press('Delete');
+    await frames(page);
+    expect(await added.getAttribute('class')).toContain('empty');
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('is linked from the demo page', async () => {
+    const context = await browser.newContext();
+    const page = await context.newPage();
+    await page.goto(server.url);
+    expect(await page.locator('a[href="editor.html"]').count()).toBe(1);
+    await context.close();
+  });
+});

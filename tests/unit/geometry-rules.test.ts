@@ -1,0 +1,100 @@
+// The geometry rules (src/core/geometry-rules.ts): the curve measures worked by hand, the rules
+// holding on the built-in face, and each rule caught on a face broken on purpose, with the
+// channel and intensity that breaks it (what the editor's checks show).
+import { describe, expect, it } from 'vitest';
+import { compileFace, evaluate, getDefaultFace } from '../../src/index.js';
+import type { FaceDefinition, MappingDef, Vec2 } from '../../src/index.js';
+import {
+  checkFace, cubic, headPolygon, insidePolygon, maxGap, minGap, monotonicX, ruleChecker, sample, yAt,
+} from '../../src/core/geometry-rules.js';
+import { nodeKeyAt, nodePosition, setNodePosition } from '../../src/core/node-identity.js';
+
+const DEF = getDefaultFace().definition;
+const face = getDefaultFace();
+
+describe('curve measures', () => {
+  const line = (a: Vec2, b: Vec2): Vec2[] => [a, [a[0] + (b[0] - a[0]) / 3, a[1] + (b[1] - a[1]) / 3], [a[0] + (2 * (b[0] - a[0])) / 3, a[1] + (2 * (b[1] - a[1])) / 3], b];
+
+  it('samples a cubic and reads y at x', () => {
+    expect(cubic(line([0, 0], [3, 6]), 0.5)).toEqual([1.5, 3]);
+    const c = sample(line([0, 0], [10, 10]), 10);
+    expect(c).toHaveLength(11);
+    expect(yAt(c, 2.5)).toBeCloseTo(2.5, 12);
+    expect(yAt(c, 11)).toBeUndefined();
+  });
+
+  it('measures the gap between two curves, negative where they cross', () => {
+    const upper = sample(line([0, 0], [10, 0])), lower = sample(line([0, 4], [10, 4]));
+    expect(maxGap(upper, lower)).toBeCloseTo(4, 12);
+    expect(minGap(upper, lower)).toBeCloseTo(4, 12);
+    const crossing = sample(line([0, -2], [10, 2]));
+    expect(minGap(crossing, sample(line([0, 0], [10, 0])))).toBeLessThan(0);
+  });
+
+  it('tells a folded curve and a point outside a polygon', () => {
+    expect(monotonicX([[0, 0], [1, 0], [2, 0]])).toBe(true);
+    expect(monotonicX([[0, 0], [2, 0], [1, 0], [3, 0]])).toBe(false);
+    const square: Vec2[] = [[0, 0], [10, 0], [10, 10], [0, 10]];
+    expect(insidePolygon(square, [5, 5])).toBe(true);
+    expect(insidePolygon(square, [15, 5])).toBe(false);
+    const head = headPolygon((id) => evaluate(face, {}).segments[id]!.points);
+    expect(insidePolygon(head, [0, 0])).toBe(true);
+    expect(insidePolygon(head, [0, -400])).toBe(false);
+  });
+});
+
+/** The definition with one emotion's influence on a muscle given another mapping. */
+function withMapping(def: FaceDefinition, emotion: string, muscle: string, mapping: MappingDef): FaceDefinition {
+  return {
+    ...def,
+    emotions: def.emotions.map((e) => (e.label !== emotion ? e : { ...e, influences: e.influences.map((i) => (i.muscle === muscle ? { ...i, mapping } : i)) })),
+  };
+}
+
+describe('the rules', () => {
+  it('all hold on the built-in face, for every channel and pair', () => {
+    const rules = ruleChecker(face);
+    expect(rules.broken(rules.neutral)).toEqual([]);
+    expect(checkFace(face)).toEqual([]);
+  });
+
+  it('catch lids that cross, and say which emotion at which intensity', () => {
+    // the lower lid's two control points pulled far up, above the upper lid
+    let def = DEF;
+    for (const n of [1, 2]) {
+      const key = nodeKeyAt(def, 'lid_lower', n)!;
+      const p = nodePosition(def, key)!;
+      def = setNodePosition(def, key, p.x, p.y - 70);
+    }
+    const broken = compileFace(def);
+    const rules = ruleChecker(broken);
+    expect(rules.broken(rules.neutral).join('\n')).toMatch(/lids cross/);
+    const found = checkFace(broken, { channels: ['joy'], pairs: [] });
+    expect(found[0]).toMatchObject({ channel: 'joy', intensity: 0.1, rule: 'shape', set: { joy: 0.1 } });
+    expect(found[0]!.message).toMatch(/lids cross/);
+  });
+
+  it('catch a feature that leaves the head', () => {
+    const key = nodeKeyAt(DEF, 'brow_line', 3)!;
+    const p = nodePosition(DEF, key)!;
+    const rules = ruleChecker(compileFace(setNodePosition(DEF, key, p.x - 200, p.y)));
+    expect(rules.broken(rules.neutral).join('\n')).toMatch(/brow_line leaves the head/);
+  });
+
+  it('catch a jump between nearby intensities, at the intensity where it happens', () => {
+    // joy's zygomaticus switched on at once between 0.5 and 0.51
+    const mapping: MappingDef = { type: 'sine', x0: 0.5, x1: 0.51, y0: 0, y1: 1 };
+    const jumpy = compileFace(withMapping(DEF, 'joy', 'zygomaticus_major', mapping));
+    const found = checkFace(jumpy, { channels: ['joy'], pairs: [], levels: [] });
+    expect(found).toHaveLength(1);
+    expect(found[0]).toMatchObject({ channel: 'joy', rule: 'jump' });
+    expect(found[0]!.intensity).toBeCloseTo(21 / 40, 12);
+    expect(found[0]!.message).toMatch(/^jumps at 21\/40: /);
+  });
+
+  it('leave out rules whose segments a face lacks', () => {
+    const bare: FaceDefinition = { ...DEF, features: DEF.features.map((f) => ({ ...f, segments: f.segments.map((s) => ({ ...s, id: `x_${s.id}` })) })) };
+    const rules = ruleChecker(compileFace(bare));
+    expect(rules.broken(rules.neutral)).toEqual([]);
+  });
+});
