@@ -97,10 +97,10 @@ export function clip(s: string): string {
   return s.length > 60 ? s.slice(0, 60) + '…' : s;
 }
 
-/** A set argument of the text functions: a plain object of numbers, or a TypeError naming `fn`. */
+/** A set argument of the text functions: a plain object, or a TypeError naming `fn`. */
 export function checkSet(fn: string, set: unknown): void {
-  const plain = typeof set === 'object' && set !== null && !Array.isArray(set) && [Object.prototype, null].includes(Object.getPrototypeOf(set));
-  if (!plain || !Object.values(set as object).every((v) => typeof v === 'number')) {
-    throw new TypeError(`${fn}: set must be an emotion set, a plain object of numbers like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`);
+  const proto = typeof set === 'object' && set !== null ? Object.getPrototypeOf(set) : undefined;
+  if (proto !== Object.prototype && proto !== null) {
+    throw new TypeError(`${fn}: set must be an emotion set, a plain object like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`);
   }
 }

@@ -155,7 +155,7 @@ describe('capture() with an overlay whose server never answers (finding 1)', () 
       // The Grimace API: destroy.
       const div = document.getElementById('host')!.appendChild(document.createElement('div'));
       const g = new G.Grimace(div, { face });
-      const gEvents = H.record(g);
+      const gEvents = H.record(g, ['error', 'capturecomplete']); // (its first face's loadcomplete is not the capture's)
       const before = H.fetchesOf(overlay).length;
       const gCapture = H.outcome(g.capture('png'));
       await H.until(() => H.fetchesOf(overlay).length > before);

@@ -339,9 +339,9 @@ describe('the writer and the text helpers check their arguments too', () => {
   });
 
   it('formatEmotions, describeEmotions, easeOut and defineGrimaceFace refuse what they cannot use', () => {
-    expect(typeError(() => lib.formatEmotions(null as never)).message).toMatch(/^formatEmotions\(set\): set must be an emotion set, a plain object of numbers like \{ joy: 0\.75 \}; got null/);
+    expect(typeError(() => lib.formatEmotions(null as never)).message).toMatch(/^formatEmotions\(set\): set must be an emotion set, a plain object like \{ joy: 0\.75 \}; got null/);
     expect(typeError(() => lib.describeEmotions(['joy'] as never)).message).toMatch(/^describeEmotions\(set\): .*; got an array/);
-    expect(typeError(() => lib.formatEmotions({ joy: '1' } as never)).message).toMatch(/plain object of numbers/);
+    expect(typeError(() => lib.formatEmotions(new Map() as never)).message).toMatch(/plain object/);
     expect(typeError(() => lib.easeOut('x' as never)).message).toMatch(/^easeOut\(x\): x must be a number/);
     expect(typeError(() => lib.defineGrimaceFace(5 as never)).message).toMatch(/^defineGrimaceFace\(name\): name must be a custom element name.*; got number/);
     expect(typeError(() => lib.defineGrimaceFace('Face')).message).toMatch(/got "Face"/);
