@@ -1,0 +1,165 @@
+// The export: one row per answer with every stimulus field, as JSON (emotion sets as objects,
+// the shapes `evaluate` takes) and as CSV (emotion sets in the `emotions` attribute's grammar,
+// "joy:0.75 surprise:0.5", and one column per label). readExport turns either back into rows
+// whose `shown` and `answered` are emotion sets again.
+import { formatEmotions, parseEmotions } from '../../../src/index.js';
+import { answeredSet, type Response } from '../study/answer.js';
+import type { EmotionSet, Study } from '../study/types.js';
+import type { AnswerRow, StudyRecord } from '../store.js';
+import { stimulusLinks, type LinkBases } from './links.js';
+
+export interface ExportRow {
+  readonly study: string;
+  readonly study_hash: string;
+  readonly participant: string;
+  readonly participant_number: number;
+  readonly answer_id: string;
+  readonly position: number;
+  readonly kind: 'stimulus' | 'check';
+  readonly stimulus_id: string;
+  readonly repetition: number;
+  readonly block: string;
+  /** What was shown: the library's emotion set. */
+  readonly shown: EmotionSet;
+  readonly mood: readonly [number, number] | null;
+  readonly exaggeration: number;
+  readonly face: string;
+  readonly size: number;
+  readonly fade: number;
+  readonly response: Response;
+  /** The answer as an emotion set (answer.ts's answeredSet). */
+  readonly answered: EmotionSet;
+  readonly intensity: number | null;
+  readonly free_text: string;
+  readonly rt_ms: number;
+  readonly check_passed: boolean | null;
+  readonly received_at: string;
+  readonly demographics: Readonly<Record<string, string | number>>;
+  readonly demo_link: string;
+  readonly editor_link: string;
+}
+
+export function exportRows(record: StudyRecord, rows: readonly AnswerRow[], bases: LinkBases): ExportRow[] {
+  const q = record.study.question;
+  return rows.map((r) => {
+    const t = r.trial;
+    const links = stimulusLinks(bases, t.emotions, t.mood, t.exaggeration);
+    return {
+      study: record.study.id,
+      study_hash: record.hash,
+      participant: r.participant_id,
+      participant_number: r.participant_number,
+      answer_id: r.answer_id,
+      position: r.position,
+      kind: t.kind,
+      stimulus_id: r.stimulus_id,
+      repetition: t.repetition,
+      block: t.block ?? '',
+      shown: t.emotions,
+      mood: t.mood ?? null,
+      exaggeration: t.exaggeration,
+      face: t.face === 'builtin' ? 'builtin' : t.face.facedata.join(' '),
+      size: t.size,
+      fade: t.fade,
+      response: r.response,
+      answered: answeredSet(q, r.response),
+      intensity: r.intensity,
+      free_text: r.free_text ?? '',
+      rt_ms: r.rt_ms,
+      check_passed: r.check_passed,
+      received_at: new Date(r.received_at).toISOString(),
+      demographics: r.demographics,
+      demo_link: links.demo,
+      editor_link: links.editor,
+    };
+  });
+}
+
+/** The labels' column: the choice as 0/1, or the rating. */
+function labelColumn(response: Response, label: string): number {
+  if ('choice' in response) return response.choice === label ? 1 : 0;
+  if ('choices' in response) return response.choices.includes(label) ? 1 : 0;
+  return response.ratings[label] ?? 0;
+}
+
+function csvCell(v: unknown): string {
+  const s = v === null || v === undefined ? '' : String(v);
+  // Quote what needs it; a leading = + - @ would be a formula in a spreadsheet.
+  const safe = /^[=+\-@\t\r]/.test(s) && !/^-?\d/.test(s) ? `'${s}` : s;
+  return /[",\n\r]/.test(safe) ? `"${safe.replace(/"/g, '""')}"` : safe;
+}
+
+export function toCsv(study: Study, rows: readonly ExportRow[]): string {
+  const q = study.question;
+  const prefix = q.type === 'rating' ? 'rating_' : 'chose_';
+  const demo = study.demographics.map((d) => d.id);
+  const head = ['study', 'study_hash', 'participant', 'participant_number', 'answer_id', 'position', 'kind', 'stimulus_id', 'repetition', 'block',
+    'emotions', 'mood', 'exaggeration', 'face', 'size', 'fade', ...q.labels.map((l) => prefix + l), 'answered', 'intensity', 'free_text', 'rt_ms',
+    'check_passed', 'received_at', ...demo.map((d) => `demographic_${d}`), 'demo_link', 'editor_link'];
+  const lines = rows.map((r) => [r.study, r.study_hash, r.participant, r.participant_number, r.answer_id, r.position, r.kind, r.stimulus_id, r.repetition, r.block,
+    formatEmotions(r.shown), r.mood ? r.mood.join(' ') : '', r.exaggeration, r.face, r.size, r.fade, ...q.labels.map((l) => labelColumn(r.response, l)),
+    formatEmotions(r.answered), r.intensity ?? '', r.free_text, r.rt_ms, r.check_passed ?? '', r.received_at, ...demo.map((d) => r.demographics[d] ?? ''),
+    r.demo_link, r.editor_link].map(csvCell).join(','));
+  return [head.join(','), ...lines].join('\r\n') + '\r\n';
+}
+
+/** CSV text → records (RFC 4180: quoted cells, doubled quotes, CRLF or LF). */
+export function parseCsv(text: string): Record<string, string>[] {
+  const table: string[][] = [];
+  let row: string[] = [];
+  let cell = '';
+  let quoted = false;
+  for (let i = 0; i < text.length; i++) {
+    const c = text[i]!;
+    if (quoted) {
+      if (c === '"' && text[i + 1] === '"') {
+        cell += '"';
+        i++;
+      } else if (c === '"') quoted = false;
+      else cell += c;
+    } else if (c === '"') quoted = true;
+    else if (c === ',') {
+      row.push(cell);
+      cell = '';
+    } else if (c === '\n' || c === '\r') {
+      if (c === '\r' && text[i + 1] === '\n') i++;
+      row.push(cell);
+      table.push(row);
+      row = [];
+      cell = '';
+    } else cell += c;
+  }
+  if (cell || row.length) table.push([...row, cell]);
+  const [head = [], ...body] = table;
+  return body.map((r) => Object.fromEntries(head.map((h, i) => [h, r[i] ?? ''])));
+}
+
+/** One answer read back from an export: what was shown and what was answered, as emotion sets. */
+export interface ReadBack {
+  readonly stimulusId: string;
+  readonly kind: string;
+  readonly participant: string;
+  readonly shown: EmotionSet;
+  readonly answered: EmotionSet;
+  readonly rtMs: number;
+  readonly demoLink: string;
+}
+
+/** A JSON or CSV export → rows in the library's terms. */
+export function readExport(text: string): ReadBack[] {
+  const t = text.trimStart();
+  if (t.startsWith('{') || t.startsWith('[')) {
+    const doc = JSON.parse(t) as { answers: ExportRow[] } | ExportRow[];
+    const rows = Array.isArray(doc) ? doc : doc.answers;
+    return rows.map((r) => ({ stimulusId: r.stimulus_id, kind: r.kind, participant: r.participant, shown: r.shown, answered: r.answered, rtMs: r.rt_ms, demoLink: r.demo_link }));
+  }
+  return parseCsv(text).map((r) => ({
+    stimulusId: r.stimulus_id!,
+    kind: r.kind!,
+    participant: r.participant!,
+    shown: { ...parseEmotions(r.emotions ?? '') },
+    answered: { ...parseEmotions(r.answered ?? '') },
+    rtMs: Number(r.rt_ms),
+    demoLink: r.demo_link!,
+  }));
+}

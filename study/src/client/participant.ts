@@ -1,0 +1,245 @@
+// The participant page: consent and demographics, then one face at a time with the question,
+// then the end. Nothing is shown as saved before the server has acknowledged it; an answer is
+// resent (same answer id) until it is, and a reload continues where the server says we are.
+import { ApiError, request } from './api.js';
+import { h, paragraphs } from './dom.js';
+import { loadSaved, store, type Saved } from './progress.js';
+import { answerForm, type AnswerForm } from './question.js';
+import type { Demographic, Question, Scale, Trial } from '../study/types.js';
+
+interface PublicStudy {
+  hash: string;
+  title: string;
+  description: string;
+  consent: { text: string; agree: string };
+  demographics: Demographic[];
+  question: Question;
+  intensity?: Scale & { prompt: string };
+  freeText?: { prompt: string; maxLength: number };
+  end: { text: string; completionCode?: string };
+}
+
+interface ParticipantState {
+  id: string;
+  trials: Trial[];
+  answered: number;
+  completed: boolean;
+}
+
+const app = document.getElementById('app')!;
+let status: HTMLElement;
+
+function show(...children: Node[]): void {
+  status = h('p', { class: 'status', role: 'status' });
+  app.replaceChildren(...children, status);
+}
+
+function say(text: string, kind: 'info' | 'error' = 'info'): void {
+  status.textContent = text;
+  status.dataset.kind = kind;
+}
+
+const waiting = (seconds: number, reason: string): void => say(`Not saved yet: ${reason}. Trying again in ${seconds} s…`, 'error');
+
+async function main(): Promise<void> {
+  show(h('p', { class: 'loading' }, 'Loading…'));
+  const { data: study } = await request<PublicStudy>('GET', '/api/study', undefined, { onWait: waiting });
+  document.title = study.title;
+  const key = `grimace-study:${study.hash}`;
+  let saved: Saved = loadSaved(key);
+  if (saved.participantId) {
+    try {
+      const { data } = await request<ParticipantState>('GET', `/api/participants/${saved.participantId}`, undefined, { onWait: waiting });
+      return run(study, key, saved, data);
+    } catch (e) {
+      if (!(e instanceof ApiError) || e.status !== 404) throw e;
+      saved = {}; // the server does not know us (its data was reset): start again
+      store(key, saved);
+    }
+  }
+  consentPage(study, async (demographics) => {
+    const { data } = await request<ParticipantState>('POST', '/api/participants', { consent: true, demographics }, { onWait: waiting });
+    saved = { participantId: data.id };
+    store(key, saved);
+    run(study, key, saved, data);
+  });
+}
+
+function consentPage(study: PublicStudy, start: (demographics: Record<string, string | number>) => Promise<void>): void {
+  const fields = study.demographics.map((d) => demographicField(d));
+  const button = h('button', { type: 'submit', class: 'primary' }, study.consent.agree);
+  const form = h('form', { class: 'consent' },
+    h('h1', {}, study.title),
+    ...paragraphs(study.description),
+    h('section', { class: 'consent-text', 'aria-label': 'Consent' }, ...paragraphs(study.consent.text)),
+    fields.length ? h('fieldset', { class: 'demographics' }, h('legend', {}, 'About you'), ...fields.map((f) => f.row)) : null,
+    button);
+  form.addEventListener('submit', (ev) => {
+    ev.preventDefault();
+    if (!form.reportValidity()) return;
+    const values: Record<string, string | number> = {};
+    for (const f of fields) {
+      const v = f.value();
+      if (v !== undefined) values[f.id] = v;
+    }
+    button.disabled = true;
+    say('Starting…');
+    start(values).catch((e: unknown) => {
+      button.disabled = false;
+      say(e instanceof Error ? e.message : String(e), 'error');
+    });
+  });
+  show(form);
+}
+
+function demographicField(d: Demographic): { id: string; row: HTMLElement; value: () => string | number | undefined } {
+  const id = `demo-${d.id}`;
+  let input: HTMLInputElement | HTMLSelectElement;
+  if (d.type === 'choice') {
+    input = h('select', { id, name: d.id, required: d.required }, h('option', { value: '' }, '—'), ...d.options!.map((o) => h('option', { value: o }, o)));
+  } else {
+    input = h('input', { id, name: d.id, type: d.type === 'number' ? 'number' : 'text', inputmode: d.type === 'number' ? 'numeric' : undefined, min: d.min, max: d.max, maxlength: d.type === 'text' ? 200 : undefined, required: d.required, autocomplete: 'off' });
+  }
+  const row = h('div', { class: 'field' }, h('label', { for: id }, d.label, d.required ? '' : h('span', { class: 'optional' }, ' (optional)')), input);
+  return {
+    id: d.id,
+    row,
+    value: () => {
+      const v = input.value.trim();
+      if (v === '') return undefined;
+      return d.type === 'number' ? Number(v) : v;
+    },
+  };
+}
+
+function run(study: PublicStudy, key: string, saved: Saved, state: ParticipantState): void {
+  let answered = state.answered;
+  const total = state.trials.length;
+  // An answer sent before a reload: resent if the server has not got it yet, else dropped.
+  if (saved.pending && saved.pending.position < answered) {
+    delete saved.pending;
+    store(key, saved);
+  }
+
+  const next = (): void => {
+    if (answered >= total) return endPage(study, total);
+    const trial = state.trials[answered]!;
+    const pending = saved.pending?.position === trial.position ? saved.pending : undefined;
+    trialPage(study, trial, answered, total, pending, async (answer) => {
+      answer.participantId = state.id;
+      saved.pending = answer;
+      store(key, saved);
+      say('Saving…');
+      try {
+        await request('POST', '/api/answers', answer, { onWait: waiting });
+        answered++;
+      } catch (e) {
+        if (!(e instanceof ApiError) || e.status !== 409) throw e;
+        // Answered already (another tab, or an earlier send): continue where the server is.
+        const { data } = await request<ParticipantState>('GET', `/api/participants/${state.id}`, undefined, { onWait: waiting });
+        answered = data.answered;
+      }
+      delete saved.pending;
+      store(key, saved);
+      next();
+    });
+  };
+  next();
+}
+
+function progressBar(done: number, total: number): HTMLElement {
+  const pct = Math.round((done / total) * 100);
+  return h('div', { class: 'progress', role: 'progressbar', 'aria-valuemin': 0, 'aria-valuemax': total, 'aria-valuenow': done, 'aria-valuetext': `${done} of ${total} answered`, 'aria-label': 'Progress' },
+    h('div', { class: 'progress-bar', style: `width: ${pct}%` }),
+    h('span', { class: 'progress-text' }, `${done} of ${total}`));
+}
+
+type Answer = Record<string, unknown> & { position: number; answerId: string };
+
+function trialPage(study: PublicStudy, trial: Trial, done: number, total: number, pending: Answer | undefined, submit: (a: Answer) => Promise<void>): void {
+  const face = faceElement(trial);
+  const form: AnswerForm = answerForm(study, trial);
+  const button = h('button', { type: 'submit', class: 'primary' }, done + 1 === total ? 'Finish' : 'Next');
+  const el = h('form', { class: 'trial', 'data-position': trial.position, 'data-stimulus': trial.stimulusId, novalidate: true },
+    progressBar(done, total),
+    h('div', { class: 'face-box' }, face),
+    form.element,
+    h('div', { class: 'actions' }, button));
+  let shownAt = performance.now();
+  requestAnimationFrame(() => {
+    shownAt = performance.now();
+    // A fading stimulus starts neutral and morphs (the element shows its first expression at once).
+    if (trial.fade > 0) setExpression(face, trial);
+  });
+  let sending = false;
+  const send = (answer: Answer): void => {
+    sending = true;
+    button.disabled = true;
+    form.disable();
+    submit(answer).catch((e: unknown) => {
+      sending = false;
+      button.disabled = false;
+      form.enable();
+      say(e instanceof ApiError ? `Not saved: ${e.message}` : `Not saved: ${String(e)}`, 'error');
+    });
+  };
+  el.addEventListener('submit', (ev) => {
+    ev.preventDefault();
+    if (sending) return;
+    const result = form.read();
+    if (typeof result === 'string') {
+      say(result, 'error');
+      form.focusFirstMissing();
+      return;
+    }
+    send({ answerId: uuid(), participantId: '', position: trial.position, stimulusId: trial.stimulusId, ...result, rtMs: Math.round(performance.now() - shownAt) });
+  });
+  show(el);
+  if (pending) {
+    // Resending what was answered before the reload, as it was.
+    say('Saving your last answer…');
+    send(pending);
+  } else form.focusFirst();
+}
+
+/** A random UUID (v4). crypto.randomUUID exists only on HTTPS and localhost; getRandomValues everywhere. */
+function uuid(): string {
+  if (typeof crypto.randomUUID === 'function') return crypto.randomUUID();
+  const b = crypto.getRandomValues(new Uint8Array(16));
+  b[6] = (b[6]! & 0x0f) | 0x40;
+  b[8] = (b[8]! & 0x3f) | 0x80;
+  const hex = [...b].map((x) => x.toString(16).padStart(2, '0')).join('');
+  return `${hex.slice(0, 8)}-${hex.slice(8, 12)}-${hex.slice(12, 16)}-${hex.slice(16, 20)}-${hex.slice(20)}`;
+}
+
+function setExpression(face: HTMLElement, trial: Trial): void {
+  const set = Object.entries(trial.emotions).filter(([, v]) => v > 0);
+  if (set.length) face.setAttribute('emotions', set.map(([k, v]) => `${k}:${v}`).join(' '));
+  else if (trial.mood) face.setAttribute('mood', `${trial.mood[0]} ${trial.mood[1]}`);
+}
+
+function faceElement(trial: Trial): HTMLElement {
+  const face = document.createElement('grimace-face');
+  face.setAttribute('role', 'img');
+  face.style.setProperty('--face-size', `${trial.size}px`);
+  if (trial.exaggeration !== 1) face.setAttribute('exaggeration', String(trial.exaggeration));
+  if (trial.face !== 'builtin') face.setAttribute('facedata', trial.face.facedata.map((u) => (/^(https?:)?\/\//.test(u) || u.startsWith('/') ? u : `/files/${u}`)).join(' '));
+  if (trial.fade > 0) face.setAttribute('fade', String(trial.fade));
+  else setExpression(face, trial);
+  return face;
+}
+
+function endPage(study: PublicStudy, total: number): void {
+  const heading = h('h1', { tabindex: -1 }, 'Done');
+  show(h('section', { class: 'end' },
+    progressBar(total, total),
+    heading,
+    ...paragraphs(study.end.text),
+    study.end.completionCode ? h('p', { class: 'code' }, 'Your completion code: ', h('strong', {}, study.end.completionCode)) : null));
+  say(`All ${total} answers are saved.`);
+  heading.focus();
+}
+
+main().catch((e: unknown) => {
+  app.replaceChildren(h('p', { class: 'status', 'data-kind': 'error', role: 'alert' }, `The study cannot start: ${e instanceof Error ? e.message : String(e)}`));
+});

@@ -1,0 +1,23 @@
+// What the participant page keeps in localStorage, per study version: the participant's id
+// (so a reload resumes the same order) and the answer being sent (so a reload resends it with
+// the same answer id, which the server stores once).
+export interface Saved {
+  participantId?: string;
+  pending?: Record<string, unknown> & { position: number; answerId: string };
+}
+
+export function loadSaved(key: string): Saved {
+  try {
+    return JSON.parse(localStorage.getItem(key) ?? '{}') as Saved;
+  } catch {
+    return {};
+  }
+}
+
+export function store(key: string, saved: Saved): void {
+  try {
+    localStorage.setItem(key, JSON.stringify(saved));
+  } catch {
+    // Private mode without storage: the study still runs, only resuming is lost.
+  }
+}

@@ -1,0 +1,116 @@
+// The researcher page: the token comes in the link's hash (never sent in a URL, so it stays
+// out of logs and Referer headers) and goes to the API in the Authorization header.
+import { ApiError, request } from './api.js';
+import { h } from './dom.js';
+import { blendBars, confusionTable, recognitionChart, rtChart, stimulusTable } from './plots.js';
+import type { Summary } from '../analysis/summary.js';
+
+interface SummaryResponse {
+  title: string;
+  counts: { participants: number; completed: number; answers: number };
+  trialsPerParticipant: number;
+  summary: Summary;
+}
+
+const app = document.getElementById('app')!;
+const KEY = 'grimace-study:researcher-token';
+
+function tokenFromHash(): string | undefined {
+  const m = /(?:^#|&)token=([^&]+)/.exec(location.hash);
+  if (m) {
+    const t = decodeURIComponent(m[1]!);
+    sessionStorage.setItem(KEY, t);
+    history.replaceState(null, '', location.pathname);
+    return t;
+  }
+  return sessionStorage.getItem(KEY) ?? undefined;
+}
+
+function askToken(message = ''): void {
+  const input = h('input', { id: 'token', type: 'password', autocomplete: 'off', required: true });
+  const form = h('form', { class: 'token-form' },
+    h('h1', {}, 'Study results'),
+    message ? h('p', { class: 'status', 'data-kind': 'error', role: 'alert' }, message) : null,
+    h('div', { class: 'field' }, h('label', { for: 'token' }, 'Researcher token (printed when the server started)'), input),
+    h('button', { type: 'submit', class: 'primary' }, 'Show results'));
+  form.addEventListener('submit', (ev) => {
+    ev.preventDefault();
+    sessionStorage.setItem(KEY, input.value.trim());
+    void load(input.value.trim());
+  });
+  app.replaceChildren(form);
+  input.focus();
+}
+
+const auth = (token: string): Record<string, string> => ({ Authorization: `Bearer ${token}` });
+
+async function download(token: string, what: 'export.csv' | 'export.json', name: string): Promise<void> {
+  const res = await fetch(`/api/researcher/${what}`, { headers: auth(token) });
+  if (!res.ok) throw new Error(`export failed: HTTP ${res.status}`);
+  const url = URL.createObjectURL(await res.blob());
+  const a = h('a', { href: url, download: name });
+  document.body.append(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 10_000);
+}
+
+function section(title: string, id: string, ...children: (Node | null)[]): HTMLElement {
+  return h('section', { class: 'card', id, 'aria-labelledby': `${id}-h` }, h('h2', { id: `${id}-h` }, title), ...children);
+}
+
+function stat(label: string, value: string | number, id: string): HTMLElement {
+  return h('div', { class: 'stat' }, h('span', { class: 'stat-value', 'data-stat': id }, value), h('span', { class: 'stat-label' }, label));
+}
+
+async function load(token: string): Promise<void> {
+  let data: SummaryResponse;
+  let file: { id: string; hash: string; source: string; software: Record<string, string>; registered: string };
+  try {
+    [{ data }, { data: file }] = await Promise.all([
+      request<SummaryResponse>('GET', '/api/researcher/summary', undefined, { headers: auth(token), tries: 3 }),
+      request<typeof file>('GET', '/api/researcher/study', undefined, { headers: auth(token), tries: 3 }),
+    ]);
+  } catch (e) {
+    if (e instanceof ApiError && (e.status === 401 || e.status === 403)) return askToken(e.message);
+    app.replaceChildren(h('p', { class: 'status', 'data-kind': 'error', role: 'alert' }, `Cannot load the results: ${(e as Error).message}`));
+    return;
+  }
+  document.title = `Results: ${data.title}`;
+  const { counts, summary } = data;
+  const completion = counts.participants ? Math.round((counts.completed / counts.participants) * 100) : 0;
+  const checks = summary.checks.answers ? `${summary.checks.passed} of ${summary.checks.answers}` : '—';
+  const csv = h('button', { type: 'button' }, 'Download CSV');
+  const json = h('button', { type: 'button' }, 'Download JSON');
+  const refresh = h('button', { type: 'button' }, 'Refresh');
+  const failed = (e: unknown): void => alert((e as Error).message);
+  csv.addEventListener('click', () => download(token, 'export.csv', `${file.id}-answers.csv`).catch(failed));
+  json.addEventListener('click', () => download(token, 'export.json', `${file.id}-answers.json`).catch(failed));
+  refresh.addEventListener('click', () => void load(token));
+
+  app.replaceChildren(
+    h('header', { class: 'top' }, h('h1', {}, data.title), h('div', { class: 'buttons' }, refresh, csv, json)),
+    h('div', { class: 'stats' },
+      stat('participants', counts.participants, 'participants'),
+      stat('completed', counts.completed, 'completed'),
+      stat('completion', `${completion}%`, 'completion'),
+      stat('answers', counts.answers, 'answers'),
+      stat('attention checks passed', checks, 'checks'),
+      stat('trials each', data.trialsPerParticipant, 'trials')),
+    section('Confusion: shown emotion × answered emotion', 'confusion',
+      h('p', { class: 'hint' }, 'Single-emotion stimuli. Each cell counts the answers that picked that label (for ratings: rated highest); shading is its share of the row.'),
+      h('div', { class: 'scroll' }, confusionTable(summary))),
+    section('Recognition by emotion and intensity', 'recognition', recognitionChart(summary)),
+    section('Answers per blend', 'blends', blendBars(summary)),
+    section('Response times', 'times', h('p', { class: 'hint' }, 'Boxes from the first to the third quartile; the line is the median.'), rtChart(summary.rt)),
+    section('Per stimulus', 'per-stimulus', h('p', { class: 'hint' }, 'Links open the stimulus in the demo or the editor (run npm start).'), h('div', { class: 'scroll' }, stimulusTable(summary))),
+    section('Study file and software', 'file',
+      h('p', {}, `Study ${file.id}, version ${file.hash.slice(0, 12)}, first run ${new Date(file.registered).toLocaleString()}.`),
+      h('ul', {}, ...Object.entries(file.software).map(([k, v]) => h('li', {}, `${k}: ${v}`))),
+      h('details', {}, h('summary', {}, 'The study file'), h('pre', {}, file.source))),
+  );
+}
+
+const token = tokenFromHash();
+if (token) void load(token);
+else askToken();

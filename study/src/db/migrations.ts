@@ -1,0 +1,83 @@
+// The schema, as numbered migrations applied in order, each once, each in its own transaction
+// with the version it brings. A database a newer kit has migrated is refused, not guessed at.
+import type { Database } from './database.js';
+
+export interface Migration {
+  readonly version: number;
+  readonly name: string;
+  readonly sql: string;
+}
+
+export const MIGRATIONS: readonly Migration[] = [
+  {
+    version: 1,
+    name: 'studies, participants, answers',
+    sql: `
+CREATE TABLE studies (
+  id serial PRIMARY KEY,
+  slug text NOT NULL,
+  content_hash text NOT NULL UNIQUE,  -- sha256 of the study file: one row per version of it
+  source text NOT NULL,               -- the study file as it was read
+  spec jsonb NOT NULL,                -- the study as the kit understood it (defaults filled in)
+  software jsonb NOT NULL,            -- versions of the kit and of grimace-face
+  created_at timestamptz NOT NULL DEFAULT now()
+);
+CREATE TABLE researcher_tokens (
+  token text PRIMARY KEY,
+  created_at timestamptz NOT NULL DEFAULT now()
+);
+CREATE TABLE participants (
+  id uuid PRIMARY KEY,                -- random, the participant's only identity
+  study_id integer NOT NULL REFERENCES studies(id),
+  plan jsonb NOT NULL,                -- the trials in this participant's order
+  trial_count integer NOT NULL,
+  answered integer NOT NULL DEFAULT 0,
+  demographics jsonb NOT NULL DEFAULT '{}',
+  created_at timestamptz NOT NULL DEFAULT now(),
+  completed_at timestamptz
+);
+CREATE INDEX participants_study ON participants (study_id);
+CREATE TABLE answers (
+  id uuid PRIMARY KEY,                -- chosen by the page: a resent answer is the same row
+  participant_id uuid NOT NULL REFERENCES participants(id),
+  study_id integer NOT NULL REFERENCES studies(id),
+  position integer NOT NULL,
+  stimulus_id text NOT NULL,
+  trial jsonb NOT NULL,               -- everything shown: emotions, face, size, fade, …
+  response jsonb NOT NULL,            -- { choice } | { choices } | { ratings }
+  intensity integer,
+  free_text text,
+  rt_ms integer NOT NULL,
+  check_passed boolean,               -- attention checks only
+  received_at timestamptz NOT NULL DEFAULT now(),
+  UNIQUE (participant_id, position)
+);
+CREATE INDEX answers_study ON answers (study_id, participant_id, position);
+`,
+  },
+];
+
+/** Any constant: every kit that migrates takes the same lock, so two starting at once wait in turn. */
+const LOCK = 16_2009;
+
+/** Brings the schema up to date; returns the version it is at. */
+export async function migrate(db: Database): Promise<number> {
+  await db.exec(`CREATE TABLE IF NOT EXISTS schema_migrations (
+  version integer PRIMARY KEY,
+  name text NOT NULL,
+  applied_at timestamptz NOT NULL DEFAULT now()
+)`);
+  const latest = MIGRATIONS[MIGRATIONS.length - 1]!.version;
+  for (const m of MIGRATIONS) {
+    await db.transaction(async (tx) => {
+      await tx.query('SELECT pg_advisory_xact_lock($1)', [LOCK]);
+      const done = await tx.query<{ version: number }>('SELECT version FROM schema_migrations ORDER BY version DESC LIMIT 1');
+      const current = done[0]?.version ?? 0;
+      if (current > latest) throw new Error(`the database is at schema version ${current}, newer than this kit knows (${latest}): use a newer kit`);
+      if (m.version <= current) return;
+      await tx.exec(m.sql);
+      await tx.query('INSERT INTO schema_migrations (version, name) VALUES ($1, $2)', [m.version, m.name]);
+    });
+  }
+  return latest;
+}

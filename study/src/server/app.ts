@@ -1,0 +1,205 @@
+// The study's HTTP server: the two pages, the library's files, and a JSON API. Every refusal
+// is a 4xx with a message (Refusal); an answer is acknowledged (201) only after its commit.
+import { createReadStream, existsSync, statSync } from 'node:fs';
+import { createServer, type IncomingMessage, type ServerResponse } from 'node:http';
+import { createHash, timingSafeEqual } from 'node:crypto';
+import { extname, join, normalize, sep } from 'node:path';
+import type { AddressInfo } from 'node:net';
+import type { Database } from '../db/database.js';
+import { Refusal } from '../refusal.js';
+import { checkAnswerBody, isUuid } from '../study/answer.js';
+import { checkDemographics } from '../study/demographics.js';
+import { counts, createParticipant, getParticipant, listAnswers, saveAnswer, type StudyRecord } from '../store.js';
+import { exportRows, toCsv } from '../analysis/export.js';
+import { summarise } from '../analysis/summary.js';
+import { linkBases, stimulusLinks, type LinkBases } from '../analysis/links.js';
+import { REPO_DIR } from '../paths.js';
+import { buildAssets, type Asset } from './assets.js';
+import { readJson, send, sendJson } from './http.js';
+import type { Study } from '../study/types.js';
+
+export interface ServerOptions {
+  readonly db: Database;
+  readonly record: StudyRecord;
+  readonly token: string;
+  readonly port?: number;
+  readonly host?: string;
+  /** The study file's folder: its .xml and .svg files are served under /files/ (custom faces). */
+  readonly filesDir?: string;
+  /** Where the demo runs, for the researcher's links (default http://127.0.0.1:8080/). */
+  readonly demoUrl?: string;
+}
+
+export interface StudyServer {
+  readonly url: string;
+  readonly port: number;
+  close(): Promise<void>;
+}
+
+const FILE_TYPES: Record<string, string> = {
+  '.js': 'text/javascript; charset=utf-8',
+  '.xml': 'application/xml; charset=utf-8',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json; charset=utf-8',
+};
+
+/** A file under `dir` (never outside it) with one of `types`, or undefined. */
+function fileUnder(dir: string, rel: string, types: readonly string[]): string | undefined {
+  const file = normalize(join(dir, rel));
+  if (!file.startsWith(dir + sep) || !types.includes(extname(file))) return undefined;
+  return existsSync(file) && statSync(file).isFile() ? file : undefined;
+}
+
+/** What participants may know about the study: not its stimuli list, seed or check answers. */
+function publicStudy(record: StudyRecord) {
+  const s: Study = record.study;
+  return {
+    hash: record.hash,
+    title: s.title,
+    description: s.description,
+    consent: s.consent,
+    demographics: s.demographics,
+    question: s.question,
+    ...(s.intensity && { intensity: s.intensity }),
+    ...(s.freeText && { freeText: s.freeText }),
+    end: s.end,
+  };
+}
+
+function sameSecret(given: string, token: string): boolean {
+  const a = createHash('sha256').update(given).digest();
+  const b = createHash('sha256').update(token).digest();
+  return timingSafeEqual(a, b);
+}
+
+export async function startStudyServer(options: ServerOptions): Promise<StudyServer> {
+  const { db, record, token } = options;
+  const assets: Map<string, Asset> = await buildAssets();
+  const bases: LinkBases = linkBases(options.demoUrl);
+  const libDir = join(REPO_DIR, 'dist');
+  const faceDir = join(REPO_DIR, 'facedata');
+
+  const requireToken = (req: IncomingMessage): void => {
+    const auth = req.headers.authorization ?? '';
+    const m = /^Bearer (\S+)$/.exec(auth);
+    if (!m) throw new Refusal(401, 'the researcher token is missing (Authorization: Bearer TOKEN)');
+    if (!sameSecret(m[1]!, token)) throw new Refusal(403, 'the researcher token is wrong');
+  };
+  const exported = async () => exportRows(record, await listAnswers(db, record), bases);
+
+  async function route(req: IncomingMessage, res: ServerResponse, path: string): Promise<void> {
+    const method = req.method ?? 'GET';
+    const only = (...methods: string[]): void => {
+      if (!methods.includes(method)) throw new Refusal(405, `use ${methods.join(' or ')} here`);
+    };
+    const asset = assets.get(path);
+    if (asset) {
+      only('GET', 'HEAD');
+      return send(res, 200, asset.body, asset.type);
+    }
+    const served = path.startsWith('/lib/') ? fileUnder(libDir, path.slice(5), ['.js'])
+      : path.startsWith('/facedata/') ? fileUnder(faceDir, path.slice(10), ['.xml', '.svg', '.json'])
+      : path.startsWith('/files/') && options.filesDir ? fileUnder(options.filesDir, path.slice(7), ['.xml', '.svg'])
+      : undefined;
+    if (served) {
+      only('GET', 'HEAD');
+      res.writeHead(200, { 'Content-Type': FILE_TYPES[extname(served)] ?? 'application/octet-stream', 'Cache-Control': 'no-cache', 'X-Content-Type-Options': 'nosniff' });
+      if (method === 'HEAD') return void res.end();
+      createReadStream(served).pipe(res);
+      return;
+    }
+    if (path === '/api/study') {
+      only('GET');
+      return sendJson(res, 200, publicStudy(record));
+    }
+    if (path === '/api/participants') {
+      only('POST');
+      const body = await readJson(req);
+      if (typeof body !== 'object' || body === null || Array.isArray(body)) throw new Refusal(400, 'the body must be a JSON object');
+      const { consent, demographics, ...rest } = body as Record<string, unknown>;
+      if (Object.keys(rest).length) throw new Refusal(400, `unknown field ${JSON.stringify(Object.keys(rest)[0]!.slice(0, 40))}`);
+      if (consent !== true) throw new Refusal(400, 'consent must be true to take part');
+      const d = checkDemographics(record.study, demographics);
+      if (typeof d === 'string') throw new Refusal(400, d);
+      return sendJson(res, 201, await createParticipant(db, record, d));
+    }
+    const p = /^\/api\/participants\/([^/]+)$/.exec(path);
+    if (p) {
+      only('GET');
+      if (!isUuid(p[1])) throw new Refusal(400, 'a participant id is a UUID');
+      const state = await getParticipant(db, record, p[1]);
+      if (!state) throw new Refusal(404, 'unknown participant');
+      return sendJson(res, 200, state);
+    }
+    if (path === '/api/answers') {
+      only('POST');
+      const input = checkAnswerBody(record.study, await readJson(req));
+      if (typeof input === 'string') throw new Refusal(400, input);
+      const outcome = await saveAnswer(db, record, input);
+      return sendJson(res, outcome === 'stored' ? 201 : 200, { stored: true, duplicate: outcome === 'duplicate', answerId: input.answerId });
+    }
+    if (path.startsWith('/api/researcher/')) {
+      only('GET');
+      requireToken(req);
+      const what = path.slice('/api/researcher/'.length);
+      if (what === 'summary') {
+        const rows = await exported();
+        return sendJson(res, 200, { counts: await counts(db, record), trialsPerParticipant: trialCount(record.study), summary: summarise(record.study, rows, (e, m, x) => stimulusLinks(bases, e, m, x)), title: record.study.title });
+      }
+      if (what === 'export.json') {
+        const rows = await exported();
+        return sendJson(res, 200, { study: { id: record.study.id, hash: record.hash, title: record.study.title, software: record.software }, answers: rows });
+      }
+      if (what === 'export.csv') {
+        return send(res, 200, toCsv(record.study, await exported()), 'text/csv; charset=utf-8', {
+          'Content-Disposition': `attachment; filename="${record.study.id}-answers.csv"`,
+        });
+      }
+      if (what === 'study') {
+        return sendJson(res, 200, { id: record.study.id, hash: record.hash, source: record.source, software: record.software, registered: record.createdAt });
+      }
+    }
+    throw new Refusal(404, `nothing at ${path.slice(0, 100)}`);
+  }
+
+  const server = createServer((req, res) => {
+    let path: string;
+    try {
+      path = decodeURIComponent(new URL(req.url ?? '/', 'http://x').pathname);
+    } catch {
+      return sendJson(res, 400, { error: 'bad URL' });
+    }
+    route(req, res, path).catch((e: unknown) => {
+      if (res.headersSent) return void res.destroy();
+      if (e instanceof Refusal) {
+        // A body cut off at the limit is still arriving: close rather than read it all.
+        if (e.status === 413) res.setHeader('Connection', 'close');
+        return sendJson(res, e.status, { error: e.message });
+      }
+      console.error(`study server: ${req.method} ${path}:`, e);
+      sendJson(res, 500, { error: 'the server could not do this now; try again' });
+    });
+  });
+  // A keep-alive connection the server closes just as a request arrives on it fails that
+  // request (ECONNRESET). The pages resend, but the window should be rare: 30 s rather than 5.
+  server.keepAliveTimeout = 30_000;
+  await new Promise<void>((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(options.port ?? 0, options.host ?? '127.0.0.1', () => resolve());
+  });
+  const { port } = server.address() as AddressInfo;
+  const url = `http://${options.host ?? '127.0.0.1'}:${port}`;
+  return {
+    url,
+    port,
+    close: () => new Promise<void>((resolve) => {
+      server.closeAllConnections();
+      server.close(() => resolve());
+    }),
+  };
+}
+
+/** Trials each participant gets: every stimulus's repeats and the checks. */
+export function trialCount(study: Study): number {
+  return study.stimuli.reduce((n, s) => n + s.repeat, 0) + study.attentionChecks.length;
+}

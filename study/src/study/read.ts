@@ -1,0 +1,261 @@
+// Reads a study file: JSON with positions (json-locate.ts), then the JSON Schema
+// (schema/study.schema.json, via Ajv), then the checks a schema cannot say (unique ids, emotion
+// names the face knows, labels an attention check can pass with). Every problem carries
+// file:line:column, like the Facedata reader's; nothing is skipped silently.
+import Ajv, { type ErrorObject } from 'ajv';
+import { readFileSync } from 'node:fs';
+import { emotionValues, getDefaultFace } from '../../../src/index.js';
+import { JsonSyntaxError, parseLocated, type LocatedJson, type Position } from './json-locate.js';
+import schema from '../../schema/study.schema.json' with { type: 'json' };
+import type { AttentionCheck, Demographic, EmotionSet, FaceSource, Question, Scale, Study } from './types.js';
+
+export interface StudyProblem {
+  readonly file: string;
+  readonly line: number;
+  readonly column: number;
+  /** Where in the document: a JSON Pointer (`/stimuli/3/emotions`). */
+  readonly path: string;
+  readonly message: string;
+}
+
+export function formatStudyProblem(p: StudyProblem): string {
+  return `${p.file}:${p.line}:${p.column}: ${p.message}`;
+}
+
+export class StudyFileError extends Error {
+  override readonly name = 'StudyFileError';
+  constructor(readonly errors: readonly StudyProblem[]) {
+    super(errors.map(formatStudyProblem).join('\n'));
+  }
+}
+
+const validate = new Ajv({ allErrors: true, strict: false }).compile(schema);
+
+/** Reads and checks the study file at `path`. Throws StudyFileError. */
+export function readStudyFile(path: string): { study: Study; source: string } {
+  let source: string;
+  try {
+    source = readFileSync(path, 'utf8');
+  } catch (e) {
+    throw new StudyFileError([{ file: path, line: 0, column: 0, path: '', message: `cannot read the study file: ${(e as Error).message}` }]);
+  }
+  return { study: readStudy(source, path), source };
+}
+
+/** Reads and checks a study file's text; `file` names it in problems. Throws StudyFileError. */
+export function readStudy(text: string, file = 'study.json'): Study {
+  let doc: LocatedJson;
+  try {
+    doc = parseLocated(text);
+  } catch (e) {
+    if (e instanceof JsonSyntaxError) throw new StudyFileError([{ file, ...e.position, path: '', message: e.message }]);
+    throw e;
+  }
+  const problems: StudyProblem[] = [];
+  const report = (path: string, message: string, onKey = false): void => {
+    const pos = (onKey && doc.keys.get(path)) || nearest(doc, path);
+    problems.push({ file, line: pos.line, column: pos.column, path, message });
+  };
+  if (!validate(doc.value)) {
+    schemaProblems(validate.errors ?? [], report);
+    throw new StudyFileError(sortProblems(problems));
+  }
+  const raw = doc.value as unknown as RawStudy;
+  const study = normalise(raw);
+  checkMeaning(study, raw, report);
+  if (problems.length) throw new StudyFileError(sortProblems(problems));
+  return study;
+}
+
+function sortProblems(list: StudyProblem[]): StudyProblem[] {
+  return list.sort((a, b) => a.line - b.line || a.column - b.column);
+}
+
+/** The position of `path`, or of its closest ancestor that has one. */
+function nearest(doc: LocatedJson, path: string): Position {
+  for (let p = path; ; p = p.slice(0, p.lastIndexOf('/'))) {
+    const pos = doc.values.get(p);
+    if (pos) return pos;
+    if (p === '') return { line: 1, column: 1 };
+  }
+}
+
+/** `/stimuli/3/emotions` → `stimuli[3].emotions` (how people read it). */
+export function readablePath(pointer: string): string {
+  const parts = pointer.split('/').slice(1).map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'));
+  return parts.reduce((out, s) => (/^\d+$/.test(s) ? `${out}[${s}]` : out ? `${out}.${s}` : s), '') || 'the study';
+}
+
+function schemaProblems(errors: readonly ErrorObject[], report: (path: string, message: string, onKey?: boolean) => void): void {
+  const seen = new Set<string>();
+  for (const e of errors) {
+    const where = readablePath(e.instancePath);
+    // A face is one of two shapes: one message for it, not one per branch of the oneOf.
+    if (e.schemaPath.includes('/properties/face/oneOf')) {
+      const face = e.instancePath.replace(/\/face\/.*$/, '/face');
+      const key = `face ${face}`;
+      if (!seen.has(key)) report(face, `${readablePath(face)}: a face is "builtin" or { "facedata": ["face.xml", …] }`);
+      seen.add(key);
+      continue;
+    }
+    let path = e.instancePath;
+    let message: string;
+    let onKey = false;
+    if (e.keyword === 'additionalProperties') {
+      const name = String(e.params.additionalProperty);
+      path = `${e.instancePath}/${name.replace(/~/g, '~0').replace(/\//g, '~1')}`;
+      message = `${where}: unknown property ${JSON.stringify(name)}`;
+      onKey = true;
+    } else if (e.keyword === 'required') {
+      message = `${where}: missing property ${JSON.stringify(e.params.missingProperty)}`;
+    } else if (e.keyword === 'enum') {
+      message = `${where}: must be one of ${(e.params.allowedValues as unknown[]).map((v) => JSON.stringify(v)).join(', ')}`;
+    } else if (e.keyword === 'propertyNames') {
+      continue; // reported by its "pattern" error with the name
+    } else if (e.keyword === 'pattern' && e.propertyName !== undefined) {
+      path = `${e.instancePath}/${e.propertyName}`;
+      message = `${where}: ${JSON.stringify(e.propertyName)} is not an emotion, action or expression name`;
+      onKey = true;
+    } else if (e.keyword === 'pattern') {
+      message = `${where}: must be a name of letters, digits and _ . : + - (up to 64 characters, starting with a letter or digit)`;
+    } else {
+      message = `${where}: ${e.message ?? 'is not valid'}`;
+    }
+    const key = `${path} ${message}`;
+    if (!seen.has(key)) report(path, message, onKey);
+    seen.add(key);
+  }
+}
+
+// The file as the schema admits it: every optional part may be absent.
+interface RawPresentation {
+  face?: FaceSource;
+  size?: number;
+  fade?: number;
+  repeat?: number;
+}
+interface RawStudy {
+  id: string;
+  title: string;
+  description?: string;
+  consent: { text: string; agree?: string };
+  demographics?: (Omit<Demographic, 'required'> & { required?: boolean })[];
+  question: { type: Question['type']; prompt?: string; labels: string[]; labelText?: Record<string, string>; scale?: Scale };
+  intensity?: Partial<Scale> & { prompt?: string };
+  freeText?: { prompt?: string; maxLength?: number };
+  defaults?: RawPresentation;
+  stimuli: (RawPresentation & { id: string; emotions?: EmotionSet; mood?: [number, number]; exaggeration?: number; block?: string })[];
+  order?: { randomize?: boolean; seed?: string; blocks?: string[]; shuffleBlocks?: boolean };
+  attentionChecks?: (Omit<AttentionCheck, 'emotions' | 'face' | 'size'> & { emotions?: EmotionSet; face?: FaceSource; size?: number })[];
+  end?: { text?: string; completionCode?: string };
+}
+
+const PROMPTS: Record<Question['type'], string> = {
+  single: 'Which emotion does this face show?',
+  multiple: 'Which emotions does this face show? Choose all that apply.',
+  rating: 'How much does this face show each emotion?',
+};
+
+function normalise(raw: RawStudy): Study {
+  const d = raw.defaults ?? {};
+  const face = d.face ?? 'builtin';
+  const size = d.size ?? 300;
+  const q = raw.question;
+  return {
+    id: raw.id,
+    title: raw.title,
+    description: raw.description ?? '',
+    consent: { text: raw.consent.text, agree: raw.consent.agree ?? 'I agree, start' },
+    demographics: (raw.demographics ?? []).map((x) => ({ ...x, required: x.required ?? false })),
+    question: {
+      type: q.type,
+      prompt: q.prompt ?? PROMPTS[q.type],
+      labels: q.labels,
+      labelText: Object.fromEntries(q.labels.map((l) => [l, q.labelText?.[l] ?? l])),
+      scale: q.scale ?? { min: 0, max: 4, minText: 'not at all', maxText: 'very much' },
+    },
+    ...(raw.intensity && {
+      intensity: { prompt: 'How intense is the expression?', min: 1, max: 5, minText: 'weak', maxText: 'strong', ...raw.intensity },
+    }),
+    ...(raw.freeText && { freeText: { prompt: raw.freeText.prompt ?? 'Anything to add? (optional)', maxLength: raw.freeText.maxLength ?? 500 } }),
+    stimuli: raw.stimuli.map((s) => ({
+      id: s.id,
+      emotions: s.emotions ?? {},
+      ...(s.mood && { mood: s.mood }),
+      exaggeration: s.exaggeration ?? 1,
+      face: s.face ?? face,
+      size: s.size ?? size,
+      fade: s.fade ?? d.fade ?? 0,
+      repeat: s.repeat ?? d.repeat ?? 1,
+      ...(s.block !== undefined && { block: s.block }),
+    })),
+    order: {
+      randomize: raw.order?.randomize ?? true,
+      seed: raw.order?.seed ?? raw.id,
+      blocks: raw.order?.blocks ?? [],
+      shuffleBlocks: raw.order?.shuffleBlocks ?? false,
+    },
+    attentionChecks: (raw.attentionChecks ?? []).map((c) => ({ ...c, emotions: c.emotions ?? {}, face: c.face ?? face, size: c.size ?? size })),
+    end: { text: raw.end?.text ?? 'Thank you: every answer is saved. You can close this page.', ...(raw.end?.completionCode && { completionCode: raw.end.completionCode }) },
+  };
+}
+
+/** What the built-in face says about an emotion set: undefined when it can show it, else why not. */
+function builtinProblem(set: EmotionSet): string | undefined {
+  try {
+    emotionValues(getDefaultFace(), set);
+    return undefined;
+  } catch (e) {
+    return (e as Error).message;
+  }
+}
+
+function checkMeaning(study: Study, raw: RawStudy, report: (path: string, message: string, onKey?: boolean) => void): void {
+  const ids = new Map<string, string>();
+  const unique = (id: string, path: string): void => {
+    const first = ids.get(id);
+    if (first) report(path, `${readablePath(path)}: id ${JSON.stringify(id)} is already used by ${readablePath(first.replace(/\/id$/, ''))}`);
+    else ids.set(id, path);
+  };
+  study.stimuli.forEach((s, i) => {
+    unique(s.id, `/stimuli/${i}/id`);
+    if (s.face === 'builtin' && raw.stimuli[i]!.emotions) {
+      const why = builtinProblem(s.emotions);
+      if (why) report(`/stimuli/${i}/emotions`, `stimuli[${i}].emotions: the built-in face cannot show this: ${why}`);
+    }
+    if (s.block !== undefined && study.order.blocks.length && !study.order.blocks.includes(s.block)) {
+      report(`/stimuli/${i}/block`, `stimuli[${i}].block: ${JSON.stringify(s.block)} is not in order.blocks`);
+    }
+  });
+  const labels = study.question.labels;
+  labels.forEach((l, i) => {
+    if (labels.indexOf(l) !== i) report(`/question/labels/${i}`, `question.labels[${i}]: ${JSON.stringify(l)} is listed twice`);
+  });
+  for (const key of Object.keys(raw.question.labelText ?? {})) {
+    if (!labels.includes(key)) report(`/question/labelText/${key}`, `question.labelText: ${JSON.stringify(key)} is not one of question.labels`, true);
+  }
+  study.order.blocks.forEach((b, i) => {
+    if (!study.stimuli.some((s) => s.block === b)) report(`/order/blocks/${i}`, `order.blocks[${i}]: no stimulus is in block ${JSON.stringify(b)}`);
+  });
+  const scales: [string, Scale | undefined][] = [['/question/scale', raw.question.scale], ['/intensity', study.intensity]];
+  for (const [path, s] of scales) {
+    if (s && s.min >= s.max) report(path, `${readablePath(path)}: min (${s.min}) must be below max (${s.max})`);
+  }
+  const trials = study.stimuli.reduce((n, s) => n + s.repeat, 0);
+  study.attentionChecks.forEach((c, i) => {
+    unique(c.id, `/attentionChecks/${i}/id`);
+    if (!labels.includes(c.answer)) report(`/attentionChecks/${i}/answer`, `attentionChecks[${i}].answer: ${JSON.stringify(c.answer)} is not one of question.labels`);
+    if (c.after > trials) report(`/attentionChecks/${i}/after`, `attentionChecks[${i}].after: ${c.after} is past the last of the ${trials} stimulus trials`);
+    if (c.face === 'builtin') {
+      const why = builtinProblem(c.emotions);
+      if (why) report(`/attentionChecks/${i}/emotions`, `attentionChecks[${i}].emotions: the built-in face cannot show this: ${why}`);
+    }
+  });
+  const demoIds = new Set<string>();
+  study.demographics.forEach((d, i) => {
+    if (demoIds.has(d.id)) report(`/demographics/${i}/id`, `demographics[${i}].id: ${JSON.stringify(d.id)} is used twice`);
+    demoIds.add(d.id);
+    if (d.type === 'choice' && !d.options?.length) report(`/demographics/${i}`, `demographics[${i}]: a "choice" needs "options"`);
+    if (d.min !== undefined && d.max !== undefined && d.min > d.max) report(`/demographics/${i}/min`, `demographics[${i}]: min is above max`);
+  });
+}

@@ -1,0 +1,94 @@
+// The study file as the rest of the kit sees it: read, checked, with defaults filled in.
+// Emotion sets are the library's shape ({ joy: 0.75 }), so stimuli go to <grimace-face> as they are.
+
+export type EmotionSet = Record<string, number>;
+
+/** A face: the built-in one, or Facedata URLs loaded in order as one face. */
+export type FaceSource = 'builtin' | { readonly facedata: readonly string[] };
+
+export type QuestionType = 'single' | 'multiple' | 'rating';
+
+export interface Scale {
+  readonly min: number;
+  readonly max: number;
+  readonly minText?: string;
+  readonly maxText?: string;
+}
+
+export interface Question {
+  readonly type: QuestionType;
+  readonly prompt: string;
+  readonly labels: readonly string[];
+  /** Label → the text shown for it (every label has one). */
+  readonly labelText: Readonly<Record<string, string>>;
+  /** The rating scale ("rating" only; 0–4 by default). */
+  readonly scale: Scale;
+}
+
+export interface Demographic {
+  readonly id: string;
+  readonly label: string;
+  readonly type: 'text' | 'number' | 'choice';
+  readonly options?: readonly string[];
+  readonly min?: number;
+  readonly max?: number;
+  readonly required: boolean;
+}
+
+export interface Stimulus {
+  readonly id: string;
+  readonly emotions: EmotionSet;
+  /** [valence, arousal], shown through the element's `mood` when `emotions` is empty. */
+  readonly mood?: readonly [number, number];
+  readonly exaggeration: number;
+  readonly face: FaceSource;
+  readonly size: number;
+  /** Seconds; 0 = a still face. */
+  readonly fade: number;
+  readonly repeat: number;
+  readonly block?: string;
+}
+
+export interface AttentionCheck {
+  readonly id: string;
+  readonly after: number;
+  readonly prompt: string;
+  readonly answer: string;
+  readonly emotions: EmotionSet;
+  readonly face: FaceSource;
+  readonly size: number;
+}
+
+export interface Study {
+  readonly id: string;
+  readonly title: string;
+  readonly description: string;
+  readonly consent: { readonly text: string; readonly agree: string };
+  readonly demographics: readonly Demographic[];
+  readonly question: Question;
+  readonly intensity?: Scale & { readonly prompt: string };
+  readonly freeText?: { readonly prompt: string; readonly maxLength: number };
+  readonly stimuli: readonly Stimulus[];
+  readonly order: { readonly randomize: boolean; readonly seed: string; readonly blocks: readonly string[]; readonly shuffleBlocks: boolean };
+  readonly attentionChecks: readonly AttentionCheck[];
+  readonly end: { readonly text: string; readonly completionCode?: string };
+}
+
+/** One face shown to one participant, at one position of their sequence. */
+export interface Trial {
+  readonly position: number;
+  readonly kind: 'stimulus' | 'check';
+  /** The stimulus's or attention check's id. */
+  readonly stimulusId: string;
+  /** Which showing of a repeated stimulus this is (1-based). */
+  readonly repetition: number;
+  readonly emotions: EmotionSet;
+  readonly mood?: readonly [number, number];
+  readonly exaggeration: number;
+  readonly face: FaceSource;
+  readonly size: number;
+  readonly fade: number;
+  readonly block?: string;
+  /** An attention check's own instruction (replaces the question's prompt). */
+  readonly prompt?: string;
+}
