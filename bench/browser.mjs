@@ -84,6 +84,9 @@ export async function runBrowser(root, { profileDir } = {}) {
       ['', 'fps, 100 faces fading at once (96 px)', 'main-thread time per frame, 100 faces', (n) => window.bench.manyFaces(100, n)],
       ['Floor', 'floor: fps, 100 SVG copies given precomputed d strings', 'main-thread time per frame, floor at 100', (n) => window.bench.manyFloor(100, n, 'd')],
       ['FloorFrames', 'floor, same pictures: fps, 100 SVG copies given precomputed attributes', 'main-thread time per frame, same-pictures floor at 100', (n) => window.bench.manyFloor(100, n, 'frames')],
+      // The same faces and fades drawn on canvases: 100 elements with renderer="canvas", and one crowd canvas (createCrowd).
+      ['Canvas', 'fps, 100 faces fading, renderer="canvas" elements', 'main-thread time per frame, 100 canvas elements', (n) => window.bench.manyKind('canvas', 100, n)],
+      ['Crowd', 'fps, 100 faces fading, one crowd canvas', 'main-thread time per frame, crowd of 100', (n) => window.bench.manyKind('crowd', 100, n)],
     ];
     const fps100 = kinds.map(() => []), cost100 = kinds.map(() => []);
     for (let round = 0; round < 3; round++) {
@@ -100,11 +103,60 @@ export async function runBrowser(root, { profileDir } = {}) {
       record(`frameCost${key}_100`, `  ${costLabel}`, stats(cost100[k], 'ms'));
     }
     results.fps100Ratio = results.fps_100.median / results.fpsFloorFrames_100.median;
+    results.fpsCrowdRatio = results.fpsCrowd_100.median / results.fps_100.median;
+    results.fpsCanvasRatio = results.fpsCanvas_100.median / results.fps_100.median;
+
+    // 100 faces on one crowd canvas cycling through the 21 presets (no fade: each face jumps to
+    // its next preset every PRESET_EVERY frames, out of phase), with the shared frame cache and
+    // without one, in interleaved rounds; the cache's hit rate over the measured frames.
+    const PRESET_EVERY = 10;
+    results.presetsEvery = PRESET_EVERY;
+    const presetKinds = [['CrowdPresets', true], ['CrowdPresetsNoCache', false]];
+    const presetFps = presetKinds.map(() => []), presetCost = presetKinds.map(() => []), presetRates = presetKinds.map(() => []);
+    for (let round = 0; round < 3; round++) {
+      for (const [k, [, cache]] of presetKinds.entries()) {
+        page = await open();
+        const t = await page.evaluate(([n, every, cache]) => window.bench.crowdPresets(100, n, every, cache), [4 * ROUND + 2, PRESET_EVERY, cache]);
+        presetFps[k].push(...fpsRounds(t.intervals.slice(2), ROUND));
+        presetCost[k].push(...t.costs.slice(2));
+        presetRates[k].push(t);
+        await page.close();
+      }
+    }
+    record('fpsCrowdPresets_100', `fps, 100 faces cycling 21 presets (every ${PRESET_EVERY} frames), crowd + cache`, stats(presetFps[0], 'fps'));
+    record('frameCostCrowdPresets_100', '  main-thread time per frame, presets with the cache', stats(presetCost[0], 'ms'));
+    record('fpsCrowdPresetsNoCache_100', `fps, the same presets, crowd without a frame cache`, stats(presetFps[1], 'fps'));
+    record('frameCostCrowdPresetsNoCache_100', '  main-thread time per frame, presets without a cache', stats(presetCost[1], 'ms'));
+    const sum = (list, key) => list.reduce((a, t) => a + t[key], 0);
+    const r0 = presetRates[0];
+    results.presetsCache = {
+      crowdHitRate: sum(r0, 'facesCached') / (sum(r0, 'facesCached') + sum(r0, 'facesDrawn')),
+      cacheHitRate: sum(r0, 'cacheHits') / (sum(r0, 'cacheHits') + sum(r0, 'cacheMisses')),
+      facesCached: sum(r0, 'facesCached'), facesDrawn: sum(r0, 'facesDrawn'), repaints: sum(r0, 'repaints'),
+      entries: Math.max(...r0.map((t) => t.cacheEntries)), bytes: Math.max(...r0.map((t) => t.cacheBytes)), evictions: sum(r0, 'cacheEvictions'),
+    };
+    results.presetsCacheRatio = results.fpsCrowdPresets_100.median / results.fpsCrowdPresetsNoCache_100.median;
+
+    // One face, a full frame: the canvas renderer against the SVG renderer, interleaved rounds.
+    const oneKinds = [['Svg', 'svg'], ['Canvas', 'canvas']];
+    const oneCosts = oneKinds.map(() => []);
+    for (let round = 0; round < 3; round++) {
+      for (const [k, [, renderer]] of oneKinds.entries()) {
+        page = await open();
+        const t = await page.evaluate(([r, n]) => window.bench.oneFaceKind(r, n), [renderer, 5 * ROUND + 2]);
+        oneCosts[k].push(...perRound(t.costs.slice(2)));
+        await page.close();
+      }
+    }
+    record('fullFrameOneFaceSvg', 'full frame, one fading face (300 px), SVG renderer', stats(oneCosts[0], 'ms'));
+    record('fullFrameOneFaceCanvas', 'full frame, one fading face (300 px), canvas renderer', stats(oneCosts[1], 'ms'));
+    results.fullFrameCanvasRatio = results.fullFrameOneFaceCanvas.median / results.fullFrameOneFaceSvg.median;
     // Where the main thread's time goes, for each of the three.
     for (const [name, start] of [
       ['mainThread_100', () => window.bench.startFaces(100)],
       ['mainThreadFloor_100', () => window.bench.startFloor(100, 'd')],
       ['mainThreadFloorFrames_100', () => window.bench.startFloor(100, 'frames')],
+      ['mainThreadCrowd_100', () => window.bench.startCrowd(100)],
     ]) {
       page = await open();
       results[name] = await breakdown(browser, page, name === 'mainThread_100' ? profileDir : undefined, start);

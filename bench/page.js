@@ -256,3 +256,136 @@ export async function clear() {
   document.getElementById('stage').replaceChildren();
   await nextFrame();
 }
+
+// ── The canvas renderer and the crowd (issue 15) ─────────────────────────────────────────────
+
+/** Columns of the stage's grid at 96 px in the 1280 px viewport (as the flex stage wraps). */
+const COLUMNS = Math.max(1, Math.floor(1280 / 96));
+const FACE_W = 96, FACE_H = Math.round(96 * 1.2);
+const wait = (ms) => new Promise((r) => setTimeout(r, ms));
+
+/** `count` elements drawn on canvases (renderer="canvas"), in the stage's grid, once their canvases are up. */
+async function canvasStage(count) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = 'display:flex;flex-wrap:wrap;gap:0;align-content:flex-start';
+  const faces = [];
+  for (let i = 0; i < count; i++) {
+    const el = document.createElement('grimace-face');
+    el.setAttribute('renderer', 'canvas');
+    el.style.cssText = `width:${FACE_W}px;height:${FACE_H}px;display:inline-block`;
+    root.appendChild(el);
+    faces.push(el);
+  }
+  // The canvas renderer loads on first use; then the hair overlay (an image) loads.
+  const start = performance.now();
+  while (!faces.every((el) => el.shadowRoot?.querySelector('canvas')) && performance.now() - start < 5000) await nextFrame();
+  await wait(300);
+  await nextFrame();
+  return faces;
+}
+
+/** One canvas with `count` faces on it (createCrowd), in the same places as the stage's grid. */
+async function crowdStage(count, options = {}) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = '';
+  const canvas = document.createElement('canvas');
+  const rows = Math.ceil(count / COLUMNS);
+  canvas.style.cssText = `display:block;width:${COLUMNS * FACE_W}px;height:${rows * FACE_H}px`;
+  root.appendChild(canvas);
+  const crowd = G.createCrowd(canvas, options);
+  const faces = [];
+  for (let i = 0; i < count; i++) faces.push(crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }));
+  await wait(300); // the hair overlay's image
+  await nextFrame();
+  await nextFrame();
+  window.__crowd = crowd;
+  return { crowd, faces };
+}
+
+/** Hit rates over a measured stretch: the crowd's faces drawn from the cache, and the shared cache's own lookups. */
+function hitRates(crowdBefore, crowdAfter) {
+  const c = G.sharedFrameCache.stats;
+  const out = { cacheHits: c.hits, cacheMisses: c.misses, cacheHitRate: c.hits + c.misses ? c.hits / (c.hits + c.misses) : 0, cacheEntries: c.entries, cacheBytes: c.bytes, cacheEvictions: c.evictions };
+  if (crowdBefore && crowdAfter) {
+    const cached = crowdAfter.cached - crowdBefore.cached, drawn = crowdAfter.drawn - crowdBefore.drawn;
+    Object.assign(out, { facesCached: cached, facesDrawn: drawn, crowdHitRate: cached + drawn ? cached / (cached + drawn) : 0, repaints: crowdAfter.frames - crowdBefore.frames });
+  }
+  return out;
+}
+
+/** `count` faces fading at once, each through its own part of the sweep, drawn as `kind`: 'svg' | 'canvas' (elements) | 'crowd' (one canvas). */
+export async function manyKind(kind, count, frames, crowdOptions = {}) {
+  let faces, crowd;
+  if (kind === 'svg') faces = await stage(count);
+  else if (kind === 'canvas') faces = await canvasStage(count);
+  else ({ crowd, faces } = await crowdStage(count, crowdOptions));
+  let stop = () => {}, before;
+  const timing = await frameTiming(frames, (n) => {
+    if (n === 1) stop = animate(faces, 0.5);
+    if (n === 3) { G.sharedFrameCache.resetStats(); before = crowd?.stats; } // the frames measured (the first two are dropped)
+  });
+  stop();
+  const rates = hitRates(before, crowd?.stats);
+  crowd?.destroy();
+  return { ...timing, ...rates };
+}
+
+/** The 21 presets: the six primaries at 1, and the 15 pairs of them, both at 1 (as the demo's grid). */
+const PRIMARIES = ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'];
+export const PRESETS = [
+  ...PRIMARIES.map((a) => ({ [a]: 1 })),
+  ...PRIMARIES.flatMap((a, i) => PRIMARIES.slice(i + 1).map((b) => ({ [a]: 1, [b]: 1 }))),
+];
+
+/**
+ * `count` faces on one crowd canvas cycling through the 21 presets: each face jumps (no fade) to
+ * its next preset every `every` frames, the faces out of phase (face f changes on frames where
+ * (n + f) % every is 0, so count / every faces change each frame), each in its own order.
+ * `cache`: the shared frame cache, or false for none (every face replayed every repaint).
+ */
+export async function crowdPresets(count, frames, every, cache = true) {
+  G.sharedFrameCache.clear();
+  const { crowd, faces } = await crowdStage(count, cache ? {} : { cache: false });
+  faces.forEach((f, i) => f.setEmotion(PRESETS[(i * 5) % PRESETS.length], 0));
+  await nextFrame();
+  let before;
+  const timing = await frameTiming(frames, (n) => {
+    if (n === 3) { G.sharedFrameCache.resetStats(); before = crowd.stats; }
+    for (let f = 0; f < faces.length; f++) {
+      if ((n + f) % every !== 0) continue;
+      const step = (n + f) / every;
+      faces[f].setEmotion(PRESETS[(f * 5 + step * [1, 2, 4, 5][f % 4]) % PRESETS.length], 0); // steps prime to 21: every preset in turn
+    }
+  });
+  const rates = hitRates(before, crowd.stats);
+  crowd.destroy();
+  return { ...timing, ...rates };
+}
+
+/** One face (300 px wide) fading continuously, drawn by `renderer` ('svg' | 'canvas'): per-frame main-thread costs. */
+export async function oneFaceKind(renderer, frames) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  const el = document.createElement('grimace-face');
+  if (renderer === 'canvas') el.setAttribute('renderer', 'canvas');
+  el.style.cssText = 'width:300px;height:360px;display:inline-block';
+  root.appendChild(el);
+  const start = performance.now();
+  while (!el.shadowRoot?.querySelector(renderer === 'canvas' ? 'canvas' : 'svg') && performance.now() - start < 5000) await nextFrame();
+  await wait(300);
+  await nextFrame();
+  let stop = () => {};
+  const timing = await frameTiming(frames, (n) => { if (n === 1) stop = animate([el], 0.5); });
+  stop();
+  return timing;
+}
+
+/** Starts `count` crowd faces fading (for a trace). */
+export async function startCrowd(count) {
+  const { crowd, faces } = await crowdStage(count);
+  const stop = animate(faces, 0.5);
+  window.__stop = () => { stop(); crowd.destroy(); };
+  await nextFrame();
+}

@@ -1,5 +1,6 @@
 // npm run bench: prints what grimace-face costs on this machine, and writes bench/results.json.
-// Node (parse, compile, evaluate), sizes of the built modules, then Chromium (bench/browser.mjs).
+// Node (parse, compile, evaluate), sizes of the built modules, then Chromium (bench/browser.mjs,
+// and the face editor's drag, bench/editor.mjs).
 //   node bench/run.mjs            everything
 //   node bench/run.mjs --node     the Node part only
 //   node bench/run.mjs --profile  also CPU profiles (Node: evaluate; Chromium: 100 faces) in bench/profiles/
@@ -85,7 +86,7 @@ for (const [key, file, what] of [['full', 'dist/grimace-face.js', 'the full modu
   results.size[key] = { file, bytes: Buffer.byteLength(code), minified: Buffer.byteLength(min), gzip: gzip(min) };
   sizeRows.push(`${`${file}: ${what}`.padEnd(58)} ${'raw ' + results.size[key].bytes}  min ${results.size[key].minified}  gzip ${results.size[key].gzip}`);
 }
-for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js'], ['debug', 'dist/grimace-face.debug.js']]) {
+for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js'], ['debug', 'dist/grimace-face.debug.js'], ['canvas', 'dist/grimace-face.canvas.js']]) {
   const path = join(root, file);
   if (!existsSync(path)) continue;
   const code = readFileSync(path);
@@ -113,14 +114,32 @@ if (!args.has('--node')) {
     if (key === 'fullFrameFloor') browserRows.push(`${'  ratio: our full frame / floor'.padEnd(58)} ${browser.fullFrameRatio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameFloorFrames') browserRows.push(`${'  ratio: our full frame / same-pictures floor'.padEnd(58)} ${browser.fullFrameRatioFrames.toFixed(2).padStart(8)} ×`);
     if (key === 'frameCostFloorFrames_100') browserRows.push(`${'  ratio at 100: our fps / same-pictures floor fps'.padEnd(58)} ${browser.fps100Ratio.toFixed(2).padStart(8)} ×`);
+    if (key === 'frameCostCrowd_100') {
+      browserRows.push(`${'  ratio at 100: crowd fps / SVG fps'.padEnd(58)} ${browser.fpsCrowdRatio.toFixed(2).padStart(8)} ×`);
+      browserRows.push(`${'  ratio at 100: canvas elements fps / SVG fps'.padEnd(58)} ${browser.fpsCanvasRatio.toFixed(2).padStart(8)} ×`);
+    }
+    if (key === 'frameCostCrowdPresetsNoCache_100') {
+      const c = browser.presetsCache;
+      browserRows.push(`${'  presets: faces drawn from the frame cache'.padEnd(58)} ${(c.crowdHitRate * 100).toFixed(1).padStart(8)} %   (${c.facesCached} of ${c.facesCached + c.facesDrawn})`);
+      browserRows.push(`${'  presets: frame cache lookups that hit'.padEnd(58)} ${(c.cacheHitRate * 100).toFixed(1).padStart(8)} %   (${c.entries} pictures, ${(c.bytes / 2 ** 20).toFixed(1)} MB)`);
+      browserRows.push(`${'  ratio: presets fps with the cache / without'.padEnd(58)} ${browser.presetsCacheRatio.toFixed(2).padStart(8)} ×`);
+    }
+    if (key === 'fullFrameOneFaceCanvas') browserRows.push(`${'  ratio: canvas full frame / SVG full frame'.padEnd(58)} ${browser.fullFrameCanvasRatio.toFixed(2).padStart(8)} ×`);
   }
   const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
   trace('  100 faces, main thread per frame (trace):', browser.mainThread_100);
   trace('  floor at 100, main thread per frame (trace):', browser.mainThreadFloor_100);
   trace('  same-pictures floor at 100, per frame (trace):', browser.mainThreadFloorFrames_100);
+  trace('  crowd of 100, main thread per frame (trace):', browser.mainThreadCrowd_100);
   const m = browser.memory;
   browserRows.push(formatRow(`memory per face (JS heap after GC, ${m.faces} faces)`, m.jsHeapKB));
   browserRows.push(formatRow(`DOM nodes per face`, m.domNodes));
+  // The face editor (demo/editor.html): a node dragged along a path, the preview strip on.
+  const { benchEditor } = await import('./editor.mjs');
+  for (const [key, label, r] of await benchEditor()) {
+    browser[key] = r;
+    browserRows.push(formatRow(label, r));
+  }
 }
 
 // ── Before and after ──────────────────────────────────────────────────────────────────────

@@ -110,8 +110,12 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
         if (progress === 'arrived') m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));
         else fading = true;
       }
-      if (dirty) paint();
-      return fading || members.some((m) => m.state.isFading);
+      const painted = dirty;
+      if (painted) paint();
+      // After a repaint, one more frame in the loop: a face set without a fade in the next
+      // frame (by a requestAnimationFrame callback that runs before this loop) is painted in
+      // that frame, not one frame later (leaving and re-joining the loop painted every other frame).
+      return painted || fading || members.some((m) => m.state.isFading);
     },
   };
   const wake = (): void => {

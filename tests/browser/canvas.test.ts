@@ -215,7 +215,8 @@ describe('<grimace-face renderer="canvas">', () => {
     expect(r.skinBefore).not.toEqual([0, 255, 0]);
     expect(r.back).toEqual(['svg', true, { anger: 1 }]);
     expect(r.afterBad).toBe('svg');
-    expect(r.events).toEqual(['emotionset {"anger":1}']);
+    // The first expression's emotionset comes once listeners added in the same task can hear it.
+    expect(r.events).toEqual(['emotionset {"joy":0.5}', 'emotionset {"anger":1}']);
   });
 });
 

@@ -1,0 +1,165 @@
+// The crowd page (demo/crowd.html): 100 faces animating at once on one crowd canvas, as canvas
+// elements or as SVG elements, the frame rate and the frame cache's hit rate on screen, in
+// Debian's Chromium: it loads from the demo's link, draws, animates, measures, switches
+// renderer and motion, pauses, honours reduced motion, and logs no errors.
+import type { Browser, BrowserContext, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { canvasPicture, launchChromium, startDemoServer, type DemoServer } from './demo-support.js';
+
+let server: DemoServer;
+let browser: Browser;
+
+beforeAll(async () => {
+  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
+});
+
+afterAll(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+interface CrowdPage {
+  page: Page;
+  context: BrowserContext;
+  problems: string[];
+  close(): Promise<void>;
+}
+
+/** Opens crowd.html (with a query), recording console errors, page errors and failed requests. */
+async function openCrowd(suffix = '', reducedMotion: 'reduce' | 'no-preference' = 'no-preference', viewport = { width: 1280, height: 900 }): Promise<CrowdPage> {
+  const context = await browser.newContext({ reducedMotion, viewport, deviceScaleFactor: 1, colorScheme: 'light' });
+  const page = await context.newPage();
+  const problems: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  await page.goto(`${server.url}crowd.html${suffix}`);
+  await page.waitForSelector('html[data-ready="true"]');
+  return { page, context, problems, close: () => context.close() };
+}
+
+const CANVAS = '#faces canvas';
+const fps = async (page: Page) => Number(await page.locator('#fps').textContent());
+/** How the faces are shown now: canvases and elements in the grid, and what the elements hold. */
+const shown = (page: Page) => page.evaluate(() => {
+  const faces = document.querySelector('#faces')!;
+  const els = [...faces.querySelectorAll('grimace-face')];
+  return {
+    renderer: (faces as HTMLElement).dataset.renderer,
+    canvases: faces.querySelectorAll(':scope > canvas').length,
+    elements: els.length,
+    withSvg: els.filter((el) => el.shadowRoot?.querySelector('svg path')).length,
+    withCanvas: els.filter((el) => el.getAttribute('renderer') === 'canvas' && el.shadowRoot?.querySelector('canvas')).length,
+    label: faces.getAttribute('aria-label'),
+    role: faces.getAttribute('role'),
+  };
+});
+
+describe('crowd page', () => {
+  it('is linked from the demo page', async () => {
+    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const page = await context.newPage();
+    await page.goto(server.url);
+    await page.waitForSelector('html[data-ready="true"]');
+    await page.locator('#crowd-link').click();
+    await page.waitForSelector('html[data-ready="true"]');
+    expect(new URL(page.url()).pathname).toBe('/crowd.html');
+    await context.close();
+  });
+
+  it('draws 100 animating faces on one canvas, with the frame rate and the cache hit rate on screen', async () => {
+    const c = await openCrowd();
+    expect(await shown(c.page)).toMatchObject({ renderer: 'crowd', canvases: 1, elements: 0, role: 'img', label: '100 animated faces, drawn on one canvas' });
+    expect(await c.page.locator(CANVAS).getAttribute('aria-hidden')).toBe('true');
+    // Drawn: a good part of the canvas is faces.
+    await expect.poll(async () => (await canvasPicture(c.page, CANVAS)).painted, { timeout: 10_000 }).toBeGreaterThan(0.3);
+    // The canvas covers 100 faces' boxes, 6:5 tall, at most 96 px wide.
+    const size = await c.page.locator(CANVAS).evaluate((el) => ({ w: el.getBoundingClientRect().width, h: el.getBoundingClientRect().height }));
+    const cols = Math.ceil(size.w / 96), w = Math.floor(size.w / cols);
+    expect(size.h).toBe(Math.ceil(100 / cols) * Math.round(w * 1.2));
+    // Animating: the picture changes from one moment to the next.
+    const a = await canvasPicture(c.page, CANVAS);
+    await expect.poll(async () => (await canvasPicture(c.page, CANVAS)).digest).not.toBe(a.digest);
+    // The frame rate, measured with requestAnimationFrame, and the cache's hit rate.
+    await expect.poll(() => fps(c.page), { timeout: 10_000 }).toBeGreaterThan(0);
+    expect(await fps(c.page)).toBeLessThan(500);
+    await expect.poll(() => c.page.locator('#hit-rate').textContent(), { timeout: 10_000 }).toMatch(/^\d+ %$/);
+    expect(c.problems).toEqual([]);
+    await c.close();
+  });
+
+  it('switches between the crowd canvas, canvas elements and SVG elements, and to presets from the cache', async () => {
+    const c = await openCrowd();
+    await c.page.getByLabel('100 SVG elements').check();
+    await expect.poll(() => shown(c.page)).toMatchObject({ renderer: 'svg', canvases: 0, elements: 100, withSvg: 100, withCanvas: 0, label: '100 animated faces, drawn as SVG elements' });
+    expect(new URL(c.page.url()).search).toBe('?renderer=svg');
+    await expect.poll(() => c.page.locator('#hit-rate').textContent(), { timeout: 10_000 }).toBe('n/a');
+    await expect.poll(() => fps(c.page), { timeout: 10_000 }).toBeGreaterThan(0);
+
+    await c.page.getByLabel('100 canvas elements').check();
+    await expect.poll(() => shown(c.page), { timeout: 10_000 }).toMatchObject({ renderer: 'canvas', canvases: 0, elements: 100, withCanvas: 100 });
+    expect(new URL(c.page.url()).search).toBe('?renderer=canvas');
+    await expect.poll(() => c.page.locator('#hit-rate').textContent(), { timeout: 10_000 }).toMatch(/^\d+ %$/);
+
+    await c.page.getByLabel('one crowd canvas').check();
+    await expect.poll(() => shown(c.page)).toMatchObject({ renderer: 'crowd', canvases: 1, elements: 0 });
+    expect(new URL(c.page.url()).search).toBe('');
+    await expect.poll(async () => (await canvasPicture(c.page, CANVAS)).painted, { timeout: 10_000 }).toBeGreaterThan(0.3);
+
+    // Presets with no fade: after the first second, nearly every face comes from the frame cache.
+    await c.page.getByLabel('presets, no fade').check();
+    expect(new URL(c.page.url()).search).toBe('?motion=presets');
+    await expect.poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10), { timeout: 15_000 }).toBeGreaterThanOrEqual(80);
+    expect(c.problems).toEqual([]);
+    await c.close();
+  });
+
+  it('opens in the mode its link says, pauses, and starts paused under reduced motion', async () => {
+    const c = await openCrowd('?renderer=canvas&motion=presets');
+    expect(await c.page.getByLabel('100 canvas elements').isChecked()).toBe(true);
+    expect(await c.page.getByLabel('presets, no fade').isChecked()).toBe(true);
+    await expect.poll(() => shown(c.page), { timeout: 10_000 }).toMatchObject({ renderer: 'canvas', withCanvas: 100 });
+    await c.close();
+
+    const p = await openCrowd();
+    const pause = p.page.locator('#pause');
+    await pause.click();
+    expect(await pause.getAttribute('aria-pressed')).toBe('true');
+    expect(await pause.textContent()).toBe('Play');
+    // The fades under way end (each 1.2 s at most); then the picture stands still.
+    await p.page.waitForTimeout(1800);
+    const still = await canvasPicture(p.page, CANVAS);
+    await p.page.waitForTimeout(400);
+    expect((await canvasPicture(p.page, CANVAS)).digest).toBe(still.digest);
+    await pause.click();
+    await expect.poll(async () => (await canvasPicture(p.page, CANVAS)).digest).not.toBe(still.digest);
+    expect(p.problems).toEqual([]);
+    await p.close();
+
+    const r = await openCrowd('', 'reduce');
+    expect(await r.page.locator('#pause').textContent()).toBe('Play');
+    await expect.poll(async () => (await canvasPicture(r.page, CANVAS)).painted, { timeout: 10_000 }).toBeGreaterThan(0.3);
+    expect(r.problems).toEqual([]);
+    await r.close();
+  });
+
+  it('fits a phone: the faces in columns across the width, the controls inside the page', async () => {
+    const c = await openCrowd('', 'reduce', { width: 390, height: 844 });
+    const fit = await c.page.evaluate(() => {
+      const over = [...document.querySelectorAll('.crowd-controls *')].filter((el) => el.getBoundingClientRect().right > document.documentElement.clientWidth);
+      const canvas = document.querySelector('#faces canvas')!.getBoundingClientRect();
+      return { over: over.length, scrollWidth: document.documentElement.scrollWidth, width: document.documentElement.clientWidth, canvasRight: canvas.right };
+    });
+    expect(fit.over).toBe(0);
+    expect(fit.scrollWidth).toBe(fit.width);
+    expect(fit.canvasRight).toBeLessThanOrEqual(fit.width);
+    await expect.poll(async () => (await canvasPicture(c.page, CANVAS)).painted, { timeout: 10_000 }).toBeGreaterThan(0.3);
+    expect(c.problems).toEqual([]);
+    await c.close();
+  });
+});
