@@ -2,8 +2,8 @@
 // theme, export, custom faces, shareable hash.
 // Bundled by scripts/serve.mjs with the project's own sources, so the page needs no network
 // beyond its own server.
-import { FacedataError, MOOD_ANGLES, SKIN_TONES, defineGrimaceFace, getDefaultFace, moodToEmotions, parseFacedata } from '../src/index.js';
-import type { Face, FacedataProblem, GrimaceFaceElement } from '../src/index.js';
+import { BUILT_IN_FACES, FacedataError, MOOD_ANGLES, SKIN_TONES, createCrowd, defineGrimaceFace, getBuiltInFace, getDefaultFace, moodToEmotions, parseFacedata } from '../src/index.js';
+import type { BuiltInFaceName, CrowdFace, Face, FacedataProblem, GrimaceFaceElement } from '../src/index.js';
 import {
   THEME_LABELS, TINTS, active, channelKeys, clampExaggeration, describe, formatLink, fromEmotionSet, moodAt, moodKey,
   moodText, orderLabels, parseLink, presets, sameValues, sideKey, sidedPercents, sideValues, slug, snippet, themeDefaults,
@@ -45,7 +45,10 @@ const stage = $('#stage');
 
 /** The face every <grimace-face> on the page shows; undefined = the built-in one. */
 let customFace: { face: Face; names: string[] } | undefined;
-const currentFace = (): Face => customFace?.face ?? getDefaultFace();
+/** The built-in face picked (the face picker, the link's `face=`): its name and the face. */
+let builtIn: { name: BuiltInFaceName; face: Face } = { name: 'default', face: getDefaultFace() };
+const currentFace = (): Face => customFace?.face ?? builtIn.face;
+const facePicker = $<HTMLSelectElement>('#face-picker');
 /** The emotion labels, in slider order. */
 let labels: string[] = [];
 /** The action ids, in document order. */
@@ -288,7 +291,7 @@ function refresh(): void {
   showSliderValues();
   showMood();
   expressionEl.textContent = describe(values, keys);
-  const hash = formatLink({ values, mood, exaggeration: exaggeration() }, keys);
+  const hash = formatLink({ face: customFace ? undefined : builtIn.name, values, mood, exaggeration: exaggeration() }, keys);
   if (hash !== location.hash && !(hash === '' && location.hash === '')) {
     history.replaceState(null, '', hash || location.pathname + location.search);
   }
@@ -327,6 +330,13 @@ function sideShowing(id: string): Side {
 /** Shows what a share link holds: the exaggeration, the values, and the mood pad where it was. */
 function applyLink(hash: string, fadeTime: number): void {
   const link = parseLink(hash, keys);
+  // The link's face first (its channels are the ones the values name); a name that is not a
+  // built-in face is ignored. A face of the user's own stays.
+  const name = (BUILT_IN_FACES as readonly string[]).includes(link.face ?? 'default') ? (link.face ?? 'default') as BuiltInFaceName : 'default';
+  if (!customFace && name !== builtIn.name) {
+    void pickBuiltIn(name).then((ok) => { if (ok) applyLink(hash, fadeTime); });
+    return;
+  }
   setExaggeration(link.exaggeration, fadeTime);
   let next = link.values;
   let from: Mood | undefined;
@@ -364,7 +374,8 @@ function setExaggeration(percent: number, fadeTime = 0): void {
   const x = clampExaggeration(percent);
   if (exaggerationInput.valueAsNumber !== x) exaggerationInput.value = String(x);
   faceEl.setExaggeration(x / 100, fadeTime);
-  for (const el of presetGrid.querySelectorAll<FaceElement>('grimace-face')) el.setExaggeration(x / 100, 0);
+  for (const { face } of presetFaces) face.setExaggeration(x / 100, 0);
+  presetCanvas.dataset.exaggeration = String(x / 100);
   showExaggeration();
 }
 
@@ -398,8 +409,47 @@ function expressionPresets(face: Face) {
   });
 }
 
+/**
+ * The presets' faces are drawn on one canvas over the grid (a crowd: createCrowd, with the
+ * page's frame cache), each in the place of its button's `.preset-face` box. The buttons and
+ * their labels stay HTML (focus, keyboard, aria-pressed); the canvas is only pixels
+ * (aria-hidden, and it lets clicks through).
+ */
+const presetCanvas = document.createElement('canvas');
+presetCanvas.className = 'preset-faces';
+presetCanvas.setAttribute('aria-hidden', 'true');
+presetGrid.append(presetCanvas);
+const presetCrowd = createCrowd(presetCanvas);
+let presetFaces: { face: CrowdFace; spot: HTMLElement }[] = [];
+
+/** Where a preset's face goes on the canvas (CSS pixels), or undefined while its box has no size. */
+function spotBox(spot: HTMLElement, origin: DOMRect) {
+  const r = spot.getBoundingClientRect();
+  return r.width > 0 && r.height > 0 ? { x: r.left - origin.left, y: r.top - origin.top, width: r.width, height: r.height } : undefined;
+}
+
+/** Puts each face back over its button (the grid's layout changed). */
+function placePresetFaces(): void {
+  const origin = presetCanvas.getBoundingClientRect();
+  for (const { face, spot } of presetFaces) {
+    const box = spotBox(spot, origin);
+    if (box) face.setBox(box);
+  }
+}
+new ResizeObserver(placePresetFaces).observe(presetGrid);
+
+/** The page's theme on the presets' canvas: the named tone's colours, then the picked ones. */
+function themePresets(): void {
+  for (const name of [...presetCanvas.style].filter((p) => p.startsWith('--grimace-'))) presetCanvas.style.removeProperty(name);
+  for (const [slot, value] of Object.entries((skinTone && TONES[skinTone]) || {})) if (value) presetCanvas.style.setProperty(`--grimace-${slot}`, value);
+  for (const [name, value] of Object.entries(themed)) presetCanvas.style.setProperty(name, value);
+  presetCrowd.refreshTheme();
+}
+
 function buildPresets(): void {
   presetList = presets(labels, expressionPresets(currentFace()));
+  for (const { face } of presetFaces) face.remove();
+  presetFaces = [];
   const buttons = presetList.map((preset, index) => {
     const button = document.createElement('button');
     button.type = 'button';
@@ -407,15 +457,12 @@ function buildPresets(): void {
     button.dataset.index = String(index);
     button.dataset.preset = preset.name;
     button.dataset.kind = preset.kind;
-    const face = document.createElement('grimace-face') as FaceElement;
-    face.setAttribute('aria-hidden', 'true');
-    themeFace(face);
-    useFace(face);
-    face.setExaggeration(exaggeration() / 100, 0);
-    face.setEmotion(toEmotionSet(preset.values, keys), 0);
+    const spot = document.createElement('span');
+    spot.className = 'preset-face';
+    spot.setAttribute('aria-hidden', 'true');
     const caption = document.createElement('span');
     caption.textContent = preset.caption;
-    button.append(face, caption);
+    button.append(spot, caption);
     button.addEventListener('click', () => apply(preset.values, fade()));
     return button;
   });
@@ -427,6 +474,18 @@ function buildPresets(): void {
     row.hidden = list.length === 0;
     (row.previousElementSibling as HTMLElement).hidden = list.length === 0 || (name === 'primaries' && rows.blends.length === 0 && rows.expressions.length === 0);
   }
+  // The faces, once the buttons are laid out (a box of no size yet is placed when the grid resizes).
+  const origin = presetCanvas.getBoundingClientRect();
+  presetFaces = presetList.map((preset, index) => {
+    const spot = buttons[index]!.querySelector<HTMLElement>('.preset-face')!;
+    const face = presetCrowd.add({
+      ...(spotBox(spot, origin) ?? { x: 0, y: 0, width: 1, height: 1 }),
+      face: currentFace(), emotions: toEmotionSet(preset.values, keys), exaggeration: exaggeration() / 100,
+    });
+    return { face, spot };
+  });
+  presetCanvas.dataset.exaggeration = String(exaggeration() / 100);
+  presetCanvas.dataset.faces = String(presetFaces.length);
 }
 
 // ---------------------------------------------------------------- theme
@@ -439,6 +498,8 @@ const debugInput = $<HTMLInputElement>('#debug');
  */
 const themed: Record<string, string> = {};
 let skinTone = '';
+/** The element's named tones, looked up by the name a <select> gives. */
+const TONES: Readonly<Record<string, Readonly<Record<string, string | undefined>> | undefined>> = SKIN_TONES;
 
 function allFaces(): FaceElement[] {
   return [...document.querySelectorAll<FaceElement>('grimace-face')];
@@ -461,18 +522,19 @@ function setProperty(name: string, value: string | undefined): void {
     if (value === undefined) el.style.removeProperty(name);
     else el.style.setProperty(name, value);
   }
+  themePresets();
   refresh();
 }
 
 /** The colour a slot shows now: the picked one, else the named tone's, else the face's default. */
 function shownColour(slot: string, defaults: Record<string, string>): string {
-  const tone = skinTone ? (SKIN_TONES[skinTone] as Record<string, string | undefined> | undefined) : undefined;
+  const tone = skinTone ? TONES[skinTone] : undefined;
   return themed[`--grimace-${slot}`] ?? tone?.[slot] ?? defaults[slot]!;
 }
 
 /** One colour picker per themable colour of the current face, showing what the face shows. */
 function buildTheme(): void {
-  const defaults = themeDefaults((customFace?.face ?? getDefaultFace()).definition);
+  const defaults = themeDefaults(currentFace().definition);
   themeGrid.replaceChildren(...orderThemes(Object.keys(defaults)).flatMap((slot) => {
     const property = `--grimace-${slot}`;
     const id = `theme-${slot}`;
@@ -507,8 +569,9 @@ function buildTheme(): void {
  */
 function setSkinTone(tone: string): void {
   skinTone = tone;
-  for (const slot of Object.keys(SKIN_TONES[tone] ?? {})) delete themed[`--grimace-${slot}`];
+  for (const slot of Object.keys(TONES[tone] ?? {})) delete themed[`--grimace-${slot}`];
   for (const el of allFaces()) themeFace(el);
+  themePresets();
   buildTheme();
   refresh();
 }
@@ -526,7 +589,7 @@ function themeForSnippet() {
   // setMood sets emotions only: the snippet offers it only when the face is the mood's set alone.
   const moodOnly = mood && active(values, channelKeys(actions)).length === 0 ? mood : undefined;
   return {
-    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(),
+    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(), face: customFace ? undefined : builtIn.name,
     exaggeration: exaggeration(), mood: moodOnly,
   };
 }
@@ -572,11 +635,6 @@ copyButton.addEventListener('click', async () => {
 });
 
 // ---------------------------------------------------------------- custom faces
-
-/** Points an element at the page's current face (custom or built-in). */
-function useFace(el: FaceElement): void {
-  if (customFace) el.face = customFace.face;
-}
 
 function showErrors(title: string, problems: readonly FacedataProblem[], error?: unknown): void {
   const heading = document.createElement('p');
@@ -631,7 +689,8 @@ function switchFace(next: { face: Face; names: string[] } | undefined): void {
   if (mood && !sameValues(fromEmotionSet(moodToEmotions(mood.valence, mood.arousal), labels), values, channelKeys(labels))) mood = undefined;
   faceEl.face = face;
   faceEl.setEmotion(toEmotionSet(values, keys), 0);
-  faceNameEl.textContent = next ? next.names.join(' + ') : 'the built-in face';
+  faceNameEl.textContent = next ? next.names.join(' + ') : builtIn.name === 'default' ? 'the built-in face' : `the built-in face “${builtIn.name}”`;
+  facePicker.value = builtIn.name;
   builtinButton.hidden = !next;
   buildSliders();
   buildActions();
@@ -659,6 +718,24 @@ drop.addEventListener('drop', (e) => {
   drop.classList.remove('over');
   void openFiles([...(e.dataTransfer?.files ?? [])]);
 });
+/** Shows a built-in face (loaded on first use); false when it could not be loaded (the face stays). */
+async function pickBuiltIn(name: BuiltInFaceName): Promise<boolean> {
+  try {
+    builtIn = { name, face: await getBuiltInFace(name) };
+  } catch (e) {
+    showErrors(`The built-in face “${name}” could not be loaded; the face stays as it was.`, [], e);
+    facePicker.value = builtIn.name;
+    return false;
+  }
+  clearErrors();
+  switchFace(undefined);
+  return true;
+}
+
+facePicker.replaceChildren(...BUILT_IN_FACES.map((name) => Object.assign(document.createElement('option'), { value: name, textContent: name })));
+facePicker.value = builtIn.name;
+facePicker.addEventListener('change', () => void pickBuiltIn(facePicker.value as BuiltInFaceName));
+
 builtinButton.addEventListener('click', () => {
   clearErrors();
   switchFace(undefined);

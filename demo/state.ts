@@ -137,6 +137,8 @@ export function formatHash(values: Percents, labels: readonly string[]): string 
 
 /** Everything a share link holds. */
 export interface LinkState {
+  /** The built-in face's name (`face=rosa`); absent: the default face. */
+  readonly face?: string;
   readonly values: Percents;
   /** Where the mood pad was, when it was the last thing used. */
   readonly mood?: Mood;
@@ -166,8 +168,9 @@ function moodNumber(x: number): string {
 }
 
 /**
- * A share link's hash → what it shows. The values as parseHash reads them; `mood=0.6,-0.2`
- * (valence, arousal); `exaggeration=150` (percent). A face's own channel named `mood` or
+ * A share link's hash → what it shows. The values as parseHash reads them; `face=rosa` (a
+ * built-in face's name; the page checks it is one); `mood=0.6,-0.2` (valence, arousal);
+ * `exaggeration=150` (percent). A face's own channel named `mood` or
  * `exaggeration` would win over these. Bad parts are ignored; this never throws.
  */
 export function parseLink(hash: string, keys: readonly string[]): LinkState {
@@ -175,21 +178,24 @@ export function parseLink(hash: string, keys: readonly string[]): LinkState {
   const find = keyFinder(keys);
   let mood: Mood | undefined;
   let exaggeration = 100;
+  let face: string | undefined;
   for (const [name, raw] of hashParams(hash)) {
     if (find(name) !== undefined) continue;
     const n = name.trim().toLowerCase();
-    if (n === 'mood') mood = parseMoodText(raw);
+    if (n === 'face') face = /^[a-z][\w-]*$/i.test(raw.trim()) ? raw.trim().toLowerCase() : undefined;
+    else if (n === 'mood') mood = parseMoodText(raw);
     else if (n === 'exaggeration') {
       const x = Number.parseFloat(raw.replace(/%$/, ''));
       exaggeration = Number.isFinite(x) ? clampExaggeration(x) : 100;
     }
   }
-  return { values, ...(mood && { mood }), exaggeration };
+  return { ...(face && face !== 'default' && { face }), values, ...(mood && { mood }), exaggeration };
 }
 
-/** The hash for a link: the active values in key order, then the mood and the exaggeration (when not 100). */
+/** The hash for a link: the face (when not the default), the active values in key order, then the mood and the exaggeration (when not 100). */
 export function formatLink(state: LinkState, keys: readonly string[]): string {
   const parts = hashParts(state.values, keys);
+  if (state.face && state.face !== 'default') parts.unshift(`face=${encodeURIComponent(state.face)}`);
   if (state.mood) parts.push(`mood=${moodNumber(state.mood.valence)},${moodNumber(state.mood.arousal)}`);
   const x = clampExaggeration(state.exaggeration);
   if (x !== 100) parts.push(`exaggeration=${x}`);
@@ -229,6 +235,8 @@ export interface SnippetTheme {
   readonly exaggeration?: number;
   /** The mood pad's point, when the face came from it alone (setMood sets emotions only): the snippet mentions setMood. */
   readonly mood?: Mood;
+  /** The built-in face's name, when not the default: the `face` attribute. */
+  readonly face?: string;
 }
 
 function escapeAttr(s: string): string {
@@ -238,6 +246,7 @@ function escapeAttr(s: string): string {
 /** The HTML and the JavaScript call that reproduce the current face. */
 export function snippet(values: Percents, labels: readonly string[], theme: SnippetTheme): string {
   const attrs: string[] = [];
+  if (theme.face && theme.face !== 'default') attrs.push(`face="${escapeAttr(theme.face)}"`);
   const emotions = emotionsAttribute(values, labels);
   if (emotions) attrs.push(`emotions="${escapeAttr(emotions)}"`);
   const exaggeration = clampExaggeration(theme.exaggeration ?? 100);

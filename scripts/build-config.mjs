@@ -14,7 +14,7 @@ export const common = {
 
 /**
  * The light entry's lazily loaded parts: import specifier → [source, file]. The Facedata
- * reader, the capture code, the debug drawing and the canvas renderer, which it imports dynamically, become files
+ * reader, the capture code, the debug drawing, the canvas renderer and the built-in faces besides the default, which it imports dynamically, become files
  * of their own next to it (each self-contained), so the page loads them only when
  * loadFacedata() or capture() is called or the debug drawing is shown.
  */
@@ -23,6 +23,8 @@ export const lazy = {
   './capture.js': ['src/element/capture.ts', 'grimace-face.capture.js'],
   './scene-debug.js': ['src/render/scene-debug.ts', 'grimace-face.debug.js'],
   './canvas-view.js': ['src/element/canvas-view.ts', 'grimace-face.canvas.js'],
+  // the second built-in face (src/core/built-in-faces.ts imports it when a page asks for it)
+  './face-rosa.js': ['src/core/face-rosa.ts', 'grimace-face.face-rosa.js'],
 };
 
 /** An esbuild plugin: the dynamic imports of `lazy` stay imports, of the files next to the bundle. */

@@ -21,7 +21,8 @@ export function customElementsManifest(root) {
     const [, id, description] = /^\s*(\S+)\s*-\s*(.*)$/s.exec(commentText(t.comment)) ?? [];
     return { name: id, description: description?.trim() };
   });
-  const camel = (a) => a.replace(/-(\w)/g, (_, c) => c.toUpperCase());
+  // the property mirroring an attribute: its name camel-cased, except `face` (the `face` property is the Face shown)
+  const camel = (a) => (a === 'face' ? 'faceName' : a.replace(/-(\w)/g, (_, c) => c.toUpperCase()));
   return {
     schemaVersion: '2.1.0',
     readme: 'README.md',

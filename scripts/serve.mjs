@@ -1,4 +1,4 @@
-// `npm start`: builds the package (scripts/build.mjs) and the demo pages (demo/demo.ts and the
+// `npm start`: builds the package (scripts/build.mjs) and the demo pages (demo/demo.ts, demo/crowd.ts and the
 // face editor, demo/editor/main.ts, bundled with the project's own sources into demo/build/),
 // then serves demo/, dist/ and facedata/ on 127.0.0.1 (the editor at /editor.html). PORT picks the port; without it the first free one from 8080 up is used.
 //
@@ -24,6 +24,7 @@ const MOUNTS = [
 const demoBuildOptions = {
   entryPoints: {
     demo: join(root, 'demo/demo.ts'),
+    crowd: join(root, 'demo/crowd.ts'), // demo/crowd.html: 100 faces at once
     editor: join(root, 'demo/editor/main.ts'),
     'editor-checks': join(root, 'demo/editor/checks-worker.ts'),
   },

@@ -17,6 +17,7 @@ export { writeFacedata, type WriteOptions, type FacedataFile } from './facedata/
 export type { FacedataSource } from './facedata/read.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from './core/index.js';
 export { getDefaultFace } from './core/default-face.js';
+export { BUILT_IN_FACES, getBuiltInFace, type BuiltInFaceName } from './core/built-in-faces.js';
 export { renderSVG, renderSVGFrame, faceBounds, createCanvasRenderer, FrameCache, sharedFrameCache } from './render/index.js';
 export type { RenderOptions, Bounds, CanvasBox, CanvasRenderer, CanvasRendererOptions, FrameCacheStats } from './render/index.js';
 

@@ -1,5 +1,5 @@
 // The attributes of <grimace-face> as JSX sees them, shared by the React and the generic typings.
-import type { EmotionSet, GrimaceEventMap, ScaleMode, Skin } from '../dist/types/index.js';
+import type { BuiltInFaceName, EmotionSet, GrimaceEventMap, ScaleMode, Skin } from '../dist/types/index.js';
 
 /** The element's own attributes (see the README's table). Values may be strings, as in HTML. */
 export interface GrimaceFaceOwnAttributes {
@@ -9,7 +9,9 @@ export interface GrimaceFaceOwnAttributes {
   mood?: string;
   /** 0…2, 1 as defined. */
   exaggeration?: number | string;
-  /** Space-separated Facedata URLs; absent = the built-in face. */
+  /** A built-in face by name (BUILT_IN_FACES): "default" (absent) or "rosa". */
+  face?: BuiltInFaceName;
+  /** Space-separated Facedata URLs; absent = the built-in face (the `face` attribute's). */
   facedata?: string;
   /** Seconds a change of `emotions` takes (0–60; also "300ms"). */
   fade?: number | string;

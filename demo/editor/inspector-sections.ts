@@ -12,6 +12,7 @@ import { addInfluence, changeSplineType, channelName, formatSet, getIn, removeIn
 import { type Field, type Path, checkField, colorFields, mappingFields, numberField, readonlyField, textField } from './fields.js';
 import { mappingPlot } from './plot.js';
 import { h } from './dom.js';
+import { overlayFileName } from './io.js';
 
 export interface Section {
   readonly title: string;
@@ -242,5 +243,58 @@ export function sections(def: FaceDefinition, sel: Selection, { state, edit }: S
       };
       return [{ title: `Expression ${def.expressions[sel.index]!.id}`, fields: [readonlyField('id', () => def.expressions[sel.index]!.id), textField('label', [...p, 'label'], { optional: true }), setField] }];
     }
+    case 'overlay': {
+      // An image over the face (the hair): where it goes, its size and tint, and its picture,
+      // which "Replace image…" swaps for a file from disk (kept in the face as a data: URL
+      // until it is saved: saving writes it as a file of its own next to the Facedata).
+      const p: Path = ['overlays', sel.index];
+      const o = def.overlays[sel.index]!;
+      const shown = (d: FaceDefinition): string => { const u = d.overlays[sel.index]?.url ?? ''; return u.startsWith('data:') ? `${u.slice(5, u.search(/[;,]/))} from a file (saved as ${overlayFileName(d.overlays[sel.index]!)})` : u; };
+      return [{
+        title: `Overlay ${o.id}`,
+        fields: [readonlyField('image', shown), numberField('x', [...p, 'x']), numberField('y', [...p, 'y']), numberField('scale', [...p, 'scale'], 0.05), numberField('alpha', [...p, 'alpha'], 0.05),
+          optionalNumber('width', [...p, 'width']), optionalNumber('height', [...p, 'height']),
+          ...(o.tint ? colorFields('tint', [...p, 'tint']) : [])],
+        extra: () => {
+          const input = h('input', { type: 'file', id: `overlay-file-${sel.index}`, accept: '.svg,.png,image/svg+xml,image/png', class: 'visually-hidden' });
+          input.addEventListener('change', () => {
+            const file = input.files?.[0];
+            input.value = '';
+            if (!file) return;
+            void readImage(file).then(
+              (url) => edit(`replace ${o.id} image`, (d) => setIn(d, [...p, 'url'], url)),
+              (e: unknown) => edit(`replace ${o.id} image`, () => { throw e instanceof Error ? e : new Error(String(e)); }),
+            );
+          });
+          return h('div', { class: 'row' }, h('label', { class: 'button', for: `overlay-file-${sel.index}` }, 'Replace image…'), input);
+        },
+      }];
+    }
   }
+}
+
+/** A number that may be left out (empty): an overlay's width and height (its natural size without them). */
+function optionalNumber(label: string, path: Path): Field {
+  return {
+    label, type: 'number', step: 1, get: (d) => (getIn(d, path) as number | undefined) ?? '',
+    set: (d, v) => {
+      const text = String(v).trim();
+      if (text === '') return setIn(d, path, undefined);
+      const n = Number(text);
+      if (!Number.isFinite(n) || n <= 0) throw new RangeError(`${text} is not a size (a number above 0, or empty for the image's own)`);
+      return setIn(d, path, n);
+    },
+  };
+}
+
+/** An image file as a data: URL (SVG or PNG only: what an overlay may show). */
+function readImage(file: File): Promise<string> {
+  const type = file.type || (/\.svg$/i.test(file.name) ? 'image/svg+xml' : /\.png$/i.test(file.name) ? 'image/png' : '');
+  if (type !== 'image/svg+xml' && type !== 'image/png') return Promise.reject(new Error(`${file.name}: an overlay image must be SVG or PNG`));
+  return new Promise((resolve, reject) => {
+    const reader = new FileReader();
+    reader.onload = () => resolve(String(reader.result).replace(/^data:[^;,]*/, `data:${type}`));
+    reader.onerror = () => reject(reader.error ?? new Error(`${file.name} could not be read`));
+    reader.readAsDataURL(file);
+  });
 }

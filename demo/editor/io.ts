@@ -4,7 +4,7 @@
 // the face on screen stays. Saving writes Facedata (src/facedata/write.ts) as one file or in
 // the face's original split, and a snippet shows the face in a page. The work is kept in the
 // browser's storage after every change, so a reload loses nothing.
-import type { FaceDefinition } from '../../src/facedata/types.js';
+import type { FaceDefinition, OverlayDef } from '../../src/facedata/types.js';
 import { FacedataError, readFacedata, type FacedataProblem, type FacedataSource } from '../../src/index.js';
 import { writeFacedata, type FacedataFile } from '../../src/facedata/write.js';
 import { fetchSources } from '../../src/facedata/load.js';
@@ -80,8 +80,43 @@ export function facedataFiles(definition: FaceDefinition, split: 'one' | 'origin
   return writeFacedata(definition, split === 'one' ? { split, name } : { split });
 }
 
-export function download(file: FacedataFile): void {
-  const url = URL.createObjectURL(new Blob([file.xml], { type: 'application/xml' }));
+/** The file an overlay's image from disk (a data: URL) is saved as: its id, with the type's extension. */
+export function overlayFileName(o: OverlayDef): string {
+  return `${o.id}.${o.url.startsWith('data:image/png') ? 'png' : 'svg'}`;
+}
+
+/** An image file to save next to the Facedata. */
+export interface ImageFile {
+  readonly name: string;
+  readonly blob: Blob;
+}
+
+/**
+ * The definition as it is saved: every overlay whose image came from disk (a data: URL, see
+ * "Replace image…" in the inspector) names a file instead, and that file is returned to be
+ * saved next to the Facedata, so the saved face loads its images like the built-in one.
+ */
+export function withImageFiles(definition: FaceDefinition): { definition: FaceDefinition; images: ImageFile[] } {
+  const images: ImageFile[] = [];
+  const overlays = definition.overlays.map((o) => {
+    if (!o.url.startsWith('data:')) return o;
+    const name = overlayFileName(o);
+    images.push({ name, blob: dataUrlBlob(o.url) });
+    return { ...o, url: name };
+  });
+  return images.length ? { definition: { ...definition, overlays }, images } : { definition, images };
+}
+
+function dataUrlBlob(url: string): Blob {
+  const comma = url.indexOf(',');
+  const head = url.slice(5, comma), body = url.slice(comma + 1);
+  const type = head.split(';')[0] || 'application/octet-stream';
+  if (/;base64$/i.test(head)) return new Blob([Uint8Array.from(atob(body), (c) => c.charCodeAt(0))], { type });
+  return new Blob([decodeURIComponent(body)], { type });
+}
+
+export function download(file: FacedataFile | ImageFile): void {
+  const url = URL.createObjectURL('blob' in file ? file.blob : new Blob([file.xml], { type: 'application/xml' }));
   const a = document.createElement('a');
   a.href = url;
   a.download = file.name;

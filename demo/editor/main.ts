@@ -3,7 +3,7 @@
 // sliders and strip, checks. This file makes them and wires the toolbar, the keys and the
 // browser's storage; each view is a module of its own.
 import type { FaceDefinition } from '../../src/facedata/types.js';
-import { getDefaultFace } from '../../src/index.js';
+import { BUILT_IN_FACES, getDefaultFace } from '../../src/index.js';
 import { EditorState, type ChangeKind } from './state.js';
 import { createCanvas } from './canvas.js';
 import { createOutline } from './outline.js';
@@ -11,9 +11,11 @@ import { createInspector } from './inspector.js';
 import { createTable } from './table.js';
 import { createPreview } from './preview.js';
 import { createChecks } from './checks.js';
-import { OpenError, download, facedataFiles, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, type Opened } from './io.js';
+import { OpenError, download, facedataFiles, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, withImageFiles, type Opened } from './io.js';
 import { $, h, perFrame } from './dom.js';
 import { findMuscle, nodePosition } from '../../src/core/node-identity.js';
+import { moodForFace } from '../../src/core/mood.js';
+import { channelKeys, parseLink, toEmotionSet } from '../state.js';
 
 const messages = $('#messages');
 /** Shows a message (an error of an edit, of opening a face, a note). */
@@ -125,7 +127,13 @@ async function start(): Promise<void> {
   }
 
   // ---- toolbar
-  $('#open-builtin').addEventListener('click', () => void open(openBuiltin));
+  // the built-in faces: the default in facedata/, the others in facedata/faces/NAME/
+  const builtinName = $<HTMLSelectElement>('#builtin-name');
+  builtinName.replaceChildren(...BUILT_IN_FACES.map((name) => h('option', { value: name }, name)));
+  $('#open-builtin').addEventListener('click', () => {
+    const name = builtinName.value;
+    void open(() => openBuiltin(new URL(name === 'default' ? 'facedata/' : `facedata/faces/${name}/`, location.href).href));
+  });
   const fileInput = $<HTMLInputElement>('#open-files');
   fileInput.addEventListener('change', () => {
     const files = [...(fileInput.files ?? [])];
@@ -154,12 +162,13 @@ async function start(): Promise<void> {
   const snippetEl = $('#snippet');
   const save = (split: 'one' | 'original'): void => {
     try {
-      const files = facedataFiles(state.definition, split);
-      for (const f of files) download(f);
+      const { definition, images } = withImageFiles(state.definition);
+      const files = facedataFiles(definition, split);
+      for (const f of [...files, ...images]) download(f);
       snippetEl.textContent = snippet(files);
       state.markSaved();
       keep();
-      report(`Saved ${files.map((f) => f.name).join(', ')}.`, [], 'note');
+      report(`Saved ${[...files, ...images].map((f) => f.name).join(', ')}.`, [], 'note');
     } catch (e) {
       report(`The face could not be written: ${e instanceof Error ? e.message : String(e)}`);
     }
@@ -167,7 +176,7 @@ async function start(): Promise<void> {
   $('#save-one').addEventListener('click', () => save('one'));
   $('#save-split').addEventListener('click', () => save('original'));
   $('#copy-snippet').addEventListener('click', async () => {
-    const text = snippet(facedataFiles(state.definition, 'original'));
+    const text = snippet(facedataFiles(withImageFiles(state.definition).definition, 'original'));
     snippetEl.textContent = text;
     try {
       await navigator.clipboard.writeText(text);
@@ -196,6 +205,13 @@ async function start(): Promise<void> {
   });
   addEventListener('pagehide', () => { if (storeTimer !== undefined) keep(); });
 
+  // A share link of the demo (#joy=75&AU12.left=60, as the study kit's links give): the preview shows it.
+  if (location.hash.length > 1) {
+    const keys = channelKeys(state.face.channels);
+    const link = parseLink(location.hash, keys);
+    const set = toEmotionSet(link.values, keys);
+    state.setPreview(Object.keys(set).length || !link.mood ? set : moodForFace(state.face, link.mood.valence, link.mood.arousal));
+  }
   for (const k of ['face', 'selection', 'preview', 'view'] as const) pending.add(k);
   canvas.render();
   preview.renderStrip();

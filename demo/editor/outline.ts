@@ -1,5 +1,5 @@
 // The outline of the face: features → segments → nodes; muscle groups → muscles; emotions,
-// actions and expressions. Every item is a button that selects its thing; the branches are
+// actions and expressions; overlays (the hair). Every item is a button that selects its thing; the branches are
 // <details>, so the whole tree works with the keyboard. Rebuilt only when the structure
 // changes (moving a node does not), keeping which branches are open.
 import type { FaceDefinition } from '../../src/facedata/types.js';
@@ -14,6 +14,7 @@ function structure(def: FaceDefinition): string {
     def.features.map((f) => [f.zindex, f.segments.map((s) => [s.id, s.spline.type, s.spline.points.map((p) => p.node)])]),
     def.muscleGroups.map((g) => [g.id, g.muscles.map((m) => m.id)]),
     def.emotions.map((e) => e.label), def.actions.map((a) => a.id), def.expressions.map((e) => e.id),
+    def.overlays.map((o) => o.id),
   ]);
 }
 
@@ -51,12 +52,14 @@ export function createOutline(root: HTMLElement, state: EditorState): { render()
     const emotions = def.emotions.map((e, i) => item(e.label, { kind: 'channel', channel: 'emotions', index: i }, `${e.influences.length}`));
     const actions = def.actions.map((a, i) => item(a.id, { kind: 'channel', channel: 'actions', index: i }, a.label ?? ''));
     const expressions = def.expressions.map((e, i) => item(e.id, { kind: 'expression', index: i }));
+    const overlays = def.overlays.map((o, i) => item(o.id, { kind: 'overlay', index: i }, 'image'));
     root.replaceChildren(h('div', { class: 'tree' },
       branch('features', 'Features', features, open),
       branch('muscles', 'Muscle groups', groups, open),
       branch('emotions', 'Emotions', emotions, open),
       branch('actions', 'Actions', actions, open),
       branch('expressions', 'Expressions', expressions, open),
+      branch('overlays', 'Overlays', overlays, open),
     ));
   }
 

@@ -19,7 +19,8 @@ export type Selection =
   | { readonly kind: 'muscle'; readonly muscle: string }
   | { readonly kind: 'channel'; readonly channel: ChannelKind; readonly index: number }
   | { readonly kind: 'influence'; readonly channel: ChannelKind; readonly index: number; readonly muscle: string; readonly side?: string }
-  | { readonly kind: 'expression'; readonly index: number };
+  | { readonly kind: 'expression'; readonly index: number }
+  | { readonly kind: 'overlay'; readonly index: number };
 
 export type ChangeKind = 'face' | 'selection' | 'preview' | 'view';
 export type Listener = (kinds: ReadonlySet<ChangeKind>) => void;
@@ -210,5 +211,7 @@ export function selectionExists(def: FaceDefinition, s: Selection): boolean {
       return s.index < def[s.channel].length && def[s.channel][s.index]!.influences.some((i) => i.muscle === s.muscle && i.side === s.side);
     case 'expression':
       return s.index < def.expressions.length;
+    case 'overlay':
+      return s.index < def.overlays.length;
   }
 }

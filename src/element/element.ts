@@ -3,13 +3,15 @@
 //
 //   <grimace-face emotions="joy:0.75 surprise:50%" fade="0.4" skin="tan"></grimace-face>
 //
-// Attributes ↔ properties: emotions, mood ("valence arousal"), exaggeration, facedata
-// (space-separated URLs), fade (seconds), scale-mode / scaleMode ('showAll' | 'noScale'),
+// Attributes ↔ properties: emotions, mood ("valence arousal"), exaggeration, face (a built-in
+// face's name, BUILT_IN_FACES; the `face` property is the Face shown, faceName mirrors the
+// attribute), facedata (space-separated URLs, which win over `face`), fade (seconds), scale-mode / scaleMode ('showAll' | 'noScale'),
 // debug (boolean), skin (a named tone). `emotions` wins over `mood` when both are given.
 // Styling: --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face).
 // The element does nothing until connected; disconnected it holds still and listens to nothing,
 // and once it has left the page its loads and captures in flight are dropped.
 import { getDefaultFace } from '../core/default-face.js';
+import { BUILT_IN_FACES, builtInFaceIfLoaded, isBuiltInFace, type BuiltInFaceName } from '../core/built-in-faces.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
 import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type RendererKind, type ScaleMode } from './grimace.js';
@@ -42,9 +44,9 @@ function skinRule(value: string | null): string {
   return `:host { ${Object.entries(tone).map(([k, v]) => `--grimace-${k}: ${v};`).join(' ')} }`;
 }
 
-const ATTRIBUTES = ['facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
+const ATTRIBUTES = ['face', 'facedata', 'fade', 'scale-mode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
 /** Properties a page may have set before the element was defined (in this order: emotions last). */
-const UPGRADED_PROPERTIES = ['face', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
+const UPGRADED_PROPERTIES = ['face', 'faceName', 'facedata', 'fade', 'scaleMode', 'debug', 'skin', 'exaggeration', 'renderer', 'mood', 'emotions'] as const;
 type AttributeName = (typeof ATTRIBUTES)[number];
 
 const CSS = `
@@ -212,7 +214,15 @@ export class GrimaceFaceElement extends Base {
     this.setAttribute('exaggeration', String(value));
   }
 
-  /** Space-separated Facedata URLs; '' or null = the built-in face. */
+  /** The `face` attribute: the name of the built-in face shown (see BUILT_IN_FACES); '' or null = "default". */
+  get faceName(): string {
+    return this.getAttribute('face') ?? '';
+  }
+  set faceName(value: string | null) {
+    this.#setOptional('face', value);
+  }
+
+  /** Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). */
   get facedata(): string {
     return this.getAttribute('facedata') ?? '';
   }
@@ -295,9 +305,14 @@ export class GrimaceFaceElement extends Base {
   get face(): Face {
     return this.#ensure().face;
   }
-  /** Shows a Face parsed by the page (e.g. parseFacedata of files the user picked). */
-  set face(face: Face) {
-    this.setFace(face);
+  /**
+   * Shows a Face parsed by the page (e.g. parseFacedata of files the user picked); a string is
+   * a built-in face's name and sets the `face` attribute (so frameworks that set properties,
+   * such as React 19 with face="rosa", get the attribute's meaning).
+   */
+  set face(face: Face | BuiltInFaceName) {
+    if (typeof face === 'string') this.faceName = face;
+    else this.setFace(face);
   }
   setFace(face: Face): void {
     this.#ensure().setFace(face);
@@ -455,6 +470,13 @@ export class GrimaceFaceElement extends Base {
         case 'fade':
           this.#fade = value === null ? 0 : parseFadeTime(value);
           break;
+        case 'face':
+          // checked here, so a bad name is reported as the `face` attribute's
+          if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
+            throw new TypeError(`face: ${JSON.stringify(value)} — not a built-in face; use one of ${BUILT_IN_FACES.join(', ')} (or facedata="…" for a face of your own)`);
+          }
+          if ((this.getAttribute('facedata') ?? '').trim() === '') this.#loadFace(null);
+          break;
         case 'facedata':
           this.#loadFace(value);
           break;
@@ -516,19 +538,21 @@ export class GrimaceFaceElement extends Base {
   #loadFace(value: string | null): void {
     const grimace = this.#grimace!;
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
-    if (urls.length === 0) {
+    const name = this.getAttribute('face')?.trim() || 'default';
+    if (urls.length === 0 && (name === 'default' || !isBuiltInFace(name))) {
       this.#facedataLoad = undefined;
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
       if (this.#deferred) this.#applyEmotions(0, true);
       return;
     }
+    if (urls.length === 0 && isBuiltInFace(name) && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
     const token = {};
-    grimace.loadFacedata(urls).then(
+    (urls.length === 0 && isBuiltInFace(name) ? grimace.loadBuiltInFace(name) : grimace.loadFacedata(urls)).then(
       () => this.#loadEnded(token),
       (e: unknown) => {
         this.#loadEnded(token);
         // Grimace has dispatched the error event; the console says what was wrong.
-        if (!isAbort(e)) console.warn(`<grimace-face> facedata="${urls.join(' ')}": ${e instanceof Error ? e.message : String(e)}`, e);
+        if (!isAbort(e)) console.warn(`<grimace-face> ${urls.length ? `facedata="${urls.join(' ')}"` : `face="${name}"`}: ${e instanceof Error ? e.message : String(e)}`, e);
       },
     );
     this.#facedataLoad = token;

@@ -5,6 +5,7 @@
 // import time, so the module loads in Node.
 import { compileFace } from '../core/compile.js';
 import { getDefaultFace } from '../core/default-face.js';
+import { getBuiltInFace, type BuiltInFaceName } from '../core/built-in-faces.js';
 import { isKnownName, toGeometry } from '../core/evaluate.js';
 import { moodForFace } from '../core/mood.js';
 import type { EmotionSet, Face, Frame, Geometry } from '../core/types.js';
@@ -259,22 +260,42 @@ export class Grimace {
    * cancelled, and its promise rejects with an AbortError and fires nothing.
    */
   async loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
+    return this.#load(async (signal) => {
+      const given = typeof urls === 'string' ? [urls] : Array.isArray(urls) ? [...urls] : null;
+      if (!given || given.length === 0 || given.some((u) => typeof u !== 'string' || u === '')) {
+        throw new TypeError('loadFacedata(urls, urlPrefix): urls must be a non-empty list of URLs');
+      }
+      // The Facedata reader (fetching, the XML parser) loads with the first loadFacedata, not with the element.
+      const { fetchFacedata } = await import('./facedata-reader.js');
+      signal.throwIfAborted();
+      const definition = await fetchFacedata(given, { urlPrefix, fetch: this.#options.fetch, signal });
+      signal.throwIfAborted();
+      return { face: compileFace(definition), urls: given };
+    });
+  }
+
+  /**
+   * Shows a built-in face by name (BUILT_IN_FACES), keeping the emotions it knows, like
+   * loadFacedata: its module loads on first use, then `loadcomplete` fires ({ face, urls: [] });
+   * an unknown name fires `error` and rejects with a TypeError; a later load supersedes it.
+   */
+  async loadBuiltInFace(name: BuiltInFaceName): Promise<Face> {
+    return this.#load(async (signal) => {
+      const face = await getBuiltInFace(name);
+      signal.throwIfAborted();
+      return { face, urls: [] };
+    });
+  }
+
+  /** A load (loadFacedata, loadBuiltInFace): `get` makes the face; the rest is the same for both. */
+  async #load(get: (signal: AbortSignal) => Promise<{ face: Face; urls: string[] }>): Promise<Face> {
     this.#dropLoad();
     const { signal } = (this.#abortLoad = new AbortController());
     if (this.#destroyed) this.#dropLoad(); // nothing to load into: rejects as dropped
     let face: Face, state: FaceState, live: Live, list: string[];
     try {
-      const given = typeof urls === 'string' ? [urls] : Array.isArray(urls) ? [...urls] : null;
-      if (!given || given.length === 0 || given.some((u) => typeof u !== 'string' || u === '')) {
-        throw new TypeError('loadFacedata(urls, urlPrefix): urls must be a non-empty list of URLs');
-      }
-      list = given;
-      // The Facedata reader (fetching, the XML parser) loads with the first loadFacedata, not with the element.
-      const { fetchFacedata } = await import('./facedata-reader.js');
       signal.throwIfAborted();
-      const definition = await fetchFacedata(list, { urlPrefix, fetch: this.#options.fetch, signal });
-      signal.throwIfAborted();
-      face = compileFace(definition);
+      ({ face, urls: list } = await get(signal));
       state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
       live = this.#build(state);
     } catch (e) {

@@ -4,7 +4,7 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { moodToEmotions } from '../../src/core/mood.js';
 import {
-  facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
+  canvasPicture, facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
 } from './demo-support.js';
 
 let server: DemoServer;
@@ -167,6 +167,9 @@ describe('demo: exaggeration', () => {
     const d = await open('#joy=100');
     const normal = await facePaths(d.page);
     expect(await exaggerationOf(d.page)).toBe(1);
+    const presets = '#preset-grid canvas.preset-faces';
+    const presetsAtStart = await canvasPicture(d.page, presets);
+    expect(presetsAtStart.painted).toBeGreaterThan(0.1);
     const input = d.page.locator('#exaggeration');
     await input.fill('150');
     expect(await exaggerationOf(d.page)).toBe(1.5);
@@ -178,10 +181,15 @@ describe('demo: exaggeration', () => {
     await input.fill('0');
     expect(await exaggerationOf(d.page)).toBe(0);
     expect(await facePaths(d.page)).toBe(neutral);
-    // The presets' faces follow once the slider is let go.
+    // The presets' faces (drawn on one canvas over the grid) follow once the slider is let go.
     await input.dispatchEvent('change');
-    expect(await d.page.locator('.preset grimace-face').first().evaluate((el) => (el as HTMLElement & { getExaggeration(): number }).getExaggeration())).toBe(0);
+    expect(await d.page.locator(presets).getAttribute('data-exaggeration')).toBe('0');
+    await expect.poll(async () => (await canvasPicture(d.page, presets)).digest).not.toBe(presetsAtStart.digest);
+    const presetsAtZero = await canvasPicture(d.page, presets);
     await input.fill('100');
+    await input.dispatchEvent('change');
+    expect(await d.page.locator(presets).getAttribute('data-exaggeration')).toBe('1');
+    await expect.poll(async () => (await canvasPicture(d.page, presets)).digest).not.toBe(presetsAtZero.digest);
     expect(await facePaths(d.page)).toBe(normal);
     expect(await hashOf(d.page)).toBe('#joy=100');
     expect(d.problems).toEqual([]);

@@ -127,3 +127,29 @@ export function comparePng(expected: Buffer, actual: Buffer, threshold = 40): Pi
   }
   return { differing, total: width * height, sizeMismatch: false, diff };
 }
+
+/**
+ * What a canvas shows, in short: the share of its pixels that are not transparent, and a
+ * digest of its pixels (equal digests: the same picture). For the presets' faces, which the
+ * demo draws on one canvas over the grid, and the crowd page.
+ */
+export function canvasPicture(page: Page, selector: string): Promise<{ width: number; height: number; painted: number; digest: number }> {
+  return page.evaluate((sel) => {
+    const canvas = document.querySelector<HTMLCanvasElement>(sel);
+    if (!canvas || !canvas.width || !canvas.height) return { width: 0, height: 0, painted: 0, digest: 0 };
+    // Read through a copy made for reading, so the page's own canvas stays as it is (and
+    // Chromium does not warn about repeated readbacks).
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d', { willReadFrequently: true })!;
+    ctx.drawImage(canvas, 0, 0);
+    const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+    let painted = 0, digest = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i + 3]! > 0) painted++;
+      digest = (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16) + (data[i + 3]! << 24)) | 0;
+    }
+    return { width: canvas.width, height: canvas.height, painted: painted / (canvas.width * canvas.height), digest };
+  }, selector);
+}

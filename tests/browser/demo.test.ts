@@ -5,7 +5,7 @@ import type { Browser } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import {
-  facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
+  canvasPicture, facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
 } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
@@ -50,7 +50,26 @@ describe('demo page', () => {
     expect(EMOTIONS).toEqual(expect.arrayContaining(PRIMARIES));
     expect(Object.keys(await sliderValues(d.page)).sort()).toEqual([...EMOTIONS].sort());
     // The six primaries, their fifteen blends, then the other emotions and the named expressions.
-    expect(await d.page.locator('#preset-grid .preset').count()).toBe(6 + 15 + (EMOTIONS.length - 6) + EXPRESSIONS.length);
+    const count = 6 + 15 + (EMOTIONS.length - 6) + EXPRESSIONS.length;
+    expect(await d.page.locator('#preset-grid .preset').count()).toBe(count);
+    // The presets' faces: one canvas over the grid (hidden from assistive technology: the
+    // buttons carry the names), a face drawn in each button's face box.
+    const presets = d.page.locator('#preset-grid canvas.preset-faces');
+    expect(await presets.getAttribute('aria-hidden')).toBe('true');
+    expect(await presets.getAttribute('data-faces')).toBe(String(count));
+    expect(await d.page.locator('#preset-grid .preset').evaluateAll((bs) => bs.every((b) => b.textContent!.trim() !== ''))).toBe(true);
+    const drawnIn = await d.page.evaluate(() => {
+      const canvas = document.querySelector<HTMLCanvasElement>('#preset-grid canvas.preset-faces')!;
+      const origin = canvas.getBoundingClientRect(), k = canvas.width / origin.width;
+      const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
+      return [...document.querySelectorAll('#preset-grid .preset-face')].map((spot) => {
+        const r = spot.getBoundingClientRect();
+        // The middle of the box (the nose, on every face) is painted; a corner is not.
+        const at = (x: number, y: number) => data[(Math.round((y - origin.top) * k) * canvas.width + Math.round((x - origin.left) * k)) * 4 + 3]!;
+        return at(r.left + r.width / 2, r.top + r.height / 2) > 0 && at(r.left + 1, r.top + 1) === 0;
+      });
+    });
+    expect(drawnIn).toEqual(Array(count).fill(true));
     expect(await d.page.locator('#expression').textContent()).toBe('neutral');
     expect(neutral).toContain('M');
     await d.close();
@@ -205,6 +224,7 @@ describe('demo page', () => {
     expect(custom).not.toBe(neutral);
     expect(Object.keys(await sliderValues(d.page))).toEqual(['joy', 'sadness']);
     expect(await d.page.locator('#preset-grid .preset').count()).toBe(3);
+    expect(await d.page.locator('#preset-grid canvas.preset-faces').getAttribute('data-faces')).toBe('3');
     await d.page.locator('.slider[data-emotion="joy"] input').fill('100');
     expect(await facePaths(d.page)).not.toBe(custom);
 
@@ -222,16 +242,20 @@ describe('demo page, theme and drag-and-drop', () => {
     const d = await openDemo(browser, server.url, '#joy=40');
     const style = (name: string, sel = '#face') => d.page.evaluate(([s, n]) =>
       getComputedStyle(document.querySelector(s!)!).getPropertyValue(n!).trim(), [sel, name]);
+    const presetsBefore = await canvasPicture(d.page, '#preset-grid canvas.preset-faces');
     await d.page.locator('#skin-tone').selectOption('brown');
     expect(await d.page.locator('#face').getAttribute('skin')).toBe('brown');
-    expect(await d.page.locator('.preset grimace-face').first().getAttribute('skin')).toBe('brown');
     const tone = await style('--grimace-skin');
     expect(tone).toMatch(/^#[0-9a-f]{6}$/);
+    // The presets' faces are drawn on one canvas over the grid: it takes the tone's colours, and draws them.
+    const presets = '#preset-grid canvas.preset-faces';
+    expect(await style('--grimace-skin', presets)).toBe(tone);
+    await expect.poll(async () => (await canvasPicture(d.page, presets)).digest).not.toBe(presetsBefore.digest);
     expect(await d.page.locator('#theme-skin').inputValue()).toBe(tone);
     // A picked colour wins over the tone's own hair colour, on the big face and the presets.
     await d.page.locator('#theme-hair').fill('#d4a017');
     expect(await style('--grimace-hair')).toBe('#d4a017');
-    expect(await style('--grimace-hair', '.preset grimace-face')).toBe('#d4a017');
+    expect(await style('--grimace-hair', presets)).toBe('#d4a017');
     const snippet = await d.page.locator('#snippet').textContent();
     expect(snippet).toContain('<grimace-face emotions="joy:0.4" skin="brown" style="--grimace-hair: #d4a017"></grimace-face>');
     await d.page.locator('#theme-reset').click();

@@ -347,11 +347,75 @@ describe('face editor', () => {
     await e.close();
   });
 
+  it('opens either built-in face: the default from facedata/, "rosa" from facedata/faces/rosa/ with its own hair', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    expect(await page.locator('#builtin-name option').allTextContents()).toEqual(['default', 'rosa']);
+    const first = await drawing(page);
+    await page.locator('#builtin-name').selectOption('rosa');
+    await page.locator('#open-builtin').click();
+    await expect.poll(() => drawing(page)).not.toBe(first);
+    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; baseUrl: string; x: number }[] } } }).editor.definition.overlays[0]!);
+    expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/features.xml', -230]);
+    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, expressions.xml');
+    await expect.poll(() => page.locator('#checks').textContent()).toContain('Every rule holds');
+    await page.locator('#builtin-name').selectOption('default');
+    await page.locator('#open-builtin').click();
+    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; x: number }[] } } }).editor.definition.overlays.map((o) => [o.url, o.x]))).toEqual([['hair', -190]]);
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
+  it('replaces the overlay (the hair) with an image from disk, and saves it as a file next to the Facedata', async () => {
+    const e = await openEditor();
+    const { page } = e;
+    await page.locator('#outline details[data-branch="overlays"] > summary').click();
+    await page.locator('#outline button[data-select=\'{"kind":"overlay","index":0}\']').click();
+    await frames(page);
+    expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair');
+    const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50" viewBox="0 0 100 50"><rect x="5" y="5" width="90" height="40" fill="#ffffff" stroke="#262626"/></svg>';
+    await page.locator('#overlay-file-0').setInputFiles({ name: 'long-hair.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
+    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url.slice(0, 19))).toBe('data:image/svg+xml;');
+    await frames(page);
+    expect(await drawing(page)).toContain('data:image/svg+xml');
+    // its place and size in face units, in the inspector
+    for (const [label, value] of [['x', '-50'], ['y', '-260'], ['width', '100'], ['height', '50']] as const) {
+      await page.locator('#inspector').getByLabel(label, { exact: true }).fill(value);
+    }
+    await frames(page);
+    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: Record<string, unknown>[] } } }).editor.definition.overlays[0]!);
+    expect({ x: overlay.x, y: overlay.y, width: overlay.width, height: overlay.height }).toEqual({ x: -50, y: -260, width: 100, height: 50 });
+    // saved: the Facedata names the image file, which is saved too, with what was read
+    const files = await saved(page, '#save-split', 6);
+    expect(files.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml', 'hair.svg']);
+    expect(files[5]!.xml).toBe(svg);
+    expect(files[1]!.xml).toMatch(/<overlay id="hair" url="hair\.svg" x="-50" y="-260" scale="1" alpha="1" width="100" height="50"/);
+    // undo gives the built-in hair back
+    for (let i = 0; i < 5; i++) await page.locator('#undo').click();
+    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url)).toBe('hair');
+    // a file that is not an image is refused with a message, and the hair stays
+    await page.locator('#overlay-file-0').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
+    await expect.poll(() => page.locator('#messages').textContent()).toContain('an overlay image must be SVG or PNG');
+    expect(e.problems).toEqual([]);
+    await e.close();
+  });
+
   it('is linked from the demo page', async () => {
     const context = await browser.newContext();
     const page = await context.newPage();
     await page.goto(server.url);
     expect(await page.locator('a[href="editor.html"]').count()).toBe(1);
     await context.close();
+  });
+});
+
+describe('a share link', () => {
+  it('opens the editor with the preview set to the link\'s emotions (the demo\'s and the study kit\'s links)', async () => {
+    const page = await browser.newPage({ viewport: { width: 1440, height: 1000 } });
+    await page.goto(`${server.url}editor.html#joy=60&AU2.left=80`);
+    await page.waitForSelector('html[data-ready="true"]');
+    const preview = await page.evaluate(() => ({ ...(window as any).editor.preview }));
+    expect(preview).toEqual({ joy: 0.6, 'AU2.left': 0.8 });
+    await page.close();
   });
 });

@@ -67,6 +67,39 @@ describe('the light entry', () => {
     ]);
   });
 
+  it('loads a second built-in face from its own file, only when face="rosa" asks for it; without the attribute the default again', async () => {
+    expect(scripts()).not.toContain('/dist/grimace-face.face-rosa.js');
+    const r = await page.evaluate(async () => {
+      const L = (window as any).L;
+      const el = document.createElement('grimace-face') as any;
+      el.setAttribute('face', 'rosa');
+      el.setAttribute('emotions', 'surprise:0.5');
+      const events: string[] = [];
+      el.addEventListener('loadcomplete', () => events.push('loadcomplete'));
+      el.addEventListener('error', (e: any) => events.push(`error: ${e.detail.message}`));
+      document.body.append(el);
+      for (let i = 0; i < 200 && !(el.isReady() && el.face !== L.getDefaultFace()); i++) await new Promise((res) => setTimeout(res, 10));
+      const rosa = await L.getBuiltInFace('rosa');
+      const out = { names: [...L.BUILT_IN_FACES], shown: el.face === rosa, faceName: el.faceName, emotion: el.getEmotion(), label: el.getAttribute('aria-label'), events: [...events] };
+      el.removeAttribute('face');
+      const back = el.face === L.getDefaultFace();
+      el.setAttribute('face', 'nobody');
+      const kept = el.face === L.getDefaultFace();
+      el.remove();
+      return { ...out, back, kept, after: events.slice(out.events.length) };
+    });
+    expect(r.names).toEqual(['default', 'rosa']);
+    expect(r.shown).toBe(true);
+    expect(r.faceName).toBe('rosa');
+    expect(r.emotion).toEqual({ surprise: 0.5 });
+    expect(r.label).toBe('surprise 50%');
+    expect(r.events).toEqual(['loadcomplete']);
+    expect(r.back).toBe(true);
+    expect(r.kept).toBe(true);
+    expect(r.after).toEqual(['loadcomplete', 'error: face: "nobody" — not a built-in face; use one of default, rosa (or facedata="…" for a face of your own)']);
+    expect(scripts()).toContain('/dist/grimace-face.face-rosa.js');
+  });
+
   it('no console errors, page errors or failed requests', () => {
     expect(h.unexpected()).toEqual([]);
   });

@@ -1,19 +1,17 @@
-// The built-in face's FACS actions, its one-sided emotion (contempt) and its named expressions
+// The built-in faces' (BUILT_IN_FACES, each in turn) FACS actions, its one-sided emotion (contempt) and its named expressions
 // (facedata/actions.xml, emotions.xml, expressions.xml): each action moves what FACS describes
 // for it and nothing else, on both sides or on one, and the face's geometry rules hold for every
 // action, every expression and their exaggeration. Checks on geometry, not pixels.
-import { readFileSync } from 'node:fs';
-import { join } from 'node:path';
-import { describe, expect, it } from 'vitest';
-import { evaluate, getDefaultFace, parseFacedata } from '../../src/index.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { BUILT_IN_FACES, evaluate, getBuiltInFace } from '../../src/index.js';
+import { readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
 import { asDefined, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
 
-const DIR = 'facedata';
-const { files } = JSON.parse(readFileSync(join(DIR, 'index.json'), 'utf8')) as { files: string[] };
-const face: Face = parseFacedata(files.map((f) => ({ xml: readFileSync(join(DIR, f), 'utf8'), url: f })));
+// The face under test: set by each describe.each block's beforeAll.
+let face: Face;
 const geo = (set: EmotionSet, options?: EvaluateOptions): Geometry => evaluate(face, set, options);
-const NEUTRAL = geo({});
+let NEUTRAL: Geometry;
 const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
 
 // ---------------------------------------------------------------------------------------------
@@ -74,9 +72,9 @@ const EXPRESSIONS: Record<string, EmotionSet> = {
 // half (`mirror.points`, drawn at x > 0; absent when the halves are the same): `half` and
 // `asDefined` of src/core/geometry-rules.ts.
 
-const SEGMENTS = face.segments.map((s) => s.id);
+let SEGMENTS: string[];
 /** Node indices of a segment that rest on the midline (x = 0): they move by the mean of both sides. */
-const MIDLINE = new Map(SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]));
+let MIDLINE: Map<string, number[]>;
 
 const EPS = 0.05; // px: movement below this is not movement
 /** How far a segment's half has moved from neutral (0 when it is invisible in both), and its opacity change. */
@@ -99,7 +97,7 @@ const movedOn = (g: Geometry, side: Half): string[] => SEGMENTS.filter((id) => c
 
 const eyeOpening = (g: Geometry, side: Half): number => maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
 
-const RULES = ruleChecker(face);
+let RULES: ReturnType<typeof ruleChecker>;
 /** Every rule broken by a geometry, on both halves, as messages (empty when all hold): src/core/geometry-rules.ts. */
 const broken = (g: Geometry): string[] => RULES.broken(g);
 
@@ -107,248 +105,258 @@ const SIDES = [['', 'both sides'], ['.left', 'left'], ['.right', 'right']] as co
 
 // ---------------------------------------------------------------------------------------------
 
-describe('the built-in face: FACS actions', () => {
-  it('defines the action units with their FACS names', () => {
-    expect([...face.actions]).toEqual(AUS);
-    for (const a of face.definition.actions) expect(a.label, a.id).toBe(ACTIONS[a.id]!.label);
-    expect(getDefaultFace().actions).toEqual(face.actions);
+describe.each(BUILT_IN_FACES)('the built-in face "%s"', (faceName) => {
+  beforeAll(() => {
+    ({ face } = readBuiltInFace(faceName));
+    NEUTRAL = geo({});
+    SEGMENTS = face.segments.map((s) => s.id);
+    MIDLINE = new Map(SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]));
+    RULES = ruleChecker(face);
   });
 
-  it.each(AUS)('%s moves what FACS describes for it and nothing else', (au) => {
-    const { moves, may = [] } = ACTIONS[au]!;
-    for (const v of [0.25, 0.5, 1]) {
-      const g = geo({ [au]: v });
-      for (const side of ['right', 'left'] as const) {
-        const moved = movedOn(g, side);
-        expect(moved.filter((id) => !moves.includes(id) && !may.includes(id)), `${au} ${v}, ${side}: moves what it should not`).toEqual([]);
-        expect(moves.filter((id) => !moved.includes(id)), `${au} ${v}, ${side}: does not move`).toEqual([]);
-      }
-    }
-    // and 0.25 is already visible: a node of something it moves goes 2 px, or a wrinkle fades in
-    const quarter = geo({ [au]: 0.25 });
-    const seen = moves.some((id) => { const c = change(quarter, id, 'right'); return c.move > 2 || c.alpha > 0.25; });
-    expect(seen, `${au} 0.25 is visible`).toBe(true);
-  });
+  describe('FACS actions', () => {
+    it('defines the action units with their FACS names', async () => {
+      expect([...face.actions]).toEqual(AUS);
+      for (const a of face.definition.actions) expect(a.label, a.id).toBe(ACTIONS[a.id]!.label);
+      expect((await getBuiltInFace(faceName)).actions).toEqual(face.actions);
+    });
 
-  // The jaw lies on the midline: it is one muscle for both sides, so one side of AU26 or AU27
-  // opens the mouth half as far, evenly (no lopsided mouth).
-  const JAW = ['AU26', 'AU27'];
-  it.each(JAW)('%s on one side drops the jaw half as far, evenly', (au) => {
-    for (const side of ['left', 'right']) {
-      const g = geo({ [`${au}.${side}`]: 1 });
-      expect(Object.values(g.segments).filter((s) => s.mirror).length, `${au}.${side}`).toBe(0);
-      expect(g.muscles.jaw!.tension).toBeCloseTo(geo({ [au]: 1 }).muscles.jaw!.tension / 2, 12);
-    }
-  });
-
-  it.each(AUS.filter((au) => !JAW.includes(au)))('%s: .left moves only the face\'s left half, .right only its right; the midline by half', (au) => {
-    const both = geo({ [au]: 1 });
-    for (const [key, mine, other] of [[`${au}.left`, 'left', 'right'], [`${au}.right`, 'right', 'left']] as const) {
-      const g = geo({ [key]: 1 });
-      // its own half moves like with both sides (the midline aside)
-      for (const id of SEGMENTS) {
-        const p = half(g, id, mine).points, q = half(both, id, mine).points, mid = MIDLINE.get(id)!;
-        p.forEach((pt, k) => {
-          if (!mid.includes(k)) expect(Math.hypot(pt[0] - q[k]![0], pt[1] - q[k]![1]), `${key}: ${id} node ${k}`).toBeLessThan(1e-9);
-        });
-        expect(half(g, id, mine).opacity, `${key}: ${id} opacity`).toBeCloseTo(half(both, id, mine).opacity, 12);
-      }
-      // the other half stays, except the midline nodes, which move half as far as with both sides
-      expect(SEGMENTS.filter((id) => changed(change(g, id, other, true))), `${key} moves the ${other} half`).toEqual([]);
-      for (const id of SEGMENTS) {
-        const n = NEUTRAL.segments[id]!.points, p = g.segments[id]!.points, q = both.segments[id]!.points;
-        for (const k of MIDLINE.get(id)!) {
-          expect(p[k]![0], `${key}: ${id} node ${k} on the midline`).toBeCloseTo(0, 9);
-          expect(p[k]![1] - n[k]![1], `${key}: ${id} node ${k} moves by the mean of the sides`).toBeCloseTo((q[k]![1] - n[k]![1]) / 2, 9);
-        }
-      }
-      // one side set is what FACS draws for that side
-      expect(movedOn(g, mine).filter((id) => !ACTIONS[au]!.moves.includes(id) && !(ACTIONS[au]!.may ?? []).includes(id)), key).toEqual([]);
-    }
-  });
-
-  it('moves each action the way FACS says', () => {
-    const N = NEUTRAL;
-    const P = (g: Geometry, id: string, k: number): Vec2 => g.segments[id]!.points[k]!;
-    const dy = (g: Geometry, id: string, k: number): number => P(g, id, k)[1] - P(N, id, k)[1];
-    const dx = (g: Geometry, id: string, k: number): number => P(g, id, k)[0] - P(N, id, k)[0];
-    const a = (au: string): Geometry => geo({ [au]: 1 });
-    const open = (g: Geometry): number => eyeOpening(g, 'right');
-    const mouth = (g: Geometry): number => P(g, 'lip_lower', 3)[1] - P(g, 'lip_upper', 0)[1];
-    const op = (g: Geometry, id: string): number => g.segments[id]!.opacity;
-    // brows: AU1 raises the inner end most (oblique), AU2 the outer end most (arched), AU4 lowers the inner end and pulls it in
-    expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(-15);
-    expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(dy(a('AU1'), 'brow_line', 3) - 10);
-    expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(-12);
-    expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(dy(a('AU2'), 'brow_line', 0) - 10);
-    expect(dy(a('AU4'), 'brow_line', 0)).toBeGreaterThan(15);
-    expect(dx(a('AU4'), 'brow_line', 0)).toBeGreaterThan(5);
-    expect(op(a('AU4'), 'wr_glabella')).toBeGreaterThan(0.5);
-    for (const au of ['AU1', 'AU2']) expect(op(a(au), 'wr_forehead_1'), au).toBeGreaterThan(0.4);
-    // eyes: AU5 opens wide, AU6 and AU7 narrow from below (AU6 with crow's feet, AU7 without), AU43/45/46 close
-    expect(open(a('AU5'))).toBeGreaterThan(open(N) + 8);
-    for (const au of ['AU6', 'AU7']) {
-      expect(open(a(au)), au).toBeLessThan(open(N) - 8);
-      expect(dy(a(au), 'lid_lower', 1), au).toBeLessThan(-8);
-    }
-    expect(op(a('AU6'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
-    expect(op(a('AU7'), 'wr_crowsfeet_2')).toBe(0);
-    for (const au of ['AU43', 'AU45', 'AU46']) {
-      expect(open(a(au)), `${au} closes the eye (what is left is under the lids' strokes)`).toBeLessThan(2);
-      expect(open(geo({ [au]: 0.5 })), `${au} 0.5 half closes it`).toBeLessThan(open(N) / 2);
-    }
-    expect(op(a('AU46'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
-    // nose and upper lip: AU9 wrinkles the nose and lowers the inner brow, AU10 lifts the upper lip more and leaves nose and brows smooth
-    expect(op(a('AU9'), 'wr_nose_1')).toBeGreaterThan(0.6);
-    expect(dy(a('AU9'), 'brow_line', 0)).toBeGreaterThan(3);
-    expect(dy(a('AU9'), 'nose_wing', 2)).toBeLessThan(-3);
-    expect(op(a('AU10'), 'wr_nose_1')).toBe(0);
-    expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(dy(a('AU9'), 'lip_upper', 0) - 5);
-    expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(-15);
-    // mouth corner: AU12 up and out, AU14 in (and a crease beside it), AU15 down, AU20 straight out, AU23 in
-    const c = (g: Geometry): Vec2 => [dx(g, 'lip_upper', 3), dy(g, 'lip_upper', 3)];
-    expect(c(a('AU12'))[1]).toBeLessThan(-18);
-    expect(c(a('AU12'))[0]).toBeLessThan(-8);
-    expect(c(a('AU14'))[0]).toBeGreaterThan(3);
-    expect(Math.abs(c(a('AU14'))[1])).toBeLessThan(5);
-    expect(op(a('AU14'), 'wr_corner_dimple')).toBeGreaterThan(0.5);
-    expect(c(a('AU15'))[1]).toBeGreaterThan(15);
-    expect(c(a('AU20'))[0]).toBeLessThan(-12);
-    expect(Math.abs(c(a('AU20'))[1])).toBeLessThan(5);
-    expect(c(a('AU23'))[0]).toBeGreaterThan(5);
-    expect(Math.abs(c(a('AU24'))[0])).toBeLessThan(2);
-    // thinner lips: AU23 and AU24 bring the lower lip's outer edge up, AU24 most
-    expect(dy(a('AU23'), 'lip_lower_edge', 0)).toBeLessThan(-4);
-    expect(dy(a('AU24'), 'lip_lower_edge', 0)).toBeLessThan(dy(a('AU23'), 'lip_lower_edge', 0) - 3);
-    // AU17 pushes the lower lip up with a wrinkled chin
-    expect(dy(a('AU17'), 'lip_lower', 3)).toBeLessThan(-6);
-    expect(op(a('AU17'), 'wr_chin')).toBeGreaterThan(0.5);
-    // opening: AU25 parts the lips with the jaw shut, AU26 drops the jaw, AU27 further
-    expect(a('AU25').muscles.jaw!.tension).toBe(0);
-    expect(mouth(a('AU25'))).toBeGreaterThan(6);
-    expect(mouth(a('AU26'))).toBeGreaterThan(15);
-    expect(mouth(a('AU27'))).toBeGreaterThan(mouth(a('AU26')) + 12);
-  });
-
-  it.each(AUS)('%s keeps the face\'s geometry rules at 0.25, 0.5 and 1, on both sides and on one, also exaggerated', (au) => {
-    for (const [suffix] of SIDES) {
+    it.each(AUS)('%s moves what FACS describes for it and nothing else', (au) => {
+      const { moves, may = [] } = ACTIONS[au]!;
       for (const v of [0.25, 0.5, 1]) {
-        const set = { [au + suffix]: v };
-        expect(broken(geo(set)), name(set)).toEqual([]);
-        expect(broken(geo(set, { exaggeration: 2 })), `${name(set)}, exaggeration 2`).toEqual([]);
-      }
-    }
-  });
-
-  it('keeps a closed eye closed in blends: the closing actions hold the lower lid and the levator', () => {
-    const lids = (g: Geometry, side: Half): number => minGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
-    for (const closing of ['AU43', 'AU45', 'AU46', 'wink', 'sleepy']) {
-      for (const e of face.emotions) {
-        const g = geo({ [closing]: 1, [e]: 1 });
+        const g = geo({ [au]: v });
         for (const side of ['right', 'left'] as const) {
-          // the corrugator of anger, disgust, fear and sadness still presses the inner upper
-          // lid down a little (under the lid's stroke); every other emotion leaves the lids apart
-          const limit = ['anger', 'disgust', 'fear', 'sadness'].includes(e) ? -3 : -0.01;
-          expect(lids(g, side), `${closing} + ${e}, ${side}`).toBeGreaterThanOrEqual(limit);
+          const moved = movedOn(g, side);
+          expect(moved.filter((id) => !moves.includes(id) && !may.includes(id)), `${au} ${v}, ${side}: moves what it should not`).toEqual([]);
+          expect(moves.filter((id) => !moved.includes(id)), `${au} ${v}, ${side}: does not move`).toEqual([]);
         }
       }
-    }
-  });
+      // and 0.25 is already visible: a node of something it moves goes 2 px, or a wrinkle fades in
+      const quarter = geo({ [au]: 0.25 });
+      const seen = moves.some((id) => { const c = change(quarter, id, 'right'); return c.move > 2 || c.alpha > 0.25; });
+      expect(seen, `${au} 0.25 is visible`).toBe(true);
+    });
 
-  it.each(AUS)('%s changes smoothly with intensity (nothing jumps)', (au) => {
-    for (const [suffix] of SIDES) expect(jumps({ [au + suffix]: 1 }), au + suffix).toEqual([]);
-  });
-});
-
-/** Where a set, raised from 0 to its values in 40 steps, jumps: a node by 6 px or more, an opacity by 0.25. */
-const jumps = (set: EmotionSet): string[] => RULES.jumps(set);
-
-describe('the built-in face: contempt', () => {
-  it('is the seventh emotion, after the six', () => {
-    expect([...face.emotions]).toEqual(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust', 'contempt']);
-  });
-
-  it('is one-sided: the face\'s left mouth corner raised and tucked in; the right half stays', () => {
-    for (const v of [0.25, 0.5, 1]) {
-      const g = geo({ contempt: v });
-      expect(movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))), `contempt ${v}: the right half`).toEqual([]);
-      expect(movedOn(g, 'left'), `contempt ${v}: the left half`).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'wr_corner_dimple']));
-    }
-    expect(geo({ 'contempt.right': 1 })).toEqual(NEUTRAL);
-    expect(geo({ 'contempt.left': 0.7 })).toEqual(geo({ contempt: 0.7 }));
-  });
-
-  // In a blind test, a lowered lid made contempt read as a sly smirk: its eyes stay still.
-  it('reads as superiority, not a smile or a smirk: one corner up and in, no cheeks, no crow\'s feet, no folds, the eyes still', () => {
-    const g = geo({ contempt: 1 }), n = half(NEUTRAL, 'lip_upper', 'left').points[3]!, c = half(g, 'lip_upper', 'left').points[3]!;
-    expect(n[1] - c[1], 'the corner goes up').toBeGreaterThan(8);
-    expect(c[0], 'and hardly outward (a smile pulls it out as far as up)').toBeLessThan(n[0] + 3);
-    expect(half(g, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.5);
-    for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid']) expect(half(g, id, 'left').opacity, id).toBe(0);
-    for (const side of ['left', 'right'] as const) expect(eyeOpening(g, side), `the ${side} eye stays`).toBeCloseTo(eyeOpening(NEUTRAL, side), 9);
-  });
-
-  it('keeps the geometry rules and changes smoothly', () => {
-    for (const v of [0.25, 0.5, 1]) {
-      expect(broken(geo({ contempt: v })), `contempt ${v}`).toEqual([]);
-      expect(broken(geo({ contempt: v }, { exaggeration: 2 })), `contempt ${v}, exaggeration 2`).toEqual([]);
-    }
-    expect(jumps({ contempt: 1 })).toEqual([]);
-  });
-});
-
-describe('the built-in face: expressions', () => {
-  it('lists every expression, each evaluating to its channels scaled by its value', () => {
-    expect([...face.expressions]).toEqual(Object.keys(EXPRESSIONS));
-    for (const [x, set] of Object.entries(EXPRESSIONS)) {
-      expect(geo({ [x]: 1 }), x).toEqual(geo(set));
-      const half = Object.fromEntries(Object.entries(set).map(([k, v]) => [k, v * 0.5]));
-      expect(geo({ [x]: 0.5 }), `${x} 0.5`).toEqual(geo(half));
-    }
-  });
-
-  it('keeps the geometry rules at 0.5 and 1, also exaggerated, and changes smoothly', () => {
-    for (const x of Object.keys(EXPRESSIONS)) {
-      for (const v of [0.5, 1]) {
-        expect(broken(geo({ [x]: v })), `${x} ${v}`).toEqual([]);
-        expect(broken(geo({ [x]: v }, { exaggeration: 2 })), `${x} ${v}, exaggeration 2`).toEqual([]);
+    // The jaw lies on the midline: it is one muscle for both sides, so one side of AU26 or AU27
+    // opens the mouth half as far, evenly (no lopsided mouth).
+    const JAW = ['AU26', 'AU27'];
+    it.each(JAW)('%s on one side drops the jaw half as far, evenly', (au) => {
+      for (const side of ['left', 'right']) {
+        const g = geo({ [`${au}.${side}`]: 1 });
+        expect(Object.values(g.segments).filter((s) => s.mirror).length, `${au}.${side}`).toBe(0);
+        expect(g.muscles.jaw!.tension).toBeCloseTo(geo({ [au]: 1 }).muscles.jaw!.tension / 2, 12);
       }
-      expect(jumps({ [x]: 1 }), x).toEqual([]);
-    }
+    });
+
+    it.each(AUS.filter((au) => !JAW.includes(au)))('%s: .left moves only the face\'s left half, .right only its right; the midline by half', (au) => {
+      const both = geo({ [au]: 1 });
+      for (const [key, mine, other] of [[`${au}.left`, 'left', 'right'], [`${au}.right`, 'right', 'left']] as const) {
+        const g = geo({ [key]: 1 });
+        // its own half moves like with both sides (the midline aside)
+        for (const id of SEGMENTS) {
+          const p = half(g, id, mine).points, q = half(both, id, mine).points, mid = MIDLINE.get(id)!;
+          p.forEach((pt, k) => {
+            if (!mid.includes(k)) expect(Math.hypot(pt[0] - q[k]![0], pt[1] - q[k]![1]), `${key}: ${id} node ${k}`).toBeLessThan(1e-9);
+          });
+          expect(half(g, id, mine).opacity, `${key}: ${id} opacity`).toBeCloseTo(half(both, id, mine).opacity, 12);
+        }
+        // the other half stays, except the midline nodes, which move half as far as with both sides
+        expect(SEGMENTS.filter((id) => changed(change(g, id, other, true))), `${key} moves the ${other} half`).toEqual([]);
+        for (const id of SEGMENTS) {
+          const n = NEUTRAL.segments[id]!.points, p = g.segments[id]!.points, q = both.segments[id]!.points;
+          for (const k of MIDLINE.get(id)!) {
+            expect(p[k]![0], `${key}: ${id} node ${k} on the midline`).toBeCloseTo(0, 9);
+            expect(p[k]![1] - n[k]![1], `${key}: ${id} node ${k} moves by the mean of the sides`).toBeCloseTo((q[k]![1] - n[k]![1]) / 2, 9);
+          }
+        }
+        // one side set is what FACS draws for that side
+        expect(movedOn(g, mine).filter((id) => !ACTIONS[au]!.moves.includes(id) && !(ACTIONS[au]!.may ?? []).includes(id)), key).toEqual([]);
+      }
+    });
+
+    it('moves each action the way FACS says', () => {
+      const N = NEUTRAL;
+      const P = (g: Geometry, id: string, k: number): Vec2 => g.segments[id]!.points[k]!;
+      const dy = (g: Geometry, id: string, k: number): number => P(g, id, k)[1] - P(N, id, k)[1];
+      const dx = (g: Geometry, id: string, k: number): number => P(g, id, k)[0] - P(N, id, k)[0];
+      const a = (au: string): Geometry => geo({ [au]: 1 });
+      const open = (g: Geometry): number => eyeOpening(g, 'right');
+      const mouth = (g: Geometry): number => P(g, 'lip_lower', 3)[1] - P(g, 'lip_upper', 0)[1];
+      const op = (g: Geometry, id: string): number => g.segments[id]!.opacity;
+      // brows: AU1 raises the inner end most (oblique), AU2 the outer end most (arched), AU4 lowers the inner end and pulls it in
+      expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(-15);
+      expect(dy(a('AU1'), 'brow_line', 0)).toBeLessThan(dy(a('AU1'), 'brow_line', 3) - 10);
+      expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(-12);
+      expect(dy(a('AU2'), 'brow_line', 3)).toBeLessThan(dy(a('AU2'), 'brow_line', 0) - 10);
+      expect(dy(a('AU4'), 'brow_line', 0)).toBeGreaterThan(15);
+      expect(dx(a('AU4'), 'brow_line', 0)).toBeGreaterThan(5);
+      expect(op(a('AU4'), 'wr_glabella')).toBeGreaterThan(0.5);
+      for (const au of ['AU1', 'AU2']) expect(op(a(au), 'wr_forehead_1'), au).toBeGreaterThan(0.4);
+      // eyes: AU5 opens wide, AU6 and AU7 narrow from below (AU6 with crow's feet, AU7 without), AU43/45/46 close
+      expect(open(a('AU5'))).toBeGreaterThan(open(N) + 8);
+      for (const au of ['AU6', 'AU7']) {
+        expect(open(a(au)), au).toBeLessThan(open(N) - 8);
+        expect(dy(a(au), 'lid_lower', 1), au).toBeLessThan(-8);
+      }
+      expect(op(a('AU6'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
+      expect(op(a('AU7'), 'wr_crowsfeet_2')).toBe(0);
+      for (const au of ['AU43', 'AU45', 'AU46']) {
+        expect(open(a(au)), `${au} closes the eye (what is left is under the lids' strokes)`).toBeLessThan(2);
+        expect(open(geo({ [au]: 0.5 })), `${au} 0.5 half closes it`).toBeLessThan(open(N) / 2);
+      }
+      expect(op(a('AU46'), 'wr_crowsfeet_2')).toBeGreaterThan(0.5);
+      // nose and upper lip: AU9 wrinkles the nose and lowers the inner brow, AU10 lifts the upper lip more and leaves nose and brows smooth
+      expect(op(a('AU9'), 'wr_nose_1')).toBeGreaterThan(0.6);
+      expect(dy(a('AU9'), 'brow_line', 0)).toBeGreaterThan(3);
+      expect(dy(a('AU9'), 'nose_wing', 2)).toBeLessThan(-3);
+      expect(op(a('AU10'), 'wr_nose_1')).toBe(0);
+      expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(dy(a('AU9'), 'lip_upper', 0) - 5);
+      expect(dy(a('AU10'), 'lip_upper', 0)).toBeLessThan(-15);
+      // mouth corner: AU12 up and out, AU14 in (and a crease beside it), AU15 down, AU20 straight out, AU23 in
+      const c = (g: Geometry): Vec2 => [dx(g, 'lip_upper', 3), dy(g, 'lip_upper', 3)];
+      expect(c(a('AU12'))[1]).toBeLessThan(-18);
+      expect(c(a('AU12'))[0]).toBeLessThan(-8);
+      expect(c(a('AU14'))[0]).toBeGreaterThan(3);
+      expect(Math.abs(c(a('AU14'))[1])).toBeLessThan(5);
+      expect(op(a('AU14'), 'wr_corner_dimple')).toBeGreaterThan(0.5);
+      expect(c(a('AU15'))[1]).toBeGreaterThan(15);
+      expect(c(a('AU20'))[0]).toBeLessThan(-12);
+      expect(Math.abs(c(a('AU20'))[1])).toBeLessThan(5);
+      expect(c(a('AU23'))[0]).toBeGreaterThan(5);
+      expect(Math.abs(c(a('AU24'))[0])).toBeLessThan(2);
+      // thinner lips: AU23 and AU24 bring the lower lip's outer edge up, AU24 most
+      expect(dy(a('AU23'), 'lip_lower_edge', 0)).toBeLessThan(-4);
+      expect(dy(a('AU24'), 'lip_lower_edge', 0)).toBeLessThan(dy(a('AU23'), 'lip_lower_edge', 0) - 3);
+      // AU17 pushes the lower lip up with a wrinkled chin
+      expect(dy(a('AU17'), 'lip_lower', 3)).toBeLessThan(-6);
+      expect(op(a('AU17'), 'wr_chin')).toBeGreaterThan(0.5);
+      // opening: AU25 parts the lips with the jaw shut, AU26 drops the jaw, AU27 further
+      expect(a('AU25').muscles.jaw!.tension).toBe(0);
+      expect(mouth(a('AU25'))).toBeGreaterThan(6);
+      expect(mouth(a('AU26'))).toBeGreaterThan(15);
+      expect(mouth(a('AU27'))).toBeGreaterThan(mouth(a('AU26')) + 12);
+    });
+
+    it.each(AUS)('%s keeps the face\'s geometry rules at 0.25, 0.5 and 1, on both sides and on one, also exaggerated', (au) => {
+      for (const [suffix] of SIDES) {
+        for (const v of [0.25, 0.5, 1]) {
+          const set = { [au + suffix]: v };
+          expect(broken(geo(set)), name(set)).toEqual([]);
+          expect(broken(geo(set, { exaggeration: 2 })), `${name(set)}, exaggeration 2`).toEqual([]);
+        }
+      }
+    });
+
+    it('keeps a closed eye closed in blends: the closing actions hold the lower lid and the levator', () => {
+      const lids = (g: Geometry, side: Half): number => minGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
+      for (const closing of ['AU43', 'AU45', 'AU46', 'wink', 'sleepy']) {
+        for (const e of face.emotions) {
+          const g = geo({ [closing]: 1, [e]: 1 });
+          for (const side of ['right', 'left'] as const) {
+            // the corrugator of anger, disgust, fear and sadness still presses the inner upper
+            // lid down a little (under the lid's stroke); every other emotion leaves the lids apart
+            const limit = ['anger', 'disgust', 'fear', 'sadness'].includes(e) ? -3 : -0.01;
+            expect(lids(g, side), `${closing} + ${e}, ${side}`).toBeGreaterThanOrEqual(limit);
+          }
+        }
+      }
+    });
+
+    it.each(AUS)('%s changes smoothly with intensity (nothing jumps)', (au) => {
+      for (const [suffix] of SIDES) expect(jumps({ [au + suffix]: 1 }), au + suffix).toEqual([]);
+    });
   });
 
-  it('puts the one-sided expressions on their side', () => {
-    const brow = (g: Geometry, side: Half, k: number): number => half(g, 'brow_line', side).points[k]![1];
-    const corner = (g: Geometry, side: Half): Vec2 => half(g, 'lip_upper', side).points[3]!;
-    const N = NEUTRAL;
-    // doubt: the left brow up, the right one a little down
-    const doubt = geo({ doubt: 1 });
-    expect(brow(doubt, 'left', 2)).toBeLessThan(brow(N, 'left', 2) - 12);
-    expect(brow(doubt, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 3);
-    // wink: the left eye shut, the right one open, the left corner up
-    const wink = geo({ wink: 1 });
-    expect(eyeOpening(wink, 'left')).toBeLessThan(2);
-    expect(eyeOpening(wink, 'right')).toBeCloseTo(eyeOpening(N, 'right'), 9);
-    expect(corner(wink, 'left')[1]).toBeLessThan(corner(N, 'left')[1] - 10);
-    expect(corner(wink, 'right')).toEqual(corner(N, 'right'));
-    // smirk: the right corner up and the eye on that side narrowed (knowing); the left half stays
-    const smirk = geo({ smirk: 1 });
-    expect(corner(smirk, 'right')[1]).toBeLessThan(corner(N, 'right')[1] - 10);
-    expect(corner(smirk, 'left')).toEqual(corner(N, 'left'));
-    expect(eyeOpening(smirk, 'right')).toBeLessThan(eyeOpening(N, 'right') - 3);
-    expect(eyeOpening(smirk, 'left')).toBeCloseTo(eyeOpening(N, 'left'), 9);
-    // sleepy: heavy lids on both sides; pain: brows down, eyes narrowed, nose wrinkled
-    for (const side of ['left', 'right'] as const) {
-      expect(eyeOpening(geo({ sleepy: 1 }), side), `sleepy ${side}`).toBeLessThan(eyeOpening(N, side) / 2);
-      const pain = geo({ pain: 1 });
-      expect(brow(pain, side, 0), `pain ${side}`).toBeGreaterThan(brow(N, side, 0) + 15);
-      expect(eyeOpening(pain, side), `pain ${side}`).toBeLessThan(eyeOpening(N, side) - 8);
-      expect(half(pain, 'wr_nose_1', side).opacity).toBeGreaterThan(0.5);
-    }
-    // thinking: brows drawn down, the mouth pushed to the left
-    const thinking = geo({ thinking: 1 });
-    expect(brow(thinking, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 5);
-    expect(half(thinking, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.3);
-    expect(half(thinking, 'wr_corner_dimple', 'right').opacity).toBe(0);
+  /** Where a set, raised from 0 to its values in 40 steps, jumps: a node by 6 px or more, an opacity by 0.25. */
+  const jumps = (set: EmotionSet): string[] => RULES.jumps(set);
+
+  describe('contempt', () => {
+    it('is the seventh emotion, after the six', () => {
+      expect([...face.emotions]).toEqual(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust', 'contempt']);
+    });
+
+    it('is one-sided: the face\'s left mouth corner raised and tucked in; the right half stays', () => {
+      for (const v of [0.25, 0.5, 1]) {
+        const g = geo({ contempt: v });
+        expect(movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))), `contempt ${v}: the right half`).toEqual([]);
+        expect(movedOn(g, 'left'), `contempt ${v}: the left half`).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'wr_corner_dimple']));
+      }
+      expect(geo({ 'contempt.right': 1 })).toEqual(NEUTRAL);
+      expect(geo({ 'contempt.left': 0.7 })).toEqual(geo({ contempt: 0.7 }));
+    });
+
+    // In a blind test, a lowered lid made contempt read as a sly smirk: its eyes stay still.
+    it('reads as superiority, not a smile or a smirk: one corner up and in, no cheeks, no crow\'s feet, no folds, the eyes still', () => {
+      const g = geo({ contempt: 1 }), n = half(NEUTRAL, 'lip_upper', 'left').points[3]!, c = half(g, 'lip_upper', 'left').points[3]!;
+      expect(n[1] - c[1], 'the corner goes up').toBeGreaterThan(8);
+      expect(c[0], 'and hardly outward (a smile pulls it out as far as up)').toBeLessThan(n[0] + 3);
+      expect(half(g, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.5);
+      for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid']) expect(half(g, id, 'left').opacity, id).toBe(0);
+      for (const side of ['left', 'right'] as const) expect(eyeOpening(g, side), `the ${side} eye stays`).toBeCloseTo(eyeOpening(NEUTRAL, side), 9);
+    });
+
+    it('keeps the geometry rules and changes smoothly', () => {
+      for (const v of [0.25, 0.5, 1]) {
+        expect(broken(geo({ contempt: v })), `contempt ${v}`).toEqual([]);
+        expect(broken(geo({ contempt: v }, { exaggeration: 2 })), `contempt ${v}, exaggeration 2`).toEqual([]);
+      }
+      expect(jumps({ contempt: 1 })).toEqual([]);
+    });
+  });
+
+  describe('expressions', () => {
+    it('lists every expression, each evaluating to its channels scaled by its value', () => {
+      expect([...face.expressions]).toEqual(Object.keys(EXPRESSIONS));
+      for (const [x, set] of Object.entries(EXPRESSIONS)) {
+        expect(geo({ [x]: 1 }), x).toEqual(geo(set));
+        const half = Object.fromEntries(Object.entries(set).map(([k, v]) => [k, v * 0.5]));
+        expect(geo({ [x]: 0.5 }), `${x} 0.5`).toEqual(geo(half));
+      }
+    });
+
+    it('keeps the geometry rules at 0.5 and 1, also exaggerated, and changes smoothly', () => {
+      for (const x of Object.keys(EXPRESSIONS)) {
+        for (const v of [0.5, 1]) {
+          expect(broken(geo({ [x]: v })), `${x} ${v}`).toEqual([]);
+          expect(broken(geo({ [x]: v }, { exaggeration: 2 })), `${x} ${v}, exaggeration 2`).toEqual([]);
+        }
+        expect(jumps({ [x]: 1 }), x).toEqual([]);
+      }
+    });
+
+    it('puts the one-sided expressions on their side', () => {
+      const brow = (g: Geometry, side: Half, k: number): number => half(g, 'brow_line', side).points[k]![1];
+      const corner = (g: Geometry, side: Half): Vec2 => half(g, 'lip_upper', side).points[3]!;
+      const N = NEUTRAL;
+      // doubt: the left brow up, the right one a little down
+      const doubt = geo({ doubt: 1 });
+      expect(brow(doubt, 'left', 2)).toBeLessThan(brow(N, 'left', 2) - 12);
+      expect(brow(doubt, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 3);
+      // wink: the left eye shut, the right one open, the left corner up
+      const wink = geo({ wink: 1 });
+      expect(eyeOpening(wink, 'left')).toBeLessThan(2);
+      expect(eyeOpening(wink, 'right')).toBeCloseTo(eyeOpening(N, 'right'), 9);
+      expect(corner(wink, 'left')[1]).toBeLessThan(corner(N, 'left')[1] - 10);
+      expect(corner(wink, 'right')).toEqual(corner(N, 'right'));
+      // smirk: the right corner up and the eye on that side narrowed (knowing); the left half stays
+      const smirk = geo({ smirk: 1 });
+      expect(corner(smirk, 'right')[1]).toBeLessThan(corner(N, 'right')[1] - 10);
+      expect(corner(smirk, 'left')).toEqual(corner(N, 'left'));
+      expect(eyeOpening(smirk, 'right')).toBeLessThan(eyeOpening(N, 'right') - 3);
+      expect(eyeOpening(smirk, 'left')).toBeCloseTo(eyeOpening(N, 'left'), 9);
+      // sleepy: heavy lids on both sides; pain: brows down, eyes narrowed, nose wrinkled
+      for (const side of ['left', 'right'] as const) {
+        expect(eyeOpening(geo({ sleepy: 1 }), side), `sleepy ${side}`).toBeLessThan(eyeOpening(N, side) / 2);
+        const pain = geo({ pain: 1 });
+        expect(brow(pain, side, 0), `pain ${side}`).toBeGreaterThan(brow(N, side, 0) + 15);
+        expect(eyeOpening(pain, side), `pain ${side}`).toBeLessThan(eyeOpening(N, side) - 8);
+        expect(half(pain, 'wr_nose_1', side).opacity).toBeGreaterThan(0.5);
+      }
+      // thinking: brows drawn down, the mouth pushed to the left
+      const thinking = geo({ thinking: 1 });
+      expect(brow(thinking, 'right', 0)).toBeGreaterThan(brow(N, 'right', 0) + 5);
+      expect(half(thinking, 'wr_corner_dimple', 'left').opacity).toBeGreaterThan(0.3);
+      expect(half(thinking, 'wr_corner_dimple', 'right').opacity).toBe(0);
+    });
   });
 });

@@ -93,6 +93,19 @@ describe('demo state: channels and sides', () => {
 });
 
 describe('demo state: share links', () => {
+  it('names the built-in face with face=, first, and leaves the default out', () => {
+    const link = parseLink('#face=rosa&joy=75', KEYS);
+    expect(link.face).toBe('rosa');
+    expect(toEmotionSet(link.values, KEYS)).toEqual({ joy: 0.75 });
+    expect(formatLink(link, KEYS)).toBe('#face=rosa&joy=75');
+    expect(formatLink({ ...link, face: 'default' }, KEYS)).toBe('#joy=75');
+    expect(parseLink('#joy=75', KEYS).face).toBeUndefined();
+    expect(parseLink('#face=default&joy=75', KEYS).face).toBeUndefined();
+    expect(parseLink('#FACE=Rosa', KEYS).face).toBe('rosa');
+    expect(parseLink('#face=%3Cscript%3E', KEYS).face).toBeUndefined();
+    expect(snippet({ joy: 75 }, KEYS, { properties: {}, face: 'rosa' })).toContain('<grimace-face face="rosa" emotions="joy:0.75"></grimace-face>');
+  });
+
   it('keeps old links working, exactly as before', () => {
     const link = parseLink('#joy=75&surprise=50', KEYS);
     expect(link.exaggeration).toBe(100);

@@ -24,7 +24,9 @@ function validate(file: string): { ok: boolean; output: string } {
   }
 }
 
-const files = [...xmlFiles('facedata'), ...xmlFiles('tests/fixtures')];
+// every built-in face: facedata/ and facedata/faces/NAME/
+const faceDirs = readdirSync('facedata/faces').map((name) => join('facedata/faces', name)).sort();
+const files = [...xmlFiles('facedata'), ...faceDirs.flatMap(xmlFiles), ...xmlFiles('tests/fixtures')];
 
 describe('dtd/facedata.dtd', () => {
   it('finds the fixtures', () => {

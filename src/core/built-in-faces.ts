@@ -1,0 +1,62 @@
+// The built-in faces by name. The first, "default", is in the bundle (default-face.ts); the
+// others are modules of their own, generated like it from facedata/faces/NAME/ by
+// scripts/default-face.mjs and imported on first use, so a page that shows only the default
+// face never loads them (the light entry's build makes each a file next to it).
+import { fail } from './check.js';
+import { compileFace } from './compile.js';
+import { expandDefinition, getDefaultFace, type CompactDefinition } from './default-face.js';
+import type { Face } from './types.js';
+
+/** The name of a built-in face. */
+export type BuiltInFaceName = 'default' | 'rosa';
+
+/**
+ * The names of the built-in faces, the default first: "default" (the first face, short brown
+ * hair) and "rosa" (a woman with long hair, made with the face editor). They have the same
+ * emotions, actions, expressions and theme slots.
+ */
+export const BUILT_IN_FACES: readonly BuiltInFaceName[] = Object.freeze(['default', 'rosa'] as const);
+
+/** The modules of the faces other than the default (each a separate file in the light build). */
+const MODULES: Record<Exclude<BuiltInFaceName, 'default'>, () => Promise<{ default: CompactDefinition }>> = {
+  rosa: () => import('./face-rosa.js'),
+};
+
+const loading = new Map<string, Promise<Face>>();
+const loaded = new Map<string, Face>();
+
+/** True for the name of a built-in face. */
+export function isBuiltInFace(name: unknown): name is BuiltInFaceName {
+  return typeof name === 'string' && (BUILT_IN_FACES as readonly string[]).includes(name);
+}
+
+/**
+ * A built-in face by name (see BUILT_IN_FACES), compiled once: the default at once, another
+ * after its module has loaded. A name that is not one rejects with a TypeError.
+ */
+export function getBuiltInFace(name: BuiltInFaceName): Promise<Face> {
+  if (!isBuiltInFace(name)) {
+    try {
+      fail('getBuiltInFace(name)', 'name', `one of ${BUILT_IN_FACES.map((n) => `"${n}"`).join(', ')}`, name);
+    } catch (e) {
+      return Promise.reject(e);
+    }
+  }
+  if (name === 'default') return Promise.resolve(getDefaultFace());
+  let face = loading.get(name);
+  if (!face) {
+    face = MODULES[name]().then((m) => {
+      const compiled = compileFace(expandDefinition(m.default));
+      loaded.set(name, compiled);
+      return compiled;
+    });
+    face.catch(() => loading.delete(name)); // a failed load (the network) is tried again next time
+    loading.set(name, face);
+  }
+  return face;
+}
+
+/** The built-in face by name if it is compiled already (the default always is, on request), else undefined. */
+export function builtInFaceIfLoaded(name: BuiltInFaceName): Face | undefined {
+  return name === 'default' ? getDefaultFace() : loaded.get(name);
+}

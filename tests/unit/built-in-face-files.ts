@@ -1,0 +1,32 @@
+// The built-in faces as the tests read them: from their Facedata files (facedata/ for the
+// default, facedata/faces/NAME/ for the others, each in its index.json order) and their
+// compact module (src/generated/), which getBuiltInFace decodes.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { parseFacedata } from '../../src/index.js';
+import type { BuiltInFaceName, Face, FacedataSource } from '../../src/index.js';
+import type { CompactDefinition } from '../../src/core/default-face.js';
+
+export interface BuiltInFaceFiles {
+  readonly dir: string;
+  readonly files: string[];
+  readonly sources: FacedataSource[];
+  readonly face: Face;
+}
+
+/** The folder a built-in face's Facedata is in. */
+export const faceDir = (name: BuiltInFaceName): string => (name === 'default' ? 'facedata' : join('facedata/faces', name));
+
+/** A built-in face read and compiled from its files. */
+export function readBuiltInFace(name: BuiltInFaceName): BuiltInFaceFiles {
+  const dir = faceDir(name);
+  const { files } = JSON.parse(readFileSync(join(dir, 'index.json'), 'utf8')) as { files: string[] };
+  const sources = files.map((f) => ({ xml: readFileSync(join(dir, f), 'utf8'), url: f }));
+  return { dir, files, sources, face: parseFacedata(sources) };
+}
+
+/** The compact definition scripts/default-face.mjs generated for the face. */
+export async function compactOf(name: BuiltInFaceName): Promise<CompactDefinition> {
+  const file = name === 'default' ? 'default-face' : `face-${name}`;
+  return ((await import(`../../src/generated/${file}.ts`)) as { default: CompactDefinition }).default;
+}
