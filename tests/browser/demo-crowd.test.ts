@@ -3,20 +3,10 @@
 // Debian's Chromium: it loads from the demo's link, draws, animates, measures, switches
 // renderer and motion, pauses, honours reduced motion, and logs no errors.
 import type { Browser, BrowserContext, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { canvasPicture, launchChromium, startDemoServer, type DemoServer } from './demo-support.js';
+import { describe, expect, it } from 'vitest';
+import { canvasPicture, useDemo } from './demo-support.js';
 
-let server: DemoServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const setup = useDemo();
 
 interface CrowdPage {
   page: Page;
@@ -27,7 +17,7 @@ interface CrowdPage {
 
 /** Opens crowd.html (with a query), recording console errors, page errors and failed requests. */
 async function openCrowd(suffix = '', reducedMotion: 'reduce' | 'no-preference' = 'no-preference', viewport = { width: 1280, height: 900 }): Promise<CrowdPage> {
-  const context = await browser.newContext({ reducedMotion, viewport, deviceScaleFactor: 1, colorScheme: 'light' });
+  const context = await setup.browser.newContext({ reducedMotion, viewport, deviceScaleFactor: 1, colorScheme: 'light' });
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (m) => {
@@ -38,7 +28,7 @@ async function openCrowd(suffix = '', reducedMotion: 'reduce' | 'no-preference' 
   page.on('response', (r) => {
     if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
   });
-  await page.goto(`${server.url}crowd.html${suffix}`);
+  await page.goto(`${setup.server.url}crowd.html${suffix}`);
   await page.waitForSelector('html[data-ready="true"]');
   return { page, context, problems, close: () => context.close() };
 }
@@ -62,9 +52,9 @@ const shown = (page: Page) => page.evaluate(() => {
 
 describe('crowd page', () => {
   it('is linked from the demo page', async () => {
-    const context = await browser.newContext({ reducedMotion: 'reduce' });
+    const context = await setup.browser.newContext({ reducedMotion: 'reduce' });
     const page = await context.newPage();
-    await page.goto(server.url);
+    await page.goto(setup.server.url);
     await page.waitForSelector('html[data-ready="true"]');
     await page.locator('#crowd-link').click();
     await page.waitForSelector('html[data-ready="true"]');

@@ -1,27 +1,17 @@
 // The demo's face picker: the built-in faces by name, the choice in the share link (`face=`),
 // a link with a face opening on it, and the expression kept across the switch.
 import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoServer } from './demo-support.js';
+import { describe, expect, it } from 'vitest';
+import { facePaths, openDemo, sliderValues, useDemo } from './demo-support.js';
 
-let server: DemoServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const setup = useDemo();
 
 /** The overlay's place on the big face: which built-in face is shown. */
 const hairX = (page: import('playwright-core').Page) => page.evaluate(() => (document.querySelector('#face') as unknown as { face: { definition: { overlays: { x: number }[] } } }).face.definition.overlays[0]!.x);
 
 describe('demo: built-in faces', () => {
   it('picks the second face, keeps the expression, and puts face= in the link; back to the default leaves it out', async () => {
-    const d = await openDemo(browser, server.url, '#joy=75');
+    const d = await openDemo(setup.browser, setup.server.url, '#joy=75');
     const { page } = d;
     expect(await page.locator('#face-picker option').allTextContents()).toEqual(['default', 'rosa']);
     expect(await page.locator('#face-picker').inputValue()).toBe('default');
@@ -41,7 +31,7 @@ describe('demo: built-in faces', () => {
   });
 
   it('opens a link with face= on that face, and ignores a name that is not one', async () => {
-    const d = await openDemo(browser, server.url, '#face=rosa&surprise=60');
+    const d = await openDemo(setup.browser, setup.server.url, '#face=rosa&surprise=60');
     await expect.poll(() => hairX(d.page)).toBe(-230);
     expect(await d.page.locator('#face-picker').inputValue()).toBe('rosa');
     expect((await sliderValues(d.page)).surprise).toBe(60);

@@ -1,20 +1,10 @@
 // The demo on a phone (375 × 700): the face stays in view, smaller, while the controls scroll,
 // so a slider's effect is visible while it moves; on a desktop the layout is two columns.
 import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { facePaths, launchChromium, openDemo, startDemoServer, type DemoServer } from './demo-support.js';
+import { describe, expect, it } from 'vitest';
+import { facePaths, openDemo, useDemo } from './demo-support.js';
 
-let server: DemoServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const setup = useDemo();
 
 /** The face's box in the viewport, and how much of it is visible. */
 const faceInView = (page: import('playwright-core').Page) => page.evaluate(() => {
@@ -25,7 +15,7 @@ const faceInView = (page: import('playwright-core').Page) => page.evaluate(() =>
 
 describe('the demo on a phone', () => {
   it('keeps the whole face in view while the sliders and the presets scroll, and it follows a slider', async () => {
-    const demo = await openDemo(browser, server.url, '', { viewport: { width: 375, height: 700 } });
+    const demo = await openDemo(setup.browser, setup.server.url, '', { viewport: { width: 375, height: 700 } });
     const { page } = demo;
     const atTop = await faceInView(page);
     expect(atTop.share).toBeLessThan(0.4); // smaller than the screen, room for the controls
@@ -53,7 +43,7 @@ describe('the demo on a phone', () => {
   });
 
   it('on a desktop, the face column stays beside the controls', async () => {
-    const demo = await openDemo(browser, server.url, '', { viewport: { width: 1280, height: 800 } });
+    const demo = await openDemo(setup.browser, setup.server.url, '', { viewport: { width: 1280, height: 800 } });
     const boxes = await demo.page.evaluate(() => [document.querySelector('.stage')!, document.querySelector('.panels')!].map((e) => e.getBoundingClientRect().left));
     expect(boxes[1]! - boxes[0]!).toBeGreaterThan(300);
     await demo.close();

@@ -3,6 +3,7 @@
 // tests. Chromium is launched by the shared harness.
 import type { Browser, BrowserContext, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
+import { afterAll, beforeAll } from 'vitest';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { startServer } from '../../scripts/serve.mjs';
 
@@ -11,12 +12,27 @@ export interface DemoServer {
   close(): Promise<void>;
 }
 
+/** The demo server and Chromium for a test file: started before its tests, closed after them. */
+export function useDemo(): { readonly server: DemoServer; readonly browser: Browser } {
+  const demo = {} as { server: DemoServer; browser: Browser };
+  beforeAll(async () => {
+    [demo.server, demo.browser] = await Promise.all([startDemoServer(), launchChromium()]);
+  });
+  afterAll(async () => {
+    await demo.browser?.close();
+    await demo.server?.close();
+  });
+  return demo;
+}
+
 /** The demo server; the demo bundle is already built (tests/global-setup.ts). */
 export function startDemoServer(): Promise<DemoServer> {
   return startServer({ port: 0, build: false });
 }
 
-export { launchChromium } from './harness.js';
+import { launchChromium } from './harness.js';
+
+export { launchChromium };
 
 export interface DemoPage {
   page: Page;

@@ -6,10 +6,8 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import {
-  comparePng, launchChromium, openDemo, stableScreenshot, startDemoServer, type DemoServer,
-} from './demo-support.js';
+import { describe, expect, it } from 'vitest';
+import { comparePng, openDemo, stableScreenshot, useDemo } from './demo-support.js';
 
 const baselines = join(import.meta.dirname, 'baselines');
 const output = join(import.meta.dirname, '../output/demo-visual');
@@ -31,22 +29,12 @@ const STATES: [name: string, hash: string][] = [
   ['sadness-anger', '#sadness=100&anger=100'],
 ];
 
-let server: DemoServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const setup = useDemo();
 
 describe('demo face screenshots', () => {
   it.each(STATES)('%s matches its baseline', async (name, hash) => {
     // A fixed window and no motion: fades are instant, animations off.
-    const d = await openDemo(browser, server.url, `?visual=${name}${hash}`, { viewport: { width: 1200, height: 900 } });
+    const d = await openDemo(setup.browser, setup.server.url, `?visual=${name}${hash}`, { viewport: { width: 1200, height: 900 } });
     // The face alone at a fixed size on white, so that restyling the page leaves the baselines be.
     await d.page.addStyleTag({
       content: `*, *::before, *::after { transition: none !important; animation: none !important; }

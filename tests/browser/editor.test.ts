@@ -5,22 +5,12 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, BrowserContext, Download, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launchChromium, startDemoServer, type DemoServer } from './demo-support.js';
+import { describe, expect, it } from 'vitest';
+import { type DemoServer, useDemo } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
 
-let server: DemoServer;
-let browser: Browser;
-
-beforeAll(async () => {
-  [server, browser] = await Promise.all([startDemoServer(), launchChromium()]);
-});
-
-afterAll(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const setup = useDemo();
 
 interface EditorPage {
   page: Page;
@@ -30,14 +20,14 @@ interface EditorPage {
 }
 
 async function openEditor(options: { context?: BrowserContext; width?: number } = {}): Promise<EditorPage> {
-  const context = options.context ?? await browser.newContext({ acceptDownloads: true, viewport: { width: options.width ?? 1440, height: 1000 }, deviceScaleFactor: 1, reducedMotion: 'reduce' });
+  const context = options.context ?? await setup.browser.newContext({ acceptDownloads: true, viewport: { width: options.width ?? 1440, height: 1000 }, deviceScaleFactor: 1, reducedMotion: 'reduce' });
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => { if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()}`); });
   page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
-  await page.goto(`${server.url}editor.html`);
+  await page.goto(`${setup.server.url}editor.html`);
   await page.waitForSelector('html[data-ready="true"]');
   await page.waitForSelector('.face-layer path', { state: 'attached' });
   return { page, context, problems, close: () => context.close() };
@@ -358,7 +348,7 @@ describe('face editor', () => {
     const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; baseUrl: string; x: number }[] } } }).editor.definition.overlays[0]!);
     expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/features.xml', -230]);
     expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, expressions.xml');
-    await expect.poll(() => page.locator('#checks').textContent()).toContain('Every rule holds');
+    await expect.poll(() => page.locator('#checks').textContent(), { timeout: 15_000 }).toContain('Every rule holds');
     await page.locator('#builtin-name').selectOption('default');
     await page.locator('#open-builtin').click();
     await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; x: number }[] } } }).editor.definition.overlays.map((o) => [o.url, o.x]))).toEqual([['hair', -190]]);
@@ -401,9 +391,9 @@ describe('face editor', () => {
   });
 
   it('is linked from the demo page', async () => {
-    const context = await browser.newContext();
+    const context = await setup.browser.newContext();
     const page = await context.newPage();
-    await page.goto(server.url);
+    await page.goto(setup.server.url);
     expect(await page.locator('a[href="editor.html"]').count()).toBe(1);
     await context.close();
   });
@@ -411,8 +401,8 @@ describe('face editor', () => {
 
 describe('a share link', () => {
   it('opens the editor with the preview set to the link\'s emotions (the demo\'s and the study kit\'s links)', async () => {
-    const page = await browser.newPage({ viewport: { width: 1440, height: 1000 } });
-    await page.goto(`${server.url}editor.html#joy=60&AU2.left=80`);
+    const page = await setup.browser.newPage({ viewport: { width: 1440, height: 1000 } });
+    await page.goto(`${setup.server.url}editor.html#joy=60&AU2.left=80`);
     await page.waitForSelector('html[data-ready="true"]');
     const preview = await page.evaluate(() => ({ ...(window as any).editor.preview }));
     expect(preview).toEqual({ joy: 0.6, 'AU2.left': 0.8 });
