@@ -17,6 +17,8 @@ export interface GrimaceFaceOwnAttributes {
   fade?: number | string;
   'scale-mode'?: ScaleMode;
   debug?: boolean;
+  /** 'svg' (default) or 'canvas' (drawn on a canvas, for pages with many faces). */
+  renderer?: 'svg' | 'canvas';
   skin?: Skin;
 }
 

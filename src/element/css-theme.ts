@@ -1,13 +1,13 @@
 // The colours a page's CSS gives a face's themable slots (--grimace-skin, …), read from an
 // element's computed style: for the pictures that cannot use var() (a captured file, a canvas).
 import type { Face } from '../core/types.js';
-import { themeColors } from '../render/color.js';
+import { faceThemeSlots } from '../render/color.js';
 
-/** Theme slot names a face uses (colours like `skin:0xF1C27D`), cached per face. */
+/** Theme slot names a face uses (colours like `skin:0xF1C27D`), sorted, once per face. */
 const themeCache = new WeakMap<Face, readonly string[]>();
 function faceThemes(face: Face): readonly string[] {
   let names = themeCache.get(face);
-  if (!names) themeCache.set(face, (names = [...themeColors(face.definition).keys()].sort()));
+  if (!names) themeCache.set(face, (names = [...faceThemeSlots(face).keys()].sort()));
   return names;
 }
 

@@ -333,6 +333,7 @@ export class GrimaceFaceElement extends Base {
   }
   setMood(valence: number, arousal: number, fadeTime = 0): void {
     this.#ensure().setMood(valence, arousal, fadeTime);
+    this.#setByApi = true;
   }
   setExaggeration(exaggeration: number, fadeTime = 0): void {
     this.#ensure().setExaggeration(exaggeration, fadeTime);
@@ -342,15 +343,19 @@ export class GrimaceFaceElement extends Base {
   }
   setEmotion(emotionSet: EmotionSet, fadeTime = 0): void {
     this.#ensure().setEmotion(emotionSet, fadeTime);
+    this.#setByApi = true;
   }
   getEmotion(): Record<string, number> {
     return this.#ensure().getEmotion();
   }
   resetEmotion(fadeTime = 0): void {
     this.#ensure().resetEmotion(fadeTime);
+    this.#setByApi = true;
   }
   setRandomEmotion(fadeTime = 0): Record<string, number> {
-    return this.#ensure().setRandomEmotion(fadeTime);
+    const set = this.#ensure().setRandomEmotion(fadeTime);
+    this.#setByApi = true;
+    return set;
   }
   loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
     const loading = this.#ensure().loadFacedata(urls, urlPrefix);
@@ -406,8 +411,11 @@ export class GrimaceFaceElement extends Base {
       // A face has loaded (or failed to): the `emotions` attribute applies to it, before the event.
       // A change of the attribute that waited for the load counts as a change (removed = neutral).
       onLoadEnd: (ok) => {
-        if (this.#deferred) this.#applyEmotions(0, true);
-        else if (ok) this.#applyEmotions(0);
+        if (this.#deferred && this.#setByApi) this.#deferred = false; // an API call came after the attribute: it stays
+        else if (this.#deferred) this.#applyEmotions(0, true);
+        // The attribute applies to the new face, unless the page set emotions through the API
+        // since: the last setEmotion (or setMood, …) stays, carried over by Grimace.
+        else if (ok && !this.#setByApi) this.#applyEmotions(0);
       },
     });
     if (!this.isConnected) this.#grimace.suspend();
@@ -415,6 +423,8 @@ export class GrimaceFaceElement extends Base {
   }
 
   #skin: Skin | null = null;
+  /** The emotions were last set through the API (setEmotion, setMood, …), not the attribute. */
+  #setByApi = false;
   #themeObserver: MutationObserver | null = null;
   /** A canvas face reads its colours from CSS: again when the element's style or class changes. */
   #watchTheme(on: boolean): void {
@@ -511,6 +521,7 @@ export class GrimaceFaceElement extends Base {
    */
   #applyEmotions(fadeTime: number, removed = false): void {
     const grimace = this.#grimace!;
+    this.#setByApi = false; // the attribute is the latest word now
     this.#deferred = !grimace.isReady();
     if (this.#deferred) return; // applied when the face has loaded (it may know other names)
     const text = this.getAttribute('emotions');

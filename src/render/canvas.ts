@@ -12,7 +12,7 @@ import type { Face, Frame } from '../core/types.js';
 import { stillFeatures } from '../core/motion.js';
 import { type FrameCache, sharedFrameCache } from './frame-cache.js';
 import { type Bounds, type Dyn, type SceneElement, buildScene, neutralFrame, writeFeatureOutline, writeSegmentBrush, writeSegmentStroke, writeSymmetricBrush } from './scene.js';
-import { themeMap } from './color.js';
+import { faceThemeSlots, themeMap } from './color.js';
 
 type Ctx = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
 type Bitmap = HTMLCanvasElement | OffscreenCanvas;
@@ -318,7 +318,7 @@ function drawOverlay(ctx: Ctx, op: OverlayOp, img: HTMLImageElement, k: number):
 export function createCanvasRenderer(face: Face, options: CanvasRendererOptions = {}): CanvasRenderer {
   const warn = options.onWarning ?? (() => {});
   const cache = options.cache === false ? null : options.cache ?? sharedFrameCache;
-  let program = compileProgram(face, themeMap(options.theme, warn));
+  let program = compileProgram(face, themeMap(options.theme, warn, faceThemeSlots(face)));
   let destroyed = false;
   /** The overlay images, once loaded (null: failed), by index. */
   const loaded: (HTMLImageElement | null | undefined)[] = [];
@@ -404,7 +404,7 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
       return 'drawn';
     },
     setTheme(theme) {
-      const next = compileProgram(face, themeMap(theme, warn));
+      const next = compileProgram(face, themeMap(theme, warn, faceThemeSlots(face)));
       if (next.id === program.id) return;
       program = next;
       layers = null;

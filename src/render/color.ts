@@ -27,9 +27,13 @@ const THEME_NAME = /^[a-z][a-z0-9-]*$/;
 // \s would take (form feed, vertical tab, U+2028, …) is not CSS's or cannot be written into XML.
 const SAFE_COLOR = /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,% \t\n\r/+-]*\)|[a-z]{1,40})$/i;
 
-/** True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a name of letters only. */
+// The CSS colour keywords (CSS Color 4), so a word that is not a colour is refused, not written.
+const NAMED = new Set(('aliceblue antiquewhite aqua aquamarine azure beige bisque black blanchedalmond blue blueviolet brown burlywood cadetblue chartreuse chocolate coral cornflowerblue cornsilk crimson cyan darkblue darkcyan darkgoldenrod darkgray darkgreen darkgrey darkkhaki darkmagenta darkolivegreen darkorange darkorchid darkred darksalmon darkseagreen darkslateblue darkslategray darkslategrey darkturquoise darkviolet deeppink deepskyblue dimgray dimgrey dodgerblue firebrick floralwhite forestgreen fuchsia gainsboro ghostwhite gold goldenrod gray green greenyellow grey honeydew hotpink indianred indigo ivory khaki lavender lavenderblush lawngreen lemonchiffon lightblue lightcoral lightcyan lightgoldenrodyellow lightgray lightgreen lightgrey lightpink lightsalmon lightseagreen lightskyblue lightslategray lightslategrey lightsteelblue lightyellow lime limegreen linen magenta maroon mediumaquamarine mediumblue mediumorchid mediumpurple mediumseagreen mediumslateblue mediumspringgreen mediumturquoise mediumvioletred midnightblue mintcream mistyrose moccasin navajowhite navy oldlace olive olivedrab orange orangered orchid palegoldenrod palegreen paleturquoise palevioletred papayawhip peachpuff peru pink plum powderblue purple rebeccapurple red rosybrown royalblue saddlebrown salmon sandybrown seagreen seashell sienna silver skyblue slateblue slategray slategrey snow springgreen steelblue tan teal thistle tomato turquoise violet wheat white whitesmoke yellow yellowgreen transparent').split(' '));
+
+/** True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a colour keyword. */
 export function isSafeCssColor(v: unknown): v is string {
-  return typeof v === 'string' && v.length <= 100 && SAFE_COLOR.test(v);
+  if (typeof v !== 'string' || v.length > 100 || !SAFE_COLOR.test(v)) return false;
+  return /^[a-z]+$/i.test(v) ? NAMED.has(v.toLowerCase()) : true;
 }
 
 export function isThemeName(v: string): boolean {
@@ -45,12 +49,13 @@ export function hexColor(rgb: number): string {
  * Validates a `theme` option ({ skin: '#f1c27d', … }). Bad names or values are left out and
  * reported through `warn`, never written.
  */
-export function themeMap(theme: Readonly<Record<string, string>> | undefined, warn: (m: string) => void): Map<string, string> {
+export function themeMap(theme: Readonly<Record<string, string>> | undefined, warn: (m: string) => void, slots?: ReadonlyMap<string, unknown>): Map<string, string> {
   const out = new Map<string, string>();
   if (!theme) return out;
   for (const name of Object.keys(theme).sort()) {
     const value = theme[name];
     if (!isThemeName(name)) warn(`theme: ignoring the slot name ${JSON.stringify(name)} (lowercase letters, digits and '-' only)`);
+    else if (slots && !slots.has(name)) warn(`theme: ignoring "${name}": the face has no such slot (it has ${[...slots.keys()].join(', ') || 'none'})`);
     else if (!isSafeCssColor(value)) warn(`theme: ignoring the value of "${name}": not a plain CSS colour (#hex, rgb(), hsl() or a colour name)`);
     else out.set(name, value.toLowerCase());
   }
@@ -91,4 +96,12 @@ export function themeColors(definition: unknown): Map<string, number> {
   };
   walk(definition);
   return found;
+}
+
+const slotCache = new WeakMap<object, Map<string, number>>();
+/** The theme slots of a face (themeColors of its definition), found once per face. */
+export function faceThemeSlots(face: { readonly definition: unknown }): Map<string, number> {
+  let slots = slotCache.get(face);
+  if (!slots) slotCache.set(face, (slots = themeColors(face.definition)));
+  return slots;
 }

@@ -3,7 +3,7 @@
 import type { EmotionSet, EvaluateOptions, Face, Frame } from '../core/types.js';
 import { checkEvaluateOptions } from '../core/evaluate.js';
 import { UNWRITABLE, checkFace, checkField, checkFrame, fail, isBoolean, isFunction, isObject, isString } from '../core/check.js';
-import { themeMap } from './color.js';
+import { faceThemeSlots, themeMap } from './color.js';
 import type { OverlayInliner } from './overlay-inline.js';
 import { formatNumber } from './path.js';
 import { type Bounds, type Dyn, type DynValues, type Scene, type SceneElement, type SceneOptions, ID_PREFIX, buildScene, createDynValues, evaluateDyn, viewBoxOf } from './scene.js';
@@ -129,7 +129,7 @@ let documents = 0;
  */
 export function renderFrameDocument(face: Face, frame: Frame, options: RenderOptions, inline?: OverlayInliner): string {
   const warn = options.onWarning ?? (() => {});
-  const themeValues = themeMap(options.theme, warn);
+  const themeValues = themeMap(options.theme, warn, faceThemeSlots(face));
   const idPrefix = options.idPrefix ?? `grimace-svg${++documents}`;
   return renderScene(buildDebugScene(face, { ...options, themeValues, idPrefix }, options.overlays === 'inline' ? inline : undefined), frame, options);
 }

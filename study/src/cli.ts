@@ -71,6 +71,10 @@ export async function main(argv = process.argv.slice(2)): Promise<void> {
   };
   process.once('SIGINT', () => void stop());
   process.once('SIGTERM', () => void stop());
+  // Killing npm does not pass on to this process (npm run study execs it): when the process that
+  // started it is gone, stop too, rather than keep the port.
+  const parent = process.ppid;
+  setInterval(() => { if (process.ppid !== parent) void stop(); }, 1000).unref();
 }
 
 main().catch((e: unknown) => {

@@ -176,6 +176,28 @@ describe('what the element says and holds', () => {
     await drop();
   });
 
+  it('setEmotion after the emotions attribute survives a face change (face=, facedata=)', async () => {
+    const r = await page.evaluate(async () => {
+      const box = document.getElementById('box')!;
+      const out: Record<string, unknown> = {};
+      for (const [attr, value] of [['face', 'rosa'], ['facedata', '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml']]) {
+        const el = document.createElement('grimace-face') as any;
+        el.setAttribute('emotions', 'joy:0.2');
+        el.setAttribute(attr!, value!);
+        box.append(el);
+        el.setEmotion({ fear: 0.5 }); // while the face loads
+        await new Promise((f) => el.addEventListener('loadcomplete', (e: any) => { if (e.detail.face !== (window as any).G.getDefaultFace()) f(null); }));
+        await new Promise((f) => setTimeout(f, 30));
+        out[attr!] = el.getEmotion();
+        el.setAttribute('emotions', 'anger:1'); // and the attribute, set later, wins again
+        out[attr + ' then attribute'] = el.getEmotion();
+        el.remove();
+      }
+      return out;
+    });
+    expect(r).toEqual({ face: { fear: 0.5 }, 'face then attribute': { anger: 1 }, facedata: { fear: 0.5 }, 'facedata then attribute': { anger: 1 } });
+  });
+
   it('the skin property is the skin in use: a bad value set keeps the one before', async () => {
     const id = await make({ skin: 'tan' });
     const r = await page.evaluate((id) => {

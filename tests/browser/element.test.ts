@@ -239,8 +239,9 @@ describe('<grimace-face>', () => {
     expect(r.readyWhileLoading).toBe(false);
     expect(r.ready).toBe(true);
     expect(r.newFace).toBe(true);
-    // the `emotions` attribute (anger:1 from the fade test) is applied to the loaded face
-    expect(r.emotion).toEqual({ anger: 1 });
+    // setEmotion came after the `emotions` attribute (anger:1 from the fade test): the latest
+    // word stays on the loaded face
+    expect(r.emotion).toEqual({ joy: 0.5 });
     expect(r.paths).toBeGreaterThan(10);
     expect((await events()).filter((e) => e.type === 'loadcomplete')).toEqual([{ type: 'loadcomplete', target: 'a', composed: true, bubbles: true, detail: null }]);
   });

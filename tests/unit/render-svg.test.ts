@@ -301,3 +301,17 @@ describe('renderSVG: debug', () => {
     expect(v).not.toContain('grimace-nodes');
   });
 });
+
+describe('theme values', () => {
+  it('a word that is not a CSS colour, and a slot the face does not have, are left out and reported', async () => {
+    const lib = await import('../../src/index.js');
+    const warnings: string[] = [];
+    const svg = lib.renderSVG(lib.getDefaultFace(), {}, { idPrefix: 'g', theme: { iris: 'notacolor', bogus: '#fff', skin: 'Tan' }, onWarning: (m) => warnings.push(m) });
+    expect(svg).not.toContain('notacolor');
+    expect(svg).toContain('tan'); // a colour keyword, any case
+    expect(warnings).toEqual([
+      'theme: ignoring "bogus": the face has no such slot (it has line, skin, iris, hair)',
+      'theme: ignoring the value of "iris": not a plain CSS colour (#hex, rgb(), hsl() or a colour name)',
+    ]);
+  });
+});
