@@ -73,6 +73,9 @@ function styleInto(root: ShadowRoot): void {
   root.appendChild(style);
 }
 
+/** At most 80 characters of a value, for a message. */
+const clipText = (t: string): string => (t.length > 80 ? `${t.slice(0, 77)}...` : t);
+
 function parseScaleMode(value: string | null): ScaleMode {
   if (value === null) return 'showAll';
   const v = value.trim().toLowerCase().replace(/-/g, '');
@@ -579,7 +582,9 @@ export class GrimaceFaceElement extends Base {
     if (this.#reported.has(name) && this.#reported.get(name) === value) return; // said already
     this.#reported.set(name, value);
     const detail = asError(error);
-    console.warn(`<grimace-face>: ${detail.message}`);
+    // Every report names its attribute, as the attribute parsers' messages do.
+    const named = detail.message.startsWith(`${name}:`) ? detail.message : `${name}: ${JSON.stringify(clipText(value ?? ''))} — ${detail.message}`;
+    console.warn(`<grimace-face>: ${named}`);
     // Like an element's own error event in the platform, it does not bubble to window's error trackers.
     this.dispatchEvent(new CustomEvent('error', { detail }));
   }

@@ -295,7 +295,7 @@ describe('<grimace-face>', () => {
       expect.stringMatching(/^<grimace-face> facedata="\/__test\/missing\.xml": .*404/),
       expect.stringMatching(/^<grimace-face> facedata="\/__test\/broken\.xml": .*broken\.xml:\d+/),
       '<grimace-face>: emotions: "joy:lots" — the value must be a number like 0.75 or a percentage like 75%',
-      expect.stringMatching(/^<grimace-face>: Unknown emotion "glee"\. This face knows: /),
+      expect.stringMatching(/^<grimace-face>: emotions: "glee:1" — Unknown emotion "glee"\. This face knows: /),
     ]);
   });
 
