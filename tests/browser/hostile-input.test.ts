@@ -1,4 +1,4 @@
-// Issue 13, the hostile-input battery, in Chromium: every asynchronous operation of a face has a
+// The hostile-input battery, in Chromium: every asynchronous operation of a face has a
 // timeout and is cancelled when its element goes away, fade times have one upper bound shared
 // by the attribute and the API, and one bad attribute value is one `error` event.
 //
@@ -119,7 +119,7 @@ const warningsFrom = (): (() => string[]) => {
   return () => h.warnings.slice(start);
 };
 
-describe('capture() with an overlay whose server never answers (finding 1)', () => {
+describe('capture() with an overlay whose server never answers', () => {
   it('20 captures all reject after 10 s, naming the overlay URL, with one error event each', async () => {
     const r = await page.evaluate(async () => {
       const { H } = window as any;
@@ -201,7 +201,7 @@ describe('capture() with an overlay whose server never answers (finding 1)', () 
   });
 });
 
-describe('fade times have one upper bound, shared by the attribute and the API (finding 2)', () => {
+describe('fade times have one upper bound, shared by the attribute and the API', () => {
   // The same numbers to both: the attribute as `el.fade = v` writes it, setEmotion as given.
   const VALUES = [0, 0.25, 3, 59.999, 60, 60.001, 61, 600, 1e9, 1e305, Number.MAX_VALUE, Infinity, -1, NaN];
 
@@ -280,7 +280,7 @@ describe('fade times have one upper bound, shared by the attribute and the API (
   });
 });
 
-describe('a removed element drops its Facedata load (finding 3)', () => {
+describe('a removed element drops its Facedata load', () => {
   it('removing it aborts the fetch (the server sees it go); moving it does not', async () => {
     const warnings = warningsFrom();
     const cancelledBefore = hold.cancelled;
@@ -404,7 +404,7 @@ describe('a removed element drops its Facedata load (finding 3)', () => {
   });
 });
 
-describe('a detached element given bad attribute values (finding 4)', () => {
+describe('a detached element given bad attribute values', () => {
   const BAD: [string, string, RegExp][] = [
     ['emotions', 'joy:lots', /^<grimace-face>: emotions: "joy:lots" — /],
     ['fade', 'slow', /^<grimace-face>: fade: "slow" — /],

@@ -1,4 +1,4 @@
-// State safety in Chromium (issue 6): failed loads and bad input leave the face as it was and
+// State safety in Chromium: failed loads and bad input leave the face as it was and
 // are reported once; a seeded run of random API calls and attribute changes always ends at
 // evaluate(face, getEmotion()) with nothing escaping; a thousand faces leave no animation frames,
 // observers, intervals or listeners behind; and text the element writes cannot inject markup.

@@ -1,4 +1,4 @@
-// Issue 13, finding 4: every public function that takes a string takes time linear in its
+// Every public function that takes a string takes time linear in its
 // length, for inputs built to hurt: long runs of one character (spaces, ':', '=', '%', digits,
 // '.', 'e', '/', '#', …), long names, many entries, unclosed constructs. For each, the time at
 // ×64 of a base size is compared with ×8 (best of a few repetitions each, helpers/complexity.ts):

@@ -1,4 +1,4 @@
-// The reader's cost grows linearly with its input, whatever the input (issue 13). For each stage
+// The reader's cost grows linearly with its input, whatever the input. For each stage
 // (the XML scan, which checks the limits and builds the element tree in one pass; readFacedata as
 // a whole; attribute value parsing) inputs built to hurt are read at ×1, ×2, ×4 … ×64 of a base
 // size, and the time at ×64 must stay within 2.5 times 8 × the time at ×8: linear is about 8,

@@ -1,4 +1,4 @@
-// Issue 13: one rule for fade times. The `fade` attribute (parseFadeTime) and the API
+// one rule for fade times. The `fade` attribute (parseFadeTime) and the API
 // (FaceState, which Grimace's setEmotion and the other fading calls go through) accept and
 // refuse exactly the same numbers: 0 to MAX_FADE_SECONDS. The browser side (the attribute
 // against el.setEmotion) is in tests/browser/hostile-input.test.ts.
@@ -11,7 +11,7 @@ import { FaceState } from '../../src/element/state.js';
 const face = getDefaultFace();
 const [a] = face.emotions as [string];
 
-/** Fade times in seconds around the edges of the range, and the hostile ones (issue 13). */
+/** Fade times in seconds around the edges of the range, and the hostile ones. */
 const FADE_SECONDS = [
   0, -0, 1e-320, 0.001, 0.5, 3, 59.999, 60, 60 + 1e-12, 60.001, 61, 600, 3600, 1e9, 1e305, Number.MAX_VALUE, Infinity,
   -1e-9, -1, -Infinity, NaN,

@@ -1,4 +1,4 @@
-// Hostile input, round 2 (issue 13): the reader's findings, each with its regression test.
+// Hostile input to the reader: each problem found, with its regression test.
 // 1 a quadratic pre-scan, and messages quoting a whole 80,000-character name; 2 limits that an
 // unknown "<!" construct let through, and problems without bound; 3 cut-off files located at
 // 1:1; 4 malformed XML accepted; 5 arguments that were not sources failing deep inside.

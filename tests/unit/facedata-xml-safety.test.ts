@@ -1,4 +1,4 @@
-// Hostile XML (issue 6): entities, external DTDs, deep nesting, huge values and files. Each is
+// Hostile XML: entities, external DTDs, deep nesting, huge values and files. Each is
 // rejected with a located FacedataError, quickly (a generous bound that only catches a hang or
 // an expansion), with bounded memory, and nothing is fetched.
 import { readFileSync } from 'node:fs';

@@ -1,4 +1,4 @@
-// Injection (issue 6): nothing in Facedata, nor in the options a page passes to renderSVG, can
+// Injection: nothing in Facedata, nor in the options a page passes to renderSVG, can
 // put markup, script or CSS into the SVG. Each rendered document is parsed back with a strict
 // XML parser and inspected as a tree: only the renderer's own elements, no event handlers, no
 // href but allowed image URLs, no url() but local references, nothing outside the tree.
@@ -266,7 +266,7 @@ describe('overlay URLs', () => {
     ['  data:image/png;base64,AAAA ', '', 'data:image/png;base64,AAAA'],
     ['data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E', '', 'data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E'],
     ['hair.png?a=1&amp;b=&quot;2&quot;', '', 'hair.png?a=1&b="2"'],
-    // Schemes in any case (issue 13: a DATA: URL was given an extension, "…AAAA.svg").
+    // Schemes in any case (a DATA: URL was given an extension, "…AAAA.svg").
     ['DATA:image/png;base64,AAAA', 'https://faces.example/f/features.xml', 'DATA:image/png;base64,AAAA'],
     ['Data:image/svg+xml,%3Csvg%2F%3E', '', 'Data:image/svg+xml,%3Csvg%2F%3E'],
     ['HTTPS://cdn.example/img/hair', 'https://faces.example/f/features.xml', 'HTTPS://cdn.example/img/hair.svg'],
@@ -351,7 +351,7 @@ describe('numbers', () => {
   });
 });
 
-describe('schemes in any case (issue 13)', () => {
+describe('schemes in any case', () => {
   it('data: in any case needs no extension and is never given one', () => {
     for (const url of ['DATA:image/png;base64,AAAA', 'Data:image/png;base64,AAAA', 'dAtA:image/jpeg;base64,AAAA', 'data:image/png;base64,AAAA']) {
       expect(hasExtension(url), url).toBe(true);
@@ -377,7 +377,7 @@ describe('schemes in any case (issue 13)', () => {
   });
 });
 
-// ── Control characters (issue 13) ────────────────────────────────────────────────────────
+// ── Control characters ────────────────────────────────────────────────────────
 
 // XML 1.0's Char production: tab, newline, carriage return, U+0020–U+D7FF, U+E000–U+FFFD, and
 // U+10000 and above (a surrogate pair). fast-xml-parser's validator does not check it.
@@ -404,7 +404,7 @@ function wellFormed(svg: string): void {
 const CONTROLS = ['\u0000', '\u0001', '\u0008', '\u000b', '\u000c', '\u000e', '\u001b', '\u001f', '\u007f', '\u0080', '\u0085', '\u009f', '\udfff', '\ud800', '\ufffe', '\uffff']; // the surrogates: low, then high, so they are no pair
 const nasty = (s: string): string => `${s}${CONTROLS.join('')}\t\n\r${s}`;
 
-describe('control characters never make the SVG malformed (issue 13)', () => {
+describe('control characters never make the SVG malformed', () => {
   it('the check itself catches what the validator lets through', () => {
     expect(XMLValidator.validate('<svg><title>a\u0000b</title></svg>')).toBe(true); // why the Char check is needed
     expect(() => wellFormed('<svg><title>a\u0000b</title></svg>')).toThrow(/U\+0000/);

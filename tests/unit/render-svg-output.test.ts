@@ -1,7 +1,7 @@
-// renderSVG's output for use outside a browser and many to a page (issue 12, "Server-side
-// output"): the document size keeps the face's aspect ratio, ids are unique per call, and
-// overlays can be drawn as inline markup (checked against an allowlist) that rsvg-convert draws
-// like the <image> form — compared pixel by pixel through rsvg-convert and Chromium.
+// renderSVG's output for use outside a browser and many to a page: the document size keeps
+// the face's aspect ratio, ids are unique per call, and overlays can be drawn as inline markup
+// (checked against an allowlist) that rsvg-convert draws like the <image> form — compared
+// pixel by pixel through rsvg-convert and Chromium.
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { XMLValidator } from 'fast-xml-parser';
