@@ -5,6 +5,7 @@
 import type { Face, Frame } from '../core/types.js';
 import { createCanvasRenderer } from '../render/canvas.js';
 import type { Bounds } from '../render/scene.js';
+import { clearToBox, displayRatio } from './canvas-box.js';
 import { cssTheme } from './css-theme.js';
 
 export interface CanvasView {
@@ -21,22 +22,15 @@ export function createCanvasView(doc: Document, face: Face, warn: (message: stri
   let frame: Frame | null = null;
   let themeKey = '';
   const renderer = createCanvasRenderer(face, { onChange: () => draw(), onWarning: warn });
-  const ratio = (): number => (doc.defaultView?.devicePixelRatio ?? 1) || 1;
+  const ratio = (): number => displayRatio(canvas);
 
   function draw(): void {
     if (!frame) return;
-    const box = canvas.getBoundingClientRect();
     const pr = ratio();
-    const w = Math.max(1, Math.round(box.width * pr)), h = Math.max(1, Math.round(box.height * pr));
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w;
-      canvas.height = h;
-    }
-    const ctx = canvas.getContext('2d');
-    if (!ctx || box.width === 0 || box.height === 0) return;
-    ctx.setTransform(1, 0, 0, 1, 0, 0);
-    ctx.clearRect(0, 0, w, h);
-    renderer.draw(ctx, frame, { x: 0, y: 0, width: w / pr, height: h / pr }, pr);
+    const box = canvas.getBoundingClientRect();
+    const target = clearToBox(canvas, pr);
+    if (!target || box.width === 0 || box.height === 0) return;
+    renderer.draw(target.ctx, frame, { x: 0, y: 0, width: target.width, height: target.height }, pr);
   }
 
   function refreshTheme(): void {

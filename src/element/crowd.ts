@@ -8,6 +8,7 @@ import { moodForFace } from '../core/mood.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { type CanvasBox, type CanvasRenderer, createCanvasRenderer } from '../render/canvas.js';
 import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
+import { clearToBox, displayRatio } from './canvas-box.js';
 import { cssTheme } from './css-theme.js';
 import { fadeMs } from './fade.js';
 import { FaceState } from './state.js';
@@ -87,7 +88,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   let dirty = true;
   let destroyed = false;
   let frames = 0, cached = 0, drawn = 0;
-  const ratio = (): number => options.pixelRatio ?? ((canvas.ownerDocument.defaultView?.devicePixelRatio ?? 1) || 1);
+  const ratio = (): number => options.pixelRatio ?? displayRatio(canvas);
   const authorLabel = canvas.hasAttribute('aria-label');
   if (!canvas.hasAttribute('role')) canvas.setAttribute('role', 'img');
 
@@ -126,14 +127,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   function paint(): void {
     dirty = false;
     const pr = ratio();
-    const rect = canvas.getBoundingClientRect();
-    const w = Math.max(1, Math.round(rect.width * pr)), h = Math.max(1, Math.round(rect.height * pr));
-    if (canvas.width !== w || canvas.height !== h) {
-      canvas.width = w;
-      canvas.height = h;
-    }
-    ctx!.setTransform(1, 0, 0, 1, 0, 0);
-    ctx!.clearRect(0, 0, w, h);
+    clearToBox(canvas, pr);
     frames++;
     for (const m of members) {
       if (m.renderer.draw(ctx!, m.state.frame, m.box, pr) === 'cache') cached++;

@@ -3,19 +3,11 @@
 import type { Face } from '../core/types.js';
 import { faceThemeSlots } from '../render/color.js';
 
-/** Theme slot names a face uses (colours like `skin:0xF1C27D`), sorted, once per face. */
-const themeCache = new WeakMap<Face, readonly string[]>();
-function faceThemes(face: Face): readonly string[] {
-  let names = themeCache.get(face);
-  if (!names) themeCache.set(face, (names = [...faceThemeSlots(face).keys()].sort()));
-  return names;
-}
-
 /** The face's theme slots that CSS sets on `el` (or inherits), as normalised colours. */
 export function cssTheme(el: Element, face: Face): Record<string, string> {
   const theme: Record<string, string> = {};
   const style = getComputedStyle(el);
-  for (const name of faceThemes(face)) {
+  for (const name of faceThemeSlots(face).keys()) {
     const v = cssColor(style.getPropertyValue(`--grimace-${name}`).trim());
     if (v) theme[name] = v;
   }

@@ -14,6 +14,7 @@ import { getDefaultFace } from '../core/default-face.js';
 import { BUILT_IN_FACES, builtInFaceIfLoaded, isBuiltInFace, type BuiltInFaceName } from '../core/built-in-faces.js';
 import type { EmotionSet, Face } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
+import { clip } from '../facedata/emotion-syntax.js';
 import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type RendererKind, type ScaleMode } from './grimace.js';
 import type { Bounds } from './render-adapter.js';
 
@@ -72,9 +73,6 @@ function styleInto(root: ShadowRoot): void {
   style.textContent = CSS;
   root.appendChild(style);
 }
-
-/** At most 80 characters of a value, for a message. */
-const clipText = (t: string): string => (t.length > 80 ? `${t.slice(0, 77)}...` : t);
 
 function parseScaleMode(value: string | null): ScaleMode {
   if (value === null) return 'showAll';
@@ -552,16 +550,18 @@ export class GrimaceFaceElement extends Base {
   #loadFace(value: string | null): void {
     const grimace = this.#grimace!;
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
-    const name = this.getAttribute('face')?.trim() || 'default';
-    if (urls.length === 0 && (name === 'default' || !isBuiltInFace(name))) {
+    const given = this.getAttribute('face')?.trim() || 'default';
+    // A name that is not one was reported when the attribute was set: the default shows.
+    const name: BuiltInFaceName = isBuiltInFace(given) ? given : 'default';
+    if (urls.length === 0 && name === 'default') {
       this.#facedataLoad = undefined;
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
       if (this.#deferred) this.#applyEmotions(0, true);
       return;
     }
-    if (urls.length === 0 && isBuiltInFace(name) && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
+    if (urls.length === 0 && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
     const token = {};
-    (urls.length === 0 && isBuiltInFace(name) ? grimace.loadBuiltInFace(name) : grimace.loadFacedata(urls)).then(
+    (urls.length === 0 ? grimace.loadBuiltInFace(name) : grimace.loadFacedata(urls)).then(
       () => this.#loadEnded(token),
       (e: unknown) => {
         this.#loadEnded(token);
@@ -583,7 +583,7 @@ export class GrimaceFaceElement extends Base {
     this.#reported.set(name, value);
     const detail = asError(error);
     // Every report names its attribute, as the attribute parsers' messages do.
-    const named = detail.message.startsWith(`${name}:`) ? detail.message : `${name}: ${JSON.stringify(clipText(value ?? ''))} — ${detail.message}`;
+    const named = detail.message.startsWith(`${name}:`) ? detail.message : `${name}: ${JSON.stringify(clip(value ?? ''))} — ${detail.message}`;
     console.warn(`<grimace-face>: ${named}`);
     // Like an element's own error event in the platform, it does not bubble to window's error trackers.
     this.dispatchEvent(new CustomEvent('error', { detail }));

@@ -115,7 +115,7 @@ function compileProgram(face: Face, theme: ReadonlyMap<string, string>): Program
   for (const top of scene.elements) {
     const kind = attr(top, 'class');
     if (kind === 'grimace-features') for (const feature of top.children) compileFeature(feature, ops);
-    if (kind === 'grimace-overlays') for (const image of top.children) over.push(compileOverlay(image, tints));
+    if (kind === 'grimace-overlays') for (const image of top.children) over.push(compileOverlay(face, image, tints));
   }
   // The still features before the first one that moves are the bottom layer.
   let split = ops.findIndex((o) => !still[o.feature]);
@@ -165,19 +165,19 @@ function compileFeature(g: SceneElement, out: { op: Op; feature: number }[]): vo
   }
 }
 
-function compileOverlay(image: SceneElement, tints: ReadonlyMap<string, string>): OverlayOp {
-  const t = /translate\(([-\d.e]+),([-\d.e]+)\) scale\(([-\d.e]+)\)/.exec(attr(image, 'transform') ?? '');
-  const num = (name: string): number | undefined => (attr(image, name) === undefined ? undefined : Number(attr(image, name)));
+/** An overlay the scene draws (its URL checked and resolved there), with the face's numbers for it. */
+function compileOverlay(face: Face, image: SceneElement, tints: ReadonlyMap<string, string>): OverlayOp {
+  const o = face.overlays.find((v) => v.id === attr(image, 'data-overlay'))!;
   const tint = /^url\(#(.+)\)$/.exec(attr(image, 'filter') ?? '')?.[1];
   return {
     href: attr(image, 'href')!,
     fallback: attr(image, 'data-fallback'),
-    width: num('width'),
-    height: num('height'),
-    x: t ? Number(t[1]) : 0,
-    y: t ? Number(t[2]) : 0,
-    scale: t ? Number(t[3]) : 1,
-    alpha: num('opacity') ?? 1,
+    width: o.width !== undefined && o.width > 0 ? o.width : undefined,
+    height: o.height !== undefined && o.height > 0 ? o.height : undefined,
+    x: o.x,
+    y: o.y,
+    scale: o.scale,
+    alpha: o.alpha,
     tint: tint ? tints.get(tint) ?? null : null,
   };
 }
