@@ -12,7 +12,7 @@
 // and once it has left the page its loads and captures in flight are dropped.
 import { getDefaultFace } from '../core/default-face.js';
 import { BUILT_IN_FACES, builtInFaceIfLoaded, isBuiltInFace, type BuiltInFaceName } from '../core/built-in-faces.js';
-import type { EmotionSet, Face } from '../core/types.js';
+import type { EmotionSet, Face, Geometry } from '../core/types.js';
 import { formatEmotions, parseEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
 import { clip } from '../facedata/emotion-syntax.js';
 import { Grimace, asError, isAbort, type CaptureFormat, type CaptureOptions, type GrimaceEventMap, type RendererKind, type ScaleMode } from './grimace.js';
@@ -142,7 +142,8 @@ export class GrimaceFaceElement extends Base {
     if (first) {
       const held = this.#held;
       this.#held = undefined;
-      if (held) queueMicrotask(() => super.dispatchEvent(held));
+      // A face still loading says its own emotionset, after its loadcomplete.
+      if (held && !this.#facedataLoad) queueMicrotask(() => super.dispatchEvent(held));
     }
     // The `emotions` attribute waited for a load that was dropped when the element left the page.
     if (this.#deferred && grimace.isReady()) this.#applyEmotions(0, true);
@@ -181,10 +182,21 @@ export class GrimaceFaceElement extends Base {
   /** While the first connection applies the attributes: the last emotionset, held (undefined: not holding). */
   #held: Event | null | undefined;
 
+  /** The events held are released by the loaded face's loadcomplete (not by connectedCallback). */
+  #heldUntilLoad = false;
+
   override dispatchEvent(event: Event): boolean {
     if (this.#held !== undefined && event.type === 'emotionset') {
       this.#held = event;
       return true;
+    }
+    if (this.#heldUntilLoad && event.type === 'loadcomplete') {
+      const held = this.#held;
+      this.#held = undefined;
+      this.#heldUntilLoad = false;
+      const result = super.dispatchEvent(event);
+      if (held) super.dispatchEvent(held);
+      return result;
     }
     return super.dispatchEvent(event);
   }
@@ -215,9 +227,9 @@ export class GrimaceFaceElement extends Base {
     this.setAttribute('exaggeration', String(value));
   }
 
-  /** The `face` attribute: the name of the built-in face shown (see BUILT_IN_FACES); '' or null = "default". */
+  /** The built-in face's name in use (see BUILT_IN_FACES): the `face` attribute's last good value; '' = "default". */
   get faceName(): string {
-    return this.getAttribute('face') ?? '';
+    return this.#faceName;
   }
   set faceName(value: string | null) {
     this.#setOptional('face', value);
@@ -349,6 +361,18 @@ export class GrimaceFaceElement extends Base {
   getEmotion(): Record<string, number> {
     return this.#ensure().getEmotion();
   }
+  /** The face as drawn now, as plain JSON (Grimace's getGeometry). */
+  getGeometry(): Geometry {
+    return this.#ensure().getGeometry();
+  }
+  /** The debug drawing on or off: the `debug` attribute. */
+  setDebug(on: boolean): void {
+    this.debug = on;
+  }
+  /** 'svg' or 'canvas': the `renderer` attribute. */
+  setRenderer(kind: RendererKind): void {
+    this.renderer = kind;
+  }
   resetEmotion(fadeTime = 0): void {
     this.#ensure().resetEmotion(fadeTime);
     this.#setByApi = true;
@@ -412,6 +436,8 @@ export class GrimaceFaceElement extends Base {
       // A face has loaded (or failed to): the `emotions` attribute applies to it, before the event.
       // A change of the attribute that waited for the load counts as a change (removed = neutral).
       onLoadEnd: (ok) => {
+        // Applied before the loaded face's loadcomplete, its emotionset is said after it.
+        if (ok && this.#held === undefined) [this.#held, this.#heldUntilLoad] = [null, true];
         if (this.#deferred && this.#setByApi) this.#deferred = false; // an API call came after the attribute: it stays
         else if (this.#deferred) this.#applyEmotions(0, true);
         // The attribute applies to the new face, unless the page set emotions through the API
@@ -424,6 +450,8 @@ export class GrimaceFaceElement extends Base {
   }
 
   #skin: Skin | null = null;
+  /** The `face` attribute's last good value (a bad one set keeps it, as the face shown does). */
+  #faceName = '';
   /** The emotions were last set through the API (setEmotion, setMood, …), not the attribute. */
   #setByApi = false;
   #themeObserver: MutationObserver | null = null;
@@ -486,6 +514,7 @@ export class GrimaceFaceElement extends Base {
           if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
             throw new TypeError(`face: ${JSON.stringify(value)} — not a built-in face; use one of ${BUILT_IN_FACES.join(', ')} (or facedata="…" for a face of your own)`);
           }
+          this.#faceName = value?.trim() ?? '';
           if ((this.getAttribute('facedata') ?? '').trim() === '') this.#loadFace(null);
           break;
         case 'facedata':
@@ -581,10 +610,10 @@ export class GrimaceFaceElement extends Base {
     const value = this.getAttribute(name);
     if (this.#reported.has(name) && this.#reported.get(name) === value) return; // said already
     this.#reported.set(name, value);
-    const detail = asError(error);
-    // Every report names its attribute, as the attribute parsers' messages do.
-    const named = detail.message.startsWith(`${name}:`) ? detail.message : `${name}: ${JSON.stringify(clip(value ?? ''))} — ${detail.message}`;
-    console.warn(`<grimace-face>: ${named}`);
+    const given = asError(error);
+    // Every report names its attribute, as the attribute parsers' messages do (the event's Error too).
+    const detail = given.message.startsWith(`${name}:`) ? given : new TypeError(`${name}: ${JSON.stringify(clip(value ?? ''))} — ${given.message}`, { cause: given });
+    console.warn(`<grimace-face>: ${detail.message}`);
     // Like an element's own error event in the platform, it does not bubble to window's error trackers.
     this.dispatchEvent(new CustomEvent('error', { detail }));
   }

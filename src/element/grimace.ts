@@ -672,7 +672,6 @@ export class Grimace {
       return;
     }
     const old = this.#live;
-    // A fade cut short by the new face still arrives: the new face shows its target at once.
     const wasFading = this.animating;
     sharedTicker().remove(this.#client);
     this.#state = state;
@@ -681,7 +680,11 @@ export class Grimace {
     else this.container.appendChild(live.svg);
     old.renderer.destroy();
     this.#updateLabel();
-    if (wasFading) this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
+    if (!wasFading) return;
+    // The same state in a new drawing (setRenderer) fades on; a fade cut short by a new face
+    // still arrives: the new face shows its target at once.
+    if (state.isFading && !this.#suspended) sharedTicker().add(this.#client);
+    else this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
   }
 
   #layout(live: Live = this.#live): void {

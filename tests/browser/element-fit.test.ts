@@ -307,3 +307,60 @@ describe('capture size', () => {
     await drop();
   });
 });
+
+describe('from a third newcomer run', () => {
+  it('renderer="canvas" with a fade started in the same task fades to the end, and says so when it arrives', async () => {
+    const r = await page.evaluate(async () => {
+      const el = document.createElement('grimace-face') as any;
+      el.setAttribute('renderer', 'canvas');
+      document.getElementById('box')!.append(el);
+      const arrived = new Promise((f) => el.addEventListener('emotionset', (e: any) => { if (e.detail.emotions.sadness) f(null); }));
+      el.setEmotion({ sadness: 1 }, 0.3); // while the canvas renderer is still loading
+      await arrived;
+      const tension = (s: any) => Math.max(...Object.values(s.muscles).map((m: any) => m.tension));
+      const out = { renderer: el.grimace.getRenderer(), drawn: tension(el.getGeometry()), expected: tension((window as any).G.evaluate(el.face, { sadness: 1 })) };
+      el.remove();
+      return out;
+    });
+    expect(r.renderer).toBe('canvas');
+    expect(r.drawn).toBeCloseTo(r.expected, 6);
+  });
+
+  it('faceName is the face in use; with face="rosa" loadcomplete comes first, then one emotionset for the loaded face', async () => {
+    const r = await page.evaluate(async () => {
+      const el = document.createElement('grimace-face') as any;
+      const log: string[] = [];
+      for (const t of ['loadcomplete', 'emotionset']) el.addEventListener(t, (e: any) => log.push(t + ' ' + (t === 'emotionset' ? JSON.stringify(e.detail.emotions) : e.detail.face === (window as any).G.getDefaultFace() ? 'default' : 'rosa')));
+      el.setAttribute('face', 'rosa');
+      el.setAttribute('emotions', 'joy:0.75');
+      document.getElementById('box')!.append(el);
+      await new Promise((f) => el.addEventListener('loadcomplete', f, { once: true }));
+      await new Promise((f) => setTimeout(f, 30));
+      let message = '';
+      el.addEventListener('error', (e: any) => { message = e.detail.message; }, { once: true });
+      el.setAttribute('face', 'nobody');
+      const named = el.faceName;
+      el.remove();
+      return { log, named, message };
+    });
+    expect(r.log).toEqual(['loadcomplete rosa', 'emotionset {"joy":0.75}']);
+    expect(r.named).toBe('rosa');
+    expect(r.message).toMatch(/^face: "nobody" — not a built-in face/);
+  });
+
+  it('the error event names its attribute, as the console does; getGeometry, setDebug and setRenderer are on the element', async () => {
+    const id = await make();
+    const r = await page.evaluate((id) => {
+      const el = document.getElementById(id) as any;
+      let message = '';
+      el.addEventListener('error', (e: any) => { message = e.detail.message; }, { once: true });
+      el.setAttribute('emotions', 'happy:1');
+      el.setDebug(true);
+      el.setRenderer('canvas');
+      return { message, geometry: typeof el.getGeometry().segments, debug: el.hasAttribute('debug'), renderer: el.getAttribute('renderer') };
+    }, id);
+    expect(r.message).toMatch(/^emotions: "happy:1" — Unknown emotion "happy"/);
+    expect(r).toMatchObject({ geometry: 'object', debug: true, renderer: 'canvas' });
+    await drop();
+  });
+});
