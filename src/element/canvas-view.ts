@@ -14,6 +14,8 @@ export interface CanvasView {
   update(frame: Frame): void;
   /** Reads the page's --grimace-* colours again and redraws if they changed. */
   refreshTheme(): void;
+  /** Nothing: the debug drawing is the SVG renderer's only. */
+  setDebug(on: boolean): void;
   destroy(): void;
 }
 
@@ -69,6 +71,7 @@ export function createCanvasView(doc: Document, face: Face, warn: (message: stri
       draw();
     },
     refreshTheme,
+    setDebug() {},
     destroy() {
       resize?.disconnect();
       ratioQuery?.removeEventListener('change', onRatio);

@@ -14,23 +14,59 @@ export interface CaptureRequest {
   /** The element the face is drawn in: its computed style gives the theme colours the page's CSS sets. */
   readonly svg: Element;
   readonly debug: boolean;
-  /** The size in CSS pixels; a PNG has pixelRatio pixels per CSS pixel. */
-  readonly width: number;
-  readonly height: number;
-  readonly pixelRatio: number;
-  readonly format: 'svg' | 'png';
+  /** capture()'s arguments as given, checked here. */
+  readonly format: unknown;
+  readonly options: unknown;
+  /** The face's box as it is shown, in CSS pixels: the size when the options give none. */
+  readonly shown: { readonly width: number; readonly height: number };
   /** Aborting it (Grimace's timeout, destroy, the element leaving the page) cancels the fetches and rejects with its reason. */
   readonly signal: AbortSignal;
   /** What the capture is waiting for now ("the overlay image <url>"), kept up to date here, for the timeout's message. */
   readonly waiting: Set<string>;
 }
 
-export async function captureFile(r: CaptureRequest): Promise<Blob> {
-  const text = await standaloneSVG(r);
-  r.signal.throwIfAborted();
-  return r.format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, r);
+/** The largest side of a capture, in CSS pixels and in PNG pixels (canvases fail past about this). */
+const MAX_CAPTURE_SIZE = 8192;
+
+interface Sized {
+  readonly width: number;
+  readonly height: number;
+  readonly pixelRatio: number;
 }
 
+export async function captureFile(r: CaptureRequest): Promise<Blob> {
+  const { format } = r;
+  if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
+  const size = captureSize(r.options, r.shown);
+  const text = await standaloneSVG(r, size);
+  r.signal.throwIfAborted();
+  return format === 'svg' ? new Blob([text], { type: 'image/svg+xml' }) : rasterise(text, size, r);
+}
+
+/** The capture's size: the options, checked, over the face's box as shown. */
+function captureSize(options: unknown, shown: CaptureRequest['shown']): Sized {
+  if (typeof options !== 'object' || options === null) throw new TypeError('capture(format, options): options must be an object');
+  const given = options as { width?: unknown; height?: unknown; pixelRatio?: unknown };
+  const size = (name: 'width' | 'height'): number | undefined => {
+    const v = given[name];
+    if (v === undefined) return undefined;
+    if (typeof v !== 'number' || !(v >= 1 && v <= MAX_CAPTURE_SIZE)) throw new TypeError(`capture: ${name} must be a number of CSS pixels from 1 to ${MAX_CAPTURE_SIZE}; got ${String(v)}`);
+    return v;
+  };
+  const pixelRatio = given.pixelRatio ?? 1;
+  if (typeof pixelRatio !== 'number' || !(pixelRatio > 0 && pixelRatio <= 8)) throw new TypeError(`capture: pixelRatio must be a number above 0 and at most 8; got ${String(pixelRatio)}`);
+  let width = size('width');
+  let height = size('height');
+  if (width === undefined && height === undefined) [width, height] = [shown.width, shown.height];
+  else if (height === undefined) height = (width! * shown.height) / shown.width;
+  else if (width === undefined) width = (height * shown.width) / shown.height;
+  width = Math.max(1, Math.round(width!));
+  height = Math.max(1, Math.round(height!));
+  if (Math.round(width * pixelRatio) > MAX_CAPTURE_SIZE || Math.round(height * pixelRatio) > MAX_CAPTURE_SIZE) {
+    throw new TypeError(`capture: ${width} × ${height} at pixelRatio ${pixelRatio} is more than ${MAX_CAPTURE_SIZE} pixels on a side`);
+  }
+  return { width, height, pixelRatio };
+}
 
 /** Runs `work` with `what` in the request's `waiting` set. */
 async function waitingFor<T>({ waiting }: CaptureRequest, what: string, work: () => Promise<T>): Promise<T> {
@@ -43,8 +79,8 @@ async function waitingFor<T>({ waiting }: CaptureRequest, what: string, work: ()
 }
 
 /** The frame as a standalone SVG document: theme colours resolved, overlays inlined, sized. */
-async function standaloneSVG(r: CaptureRequest): Promise<string> {
-  const { face, frame, svg, debug, width, height } = r;
+async function standaloneSVG(r: CaptureRequest, { width, height }: Sized): Promise<string> {
+  const { face, frame, svg, debug } = r;
   const theme = cssTheme(svg, face);
   const text = renderFrameDocument(face, frame, { theme, debug, width, height });
   // Our own serialised SVG, not input: [^>]* stops at each tag's end.
@@ -103,10 +139,10 @@ function blobToDataURL(blob: Blob, signal: AbortSignal): Promise<string> {
   return untilAborted(read, signal).finally(() => signal.removeEventListener('abort', stop));
 }
 
-async function rasterise(svgText: string, r: CaptureRequest): Promise<Blob> {
+async function rasterise(svgText: string, size: Sized, r: CaptureRequest): Promise<Blob> {
   const { signal } = r;
-  const width = Math.round(r.width * r.pixelRatio);
-  const height = Math.round(r.height * r.pixelRatio);
+  const width = Math.round(size.width * size.pixelRatio);
+  const height = Math.round(size.height * size.pixelRatio);
   const url = URL.createObjectURL(new Blob([svgText], { type: 'image/svg+xml' }));
   const img = new Image(width, height);
   try {

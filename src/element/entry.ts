@@ -3,7 +3,6 @@
 // Facedata reader (with its XML parser) and the capture code are separate files, loaded on the
 // first loadFacedata() or capture(). The full module (dist/grimace-face.js) has everything in
 // one file, including the synchronous parseFacedata and the string renderer.
-import { checkLoadArguments } from '../core/check.js';
 import { compileFace } from '../core/compile.js';
 import type { Face } from '../core/types.js';
 import type { LoadOptions } from '../facedata/load.js';
@@ -18,8 +17,9 @@ export * from './index.js';
 
 /** Fetches Facedata files (resolved against urlPrefix) and parses them as one face; loads the reader first. */
 export async function loadFacedata(urls: readonly string[], options: LoadOptions = {}): Promise<Face> {
+  // The arguments' checks come with the reader: a page that never loads Facedata never needs them.
+  const { checkLoadArguments, fetchFacedata } = await import('./facedata-reader.js');
   checkLoadArguments('loadFacedata(urls, options)', urls, options);
-  const { fetchFacedata } = await import('./facedata-reader.js');
   return compileFace(await fetchFacedata(urls, options));
 }
 

@@ -7,6 +7,8 @@ import type { FaceDefinition } from '../facedata/types.js';
 import { fetchSources, type LoadOptions } from '../facedata/load.js';
 import { readFacedata } from '../facedata/read.js';
 
+export { checkLoadArguments } from '../core/check.js';
+
 /**
  * Fetches Facedata files (resolved against urlPrefix) and reads them as one face definition.
  * An abort of `signal` after the files have arrived still rejects (with an AbortError).

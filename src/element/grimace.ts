@@ -87,13 +87,11 @@ const SVG_NS = 'http://www.w3.org/2000/svg';
 let instances = 0;
 
 function abortError(message: string): Error {
-  return typeof DOMException === 'function' ? new DOMException(message, 'AbortError') : Object.assign(new Error(message), { name: 'AbortError' });
+  return new DOMException(message, 'AbortError'); // every browser, and Node from 17
 }
 
 /** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
 export const CAPTURE_TIMEOUT_MS = 10_000;
-/** The largest side of a capture, in CSS pixels and in PNG pixels (canvases fail past about this). */
-const MAX_CAPTURE_SIZE = 8192;
 
 
 export function isAbort(e: unknown): boolean {
@@ -296,7 +294,7 @@ export class Grimace {
     try {
       signal.throwIfAborted();
       ({ face, urls: list } = await get(signal));
-      state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
+      state = this.#carried(face);
       live = this.#build(state);
     } catch (e) {
       if (!signal.aborted) {
@@ -320,7 +318,7 @@ export class Grimace {
    * `loadcomplete` ({ face, urls: [] }). A load in flight is dropped. Extension.
    */
   setFace(face: Face): void {
-    const state = new FaceState(face, carryOver(face, this.#state.getEmotion()), this.#state.exaggeration);
+    const state = this.#carried(face);
     const live = this.#build(state);
     this.#dropLoad();
     this.#swap(state, live);
@@ -516,10 +514,10 @@ export class Grimace {
     this.#captures.add(controller);
     try {
       signal.throwIfAborted();
-      if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
-      const { width, height, pixelRatio } = this.#captureSize(options);
-      const request = { face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, width, height, pixelRatio, format, signal, waiting };
-      // The capture code (standalone SVG, PNG) loads on the first capture, not with the element.
+      // The state as it is now: what is captured, however long the capture code takes to arrive.
+      const box = this.#live.svg.getBoundingClientRect?.();
+      const request = { face: this.#state.face, frame: this.#state.frame, svg: this.#live.svg, debug: this.#debug, format, options, shown: box && box.width > 0 && box.height > 0 ? box : this.getMaxBounds(true), signal, waiting };
+      // The capture code (its checks, standalone SVG, PNG) loads on the first capture, not with the element.
       waiting.add('the capture code');
       const { captureFile } = await untilAborted(import('./capture.js'), signal);
       waiting.delete('the capture code');
@@ -536,32 +534,6 @@ export class Grimace {
       clearTimeout(timer);
       this.#captures.delete(controller);
     }
-  }
-
-  /** The capture's size: the options, checked, over the face's box as shown. */
-  #captureSize(options: CaptureOptions): { width: number; height: number; pixelRatio: number } {
-    if (typeof options !== 'object' || options === null) throw new TypeError('capture(format, options): options must be an object');
-    const size = (name: 'width' | 'height'): number | undefined => {
-      const v = options[name];
-      if (v === undefined) return undefined;
-      if (typeof v !== 'number' || !(v >= 1 && v <= MAX_CAPTURE_SIZE)) throw new TypeError(`capture: ${name} must be a number of CSS pixels from 1 to ${MAX_CAPTURE_SIZE}; got ${String(v)}`);
-      return v;
-    };
-    const pixelRatio = options.pixelRatio ?? 1;
-    if (typeof pixelRatio !== 'number' || !(pixelRatio > 0 && pixelRatio <= 8)) throw new TypeError(`capture: pixelRatio must be a number above 0 and at most 8; got ${String(pixelRatio)}`);
-    const box = this.#live.svg.getBoundingClientRect?.();
-    const shown = box && box.width > 0 && box.height > 0 ? box : this.getMaxBounds(true);
-    let width = size('width');
-    let height = size('height');
-    if (width === undefined && height === undefined) [width, height] = [shown.width, shown.height];
-    else if (height === undefined) height = (width! * shown.height) / shown.width;
-    else if (width === undefined) width = (height * shown.width) / shown.height;
-    width = Math.max(1, Math.round(width!));
-    height = Math.max(1, Math.round(height!));
-    if (Math.round(width * pixelRatio) > MAX_CAPTURE_SIZE || Math.round(height * pixelRatio) > MAX_CAPTURE_SIZE) {
-      throw new TypeError(`capture: ${width} × ${height} at pixelRatio ${pixelRatio} is more than ${MAX_CAPTURE_SIZE} pixels on a side`);
-    }
-    return { width, height, pixelRatio };
   }
 
   // ── Events and lifecycle ────────────────────────────────────────────────────────────────
@@ -647,7 +619,7 @@ export class Grimace {
     let live: Live;
     if (this.#canvas) {
       const view = this.#canvas.createCanvasView(doc, state.face, (m) => console.warn(`grimace-face: ${m}`));
-      live = { svg: view.element, renderer: { update: (f) => view.update(f), setDebug: () => {}, destroy: () => view.destroy(), refreshTheme: () => view.refreshTheme(), bounds: view.bounds } };
+      live = { svg: view.element, renderer: view };
     } else {
       const svg = doc.createElementNS(SVG_NS, 'svg') as SVGSVGElement;
       const renderer = createLiveRenderer(svg, state.face, { debug: this.#debug, idPrefix: `${this.#idBase}-${++this.#builds}-` });
@@ -685,6 +657,14 @@ export class Grimace {
     // still arrives: the new face shows its target at once.
     if (state.isFading && !this.#suspended) sharedTicker().add(this.#client);
     else this.#emit('emotionset', { emotions: this.getEmotion() } satisfies EmotionSetDetail);
+  }
+
+  /** A state for `face` with the emotions it knows of the one shown, and its exaggeration. */
+  #carried(face: Face): FaceState {
+    const set = this.#state.getEmotion();
+    const known: Record<string, number> = {};
+    for (const name of Object.keys(set)) if (isKnownName(face, name)) known[name] = set[name]!;
+    return new FaceState(face, known, this.#state.exaggeration);
   }
 
   #layout(live: Live = this.#live): void {
@@ -730,11 +710,4 @@ export class Grimace {
     this.#label = describeEmotions(this.getEmotion());
     target.setAttribute('aria-label', this.#label);
   }
-}
-
-/** The entries of `set` that `face` knows. */
-function carryOver(face: Face, set: Record<string, number>): Record<string, number> {
-  const out: Record<string, number> = {};
-  for (const name of Object.keys(set)) if (isKnownName(face, name)) out[name] = set[name]!;
-  return out;
 }

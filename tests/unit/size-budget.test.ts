@@ -1,0 +1,32 @@
+// The light entry's size budget: what a page that shows faces downloads first. Measured as the
+// benchmark measures it (gzip -9 of the built file; `npm test` builds first).
+import { existsSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { describe, expect, it } from 'vitest';
+
+const dist = join(import.meta.dirname, '../../dist');
+const light = join(dist, 'grimace-face.element.js');
+const rosa = join(dist, 'grimace-face.face-rosa.js');
+
+/**
+ * The light entry's gzip bytes before the second built-in face was added (commit 16dd388):
+ * more faces, and the choice between them, may not make it grow.
+ */
+const LIGHT_ENTRY_BUDGET = 26_910;
+
+describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
+  it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
+    expect(gzipSync(readFileSync(light), { level: 9 }).length).toBeLessThanOrEqual(LIGHT_ENTRY_BUDGET);
+  });
+
+  it('leaves the second face in a file of its own, which it imports when asked for it', () => {
+    const code = readFileSync(light, 'utf8');
+    const other = readFileSync(rosa, 'utf8');
+    // The start of the second face's data (its first muscle group: the brows, placed otherwise) is in its file only.
+    const sample = /\[\[\["brow",[^\]]+\]\]\],\["frontalis_lateral",[^\]]+\]/.exec(other)?.[0];
+    expect(sample).toBeTruthy();
+    expect(code).not.toContain(sample);
+    expect(code).toMatch(/import\(["']\.\/grimace-face\.face-rosa\.js["']\)/);
+  });
+});
