@@ -282,6 +282,8 @@ describe('capture size', () => {
     for (const bad of [{ width: 0 }, { pixelRatio: -1 }, { width: NaN }, { height: '100' }, { width: 8000, pixelRatio: 2 }]) {
       expect((await capture(id, 'png', bad)).error).toMatch(/^TypeError: capture: /);
     }
+    expect((await capture(id, 'gif')).error).toBe('TypeError: capture: the format must be "svg" or "png"; got "gif"');
+    expect((await capture(id, 'png', { width: 8000, pixelRatio: 2 })).error).toBe('TypeError: capture: 8000 × 9600 at pixelRatio 2 is more than 8192 pixels on a side');
     expect(size(await capture(id, 'png'))).toEqual([120, 144]);
     await drop();
   });
