@@ -165,7 +165,7 @@ describe('fetchSources: timeout', () => {
   });
 
   it('cancels a real fetch from a server that never answers or never finishes the body', async () => {
-    const closed: Promise<void>[] = [];
+    let closed: Promise<void>[] = [];
     const server = createServer((request: IncomingMessage, response) => {
       closed.push(new Promise((resolve) => request.socket.once('close', () => resolve())));
       if (request.url === '/body.xml') {
@@ -176,8 +176,14 @@ describe('fetchSources: timeout', () => {
     await new Promise<void>((resolve) => server.listen(0, '127.0.0.1', resolve));
     try {
       const { port } = server.address() as AddressInfo;
-      const error = await rejection(fetchSources(['silent.xml', 'body.xml'], { urlPrefix: `http://127.0.0.1:${port}/`, timeout: 300 }));
-      expect(error.errors.map((p) => p.message)).toEqual(Array(2).fill('could not be fetched: no complete answer within 0.3 s'));
+      // On a loaded machine the timeout can end a load before the server has seen its
+      // requests, which tests nothing: then again with a longer one.
+      for (const timeout of [300, 1500, 5000]) {
+        closed = [];
+        const error = await rejection(fetchSources(['silent.xml', 'body.xml'], { urlPrefix: `http://127.0.0.1:${port}/`, timeout }));
+        expect(error.errors.map((p) => p.message)).toEqual(Array(2).fill(`could not be fetched: no complete answer within ${timeout / 1000} s`));
+        if (closed.length === 2) break;
+      }
       expect(closed).toHaveLength(2);
       await Promise.all(closed); // the client closed both connections (the test times out otherwise)
     } finally {
