@@ -87,6 +87,8 @@ export async function runBrowser(root, { profileDir } = {}) {
       // The same faces and fades drawn on canvases: 100 elements with renderer="canvas", and one crowd canvas (createCrowd).
       ['Canvas', 'fps, 100 faces fading, renderer="canvas" elements', 'main-thread time per frame, 100 canvas elements', (n) => window.bench.manyKind('canvas', 100, n)],
       ['Crowd', 'fps, 100 faces fading, one crowd canvas', 'main-thread time per frame, crowd of 100', (n) => window.bench.manyKind('crowd', 100, n)],
+      // The crowd's floor: its pictures recorded once per sweep state, then only replayed.
+      ['CrowdFloor', 'crowd floor: fps, the same pictures precomputed and replayed', 'main-thread time per frame, crowd floor', (n) => window.bench.crowdFloor(100, n)],
     ];
     const fps100 = kinds.map(() => []), cost100 = kinds.map(() => []);
     for (let round = 0; round < 3; round++) {
@@ -105,6 +107,7 @@ export async function runBrowser(root, { profileDir } = {}) {
     results.fps100Ratio = results.fps_100.median / results.fpsFloorFrames_100.median;
     results.fpsCrowdRatio = results.fpsCrowd_100.median / results.fps_100.median;
     results.fpsCanvasRatio = results.fpsCanvas_100.median / results.fps_100.median;
+    results.fpsCrowdFloorRatio = results.fpsCrowd_100.median / results.fpsCrowdFloor_100.median;
 
     // 100 faces on one crowd canvas cycling through the 21 presets (no fade: each face jumps to
     // its next preset every PRESET_EVERY frames, out of phase), with the shared frame cache and
@@ -136,6 +139,30 @@ export async function runBrowser(root, { profileDir } = {}) {
       entries: Math.max(...r0.map((t) => t.cacheEntries)), bytes: Math.max(...r0.map((t) => t.cacheBytes)), evictions: sum(r0, 'cacheEvictions'),
     };
     results.presetsCacheRatio = results.fpsCrowdPresets_100.median / results.fpsCrowdPresetsNoCache_100.median;
+
+    // The same 100 fading faces drawn in workers, each owning a canvas of its own (a bench
+    // prototype, bench/crowd-worker.js, not the library's crowd): how far two threads get on this
+    // machine. A sample is one second of a canvas's own repaints; with two workers, the slower
+    // canvas of that second (the crowd is only as smooth as its slower half).
+    const workerKinds = [1, 2];
+    const workerFps = workerKinds.map(() => []), workerScript = workerKinds.map(() => []);
+    for (let round = 0; round < 3; round++) {
+      for (const [k, workers] of workerKinds.entries()) {
+        page = await open();
+        const bands = await page.evaluate((w) => window.bench.crowdWorkers(100, w, 5), workers);
+        const seconds = Math.min(...bands.map((b) => b.length));
+        for (let i = 0; i < seconds; i++) {
+          workerFps[k].push(Math.min(...bands.map((b) => b[i].fps)));
+          workerScript[k].push(Math.max(...bands.map((b) => b[i].scriptMs)));
+        }
+        await page.close();
+      }
+    }
+    record('fpsCrowdWorker_100', 'fps, 100 faces fading, drawn in one worker (prototype)', stats(workerFps[0], 'fps'));
+    record('scriptCrowdWorker_100', '  worker script per frame, one worker', stats(workerScript[0], 'ms'));
+    record('fpsCrowdWorkers2_100', 'fps, the same split over two workers, slower canvas', stats(workerFps[1], 'fps'));
+    record('scriptCrowdWorkers2_100', '  worker script per frame, two workers (the busier)', stats(workerScript[1], 'ms'));
+    results.fpsCrowdWorkers2Ratio = results.fpsCrowdWorkers2_100.median / results.fpsCrowd_100.median;
 
     // One face, a full frame: the canvas renderer against the SVG renderer, interleaved rounds.
     const oneKinds = [['Svg', 'svg'], ['Canvas', 'canvas']];

@@ -332,6 +332,145 @@ export async function manyKind(kind, count, frames, crowdOptions = {}) {
   return { ...timing, ...rates };
 }
 
+/**
+ * The crowd's floor: the same canvas, the same 100 boxes and the same sweep, but each face's
+ * picture for each of the 64 sweep states recorded once from the canvas renderer (its paths as
+ * Path2D objects in pixels, its layer bitmaps as they are) and only replayed per frame: the
+ * browser's own cost of drawing those pictures, with no evaluation, fading or path writing.
+ */
+async function crowdFloorStage(count) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = '';
+  const canvas = document.createElement('canvas');
+  const rows = Math.ceil(count / COLUMNS);
+  const width = COLUMNS * FACE_W, height = rows * FACE_H;
+  canvas.style.cssText = `display:block;width:${width}px;height:${height}px`;
+  root.appendChild(canvas);
+  const ratio = devicePixelRatio || 1;
+  canvas.width = Math.round(width * ratio);
+  canvas.height = Math.round(height * ratio);
+  const face = G.getDefaultFace();
+  const renderer = G.createCanvasRenderer(face, { cache: false });
+  await wait(300); // the hair overlay's image
+  const box = { x: 0, y: 0, width: FACE_W, height: FACE_H };
+  const states = SWEEP.map((set) => recordDrawing((ctx) => renderer.draw(ctx, G.evaluateFrame(face, set), box, ratio)));
+  const ctx = canvas.getContext('2d');
+  await nextFrame();
+  return (n) => {
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.clearRect(0, 0, canvas.width, canvas.height);
+    for (let f = 0; f < count; f++) replayDrawing(ctx, states[(n + f * 7) % 64], (f % COLUMNS) * FACE_W * ratio, Math.floor(f / COLUMNS) * FACE_H * ratio);
+  };
+}
+export async function crowdFloor(count, frames) {
+  return frameTiming(frames, await crowdFloorStage(count));
+}
+
+/**
+ * What `draw(ctx)` does to a 2D context, as a list of operations in pixels: a stand-in context
+ * that keeps the transform and turns each path into a Path2D (the calls the canvas renderer makes).
+ */
+function recordDrawing(draw) {
+  const ops = [];
+  let m = new DOMMatrix(), saved = [], path = new Path2D();
+  const state = { globalAlpha: 1, fillStyle: '#000', strokeStyle: '#000', lineWidth: 1, lineCap: 'butt', lineJoin: 'miter', globalCompositeOperation: 'source-over' };
+  const pt = (x, y) => { const p = m.transformPoint({ x, y }); return [p.x, p.y]; };
+  const paint = () => ({ ...state });
+  const ctx = {
+    ...state,
+    setTransform(a, b, c, d, e, f) { m = new DOMMatrix([a, b, c, d, e, f]); },
+    translate(x, y) { m = m.translate(x, y); },
+    scale(x, y) { m = m.scale(x, y); },
+    save() { saved.push([m, { ...this }]); ops.push({ op: 'save' }); },
+    restore() { const [sm, st] = saved.pop(); m = sm; Object.assign(this, st); ops.push({ op: 'restore' }); },
+    beginPath() { path = new Path2D(); },
+    moveTo(x, y) { path.moveTo(...pt(x, y)); },
+    lineTo(x, y) { path.lineTo(...pt(x, y)); },
+    quadraticCurveTo(a, b, x, y) { path.quadraticCurveTo(...pt(a, b), ...pt(x, y)); },
+    bezierCurveTo(a, b, c, d, x, y) { path.bezierCurveTo(...pt(a, b), ...pt(c, d), ...pt(x, y)); },
+    closePath() { path.closePath(); },
+    // A Path2D argument is in the current transform's units: kept with that transform.
+    fill(p, rule) { const own = p instanceof Path2D; ops.push({ op: 'fill', path: own ? p : path, m: own ? m : null, rule: own ? rule : p, paint: { ...paint(), ...this } }); },
+    // The current path is kept in pixels, so its line width is scaled to pixels too.
+    stroke(p) { const own = p instanceof Path2D; const scale = own ? 1 : Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)); ops.push({ op: 'stroke', path: own ? p : path, m: own ? m : null, paint: { ...paint(), ...this, lineWidth: this.lineWidth * scale } }); },
+    clip() { ops.push({ op: 'clip', path }); },
+    drawImage(img, ...args) { ops.push({ op: 'image', img, args, m, paint: { ...paint(), ...this } }); },
+    fillRect(...args) { ops.push({ op: 'rect', args, m, paint: { ...paint(), ...this } }); },
+  };
+  draw(ctx);
+  return ops;
+}
+
+function replayDrawing(ctx, ops, dx, dy) {
+  const at = (m) => ctx.setTransform(m.a, m.b, m.c, m.d, m.e + dx, m.f + dy);
+  const style = (p) => { ctx.globalAlpha = p.globalAlpha; ctx.fillStyle = p.fillStyle; ctx.strokeStyle = p.strokeStyle; ctx.lineWidth = p.lineWidth; ctx.lineCap = p.lineCap; ctx.lineJoin = p.lineJoin; };
+  for (const o of ops) {
+    if (o.op === 'save') ctx.save();
+    else if (o.op === 'restore') ctx.restore();
+    else if (o.op === 'clip') { ctx.setTransform(1, 0, 0, 1, dx, dy); ctx.clip(o.path); }
+    else if (o.op === 'fill') { if (o.m) at(o.m); else ctx.setTransform(1, 0, 0, 1, dx, dy); style(o.paint); ctx.fill(o.path, o.rule ?? 'nonzero'); }
+    else if (o.op === 'stroke') { if (o.m) at(o.m); else ctx.setTransform(1, 0, 0, 1, dx, dy); style(o.paint); ctx.stroke(o.path); }
+    else if (o.op === 'image') { at(o.m); ctx.globalAlpha = o.paint.globalAlpha; ctx.drawImage(o.img, ...o.args); }
+    else if (o.op === 'rect') { at(o.m); style(o.paint); ctx.fillRect(...o.args); }
+  }
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.globalAlpha = 1;
+}
+
+/**
+ * The crowd split over `workers` threads as far as the platform allows: each worker owns a
+ * canvas of its own (transferControlToOffscreen) and evaluates and draws its share of the faces
+ * in its own animation frames (bench/crowd-worker.js), fading through the same sweep; the page's
+ * main thread only composites. Its fps is each canvas's own repaint rate, reported by its worker,
+ * not the page's. The hair is drawn by the page (workers cannot decode its SVG) and blitted.
+ */
+export async function crowdWorkers(count, workers, seconds) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = '';
+  const ratio = devicePixelRatio || 1;
+  const face = G.getDefaultFace();
+  const hair = await hairBitmap(face, FACE_W, FACE_H, ratio);
+  const per = Math.ceil(count / workers);
+  const reports = [];
+  const started = [];
+  for (let w = 0; w < workers; w++) {
+    const first = w * per, n = Math.min(per, count - first);
+    const rows = Math.ceil(n / COLUMNS);
+    const canvas = document.createElement('canvas');
+    canvas.style.cssText = `display:block;width:${COLUMNS * FACE_W}px;height:${rows * FACE_H}px`;
+    canvas.width = Math.round(COLUMNS * FACE_W * ratio);
+    canvas.height = Math.round(rows * FACE_H * ratio);
+    root.appendChild(canvas);
+    const offscreen = canvas.transferControlToOffscreen();
+    const worker = new Worker('/bench/crowd-worker.js', { type: 'module' });
+    worker.onmessage = ({ data }) => reports.push({ worker: w, ...data });
+    worker.onerror = (e) => console.error(`crowd worker ${w}: ${e.message}`);
+    worker.postMessage({ canvas: offscreen, first, count: n, columns: COLUMNS, width: FACE_W, height: FACE_H, ratio, sweep: SWEEP, hair: w === workers - 1 ? hair : await createImageBitmap(hair), hairAt: { x: 0, y: 0 } }, [offscreen]);
+    started.push(worker);
+  }
+  await wait(seconds * 1000);
+  started.forEach((w) => w.terminate());
+  root.replaceChildren();
+  // The first report of each worker covers its start-up: left out.
+  return workers > 0 ? Array.from({ length: workers }, (_, w) => reports.filter((r) => r.worker === w).slice(1)) : [];
+}
+
+/** The face's overlays (the hair) alone, tinted, as the element fits them into a width × height box. */
+async function hairBitmap(face, width, height, ratio) {
+  const doc = new DOMParser().parseFromString(G.renderSVG(face, {}, { width, height }), 'image/svg+xml');
+  doc.querySelector('.grimace-features')?.remove();
+  const url = URL.createObjectURL(new Blob([new XMLSerializer().serializeToString(doc)], { type: 'image/svg+xml' }));
+  const img = new Image();
+  img.src = url;
+  await img.decode();
+  const canvas = new OffscreenCanvas(Math.round(width * ratio), Math.round(height * ratio));
+  canvas.getContext('2d').drawImage(img, 0, 0, canvas.width, canvas.height);
+  URL.revokeObjectURL(url);
+  return canvas.transferToImageBitmap();
+}
+
 /** The 21 presets: the six primaries at 1, and the 15 pairs of them, both at 1 (as the demo's grid). */
 const PRIMARIES = ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'];
 export const PRESETS = [

@@ -118,12 +118,14 @@ if (!args.has('--node')) {
       browserRows.push(`${'  ratio at 100: crowd fps / SVG fps'.padEnd(58)} ${browser.fpsCrowdRatio.toFixed(2).padStart(8)} ×`);
       browserRows.push(`${'  ratio at 100: canvas elements fps / SVG fps'.padEnd(58)} ${browser.fpsCanvasRatio.toFixed(2).padStart(8)} ×`);
     }
+    if (key === 'frameCostCrowdFloor_100') browserRows.push(`${'  ratio at 100: crowd fps / crowd floor fps'.padEnd(58)} ${browser.fpsCrowdFloorRatio.toFixed(2).padStart(8)} ×`);
     if (key === 'frameCostCrowdPresetsNoCache_100') {
       const c = browser.presetsCache;
       browserRows.push(`${'  presets: faces drawn from the frame cache'.padEnd(58)} ${(c.crowdHitRate * 100).toFixed(1).padStart(8)} %   (${c.facesCached} of ${c.facesCached + c.facesDrawn})`);
       browserRows.push(`${'  presets: frame cache lookups that hit'.padEnd(58)} ${(c.cacheHitRate * 100).toFixed(1).padStart(8)} %   (${c.entries} pictures, ${(c.bytes / 2 ** 20).toFixed(1)} MB)`);
       browserRows.push(`${'  ratio: presets fps with the cache / without'.padEnd(58)} ${browser.presetsCacheRatio.toFixed(2).padStart(8)} ×`);
     }
+    if (key === 'scriptCrowdWorkers2_100') browserRows.push(`${'  ratio at 100: two workers fps / crowd fps'.padEnd(58)} ${browser.fpsCrowdWorkers2Ratio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameOneFaceCanvas') browserRows.push(`${'  ratio: canvas full frame / SVG full frame'.padEnd(58)} ${browser.fullFrameCanvasRatio.toFixed(2).padStart(8)} ×`);
   }
   const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);
