@@ -74,21 +74,17 @@ export interface Study {
   readonly end: { readonly text: string; readonly completionCode?: string };
 }
 
-/** One face shown to one participant, at one position of their sequence. */
-export interface Trial {
+/**
+ * One face shown to one participant, at one position of their sequence: what a stimulus says
+ * about the face (an attention check gives the same, with a still face at exaggeration 1).
+ */
+export interface Trial extends Pick<Stimulus, 'emotions' | 'mood' | 'exaggeration' | 'face' | 'size' | 'fade' | 'block'> {
   readonly position: number;
   readonly kind: 'stimulus' | 'check';
   /** The stimulus's or attention check's id. */
   readonly stimulusId: string;
   /** Which showing of a repeated stimulus this is (1-based). */
   readonly repetition: number;
-  readonly emotions: EmotionSet;
-  readonly mood?: readonly [number, number];
-  readonly exaggeration: number;
-  readonly face: FaceSource;
-  readonly size: number;
-  readonly fade: number;
-  readonly block?: string;
   /** An attention check's own instruction (replaces the question's prompt). */
   readonly prompt?: string;
 }
