@@ -23,8 +23,10 @@ rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
 // The package's modules, one file each, so that importing a few functions costs only those.
 await build({ ...common, bundle: false, entryPoints: sourceFiles(join(root, 'src')), outbase: join(root, 'src'), outdir: join(root, 'dist/esm') });
-// The full module: everything in one self-contained file (dynamic imports are inlined).
-await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js') });
+// The full module: everything in one self-contained file (dynamic imports are inlined), and the
+// worker a worker crowd starts, self-contained too, next to it (its file name is defined in).
+await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js'), define: { __GRIMACE_CROWD_WORKER__: JSON.stringify('./grimace-face.crowd-worker.js') } });
+await build({ ...common, minify: true, entryPoints: [join(root, 'src/element/crowd-worker.ts')], outfile: join(root, 'dist/grimace-face.crowd-worker.js') });
 
 // The light entry: the element with the built-in face, minified, and its lazily loaded files.
 const light = { ...common, minify: true };

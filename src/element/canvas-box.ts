@@ -2,9 +2,9 @@
 // for the canvas view of one face and for a crowd.
 type Ctx = CanvasRenderingContext2D;
 
-/** The display's device pixels per CSS pixel, where `canvas` is. */
-export function displayRatio(canvas: HTMLCanvasElement): number {
-  return (canvas.ownerDocument.defaultView?.devicePixelRatio ?? 1) || 1;
+/** The display's device pixels per CSS pixel, where `element` is. */
+export function displayRatio(element: Element): number {
+  return (element.ownerDocument.defaultView?.devicePixelRatio ?? 1) || 1;
 }
 
 /**

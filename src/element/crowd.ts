@@ -67,7 +67,7 @@ export interface Crowd {
   destroy(): void;
 }
 
-function checkBox(fn: string, box: CanvasBox): CanvasBox {
+export function checkBox(fn: string, box: CanvasBox): CanvasBox {
   if (typeof box !== 'object' || box === null) throw new TypeError(`${fn}: the box must be an object { x, y, width, height }`);
   for (const k of ['x', 'y', 'width', 'height'] as const) {
     const v = box[k];
@@ -76,6 +76,64 @@ function checkBox(fn: string, box: CanvasBox): CanvasBox {
     }
   }
   return { x: box.x, y: box.y, width: box.width, height: box.height };
+}
+
+/** The box, face and state of a face given to crowd.add (checked: a TypeError names what is wrong). */
+export function newCrowdFace(o: CrowdFaceOptions): { box: CanvasBox; face: Face; state: FaceState } {
+  if (typeof o !== 'object' || o === null) throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
+  const box = checkBox('crowd.add(options)', o);
+  const face = o.face ?? getDefaultFace();
+  return { box, face, state: new FaceState(face, o.emotions ?? {}, o.exaggeration ?? 1) };
+}
+
+/** A change of a crowd face's state, as made (a worker crowd makes it again in its worker). */
+export type CrowdCall =
+  | { readonly kind: 'emotion'; readonly set: Readonly<Record<string, number>>; readonly fadeMs: number }
+  | { readonly kind: 'exaggeration'; readonly value: number; readonly fadeMs: number };
+
+/** What a crowd does when one of its faces changes, moves or leaves. */
+export interface CrowdFaceHooks {
+  changed(call: CrowdCall): void;
+  moved(box: CanvasBox): void;
+  removed(): void;
+}
+
+/** A crowd face's API over its state (the same for every kind of crowd); `hooks` tell the crowd. */
+export function crowdFace(face: Face, state: FaceState, box: CanvasBox, hooks: CrowdFaceHooks): CrowdFace {
+  const events = new EventTarget();
+  const arrive = (progress: 'arrived' | 'fading', call: CrowdCall): void => {
+    hooks.changed(call);
+    if (progress === 'arrived') events.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: state.getEmotion() } }));
+  };
+  let removed = false;
+  const api: CrowdFace = Object.assign(events, {
+    face,
+    get box() {
+      return box;
+    },
+    setEmotion(set: EmotionSet, fadeTime = 0) {
+      const ms = fadeMs(fadeTime);
+      arrive(state.setEmotion(set, ms, performance.now()), { kind: 'emotion', set: state.getEmotion(), fadeMs: ms });
+    },
+    getEmotion: () => state.getEmotion(),
+    setMood(valence: number, arousal: number, fadeTime = 0) {
+      api.setEmotion(moodForFace(face, valence, arousal), fadeTime);
+    },
+    setExaggeration(k: number, fadeTime = 0) {
+      const ms = fadeMs(fadeTime);
+      arrive(state.setExaggeration(k, ms, performance.now()), { kind: 'exaggeration', value: k, fadeMs: ms });
+    },
+    setBox(next: CanvasBox) {
+      box = checkBox('face.setBox(box)', next);
+      hooks.moved(box);
+    },
+    remove() {
+      if (removed) return;
+      removed = true;
+      hooks.removed();
+    },
+  });
+  return api;
 }
 
 /** A crowd drawn on `canvas` (its CSS size is the drawing's size; the pixels follow it). */
@@ -130,7 +188,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     clearToBox(canvas, pr);
     frames++;
     for (const m of members) {
-      if (m.renderer.draw(ctx!, m.state.frame, m.box, pr) === 'cache') cached++;
+      if (m.renderer.draw(ctx!, m.state.frame, m.box, pr, m.state.isFading) === 'cache') cached++;
       else drawn++;
     }
   }
@@ -153,37 +211,15 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     },
     add(o) {
       if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
-      if (typeof o !== 'object' || o === null) throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
-      let box = checkBox('crowd.add(options)', o);
-      const face = o.face ?? getDefaultFace();
-      const state = new FaceState(face, o.emotions ?? {}, o.exaggeration ?? 1);
+      const { box, face, state } = newCrowdFace(o);
       const renderer = createCanvasRenderer(face, { cache, theme: themeFor(face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
-      const events = new EventTarget();
-      const arrive = (progress: 'arrived' | 'fading'): void => {
-        wake();
-        if (progress === 'arrived') events.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: state.getEmotion() } }));
-      };
-      const api: CrowdFace = Object.assign(events, {
-        face,
-        get box() {
-          return box;
-        },
-        setEmotion(set: EmotionSet, fadeTime = 0) {
-          arrive(state.setEmotion(set, fadeMs(fadeTime), performance.now()));
-        },
-        getEmotion: () => state.getEmotion(),
-        setMood(valence: number, arousal: number, fadeTime = 0) {
-          api.setEmotion(moodForFace(face, valence, arousal), fadeTime);
-        },
-        setExaggeration(k: number, fadeTime = 0) {
-          arrive(state.setExaggeration(k, fadeMs(fadeTime), performance.now()));
-        },
-        setBox(next: CanvasBox) {
-          box = checkBox('face.setBox(box)', next);
-          member.box = box;
+      const api = crowdFace(face, state, box, {
+        changed: () => wake(),
+        moved(next) {
+          member.box = next;
           wake();
         },
-        remove() {
+        removed() {
           const i = members.indexOf(member);
           if (i < 0) return;
           members.splice(i, 1);

@@ -82,6 +82,18 @@ export interface CanvasRendererOptions {
   readonly onChange?: () => void;
   /** Receives what could not be drawn (a bad theme value, an overlay that did not load). */
   readonly onWarning?: (message: string) => void;
+  /**
+   * Loads an overlay's image (default: an <img> of the page, once per URL). A worker, which
+   * cannot decode SVG images, passes one that asks the page for a bitmap.
+   */
+  readonly loadImage?: (href: string, fallback: string | undefined) => Promise<OverlayImage | null>;
+}
+
+/** An overlay's picture and its natural size in face units (the bitmap may have more pixels). */
+export interface OverlayImage {
+  readonly source: CanvasImageSource;
+  readonly width: number;
+  readonly height: number;
 }
 
 export interface CanvasRenderer {
@@ -89,9 +101,10 @@ export interface CanvasRenderer {
   /**
    * Draws the frame into `ctx`, fitted into `box` (CSS pixels), with `pixelRatio` device pixels
    * per CSS pixel (the context's transform is set, and left as identity). Returns 'cache' when
-   * the picture came from the frame cache, 'drawn' otherwise.
+   * the picture came from the frame cache, 'drawn' otherwise. `fading`: the frame is one of a
+   * fade, a new picture every time, so the cache is not asked (its key costs as much as a face's geometry).
    */
-  draw(ctx: Ctx, frame: Frame, box: CanvasBox, pixelRatio: number): 'cache' | 'drawn';
+  draw(ctx: Ctx, frame: Frame, box: CanvasBox, pixelRatio: number, fading?: boolean): 'cache' | 'drawn';
   /** New theme colours (what CSS gives the page's --grimace-* properties, say). */
   setTheme(theme: Readonly<Record<string, string>> | undefined): void;
   destroy(): void;
@@ -187,8 +200,9 @@ function compileOverlay(face: Face, image: SceneElement, tints: ReadonlyMap<stri
 
 const images = new Map<string, Promise<HTMLImageElement | null>>();
 
-function loadImage(op: OverlayOp): Promise<HTMLImageElement | null> {
-  const key = op.href + '\n' + (op.fallback ?? '');
+/** The page's image for an overlay URL (its fallback if that fails; null if both do), loaded once. */
+export function pageImage(href: string, fallback: string | undefined): Promise<HTMLImageElement | null> {
+  const key = href + '\n' + (fallback ?? '');
   let p = images.get(key);
   if (!p) {
     const attempt = (url: string): Promise<HTMLImageElement> => new Promise((resolve, reject) => {
@@ -198,7 +212,7 @@ function loadImage(op: OverlayOp): Promise<HTMLImageElement | null> {
       img.onerror = () => reject(new Error(`the overlay image ${url} did not load`));
       img.src = url;
     });
-    p = attempt(op.href).catch((e: unknown) => (op.fallback ? attempt(op.fallback) : Promise.reject(e))).catch(() => null);
+    p = attempt(href).catch((e: unknown) => (fallback ? attempt(fallback) : Promise.reject(e))).catch(() => null);
     images.set(key, p);
   }
   return p;
@@ -289,9 +303,13 @@ function drawOps(ctx: Ctx, face: Face, frame: Frame, ops: readonly Op[], k: numb
   ctx.globalAlpha = 1;
 }
 
+const loadPageImage = (href: string, fallback: string | undefined): Promise<OverlayImage | null> =>
+  pageImage(href, fallback).then((img) => img && { source: img, width: img.naturalWidth, height: img.naturalHeight });
+
 /** An overlay, tinted as the SVG filter does (the image times the colour, its alpha kept). */
-function drawOverlay(ctx: Ctx, op: OverlayOp, img: HTMLImageElement, k: number): void {
-  const w = op.width ?? img.naturalWidth, h = op.height ?? img.naturalHeight;
+function drawOverlay(ctx: Ctx, op: OverlayOp, image: OverlayImage, k: number): void {
+  const img = image.source;
+  const w = op.width ?? image.width, h = op.height ?? image.height;
   if (!(w > 0 && h > 0)) return;
   ctx.save();
   ctx.translate(op.x, op.y);
@@ -301,6 +319,7 @@ function drawOverlay(ctx: Ctx, op: OverlayOp, img: HTMLImageElement, k: number):
     const pw = Math.max(1, Math.ceil(w * op.scale * k)), ph = Math.max(1, Math.ceil(h * op.scale * k));
     const tinted = newBitmap(pw, ph);
     const t = context(tinted);
+    t.imageSmoothingQuality = 'high'; // a worker's bitmap has more pixels than drawn
     t.drawImage(img, 0, 0, pw, ph);
     t.globalCompositeOperation = 'multiply';
     t.fillStyle = op.tint;
@@ -308,7 +327,10 @@ function drawOverlay(ctx: Ctx, op: OverlayOp, img: HTMLImageElement, k: number):
     t.globalCompositeOperation = 'destination-in';
     t.drawImage(img, 0, 0, pw, ph);
     ctx.drawImage(tinted, 0, 0, w, h);
-  } else ctx.drawImage(img, 0, 0, w, h);
+  } else {
+    ctx.imageSmoothingQuality = 'high';
+    ctx.drawImage(img, 0, 0, w, h);
+  }
   ctx.restore();
 }
 
@@ -321,11 +343,12 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
   let program = compileProgram(face, themeMap(options.theme, warn, faceThemeSlots(face)));
   let destroyed = false;
   /** The overlay images, once loaded (null: failed), by index. */
-  const loaded: (HTMLImageElement | null | undefined)[] = [];
+  const loaded: (OverlayImage | null | undefined)[] = [];
+  const load = options.loadImage ?? loadPageImage;
   /** The layer bitmaps for the current program and pixel size. */
   let layers: { key: string; under: Bitmap | null; over: Bitmap | null } | null = null;
   program.over.forEach((op, i) => {
-    void loadImage(op).then((img) => {
+    void load(op.href, op.fallback).catch(() => null).then((img) => {
       if (destroyed) return;
       loaded[i] = img;
       if (!img) warn(`overlay ${op.href}: the image did not load; drawn without it`);
@@ -373,7 +396,7 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
     get bounds() {
       return program.bounds;
     },
-    draw(ctx, frame, box, pixelRatio) {
+    draw(ctx, frame, box, pixelRatio, fading = false) {
       const { bounds: b } = program;
       const s = Math.min(box.width / b.width, box.height / b.height);
       const k = s * pixelRatio;
@@ -383,7 +406,7 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
       const y = (box.y + (box.height - b.height * s) / 2) * pixelRatio;
       const ox = Math.floor(x), oy = Math.floor(y);
       const p: Placement = { k, fx: Math.round((x - ox) * 16) / 16, fy: Math.round((y - oy) * 16) / 16, w: Math.max(1, Math.ceil(b.width * k) + 1), h: Math.max(1, Math.ceil(b.height * k) + 1) };
-      if (!cache || overlaysPending()) {
+      if (!cache || fading || overlaysPending()) {
         drawFace(ctx, frame, p, ox, oy);
         return 'drawn';
       }

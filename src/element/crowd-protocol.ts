@@ -1,0 +1,36 @@
+// The messages between a worker crowd (crowd-workers.ts) and each of its workers
+// (crowd-worker.ts). A worker owns one canvas (a band of the crowd) and runs and draws the
+// faces the page gives it: the page checks and makes each change of a face (setEmotion, …),
+// answers getEmotion, and sends the change on; the worker fades and says when a face arrived.
+import type { Face } from '../core/types.js';
+import type { CanvasBox } from '../render/canvas.js';
+import type { CrowdCall } from './crowd.js';
+
+/** A face of a band: its box in CSS pixels of the band's canvas, its theme, and its state to start from. */
+export interface BandFace {
+  readonly id: number;
+  readonly faceId: number;
+  readonly box: CanvasBox;
+  readonly theme: Readonly<Record<string, string>>;
+  readonly emotions: Readonly<Record<string, number>>;
+  readonly exaggeration: number;
+}
+
+export type ToWorker =
+  /** The band's canvas and its frame cache's budget (false: no cache). */
+  | { readonly type: 'init'; readonly canvas: OffscreenCanvas; readonly cacheBytes: number | false }
+  /** A face definition (a structured clone of a compiled Face), sent once before its first use. */
+  | { readonly type: 'face'; readonly faceId: number; readonly face: Face }
+  /** The band's size in device pixels and its faces; faces not listed leave. */
+  | { readonly type: 'layout'; readonly width: number; readonly height: number; readonly ratio: number; readonly faces: readonly BandFace[] }
+  /** A change of a face's state (`seq` counts the face's changes, so an old fade's arrival is not reported as the new one's). */
+  | { readonly type: 'call'; readonly id: number; readonly seq: number; readonly call: CrowdCall }
+  /** The answer to an image request: the picture as a bitmap, with its natural size. */
+  | { readonly type: 'image'; readonly request: number; readonly image: { readonly bitmap: ImageBitmap; readonly width: number; readonly height: number } | null };
+
+export type FromWorker =
+  /** The canvas was repainted: faces drawn from the frame cache, and drawn in full; faces whose fades ended ([id, seq]). */
+  | { readonly type: 'painted'; readonly cached: number; readonly drawn: number; readonly arrived: readonly (readonly [number, number])[] }
+  /** An overlay image the worker cannot decode itself (an SVG): the page loads it. */
+  | { readonly type: 'image'; readonly request: number; readonly href: string; readonly fallback: string | undefined }
+  | { readonly type: 'warning'; readonly message: string };

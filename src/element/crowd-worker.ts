@@ -1,0 +1,128 @@
+// A crowd's worker (see crowd-workers.ts): it owns one canvas, a band of the crowd, and runs
+// and draws the page's faces on it with the canvas renderer in its own animation frames, so
+// that the fades, the drawing and its raster run on a thread of their own and the page's
+// thread stays free. The page sends each change of a face; the worker fades it (FaceState, as
+// the page would) and repaints once per frame at most.
+import { registerFace } from '../core/check.js';
+import type { Face } from '../core/types.js';
+import { type CanvasBox, type CanvasRenderer, type OverlayImage, createCanvasRenderer } from '../render/canvas.js';
+import { FrameCache } from '../render/frame-cache.js';
+import type { FromWorker, ToWorker } from './crowd-protocol.js';
+import { FaceState } from './state.js';
+
+interface WorkerScope {
+  onmessage: ((e: MessageEvent<ToWorker>) => void) | null;
+  postMessage(message: FromWorker): void;
+  requestAnimationFrame?: (callback: (now: number) => void) => number;
+}
+const scope = globalThis as unknown as WorkerScope;
+
+let ctx: OffscreenCanvasRenderingContext2D | null = null;
+let canvas: OffscreenCanvas | null = null;
+let cache: FrameCache | false = false;
+let ratio = 1;
+const faces = new Map<number, Face>();
+const members = new Map<number, { readonly state: FaceState; readonly renderer: CanvasRenderer; box: CanvasBox; theme: string; seq: number }>();
+const requests = new Map<number, (image: OverlayImage | null) => void>();
+let requestCount = 0;
+let dirty = false, scheduled = false;
+
+const loadImage = (href: string, fallback: string | undefined): Promise<OverlayImage | null> =>
+  new Promise((resolve) => {
+    const request = ++requestCount;
+    requests.set(request, resolve);
+    scope.postMessage({ type: 'image', request, href, fallback });
+  });
+const warn = (message: string): void => scope.postMessage({ type: 'warning', message });
+const frameLater = scope.requestAnimationFrame?.bind(scope) ?? ((f: (now: number) => void) => setTimeout(() => f(performance.now()), 16));
+
+function changed(): void {
+  dirty = true;
+  schedule();
+}
+function schedule(): void {
+  if (scheduled) return;
+  scheduled = true;
+  frameLater(paint);
+}
+
+function paint(now: number): void {
+  scheduled = false;
+  const arrived: [number, number][] = [];
+  let fading = false;
+  for (const [id, m] of members) {
+    const progress = m.state.step(now);
+    if (progress === undefined) continue;
+    dirty = true;
+    if (progress === 'arrived') arrived.push([id, m.seq]);
+    else fading = true;
+  }
+  if (fading) changed(); // the next frame too
+  if (!dirty || !ctx || !canvas) return;
+  dirty = false;
+  ctx.setTransform(1, 0, 0, 1, 0, 0);
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  let cached = 0, drawn = 0;
+  for (const m of members.values()) {
+    if (m.renderer.draw(ctx, m.state.frame, m.box, ratio, m.state.isFading) === 'cache') cached++;
+    else drawn++;
+  }
+  scope.postMessage({ type: 'painted', cached, drawn, arrived });
+}
+
+scope.onmessage = ({ data }) => {
+  switch (data.type) {
+    case 'init':
+      canvas = data.canvas;
+      ctx = canvas.getContext('2d');
+      cache = data.cacheBytes === false ? false : new FrameCache(data.cacheBytes);
+      break;
+    case 'face':
+      // A structured clone of a face the page compiled: the same numbers, so it is one.
+      registerFace(data.face);
+      faces.set(data.faceId, data.face);
+      break;
+    case 'layout': {
+      if (canvas && (canvas.width !== data.width || canvas.height !== data.height)) {
+        canvas.width = data.width;
+        canvas.height = data.height;
+      }
+      ratio = data.ratio;
+      const listed = new Set<number>();
+      for (const f of data.faces) {
+        listed.add(f.id);
+        const theme = JSON.stringify(f.theme);
+        const m = members.get(f.id);
+        if (m) {
+          m.box = f.box;
+          if (m.theme !== theme) m.renderer.setTheme(f.theme);
+          m.theme = theme;
+          continue;
+        }
+        const face = faces.get(f.faceId)!;
+        const renderer = createCanvasRenderer(face, { theme: f.theme, cache, onChange: changed, onWarning: warn, loadImage });
+        members.set(f.id, { state: new FaceState(face, f.emotions, f.exaggeration), renderer, box: f.box, theme, seq: 0 });
+      }
+      for (const [id, m] of members) if (!listed.has(id)) { m.renderer.destroy(); members.delete(id); }
+      changed();
+      break;
+    }
+    case 'call': {
+      const m = members.get(data.id);
+      if (!m) break;
+      m.seq = data.seq;
+      const { call } = data;
+      // The page has checked the change (the same rules): it cannot throw here.
+      if (call.kind === 'emotion') m.state.setEmotion(call.set, call.fadeMs, performance.now());
+      else m.state.setExaggeration(call.value, call.fadeMs, performance.now());
+      changed();
+      break;
+    }
+    case 'image': {
+      const resolve = requests.get(data.request);
+      requests.delete(data.request);
+      resolve?.(data.image && { source: data.image.bitmap, width: data.image.width, height: data.image.height });
+      break;
+    }
+  }
+};

@@ -1,0 +1,438 @@
+// A crowd drawn in workers: createWorkerCrowd(element) splits its faces into bands (by
+// position, top to bottom), one canvas per band inside `element`, each drawn by a worker of
+// its own (crowd-worker.ts) through transferControlToOffscreen. The drawing and the software
+// raster of each band then run on their own thread; the page keeps what it has to (each face's
+// state, fades and events, the CSS theme, the overlay images a worker cannot decode) and sends
+// each band its faces' tensions once per frame. Where a browser cannot draw in workers, or a
+// worker fails, the band is drawn on the page's thread instead, with the same pictures.
+import type { Face } from '../core/types.js';
+import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } from '../render/canvas.js';
+import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
+import { displayRatio } from './canvas-box.js';
+import type { BandFace, FromWorker, ToWorker } from './crowd-protocol.js';
+import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, crowdFace, newCrowdFace } from './crowd.js';
+import { cssTheme } from './css-theme.js';
+import type { FaceState } from './state.js';
+import { sharedTicker, type TickerClient } from './ticker.js';
+
+/** The worker's file, next to this module's (the one-file build names it so; see scripts/build.mjs). */
+declare const __GRIMACE_CROWD_WORKER__: string | undefined;
+const WORKER_FILE = typeof __GRIMACE_CROWD_WORKER__ === 'string' ? __GRIMACE_CROWD_WORKER__ : './crowd-worker.js';
+
+export interface WorkerCrowdOptions extends CrowdOptions {
+  /** How many workers (bands) draw the faces: 1 to 8; default 2. */
+  readonly workers?: number;
+}
+
+export interface WorkerCrowd {
+  /** The element the crowd's canvases are in (it is given position: relative when static). */
+  readonly element: HTMLElement;
+  /** One canvas per band, top to bottom. */
+  readonly canvases: readonly HTMLCanvasElement[];
+  /** How many bands are drawn in workers now (fewer than asked where a worker could not be used). */
+  readonly workers: number;
+  readonly faces: readonly CrowdFace[];
+  add(options: CrowdFaceOptions): CrowdFace;
+  refreshTheme(): void;
+  /** `frames`: repaints of the band that has repainted least; `cached`, `drawn`: all bands'. */
+  readonly stats: CrowdStats;
+  destroy(): void;
+}
+
+interface Member {
+  readonly id: number;
+  readonly api: CrowdFace;
+  /** The face's state on the page: it checks each change and answers getEmotion; a page band draws it. */
+  readonly state: FaceState;
+  readonly face: Face;
+  box: CanvasBox;
+  readonly own: Readonly<Record<string, string>> | undefined;
+  theme: Readonly<Record<string, string>>;
+  band: Band | null;
+  /** Changes so far; the seq of a fade whose end a worker has yet to report (0: none). */
+  seq: number;
+  awaiting: number;
+  /** Changes made before the face had a band, and the state they started from. */
+  queued: CrowdCall[];
+  readonly start: { readonly emotions: Readonly<Record<string, number>>; readonly exaggeration: number };
+}
+
+/** Where a band's faces are drawn: a worker, or the page's thread. */
+interface Band {
+  readonly canvas: HTMLCanvasElement;
+  readonly inWorker: boolean;
+  members: readonly Member[];
+  frames: number;
+  cached: number;
+  drawn: number;
+  /** The band's pixel size and faces (boxes relative to the band, in CSS pixels). */
+  layout(width: number, height: number, ratio: number, faces: readonly BandFace[], members: readonly Member[]): void;
+  /** A change of one of its faces (already made in the face's state on the page). */
+  call(member: Member, call: CrowdCall): void;
+  /** Draws again (a page band; a worker band draws by itself). */
+  paint(): void;
+  destroy(): void;
+}
+
+const faceIds = new WeakMap<Face, number>();
+let faceCount = 0;
+const faceId = (face: Face): number => faceIds.get(face) ?? (faceIds.set(face, ++faceCount), faceCount);
+
+/** Whether this browser can draw a canvas in a module worker. */
+const canUseWorkers = (): boolean =>
+  typeof Worker === 'function' && typeof OffscreenCanvas === 'function' && typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
+
+export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOptions = {}): WorkerCrowd {
+  if (!element || typeof element.appendChild !== 'function' || element instanceof HTMLCanvasElement) {
+    throw new TypeError('createWorkerCrowd(element, options): element must be an element to hold the canvases (not a <canvas>: use createCrowd for one canvas)');
+  }
+  const count = options.workers ?? 2;
+  if (!Number.isInteger(count) || count < 1 || count > 8) throw new TypeError(`createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got ${String(count)}`);
+  const cache: FrameCache | false = options.cache ?? sharedFrameCache;
+  // Each worker has a frame cache of its own (bitmaps cannot be shared): the budget is split.
+  const cacheBytes = cache === false ? false : Math.floor(cache.maxBytes / count);
+  const ratio = (): number => options.pixelRatio ?? displayRatio(element);
+  if (getComputedStyle(element).position === 'static') element.style.position = 'relative';
+  const authorLabel = element.hasAttribute('aria-label');
+  if (!element.hasAttribute('role')) element.setAttribute('role', 'img');
+
+  const members: Member[] = [];
+  /** Faces of page bands whose frames changed since those bands last painted. */
+  const pending = new Set<Member>();
+  let ids = 0;
+  let placed = false, destroyed = false;
+  let shownRatio = 0;
+  const useWorkers = canUseWorkers();
+  const bands: Band[] = Array.from({ length: count }, () => {
+    if (useWorkers) {
+      try {
+        return workerBand();
+      } catch (e) {
+        console.warn(`grimace-face crowd: no worker (${e instanceof Error ? e.message : String(e)}); the faces are drawn on the page's thread`);
+      }
+    }
+    return pageBand();
+  });
+
+  function newCanvas(): HTMLCanvasElement {
+    const canvas = element.ownerDocument.createElement('canvas');
+    canvas.setAttribute('aria-hidden', 'true');
+    canvas.style.cssText = 'position:absolute;left:0;top:0;width:0;height:0';
+    element.appendChild(canvas);
+    return canvas;
+  }
+
+  /** A band drawn on the page's thread, into a canvas of the page; the page's ticker runs its fades. */
+  function pageBand(canvas = newCanvas()): Band {
+    const ctx = canvas.getContext('2d')!;
+    const renderers = new Map<number, { readonly renderer: CanvasRenderer; theme: string }>();
+    let faces: readonly BandFace[] = [], r = 1;
+    const band: Band = {
+      canvas,
+      inWorker: false,
+      members: [],
+      frames: 0,
+      cached: 0,
+      drawn: 0,
+      layout(width, height, ratio, list, own) {
+        if (canvas.width !== width || canvas.height !== height) {
+          canvas.width = width;
+          canvas.height = height;
+        }
+        r = ratio;
+        faces = list;
+        band.members = own;
+        const listed = new Set(list.map((f) => f.id));
+        for (const [id, r] of renderers) if (!listed.has(id)) { r.renderer.destroy(); renderers.delete(id); }
+        for (const m of own) {
+          const theme = JSON.stringify(m.theme);
+          const known = renderers.get(m.id);
+          if (!known) renderers.set(m.id, { renderer: createCanvasRenderer(m.face, { theme: m.theme, cache, onChange: () => band.paint(), onWarning: (w) => console.warn(`grimace-face crowd: ${w}`) }), theme });
+          else if (known.theme !== theme) {
+            known.renderer.setTheme(m.theme);
+            known.theme = theme;
+          }
+        }
+        band.paint();
+      },
+      call(member) {
+        pending.add(member);
+        wake();
+      },
+      paint() {
+        ctx.setTransform(1, 0, 0, 1, 0, 0);
+        ctx.clearRect(0, 0, canvas.width, canvas.height);
+        band.frames++;
+        faces.forEach((f, i) => {
+          const { state } = band.members[i]!;
+          if (renderers.get(f.id)!.renderer.draw(ctx, state.frame, f.box, r, state.isFading) === 'cache') band.cached++;
+          else band.drawn++;
+        });
+      },
+      destroy() {
+        for (const r of renderers.values()) r.renderer.destroy();
+        canvas.remove();
+      },
+    };
+    return band;
+  }
+
+  /** A band drawn by a worker of its own, which also runs its faces' fades; if the worker fails, by the page. */
+  function workerBand(): Band {
+    const worker = new Worker(new URL(WORKER_FILE, import.meta.url), { type: 'module' }); // may throw (a page's CSP)
+    const canvas = newCanvas();
+    const known = new Set<number>();
+    const post = (message: ToWorker, transfer: Transferable[] = []): void => worker.postMessage(message, transfer);
+    const offscreen = canvas.transferControlToOffscreen();
+    post({ type: 'init', canvas: offscreen, cacheBytes }, [offscreen]);
+    let last: Parameters<Band['layout']> | null = null;
+    const band: Band = {
+      canvas,
+      inWorker: true,
+      members: [],
+      frames: 0,
+      cached: 0,
+      drawn: 0,
+      layout(width, height, ratio, list, own) {
+        last = [width, height, ratio, list, own];
+        band.members = own;
+        for (const m of own) {
+          const id = faceId(m.face);
+          if (!known.has(id)) {
+            known.add(id);
+            post({ type: 'face', faceId: id, face: m.face });
+          }
+        }
+        post({ type: 'layout', width, height, ratio, faces: list });
+      },
+      call(member, call) {
+        post({ type: 'call', id: member.id, seq: member.seq, call });
+      },
+      paint() {},
+      destroy() {
+        worker.terminate();
+        canvas.remove();
+      },
+    };
+    worker.onmessage = ({ data }: MessageEvent<FromWorker>) => {
+      if (data.type === 'painted') {
+        band.frames++;
+        band.cached += data.cached;
+        band.drawn += data.drawn;
+        for (const [id, seq] of data.arrived) {
+          const m = band.members.find((x) => x.id === id);
+          if (m && m.awaiting === seq) arrived(m);
+        }
+      } else if (data.type === 'warning') console.warn(`grimace-face crowd: ${data.message}`);
+      else if (data.type === 'image') void overlayBitmap(data.href, data.fallback).then((image) => post({ type: 'image', request: data.request, image }, image ? [image.bitmap] : []));
+    };
+    worker.onerror = (e) => {
+      e.preventDefault();
+      console.warn(`grimace-face crowd: a worker failed (${e.message || 'it did not load'}); its faces are drawn on the page's thread`);
+      replace(band, last);
+    };
+    return band;
+  }
+
+  /** A fade has ended: the face's emotionset event. */
+  function arrived(m: Member): void {
+    m.awaiting = 0;
+    m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));
+  }
+
+  /** Puts a page band in place of a failed worker band, with the same faces. */
+  function replace(failed: Band, last: Parameters<Band['layout']> | null): void {
+    const i = bands.indexOf(failed);
+    if (i < 0 || destroyed) return;
+    const next = pageBand();
+    next.canvas.style.cssText = failed.canvas.style.cssText;
+    failed.destroy();
+    bands[i] = next;
+    for (const m of failed.members) {
+      m.band = next;
+      m.awaiting = 0; // the page's ticker steps its state now, and says when it arrives
+    }
+    if (last) next.layout(...last);
+    wake();
+  }
+
+  /** Splits the faces into bands by position (top to bottom) and sizes each band's canvas to its faces. */
+  function place(): void {
+    placed = true;
+    const r = (shownRatio = ratio());
+    const sorted = [...members].sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x);
+    const cuts = bandCuts(sorted.map((m) => m.box.y), bands.length);
+    bands.forEach((band, k) => {
+      const own = sorted.slice(cuts[k], cuts[k + 1]);
+      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+      for (const m of own) {
+        x0 = Math.min(x0, m.box.x);
+        y0 = Math.min(y0, m.box.y);
+        x1 = Math.max(x1, m.box.x + m.box.width);
+        y1 = Math.max(y1, m.box.y + m.box.height);
+      }
+      if (own.length === 0) x0 = y0 = x1 = y1 = 0;
+      // On whole device pixels, so the band's pixels are the page's.
+      const px0 = Math.floor(x0 * r), py0 = Math.floor(y0 * r);
+      const width = Math.max(1, Math.ceil(x1 * r) - px0), height = Math.max(1, Math.ceil(y1 * r) - py0);
+      Object.assign(band.canvas.style, { left: `${px0 / r}px`, top: `${py0 / r}px`, width: `${width / r}px`, height: `${height / r}px` });
+      const joining: Member[] = [];
+      const faces = own.map((m): BandFace => {
+        // A face new to this band starts where it was added (then its queued changes), or at its target.
+        const fresh = m.band === null;
+        if (m.band !== band) joining.push(m);
+        const start = fresh ? m.start : { emotions: m.state.getEmotion(), exaggeration: m.state.exaggeration };
+        return { id: m.id, faceId: faceId(m.face), box: { x: m.box.x - px0 / r, y: m.box.y - py0 / r, width: m.box.width, height: m.box.height }, theme: m.theme, ...start };
+      });
+      band.layout(width, height, r, faces, own);
+      for (const m of joining) {
+        const moved = m.band !== null;
+        m.band = band;
+        if (moved && m.awaiting) arrived(m); // it moved mid-fade: it is shown at its target
+        for (const call of m.queued.splice(0)) band.call(m, call);
+      }
+    });
+  }
+
+  const client: TickerClient = {
+    tick: (now) => {
+      if (destroyed) return false;
+      if (!placed || ratio() !== shownRatio) place();
+      // The page steps only the faces it draws; workers run their own.
+      let fading = false;
+      for (const m of members) {
+        if (m.band?.inWorker !== false) continue;
+        const progress = m.state.step(now);
+        if (progress === undefined) continue;
+        pending.add(m);
+        if (progress === 'arrived') arrived(m);
+        else fading = true;
+      }
+      for (const band of bands) if (!band.inWorker && band.members.some((m) => pending.has(m))) band.paint();
+      pending.clear();
+      return fading;
+    },
+  };
+  /** Something changed: `layout` when faces came, left, moved or changed colours. */
+  const wake = (layout = false): void => {
+    if (layout) placed = false;
+    if (!destroyed) sharedTicker().add(client);
+  };
+
+  // A zoom or a move to another display changes the pixel ratio: the bands are sized again.
+  let resolution: MediaQueryList | null = null;
+  const onResolution = (): void => {
+    resolution?.removeEventListener('change', onResolution);
+    watchResolution();
+    wake(true);
+  };
+  const watchResolution = (): void => {
+    const view = element.ownerDocument.defaultView;
+    if (options.pixelRatio !== undefined || !view?.matchMedia) return;
+    resolution = view.matchMedia(`(resolution: ${view.devicePixelRatio}dppx)`);
+    resolution.addEventListener('change', onResolution);
+  };
+  watchResolution();
+
+  function label(): void {
+    if (!authorLabel) element.setAttribute('aria-label', members.length === 1 ? '1 face' : `${members.length} faces`);
+  }
+  const themeFor = (face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> => ({ ...(element.isConnected ? cssTheme(element, face) : {}), ...own });
+
+  return {
+    element,
+    get canvases() {
+      return bands.map((b) => b.canvas);
+    },
+    get workers() {
+      return bands.filter((b) => b.inWorker).length;
+    },
+    get faces() {
+      return members.map((m) => m.api);
+    },
+    add(o) {
+      if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
+      const { box, face, state } = newCrowdFace(o);
+      const api = crowdFace(face, state, box, {
+        changed(call) {
+          member.seq++;
+          member.awaiting = 0;
+          if (member.band?.inWorker === false) {
+            member.band.call(member, call);
+            return;
+          }
+          // A fade (the page's state says so): the worker says when it ends; a jump has arrived.
+          if (state.isFading) member.awaiting = member.seq;
+          if (member.band) member.band.call(member, call);
+          else member.queued.push(call);
+        },
+        moved(next) {
+          member.box = next;
+          wake(true);
+        },
+        removed() {
+          const i = members.indexOf(member);
+          if (i < 0) return;
+          members.splice(i, 1);
+          label();
+          wake(true);
+        },
+      });
+      const member: Member = {
+        id: ++ids, api, state, face, box, own: o.theme, theme: themeFor(face, o.theme), band: null, seq: 0, awaiting: 0, queued: [],
+        start: { emotions: state.getEmotion(), exaggeration: state.exaggeration },
+      };
+      members.push(member);
+      label();
+      wake(true);
+      return api;
+    },
+    refreshTheme() {
+      for (const m of members) m.theme = themeFor(m.face, m.own);
+      wake(true);
+    },
+    get stats() {
+      const drawing = bands.filter((b) => b.members.length > 0);
+      return { frames: drawing.length ? Math.min(...drawing.map((b) => b.frames)) : 0, cached: bands.reduce((a, b) => a + b.cached, 0), drawn: bands.reduce((a, b) => a + b.drawn, 0) };
+    },
+    destroy() {
+      if (destroyed) return;
+      destroyed = true;
+      sharedTicker().remove(client);
+      resolution?.removeEventListener('change', onResolution);
+      for (const band of bands) band.destroy();
+      members.length = 0;
+    },
+  };
+}
+
+/**
+ * Where `ys` (sorted) is cut into `n` bands of about equal counts: at the nearest change of y
+ * within half a band of the even cut, so that a grid's rows are not split between two canvases.
+ */
+export function bandCuts(ys: readonly number[], n: number): number[] {
+  const cuts = [0];
+  const per = ys.length / n;
+  for (let k = 1; k < n; k++) {
+    const even = Math.round(k * per);
+    let cut = even;
+    for (let d = 0; d <= per / 2; d++) {
+      if (even - d > cuts[k - 1]! && ys[even - d] !== ys[even - d - 1]) { cut = even - d; break; }
+      if (even + d < ys.length && even + d > cuts[k - 1]! && ys[even + d] !== ys[even + d - 1]) { cut = even + d; break; }
+    }
+    cuts.push(Math.max(cuts[k - 1]!, Math.min(ys.length, cut)));
+  }
+  cuts.push(ys.length);
+  return cuts;
+}
+
+/** An overlay image for a worker: loaded by the page, rasterised once at twice its natural size. */
+async function overlayBitmap(href: string, fallback: string | undefined): Promise<{ bitmap: ImageBitmap; width: number; height: number } | null> {
+  const img = await pageImage(href, fallback);
+  if (!img || !(img.naturalWidth > 0 && img.naturalHeight > 0)) return null;
+  const { naturalWidth: width, naturalHeight: height } = img;
+  const s = Math.min(2, 4096 / Math.max(width, height));
+  const canvas = new OffscreenCanvas(Math.max(1, Math.round(width * s)), Math.max(1, Math.round(height * s)));
+  canvas.getContext('2d')!.drawImage(img, 0, 0, canvas.width, canvas.height);
+  return { bitmap: canvas.transferToImageBitmap(), width, height };
+}
