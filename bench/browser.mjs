@@ -89,21 +89,33 @@ export async function runBrowser(root, { profileDir } = {}) {
       ['Crowd', 'fps, 100 faces fading, one crowd canvas', 'main-thread time per frame, crowd of 100', (n) => window.bench.manyKind('crowd', 100, n)],
       // The crowd's floor: its pictures recorded once per sweep state, then only replayed.
       ['CrowdFloor', 'crowd floor: fps, the same pictures precomputed and replayed', 'main-thread time per frame, crowd floor', (n) => window.bench.crowdFloor(100, n)],
+      // The worker crowd (createWorkerCrowd), one and two workers: a sample is one second of the
+      // crowd's own repaints (stats.frames, the band that repainted least), not the page's
+      // animation frames, which go on while the workers draw; no main-thread cost (it is idle).
+      ['CrowdWorker', 'fps, 100 faces fading, worker crowd, one worker', null, () => window.bench.workerCrowd(100, 1, 5)],
+      ['CrowdWorkers2', 'fps, 100 faces fading, worker crowd, two workers', null, () => window.bench.workerCrowd(100, 2, 5)],
     ];
     const fps100 = kinds.map(() => []), cost100 = kinds.map(() => []);
     for (let round = 0; round < 3; round++) {
-      for (const [k, [, , , run]] of kinds.entries()) {
+      for (const [k, [key, , costLabel, run]] of kinds.entries()) {
         page = await open();
         const t = await page.evaluate(run, 4 * ROUND + 2);
-        fps100[k].push(...fpsRounds(t.intervals.slice(2), ROUND));
-        cost100[k].push(...t.costs.slice(2));
+        if (costLabel === null) {
+          const workers = key === 'CrowdWorker' ? 1 : 2;
+          if (t.inWorkers !== workers) throw new Error(`bench: the worker crowd drew ${t.inWorkers} of ${workers} bands in workers`);
+          fps100[k].push(...t.samples);
+        } else {
+          fps100[k].push(...fpsRounds(t.intervals.slice(2), ROUND));
+          cost100[k].push(...t.costs.slice(2));
+        }
         await page.close();
       }
     }
     for (const [k, [key, fpsLabel, costLabel]] of kinds.entries()) {
       record(`fps${key}_100`, fpsLabel, stats(fps100[k], 'fps'));
-      record(`frameCost${key}_100`, `  ${costLabel}`, stats(cost100[k], 'ms'));
+      if (costLabel !== null) record(`frameCost${key}_100`, `  ${costLabel}`, stats(cost100[k], 'ms'));
     }
+    results.fpsCrowdWorkers2Ratio = results.fpsCrowdWorkers2_100.median / results.fpsCrowd_100.median;
     results.fps100Ratio = results.fps_100.median / results.fpsFloorFrames_100.median;
     results.fpsCrowdRatio = results.fpsCrowd_100.median / results.fps_100.median;
     results.fpsCanvasRatio = results.fpsCanvas_100.median / results.fps_100.median;
@@ -140,29 +152,6 @@ export async function runBrowser(root, { profileDir } = {}) {
     };
     results.presetsCacheRatio = results.fpsCrowdPresets_100.median / results.fpsCrowdPresetsNoCache_100.median;
 
-    // The same 100 fading faces drawn in workers, each owning a canvas of its own (a bench
-    // prototype, bench/crowd-worker.js, not the library's crowd): how far two threads get on this
-    // machine. A sample is one second of a canvas's own repaints; with two workers, the slower
-    // canvas of that second (the crowd is only as smooth as its slower half).
-    const workerKinds = [1, 2];
-    const workerFps = workerKinds.map(() => []), workerScript = workerKinds.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, workers] of workerKinds.entries()) {
-        page = await open();
-        const bands = await page.evaluate((w) => window.bench.crowdWorkers(100, w, 5), workers);
-        const seconds = Math.min(...bands.map((b) => b.length));
-        for (let i = 0; i < seconds; i++) {
-          workerFps[k].push(Math.min(...bands.map((b) => b[i].fps)));
-          workerScript[k].push(Math.max(...bands.map((b) => b[i].scriptMs)));
-        }
-        await page.close();
-      }
-    }
-    record('fpsCrowdWorker_100', 'fps, 100 faces fading, drawn in one worker (prototype)', stats(workerFps[0], 'fps'));
-    record('scriptCrowdWorker_100', '  worker script per frame, one worker', stats(workerScript[0], 'ms'));
-    record('fpsCrowdWorkers2_100', 'fps, the same split over two workers, slower canvas', stats(workerFps[1], 'fps'));
-    record('scriptCrowdWorkers2_100', '  worker script per frame, two workers (the busier)', stats(workerScript[1], 'ms'));
-    results.fpsCrowdWorkers2Ratio = results.fpsCrowdWorkers2_100.median / results.fpsCrowd_100.median;
 
     // One face, a full frame: the canvas renderer against the SVG renderer, interleaved rounds.
     const oneKinds = [['Svg', 'svg'], ['Canvas', 'canvas']];

@@ -304,6 +304,46 @@ async function crowdStage(count, options = {}) {
   return { crowd, faces };
 }
 
+/** `count` faces in a worker crowd (createWorkerCrowd) with `workers` bands, in the stage's grid. */
+async function workerCrowdStage(count, workers, options = {}) {
+  const root = document.getElementById('stage');
+  root.replaceChildren();
+  root.style.cssText = '';
+  const host = document.createElement('div');
+  const rows = Math.ceil(count / COLUMNS);
+  host.style.cssText = `width:${COLUMNS * FACE_W}px;height:${rows * FACE_H}px`;
+  root.appendChild(host);
+  const crowd = G.createWorkerCrowd(host, { workers, ...options });
+  const faces = [];
+  for (let i = 0; i < count; i++) faces.push(crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }));
+  await wait(500); // the workers start; the hair overlay's image
+  await nextFrame();
+  return { crowd, faces };
+}
+
+/**
+ * `count` faces fading in a worker crowd for `seconds`: its fps is the crowd's own repaints
+ * (stats.frames: the band that repainted least), not the page's animation frames, which run on
+ * while the workers draw. One sample per second.
+ */
+export async function workerCrowd(count, workers, seconds, options = {}) {
+  const { crowd, faces } = await workerCrowdStage(count, workers, options);
+  const stop = animate(faces, 0.5);
+  await wait(1000);
+  const samples = [];
+  let last = crowd.stats, t = performance.now();
+  for (let s = 0; s < seconds; s++) {
+    await wait(1000);
+    const now = crowd.stats, tn = performance.now();
+    samples.push((now.frames - last.frames) * 1000 / (tn - t));
+    last = now; t = tn;
+  }
+  stop();
+  const inWorkers = crowd.workers;
+  crowd.destroy();
+  return { samples, inWorkers };
+}
+
 /** Hit rates over a measured stretch: the crowd's faces drawn from the cache, and the shared cache's own lookups. */
 function hitRates(crowdBefore, crowdAfter) {
   const c = G.sharedFrameCache.stats;
@@ -416,59 +456,6 @@ function replayDrawing(ctx, ops, dx, dy) {
   }
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
-}
-
-/**
- * The crowd split over `workers` threads as far as the platform allows: each worker owns a
- * canvas of its own (transferControlToOffscreen) and evaluates and draws its share of the faces
- * in its own animation frames (bench/crowd-worker.js), fading through the same sweep; the page's
- * main thread only composites. Its fps is each canvas's own repaint rate, reported by its worker,
- * not the page's. The hair is drawn by the page (workers cannot decode its SVG) and blitted.
- */
-export async function crowdWorkers(count, workers, seconds) {
-  const root = document.getElementById('stage');
-  root.replaceChildren();
-  root.style.cssText = '';
-  const ratio = devicePixelRatio || 1;
-  const face = G.getDefaultFace();
-  const hair = await hairBitmap(face, FACE_W, FACE_H, ratio);
-  const per = Math.ceil(count / workers);
-  const reports = [];
-  const started = [];
-  for (let w = 0; w < workers; w++) {
-    const first = w * per, n = Math.min(per, count - first);
-    const rows = Math.ceil(n / COLUMNS);
-    const canvas = document.createElement('canvas');
-    canvas.style.cssText = `display:block;width:${COLUMNS * FACE_W}px;height:${rows * FACE_H}px`;
-    canvas.width = Math.round(COLUMNS * FACE_W * ratio);
-    canvas.height = Math.round(rows * FACE_H * ratio);
-    root.appendChild(canvas);
-    const offscreen = canvas.transferControlToOffscreen();
-    const worker = new Worker('/bench/crowd-worker.js', { type: 'module' });
-    worker.onmessage = ({ data }) => reports.push({ worker: w, ...data });
-    worker.onerror = (e) => console.error(`crowd worker ${w}: ${e.message}`);
-    worker.postMessage({ canvas: offscreen, first, count: n, columns: COLUMNS, width: FACE_W, height: FACE_H, ratio, sweep: SWEEP, hair: w === workers - 1 ? hair : await createImageBitmap(hair), hairAt: { x: 0, y: 0 } }, [offscreen]);
-    started.push(worker);
-  }
-  await wait(seconds * 1000);
-  started.forEach((w) => w.terminate());
-  root.replaceChildren();
-  // The first report of each worker covers its start-up: left out.
-  return workers > 0 ? Array.from({ length: workers }, (_, w) => reports.filter((r) => r.worker === w).slice(1)) : [];
-}
-
-/** The face's overlays (the hair) alone, tinted, as the element fits them into a width × height box. */
-async function hairBitmap(face, width, height, ratio) {
-  const doc = new DOMParser().parseFromString(G.renderSVG(face, {}, { width, height }), 'image/svg+xml');
-  doc.querySelector('.grimace-features')?.remove();
-  const url = URL.createObjectURL(new Blob([new XMLSerializer().serializeToString(doc)], { type: 'image/svg+xml' }));
-  const img = new Image();
-  img.src = url;
-  await img.decode();
-  const canvas = new OffscreenCanvas(Math.round(width * ratio), Math.round(height * ratio));
-  canvas.getContext('2d').drawImage(img, 0, 0, canvas.width, canvas.height);
-  URL.revokeObjectURL(url);
-  return canvas.transferToImageBitmap();
 }
 
 /** The 21 presets: the six primaries at 1, and the 15 pairs of them, both at 1 (as the demo's grid). */

@@ -125,7 +125,7 @@ if (!args.has('--node')) {
       browserRows.push(`${'  presets: frame cache lookups that hit'.padEnd(58)} ${(c.cacheHitRate * 100).toFixed(1).padStart(8)} %   (${c.entries} pictures, ${(c.bytes / 2 ** 20).toFixed(1)} MB)`);
       browserRows.push(`${'  ratio: presets fps with the cache / without'.padEnd(58)} ${browser.presetsCacheRatio.toFixed(2).padStart(8)} ×`);
     }
-    if (key === 'scriptCrowdWorkers2_100') browserRows.push(`${'  ratio at 100: two workers fps / crowd fps'.padEnd(58)} ${browser.fpsCrowdWorkers2Ratio.toFixed(2).padStart(8)} ×`);
+    if (key === 'fpsCrowdWorkers2_100') browserRows.push(`${'  ratio at 100: worker crowd (two) fps / crowd fps'.padEnd(58)} ${browser.fpsCrowdWorkers2Ratio.toFixed(2).padStart(8)} ×`);
     if (key === 'fullFrameOneFaceCanvas') browserRows.push(`${'  ratio: canvas full frame / SVG full frame'.padEnd(58)} ${browser.fullFrameCanvasRatio.toFixed(2).padStart(8)} ×`);
   }
   const trace = (label, mt) => browserRows.push(`${label.padEnd(58)} ${Object.entries(mt).map(([k, v]) => `${k} ${v}`).join(', ')} ms`);

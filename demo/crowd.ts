@@ -1,8 +1,8 @@
 // The crowd page (crowd.html): 100 faces animating at once, each through its own sequence of
-// expressions, drawn on one crowd canvas (createCrowd), as 100 <grimace-face renderer="canvas">
-// elements or as 100 SVG elements; the frame rate (requestAnimationFrame) and the frame
-// cache's hit rate on screen. Bundled by scripts/serve.mjs like demo.ts.
-import { createCrowd, defineGrimaceFace, sharedFrameCache } from '../src/index.js';
+// expressions, drawn on one crowd canvas (createCrowd), by a crowd in workers
+// (createWorkerCrowd), as 100 <grimace-face renderer="canvas"> elements or as 100 SVG
+// elements; the frame rate and the frame cache's hit rate on screen. Bundled by scripts/serve.mjs like demo.ts.
+import { createCrowd, createWorkerCrowd, defineGrimaceFace, sharedFrameCache, type WorkerCrowd } from '../src/index.js';
 import type { Crowd, EmotionSet } from '../src/index.js';
 
 defineGrimaceFace();
@@ -10,7 +10,7 @@ defineGrimaceFace();
 const COUNT = 100;
 /** The widest a face gets (CSS px); its box is 6:5 tall, as in the benchmark (96 × 115). */
 const MAX_WIDTH = 96;
-type Renderer = 'crowd' | 'canvas' | 'svg';
+type Renderer = 'workers' | 'crowd' | 'canvas' | 'svg';
 type Motion = 'fade' | 'presets';
 
 const $ = <T extends Element = HTMLElement>(selector: string): T => {
@@ -69,6 +69,8 @@ interface Shown {
   readonly renderer: Renderer;
   readonly faces: readonly Animated[];
   readonly crowd?: Crowd;
+  /** A worker crowd repaints by itself: its own frame count, not the page's. */
+  readonly workerCrowd?: WorkerCrowd;
   /** Places the faces for the grid's width. */
   layout(grid: Grid): void;
   destroy(): void;
@@ -104,6 +106,26 @@ function showCrowd(): Shown {
     destroy() {
       crowd.destroy();
       canvas.remove();
+    },
+  };
+}
+
+function showWorkers(): Shown {
+  const host = document.createElement('div');
+  host.className = 'worker-crowd';
+  host.setAttribute('aria-hidden', 'true');
+  facesEl.append(host);
+  const crowd = createWorkerCrowd(host);
+  const faces = Array.from({ length: COUNT }, () => crowd.add({ x: 0, y: 0, width: 1, height: 1 }));
+  return {
+    renderer: 'workers', faces, workerCrowd: crowd,
+    layout(g) {
+      host.style.height = `${g.rows * g.h}px`;
+      faces.forEach((f, i) => f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }));
+    },
+    destroy() {
+      crowd.destroy();
+      host.remove();
     },
   };
 }
@@ -187,10 +209,11 @@ new ResizeObserver(layout).observe(facesEl);
 
 function show(renderer: Renderer): void {
   shown?.destroy();
-  shown = renderer === 'crowd' ? showCrowd() : showElements(renderer);
+  shown = renderer === 'workers' ? showWorkers() : renderer === 'crowd' ? showCrowd() : showElements(renderer);
   facesEl.dataset.renderer = renderer;
   facesEl.setAttribute('role', 'img');
-  facesEl.setAttribute('aria-label', `${COUNT} animated faces, drawn ${renderer === 'crowd' ? 'on one canvas' : renderer === 'canvas' ? 'as canvas elements' : 'as SVG elements'}`);
+  const how = { workers: 'in workers', crowd: 'on one canvas', canvas: 'as canvas elements', svg: 'as SVG elements' }[renderer];
+  facesEl.setAttribute('aria-label', `${COUNT} animated faces, drawn ${how}`);
   lastWidth = -1;
   layout();
   start();
@@ -241,9 +264,12 @@ pauseButton.addEventListener('click', () => setPaused(!paused));
 let times: number[] = [];
 let shownAt = 0;
 let cacheAt = { hits: 0, misses: 0, t: 0 };
+/** A worker crowd's repaints, a second ago and now. */
+let repaints: { frames: number; t: number }[] = [];
 
 function resetMeter(): void {
   times = [];
+  repaints = [];
   sharedFrameCache.resetStats();
   cacheAt = { hits: 0, misses: 0, t: performance.now() };
   fpsEl.textContent = '–';
@@ -254,14 +280,24 @@ function meter(now: number): void {
   times.push(now);
   while (times.length > 2 && now - times[0]! > 1000) times.shift();
   stepPresets(now);
+  const workers = shown?.workerCrowd;
+  if (workers) {
+    repaints.push({ frames: workers.stats.frames, t: now });
+    while (repaints.length > 2 && now - repaints[0]!.t > 1000) repaints.shift();
+  }
   if (now - shownAt >= 250 && times.length > 2) {
     shownAt = now;
-    const fps = ((times.length - 1) * 1000) / (now - times[0]!);
+    // A worker crowd: its own repaints (the page's frames go on while the workers draw).
+    const fps = workers
+      ? repaints.length > 1 ? ((repaints.at(-1)!.frames - repaints[0]!.frames) * 1000) / (now - repaints[0]!.t) : 0
+      : ((times.length - 1) * 1000) / (now - times[0]!);
     fpsEl.textContent = fps.toFixed(fps < 10 ? 1 : 0);
   }
-  // The frame cache over the last second or so: the share of lookups that found a picture.
+  // The frame cache over the last second or so: for a crowd, the share of faces drawn from it
+  // (a worker crowd's caches are its workers'); for elements, of the lookups that found a picture.
   if (now - cacheAt.t >= 1000) {
-    const { hits, misses } = sharedFrameCache.stats;
+    const crowd = workers ?? shown?.crowd;
+    const { hits, misses } = crowd ? { hits: crowd.stats.cached, misses: crowd.stats.drawn } : sharedFrameCache.stats;
     const dh = hits - cacheAt.hits, dm = misses - cacheAt.misses;
     hitEl.textContent = shown?.renderer === 'svg' ? 'n/a' : dh + dm > 0 ? `${Math.round((dh / (dh + dm)) * 100)} %` : '–';
     cacheAt = { hits, misses, t: now };
@@ -272,7 +308,7 @@ function meter(now: number): void {
 // ---------------------------------------------------------------- start
 
 const query = new URLSearchParams(location.search);
-const first = (['crowd', 'canvas', 'svg'] as const).find((r) => r === query.get('renderer')) ?? 'crowd';
+const first = (['workers', 'crowd', 'canvas', 'svg'] as const).find((r) => r === query.get('renderer')) ?? 'crowd';
 motion = query.get('motion') === 'presets' ? 'presets' : 'fade';
 for (const input of document.querySelectorAll<HTMLInputElement>('input[name="renderer"]')) input.checked = input.value === first;
 for (const input of document.querySelectorAll<HTMLInputElement>('input[name="motion"]')) input.checked = input.value === motion;

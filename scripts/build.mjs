@@ -19,13 +19,24 @@ const t0 = performance.now();
 
 await writeDefaultFace(root);
 
+/** An esbuild plugin: in the one-file build, the worker crowd starts the worker's one-file build. */
+const workerFile = {
+  name: 'crowd-worker-file',
+  setup(b) {
+    b.onLoad({ filter: /crowd-workers\.ts$/ }, (a) => {
+      const source = readFileSync(a.path, 'utf8');
+      if (!source.includes("new URL('./crowd-worker.js', import.meta.url)")) throw new Error('build: crowd-workers.ts no longer starts ./crowd-worker.js as the build expects');
+      return { contents: source.replace("new URL('./crowd-worker.js', import.meta.url)", "new URL('./grimace-face.crowd-worker.js', import.meta.url)"), loader: 'ts' };
+    });
+  },
+};
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
 // The package's modules, one file each, so that importing a few functions costs only those.
 await build({ ...common, bundle: false, entryPoints: sourceFiles(join(root, 'src')), outbase: join(root, 'src'), outdir: join(root, 'dist/esm') });
 // The full module: everything in one self-contained file (dynamic imports are inlined), and the
-// worker a worker crowd starts, self-contained too, next to it (its file name is defined in).
-await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js'), define: { __GRIMACE_CROWD_WORKER__: JSON.stringify('./grimace-face.crowd-worker.js') } });
+// worker a worker crowd starts, self-contained too, next to it (under its one-file name).
+await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js'), plugins: [workerFile] });
 await build({ ...common, minify: true, entryPoints: [join(root, 'src/element/crowd-worker.ts')], outfile: join(root, 'dist/grimace-face.crowd-worker.js') });
 
 // The light entry: the element with the built-in face, minified, and its lazily loaded files.

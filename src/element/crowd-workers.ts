@@ -15,9 +15,6 @@ import { cssTheme } from './css-theme.js';
 import type { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
 
-/** The worker's file, next to this module's (the one-file build names it so; see scripts/build.mjs). */
-declare const __GRIMACE_CROWD_WORKER__: string | undefined;
-const WORKER_FILE = typeof __GRIMACE_CROWD_WORKER__ === 'string' ? __GRIMACE_CROWD_WORKER__ : './crowd-worker.js';
 
 export interface WorkerCrowdOptions extends CrowdOptions {
   /** How many workers (bands) draw the faces: 1 to 8; default 2. */
@@ -34,9 +31,13 @@ export interface WorkerCrowd {
   readonly faces: readonly CrowdFace[];
   add(options: CrowdFaceOptions): CrowdFace;
   refreshTheme(): void;
-  /** `frames`: repaints of the band that has repainted least; `cached`, `drawn`: all bands'. */
-  readonly stats: CrowdStats;
+  readonly stats: WorkerCrowdStats;
   destroy(): void;
+}
+
+export interface WorkerCrowdStats extends CrowdStats {
+  /** Each band's own counts, top to bottom. `frames` above is the least of the bands with faces (all of them move in step only when all of their faces do); `cached` and `drawn` are their sums. */
+  readonly bands: readonly CrowdStats[];
 }
 
 interface Member {
@@ -179,7 +180,9 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
 
   /** A band drawn by a worker of its own, which also runs its faces' fades; if the worker fails, by the page. */
   function workerBand(): Band {
-    const worker = new Worker(new URL(WORKER_FILE, import.meta.url), { type: 'module' }); // may throw (a page's CSP)
+    // Written out whole so that bundlers (Vite, webpack) find the worker and bundle it; the
+    // one-file build names its copy grimace-face.crowd-worker.js (scripts/build.mjs). May throw (a page's CSP).
+    const worker = new Worker(new URL('./crowd-worker.js', import.meta.url), { type: 'module' });
     const canvas = newCanvas();
     const known = new Set<number>();
     const post = (message: ToWorker, transfer: Transferable[] = []): void => worker.postMessage(message, transfer);
@@ -393,7 +396,9 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     },
     get stats() {
       const drawing = bands.filter((b) => b.members.length > 0);
-      return { frames: drawing.length ? Math.min(...drawing.map((b) => b.frames)) : 0, cached: bands.reduce((a, b) => a + b.cached, 0), drawn: bands.reduce((a, b) => a + b.drawn, 0) };
+      return {
+        bands: bands.map((b) => ({ frames: b.frames, cached: b.cached, drawn: b.drawn })),
+        frames: drawing.length ? Math.min(...drawing.map((b) => b.frames)) : 0, cached: bands.reduce((a, b) => a + b.cached, 0), drawn: bands.reduce((a, b) => a + b.drawn, 0) };
     },
     destroy() {
       if (destroyed) return;

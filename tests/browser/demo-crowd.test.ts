@@ -83,6 +83,41 @@ describe('crowd page', () => {
     await c.close();
   });
 
+  it('draws the crowd in workers, with its own repaint rate, and presets from the workers\' caches', async () => {
+    const c = await openCrowd('?renderer=workers');
+    expect(await shown(c.page)).toMatchObject({ renderer: 'workers', canvases: 0, elements: 0, label: '100 animated faces, drawn in workers' });
+    // The bands' canvases, read through copies of their CSS size (the workers own them).
+    const bands = () => c.page.evaluate(() => {
+      let painted = 0, area = 0, digest = 0;
+      const canvases = [...document.querySelectorAll<HTMLCanvasElement>('#faces .worker-crowd canvas')];
+      for (const canvas of canvases) {
+        const { width, height } = canvas.getBoundingClientRect();
+        const copy = document.createElement('canvas');
+        copy.width = Math.round(width); copy.height = Math.round(height);
+        const ctx = copy.getContext('2d', { willReadFrequently: true })!;
+        ctx.drawImage(canvas, 0, 0, copy.width, copy.height);
+        const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
+        for (let i = 0; i < data.length; i += 4) {
+          if (data[i + 3]! > 0) painted++;
+          digest = (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16)) | 0;
+        }
+        area += copy.width * copy.height;
+      }
+      return { count: canvases.length, painted: area ? painted / area : 0, digest };
+    });
+    await expect.poll(async () => (await bands()).painted, { timeout: 10_000 }).toBeGreaterThan(0.3);
+    const a = await bands();
+    expect(a.count).toBe(2);
+    await expect.poll(async () => (await bands()).digest).not.toBe(a.digest); // animating
+    await expect.poll(() => fps(c.page), { timeout: 10_000 }).toBeGreaterThan(0);
+    expect(await fps(c.page)).toBeLessThan(500);
+    await c.page.getByLabel('presets, no fade').check();
+    expect(new URL(c.page.url()).search).toBe('?renderer=workers&motion=presets');
+    await expect.poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10), { timeout: 15_000 }).toBeGreaterThanOrEqual(80);
+    expect(c.problems).toEqual([]);
+    await c.close();
+  });
+
   it('switches between the crowd canvas, canvas elements and SVG elements, and to presets from the cache', async () => {
     const c = await openCrowd();
     await c.page.getByLabel('100 SVG elements').check();

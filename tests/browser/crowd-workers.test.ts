@@ -1,0 +1,231 @@
+// createWorkerCrowd in Chromium: the same pictures as the one-canvas crowd (1× and 2×), the
+// faces' API and events with the fades run in workers, accessibility, theming, many faces added
+// and removed with nothing left behind, and the page's thread taking over where workers cannot
+// draw (no OffscreenCanvas) or a worker fails to start.
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { startHarness, type Harness } from './harness.js';
+
+let h: Harness;
+let page: Page;
+
+beforeAll(async () => {
+  h = await startHarness();
+  page = await h.open('<div id="box"></div>');
+});
+
+afterAll(async () => {
+  await h?.close();
+});
+
+/** In the page: helpers the tests share (window.T). */
+const HELPERS = `
+window.T = {
+  wait: (ms) => new Promise((f) => setTimeout(f, ms)),
+  host(width, height) {
+    const el = document.createElement('div');
+    el.style.cssText = 'width:' + width + 'px;height:' + height + 'px';
+    document.getElementById('box').append(el);
+    return el;
+  },
+  /** The crowd's canvases drawn into one canvas of the element's size (device pixels). */
+  picture(crowd, width, height, ratio) {
+    const out = document.createElement('canvas');
+    out.width = width * ratio; out.height = height * ratio;
+    const ctx = out.getContext('2d');
+    for (const c of crowd.canvases) ctx.drawImage(c, parseFloat(c.style.left) * ratio, parseFloat(c.style.top) * ratio, parseFloat(c.style.width) * ratio, parseFloat(c.style.height) * ratio);
+    return ctx.getImageData(0, 0, out.width, out.height).data;
+  },
+  inked(data) { let n = 0; for (let i = 3; i < data.length; i += 4) if (data[i] > 0) n++; return n; },
+  /** Mean of the largest channel difference, and the share of pixels off by more than 96. */
+  diff(a, b) {
+    let sum = 0, off = 0;
+    for (let i = 0; i < a.length; i += 4) {
+      let d = 0;
+      for (let c = 0; c < 4; c++) d = Math.max(d, Math.abs(a[i + c] - b[i + c]));
+      sum += d;
+      if (d > 96) off++;
+    }
+    return { mean: sum / (a.length / 4), off: off / (a.length / 4) };
+  },
+  /** Resolves once every band has repainted since now, and the hair has had time to load. */
+  async painted(crowd) {
+    const start = crowd.stats.frames;
+    await T.wait(600);
+    for (let i = 0; i < 100 && crowd.stats.frames <= start; i++) await T.wait(20);
+  },
+};`;
+
+beforeAll(async () => {
+  await page.evaluate(HELPERS);
+});
+
+const SETS = [{ joy: 1 }, { sadness: 1 }, { surprise: 0.7, fear: 0.5 }, { anger: 1 }, { 'AU2.left': 1, 'AU12.right': 0.8 }, { disgust: 1 }];
+
+describe('createWorkerCrowd draws what the one-canvas crowd draws', () => {
+  for (const ratio of [1, 2]) {
+    it(`six faces in two workers at ${ratio}×`, async () => {
+      const r = await page.evaluate(async ([sets, ratio]) => {
+        const { G, T } = window as any;
+        const W = 360, H = 240;
+        const a = T.host(W, H);
+        const crowd = G.createWorkerCrowd(a, { workers: 2, pixelRatio: ratio, cache: false });
+        sets.forEach((set: any, i: number) => crowd.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }));
+        const canvas = document.createElement('canvas');
+        canvas.style.cssText = `display:block;width:${W}px;height:${H}px`;
+        document.getElementById('box')!.append(canvas);
+        const single = G.createCrowd(canvas, { pixelRatio: ratio, cache: false });
+        sets.forEach((set: any, i: number) => single.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }));
+        await T.painted(crowd);
+        const ours = T.picture(crowd, W, H, ratio);
+        const theirs = canvas.getContext('2d')!.getImageData(0, 0, W * ratio, H * ratio).data;
+        const result = { workers: crowd.workers, bands: crowd.canvases.map((c: HTMLCanvasElement) => c.style.top), inked: T.inked(ours), ...T.diff(ours, theirs) };
+        // Another expression in one box must show as a clear difference (the comparison can fail).
+        crowd.faces[4].setEmotion({ joy: 1 });
+        await T.painted(crowd);
+        const changed = T.diff(T.picture(crowd, W, H, ratio), theirs);
+        changed.off *= 6; // of the one box that changed, not of all six
+        crowd.destroy(); single.destroy(); a.remove(); canvas.remove();
+        return { ...result, changed };
+      }, [SETS, ratio] as const);
+      expect(r.workers).toBe(2);
+      expect(r.bands).toEqual(['0px', '120px']); // a row each
+      expect(r.inked).toBeGreaterThan(0.4 * 360 * 240 * ratio * ratio);
+      expect(r.mean).toBeLessThan(1.5);
+      expect(r.off).toBeLessThan(0.001);
+      expect(r.changed.off).toBeGreaterThan(0.005);
+    });
+  }
+});
+
+describe('the faces of a worker crowd', () => {
+  it('fade in their workers, say when they arrive (the last change only), and check values on the page', async () => {
+    const r = await page.evaluate(async () => {
+      const { G, T } = window as any;
+      const crowd = G.createWorkerCrowd(T.host(300, 120), { workers: 2 });
+      const [a, b] = [0, 1].map((i) => crowd.add({ x: i * 100, y: 0, width: 100, height: 120 }));
+      const seen: string[] = [];
+      a.addEventListener('emotionset', (e: any) => seen.push('a ' + JSON.stringify(e.detail.emotions)));
+      b.addEventListener('emotionset', (e: any) => seen.push('b ' + JSON.stringify(e.detail.emotions)));
+      a.setEmotion({ fear: 1 }, 0.3);
+      a.setEmotion({ joy: 1 }, 0.3); // before the first fade ends: only this one arrives
+      b.setEmotion({ anger: 0.5 }); // no fade: at once
+      const atOnce = [...seen];
+      const during = a.getEmotion();
+      const frames0 = crowd.stats.bands[0].frames;
+      await T.wait(700);
+      const frames = crowd.stats.bands[0].frames - frames0; // a's band (b's stood still)
+      let bad = '';
+      try { a.setEmotion({ joy: 'lots' }); } catch (e: any) { bad = `${e.name}: ${e.message}`; }
+      a.setExaggeration(1.5, 0.2);
+      await T.wait(500);
+      const after = { a: a.getEmotion(), count: seen.length };
+      crowd.destroy();
+      return { atOnce, during, seen, frames, bad, after };
+    });
+    expect(r.atOnce).toEqual(['b {"anger":0.5}']);
+    expect(r.during).toEqual({ joy: 1 });
+    expect(r.seen.slice(0, 2)).toEqual(['b {"anger":0.5}', 'a {"joy":1}']);
+    expect(r.frames).toBeGreaterThan(5); // repainted through the fade
+    expect(r.bad).toMatch(/^TypeError: .*joy/);
+    expect(r.after).toEqual({ a: { joy: 1 }, count: 3 }); // the bad value changed nothing; the exaggeration fade arrived
+  });
+
+  it('keeps the element accessible, follows its CSS colours, and leaves nothing behind', async () => {
+    const r = await page.evaluate(async () => {
+      const { G, T } = window as any;
+      const el = T.host(500, 240);
+      el.style.setProperty('--grimace-skin', 'rgb(0, 0, 255)');
+      const crowd = G.createWorkerCrowd(el, { workers: 2, pixelRatio: 1 });
+      const faces = Array.from({ length: 40 }, (_, i) => crowd.add({ x: (i % 10) * 50, y: Math.floor(i / 10) * 60, width: 50, height: 60 }));
+      const a11y = { role: el.getAttribute('role'), label: el.getAttribute('aria-label'), hidden: crowd.canvases.map((c: HTMLCanvasElement) => c.getAttribute('aria-hidden')) };
+      await T.painted(crowd);
+      // The middle of the first face's cheek: the skin colour.
+      const pixel = (d: Uint8ClampedArray, x: number, y: number) => Array.from(d.slice((y * 500 + x) * 4, (y * 500 + x) * 4 + 4));
+      const blue = pixel(T.picture(crowd, 500, 240, 1), 15, 38);
+      el.style.setProperty('--grimace-skin', 'rgb(255, 0, 0)');
+      crowd.refreshTheme();
+      await T.painted(crowd);
+      const red = pixel(T.picture(crowd, 500, 240, 1), 15, 38);
+      for (const f of faces) f.remove();
+      await T.painted(crowd);
+      const emptied = { faces: crowd.faces.length, inked: T.inked(T.picture(crowd, 500, 240, 1)), label: el.getAttribute('aria-label') };
+      crowd.destroy();
+      let afterDestroy = '';
+      try { crowd.add({ x: 0, y: 0, width: 10, height: 10 }); } catch (e: any) { afterDestroy = e.message; }
+      return { a11y, blue, red, emptied, canvasesLeft: el.querySelectorAll('canvas').length, afterDestroy };
+    });
+    expect(r.a11y).toEqual({ role: 'img', label: '40 faces', hidden: ['true', 'true'] });
+    expect(r.blue.slice(0, 3)).toEqual([0, 0, 255]);
+    expect(r.red.slice(0, 3)).toEqual([255, 0, 0]);
+    expect(r.emptied).toEqual({ faces: 0, inked: 0, label: '0 faces' });
+    expect(r.canvasesLeft).toBe(0);
+    expect(r.afterDestroy).toBe('crowd.add: the crowd was destroyed');
+  });
+
+  it('refuses what it cannot use, with messages that say why', async () => {
+    const r = await page.evaluate(() => {
+      const { G } = window as any;
+      const tries = [() => G.createWorkerCrowd(document.createElement('canvas')), () => G.createWorkerCrowd(null), () => G.createWorkerCrowd(document.createElement('div'), { workers: 0 }), () => G.createWorkerCrowd(document.createElement('div'), { workers: 1.5 })];
+      return tries.map((t) => { try { t(); return 'no error'; } catch (e: any) { return `${e.name}: ${e.message}`; } });
+    });
+    expect(r[0]).toMatch(/^TypeError: createWorkerCrowd\(element, options\): element must be an element .*not a <canvas>/);
+    expect(r[1]).toMatch(/^TypeError: createWorkerCrowd/);
+    expect(r[2]).toBe('TypeError: createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got 0');
+    expect(r[3]).toMatch(/got 1\.5$/);
+  });
+});
+
+describe('where workers cannot draw, the page does', () => {
+  it('without OffscreenCanvas: the bands are drawn on the page, the same faces and events', async () => {
+    const p = await h.open('<div id="box"></div>', { head: '<script>delete window.OffscreenCanvas;</script>' });
+    await p.evaluate(HELPERS);
+    const r = await p.evaluate(async () => {
+      const { G, T } = window as any;
+      const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
+      const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+      crowd.add({ x: 100, y: 0, width: 100, height: 120 });
+      const seen: string[] = [];
+      a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
+      a.setEmotion({ sadness: 1 }, 0.2);
+      await T.wait(600);
+      const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
+      crowd.destroy();
+      return { workers: crowd.workers, inked, seen };
+    });
+    await p.close();
+    expect(r.workers).toBe(0);
+    expect(r.inked.every((n: number) => n > 3000)).toBe(true);
+    expect(r.seen).toEqual(['{"sadness":1}']);
+  });
+
+  it('a worker that fails to start: its band moves to the page, with a warning, and its faces go on', async () => {
+    const h2 = await startHarness();
+    try {
+      h2.server.file('/dist/grimace-face.crowd-worker.js', 'throw new Error("a broken worker file");', 'text/javascript');
+      const p = await h2.open('<div id="box"></div>');
+      await p.evaluate(HELPERS);
+      const r = await p.evaluate(async () => {
+        const { G, T } = window as any;
+        const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
+        const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+        crowd.add({ x: 100, y: 0, width: 100, height: 120 });
+        const seen: string[] = [];
+        a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
+        a.setEmotion({ surprise: 1 }, 0.3);
+        await T.wait(900);
+        const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
+        const workers = crowd.workers;
+        crowd.destroy();
+        return { workers, inked, seen, emotion: a.getEmotion() };
+      });
+      expect(r.workers).toBe(0);
+      expect(r.inked.every((n: number) => n > 3000)).toBe(true);
+      expect(r.seen).toEqual(['{"surprise":1}']);
+      expect(h2.warnings.filter((w) => /a worker failed/.test(w))).toHaveLength(2);
+      expect(h2.problems.filter((x) => x.kind === 'pageerror')).toEqual([]);
+    } finally {
+      await h2.close();
+    }
+  });
+});
