@@ -93,6 +93,15 @@ for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture'
   results.size[key] = { file, minified: code.length, gzip: gzip(code) };
   sizeRows.push(`${`${file}: loaded on demand by the element entry`.padEnd(58)} min ${code.length}  gzip ${gzip(code)}`);
 }
+{
+  // The worker a worker crowd starts (beside the full module).
+  const file = 'dist/grimace-face.crowd-worker.js', path = join(root, file);
+  if (existsSync(path)) {
+    const code = readFileSync(path);
+    results.size.crowdWorker = { file, minified: code.length, gzip: gzip(code) };
+    sizeRows.push(`${`${file}: a worker crowd's worker`.padEnd(58)} min ${code.length}  gzip ${gzip(code)}`);
+  }
+}
 
 // Where the element bundle's gzip bytes go (before the terser pass, which takes ~3 % off all of it).
 sizeRows.push('  dist/grimace-face.element.js by stage:                    min    gzip share');

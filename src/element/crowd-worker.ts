@@ -27,12 +27,21 @@ const requests = new Map<number, (image: OverlayImage | null) => void>();
 let requestCount = 0;
 let dirty = false, scheduled = false;
 
-const loadImage = (href: string, fallback: string | undefined): Promise<OverlayImage | null> =>
-  new Promise((resolve) => {
-    const request = ++requestCount;
-    requests.set(request, resolve);
-    scope.postMessage({ type: 'image', request, href, fallback });
-  });
+/** Overlay images by URL: asked of the page once, shared by every face of the worker. */
+const images = new Map<string, Promise<OverlayImage | null>>();
+const loadImage = (href: string, fallback: string | undefined): Promise<OverlayImage | null> => {
+  const key = href + '\n' + (fallback ?? '');
+  let image = images.get(key);
+  if (!image) {
+    image = new Promise((resolve) => {
+      const request = ++requestCount;
+      requests.set(request, resolve);
+      scope.postMessage({ type: 'image', request, href, fallback });
+    });
+    images.set(key, image);
+  }
+  return image;
+};
 const warn = (message: string): void => scope.postMessage({ type: 'warning', message });
 const frameLater = scope.requestAnimationFrame?.bind(scope) ?? ((f: (now: number) => void) => setTimeout(() => f(performance.now()), 16));
 

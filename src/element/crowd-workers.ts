@@ -1,10 +1,10 @@
 // A crowd drawn in workers: createWorkerCrowd(element) splits its faces into bands (by
 // position, top to bottom), one canvas per band inside `element`, each drawn by a worker of
-// its own (crowd-worker.ts) through transferControlToOffscreen. The drawing and the software
-// raster of each band then run on their own thread; the page keeps what it has to (each face's
-// state, fades and events, the CSS theme, the overlay images a worker cannot decode) and sends
-// each band its faces' tensions once per frame. Where a browser cannot draw in workers, or a
-// worker fails, the band is drawn on the page's thread instead, with the same pictures.
+// its own (crowd-worker.ts) through transferControlToOffscreen. A band's fades, drawing and
+// software raster then run on its worker's thread. The page keeps what has to be answered at
+// once (each change checked, getEmotion, the events, the CSS theme) and what workers cannot do
+// (decode the SVG overlays), and sends each change on. Where a browser cannot draw in workers,
+// or a worker fails, the band is drawn on the page's thread instead, with the same pictures.
 import type { Face } from '../core/types.js';
 import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } from '../render/canvas.js';
 import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
@@ -14,7 +14,6 @@ import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOption
 import { cssTheme } from './css-theme.js';
 import type { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
-
 
 export interface WorkerCrowdOptions extends CrowdOptions {
   /** How many workers (bands) draw the faces: 1 to 8; default 2. */
@@ -35,8 +34,9 @@ export interface WorkerCrowd {
   destroy(): void;
 }
 
+/** `frames`: the repaints of the band with faces that has repainted least; `cached`, `drawn`: all bands'. */
 export interface WorkerCrowdStats extends CrowdStats {
-  /** Each band's own counts, top to bottom. `frames` above is the least of the bands with faces (all of them move in step only when all of their faces do); `cached` and `drawn` are their sums. */
+  /** Each band's own counts, top to bottom (a band repaints only while one of its faces moves). */
   readonly bands: readonly CrowdStats[];
 }
 
@@ -124,7 +124,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   }
 
   /** A band drawn on the page's thread, into a canvas of the page; the page's ticker runs its fades. */
-  function pageBand(canvas = newCanvas()): Band {
+  function pageBand(): Band {
+    const canvas = newCanvas();
     const ctx = canvas.getContext('2d')!;
     const renderers = new Map<number, { readonly renderer: CanvasRenderer; theme: string }>();
     let faces: readonly BandFace[] = [], r = 1;
@@ -144,7 +145,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         faces = list;
         band.members = own;
         const listed = new Set(list.map((f) => f.id));
-        for (const [id, r] of renderers) if (!listed.has(id)) { r.renderer.destroy(); renderers.delete(id); }
+        for (const [id, entry] of renderers) if (!listed.has(id)) { entry.renderer.destroy(); renderers.delete(id); }
         for (const m of own) {
           const theme = JSON.stringify(m.theme);
           const known = renderers.get(m.id);
@@ -171,7 +172,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         });
       },
       destroy() {
-        for (const r of renderers.values()) r.renderer.destroy();
+        for (const entry of renderers.values()) entry.renderer.destroy();
         canvas.remove();
       },
     };
