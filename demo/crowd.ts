@@ -91,6 +91,11 @@ function gridFor(width: number): Grid {
   return { cols, rows: Math.ceil(COUNT / cols), w, h: Math.round(w * 1.2), x0: Math.floor((width - cols * w) / 2) };
 }
 
+/** A crowd's faces in the grid's boxes, row by row. */
+function placeInGrid(faces: readonly { setBox(box: { x: number; y: number; width: number; height: number }): void }[], g: Grid): void {
+  faces.forEach((f, i) => f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }));
+}
+
 function showCrowd(): Shown {
   const canvas = document.createElement('canvas');
   canvas.setAttribute('aria-hidden', 'true');
@@ -101,7 +106,7 @@ function showCrowd(): Shown {
     renderer: 'crowd', faces, crowd,
     layout(g) {
       canvas.style.height = `${g.rows * g.h}px`;
-      faces.forEach((f, i) => f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }));
+      placeInGrid(faces, g);
     },
     destroy() {
       crowd.destroy();
@@ -121,7 +126,7 @@ function showWorkers(): Shown {
     renderer: 'workers', faces, workerCrowd: crowd,
     layout(g) {
       host.style.height = `${g.rows * g.h}px`;
-      faces.forEach((f, i) => f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }));
+      placeInGrid(faces, g);
     },
     destroy() {
       crowd.destroy();

@@ -176,23 +176,27 @@ describe('the faces of a worker crowd', () => {
   });
 });
 
+/** Two faces in a worker crowd, one fading to `set`: what was drawn on the page's canvases and what arrived. */
+const twoFaces = (p: Page, set: Record<string, number>) => p.evaluate(async (set) => {
+  const { G, T } = window as any;
+  const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
+  const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+  crowd.add({ x: 100, y: 0, width: 100, height: 120 });
+  const seen: string[] = [];
+  a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
+  a.setEmotion(set, 0.3);
+  await T.wait(900);
+  const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
+  const workers = crowd.workers;
+  crowd.destroy();
+  return { workers, inked, seen };
+}, set);
+
 describe('where workers cannot draw, the page does', () => {
   it('without OffscreenCanvas: the bands are drawn on the page, the same faces and events', async () => {
     const p = await h.open('<div id="box"></div>', { head: '<script>delete window.OffscreenCanvas;</script>' });
     await p.evaluate(HELPERS);
-    const r = await p.evaluate(async () => {
-      const { G, T } = window as any;
-      const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
-      const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
-      crowd.add({ x: 100, y: 0, width: 100, height: 120 });
-      const seen: string[] = [];
-      a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
-      a.setEmotion({ sadness: 1 }, 0.2);
-      await T.wait(600);
-      const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
-      crowd.destroy();
-      return { workers: crowd.workers, inked, seen };
-    });
+    const r = await twoFaces(p, { sadness: 1 });
     await p.close();
     expect(r.workers).toBe(0);
     expect(r.inked.every((n: number) => n > 3000)).toBe(true);
@@ -205,20 +209,7 @@ describe('where workers cannot draw, the page does', () => {
       h2.server.file('/dist/grimace-face.crowd-worker.js', 'throw new Error("a broken worker file");', 'text/javascript');
       const p = await h2.open('<div id="box"></div>');
       await p.evaluate(HELPERS);
-      const r = await p.evaluate(async () => {
-        const { G, T } = window as any;
-        const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
-        const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
-        crowd.add({ x: 100, y: 0, width: 100, height: 120 });
-        const seen: string[] = [];
-        a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
-        a.setEmotion({ surprise: 1 }, 0.3);
-        await T.wait(900);
-        const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
-        const workers = crowd.workers;
-        crowd.destroy();
-        return { workers, inked, seen, emotion: a.getEmotion() };
-      });
+      const r = await twoFaces(p, { surprise: 1 });
       expect(r.workers).toBe(0);
       expect(r.inked.every((n: number) => n > 3000)).toBe(true);
       expect(r.seen).toEqual(['{"surprise":1}']);
