@@ -84,6 +84,8 @@ scope.onmessage = ({ data }) => {
     case 'init':
       canvas = data.canvas;
       ctx = canvas.getContext('2d');
+      // The page draws the band itself then (its worker error handler).
+      if (!ctx) throw new Error('no 2D context for an OffscreenCanvas in this worker');
       cache = data.cacheBytes === false ? false : new FrameCache(data.cacheBytes);
       break;
     case 'face':

@@ -10,7 +10,7 @@ import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } 
 import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
 import { displayRatio } from './canvas-box.js';
 import type { BandFace, FromWorker, ToWorker } from './crowd-protocol.js';
-import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, crowdFace, newCrowdFace } from './crowd.js';
+import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, checkPixelRatio, crowdFace, newCrowdFace } from './crowd.js';
 import { cssTheme } from './css-theme.js';
 import type { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
@@ -53,8 +53,8 @@ interface Member {
   /** Changes so far; the seq of a fade whose end a worker has yet to report (0: none). */
   seq: number;
   awaiting: number;
-  /** Changes made before the face had a band, and the state they started from. */
-  queued: CrowdCall[];
+  /** Changes made before the face had a band (with their seq), and the state they started from. */
+  queued: { readonly seq: number; readonly call: CrowdCall }[];
   readonly start: { readonly emotions: Readonly<Record<string, number>>; readonly exaggeration: number };
 }
 
@@ -68,8 +68,8 @@ interface Band {
   drawn: number;
   /** The band's pixel size and faces (boxes relative to the band, in CSS pixels). */
   layout(width: number, height: number, ratio: number, faces: readonly BandFace[], members: readonly Member[]): void;
-  /** A change of one of its faces (already made in the face's state on the page). */
-  call(member: Member, call: CrowdCall): void;
+  /** Change `seq` of one of its faces (already made in the face's state on the page). */
+  call(member: Member, call: CrowdCall, seq: number): void;
   /** Draws again (a page band; a worker band draws by itself). */
   paint(): void;
   destroy(): void;
@@ -79,6 +79,9 @@ const faceIds = new WeakMap<Face, number>();
 let faceCount = 0;
 const faceId = (face: Face): number => faceIds.get(face) ?? (faceIds.set(face, ++faceCount), faceCount);
 
+/** Ends a state's fade where it was going (the page's copy of a face a worker fades). */
+const settle = (state: FaceState): void => void state.step(Infinity);
+
 /** Whether this browser can draw a canvas in a module worker. */
 const canUseWorkers = (): boolean =>
   typeof Worker === 'function' && typeof OffscreenCanvas === 'function' && typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
@@ -87,6 +90,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   if (!element || typeof element.appendChild !== 'function' || element instanceof HTMLCanvasElement) {
     throw new TypeError('createWorkerCrowd(element, options): element must be an element to hold the canvases (not a <canvas>: use createCrowd for one canvas)');
   }
+  checkPixelRatio('createWorkerCrowd(element, options)', options.pixelRatio);
   const count = options.workers ?? 2;
   if (!Number.isInteger(count) || count < 1 || count > 8) throw new TypeError(`createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got ${String(count)}`);
   const cache: FrameCache | false = options.cache ?? sharedFrameCache;
@@ -98,6 +102,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   if (!element.hasAttribute('role')) element.setAttribute('role', 'img');
 
   const members: Member[] = [];
+  const byId = new Map<number, Member>();
   /** Faces of page bands whose frames changed since those bands last painted. */
   const pending = new Set<Member>();
   let ids = 0;
@@ -187,8 +192,14 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     const canvas = newCanvas();
     const known = new Set<number>();
     const post = (message: ToWorker, transfer: Transferable[] = []): void => worker.postMessage(message, transfer);
-    const offscreen = canvas.transferControlToOffscreen();
-    post({ type: 'init', canvas: offscreen, cacheBytes }, [offscreen]);
+    try {
+      const offscreen = canvas.transferControlToOffscreen();
+      post({ type: 'init', canvas: offscreen, cacheBytes }, [offscreen]);
+    } catch (e) {
+      worker.terminate();
+      canvas.remove();
+      throw e;
+    }
     let last: Parameters<Band['layout']> | null = null;
     const band: Band = {
       canvas,
@@ -209,8 +220,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         }
         post({ type: 'layout', width, height, ratio, faces: list });
       },
-      call(member, call) {
-        post({ type: 'call', id: member.id, seq: member.seq, call });
+      call(member, call, seq) {
+        post({ type: 'call', id: member.id, seq, call });
       },
       paint() {},
       destroy() {
@@ -219,26 +230,28 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       },
     };
     worker.onmessage = ({ data }: MessageEvent<FromWorker>) => {
+      if (destroyed) return;
       if (data.type === 'painted') {
         band.frames++;
         band.cached += data.cached;
         band.drawn += data.drawn;
         for (const [id, seq] of data.arrived) {
-          const m = band.members.find((x) => x.id === id);
-          if (m && m.awaiting === seq) arrived(m);
+          const m = byId.get(id); // not a face that has left
+          if (m && m.band === band && m.awaiting === seq) arrived(m);
         }
       } else if (data.type === 'warning') console.warn(`grimace-face crowd: ${data.message}`);
       else if (data.type === 'image') void overlayBitmap(data.href, data.fallback).then((image) => post({ type: 'image', request: data.request, image }, image ? [image.bitmap] : []));
     };
     worker.onerror = (e) => {
       e.preventDefault();
+      if (destroyed) return;
       console.warn(`grimace-face crowd: a worker failed (${e.message || 'it did not load'}); its faces are drawn on the page's thread`);
       replace(band, last);
     };
     return band;
   }
 
-  /** A fade has ended: the face's emotionset event. */
+    /** A fade has ended: the face's emotionset event. */
   function arrived(m: Member): void {
     m.awaiting = 0;
     m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));
@@ -252,11 +265,10 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     next.canvas.style.cssText = failed.canvas.style.cssText;
     failed.destroy();
     bands[i] = next;
-    for (const m of failed.members) {
-      m.band = next;
-      m.awaiting = 0; // the page's ticker steps its state now, and says when it arrives
-    }
+    for (const m of failed.members) m.band = next;
     if (last) next.layout(...last);
+    // Their states on the page are at their targets: a fade the worker had not finished has arrived.
+    for (const m of failed.members) if (m.awaiting && byId.has(m.id)) arrived(m);
     wake();
   }
 
@@ -290,10 +302,20 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       });
       band.layout(width, height, r, faces, own);
       for (const m of joining) {
-        const moved = m.band !== null;
+        const from = m.band;
         m.band = band;
-        if (moved && m.awaiting) arrived(m); // it moved mid-fade: it is shown at its target
-        for (const call of m.queued.splice(0)) band.call(m, call);
+        if (from) {
+          // Moved mid-fade: it is shown at its target now.
+          if (from.inWorker ? m.awaiting !== 0 : m.state.isFading) {
+            settle(m.state);
+            arrived(m);
+          }
+        } else if (band.inWorker) {
+          // Placed for the first time: the worker makes the changes made so far, from the start.
+          settle(m.state);
+          for (const q of m.queued) band.call(m, q.call, q.seq);
+        } else m.awaiting = 0; // the page's ticker steps its state, changes and all
+        m.queued.length = 0;
       }
     });
   }
@@ -302,19 +324,19 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     tick: (now) => {
       if (destroyed) return false;
       if (!placed || ratio() !== shownRatio) place();
-      // The page steps only the faces it draws; workers run their own.
-      let fading = false;
-      for (const m of members) {
+      // The page steps only the faces it draws; workers run their own. (A copy: an event's
+      // listener may add or remove faces.)
+      for (const m of [...members]) {
         if (m.band?.inWorker !== false) continue;
         const progress = m.state.step(now);
         if (progress === undefined) continue;
         pending.add(m);
         if (progress === 'arrived') arrived(m);
-        else fading = true;
       }
       for (const band of bands) if (!band.inWorker && band.members.some((m) => pending.has(m))) band.paint();
       pending.clear();
-      return fading;
+      // On while the page has fades to step, or faces to place (a listener may have started either).
+      return !placed || members.some((m) => m.band?.inWorker === false && m.state.isFading);
     },
   };
   /** Something changed: `layout` when faces came, left, moved or changed colours. */
@@ -359,16 +381,21 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       const { box, face, state } = newCrowdFace(o);
       const api = crowdFace(face, state, box, {
         changed(call) {
-          member.seq++;
+          const seq = ++member.seq;
           member.awaiting = 0;
           if (member.band?.inWorker === false) {
-            member.band.call(member, call);
+            member.band.call(member, call, seq);
             return;
           }
-          // A fade (the page's state says so): the worker says when it ends; a jump has arrived.
-          if (state.isFading) member.awaiting = member.seq;
-          if (member.band) member.band.call(member, call);
-          else member.queued.push(call);
+          if (state.isFading) member.awaiting = seq;
+          if (!member.band) {
+            member.queued.push({ seq, call }); // for a worker band, once placed
+            return;
+          }
+          // A fade: its worker says when it ends, and the page's copy of the state goes to its
+          // target at once (it is not drawn; a page band taking the face over shows the target).
+          settle(state);
+          member.band.call(member, call, seq);
         },
         moved(next) {
           member.box = next;
@@ -378,6 +405,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
           const i = members.indexOf(member);
           if (i < 0) return;
           members.splice(i, 1);
+          byId.delete(member.id);
           label();
           wake(true);
         },
@@ -387,6 +415,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         start: { emotions: state.getEmotion(), exaggeration: state.exaggeration },
       };
       members.push(member);
+      byId.set(member.id, member);
       label();
       wake(true);
       return api;
@@ -408,6 +437,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       resolution?.removeEventListener('change', onResolution);
       for (const band of bands) band.destroy();
       members.length = 0;
+      byId.clear();
     },
   };
 }

@@ -67,6 +67,13 @@ export interface Crowd {
   destroy(): void;
 }
 
+/** A crowd's `pixelRatio` option: a finite number above 0, or undefined (the display's). */
+export function checkPixelRatio(fn: string, ratio: unknown): void {
+  if (ratio !== undefined && !(typeof ratio === 'number' && Number.isFinite(ratio) && ratio > 0)) {
+    throw new TypeError(`${fn}: pixelRatio must be a finite number above 0 (device pixels per CSS pixel); got ${String(ratio)}`);
+  }
+}
+
 export function checkBox(fn: string, box: CanvasBox): CanvasBox {
   if (typeof box !== 'object' || box === null) throw new TypeError(`${fn}: the box must be an object { x, y, width, height }`);
   for (const k of ['x', 'y', 'width', 'height'] as const) {
@@ -139,6 +146,7 @@ export function crowdFace(face: Face, state: FaceState, box: CanvasBox, hooks: C
 /** A crowd drawn on `canvas` (its CSS size is the drawing's size; the pixels follow it). */
 export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {}): Crowd {
   if (!canvas || typeof canvas.getContext !== 'function') throw new TypeError('createCrowd(canvas, options): canvas must be a <canvas> element');
+  checkPixelRatio('createCrowd(canvas, options)', options.pixelRatio);
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('createCrowd: no 2D canvas context');
   const cache = options.cache ?? sharedFrameCache;

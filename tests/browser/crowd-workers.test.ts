@@ -1,10 +1,13 @@
 // createWorkerCrowd in Chromium: the same pictures as the one-canvas crowd (1× and 2×), the
 // faces' API and events with the fades run in workers, accessibility, theming, many faces added
 // and removed with nothing left behind, and the page's thread taking over where workers cannot
-// draw (no OffscreenCanvas) or a worker fails to start.
+// draw (no OffscreenCanvas) or a worker fails, at its start or later, and faces moving between
+// the page's bands and the workers' mid-fade.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startHarness, type Harness } from './harness.js';
+import { ROOT, startHarness, type Harness } from './harness.js';
 
 let h: Harness;
 let page: Page;
@@ -166,13 +169,17 @@ describe('the faces of a worker crowd', () => {
   it('refuses what it cannot use, with messages that say why', async () => {
     const r = await page.evaluate(() => {
       const { G } = window as any;
-      const tries = [() => G.createWorkerCrowd(document.createElement('canvas')), () => G.createWorkerCrowd(null), () => G.createWorkerCrowd(document.createElement('div'), { workers: 0 }), () => G.createWorkerCrowd(document.createElement('div'), { workers: 1.5 })];
+      const div = () => document.createElement('div');
+      const tries = [() => G.createWorkerCrowd(document.createElement('canvas')), () => G.createWorkerCrowd(null), () => G.createWorkerCrowd(div(), { workers: 0 }), () => G.createWorkerCrowd(div(), { workers: 1.5 }),
+        () => G.createWorkerCrowd(div(), { pixelRatio: 0 }), () => G.createCrowd(document.createElement('canvas'), { pixelRatio: NaN })];
       return tries.map((t) => { try { t(); return 'no error'; } catch (e: any) { return `${e.name}: ${e.message}`; } });
     });
     expect(r[0]).toMatch(/^TypeError: createWorkerCrowd\(element, options\): element must be an element .*not a <canvas>/);
     expect(r[1]).toMatch(/^TypeError: createWorkerCrowd/);
     expect(r[2]).toBe('TypeError: createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got 0');
     expect(r[3]).toMatch(/got 1\.5$/);
+    expect(r[4]).toBe('TypeError: createWorkerCrowd(element, options): pixelRatio must be a finite number above 0 (device pixels per CSS pixel); got 0');
+    expect(r[5]).toBe('TypeError: createCrowd(canvas, options): pixelRatio must be a finite number above 0 (device pixels per CSS pixel); got NaN');
   });
 });
 
@@ -215,6 +222,110 @@ describe('where workers cannot draw, the page does', () => {
       expect(r.seen).toEqual(['{"surprise":1}']);
       expect(h2.warnings.filter((w) => /a worker failed/.test(w))).toHaveLength(2);
       expect(h2.problems.filter((x) => x.kind === 'pageerror')).toEqual([]);
+    } finally {
+      await h2.close();
+    }
+  });
+});
+
+/**
+ * A harness whose crowd worker is the real one wrapped: after the first layout it is given
+ * (one listing face `crashId`, if given), it throws `delay` ms later, as a worker that breaks.
+ */
+async function crashingWorkers(delay: number, crashId?: number): Promise<Harness> {
+  const h2 = await startHarness();
+  h2.server.file('/dist/real-crowd-worker.js', readFileSync(join(ROOT, 'dist/grimace-face.crowd-worker.js')), 'text/javascript');
+  h2.server.file('/dist/grimace-face.crowd-worker.js', `import './real-crowd-worker.js';
+const real = self.onmessage;
+let first = true;
+self.onmessage = (e) => {
+  real(e);
+  if (e.data.type !== 'layout' || !first) return;
+  first = false;
+  if (${crashId === undefined ? 'true' : `e.data.faces.some((f) => f.id === ${crashId})`}) setTimeout(() => { throw new Error('a worker that breaks'); }, ${delay});
+};`, 'text/javascript');
+  return h2;
+}
+
+describe('every emotionset once, wherever a face is drawn', () => {
+  it('on the page: a fade started from an emotionset listener runs and arrives too', async () => {
+    const p = await h.open('<div id="box"></div>', { head: '<script>delete window.OffscreenCanvas;</script>' });
+    await p.evaluate(HELPERS);
+    const r = await p.evaluate(async () => {
+      const { G, T } = window as any;
+      const crowd = G.createWorkerCrowd(T.host(100, 120), { workers: 1 });
+      const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+      const next = [{ joy: 1 }, { fear: 1 }, { anger: 1 }];
+      const seen: string[] = [];
+      a.addEventListener('emotionset', (e: any) => {
+        seen.push(JSON.stringify(e.detail.emotions));
+        const set = next.shift();
+        if (set) a.setEmotion(set, 0.15);
+      });
+      a.setEmotion({ sadness: 1 }, 0.15);
+      await T.wait(1200);
+      crowd.destroy();
+      return seen;
+    });
+    await p.close();
+    expect(r).toEqual(['{"sadness":1}', '{"joy":1}', '{"fear":1}', '{"anger":1}']);
+  });
+
+  it('a worker that breaks later: a fade it finished is not told again; one it had not finished arrives once', async () => {
+    const h2 = await crashingWorkers(700);
+    try {
+      const p = await h2.open('<div id="box"></div>');
+      await p.evaluate(HELPERS);
+      const r = await p.evaluate(async () => {
+        const { G, T } = window as any;
+        const crowd = G.createWorkerCrowd(T.host(100, 120), { workers: 1 });
+        const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+        const seen: string[] = [];
+        a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
+        a.setEmotion({ joy: 1 }, 0.15); // arrives in the worker
+        await T.wait(450);
+        a.setEmotion({ fear: 1 }, 2); // still fading when the worker breaks
+        await T.wait(1200);
+        const out = { seen, workers: crowd.workers, inked: T.inked(crowd.canvases[0].getContext('2d').getImageData(0, 0, 100, 120).data) };
+        crowd.destroy();
+        return out;
+      });
+      expect(r.workers).toBe(0);
+      expect(r.seen).toEqual(['{"joy":1}', '{"fear":1}']);
+      expect(r.inked).toBeGreaterThan(3000);
+      expect(h2.warnings.filter((w) => /a worker failed/.test(w))).toHaveLength(1);
+    } finally {
+      await h2.close();
+    }
+  });
+
+  it('faces moved mid-fade between a band on the page and a worker\'s arrive once, at the move', async () => {
+    const h2 = await crashingWorkers(0, 1); // the first band's worker breaks: that band is the page's
+    try {
+      const p = await h2.open('<div id="box"></div>');
+      await p.evaluate(HELPERS);
+      const r = await p.evaluate(async () => {
+        const { G, T } = window as any;
+        const crowd = G.createWorkerCrowd(T.host(300, 240), { workers: 2 });
+        const f = [[0, 0], [100, 0], [0, 120], [100, 120]].map(([x, y]) => crowd.add({ x, y, width: 100, height: 120 }));
+        const seen: string[] = [];
+        f.forEach((face: any, i: number) => face.addEventListener('emotionset', (e: any) => seen.push(`${i + 1} ${JSON.stringify(e.detail.emotions)}`)));
+        await T.wait(500);
+        const mixed = crowd.workers;
+        f[0].setEmotion({ joy: 1 }, 2); // on the page's band
+        f[3].setEmotion({ anger: 1 }, 2); // in the worker's band
+        await T.wait(100);
+        f[0].setBox({ x: 200, y: 120, width: 100, height: 120 }); // into the worker's band
+        await T.wait(100);
+        const afterFirst = [...seen];
+        f[3].setBox({ x: 200, y: 0, width: 100, height: 120 }); // into the page's band
+        await T.wait(2500);
+        crowd.destroy();
+        return { mixed, afterFirst, seen };
+      });
+      expect(r.mixed).toBe(1);
+      expect(r.afterFirst).toEqual(['1 {"joy":1}']);
+      expect(r.seen).toEqual(['1 {"joy":1}', '4 {"anger":1}']);
     } finally {
       await h2.close();
     }
