@@ -102,7 +102,7 @@ export interface CanvasRenderer {
    * Draws the frame into `ctx`, fitted into `box` (CSS pixels), with `pixelRatio` device pixels
    * per CSS pixel (the context's transform is set, and left as identity). Returns 'cache' when
    * the picture came from the frame cache, 'drawn' otherwise. `fading`: the frame is one of a
-   * fade, a new picture every time, so the cache is not asked (its key costs as much as a face's geometry).
+   * fade, a new picture every time, so the cache is not asked (building its key is wasted work then).
    */
   draw(ctx: Ctx, frame: Frame, box: CanvasBox, pixelRatio: number, fading?: boolean): 'cache' | 'drawn';
   /** New theme colours (what CSS gives the page's --grimace-* properties, say). */
