@@ -22,7 +22,7 @@ export interface CanvasView {
 export function createCanvasView(doc: Document, face: Face, warn: (message: string) => void): CanvasView {
   const canvas = doc.createElement('canvas');
   let frame: Frame | null = null;
-  let themeKey = '';
+  let themed = false;
   const renderer = createCanvasRenderer(face, { onChange: () => draw(), onWarning: warn });
   const ratio = (): number => displayRatio(canvas);
 
@@ -37,12 +37,8 @@ export function createCanvasView(doc: Document, face: Face, warn: (message: stri
 
   function refreshTheme(): void {
     if (!canvas.isConnected) return;
-    const theme = cssTheme(canvas, face);
-    const key = JSON.stringify(theme);
-    if (key === themeKey) return;
-    themeKey = key;
-    renderer.setTheme(theme);
-    draw();
+    themed = true;
+    if (renderer.setTheme(cssTheme(canvas, face))) draw();
   }
 
   // A new size (the element resized, the page zoomed) or a new pixel ratio (moved to another display).
@@ -67,7 +63,7 @@ export function createCanvasView(doc: Document, face: Face, warn: (message: stri
     },
     update(next) {
       frame = next;
-      if (!themeKey) refreshTheme();
+      if (!themed) refreshTheme();
       draw();
     },
     refreshTheme,

@@ -22,7 +22,7 @@ let canvas: OffscreenCanvas | null = null;
 let cache: FrameCache | false = false;
 let ratio = 1;
 const faces = new Map<number, Face>();
-const members = new Map<number, { readonly state: FaceState; readonly renderer: CanvasRenderer; box: CanvasBox; theme: string; seq: number }>();
+const members = new Map<number, { readonly state: FaceState; readonly renderer: CanvasRenderer; box: CanvasBox; seq: number }>();
 const requests = new Map<number, (image: OverlayImage | null) => void>();
 let requestCount = 0;
 let dirty = false, scheduled = false;
@@ -102,17 +102,15 @@ scope.onmessage = ({ data }) => {
       const listed = new Set<number>();
       for (const f of data.faces) {
         listed.add(f.id);
-        const theme = JSON.stringify(f.theme);
         const m = members.get(f.id);
         if (m) {
           m.box = f.box;
-          if (m.theme !== theme) m.renderer.setTheme(f.theme);
-          m.theme = theme;
+          m.renderer.setTheme(f.theme);
           continue;
         }
         const face = faces.get(f.faceId)!;
         const renderer = createCanvasRenderer(face, { theme: f.theme, cache, onChange: changed, onWarning: warn, loadImage });
-        members.set(f.id, { state: new FaceState(face, f.emotions, f.exaggeration), renderer, box: f.box, theme, seq: 0 });
+        members.set(f.id, { state: new FaceState(face, f.emotions, f.exaggeration), renderer, box: f.box, seq: 0 });
       }
       for (const [id, m] of members) if (!listed.has(id)) { m.renderer.destroy(); members.delete(id); }
       changed();

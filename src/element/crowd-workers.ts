@@ -132,7 +132,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   function pageBand(): Band {
     const canvas = newCanvas();
     const ctx = canvas.getContext('2d')!;
-    const renderers = new Map<number, { readonly renderer: CanvasRenderer; theme: string }>();
+    const renderers = new Map<number, CanvasRenderer>();
     let faces: readonly BandFace[] = [], r = 1;
     const band: Band = {
       canvas,
@@ -150,15 +150,11 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         faces = list;
         band.members = own;
         const listed = new Set(list.map((f) => f.id));
-        for (const [id, entry] of renderers) if (!listed.has(id)) { entry.renderer.destroy(); renderers.delete(id); }
+        for (const [id, renderer] of renderers) if (!listed.has(id)) { renderer.destroy(); renderers.delete(id); }
         for (const m of own) {
-          const theme = JSON.stringify(m.theme);
-          const known = renderers.get(m.id);
-          if (!known) renderers.set(m.id, { renderer: createCanvasRenderer(m.face, { theme: m.theme, cache, onChange: () => band.paint(), onWarning: (w) => console.warn(`grimace-face crowd: ${w}`) }), theme });
-          else if (known.theme !== theme) {
-            known.renderer.setTheme(m.theme);
-            known.theme = theme;
-          }
+          const renderer = renderers.get(m.id);
+          if (renderer) renderer.setTheme(m.theme);
+          else renderers.set(m.id, createCanvasRenderer(m.face, { theme: m.theme, cache, onChange: () => band.paint(), onWarning: (w) => console.warn(`grimace-face crowd: ${w}`) }));
         }
         band.paint();
       },
@@ -172,12 +168,12 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         band.frames++;
         faces.forEach((f, i) => {
           const { state } = band.members[i]!;
-          if (renderers.get(f.id)!.renderer.draw(ctx, state.frame, f.box, r, state.isFading) === 'cache') band.cached++;
+          if (renderers.get(f.id)!.draw(ctx, state.frame, f.box, r, state.isFading) === 'cache') band.cached++;
           else band.drawn++;
         });
       },
       destroy() {
-        for (const entry of renderers.values()) entry.renderer.destroy();
+        for (const renderer of renderers.values()) renderer.destroy();
         canvas.remove();
       },
     };
@@ -251,7 +247,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     return band;
   }
 
-    /** A fade has ended: the face's emotionset event. */
+  /** A fade has ended: the face's emotionset event. */
   function arrived(m: Member): void {
     m.awaiting = 0;
     m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));

@@ -105,8 +105,11 @@ export interface CanvasRenderer {
    * fade, a new picture every time, so the cache is not asked (building its key is wasted work then).
    */
   draw(ctx: Ctx, frame: Frame, box: CanvasBox, pixelRatio: number, fading?: boolean): 'cache' | 'drawn';
-  /** New theme colours (what CSS gives the page's --grimace-* properties, say). */
-  setTheme(theme: Readonly<Record<string, string>> | undefined): void;
+  /**
+   * New theme colours (what CSS gives the page's --grimace-* properties, say). Returns whether
+   * the picture changes; the same colours as before cost a comparison, and warn only once.
+   */
+  setTheme(theme: Readonly<Record<string, string>> | undefined): boolean;
   destroy(): void;
 }
 
@@ -341,6 +344,8 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
   const warn = options.onWarning ?? (() => {});
   const cache = options.cache === false ? null : options.cache ?? sharedFrameCache;
   let program = compileProgram(face, themeMap(options.theme, warn, faceThemeSlots(face)));
+  /** The theme as last given, so that giving it again does nothing. */
+  let themeKey = JSON.stringify(options.theme ?? {});
   let destroyed = false;
   /** The overlay images, once loaded (null: failed), by index. */
   const loaded: (OverlayImage | null | undefined)[] = [];
@@ -427,10 +432,14 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
       return 'drawn';
     },
     setTheme(theme) {
+      const key = JSON.stringify(theme ?? {});
+      if (key === themeKey) return false;
+      themeKey = key;
       const next = compileProgram(face, themeMap(theme, warn, faceThemeSlots(face)));
-      if (next.id === program.id) return;
+      if (next.id === program.id) return false;
       program = next;
       layers = null;
+      return true;
     },
     destroy() {
       destroyed = true;
