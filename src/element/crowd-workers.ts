@@ -10,8 +10,7 @@ import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } 
 import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
 import { displayRatio } from './canvas-box.js';
 import type { BandFace, FromWorker, ToWorker } from './crowd-protocol.js';
-import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, checkPixelRatio, crowdFace, newCrowdFace } from './crowd.js';
-import { cssTheme } from './css-theme.js';
+import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, checkPixelRatio, countLabel, crowdFace, crowdTheme, newCrowdFace } from './crowd.js';
 import type { FaceState } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
 
@@ -98,8 +97,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   const cacheBytes = cache === false ? false : Math.floor(cache.maxBytes / count);
   const ratio = (): number => options.pixelRatio ?? displayRatio(element);
   if (getComputedStyle(element).position === 'static') element.style.position = 'relative';
-  const authorLabel = element.hasAttribute('aria-label');
-  if (!element.hasAttribute('role')) element.setAttribute('role', 'img');
+  const labelCount = countLabel(element);
 
   const members: Member[] = [];
   const byId = new Map<number, Member>();
@@ -356,10 +354,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   };
   watchResolution();
 
-  function label(): void {
-    if (!authorLabel) element.setAttribute('aria-label', members.length === 1 ? '1 face' : `${members.length} faces`);
-  }
-  const themeFor = (face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> => ({ ...(element.isConnected ? cssTheme(element, face) : {}), ...own });
+  const label = (): void => labelCount(members.length);
 
   return {
     element,
@@ -407,7 +402,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         },
       });
       const member: Member = {
-        id: ++ids, api, state, face, box, own: o.theme, theme: themeFor(face, o.theme), band: null, seq: 0, awaiting: 0, queued: [],
+        id: ++ids, api, state, face, box, own: o.theme, theme: crowdTheme(element, face, o.theme), band: null, seq: 0, awaiting: 0, queued: [],
         start: { emotions: state.getEmotion(), exaggeration: state.exaggeration },
       };
       members.push(member);
@@ -417,7 +412,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       return api;
     },
     refreshTheme() {
-      for (const m of members) m.theme = themeFor(m.face, m.own);
+      for (const m of members) m.theme = crowdTheme(element, m.face, m.own);
       wake(true);
     },
     get stats() {

@@ -85,6 +85,23 @@ export function checkBox(fn: string, box: CanvasBox): CanvasBox {
   return { x: box.x, y: box.y, width: box.width, height: box.height };
 }
 
+/**
+ * Gives a crowd's `host` role="img" (unless it has a role) and returns what labels it with the
+ * count of its faces (unless the page gave it a label of its own).
+ */
+export function countLabel(host: Element): (count: number) => void {
+  const own = host.hasAttribute('aria-label');
+  if (!host.hasAttribute('role')) host.setAttribute('role', 'img');
+  return (count) => {
+    if (!own) host.setAttribute('aria-label', count === 1 ? '1 face' : `${count} faces`);
+  };
+}
+
+/** A crowd face's colours: its host's --grimace-* CSS (once the host is in a page), then its own. */
+export function crowdTheme(host: Element, face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> {
+  return { ...(host.isConnected ? cssTheme(host, face) : {}), ...own };
+}
+
 /** The box, face and state of a face given to crowd.add (checked: a TypeError names what is wrong). */
 export function newCrowdFace(o: CrowdFaceOptions): { box: CanvasBox; face: Face; state: FaceState } {
   if (typeof o !== 'object' || o === null) throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
@@ -155,8 +172,8 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   let destroyed = false;
   let frames = 0, cached = 0, drawn = 0;
   const ratio = (): number => options.pixelRatio ?? displayRatio(canvas);
-  const authorLabel = canvas.hasAttribute('aria-label');
-  if (!canvas.hasAttribute('role')) canvas.setAttribute('role', 'img');
+  const labelCount = countLabel(canvas);
+  const label = (): void => labelCount(members.length);
 
   interface Member {
     readonly api: CrowdFace;
@@ -201,14 +218,6 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     }
   }
 
-  function label(): void {
-    if (!authorLabel) canvas.setAttribute('aria-label', members.length === 1 ? '1 face' : `${members.length} faces`);
-  }
-
-  function themeFor(face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> {
-    return { ...(canvas.isConnected ? cssTheme(canvas, face) : {}), ...own };
-  }
-
   const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => wake()) : null;
   resize?.observe(canvas);
 
@@ -220,7 +229,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     add(o) {
       if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
       const { box, face, state } = newCrowdFace(o);
-      const renderer = createCanvasRenderer(face, { cache, theme: themeFor(face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
+      const renderer = createCanvasRenderer(face, { cache, theme: crowdTheme(canvas, face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
       const api = crowdFace(face, state, box, {
         changed: () => wake(),
         moved(next) {
@@ -243,7 +252,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
       return api;
     },
     refreshTheme() {
-      for (const m of members) m.renderer.setTheme(themeFor(m.state.face, m.theme));
+      for (const m of members) m.renderer.setTheme(crowdTheme(canvas, m.state.face, m.theme));
       wake();
     },
     get stats() {
