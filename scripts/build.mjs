@@ -35,9 +35,9 @@ await writeDefaultFace(root);
 const workerFile = {
   name: 'crowd-worker-file',
   setup(b) {
-    b.onLoad({ filter: /crowd-workers\.ts$/ }, (a) => {
+    b.onLoad({ filter: /crowd-bands\.ts$/ }, (a) => {
       const source = readFileSync(a.path, 'utf8');
-      if (!source.includes("new URL('./crowd-worker.js', import.meta.url)")) throw new Error('build: crowd-workers.ts no longer starts ./crowd-worker.js as the build expects');
+      if (!source.includes("new URL('./crowd-worker.js', import.meta.url)")) throw new Error('build: crowd-bands.ts no longer starts ./crowd-worker.js as the build expects');
       return { contents: source.replace("new URL('./crowd-worker.js', import.meta.url)", "new URL('./grimace-face.crowd-worker.js', import.meta.url)"), loader: 'ts' };
     });
   },

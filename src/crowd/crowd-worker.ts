@@ -7,11 +7,12 @@
 // timelines its faces speak (sent once) each frame.
 import { registerFace } from '../core/check.js';
 import type { Face } from '../core/types.js';
-import { type CanvasBox, type CanvasRenderer, type OverlayImage, createCanvasRenderer } from '../render/canvas.js';
+import { type CanvasRenderer, type OverlayImage, createCanvasRenderer } from '../render/canvas.js';
 import { FrameCache } from '../render/frame-cache.js';
 import type { FromWorker, ToWorker } from './crowd-protocol.js';
 import { FaceState } from '../element/state.js';
 import { CrowdLife, applyLifeCall, isOverlayCall } from './crowd-life.js';
+import { MOVING, REPAINT, type LoopFace, type StepEvents, drawFace, stepFace } from './crowd-loop.js';
 
 interface WorkerScope {
   onmessage: ((e: MessageEvent<ToWorker>) => void) | null;
@@ -26,7 +27,12 @@ let cache: FrameCache | false = false;
 let ratio = 1;
 const faces = new Map<number, Face>();
 /** The band's faces; `moved`: its picture is new this frame (drawn without the frame cache). */
-const members = new Map<number, { readonly state: FaceState; readonly life: CrowdLife; readonly renderer: CanvasRenderer; box: CanvasBox; seq: number; moved: boolean }>();
+interface Member extends LoopFace {
+  readonly id: number;
+  readonly renderer: CanvasRenderer;
+  seq: number;
+}
+const members = new Map<number, Member>();
 const requests = new Map<number, (image: OverlayImage | null) => void>();
 let requestCount = 0;
 let dirty = false, scheduled = false, paused = false;
@@ -59,38 +65,30 @@ function schedule(): void {
   frameLater(paint);
 }
 
+/** The band's faces' events of one frame, for the page. */
+const arrived: [number, number][] = [];
+const blinks: [number, number][] = [];
+const said: [number, number][] = [];
+const events: StepEvents<Member> = {
+  blinked: (m, times) => { for (const time of times) blinks.push([m.id, time]); },
+  spoken: (m, seq) => said.push([m.id, seq]),
+  arrived: (m) => arrived.push([m.id, m.seq]),
+};
+
 function paint(now: number): void {
   scheduled = false;
-  const arrived: [number, number][] = [];
-  const blinks: [number, number][] = [];
-  const said: [number, number][] = [];
-  let moving = false;
-  for (const [id, m] of members) {
-    if (m.life.moving) {
-      if (m.life.frame(now)) for (const time of m.life.blinks) blinks.push([id, time]);
-      if (m.life.speech?.ended) said.push([id, m.life.speech.ended]);
-      if (m.life.lifted(m.box.height, ratio)) dirty = true; // breathing moved it
-      if (m.life.moving) moving = true;
-    }
-    const progress = m.state.step(now);
-    m.moved = progress === 'fading' || progress === 'overlay';
-    if (progress === undefined) continue;
-    dirty = true;
-    if (progress === 'arrived') arrived.push([id, m.seq]);
-    else if (progress === 'fading') moving = true;
-  }
-  if (moving) schedule(); // the next frame too (it repaints only if a face changed)
+  arrived.length = blinks.length = said.length = 0;
+  let flags = 0;
+  for (const m of members.values()) flags |= stepFace(m, now, ratio, events);
+  if (flags & MOVING) schedule(); // the next frame too (it repaints only if a face changed)
   if (said.length) scope.postMessage({ type: 'spoken', faces: said });
-  if (!dirty || !ctx || !canvas) return;
+  if (!(dirty || flags & REPAINT) || !ctx || !canvas) return;
   dirty = false;
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.clearRect(0, 0, canvas.width, canvas.height);
-  let cached = 0, drawn = 0;
-  for (const m of members.values()) {
-    if (m.renderer.draw(ctx, m.state.frame, m.life.boxFor(m.box, ratio), ratio, m.moved) === 'cache') cached++;
-    else drawn++;
-  }
-  scope.postMessage({ type: 'painted', cached, drawn, arrived, blinks });
+  const counts = { cached: 0, drawn: 0 };
+  for (const m of members.values()) drawFace(ctx, m.renderer, m, m.box, ratio, counts);
+  scope.postMessage({ type: 'painted', ...counts, arrived, blinks });
 }
 
 scope.onmessage = ({ data }) => {
@@ -139,7 +137,7 @@ scope.onmessage = ({ data }) => {
         if (f.life) life.setLife(f.life, now, f.lifeMs, f.lifeFrozen);
         if (f.gaze[0] !== 0 || f.gaze[1] !== 0) life.lookAt(f.gaze[0], f.gaze[1], 0, now);
         if (f.speech) life.speak(f.speech);
-        members.set(f.id, { state, life, renderer, box: f.box, seq: 0, moved: false });
+        members.set(f.id, { id: f.id, state, life, renderer, box: f.box, seq: 0, moved: false });
       }
       for (const [id, m] of members) if (!listed.has(id)) { m.renderer.destroy(); members.delete(id); }
       changed();

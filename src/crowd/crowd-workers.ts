@@ -1,6 +1,6 @@
 // A crowd drawn in workers: createWorkerCrowd(element) splits its faces into bands (by
 // position, top to bottom), one canvas per band inside `element`, each drawn by a worker of
-// its own (crowd-worker.ts) through transferControlToOffscreen. A band's fades, drawing and
+// its own (crowd-bands.ts; crowd-worker.ts runs in it) through transferControlToOffscreen. A band's fades, drawing and
 // software raster then run on its worker's thread. The page keeps what has to be answered at
 // once (each change checked, getEmotion, the events, the CSS theme) and what workers cannot do
 // (decode the SVG overlays), and sends each change on; each face's life runs where the face is
@@ -8,13 +8,14 @@
 // and so does its speech (a timeline is sent once, and sampled where the face is drawn).
 // Where a browser cannot draw in workers, or a worker fails, the band is drawn on the page's
 // thread instead, with the same pictures.
-import type { Face } from '../core/types.js';
-import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } from '../render/canvas.js';
+import type { CanvasBox } from '../render/canvas.js';
 import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
 import { displayRatio } from '../element/canvas-box.js';
-import type { BandFace, FromWorker, ToWorker } from './crowd-protocol.js';
-import { type CrowdCall, type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, blinked, checkCrowdOptions, countLabel, contentOrigin, crowdFace, crowdTheme, faceSeed, newCrowdFace, pointerFollowers, spoken, watchMotion, watchShown } from './crowd.js';
-import { type CrowdLife, isOverlayCall } from './crowd-life.js';
+import type { BandFace } from './crowd-protocol.js';
+import { type CrowdFace, type CrowdFaceOptions, type CrowdOptions, type CrowdStats, blinked, checkCrowdOptions, countLabel, contentOrigin, crowdFace, crowdTheme, faceSeed, newCrowdFace, pointerFollowers, spoken, watchMotion, watchShown } from './crowd.js';
+import { isOverlayCall } from './crowd-life.js';
+import { REPAINT, type StepEvents, stepFace } from './crowd-loop.js';
+import { type Band, type BandHost, type LayoutArgs, type Member, faceId, pageBand, workerBand } from './crowd-bands.js';
 import type { FaceState } from '../element/state.js';
 import { sharedTicker, type TickerClient } from '../element/ticker.js';
 
@@ -45,51 +46,6 @@ export interface WorkerCrowdStats extends CrowdStats {
   readonly bands: readonly CrowdStats[];
 }
 
-interface Member {
-  readonly id: number;
-  readonly api: CrowdFace;
-  /** The face's state on the page: it checks each change and answers getEmotion; a page band draws it. */
-  readonly state: FaceState;
-  /** Its life on the page: run by a page band, kept (settings, clock, gaze) for a worker band's. */
-  readonly life: CrowdLife;
-  /** A page band's face whose picture is new this frame (drawn without the frame cache). */
-  moved: boolean;
-  readonly face: Face;
-  box: CanvasBox;
-  readonly own: Readonly<Record<string, string>> | undefined;
-  theme: Readonly<Record<string, string>>;
-  band: Band | null;
-  /** Changes so far; the seq of a fade whose end a worker has yet to report (0: none). */
-  seq: number;
-  awaiting: number;
-  /** Changes made before the face had a band (with their seq), and the state they started from. */
-  queued: { readonly seq: number; readonly call: CrowdCall }[];
-  readonly start: { readonly emotions: Readonly<Record<string, number>>; readonly exaggeration: number };
-}
-
-/** Where a band's faces are drawn: a worker, or the page's thread. */
-interface Band {
-  readonly canvas: HTMLCanvasElement;
-  readonly inWorker: boolean;
-  members: readonly Member[];
-  frames: number;
-  cached: number;
-  drawn: number;
-  /** The band's pixel size and faces (boxes relative to the band, in CSS pixels). */
-  layout(width: number, height: number, ratio: number, faces: readonly BandFace[], members: readonly Member[]): void;
-  /** Change `seq` of one of its faces (already made in the face's state on the page). */
-  call(member: Member, call: CrowdCall, seq: number): void;
-  /** Draws again (a page band; a worker band draws by itself). */
-  paint(): void;
-  /** Life's clocks stop (the crowd is not shown) or run again (a worker band's; the page's run in the tick). */
-  pause(paused: boolean): void;
-  destroy(): void;
-}
-
-const faceIds = new WeakMap<Face, number>();
-let faceCount = 0;
-const faceId = (face: Face): number => faceIds.get(face) ?? (faceIds.set(face, ++faceCount), faceCount);
-
 /** Ends a state's fade where it was going (the page's copy of a face a worker fades). */
 const settle = (state: FaceState): void => void state.step(Infinity);
 
@@ -119,157 +75,41 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   let ids = 0;
   let placed = false, destroyed = false, paused = false;
   let shownRatio = 0;
+  const host: BandHost = {
+    cache,
+    cacheBytes,
+    get paused() {
+      return paused;
+    },
+    get destroyed() {
+      return destroyed;
+    },
+    newCanvas() {
+      const canvas = element.ownerDocument.createElement('canvas');
+      canvas.setAttribute('aria-hidden', 'true');
+      canvas.style.cssText = 'position:absolute;left:0;top:0;width:0;height:0';
+      element.appendChild(canvas);
+      return canvas;
+    },
+    changed(member) {
+      pending.add(member);
+      wake();
+    },
+    member: (id) => byId.get(id),
+    arrived,
+    failed: replace,
+  };
   const useWorkers = canUseWorkers();
   const bands: Band[] = Array.from({ length: count }, () => {
     if (useWorkers) {
       try {
-        return workerBand();
+        return workerBand(host);
       } catch (e) {
         console.warn(`grimace-face crowd: no worker (${e instanceof Error ? e.message : String(e)}); the faces are drawn on the page's thread`);
       }
     }
-    return pageBand();
+    return pageBand(host);
   });
-
-  function newCanvas(): HTMLCanvasElement {
-    const canvas = element.ownerDocument.createElement('canvas');
-    canvas.setAttribute('aria-hidden', 'true');
-    canvas.style.cssText = 'position:absolute;left:0;top:0;width:0;height:0';
-    element.appendChild(canvas);
-    return canvas;
-  }
-
-  /** A band drawn on the page's thread, into a canvas of the page; the page's ticker runs its fades. */
-  function pageBand(): Band {
-    const canvas = newCanvas();
-    const ctx = canvas.getContext('2d')!;
-    const renderers = new Map<number, CanvasRenderer>();
-    let faces: readonly BandFace[] = [], r = 1;
-    const band: Band = {
-      canvas,
-      inWorker: false,
-      members: [],
-      frames: 0,
-      cached: 0,
-      drawn: 0,
-      layout(width, height, ratio, list, own) {
-        if (canvas.width !== width || canvas.height !== height) {
-          canvas.width = width;
-          canvas.height = height;
-        }
-        r = ratio;
-        faces = list;
-        band.members = own;
-        const listed = new Set(list.map((f) => f.id));
-        for (const [id, renderer] of renderers) if (!listed.has(id)) { renderer.destroy(); renderers.delete(id); }
-        for (const m of own) {
-          const renderer = renderers.get(m.id);
-          if (renderer) renderer.setTheme(m.theme);
-          else renderers.set(m.id, createCanvasRenderer(m.face, { theme: m.theme, cache, onChange: () => band.paint(), onWarning: (w) => console.warn(`grimace-face crowd: ${w}`) }));
-        }
-        band.paint();
-      },
-      call(member) {
-        pending.add(member);
-        wake();
-      },
-      pause() {},
-      paint() {
-        ctx.setTransform(1, 0, 0, 1, 0, 0);
-        ctx.clearRect(0, 0, canvas.width, canvas.height);
-        band.frames++;
-        faces.forEach((f, i) => {
-          const m = band.members[i]!;
-          if (renderers.get(f.id)!.draw(ctx, m.state.frame, m.life.boxFor(f.box, r), r, m.moved) === 'cache') band.cached++;
-          else band.drawn++;
-        });
-      },
-      destroy() {
-        for (const renderer of renderers.values()) renderer.destroy();
-        canvas.remove();
-      },
-    };
-    return band;
-  }
-
-  /** A band drawn by a worker of its own, which also runs its faces' fades; if the worker fails, by the page. */
-  function workerBand(): Band {
-    // Written out whole so that bundlers (Vite, webpack) find the worker and bundle it; the
-    // one-file build names its copy grimace-face.crowd-worker.js (scripts/build.mjs). May throw (a page's CSP).
-    const worker = new Worker(new URL('./crowd-worker.js', import.meta.url), { type: 'module' });
-    const canvas = newCanvas();
-    const known = new Set<number>();
-    const post = (message: ToWorker, transfer: Transferable[] = []): void => worker.postMessage(message, transfer);
-    try {
-      const offscreen = canvas.transferControlToOffscreen();
-      post({ type: 'init', canvas: offscreen, cacheBytes, paused }, [offscreen]);
-    } catch (e) {
-      worker.terminate();
-      canvas.remove();
-      throw e;
-    }
-    let last: Parameters<Band['layout']> | null = null;
-    const band: Band = {
-      canvas,
-      inWorker: true,
-      members: [],
-      frames: 0,
-      cached: 0,
-      drawn: 0,
-      layout(width, height, ratio, list, own) {
-        last = [width, height, ratio, list, own];
-        band.members = own;
-        for (const m of own) {
-          const id = faceId(m.face);
-          if (!known.has(id)) {
-            known.add(id);
-            post({ type: 'face', faceId: id, face: m.face });
-          }
-        }
-        post({ type: 'layout', width, height, ratio, faces: list });
-      },
-      call(member, call, seq) {
-        post({ type: 'call', id: member.id, seq, call });
-      },
-      pause(p) {
-        post({ type: 'pause', paused: p });
-      },
-      paint() {},
-      destroy() {
-        worker.terminate();
-        canvas.remove();
-      },
-    };
-    worker.onmessage = ({ data }: MessageEvent<FromWorker>) => {
-      if (destroyed) return;
-      if (data.type === 'painted') {
-        band.frames++;
-        band.cached += data.cached;
-        band.drawn += data.drawn;
-        for (const [id, seq] of data.arrived) {
-          const m = byId.get(id); // not a face that has left
-          if (m && m.band === band && m.awaiting === seq) arrived(m);
-        }
-        for (const [id, time] of data.blinks) {
-          const m = byId.get(id);
-          if (m && m.band === band) blinked(m.api, [time]);
-        }
-      } else if (data.type === 'spoken') {
-        for (const [id, seq] of data.faces) {
-          const m = byId.get(id);
-          if (m && m.band === band) spoken(m.api, seq);
-        }
-      } else if (data.type === 'warning') console.warn(`grimace-face crowd: ${data.message}`);
-      else if (data.type === 'image') void overlayBitmap(data.href, data.fallback).then((image) => post({ type: 'image', request: data.request, image }, image ? [image.bitmap] : []));
-    };
-    worker.onerror = (e) => {
-      e.preventDefault();
-      if (destroyed) return;
-      console.warn(`grimace-face crowd: a worker failed (${e.message || 'it did not load'}); its faces are drawn on the page's thread`);
-      replace(band, last);
-    };
-    return band;
-  }
 
   /** A fade has ended: the face's emotionset event. */
   function arrived(m: Member): void {
@@ -278,10 +118,10 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   }
 
   /** Puts a page band in place of a failed worker band, with the same faces. */
-  function replace(failed: Band, last: Parameters<Band['layout']> | null): void {
+  function replace(failed: Band, last: LayoutArgs | null): void {
     const i = bands.indexOf(failed);
     if (i < 0 || destroyed) return;
-    const next = pageBand();
+    const next = pageBand(host);
     next.canvas.style.cssText = failed.canvas.style.cssText;
     failed.destroy();
     bands[i] = next;
@@ -300,21 +140,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     placed = true;
     const now = performance.now();
     const r = (shownRatio = ratio());
-    const sorted = [...members].sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x);
-    const cuts = bandCuts(sorted.map((m) => m.box.y), bands.length);
-    bands.forEach((band, k) => {
-      const own = sorted.slice(cuts[k], cuts[k + 1]);
-      let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
-      for (const m of own) {
-        x0 = Math.min(x0, m.box.x);
-        y0 = Math.min(y0, m.box.y);
-        x1 = Math.max(x1, m.box.x + m.box.width);
-        y1 = Math.max(y1, m.box.y + m.box.height);
-      }
-      if (own.length === 0) x0 = y0 = x1 = y1 = 0;
-      // On whole device pixels, so the band's pixels are the page's.
-      const px0 = Math.floor(x0 * r), py0 = Math.floor(y0 * r);
-      const width = Math.max(1, Math.ceil(x1 * r) - px0), height = Math.max(1, Math.ceil(y1 * r) - py0);
+    bandPlacement(members, bands.length, r).forEach(({ own, px0, py0, width, height }, k) => {
+      const band = bands[k]!;
       Object.assign(band.canvas.style, { left: `${px0 / r}px`, top: `${py0 / r}px`, width: `${width / r}px`, height: `${height / r}px` });
       const joining: Member[] = [];
       const faces = own.map((m): BandFace => {
@@ -347,25 +174,18 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     });
   }
 
+  const events: StepEvents<Member> = {
+    blinked: (m, times) => blinked(m.api, times),
+    spoken: (m, seq) => spoken(m.api, seq),
+    arrived,
+  };
   const client: TickerClient = {
     tick: (now) => {
       if (destroyed) return false;
       if (!placed || ratio() !== shownRatio) place();
       // The page steps only the faces it draws; workers run their own. (A copy: an event's
       // listener may add or remove faces.)
-      for (const m of [...members]) {
-        if (m.band?.inWorker !== false) continue;
-        if (m.life.moving) {
-          if (m.life.frame(now)) blinked(m.api, m.life.blinks);
-          if (m.life.speech?.ended) spoken(m.api, m.life.speech.ended);
-          if (m.life.lifted(m.box.height, shownRatio)) pending.add(m); // breathing moved it
-        }
-        const progress = m.state.step(now);
-        m.moved = progress === 'fading' || progress === 'overlay';
-        if (progress === undefined) continue;
-        pending.add(m);
-        if (progress === 'arrived') arrived(m);
-      }
+      for (const m of [...members]) if (m.band?.inWorker === false && stepFace(m, now, shownRatio, events) & REPAINT) pending.add(m);
       for (const band of bands) if (!band.inWorker && band.members.some((m) => pending.has(m))) band.paint();
       pending.clear();
       // On while the page has fades to step, or faces to place (a listener may have started either).
@@ -496,6 +316,34 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   };
 }
 
+/** One band's place: its faces (top to bottom), its canvas's corner and size in device pixels. */
+export interface BandPlace<M> {
+  readonly own: readonly M[];
+  readonly px0: number;
+  readonly py0: number;
+  readonly width: number;
+  readonly height: number;
+}
+
+/** Where `n` bands go at pixel ratio `r`: the faces sorted by position, cut by bandCuts, each band the bounds of its boxes on whole device pixels (so its pixels are the page's). */
+export function bandPlacement<M extends { readonly box: CanvasBox }>(faces: readonly M[], n: number, r: number): BandPlace<M>[] {
+  const sorted = [...faces].sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x);
+  const cuts = bandCuts(sorted.map((m) => m.box.y), n);
+  return Array.from({ length: n }, (_, k) => {
+    const own = sorted.slice(cuts[k], cuts[k + 1]);
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const m of own) {
+      x0 = Math.min(x0, m.box.x);
+      y0 = Math.min(y0, m.box.y);
+      x1 = Math.max(x1, m.box.x + m.box.width);
+      y1 = Math.max(y1, m.box.y + m.box.height);
+    }
+    if (own.length === 0) x0 = y0 = x1 = y1 = 0;
+    const px0 = Math.floor(x0 * r), py0 = Math.floor(y0 * r);
+    return { own, px0, py0, width: Math.max(1, Math.ceil(x1 * r) - px0), height: Math.max(1, Math.ceil(y1 * r) - py0) };
+  });
+}
+
 /**
  * Where `ys` (sorted) is cut into `n` bands of about equal counts: at the nearest change of y
  * within half a band of the even cut, so that a grid's rows are not split between two canvases.
@@ -516,13 +364,3 @@ export function bandCuts(ys: readonly number[], n: number): number[] {
   return cuts;
 }
 
-/** An overlay image for a worker: loaded by the page, rasterised once at twice its natural size. */
-async function overlayBitmap(href: string, fallback: string | undefined): Promise<{ bitmap: ImageBitmap; width: number; height: number } | null> {
-  const img = await pageImage(href, fallback);
-  if (!img || !(img.naturalWidth > 0 && img.naturalHeight > 0)) return null;
-  const { naturalWidth: width, naturalHeight: height } = img;
-  const s = Math.min(2, 4096 / Math.max(width, height));
-  const canvas = new OffscreenCanvas(Math.max(1, Math.round(width * s)), Math.max(1, Math.round(height * s)));
-  canvas.getContext('2d')!.drawImage(img, 0, 0, canvas.width, canvas.height);
-  return { bitmap: canvas.transferToImageBitmap(), width, height };
-}

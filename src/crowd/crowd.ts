@@ -24,6 +24,7 @@ import type { PagePoint } from '../element/grimace-types.js';
 import { eyeLine, eyesIn, gazeTowards } from '../core/gaze.js';
 import { faceBoundsOf } from '../render/scene.js';
 import { CrowdLife, type LifeCall, applyLifeCall } from './crowd-life.js';
+import { MOVING, REPAINT, type StepEvents, drawFace, stepFace } from './crowd-loop.js';
 import { type SpeechCall, toEpoch } from './crowd-speech.js';
 import { readTimeline } from '../speech/timeline.js';
 
@@ -437,7 +438,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   const members: Member[] = [];
   let dirty = true;
   let destroyed = false, paused = false;
-  let frames = 0, cached = 0, drawn = 0;
+  const counts = { frames: 0, cached: 0, drawn: 0 };
   let added = 0;
   const ratio = (): number => options.pixelRatio ?? displayRatio(canvas);
   const labelCount = countLabel(canvas);
@@ -454,30 +455,23 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     moved: boolean;
   }
 
+  const events: StepEvents<Member> = {
+    blinked: (m, times) => blinked(m.api, times),
+    spoken: (m, seq) => spoken(m.api, seq),
+    arrived: (m) => m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } })),
+  };
   const client: TickerClient = {
     tick: (now) => {
       if (destroyed) return false;
-      let fading = false;
+      let flags = 0;
       const pr = ratio();
-      for (const m of members) {
-        if (m.life.moving) {
-          if (m.life.frame(now)) blinked(m.api, m.life.blinks);
-          if (m.life.speech?.ended) spoken(m.api, m.life.speech.ended);
-          if (m.life.lifted(m.box.height, pr)) dirty = true; // breathing moved it
-        }
-        const progress = m.state.step(now);
-        m.moved = progress === 'fading' || progress === 'overlay';
-        if (progress === undefined) continue;
-        dirty = true;
-        if (progress === 'arrived') m.api.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: m.state.getEmotion() } }));
-        else if (progress === 'fading') fading = true;
-      }
-      const painted = dirty;
+      for (const m of members) flags |= stepFace(m, now, pr, events);
+      const painted = dirty || (flags & REPAINT) !== 0;
       if (painted) paint();
       // After a repaint, one more frame in the loop: a face set without a fade in the next
       // frame (by a requestAnimationFrame callback that runs before this loop) is painted in
       // that frame, not one frame later (leaving and re-joining the loop painted every other frame).
-      return painted || fading || members.some((m) => m.state.isFading || m.life.moving);
+      return painted || (flags & MOVING) !== 0 || members.some((m) => m.state.isFading || m.life.moving);
     },
   };
   const wake = (): void => {
@@ -489,13 +483,8 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     dirty = false;
     const pr = ratio();
     clearToBox(canvas, pr);
-    frames++;
-    for (const m of members) {
-      // A picture new this frame skips the cache (its key would be wasted work); a living face
-      // at rest between its blinks and glances is a picture drawn before.
-      if (m.renderer.draw(ctx!, m.state.frame, m.life.boxFor(m.box, pr), pr, m.moved) === 'cache') cached++;
-      else drawn++;
-    }
+    counts.frames++;
+    for (const m of members) drawFace(ctx!, m.renderer, m, m.box, pr, counts);
   }
 
   const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => wake()) : null;
@@ -548,7 +537,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
       wake();
     },
     get stats() {
-      return { frames, cached, drawn };
+      return { ...counts };
     },
     destroy() {
       if (destroyed) return;
