@@ -7,7 +7,8 @@ import { type CanvasBox, type CanvasRenderer, createCanvasRenderer, pageImage } 
 import type { FrameCache } from '../render/frame-cache.js';
 import type { FaceState } from '../element/state.js';
 import type { BandFace, FromWorker, ToWorker } from './crowd-protocol.js';
-import { type CrowdCall, type CrowdFace, blinked, spoken } from './crowd.js';
+import type { CrowdCall, CrowdFace } from './crowd-types.js';
+import { blinked, spoken } from './crowd-face.js';
 import type { CrowdLife } from './crowd-life.js';
 import { type LoopFace, drawFace } from './crowd-loop.js';
 

@@ -6,7 +6,7 @@
 // and whether the crowd is shown, never a frame's values; a timeline is sent once, when it starts.
 import type { Face } from '../core/types.js';
 import type { CanvasBox } from '../render/canvas.js';
-import type { CrowdCall } from './crowd.js';
+import type { CrowdCall } from './crowd-types.js';
 import type { LifeSettings } from '../life/life.js';
 import type { SpeechCall } from './crowd-speech.js';
 
