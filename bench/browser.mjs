@@ -248,157 +248,87 @@ async function breakdown(browser, page, profileDir, start) {
 }
 
 /**
- * Living faces (issue 24), in a Chromium of their own: 100 faces on one crowd canvas, each
- * holding its expression and living (blinks and glances, each face its own seed), against the
- * same 100 fading, and life on top of the fades, in interleaved rounds: main-thread time per
- * frame, per face; and 100 living faces in a worker crowd (two workers): the crowd's repaints a
- * second. Returns { results, rows } as runBrowser.
+ * The motions measured against fading, each in a Chromium of its own: idle life (issue 24) and
+ * speech (issue 25). `motion` is bench/page.js's name for it, `key` the results' prefix, `Mode`
+ * the keys' name for it, `as` how a label says it, `bar` the issue's bar for its ratio, `worker`
+ * the modes the worker crowd is measured in.
  */
-export async function runLivingBrowser(root) {
-  const server = await startStaticServer({ mounts: [['/', root]] });
-  server.file('/bench/index.html', PAGE);
-  const browser = await launchChromium([]);
-  const rows = [];
-  const results = { chromium: browser.version() };
-  const record = (key, label, summary) => { results[key] = summary; rows.push([key, label, summary]); };
-  try {
-    const open = () => openBenchPage(browser, server);
-    const FRAMES = 122;
-    const modes = [['Fade', 'fade'], ['Life', 'life'], ['LifeFade', 'both']];
-    // One element (300 px, SVG): fading, living, and both, interleaved; rounds of 30 frames.
-    const one = modes.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of modes.entries()) {
-        const page = await open();
-        const t = await page.evaluate(([m, n]) => window.bench.oneFaceLiving(m, n), [mode, 4 * 30 + 2]);
-        const c = t.costs.slice(2);
-        for (let i = 0; i + 30 <= c.length; i += 30) one[k].push(c.slice(i, i + 30).reduce((a, b) => a + b, 0) / 30);
-        await page.close();
-      }
-    }
-    record('livingOneFade', 'one face (300 px): full frame, fading', stats(one[0], 'ms'));
-    record('livingOneLife', 'one face (300 px): full frame, living (held expression)', stats(one[1], 'ms'));
-    record('livingOneLifeFade', 'one face (300 px): full frame, living and fading', stats(one[2], 'ms'));
-    results.livingOneRatio = results.livingOneLife.median / results.livingOneFade.median;
-    results.livingOneFadeRatio = results.livingOneLifeFade.median / results.livingOneFade.median;
-
-    const costs = modes.map(() => []), repaints = modes.map(() => []), frames = modes.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of modes.entries()) {
-        const page = await open();
-        const t = await page.evaluate(([n, m]) => window.bench.crowdLiving(100, n, m), [FRAMES, mode]);
-        costs[k].push(...t.costs.slice(2).map((c) => (c * 1000) / 100)); // µs per face
-        repaints[k].push(t.repaints);
-        frames[k].push(t.costs.length - 2);
-        await page.close();
-      }
-    }
-    record('livingCrowdFade_100', 'crowd of 100 fading: main-thread time per frame, per face', stats(costs[0], 'µs'));
-    record('livingCrowdLife_100', 'crowd of 100 living (held expressions): per frame, per face', stats(costs[1], 'µs'));
-    record('livingCrowdLifeFade_100', 'crowd of 100 living and fading: per frame, per face', stats(costs[2], 'µs'));
-    const sum = (xs) => xs.reduce((a, b) => a + b, 0);
-    results.livingRepaintShare = { fade: sum(repaints[0]) / sum(frames[0]), life: sum(repaints[1]) / sum(frames[1]), both: sum(repaints[2]) / sum(frames[2]) };
-    results.livingRatio = results.livingCrowdLife_100.median / results.livingCrowdFade_100.median;
-    results.livingFadeRatio = results.livingCrowdLifeFade_100.median / results.livingCrowdFade_100.median;
-
-    // The worker crowd: 100 living faces, 100 fading, and 100 living and fading, two workers, interleaved.
-    const workerModes = [['Life', 'life'], ['Fade', 'fade'], ['LifeFade', 'both']];
-    const fps = workerModes.map(() => []), pageFps = workerModes.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of workerModes.entries()) {
-        const page = await open();
-        const t = await page.evaluate((m) => window.bench.workerCrowdLiving(100, 2, 5, m), mode);
-        if (t.inWorkers !== 2) throw new Error(`bench: the worker crowd drew ${t.inWorkers} of 2 bands in workers`);
-        fps[k].push(...t.samples);
-        pageFps[k].push(...t.pageFps);
-        await page.close();
-      }
-    }
-    record('fpsWorkerLife_100', 'fps, 100 living faces, worker crowd (two workers)', stats(fps[0], 'fps'));
-    record('fpsWorkerLifePage_100', '  the page\'s own frames meanwhile', stats(pageFps[0], 'fps'));
-    record('fpsWorkerFade_100', 'fps, 100 fading faces, worker crowd (two)', stats(fps[1], 'fps'));
-    record('fpsWorkerLifeFade_100', 'fps, 100 living and fading faces, worker crowd (two)', stats(fps[2], 'fps'));
-    record('fpsWorkerLifeFadePage_100', '  the page\'s own frames meanwhile', stats(pageFps[2], 'fps'));
-    results.fpsWorkerLifeFadeRatio = results.fpsWorkerLifeFade_100.median / results.fpsWorkerFade_100.median;
-  } finally {
-    await browser.close();
-    await server.close();
-  }
-  return { results, rows };
-}
+export const MOTION_KINDS = {
+  living: { issue: 24, motion: 'life', key: 'living', Mode: 'Life', as: 'living', bar: '', worker: ['life', 'fade', 'both'] },
+  talking: { issue: 25, motion: 'speak', key: 'speaking', Mode: 'Speak', as: 'speaking', bar: ' (bar: 1.3)', worker: ['speak', 'fade'] },
+};
 
 /**
- * Talking faces (issue 25), in a Chromium of their own: one <grimace-face> (300 px) speaking a
- * long timeline (15 visemes a second) against the same face fading, and both; 100 faces on one
- * crowd canvas speaking (held expressions) against 100 fading, and both, main-thread time per
- * frame and face; and 100 speaking faces in a worker crowd (two workers), its repaints a second.
- * All in interleaved rounds. Returns { results, rows } as runBrowser.
+ * One motion (a key of MOTION_KINDS) against fading, in interleaved rounds: one <grimace-face>
+ * (300 px) fading, moving and both, full frame; 100 faces on one crowd canvas, the same three,
+ * main-thread time per frame and face and the share of frames that repainted; and 100 faces in
+ * a worker crowd (two workers), its repaints a second and the page's frames meanwhile.
+ * Returns { results, rows, ratios }: rows as runBrowser's, ratios [after key, label, value].
  */
-export async function runTalkingBrowser(root) {
+export async function runMotionBrowser(root, kind) {
+  const k = MOTION_KINDS[kind];
   const server = await startStaticServer({ mounts: [['/', root]] });
   server.file('/bench/index.html', PAGE);
   const browser = await launchChromium([]);
-  const rows = [];
+  const rows = [], ratios = [];
   const results = { chromium: browser.version() };
   const record = (key, label, summary) => { results[key] = summary; rows.push([key, label, summary]); };
+  const ratio = (after, name, label, top, bottom) => { results[name] = results[top].median / results[bottom].median; ratios.push([after, label, results[name]]); };
+  // [key part, page.js mode, label for one face, for a crowd]
+  const modes = [['Fade', 'fade', 'fading', 'fading: main-thread time'], [k.Mode, k.motion, `${k.as} (held expression)`, `${k.as} (held expressions):`], [`${k.Mode}Fade`, 'both', `${k.as} and fading`, `${k.as} and fading:`]];
+  const rounds = async (run) => {
+    const out = modes.map(() => []);
+    for (let round = 0; round < 3; round++) {
+      for (const [i, [, mode]] of modes.entries()) {
+        const page = await openBenchPage(browser, server);
+        out[i].push(await page.evaluate(run, [k.motion, mode]));
+        await page.close();
+      }
+    }
+    return out;
+  };
   try {
-    const open = () => openBenchPage(browser, server);
-    const modes = [['Fade', 'fade'], ['Speak', 'speak'], ['SpeakFade', 'both']];
-    const one = modes.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of modes.entries()) {
-        const page = await open();
-        const t = await page.evaluate(([m, n]) => window.bench.oneFaceSpeaking(m, n), [mode, 4 * 30 + 2]);
-        const c = t.costs.slice(2);
-        for (let i = 0; i + 30 <= c.length; i += 30) one[k].push(c.slice(i, i + 30).reduce((a, b) => a + b, 0) / 30);
-        await page.close();
-      }
-    }
-    record('speakingOneFade', 'one face (300 px): full frame, fading', stats(one[0], 'ms'));
-    record('speakingOneSpeak', 'one face (300 px): full frame, speaking (held expression)', stats(one[1], 'ms'));
-    record('speakingOneSpeakFade', 'one face (300 px): full frame, speaking and fading', stats(one[2], 'ms'));
-    results.speakingOneRatio = results.speakingOneSpeak.median / results.speakingOneFade.median;
-    results.speakingOneFadeRatio = results.speakingOneSpeakFade.median / results.speakingOneFade.median;
+    // One element: rounds of 30 frames.
+    const one = (await rounds(([motion, mode]) => window.bench.oneFaceMoving(motion, mode, 4 * 30 + 2))).map((ts) => ts.flatMap((t) => {
+      const c = t.costs.slice(2), means = [];
+      for (let i = 0; i + 30 <= c.length; i += 30) means.push(c.slice(i, i + 30).reduce((a, b) => a + b, 0) / 30);
+      return means;
+    }));
+    modes.forEach(([M, , label], i) => record(`${k.key}One${M}`, `one face (300 px): full frame, ${label}`, stats(one[i], 'ms')));
+    ratio(`${k.key}One${k.Mode}`, `${k.key}OneRatio`, `  ratio: ${k.as} / fading, per frame${k.bar}`, `${k.key}One${k.Mode}`, `${k.key}OneFade`);
+    ratio(`${k.key}One${k.Mode}Fade`, `${k.key}OneFadeRatio`, `  ratio: ${k.as} and fading / fading, per frame`, `${k.key}One${k.Mode}Fade`, `${k.key}OneFade`);
 
-    const FRAMES = 122;
-    const costs = modes.map(() => []), repaints = modes.map(() => []), frames = modes.map(() => []);
-    for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of modes.entries()) {
-        const page = await open();
-        const t = await page.evaluate(([n, m]) => window.bench.crowdSpeaking(100, n, m), [FRAMES, mode]);
-        costs[k].push(...t.costs.slice(2).map((c) => (c * 1000) / 100)); // µs per face
-        repaints[k].push(t.repaints);
-        frames[k].push(t.costs.length - 2);
-        await page.close();
-      }
-    }
-    record('speakingCrowdFade_100', 'crowd of 100 fading: main-thread time per frame, per face', stats(costs[0], 'µs'));
-    record('speakingCrowdSpeak_100', 'crowd of 100 speaking (held expressions): per frame, per face', stats(costs[1], 'µs'));
-    record('speakingCrowdSpeakFade_100', 'crowd of 100 speaking and fading: per frame, per face', stats(costs[2], 'µs'));
-    const sum = (xs) => xs.reduce((a, b) => a + b, 0);
-    results.speakingRepaintShare = { fade: sum(repaints[0]) / sum(frames[0]), speak: sum(repaints[1]) / sum(frames[1]), both: sum(repaints[2]) / sum(frames[2]) };
-    results.speakingRatio = results.speakingCrowdSpeak_100.median / results.speakingCrowdFade_100.median;
-    results.speakingFadeRatio = results.speakingCrowdSpeakFade_100.median / results.speakingCrowdFade_100.median;
+    const crowd = await rounds(([motion, mode]) => window.bench.crowdMoving(motion, 100, 122, mode));
+    modes.forEach(([M, , , label], i) => record(`${k.key}Crowd${M}_100`, `crowd of 100 ${label} per frame, per face`, stats(crowd[i].flatMap((t) => t.costs.slice(2).map((c) => (c * 1000) / 100)), 'µs')));
+    const share = (i) => crowd[i].reduce((a, t) => a + t.repaints, 0) / crowd[i].reduce((a, t) => a + t.costs.length - 2, 0);
+    results[`${k.key}RepaintShare`] = { fade: share(0), [k.motion]: share(1), both: share(2) };
+    ratio(`${k.key}Crowd${k.Mode}_100`, `${k.key}Ratio`, `  ratio: ${k.as} / fading, per frame${k.bar}`, `${k.key}Crowd${k.Mode}_100`, `${k.key}CrowdFade_100`);
+    ratio(`${k.key}Crowd${k.Mode}Fade_100`, `${k.key}FadeRatio`, `  ratio: ${k.as} and fading / fading, per frame`, `${k.key}Crowd${k.Mode}Fade_100`, `${k.key}CrowdFade_100`);
 
-    const workerModes = [['Speak', 'speak'], ['Fade', 'fade']];
-    const fps = workerModes.map(() => []), pageFps = workerModes.map(() => []);
+    // The worker crowd, its modes interleaved.
+    const named = Object.fromEntries(modes.map(([M, mode, label]) => [mode, [M === 'Fade' ? 'Fade' : M, label]]));
+    const fps = k.worker.map(() => []), pageFps = k.worker.map(() => []);
     for (let round = 0; round < 3; round++) {
-      for (const [k, [, mode]] of workerModes.entries()) {
-        const page = await open();
-        const t = await page.evaluate((m) => window.bench.workerCrowdSpeaking(100, 2, 5, m), mode);
+      for (const [i, mode] of k.worker.entries()) {
+        const page = await openBenchPage(browser, server);
+        const t = await page.evaluate(([motion, m]) => window.bench.workerCrowdMoving(motion, 100, 2, 5, m), [k.motion, mode]);
         if (t.inWorkers !== 2) throw new Error(`bench: the worker crowd drew ${t.inWorkers} of 2 bands in workers`);
-        fps[k].push(...t.samples);
-        pageFps[k].push(...t.pageFps);
+        fps[i].push(...t.samples);
+        pageFps[i].push(...t.pageFps);
         await page.close();
       }
     }
-    record('fpsWorkerSpeak_100', 'fps, 100 speaking faces, worker crowd (two workers)', stats(fps[0], 'fps'));
-    record('fpsWorkerSpeakPage_100', '  the page\'s own frames meanwhile', stats(pageFps[0], 'fps'));
-    record('fpsWorkerSpeakFade_100', 'fps, 100 fading faces, worker crowd (two)', stats(fps[1], 'fps'));
-    results.fpsWorkerSpeakRatio = results.fpsWorkerSpeak_100.median / results.fpsWorkerSpeakFade_100.median;
+    k.worker.forEach((mode, i) => {
+      const [M, label] = named[mode];
+      record(`fpsWorker${M}_100`, `fps, 100 ${label.replace(' (held expression)', '')} faces, worker crowd (two workers)`, stats(fps[i], 'fps'));
+      if (mode !== 'fade') record(`fpsWorker${M}Page_100`, '  the page\'s own frames meanwhile', stats(pageFps[i], 'fps'));
+    });
+    const last = rows.at(-1)[0];
+    ratio(last, 'fpsWorkerRatio', `  ratio: ${k.as} / fading, worker fps`, `fpsWorker${k.Mode}_100`, 'fpsWorkerFade_100');
+    if (k.worker.includes('both')) ratio(last, 'fpsWorkerBothRatio', `  ratio: ${k.as} and fading / fading, worker fps`, `fpsWorker${k.Mode}Fade_100`, 'fpsWorkerFade_100');
   } finally {
     await browser.close();
     await server.close();
   }
-  return { results, rows };
+  return { results, rows, ratios };
 }

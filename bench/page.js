@@ -518,19 +518,49 @@ export async function startCrowd(count) {
 
 // ── Living faces (issue 24) ──────────────────────────────────────────────────────────────────
 
+// ── Living and talking faces (issues 24 and 25) ──────────────────────────────────────────────
+
 /**
- * `count` faces on one crowd canvas, each holding its own expression (from the sweep) and
- * living (`face.setLife()`: blinks, glances; each its own seed), or fading through the sweep
- * as the other figures: main-thread time per frame, and the canvas's repaints over the frames
- * measured. `mode`: 'life' | 'fade' | 'both' (life on top of the fades).
+ * What sets faces moving, by motion: `life` (setLife: blinks, glances, breathing) and `speak`
+ * (playVisemes: a long timeline of 15 visemes a second, each face its own). `crowd` starts a
+ * crowd face (i-th, for `seconds`); `one` starts an element and returns what stops it.
  */
-export async function crowdLiving(count, frames, mode) {
+const MOTIONS = {
+  life: {
+    crowd: (f) => f.setLife(),
+    one: async (el) => {
+      await el.setLife();
+      return () => el.setLife(false);
+    },
+  },
+  speak: {
+    crowd: (f, i, seconds) => void f.playVisemes(speechTimeline(seconds, i)),
+    one: async (el) => {
+      // The speech controller loads on first use: measured once the face speaks.
+      const started = new Promise((r) => el.addEventListener('grimace-speechstart', r, { once: true }));
+      const speaking = el.playVisemes(speechTimeline(120));
+      await Promise.race([started, wait(5000)]);
+      return () => {
+        el.stopSpeaking();
+        return speaking;
+      };
+    },
+  },
+};
+
+/**
+ * `count` faces on one crowd canvas, each holding its own expression (from the sweep) and moving
+ * (`motion`: a key of MOTIONS), or fading through the sweep as the other figures, or both:
+ * main-thread time per frame, and the canvas's repaints over the frames measured.
+ * `mode`: 'fade', the motion's name, or 'both'.
+ */
+export async function crowdMoving(motion, count, frames, mode) {
   const { crowd, faces } = await crowdStage(count);
   faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
-  if (mode !== 'fade') for (const f of faces) f.setLife();
+  if (mode !== 'fade') faces.forEach((f, i) => MOTIONS[motion].crowd(f, i, 120));
   let stop = () => {}, before = 0;
   const timing = await frameTiming(frames, (n) => {
-    if (n === 1 && mode !== 'life') stop = animate(faces, 0.5);
+    if (n === 1 && mode !== motion) stop = animate(faces, 0.5);
     if (n === 3) before = crowd.stats.frames; // the frames measured (the first two are dropped)
   });
   stop();
@@ -540,99 +570,15 @@ export async function crowdLiving(count, frames, mode) {
 }
 
 /**
- * `count` living faces in a worker crowd for `seconds` (`mode` as crowdLiving): one sample a
- * second of the crowd's own repaints (the band that repainted least), and of the page's frames
- * in the same second, for how many of them had something to draw.
+ * `count` moving faces in a worker crowd for `seconds` (`motion` and `mode` as crowdMoving): one
+ * sample a second of the crowd's own repaints (the band that repainted least), and of the page's
+ * frames in the same second, for how many of them had something to draw.
  */
-export async function workerCrowdLiving(count, workers, seconds, mode) {
+export async function workerCrowdMoving(motion, count, workers, seconds, mode) {
   const { crowd, faces } = await workerCrowdStage(count, workers);
   faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
-  if (mode !== 'fade') for (const f of faces) f.setLife();
-  const stop = mode === 'life' ? () => {} : animate(faces, 0.5);
-  let pageFrames = 0, on = true;
-  const count_ = () => { if (!on) return; pageFrames++; requestAnimationFrame(count_); };
-  requestAnimationFrame(count_);
-  await wait(1000);
-  const samples = [], pageFps = [];
-  let last = crowd.stats, lastPage = pageFrames, t = performance.now();
-  for (let s = 0; s < seconds; s++) {
-    await wait(1000);
-    const now = crowd.stats, tn = performance.now();
-    samples.push((now.frames - last.frames) * 1000 / (tn - t));
-    pageFps.push((pageFrames - lastPage) * 1000 / (tn - t));
-    last = now; lastPage = pageFrames; t = tn;
-  }
-  on = false;
-  stop();
-  const inWorkers = crowd.workers;
-  crowd.destroy();
-  return { samples, pageFps, inWorkers };
-}
-
-/**
- * One <grimace-face> (300 px), its frames' main-thread time: fading through the sweep, or
- * holding its expression and living (el.setLife(): blinks, glances, breathing), or both.
- */
-export async function oneFaceLiving(mode, frames) {
-  const [el] = await stage(1, { size: 300 });
-  el.setEmotion(SWEEP[5], 0);
-  if (mode !== 'fade') await el.setLife();
-  await nextFrame();
-  let stop = () => {};
-  const timing = await frameTiming(frames, (n) => { if (n === 1 && mode !== 'life') stop = animate([el], 0.5); });
-  stop();
-  await el.setLife(false);
-  return timing;
-}
-
-// ── Talking faces (issue 25) ─────────────────────────────────────────────────────────────────
-
-/** The 15 visemes, in the order of the speech engine (src/facedata/visemes.ts). */
-const VISEME_NAMES = ['sil', 'PP', 'FF', 'TH', 'DD', 'kk', 'CH', 'SS', 'nn', 'RR', 'aa', 'E', 'ih', 'oh', 'ou'];
-
-/**
- * A plain timeline of `seconds` at speech's fastest, 15 visemes a second, each face (`n`) its
- * own order through the 14 mouth shapes, with a short silence every 20 cues (between words).
- */
-export function speechTimeline(seconds, n = 0) {
-  const cues = [];
-  for (let k = 0; k < seconds * 15; k++) {
-    const viseme = k % 20 === 19 ? 'sil' : VISEME_NAMES[1 + ((k * 5 + n * 3) % 14)];
-    cues.push({ time: k / 15, viseme });
-  }
-  return cues;
-}
-
-/**
- * `count` faces on one crowd canvas, each holding its own expression (from the sweep) and
- * speaking (`face.playVisemes`: a long timeline of 15 visemes a second), or fading through the
- * sweep as the other figures, or both: main-thread time per frame, and the canvas's repaints.
- * `mode`: 'speak' | 'fade' | 'both'.
- */
-export async function crowdSpeaking(count, frames, mode) {
-  const { crowd, faces } = await crowdStage(count);
-  faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
-  if (mode !== 'fade') faces.forEach((f, i) => void f.playVisemes(speechTimeline(120, i)));
-  let stop = () => {}, before = 0;
-  const timing = await frameTiming(frames, (n) => {
-    if (n === 1 && mode !== 'speak') stop = animate(faces, 0.5);
-    if (n === 3) before = crowd.stats.frames;
-  });
-  stop();
-  const repaints = crowd.stats.frames - before;
-  crowd.destroy();
-  return { ...timing, repaints };
-}
-
-/**
- * `count` speaking faces in a worker crowd for `seconds` (`mode` as crowdSpeaking): one sample
- * a second of the crowd's own repaints (the band that repainted least), and of the page's frames.
- */
-export async function workerCrowdSpeaking(count, workers, seconds, mode) {
-  const { crowd, faces } = await workerCrowdStage(count, workers);
-  faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
-  if (mode !== 'fade') faces.forEach((f, i) => void f.playVisemes(speechTimeline(seconds + 30, i)));
-  const stop = mode === 'speak' ? () => {} : animate(faces, 0.5);
+  if (mode !== 'fade') faces.forEach((f, i) => MOTIONS[motion].crowd(f, i, seconds + 30));
+  const stop = mode === motion ? () => {} : animate(faces, 0.5);
   let pageFrames = 0, on = true;
   const tick = () => { if (!on) return; pageFrames++; requestAnimationFrame(tick); };
   requestAnimationFrame(tick);
@@ -655,23 +601,32 @@ export async function workerCrowdSpeaking(count, workers, seconds, mode) {
 
 /**
  * One <grimace-face> (300 px), its frames' main-thread time: fading through the sweep, or
- * holding its expression and speaking (el.playVisemes with a long timeline), or both.
+ * holding its expression and moving (`motion` as crowdMoving), or both.
  */
-export async function oneFaceSpeaking(mode, frames) {
+export async function oneFaceMoving(motion, mode, frames) {
   const [el] = await stage(1, { size: 300 });
   el.setEmotion(SWEEP[5], 0);
-  let speaking = Promise.resolve();
-  if (mode !== 'fade') {
-    // The speech controller loads on first use: measured once the face speaks.
-    const started = new Promise((r) => el.addEventListener('grimace-speechstart', r, { once: true }));
-    speaking = el.playVisemes(speechTimeline(120));
-    await Promise.race([started, wait(5000)]);
-  }
+  const end = mode === 'fade' ? () => {} : await MOTIONS[motion].one(el);
   await nextFrame();
   let stop = () => {};
-  const timing = await frameTiming(frames, (n) => { if (n === 1 && mode !== 'speak') stop = animate([el], 0.5); });
+  const timing = await frameTiming(frames, (n) => { if (n === 1 && mode !== motion) stop = animate([el], 0.5); });
   stop();
-  el.stopSpeaking();
-  await speaking;
+  await end();
   return timing;
+}
+
+/** The 15 visemes, in the order of the speech engine (src/facedata/visemes.ts). */
+const VISEME_NAMES = ['sil', 'PP', 'FF', 'TH', 'DD', 'kk', 'CH', 'SS', 'nn', 'RR', 'aa', 'E', 'ih', 'oh', 'ou'];
+
+/**
+ * A plain timeline of `seconds` at speech's fastest, 15 visemes a second, each face (`n`) its
+ * own order through the 14 mouth shapes, with a short silence every 20 cues (between words).
+ */
+export function speechTimeline(seconds, n = 0) {
+  const cues = [];
+  for (let k = 0; k < seconds * 15; k++) {
+    const viseme = k % 20 === 19 ? 'sil' : VISEME_NAMES[1 + ((k * 5 + n * 3) % 14)];
+    cues.push({ time: k / 15, viseme });
+  }
+  return cues;
 }

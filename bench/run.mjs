@@ -155,46 +155,22 @@ if (!args.has('--node') && !args.has('--life') && !args.has('--talk')) {
   }
 }
 
-// Living faces: a crowd of 100 living against 100 fading, and 100 living in a worker crowd.
-if (!args.has('--node') && !args.has('--talk')) {
-  const { runLivingBrowser } = await import('./browser.mjs');
-  const { results: living, rows } = await runLivingBrowser(root);
-  results.living = living;
-  const livingRows = section(`Chromium ${living.chromium}: living faces (issue 24)`);
+// Living and talking faces: one face and a crowd of 100 moving against fading, and 100 in a worker crowd.
+for (const [kind, skip] of [['living', '--talk'], ['talking', '--life']]) {
+  if (args.has('--node') || args.has(skip)) continue;
+  const { MOTION_KINDS, runMotionBrowser } = await import('./browser.mjs');
+  const { key, motion, as, issue } = MOTION_KINDS[kind];
+  const { results: r, rows, ratios } = await runMotionBrowser(root, kind);
+  results[kind] = r;
+  const out = section(`Chromium ${r.chromium}: ${kind} faces (issue ${issue})`);
   const share = (v) => `${(v * 100).toFixed(0)} %`;
-  for (const [key, label, r] of rows) {
-    livingRows.push(formatRow(label, r));
-    if (key === 'livingOneLife') livingRows.push(`${'  ratio: living / fading, per frame'.padEnd(58)} ${living.livingOneRatio.toFixed(2).padStart(8)} ×`);
-    if (key === 'livingOneLifeFade') livingRows.push(`${'  ratio: living and fading / fading, per frame'.padEnd(58)} ${living.livingOneFadeRatio.toFixed(2).padStart(8)} ×`);
-    if (key === 'livingCrowdLife_100') livingRows.push(`${'  ratio: living / fading, per frame'.padEnd(58)} ${living.livingRatio.toFixed(2).padStart(8)} ×`);
-    if (key === 'livingCrowdLifeFade_100') {
-      livingRows.push(`${'  ratio: living and fading / fading, per frame'.padEnd(58)} ${living.livingFadeRatio.toFixed(2).padStart(8)} ×`);
-      const s = living.livingRepaintShare;
-      livingRows.push(`${'  frames with a repaint: fading / living / both'.padEnd(58)} ${share(s.fade)} / ${share(s.life)} / ${share(s.both)}`);
+  for (const [rowKey, label, summary] of rows) {
+    out.push(formatRow(label, summary));
+    for (const [after, ratioLabel, v] of ratios) if (after === rowKey) out.push(`${ratioLabel.padEnd(58)} ${v.toFixed(2).padStart(8)} ×`);
+    if (rowKey === rows.filter(([k2]) => k2.startsWith(`${key}Crowd`)).at(-1)?.[0]) {
+      const s = r[`${key}RepaintShare`];
+      out.push(`${`  frames with a repaint: fading / ${as} / both`.padEnd(58)} ${share(s.fade)} / ${share(s[motion])} / ${share(s.both)}`);
     }
-    if (key === 'fpsWorkerLifeFade_100') livingRows.push(`${'  ratio: living and fading / fading, worker fps'.padEnd(58)} ${living.fpsWorkerLifeFadeRatio.toFixed(2).padStart(8)} ×`);
-  }
-}
-
-// Talking faces: one face and a crowd of 100 speaking against fading, and 100 speaking in a worker crowd.
-if (!args.has('--node') && !args.has('--life')) {
-  const { runTalkingBrowser } = await import('./browser.mjs');
-  const { results: talking, rows } = await runTalkingBrowser(root);
-  results.talking = talking;
-  const talkingRows = section(`Chromium ${talking.chromium}: talking faces (issue 25)`);
-  const share = (v) => `${(v * 100).toFixed(0)} %`;
-  const ratio = (label, v) => talkingRows.push(`${label.padEnd(58)} ${v.toFixed(2).padStart(8)} ×`);
-  for (const [key, label, r] of rows) {
-    talkingRows.push(formatRow(label, r));
-    if (key === 'speakingOneSpeak') ratio('  ratio: speaking / fading, per frame (bar: 1.3)', talking.speakingOneRatio);
-    if (key === 'speakingOneSpeakFade') ratio('  ratio: speaking and fading / fading, per frame', talking.speakingOneFadeRatio);
-    if (key === 'speakingCrowdSpeak_100') ratio('  ratio: speaking / fading, per frame (bar: 1.3)', talking.speakingRatio);
-    if (key === 'speakingCrowdSpeakFade_100') {
-      ratio('  ratio: speaking and fading / fading, per frame', talking.speakingFadeRatio);
-      const s = talking.speakingRepaintShare;
-      talkingRows.push(`${'  frames with a repaint: fading / speaking / both'.padEnd(58)} ${share(s.fade)} / ${share(s.speak)} / ${share(s.both)}`);
-    }
-    if (key === 'fpsWorkerSpeakFade_100') ratio('  ratio: speaking / fading, worker fps', talking.fpsWorkerSpeakRatio);
   }
 }
 
