@@ -5,6 +5,7 @@ import { fail } from '../core/check.js';
 import { FrameCache } from '../render/frame-cache.js';
 import { cssTheme } from '../element/css-theme.js';
 import type { CrowdOptions } from './crowd-types.js';
+import type { CrowdLife } from './crowd-life.js';
 
 /** The most device pixels per CSS pixel a crowd draws at, as capture allows. */
 export const MAX_CROWD_PIXEL_RATIO = 8;
@@ -105,5 +106,40 @@ export function watchShown(el: Element, onChange: (shown: boolean) => void): () 
   return () => {
     io?.disconnect();
     doc.removeEventListener('visibilitychange', update);
+  };
+}
+
+/** A crowd's watch on its page (watchPage): whether it is paused now, what its faces follow the pointer with, and what ends the watch. */
+export interface PageWatch {
+  readonly paused: boolean;
+  readonly follow: ReturnType<typeof pointerFollowers>['follow'];
+  destroy(): void;
+}
+
+/**
+ * What every crowd watches on its page, for `host` and its `faces`: reduced motion (their life
+ * follows it), the pointer (for faces that follow it), and whether the crowd is shown (life
+ * pauses off screen and in a hidden page: each face's clock stops, then `onPause` tells the crowd).
+ */
+export function watchPage(host: Element, faces: () => Iterable<{ readonly life: CrowdLife }>, onPause: (paused: boolean) => void): PageWatch {
+  let paused = false;
+  const unmotion = watchMotion(() => { for (const m of faces()) m.life.remotion(); });
+  const followers = pointerFollowers(host.ownerDocument);
+  const unwatch = watchShown(host, (shown) => {
+    paused = !shown;
+    const now = performance.now();
+    for (const m of faces()) m.life.setPaused(paused, now);
+    onPause(paused);
+  });
+  return {
+    get paused() {
+      return paused;
+    },
+    follow: followers.follow,
+    destroy() {
+      unwatch();
+      unmotion();
+      followers.destroy();
+    },
   };
 }

@@ -13,7 +13,7 @@ import { type FrameCache, sharedFrameCache } from '../render/frame-cache.js';
 import { displayRatio } from '../element/canvas-box.js';
 import type { BandFace } from './crowd-protocol.js';
 import type { CrowdFace, CrowdFaceOptions, CrowdOptions, CrowdStats } from './crowd-types.js';
-import { checkCrowdOptions, contentOrigin, countLabel, crowdTheme, pointerFollowers, watchMotion, watchShown } from './crowd-page.js';
+import { type PageWatch, checkCrowdOptions, contentOrigin, countLabel, crowdTheme, watchPage } from './crowd-page.js';
 import { blinked, crowdFace, faceSeed, newCrowdFace, spoken } from './crowd-face.js';
 import { isOverlayCall } from './crowd-life.js';
 import { REPAINT, type StepEvents, stepFace } from './crowd-loop.js';
@@ -75,13 +75,15 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   /** Faces of page bands whose frames changed since those bands last painted. */
   const pending = new Set<Member>();
   let ids = 0;
-  let placed = false, destroyed = false, paused = false;
+  let placed = false, destroyed = false;
+  /** Set once the bands exist (it may pause them at once); until then the crowd is not paused. */
+  let page: PageWatch | undefined;
   let shownRatio = 0;
   const host: BandHost = {
     cache,
     cacheBytes,
     get paused() {
-      return paused;
+      return page?.paused ?? false;
     },
     get destroyed() {
       return destroyed;
@@ -215,13 +217,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   };
   watchResolution();
 
-  const unmotion = watchMotion(() => { for (const m of members) m.life.remotion(); });
-  const followers = pointerFollowers(element.ownerDocument);
-  // Life pauses off screen and in a hidden page: the workers' clocks stop, and the page's copies.
-  const unwatch = watchShown(element, (shown) => {
-    paused = !shown;
-    const now = performance.now();
-    for (const m of members) m.life.setPaused(paused, now);
+  // Paused, the workers' clocks stop too.
+  page = watchPage(element, () => members, (paused) => {
     for (const band of bands) band.pause(paused);
     wake();
   });
@@ -242,7 +239,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     add(o) {
       if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
       const { box, face, state, life } = newCrowdFace(o);
-      life.setPaused(paused, performance.now());
+      life.setPaused(host.paused, performance.now());
       const id = ++ids;
       const api = crowdFace(face, state, life, faceSeed(id), box, {
         changed(call) {
@@ -272,7 +269,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
           wake(true);
         },
         origin: () => contentOrigin(element),
-        follow: followers.follow,
+        follow: (aim, on) => page?.follow(aim, on),
         removed() {
           const i = members.indexOf(member);
           if (i < 0) return;
@@ -308,9 +305,7 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       for (const m of members) m.api.stopSpeaking(); // their timelines' promises resolve
       sharedTicker().remove(client);
       resolution?.removeEventListener('change', onResolution);
-      unwatch();
-      unmotion();
-      followers.destroy();
+      page?.destroy();
       for (const band of bands) band.destroy();
       members.length = 0;
       byId.clear();

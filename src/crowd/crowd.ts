@@ -13,7 +13,7 @@ import { sharedTicker, type TickerClient } from '../element/ticker.js';
 import { CrowdLife } from './crowd-life.js';
 import { MOVING, REPAINT, type StepEvents, drawFace, stepFace } from './crowd-loop.js';
 import type { Crowd, CrowdFace, CrowdOptions } from './crowd-types.js';
-import { checkCrowdOptions, contentOrigin, countLabel, crowdTheme, pointerFollowers, watchMotion, watchShown } from './crowd-page.js';
+import { checkCrowdOptions, contentOrigin, countLabel, crowdTheme, watchPage } from './crowd-page.js';
 import { blinked, crowdFace, faceSeed, newCrowdFace, spoken } from './crowd-face.js';
 
 export type * from './crowd-types.js';
@@ -28,7 +28,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   const cache = options.cache ?? sharedFrameCache;
   const members: Member[] = [];
   let dirty = true;
-  let destroyed = false, paused = false;
+  let destroyed = false;
   const counts = { frames: 0, cached: 0, drawn: 0 };
   let added = 0;
   const ratio = (): number => options.pixelRatio ?? displayRatio(canvas);
@@ -80,15 +80,8 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
 
   const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => wake()) : null;
   resize?.observe(canvas);
-  const unmotion = watchMotion(() => { for (const m of members) m.life.remotion(); });
-  const followers = pointerFollowers(canvas.ownerDocument);
-  // Life pauses off screen and in a hidden page (its clocks stop; the crowd leaves the loop).
-  const unwatch = watchShown(canvas, (shown) => {
-    paused = !shown;
-    const now = performance.now();
-    for (const m of members) m.life.setPaused(paused, now);
-    wake();
-  });
+  // Paused, its faces' clocks stop and the crowd leaves the loop.
+  const page = watchPage(canvas, () => members, () => wake());
 
   const crowd: Crowd = {
     canvas,
@@ -98,7 +91,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
     add(o) {
       if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
       const { box, face, state, life } = newCrowdFace(o);
-      life.setPaused(paused, performance.now());
+      life.setPaused(page.paused, performance.now());
       const renderer = createCanvasRenderer(face, { cache, theme: crowdTheme(canvas, face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
       const api = crowdFace(face, state, life, faceSeed(++added), box, {
         changed: () => wake(),
@@ -107,7 +100,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
           wake();
         },
         origin: () => contentOrigin(canvas),
-        follow: followers.follow,
+        follow: page.follow,
         removed() {
           const i = members.indexOf(member);
           if (i < 0) return;
@@ -136,9 +129,7 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
       for (const m of members) m.api.stopSpeaking(); // their timelines' promises resolve
       sharedTicker().remove(client);
       resize?.disconnect();
-      unwatch();
-      unmotion();
-      followers.destroy();
+      page.destroy();
       for (const m of members) m.renderer.destroy();
       members.length = 0;
       ctx.setTransform(1, 0, 0, 1, 0, 0);
