@@ -7,34 +7,21 @@
 //
 // Writes FILE (default: sheets/blink-strip.png, which git ignores). Uses dist/grimace-face.js:
 // run `npm run build` first.
-import { mkdirSync, readFileSync, existsSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve, extname } from 'node:path';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium } from './chromium.mjs';
+import { launchChromium, option as argOption, repoPage } from './chromium.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const HOST = 'http://grimace-strip.invalid';
 const args = process.argv.slice(2);
-const option = (name, fallback) => {
-  const i = args.indexOf(name);
-  return i >= 0 && args[i + 1] ? args[i + 1] : fallback;
-};
+const option = (name, fallback) => argOption(args, name, fallback);
 const face = option('--built-in', 'default');
 const seed = option('--seed', 'strip');
 const out = resolve(option('--out', join(root, 'sheets', 'blink-strip.png')));
-const TYPES = { '.js': 'text/javascript', '.svg': 'image/svg+xml', '.xml': 'application/xml', '.html': 'text/html' };
 
 const browser = await launchChromium();
 try {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 400 }, deviceScaleFactor: 1 });
-  await page.route(HOST + '/**', async (route) => {
-    const path = new URL(route.request().url()).pathname;
-    if (path === '/strip.html') return route.fulfill({ status: 200, contentType: 'text/html', body: '<!doctype html><meta charset="utf-8"><body style="margin:0;background:#fff"><div id="strip" style="display:inline-flex;gap:4px;padding:8px;font:13px sans-serif"></div></body>' });
-    const file = join(root, path);
-    if (!existsSync(file)) return route.fulfill({ status: 404, body: 'not found' });
-    return route.fulfill({ status: 200, contentType: TYPES[extname(file)] ?? 'application/octet-stream', body: readFileSync(file) });
-  });
-  await page.goto(HOST + '/strip.html');
+  const page = await repoPage(browser, root, '<div id="strip" style="display:inline-flex;gap:4px;padding:8px;font:13px sans-serif"></div>', { viewport: { width: 1400, height: 400 }, deviceScaleFactor: 1 });
   const times = await page.evaluate(async ({ face, seed }) => {
     const G = await import('/dist/grimace-face.js');
     const life = G.createLife({ blink: true, gaze: true, breathe: true, seed });

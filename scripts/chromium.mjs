@@ -2,9 +2,9 @@
 // benchmark and the contact sheets. The browser is found, in this order: CHROMIUM_PATH; the
 // system's Chromium or Chrome (Linux packages, macOS applications, Windows installs);
 // Playwright's own Chromium when `npx playwright install chromium` has put one in its cache.
-import { existsSync, readdirSync } from 'node:fs';
+import { existsSync, readFileSync, readdirSync } from 'node:fs';
 import { homedir } from 'node:os';
-import { join } from 'node:path';
+import { extname, join } from 'node:path';
 
 /** Headless flags for a container: no sandbox, software raster, nothing phoning home. */
 export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
@@ -82,4 +82,31 @@ function withStepTimeout(browser) {
     return context;
   };
   return browser;
+}
+
+const REPO_HOST = 'http://grimace-repo.invalid';
+const REPO_TYPES = { '.js': 'text/javascript', '.svg': 'image/svg+xml', '.xml': 'application/xml', '.html': 'text/html', '.json': 'application/json', '.css': 'text/css' };
+
+/**
+ * A page of `browser` that serves the repository's files (`root`) at its origin, and `body` (HTML
+ * inside <body>) as its own page, for the scripts that draw faces with dist/grimace-face.js.
+ * `options` are newPage's (viewport, deviceScaleFactor).
+ */
+export async function repoPage(browser, root, body, options = {}) {
+  const page = await browser.newPage(options);
+  await page.route(REPO_HOST + '/**', async (route) => {
+    const path = decodeURIComponent(new URL(route.request().url()).pathname);
+    if (path === '/page.html') return route.fulfill({ status: 200, contentType: 'text/html', body: `<!doctype html><meta charset="utf-8"><body style="margin:0;background:#fff">${body}</body>` });
+    const file = join(root, path);
+    if (!file.startsWith(root) || !existsSync(file)) return route.fulfill({ status: 404, body: 'not found' });
+    return route.fulfill({ status: 200, contentType: REPO_TYPES[extname(file)] ?? 'application/octet-stream', body: readFileSync(file) });
+  });
+  await page.goto(REPO_HOST + '/page.html');
+  return page;
+}
+
+/** A script's option value (`--name value`), or `fallback`. */
+export function option(args, name, fallback) {
+  const i = args.indexOf(name);
+  return i >= 0 && args[i + 1] ? args[i + 1] : fallback;
 }

@@ -8,39 +8,26 @@
 //
 // Writes DIR/speech-strip.png (default DIR: sheets/, which git ignores). Uses dist/grimace-face.js:
 // run `npm run build` first.
-import { mkdirSync, readFileSync, existsSync, writeFileSync } from 'node:fs';
-import { dirname, join, resolve, extname } from 'node:path';
+import { mkdirSync, writeFileSync } from 'node:fs';
+import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { launchChromium } from './chromium.mjs';
+import { launchChromium, option as argOption, repoPage } from './chromium.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
-const HOST = 'http://grimace-strip.invalid';
 const args = process.argv.slice(2);
-const option = (name, fallback) => {
-  const i = args.indexOf(name);
-  return i >= 0 && args[i + 1] ? args[i + 1] : fallback;
-};
+const option = (name, fallback) => argOption(args, name, fallback);
 const text = option('--text', 'Hello! How are you today?');
 const face = option('--built-in', 'default');
 const emotions = option('--emotions', '');
 const step = Number(option('--step', '50'));
 if (!(step >= 10)) throw new Error(`speech-strip: --step must be a number of ms, 10 or more; got ${option('--step', '')}`);
 const out = join(resolve(option('--out', join(root, 'sheets'))), 'speech-strip.png');
-const TYPES = { '.js': 'text/javascript', '.svg': 'image/svg+xml', '.xml': 'application/xml', '.html': 'text/html' };
 /** A cell: the face's box, and room for its caption below. */
 const W = 120, H = 144, CAPTION = 34, COLUMNS = 10;
 
 const browser = await launchChromium();
 try {
-  const page = await browser.newPage({ viewport: { width: COLUMNS * W + 40, height: 800 }, deviceScaleFactor: 2 });
-  await page.route(HOST + '/**', async (route) => {
-    const path = new URL(route.request().url()).pathname;
-    if (path === '/strip.html') return route.fulfill({ status: 200, contentType: 'text/html', body: '<!doctype html><meta charset="utf-8"><body style="margin:0;background:#fff"><div id="strip" style="position:relative;display:inline-block;padding:8px;font:11px/1.25 sans-serif"></div></body>' });
-    const file = join(root, path);
-    if (!existsSync(file)) return route.fulfill({ status: 404, body: 'not found' });
-    return route.fulfill({ status: 200, contentType: TYPES[extname(file)] ?? 'application/octet-stream', body: readFileSync(file) });
-  });
-  await page.goto(HOST + '/strip.html');
+  const page = await repoPage(browser, root, '<div id="strip" style="position:relative;display:inline-block;padding:8px;font:11px/1.25 sans-serif"></div>', { viewport: { width: COLUMNS * W + 40, height: 800 }, deviceScaleFactor: 2 });
   const summary = await page.evaluate(async ({ text, face, emotions, step, W, H, CAPTION, COLUMNS }) => {
     const G = await import('/dist/grimace-face.js');
     const plan = G.planSpeech(text);
