@@ -13,6 +13,7 @@ import { createMouth } from '../../src/speech/mouth.js';
 import { readTimeline } from '../../src/speech/timeline.js';
 import { VISEMES } from '../../src/facedata/visemes.js';
 import { ROOT, startHarness, type Harness } from './harness.js';
+import { CROWD_HELPERS, KINDS } from './crowd-helpers.js';
 
 let h: Harness;
 let page: Page;
@@ -20,56 +21,13 @@ let page: Page;
 beforeAll(async () => {
   h = await startHarness();
   page = await h.open('<div id="box"></div>');
-  await page.evaluate(HELPERS);
+  await page.evaluate(CROWD_HELPERS);
 });
 
 afterAll(async () => {
   await h?.close();
 });
 
-/** In the page: helpers (window.T), as in crowd-life.test.ts. */
-const HELPERS = `
-window.T = {
-  wait: (ms) => new Promise((f) => setTimeout(f, ms)),
-  async until(test, ms = 45000) {
-    const end = performance.now() + ms;
-    while (!test()) { if (performance.now() > end) return false; await T.wait(10); }
-    return true;
-  },
-  crowd(kind, width, height, options) {
-    const el = document.createElement(kind === 'page' ? 'canvas' : 'div');
-    el.style.cssText = 'display:block;width:' + width + 'px;height:' + height + 'px';
-    document.getElementById('box').append(el);
-    const crowd = kind === 'page' ? G.createCrowd(el, options) : G.createWorkerCrowd(el, { workers: 2, ...options });
-    return { crowd, el };
-  },
-  frames: (crowd) => crowd.stats.bands ? crowd.stats.bands.reduce((n, b) => n + b.frames, 0) : crowd.stats.frames,
-  picture(crowd, width, height) {
-    if (!crowd.canvases) return crowd.canvas.getContext('2d').getImageData(0, 0, width, height).data;
-    const out = document.createElement('canvas');
-    out.width = width; out.height = height;
-    const ctx = out.getContext('2d');
-    for (const c of crowd.canvases) ctx.drawImage(c, parseFloat(c.style.left), parseFloat(c.style.top), parseFloat(c.style.width), parseFloat(c.style.height));
-    return ctx.getImageData(0, 0, width, height).data;
-  },
-  digest(data) { let d = 0; for (let i = 0; i < data.length; i++) d = (Math.imul(d, 31) + data[i]) | 0; return d; },
-  differ(a, b) { let n = 0; for (let i = 0; i < a.length; i += 4) { for (let c = 0; c < 4; c++) if (Math.abs(a[i + c] - b[i + c]) > 8) { n++; break; } } return n / (a.length / 4); },
-  /** Resolves once the picture holds still over 150 ms, after at least one repaint since \`since\`. */
-  async still(crowd, width, height, since) {
-    await T.until(() => T.frames(crowd) > since);
-    let last = T.digest(T.picture(crowd, width, height));
-    for (const end = performance.now() + 30000; performance.now() < end;) {
-      await T.wait(150);
-      const now = T.digest(T.picture(crowd, width, height));
-      if (now === last) return;
-      last = now;
-    }
-  },
-  /** Face i's cell (100 × 120) of a picture W wide. */
-  cell(data, i, W, row = 0) { const out = []; for (let y = row * 120; y < row * 120 + 120; y++) for (let x = i * 100; x < i * 100 + 100; x++) for (let k = 0; k < 4; k++) out.push(data[(y * W + x) * 4 + k]); return out; },
-};`;
-
-const KINDS = ['page', 'workers'] as const;
 
 
 /** "Wave to me": Polly speech marks, our own, in Polly's documented format (ms, Polly's viseme names). */
@@ -99,7 +57,7 @@ describe('speech per face in a crowd', () => {
       const r = await page.evaluate(async ([kind, polly, times, expected]) => {
         const { T } = window as any;
         const W = 300, H = 120;
-        const { crowd, el } = T.crowd(kind, W, H, { cache: false });
+        const { crowd, el } = T.crowd(kind, W, H, undefined, { cache: false });
         const faces = [0, 1, 2].map((i) => crowd.add({ x: i * 100, y: 0, width: 100, height: 120, emotions: { joy: 0.5 } }));
         await T.still(crowd, W, H, 0);
         const plain = T.picture(crowd, W, H);
@@ -151,7 +109,7 @@ describe('speech per face in a crowd', () => {
       const r = await page.evaluate(async ([kind, polly, long]) => {
         const { T } = window as any;
         const W = 200, H = 120;
-        const { crowd, el } = T.crowd(kind, W, H, { cache: false });
+        const { crowd, el } = T.crowd(kind, W, H, undefined, { cache: false });
         const [a, b] = [0, 1].map((i) => crowd.add({ x: i * 100, y: 0, width: 100, height: 120 }));
         await T.still(crowd, W, H, 0);
         const plain = T.picture(crowd, W, H);
@@ -202,7 +160,7 @@ describe('speech per face in a crowd', () => {
   it('refuses bad timelines and options, naming the entry, and changes nothing', async () => {
     const r = await page.evaluate(async ([polly]) => {
       const { T } = window as any;
-      const { crowd, el } = T.crowd('page', 100, 120, { cache: false });
+      const { crowd, el } = T.crowd('page', 100, 120, undefined, { cache: false });
       const f = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
       void f.playVisemes(polly, { at: 0.4 });
       await T.still(crowd, 100, 120, 0);
@@ -244,7 +202,7 @@ describe('a worker crowd samples speech in its workers', () => {
     const r = await page.evaluate(async ([polly, t, expected]) => {
       const { T } = window as any;
       const W = 200, H = 240;
-      const { crowd, el } = T.crowd('workers', W, H, { cache: false });
+      const { crowd, el } = T.crowd('workers', W, H, undefined, { cache: false });
       // Two rows, two bands: a speaks (held) in the top one, b shows the weights as channels.
       const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
       const b = crowd.add({ x: 100, y: 0, width: 100, height: 120, emotions: expected });
@@ -279,7 +237,7 @@ describe('a worker crowd samples speech in its workers', () => {
       const post = Worker.prototype.postMessage;
       Worker.prototype.postMessage = function (this: Worker, ...args: any[]) { posted++; return (post as any).apply(this, args); };
       try {
-        const { crowd, el } = T.crowd('workers', 400, 240, { cache: false });
+        const { crowd, el } = T.crowd('workers', 400, 240, undefined, { cache: false });
         const faces = Array.from({ length: 8 }, (_, i) => crowd.add({ x: (i % 4) * 100, y: Math.floor(i / 4) * 120, width: 100, height: 120 }));
         await T.until(() => crowd.stats.frames > 0);
         // A long timeline (the cues of the fixture, again and again for a minute).
