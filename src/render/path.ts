@@ -32,6 +32,8 @@ export function formatNumber(v: number, decimals = 2): string {
   const whole = Math.floor(a / k);
   let frac = a - whole * k;
   const sign = n < 0 ? '-' : '';
+  // Two decimals (every coordinate): the fraction's text from a table.
+  if (k === 100) return sign + whole + HUNDREDTHS[frac];
   if (frac === 0) return sign + whole;
   let digits = decimals;
   while (frac % 10 === 0) { frac /= 10; digits--; }
@@ -41,6 +43,9 @@ export function formatNumber(v: number, decimals = 2): string {
 
 /** The decimal point and the zeros between it and the first non-zero digit: ZEROS[2] = '.00'. */
 const ZEROS = ['.', '.0', '.00', '.000', '.0000', '.00000'];
+
+/** Hundredths as written after the whole part: '' for 0, '.05', '.1', '.25' (by the general case, at 3 places). */
+const HUNDREDTHS = Array.from({ length: 100 }, (_, i) => formatNumber(i / 100, 3).slice(1));
 
 /** A PathSink writing SVG path data (`M0 0L10 0Q…C…Z`), coordinates rounded to 2 decimals. */
 export class SVGPathBuilder implements PathSink {

@@ -10,6 +10,17 @@ describe('formatNumber', () => {
     expect(formatNumber(-2.5)).toBe('-2.5');
     expect(formatNumber(0.12345, 3)).toBe('0.123');
   });
+  it('writes every hundredth as String of the rounded number does, both signs, whole parts to 10^5', () => {
+    const wrong: string[] = [];
+    for (let i = -200_000; i <= 200_000; i += 7) {
+      for (const v of [i / 100, i / 100 + 0.0049, i / 100 - 0.0051]) {
+        const expected = String(Math.round(v * 100) / 100).replace(/^-0$/, '0');
+        if (formatNumber(v) !== expected) wrong.push(`${v}: ${formatNumber(v)}, not ${expected}`);
+      }
+    }
+    for (const i of [1, 5, 10, 50, 99, 101, 12_345_678]) if (formatNumber(i / 100) !== String(i / 100)) wrong.push(String(i / 100));
+    expect(wrong.slice(0, 5)).toEqual([]);
+  });
   it('never writes -0', () => {
     expect(formatNumber(-0)).toBe('0');
     expect(formatNumber(-0.001)).toBe('0');

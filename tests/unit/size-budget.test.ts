@@ -29,9 +29,11 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * placement, choice, fade-time and easeOut checks failing through check.ts's fail and describe;
  * −12 render's copy of the point counts; −8 polynomials with exponents 1, 2, … written as their
  * values alone in the compact data; −6 one check for a bad emotion name), plus 10 for doubt's
- * narrowed eye (issue 24: set apart from thinking), rounded up to the next 10.
+ * narrowed eye (issue 24: set apart from thinking), plus 39 for the hundredths table of formatNumber
+ * (issue 23: one live frame about 0.9× the time it took, below its cost before faces were evaluated
+ * per side), rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_420;
+const LIGHT_ENTRY_BUDGET = 28_460;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
