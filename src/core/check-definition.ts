@@ -5,7 +5,8 @@
 // nodenum is in range, ids are names. The first problem is a TypeError with its path:
 //   compileFace(definition): definition.features[0].segments[2].spline.points must be …
 // Labels, locations, underlays and files are not read by compilation or rendering, so only their
-// types are checked. The shape is a table (SHAPES), so that the light entry, which has
+// types are checked; styles are checked as features and overlays are, morphs not at all (only
+// applyIdentity reads them, and checks them itself). The shape is a table (SHAPES), so that the light entry, which has
 // compileFace, carries little code for it.
 import { DRAW_COMMANDS, POINT_COUNT, type FaceDefinition } from '../facedata/types.js';
 import { MAX_MAGNITUDE } from '../facedata/xml/limits.js';
@@ -20,7 +21,7 @@ const MAGNITUDE = MAX_MAGNITUDE;
  * for a list of it; `?` first: may be left out.
  */
 const SHAPES: Readonly<Record<string, Readonly<Record<string, string>>>> = {
-  definition: { muscleGroups: '[group', features: '[feature', emotions: '[emotion', actions: '[action', visemes: '?[viseme', expressions: '[expression', overlays: '[overlay', underlays: '[object', files: '[string' },
+  definition: { muscleGroups: '[group', features: '[feature', emotions: '[emotion', actions: '[action', visemes: '?[viseme', expressions: '[expression', overlays: '[overlay', underlays: '[object', files: '[string', styles: '?[style' },
   group: { id: 'name', color: 'color', width: 'num', alpha: 'num', zindex: 'num', visible: 'bool', muscles: '[muscle' },
   muscle: { id: 'muscleId', group: 'string', label: '?string', initTension: 'num', spline: 'spline' },
   spline: { type: 'splineType', points: '[point' },
@@ -30,7 +31,7 @@ const SHAPES: Readonly<Record<string, Readonly<Record<string, string>>>> = {
   brush: { startWidth: 'num', maxWidth: 'num', endWidth: 'num', color: 'color', alpha: 'num' },
   alphaMapping: { muscle: 'muscleRef', mapping: 'mapping' },
   nodeMuscle: { muscle: 'muscleRef', node: '?nodenum', weight: 'num' },
-  fill: { commands: '[command', muscles: '[fillMuscle' },
+  fill: { id: '?name', commands: '[command', muscles: '[fillMuscle' },
   fillMuscle: { muscle: 'muscleRef', weight: 'num' },
   emotion: { id: 'string', label: 'channel', influences: '[influence' },
   action: { id: 'channel', label: '?string', influences: '[influence' },
@@ -40,6 +41,7 @@ const SHAPES: Readonly<Record<string, Readonly<Record<string, string>>>> = {
   entry: { channel: 'channelRef', side: '?side', value: 'num' },
   overlay: { id: 'name', url: 'string', baseUrl: '?string', x: 'num', y: 'num', scale: 'num', alpha: 'num', width: '?num', height: '?num', tint: '?color' },
   color: { rgb: 'rgb', theme: '?string' },
+  style: { kind: 'name', id: 'name', label: '?string', isDefault: 'bool', features: '[feature', overlays: '[overlay' },
   sine: { x0: 'num', x1: 'num', y0: 'num', y1: 'num' },
   gauss: { mean: 'num', variance: 'num', value: 'num' },
   polynomial: { x0: 'num', terms: '[term' },
@@ -54,8 +56,7 @@ class Walk {
   readonly expressions = new Set<string>();
   /** The node count of the segment being checked (its spline comes before its muscles). */
   nodes = 0;
-
-  /** `themes`: receives the theme slots of the definition's colours, each with its first colour, in the order found. */
+  /** `themes`: receives the theme slots of the definition's colours (its styles' too), each with its first colour, in the order found. */
   constructor(readonly themes?: Map<string, number>) {}
 
   value(v: unknown, kind: string, at: string): void {

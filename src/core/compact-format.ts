@@ -7,7 +7,7 @@
 import { DRAW_COMMANDS, POINT_COUNT, type SplineType } from '../facedata/types.js';
 import type {
   ChannelValueDef, Color, DrawCommand, InfluenceDef, FaceDefinition, FeatureDef, FillDef, FillMuscleDef, MappingDef, MuscleGroupDef, NodeMuscleDef,
-  OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, UnderlayGroupDef,
+  MorphDef, MorphMoveDef, OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, UnderlayGroupDef,
 } from '../facedata/types.js';
 
 export const SPLINE_TYPES = Object.keys(POINT_COUNT) as readonly SplineType[];
@@ -42,8 +42,8 @@ type CBrush = readonly [number, number, number, CColor, number];
  * [muscle, mapping, true (keepsmall)?] (alpha mapping)?]. Muscles are indices in the face's muscle list.
  */
 type CSegment = readonly [string, CColor, number, number, CSpline, readonly number[], (CBrush | 0)?, (readonly [number, CMapping, true?])?];
-/** [[op (index in DRAW_OPS), its fields…, op, …], [muscle, weight, muscle, weight, …]?] */
-type CFill = readonly [readonly (number | CColor)[], (readonly number[])?];
+/** [[op (index in DRAW_OPS), its fields…, op, …], [muscle, weight, muscle, weight, …]?, id?] */
+type CFill = readonly [readonly (number | CColor)[], (readonly number[])?, string?];
 /** [flags (1 stroked, 2 filled, 4 mirrored, 8 static), zindex, segments, fills] */
 type CFeature = readonly [number, number, readonly CSegment[], readonly CFill[]];
 /** [muscle, priority, mapping, side (0 both, 1 left, 2 right), …] */
@@ -57,19 +57,31 @@ type CViseme = readonly [string, CInfluences];
 /** [id, label (0: none), [channel, side (0 both, 1 left, 2 right), value, …]] */
 type CExpression = readonly [string, string | 0, readonly (string | number)[]];
 
-/** What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files, actions, expressions, visemes?]. */
+/**
+ * [id, min, max, moves]: no label. Moves one after another, each its kind (index in MOVE_KINDS) and
+ * fields: node: segment, node, dx, dy; muscle: muscle, point (−1: all), dx, dy; fill: fill, dx,
+ * dy, grow; overlay: overlay, dx, dy, dwidth, dheight; tension: muscle, value.
+ */
+type CMorph = readonly [string, number, number, readonly (string | number)[]];
+/** [kind, id, default (0/1), features, overlays]: no label. */
+type CStyle = readonly [string, string, number, readonly CFeature[], readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[]];
+
+/** The kinds of morph move, in their compact order. */
+export const MOVE_KINDS = ['node', 'muscle', 'fill', 'overlay', 'tension'] as const;
+
+/** What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files, actions, expressions, visemes?, morphs?, styles?]. */
 export type CompactDefinition = readonly [
   readonly CGroup[], readonly CFeature[], readonly CEmotion[],
   readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[], readonly Omit<UnderlayGroupDef, 'loc'>[], readonly string[],
-  readonly CAction[], readonly CExpression[], (readonly CViseme[])?,
+  readonly CAction[], readonly CExpression[], (readonly CViseme[])?, (readonly CMorph[])?, (readonly CStyle[])?,
 ];
 
 
 /** Where the built-in face's parts come from, for any message that names a location. */
 const BUILT_IN: SourceLocation = Object.freeze({ file: 'built-in face', line: 0, column: 0 });
 
-/** The compact definition as a FaceDefinition, with a location on every part that has one. */
-export function expandDefinition([groups, features, emotions, overlays, underlays, files, actions, expressions, visemes = []]: CompactDefinition): FaceDefinition {
+/** The compact definition as a FaceDefinition, with a location on every part that has one; its morphs are left to expandMorphs (a face shown without an identity needs none). */
+export function expandDefinition([groups, features, emotions, overlays, underlays, files, actions, expressions, visemes = [], , styles]: CompactDefinition): FaceDefinition {
   const loc = BUILT_IN;
   const color = (c: CColor): Color => (typeof c === 'number' ? { rgb: c } : { rgb: c[0], theme: c[1] });
   const mapping = (m: CMapping): MappingDef => {
@@ -107,7 +119,7 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     if (alphaMapping) def.alphaMapping = { ...muscle(alphaMapping[0]), mapping: mapping(alphaMapping[1]), keepSmall: alphaMapping[2] };
     return def;
   };
-  const fill = ([flat, m]: CFill): FillDef => {
+  const fill = ([flat, m, id]: CFill): FillDef => {
     const commands: DrawCommand[] = [];
     for (let i = 0; i < flat.length;) {
       const [op, ...fields] = DRAW_OPS[flat[i++] as number]!;
@@ -117,13 +129,13 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     }
     const muscles: FillMuscleDef[] = [];
     for (let i = 0; m && i < m.length; i += 2) muscles.push({ ...muscle(m[i]!), weight: m[i + 1]! });
-    return { commands, muscles, loc };
+    return { ...(id && { id }), commands, muscles, loc };
   };
-  const featureDefs: FeatureDef[] = features.map(([flags, zindex, segments, fills]) => ({
+  const feature = ([flags, zindex, segments, fills]: CFeature): FeatureDef => ({
     stroked: (flags & 1) > 0, filled: (flags & 2) > 0, mirrored: (flags & 4) > 0, static: (flags & 8) > 0,
     zindex, segments: segments.map(segment), fills: fills.map(fill), loc,
-  }));
-
+  });
+  const featureDefs = features.map(feature);
   const influences = (flat: CInfluences): InfluenceDef[] => {
     const out: InfluenceDef[] = [];
     for (let i = 0; i < flat.length; i += 4) {
@@ -150,7 +162,27 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     }),
     overlays: overlays.map((o) => ({ ...o, loc })),
     underlays: underlays.map((u) => ({ ...u, loc })),
+    // Styles last: their nodes are numbered after the features'.
+    ...(styles?.[0] && { styles: styles.map(([kind, id, isDefault, f, o]) => ({ kind, id, isDefault: isDefault === 1, features: f.map(feature), overlays: o.map((x) => ({ ...x, loc })), loc })) }),
     files,
   };
 }
 
+
+/** Move fields after the kind, by kind (MOVE_KINDS); `muscle` is an index in the face's muscle list. */
+const MOVE_FIELDS = [['segment', 'node', 'dx', 'dy'], ['muscle', 'point', 'dx', 'dy'], ['fill', 'dx', 'dy', 'grow'], ['overlay', 'dx', 'dy', 'dwidth', 'dheight'], ['muscle', 'value']];
+
+/** The compact definition's morphs (none: undefined), apart from expandDefinition so that the light entry, which shows faces without identities, does not carry their decoder. */
+export function expandMorphs(compact: CompactDefinition): MorphDef[] | undefined {
+  const muscles = compact[0].flatMap((g) => g[6].map((m) => m[0]));
+  return compact[9]?.[0] && compact[9].map(([id, min, max, flat]) => {
+    const moves: MorphMoveDef[] = [];
+    for (let i = 0; i < flat.length;) {
+      const k = flat[i++] as number, move: Record<string, unknown> = { kind: MOVE_KINDS[k] };
+      for (const f of MOVE_FIELDS[k]!) move[f] = f === 'muscle' ? muscles[flat[i++] as number] : flat[i++];
+      if (move.point === -1) delete move.point;
+      moves.push(move as unknown as MorphMoveDef);
+    }
+    return { id, min, max, moves, loc: BUILT_IN };
+  });
+}

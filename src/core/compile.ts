@@ -14,6 +14,7 @@ import {
 } from './types.js';
 import { registerFace } from './check.js';
 import { checkDefinition } from './check-definition.js';
+import { resolveStyles } from '../facedata/styles.js';
 import { evaluateMapping } from './mapping.js';
 import { joinerControl, splineAt } from './spline.js';
 
@@ -48,9 +49,10 @@ export const sideOf = (x: number): number => (x > MIDLINE_EPS ? LEFT : x < -MIDL
 
 /** Compiles a face definition (from readFacedata, or built by hand) into a Face. Throws a TypeError naming the first problem of a definition that is not one. */
 export function compileFace(definition: FaceDefinition): CompiledFace {
-  // The check walks every colour: it records the theme slots on the way.
+  // The check walks every colour: it records the theme slots on the way. A face with styles
+  // draws the default ones (applyIdentity chooses others).
   const themeSlots = new Map<string, number>();
-  const face = compile(checkDefinition(definition, themeSlots), themeSlots);
+  const face = compile(resolveStyles(checkDefinition(definition, themeSlots)), themeSlots);
   registerFace(face);
   return face;
 }

@@ -11,6 +11,9 @@ export const RESERVED = '__proto__';
 /** A colour's theme name (`skin` in `skin:0xF1C27D`): it becomes the CSS custom property `--grimace-skin`. */
 export const THEME_NAME = /^[a-z][a-z0-9-]*$/;
 
+/** A style's kind (`hair`, `beard`): a lower-case name. */
+export const STYLE_KIND = /^[a-z][a-z0-9_]*$/;
+
 /**
  * Why `name` cannot name a channel (an emotion's label, an action's or expression's id), in a
  * person's words, or undefined when it can. `owner(name)`: what else of the face already has

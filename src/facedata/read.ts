@@ -15,6 +15,7 @@ import { readFeature } from './read/features.js';
 import { readMuscleGroup } from './read/muscles.js';
 import { readOverlay, readUnderlays } from './read/overlays.js';
 import { checkPendingRefs } from './read/refs.js';
+import { checkMoves, readMorph, readStyle } from './read/identity.js';
 
 /** A Facedata file to read: its XML, or `{ xml, url }`, where `url` names it in errors and resolves its overlays' relative URLs. */
 export type FacedataSource = string | { readonly xml: string; readonly url?: string };
@@ -92,11 +93,16 @@ const TOP_LEVEL: { readonly [part in keyof typeof FACEDATA_PARTS]: (r: ReadConte
   underlays: (r, el) => {
     for (const group of readUnderlays(r, el)) r.underlays.push(group); // not push(...): a hostile file may hold 50,000
   },
+  morph: (r, el) => r.morphs.push(readMorph(r, el)),
+  style: (r, el) => r.styles.push(readStyle(r, el)),
 };
 
 /** The face read, or a FacedataError with its problems in file order (`files` in reading order). */
 function finish(r: ReadContext, files: string[]): FaceDefinition {
-  if (!r.incomplete) checkPendingRefs(r);
+  if (!r.incomplete) {
+    checkPendingRefs(r);
+    checkMoves(r);
+  }
   const expressions = r.expressions.map((e) => resolveExpression(r, e));
   if (r.problems.total > 0) {
     const fileOrder = new Map(files.map((file, i) => [file, i + 1]));
@@ -113,6 +119,8 @@ function finish(r: ReadContext, files: string[]): FaceDefinition {
     expressions,
     overlays: r.overlays,
     underlays: r.underlays,
+    ...(r.morphs.length > 0 && { morphs: r.morphs }),
+    ...(r.styles.length > 0 && { styles: r.styles }),
     files,
   };
 }

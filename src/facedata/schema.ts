@@ -19,7 +19,7 @@ const ONE = [1, 1] as const;
 const OPTIONAL = [0, 1] as const;
 
 /** What <facedata> holds: the parts of a face, each with a reader of its own (read.ts's table). */
-export const FACEDATA_PARTS = { musclegroup: ANY, feature: ANY, emotion: ANY, action: ANY, viseme: ANY, expression: ANY, overlay: ANY, underlays: ANY } as const;
+export const FACEDATA_PARTS = { musclegroup: ANY, feature: ANY, emotion: ANY, action: ANY, viseme: ANY, expression: ANY, overlay: ANY, underlays: ANY, morph: ANY, style: ANY } as const;
 
 export const SPEC: Readonly<Record<string, ElementSpec>> = {
   facedata: { children: FACEDATA_PARTS },
@@ -38,7 +38,7 @@ export const SPEC: Readonly<Record<string, ElementSpec>> = {
   // nodenum is listed so that a fill's addmuscle gets a specific message, not "unknown attribute".
   addmuscle: { required: ['group', 'muscle', 'weight'], optional: ['nodenum'] },
   // A fill's several addmuscle are an extension (2009 allows one): gaze moves an iris two ways.
-  fill: { children: { draw: ONE, addmuscle: ANY } },
+  fill: { optional: ['id'], children: { draw: ONE, addmuscle: ANY } },
   draw: { children: Object.fromEntries(Object.keys(DRAW_COMMANDS).map((op) => [op, ANY])) },
   ...Object.fromEntries(Object.entries(DRAW_COMMANDS).map(([op, attrs]) => [op, { required: attrs }])),
   emotion: { required: ['id'], optional: ['label'], children: { addinfluence: ANY } },
@@ -52,6 +52,11 @@ export const SPEC: Readonly<Record<string, ElementSpec>> = {
   underlays: { children: { underlaygroup: ANY } },
   underlaygroup: { required: ['id', 'base_url'], children: { image: ANY } },
   image: { required: ['id', 'url'], optional: ['dx', 'dy', 'alpha', 'scale'] },
+  // Extensions: identities (read/identity.ts). A move names one target: segment (with node), muscle, fill or overlay.
+  morph: { required: ['id'], optional: ['label', 'min', 'max'], children: { move: ANY, tension: ANY } },
+  move: { optional: ['segment', 'node', 'muscle', 'point', 'fill', 'overlay', 'dx', 'dy', 'grow', 'dwidth', 'dheight'] },
+  tension: { required: ['muscle', 'value'] },
+  style: { required: ['kind', 'id'], optional: ['label', 'default'], children: { feature: ANY, overlay: ANY } },
 };
 
 /** `<values>` means different things in different parents; its attributes depend on which. */

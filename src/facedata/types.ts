@@ -154,6 +154,8 @@ export interface FillMuscleDef {
  * whole by its muscles (their displacements summed; a 2009 file gives at most one).
  */
 export interface FillDef {
+  /** Extension: the fill's id, which a morph's `<move fill>` names. */
+  readonly id?: string;
   readonly commands: readonly DrawCommand[];
   /** The muscles that move the whole fill, in document order; empty: the fill stays put. */
   readonly muscles: readonly FillMuscleDef[];
@@ -270,6 +272,48 @@ export interface UnderlayGroupDef {
   readonly loc: SourceLocation;
 }
 
+/**
+ * Extension: one move of a morph target, the displacement at value 1 (a morph at value v adds
+ * v times it). `node`: a segment's node, by its nodenum as in <addmuscle> (a node shared by
+ * several segments moves once, everywhere). `muscle`: one point of a muscle's spline (as
+ * written in the file), or every point. `fill`: every command's point, by (dx, dy) where its x
+ * is below 0 and by (−dx, dy) where above (the mirror rule for fills), its radii, widths and
+ * heights scaled by 1 + v × grow about their centre. `overlay`: its corner and size.
+ * `tension`: a muscle's tension at rest, raised by value.
+ */
+export type MorphMoveDef =
+  | { readonly kind: 'node'; readonly segment: string; readonly node: number; readonly dx: number; readonly dy: number }
+  | { readonly kind: 'muscle'; readonly muscle: string; readonly point?: number; readonly dx: number; readonly dy: number }
+  | { readonly kind: 'fill'; readonly fill: string; readonly dx: number; readonly dy: number; readonly grow: number }
+  | { readonly kind: 'overlay'; readonly overlay: string; readonly dx: number; readonly dy: number; readonly dwidth: number; readonly dheight: number }
+  | { readonly kind: 'tension'; readonly muscle: string; readonly value: number };
+
+/** Extension: a `<morph>`, a morph target: a continuous identity parameter from min to max (0: the face as drawn), its moves linear in its value. */
+export interface MorphDef {
+  readonly id: string;
+  readonly label?: string;
+  readonly min: number;
+  readonly max: number;
+  readonly moves: readonly MorphMoveDef[];
+  readonly loc: SourceLocation;
+}
+
+/**
+ * Extension: a `<style>`, a discrete choice of identity: features and overlays drawn only when
+ * chosen (or, for the one default style of its kind, unless another is chosen). A face without
+ * a chosen style of a kind draws none of that kind.
+ */
+export interface StyleDef {
+  /** A lower-case name, such as hair, beard, glasses. */
+  readonly kind: string;
+  readonly id: string;
+  readonly label?: string;
+  readonly isDefault: boolean;
+  readonly features: readonly FeatureDef[];
+  readonly overlays: readonly OverlayDef[];
+  readonly loc: SourceLocation;
+}
+
 /** Everything the files define, as one face, in document order (files in the order given). */
 export interface FaceDefinition {
   readonly muscleGroups: readonly MuscleGroupDef[];
@@ -281,6 +325,10 @@ export interface FaceDefinition {
   readonly expressions: readonly ExpressionDef[];
   readonly overlays: readonly OverlayDef[];
   readonly underlays: readonly UnderlayGroupDef[];
+  /** Extension: the morph targets (identity parameters), in document order; absent: none. */
+  readonly morphs?: readonly MorphDef[];
+  /** Extension: the styles (discrete identity choices), in document order; absent: none. */
+  readonly styles?: readonly StyleDef[];
   /** The sources' names (URL or `#n`), in order. */
   readonly files: readonly string[];
 }

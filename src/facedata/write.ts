@@ -9,8 +9,8 @@ import { LIMITS, NOT_XML_CHAR } from './xml.js';
 import { ID, RESERVED, THEME_NAME } from './names.js';
 import type {
   ActionDef, AlphaMappingDef, BrushDef, Color, DrawCommand, EmotionDef, ExpressionDef, FaceDefinition, FeatureDef,
-  FillDef, InfluenceDef, MappingDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef, SegmentDef,
-  SourceLocation, SplineDef, UnderlayGroupDef, VisemeDef,
+  FillDef, InfluenceDef, MappingDef, MorphDef, MorphMoveDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
+  SegmentDef, SourceLocation, SplineDef, StyleDef, UnderlayGroupDef, VisemeDef,
 } from './types.js';
 import { DRAW_COMMANDS } from './types.js';
 
@@ -62,7 +62,9 @@ function checkDefinitionArgument(definition: unknown): asserts definition is Fac
   for (const key of ['files', 'muscleGroups', 'features', 'emotions', 'actions', 'expressions', 'overlays', 'underlays']) {
     if (!Array.isArray(d[key])) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
   }
-  if (d.visemes !== undefined && !Array.isArray(d.visemes)) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its visemes is not a list`);
+  for (const key of ['visemes', 'morphs', 'styles']) {
+    if (d[key] !== undefined && !Array.isArray(d[key])) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
+  }
 }
 
 /** The reader's inverse: a `FaceDefinition` as Facedata files `[{ name, xml }]`, valid against the DTD and stable (the same definition gives the same bytes); reading them back gives the same face. Throws a `TypeError` for what Facedata cannot hold. */
@@ -101,7 +103,7 @@ function fileList(definition: FaceDefinition): OutputFile[] {
 }
 
 function topLevelLocations(d: FaceDefinition): (SourceLocation | undefined)[] {
-  return [d.muscleGroups, d.features, d.emotions, d.actions, d.visemes ?? [], d.expressions, d.overlays, d.underlays].flat().map((e) => e.loc);
+  return [d.muscleGroups, d.features, d.emotions, d.actions, d.visemes ?? [], d.expressions, d.overlays, d.underlays, d.morphs ?? [], d.styles ?? []].flat().map((e) => e.loc);
 }
 
 /** The last part of a URL's path ("faces/joy.xml?v=2" → "joy.xml"); a string source (`#2`) has none. */
@@ -155,6 +157,8 @@ function placeTopLevel(d: FaceDefinition, files: readonly OutputFile[]): Placed<
     list(d.expressions, 'expression', (e) => expressionNode(e)),
     list(d.overlays, 'overlay', (o) => overlayNode(o)),
     list(d.underlays, 'underlaygroup', (g) => underlayGroupNode(g)),
+    list(d.morphs ?? [], 'morph', (m) => morphNode(m)),
+    list(d.styles ?? [], 'style', styleNode),
   ]);
 }
 
@@ -233,7 +237,7 @@ function nodeNames(d: FaceDefinition): Map<string, string> {
   const names = new Map<string, string>();
   for (const p of allSplines(d).flatMap((s) => s.points)) if (isId(p.node)) names.set(p.node, p.node);
   const uses = new Map<string, { count: number; first: string }>();
-  for (const s of d.features.flatMap((f) => f.segments)) {
+  for (const s of allFeatures(d).flatMap((f) => f.segments)) {
     s.spline.points.forEach((p, i) => {
       const use = uses.get(p.node);
       if (use) use.count++;
@@ -256,14 +260,20 @@ function nodeNames(d: FaceDefinition): Map<string, string> {
 function allIds(d: FaceDefinition): Set<string> {
   return new Set([
     ...d.muscleGroups.flatMap((g) => [g.id, ...g.muscles.map((m) => m.id)]),
-    ...d.features.flatMap((f) => f.segments.map((s) => s.id)),
-    ...[...d.emotions, ...d.actions, ...(d.visemes ?? []), ...d.expressions, ...d.overlays].map((e) => e.id),
+    ...allFeatures(d).flatMap((f) => [...f.segments.map((s) => s.id), ...f.fills.flatMap((fl) => (fl.id === undefined ? [] : [fl.id]))]),
+    ...[...d.emotions, ...d.actions, ...(d.visemes ?? []), ...d.expressions, ...d.overlays, ...(d.morphs ?? []), ...(d.styles ?? [])].map((e) => e.id),
+    ...(d.styles ?? []).flatMap((s) => s.overlays.map((o) => o.id)),
     ...allSplines(d).flatMap((s) => [...(s.id === undefined ? [] : [s.id]), ...s.points.map((p) => p.node)]),
   ]);
 }
 
 function allSplines(d: FaceDefinition): SplineDef[] {
-  return [...d.muscleGroups.flatMap((g) => g.muscles.map((m) => m.spline)), ...d.features.flatMap((f) => f.segments.map((s) => s.spline))];
+  return [...d.muscleGroups.flatMap((g) => g.muscles.map((m) => m.spline)), ...allFeatures(d).flatMap((f) => f.segments.map((s) => s.spline))];
+}
+
+/** The features outside styles and in them. */
+function allFeatures(d: FaceDefinition): FeatureDef[] {
+  return [...d.features, ...(d.styles ?? []).flatMap((s) => s.features)];
 }
 
 /** Writes points in output order: a named node's first point carries id, x and y, the rest a ref. */
@@ -352,7 +362,7 @@ function nodeMuscleNode(m: NodeMuscleDef): XmlNode {
 
 function fillNode(f: FillDef): XmlNode {
   const muscles = f.muscles.map((m) => element('addmuscle', { group: m.group, muscle: m.muscle, weight: m.weight }));
-  return element('fill', {}, [element('draw', {}, f.commands.map(drawNode)), ...muscles]);
+  return element('fill', { id: f.id }, [element('draw', {}, f.commands.map(drawNode)), ...muscles]);
 }
 
 function drawNode(c: DrawCommand): XmlNode {
@@ -398,6 +408,30 @@ function expressionNode(e: ExpressionDef): XmlNode {
 
 function overlayNode(o: OverlayDef): XmlNode {
   return element('overlay', { id: o.id, url: o.url, x: o.x, y: o.y, scale: o.scale, alpha: o.alpha, width: o.width, height: o.height, tint: o.tint });
+}
+
+function morphNode(m: MorphDef): XmlNode {
+  return element('morph', { id: m.id, label: m.label, min: m.min, max: m.max }, m.moves.map(moveNode));
+}
+
+function moveNode(m: MorphMoveDef): XmlNode {
+  switch (m.kind) {
+    case 'node': return element('move', { segment: m.segment, node: m.node, dx: m.dx, dy: m.dy });
+    case 'muscle': return element('move', { muscle: m.muscle, point: m.point, dx: m.dx, dy: m.dy });
+    case 'fill': return element('move', { fill: m.fill, dx: m.dx, dy: m.dy, grow: m.grow });
+    case 'overlay': return element('move', { overlay: m.overlay, dx: m.dx, dy: m.dy, dwidth: m.dwidth, dheight: m.dheight });
+    case 'tension': return element('tension', { muscle: m.muscle, value: m.value });
+  }
+  throw new TypeError(`${FN}: ${JSON.stringify((m as { kind: unknown }).kind)} is not a kind of morph move (node, muscle, fill, overlay, tension)`);
+}
+
+function styleNode(s: StyleDef, nodes: NodeWriter): XmlNode {
+  // Features and overlays are two lists in the definition; in the file they interleave as they did.
+  const children = merge<() => XmlNode>([
+    place(s.features, () => 0, 0).map((p) => ({ ...p, item: () => featureNode(p.item, nodes) })),
+    place(s.overlays, () => 0, 0).map((p) => ({ ...p, item: () => overlayNode(p.item) })),
+  ]);
+  return element('style', { kind: s.kind, id: s.id, label: s.label, default: s.isDefault || undefined }, children.map((c) => c.item()));
 }
 
 function underlayGroupNode(g: UnderlayGroupDef): XmlNode {

@@ -25,8 +25,8 @@ export function readBuiltInFace(name: BuiltInFaceName): BuiltInFaceFiles {
   return { dir, files, sources, face: parseFacedata(sources) };
 }
 
-/** The compact definition scripts/default-face.mjs generated for the face. */
-export async function compactOf(name: BuiltInFaceName): Promise<CompactDefinition> {
-  const file = name === 'default' ? 'default-face' : `face-${name}`;
+/** The compact definition scripts/default-face.mjs generated for the face (`full`: with its morphs and every style). */
+export async function compactOf(name: BuiltInFaceName, full = false): Promise<CompactDefinition> {
+  const file = (name === 'default' ? 'default-face' : `face-${name}`) + (full ? '-full' : '');
   return ((await import(`../../src/faces/generated/${file}.ts`)) as { default: CompactDefinition }).default;
 }

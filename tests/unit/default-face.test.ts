@@ -6,14 +6,14 @@ import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { BUILT_IN_FACES, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
-import { expandDefinition } from '../../src/core/compact-format.js';
+import { expandDefinition, expandMorphs } from '../../src/core/compact-format.js';
 import type { CompactDefinition } from '../../src/core/compact-format.js';
 import { compactOf, faceDir, readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
 import { maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
 
 // The face under test: set by each describe.each block's beforeAll.
-let DIR: string, files: string[], face: Face, compact: CompactDefinition;
+let DIR: string, files: string[], face: Face, compact: CompactDefinition, full: CompactDefinition;
 
 const EMOTIONS = ['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust'] as const;
 const LEVELS = [0.1, 0.25, 0.5, 0.75, 0.9, 1];
@@ -55,6 +55,7 @@ describe.each(BUILT_IN_FACES)('the built-in face "%s"', (faceName) => {
     ({ files, face } = readBuiltInFace(faceName));
     DIR = faceDir(faceName);
     compact = await compactOf(faceName);
+    full = await compactOf(faceName, true);
     NEUTRAL = geo({});
     RULES = ruleChecker(face);
   });
@@ -96,7 +97,12 @@ describe.each(BUILT_IN_FACES)('the built-in face "%s"', (faceName) => {
         return o;
       };
       const normalTop = (d: object) => { keys.clear(); return Object.fromEntries(Object.entries(d).map(([k, v]) => [k, k === 'emotions' ? v.map((e: object) => normal(e, 'emotions')) : normal(v)])); };
-      expect(normalTop(expandDefinition(compact))).toEqual(normalTop(read));
+      // The module shown carries no morphs and only the default styles; the full one everything.
+      const { morphs: _m, styles, ...rest } = read;
+      const defaults = styles?.filter((st) => st.isDefault) ?? [];
+      expect(normalTop(expandDefinition(compact))).toEqual(normalTop(defaults.length ? { ...rest, styles: defaults } : rest));
+      const morphs = expandMorphs(full);
+      expect(normalTop({ ...expandDefinition(full), ...(morphs && { morphs }) })).toEqual(normalTop(read));
     });
 
     it('joy raises the mouth corners, more as it grows', () => {

@@ -20,6 +20,7 @@ const LAYERS: Readonly<Record<string, number>> = {
   faces: 2,
   render: 2,
   life: 2, // the life engine: DOM-free, it runs in workers
+  identity: 2, // identities: morph targets and styles applied to a definition, DOM-free
   speech: 2, // the speech engine (timelines, the mouth, English, audio): DOM-free, it runs in workers
   element: 3,
   crowd: 4,

@@ -5,7 +5,8 @@
 import { clip, ProblemList } from '../errors.js';
 import { own, SPEC, type ElementSpec } from '../schema.js';
 import type {
-  ActionDef, EmotionDef, ExpressionDef, FeatureDef, MuscleGroupDef, OverlayDef, PointDef, SourceLocation, UnderlayGroupDef, VisemeDef,
+  ActionDef, EmotionDef, ExpressionDef, FeatureDef, MorphDef, MorphMoveDef, MuscleGroupDef, OverlayDef, PointDef, SourceLocation, StyleDef,
+  UnderlayGroupDef, VisemeDef,
 } from '../types.js';
 import type { XmlElement } from '../xml.js';
 import { Attrs, show } from './attrs.js';
@@ -50,6 +51,10 @@ export class ReadContext {
   readonly underlayIds = new Map<string, XmlElement>();
   readonly pendingPoints: { el: XmlElement; ref: string }[] = [];
   readonly pendingMuscles: { el: XmlElement; group: string; muscle: string }[] = [];
+  /** Morph moves, whose targets may be defined later (identity.ts checks them at the end). */
+  readonly pendingMoves: { el: XmlElement; move: MorphMoveDef }[] = [];
+  /** The default style of each kind. */
+  readonly defaultStyles = new Map<string, XmlElement>();
   /** A file could not be parsed: refs into it would only add noise, so they are not checked. */
   incomplete = false;
   private anonymous = 0;
@@ -64,6 +69,8 @@ export class ReadContext {
   readonly expressions: PendingExpression[] = [];
   readonly overlays: OverlayDef[] = [];
   readonly underlays: UnderlayGroupDef[] = [];
+  readonly morphs: MorphDef[] = [];
+  readonly styles: StyleDef[] = [];
 
   report(el: XmlElement, message: string): void {
     this.problems.add({ ...el.loc, element: clip(el.name), message });

@@ -119,7 +119,10 @@ function readFill(r: ReadContext, el: XmlElement): FillDef {
     const m = { ...muscleRef(r, add, a), weight: a.num('weight') };
     muscles.set(`${m.group}\0${m.muscle}`, m);
   }
+  const id = r.attrs(el).str('id');
+  r.defineId(el, id); // extension: a morph's <move fill> names it
   return {
+    ...(id !== undefined && { id }),
     commands: draw ? r.check(draw).map((c) => readDrawCommand(r, c)) : [],
     muscles: [...muscles.values()],
     loc: el.loc,
