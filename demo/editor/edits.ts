@@ -2,7 +2,7 @@
 // part they do not change (so the undo history holds many versions cheaply, and views can tell
 // by identity what changed). The node edits live in src/core/node-identity.ts; these are the
 // editor's own.
-import type { ActionDef, ChannelValueDef, EmotionDef, FaceDefinition, InfluenceDef, MappingDef, SegmentDef, SplineType, VisemeDef } from '../../src/index.js';
+import type { ActionDef, ChannelValueDef, EmotionDef, FaceDefinition, InfluenceDef, MappingDef, OverlayDef, SegmentDef, SplineType, VisemeDef } from '../../src/index.js';
 import { POINT_COUNT } from '../../src/tools.js';
 
 type Path = readonly (string | number)[];
@@ -30,6 +30,17 @@ export function getIn(obj: unknown, path: Path): unknown {
   let cur = obj;
   for (const k of path) cur = (cur as Record<string | number, unknown> | undefined)?.[k];
   return cur;
+}
+
+/**
+ * Every overlay of the face with the path it is edited at: the face's own, then its styles' in
+ * order (the built-in face's hair is its default hair style). An overlay selection's index counts in this list.
+ */
+export function overlayPaths(def: FaceDefinition): { readonly overlay: OverlayDef; readonly path: Path }[] {
+  return [
+    ...def.overlays.map((overlay, i) => ({ overlay, path: ['overlays', i] })),
+    ...(def.styles ?? []).flatMap((s, si) => s.overlays.map((overlay, i) => ({ overlay, path: ['styles', si, 'overlays', i] }))),
+  ];
 }
 
 export type ChannelKind = 'emotions' | 'actions' | 'visemes';

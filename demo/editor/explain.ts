@@ -5,6 +5,7 @@
 // tests drive it.
 import type { FaceDefinition } from '../../src/index.js';
 import type { Selection } from './selection.js';
+import { overlayPaths } from './edits.js';
 
 export interface Refusal {
   /** What is wrong, where, and that the change was not made. */
@@ -34,6 +35,7 @@ export function explainRefusal(message: string, def: FaceDefinition, { lead = 'T
 /** A path into the definition ("features[3].segments[1].width") as the outline names its parts. */
 export function describePath(def: FaceDefinition, path: string): { place: string; where?: Selection } {
   const keys = path.match(/[^.[\]]+/g) ?? [];
+  let style: number | undefined; // the index of the style the path is in
   const words: string[] = [];
   let where: Selection | undefined;
   let at: unknown = def;
@@ -58,7 +60,13 @@ export function describePath(def: FaceDefinition, path: string): { place: string
       }
       case 'influences': words.push(`its influence on "${String(item?.muscle)}"`); break;
       case 'expressions': words.push(`expression "${name}"`); where = { kind: 'expression', index: index! }; break;
-      case 'overlays': words.push(`overlay "${name}"`); where = { kind: 'overlay', index: index! }; break;
+      case 'styles': words.push(`style "${name}"`); style = index; break;
+      case 'overlays': {
+        words.push(`overlay "${name}"`);
+        const at = (style === undefined ? ['overlays', index] : ['styles', style, 'overlays', index]).join();
+        where = { kind: 'overlay', index: overlayPaths(def).findIndex((o) => o.path.join() === at) };
+        break;
+      }
       case 'points': words.push(`point ${index}`); break;
       case 'fills': words.push(`fill ${index}`); break;
       case 'terms': words.push(`term ${index! + 1}`); break;

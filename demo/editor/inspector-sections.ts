@@ -6,7 +6,7 @@
 import { type FaceDefinition, type MappingDef, parseEmotions } from '../../src/index.js';
 import { channelNameProblem, DRAW_COMMANDS, findMuscle, LIMITS, nodePosition, nodeUses, setMusclePoint, setNodePosition } from '../../src/tools.js';
 import type { EditorState, Selection } from './state.js';
-import { addInfluence, changeSplineType, channelDefs, channelName, formatSet, getIn, removeInfluence, setIn, type ChannelRef } from './edits.js';
+import { addInfluence, changeSplineType, channelDefs, channelName, formatSet, getIn, overlayPaths, removeInfluence, setIn, type ChannelRef } from './edits.js';
 import { type Field, type Path, FieldError, checkField, colorFields, mappingFields, numberField, readonlyField, textField, toNumber } from './fields.js';
 import { mappingPlot } from './plot.js';
 import { h } from './dom.js';
@@ -261,9 +261,8 @@ export function sections(def: FaceDefinition, sel: Selection, { state, edit }: S
       // An image over the face (the hair): where it goes, its size and tint, and its picture,
       // which "Replace image…" swaps for a file from disk (kept in the face as a data: URL
       // until it is saved: saving writes it as a file of its own next to the Facedata).
-      const p: Path = ['overlays', sel.index];
-      const o = def.overlays[sel.index]!;
-      const shown = (d: FaceDefinition): string => { const u = d.overlays[sel.index]?.url ?? ''; return u.startsWith('data:') ? `${u.slice(5, u.search(/[;,]/))} from a file (saved as ${overlayFileName(d.overlays[sel.index]!)})` : u; };
+      const { overlay: o, path: p } = overlayPaths(def)[sel.index]!;
+      const shown = (d: FaceDefinition): string => { const now = overlayPaths(d)[sel.index]?.overlay, u = now?.url ?? ''; return u.startsWith('data:') ? `${u.slice(5, u.search(/[;,]/))} from a file (saved as ${overlayFileName(now!)})` : u; };
       return [{
         title: `Overlay ${o.id}`,
         fields: [readonlyField('image', shown), numberField('x', [...p, 'x']), numberField('y', [...p, 'y']), numberField('scale', [...p, 'scale'], 0.05), numberField('alpha', [...p, 'alpha'], 0.05),

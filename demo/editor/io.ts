@@ -65,13 +65,20 @@ export async function openFiles(files: readonly File[], imageBase = new URL('fac
   const sources = await Promise.all(xml.map(async (f) => ({ xml: await f.text(), url: f.name })));
   const opened = read(sources);
   const byName = new Map(images.map((f) => [f.name, f]));
-  const overlays = await Promise.all(opened.definition.overlays.map(async (o) => {
+  const definition = await mapOverlays(opened.definition, async (o) => {
     const name = baseName(o.url);
     const file = byName.get(name) ?? (extensionOf(name) ? undefined : byName.get(`${name}.svg`) ?? byName.get(`${name}.png`));
     if (file) return { ...o, url: await readImage(file) };
     return { ...o, baseUrl: new URL(o.baseUrl ?? '', imageBase).href };
-  }));
-  return { ...opened, definition: { ...opened.definition, overlays } };
+  });
+  return { ...opened, definition };
+}
+
+/** The definition with every overlay mapped: its own and its styles' (the built-in face's hair is a style). */
+async function mapOverlays(def: FaceDefinition, map: (o: OverlayDef) => Promise<OverlayDef>): Promise<FaceDefinition> {
+  const overlays = await Promise.all(def.overlays.map(map));
+  const styles = def.styles && await Promise.all(def.styles.map(async (s) => ({ ...s, overlays: await Promise.all(s.overlays.map(map)) })));
+  return { ...def, overlays, ...(styles && { styles }) };
 }
 
 /** An image file as a data: URL, of a type an overlay may show. */
@@ -91,7 +98,7 @@ export function readImage(file: File, types: readonly string[] = Object.values(I
 
 /** The folder a definition's overlay images are found in, if it has an absolute one. */
 export function imageBaseOf(def: FaceDefinition): string | undefined {
-  const base = def.overlays.find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
+  const base = [...def.overlays, ...(def.styles ?? []).flatMap((s) => s.overlays)].find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
   return base ? new URL('.', base).href : undefined;
 }
 
@@ -134,7 +141,7 @@ export interface ImageFile {
  */
 export async function withImageFiles(definition: FaceDefinition, fetchImage: typeof fetch = (u) => fetch(u)): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
   const images: ImageFile[] = [], problems: string[] = [];
-  const overlays = await Promise.all(definition.overlays.map(async (o): Promise<OverlayDef> => {
+  const saved = await mapOverlays(definition, async (o): Promise<OverlayDef> => {
     if (o.url.startsWith('data:')) {
       const name = overlayFileName(o);
       images.push({ name, blob: dataUrlBlob(o.url) });
@@ -165,8 +172,8 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     const name = overlayFileName({ ...o, url: baseName(response.url || source.href) }, type);
     images.push({ name, blob });
     return { ...o, url: name };
-  }));
-  return images.length ? { definition: { ...definition, overlays }, images, problems } : { definition, images, problems };
+  });
+  return images.length ? { definition: saved, images, problems } : { definition, images, problems };
 }
 
 function dataUrlBlob(url: string): Blob {

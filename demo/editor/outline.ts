@@ -6,6 +6,7 @@ import type { FaceDefinition } from '../../src/index.js';
 import { nodeAddress, nodenumOf } from '../../src/tools.js';
 import type { EditorState, Selection } from './state.js';
 import { h } from './dom.js';
+import { overlayPaths } from './edits.js';
 
 const keyOf = (s: Selection): string => JSON.stringify(s);
 
@@ -14,7 +15,7 @@ function structure(def: FaceDefinition): string {
     def.features.map((f) => [f.zindex, f.segments.map((s) => [s.id, s.spline.type, s.spline.points.map((p) => p.node)])]),
     def.muscleGroups.map((g) => [g.id, g.muscles.map((m) => m.id)]),
     def.emotions.map((e) => e.label), def.actions.map((a) => a.id), (def.visemes ?? []).map((v) => v.id), def.expressions.map((e) => e.id),
-    def.overlays.map((o) => o.id),
+    overlayPaths(def).map(({ overlay }) => overlay.id),
   ]);
 }
 
@@ -53,7 +54,7 @@ export function createOutline(root: HTMLElement, state: EditorState): { render()
     const actions = def.actions.map((a, i) => item(a.id, { kind: 'channel', channel: 'actions', index: i }, a.label ?? ''));
     const visemes = (def.visemes ?? []).map((v, i) => item(v.id, { kind: 'channel', channel: 'visemes', index: i }, v.label ?? ''));
     const expressions = def.expressions.map((e, i) => item(e.id, { kind: 'expression', index: i }));
-    const overlays = def.overlays.map((o, i) => item(o.id, { kind: 'overlay', index: i }, 'image'));
+    const overlays = overlayPaths(def).map(({ overlay }, i) => item(overlay.id, { kind: 'overlay', index: i }, 'image'));
     root.replaceChildren(h('div', { class: 'tree' },
       branch('features', 'Features', features, open),
       branch('muscles', 'Muscle groups', groups, open),

@@ -8,7 +8,7 @@ import type { CompiledFace } from '../../src/tools.js';
 import { History } from './history.js';
 import { explainRefusal } from './explain.js';
 import type { Selection } from './selection.js';
-import { channelDefs } from './edits.js';
+import { channelDefs, overlayPaths } from './edits.js';
 
 export type { Selection } from './selection.js';
 
@@ -205,6 +205,6 @@ export function selectionExists(def: FaceDefinition, s: Selection): boolean {
     case 'expression':
       return s.index < def.expressions.length;
     case 'overlay':
-      return s.index < def.overlays.length;
+      return s.index < overlayPaths(def).length;
   }
 }

@@ -72,13 +72,13 @@ describe('custom faces are checked at start', () => {
       return { defaults: { face: custom(['muscles.xml', 'big.xml']) } };
     }, new RegExp(`"big\\.xml" is 6\\.0 MB; a Facedata file may be at most ${MAX_FACE_FILE / 1048576} MB`)],
     ['a javascript: overlay', () => {
-      writeFileSync(join(dir, 'features-js.xml'), readFileSync(join(dir, 'features.xml'), 'utf8').replace('url="hair"', 'url="javascript:alert(1)"'));
-      return { defaults: { face: custom(['muscles.xml', 'features-js.xml', 'emotions.xml']) } };
-    }, /features-js\.xml:\d+:\d+: <overlay> has url="javascript:alert\(1\)", which is not allowed/],
+      writeFileSync(join(dir, 'styles-js.xml'), readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="javascript:alert(1)"'));
+      return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-js.xml']) } };
+    }, /styles-js\.xml:\d+:\d+: <overlay> has url="javascript:alert\(1\)", which is not allowed/],
     ['an overlay whose image is missing', () => {
-      writeFileSync(join(dir, 'features-bald.xml'), readFileSync(join(dir, 'features.xml'), 'utf8').replace('url="hair"', 'url="hare"'));
-      return { defaults: { face: custom(['muscles.xml', 'features-bald.xml', 'emotions.xml']) } };
-    }, /features-bald\.xml:\d+:\d+: overlay "hair": its image "hare\.svg" or "hare\.png" is not there/],
+      writeFileSync(join(dir, 'styles-bald.xml'), readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="hare"'));
+      return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-bald.xml']) } };
+    }, /styles-bald\.xml:\d+:\d+: overlay "hair": its image "hare\.svg" or "hare\.png" is not there/],
     ['a URL instead of a file beside the study', () => ({ defaults: { face: { facedata: ['https://example.org/face.xml'] } } }), /must be a path beside the study file/],
     ['a path out of the folder', () => ({ defaults: { face: { facedata: ['../secret.xml'] } } }), /must be a path beside the study file/],
     ['both emotions and mood', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, mood: [0.5, 0.5] }] }), /stimuli\[0\]: give "emotions" or "mood", not both/],

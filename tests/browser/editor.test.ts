@@ -9,6 +9,12 @@ import { describe, expect, it } from 'vitest';
 import { type DemoServer, comparePng, downloaded, stableScreenshot, useDemo } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
+/** The built-in face's files, in order (facedata/index.json): the default's and rosa's are the same names. */
+const FILES: readonly string[] = (JSON.parse(readFileSync(join(import.meta.dirname, '../../facedata/index.json'), 'utf8')) as { files: string[] }).files;
+/** The file holding the built-in face's hair (its default hair style). */
+const HAIR_FILE = FILES.indexOf('styles.xml');
+/** The overlays of the face in the editor, its styles' too (the built-in hair is a style). */
+const overlaysOf = (d: { overlays: unknown[]; styles?: { overlays: unknown[] }[] }): unknown[] => [...d.overlays, ...(d.styles ?? []).flatMap((st) => st.overlays)];
 
 // A browser of its own: closing a page through its beforeunload dialog (below) has ended its
 // browser in full runs on a busy machine; one of its own keeps that from reaching other files.
@@ -87,7 +93,7 @@ describe('face editor', () => {
   it('opens the built-in face in its files, with a handle per node, the outline, the table, the strip, and no console errors', async () => {
     const e = await openEditor();
     const { page } = e;
-    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, visemes.xml, expressions.xml');
+    expect(await page.locator('#face-title').textContent()).toBe(FILES.join(', '));
     expect(await page.locator('.handle.node[data-node="lip_upper:3"]').count()).toBe(2); // both halves
     expect(await page.locator('.handle.muscle-point').count()).toBeGreaterThan(30);
     // a shared node is one handle that lists every segment using it
@@ -223,7 +229,7 @@ describe('face editor', () => {
     expect(await page.locator('#inspector h3').first().textContent()).toBe('aa → jaw_speech');
     await page.locator('#inspector input[id$="term_1_value"]').fill('0.55');
     await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { visemes: { id: string; influences: { mapping: { terms: { value: number }[] } }[] }[] } } }).editor.definition.visemes.find((v) => v.id === 'aa')!.influences[0]!.mapping.terms[0]!.value)).toBe(0.55);
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
+    const split = (await saved(page, '#save-split', FILES.length + 1)).filter((f) => f.name.endsWith('.xml'));
     const file = split.find((f) => f.name === 'visemes.xml')!.xml;
     expect(file.match(/<viseme id="/g)).toHaveLength(15);
     expect(file).toMatch(/<viseme id="aa" label="a as in father">\s*<addinfluence group="mouth" muscle="jaw_speech" priority="1">\s*<mapping type="polynomial"><values x0="0"\/><param exponent="1" value="0.55"\/><\/mapping>/);
@@ -238,10 +244,10 @@ describe('face editor', () => {
     // the saved Facedata names the hair's file (hair.svg, not "hair"): no .png to fall back on
     const edited = withoutFallbacks(await drawing(page));
     expect(await page.locator('#unsaved').isVisible()).toBe(true);
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
-    expect(split.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml']);
+    const split = (await saved(page, '#save-split', FILES.length + 1)).filter((f) => f.name.endsWith('.xml'));
+    expect(split.map((f) => f.name)).toEqual(FILES);
     expect(await page.locator('#unsaved').isVisible()).toBe(false);
-    expect(await page.locator('#snippet').textContent()).toContain('<grimace-face facedata="muscles.xml features.xml emotions.xml actions.xml visemes.xml expressions.xml">');
+    expect(await page.locator('#snippet').textContent()).toContain(`<grimace-face facedata="${FILES.join(' ')}">`);
     const one = (await saved(page, '#save-one', 2)).filter((f) => f.name.endsWith('.xml'));
     expect(one).toHaveLength(1);
     // back to the built-in face, then the saved files again (without their image: the hair is
@@ -262,7 +268,7 @@ describe('face editor', () => {
   it('shows the face asked for last when two opens overlap (a slow built-in face, then files)', async () => {
     const e = await openEditor();
     const { page } = e;
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
+    const split = (await saved(page, '#save-split', FILES.length + 1)).filter((f) => f.name.endsWith('.xml'));
     // The built-in face's index is held until the files have been opened and drawn.
     let release!: () => void;
     const held = new Promise<void>((r) => { release = r; });
@@ -276,12 +282,12 @@ describe('face editor', () => {
     await expect.poll(() => page.locator('#face-title').textContent()).toBe(title);
     // The title is the built-in face's too (the same six names): wait for the files themselves,
     // which name their hair "hair.svg" (the built-in face "hair", drawn with a fallback), and their drawing.
-    await expect.poll(() => page.evaluate(() => (window as any).editor.definition.overlays.map((o: { url: string }) => o.url))).toEqual(['hair.svg']);
+    await expect.poll(async () => overlaysOf(await page.evaluate(() => (window as any).editor.definition)).map((o) => (o as { url: string }).url)).toEqual(['hair.svg']);
     await expect.poll(async () => /data-fallback/.test(await drawing(page))).toBe(false);
     const files = await drawing(page);
     release();
     // the held face's files arrive and are read (their requests end), and are not shown
-    await expect.poll(() => page.evaluate(() => performance.getEntriesByType('resource').filter((r) => r.name.includes('/faces/rosa/') && r.name.endsWith('.xml')).length)).toBe(6);
+    await expect.poll(() => page.evaluate(() => performance.getEntriesByType('resource').filter((r) => r.name.includes('/faces/rosa/') && r.name.endsWith('.xml')).length)).toBe(FILES.length);
     await frames(page);
     expect(await page.locator('#face-title').textContent()).toBe(title);
     expect(firstDifference(files, await drawing(page))).toBe('');
@@ -308,10 +314,10 @@ describe('face editor', () => {
     await page.addStyleTag({ content: '.handle-layer { display: none }' });
     const picture = () => stableScreenshot(page, 'svg.canvas');
     const shown = await picture();
-    const split = await saved(page, '#save-split', 7);
-    expect(split.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml', 'hair.svg']);
-    expect(split[1]!.xml).toMatch(/<overlay id="hair" url="hair\.svg"/);
-    expect(split[6]!.bytes.equals(readFileSync(join(import.meta.dirname, '../../facedata', name === 'default' ? '' : `faces/${name}`, 'hair.svg')))).toBe(true);
+    const split = await saved(page, '#save-split', FILES.length + 1);
+    expect(split.map((f) => f.name)).toEqual([...FILES, 'hair.svg']);
+    expect(split[HAIR_FILE]!.xml).toMatch(/<style kind="hair" id="\w+"[^>]*>\s*<overlay id="hair" url="hair\.svg"/);
+    expect(split[FILES.length]!.bytes.equals(readFileSync(join(import.meta.dirname, '../../facedata', name === 'default' ? '' : `faces/${name}`, 'hair.svg')))).toBe(true);
     expect(await page.locator('#messages').textContent()).toContain('hair.svg');
     const one = await saved(page, '#save-one', 2);
     expect(one.map((f) => f.name)).toEqual(['face.xml', 'hair.svg']);
@@ -338,10 +344,10 @@ describe('face editor', () => {
     // the face's hair named at a URL that is not there
     await page.evaluate(() => {
       const ed = (window as any).editor;
-      ed.edit('hair elsewhere', (d: any) => ({ ...d, overlays: d.overlays.map((o: any) => ({ ...o, url: 'gone/hair.svg' })) }));
+      ed.edit('hair elsewhere', (d: any) => ({ ...d, styles: d.styles.map((st: any) => ({ ...st, overlays: st.overlays.map((o: any) => ({ ...o, url: 'gone/hair.svg' })) })) }));
     });
-    const files = await saved(page, '#save-split', 6);
-    expect(files[1]!.xml).toMatch(/<overlay id="hair" url="gone\/hair\.svg"/);
+    const files = await saved(page, '#save-split', FILES.length);
+    expect(files[HAIR_FILE]!.xml).toMatch(/<overlay id="hair" url="gone\/hair\.svg"/);
     const message = await page.locator('#messages').textContent();
     expect(message).toMatch(/The image of the overlay "hair" is not saved: \S*gone\/hair\.svg answered HTTP 404\. The saved Facedata still names it as "gone\/hair\.svg": put that image next to the saved files\./);
     expect(e.problems.filter((p) => !/404|gone\/hair/.test(p))).toEqual([]);
@@ -661,13 +667,13 @@ describe('face editor', () => {
     await page.locator('#builtin-name').selectOption('rosa');
     await page.locator('#open-builtin').click();
     await expect.poll(() => drawing(page)).not.toBe(first);
-    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; baseUrl: string; x: number }[] } } }).editor.definition.overlays[0]!);
-    expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/features.xml', -230]);
-    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, visemes.xml, expressions.xml');
+    const overlay = overlaysOf(await page.evaluate(() => (window as any).editor.definition))[0] as { url: string; baseUrl: string; x: number };
+    expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/styles.xml', -230]);
+    expect(await page.locator('#face-title').textContent()).toBe(FILES.join(', '));
     await expect.poll(() => page.locator('#checks').textContent()).toContain('Every rule holds');
     await page.locator('#builtin-name').selectOption('default');
     await page.locator('#open-builtin').click();
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; x: number }[] } } }).editor.definition.overlays.map((o) => [o.url, o.x]))).toEqual([['hair', -190]]);
+    await expect.poll(async () => overlaysOf(await page.evaluate(() => (window as any).editor.definition)).map((o) => [(o as { url: string }).url, (o as { x: number }).x])).toEqual([['hair', -190]]);
     expect(e.problems).toEqual([]);
     await e.close();
   });
@@ -681,7 +687,8 @@ describe('face editor', () => {
     expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair');
     const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50" viewBox="0 0 100 50"><rect x="5" y="5" width="90" height="40" fill="#ffffff" stroke="#262626"/></svg>';
     await page.locator('#overlay-file-0').setInputFiles({ name: 'long-hair.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url.slice(0, 19))).toBe('data:image/svg+xml;');
+    const hair = async (): Promise<Record<string, unknown>> => overlaysOf(await page.evaluate(() => (window as any).editor.definition))[0] as Record<string, unknown>;
+    await expect.poll(async () => String((await hair()).url).slice(0, 19)).toBe('data:image/svg+xml;');
     await frames(page);
     await expect.poll(() => drawing(page)).toContain('data:image/svg+xml');
     // its place and size in face units, in the inspector
@@ -689,16 +696,16 @@ describe('face editor', () => {
       await page.locator('#inspector').getByLabel(label, { exact: true }).fill(value);
     }
     await frames(page);
-    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: Record<string, unknown>[] } } }).editor.definition.overlays[0]!);
+    const overlay = await hair();
     expect({ x: overlay.x, y: overlay.y, width: overlay.width, height: overlay.height }).toEqual({ x: -50, y: -260, width: 100, height: 50 });
     // saved: the Facedata names the image file, which is saved too, with what was read
-    const files = await saved(page, '#save-split', 7);
-    expect(files.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml', 'hair.svg']);
-    expect(files[6]!.xml).toBe(svg);
-    expect(files[1]!.xml).toMatch(/<overlay id="hair" url="hair\.svg" x="-50" y="-260" scale="1" alpha="1" width="100" height="50"/);
+    const files = await saved(page, '#save-split', FILES.length + 1);
+    expect(files.map((f) => f.name)).toEqual([...FILES, 'hair.svg']);
+    expect(files[FILES.length]!.xml).toBe(svg);
+    expect(files[HAIR_FILE]!.xml).toMatch(/<overlay id="hair" url="hair\.svg" x="-50" y="-260" scale="1" alpha="1" width="100" height="50"/);
     // undo gives the built-in hair back
     for (let i = 0; i < 5; i++) await page.locator('#undo').click();
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url)).toBe('hair');
+    await expect.poll(async () => (await hair()).url).toBe('hair');
     // a file that is not an image is refused with a message, and the hair stays
     await page.locator('#overlay-file-0').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
     await expect.poll(() => page.locator('#messages').textContent()).toContain('an overlay image must be SVG or PNG');

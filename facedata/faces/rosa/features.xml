@@ -544,5 +544,4 @@
       <addmuscle group="brow" muscle="procerus" nodenum="3" weight="0.4"/>
     </segment>
   </feature>
-  <overlay id="hair" url="hair.svg" x="-230" y="-286" scale="1" alpha="1" width="460" height="548" tint="hair:0x8A4A2B"/>
 </facedata>
