@@ -62,7 +62,7 @@ export function nodePosition(def: FaceDefinition, key: string): { x: number; y: 
 }
 
 /**
- * The definition with the node `key` at (x, y), in every point that uses it. Parts that do not
+ * The definition with the node `key` at (x, y), in every point that uses it (in styles too). Parts that do not
  * use it are the old objects; the definition itself is returned when nothing uses the key.
  */
 export function setNodePosition(def: FaceDefinition, key: string, x: number, y: number): FaceDefinition {
@@ -70,20 +70,33 @@ export function setNodePosition(def: FaceDefinition, key: string, x: number, y: 
     if (!points.some((p) => p.node === key)) return points;
     return points.map((p) => (p.node === key ? { ...p, x, y } : p));
   };
-  let changed = false;
-  const features = def.features.map((f): FeatureDef => {
-    let fChanged = false;
-    const segments = f.segments.map((s): SegmentDef => {
-      const points = movePoints(s.spline.points);
-      if (points === s.spline.points) return s;
-      fChanged = true;
-      return { ...s, spline: { ...s.spline, points } };
+  const moveFeatures = (list: readonly FeatureDef[]): readonly FeatureDef[] => {
+    let changed = false;
+    const features = list.map((f): FeatureDef => {
+      let fChanged = false;
+      const segments = f.segments.map((s): SegmentDef => {
+        const points = movePoints(s.spline.points);
+        if (points === s.spline.points) return s;
+        fChanged = true;
+        return { ...s, spline: { ...s.spline, points } };
+      });
+      if (!fChanged) return f;
+      changed = true;
+      return { ...f, segments };
     });
-    if (!fChanged) return f;
-    changed = true;
-    return { ...f, segments };
+    return changed ? features : list;
+  };
+  const features = moveFeatures(def.features);
+  // A style's features may share the face's nodes (a beard on the chin): they move with them.
+  let stylesChanged = false;
+  const styles = def.styles?.map((st) => {
+    const moved = moveFeatures(st.features);
+    if (moved === st.features) return st;
+    stylesChanged = true;
+    return { ...st, features: moved };
   });
-  return changed ? { ...def, features } : def;
+  if (features === def.features && !stylesChanged) return def;
+  return stylesChanged ? { ...def, features, styles: styles! } : { ...def, features };
 }
 
 /** The definition with every node in `keys` moved by (dx, dy), once each. */

@@ -9,6 +9,9 @@ import { applyIdentity } from '../../src/identity/apply.js';
 import { DRAW_OPS, expandDefinition, expandMorphs, MOVE_KINDS, SIDE_CODES, SPLINE_TYPES } from '../../src/core/compact-format.js';
 import { compactDefinition } from '../../scripts/default-face.mjs';
 import { dtdErrors } from './helpers/libxml2.js';
+import { setNodePosition } from '../../src/core/node-identity.js';
+import { identityDefinition } from '../../src/faces/identity-faces.js';
+import { getDefaultFace } from '../../src/index.js';
 
 const HAT = 'data:image/svg+xml,%3Csvg%20xmlns=%22http://www.w3.org/2000/svg%22%20width=%22100%22%20height=%2250%22%3E%3Crect%20width=%22100%22%20height=%2250%22%20fill=%22%23ccc%22/%3E%3C/svg%3E';
 
@@ -393,5 +396,25 @@ describe('applyIdentity', () => {
     const before = JSON.stringify(def);
     applyIdentity(def, { values: { width: 1, age: 1 }, styles: { beard: 'goatee' }, colors: { skin: 0 } });
     expect(JSON.stringify(def)).toBe(before);
+  });
+});
+
+describe('styles and the face\'s nodes', () => {
+  it('moves a node a style shares with the face in the style too, so the face still saves', () => {
+    const moved = setNodePosition(def, 'chin', 1, 52);
+    expect(style('goatee').features[0]!.segments[0]!.spline.points[0]).toMatchObject({ x: 0, y: 50 });
+    const beard = moved.styles!.find((st) => st.id === 'goatee')!.features[0]!.segments[0]!;
+    expect(beard.spline.points[0]).toMatchObject({ x: 1, y: 52 });
+    expect(moved.styles!.find((st) => st.id === 'cap')).toBe(style('cap')); // what does not use it is shared
+    expect(plain(read(writeFacedata(moved)[0]!.xml))).toEqual(plain(moved));
+  });
+});
+
+describe('the built-in face for identities (identityDefinition)', () => {
+  it('has its styles, and with no identity is the built-in face exactly', () => {
+    const full = identityDefinition();
+    expect(full.styles!.filter((st) => st.isDefault).map((st) => [st.kind, st.id])).toContainEqual(['hair', 'short']);
+    const face = compileFace(applyIdentity(full, {}));
+    for (const set of [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }]) expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
   });
 });
