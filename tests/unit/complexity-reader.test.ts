@@ -124,6 +124,8 @@ const WELL_FORMED: readonly Shape[] = [
   ['many undefined muscles', (k) => `<facedata><feature><segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>${rep('<addmuscle group="g" muscle="m" weight="1"/>', 200 * k)}</segment></feature></facedata>`],
   ['many dangling point refs', (k) => `<facedata><feature>${rep('<segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point ref="p"/><point x="q" y="0"/></spline></segment>', 50 * k)}</feature></facedata>`],
   ['long ids, all the same', (k) => `<facedata>${rep(`<emotion id="${'e'.repeat(5_000)}"/>`, 2 * k)}</facedata>`],
+  ['many morph moves to nowhere', (k) => `<facedata><morph id="m">${rep('<move segment="s" node="0" dx="1"/><move muscle="x" dx="1"/><move fill="f" grow="1"/><tension muscle="y" value="1"/>', 60 * k)}</morph></facedata>`],
+  ['many default styles of one kind, all the same id', (k) => `<facedata>${rep('<style kind="hair" id="h" default="true"><overlay id="o" url="a.svg"/></style>', 100 * k)}</facedata>`],
 ];
 
 describe('the well-formed shapes', () => {
