@@ -29,6 +29,8 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
     throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata or expandDefinition)`);
   }
   if (identity === null || typeof identity !== 'object') throw new TypeError(`${FN}: identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
+  const unknown = Object.keys(identity).filter((k) => k !== 'values' && k !== 'styles' && k !== 'colors');
+  if (unknown.length) throw new TypeError(`${FN}: identity has ${names(unknown)}; an identity has values, styles and colors`);
   const values = record(identity.values, 'values');
   const styles = record(identity.styles, 'styles');
   const colors = record(identity.colors, 'colors');
@@ -37,7 +39,7 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
   const morphValues = checkValues(definition, values);
   const recolor = colorMap(definition, colors);
 
-  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>);
+  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>); // morphs: of a face without styles
   const moves = collectMoves(definition, drawn, morphValues);
   if (moves.empty && recolor.size === 0) return drawn;
   return transform(drawn, moves, recolor);

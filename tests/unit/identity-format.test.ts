@@ -255,6 +255,9 @@ describe('compileFace on a face with styles', () => {
     const face = compileFace(def);
     expect(face.overlays.map((o) => o.id)).toEqual(['hat']);
     expect(face.segments.map((s) => s.id)).toEqual(['cheek', 'lip']);
+    // the definition compiled is the face as drawn: no styles, and no morphs naming what is not drawn
+    expect(face.definition.styles).toBeUndefined();
+    expect(face.definition.morphs).toBeUndefined();
     const written = compileFace(plainDefaults(def));
     for (const set of [{}, { joy: 1 }]) expect(evaluate(face, set)).toEqual(evaluate(written, set));
     expect(svg(face, { joy: 0.7 })).toBe(svg(written, { joy: 0.7 }));
@@ -380,6 +383,7 @@ describe('applyIdentity', () => {
     expect(() => applyIdentity(def, { values: { width: Number.NaN } })).toThrow(/identity\.values\.width is NaN; a morph value is a finite number/);
     expect(() => applyIdentity(def, { colors: { skin: -1 } })).toThrow(/identity\.colors\.skin is -1; a colour is an integer from 0 to 0xFFFFFF/);
     expect(() => applyIdentity(def, null as never)).toThrow(TypeError);
+    expect(() => applyIdentity(def, { value: { width: 1 } } as never)).toThrow(/identity has "value"; an identity has values, styles and colors/);
     const face2009 = plainDefaults(def);
     expect(() => applyIdentity(face2009, { values: { width: 1 } })).toThrow(/it has none/);
     expect(applyIdentity(face2009, {})).toEqual(face2009);

@@ -29,7 +29,7 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * placement, choice, fade-time and easeOut checks failing through check.ts's fail and describe;
  * −12 render's copy of the point counts; −8 polynomials with exponents 1, 2, … written as their
  * values alone in the compact data; −6 one check for a bad emotion name), plus 10 for doubt's
- * narrowed eye (issue 24: set apart from thinking), plus 186 for issue 26's styles in the core
+ * narrowed eye (issue 24: set apart from thinking), plus 191 for issue 26's styles in the core
  * (compileFace draws a face's default styles: their check, resolveStyles, the compact form's
  * styles and fill ids, the default face's hair as its default style; morphs and the other styles
  * load with identities), rounded up to the next 10.
