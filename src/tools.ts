@@ -2,7 +2,7 @@
  * `grimace-face/tools`: what tools that author faces need beyond the main entry — the face
  * editor uses it, and so can any other. Nodes and muscle points by identity, the geometry
  * rules, gaze as channel values, the mapping formulas, mood for one face, the name and value rules the reader applies,
- * the overlay-URL rule and theme colours, identities (applyIdentity, resolveStyles). The main entry (`grimace-face`) has the rest: reading,
+ * the overlay-URL rule and theme colours. The main entry (`grimace-face`) has the rest: reading,
  * writing, compiling, evaluating and rendering.
  * @module
  */
@@ -21,5 +21,3 @@ export { THEME_NAME, channelNameProblem } from './facedata/names.js';
 export { DRAW_COMMANDS, POINT_COUNT } from './facedata/types.js';
 export { hexColor, themeColors } from './render/color.js';
 export { overlaySource } from './render/url.js';
-export { applyIdentity, type Identity } from './identity/apply.js';
-export { resolveStyles } from './facedata/styles.js';
