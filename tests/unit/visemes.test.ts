@@ -73,11 +73,13 @@ describe('the format', () => {
     for (const name of BUILT_IN_FACES) {
       const { sources, face } = readBuiltInFace(name);
       expect(face.visemes, name).toEqual([...VISEMES]);
-      const written = writeFacedata(face.definition, { split: 'original' });
+      // the definition read (face.definition is the face as drawn: its default styles in place)
+      const read = readFacedata(sources);
+      const written = writeFacedata(read, { split: 'original' });
       expect(written.map((f) => f.name)).toContain('visemes.xml');
       const again = readFacedata(written.map((f) => ({ xml: f.xml, url: f.name })));
       const strip = (d: FaceDefinition) => JSON.parse(JSON.stringify(d, (k, v) => (k === 'loc' ? undefined : v)));
-      expect(strip(again)).toEqual(strip(readFacedata(sources)));
+      expect(strip(again)).toEqual(strip(read));
       expect(dtdErrors(written)).toBe('');
     }
   });
