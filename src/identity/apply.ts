@@ -1,5 +1,6 @@
 // applyIdentity: a face definition with morph targets and styles becomes one person's face,
 // a plain definition that compileFace compiles as any other. Pure and DOM-free.
+import { clip } from '../facedata/errors.js';
 import { resolveStyles } from '../facedata/styles.js';
 import type {
   Color, DrawCommand, FaceDefinition, FeatureDef, FillDef, MuscleGroupDef, OverlayDef, PointDef, SegmentDef,
@@ -52,9 +53,9 @@ function record(v: unknown, name: string): Readonly<Record<string, unknown>> {
   return v as Readonly<Record<string, unknown>>;
 }
 
-/** Names in a message: quoted, the first few, and how many more. */
+/** Names in a message: quoted and clipped, the first few, and how many more. */
 function names(list: readonly string[], max = 12): string {
-  const shown = list.slice(0, max).map((n) => JSON.stringify(n)).join(', ');
+  const shown = list.slice(0, max).map((n) => JSON.stringify(clip(n))).join(', ');
   return list.length > max ? `${shown} and ${list.length - max} more` : shown || 'none';
 }
 
@@ -116,7 +117,7 @@ function checkStyles(def: FaceDefinition, chosen: Readonly<Record<string, unknow
   for (const [kind, id] of Object.entries(chosen)) {
     const ids = byKind.get(kind)!;
     if (typeof id !== 'string' || (id !== 'none' && !ids.includes(id))) {
-      throw new TypeError(`${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(id) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`);
+      throw new TypeError(`${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(clip(id)) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`);
     }
   }
 }

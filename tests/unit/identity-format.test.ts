@@ -384,6 +384,9 @@ describe('applyIdentity', () => {
     expect(() => applyIdentity(def, { colors: { skin: -1 } })).toThrow(/identity\.colors\.skin is -1; a colour is an integer from 0 to 0xFFFFFF/);
     expect(() => applyIdentity(def, null as never)).toThrow(TypeError);
     expect(() => applyIdentity(def, { value: { width: 1 } } as never)).toThrow(/identity has "value"; an identity has values, styles and colors/);
+    // a long name is clipped in the message
+    expect(() => applyIdentity(def, { values: { ['x'.repeat(100_000)]: 1 } })).toThrow(/names a morph this face does not have: "x{40}…" \(it has/);
+    expect(() => applyIdentity(def, { styles: { hair: 'y'.repeat(100_000) } })).toThrow(/is "y{40}…", which is not a hair style/);
     const face2009 = plainDefaults(def);
     expect(() => applyIdentity(face2009, { values: { width: 1 } })).toThrow(/it has none/);
     expect(applyIdentity(face2009, {})).toEqual(face2009);
