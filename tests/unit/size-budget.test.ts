@@ -31,9 +31,11 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * values alone in the compact data; −6 one check for a bad emotion name), plus 10 for doubt's
  * narrowed eye (issue 24: set apart from thinking), plus 39 for the hundredths table of formatNumber
  * (issue 23: one live frame about 0.9× the time it took, below its cost before faces were evaluated
- * per side), rounded up to the next 10.
+ * per side), plus 191 for issue 26's styles in the core (compileFace draws a face's default styles:
+ * their check, resolveStyles, the compact form's styles and fill ids, the default face's hair as its
+ * default style; morphs and the other styles load with identities), rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_460;
+const LIGHT_ENTRY_BUDGET = 28_650;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
