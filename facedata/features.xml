@@ -17,7 +17,7 @@
 <facedata>
 	<!-- ============================================================== ears -->
 	<feature stroked="true" filled="true" mirrored="true" static="true" zindex="0">
-		<fill>
+		<fill id="ear_skin">
 			<draw>
 				<beginFill color="skin:0xF4C9A6" alpha="1"/>
 				<drawRect x="-210" y="-60" width="70" height="130"/>
@@ -411,14 +411,14 @@
 	     The outline is the inner edge of the upper lip and of the lower lip: closed lips make
 	     it a line, parted lips show the fills inside it (dark mouth, tongue, teeth). -->
 	<feature stroked="true" filled="true" mirrored="true" zindex="4">
-		<fill>
+		<fill id="mouth_inside">
 			<draw>
 				<beginFill color="0x4A1C1E" alpha="1"/>
 				<drawRect x="-80" y="90" width="160" height="140"/>
 				<endFill/>
 			</draw>
 		</fill>
-		<fill>
+		<fill id="tongue">
 			<draw>
 				<beginFill color="0xC45A5E" alpha="1"/>
 				<drawEllipse x="-34" y="151" width="68" height="44"/>
@@ -427,7 +427,7 @@
 			<addmuscle group="mouth" muscle="jaw" weight="0.75"/>
 			<addmuscle group="mouth" muscle="jaw_speech" weight="0.75"/>
 		</fill>
-		<fill>
+		<fill id="teeth_lower">
 			<draw>
 				<lineStyle thickness="1.2" color="0x9A8A80" alpha="1"/>
 				<beginFill color="0xEEE8DC" alpha="1"/>
@@ -441,7 +441,7 @@
 			<addmuscle group="mouth" muscle="jaw" weight="1"/>
 			<addmuscle group="mouth" muscle="jaw_speech" weight="1"/>
 		</fill>
-		<fill>
+		<fill id="teeth_upper">
 			<draw>
 				<lineStyle thickness="1.2" color="0x9A8A80" alpha="1"/>
 				<beginFill color="0xFFFFFF" alpha="1"/>
@@ -560,7 +560,7 @@
 	     add up, a grimace-face extension); the eyeball's rectangle moves with it, and is wide
 	     enough to fill both eyes at the widest turn (11 units each way). -->
 	<feature stroked="true" filled="true" mirrored="true" zindex="6">
-		<fill>
+		<fill id="iris">
 			<draw>
 				<beginFill color="0xFCFAF6" alpha="1"/>
 				<drawRect x="-112" y="-50" width="224" height="90"/>

@@ -32,9 +32,10 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * narrowed eye (issue 24: set apart from thinking), plus 186 for issue 26's styles in the core
  * (compileFace draws a face's default styles: their check, resolveStyles, the compact form's
  * styles and fill ids, the default face's hair as its default style; morphs and the other styles
- * load with identities), rounded up to the next 10.
+ * load with identities), plus 20 for the ids of the default face's six fills that its morphs
+ * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_610;
+const LIGHT_ENTRY_BUDGET = 28_630;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
