@@ -12,6 +12,8 @@
   - the lids: whatever moves the upper lid's control points (nodes 1 and 2) down by d1 and d2
     shortens the closing muscle (orbicularis_oculi_palpebralis, weights 0.8333 and 0.9857) by
     d1 / 0.8333 = d2 / 0.9857, so a blink still lands where it did: the lids meet, never cross;
+    and raises the levator's closed end (point 0) by about 1.14 d2, so an emotion that lowers
+    the lid (disgust, anger) lowers it as far as before, not further onto the lower lid;
   - the left half (x < 0) is given, the mirror follows; nodes on the midline move only in y.
 -->
 <facedata>
@@ -54,7 +56,7 @@
 
 	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it -->
 	<morph id="chin" label="chin" min="-1" max="1">
-		<move segment="head_jaw" node="1" dx="0" dy="0"/>
+		<move segment="head_jaw" node="1" dx="0" dy="8"/>
 		<move segment="head_jaw" node="2" dx="0" dy="9.5"/>
 		<move segment="head_jaw" node="3" dx="0" dy="10"/>
 		<move segment="wr_chin" node="0" dx="0" dy="4"/>
@@ -66,8 +68,8 @@
 		<move segment="wr_dimple" node="2" dx="0" dy="7"/>
 		<move muscle="chin_dimples" dx="0" dy="5"/>
 		<move muscle="mentalis" dx="0" dy="4"/>
-		<move muscle="jaw" point="1" dx="0" dy="8.83"/>
-		<move muscle="jaw_speech" point="1" dx="0" dy="8.83"/>
+		<move muscle="jaw" point="1" dx="0" dy="9.56"/>
+		<move muscle="jaw_speech" point="1" dx="0" dy="9.56"/>
 	</morph>
 
 	<!-- full, round cheeks (+1) or hollow ones (-1). The cheek's control points move along the
@@ -211,6 +213,7 @@
 		<move segment="lid_upper" node="1" dx="0" dy="3.8"/>
 		<move segment="lid_upper" node="2" dx="0" dy="4.5"/>
 		<move muscle="orbicularis_oculi_palpebralis" point="1" dx="0" dy="-4.56"/>
+		<move muscle="levator_palpebrae" point="0" dx="0" dy="-5.1"/>
 	</morph>
 
 	<!-- ============================================================== brows -->
@@ -362,6 +365,7 @@
 		<move segment="lid_upper" node="1" dx="0" dy="2.54"/>
 		<move segment="lid_upper" node="2" dx="0" dy="3"/>
 		<move muscle="orbicularis_oculi_palpebralis" point="1" dx="0" dy="-3.04"/>
+		<move muscle="levator_palpebrae" point="0" dx="0" dy="-3.4"/>
 		<move segment="brow_line" node="3" dx="0" dy="2"/>
 		<move segment="head_cheek" node="3" dx="0" dy="4"/>
 		<move segment="head_jaw" node="1" dx="1" dy="3"/>
