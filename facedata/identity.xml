@@ -48,15 +48,17 @@
 	<!-- a broad, square jaw (+1) or a narrow, tapered one (-1): the jaw's corner and its two
 	     neighbouring control points move together, so the outline stays smooth there -->
 	<morph id="jaw" label="jaw" min="-1" max="1">
-		<move segment="head_cheek" node="2" dx="-5" dy="0"/>
-		<move segment="head_cheek" node="3" dx="-9" dy="3"/>
-		<move segment="head_jaw" node="1" dx="-11" dy="0"/>
-		<move segment="head_jaw" node="2" dx="0" dy="-0.73"/>
+		<move segment="head_cheek" node="2" dx="-6.5" dy="0"/>
+		<move segment="head_cheek" node="3" dx="-11.7" dy="3.9"/>
+		<move segment="head_jaw" node="1" dx="-14.3" dy="0"/>
+		<move segment="head_jaw" node="2" dx="0" dy="-0.95"/>
 	</morph>
 
 	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it -->
 	<morph id="chin" label="chin" min="-1" max="1">
-		<move segment="head_jaw" node="1" dx="0" dy="8"/>
+		<move segment="head_cheek" node="2" dx="0" dy="2"/>
+		<move segment="head_cheek" node="3" dx="0" dy="3.5"/>
+		<move segment="head_jaw" node="1" dx="0" dy="9.5"/>
 		<move segment="head_jaw" node="2" dx="0" dy="9.5"/>
 		<move segment="head_jaw" node="3" dx="0" dy="10"/>
 		<move segment="wr_chin" node="0" dx="0" dy="4"/>
@@ -68,17 +70,17 @@
 		<move segment="wr_dimple" node="2" dx="0" dy="7"/>
 		<move muscle="chin_dimples" dx="0" dy="5"/>
 		<move muscle="mentalis" dx="0" dy="4"/>
-		<move muscle="jaw" point="1" dx="0" dy="9.56"/>
-		<move muscle="jaw_speech" point="1" dx="0" dy="9.56"/>
+		<move muscle="jaw" point="1" dx="0" dy="9.72"/>
+		<move muscle="jaw_speech" point="1" dx="0" dy="9.72"/>
 	</morph>
 
 	<!-- full, round cheeks (+1) or hollow ones (-1). The cheek's control points move along the
 	     outline's tangents at the temple and the jaw's corner, so neither gets a corner -->
 	<morph id="cheeks" label="cheek fullness" min="-1" max="1">
-		<move segment="head_cheek" node="1" dx="0" dy="12"/>
-		<move segment="head_cheek" node="2" dx="-7" dy="-13"/>
-		<move segment="wr_nasolabial" node="1" dx="-1.5" dy="0"/>
-		<move segment="wr_nasolabial" node="2" dx="-2" dy="0"/>
+		<move segment="head_cheek" node="1" dx="0" dy="15.6"/>
+		<move segment="head_cheek" node="2" dx="-9.1" dy="-16.9"/>
+		<move segment="wr_nasolabial" node="1" dx="-1.95" dy="0"/>
+		<move segment="wr_nasolabial" node="2" dx="-2.6" dy="0"/>
 	</morph>
 
 	<!-- a high (+1) or low (-1) forehead: the crown and the hair go up or down, the forehead
@@ -105,48 +107,48 @@
 
 	<!-- ============================================================== eyes -->
 
-	<!-- bigger (+1) or smaller (-1) eyes: each eye scaled by 12 % about its centre (-64, 0),
+	<!-- bigger (+1) or smaller (-1) eyes: each eye scaled by 15 % about its centre (-64, 0),
 	     with the lid muscles' travel (so a blink still closes exactly), the gaze's reach and the
 	     wrinkles around it; the iris grows less than the eye (irises vary little) -->
 	<morph id="eye_size" label="eye size" min="-1" max="1">
-		<move segment="lid_upper" node="0" dx="-4.08" dy="0.24"/>
-		<move segment="lid_upper" node="1" dx="-2.88" dy="-2.64"/>
-		<move segment="lid_upper" node="2" dx="2.16" dy="-2.88"/>
-		<move segment="lid_upper" node="3" dx="4.08" dy="0.6"/>
-		<move segment="lid_lower" node="1" dx="2.4" dy="2.4"/>
-		<move segment="lid_lower" node="2" dx="-2.4" dy="2.4"/>
-		<move muscle="levator_palpebrae" point="0" dx="0" dy="2.88"/>
-		<move muscle="levator_palpebrae" point="1" dx="0" dy="-2.4"/>
-		<move muscle="levator_palpebrae" point="2" dx="0" dy="-3.52"/>
-		<move muscle="levator_palpebrae" point="3" dx="0" dy="-4.32"/>
-		<move muscle="orbicularis_oculi_palpebralis" point="0" dx="0" dy="-2.64"/>
-		<move muscle="orbicularis_oculi_palpebralis" point="1" dx="0" dy="2.4"/>
-		<move muscle="orbicularis_oculi" point="0" dx="0" dy="2.64"/>
-		<move muscle="orbicularis_oculi" point="1" dx="0" dy="-0.24"/>
-		<move muscle="rectus_medialis" point="1" dx="1.32" dy="0"/>
-		<move muscle="rectus_lateralis" point="1" dx="-1.32" dy="0"/>
-		<move muscle="rectus_superior" point="1" dx="0" dy="-0.96"/>
-		<move muscle="rectus_inferior" point="1" dx="0" dy="0.66"/>
-		<move fill="iris" dx="0" dy="0" grow="0.05"/>
-		<move segment="wr_crowsfeet_1" node="0" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_1" node="1" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_1" node="2" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_2" node="0" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_2" node="1" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_2" node="2" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_3" node="0" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_3" node="1" dx="-4" dy="0"/>
-		<move segment="wr_crowsfeet_3" node="2" dx="-4" dy="0"/>
-		<move muscle="crows_feet" dx="-4" dy="0"/>
-		<move segment="wr_lowerlid" node="0" dx="2.4" dy="3"/>
-		<move segment="wr_lowerlid" node="1" dx="1.1" dy="3"/>
-		<move segment="wr_lowerlid" node="2" dx="-1.3" dy="3"/>
-		<move segment="wr_lowerlid" node="3" dx="-2.9" dy="3"/>
-		<move muscle="lowerlid_lines" dx="0" dy="3"/>
+		<move segment="lid_upper" node="0" dx="-5.1" dy="0.3"/>
+		<move segment="lid_upper" node="1" dx="-3.6" dy="-3.3"/>
+		<move segment="lid_upper" node="2" dx="2.7" dy="-3.6"/>
+		<move segment="lid_upper" node="3" dx="5.1" dy="0.75"/>
+		<move segment="lid_lower" node="1" dx="3" dy="3"/>
+		<move segment="lid_lower" node="2" dx="-3" dy="3"/>
+		<move muscle="levator_palpebrae" point="0" dx="0" dy="3.6"/>
+		<move muscle="levator_palpebrae" point="1" dx="0" dy="-3"/>
+		<move muscle="levator_palpebrae" point="2" dx="0" dy="-4.4"/>
+		<move muscle="levator_palpebrae" point="3" dx="0" dy="-5.4"/>
+		<move muscle="orbicularis_oculi_palpebralis" point="0" dx="0" dy="-3.3"/>
+		<move muscle="orbicularis_oculi_palpebralis" point="1" dx="0" dy="3"/>
+		<move muscle="orbicularis_oculi" point="0" dx="0" dy="3.3"/>
+		<move muscle="orbicularis_oculi" point="1" dx="0" dy="-0.3"/>
+		<move muscle="rectus_medialis" point="1" dx="1.65" dy="0"/>
+		<move muscle="rectus_lateralis" point="1" dx="-1.65" dy="0"/>
+		<move muscle="rectus_superior" point="1" dx="0" dy="-1.2"/>
+		<move muscle="rectus_inferior" point="1" dx="0" dy="0.83"/>
+		<move fill="iris" dx="0" dy="0" grow="0.06"/>
+		<move segment="wr_crowsfeet_1" node="0" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_1" node="1" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_1" node="2" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_2" node="0" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_2" node="1" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_2" node="2" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_3" node="0" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_3" node="1" dx="-5" dy="0"/>
+		<move segment="wr_crowsfeet_3" node="2" dx="-5" dy="0"/>
+		<move muscle="crows_feet" dx="-5" dy="0"/>
+		<move segment="wr_lowerlid" node="0" dx="3" dy="3.75"/>
+		<move segment="wr_lowerlid" node="1" dx="1.38" dy="3.75"/>
+		<move segment="wr_lowerlid" node="2" dx="-1.62" dy="3.75"/>
+		<move segment="wr_lowerlid" node="3" dx="-3.62" dy="3.75"/>
+		<move muscle="lowerlid_lines" dx="0" dy="3.75"/>
 	</morph>
 
 	<!-- wide-set (+1) or close-set (-1) eyes: each eye moves out or in whole, with its muscles,
-	     its iris and its wrinkles; the brows follow a little -->
+	     its iris and its wrinkles; the brows follow most of the way -->
 	<morph id="eye_spacing" label="eye spacing" min="-1" max="1">
 		<move segment="lid_upper" node="0" dx="-5" dy="0"/>
 		<move segment="lid_upper" node="1" dx="-5" dy="0"/>
@@ -177,10 +179,10 @@
 		<move segment="wr_lowerlid" node="2" dx="-5" dy="0"/>
 		<move segment="wr_lowerlid" node="3" dx="-5" dy="0"/>
 		<move muscle="lowerlid_lines" dx="-5" dy="0"/>
-		<move segment="brow_line" node="0" dx="-2" dy="0"/>
-		<move segment="brow_line" node="1" dx="-2" dy="0"/>
-		<move segment="brow_line" node="2" dx="-2" dy="0"/>
-		<move segment="brow_line" node="3" dx="-2" dy="0"/>
+		<move segment="brow_line" node="0" dx="-3.5" dy="0"/>
+		<move segment="brow_line" node="1" dx="-3.5" dy="0"/>
+		<move segment="brow_line" node="2" dx="-3.5" dy="0"/>
+		<move segment="brow_line" node="3" dx="-3.5" dy="0"/>
 	</morph>
 
 	<!-- outer eye corners up (+1) or down (-1): each eye turned about a point near its inner
@@ -238,7 +240,8 @@
 	</morph>
 
 	<!-- high (+1) or low (-1) brows: the brow muscles move with them, the line between the
-	     brows stretches or shortens at its top -->
+	     brows stretches or shortens at its top. Low brows have less room above the eye: the
+	     brow lowerer (procerus) pulls them a quarter less far down, high ones a quarter further -->
 	<morph id="brow_height" label="brow height" min="-1" max="1">
 		<move segment="brow_line" node="0" dx="0" dy="-6"/>
 		<move segment="brow_line" node="1" dx="0" dy="-6"/>
@@ -247,6 +250,7 @@
 		<move muscle="frontalis_medial" dx="0" dy="-6"/>
 		<move muscle="frontalis_lateral" dx="0" dy="-6"/>
 		<move muscle="procerus" dx="0" dy="-6"/>
+		<move muscle="procerus" point="1" dx="0" dy="3.5"/>
 		<move muscle="corrugator" dx="0" dy="-6"/>
 		<move segment="wr_glabella" node="0" dx="0" dy="-4"/>
 		<move segment="wr_glabella" node="1" dx="0" dy="-2"/>
@@ -271,17 +275,17 @@
 
 	<!-- a wider (+1) or narrower (-1) nose: the wings and the underside's sides -->
 	<morph id="nose_width" label="nose width" min="-1" max="1">
-		<move segment="nose_tip" node="1" dx="-1" dy="0"/>
-		<move segment="nose_tip" node="2" dx="-3" dy="0"/>
-		<move segment="nose_tip" node="3" dx="-4.5" dy="0"/>
-		<move segment="nose_wing" node="1" dx="-5.5" dy="0"/>
-		<move segment="nose_wing" node="2" dx="-5.5" dy="0"/>
-		<move segment="nose_wing" node="3" dx="-3.5" dy="0"/>
-		<move segment="nose_side" node="1" dx="-1" dy="0"/>
-		<move segment="nose_side" node="2" dx="-2.5" dy="0"/>
-		<move segment="wr_nasolabial" node="0" dx="-3" dy="0"/>
-		<move segment="wr_nose_1" node="2" dx="-1.5" dy="0"/>
-		<move segment="wr_nose_2" node="2" dx="-1.5" dy="0"/>
+		<move segment="nose_tip" node="1" dx="-1.2" dy="0"/>
+		<move segment="nose_tip" node="2" dx="-3.6" dy="0"/>
+		<move segment="nose_tip" node="3" dx="-5.4" dy="0"/>
+		<move segment="nose_wing" node="1" dx="-6.6" dy="0"/>
+		<move segment="nose_wing" node="2" dx="-6.6" dy="0"/>
+		<move segment="nose_wing" node="3" dx="-4.2" dy="0"/>
+		<move segment="nose_side" node="1" dx="-1.2" dy="0"/>
+		<move segment="nose_side" node="2" dx="-3" dy="0"/>
+		<move segment="wr_nasolabial" node="0" dx="-3.6" dy="0"/>
+		<move segment="wr_nose_1" node="2" dx="-1.8" dy="0"/>
+		<move segment="wr_nose_2" node="2" dx="-1.8" dy="0"/>
 	</morph>
 
 	<!-- a round, fuller tip that hangs a little lower (+1) or a fine, lifted one (-1) -->
@@ -339,14 +343,14 @@
 
 	<!-- bigger, more outstanding ears (+1) or small, close ones (-1) -->
 	<morph id="ears" label="ears" min="-1" max="1">
-		<move segment="ear_rim" node="0" dx="0" dy="-4"/>
-		<move segment="ear_rim" node="1" dx="-6" dy="-5"/>
-		<move segment="ear_rim" node="2" dx="-7" dy="4"/>
-		<move segment="ear_rim" node="3" dx="0" dy="5"/>
-		<move segment="ear_fold" node="0" dx="0" dy="-3"/>
-		<move segment="ear_fold" node="1" dx="-4" dy="-4"/>
-		<move segment="ear_fold" node="2" dx="-4" dy="3"/>
-		<move segment="ear_fold" node="3" dx="0" dy="4"/>
+		<move segment="ear_rim" node="0" dx="0" dy="-5.6"/>
+		<move segment="ear_rim" node="1" dx="-8.4" dy="-7"/>
+		<move segment="ear_rim" node="2" dx="-9.8" dy="5.6"/>
+		<move segment="ear_rim" node="3" dx="0" dy="7"/>
+		<move segment="ear_fold" node="0" dx="0" dy="-4.2"/>
+		<move segment="ear_fold" node="1" dx="-5.6" dy="-5.6"/>
+		<move segment="ear_fold" node="2" dx="-5.6" dy="4.2"/>
+		<move segment="ear_fold" node="3" dx="0" dy="5.6"/>
 	</morph>
 
 	<!-- ============================================================== age -->

@@ -101,14 +101,14 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
     const lo = evaluate(faceAt({ [id]: -1 }), {}), hi = evaluate(faceAt({ [id]: 1 }), {});
     for (const g of [lo, hi]) {
       expect(furthest(g)).toBeGreaterThan(2.5);
-      expect(furthest(g)).toBeLessThan(16); // a person, not a caricature
+      expect(furthest(g)).toBeLessThan(20); // a person, not a caricature
     }
     expect(lo).not.toEqual(hi);
   });
 
   it('eye_size scales the eye and how far its lids travel: open at rest, wide open, narrowed in a smile', () => {
     const open = (f: Face, set: EmotionSet): number => lids(evaluate(f, set), 'right')[1];
-    for (const [v, k] of [[-1, 0.88], [1, 1.12]] as const) {
+    for (const [v, k] of [[-1, 0.85], [1, 1.15]] as const) {
       const f = faceAt({ eye_size: v });
       for (const set of [{}, { surprise: 1 }, { joy: 1 }]) expect(open(f, set) / open(PLAIN, set)).toBeCloseTo(k, 1);
     }
