@@ -148,7 +148,9 @@
 	</morph>
 
 	<!-- wide-set (+1) or close-set (-1) eyes: each eye moves out or in whole, with its muscles,
-	     its iris and its wrinkles; the brows follow most of the way -->
+	     its iris and its wrinkles; the brows follow most of the way. The eyeball's rectangle in
+	     the iris fill spans both eyes about the midline, so it grows a little (3 %) to still
+	     reach a wide-set eye's outer corner when the eyes look sideways -->
 	<morph id="eye_spacing" label="eye spacing" min="-1" max="1">
 		<move segment="lid_upper" node="0" dx="-5" dy="0"/>
 		<move segment="lid_upper" node="1" dx="-5" dy="0"/>
@@ -163,7 +165,7 @@
 		<move muscle="rectus_lateralis" dx="-5" dy="0"/>
 		<move muscle="rectus_superior" dx="-5" dy="0"/>
 		<move muscle="rectus_inferior" dx="-5" dy="0"/>
-		<move fill="iris" dx="-5" dy="0" grow="0"/>
+		<move fill="iris" dx="-5" dy="0" grow="0.03"/>
 		<move segment="wr_crowsfeet_1" node="0" dx="-5" dy="0"/>
 		<move segment="wr_crowsfeet_1" node="1" dx="-5" dy="0"/>
 		<move segment="wr_crowsfeet_1" node="2" dx="-5" dy="0"/>

@@ -8,7 +8,7 @@ import { compileFace, evaluate } from '../../src/index.js';
 import type { EmotionSet, Face, FaceDefinition, Geometry, MorphDef } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import { asDefined, checkGeometryRules, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
+import { asDefined, checkGeometryRules, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
 import { gazeSet } from '../../src/core/gaze.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
@@ -125,6 +125,26 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
     expect(lidTop(old) - lidTop(young)).toBeGreaterThan(1.5);
     // the lines at rest are where an expression starts from: a smile still creases more
     expect(evaluate(faceAt({ age: 1 }), { joy: 1 }).segments.wr_crowsfeet_2!.opacity).toBeGreaterThan(old.segments.wr_crowsfeet_2!.opacity);
+  });
+
+  // The eye's white is one rectangle for both eyes, centred on the midline and moved by the gaze:
+  // it must still reach each eye's outer corner when the eyes look furthest sideways, however
+  // wide-set and big the eyes are (or skin shows in the corner).
+  it('keep the eyes white to their corners at the sideways gaze, for every end of the eye parameters and their pairs', () => {
+    const eyes = ['eye_size', 'eye_spacing', 'eye_tilt', 'lid_fold'];
+    const identities = [...eyes.flatMap((id) => ends(id).map((v) => ({ [id]: v }))), ...[-1, 1].flatMap((a) => [-1, 1].map((b) => ({ eye_size: a, eye_spacing: b })))];
+    for (const values of identities) {
+      const face = faceAt(values);
+      const fill = face.features[face.segments.find((s) => s.id === 'lid_upper')!.feature]!.fills[0]!;
+      const rect = face.fills[fill]!.commands.find((c) => c.op === 'drawRect') as { x: number; width: number };
+      for (const x of [-1, 1]) {
+        const g = evaluate(face, gazeSet(x, 0));
+        const [ox] = g.fills[fill]!.offset;
+        const corners = (['right', 'left'] as const).flatMap((side) => [half(g, 'lid_upper', side).points[0]![0], half(g, 'lid_upper', side).points[3]![0]]);
+        expect(rect.x + ox, `${JSON.stringify(values)}, gaze ${x}`).toBeLessThan(Math.min(...corners));
+        expect(rect.x + rect.width + ox, `${JSON.stringify(values)}, gaze ${x}`).toBeGreaterThan(Math.max(...corners));
+      }
+    }
   });
 
   // Every parameter's ends: the whole sweep of checkGeometryRules (every channel at six
