@@ -9,6 +9,9 @@ import { applyIdentity } from '../../src/identity/apply.js';
 import { DRAW_OPS, expandDefinition, expandMorphs, MOVE_KINDS, SIDE_CODES, SPLINE_TYPES } from '../../src/core/compact-format.js';
 import { compactDefinition } from '../../scripts/default-face.mjs';
 import { dtdErrors } from './helpers/libxml2.js';
+import { setNodePosition } from '../../src/core/node-identity.js';
+import { identityDefinition } from '../../src/faces/identity-faces.js';
+import { getDefaultFace } from '../../src/index.js';
 
 const HAT = 'data:image/svg+xml,%3Csvg%20xmlns=%22http://www.w3.org/2000/svg%22%20width=%22100%22%20height=%2250%22%3E%3Crect%20width=%22100%22%20height=%2250%22%20fill=%22%23ccc%22/%3E%3C/svg%3E';
 
@@ -252,6 +255,9 @@ describe('compileFace on a face with styles', () => {
     const face = compileFace(def);
     expect(face.overlays.map((o) => o.id)).toEqual(['hat']);
     expect(face.segments.map((s) => s.id)).toEqual(['cheek', 'lip']);
+    // the definition compiled is the face as drawn: no styles, and no morphs naming what is not drawn
+    expect(face.definition.styles).toBeUndefined();
+    expect(face.definition.morphs).toBeUndefined();
     const written = compileFace(plainDefaults(def));
     for (const set of [{}, { joy: 1 }]) expect(evaluate(face, set)).toEqual(evaluate(written, set));
     expect(svg(face, { joy: 0.7 })).toBe(svg(written, { joy: 0.7 }));
@@ -377,6 +383,10 @@ describe('applyIdentity', () => {
     expect(() => applyIdentity(def, { values: { width: Number.NaN } })).toThrow(/identity\.values\.width is NaN; a morph value is a finite number/);
     expect(() => applyIdentity(def, { colors: { skin: -1 } })).toThrow(/identity\.colors\.skin is -1; a colour is an integer from 0 to 0xFFFFFF/);
     expect(() => applyIdentity(def, null as never)).toThrow(TypeError);
+    expect(() => applyIdentity(def, { value: { width: 1 } } as never)).toThrow(/identity has "value"; an identity has values, styles and colors/);
+    // a long name is clipped in the message
+    expect(() => applyIdentity(def, { values: { ['x'.repeat(100_000)]: 1 } })).toThrow(/names a morph this face does not have: "x{40}…" \(it has/);
+    expect(() => applyIdentity(def, { styles: { hair: 'y'.repeat(100_000) } })).toThrow(/is "y{40}…", which is not a hair style/);
     const face2009 = plainDefaults(def);
     expect(() => applyIdentity(face2009, { values: { width: 1 } })).toThrow(/it has none/);
     expect(applyIdentity(face2009, {})).toEqual(face2009);
@@ -393,5 +403,25 @@ describe('applyIdentity', () => {
     const before = JSON.stringify(def);
     applyIdentity(def, { values: { width: 1, age: 1 }, styles: { beard: 'goatee' }, colors: { skin: 0 } });
     expect(JSON.stringify(def)).toBe(before);
+  });
+});
+
+describe('styles and the face\'s nodes', () => {
+  it('moves a node a style shares with the face in the style too, so the face still saves', () => {
+    const moved = setNodePosition(def, 'chin', 1, 52);
+    expect(style('goatee').features[0]!.segments[0]!.spline.points[0]).toMatchObject({ x: 0, y: 50 });
+    const beard = moved.styles!.find((st) => st.id === 'goatee')!.features[0]!.segments[0]!;
+    expect(beard.spline.points[0]).toMatchObject({ x: 1, y: 52 });
+    expect(moved.styles!.find((st) => st.id === 'cap')).toBe(style('cap')); // what does not use it is shared
+    expect(plain(read(writeFacedata(moved)[0]!.xml))).toEqual(plain(moved));
+  });
+});
+
+describe('the built-in face for identities (identityDefinition)', () => {
+  it('has its styles, and with no identity is the built-in face exactly', () => {
+    const full = identityDefinition();
+    expect(full.styles!.filter((st) => st.isDefault).map((st) => [st.kind, st.id])).toContainEqual(['hair', 'short']);
+    const face = compileFace(applyIdentity(full, {}));
+    for (const set of [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }]) expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
   });
 });
