@@ -19,7 +19,9 @@
 <facedata>
 	<!-- ============================================================== face shape -->
 
-	<!-- wider (+1) or narrower (-1) head: the sides, the ears and the hair with them -->
+	<!-- wider (+1) or narrower (-1) head: the sides, the ears and the cheek wrinkles with them.
+	     The short hair's overlay gives no size (its picture would change if it did), so it
+	     stays as it is; the hair styles that give one widen with the head -->
 	<morph id="face_width" label="face width" min="-1" max="1">
 		<move segment="head_crown" node="1" dx="-6" dy="0"/>
 		<move segment="head_crown" node="2" dx="-14" dy="0"/>
@@ -46,7 +48,8 @@
 	</morph>
 
 	<!-- a broad, square jaw (+1) or a narrow, tapered one (-1): the jaw's corner and its two
-	     neighbouring control points move together, so the outline stays smooth there -->
+	     neighbouring control points move together, so the outline stays smooth there; the
+	     chin's side point only rises or falls, to keep the chin where an open mouth reaches -->
 	<morph id="jaw" label="jaw" min="-1" max="1">
 		<move segment="head_cheek" node="2" dx="-6.5" dy="0"/>
 		<move segment="head_cheek" node="3" dx="-11.7" dy="3.9"/>
@@ -54,7 +57,11 @@
 		<move segment="head_jaw" node="2" dx="0" dy="-0.95"/>
 	</morph>
 
-	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it -->
+	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it, the
+	     jaw's corner a little, and the jaw drops as much further (or less), so an open mouth
+	     keeps its place above the chin (fear at exaggeration 2 brings the lower lip's end within
+	     a tenth of a unit of it). All its moves are in y, so with the jaw's width they add up
+	     there almost without a cross term -->
 	<morph id="chin" label="chin" min="-1" max="1">
 		<move segment="head_cheek" node="2" dx="0" dy="2"/>
 		<move segment="head_cheek" node="3" dx="0" dy="3.5"/>
@@ -332,8 +339,9 @@
 		<move muscle="depressor_labii" dx="-2" dy="0"/>
 	</morph>
 
-	<!-- fuller (+1) or thinner (-1) lips: the lower lip's outer edge lies lower, and the lip
-	     tightener has more red to roll in -->
+	<!-- fuller (+1) or thinner (-1) lips: the lower lip's outer edge lies lower in the middle
+	     (its end beside the corner stays, where an open mouth comes nearest the chin), and the
+	     lip tightener that rolls it in moves with it -->
 	<morph id="lip_fullness" label="lip fullness" min="-1" max="1">
 		<move segment="lip_lower_edge" node="0" dx="0" dy="2.6"/>
 		<move segment="lip_lower_edge" node="1" dx="-0.5" dy="2.6"/>
