@@ -8,7 +8,8 @@
   that end on x = 0 with a horizontal tangent, so the two halves join without a seam.
 
   Draw order (zindex): ears 0, head 1, wrinkles 2, nose 3, mouth 4, lower lip 5, eyes 6,
-  brows 7; the hair overlay goes over everything.
+  brows 7. The hair, beards and glasses are styles (styles.xml): the hair overlay goes over
+  everything.
 
   Colours: "line:", "skin:", "iris:", "lips:" and "hair:" are themable colours (a
   grimace-face extension: NAME:0xRRGGBB, overridden by the CSS custom property
@@ -649,8 +650,4 @@
 		</segment>
 	</feature>
 
-	<!-- ============================================================== hair
-	     Drawn in white and greys in hair.svg; the renderer multiplies it with the themable
-	     hair colour (tint, a grimace-face extension). -->
-	<overlay id="hair" url="hair" x="-190" y="-268" scale="1" alpha="1" tint="hair:0x5A3825"/>
 </facedata>
