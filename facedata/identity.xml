@@ -41,6 +41,131 @@
 		<move segment="wr_crowsfeet_1" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_2" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_3" node="2" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="hair_long_back_top" node="0" dx="0" dy="-4.24"/>
+		<move segment="hair_long_back_top" node="1" dx="-10.18" dy="-4.24"/>
+		<move segment="hair_long_back_top" node="2" dx="-17.31" dy="2.55"/>
+		<move segment="hair_long_back_top" node="3" dx="-17.31" dy="12.73"/>
+		<move segment="hair_long_back_side" node="0" dx="-17.31" dy="12.73"/>
+		<move segment="hair_long_back_side" node="1" dx="-17.31" dy="22.91"/>
+		<move segment="hair_long_back_side" node="2" dx="-16.97" dy="31.39"/>
+		<move segment="hair_long_back_side" node="3" dx="-16.63" dy="35.47"/>
+		<move segment="hair_long_back_ends" node="0" dx="-16.63" dy="35.47"/>
+		<move segment="hair_long_back_ends" node="1" dx="-12.73" dy="36.65"/>
+		<move segment="hair_long_back_ends" node="2" dx="-5.09" dy="37.16"/>
+		<move segment="hair_long_back_ends" node="3" dx="0" dy="37.16"/>
+		<move overlay="hair_long" dx="-19.68" dy="-11.2" dwidth="39.37" dheight="48.02"/>
+		<move overlay="hair_curly" dx="-19.68" dy="-12.39" dwidth="39.37" dheight="39.54"/>
+		<move segment="hair_bun_top" node="0" dx="0" dy="-13.24"/>
+		<move segment="hair_bun_top" node="1" dx="-2.55" dy="-13.24"/>
+		<move segment="hair_bun_top" node="2" dx="-4.07" dy="-11.54"/>
+		<move segment="hair_bun_top" node="3" dx="-4.07" dy="-9.5"/>
+		<move segment="hair_bun_bottom" node="0" dx="-4.07" dy="-9.5"/>
+		<move segment="hair_bun_bottom" node="1" dx="-4.07" dy="-7.47"/>
+		<move segment="hair_bun_bottom" node="2" dx="-2.55" dy="-5.94"/>
+		<move segment="hair_bun_bottom" node="3" dx="0" dy="-5.94"/>
+		<move segment="hair_bun_strand_1" node="0" dx="-2.88" dy="-11.37"/>
+		<move segment="hair_bun_strand_1" node="1" dx="-1.19" dy="-12.73"/>
+		<move segment="hair_bun_strand_1" node="2" dx="1.87" dy="-12.56"/>
+		<move segment="hair_bun_strand_1" node="3" dx="3.05" dy="-10.69"/>
+		<move segment="hair_bun_strand_2" node="0" dx="-3.22" dy="-9.5"/>
+		<move segment="hair_bun_strand_2" node="1" dx="-1.87" dy="-11.2"/>
+		<move segment="hair_bun_strand_2" node="2" dx="1.02" dy="-11.54"/>
+		<move segment="hair_bun_strand_2" node="3" dx="2.55" dy="-9.5"/>
+		<move overlay="hair_bun" dx="-14.93" dy="-8.99" dwidth="29.87" dheight="18.84"/>
+		<move overlay="hair_buzz" dx="-14.59" dy="-7.81" dwidth="29.19" dheight="17.65"/>
+		<move overlay="hair_bob" dx="-18.16" dy="-9.84" dwidth="36.32" dheight="37.84"/>
+		<move overlay="hair_afro" dx="-22.74" dy="-17.31" dwidth="45.48" dheight="32.41"/>
+		<move segment="hair_ponytail_over" node="0" dx="5.6" dy="-8.15"/>
+		<move segment="hair_ponytail_over" node="1" dx="11.88" dy="-11.88"/>
+		<move segment="hair_ponytail_over" node="2" dx="19.18" dy="-8.48"/>
+		<move segment="hair_ponytail_over" node="3" dx="18.84" dy="0"/>
+		<move segment="hair_ponytail_fall" node="0" dx="18.84" dy="0"/>
+		<move segment="hair_ponytail_fall" node="1" dx="18.67" dy="6.79"/>
+		<move segment="hair_ponytail_fall" node="2" dx="19.85" dy="14.42"/>
+		<move segment="hair_ponytail_fall" node="3" dx="18.16" dy="20.87"/>
+		<move segment="hair_ponytail_tip" node="0" dx="18.16" dy="20.87"/>
+		<move segment="hair_ponytail_tip" node="1" dx="17.48" dy="23.25"/>
+		<move segment="hair_ponytail_tip" node="2" dx="15.78" dy="22.91"/>
+		<move segment="hair_ponytail_tip" node="3" dx="15.95" dy="20.36"/>
+		<move segment="hair_ponytail_back" node="0" dx="15.95" dy="20.36"/>
+		<move segment="hair_ponytail_back" node="1" dx="15.78" dy="15.27"/>
+		<move segment="hair_ponytail_back" node="2" dx="14.59" dy="10.18"/>
+		<move segment="hair_ponytail_back" node="3" dx="13.41" dy="4.24"/>
+		<move segment="hair_ponytail_root" node="0" dx="13.41" dy="4.24"/>
+		<move segment="hair_ponytail_root" node="1" dx="12.56" dy="-1.7"/>
+		<move segment="hair_ponytail_root" node="2" dx="9.33" dy="-5.94"/>
+		<move segment="hair_ponytail_root" node="3" dx="5.6" dy="-8.15"/>
+		<move segment="hair_ponytail_strand_1" node="0" dx="9.33" dy="-9.5"/>
+		<move segment="hair_ponytail_strand_1" node="1" dx="14.42" dy="-10.35"/>
+		<move segment="hair_ponytail_strand_1" node="2" dx="17.48" dy="-6.45"/>
+		<move segment="hair_ponytail_strand_1" node="3" dx="17.31" dy="0"/>
+		<move segment="hair_ponytail_strand_2" node="0" dx="17.31" dy="3.39"/>
+		<move segment="hair_ponytail_strand_2" node="1" dx="17.14" dy="9.33"/>
+		<move segment="hair_ponytail_strand_2" node="2" dx="18.16" dy="15.27"/>
+		<move segment="hair_ponytail_strand_2" node="3" dx="17.14" dy="20.53"/>
+		<move overlay="hair_ponytail" dx="-14.93" dy="-8.99" dwidth="29.87" dheight="18.84"/>
+		<move overlay="hair_receding" dx="-14.76" dy="-8.65" dwidth="29.53" dheight="18.84"/>
+		<move segment="beard_cheek_line" node="2" dx="-2.26" dy="0"/>
+		<move segment="beard_cheek_line" node="3" dx="-8.17" dy="0"/>
+		<move segment="beard_sideburn" node="0" dx="-8.17" dy="0"/>
+		<move segment="beard_sideburn" node="1" dx="-14" dy="0"/>
+		<move segment="beard_edge_1" node="0" dx="-14" dy="0"/>
+		<move segment="beard_edge_1" node="1" dx="-13.94" dy="0"/>
+		<move segment="beard_edge_1" node="2" dx="-13.75" dy="0"/>
+		<move segment="beard_edge_1" node="3" dx="-13.46" dy="0"/>
+		<move segment="beard_edge_2" node="0" dx="-13.46" dy="0"/>
+		<move segment="beard_edge_2" node="1" dx="-13.13" dy="0"/>
+		<move segment="beard_edge_2" node="2" dx="-12.7" dy="0"/>
+		<move segment="beard_edge_2" node="3" dx="-12.19" dy="0"/>
+		<move segment="beard_edge_3" node="0" dx="-12.19" dy="0"/>
+		<move segment="beard_edge_3" node="1" dx="-11.57" dy="0"/>
+		<move segment="beard_edge_3" node="2" dx="-10.84" dy="0"/>
+		<move segment="beard_edge_3" node="3" dx="-10" dy="0"/>
+		<move segment="beard_edge_4" node="0" dx="-10" dy="0"/>
+		<move segment="beard_edge_4" node="1" dx="-5.79" dy="0"/>
+		<move segment="beard_edge_4" node="2" dx="-2.96" dy="0"/>
+		<move segment="beard_edge_4" node="3" dx="-1.25" dy="0"/>
+		<move segment="beard_edge_5" node="0" dx="-1.25" dy="0"/>
+		<move segment="beard_edge_5" node="1" dx="-0.37" dy="0"/>
+		<move segment="beard_edge_5" node="2" dx="-0.05" dy="0"/>
+		<move segment="stubble_cheek_line" node="2" dx="-2.26" dy="0"/>
+		<move segment="stubble_cheek_line" node="3" dx="-8.17" dy="0"/>
+		<move segment="stubble_sideburn" node="0" dx="-8.17" dy="0"/>
+		<move segment="stubble_sideburn" node="1" dx="-14" dy="0"/>
+		<move segment="stubble_edge_1" node="0" dx="-14" dy="0"/>
+		<move segment="stubble_edge_1" node="1" dx="-13.94" dy="0"/>
+		<move segment="stubble_edge_1" node="2" dx="-13.75" dy="0"/>
+		<move segment="stubble_edge_1" node="3" dx="-13.46" dy="0"/>
+		<move segment="stubble_edge_2" node="0" dx="-13.46" dy="0"/>
+		<move segment="stubble_edge_2" node="1" dx="-13.13" dy="0"/>
+		<move segment="stubble_edge_2" node="2" dx="-12.7" dy="0"/>
+		<move segment="stubble_edge_2" node="3" dx="-12.19" dy="0"/>
+		<move segment="stubble_edge_3" node="0" dx="-12.19" dy="0"/>
+		<move segment="stubble_edge_3" node="1" dx="-11.57" dy="0"/>
+		<move segment="stubble_edge_3" node="2" dx="-10.84" dy="0"/>
+		<move segment="stubble_edge_3" node="3" dx="-10" dy="0"/>
+		<move segment="stubble_edge_4" node="0" dx="-10" dy="0"/>
+		<move segment="stubble_edge_4" node="1" dx="-5.79" dy="0"/>
+		<move segment="stubble_edge_4" node="2" dx="-2.96" dy="0"/>
+		<move segment="stubble_edge_4" node="3" dx="-1.25" dy="0"/>
+		<move segment="stubble_edge_5" node="0" dx="-1.25" dy="0"/>
+		<move segment="stubble_edge_5" node="1" dx="-0.37" dy="0"/>
+		<move segment="stubble_edge_5" node="2" dx="-0.05" dy="0"/>
+		<move segment="goatee_chin" node="0" dx="-0.38" dy="0"/>
+		<move segment="goatee_chin" node="1" dx="-0.69" dy="0"/>
+		<move segment="goatee_chin" node="2" dx="-0.13" dy="0"/>
+		<move segment="round_arm" node="1" dx="-6.66" dy="0"/>
+		<move segment="round_arm" node="2" dx="-10.95" dy="0"/>
+		<move segment="round_arm" node="3" dx="-13.96" dy="0"/>
+		<move segment="rectangular_arm" node="1" dx="-5.49" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-10.47" dy="0"/>
+		<move segment="rectangular_arm" node="3" dx="-13.96" dy="0"/>
+		<move segment="cat_eye_arm" node="1" dx="-5.87" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-10.63" dy="0"/>
+		<move segment="cat_eye_arm" node="3" dx="-13.98" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a broad, square jaw (+1) or a narrow, tapered one (-1): the jaw's corner and its two
@@ -50,6 +175,58 @@
 		<move segment="head_cheek" node="3" dx="-9" dy="3"/>
 		<move segment="head_jaw" node="1" dx="-11" dy="0"/>
 		<move segment="head_jaw" node="2" dx="0" dy="-0.73"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_cheek_line" node="2" dx="-0.45" dy="0.05"/>
+		<move segment="beard_edge_1" node="1" dx="-0.28" dy="0.01"/>
+		<move segment="beard_edge_1" node="2" dx="-1.01" dy="0.06"/>
+		<move segment="beard_edge_1" node="3" dx="-2.02" dy="0.19"/>
+		<move segment="beard_edge_2" node="0" dx="-2.02" dy="0.19"/>
+		<move segment="beard_edge_2" node="1" dx="-3" dy="0.38"/>
+		<move segment="beard_edge_2" node="2" dx="-4.1" dy="0.65"/>
+		<move segment="beard_edge_2" node="3" dx="-5.29" dy="1.03"/>
+		<move segment="beard_edge_3" node="0" dx="-5.29" dy="1.03"/>
+		<move segment="beard_edge_3" node="1" dx="-6.53" dy="1.54"/>
+		<move segment="beard_edge_3" node="2" dx="-7.78" dy="2.19"/>
+		<move segment="beard_edge_3" node="3" dx="-9" dy="3"/>
+		<move segment="beard_edge_4" node="0" dx="-9" dy="3"/>
+		<move segment="beard_edge_4" node="1" dx="-9.03" dy="1.69"/>
+		<move segment="beard_edge_4" node="2" dx="-7.56" dy="0.73"/>
+		<move segment="beard_edge_4" node="3" dx="-5.25" dy="0.1"/>
+		<move segment="beard_edge_5" node="0" dx="-5.25" dy="0.1"/>
+		<move segment="beard_edge_5" node="1" dx="-2.78" dy="-0.21"/>
+		<move segment="beard_edge_5" node="2" dx="-0.81" dy="0"/>
+		<move segment="stubble_cheek_line" node="2" dx="-0.45" dy="0.05"/>
+		<move segment="stubble_edge_1" node="1" dx="-0.28" dy="0.01"/>
+		<move segment="stubble_edge_1" node="2" dx="-1.01" dy="0.06"/>
+		<move segment="stubble_edge_1" node="3" dx="-2.02" dy="0.19"/>
+		<move segment="stubble_edge_2" node="0" dx="-2.02" dy="0.19"/>
+		<move segment="stubble_edge_2" node="1" dx="-3" dy="0.38"/>
+		<move segment="stubble_edge_2" node="2" dx="-4.1" dy="0.65"/>
+		<move segment="stubble_edge_2" node="3" dx="-5.29" dy="1.03"/>
+		<move segment="stubble_edge_3" node="0" dx="-5.29" dy="1.03"/>
+		<move segment="stubble_edge_3" node="1" dx="-6.53" dy="1.54"/>
+		<move segment="stubble_edge_3" node="2" dx="-7.78" dy="2.19"/>
+		<move segment="stubble_edge_3" node="3" dx="-9" dy="3"/>
+		<move segment="stubble_edge_4" node="0" dx="-9" dy="3"/>
+		<move segment="stubble_edge_4" node="1" dx="-9.03" dy="1.69"/>
+		<move segment="stubble_edge_4" node="2" dx="-7.56" dy="0.73"/>
+		<move segment="stubble_edge_4" node="3" dx="-5.25" dy="0.1"/>
+		<move segment="stubble_edge_5" node="0" dx="-5.25" dy="0.1"/>
+		<move segment="stubble_edge_5" node="1" dx="-2.78" dy="-0.21"/>
+		<move segment="stubble_edge_5" node="2" dx="-0.81" dy="0"/>
+		<move segment="goatee_chin" node="0" dx="-1.33" dy="0.06"/>
+		<move segment="goatee_chin" node="1" dx="-3.83" dy="-0.09"/>
+		<move segment="goatee_chin" node="2" dx="-1.49" dy="0"/>
+		<move segment="round_arm" node="1" dx="-0.09" dy="0"/>
+		<move segment="round_arm" node="2" dx="-0.15" dy="0"/>
+		<move segment="round_arm" node="3" dx="-0.19" dy="0"/>
+		<move segment="rectangular_arm" node="1" dx="-0.07" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-0.13" dy="0"/>
+		<move segment="rectangular_arm" node="3" dx="-0.17" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-0.06" dy="0"/>
+		<move segment="cat_eye_arm" node="3" dx="-0.08" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it -->
@@ -68,6 +245,27 @@
 		<move muscle="mentalis" dx="0" dy="4"/>
 		<move muscle="jaw" point="1" dx="0" dy="8.83"/>
 		<move muscle="jaw_speech" point="1" dx="0" dy="8.83"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_edge_4" node="1" dx="0" dy="0.71"/>
+		<move segment="beard_edge_4" node="2" dx="0" dy="2.48"/>
+		<move segment="beard_edge_4" node="3" dx="0" dy="4.81"/>
+		<move segment="beard_edge_5" node="0" dx="0" dy="4.81"/>
+		<move segment="beard_edge_5" node="1" dx="0" dy="7.19"/>
+		<move segment="beard_edge_5" node="2" dx="0" dy="10"/>
+		<move segment="beard_edge_5" node="3" dx="0" dy="10"/>
+		<move segment="stubble_edge_4" node="1" dx="0" dy="0.71"/>
+		<move segment="stubble_edge_4" node="2" dx="0" dy="2.48"/>
+		<move segment="stubble_edge_4" node="3" dx="0" dy="4.81"/>
+		<move segment="stubble_edge_5" node="0" dx="0" dy="4.81"/>
+		<move segment="stubble_edge_5" node="1" dx="0" dy="7.19"/>
+		<move segment="stubble_edge_5" node="2" dx="0" dy="10"/>
+		<move segment="stubble_edge_5" node="3" dx="0" dy="10"/>
+		<move segment="goatee_chin" node="0" dx="0" dy="0.86"/>
+		<move segment="goatee_chin" node="1" dx="0" dy="5.78"/>
+		<move segment="goatee_chin" node="2" dx="0" dy="8.75"/>
+		<move segment="goatee_chin" node="3" dx="0" dy="8.75"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- full, round cheeks (+1) or hollow ones (-1). The cheek's control points move along the
@@ -77,6 +275,48 @@
 		<move segment="head_cheek" node="2" dx="-7" dy="-13"/>
 		<move segment="wr_nasolabial" node="1" dx="-1.5" dy="0"/>
 		<move segment="wr_nasolabial" node="2" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_cheek_line" node="2" dx="-0.42" dy="0.04"/>
+		<move segment="beard_cheek_line" node="3" dx="0" dy="0.17"/>
+		<move segment="beard_sideburn" node="0" dx="0" dy="0.17"/>
+		<move segment="beard_sideburn" node="1" dx="0" dy="0.29"/>
+		<move segment="beard_edge_1" node="0" dx="0" dy="0.29"/>
+		<move segment="beard_edge_1" node="1" dx="-0.36" dy="3.09"/>
+		<move segment="beard_edge_1" node="2" dx="-1.15" dy="3.07"/>
+		<move segment="beard_edge_1" node="3" dx="-2.02" dy="1.44"/>
+		<move segment="beard_edge_2" node="0" dx="-2.02" dy="1.44"/>
+		<move segment="beard_edge_2" node="1" dx="-2.63" dy="-0.38"/>
+		<move segment="beard_edge_2" node="2" dx="-3.02" dy="-2.16"/>
+		<move segment="beard_edge_2" node="3" dx="-3.09" dy="-3.46"/>
+		<move segment="beard_edge_3" node="0" dx="-3.09" dy="-3.46"/>
+		<move segment="beard_edge_3" node="1" dx="-2.69" dy="-3.84"/>
+		<move segment="beard_edge_3" node="2" dx="-1.7" dy="-2.83"/>
+		<move segment="stubble_cheek_line" node="2" dx="-0.42" dy="0.04"/>
+		<move segment="stubble_cheek_line" node="3" dx="0" dy="0.17"/>
+		<move segment="stubble_sideburn" node="0" dx="0" dy="0.17"/>
+		<move segment="stubble_sideburn" node="1" dx="0" dy="0.29"/>
+		<move segment="stubble_edge_1" node="0" dx="0" dy="0.29"/>
+		<move segment="stubble_edge_1" node="1" dx="-0.36" dy="3.09"/>
+		<move segment="stubble_edge_1" node="2" dx="-1.15" dy="3.07"/>
+		<move segment="stubble_edge_1" node="3" dx="-2.02" dy="1.44"/>
+		<move segment="stubble_edge_2" node="0" dx="-2.02" dy="1.44"/>
+		<move segment="stubble_edge_2" node="1" dx="-2.63" dy="-0.38"/>
+		<move segment="stubble_edge_2" node="2" dx="-3.02" dy="-2.16"/>
+		<move segment="stubble_edge_2" node="3" dx="-3.09" dy="-3.46"/>
+		<move segment="stubble_edge_3" node="0" dx="-3.09" dy="-3.46"/>
+		<move segment="stubble_edge_3" node="1" dx="-2.69" dy="-3.84"/>
+		<move segment="stubble_edge_3" node="2" dx="-1.7" dy="-2.83"/>
+		<move segment="round_arm" node="1" dx="-0.12" dy="1.34"/>
+		<move segment="round_arm" node="2" dx="-0.2" dy="2.2"/>
+		<move segment="round_arm" node="3" dx="-0.25" dy="2.81"/>
+		<move segment="rectangular_arm" node="1" dx="-0.09" dy="1.06"/>
+		<move segment="rectangular_arm" node="2" dx="-0.16" dy="2.02"/>
+		<move segment="rectangular_arm" node="3" dx="-0.22" dy="2.69"/>
+		<move segment="cat_eye_arm" node="1" dx="-0.05" dy="0.89"/>
+		<move segment="cat_eye_arm" node="2" dx="-0.08" dy="1.6"/>
+		<move segment="cat_eye_arm" node="3" dx="-0.11" dy="2.11"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a high (+1) or low (-1) forehead: the crown and the hair go up or down, the forehead
@@ -99,6 +339,73 @@
 		<move segment="wr_forehead_3" node="3" dx="0" dy="-8"/>
 		<move muscle="forehead_lines" dx="0" dy="-5"/>
 		<move overlay="hair" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="hair_long_back_top" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="3" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="3" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_long" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_curly" dx="0" dy="-2.22" dwidth="0" dheight="0"/>
+		<move segment="hair_bun_top" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_bun" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_buzz" dx="0" dy="-9.43" dwidth="0" dheight="0"/>
+		<move overlay="hair_bob" dx="0" dy="-4.88" dwidth="0" dheight="0"/>
+		<move overlay="hair_afro" dx="0" dy="-6.51" dwidth="0" dheight="0"/>
+		<move segment="hair_ponytail_over" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_ponytail" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_receding" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== eyes -->
@@ -141,6 +448,91 @@
 		<move segment="wr_lowerlid" node="2" dx="-1.3" dy="3"/>
 		<move segment="wr_lowerlid" node="3" dx="-2.9" dy="3"/>
 		<move muscle="lowerlid_lines" dx="0" dy="3"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="round_rim_1" node="0" dx="4.2" dy="0.42"/>
+		<move segment="round_rim_1" node="1" dx="4.2" dy="-1.83"/>
+		<move segment="round_rim_1" node="2" dx="2.32" dy="-3.66"/>
+		<move segment="round_rim_1" node="3" dx="0" dy="-3.66"/>
+		<move segment="round_rim_2" node="0" dx="0" dy="-3.66"/>
+		<move segment="round_rim_2" node="1" dx="-2.32" dy="-3.66"/>
+		<move segment="round_rim_2" node="2" dx="-4.2" dy="-1.83"/>
+		<move segment="round_rim_2" node="3" dx="-4.2" dy="0.42"/>
+		<move segment="round_rim_3" node="0" dx="-4.2" dy="0.42"/>
+		<move segment="round_rim_3" node="1" dx="-4.2" dy="2.67"/>
+		<move segment="round_rim_3" node="2" dx="-2.32" dy="4.5"/>
+		<move segment="round_rim_3" node="3" dx="0" dy="4.5"/>
+		<move segment="round_rim_4" node="0" dx="0" dy="4.5"/>
+		<move segment="round_rim_4" node="1" dx="2.32" dy="4.5"/>
+		<move segment="round_rim_4" node="2" dx="4.2" dy="2.67"/>
+		<move segment="round_rim_4" node="3" dx="4.2" dy="0.42"/>
+		<move segment="round_bridge" node="0" dx="4.2" dy="-0.3"/>
+		<move segment="round_bridge" node="1" dx="3.64" dy="-1.03"/>
+		<move segment="round_bridge" node="2" dx="1.85" dy="0"/>
+		<move segment="round_arm" node="0" dx="-4.2" dy="-0.3"/>
+		<move segment="round_arm" node="1" dx="-4.14" dy="-0.41"/>
+		<move segment="round_arm" node="2" dx="-2.22" dy="-0.17"/>
+		<move segment="rectangular_rim_1" node="0" dx="4.8" dy="-1.74"/>
+		<move segment="rectangular_rim_1" node="1" dx="4.8" dy="-2.4"/>
+		<move segment="rectangular_rim_1" node="2" dx="4.26" dy="-2.94"/>
+		<move segment="rectangular_rim_1" node="3" dx="3.6" dy="-2.94"/>
+		<move segment="rectangular_rim_2" node="0" dx="3.6" dy="-2.94"/>
+		<move segment="rectangular_rim_2" node="1" dx="2.4" dy="-2.94"/>
+		<move segment="rectangular_rim_2" node="2" dx="-2.88" dy="-2.94"/>
+		<move segment="rectangular_rim_2" node="3" dx="-4.08" dy="-2.94"/>
+		<move segment="rectangular_rim_3" node="0" dx="-4.08" dy="-2.94"/>
+		<move segment="rectangular_rim_3" node="1" dx="-4.74" dy="-2.94"/>
+		<move segment="rectangular_rim_3" node="2" dx="-5.28" dy="-2.4"/>
+		<move segment="rectangular_rim_3" node="3" dx="-5.28" dy="-1.74"/>
+		<move segment="rectangular_rim_4" node="0" dx="-5.28" dy="-1.74"/>
+		<move segment="rectangular_rim_4" node="1" dx="-5.28" dy="-0.78"/>
+		<move segment="rectangular_rim_4" node="2" dx="-4.8" dy="3"/>
+		<move segment="rectangular_rim_4" node="3" dx="-4.08" dy="3.54"/>
+		<move segment="rectangular_rim_5" node="0" dx="-4.08" dy="3.54"/>
+		<move segment="rectangular_rim_5" node="1" dx="-2.88" dy="3.54"/>
+		<move segment="rectangular_rim_5" node="2" dx="2.4" dy="3.54"/>
+		<move segment="rectangular_rim_5" node="3" dx="3.6" dy="3.54"/>
+		<move segment="rectangular_rim_6" node="0" dx="3.6" dy="3.54"/>
+		<move segment="rectangular_rim_6" node="1" dx="4.26" dy="3.54"/>
+		<move segment="rectangular_rim_6" node="2" dx="4.8" dy="3"/>
+		<move segment="rectangular_rim_6" node="3" dx="4.8" dy="2.34"/>
+		<move segment="rectangular_rim_7" node="0" dx="4.8" dy="2.34"/>
+		<move segment="rectangular_rim_7" node="1" dx="4.8" dy="1.38"/>
+		<move segment="rectangular_rim_7" node="2" dx="4.8" dy="-0.78"/>
+		<move segment="rectangular_rim_7" node="3" dx="4.8" dy="-1.74"/>
+		<move segment="rectangular_bridge" node="0" dx="4.8" dy="-0.54"/>
+		<move segment="rectangular_bridge" node="1" dx="3.99" dy="-0.89"/>
+		<move segment="rectangular_bridge" node="2" dx="2.24" dy="0"/>
+		<move segment="rectangular_arm" node="0" dx="-5.28" dy="-1.26"/>
+		<move segment="rectangular_arm" node="1" dx="-4.81" dy="-0.76"/>
+		<move segment="rectangular_arm" node="2" dx="-2.58" dy="-0.28"/>
+		<move segment="cat_eye_rim_1" node="0" dx="4.56" dy="-0.3"/>
+		<move segment="cat_eye_rim_1" node="1" dx="4.8" dy="-2.22"/>
+		<move segment="cat_eye_rim_1" node="2" dx="2.88" dy="-2.94"/>
+		<move segment="cat_eye_rim_1" node="3" dx="0.24" dy="-2.94"/>
+		<move segment="cat_eye_rim_2" node="0" dx="0.24" dy="-2.94"/>
+		<move segment="cat_eye_rim_2" node="1" dx="-2.4" dy="-2.94"/>
+		<move segment="cat_eye_rim_2" node="2" dx="-4.8" dy="-3.42"/>
+		<move segment="cat_eye_rim_2" node="3" dx="-6.24" dy="-3.9"/>
+		<move segment="cat_eye_rim_3" node="0" dx="-6.24" dy="-3.9"/>
+		<move segment="cat_eye_rim_3" node="1" dx="-6" dy="-1.98"/>
+		<move segment="cat_eye_rim_3" node="2" dx="-4.8" dy="1.14"/>
+		<move segment="cat_eye_rim_3" node="3" dx="-2.88" dy="2.82"/>
+		<move segment="cat_eye_rim_4" node="0" dx="-2.88" dy="2.82"/>
+		<move segment="cat_eye_rim_4" node="1" dx="-0.96" dy="4.5"/>
+		<move segment="cat_eye_rim_4" node="2" dx="2.64" dy="4.26"/>
+		<move segment="cat_eye_rim_4" node="3" dx="3.84" dy="2.82"/>
+		<move segment="cat_eye_rim_5" node="0" dx="3.84" dy="2.82"/>
+		<move segment="cat_eye_rim_5" node="1" dx="4.56" dy="1.86"/>
+		<move segment="cat_eye_rim_5" node="2" dx="4.44" dy="0.9"/>
+		<move segment="cat_eye_rim_5" node="3" dx="4.56" dy="-0.3"/>
+		<move segment="cat_eye_bridge" node="0" dx="4.56" dy="-0.54"/>
+		<move segment="cat_eye_bridge" node="1" dx="3.82" dy="-1.04"/>
+		<move segment="cat_eye_bridge" node="2" dx="2.07" dy="0"/>
+		<move segment="cat_eye_arm" node="0" dx="-6" dy="-3.18"/>
+		<move segment="cat_eye_arm" node="1" dx="-4.94" dy="-1.57"/>
+		<move segment="cat_eye_arm" node="2" dx="-2.53" dy="-0.53"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- wide-set (+1) or close-set (-1) eyes: each eye moves out or in whole, with its muscles,
@@ -179,6 +571,91 @@
 		<move segment="brow_line" node="1" dx="-2" dy="0"/>
 		<move segment="brow_line" node="2" dx="-2" dy="0"/>
 		<move segment="brow_line" node="3" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="round_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="round_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="round_bridge" node="1" dx="-3.45" dy="0"/>
+		<move segment="round_bridge" node="2" dx="-1.38" dy="0"/>
+		<move segment="round_arm" node="0" dx="-5" dy="0"/>
+		<move segment="round_arm" node="1" dx="-2.62" dy="0"/>
+		<move segment="round_arm" node="2" dx="-1.08" dy="0"/>
+		<move segment="rectangular_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_bridge" node="1" dx="-3.54" dy="0"/>
+		<move segment="rectangular_bridge" node="2" dx="-1.67" dy="0"/>
+		<move segment="rectangular_arm" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_arm" node="1" dx="-3.04" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-1.25" dy="0"/>
+		<move segment="cat_eye_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_bridge" node="1" dx="-3.46" dy="0"/>
+		<move segment="cat_eye_bridge" node="2" dx="-1.54" dy="0"/>
+		<move segment="cat_eye_arm" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_arm" node="1" dx="-2.9" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-1.2" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- outer eye corners up (+1) or down (-1): each eye turned about a point near its inner
@@ -202,6 +679,88 @@
 		<move muscle="crows_feet" dx="0" dy="-3.5"/>
 		<move segment="wr_lowerlid" node="3" dx="0" dy="-2.5"/>
 		<move segment="wr_lowerlid" node="2" dx="0" dy="-1"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="round_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="round_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_arm" node="1" dx="0" dy="-0.58"/>
+		<move segment="round_arm" node="2" dx="0" dy="-0.24"/>
+		<move segment="rectangular_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_bridge" node="1" dx="0" dy="-0.78"/>
+		<move segment="rectangular_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_arm" node="1" dx="0" dy="-0.67"/>
+		<move segment="rectangular_arm" node="2" dx="0" dy="-0.28"/>
+		<move segment="cat_eye_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="cat_eye_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_arm" node="1" dx="0" dy="-0.64"/>
+		<move segment="cat_eye_arm" node="2" dx="0" dy="-0.26"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a heavier upper lid fold (+1: the lid lies lower and flatter over the iris, hooded) or a
@@ -264,6 +823,24 @@
 		<move segment="nose_side" node="1" dx="0" dy="3"/>
 		<move segment="nose_side" node="2" dx="0" dy="5"/>
 		<move segment="wr_nasolabial" node="0" dx="0" dy="4"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_undernose" node="0" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="1" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="2" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="3" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="1" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="2" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="3" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="1" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="2" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="3" dx="0" dy="7"/>
+		<move segment="moustache_top" node="0" dx="0" dy="7"/>
+		<move segment="moustache_top" node="1" dx="0" dy="7"/>
+		<move segment="moustache_top" node="2" dx="0" dy="7"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a wider (+1) or narrower (-1) nose: the wings and the underside's sides -->
@@ -279,6 +856,20 @@
 		<move segment="wr_nasolabial" node="0" dx="-3" dy="0"/>
 		<move segment="wr_nose_1" node="2" dx="-1.5" dy="0"/>
 		<move segment="wr_nose_2" node="2" dx="-1.5" dy="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_undernose" node="1" dx="-1.5" dy="0"/>
+		<move segment="beard_undernose" node="2" dx="-2.25" dy="0"/>
+		<move segment="beard_undernose" node="3" dx="-2.25" dy="0"/>
+		<move segment="stubble_undernose" node="1" dx="-1.5" dy="0"/>
+		<move segment="stubble_undernose" node="2" dx="-2.25" dy="0"/>
+		<move segment="stubble_undernose" node="3" dx="-2.25" dy="0"/>
+		<move segment="goatee_undernose" node="1" dx="-1.5" dy="0"/>
+		<move segment="goatee_undernose" node="2" dx="-2.25" dy="0"/>
+		<move segment="goatee_undernose" node="3" dx="-2.25" dy="0"/>
+		<move segment="moustache_top" node="1" dx="-1.5" dy="0"/>
+		<move segment="moustache_top" node="2" dx="-2.25" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a round, fuller tip that hangs a little lower (+1) or a fine, lifted one (-1) -->
@@ -287,6 +878,17 @@
 		<move segment="nose_tip" node="1" dx="0" dy="4"/>
 		<move segment="nose_tip" node="2" dx="-1.5" dy="2.5"/>
 		<move segment="nose_wing" node="3" dx="0" dy="-1"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_undernose" node="0" dx="0" dy="4"/>
+		<move segment="beard_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="4"/>
+		<move segment="stubble_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="4"/>
+		<move segment="goatee_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="moustache_top" node="0" dx="0" dy="4"/>
+		<move segment="moustache_top" node="1" dx="-0.75" dy="4"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== mouth -->
@@ -321,6 +923,40 @@
 		<move muscle="incisivus_labii" point="1" dx="-3" dy="0"/>
 		<move muscle="levator_labii" dx="-2" dy="0"/>
 		<move muscle="depressor_labii" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="beard_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="beard_corner" node="1" dx="-5" dy="0"/>
+		<move segment="beard_corner" node="2" dx="-6" dy="0"/>
+		<move segment="beard_corner" node="3" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="stubble_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="stubble_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="stubble_corner" node="1" dx="-5" dy="0"/>
+		<move segment="stubble_corner" node="2" dx="-6" dy="0"/>
+		<move segment="stubble_corner" node="3" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="goatee_side" node="1" dx="-6" dy="0"/>
+		<move segment="goatee_side" node="2" dx="-6" dy="0"/>
+		<move segment="goatee_side" node="3" dx="-6" dy="0"/>
+		<move segment="goatee_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="goatee_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="goatee_corner" node="1" dx="-5" dy="0"/>
+		<move segment="goatee_corner" node="2" dx="-6" dy="0"/>
+		<move segment="goatee_corner" node="3" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="moustache_top" node="3" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="2" dx="-2" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- fuller (+1) or thinner (-1) lips: the lower lip's outer edge lies lower, and the lip
@@ -330,6 +966,18 @@
 		<move segment="lip_lower_edge" node="1" dx="-0.5" dy="2.6"/>
 		<move segment="lip_lower_edge" node="2" dx="-1" dy="2.2"/>
 		<move muscle="orbicularis_oris_marginalis" dx="0" dy="2.6"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="beard_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="beard_underlip" node="2" dx="-1" dy="2.2"/>
+		<move segment="stubble_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="stubble_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="stubble_underlip" node="2" dx="-1" dy="2.2"/>
+		<move segment="goatee_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="goatee_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="goatee_underlip" node="2" dx="-1" dy="2.2"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== ears -->
@@ -376,5 +1024,71 @@
 		<move segment="nose_wing" node="2" dx="0" dy="1.5"/>
 		<move segment="ear_rim" node="3" dx="0" dy="4"/>
 		<move segment="ear_rim" node="2" dx="0" dy="3"/>
+		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
+		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<move segment="beard_undernose" node="0" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="1" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="2" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="3" dx="0" dy="2"/>
+		<move segment="beard_cheek_line" node="2" dx="0" dy="0.07"/>
+		<move segment="beard_edge_1" node="2" dx="0" dy="0.08"/>
+		<move segment="beard_edge_1" node="3" dx="0" dy="0.26"/>
+		<move segment="beard_edge_2" node="0" dx="0" dy="0.26"/>
+		<move segment="beard_edge_2" node="1" dx="0" dy="0.5"/>
+		<move segment="beard_edge_2" node="2" dx="0" dy="0.86"/>
+		<move segment="beard_edge_2" node="3" dx="0" dy="1.37"/>
+		<move segment="beard_edge_3" node="0" dx="0" dy="1.37"/>
+		<move segment="beard_edge_3" node="1" dx="0" dy="2.05"/>
+		<move segment="beard_edge_3" node="2" dx="0" dy="2.92"/>
+		<move segment="beard_edge_3" node="3" dx="0" dy="4"/>
+		<move segment="beard_edge_4" node="0" dx="0" dy="4"/>
+		<move segment="beard_edge_4" node="1" dx="0.35" dy="3.36"/>
+		<move segment="beard_edge_4" node="2" dx="0.44" dy="2.52"/>
+		<move segment="beard_edge_4" node="3" dx="0.38" dy="1.63"/>
+		<move segment="beard_edge_5" node="0" dx="0.38" dy="1.63"/>
+		<move segment="beard_edge_5" node="1" dx="0.22" dy="0.81"/>
+		<move segment="beard_edge_5" node="2" dx="0.07" dy="0"/>
+		<move segment="beard_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="beard_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="beard_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="1" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="2" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="3" dx="0" dy="2"/>
+		<move segment="stubble_cheek_line" node="2" dx="0" dy="0.07"/>
+		<move segment="stubble_edge_1" node="2" dx="0" dy="0.08"/>
+		<move segment="stubble_edge_1" node="3" dx="0" dy="0.26"/>
+		<move segment="stubble_edge_2" node="0" dx="0" dy="0.26"/>
+		<move segment="stubble_edge_2" node="1" dx="0" dy="0.5"/>
+		<move segment="stubble_edge_2" node="2" dx="0" dy="0.86"/>
+		<move segment="stubble_edge_2" node="3" dx="0" dy="1.37"/>
+		<move segment="stubble_edge_3" node="0" dx="0" dy="1.37"/>
+		<move segment="stubble_edge_3" node="1" dx="0" dy="2.05"/>
+		<move segment="stubble_edge_3" node="2" dx="0" dy="2.92"/>
+		<move segment="stubble_edge_3" node="3" dx="0" dy="4"/>
+		<move segment="stubble_edge_4" node="0" dx="0" dy="4"/>
+		<move segment="stubble_edge_4" node="1" dx="0.35" dy="3.36"/>
+		<move segment="stubble_edge_4" node="2" dx="0.44" dy="2.52"/>
+		<move segment="stubble_edge_4" node="3" dx="0.38" dy="1.63"/>
+		<move segment="stubble_edge_5" node="0" dx="0.38" dy="1.63"/>
+		<move segment="stubble_edge_5" node="1" dx="0.22" dy="0.81"/>
+		<move segment="stubble_edge_5" node="2" dx="0.07" dy="0"/>
+		<move segment="stubble_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="stubble_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="stubble_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="1" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="2" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="3" dx="0" dy="2"/>
+		<move segment="goatee_chin" node="0" dx="0.09" dy="0.42"/>
+		<move segment="goatee_chin" node="1" dx="0.29" dy="1.15"/>
+		<move segment="goatee_chin" node="2" dx="0.13" dy="0"/>
+		<move segment="goatee_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="goatee_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="goatee_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="moustache_top" node="0" dx="0" dy="2"/>
+		<move segment="moustache_top" node="1" dx="0" dy="2"/>
+		<move segment="moustache_top" node="2" dx="0" dy="2"/>
+		<!-- /styles -->
 	</morph>
 </facedata>

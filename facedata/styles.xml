@@ -29,7 +29,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="-210" y="-210" width="420" height="505"/>
+					<drawRect x="-260" y="-260" width="520" height="640"/>
 					<endFill/>
 					<beginFill color="line:0x3B2A20" alpha="0.35"/>
 					<drawEllipse x="-150" y="170" width="300" height="150"/>
@@ -74,7 +74,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="-50" y="-310" width="100" height="92"/>
+					<drawRect x="-80" y="-350" width="160" height="160"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -130,7 +130,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="50" y="-290" width="190" height="440"/>
+					<drawRect x="30" y="-330" width="260" height="520"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -216,7 +216,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="-170" y="-40" width="340" height="275"/>
+					<drawRect x="-200" y="-60" width="400" height="310"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -325,8 +325,8 @@
 				<spline type="cubicbezier">
 					<point x="-72.01" y="206.95"/>
 					<point x="-50.33" y="221.09"/>
-					<point x="-25.66" y="229"/>
-					<point x="0" y="229"/>
+					<point x="-25.66" y="228"/>
+					<point x="0" y="228"/>
 				</spline>
 			</segment>
 			<segment id="beard_underlip" label="beard, under the lower lip" color="line:0x3B2A20" width="2" alpha="0.45">
@@ -357,7 +357,7 @@
 				<spline type="cubicbezier">
 					<point x="-32" y="172"/>
 					<point x="-48" y="169"/>
-					<point x="-62" y="160"/>
+					<point x="-60" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
 				<strokestyle type="brush">
@@ -365,45 +365,45 @@
 				</strokestyle>
 				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.57"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.72"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.34"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.44"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.4"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
-				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.08"/>
+				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="beard_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="2" alpha="0.5">
@@ -447,7 +447,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="0.3"/>
-					<drawRect x="-170" y="-40" width="340" height="275"/>
+					<drawRect x="-200" y="-60" width="400" height="310"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -515,8 +515,8 @@
 				<spline type="cubicbezier">
 					<point x="-72.01" y="206.95"/>
 					<point x="-50.33" y="221.09"/>
-					<point x="-25.66" y="229"/>
-					<point x="0" y="229"/>
+					<point x="-25.66" y="228"/>
+					<point x="0" y="228"/>
 				</spline>
 			</segment>
 			<segment id="stubble_underlip" label="beard, under the lower lip" color="line:0x3B2A20" width="1" alpha="0">
@@ -544,50 +544,50 @@
 				<spline type="cubicbezier">
 					<point x="-32" y="172"/>
 					<point x="-48" y="169"/>
-					<point x="-62" y="160"/>
+					<point x="-60" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
 				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.57"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.72"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.34"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.44"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.4"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
-				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.08"/>
+				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="stubble_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="1" alpha="0">
@@ -628,7 +628,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="-90" y="95" width="180" height="140"/>
+					<drawRect x="-110" y="80" width="220" height="170"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -706,9 +706,9 @@
 			<segment id="goatee_chin" label="goatee, lower edge on the chin" color="line:0x3B2A20" width="2" alpha="0.35">
 				<spline type="cubicbezier">
 					<point x="-66" y="184"/>
-					<point x="-58" y="212"/>
-					<point x="-34" y="226"/>
-					<point x="0" y="226"/>
+					<point x="-58" y="210"/>
+					<point x="-34" y="223"/>
+					<point x="0" y="223"/>
 				</spline>
 				<strokestyle type="brush">
 					<values startwidth="0.6" maxwidth="1.8" endwidth="1.8" color="line:0x3B2A20" alpha="0.35"/>
@@ -751,7 +751,7 @@
 				<spline type="cubicbezier">
 					<point x="-32" y="172"/>
 					<point x="-48" y="169"/>
-					<point x="-62" y="160"/>
+					<point x="-60" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
 				<strokestyle type="brush">
@@ -759,45 +759,45 @@
 				</strokestyle>
 				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.57"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.72"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
 				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.34"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
 				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.44"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.4"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
-				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.08"/>
+				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.7"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="goatee_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="2" alpha="0.5">
@@ -841,7 +841,7 @@
 			<fill>
 				<draw>
 					<beginFill color="hair:0x5A3825" alpha="1"/>
-					<drawRect x="-80" y="90" width="160" height="60"/>
+					<drawRect x="-100" y="80" width="200" height="90"/>
 					<endFill/>
 				</draw>
 			</fill>
@@ -935,7 +935,7 @@
 			<fill>
 				<draw>
 					<beginFill color="0xE8F1F8" alpha="0.16"/>
-					<drawRect x="-120" y="-45" width="240" height="95"/>
+					<drawRect x="-140" y="-60" width="280" height="125"/>
 					<endFill/>
 					<lineStyle thickness="2.5" color="0xFFFFFF" alpha="0.55"/>
 					<moveTo x="-92" y="-6"/>
@@ -1020,7 +1020,7 @@
 			<fill>
 				<draw>
 					<beginFill color="0xE8F1F8" alpha="0.16"/>
-					<drawRect x="-120" y="-45" width="240" height="95"/>
+					<drawRect x="-140" y="-60" width="280" height="125"/>
 					<endFill/>
 					<lineStyle thickness="2.5" color="0xFFFFFF" alpha="0.55"/>
 					<moveTo x="-92" y="-6"/>
@@ -1138,7 +1138,7 @@
 			<fill>
 				<draw>
 					<beginFill color="0xE8F1F8" alpha="0.16"/>
-					<drawRect x="-120" y="-45" width="240" height="95"/>
+					<drawRect x="-140" y="-60" width="280" height="125"/>
 					<endFill/>
 					<lineStyle thickness="2.5" color="0xFFFFFF" alpha="0.55"/>
 					<moveTo x="-92" y="-6"/>

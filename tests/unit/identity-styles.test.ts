@@ -8,7 +8,7 @@ import { compileFace, evaluate, renderSVG } from '../../src/index.js';
 import type { EmotionSet, FaceDefinition, Geometry, OverlayDef, StyleDef, Vec2 } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import { checkGeometryRules, cubic, sample, yAt } from '../../src/core/geometry-rules.js';
+import { checkGeometryRules, cubic, headPolygon, insidePolygon, ruleChecker, sample, yAt } from '../../src/core/geometry-rules.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
 const { dir, sources } = readBuiltInFace('default');
@@ -151,10 +151,77 @@ describe('hair', () => {
     expect(Math.max(...near.map(([, y]) => y), -Infinity)).toBeLessThan(-145);
   });
 
+  // The styles drawn here (not the default hair, whose moves are the morphs' own).
+  it.each(ofKind('hair').filter((s) => s.overlays.length && !s.isDefault).map((s) => [s.id, s] as const))('%s keeps off the forehead on every face the morphs make (each at its least and its most)', (_, style) => {
+    for (const m of DEF.morphs ?? []) {
+      for (const v of [m.min, m.max]) {
+        const moved = applyIdentity(DEF, { styles: { hair: style.id }, values: { [m.id]: v } });
+        const near = moved.overlays.filter((o) => style.overlays.some((so) => so.id === o.id)).flatMap(overlayPoints).filter(([x]) => Math.abs(x) < 70);
+        expect(Math.max(...near.map(([, y]) => y)), `${m.id} ${v}`).toBeLessThan(-145);
+      }
+    }
+  });
+
   it('reads hair.svg as drawn: its lowest point near the midline is the fringe, just above y = -145', () => {
     const short = ofKind('hair').find((s) => s.id === 'short')!;
     const near = short.overlays.flatMap(overlayPoints).filter(([x]) => Math.abs(x) < 70);
     expect(Math.max(...near.map(([, y]) => y))).toBeGreaterThan(-165);
+  });
+});
+
+/** The distance from a point to a closed polygon's outline. */
+function distanceToOutline(polygon: readonly Vec2[], [x, y]: Vec2): number {
+  let best = Infinity;
+  for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
+    const [ax, ay] = polygon[j]!, [bx, by] = polygon[i]!;
+    const t = Math.max(0, Math.min(1, ((x - ax) * (bx - ax) + (y - ay) * (by - ay)) / ((bx - ax) ** 2 + (by - ay) ** 2 || 1)));
+    best = Math.min(best, Math.hypot(x - ax - t * (bx - ax), y - ay - t * (by - ay)));
+  }
+  return best;
+}
+
+describe('styles on other faces', () => {
+  // The morphs move the styles' nodes with the face under them (facedata/identity.xml); these
+  // fail when a morph moves the head and not a beard along it, or the eyes and not the glasses.
+  const headMorphs = (DEF.morphs ?? []).filter((m) => m.moves.some((mv) => mv.kind === 'node' && /^head_/.test(mv.segment)));
+
+  it('the morphs that move the head move the beards along its outline, inside it', () => {
+    expect(headMorphs.map((m) => m.id)).toEqual(expect.arrayContaining(['face_width', 'jaw', 'chin']));
+    for (const style of ofKind('beard').filter((s) => s.id !== 'moustache')) {
+      const edges = segmentIds(style).filter((id) => /_edge_\d$|_chin$/.test(id));
+      expect(edges.length, style.id).toBeGreaterThan(0);
+      for (const m of headMorphs) {
+        for (const v of [m.min, m.max]) {
+          const face = compileFace(applyIdentity(DEF, { styles: { beard: style.id }, values: { [m.id]: v } }));
+          const g = evaluate(face, {});
+          const head = headPolygon((id) => g.segments[id]!.points);
+          for (const id of edges) {
+            const [a, , , b] = g.segments[id]!.points;
+            for (const p of [a!, b!]) {
+              expect(insidePolygon(head, p), `${style.id}, ${m.id} ${v}: ${id} at ${p}`).toBe(true);
+              if (id.includes('_edge_')) expect(distanceToOutline(head, p), `${style.id}, ${m.id} ${v}: ${id}`).toBeLessThan(5);
+            }
+          }
+          const rules = ruleChecker(face);
+          for (const set of [{}, { aa: 1 }, { surprise: 1 }, { joy: 1 }]) expect(rules.broken(evaluate(face, set)), `${style.id}, ${m.id} ${v}, ${JSON.stringify(set)}`).toEqual([]);
+        }
+      }
+    }
+  });
+
+  it('the glasses follow the eyes: their rims keep round the eyes as the eyes move apart and grow', () => {
+    for (const style of ofKind('glasses')) {
+      const rim = segmentIds(style).filter((id) => id.includes('_rim_'));
+      for (const m of (DEF.morphs ?? []).filter((mo) => ['eye_spacing', 'eye_size'].includes(mo.id))) {
+        for (const v of [m.min, m.max]) {
+          const g = evaluate(compileFace(applyIdentity(DEF, { styles: { glasses: style.id }, values: { [m.id]: v } })), {});
+          const xs = rim.flatMap((id) => g.segments[id]!.points.map((p) => p[0]));
+          const [outer, inner] = [g.segments['lid_upper']!.points[0]![0], g.segments['lid_upper']!.points[3]![0]];
+          expect(Math.min(...xs), `${style.id}, ${m.id} ${v}`).toBeLessThan(outer);
+          expect(Math.max(...xs), `${style.id}, ${m.id} ${v}`).toBeGreaterThan(inner);
+        }
+      }
+    }
   });
 });
 
