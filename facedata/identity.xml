@@ -927,7 +927,6 @@
 		     (computed from the moves above by the styles' author; regenerate them when those change) -->
 		<move segment="beard_underlip" node="1" dx="-1" dy="0"/>
 		<move segment="beard_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="beard_corner" node="1" dx="-5" dy="0"/>
 		<move segment="beard_corner" node="2" dx="-6" dy="0"/>
 		<move segment="beard_corner" node="3" dx="-6" dy="0"/>
 		<move segment="beard_overlip" node="0" dx="-6" dy="0"/>
@@ -935,7 +934,6 @@
 		<move segment="beard_overlip" node="2" dx="-2" dy="0"/>
 		<move segment="stubble_underlip" node="1" dx="-1" dy="0"/>
 		<move segment="stubble_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="stubble_corner" node="1" dx="-5" dy="0"/>
 		<move segment="stubble_corner" node="2" dx="-6" dy="0"/>
 		<move segment="stubble_corner" node="3" dx="-6" dy="0"/>
 		<move segment="stubble_overlip" node="0" dx="-6" dy="0"/>
@@ -946,7 +944,6 @@
 		<move segment="goatee_side" node="3" dx="-6" dy="0"/>
 		<move segment="goatee_underlip" node="1" dx="-1" dy="0"/>
 		<move segment="goatee_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="goatee_corner" node="1" dx="-5" dy="0"/>
 		<move segment="goatee_corner" node="2" dx="-6" dy="0"/>
 		<move segment="goatee_corner" node="3" dx="-6" dy="0"/>
 		<move segment="goatee_overlip" node="0" dx="-6" dy="0"/>

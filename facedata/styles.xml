@@ -329,82 +329,80 @@
 					<point x="0" y="228"/>
 				</spline>
 			</segment>
-			<segment id="beard_underlip" label="beard, under the lower lip" color="line:0x3B2A20" width="2" alpha="0.45">
+			<segment id="beard_underlip" label="beard, under the lower lip (on its outer edge)" color="line:0x3B2A20" width="1" alpha="0">
 				<spline type="cubicbezier">
-					<point x="0" y="180"/>
-					<point x="-10" y="180"/>
-					<point x="-22" y="178"/>
-					<point x="-32" y="172"/>
+					<point x="0" y="171"/>
+					<point x="-8" y="171"/>
+					<point x="-17" y="169.5"/>
+					<point x="-25" y="165"/>
 				</spline>
-				<strokestyle type="brush">
-					<values startwidth="0.4" maxwidth="2.2" endwidth="0.4" color="line:0x3B2A20" alpha="0.45"/>
-				</strokestyle>
-				<addmuscle group="mouth" muscle="jaw" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" weight="0.8"/>
-				<addmuscle group="mouth" muscle="depressor_labii" weight="0.68"/>
-				<addmuscle group="mouth" muscle="mentalis" weight="0.88"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" weight="0.8"/>
+				<addmuscle group="mouth" muscle="jaw" weight="1"/>
+				<addmuscle group="mouth" muscle="depressor_labii" weight="0.85"/>
+				<addmuscle group="mouth" muscle="mentalis" weight="1.1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.95"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="3" weight="0.8"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="0.3"/>
 			</segment>
 			<segment id="beard_corner" label="beard, beside the mouth corner" color="line:0x3B2A20" width="2" alpha="0.45">
 				<spline type="cubicbezier">
-					<point x="-32" y="172"/>
-					<point x="-48" y="169"/>
-					<point x="-60" y="160"/>
+					<point x="-25" y="165"/>
+					<point x="-44" y="168"/>
+					<point x="-58" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
 				<strokestyle type="brush">
 					<values startwidth="0.4" maxwidth="2.2" endwidth="0.4" color="line:0x3B2A20" alpha="0.45"/>
 				</strokestyle>
-				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.63"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.44"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.85"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.47"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.26"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="1.1"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.61"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.33"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.69"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="0" weight="0.25"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.55"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="beard_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="2" alpha="0.5">
 				<spline type="cubicbezier">
@@ -519,76 +517,77 @@
 					<point x="0" y="228"/>
 				</spline>
 			</segment>
-			<segment id="stubble_underlip" label="beard, under the lower lip" color="line:0x3B2A20" width="1" alpha="0">
+			<segment id="stubble_underlip" label="beard, under the lower lip (on its outer edge)" color="line:0x3B2A20" width="1" alpha="0">
 				<spline type="cubicbezier">
-					<point x="0" y="180"/>
-					<point x="-10" y="180"/>
-					<point x="-22" y="178"/>
-					<point x="-32" y="172"/>
+					<point x="0" y="171"/>
+					<point x="-8" y="171"/>
+					<point x="-17" y="169.5"/>
+					<point x="-25" y="165"/>
 				</spline>
-				<addmuscle group="mouth" muscle="jaw" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" weight="0.8"/>
-				<addmuscle group="mouth" muscle="depressor_labii" weight="0.68"/>
-				<addmuscle group="mouth" muscle="mentalis" weight="0.88"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" weight="0.8"/>
+				<addmuscle group="mouth" muscle="jaw" weight="1"/>
+				<addmuscle group="mouth" muscle="depressor_labii" weight="0.85"/>
+				<addmuscle group="mouth" muscle="mentalis" weight="1.1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.95"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="3" weight="0.8"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="0.3"/>
 			</segment>
 			<segment id="stubble_corner" label="beard, beside the mouth corner" color="line:0x3B2A20" width="1" alpha="0">
 				<spline type="cubicbezier">
-					<point x="-32" y="172"/>
-					<point x="-48" y="169"/>
-					<point x="-60" y="160"/>
+					<point x="-25" y="165"/>
+					<point x="-44" y="168"/>
+					<point x="-58" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
-				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.63"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.44"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.85"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.47"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.26"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="1.1"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.61"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.33"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.69"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="0" weight="0.25"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.55"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="stubble_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="1" alpha="0">
 				<spline type="cubicbezier">
@@ -723,82 +722,80 @@
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.11"/>
 				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="0" weight="0.25"/>
 			</segment>
-			<segment id="goatee_underlip" label="beard, under the lower lip" color="line:0x3B2A20" width="2" alpha="0.45">
+			<segment id="goatee_underlip" label="beard, under the lower lip (on its outer edge)" color="line:0x3B2A20" width="1" alpha="0">
 				<spline type="cubicbezier">
-					<point x="0" y="180"/>
-					<point x="-10" y="180"/>
-					<point x="-22" y="178"/>
-					<point x="-32" y="172"/>
+					<point x="0" y="171"/>
+					<point x="-8" y="171"/>
+					<point x="-17" y="169.5"/>
+					<point x="-25" y="165"/>
 				</spline>
-				<strokestyle type="brush">
-					<values startwidth="0.4" maxwidth="2.2" endwidth="0.4" color="line:0x3B2A20" alpha="0.45"/>
-				</strokestyle>
-				<addmuscle group="mouth" muscle="jaw" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" weight="0.8"/>
-				<addmuscle group="mouth" muscle="depressor_labii" weight="0.68"/>
-				<addmuscle group="mouth" muscle="mentalis" weight="0.88"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" weight="0.8"/>
+				<addmuscle group="mouth" muscle="jaw" weight="1"/>
+				<addmuscle group="mouth" muscle="depressor_labii" weight="0.85"/>
+				<addmuscle group="mouth" muscle="mentalis" weight="1.1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.95"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="3" weight="0.8"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.15"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="0.25"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.15"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="0.3"/>
 			</segment>
 			<segment id="goatee_corner" label="beard, beside the mouth corner" color="line:0x3B2A20" width="2" alpha="0.45">
 				<spline type="cubicbezier">
-					<point x="-32" y="172"/>
-					<point x="-48" y="169"/>
-					<point x="-60" y="160"/>
+					<point x="-25" y="165"/>
+					<point x="-44" y="168"/>
+					<point x="-58" y="160"/>
 					<point x="-63" y="142"/>
 				</spline>
 				<strokestyle type="brush">
 					<values startwidth="0.4" maxwidth="2.2" endwidth="0.4" color="line:0x3B2A20" alpha="0.45"/>
 				</strokestyle>
-				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.5"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="1" weight="0.63"/>
+				<addmuscle group="mouth" muscle="jaw" nodenum="2" weight="0.44"/>
 				<addmuscle group="mouth" muscle="jaw" nodenum="3" weight="0.25"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.83"/>
-				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.62"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.85"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.47"/>
+				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.26"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="1.1"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.61"/>
+				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.33"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="0" weight="1"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="1" weight="0.69"/>
+				<addmuscle group="mouth" muscle="jaw_speech" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="jaw_speech" nodenum="3" weight="0.45"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="0" weight="0.68"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="1" weight="0.59"/>
-				<addmuscle group="mouth" muscle="depressor_labii" nodenum="2" weight="0.3"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="0" weight="0.88"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="1" weight="0.77"/>
-				<addmuscle group="mouth" muscle="mentalis" nodenum="2" weight="0.39"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="1" weight="0.7"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="2" weight="0.35"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="zygomaticus_major" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="risorius" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="risorius" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="depressor_anguli_oris" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="0" weight="0.3"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="buccinator" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="buccinator" nodenum="3" weight="1"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris_marginalis" nodenum="0" weight="0.8"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="0" weight="0.25"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.55"/>
+				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="1" weight="0.04"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="2" weight="0.07"/>
 				<addmuscle group="mouth" muscle="levator_labii" nodenum="3" weight="0.12"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.6"/>
+				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="2" weight="0.55"/>
 				<addmuscle group="mouth" muscle="orbicularis_oris" nodenum="3" weight="1"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="1" weight="0.3"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="2" weight="0.6"/>
-				<addmuscle group="mouth" muscle="incisivus_labii" nodenum="3" weight="1"/>
 			</segment>
 			<segment id="goatee_overlip" label="moustache, lower edge" color="line:0x3B2A20" width="2" alpha="0.5">
 				<spline type="cubicbezier">
