@@ -8,8 +8,7 @@
   that end on x = 0 with a horizontal tangent, so the two halves join without a seam.
 
   Draw order (zindex): ears 0, head 1, wrinkles 2, nose 3, mouth 4, lower lip 5, eyes 6,
-  brows 7. The hair, beards and glasses are styles (styles.xml): the hair overlay goes over
-  everything.
+  brows 7; the hair (a style: styles.xml) goes over everything.
 
   Colours: "line:", "skin:", "iris:", "lips:" and "hair:" are themable colours (a
   grimace-face extension: NAME:0xRRGGBB, overridden by the CSS custom property
@@ -649,5 +648,4 @@
 			<addmuscle group="brow" muscle="procerus" nodenum="3" weight="0.4"/>
 		</segment>
 	</feature>
-
 </facedata>
