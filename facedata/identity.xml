@@ -43,8 +43,7 @@
 		<move segment="wr_crowsfeet_1" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_2" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_3" node="2" dx="-2" dy="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="hair_long_back_top" node="0" dx="0" dy="-4.24"/>
 		<move segment="hair_long_back_top" node="1" dx="-10.18" dy="-4.24"/>
 		<move segment="hair_long_back_top" node="2" dx="-17.31" dy="2.55"/>
@@ -177,8 +176,7 @@
 		<move segment="head_cheek" node="3" dx="-9" dy="3"/>
 		<move segment="head_jaw" node="1" dx="-11" dy="0"/>
 		<move segment="head_jaw" node="2" dx="0" dy="-0.73"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_cheek_line" node="2" dx="-0.45" dy="0.05"/>
 		<move segment="beard_edge_1" node="1" dx="-0.28" dy="0.01"/>
 		<move segment="beard_edge_1" node="2" dx="-1.01" dy="0.06"/>
@@ -247,8 +245,7 @@
 		<move muscle="mentalis" dx="0" dy="4"/>
 		<move muscle="jaw" point="1" dx="0" dy="9.56"/>
 		<move muscle="jaw_speech" point="1" dx="0" dy="9.56"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_edge_4" node="1" dx="0" dy="3.48"/>
 		<move segment="beard_edge_4" node="2" dx="0" dy="6.04"/>
 		<move segment="beard_edge_4" node="3" dx="0" dy="7.81"/>
@@ -277,8 +274,7 @@
 		<move segment="head_cheek" node="2" dx="-7" dy="-13"/>
 		<move segment="wr_nasolabial" node="1" dx="-1.5" dy="0"/>
 		<move segment="wr_nasolabial" node="2" dx="-2" dy="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_cheek_line" node="2" dx="-0.42" dy="0.04"/>
 		<move segment="beard_cheek_line" node="3" dx="0" dy="0.17"/>
 		<move segment="beard_sideburn" node="0" dx="0" dy="0.17"/>
@@ -341,8 +337,7 @@
 		<move segment="wr_forehead_3" node="3" dx="0" dy="-8"/>
 		<move muscle="forehead_lines" dx="0" dy="-5"/>
 		<move overlay="hair" dx="0" dy="-14" dwidth="0" dheight="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="hair_long_back_top" node="0" dx="0" dy="-14"/>
 		<move segment="hair_long_back_top" node="1" dx="0" dy="-14"/>
 		<move segment="hair_long_back_top" node="2" dx="0" dy="-14"/>
@@ -450,8 +445,7 @@
 		<move segment="wr_lowerlid" node="2" dx="-1.3" dy="3"/>
 		<move segment="wr_lowerlid" node="3" dx="-2.9" dy="3"/>
 		<move muscle="lowerlid_lines" dx="0" dy="3"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="round_rim_1" node="0" dx="4.2" dy="0.42"/>
 		<move segment="round_rim_1" node="1" dx="4.2" dy="-1.83"/>
 		<move segment="round_rim_1" node="2" dx="2.32" dy="-3.66"/>
@@ -470,7 +464,7 @@
 		<move segment="round_rim_4" node="3" dx="4.2" dy="0.42"/>
 		<move segment="round_bridge" node="0" dx="4.2" dy="-0.3"/>
 		<move segment="round_bridge" node="1" dx="3.64" dy="-1.03"/>
-		<move segment="round_bridge" node="2" dx="1.85" dy="0"/>
+		<move segment="round_bridge" node="2" dx="1.85" dy="-0.41"/>
 		<move segment="round_arm" node="0" dx="-4.2" dy="-0.3"/>
 		<move segment="round_arm" node="1" dx="-4.14" dy="-0.41"/>
 		<move segment="round_arm" node="2" dx="-2.22" dy="-0.17"/>
@@ -504,7 +498,7 @@
 		<move segment="rectangular_rim_7" node="3" dx="4.8" dy="-1.74"/>
 		<move segment="rectangular_bridge" node="0" dx="4.8" dy="-0.54"/>
 		<move segment="rectangular_bridge" node="1" dx="3.99" dy="-0.89"/>
-		<move segment="rectangular_bridge" node="2" dx="2.24" dy="0"/>
+		<move segment="rectangular_bridge" node="2" dx="2.24" dy="-0.42"/>
 		<move segment="rectangular_arm" node="0" dx="-5.28" dy="-1.26"/>
 		<move segment="rectangular_arm" node="1" dx="-4.81" dy="-0.76"/>
 		<move segment="rectangular_arm" node="2" dx="-2.58" dy="-0.28"/>
@@ -530,7 +524,7 @@
 		<move segment="cat_eye_rim_5" node="3" dx="4.56" dy="-0.3"/>
 		<move segment="cat_eye_bridge" node="0" dx="4.56" dy="-0.54"/>
 		<move segment="cat_eye_bridge" node="1" dx="3.82" dy="-1.04"/>
-		<move segment="cat_eye_bridge" node="2" dx="2.07" dy="0"/>
+		<move segment="cat_eye_bridge" node="2" dx="2.07" dy="-0.46"/>
 		<move segment="cat_eye_arm" node="0" dx="-6" dy="-3.18"/>
 		<move segment="cat_eye_arm" node="1" dx="-4.94" dy="-1.57"/>
 		<move segment="cat_eye_arm" node="2" dx="-2.53" dy="-0.53"/>
@@ -573,8 +567,7 @@
 		<move segment="brow_line" node="1" dx="-2" dy="0"/>
 		<move segment="brow_line" node="2" dx="-2" dy="0"/>
 		<move segment="brow_line" node="3" dx="-2" dy="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="round_rim_1" node="0" dx="-5" dy="0"/>
 		<move segment="round_rim_1" node="1" dx="-5" dy="0"/>
 		<move segment="round_rim_1" node="2" dx="-5" dy="0"/>
@@ -681,8 +674,7 @@
 		<move muscle="crows_feet" dx="0" dy="-3.5"/>
 		<move segment="wr_lowerlid" node="3" dx="0" dy="-2.5"/>
 		<move segment="wr_lowerlid" node="2" dx="0" dy="-1"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="round_rim_1" node="0" dx="0" dy="-1.1"/>
 		<move segment="round_rim_1" node="1" dx="0" dy="-1.1"/>
 		<move segment="round_rim_1" node="2" dx="0" dy="-1.1"/>
@@ -701,6 +693,7 @@
 		<move segment="round_rim_4" node="3" dx="0" dy="-1.1"/>
 		<move segment="round_bridge" node="0" dx="0" dy="-1.1"/>
 		<move segment="round_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="round_bridge" node="2" dx="0" dy="-0.3"/>
 		<move segment="round_arm" node="0" dx="0" dy="-1.1"/>
 		<move segment="round_arm" node="1" dx="0" dy="-0.58"/>
 		<move segment="round_arm" node="2" dx="0" dy="-0.24"/>
@@ -734,6 +727,7 @@
 		<move segment="rectangular_rim_7" node="3" dx="0" dy="-1.1"/>
 		<move segment="rectangular_bridge" node="0" dx="0" dy="-1.1"/>
 		<move segment="rectangular_bridge" node="1" dx="0" dy="-0.78"/>
+		<move segment="rectangular_bridge" node="2" dx="0" dy="-0.37"/>
 		<move segment="rectangular_arm" node="0" dx="0" dy="-1.1"/>
 		<move segment="rectangular_arm" node="1" dx="0" dy="-0.67"/>
 		<move segment="rectangular_arm" node="2" dx="0" dy="-0.28"/>
@@ -759,6 +753,7 @@
 		<move segment="cat_eye_rim_5" node="3" dx="0" dy="-1.1"/>
 		<move segment="cat_eye_bridge" node="0" dx="0" dy="-1.1"/>
 		<move segment="cat_eye_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="cat_eye_bridge" node="2" dx="0" dy="-0.34"/>
 		<move segment="cat_eye_arm" node="0" dx="0" dy="-1.1"/>
 		<move segment="cat_eye_arm" node="1" dx="0" dy="-0.64"/>
 		<move segment="cat_eye_arm" node="2" dx="0" dy="-0.26"/>
@@ -826,8 +821,7 @@
 		<move segment="nose_side" node="1" dx="0" dy="3"/>
 		<move segment="nose_side" node="2" dx="0" dy="5"/>
 		<move segment="wr_nasolabial" node="0" dx="0" dy="4"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_undernose" node="0" dx="0" dy="7"/>
 		<move segment="beard_undernose" node="1" dx="0" dy="7"/>
 		<move segment="beard_undernose" node="2" dx="0" dy="7"/>
@@ -859,8 +853,7 @@
 		<move segment="wr_nasolabial" node="0" dx="-3" dy="0"/>
 		<move segment="wr_nose_1" node="2" dx="-1.5" dy="0"/>
 		<move segment="wr_nose_2" node="2" dx="-1.5" dy="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_undernose" node="1" dx="-1.5" dy="0"/>
 		<move segment="beard_undernose" node="2" dx="-2.25" dy="0"/>
 		<move segment="beard_undernose" node="3" dx="-2.25" dy="0"/>
@@ -881,8 +874,7 @@
 		<move segment="nose_tip" node="1" dx="0" dy="4"/>
 		<move segment="nose_tip" node="2" dx="-1.5" dy="2.5"/>
 		<move segment="nose_wing" node="3" dx="0" dy="-1"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_undernose" node="0" dx="0" dy="4"/>
 		<move segment="beard_undernose" node="1" dx="-0.75" dy="4"/>
 		<move segment="stubble_undernose" node="0" dx="0" dy="4"/>
@@ -926,8 +918,7 @@
 		<move muscle="incisivus_labii" point="1" dx="-3" dy="0"/>
 		<move muscle="levator_labii" dx="-2" dy="0"/>
 		<move muscle="depressor_labii" dx="-2" dy="0"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_underlip" node="1" dx="-1" dy="0"/>
 		<move segment="beard_underlip" node="2" dx="-1.5" dy="0"/>
 		<move segment="beard_corner" node="2" dx="-6" dy="0"/>
@@ -966,8 +957,7 @@
 		<move segment="lip_lower_edge" node="1" dx="-0.5" dy="2.6"/>
 		<move segment="lip_lower_edge" node="2" dx="-1" dy="2.2"/>
 		<move muscle="orbicularis_oris_marginalis" dx="0" dy="2.6"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_underlip" node="0" dx="0" dy="2.6"/>
 		<move segment="beard_underlip" node="1" dx="-0.5" dy="2.6"/>
 		<move segment="beard_underlip" node="2" dx="-1" dy="2.2"/>
@@ -1025,8 +1015,7 @@
 		<move segment="nose_wing" node="2" dx="0" dy="1.5"/>
 		<move segment="ear_rim" node="3" dx="0" dy="4"/>
 		<move segment="ear_rim" node="2" dx="0" dy="3"/>
-		<!-- the styles (styles.xml) follow: their nodes move with the face they sit on
-		     (computed from the moves above by the styles' author; regenerate them when those change) -->
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
 		<move segment="beard_undernose" node="0" dx="0" dy="2"/>
 		<move segment="beard_undernose" node="1" dx="0" dy="2"/>
 		<move segment="beard_undernose" node="2" dx="0" dy="2"/>

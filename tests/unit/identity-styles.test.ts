@@ -1,6 +1,7 @@
 // The built-in face's styles (facedata/styles.xml and facedata/styles/*.svg): every style reads,
 // applies and draws; beards and moustaches move with the mouth and keep off the lips' line; no
 // hair style covers the brows or the forehead lines; and the geometry rules hold with each.
+import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
@@ -184,6 +185,11 @@ describe('styles on other faces', () => {
   // The morphs move the styles' nodes with the face under them (facedata/identity.xml); these
   // fail when a morph moves the head and not a beard along it, or the eyes and not the glasses.
   const headMorphs = (DEF.morphs ?? []).filter((m) => m.moves.some((mv) => mv.kind === 'node' && /^head_/.test(mv.segment)));
+
+  it('identity.xml holds the styles\' moves as scripts/style-moves.mjs computes them from the morphs', () => {
+    const root = join(import.meta.dirname, '../..');
+    expect(execFileSync(process.execPath, [join(root, 'scripts/style-moves.mjs'), '--check'], { cwd: root, encoding: 'utf8' })).toContain('up to date');
+  });
 
   it('the morphs that move the head move the beards along its outline, inside it', () => {
     expect(headMorphs.map((m) => m.id)).toEqual(expect.arrayContaining(['face_width', 'jaw', 'chin']));
