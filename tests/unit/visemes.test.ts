@@ -73,7 +73,8 @@ describe('the format', () => {
     for (const name of BUILT_IN_FACES) {
       const { sources, face } = readBuiltInFace(name);
       expect(face.visemes, name).toEqual([...VISEMES]);
-      const written = writeFacedata(face.definition, { split: 'original' });
+      // the definition as read (a compiled face's draws only the default styles)
+      const written = writeFacedata(readFacedata(sources), { split: 'original' });
       expect(written.map((f) => f.name)).toContain('visemes.xml');
       const again = readFacedata(written.map((f) => ({ xml: f.xml, url: f.name })));
       const strip = (d: FaceDefinition) => JSON.parse(JSON.stringify(d, (k, v) => (k === 'loc' ? undefined : v)));
