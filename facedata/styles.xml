@@ -31,7 +31,7 @@
 					<beginFill color="hair:0x5A3825" alpha="1"/>
 					<drawRect x="-260" y="-260" width="520" height="640"/>
 					<endFill/>
-					<beginFill color="line:0x3B2A20" alpha="0.35"/>
+					<beginFill color="line:0x3B2A20" alpha="0.2"/>
 					<drawEllipse x="-150" y="170" width="300" height="150"/>
 					<endFill/>
 				</draw>
