@@ -45,6 +45,130 @@
 		<move segment="wr_crowsfeet_1" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_2" node="2" dx="-2" dy="0"/>
 		<move segment="wr_crowsfeet_3" node="2" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="hair_long_back_top" node="0" dx="0" dy="-4.24"/>
+		<move segment="hair_long_back_top" node="1" dx="-10.18" dy="-4.24"/>
+		<move segment="hair_long_back_top" node="2" dx="-17.31" dy="2.55"/>
+		<move segment="hair_long_back_top" node="3" dx="-17.31" dy="12.73"/>
+		<move segment="hair_long_back_side" node="0" dx="-17.31" dy="12.73"/>
+		<move segment="hair_long_back_side" node="1" dx="-17.31" dy="22.91"/>
+		<move segment="hair_long_back_side" node="2" dx="-16.97" dy="31.39"/>
+		<move segment="hair_long_back_side" node="3" dx="-16.63" dy="35.47"/>
+		<move segment="hair_long_back_ends" node="0" dx="-16.63" dy="35.47"/>
+		<move segment="hair_long_back_ends" node="1" dx="-12.73" dy="36.65"/>
+		<move segment="hair_long_back_ends" node="2" dx="-5.09" dy="37.16"/>
+		<move segment="hair_long_back_ends" node="3" dx="0" dy="37.16"/>
+		<move overlay="hair_long" dx="-19.68" dy="-11.2" dwidth="39.37" dheight="48.02"/>
+		<move overlay="hair_curly" dx="-19.68" dy="-12.39" dwidth="39.37" dheight="39.54"/>
+		<move segment="hair_bun_top" node="0" dx="0" dy="-13.24"/>
+		<move segment="hair_bun_top" node="1" dx="-2.55" dy="-13.24"/>
+		<move segment="hair_bun_top" node="2" dx="-4.07" dy="-11.54"/>
+		<move segment="hair_bun_top" node="3" dx="-4.07" dy="-9.5"/>
+		<move segment="hair_bun_bottom" node="0" dx="-4.07" dy="-9.5"/>
+		<move segment="hair_bun_bottom" node="1" dx="-4.07" dy="-7.47"/>
+		<move segment="hair_bun_bottom" node="2" dx="-2.55" dy="-5.94"/>
+		<move segment="hair_bun_bottom" node="3" dx="0" dy="-5.94"/>
+		<move segment="hair_bun_strand_1" node="0" dx="-2.88" dy="-11.37"/>
+		<move segment="hair_bun_strand_1" node="1" dx="-1.19" dy="-12.73"/>
+		<move segment="hair_bun_strand_1" node="2" dx="1.87" dy="-12.56"/>
+		<move segment="hair_bun_strand_1" node="3" dx="3.05" dy="-10.69"/>
+		<move segment="hair_bun_strand_2" node="0" dx="-3.22" dy="-9.5"/>
+		<move segment="hair_bun_strand_2" node="1" dx="-1.87" dy="-11.2"/>
+		<move segment="hair_bun_strand_2" node="2" dx="1.02" dy="-11.54"/>
+		<move segment="hair_bun_strand_2" node="3" dx="2.55" dy="-9.5"/>
+		<move overlay="hair_bun" dx="-14.93" dy="-8.99" dwidth="29.87" dheight="18.84"/>
+		<move overlay="hair_buzz" dx="-14.59" dy="-7.81" dwidth="29.19" dheight="17.65"/>
+		<move overlay="hair_bob" dx="-18.16" dy="-9.84" dwidth="36.32" dheight="37.84"/>
+		<move overlay="hair_afro" dx="-22.74" dy="-17.31" dwidth="45.48" dheight="32.41"/>
+		<move segment="hair_ponytail_over" node="0" dx="5.6" dy="-8.15"/>
+		<move segment="hair_ponytail_over" node="1" dx="11.88" dy="-11.88"/>
+		<move segment="hair_ponytail_over" node="2" dx="19.18" dy="-8.48"/>
+		<move segment="hair_ponytail_over" node="3" dx="18.84" dy="0"/>
+		<move segment="hair_ponytail_fall" node="0" dx="18.84" dy="0"/>
+		<move segment="hair_ponytail_fall" node="1" dx="18.67" dy="6.79"/>
+		<move segment="hair_ponytail_fall" node="2" dx="19.85" dy="14.42"/>
+		<move segment="hair_ponytail_fall" node="3" dx="18.16" dy="20.87"/>
+		<move segment="hair_ponytail_tip" node="0" dx="18.16" dy="20.87"/>
+		<move segment="hair_ponytail_tip" node="1" dx="17.48" dy="23.25"/>
+		<move segment="hair_ponytail_tip" node="2" dx="15.78" dy="22.91"/>
+		<move segment="hair_ponytail_tip" node="3" dx="15.95" dy="20.36"/>
+		<move segment="hair_ponytail_back" node="0" dx="15.95" dy="20.36"/>
+		<move segment="hair_ponytail_back" node="1" dx="15.78" dy="15.27"/>
+		<move segment="hair_ponytail_back" node="2" dx="14.59" dy="10.18"/>
+		<move segment="hair_ponytail_back" node="3" dx="13.41" dy="4.24"/>
+		<move segment="hair_ponytail_root" node="0" dx="13.41" dy="4.24"/>
+		<move segment="hair_ponytail_root" node="1" dx="12.56" dy="-1.7"/>
+		<move segment="hair_ponytail_root" node="2" dx="9.33" dy="-5.94"/>
+		<move segment="hair_ponytail_root" node="3" dx="5.6" dy="-8.15"/>
+		<move segment="hair_ponytail_strand_1" node="0" dx="9.33" dy="-9.5"/>
+		<move segment="hair_ponytail_strand_1" node="1" dx="14.42" dy="-10.35"/>
+		<move segment="hair_ponytail_strand_1" node="2" dx="17.48" dy="-6.45"/>
+		<move segment="hair_ponytail_strand_1" node="3" dx="17.31" dy="0"/>
+		<move segment="hair_ponytail_strand_2" node="0" dx="17.31" dy="3.39"/>
+		<move segment="hair_ponytail_strand_2" node="1" dx="17.14" dy="9.33"/>
+		<move segment="hair_ponytail_strand_2" node="2" dx="18.16" dy="15.27"/>
+		<move segment="hair_ponytail_strand_2" node="3" dx="17.14" dy="20.53"/>
+		<move overlay="hair_ponytail" dx="-14.93" dy="-8.99" dwidth="29.87" dheight="18.84"/>
+		<move overlay="hair_receding" dx="-14.76" dy="-8.65" dwidth="29.53" dheight="18.84"/>
+		<move segment="beard_cheek_line" node="2" dx="-2.26" dy="0"/>
+		<move segment="beard_cheek_line" node="3" dx="-8.17" dy="0"/>
+		<move segment="beard_sideburn" node="0" dx="-8.17" dy="0"/>
+		<move segment="beard_sideburn" node="1" dx="-14" dy="0"/>
+		<move segment="beard_edge_1" node="0" dx="-14" dy="0"/>
+		<move segment="beard_edge_1" node="1" dx="-13.94" dy="0"/>
+		<move segment="beard_edge_1" node="2" dx="-13.75" dy="0"/>
+		<move segment="beard_edge_1" node="3" dx="-13.46" dy="0"/>
+		<move segment="beard_edge_2" node="0" dx="-13.46" dy="0"/>
+		<move segment="beard_edge_2" node="1" dx="-13.13" dy="0"/>
+		<move segment="beard_edge_2" node="2" dx="-12.7" dy="0"/>
+		<move segment="beard_edge_2" node="3" dx="-12.19" dy="0"/>
+		<move segment="beard_edge_3" node="0" dx="-12.19" dy="0"/>
+		<move segment="beard_edge_3" node="1" dx="-11.57" dy="0"/>
+		<move segment="beard_edge_3" node="2" dx="-10.84" dy="0"/>
+		<move segment="beard_edge_3" node="3" dx="-10" dy="0"/>
+		<move segment="beard_edge_4" node="0" dx="-10" dy="0"/>
+		<move segment="beard_edge_4" node="1" dx="-5.79" dy="0"/>
+		<move segment="beard_edge_4" node="2" dx="-2.96" dy="0"/>
+		<move segment="beard_edge_4" node="3" dx="-1.25" dy="0"/>
+		<move segment="beard_edge_5" node="0" dx="-1.25" dy="0"/>
+		<move segment="beard_edge_5" node="1" dx="-0.37" dy="0"/>
+		<move segment="beard_edge_5" node="2" dx="-0.05" dy="0"/>
+		<move segment="stubble_cheek_line" node="2" dx="-2.26" dy="0"/>
+		<move segment="stubble_cheek_line" node="3" dx="-8.17" dy="0"/>
+		<move segment="stubble_sideburn" node="0" dx="-8.17" dy="0"/>
+		<move segment="stubble_sideburn" node="1" dx="-14" dy="0"/>
+		<move segment="stubble_edge_1" node="0" dx="-14" dy="0"/>
+		<move segment="stubble_edge_1" node="1" dx="-13.94" dy="0"/>
+		<move segment="stubble_edge_1" node="2" dx="-13.75" dy="0"/>
+		<move segment="stubble_edge_1" node="3" dx="-13.46" dy="0"/>
+		<move segment="stubble_edge_2" node="0" dx="-13.46" dy="0"/>
+		<move segment="stubble_edge_2" node="1" dx="-13.13" dy="0"/>
+		<move segment="stubble_edge_2" node="2" dx="-12.7" dy="0"/>
+		<move segment="stubble_edge_2" node="3" dx="-12.19" dy="0"/>
+		<move segment="stubble_edge_3" node="0" dx="-12.19" dy="0"/>
+		<move segment="stubble_edge_3" node="1" dx="-11.57" dy="0"/>
+		<move segment="stubble_edge_3" node="2" dx="-10.84" dy="0"/>
+		<move segment="stubble_edge_3" node="3" dx="-10" dy="0"/>
+		<move segment="stubble_edge_4" node="0" dx="-10" dy="0"/>
+		<move segment="stubble_edge_4" node="1" dx="-5.79" dy="0"/>
+		<move segment="stubble_edge_4" node="2" dx="-2.96" dy="0"/>
+		<move segment="stubble_edge_4" node="3" dx="-1.25" dy="0"/>
+		<move segment="stubble_edge_5" node="0" dx="-1.25" dy="0"/>
+		<move segment="stubble_edge_5" node="1" dx="-0.37" dy="0"/>
+		<move segment="stubble_edge_5" node="2" dx="-0.05" dy="0"/>
+		<move segment="goatee_chin" node="0" dx="-0.38" dy="0"/>
+		<move segment="goatee_chin" node="1" dx="-0.69" dy="0"/>
+		<move segment="goatee_chin" node="2" dx="-0.13" dy="0"/>
+		<move segment="round_arm" node="1" dx="-6.66" dy="0"/>
+		<move segment="round_arm" node="2" dx="-10.95" dy="0"/>
+		<move segment="round_arm" node="3" dx="-13.96" dy="0"/>
+		<move segment="rectangular_arm" node="1" dx="-5.49" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-10.47" dy="0"/>
+		<move segment="rectangular_arm" node="3" dx="-13.96" dy="0"/>
+		<move segment="cat_eye_arm" node="1" dx="-5.87" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-10.63" dy="0"/>
+		<move segment="cat_eye_arm" node="3" dx="-13.98" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a broad, square jaw (+1) or a narrow, tapered one (-1): the jaw's corner and its two
@@ -55,6 +179,58 @@
 		<move segment="head_cheek" node="3" dx="-11.7" dy="3.9"/>
 		<move segment="head_jaw" node="1" dx="-14.3" dy="0"/>
 		<move segment="head_jaw" node="2" dx="0" dy="-0.95"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_cheek_line" node="2" dx="-0.59" dy="0.07"/>
+		<move segment="beard_edge_1" node="1" dx="-0.37" dy="0.01"/>
+		<move segment="beard_edge_1" node="2" dx="-1.31" dy="0.08"/>
+		<move segment="beard_edge_1" node="3" dx="-2.62" dy="0.25"/>
+		<move segment="beard_edge_2" node="0" dx="-2.62" dy="0.25"/>
+		<move segment="beard_edge_2" node="1" dx="-3.9" dy="0.49"/>
+		<move segment="beard_edge_2" node="2" dx="-5.34" dy="0.84"/>
+		<move segment="beard_edge_2" node="3" dx="-6.88" dy="1.34"/>
+		<move segment="beard_edge_3" node="0" dx="-6.88" dy="1.34"/>
+		<move segment="beard_edge_3" node="1" dx="-8.49" dy="2"/>
+		<move segment="beard_edge_3" node="2" dx="-10.11" dy="2.84"/>
+		<move segment="beard_edge_3" node="3" dx="-11.7" dy="3.9"/>
+		<move segment="beard_edge_4" node="0" dx="-11.7" dy="3.9"/>
+		<move segment="beard_edge_4" node="1" dx="-11.74" dy="2.19"/>
+		<move segment="beard_edge_4" node="2" dx="-9.82" dy="0.94"/>
+		<move segment="beard_edge_4" node="3" dx="-6.82" dy="0.13"/>
+		<move segment="beard_edge_5" node="0" dx="-6.82" dy="0.13"/>
+		<move segment="beard_edge_5" node="1" dx="-3.61" dy="-0.28"/>
+		<move segment="beard_edge_5" node="2" dx="-1.05" dy="0"/>
+		<move segment="stubble_cheek_line" node="2" dx="-0.59" dy="0.07"/>
+		<move segment="stubble_edge_1" node="1" dx="-0.37" dy="0.01"/>
+		<move segment="stubble_edge_1" node="2" dx="-1.31" dy="0.08"/>
+		<move segment="stubble_edge_1" node="3" dx="-2.62" dy="0.25"/>
+		<move segment="stubble_edge_2" node="0" dx="-2.62" dy="0.25"/>
+		<move segment="stubble_edge_2" node="1" dx="-3.9" dy="0.49"/>
+		<move segment="stubble_edge_2" node="2" dx="-5.34" dy="0.84"/>
+		<move segment="stubble_edge_2" node="3" dx="-6.88" dy="1.34"/>
+		<move segment="stubble_edge_3" node="0" dx="-6.88" dy="1.34"/>
+		<move segment="stubble_edge_3" node="1" dx="-8.49" dy="2"/>
+		<move segment="stubble_edge_3" node="2" dx="-10.11" dy="2.84"/>
+		<move segment="stubble_edge_3" node="3" dx="-11.7" dy="3.9"/>
+		<move segment="stubble_edge_4" node="0" dx="-11.7" dy="3.9"/>
+		<move segment="stubble_edge_4" node="1" dx="-11.74" dy="2.19"/>
+		<move segment="stubble_edge_4" node="2" dx="-9.82" dy="0.94"/>
+		<move segment="stubble_edge_4" node="3" dx="-6.82" dy="0.13"/>
+		<move segment="stubble_edge_5" node="0" dx="-6.82" dy="0.13"/>
+		<move segment="stubble_edge_5" node="1" dx="-3.61" dy="-0.28"/>
+		<move segment="stubble_edge_5" node="2" dx="-1.05" dy="0"/>
+		<move segment="goatee_chin" node="0" dx="-1.73" dy="0.08"/>
+		<move segment="goatee_chin" node="1" dx="-4.98" dy="-0.12"/>
+		<move segment="goatee_chin" node="2" dx="-1.94" dy="0"/>
+		<move segment="round_arm" node="1" dx="-0.12" dy="0"/>
+		<move segment="round_arm" node="2" dx="-0.2" dy="0"/>
+		<move segment="round_arm" node="3" dx="-0.25" dy="0.01"/>
+		<move segment="rectangular_arm" node="1" dx="-0.09" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-0.16" dy="0"/>
+		<move segment="rectangular_arm" node="3" dx="-0.22" dy="0"/>
+		<move segment="cat_eye_arm" node="1" dx="-0.04" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-0.08" dy="0"/>
+		<move segment="cat_eye_arm" node="3" dx="-0.11" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a longer, stronger chin (+1) or a short one (-1): the chin creases move with it, the
@@ -79,6 +255,56 @@
 		<move muscle="mentalis" dx="0" dy="4"/>
 		<move muscle="jaw" point="1" dx="0" dy="9.72"/>
 		<move muscle="jaw_speech" point="1" dx="0" dy="9.72"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_cheek_line" node="2" dx="0" dy="0.18"/>
+		<move segment="beard_edge_1" node="1" dx="0" dy="0.11"/>
+		<move segment="beard_edge_1" node="2" dx="0" dy="0.4"/>
+		<move segment="beard_edge_1" node="3" dx="0" dy="0.8"/>
+		<move segment="beard_edge_2" node="0" dx="0" dy="0.8"/>
+		<move segment="beard_edge_2" node="1" dx="0" dy="1.19"/>
+		<move segment="beard_edge_2" node="2" dx="0" dy="1.62"/>
+		<move segment="beard_edge_2" node="3" dx="0" dy="2.08"/>
+		<move segment="beard_edge_3" node="0" dx="0" dy="2.08"/>
+		<move segment="beard_edge_3" node="1" dx="0" dy="2.56"/>
+		<move segment="beard_edge_3" node="2" dx="0" dy="3.04"/>
+		<move segment="beard_edge_3" node="3" dx="0" dy="3.5"/>
+		<move segment="beard_edge_4" node="0" dx="0" dy="3.5"/>
+		<move segment="beard_edge_4" node="1" dx="0" dy="6.03"/>
+		<move segment="beard_edge_4" node="2" dx="0" dy="7.74"/>
+		<move segment="beard_edge_4" node="3" dx="0" dy="8.81"/>
+		<move segment="beard_edge_5" node="0" dx="0" dy="8.81"/>
+		<move segment="beard_edge_5" node="1" dx="0" dy="9.43"/>
+		<move segment="beard_edge_5" node="2" dx="0" dy="10"/>
+		<move segment="beard_edge_5" node="3" dx="0" dy="10"/>
+		<move segment="stubble_cheek_line" node="2" dx="0" dy="0.18"/>
+		<move segment="stubble_edge_1" node="1" dx="0" dy="0.11"/>
+		<move segment="stubble_edge_1" node="2" dx="0" dy="0.4"/>
+		<move segment="stubble_edge_1" node="3" dx="0" dy="0.8"/>
+		<move segment="stubble_edge_2" node="0" dx="0" dy="0.8"/>
+		<move segment="stubble_edge_2" node="1" dx="0" dy="1.19"/>
+		<move segment="stubble_edge_2" node="2" dx="0" dy="1.62"/>
+		<move segment="stubble_edge_2" node="3" dx="0" dy="2.08"/>
+		<move segment="stubble_edge_3" node="0" dx="0" dy="2.08"/>
+		<move segment="stubble_edge_3" node="1" dx="0" dy="2.56"/>
+		<move segment="stubble_edge_3" node="2" dx="0" dy="3.04"/>
+		<move segment="stubble_edge_3" node="3" dx="0" dy="3.5"/>
+		<move segment="stubble_edge_4" node="0" dx="0" dy="3.5"/>
+		<move segment="stubble_edge_4" node="1" dx="0" dy="6.03"/>
+		<move segment="stubble_edge_4" node="2" dx="0" dy="7.74"/>
+		<move segment="stubble_edge_4" node="3" dx="0" dy="8.81"/>
+		<move segment="stubble_edge_5" node="0" dx="0" dy="8.81"/>
+		<move segment="stubble_edge_5" node="1" dx="0" dy="9.43"/>
+		<move segment="stubble_edge_5" node="2" dx="0" dy="10"/>
+		<move segment="stubble_edge_5" node="3" dx="0" dy="10"/>
+		<move segment="goatee_chin" node="0" dx="0" dy="1.85"/>
+		<move segment="goatee_chin" node="1" dx="0" dy="8.79"/>
+		<move segment="goatee_chin" node="2" dx="0" dy="8.75"/>
+		<move segment="goatee_chin" node="3" dx="0" dy="8.75"/>
+		<move segment="round_arm" node="2" dx="0" dy="0.06"/>
+		<move segment="round_arm" node="3" dx="0" dy="0.08"/>
+		<move segment="rectangular_arm" node="2" dx="0" dy="0.05"/>
+		<move segment="rectangular_arm" node="3" dx="0" dy="0.07"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- full, round cheeks (+1) or hollow ones (-1). The cheek's control points move along the
@@ -88,6 +314,47 @@
 		<move segment="head_cheek" node="2" dx="-9.1" dy="-16.9"/>
 		<move segment="wr_nasolabial" node="1" dx="-1.95" dy="0"/>
 		<move segment="wr_nasolabial" node="2" dx="-2.6" dy="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_cheek_line" node="2" dx="-0.54" dy="0.06"/>
+		<move segment="beard_cheek_line" node="3" dx="0" dy="0.22"/>
+		<move segment="beard_sideburn" node="0" dx="0" dy="0.22"/>
+		<move segment="beard_sideburn" node="1" dx="0" dy="0.38"/>
+		<move segment="beard_edge_1" node="0" dx="0" dy="0.38"/>
+		<move segment="beard_edge_1" node="1" dx="-0.47" dy="4.01"/>
+		<move segment="beard_edge_1" node="2" dx="-1.5" dy="3.99"/>
+		<move segment="beard_edge_1" node="3" dx="-2.62" dy="1.87"/>
+		<move segment="beard_edge_2" node="0" dx="-2.62" dy="1.87"/>
+		<move segment="beard_edge_2" node="1" dx="-3.41" dy="-0.49"/>
+		<move segment="beard_edge_2" node="2" dx="-3.93" dy="-2.81"/>
+		<move segment="beard_edge_2" node="3" dx="-4.01" dy="-4.5"/>
+		<move segment="beard_edge_3" node="0" dx="-4.01" dy="-4.5"/>
+		<move segment="beard_edge_3" node="1" dx="-3.49" dy="-4.99"/>
+		<move segment="beard_edge_3" node="2" dx="-2.21" dy="-3.69"/>
+		<move segment="stubble_cheek_line" node="2" dx="-0.54" dy="0.06"/>
+		<move segment="stubble_cheek_line" node="3" dx="0" dy="0.22"/>
+		<move segment="stubble_sideburn" node="0" dx="0" dy="0.22"/>
+		<move segment="stubble_sideburn" node="1" dx="0" dy="0.38"/>
+		<move segment="stubble_edge_1" node="0" dx="0" dy="0.38"/>
+		<move segment="stubble_edge_1" node="1" dx="-0.47" dy="4.01"/>
+		<move segment="stubble_edge_1" node="2" dx="-1.5" dy="3.99"/>
+		<move segment="stubble_edge_1" node="3" dx="-2.62" dy="1.87"/>
+		<move segment="stubble_edge_2" node="0" dx="-2.62" dy="1.87"/>
+		<move segment="stubble_edge_2" node="1" dx="-3.41" dy="-0.49"/>
+		<move segment="stubble_edge_2" node="2" dx="-3.93" dy="-2.81"/>
+		<move segment="stubble_edge_2" node="3" dx="-4.01" dy="-4.5"/>
+		<move segment="stubble_edge_3" node="0" dx="-4.01" dy="-4.5"/>
+		<move segment="stubble_edge_3" node="1" dx="-3.49" dy="-4.99"/>
+		<move segment="stubble_edge_3" node="2" dx="-2.21" dy="-3.69"/>
+		<move segment="round_arm" node="1" dx="-0.16" dy="1.74"/>
+		<move segment="round_arm" node="2" dx="-0.26" dy="2.86"/>
+		<move segment="round_arm" node="3" dx="-0.33" dy="3.65"/>
+		<move segment="rectangular_arm" node="1" dx="-0.11" dy="1.38"/>
+		<move segment="rectangular_arm" node="2" dx="-0.21" dy="2.63"/>
+		<move segment="rectangular_arm" node="3" dx="-0.29" dy="3.5"/>
+		<move segment="cat_eye_arm" node="1" dx="-0.06" dy="1.15"/>
+		<move segment="cat_eye_arm" node="2" dx="-0.11" dy="2.08"/>
+		<move segment="cat_eye_arm" node="3" dx="-0.14" dy="2.74"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a high (+1) or low (-1) forehead: the crown and the hair go up or down, the forehead
@@ -110,6 +377,72 @@
 		<move segment="wr_forehead_3" node="3" dx="0" dy="-8"/>
 		<move muscle="forehead_lines" dx="0" dy="-5"/>
 		<move overlay="hair" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="hair_long_back_top" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_top" node="3" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_side" node="3" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="0" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="1" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="2" dx="0" dy="-14"/>
+		<move segment="hair_long_back_ends" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_long" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_curly" dx="0" dy="-2.22" dwidth="0" dheight="0"/>
+		<move segment="hair_bun_top" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_top" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_bottom" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_1" node="3" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="0" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="1" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="2" dx="0" dy="-14"/>
+		<move segment="hair_bun_strand_2" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_bun" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_buzz" dx="0" dy="-9.43" dwidth="0" dheight="0"/>
+		<move overlay="hair_bob" dx="0" dy="-4.88" dwidth="0" dheight="0"/>
+		<move overlay="hair_afro" dx="0" dy="-6.51" dwidth="0" dheight="0"/>
+		<move segment="hair_ponytail_over" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_over" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_fall" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_tip" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_back" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_root" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_1" node="3" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="0" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="1" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="2" dx="0" dy="-14"/>
+		<move segment="hair_ponytail_strand_2" node="3" dx="0" dy="-14"/>
+		<move overlay="hair_ponytail" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<move overlay="hair_receding" dx="0" dy="-14" dwidth="0" dheight="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== eyes -->
@@ -152,6 +485,90 @@
 		<move segment="wr_lowerlid" node="2" dx="-1.62" dy="3.75"/>
 		<move segment="wr_lowerlid" node="3" dx="-3.62" dy="3.75"/>
 		<move muscle="lowerlid_lines" dx="0" dy="3.75"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="round_rim_1" node="0" dx="5.25" dy="0.52"/>
+		<move segment="round_rim_1" node="1" dx="5.25" dy="-2.29"/>
+		<move segment="round_rim_1" node="2" dx="2.9" dy="-4.57"/>
+		<move segment="round_rim_1" node="3" dx="0" dy="-4.57"/>
+		<move segment="round_rim_2" node="0" dx="0" dy="-4.57"/>
+		<move segment="round_rim_2" node="1" dx="-2.9" dy="-4.57"/>
+		<move segment="round_rim_2" node="2" dx="-5.25" dy="-2.29"/>
+		<move segment="round_rim_2" node="3" dx="-5.25" dy="0.52"/>
+		<move segment="round_rim_3" node="0" dx="-5.25" dy="0.52"/>
+		<move segment="round_rim_3" node="1" dx="-5.25" dy="3.34"/>
+		<move segment="round_rim_3" node="2" dx="-2.9" dy="5.62"/>
+		<move segment="round_rim_3" node="3" dx="0" dy="5.62"/>
+		<move segment="round_rim_4" node="0" dx="0" dy="5.62"/>
+		<move segment="round_rim_4" node="1" dx="2.9" dy="5.62"/>
+		<move segment="round_rim_4" node="2" dx="5.25" dy="3.34"/>
+		<move segment="round_rim_4" node="3" dx="5.25" dy="0.52"/>
+		<move segment="round_bridge" node="0" dx="5.25" dy="-0.37"/>
+		<move segment="round_bridge" node="1" dx="4.55" dy="-1.29"/>
+		<move segment="round_bridge" node="2" dx="2.32" dy="-0.52"/>
+		<move segment="round_arm" node="0" dx="-5.25" dy="-0.37"/>
+		<move segment="round_arm" node="1" dx="-5.18" dy="-0.51"/>
+		<move segment="round_arm" node="2" dx="-2.78" dy="-0.21"/>
+		<move segment="rectangular_rim_1" node="0" dx="6" dy="-2.17"/>
+		<move segment="rectangular_rim_1" node="1" dx="6" dy="-3"/>
+		<move segment="rectangular_rim_1" node="2" dx="5.33" dy="-3.67"/>
+		<move segment="rectangular_rim_1" node="3" dx="4.5" dy="-3.67"/>
+		<move segment="rectangular_rim_2" node="0" dx="4.5" dy="-3.67"/>
+		<move segment="rectangular_rim_2" node="1" dx="3" dy="-3.67"/>
+		<move segment="rectangular_rim_2" node="2" dx="-3.6" dy="-3.67"/>
+		<move segment="rectangular_rim_2" node="3" dx="-5.1" dy="-3.67"/>
+		<move segment="rectangular_rim_3" node="0" dx="-5.1" dy="-3.67"/>
+		<move segment="rectangular_rim_3" node="1" dx="-5.93" dy="-3.67"/>
+		<move segment="rectangular_rim_3" node="2" dx="-6.6" dy="-3"/>
+		<move segment="rectangular_rim_3" node="3" dx="-6.6" dy="-2.17"/>
+		<move segment="rectangular_rim_4" node="0" dx="-6.6" dy="-2.17"/>
+		<move segment="rectangular_rim_4" node="1" dx="-6.6" dy="-0.97"/>
+		<move segment="rectangular_rim_4" node="2" dx="-6" dy="3.75"/>
+		<move segment="rectangular_rim_4" node="3" dx="-5.1" dy="4.42"/>
+		<move segment="rectangular_rim_5" node="0" dx="-5.1" dy="4.42"/>
+		<move segment="rectangular_rim_5" node="1" dx="-3.6" dy="4.42"/>
+		<move segment="rectangular_rim_5" node="2" dx="3" dy="4.42"/>
+		<move segment="rectangular_rim_5" node="3" dx="4.5" dy="4.42"/>
+		<move segment="rectangular_rim_6" node="0" dx="4.5" dy="4.42"/>
+		<move segment="rectangular_rim_6" node="1" dx="5.33" dy="4.42"/>
+		<move segment="rectangular_rim_6" node="2" dx="6" dy="3.75"/>
+		<move segment="rectangular_rim_6" node="3" dx="6" dy="2.92"/>
+		<move segment="rectangular_rim_7" node="0" dx="6" dy="2.92"/>
+		<move segment="rectangular_rim_7" node="1" dx="6" dy="1.72"/>
+		<move segment="rectangular_rim_7" node="2" dx="6" dy="-0.97"/>
+		<move segment="rectangular_rim_7" node="3" dx="6" dy="-2.17"/>
+		<move segment="rectangular_bridge" node="0" dx="6" dy="-0.67"/>
+		<move segment="rectangular_bridge" node="1" dx="4.99" dy="-1.12"/>
+		<move segment="rectangular_bridge" node="2" dx="2.8" dy="-0.52"/>
+		<move segment="rectangular_arm" node="0" dx="-6.6" dy="-1.57"/>
+		<move segment="rectangular_arm" node="1" dx="-6.01" dy="-0.96"/>
+		<move segment="rectangular_arm" node="2" dx="-3.22" dy="-0.36"/>
+		<move segment="cat_eye_rim_1" node="0" dx="5.7" dy="-0.37"/>
+		<move segment="cat_eye_rim_1" node="1" dx="6" dy="-2.77"/>
+		<move segment="cat_eye_rim_1" node="2" dx="3.6" dy="-3.67"/>
+		<move segment="cat_eye_rim_1" node="3" dx="0.3" dy="-3.67"/>
+		<move segment="cat_eye_rim_2" node="0" dx="0.3" dy="-3.67"/>
+		<move segment="cat_eye_rim_2" node="1" dx="-3" dy="-3.67"/>
+		<move segment="cat_eye_rim_2" node="2" dx="-6" dy="-4.27"/>
+		<move segment="cat_eye_rim_2" node="3" dx="-7.8" dy="-4.87"/>
+		<move segment="cat_eye_rim_3" node="0" dx="-7.8" dy="-4.87"/>
+		<move segment="cat_eye_rim_3" node="1" dx="-7.5" dy="-2.47"/>
+		<move segment="cat_eye_rim_3" node="2" dx="-6" dy="1.42"/>
+		<move segment="cat_eye_rim_3" node="3" dx="-3.6" dy="3.52"/>
+		<move segment="cat_eye_rim_4" node="0" dx="-3.6" dy="3.52"/>
+		<move segment="cat_eye_rim_4" node="1" dx="-1.2" dy="5.62"/>
+		<move segment="cat_eye_rim_4" node="2" dx="3.3" dy="5.32"/>
+		<move segment="cat_eye_rim_4" node="3" dx="4.8" dy="3.52"/>
+		<move segment="cat_eye_rim_5" node="0" dx="4.8" dy="3.52"/>
+		<move segment="cat_eye_rim_5" node="1" dx="5.7" dy="2.32"/>
+		<move segment="cat_eye_rim_5" node="2" dx="5.55" dy="1.12"/>
+		<move segment="cat_eye_rim_5" node="3" dx="5.7" dy="-0.37"/>
+		<move segment="cat_eye_bridge" node="0" dx="5.7" dy="-0.67"/>
+		<move segment="cat_eye_bridge" node="1" dx="4.78" dy="-1.3"/>
+		<move segment="cat_eye_bridge" node="2" dx="2.58" dy="-0.58"/>
+		<move segment="cat_eye_arm" node="0" dx="-7.5" dy="-3.97"/>
+		<move segment="cat_eye_arm" node="1" dx="-6.18" dy="-1.96"/>
+		<move segment="cat_eye_arm" node="2" dx="-3.17" dy="-0.67"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- wide-set (+1) or close-set (-1) eyes: each eye moves out or in whole, with its muscles,
@@ -192,6 +609,90 @@
 		<move segment="brow_line" node="1" dx="-3.5" dy="0"/>
 		<move segment="brow_line" node="2" dx="-3.5" dy="0"/>
 		<move segment="brow_line" node="3" dx="-3.5" dy="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="round_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="round_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="round_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="round_bridge" node="1" dx="-3.45" dy="0"/>
+		<move segment="round_bridge" node="2" dx="-1.38" dy="0"/>
+		<move segment="round_arm" node="0" dx="-5" dy="0"/>
+		<move segment="round_arm" node="1" dx="-2.62" dy="0"/>
+		<move segment="round_arm" node="2" dx="-1.08" dy="0"/>
+		<move segment="rectangular_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_5" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_6" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="1" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="2" dx="-5" dy="0"/>
+		<move segment="rectangular_rim_7" node="3" dx="-5" dy="0"/>
+		<move segment="rectangular_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_bridge" node="1" dx="-3.54" dy="0"/>
+		<move segment="rectangular_bridge" node="2" dx="-1.67" dy="0"/>
+		<move segment="rectangular_arm" node="0" dx="-5" dy="0"/>
+		<move segment="rectangular_arm" node="1" dx="-3.04" dy="0"/>
+		<move segment="rectangular_arm" node="2" dx="-1.25" dy="0"/>
+		<move segment="cat_eye_rim_1" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_1" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_2" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_3" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_4" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="1" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="2" dx="-5" dy="0"/>
+		<move segment="cat_eye_rim_5" node="3" dx="-5" dy="0"/>
+		<move segment="cat_eye_bridge" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_bridge" node="1" dx="-3.46" dy="0"/>
+		<move segment="cat_eye_bridge" node="2" dx="-1.54" dy="0"/>
+		<move segment="cat_eye_arm" node="0" dx="-5" dy="0"/>
+		<move segment="cat_eye_arm" node="1" dx="-2.9" dy="0"/>
+		<move segment="cat_eye_arm" node="2" dx="-1.2" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- outer eye corners up (+1) or down (-1): each eye turned about a point near its inner
@@ -215,6 +716,90 @@
 		<move muscle="crows_feet" dx="0" dy="-3.5"/>
 		<move segment="wr_lowerlid" node="3" dx="0" dy="-2.5"/>
 		<move segment="wr_lowerlid" node="2" dx="0" dy="-1"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="round_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="round_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="round_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="round_bridge" node="2" dx="0" dy="-0.3"/>
+		<move segment="round_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="round_arm" node="1" dx="0" dy="-0.58"/>
+		<move segment="round_arm" node="2" dx="0" dy="-0.24"/>
+		<move segment="rectangular_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_5" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_6" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="1" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="2" dx="0" dy="-1.1"/>
+		<move segment="rectangular_rim_7" node="3" dx="0" dy="-1.1"/>
+		<move segment="rectangular_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_bridge" node="1" dx="0" dy="-0.78"/>
+		<move segment="rectangular_bridge" node="2" dx="0" dy="-0.37"/>
+		<move segment="rectangular_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="rectangular_arm" node="1" dx="0" dy="-0.67"/>
+		<move segment="rectangular_arm" node="2" dx="0" dy="-0.28"/>
+		<move segment="cat_eye_rim_1" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_1" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_2" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_3" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_4" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="1" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="2" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_rim_5" node="3" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_bridge" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_bridge" node="1" dx="0" dy="-0.76"/>
+		<move segment="cat_eye_bridge" node="2" dx="0" dy="-0.34"/>
+		<move segment="cat_eye_arm" node="0" dx="0" dy="-1.1"/>
+		<move segment="cat_eye_arm" node="1" dx="0" dy="-0.64"/>
+		<move segment="cat_eye_arm" node="2" dx="0" dy="-0.26"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a heavier upper lid fold (+1: the lid lies lower and flatter over the iris, hooded) or a
@@ -280,6 +865,23 @@
 		<move segment="nose_side" node="1" dx="0" dy="3"/>
 		<move segment="nose_side" node="2" dx="0" dy="5"/>
 		<move segment="wr_nasolabial" node="0" dx="0" dy="4"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_undernose" node="0" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="1" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="2" dx="0" dy="7"/>
+		<move segment="beard_undernose" node="3" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="1" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="2" dx="0" dy="7"/>
+		<move segment="stubble_undernose" node="3" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="1" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="2" dx="0" dy="7"/>
+		<move segment="goatee_undernose" node="3" dx="0" dy="7"/>
+		<move segment="moustache_top" node="0" dx="0" dy="7"/>
+		<move segment="moustache_top" node="1" dx="0" dy="7"/>
+		<move segment="moustache_top" node="2" dx="0" dy="7"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a wider (+1) or narrower (-1) nose: the wings and the underside's sides -->
@@ -295,6 +897,19 @@
 		<move segment="wr_nasolabial" node="0" dx="-3.6" dy="0"/>
 		<move segment="wr_nose_1" node="2" dx="-1.8" dy="0"/>
 		<move segment="wr_nose_2" node="2" dx="-1.8" dy="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_undernose" node="1" dx="-1.8" dy="0"/>
+		<move segment="beard_undernose" node="2" dx="-2.7" dy="0"/>
+		<move segment="beard_undernose" node="3" dx="-2.7" dy="0"/>
+		<move segment="stubble_undernose" node="1" dx="-1.8" dy="0"/>
+		<move segment="stubble_undernose" node="2" dx="-2.7" dy="0"/>
+		<move segment="stubble_undernose" node="3" dx="-2.7" dy="0"/>
+		<move segment="goatee_undernose" node="1" dx="-1.8" dy="0"/>
+		<move segment="goatee_undernose" node="2" dx="-2.7" dy="0"/>
+		<move segment="goatee_undernose" node="3" dx="-2.7" dy="0"/>
+		<move segment="moustache_top" node="1" dx="-1.8" dy="0"/>
+		<move segment="moustache_top" node="2" dx="-2.7" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- a round, fuller tip that hangs a little lower (+1) or a fine, lifted one (-1) -->
@@ -303,6 +918,16 @@
 		<move segment="nose_tip" node="1" dx="0" dy="4"/>
 		<move segment="nose_tip" node="2" dx="-1.5" dy="2.5"/>
 		<move segment="nose_wing" node="3" dx="0" dy="-1"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_undernose" node="0" dx="0" dy="4"/>
+		<move segment="beard_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="4"/>
+		<move segment="stubble_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="4"/>
+		<move segment="goatee_undernose" node="1" dx="-0.75" dy="4"/>
+		<move segment="moustache_top" node="0" dx="0" dy="4"/>
+		<move segment="moustache_top" node="1" dx="-0.75" dy="4"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== mouth -->
@@ -337,6 +962,36 @@
 		<move muscle="incisivus_labii" point="1" dx="-3" dy="0"/>
 		<move muscle="levator_labii" dx="-2" dy="0"/>
 		<move muscle="depressor_labii" dx="-2" dy="0"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="beard_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="beard_corner" node="2" dx="-6" dy="0"/>
+		<move segment="beard_corner" node="3" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="beard_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="stubble_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="stubble_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="stubble_corner" node="2" dx="-6" dy="0"/>
+		<move segment="stubble_corner" node="3" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="stubble_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="goatee_side" node="1" dx="-6" dy="0"/>
+		<move segment="goatee_side" node="2" dx="-6" dy="0"/>
+		<move segment="goatee_side" node="3" dx="-6" dy="0"/>
+		<move segment="goatee_underlip" node="1" dx="-1" dy="0"/>
+		<move segment="goatee_underlip" node="2" dx="-1.5" dy="0"/>
+		<move segment="goatee_corner" node="2" dx="-6" dy="0"/>
+		<move segment="goatee_corner" node="3" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="goatee_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="moustache_top" node="3" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="0" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="1" dx="-6" dy="0"/>
+		<move segment="moustache_overlip" node="2" dx="-2" dy="0"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- fuller (+1) or thinner (-1) lips: the lower lip's outer edge lies lower in the middle
@@ -347,6 +1002,17 @@
 		<move segment="lip_lower_edge" node="1" dx="-0.5" dy="2.6"/>
 		<move segment="lip_lower_edge" node="2" dx="-1" dy="2.2"/>
 		<move muscle="orbicularis_oris_marginalis" dx="0" dy="2.6"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="beard_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="beard_underlip" node="2" dx="-1" dy="2.2"/>
+		<move segment="stubble_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="stubble_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="stubble_underlip" node="2" dx="-1" dy="2.2"/>
+		<move segment="goatee_underlip" node="0" dx="0" dy="2.6"/>
+		<move segment="goatee_underlip" node="1" dx="-0.5" dy="2.6"/>
+		<move segment="goatee_underlip" node="2" dx="-1" dy="2.2"/>
+		<!-- /styles -->
 	</morph>
 
 	<!-- ============================================================== ears -->
@@ -394,5 +1060,70 @@
 		<move segment="nose_wing" node="2" dx="0" dy="1.5"/>
 		<move segment="ear_rim" node="3" dx="0" dy="4"/>
 		<move segment="ear_rim" node="2" dx="0" dy="3"/>
+		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
+		<move segment="beard_undernose" node="0" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="1" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="2" dx="0" dy="2"/>
+		<move segment="beard_undernose" node="3" dx="0" dy="2"/>
+		<move segment="beard_cheek_line" node="2" dx="0" dy="0.07"/>
+		<move segment="beard_edge_1" node="2" dx="0" dy="0.08"/>
+		<move segment="beard_edge_1" node="3" dx="0" dy="0.26"/>
+		<move segment="beard_edge_2" node="0" dx="0" dy="0.26"/>
+		<move segment="beard_edge_2" node="1" dx="0" dy="0.5"/>
+		<move segment="beard_edge_2" node="2" dx="0" dy="0.86"/>
+		<move segment="beard_edge_2" node="3" dx="0" dy="1.37"/>
+		<move segment="beard_edge_3" node="0" dx="0" dy="1.37"/>
+		<move segment="beard_edge_3" node="1" dx="0" dy="2.05"/>
+		<move segment="beard_edge_3" node="2" dx="0" dy="2.92"/>
+		<move segment="beard_edge_3" node="3" dx="0" dy="4"/>
+		<move segment="beard_edge_4" node="0" dx="0" dy="4"/>
+		<move segment="beard_edge_4" node="1" dx="0.35" dy="3.36"/>
+		<move segment="beard_edge_4" node="2" dx="0.44" dy="2.52"/>
+		<move segment="beard_edge_4" node="3" dx="0.38" dy="1.63"/>
+		<move segment="beard_edge_5" node="0" dx="0.38" dy="1.63"/>
+		<move segment="beard_edge_5" node="1" dx="0.22" dy="0.81"/>
+		<move segment="beard_edge_5" node="2" dx="0.07" dy="0"/>
+		<move segment="beard_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="beard_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="beard_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="stubble_undernose" node="0" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="1" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="2" dx="0" dy="2"/>
+		<move segment="stubble_undernose" node="3" dx="0" dy="2"/>
+		<move segment="stubble_cheek_line" node="2" dx="0" dy="0.07"/>
+		<move segment="stubble_edge_1" node="2" dx="0" dy="0.08"/>
+		<move segment="stubble_edge_1" node="3" dx="0" dy="0.26"/>
+		<move segment="stubble_edge_2" node="0" dx="0" dy="0.26"/>
+		<move segment="stubble_edge_2" node="1" dx="0" dy="0.5"/>
+		<move segment="stubble_edge_2" node="2" dx="0" dy="0.86"/>
+		<move segment="stubble_edge_2" node="3" dx="0" dy="1.37"/>
+		<move segment="stubble_edge_3" node="0" dx="0" dy="1.37"/>
+		<move segment="stubble_edge_3" node="1" dx="0" dy="2.05"/>
+		<move segment="stubble_edge_3" node="2" dx="0" dy="2.92"/>
+		<move segment="stubble_edge_3" node="3" dx="0" dy="4"/>
+		<move segment="stubble_edge_4" node="0" dx="0" dy="4"/>
+		<move segment="stubble_edge_4" node="1" dx="0.35" dy="3.36"/>
+		<move segment="stubble_edge_4" node="2" dx="0.44" dy="2.52"/>
+		<move segment="stubble_edge_4" node="3" dx="0.38" dy="1.63"/>
+		<move segment="stubble_edge_5" node="0" dx="0.38" dy="1.63"/>
+		<move segment="stubble_edge_5" node="1" dx="0.22" dy="0.81"/>
+		<move segment="stubble_edge_5" node="2" dx="0.07" dy="0"/>
+		<move segment="stubble_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="stubble_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="stubble_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="goatee_undernose" node="0" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="1" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="2" dx="0" dy="2"/>
+		<move segment="goatee_undernose" node="3" dx="0" dy="2"/>
+		<move segment="goatee_chin" node="0" dx="0.09" dy="0.42"/>
+		<move segment="goatee_chin" node="1" dx="0.29" dy="1.15"/>
+		<move segment="goatee_chin" node="2" dx="0.13" dy="0"/>
+		<move segment="goatee_underlip" node="0" dx="0" dy="-1.5"/>
+		<move segment="goatee_underlip" node="1" dx="0" dy="-1.5"/>
+		<move segment="goatee_underlip" node="2" dx="0" dy="-1"/>
+		<move segment="moustache_top" node="0" dx="0" dy="2"/>
+		<move segment="moustache_top" node="1" dx="0" dy="2"/>
+		<move segment="moustache_top" node="2" dx="0" dy="2"/>
+		<!-- /styles -->
 	</morph>
 </facedata>
