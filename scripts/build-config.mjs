@@ -31,6 +31,9 @@ export const lazy = {
   './speech-controller.js': ['src/element/speech-controller.ts', 'grimace-face.speech.js'],
   // the second built-in face (src/faces/built-in-faces.ts imports it when a page asks for it)
   './face-rosa.js': ['src/faces/face-rosa.ts', 'grimace-face.face-rosa.js'],
+  // identities: the parameter table, the short code, the seeded generator and applyIdentity
+  // (src/faces/create-face.ts imports it with the first createFace, randomFace or identity)
+  './identity.js': ['src/faces/identity.ts', 'grimace-face.identity.js'],
 };
 
 /** An esbuild plugin: the dynamic imports of `lazy` stay imports, of the files next to the bundle. */

@@ -5,10 +5,12 @@ import type { BuiltInFaceName, EmotionSet, GrimaceEventMap, RendererKind, ScaleM
 
 /** The element's own attributes (see the table in docs/element.md). Values may be strings, as in HTML. */
 export interface GrimaceFaceOwnAttributes {
-  /** A built-in face by name (BUILT_IN_FACES): "default" (absent) or "rosa". The property `faceName` is the name in use: the attribute's last good value; '' = "default". */
+  /** A built-in face by name (BUILT_IN_FACES): "default" (absent), "rosa" or a named identity ("ada", …). The property `faceName` is the name in use: the attribute's last good value; '' = "default". */
   face?: BuiltInFaceName;
   /** Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). */
   facedata?: string;
+  /** A person: the built-in face as createFace(identity) — "seed:ada", a named identity ("ada"), a parameter string ("jaw:-0.2 hair:bun skin:#8d5524") or a short code ("~1…"); wins over `face`. A bad value fires `error` and keeps the face shown. */
+  identity?: string;
   /** Seconds a change of `emotions` takes (0–60; also "300ms"). */
   fade?: number | string;
   /** 'showAll' (default) or 'noScale'. */

@@ -6,16 +6,19 @@ import type { Skin } from './skin.js';
 import type { RendererKind } from './grimace-types.js';
 
 /** The attributes of <grimace-face>, in the order the element applies them. */
-export type GrimaceFaceAttributeName = 'face' | 'facedata' | 'fade' | 'scale-mode' | 'debug' | 'skin' | 'exaggeration' | 'renderer' | 'gaze' | 'alive' | 'mood' | 'emotions';
+export type GrimaceFaceAttributeName = 'face' | 'facedata' | 'identity' | 'fade' | 'scale-mode' | 'debug' | 'skin' | 'exaggeration' | 'renderer' | 'gaze' | 'alive' | 'mood' | 'emotions';
 
 /** The properties mirroring the attributes. */
 export interface GrimaceFaceAttributeProperties {
-  /** A built-in face by name (BUILT_IN_FACES): "default" (absent) or "rosa". The property `faceName` is the name in use: the attribute's last good value; '' = "default". */
+  /** A built-in face by name (BUILT_IN_FACES): "default" (absent), "rosa" or a named identity ("ada", …). The property `faceName` is the name in use: the attribute's last good value; '' = "default". */
   get faceName(): string;
   set faceName(value: string | null);
   /** Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). */
   get facedata(): string;
   set facedata(value: string | null);
+  /** A person: the built-in face as createFace(identity) — "seed:ada", a named identity ("ada"), a parameter string ("jaw:-0.2 hair:bun skin:#8d5524") or a short code ("~1…"); wins over `face`. A bad value fires `error` and keeps the face shown. */
+  get identity(): string;
+  set identity(value: string | null);
   /** Seconds a change of `emotions` takes (0–60; also "300ms"). */
   get fade(): number;
   set fade(value: number);

@@ -5,8 +5,8 @@
 //
 //   <grimace-face emotions="joy:0.75 surprise:50%" fade="0.4" skin="tan"></grimace-face>
 //
-// `emotions` wins over `mood` when both are given; `facedata` wins over `face`. Styling:
-// --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face). The element
+// `emotions` wins over `mood` when both are given; `facedata` wins over `identity`, which wins
+// over `face`. Styling: --grimace-skin, --grimace-hair, --grimace-iris, --grimace-line; ::part(face). The element
 // does nothing until connected; disconnected it holds still and listens to nothing, and once
 // it has left the page its loads and captures in flight are dropped.
 import { getDefaultFace } from '../faces/default-face.js';
@@ -27,6 +27,9 @@ import { canvasViewsLoaded } from './view-factory.js';
 export { SKIN_TONES, type Skin, type SkinTone } from './skin.js';
 export type { GrimaceFaceElementEventMap } from './element-types.js';
 
+
+/** An identity load the element started: its text, its token, and the face it made once done. */
+interface IdentityLoad { readonly text: string; readonly token: object; face?: Face }
 
 // In Node (no DOM) the class still loads, over an empty base; it is only registered where
 // customElements exists.
@@ -68,6 +71,8 @@ export class GrimaceFaceElement extends Base {
   #facedataLoad: object | undefined;
   /** The `face` attribute's last good value (a bad one set keeps it, as the face shown does). */
   #faceName = '';
+  /** The identity load last started (its text and token) and the face it made, so one identity loads once. */
+  #identity: IdentityLoad | undefined;
   #skin: Skin | null = null;
   #themeObserver: MutationObserver | null = null;
 
@@ -76,7 +81,7 @@ export class GrimaceFaceElement extends Base {
    * entry's doc is its property's; @get, @set and @jsx give the property's and JSX's types.
    */
   static readonly #attributes = {
-    /** A built-in face by name (BUILT_IN_FACES): "default" (absent) or "rosa". The property `faceName` is the name in use: the attribute's last good value; '' = "default". @get string @set string | null @jsx BuiltInFaceName */
+    /** A built-in face by name (BUILT_IN_FACES): "default" (absent), "rosa" or a named identity ("ada", …). The property `faceName` is the name in use: the attribute's last good value; '' = "default". @get string @set string | null @jsx BuiltInFaceName */
     face: { property: 'faceName', reflect: 'optional', get: (el) => el.#faceName, apply(el, value) {
       // checked here, so a bad name is reported as the `face` attribute's
       if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
@@ -87,6 +92,10 @@ export class GrimaceFaceElement extends Base {
     } },
     /** Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). @get string @set string | null @jsx string */
     facedata: { reflect: 'optional', apply: (el, value) => el.#loadFace(value) },
+    /** A person: the built-in face as createFace(identity) — "seed:ada", a named identity ("ada"), a parameter string ("jaw:-0.2 hair:bun skin:#8d5524") or a short code ("~1…"); wins over `face`. A bad value fires `error` and keeps the face shown. @get string @set string | null @jsx string */
+    identity: { reflect: 'optional', apply(el) {
+      if ((el.getAttribute('facedata') ?? '').trim() === '') el.#loadFace(null);
+    } },
     /** Seconds a change of `emotions` takes (0–60; also "300ms"). @get number @jsx number | string */
     fade: { reflect: 'text', get(el) {
       const text = el.getAttribute('fade');
@@ -353,22 +362,29 @@ export class GrimaceFaceElement extends Base {
   #loadFace(value: string | null): void {
     const grimace = this.#grimace!;
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
+    const identity = urls.length === 0 ? this.getAttribute('identity')?.trim() ?? '' : '';
     const given = this.getAttribute('face')?.trim() || 'default';
     // A name that is not one was reported when the attribute was set: the default shows.
     const name: BuiltInFaceName = isBuiltInFace(given) ? given : 'default';
-    if (urls.length === 0 && name === 'default') {
+    if (identity === '' && urls.length === 0 && name === 'default') {
       this.#facedataLoad = undefined;
       if (grimace.face !== getDefaultFace() || !grimace.isReady()) grimace.setFace(getDefaultFace());
       this.#emotions.retry(grimace);
       return;
     }
-    if (urls.length === 0 && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
+    if (identity === '' && urls.length === 0 && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
+    const last = this.#identity;
+    if (identity !== '' && last?.text === identity && (this.#facedataLoad === last.token || (grimace.face === last.face && grimace.isReady()))) return;
     const token = {};
     const ended = (): void => void (this.#facedataLoad === token && (this.#facedataLoad = undefined));
-    (urls.length === 0 ? grimace.loadBuiltInFace(name) : grimace.loadFacedata(urls)).then(ended, (e: unknown) => {
+    const made: IdentityLoad | undefined = (this.#identity = identity ? { text: identity, token } : undefined);
+    (urls.length ? grimace.loadFacedata(urls) : identity ? grimace.loadIdentity(identity) : grimace.loadBuiltInFace(name)).then((face) => {
+      if (made) made.face = face;
+      ended();
+    }, (e: unknown) => {
       ended();
       // Grimace has dispatched the error event; the console says what was wrong.
-      if (!isAbort(e)) console.warn(`<grimace-face> ${urls.length ? `facedata="${urls.join(' ')}"` : `face="${name}"`}: ${e instanceof Error ? e.message : String(e)}`, e);
+      if (!isAbort(e)) console.warn(`<grimace-face> ${urls.length ? `facedata="${urls.join(' ')}"` : identity ? `identity="${identity}"` : `face="${name}"`}: ${e instanceof Error ? e.message : String(e)}`, e);
     });
     this.#facedataLoad = token;
   }

@@ -17,6 +17,8 @@ export type * from '../facedata/types.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from '../core/index.js';
 export { getDefaultFace } from '../faces/default-face.js';
 export { BUILT_IN_FACES, getBuiltInFace, type BuiltInFaceName } from '../faces/built-in-faces.js';
+export { createFace, randomFace } from '../faces/create-face.js';
+export type { Identity } from '../identity/apply.js';
 export * from './index.js';
 
 /** Fetches Facedata files (resolved against urlPrefix) and parses them as one face; loads the reader first. */

@@ -3,6 +3,7 @@
 // re-exports them.
 import type { EmotionSet, Face, Geometry } from '../core/types.js';
 import type { BuiltInFaceName } from '../faces/built-in-faces.js';
+import type { Identity } from '../identity/apply.js';
 import type { Bounds } from '../render/scene.js';
 import type { LoadOptions } from '../facedata/load.js';
 import type { ScaleMode } from './placement.js';
@@ -188,6 +189,12 @@ export interface GrimaceApi {
    * an unknown name fires `error` and rejects with a TypeError; a later load supersedes it.
    */
   loadBuiltInFace(name: BuiltInFaceName): Promise<Face>;
+  /**
+   * Shows the built-in face as the person an identity describes (createFace: "seed:ada", a
+   * named identity, a parameter string or an Identity), like loadBuiltInFace; the generator
+   * loads on first use. A bad identity fires `error` and rejects; what shows stays. Extension.
+   */
+  loadIdentity(identity: Identity | string): Promise<Face>;
   /**
    * Shows a compiled face (e.g. getDefaultFace()), keeping the emotions it knows, and fires
    * `loadcomplete` ({ face, urls: [] }). A load in flight is dropped. Extension.

@@ -8,6 +8,8 @@ import { checkExaggeration, fail } from '../core/check.js';
 import { compileFace } from '../core/compile.js';
 import { getDefaultFace } from '../faces/default-face.js';
 import { getBuiltInFace, type BuiltInFaceName } from '../faces/built-in-faces.js';
+import { createFace } from '../faces/create-face.js';
+import type { Identity } from '../identity/apply.js';
 import { toGeometry } from '../core/evaluate.js';
 import { moodForFace } from '../core/mood.js';
 import type { EmotionSet, Face, Geometry } from '../core/types.js';
@@ -152,14 +154,23 @@ export class Grimace implements GrimaceApi {
   }
 
   async loadBuiltInFace(name: BuiltInFaceName): Promise<Face> {
+    return this.#loadMade(() => getBuiltInFace(name));
+  }
+
+  async loadIdentity(identity: Identity | string): Promise<Face> {
+    return this.#loadMade(() => createFace(identity));
+  }
+
+  /** A load of a face made here (a built-in face, an identity): no URLs. */
+  #loadMade(make: () => Promise<Face>): Promise<Face> {
     return this.#load(async (signal) => {
-      const face = await getBuiltInFace(name);
+      const face = await make();
       signal.throwIfAborted();
       return [face, []];
     });
   }
 
-  /** A load (loadFacedata, loadBuiltInFace): `get` makes the face and its URLs; the rest is the same for both. */
+  /** A load (loadFacedata, loadBuiltInFace, loadIdentity): `get` makes the face and its URLs; the rest is the same for both. */
   async #load(get: (signal: AbortSignal) => Promise<[Face, string[]]>): Promise<Face> {
     const { onLoadEnd } = this.#options;
     return this.#loader.run(

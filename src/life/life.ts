@@ -1,13 +1,17 @@
 // Idle life for one face: spontaneous blinks, small gaze shifts (fixations joined by
 // saccades) and breathing, as a pure function of a seed and a time. DOM-free (it runs in
-// workers) and imports nothing: the element, Grimace and the crowds turn a LifeSample into
-// channel values. The figures and their sources are in docs/life.md.
+// workers) and imports only the core's seeded random numbers (src/core/random.ts): the
+// element, Grimace and the crowds turn a LifeSample into channel values. The figures and their sources are in docs/life.md.
 //
 // Each of the three streams is a renewal process (an event, then a random interval, then the
 // next) drawn from its own PRNG. A stream keeps a cursor over its events; a time before the
 // cursor restarts the stream from its seed, so a sample depends only on (settings, time),
 // whatever order the times come in. Event times are whole milliseconds, so the schedule is
 // the same on every platform (the random numbers are exact integer arithmetic).
+
+import { hashSeed, Random } from '../core/random.js';
+
+export { hashSeed };
 
 /** What lives: each part on or off, and the seed that makes a face's life repeatable. */
 export interface LifeSettings {
@@ -82,50 +86,6 @@ export const BREATHE = {
   inhaleShare: 0.4,
 } as const;
 
-/** A string seed (or a number, as its decimal string) → 32 bits: FNV-1a over the UTF-16 code units. */
-export function hashSeed(seed: string | number): number {
-  const text = String(seed);
-  let h = 0x811c9dc5;
-  for (let i = 0; i < text.length; i++) h = Math.imul(h ^ text.charCodeAt(i), 0x01000193);
-  return h >>> 0;
-}
-
-/**
- * A small PRNG: a Weyl sequence (step 0x9e3779b9) through MurmurHash3's 32-bit finaliser.
- * Integer arithmetic only, so every platform gives the same numbers.
- */
-class Random {
-  #seed: number;
-  #state = 0;
-  constructor(seed: number) {
-    this.#seed = seed >>> 0;
-    this.reset();
-  }
-  reset(): void {
-    this.#state = this.#seed;
-  }
-  /** A uniform number in [0, 1). */
-  next(): number {
-    this.#state = (this.#state + 0x9e3779b9) | 0;
-    let z = this.#state;
-    z = Math.imul(z ^ (z >>> 16), 0x85ebca6b);
-    z = Math.imul(z ^ (z >>> 13), 0xc2b2ae35);
-    return ((z ^ (z >>> 16)) >>> 0) / 4294967296;
-  }
-  /** A standard normal deviate, approximated by the sum of four uniforms (Irwin–Hall; bounded at ±3.46). */
-  normal(): number {
-    return (this.next() + this.next() + this.next() + this.next() - 2) * SQRT3;
-  }
-  /** A log-normal deviate with the given median and σ of its logarithm. */
-  logNormal(median: number, sigma: number): number {
-    return median * Math.exp(sigma * this.normal());
-  }
-  between(lo: number, hi: number): number {
-    return lo + (hi - lo) * this.next();
-  }
-}
-
-const SQRT3 = Math.sqrt(3);
 
 /** Blink events: the current blink's start and duration, and the next one's start. */
 class Blinks {

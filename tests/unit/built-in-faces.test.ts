@@ -1,10 +1,11 @@
 // The built-in faces by name: BUILT_IN_FACES lists them, the default first; getBuiltInFace
 // gives each (the default at once, the others from their own module), compiled once; they are
 // different drawings with the same channels and theme slots; a name that is not one rejects.
+// The named identities among them are the default face as other people (createFace(name)).
 import { describe, expect, it } from 'vitest';
-import { BUILT_IN_FACES, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
+import { BUILT_IN_FACES, createFace, evaluate, getBuiltInFace, getDefaultFace, NAMED_IDENTITIES } from '../../src/index.js';
 import type { Face, FaceDefinition } from '../../src/index.js';
-import { readBuiltInFace } from './built-in-face-files.js';
+import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
 
 /** Every theme slot a definition's colours name. */
 function themeSlots(def: FaceDefinition): string[] {
@@ -22,9 +23,18 @@ function themeSlots(def: FaceDefinition): string[] {
 }
 
 describe('built-in faces', () => {
-  it('lists "default" first, then the second face', () => {
-    expect(BUILT_IN_FACES).toEqual(['default', 'rosa']);
+  it('lists "default" first, then the second face, then the named identities', () => {
+    expect(BUILT_IN_FACES).toEqual(['default', 'rosa', 'ada', 'kofi', 'mei', 'arjun', 'elena', 'tom']);
     expect(Object.isFrozen(BUILT_IN_FACES)).toBe(true);
+    expect(DRAWN_FACES).toEqual(['default', 'rosa']);
+    // each name that is not drawn in files of its own is a named identity, and rosa is one too
+    expect(Object.keys(NAMED_IDENTITIES).sort()).toEqual(BUILT_IN_FACES.filter((n) => n !== 'default').sort());
+  });
+
+  it('gives a named identity as createFace(name), compiled once', async () => {
+    const ada = await getBuiltInFace('ada');
+    expect(await getBuiltInFace('ada')).toBe(ada);
+    expect(evaluate(ada, { joy: 0.5 })).toEqual(evaluate(await createFace('ada'), { joy: 0.5 }));
   });
 
   it('gives the default face as getDefaultFace() does, and each face compiled once', async () => {
@@ -37,11 +47,11 @@ describe('built-in faces', () => {
     for (const bad of ['nobody', '', 'Default', null, 3] as unknown[]) {
       await expect(getBuiltInFace(bad as 'default')).rejects.toThrow(TypeError);
     }
-    await expect(getBuiltInFace('nobody' as 'default')).rejects.toThrow('getBuiltInFace(name): name must be one of "default", "rosa"; got "nobody"');
+    await expect(getBuiltInFace('nobody' as 'default')).rejects.toThrow('getBuiltInFace(name): name must be one of "default", "rosa", "ada", "kofi", "mei", "arjun", "elena", "tom"; got "nobody"');
   });
 
   it('has faces with the same emotions, actions, expressions and theme slots, drawn differently', async () => {
-    const faces: Face[] = await Promise.all(BUILT_IN_FACES.map((n) => getBuiltInFace(n)));
+    const faces: Face[] = await Promise.all(DRAWN_FACES.map((n) => getBuiltInFace(n)));
     const [first, ...others] = faces as [Face, ...Face[]];
     for (const face of others) {
       expect(face.emotions).toEqual(first.emotions);
@@ -59,7 +69,7 @@ describe('built-in faces', () => {
   });
 
   it('are the faces their Facedata files describe', async () => {
-    for (const name of BUILT_IN_FACES) {
+    for (const name of DRAWN_FACES) {
       const built = await getBuiltInFace(name), read = readBuiltInFace(name).face;
       expect(evaluate(built, { joy: 0.5, surprise: 0.25 }), name).toEqual(evaluate(read, { joy: 0.5, surprise: 0.25 }));
     }

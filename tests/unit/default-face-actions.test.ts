@@ -1,10 +1,10 @@
-// The built-in faces' (BUILT_IN_FACES, each in turn) FACS actions, its one-sided emotion (contempt) and its named expressions
+// The built-in faces' (DRAWN_FACES, each in turn) FACS actions, its one-sided emotion (contempt) and its named expressions
 // (facedata/actions.xml, emotions.xml, expressions.xml): each action moves what FACS describes
 // for it and nothing else, on both sides or on one, and the face's geometry rules hold for every
 // action, every expression and their exaggeration. Checks on geometry, not pixels.
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BUILT_IN_FACES, evaluate, getBuiltInFace } from '../../src/index.js';
-import { readBuiltInFace } from './built-in-face-files.js';
+import { evaluate, getBuiltInFace } from '../../src/index.js';
+import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
 import { asDefined, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
 
@@ -116,7 +116,7 @@ const SIDES = [['', 'both sides'], ['.left', 'left'], ['.right', 'right']] as co
 
 // ---------------------------------------------------------------------------------------------
 
-describe.each(BUILT_IN_FACES)('the built-in face "%s"', (faceName) => {
+describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
   beforeAll(() => {
     ({ face } = readBuiltInFace(faceName));
     NEUTRAL = geo({});

@@ -1,14 +1,14 @@
-// The built-in faces (BUILT_IN_FACES: facedata/, facedata/faces/NAME/), each: it loads,
+// The built-in faces drawn in files (DRAWN_FACES: facedata/, facedata/faces/NAME/), each: it loads,
 // getBuiltInFace(name) is the same face, and each emotion moves what it should; the same tests
 // for every face. Checks on geometry, not pixels: points come from evaluate().
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { BUILT_IN_FACES, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
+import { evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { expandDefinition } from '../../src/core/compact-format.js';
 import type { CompactDefinition } from '../../src/core/compact-format.js';
-import { compactOf, faceDir, readBuiltInFace } from './built-in-face-files.js';
+import { compactOf, DRAWN_FACES, faceDir, readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
 import { maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
 
@@ -50,7 +50,7 @@ const browInner = (g: Geometry): Vec2 => pts(g, 'brow_line')[0]!;
 /** The face's geometry rules (src/core/geometry-rules.ts, shared with the face editor). */
 let RULES: ReturnType<typeof ruleChecker>;
 
-describe.each(BUILT_IN_FACES)('the built-in face "%s"', (faceName) => {
+describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
   beforeAll(async () => {
     ({ files, face } = readBuiltInFace(faceName));
     DIR = faceDir(faceName);

@@ -2,7 +2,8 @@
 // holding on the built-in face, and each rule caught on a face broken on purpose, with the
 // channel and intensity that breaks it (what the editor's checks show).
 import { describe, expect, it } from 'vitest';
-import { BUILT_IN_FACES, compileFace, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
+import { compileFace, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
+import { DRAWN_FACES } from './built-in-face-files.js';
 import type { FaceDefinition, MappingDef, Vec2 } from '../../src/index.js';
 import {
   checkGeometryRules, cubic, findIrises, headPolygon, insidePolygon, maxGap, minGap, monotonicX, pupilOutside, ruleChecker, sample, yAt,
@@ -75,7 +76,7 @@ describe('the rules', () => {
     }
   });
 
-  it.each(BUILT_IN_FACES)('hold on the built-in face %s for every channel over intensity × exaggeration, in steps of 0.02', async (name) => {
+  it.each(DRAWN_FACES)('hold on the built-in face %s for every channel over intensity × exaggeration, in steps of 0.02', async (name) => {
     const built = await getBuiltInFace(name);
     const rules = ruleChecker(built);
     const broken: string[] = [];
@@ -173,7 +174,7 @@ describe('the iris rule', () => {
     expect(pupilOutside(wide, open, [-60, -15], 10)).toBeUndefined();
   });
 
-  it.each(BUILT_IN_FACES)('finds both irises of the face %s: a circle in each eye', async (name) => {
+  it.each(DRAWN_FACES)('finds both irises of the face %s: a circle in each eye', async (name) => {
     const built = await getBuiltInFace(name);
     const irises = findIrises(built, evaluate(built, {}), ['lid_upper', 'lid_lower']);
     expect(irises.right).toMatchObject({ x: -64, radius: 17 });
@@ -181,7 +182,7 @@ describe('the iris rule', () => {
   });
 
   // The sweep the brief asks for: gaze over a grid × every channel and expression at 1 × exaggeration 1 and 2.
-  it.each(BUILT_IN_FACES)('holds on the face %s over gaze (a 5 × 5 grid over −1…1) × every channel and expression × exaggeration 1 and 2', async (name) => {
+  it.each(DRAWN_FACES)('holds on the face %s over gaze (a 5 × 5 grid over −1…1) × every channel and expression × exaggeration 1 and 2', async (name) => {
     const built = await getBuiltInFace(name);
     const rules = ruleChecker(built);
     const grid = [-1, -0.5, 0, 0.5, 1];

@@ -21,6 +21,7 @@ const LAYERS: Readonly<Record<string, number>> = {
   render: 2,
   life: 2, // the life engine: DOM-free, it runs in workers
   speech: 2, // the speech engine (timelines, the mouth, English, audio): DOM-free, it runs in workers
+  identity: 2, // identities: the parameter table, the short code, the seeded generator; DOM-free
   element: 3,
   crowd: 4,
   '.': 5, // the entries: index.ts, bundle.ts, tools.ts

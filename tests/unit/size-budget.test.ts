@@ -29,9 +29,13 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * placement, choice, fade-time and easeOut checks failing through check.ts's fail and describe;
  * −12 render's copy of the point counts; −8 polynomials with exponents 1, 2, … written as their
  * values alone in the compact data; −6 one check for a bad emotion name), plus 10 for doubt's
- * narrowed eye (issue 24: set apart from thinking), rounded up to the next 10.
+ * narrowed eye (issue 24: set apart from thinking), rounded up to the next 10, plus 225 for
+ * issue 26's identities: createFace and randomFace (their import of grimace-face.identity.js,
+ * which has the parameter table, the short code, the generator and applyIdentity), the named
+ * identities' names in BUILT_IN_FACES, the element's `identity` attribute and Grimace's
+ * loadIdentity, rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_420;
+const LIGHT_ENTRY_BUDGET = 28_650;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
@@ -54,6 +58,17 @@ describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.
     expect(code).not.toContain('prefers-reduced-motion: reduce)").matches'); // the life controller's own query
     expect(code).not.toMatch(/blinksBetween/);
     expect(code).toMatch(/import\(["']\.\/grimace-face\.life\.js["']\)/);
+  });
+
+  it('leaves identities in a file of their own, which it imports on first use', () => {
+    const code = readFileSync(light, 'utf8');
+    const identity = readFileSync(join(dist, 'grimace-face.identity.js'), 'utf8');
+    // The parameter table, the short code's errors and the generator's hair styles are in the identity file only.
+    for (const marker of ['brow_thickness', 'IdentitySyntaxError', 'ponytail']) {
+      expect(identity).toContain(marker);
+      expect(code).not.toContain(marker);
+    }
+    expect(code).toMatch(/import\(["']\.\/grimace-face\.identity\.js["']\)/);
   });
 
   it('leaves speech in a file of its own, which it imports on first use', () => {

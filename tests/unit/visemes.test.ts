@@ -5,12 +5,12 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import {
-  BUILT_IN_FACES, compileFace, computeTensions, emotionValues, evaluate, FacedataError, getBuiltInFace, parseFacedata, readFacedata, writeFacedata,
+  compileFace, computeTensions, emotionValues, evaluate, FacedataError, getBuiltInFace, parseFacedata, readFacedata, writeFacedata,
 } from '../../src/index.js';
 import type { Face, FaceDefinition, Geometry } from '../../src/index.js';
 import { checkGeometryRules, maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
 import { VISEMES } from '../../src/facedata/visemes.js';
-import { readBuiltInFace } from './built-in-face-files.js';
+import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
 import { dtdErrors } from './helpers/libxml2.js';
 
 const group = '<musclegroup id="g" color="0x0" width="1" alpha="1" visible="false"><muscle id="m"><spline type="line"><point x="0" y="0"/><point x="0" y="10"/></spline></muscle></musclegroup>';
@@ -70,7 +70,7 @@ describe('the format', () => {
   });
 
   it("writes them back: read → write → read gives the same face, for both built-in faces", () => {
-    for (const name of BUILT_IN_FACES) {
+    for (const name of DRAWN_FACES) {
       const { sources, face } = readBuiltInFace(name);
       expect(face.visemes, name).toEqual([...VISEMES]);
       const written = writeFacedata(face.definition, { split: 'original' });
@@ -93,7 +93,7 @@ describe('the format', () => {
 
 // ---------------------------------------------------------------------------- the built-in faces
 
-const faces: [string, Face][] = await Promise.all(BUILT_IN_FACES.map(async (n) => [n, await getBuiltInFace(n)] as [string, Face]));
+const faces: [string, Face][] = await Promise.all(DRAWN_FACES.map(async (n) => [n, await getBuiltInFace(n)] as [string, Face]));
 
 /**
  * What each viseme may move, as docs/visemes.md says: the lips (both inner edges and the lower
