@@ -5,6 +5,7 @@
 //   node bench/run.mjs --node     the Node part only
 //   node bench/run.mjs --life     the Node part and the living faces (issue 24) only
 //   node bench/run.mjs --talk     the Node part and the talking faces (issue 25) only
+//   node bench/run.mjs --identity the Node part only, with generated faces (issue 26) in it
 //   node bench/run.mjs --profile  also CPU profiles (Node: evaluate; Chromium: 100 faces) in bench/profiles/
 //   node bench/run.mjs --before REV  compare with the build of REV (default: the last commit before
 //                                    faces were evaluated per side; --before none skips it)
@@ -14,13 +15,14 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import { gzipSync } from 'node:zlib';
 import { transform } from 'esbuild';
-import { formatRow, timeRounds } from './stats.mjs';
+import { formatRow, timeRounds, timeRoundsAsync } from './stats.mjs';
 import { syntheticFace } from './synthetic-face.mjs';
 import { elementBreakdown } from './size-breakdown.mjs';
 
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
 const args = new Set(argv);
+if (args.has('--identity')) args.add('--node'); // generated faces are in the Node part
 const beforeRev = argv.includes('--before') ? argv[argv.indexOf('--before') + 1] : undefined;
 const profileDir = args.has('--profile') ? join(root, 'bench/profiles') : undefined;
 const lib = await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href);
@@ -41,6 +43,12 @@ record('parseSynthetic', `parse + compile synthetic face XML (${(synthetic.lengt
   timeRounds(() => lib.parseFacedata([synthetic]), { rounds: 20 }));
 record('compileBuiltin', 'compile built-in face (from its bundled definition)',
   timeRounds(() => lib.compileFace(lib.getDefaultFace().definition), { rounds: 20, iterations: 20 }));
+// A generated face (issue 26: at most 5 ms): what createFace does once its module has loaded,
+// the identity applied to the built-in definition and compiled, a new seed each call.
+const identities = Array.from({ length: 400 }, (_, i) => lib.identityFromSeed(`bench ${i}`));
+await lib.createFace(identities[0]); // the generator's module loaded
+record('compileIdentity', 'createFace: a generated face made (bar: 5 ms)',
+  await timeRoundsAsync((k) => lib.createFace(identities[k % identities.length]), { rounds: 20, iterations: 10 }));
 
 // evaluate: the JSON-returning call, and the allocation-free frame path a live face uses.
 const single = { joy: 0.75 }, blend = { joy: 0.75, surprise: 0.5 };
@@ -88,7 +96,7 @@ for (const [key, file, what] of [['full', 'dist/grimace-face.js', 'the full modu
   results.size[key] = { file, bytes: Buffer.byteLength(code), minified: Buffer.byteLength(min), gzip: gzip(min) };
   sizeRows.push(`${`${file}: ${what}`.padEnd(58)} ${'raw ' + results.size[key].bytes}  min ${results.size[key].minified}  gzip ${results.size[key].gzip}`);
 }
-for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js'], ['debug', 'dist/grimace-face.debug.js'], ['canvas', 'dist/grimace-face.canvas.js']]) {
+for (const [key, file] of [['reader', 'dist/grimace-face.reader.js'], ['capture', 'dist/grimace-face.capture.js'], ['debug', 'dist/grimace-face.debug.js'], ['canvas', 'dist/grimace-face.canvas.js'], ['identity', 'dist/grimace-face.identity.js']]) {
   const path = join(root, file);
   if (!existsSync(path)) continue;
   const code = readFileSync(path);

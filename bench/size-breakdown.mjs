@@ -9,7 +9,7 @@ import { common, lazyFiles } from '../scripts/build-config.mjs';
 
 const GROUPS = [
   ['built-in face data (generated, incl. the hair SVG)', /^src\/faces\/generated\//],
-  ['built-in face decoder and the format tables', /^src\/faces\/(default-face|built-in-faces)\.ts$|^src\/core\/compact-format\.ts$|^src\/facedata\/types\.ts$/],
+  ['built-in face decoder and the format tables', /^src\/faces\/(default-face|built-in-faces|create-face)\.ts$|^src\/core\/compact-format\.ts$|^src\/facedata\/types\.ts$/],
   ['core (compile, evaluate, mappings, splines)', /^src\/core\//],
   ['render (scene, live renderer, brush, fills, paths)', /^src\/render\//],
   ['Grimace API (grimace, state, fade, ticker)', /^src\/element\/(grimace|state|fade|ticker|render-adapter)\.ts$/],

@@ -338,8 +338,13 @@ export interface FaceCheckOptions {
   readonly pairs?: readonly string[];
   /** Intensities the shape rules are checked at (default 0.1, 0.25, 0.5, 0.75, 0.9, 1). */
   readonly levels?: readonly number[];
-  /** Steps of the jump sweep from 0 to 1 (default 40). */
+  /** Steps of the jump sweep from 0 to 1 (default 40; 0 sweeps nothing). */
   readonly steps?: number;
+  /**
+   * Exaggerations each channel's levels are checked at (default [1]; the gaze and viseme
+   * checks take 1 and 2 always): [1, 2] also checks every channel at its furthest.
+   */
+  readonly exaggerations?: readonly number[];
   readonly segments?: RuleSegments;
   /** At most this many violations per channel (default 1: the first, the lowest intensity). */
   readonly perChannel?: number;
@@ -370,14 +375,18 @@ export function checkGeometryRules(face: Face, options: FaceCheckOptions = {}): 
   const perChannel = options.perChannel ?? 1;
   const out: RuleViolation[] = [];
   const steps = options.steps ?? 40;
+  const exaggerations = options.exaggerations ?? [1];
   for (const channel of channels) {
     const found: RuleViolation[] = [];
-    for (const v of levels) {
-      const set = { [channel]: v };
-      for (const message of checker.broken(evaluate(face, set))) found.push({ set, channel, intensity: v, rule: 'shape', message });
-      if (found.length >= perChannel) break;
+    levels: for (const exaggeration of exaggerations) {
+      const named = exaggeration === 1 ? channel : `${channel}, exaggeration ${exaggeration}`;
+      for (const v of levels) {
+        const set = { [channel]: v };
+        for (const message of checker.broken(evaluate(face, set, { exaggeration }))) found.push({ set, channel: named, intensity: v, rule: 'shape', message });
+        if (found.length >= perChannel) break levels;
+      }
     }
-    for (const message of checker.jumps({ [channel]: 1 }, { steps })) {
+    for (const message of steps > 0 ? checker.jumps({ [channel]: 1 }, { steps }) : []) {
       const i = Number(message.slice(0, message.indexOf('/')));
       found.push({ set: { [channel]: i / steps }, channel, intensity: i / steps, rule: 'jump', message: `jumps at ${message}` });
       break;

@@ -143,6 +143,23 @@ describe('the rules', () => {
     expect(found[0]!.message).toMatch(/pupil .* is beyond the eye corner/);
   });
 
+  it('check the channels at the exaggerations asked for, naming the exaggeration', () => {
+    // the upper lid's lifter twice as long: sadness at 1 still holds, at exaggeration 2 the lids cross
+    const def: FaceDefinition = {
+      ...DEF,
+      muscleGroups: DEF.muscleGroups.map((g) => ({ ...g, muscles: g.muscles.map((m) => (m.id !== 'levator_palpebrae' ? m : {
+        ...m, spline: { ...m.spline, points: m.spline.points.map((p, i) => (i === 0 ? p : { ...p, x: 2 * p.x - m.spline.points[0]!.x, y: 2 * p.y - m.spline.points[0]!.y })) },
+      })) })),
+    };
+    const long = compileFace(def);
+    const only = { channels: ['sadness'], pairs: [], gaze: [], visemes: [], levels: [1], steps: 0 };
+    expect(checkGeometryRules(long, only)).toEqual([]);
+    const found = checkGeometryRules(long, { ...only, exaggerations: [1, 2] });
+    expect(found).toHaveLength(1);
+    expect(found[0]).toMatchObject({ channel: 'sadness, exaggeration 2', intensity: 1, rule: 'shape', set: { sadness: 1 } });
+    expect(found[0]!.message).toMatch(/lids cross/);
+  });
+
   it('leave out rules whose segments a face lacks', () => {
     const bare: FaceDefinition = { ...DEF, features: DEF.features.map((f) => ({ ...f, segments: f.segments.map((s) => ({ ...s, id: `x_${s.id}` })) })) };
     const rules = ruleChecker(compileFace(bare));
