@@ -1,15 +1,32 @@
 // Faces of people (createFace, randomFace): what they return and reject, the geometry rules on
 // 1,000 generated faces at exaggeration 2, and 100 seeds giving 100 different people.
 import { describe, expect, it } from 'vitest';
-import { compileFace, createFace, evaluate, formatIdentity, getBuiltInFace, getDefaultFace, identityFromSeed, IdentitySyntaxError, NAMED_IDENTITIES, randomFace } from '../../src/index.js';
+import { compileFace, createFace, evaluate, formatIdentity, getBuiltInFace, getDefaultFace, IDENTITY_CHOICES, IDENTITY_PARAMETERS, identityFromSeed, IdentitySyntaxError, NAMED_IDENTITIES, randomFace } from '../../src/index.js';
 import type { Face, Geometry } from '../../src/index.js';
 import { checkGeometryRules, headPolygon, ruleChecker, type RuleViolation } from '../../src/core/geometry-rules.js';
-import { identityDefinition } from '../../src/identity/index.js';
+import { personDefinition } from '../../src/identity/index.js';
+import { identityDefinition } from '../../src/faces/identity-faces.js';
 
 const base = getDefaultFace();
-/** Whether the built-in face carries the identity space's morph targets (facedata/identity.xml). */
-const hasMorphs = ((base.definition as { morphs?: readonly unknown[] }).morphs?.length ?? 0) > 0;
-const faceOf = (seed: string): Face => compileFace(identityDefinition(base.definition, identityFromSeed(seed)));
+/** The built-in face with its morph targets (facedata/identity.xml) and every style (facedata/styles.xml). */
+const full = identityDefinition();
+const hasMorphs = (full.morphs?.length ?? 0) > 0;
+const hasStyles = (full.styles ?? []).some((s) => s.kind !== 'hair' || s.id !== 'short');
+const faceOf = (seed: string): Face => compileFace(personDefinition(full, identityFromSeed(seed)));
+
+describe('the built-in face carries the declared identity space', () => {
+  it.skipIf(!hasMorphs)('a morph target for each parameter, over its range', () => {
+    expect(full.morphs!.map((m) => [m.id, m.min, m.max]).sort()).toEqual(IDENTITY_PARAMETERS.map((p) => [p.id, p.min, p.max]).sort());
+  });
+
+  it.skipIf(!hasStyles)('a style for each option of each choice, the first the default (none: no default)', () => {
+    for (const c of IDENTITY_CHOICES) {
+      const styles = full.styles!.filter((s) => s.kind === c.kind);
+      expect(styles.map((s) => s.id).sort(), c.kind).toEqual(c.options.filter((o) => o !== 'none').sort());
+      expect(styles.filter((s) => s.isDefault).map((s) => s.id), c.kind).toEqual(c.options[0] === 'none' ? [] : [c.options[0]]);
+    }
+  });
+});
 
 describe('createFace and randomFace', () => {
   it('make a Face with the built-in face\'s channels, for a seed the same as createFace("seed:…")', async () => {
@@ -65,7 +82,7 @@ describe('the geometry rules on generated faces', () => {
   it('hold for every 25th seed and the named identities: every channel at 0.5 and 1, exaggeration 2', () => {
     const faces: [string, Face][] = [
       ...Array.from({ length: 40 }, (_, k) => [`rules ${k * 25}`, faceOf(`rules ${k * 25}`)] as [string, Face]),
-      ...Object.entries(NAMED_IDENTITIES).map(([name, text]) => [name, compileFace(identityDefinition(base.definition, text))] as [string, Face]),
+      ...Object.entries(NAMED_IDENTITIES).map(([name, text]) => [name, compileFace(personDefinition(full, text))] as [string, Face]),
     ];
     const found = faces.flatMap(([name, face]) => say(name, checkGeometryRules(face, { pairs: [], gaze: [], visemes: [], levels: [0.5, 1], steps: 0, exaggerations: [2] })));
     expect(found).toEqual([]);
