@@ -89,7 +89,7 @@ describe('the light entry', () => {
       el.remove();
       return { ...out, back, kept, after: events.slice(out.events.length) };
     });
-    expect(r.names).toEqual(['default', 'rosa']);
+    expect(r.names).toEqual(['default', 'rosa', 'ada', 'kofi', 'mei', 'arjun', 'elena', 'tom']);
     expect(r.shown).toBe(true);
     expect(r.faceName).toBe('rosa');
     expect(r.emotion).toEqual({ surprise: 0.5 });
@@ -97,7 +97,7 @@ describe('the light entry', () => {
     expect(r.events).toEqual(['loadcomplete']);
     expect(r.back).toBe(true);
     expect(r.kept).toBe(true);
-    expect(r.after).toEqual(['loadcomplete', 'error: face: "nobody" — not a built-in face; use one of default, rosa (or facedata="…" for a face of your own)']);
+    expect(r.after).toEqual(['loadcomplete', 'error: face: "nobody" — not a built-in face; use one of default, rosa, ada, kofi, mei, arjun, elena, tom (or facedata="…" for a face of your own)']);
     expect(scripts()).toContain('/dist/grimace-face.face-rosa.js');
   });
 
