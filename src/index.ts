@@ -21,7 +21,7 @@ export { writeFacedata, type WriteOptions, type FacedataFile } from './facedata/
 export type { FacedataSource } from './facedata/read.js';
 export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from './core/index.js';
 export { getDefaultFace } from './faces/default-face.js';
-export { BUILT_IN_FACES, getBuiltInFace, type BuiltInFaceName } from './faces/built-in-faces.js';
+export { BUILT_IN_FACES, DRAWN_FACES, getBuiltInFace, type BuiltInFaceName } from './faces/built-in-faces.js';
 // Identities: the built-in face as other people (createFace and randomFace load the generator on first use; docs/api.md).
 export { createFace, randomFace } from './faces/create-face.js';
 export { parseIdentity, formatIdentity, identityFromSeed, IdentitySyntaxError, IDENTITY_PARAMETERS, IDENTITY_CHOICES, IDENTITY_COLORS, NAMED_IDENTITIES } from './identity/index.js';

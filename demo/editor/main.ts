@@ -2,7 +2,7 @@
 // after every change: canvas with handles, outline, inspector, emotions table, preview
 // sliders and strip, checks. This file makes them and wires the toolbar, the keys and the
 // browser's storage; each view is a module of its own.
-import { BUILT_IN_FACES, type FaceDefinition, getDefaultFace } from '../../src/index.js';
+import { DRAWN_FACES, type FaceDefinition, getDefaultFace } from '../../src/index.js';
 import { findMuscle, moodForFace, nodePosition } from '../../src/tools.js';
 import { EditorState, type ChangeKind } from './state.js';
 import { createCanvas } from './canvas.js';
@@ -161,7 +161,7 @@ async function start(): Promise<void> {
   // ---- toolbar
   // the built-in faces: the default in facedata/, the others in facedata/faces/NAME/
   const builtinName = $<HTMLSelectElement>('#builtin-name');
-  builtinName.replaceChildren(...BUILT_IN_FACES.map((name) => h('option', { value: name }, name)));
+  builtinName.replaceChildren(...DRAWN_FACES.map((name) => h('option', { value: name }, name)));
   $('#open-builtin').addEventListener('click', () => {
     const name = builtinName.value;
     void open(() => openBuiltin(new URL(name === 'default' ? 'facedata/' : `facedata/faces/${name}/`, location.href).href));

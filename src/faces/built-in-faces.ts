@@ -25,6 +25,12 @@ export type BuiltInFaceName = 'default' | 'rosa' | (typeof IDENTITIES)[number];
  */
 export const BUILT_IN_FACES: readonly BuiltInFaceName[] = Object.freeze(['default', 'rosa', ...IDENTITIES] as const);
 
+/**
+ * The built-in faces drawn in Facedata files of their own (facedata/, facedata/faces/NAME/):
+ * "default" and "rosa". The others are named identities, the default face as other people.
+ */
+export const DRAWN_FACES: readonly BuiltInFaceName[] = Object.freeze(['default', 'rosa'] as const);
+
 /** The modules of the faces other than the default (each a separate file in the light build). */
 const MODULES: Record<'rosa', () => Promise<{ default: CompactDefinition }>> = {
   rosa: () => import('./face-rosa.js'),

@@ -13,7 +13,7 @@ describe('demo: built-in faces', () => {
   it('picks the second face, keeps the expression, and puts face= in the link; back to the default leaves it out', async () => {
     const d = await openDemo(setup.browser, setup.server.url, '#joy=75');
     const { page } = d;
-    expect(await page.locator('#face-picker option').allTextContents()).toEqual(['default', 'rosa']);
+    expect(await page.locator('#face-picker option').allTextContents()).toEqual(['default', 'rosa', 'ada', 'kofi', 'mei', 'arjun', 'elena', 'tom']);
     expect(await page.locator('#face-picker').inputValue()).toBe('default');
     const before = await facePaths(page);
     await page.locator('#face-picker').selectOption('rosa');

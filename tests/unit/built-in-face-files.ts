@@ -1,9 +1,9 @@
 // The built-in faces as the tests read them: from their Facedata files (facedata/ for the
 // default, facedata/faces/NAME/ for the others, each in its index.json order) and their
 // compact module (src/faces/generated/), which getBuiltInFace decodes.
-import { existsSync, readFileSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { BUILT_IN_FACES, parseFacedata } from '../../src/index.js';
+import { DRAWN_FACES, parseFacedata } from '../../src/index.js';
 import type { BuiltInFaceName, Face, FacedataSource } from '../../src/index.js';
 import type { CompactDefinition } from '../../src/core/compact-format.js';
 
@@ -18,11 +18,11 @@ export interface BuiltInFaceFiles {
 export const faceDir = (name: BuiltInFaceName): string => (name === 'default' ? 'facedata' : join('facedata/faces', name));
 
 /**
- * The built-in faces drawn in Facedata files of their own (the default, rosa): the others are
- * named identities, the default face as other people, which the identity tests check
- * (tests/unit/identity-faces.test.ts) without the per-face sweeps below repeating for each.
+ * The built-in faces drawn in Facedata files of their own (the default, rosa), which the
+ * per-face tests sweep: the others are named identities, the default face as other people,
+ * which the identity tests check (tests/unit/identity-faces.test.ts).
  */
-export const DRAWN_FACES: readonly BuiltInFaceName[] = BUILT_IN_FACES.filter((n) => existsSync(join(faceDir(n), 'index.json')));
+export { DRAWN_FACES };
 
 /** A built-in face read and compiled from its files. */
 export function readBuiltInFace(name: BuiltInFaceName): BuiltInFaceFiles {

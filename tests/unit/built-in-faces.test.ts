@@ -2,10 +2,12 @@
 // gives each (the default at once, the others from their own module), compiled once; they are
 // different drawings with the same channels and theme slots; a name that is not one rejects.
 // The named identities among them are the default face as other people (createFace(name)).
+import { existsSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { BUILT_IN_FACES, createFace, evaluate, getBuiltInFace, getDefaultFace, NAMED_IDENTITIES } from '../../src/index.js';
 import type { Face, FaceDefinition } from '../../src/index.js';
-import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
+import { DRAWN_FACES, faceDir, readBuiltInFace } from './built-in-face-files.js';
 
 /** Every theme slot a definition's colours name. */
 function themeSlots(def: FaceDefinition): string[] {
@@ -27,6 +29,7 @@ describe('built-in faces', () => {
     expect(BUILT_IN_FACES).toEqual(['default', 'rosa', 'ada', 'kofi', 'mei', 'arjun', 'elena', 'tom']);
     expect(Object.isFrozen(BUILT_IN_FACES)).toBe(true);
     expect(DRAWN_FACES).toEqual(['default', 'rosa']);
+    for (const name of DRAWN_FACES) expect(existsSync(join(faceDir(name), 'index.json')), name).toBe(true);
     // each name that is not drawn in files of its own is a named identity, and rosa is one too
     expect(Object.keys(NAMED_IDENTITIES).sort()).toEqual(BUILT_IN_FACES.filter((n) => n !== 'default').sort());
   });
