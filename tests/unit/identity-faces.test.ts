@@ -3,7 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { compileFace, createFace, evaluate, formatIdentity, getBuiltInFace, getDefaultFace, IDENTITY_CHOICES, IDENTITY_PARAMETERS, identityFromSeed, IdentitySyntaxError, NAMED_IDENTITIES, randomFace } from '../../src/index.js';
 import type { Face, Geometry } from '../../src/index.js';
-import { checkGeometryRules, headPolygon, ruleChecker, type RuleViolation } from '../../src/core/geometry-rules.js';
+import { checkGeometryRules, ruleChecker, type RuleViolation } from '../../src/core/geometry-rules.js';
 import { personDefinition } from '../../src/identity/index.js';
 import { identityDefinition } from '../../src/faces/identity-faces.js';
 
@@ -108,15 +108,17 @@ function distance(a: Geometry, b: Geometry): number {
 }
 
 describe.skipIf(!hasMorphs)('100 seeds, 100 people', () => {
-  it('no two of them near-duplicates: their neutral geometry at least 1 % of the head\'s height apart', () => {
-    // The threshold: 1 % of the head's height is 2 px on a face drawn 200 px tall, as an RMS
-    // over every node: about what one parameter moved by a tenth of its range does. Two faces
-    // closer than that read as one person drawn twice; people drawn from a seed differ in many
-    // parameters at once, and sit far apart (the test prints the closest pair's distance).
+  it('no two of them near-duplicates: their neutral geometry further apart than one typical parameter moved halfway', () => {
+    // The threshold, from the face's own morphs (so it holds whatever their sizes): each
+    // parameter alone moved from 0 to its end (half its range) moves the neutral geometry by some
+    // RMS distance; half the median of those is one typical feature moved a quarter of its
+    // range, about the smallest change of one feature that shows side by side. Two people closer
+    // than that overall would read as one person drawn twice. (RMS over every node of both
+    // halves, in face units; the test prints the closest pair.)
+    const rest = evaluate(compileFace(personDefinition(full, {})), {});
+    const single = IDENTITY_PARAMETERS.map((p) => distance(rest, evaluate(compileFace(personDefinition(full, { values: { [p.id]: p.max } })), {}))).sort((a, b) => a - b);
+    const threshold = 0.5 * single[Math.floor(single.length / 2)]!;
     const neutral = Array.from({ length: 100 }, (_, i) => evaluate(faceOf(`people ${i}`), {}));
-    const head = headPolygon((id) => evaluate(base, {}).segments[id]!.points);
-    const ys = head.map((p) => p[1]);
-    const threshold = 0.01 * (Math.max(...ys) - Math.min(...ys));
     let closest = { d: Infinity, i: -1, j: -1 };
     for (let i = 0; i < neutral.length; i++) {
       for (let j = i + 1; j < neutral.length; j++) {
@@ -125,6 +127,7 @@ describe.skipIf(!hasMorphs)('100 seeds, 100 people', () => {
       }
     }
     console.log(`closest pair of 100: people ${closest.i} and ${closest.j}, ${closest.d.toFixed(2)} face units apart (threshold ${threshold.toFixed(2)})`);
+    expect(threshold).toBeGreaterThan(0);
     expect(closest.d).toBeGreaterThan(threshold);
   });
 });
