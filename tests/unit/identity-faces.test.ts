@@ -48,6 +48,14 @@ describe('createFace and randomFace', () => {
     }
   });
 
+  it.skipIf(!hasMorphs)('give rosa, the named identity, a face near the drawn rosa (facedata/faces/rosa)', async () => {
+    const drawn = evaluate(await getBuiltInFace('rosa'), {});
+    const named = evaluate(await createFace('rosa'), {});
+    // her parameters were fitted to the drawn face: well under the default face's distance from it
+    expect(distance(named, drawn)).toBeLessThan(0.8 * distance(evaluate(base, {}), drawn));
+    expect((await createFace('rosa')).themeSlots.get('hair')).toBe((await getBuiltInFace('rosa')).themeSlots.get('hair'));
+  });
+
   it('reject what is not an identity, naming it', async () => {
     await expect(createFace('jaw:2')).rejects.toThrow(IdentitySyntaxError);
     await expect(createFace('jaw:2')).rejects.toThrow('identity: "jaw:2" — jaw is from -1 to 1');
