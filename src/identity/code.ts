@@ -152,7 +152,11 @@ export interface FormatIdentityOptions {
  * `readable`) the readable spelling, parameters rounded to 3 decimals.
  */
 export function formatIdentity(identity: Identity, options: FormatIdentityOptions = {}): string {
+  if (identity === null || typeof identity !== 'object') throw new TypeError(`formatIdentity(identity): identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
   const values = identity.values ?? {}, styles = identity.styles ?? {}, colors = identity.colors ?? {};
+  for (const [k, v] of Object.entries(values)) if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`formatIdentity(identity): values.${k} must be a finite number; got ${String(v)}`);
+  for (const [k, v] of Object.entries(styles)) if (typeof v !== 'string' || !NAME.test(v)) throw new TypeError(`formatIdentity(identity): styles.${k} must be a style name; got ${JSON.stringify(v)}`);
+  for (const [k, v] of Object.entries(colors)) if (!Number.isInteger(v) || v < 0 || v > 0xffffff) throw new TypeError(`formatIdentity(identity): colors.${k} must be a 24-bit RGB number such as 0x8d5524; got ${String(v)}`);
   const fits = Object.keys(values).every((k) => PARAMETER.has(k))
     && Object.entries(styles).every(([k, v]) => CHOICE.get(k)?.options.includes(v))
     && Object.keys(colors).every((k) => COLOR.has(k));
@@ -165,7 +169,7 @@ export function formatIdentity(identity: Identity, options: FormatIdentityOption
       const k = rgb === undefined ? -1 : c.palette.indexOf(rgb);
       if (rgb === undefined) code += UNSET;
       else if (k >= 0) code += DIGITS[k];
-      else code += CUSTOM + [18, 12, 6, 0].map((s) => DIGITS[((rgb & 0xffffff) >> s) & 63]).join('');
+      else code += CUSTOM + [18, 12, 6, 0].map((s) => DIGITS[(rgb >> s) & 63]).join('');
     }
     return code;
   }
@@ -175,6 +179,6 @@ export function formatIdentity(identity: Identity, options: FormatIdentityOption
     out.push(`${k}:${String(Math.round((p ? Math.min(p.max, Math.max(p.min, v)) : v) * 1000) / 1000)}`);
   }
   for (const [k, v] of Object.entries(styles)) out.push(`${k}:${v}`);
-  for (const [k, v] of Object.entries(colors)) out.push(`${k}:${hex(v & 0xffffff)}`);
+  for (const [k, v] of Object.entries(colors)) out.push(`${k}:${hex(v)}`);
   return out.join(' ');
 }

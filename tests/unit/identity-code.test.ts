@@ -48,6 +48,15 @@ describe('the short code', () => {
   });
 });
 
+describe('formatIdentity', () => {
+  it('rejects what it could not write back, naming it', () => {
+    expect(() => formatIdentity({ values: { jaw: Number.NaN } })).toThrow('formatIdentity(identity): values.jaw must be a finite number; got NaN');
+    expect(() => formatIdentity({ styles: { hair: 'two words' } })).toThrow('styles.hair must be a style name');
+    expect(() => formatIdentity({ colors: { skin: 0x1000000 } })).toThrow('colors.skin must be a 24-bit RGB number');
+    expect(() => formatIdentity(null as unknown as object)).toThrow(TypeError);
+  });
+});
+
 describe('the readable spelling', () => {
   it('reads parameters, styles and colours, like the emotions attribute', () => {
     expect(parseIdentity('face_width:0.3 jaw=-0.2, hair:bun; beard:none skin:#8d5524 hair:#2b1b10 iris:#abc')).toEqual({
