@@ -2,7 +2,8 @@
 //
 //   readable  = entry *( separator entry )        ; like the emotions attribute
 //   entry     = name ":" value                      ; also "="
-//             / "seed:" text                         ; identityFromSeed(text), under the other entries
+//             / "seed:" text                         ; identityFromSeed(text), under the other entries;
+//                                                    ; text runs to the next entry or code ("seed:Ada Lovelace")
 //             / named                                ; a named identity (NAMED_IDENTITIES), likewise
 //             / code                                 ; a short code, likewise
 //   value     = number                               ; a parameter (face_width:0.3)
@@ -58,7 +59,18 @@ function readIdentity(text: string, depth: number): Identity {
     for (const [k, v] of Object.entries(base.colors ?? {})) if (!given.has(`#${k}`)) colors[k] = v;
   };
   const bases: Identity[] = [];
-  for (const token of text.split(/[\s,;]+/).filter((t) => t !== '')) {
+  const tokens = [...text.matchAll(/[^\s,;]+/g)];
+  for (let t = 0; t < tokens.length; t++) {
+    const token = tokens[t]![0];
+    if (/^seed[:=]/.test(token)) {
+      // the seed runs on to the next entry or code, so that it may hold spaces ("seed:Ada Lovelace")
+      const start = tokens[t]!.index + 5;
+      while (t + 1 < tokens.length && !/^(?:[^:=]+[:=]|~)/.test(tokens[t + 1]![0])) t++;
+      const seed = text.slice(start, tokens[t]!.index + tokens[t]![0].length);
+      if (seed === '') throw new IdentitySyntaxError(token, 'the seed is missing (like "seed:ada")');
+      bases.push(identityFromSeed(seed));
+      continue;
+    }
     if (token.startsWith('~')) { bases.push(readCode(token)); continue; }
     const sep = token.search(/[:=]/);
     if (sep < 0) {
@@ -73,7 +85,6 @@ function readIdentity(text: string, depth: number): Identity {
     if (name === '') throw new IdentitySyntaxError(token, 'the name is missing before the ":" (like "jaw:0.3")');
     if (!NAME.test(name) || name === '__proto__') throw new IdentitySyntaxError(token, `${JSON.stringify(clip(name))} is not a parameter, style or colour name`);
     if (raw === '') throw new IdentitySyntaxError(token, `the value is missing (like "${name}:${CHOICE.get(name)?.options[1] ?? (COLOR.has(name) ? '#8d5524' : '0.3')}")`);
-    if (name === 'seed') { bases.push(identityFromSeed(raw)); continue; }
     const key = raw.startsWith('#') ? `#${name}` : name;
     if (given.has(key)) throw new IdentitySyntaxError(token, `${JSON.stringify(name)} is given twice`);
     given.add(key);

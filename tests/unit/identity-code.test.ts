@@ -86,6 +86,9 @@ describe('the readable spelling', () => {
     expect(over.styles).toEqual({ ...seeded.styles, beard: 'full' });
     expect(parseIdentity(`${formatIdentity(seeded)} glasses:round`).styles).toEqual({ ...seeded.styles, glasses: 'round' });
     expect(parseIdentity('mei')).toEqual(parseIdentity(NAMED_IDENTITIES['mei']!));
+    // a seed runs on to the next entry, spaces and commas and all
+    expect(parseIdentity('seed:Ada Lovelace, 1815')).toEqual(identityFromSeed('Ada Lovelace, 1815'));
+    expect(parseIdentity('  seed=Ada  Lovelace jaw:1 ').values).toEqual({ ...identityFromSeed('Ada  Lovelace').values, jaw: 1 });
   });
 
   it('passes names it does not know through (a face of ones own has its own morphs and styles)', () => {
@@ -106,6 +109,7 @@ describe('errors name the token', () => {
     ['jaw:#123456', 'jaw:#123456', /not a colour slot/],
     ['jaw:0.1 jaw:0.2', 'jaw:0.2', /given twice/],
     ['jaw:', 'jaw:', /the value is missing/],
+    ['seed: jaw:1', 'seed:', /the seed is missing/],
     [':0.3', ':0.3', /the name is missing/],
     ['bob', 'bob', /not a named identity/],
     ['~2AAAA', '~2AAAA', /starts with "~1"/],
