@@ -39,7 +39,6 @@ const PARAMETER = new Map(IDENTITY_PARAMETERS.map((p) => [p.id, p]));
 const CHOICE = new Map(IDENTITY_CHOICES.map((c) => [c.kind, c]));
 const COLOR = new Map(IDENTITY_COLORS.map((c) => [c.slot, c]));
 
-
 /**
  * Reads an identity from either spelling (see the grammar above). Parameters are checked
  * against their ranges, the built-in face's choices against their styles and colours as #rgb or
