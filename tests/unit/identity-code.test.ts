@@ -96,6 +96,19 @@ describe('the readable spelling', () => {
   });
 });
 
+describe('hostile text', () => {
+  it('is read in one pass: a long text is an error at once, its token clipped in the message', () => {
+    const long = 'x'.repeat(200_000);
+    expect(() => parseIdentity(`jaw:${long}`)).toThrow(IdentitySyntaxError);
+    expect(() => parseIdentity(`jaw:${long}`)).toThrow(/^identity: "jaw:x+…?"/);
+    expect((() => { try { parseIdentity(`jaw:${long}`); } catch (e) { return (e as Error).message.length; } })()).toBeLessThan(300);
+    // 100,000 entries: the first repeat is the error
+    expect(() => parseIdentity('jaw:0.1 '.repeat(100_000))).toThrow('"jaw" is given twice');
+    // a seed that never ends is one seed
+    expect(parseIdentity(`seed:${'a '.repeat(50_000)}`)).toEqual(identityFromSeed('a '.repeat(50_000).trimEnd()));
+  });
+});
+
 describe('errors name the token', () => {
   const A = 'A'.repeat(IDENTITY_PARAMETERS.length); // every parameter at its minimum
   const cases: [string, string, RegExp][] = [
