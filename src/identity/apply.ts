@@ -1,5 +1,6 @@
 // applyIdentity: a face definition with morph targets and styles becomes one person's face,
 // a plain definition that compileFace compiles as any other. Pure and DOM-free.
+import { clip } from '../facedata/errors.js';
 import { resolveStyles } from '../facedata/styles.js';
 import type {
   Color, DrawCommand, FaceDefinition, FeatureDef, FillDef, MuscleGroupDef, OverlayDef, PointDef, SegmentDef,
@@ -29,6 +30,8 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
     throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata or expandDefinition)`);
   }
   if (identity === null || typeof identity !== 'object') throw new TypeError(`${FN}: identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
+  const unknown = Object.keys(identity).filter((k) => k !== 'values' && k !== 'styles' && k !== 'colors');
+  if (unknown.length) throw new TypeError(`${FN}: identity has ${names(unknown)}; an identity has values, styles and colors`);
   const values = record(identity.values, 'values');
   const styles = record(identity.styles, 'styles');
   const colors = record(identity.colors, 'colors');
@@ -37,7 +40,7 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
   const morphValues = checkValues(definition, values);
   const recolor = colorMap(definition, colors);
 
-  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>);
+  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>); // morphs: of a face without styles
   const moves = collectMoves(definition, drawn, morphValues);
   if (moves.empty && recolor.size === 0) return drawn;
   return transform(drawn, moves, recolor);
@@ -50,9 +53,9 @@ function record(v: unknown, name: string): Readonly<Record<string, unknown>> {
   return v as Readonly<Record<string, unknown>>;
 }
 
-/** Names in a message: quoted, the first few, and how many more. */
+/** Names in a message: quoted and clipped, the first few, and how many more. */
 function names(list: readonly string[], max = 12): string {
-  const shown = list.slice(0, max).map((n) => JSON.stringify(n)).join(', ');
+  const shown = list.slice(0, max).map((n) => JSON.stringify(clip(n))).join(', ');
   return list.length > max ? `${shown} and ${list.length - max} more` : shown || 'none';
 }
 
@@ -114,7 +117,7 @@ function checkStyles(def: FaceDefinition, chosen: Readonly<Record<string, unknow
   for (const [kind, id] of Object.entries(chosen)) {
     const ids = byKind.get(kind)!;
     if (typeof id !== 'string' || (id !== 'none' && !ids.includes(id))) {
-      throw new TypeError(`${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(id) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`);
+      throw new TypeError(`${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(clip(id)) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`);
     }
   }
 }
