@@ -33,13 +33,13 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * (compileFace draws a face's default styles: their check, resolveStyles, the compact form's
  * styles and fill ids, the default face's hair as its default style; morphs and the other styles
  * load with identities), plus 20 for the ids of the default face's six fills that its morphs
- * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), plus IDAPI for
+ * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), plus 240 for
  * createFace and randomFace (their import of grimace-face.identity.js, which has the parameter
  * table, the short code, the generator, applyIdentity and the face's morphs and styles), the
  * named identities' names in BUILT_IN_FACES, the element's `identity` attribute and Grimace's
- * loadIdentity, rounded up to the next 10.
+ * loadIdentity (228 over the styles' build, which measured 28,642), rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_630;
+const LIGHT_ENTRY_BUDGET = 28_870;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
