@@ -3,7 +3,7 @@
 // compact module (src/faces/generated/), which getBuiltInFace decodes.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { parseFacedata } from '../../src/index.js';
+import { DRAWN_FACES, parseFacedata } from '../../src/index.js';
 import type { BuiltInFaceName, Face, FacedataSource } from '../../src/index.js';
 import type { CompactDefinition } from '../../src/core/compact-format.js';
 
@@ -16,6 +16,13 @@ export interface BuiltInFaceFiles {
 
 /** The folder a built-in face's Facedata is in. */
 export const faceDir = (name: BuiltInFaceName): string => (name === 'default' ? 'facedata' : join('facedata/faces', name));
+
+/**
+ * The built-in faces drawn in Facedata files of their own (the default, rosa), which the
+ * per-face tests sweep: the others are named identities, the default face as other people,
+ * which the identity tests check (tests/unit/identity-faces.test.ts).
+ */
+export { DRAWN_FACES };
 
 /** A built-in face read and compiled from its files. */
 export function readBuiltInFace(name: BuiltInFaceName): BuiltInFaceFiles {

@@ -33,11 +33,14 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * (issue 23: one live frame about 0.9× the time it took, below its cost before faces were evaluated
  * per side), plus 191 for issue 26's styles in the core (compileFace draws a face's default styles:
  * their check, resolveStyles, the compact form's styles and fill ids, the default face's hair as its
- * default style; morphs and the other styles load with identities), plus 40 for the ids of the
+ * default style; morphs and the other styles load with identities), plus 20 for the ids of the
  * default face's six fills that its morphs move (iris, ear_skin, mouth_inside, tongue, teeth_lower,
- * teeth_upper), rounded up to the next 10.
+ * teeth_upper), plus 240 for createFace and randomFace (their import of grimace-face.identity.js,
+ * which has the parameter table, the short code, the generator, applyIdentity and the face's morphs
+ * and styles), the named identities' names in BUILT_IN_FACES, the element's `identity` attribute and
+ * Grimace's loadIdentity, rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_690;
+const LIGHT_ENTRY_BUDGET = 28_910;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
@@ -60,6 +63,17 @@ describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.
     expect(code).not.toContain('prefers-reduced-motion: reduce)").matches'); // the life controller's own query
     expect(code).not.toMatch(/blinksBetween/);
     expect(code).toMatch(/import\(["']\.\/grimace-face\.life\.js["']\)/);
+  });
+
+  it('leaves identities in a file of their own, which it imports on first use', () => {
+    const code = readFileSync(light, 'utf8');
+    const identity = readFileSync(join(dist, 'grimace-face.identity.js'), 'utf8');
+    // The parameter table, the short code's errors and the generator's hair styles are in the identity file only.
+    for (const marker of ['brow_thickness', 'IdentitySyntaxError', 'ponytail']) {
+      expect(identity).toContain(marker);
+      expect(code).not.toContain(marker);
+    }
+    expect(code).toMatch(/import\(["']\.\/grimace-face\.identity\.js["']\)/);
   });
 
   it('leaves speech in a file of its own, which it imports on first use', () => {
