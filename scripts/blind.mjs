@@ -4,13 +4,15 @@
 // that says what they show, and writes the key (number -> emotions) to a file kept elsewhere.
 // Give a helper only the folder; compare their answers with the key afterwards.
 //
-//   node scripts/blind.mjs --set blends|small|tiny|expressions|visemes --face default|rosa --out DIR --key FILE.json [--size PX]
+//   node scripts/blind.mjs --set blends|small|tiny|expressions|visemes|people --face default|rosa --out DIR --key FILE.json [--size PX]
 //
 // Sets: blends  the 15 pairs of the six primaries, both at 0.75 (300 px wide by default);
 //       small   the six primaries at 0.5 and at 1 (12 pictures, 64 px);
 //       tiny    the six primaries at 1 (32 px);
 //       expressions  contempt and every named expression of the face at 1 (300 px);
-//       visemes the mouth shapes aa, oh, ou, PP, FF, E and sil at 1 (300 px; issue 25's blind check).
+//       visemes the mouth shapes aa, oh, ou, PP, FF, E and sil at 1 (300 px; issue 25's blind check);
+//       people  24 primaries across 6 generated people (randomFace of random seeds), each person
+//               four of the six at 1, each primary on four people (300 px; issue 26's blind check).
 // The faces are drawn at that many CSS pixels, one device pixel each (the hardest case), on
 // white, for that size (renderSVG's pixelWidth, as the element draws itself). Uses dist/grimace-face.js: run `npm run build` first.
 import { existsSync, mkdirSync, readdirSync, writeFileSync } from 'node:fs';
@@ -27,11 +29,14 @@ const SETS = {
   tiny: { size: 32, sets: PRIMARIES.map((e) => ({ [e]: 1 })) },
   expressions: { size: 300, sets: (face) => [...face.emotions.filter((e) => e === 'contempt'), ...face.expressions].map((x) => ({ [x]: 1 })) },
   visemes: { size: 300, sets: ['aa', 'oh', 'ou', 'PP', 'FF', 'E', 'sil'].map((v) => ({ [v]: 1 })) },
+  people: { size: 300, sets: () => PEOPLE.flatMap((seed, i) => [0, 1, 2, 3].map((k) => ({ seed, set: { [PRIMARIES[(i + k) % 6]]: 1 } }))) },
 };
+/** The people set's seeds: random, so a helper cannot know the faces from an earlier round. */
+const PEOPLE = Array.from({ length: 6 }, () => `blind ${randomInt(1e9)}`);
 
 function usage(message) {
   if (message) console.error(`blind: ${message}`);
-  console.error('usage: node scripts/blind.mjs --set blends|small|tiny|expressions|visemes --face default|rosa --out DIR --key FILE.json [--size PX]');
+  console.error('usage: node scripts/blind.mjs --set blends|small|tiny|expressions|visemes|people --face default|rosa --out DIR --key FILE.json [--size PX]');
   process.exit(message ? 2 : 0);
 }
 const opts = { set: null, face: 'default', out: null, key: null, size: null };
@@ -55,7 +60,7 @@ if (!(size >= 16 && size <= 1000)) usage('--size must be a number of pixels from
 
 const modulePath = join(root, 'dist/grimace-face.js');
 if (!existsSync(modulePath)) usage('dist/grimace-face.js is missing: run `npm run build` first');
-const { getBuiltInFace, BUILT_IN_FACES, renderSVG } = await import(pathToFileURL(modulePath).href);
+const { getBuiltInFace, BUILT_IN_FACES, randomFace, renderSVG } = await import(pathToFileURL(modulePath).href);
 if (!BUILT_IN_FACES.includes(opts.face)) usage(`--face must be one of ${BUILT_IN_FACES.join(', ')}`);
 const face = await getBuiltInFace(opts.face);
 
@@ -77,7 +82,9 @@ try {
   const page = await browser.newPage({ viewport: { width: Math.max(size, 100), height: Math.max(height, 100) }, deviceScaleFactor: 1 });
   for (const [i, set] of order.entries()) {
     const name = String(i + 1).padStart(digits, '0');
-    const svg = renderSVG(face, set, { idPrefix: 'f', pixelWidth: size });
+    // A picture of the people set names its person: { seed, set }.
+    const [shown, emotions] = set.seed ? [await randomFace(set.seed), set.set] : [face, set];
+    const svg = renderSVG(shown, emotions, { idPrefix: 'f', pixelWidth: size });
     await page.setContent(`<!doctype html><html><head><style>html,body{margin:0;background:#fff}` +
       `#f{width:${size}px;height:${height}px}#f svg{width:100%;height:100%;display:block}</style></head>` +
       `<body><div id="f">${svg}</div></body></html>`, { waitUntil: 'load' });
