@@ -139,6 +139,8 @@ export function formatHash(values: Percents, labels: readonly string[]): string 
 export interface LinkState {
   /** The built-in face's name (`face=rosa`); absent: the default face. */
   readonly face?: string;
+  /** A person of the built-in face (`identity=~1Ab…`, `seed:ada` or a named one), as createFace takes it; checked by the page. */
+  readonly identity?: string;
   readonly values: Percents;
   /** Where the mood pad was, when it was the last thing used. */
   readonly mood?: Mood;
@@ -167,9 +169,13 @@ function moodNumber(x: number): string {
   return String(Number(clampMood(x).toFixed(2)));
 }
 
+/** The longest identity a link may carry: a short code is about 30 characters, a readable one a few hundred. */
+const MAX_IDENTITY = 600;
+
 /**
  * A share link's hash → what it shows. The values as parseHash reads them; `face=rosa` (a
- * built-in face's name; the page checks it is one); `mood=0.6,-0.2` (valence, arousal);
+ * built-in face's name; the page checks it is one); `identity=~1Ab…` (a person: the page
+ * makes the face with createFace, which checks it); `mood=0.6,-0.2` (valence, arousal);
  * `exaggeration=150` (percent). A face's own channel named `mood` or
  * `exaggeration` would win over these. Bad parts are ignored; this never throws.
  */
@@ -179,22 +185,25 @@ export function parseLink(hash: string, keys: readonly string[]): LinkState {
   let mood: Mood | undefined;
   let exaggeration = 100;
   let face: string | undefined;
+  let identity: string | undefined;
   for (const [name, raw] of hashParams(hash)) {
     if (find(name) !== undefined) continue;
     const n = name.trim().toLowerCase();
     if (n === 'face') face = /^[a-z][\w-]*$/i.test(raw.trim()) ? raw.trim().toLowerCase() : undefined;
+    else if (n === 'identity') identity = raw.trim() && raw.trim().length <= MAX_IDENTITY ? raw.trim() : undefined;
     else if (n === 'mood') mood = parseMoodText(raw);
     else if (n === 'exaggeration') {
       const x = Number.parseFloat(raw.replace(/%$/, ''));
       exaggeration = Number.isFinite(x) ? clampExaggeration(x) : 100;
     }
   }
-  return { ...(face && face !== 'default' && { face }), values, ...(mood && { mood }), exaggeration };
+  return { ...(face && face !== 'default' && { face }), ...(identity && { identity }), values, ...(mood && { mood }), exaggeration };
 }
 
-/** The hash for a link: the face (when not the default), the active values in key order, then the mood and the exaggeration (when not 100). */
+/** The hash for a link: the face (when not the default) or the identity, the active values in key order, then the mood and the exaggeration (when not 100). */
 export function formatLink(state: LinkState, keys: readonly string[]): string {
   const parts = hashParts(state.values, keys);
+  if (state.identity) parts.unshift(`identity=${encodeURIComponent(state.identity)}`);
   if (state.face && state.face !== 'default') parts.unshift(`face=${encodeURIComponent(state.face)}`);
   if (state.mood) parts.push(`mood=${moodNumber(state.mood.valence)},${moodNumber(state.mood.arousal)}`);
   const x = clampExaggeration(state.exaggeration);
@@ -237,6 +246,8 @@ export interface SnippetTheme {
   readonly mood?: Mood;
   /** The built-in face's name, when not the default: the `face` attribute. */
   readonly face?: string;
+  /** The person shown (a short code): the `identity` attribute. */
+  readonly identity?: string;
 }
 
 function escapeAttr(s: string): string {
@@ -247,6 +258,7 @@ function escapeAttr(s: string): string {
 export function snippet(values: Percents, labels: readonly string[], theme: SnippetTheme): string {
   const attrs: string[] = [];
   if (theme.face && theme.face !== 'default') attrs.push(`face="${escapeAttr(theme.face)}"`);
+  if (theme.identity) attrs.push(`identity="${escapeAttr(theme.identity)}"`);
   const emotions = emotionsAttribute(values, labels);
   if (emotions) attrs.push(`emotions="${escapeAttr(emotions)}"`);
   const exaggeration = clampExaggeration(theme.exaggeration ?? 100);

@@ -106,6 +106,21 @@ describe('demo state: share links', () => {
     expect(snippet({ joy: 75 }, KEYS, { properties: {}, face: 'rosa' })).toContain('<grimace-face face="rosa" emotions="joy:0.75"></grimace-face>');
   });
 
+  it('carries a person with identity=, exactly as written, and gives it to the snippet', () => {
+    const link = parseLink('#identity=~1Ab3x-_Q&joy=75', KEYS);
+    expect(link.identity).toBe('~1Ab3x-_Q');
+    expect(toEmotionSet(link.values, KEYS)).toEqual({ joy: 0.75 });
+    expect(formatLink(link, KEYS)).toBe('#identity=~1Ab3x-_Q&joy=75');
+    // a seed or the readable spelling survives the round trip through the URL
+    for (const id of ['seed:ada@example.org', 'face_width:0.3 jaw:-0.2 hair:bun skin:#8d5524']) {
+      expect(parseLink(formatLink({ identity: id, values: {}, exaggeration: 100 }, KEYS), KEYS).identity).toBe(id);
+    }
+    expect(parseLink('#joy=75', KEYS).identity).toBeUndefined();
+    expect(parseLink('#identity=', KEYS).identity).toBeUndefined();
+    expect(parseLink(`#identity=${'a'.repeat(601)}`, KEYS).identity).toBeUndefined();
+    expect(snippet({ joy: 75 }, KEYS, { properties: {}, identity: '~1Ab3x' })).toContain('<grimace-face identity="~1Ab3x" emotions="joy:0.75"></grimace-face>');
+  });
+
   it('keeps old links working, exactly as before', () => {
     const link = parseLink('#joy=75&surprise=50', KEYS);
     expect(link.exaggeration).toBe(100);
