@@ -4,7 +4,6 @@
 import { compileFace } from '../core/compile.js';
 import type { Face } from '../core/types.js';
 import type { Identity } from '../identity/apply.js';
-import { getDefaultFace } from './default-face.js';
 
 /**
  * The built-in face as the person `identity` describes: an Identity ({ values, styles, colors }),
@@ -13,10 +12,10 @@ import { getDefaultFace } from './default-face.js';
  * naming the wrong token, or a TypeError naming an unknown parameter or style.
  */
 export function createFace(identity: Identity | string): Promise<Face> {
-  return import('./identity.js').then((m) => compileFace(m.identityDefinition(getDefaultFace().definition, identity)));
+  return import('./identity.js').then((m) => compileFace(m.faceDefinition(identity)));
 }
 
 /** The built-in face as the person of a seed (any string: a user name, an e-mail address); the same face on every platform. */
 export function randomFace(seed: string): Promise<Face> {
-  return import('./identity.js').then((m) => compileFace(m.seedDefinition(getDefaultFace().definition, seed)));
+  return import('./identity.js').then((m) => compileFace(m.seedDefinition(seed)));
 }
