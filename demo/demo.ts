@@ -2,7 +2,7 @@
 // follows the pointer and a life switch, presets, theme, export, custom faces, shareable hash.
 // Bundled by scripts/serve.mjs with the project's own sources, so the page needs no network
 // beyond its own server.
-import { BUILT_IN_FACES, type BuiltInFaceName, createCrowd, type CrowdFace, defineGrimaceFace, type Face, FacedataError, type FacedataProblem, getBuiltInFace, getDefaultFace, type GrimaceFaceElement, MOOD_ANGLES, moodToEmotions, parseFacedata, SKIN_TONES } from '../src/index.js';
+import { BUILT_IN_FACES, type BuiltInFaceName, createCrowd, createFace, type CrowdFace, defineGrimaceFace, type Face, FacedataError, type FacedataProblem, getBuiltInFace, getDefaultFace, type GrimaceFaceElement, MOOD_ANGLES, moodToEmotions, parseFacedata, SKIN_TONES } from '../src/index.js';
 import {
   THEME_LABELS, TINTS, active, channelKeys, clampExaggeration, describe, formatLink, fromEmotionSet, moodAt, moodKey,
   moodText, orderLabels, parseLink, presets, sameValues, sideKey, sidedPercents, sideValues, slug, snippet, themeDefaults,
@@ -46,7 +46,11 @@ const stage = $('#stage');
 let customFace: { face: Face; names: string[] } | undefined;
 /** The built-in face picked (the face picker, the link's `face=`): its name and the face. */
 let builtIn: { name: BuiltInFaceName; face: Face } = { name: 'default', face: getDefaultFace() };
-const currentFace = (): Face => customFace?.face ?? builtIn.face;
+/** The person shown (a link's `identity=`, as written there), a face made with createFace; undefined = none. */
+let person: { text: string; face: Face } | undefined;
+const currentFace = (): Face => customFace?.face ?? person?.face ?? builtIn.face;
+/** What a link or the snippet names: the built-in face, or the person, or nothing for a face of the user's own. */
+const linkFace = (): { face?: string; identity?: string } => (customFace ? {} : person ? { identity: person.text } : { face: builtIn.name });
 const facePicker = $<HTMLSelectElement>('#face-picker');
 /** The emotion labels, in slider order. */
 let labels: string[] = [];
@@ -290,7 +294,7 @@ function refresh(): void {
   showSliderValues();
   showMood();
   expressionEl.textContent = describe(values, keys);
-  const hash = formatLink({ face: customFace ? undefined : builtIn.name, values, mood, exaggeration: exaggeration() }, keys);
+  const hash = formatLink({ ...linkFace(), values, mood, exaggeration: exaggeration() }, keys);
   if (hash !== location.hash && !(hash === '' && location.hash === '')) {
     history.replaceState(null, '', hash || location.pathname + location.search);
   }
@@ -332,7 +336,16 @@ function applyLink(hash: string, fadeTime: number): void {
   // The link's face first (its channels are the ones the values name); a name that is not a
   // built-in face is ignored. A face of the user's own stays.
   const name = (BUILT_IN_FACES as readonly string[]).includes(link.face ?? 'default') ? (link.face ?? 'default') as BuiltInFaceName : 'default';
-  if (!customFace && name !== builtIn.name) {
+  // A person (identity=) is made first, then shown; one that names no one leaves the face as it was.
+  if (!customFace && link.identity && link.identity !== person?.text) {
+    void pickPerson(link.identity).then((ok) => { if (ok) applyLink(hash, fadeTime); });
+    return;
+  }
+  if (!customFace && !link.identity && person) {
+    person = undefined;
+    switchFace(undefined);
+  }
+  if (!customFace && !person && name !== builtIn.name) {
     void pickBuiltIn(name).then((ok) => { if (ok) applyLink(hash, fadeTime); });
     return;
   }
@@ -597,7 +610,7 @@ function themeForSnippet() {
   // setMood sets emotions only: the snippet offers it only when the face is the mood's set alone.
   const moodOnly = mood && active(values, channelKeys(actions)).length === 0 ? mood : undefined;
   return {
-    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(), face: customFace ? undefined : builtIn.name,
+    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(), ...linkFace(),
     exaggeration: exaggeration(), mood: moodOnly,
   };
 }
@@ -697,9 +710,9 @@ function switchFace(next: { face: Face; names: string[] } | undefined): void {
   if (mood && !sameValues(fromEmotionSet(moodToEmotions(mood.valence, mood.arousal), labels), values, channelKeys(labels))) mood = undefined;
   faceEl.face = face;
   faceEl.setEmotion(toEmotionSet(values, keys), 0);
-  faceNameEl.textContent = next ? next.names.join(' + ') : builtIn.name === 'default' ? 'the built-in face' : `the built-in face “${builtIn.name}”`;
+  faceNameEl.textContent = next ? next.names.join(' + ') : person ? `a person of the built-in face (${person.text})` : builtIn.name === 'default' ? 'the built-in face' : `the built-in face “${builtIn.name}”`;
   facePicker.value = builtIn.name;
-  builtinButton.hidden = !next;
+  builtinButton.hidden = !next && !person;
   buildSliders();
   buildActions();
   buildPresets();
@@ -726,10 +739,26 @@ drop.addEventListener('drop', (e) => {
   drop.classList.remove('over');
   void openFiles([...(e.dataTransfer?.files ?? [])]);
 });
+/** Shows a person of the built-in face (`seed:ada`, a named identity or parameters); false when the text names no one (the face stays). */
+async function pickPerson(text: string): Promise<boolean> {
+  let face: Face;
+  try {
+    face = await createFace(text);
+  } catch (e) {
+    showErrors(`The link's identity “${text.length > 60 ? `${text.slice(0, 60)}…` : text}” names no one; the face stays as it was.`, [], e);
+    return false;
+  }
+  clearErrors();
+  person = { text, face };
+  switchFace(undefined);
+  return true;
+}
+
 /** Shows a built-in face (loaded on first use); false when it could not be loaded (the face stays). */
 async function pickBuiltIn(name: BuiltInFaceName): Promise<boolean> {
   try {
     builtIn = { name, face: await getBuiltInFace(name) };
+    person = undefined;
   } catch (e) {
     showErrors(`The built-in face “${name}” could not be loaded; the face stays as it was.`, [], e);
     facePicker.value = builtIn.name;
@@ -746,6 +775,7 @@ facePicker.addEventListener('change', () => void pickBuiltIn(facePicker.value as
 
 builtinButton.addEventListener('click', () => {
   clearErrors();
+  person = undefined;
   switchFace(undefined);
 });
 

@@ -1,4 +1,4 @@
-// `npm start`: brings the package (scripts/build.mjs) and the demo pages (demo/demo.ts, demo/crowd.ts, demo/talk.ts and the
+// `npm start`: brings the package (scripts/build.mjs) and the demo pages (demo/demo.ts, demo/crowd.ts, demo/talk.ts, demo/people.ts and the
 // face editor, demo/editor/main.ts, bundled with the project's own sources into demo/build/) up
 // to date, each only when one of its inputs changed (scripts/build-cache.mjs), then serves demo/,
 // dist/ and facedata/ on 127.0.0.1 (the editor at /editor.html) and rebuilds demo/build/ on
@@ -31,6 +31,7 @@ const demoBuildOptions = {
     demo: join(root, 'demo/demo.ts'),
     crowd: join(root, 'demo/crowd.ts'), // demo/crowd.html: 100 faces at once
     talk: join(root, 'demo/talk.ts'), // demo/talk.html: a face that talks
+    people: join(root, 'demo/people.ts'), // demo/people.html: 48 people, each a link to the demo
     // the worker crowd's worker, next to crowd.js (createWorkerCrowd starts ./crowd-worker.js)
     'crowd-worker': join(root, 'src/crowd/crowd-worker.ts'),
     editor: join(root, 'demo/editor/main.ts'),
