@@ -7,6 +7,8 @@ export interface ReadBack {
   readonly version: number;
   readonly practice: boolean;
   readonly shown: Record<string, number>;
+  /** The person shown, as the identity's short code ('' when the stimulus names none). */
+  readonly identity: string;
   readonly answered: Record<string, number>;
   readonly rtMs: number;
   readonly demoLink: string;

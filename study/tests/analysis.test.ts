@@ -22,7 +22,7 @@ function row(participant: string, stimulus: string, choice: string, rt: number, 
   const links = stimulusLinks(bases, shown);
   return {
     study: 'small', study_version: 1, study_hash: 'h', participant, participant_number: 1, answer_id: `${participant}-${stimulus}`, position: 0, kind, stimulus_id: stimulus,
-    repetition: 1, block: '', practice: false, condition: '', shown, mood: null, exaggeration: 1, face: 'default', size: 300, fade: 0,
+    repetition: 1, block: '', practice: false, condition: '', shown, mood: null, exaggeration: 1, face: 'default', identity: '', size: 300, fade: 0,
     fade_played: 0, face_css: [300, 360], face_device: [600, 720], viewport: [1280, 900], dpr: 2, in_view: true, exposure_frames: null, user_agent: 'test', response, answered: answeredSet(study.question, response),
     intensity: 3, free_text: '', rt_ms: rt, check_passed: kind === 'check' ? choice === 'anger' : null, received_at: '2026-01-01T00:00:00.000Z',
     demographics: { age: 30 }, demo_link: links.demo, editor_link: links.editor,
@@ -71,7 +71,7 @@ describe('the export in the library\'s terms', () => {
     const a = readExport(csv);
     const b = readExport(json);
     expect(a).toEqual(b);
-    expect(a[6]).toEqual({ stimulusId: 'joy+surprise', kind: 'stimulus', participant: 'a', version: 1, practice: false, shown: { joy: 0.75, surprise: 0.75 }, answered: { joy: 1 }, rtMs: 1200, demoLink: 'http://127.0.0.1:8080/#joy=75&surprise=75' });
+    expect(a[6]).toEqual({ stimulusId: 'joy+surprise', kind: 'stimulus', participant: 'a', version: 1, practice: false, shown: { joy: 0.75, surprise: 0.75 }, identity: '', answered: { joy: 1 }, rtMs: 1200, demoLink: 'http://127.0.0.1:8080/#joy=75&surprise=75' });
     expect(parseCsv(csv)[0]).toMatchObject({ emotions: 'joy:0.75', answered: 'joy:1', chose_joy: '1', chose_fear: '0', demographic_age: '30' });
   });
 

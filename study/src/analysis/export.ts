@@ -5,6 +5,7 @@
 import { formatEmotions } from 'grimace-face';
 import { answeredSet, type Response } from '../study/answer.js';
 import { storedTrial } from '../study/trials.js';
+import { faceName, identityOf } from '../study/identity.js';
 import type { EmotionSet, Study } from '../study/types.js';
 import type { AnswerRow, ParticipantRow, StudyRecord } from '../store.js';
 import { stimulusLinks, type LinkBases } from './links.js';
@@ -30,8 +31,10 @@ export interface ExportRow {
   readonly shown: EmotionSet;
   readonly mood: readonly [number, number] | null;
   readonly exaggeration: number;
-  /** A built-in face's name, or the Facedata files. */
+  /** A built-in face's name, or the Facedata files ("default" for a person of the built-in face). */
   readonly face: string;
+  /** The person shown, as the identity's short code (formatIdentity: exact, whatever spelling the file used); '' when the stimulus names none. */
+  readonly identity: string;
   /** The size the study file asks for (CSS px); `face_css` is what the page drew. */
   readonly size: number;
   /** The fade the study file asks for (s); `fade_played` is what the page played. */
@@ -62,7 +65,7 @@ export function exportRows(record: StudyRecord, rows: readonly AnswerRow[], base
   const q = record.study.question;
   return rows.map((r) => {
     const t = storedTrial(r.trial);
-    const links = stimulusLinks(bases, t.emotions, t.mood, t.exaggeration, 'builtin' in t.face ? t.face.builtin : '');
+    const links = stimulusLinks(bases, t.emotions, t.mood, t.exaggeration, 'builtin' in t.face ? t.face.builtin : '', identityOf(t.face));
     return {
       study: record.study.id,
       study_version: record.version,
@@ -80,7 +83,8 @@ export function exportRows(record: StudyRecord, rows: readonly AnswerRow[], base
       shown: t.emotions,
       mood: t.mood ?? null,
       exaggeration: t.exaggeration,
-      face: 'builtin' in t.face ? t.face.builtin : t.face.facedata.join(' '),
+      face: faceName(t.face),
+      identity: identityOf(t.face),
       size: t.size,
       fade: t.fade,
       fade_played: r.display?.fadePlayed ?? null,
@@ -131,11 +135,11 @@ export function toCsv(study: Study, rows: readonly ExportRow[]): string {
   const prefix = q.type === 'rating' ? 'rating_' : 'chose_';
   const demo = study.demographics.map((d) => d.id);
   const head = ['study', 'study_version', 'study_hash', 'participant', 'participant_number', 'answer_id', 'position', 'kind', 'stimulus_id', 'repetition', 'block', 'practice', 'condition',
-    'emotions', 'mood', 'exaggeration', 'face', 'size', 'fade', 'fade_played', 'face_css', 'face_device', 'viewport', 'dpr', 'in_view', 'exposure_frames',
+    'emotions', 'mood', 'exaggeration', 'face', 'identity', 'size', 'fade', 'fade_played', 'face_css', 'face_device', 'viewport', 'dpr', 'in_view', 'exposure_frames',
     ...q.labels.map((l) => prefix + l), 'answered', 'intensity', 'free_text', 'rt_ms',
     'check_passed', 'received_at', ...demo.map((d) => `demographic_${d}`), 'user_agent', 'demo_link', 'editor_link'];
   const lines = rows.map((r) => [r.study, r.study_version, r.study_hash, r.participant, r.participant_number, r.answer_id, r.position, r.kind, r.stimulus_id, r.repetition, r.block, r.practice, r.condition,
-    formatEmotions(r.shown), r.mood ? r.mood.join(' ') : '', r.exaggeration, r.face, r.size, r.fade, r.fade_played ?? '',
+    formatEmotions(r.shown), r.mood ? r.mood.join(' ') : '', r.exaggeration, r.face, r.identity, r.size, r.fade, r.fade_played ?? '',
     r.face_css?.join('x') ?? '', r.face_device?.join('x') ?? '', r.viewport?.join('x') ?? '', r.dpr ?? '', r.in_view ?? '', r.exposure_frames ?? '',
     ...q.labels.map((l) => labelColumn(r.response, l)),
     formatEmotions(r.answered), r.intensity ?? '', r.free_text, r.rt_ms, r.check_passed ?? '', r.received_at, ...demo.map((d) => r.demographics[d] ?? ''),

@@ -5,6 +5,7 @@
 // split equally among its picked labels (a tie of two top ratings gives each 0.5), so a row
 // of the confusion table never holds more than its n answers.
 import type { Response } from '../study/answer.js';
+import { faceName, identityOf } from '../study/identity.js';
 import type { EmotionSet, Study } from '../study/types.js';
 import type { ExportRow } from './export.js';
 
@@ -22,6 +23,8 @@ export interface StimulusSummary {
   readonly mood?: readonly [number, number];
   /** The face it was shown on: a built-in face's name, or its Facedata files. */
   readonly face: string;
+  /** The person of the built-in face it was shown as (the identity's short code), when the stimulus names one. */
+  readonly identity?: string;
   /** The one emotion shown (a primary stimulus), else undefined (a blend or neutral). */
   readonly primary?: string;
   readonly intensity?: number;
@@ -80,7 +83,7 @@ export function spread(values: readonly number[]): Spread {
 }
 
 /** Links for a stimulus (links.ts's stimulusLinks with the server's bases). */
-export type LinksFor = (emotions: EmotionSet, mood: readonly [number, number] | undefined, exaggeration: number, face?: string) => { demo: string; editor: string };
+export type LinksFor = (emotions: EmotionSet, mood: readonly [number, number] | undefined, exaggeration: number, face?: string, identity?: string) => { demo: string; editor: string };
 
 export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: LinksFor): Summary {
   const labels = study.question.labels;
@@ -107,13 +110,15 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
       for (const l of labels) mean[l]! += (r.answered[l] ?? 0) / list.length;
     }
     const intensities = list.map((r) => r.intensity).filter((x): x is number => x !== null);
-    const face = def ? ('builtin' in def.face ? def.face.builtin : def.face.facedata.join(' ')) : list[0]?.face ?? 'default';
-    const links = def && linksFor ? linksFor(def.emotions, def.mood, def.exaggeration, face) : { demo: list[0]?.demo_link ?? '', editor: list[0]?.editor_link ?? '' };
+    const face = def ? faceName(def.face) : list[0]?.face ?? 'default';
+    const identity = def ? identityOf(def.face) : list[0]?.identity ?? '';
+    const links = def && linksFor ? linksFor(def.emotions, def.mood, def.exaggeration, face, identity) : { demo: list[0]?.demo_link ?? '', editor: list[0]?.editor_link ?? '' };
     stimuli.push({
       id,
       shown,
       ...(def?.mood && !Object.keys(def.emotions).length && { mood: def.mood }),
       face,
+      ...(identity && { identity }),
       ...(primary && { primary, intensity: shown[primary]! }),
       n: list.length,
       picked,

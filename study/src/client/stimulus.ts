@@ -2,7 +2,7 @@
 // page that shows grimace-face stimuli can follow the same ones):
 //
 // 1. The face is loaded and drawn before it is shown: the element is made hidden, its face (a
-//    built-in one by name, or Facedata files) loads, the expression (or, for a fade, neutral)
+//    built-in one by name, a person by the identity's short code, or Facedata files) loads, the expression (or, for a fade, neutral)
 //    is set, and only then is it made visible. No other face is ever drawn in its place.
 // 2. The page is scrolled so that the whole face is in view before it is shown.
 // 3. A trial's parts, each timed from animation frames: the inter-trial interval (blank,
@@ -24,7 +24,7 @@ import type { Display } from '../study/display.js';
 
 /** A trial's face as the server sends it. */
 export interface StimulusSpec {
-  readonly face: { readonly builtin: string } | { readonly facedata: readonly string[] };
+  readonly face: { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
   /** Values per channel and side in the face's channel order (faces.ts's trialValues). */
   readonly values: readonly number[];
   readonly exaggeration: number;
@@ -81,12 +81,13 @@ async function loadFace(box: HTMLElement, spec: StimulusSpec, label: string): Pr
   el.setAttribute('aria-label', label);
   el.style.setProperty('--face-size', `${spec.size}px`);
   box.style.visibility = 'hidden';
-  const needsLoad = 'facedata' in spec.face || spec.face.builtin !== 'default';
+  const needsLoad = !('builtin' in spec.face) || spec.face.builtin !== 'default';
   const loaded = needsLoad ? new Promise<void>((resolve, reject) => {
     el.addEventListener('loadcomplete', () => resolve(), { once: true });
     el.addEventListener('error', (ev) => reject(new Error(`the face did not load: ${((ev as unknown as CustomEvent<Error>).detail)?.message ?? 'unknown error'}`)), { once: true });
   }) : Promise.resolve();
   if ('facedata' in spec.face) el.setAttribute('facedata', spec.face.facedata.join(' '));
+  else if ('identity' in spec.face) el.setAttribute('identity', spec.face.identity);
   else if (spec.face.builtin !== 'default') el.setAttribute('face', spec.face.builtin);
   box.replaceChildren(el);
   await loaded;

@@ -90,7 +90,7 @@ function publicParticipant(record: StudyRecord, faces: StudyFaces, state: Partic
     trials: state.trials.map((t) => ({
       position: t.position,
       token: t.token,
-      face: 'builtin' in t.face ? { builtin: t.face.builtin } : { facedata: t.face.facedata.map((u) => `/files/${u}`) },
+      face: 'builtin' in t.face ? { builtin: t.face.builtin } : 'identity' in t.face ? { identity: t.face.identity } : { facedata: t.face.facedata.map((u) => `/files/${u}`) },
       values: trialValues(faces.get(faceKey(t.face))!, t),
       exaggeration: t.exaggeration,
       size: t.size,
@@ -256,7 +256,7 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
         for (const c of all) for (const k of ['participants', 'completed', 'answers'] as const) sum[k] += c[k];
         return sendJson(res, 200, {
           counts: sum, trialsPerParticipant: trialCount(record.study), version: records.length > 1 ? 'all' : records[0]!.version,
-          summary: summarise(record.study, rows, (e, m, x, f) => stimulusLinks(bases, e, m, x, f)), title: record.study.title,
+          summary: summarise(record.study, rows, (e, m, x, f, i) => stimulusLinks(bases, e, m, x, f, i)), title: record.study.title,
         });
       }
       if (what === 'export.json') {

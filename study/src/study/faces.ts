@@ -1,12 +1,13 @@
 // The study's faces, loaded and checked when the server starts, as the study file is: a
-// built-in face by name, or Facedata files beside the study file (found, at most
+// built-in face by name, a person of the built-in face (its identity's short code, made with
+// createFace), or Facedata files beside the study file (found, at most
 // MAX_FACE_FILE bytes, read without error, overlays only at relative paths), and every
 // stimulus's emotions or mood shown by its face. A problem names the study file's place and,
 // for a face file, the file's own line and column. What a trial shows travels to the page as
 // numbers in the face's channel order (trialValues), never as emotion names.
 import { readFileSync, statSync } from 'node:fs';
 import { dirname, join, normalize, sep } from 'node:path';
-import { BUILT_IN_FACES, emotionValues, getBuiltInFace, moodToEmotions, parseFacedata, type BuiltInFaceName, type Face } from 'grimace-face';
+import { BUILT_IN_FACES, createFace, emotionValues, getBuiltInFace, moodToEmotions, parseFacedata, type BuiltInFaceName, type Face } from 'grimace-face';
 import { facePath, locate, readablePath, sortProblems, StudyFileError, type Report } from './read.js';
 import type { EmotionSet, FaceSource, Study, Trial } from './types.js';
 
@@ -15,7 +16,7 @@ export const MAX_FACE_FILE = 2 * 1024 * 1024;
 
 /** One key per distinct face of a study. */
 export function faceKey(f: FaceSource): string {
-  return 'builtin' in f ? `builtin:${f.builtin}` : `facedata:${f.facedata.join(' ')}`;
+  return 'builtin' in f ? `builtin:${f.builtin}` : 'identity' in f ? `identity:${f.identity}` : `facedata:${f.facedata.join(' ')}`;
 }
 
 /** A study's faces by faceKey. */
@@ -41,6 +42,14 @@ async function loadFace(source: FaceSource, filesDir: string | undefined, path: 
   if ('builtin' in source) {
     if (!(BUILT_IN_FACES as readonly string[]).includes(source.builtin)) return undefined; // reported by read.ts
     return getBuiltInFace(source.builtin as BuiltInFaceName);
+  }
+  if ('identity' in source) {
+    try {
+      return await createFace(source.identity);
+    } catch (e) {
+      report(path, `${where}: the person ${JSON.stringify(source.identity)} cannot be made: ${(e as Error).message}`);
+      return undefined;
+    }
   }
   if (!filesDir) {
     report(path, `${where}: a face of Facedata files needs the study file's folder (start the server with --study FILE)`);
@@ -133,10 +142,10 @@ export async function checkFaces(study: Study, raw: RawFaces, filesDir: string |
     ...study.attentionChecks.map((s, i) => ({ s: { ...s, mood: undefined }, own: `/attentionChecks/${i}`, raw: raw.attentionChecks?.[i] ?? {}, what: `attentionChecks[${i}]` })),
   ];
   for (const { s, own, raw: r, what } of items) {
-    const face = await faceOf(s.face, facePath(r, own));
+    const face = await faceOf(s.face, facePath(r, own, raw.defaults));
     if (!face) continue;
     const why = shownProblem(face, s.emotions, s.mood);
-    const label = 'builtin' in s.face ? `the built-in face "${s.face.builtin}"` : `the face ${s.face.facedata.join(' + ')}`;
+    const label = 'builtin' in s.face ? `the built-in face "${s.face.builtin}"` : 'identity' in s.face ? `the person ${s.face.identity}` : `the face ${s.face.facedata.join(' + ')}`;
     // The default face's emotions were checked with the file (read.ts), in the same words.
     if (why && !('builtin' in s.face && s.face.builtin === 'default')) report(`${own}/${s.mood && !Object.keys(s.emotions).length ? 'mood' : 'emotions'}`, `${what}: ${label} cannot show this: ${why}`);
   }
@@ -145,8 +154,9 @@ export async function checkFaces(study: Study, raw: RawFaces, filesDir: string |
 
 /** The parts of the raw file checkFaces needs to place its problems. */
 export interface RawFaces {
-  readonly stimuli: readonly { face?: unknown }[];
-  readonly attentionChecks?: readonly { face?: unknown }[];
+  readonly defaults?: { identity?: unknown };
+  readonly stimuli: readonly { face?: unknown; identity?: unknown }[];
+  readonly attentionChecks?: readonly { face?: unknown; identity?: unknown }[];
 }
 
 /** Reads a study file's text and loads and checks its faces. Throws StudyFileError with every problem. */

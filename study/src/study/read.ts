@@ -6,6 +6,7 @@ import Ajv, { type ErrorObject } from 'ajv';
 import { readFileSync } from 'node:fs';
 import { BUILT_IN_FACES, emotionValues, getDefaultFace } from 'grimace-face';
 import { TEXTS } from './texts.js';
+import { identityCode } from './identity.js';
 import { JsonSyntaxError, parseLocated, type LocatedJson, type Position } from './json-locate.js';
 import schema from '../../schema/study.schema.json' with { type: 'json' };
 import type { AttentionCheck, Demographic, EmotionSet, FaceSource, Outcome, Question, Scale, Study } from './types.js';
@@ -148,6 +149,8 @@ function schemaProblems(errors: readonly ErrorObject[], report: (path: string, m
 type RawFace = string | { facedata: string[] };
 interface RawPresentation {
   face?: RawFace;
+  /** A person of the built-in face: `seed:…`, a named identity, or parameters. */
+  identity?: string;
   size?: number;
   fade?: number;
   repeat?: number;
@@ -172,7 +175,7 @@ interface RawStudy {
   conditions?: string[];
   lang?: string;
   texts?: Record<string, string>;
-  attentionChecks?: (Omit<AttentionCheck, 'emotions' | 'face' | 'size'> & { emotions?: EmotionSet; face?: RawFace; size?: number })[];
+  attentionChecks?: (Omit<AttentionCheck, 'emotions' | 'face' | 'size'> & { emotions?: EmotionSet; face?: RawFace; identity?: string; size?: number })[];
   end?: { text?: string; completionCode?: string; codes?: Partial<Record<Outcome, string>>; allowedFailedChecks?: number; redirect?: string; redirectText?: string };
 }
 
@@ -189,11 +192,25 @@ function faceSource(raw: RawFace | undefined, fallback: FaceSource): FaceSource 
   return { facedata: raw.facedata };
 }
 
+/**
+ * A presentation's face: its `identity` (a person of the built-in face, as its short code) or
+ * its `face`, else the fallback; the one written closest to the stimulus wins. An identity
+ * that names no one stays as written: checkMeaning refuses it.
+ */
+function presentedFace(raw: { face?: RawFace | undefined; identity?: string | undefined }, fallback: FaceSource): FaceSource {
+  if (raw.identity === undefined) return faceSource(raw.face, fallback);
+  try {
+    return { identity: identityCode(raw.identity) };
+  } catch {
+    return { identity: raw.identity };
+  }
+}
+
 const DEFAULT_FACE: FaceSource = { builtin: 'default' };
 
 function normalise(raw: RawStudy): Study {
   const d = raw.defaults ?? {};
-  const face = faceSource(d.face, DEFAULT_FACE);
+  const face = presentedFace(d, DEFAULT_FACE);
   const size = d.size ?? 300;
   const q = raw.question;
   return {
@@ -224,7 +241,7 @@ function normalise(raw: RawStudy): Study {
       emotions: s.emotions ?? {},
       ...(s.mood && { mood: s.mood }),
       exaggeration: s.exaggeration ?? 1,
-      face: faceSource(s.face, face),
+      face: presentedFace(s, face),
       size: s.size ?? size,
       fade: s.fade ?? d.fade ?? 0,
       repeat: s.repeat ?? d.repeat ?? 1,
@@ -248,7 +265,7 @@ function normalise(raw: RawStudy): Study {
     conditions: raw.conditions ?? [],
     lang: raw.lang ?? 'en',
     texts: { ...TEXTS, ...raw.texts },
-    attentionChecks: (raw.attentionChecks ?? []).map((c) => ({ ...c, emotions: c.emotions ?? {}, face: faceSource(c.face, face), size: c.size ?? size })),
+    attentionChecks: (raw.attentionChecks ?? []).map(({ identity, ...c }) => ({ ...c, emotions: c.emotions ?? {}, face: presentedFace({ face: c.face, identity }, face), size: c.size ?? size })),
     end: {
       text: raw.end?.text ?? 'Thank you: every answer is saved. You can close this page.',
       codes: { ...(raw.end?.completionCode && { complete: raw.end.completionCode }), ...raw.end?.codes },
@@ -271,9 +288,11 @@ function builtinProblem(set: EmotionSet): string | undefined {
 
 const isDefaultFace = (f: FaceSource): boolean => 'builtin' in f && f.builtin === 'default';
 
-/** Where a presentation's face is written: its own `face`, else the defaults'. */
-export function facePath(raw: { face?: unknown }, own: string): string {
-  return raw.face !== undefined ? `${own}/face` : '/defaults/face';
+/** Where a presentation's face is written: its own `identity` or `face`, else the defaults'. */
+export function facePath(raw: { face?: unknown; identity?: unknown }, own: string, defaults: { identity?: unknown } = {}): string {
+  if (raw.identity !== undefined) return `${own}/identity`;
+  if (raw.face !== undefined) return `${own}/face`;
+  return defaults.identity !== undefined ? '/defaults/identity' : '/defaults/face';
 }
 
 function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
@@ -282,6 +301,7 @@ function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
   const checkFace = (f: FaceSource, path: string): void => {
     if (faceChecked.has(path)) return;
     faceChecked.add(path);
+    if ('identity' in f) return; // checked with its presentation, below
     if ('builtin' in f) {
       if (!(BUILT_IN_FACES as readonly string[]).includes(f.builtin)) report(path, `${readablePath(path)}: ${JSON.stringify(f.builtin)} is not a built-in face; use one of ${BUILT_IN_FACES.map((n) => JSON.stringify(n)).join(', ')}, or { "facedata": [...] }`);
       return;
@@ -292,12 +312,25 @@ function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
       } else if (!/\.xml$/i.test(u)) report(`${path}/facedata/${i}`, `${readablePath(path)}.facedata[${i}]: a Facedata file ends in .xml`);
     });
   };
+  // A person: the identity must name one, and a presentation gives a face or a person, not both.
+  const checkIdentity = (r: { face?: RawFace; identity?: string } | undefined, own: string): void => {
+    if (r?.identity === undefined) return;
+    if (r.face !== undefined) report(`${own}/identity`, `${readablePath(own)}: give "face" or "identity", not both (a person is a person of the built-in face)`);
+    try {
+      identityCode(r.identity);
+    } catch (e) {
+      report(`${own}/identity`, `${readablePath(`${own}/identity`)}: ${JSON.stringify(r.identity.slice(0, 80))} names no one: ${(e as Error).message}; give "seed:" and any text, a named identity, or parameters such as "face_width:0.3 hair:bun"`);
+    }
+  };
+  checkIdentity(raw.defaults, '/defaults');
+  raw.stimuli.forEach((s, i) => checkIdentity(s, `/stimuli/${i}`));
+  raw.attentionChecks?.forEach((c, i) => checkIdentity(c, `/attentionChecks/${i}`));
   if (raw.defaults?.face !== undefined) checkFace(faceSource(raw.defaults.face, DEFAULT_FACE), '/defaults/face');
   study.stimuli.forEach((s, i) => {
-    checkFace(s.face, facePath(raw.stimuli[i]!, `/stimuli/${i}`));
+    checkFace(s.face, facePath(raw.stimuli[i]!, `/stimuli/${i}`, raw.defaults));
     if (raw.stimuli[i]!.emotions && raw.stimuli[i]!.mood) report(`/stimuli/${i}/mood`, `stimuli[${i}]: give "emotions" or "mood", not both (which one shows would be a guess)`);
   });
-  study.attentionChecks.forEach((c, i) => checkFace(c.face, facePath(raw.attentionChecks![i]!, `/attentionChecks/${i}`)));
+  study.attentionChecks.forEach((c, i) => checkFace(c.face, facePath(raw.attentionChecks![i]!, `/attentionChecks/${i}`, raw.defaults)));
   const ids = new Map<string, string>();
   const unique = (id: string, path: string): void => {
     const first = ids.get(id);

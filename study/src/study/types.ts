@@ -5,9 +5,10 @@ export type EmotionSet = Record<string, number>;
 
 /**
  * A face: a built-in one by name (the library's BUILT_IN_FACES; the file's "builtin" means
- * "default"), or Facedata files beside the study file, loaded in order as one face.
+ * "default"), Facedata files beside the study file, loaded in order as one face, or a person
+ * of the built-in face (the file's `identity`, read into its short code: identity.ts).
  */
-export type FaceSource = { readonly builtin: string } | { readonly facedata: readonly string[] };
+export type FaceSource = { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
 
 /** How a participation ended: every trial answered, too many attention checks failed, or consent declined. */
 export type Outcome = 'complete' | 'failedChecks' | 'declined';
