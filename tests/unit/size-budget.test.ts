@@ -33,9 +33,11 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * (compileFace draws a face's default styles: their check, resolveStyles, the compact form's
  * styles and fill ids, the default face's hair as its default style; morphs and the other styles
  * load with identities), plus 40 for the ids of the default face's six fills that its morphs
- * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), rounded up to the next 10.
+ * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), plus 25 measured with
+ * facedata/styles.xml merged in (the built-in face's default styles in the compact data),
+ * rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_840;
+const LIGHT_ENTRY_BUDGET = 28_870;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
