@@ -21,3 +21,5 @@ export { THEME_NAME, channelNameProblem } from './facedata/names.js';
 export { DRAW_COMMANDS, POINT_COUNT } from './facedata/types.js';
 export { hexColor, themeColors } from './render/color.js';
 export { overlaySource } from './render/url.js';
+// A face of one's own as one of its people (the editor's identity panel): the main entry's createFace does this for the built-in face.
+export { applyIdentity } from './identity/apply.js';

@@ -11,6 +11,7 @@ import { createInspector } from './inspector.js';
 import { createTable } from './table.js';
 import { createPreview } from './preview.js';
 import { createChecks } from './checks.js';
+import { createIdentityPanel } from './identity-panel.js';
 import { OpenError, download, facedataFiles, forgetUnrestored, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, withImageFiles, type Opened, type Unrestored } from './io.js';
 import { $, h, perFrame } from './dom.js';
 import { channelKeys, parseLink, toEmotionSet } from '../state.js';
@@ -72,6 +73,11 @@ async function start(): Promise<void> {
   const table = createTable($('#table'), state, reportEdit);
   const preview = createPreview($('#preview-sliders'), $('#strip'), state);
   const checks = createChecks($('#checks'), state, new URL('build/editor-checks.js', location.href).href);
+  // (its save is the toolbar's, below: a person is saved like any face)
+  const identityPanel = createIdentityPanel($('#identity'), state, {
+    save: (definition, name) => save('one', definition, name),
+    note: (message) => report(message, [], 'note'),
+  });
 
   const undoButton = $<HTMLButtonElement>('#undo'), redoButton = $<HTMLButtonElement>('#redo');
   const debugBox = $<HTMLInputElement>('#debug');
@@ -124,6 +130,7 @@ async function start(): Promise<void> {
     if (kinds.has('face') || kinds.has('selection')) { outline.render(); inspector.render(); table.render(); }
     if (kinds.has('face') || kinds.has('preview')) preview.render();
     if (kinds.has('face')) checks.render();
+    if (kinds.has('face') || kinds.has('identity') || kinds.has('preview')) identityPanel.render();
     toolbar();
   });
   state.subscribe((kinds) => {
@@ -192,21 +199,24 @@ async function start(): Promise<void> {
   debugBox.addEventListener('change', () => state.setDebug(debugBox.checked));
 
   const snippetEl = $('#snippet');
-  const save = async (split: 'one' | 'original'): Promise<void> => {
+  /** Saves the face (or, from the identity panel, a person: a face of its own, which leaves the face being edited unsaved as it was). */
+  async function save(split: 'one' | 'original', face?: FaceDefinition, name?: string): Promise<void> {
     try {
-      const { definition, images, problems } = await withImageFiles(state.definition);
-      const files = facedataFiles(definition, split);
+      const { definition, images, problems } = await withImageFiles(face ?? state.definition);
+      const files = facedataFiles(definition, split, name);
       for (const f of [...files, ...images]) download(f);
       snippetEl.textContent = snippet(files);
-      state.markSaved();
-      keep();
+      if (!face) {
+        state.markSaved();
+        keep();
+      }
       const saved = `Saved ${[...files, ...images].map((f) => f.name).join(', ')}.`;
       if (problems.length) report(`${saved} ${problems.join(' ')}`);
       else report(saved, [], 'note');
     } catch (e) {
       report(`The face could not be written: ${e instanceof Error ? e.message : String(e)}`);
     }
-  };
+  }
   $('#save-one').addEventListener('click', () => void save('one'));
   $('#save-split').addEventListener('click', () => void save('original'));
   $('#copy-snippet').addEventListener('click', async () => {
@@ -246,7 +256,7 @@ async function start(): Promise<void> {
     const set = toEmotionSet(link.values, keys);
     state.setPreview(Object.keys(set).length || !link.mood ? set : moodForFace(state.face, link.mood.valence, link.mood.arousal));
   }
-  for (const k of ['face', 'selection', 'preview', 'view'] as const) pending.add(k);
+  for (const k of ['face', 'selection', 'preview', 'identity', 'view'] as const) pending.add(k);
   canvas.render();
   preview.renderStrip();
   renderViews();

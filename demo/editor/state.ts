@@ -1,5 +1,6 @@
 // The editor's state: ONE editable face definition with its undo history, plus what is not
-// part of the face (the selection, the preview's emotion set, view options). Every view renders
+// part of the face (the selection, the preview's emotion set, the identity the identity panel
+// shows, view options). Every view renders
 // from it: a change notifies the views, which each redraw what they show from the definition.
 // An edit that would not compile is refused with its message, so the history only holds faces
 // that draw. Pure (no DOM): the Node tests drive it directly.
@@ -9,10 +10,11 @@ import { History } from './history.js';
 import { explainRefusal } from './explain.js';
 import type { Selection } from './selection.js';
 import { channelDefs } from './edits.js';
+import { fitIdentity, type Identity } from './identity.js';
 
 export type { Selection } from './selection.js';
 
-export type ChangeKind = 'face' | 'selection' | 'preview' | 'view';
+export type ChangeKind = 'face' | 'selection' | 'preview' | 'identity' | 'view';
 export type Listener = (kinds: ReadonlySet<ChangeKind>) => void;
 
 export interface EditResult {
@@ -28,6 +30,7 @@ export class EditorState {
   #face: CompiledFace;
   #selection: Selection | undefined;
   #preview: Record<string, number> = {};
+  #identity: Identity = {};
   /** The file names the face was read from (the split the writer can keep). */
   names: readonly string[];
   /** The definition as last saved or opened: the work is unsaved while the present differs. */
@@ -60,6 +63,11 @@ export class EditorState {
 
   get preview(): Readonly<Record<string, number>> {
     return this.#preview;
+  }
+
+  /** Who the identity panel shows (morph values, styles, colours), fitted to the face: not part of the face until saved as one. */
+  get identity(): Identity {
+    return this.#identity;
   }
 
   get dirty(): boolean {
@@ -121,7 +129,8 @@ export class EditorState {
     this.#saved = definition;
     this.#selection = undefined;
     this.#preview = {};
-    this.#notify('face', 'selection', 'preview');
+    this.#identity = {};
+    this.#notify('face', 'selection', 'preview', 'identity');
   }
 
   /** The present is saved (downloaded): no longer unsaved. */
@@ -138,6 +147,12 @@ export class EditorState {
   setPreview(set: Record<string, number>): void {
     this.#preview = Object.fromEntries(Object.entries(set).filter(([k, v]) => v > 0 && this.#face.channelIndex.has(k.replace(/\.(left|right)$/, ''))));
     this.#notify('preview');
+  }
+
+  /** The identity to show; what the face lacks is dropped, values are clamped to their morphs' ranges. */
+  setIdentity(identity: Identity): void {
+    this.#identity = fitIdentity(this.definition, identity);
+    this.#notify('identity');
   }
 
   setDebug(on: boolean): void {
@@ -178,6 +193,11 @@ export class EditorState {
     if (Object.keys(preview).length !== Object.keys(this.#preview).length) {
       this.#preview = preview;
       this.#pending.add('preview');
+    }
+    const identity = fitIdentity(this.definition, this.#identity);
+    if (JSON.stringify(identity) !== JSON.stringify(this.#identity)) {
+      this.#identity = identity;
+      this.#pending.add('identity');
     }
   }
 }
