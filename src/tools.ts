@@ -23,3 +23,4 @@ export { hexColor, themeColors } from './render/color.js';
 export { overlaySource } from './render/url.js';
 // A face of one's own as one of its people (the editor's identity panel): the main entry's createFace does this for the built-in face.
 export { applyIdentity } from './identity/apply.js';
+export { lineForSkin } from './identity/parameters.js';

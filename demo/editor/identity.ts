@@ -4,7 +4,7 @@
 // person as a face of its own (applyIdentity, with no morphs or styles left to apply twice),
 // and the identity as text. No DOM: the Node tests drive it.
 import { formatIdentity, hashSeed, IDENTITY_CHOICES, IDENTITY_COLORS, IDENTITY_PARAMETERS, identityFromSeed, parseIdentity, type FaceDefinition, type Identity } from '../../src/index.js';
-import { applyIdentity, hexColor, themeColors } from '../../src/tools.js';
+import { applyIdentity, hexColor, lineForSkin, themeColors } from '../../src/tools.js';
 
 export type { Identity } from '../../src/index.js';
 
@@ -75,7 +75,7 @@ export function fitIdentity(def: FaceDefinition, identity: Identity): Identity {
   const values: Record<string, number> = {};
   for (const [id, v] of Object.entries(identity.values ?? {})) {
     const m = morphs.get(id);
-    const at = m && Number.isFinite(v) ? round(Math.min(m.max, Math.max(m.min, v))) : 0;
+    const at = m && Number.isFinite(v) ? Math.min(m.max, Math.max(m.min, v)) : 0;
     if (at !== 0) values[id] = at;
   }
   const styles: Record<string, string> = {};
@@ -122,7 +122,11 @@ export function randomIdentity(def: FaceDefinition, seed: string): Identity {
  * draws the same person.
  */
 export function personDefinition(def: FaceDefinition, identity: Identity): FaceDefinition {
-  const { morphs: _m, styles: _s, ...person } = applyIdentity(def, fitIdentity(def, identity));
+  const fitted = fitIdentity(def, identity);
+  // the ink a skin tone needs, as createFace gives it, where the face has an ink slot and the identity none
+  const skin = fitted.colors?.['skin'];
+  const line = skin !== undefined && fitted.colors?.['line'] === undefined && themeColors(def).has('line') ? lineForSkin(skin) : undefined;
+  const { morphs: _m, styles: _s, ...person } = applyIdentity(def, line === undefined ? fitted : { ...fitted, colors: { ...fitted.colors, line } });
   return person;
 }
 

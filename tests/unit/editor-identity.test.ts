@@ -3,14 +3,14 @@
 // the string that says it (the short code, or the readable spelling for morphs the code has no
 // place for) and the person as a face of its own.
 import { describe, expect, it } from 'vitest';
-import { compileFace, formatIdentity, getDefaultFace, identityFromSeed, IDENTITY_PARAMETERS, parseIdentity, renderSVG } from '../../src/index.js';
+import { compileFace, createFace, formatIdentity, getDefaultFace, identityFromSeed, IDENTITY_PARAMETERS, parseIdentity, readFacedata, renderSVG } from '../../src/index.js';
 import type { FaceDefinition, MorphDef, StyleDef } from '../../src/index.js';
 import { fitIdentity, identityControls, identityText, personDefinition, randomIdentity, snapIdentity } from '../../demo/editor/identity.js';
 import { EditorState } from '../../demo/editor/state.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
 /** The built-in face as the editor opens it: from its files, with every morph and style. */
-const DEF = readBuiltInFace('default').face.definition;
+const DEF = readFacedata(readBuiltInFace('default').sources);
 const loc = { file: 'own.xml', line: 1, column: 1 };
 /** The built-in face with a morph and a kind of style of its own, which the library's tables do not know. */
 const OWN: FaceDefinition = {
@@ -85,5 +85,18 @@ describe('the identity as text, and the person as a face', () => {
     expect(drawn).not.toBe(renderSVG(getDefaultFace(), { joy: 0.5 }, { idPrefix: 'p' }));
     // compiled again (as a saved file would be): the same person, not the defaults applied over it
     expect(renderSVG(compileFace(personDefinition(def, {})), { joy: 0.5 }, { idPrefix: 'p' })).toBe(drawn);
+  });
+
+  it('draws the built-in face\'s person as createFace does (the ink a deep skin tone needs too)', async () => {
+    // every path with its colours (the overlays' images are files here, data: URLs in createFace's face)
+    const paths = (svg: string): string[] => svg.match(/<path [^>]*>/g) ?? [];
+    for (const seed of ['kofi@example.org', 'ada@example.org']) {
+      const identity = identityFromSeed(seed);
+      const mine = paths(renderSVG(compileFace(personDefinition(DEF, identity)), { fear: 0.7 }, { idPrefix: 'p' }));
+      expect(mine.length).toBeGreaterThan(20);
+      expect(mine).toEqual(paths(renderSVG(await createFace(identity), { fear: 0.7 }, { idPrefix: 'p' })));
+    }
+    const deep = personDefinition(DEF, { colors: { skin: 0x4e2c1d } });
+    expect(renderSVG(compileFace(deep), {}, { idPrefix: 'p' })).toContain('#140c08');
   });
 });
