@@ -11,6 +11,7 @@ import { type Field, type Path, FieldError, checkField, colorFields, mappingFiel
 import { mappingPlot } from './plot.js';
 import { h } from './dom.js';
 import { overlayFileName, readImage } from './io.js';
+import { overlayAt, overlayPath } from './selection.js';
 
 /** What else of the face is called `name` (an emotion other than emotion `self`, an action, an expression), for a message. */
 function channelOwner(def: FaceDefinition, name: string, self: number): string | undefined {
@@ -261,11 +262,12 @@ export function sections(def: FaceDefinition, sel: Selection, { state, edit }: S
       // An image over the face (the hair): where it goes, its size and tint, and its picture,
       // which "Replace image…" swaps for a file from disk (kept in the face as a data: URL
       // until it is saved: saving writes it as a file of its own next to the Facedata).
-      const p: Path = ['overlays', sel.index];
-      const o = def.overlays[sel.index]!;
-      const shown = (d: FaceDefinition): string => { const u = d.overlays[sel.index]?.url ?? ''; return u.startsWith('data:') ? `${u.slice(5, u.search(/[;,]/))} from a file (saved as ${overlayFileName(d.overlays[sel.index]!)})` : u; };
+      const p: Path = overlayPath(sel);
+      const o = overlayAt(def, sel)!;
+      const shown = (d: FaceDefinition): string => { const u = overlayAt(d, sel)?.url ?? ''; return u.startsWith('data:') ? `${u.slice(5, u.search(/[;,]/))} from a file (saved as ${overlayFileName(overlayAt(d, sel)!)})` : u; };
+      const style = sel.style === undefined ? undefined : def.styles?.[sel.style];
       return [{
-        title: `Overlay ${o.id}`,
+        title: style ? `Overlay ${o.id} (style ${style.kind} ${style.id})` : `Overlay ${o.id}`,
         fields: [readonlyField('image', shown), numberField('x', [...p, 'x']), numberField('y', [...p, 'y']), numberField('scale', [...p, 'scale'], 0.05), numberField('alpha', [...p, 'alpha'], 0.05),
           optionalNumber('width', [...p, 'width']), optionalNumber('height', [...p, 'height']),
           ...(o.tint ? colorFields('tint', [...p, 'tint']) : [])],

@@ -65,13 +65,17 @@ export async function openFiles(files: readonly File[], imageBase = new URL('fac
   const sources = await Promise.all(xml.map(async (f) => ({ xml: await f.text(), url: f.name })));
   const opened = read(sources);
   const byName = new Map(images.map((f) => [f.name, f]));
-  const overlays = await Promise.all(opened.definition.overlays.map(async (o) => {
+  const shown = async (o: OverlayDef): Promise<OverlayDef> => {
     const name = baseName(o.url);
     const file = byName.get(name) ?? (extensionOf(name) ? undefined : byName.get(`${name}.svg`) ?? byName.get(`${name}.png`));
     if (file) return { ...o, url: await readImage(file) };
     return { ...o, baseUrl: new URL(o.baseUrl ?? '', imageBase).href };
-  }));
-  return { ...opened, definition: { ...opened.definition, overlays } };
+  };
+  // the face's own overlays and its styles' (the default face's hair is its default hair style)
+  const def = opened.definition;
+  const overlays = await Promise.all(def.overlays.map(shown));
+  const styles = def.styles && await Promise.all(def.styles.map(async (st) => (st.overlays.length ? { ...st, overlays: await Promise.all(st.overlays.map(shown)) } : st)));
+  return { ...opened, definition: { ...def, overlays, ...(styles && { styles }) } };
 }
 
 /** An image file as a data: URL, of a type an overlay may show. */
@@ -91,7 +95,7 @@ export function readImage(file: File, types: readonly string[] = Object.values(I
 
 /** The folder a definition's overlay images are found in, if it has an absolute one. */
 export function imageBaseOf(def: FaceDefinition): string | undefined {
-  const base = def.overlays.find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
+  const base = [...def.overlays, ...(def.styles ?? []).flatMap((st) => st.overlays)].find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
   return base ? new URL('.', base).href : undefined;
 }
 
@@ -126,18 +130,20 @@ export interface ImageFile {
 
 /**
  * The definition as it is saved, with the image files to save next to it: every overlay image
- * the face shows from a file of its own (a data: URL from "Replace image…" or from opened files,
+ * the face shows (its styles' too: the built-in face's hair is its default hair style) from a file of its own (a data: URL from "Replace image…" or from opened files,
  * or a relative URL such as the built-in face's hair) is saved as `ID.svg` (or .png …) and the
  * Facedata names that file, so the saved files make the whole face wherever they are put. An
  * image at an absolute http(s) URL stays where it is. `problems`: the images that could not be
  * read, each saying why and what to do; their overlays keep the URL they had.
  */
 export async function withImageFiles(definition: FaceDefinition, fetchImage: typeof fetch = (u) => fetch(u)): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
-  const images: ImageFile[] = [], problems: string[] = [];
-  const overlays = await Promise.all(definition.overlays.map(async (o): Promise<OverlayDef> => {
+  const problems: string[] = [];
+  // each overlay's image in the definition's order (the fetches end in any order)
+  const found = new Map<OverlayDef, ImageFile>();
+  const saved = async (o: OverlayDef): Promise<OverlayDef> => {
     if (o.url.startsWith('data:')) {
       const name = overlayFileName(o);
-      images.push({ name, blob: dataUrlBlob(o.url) });
+      found.set(o, { name, blob: dataUrlBlob(o.url) });
       return { ...o, url: name };
     }
     if (/^[a-z][\w+.-]*:/i.test(o.url)) return o; // absolute: it loads from there
@@ -163,10 +169,13 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     const blob = await response.blob();
     const type = (response.headers.get('content-type') ?? blob.type).split(';')[0]!.trim();
     const name = overlayFileName({ ...o, url: baseName(response.url || source.href) }, type);
-    images.push({ name, blob });
+    found.set(o, { name, blob });
     return { ...o, url: name };
-  }));
-  return images.length ? { definition: { ...definition, overlays }, images, problems } : { definition, images, problems };
+  };
+  const overlays = await Promise.all(definition.overlays.map(saved));
+  const styles = definition.styles && await Promise.all(definition.styles.map(async (st) => (st.overlays.length ? { ...st, overlays: await Promise.all(st.overlays.map(saved)) } : st)));
+  const images = [...definition.overlays, ...(definition.styles ?? []).flatMap((st) => st.overlays)].flatMap((o) => found.get(o) ?? []);
+  return images.length ? { definition: { ...definition, overlays, ...(styles && { styles }) }, images, problems } : { definition, images, problems };
 }
 
 function dataUrlBlob(url: string): Blob {
@@ -175,6 +184,17 @@ function dataUrlBlob(url: string): Blob {
   const type = head.split(';')[0] || 'application/octet-stream';
   if (/;base64$/i.test(head)) return new Blob([Uint8Array.from(atob(body), (c) => c.charCodeAt(0))], { type });
   return new Blob([decodeURIComponent(body)], { type });
+}
+
+/** Time between two downloads of one save: Chromium drops the downloads of a burst past ten. */
+const DOWNLOAD_GAP_MS = 150;
+
+/** Downloads the files in order, a little apart, so that a face with many images (hair styles) arrives whole. */
+export async function downloadAll(files: readonly (FacedataFile | ImageFile)[]): Promise<void> {
+  for (const [i, f] of files.entries()) {
+    if (i > 0) await new Promise((r) => setTimeout(r, DOWNLOAD_GAP_MS));
+    download(f);
+  }
 }
 
 export function download(file: FacedataFile | ImageFile): void {

@@ -12,7 +12,7 @@ import { createTable } from './table.js';
 import { createPreview } from './preview.js';
 import { createChecks } from './checks.js';
 import { createIdentityPanel } from './identity-panel.js';
-import { OpenError, download, facedataFiles, forgetUnrestored, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, withImageFiles, type Opened, type Unrestored } from './io.js';
+import { OpenError, download, downloadAll, facedataFiles, forgetUnrestored, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, withImageFiles, type Opened, type Unrestored } from './io.js';
 import { $, h, perFrame } from './dom.js';
 import { channelKeys, parseLink, toEmotionSet } from '../state.js';
 
@@ -204,7 +204,7 @@ async function start(): Promise<void> {
     try {
       const { definition, images, problems } = await withImageFiles(face ?? state.definition);
       const files = facedataFiles(definition, split, name);
-      for (const f of [...files, ...images]) download(f);
+      await downloadAll([...files, ...images]);
       snippetEl.textContent = snippet(files);
       if (!face) {
         state.markSaved();

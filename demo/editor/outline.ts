@@ -14,7 +14,7 @@ function structure(def: FaceDefinition): string {
     def.features.map((f) => [f.zindex, f.segments.map((s) => [s.id, s.spline.type, s.spline.points.map((p) => p.node)])]),
     def.muscleGroups.map((g) => [g.id, g.muscles.map((m) => m.id)]),
     def.emotions.map((e) => e.label), def.actions.map((a) => a.id), (def.visemes ?? []).map((v) => v.id), def.expressions.map((e) => e.id),
-    def.overlays.map((o) => o.id),
+    def.overlays.map((o) => o.id), (def.styles ?? []).map((st) => st.overlays.map((o) => o.id)),
   ]);
 }
 
@@ -53,7 +53,11 @@ export function createOutline(root: HTMLElement, state: EditorState): { render()
     const actions = def.actions.map((a, i) => item(a.id, { kind: 'channel', channel: 'actions', index: i }, a.label ?? ''));
     const visemes = (def.visemes ?? []).map((v, i) => item(v.id, { kind: 'channel', channel: 'visemes', index: i }, v.label ?? ''));
     const expressions = def.expressions.map((e, i) => item(e.id, { kind: 'expression', index: i }));
-    const overlays = def.overlays.map((o, i) => item(o.id, { kind: 'overlay', index: i }, 'image'));
+    const overlays = [
+      ...def.overlays.map((o, i) => item(o.id, { kind: 'overlay', index: i }, 'image')),
+      // the styles' overlays (hair styles), each with its style
+      ...(def.styles ?? []).flatMap((st, s) => st.overlays.map((o, i) => item(o.id, { kind: 'overlay', index: i, style: s }, `${st.kind} ${st.id}`))),
+    ];
     root.replaceChildren(h('div', { class: 'tree' },
       branch('features', 'Features', features, open),
       branch('muscles', 'Muscle groups', groups, open),

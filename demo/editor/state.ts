@@ -8,7 +8,7 @@ import { compileFace, type FaceDefinition } from '../../src/index.js';
 import type { CompiledFace } from '../../src/tools.js';
 import { History } from './history.js';
 import { explainRefusal } from './explain.js';
-import type { Selection } from './selection.js';
+import { overlayAt, type Selection } from './selection.js';
 import { channelDefs } from './edits.js';
 import { fitIdentity, type Identity } from './identity.js';
 
@@ -225,6 +225,6 @@ export function selectionExists(def: FaceDefinition, s: Selection): boolean {
     case 'expression':
       return s.index < def.expressions.length;
     case 'overlay':
-      return s.index < def.overlays.length;
+      return overlayAt(def, s) !== undefined;
   }
 }

@@ -6,9 +6,29 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, BrowserContext, Download, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
+import { readFacedata } from 'grimace-face';
 import { type DemoServer, comparePng, downloaded, stableScreenshot, useDemo } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
+
+/**
+ * A built-in face's Facedata files (its index.json's order) and the images a save writes next
+ * to them: one per overlay, the face's own and then its styles' (the default face's hair styles).
+ */
+function builtInFiles(name: 'default' | 'rosa'): { xml: string[]; images: string[] } {
+  const dir = join(import.meta.dirname, '../../facedata', name === 'default' ? '' : `faces/${name}`);
+  const xml = (JSON.parse(readFileSync(join(dir, 'index.json'), 'utf8')) as { files: string[] }).files;
+  const def = readFacedata(xml.map((f) => ({ xml: readFileSync(join(dir, f), 'utf8'), url: f })));
+  return { xml, images: [...def.overlays, ...(def.styles ?? []).flatMap((st) => st.overlays)].map((o) => `${o.id}.svg`) };
+}
+const DEFAULT = builtInFiles('default');
+/** What saving the default face downloads: its files, then its images. */
+const SPLIT = DEFAULT.xml.length + DEFAULT.images.length, ONE = 1 + DEFAULT.images.length;
+/** Every overlay of the editor's face, its styles' too, in the page. */
+const OVERLAYS = () => {
+  const def = (window as unknown as { editor: { definition: { overlays: Record<string, unknown>[]; styles?: { overlays: Record<string, unknown>[] }[] } } }).editor.definition;
+  return [...def.overlays, ...(def.styles ?? []).flatMap((st) => st.overlays)];
+};
 
 // A browser of its own: closing a page through its beforeunload dialog (below) has ended its
 // browser in full runs on a busy machine; one of its own keeps that from reaching other files.
@@ -87,7 +107,7 @@ describe('face editor', () => {
   it('opens the built-in face in its files, with a handle per node, the outline, the table, the strip, and no console errors', async () => {
     const e = await openEditor();
     const { page } = e;
-    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, visemes.xml, expressions.xml');
+    expect(await page.locator('#face-title').textContent()).toBe(DEFAULT.xml.join(', '));
     expect(await page.locator('.handle.node[data-node="lip_upper:3"]').count()).toBe(2); // both halves
     expect(await page.locator('.handle.muscle-point').count()).toBeGreaterThan(30);
     // a shared node is one handle that lists every segment using it
@@ -223,7 +243,7 @@ describe('face editor', () => {
     expect(await page.locator('#inspector h3').first().textContent()).toBe('aa → jaw_speech');
     await page.locator('#inspector input[id$="term_1_value"]').fill('0.55');
     await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { visemes: { id: string; influences: { mapping: { terms: { value: number }[] } }[] }[] } } }).editor.definition.visemes.find((v) => v.id === 'aa')!.influences[0]!.mapping.terms[0]!.value)).toBe(0.55);
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
+    const split = (await saved(page, '#save-split', SPLIT)).filter((f) => f.name.endsWith('.xml'));
     const file = split.find((f) => f.name === 'visemes.xml')!.xml;
     expect(file.match(/<viseme id="/g)).toHaveLength(15);
     expect(file).toMatch(/<viseme id="aa" label="a as in father">\s*<addinfluence group="mouth" muscle="jaw_speech" priority="1">\s*<mapping type="polynomial"><values x0="0"\/><param exponent="1" value="0.55"\/><\/mapping>/);
@@ -238,11 +258,11 @@ describe('face editor', () => {
     // the saved Facedata names the hair's file (hair.svg, not "hair"): no .png to fall back on
     const edited = withoutFallbacks(await drawing(page));
     expect(await page.locator('#unsaved').isVisible()).toBe(true);
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
-    expect(split.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml']);
+    const split = (await saved(page, '#save-split', SPLIT)).filter((f) => f.name.endsWith('.xml'));
+    expect(split.map((f) => f.name)).toEqual(DEFAULT.xml);
     expect(await page.locator('#unsaved').isVisible()).toBe(false);
-    expect(await page.locator('#snippet').textContent()).toContain('<grimace-face facedata="muscles.xml features.xml emotions.xml actions.xml visemes.xml expressions.xml">');
-    const one = (await saved(page, '#save-one', 2)).filter((f) => f.name.endsWith('.xml'));
+    expect(await page.locator('#snippet').textContent()).toContain(`<grimace-face facedata="${DEFAULT.xml.join(' ')}">`);
+    const one = (await saved(page, '#save-one', ONE)).filter((f) => f.name.endsWith('.xml'));
     expect(one).toHaveLength(1);
     // back to the built-in face, then the saved files again (without their image: the hair is
     // looked for where the face that was open found it)
@@ -262,7 +282,7 @@ describe('face editor', () => {
   it('shows the face asked for last when two opens overlap (a slow built-in face, then files)', async () => {
     const e = await openEditor();
     const { page } = e;
-    const split = (await saved(page, '#save-split', 7)).filter((f) => f.name.endsWith('.xml'));
+    const split = (await saved(page, '#save-split', SPLIT)).filter((f) => f.name.endsWith('.xml'));
     // The built-in face's index is held until the files have been opened and drawn.
     let release!: () => void;
     const held = new Promise<void>((r) => { release = r; });
@@ -274,9 +294,9 @@ describe('face editor', () => {
     await page.locator('#open-files').setInputFiles(split.map((f) => ({ name: f.name, mimeType: 'application/xml', buffer: Buffer.from(f.xml) })));
     const title = split.map((f) => f.name).join(', ');
     await expect.poll(() => page.locator('#face-title').textContent()).toBe(title);
-    // The title is the built-in face's too (the same six names): wait for the files themselves,
+    // The title is the built-in face's too (the same names): wait for the files themselves,
     // which name their hair "hair.svg" (the built-in face "hair", drawn with a fallback), and their drawing.
-    await expect.poll(() => page.evaluate(() => (window as any).editor.definition.overlays.map((o: { url: string }) => o.url))).toEqual(['hair.svg']);
+    await expect.poll(() => page.evaluate(OVERLAYS).then((list) => list.map((o) => o.url))).toEqual(DEFAULT.images);
     await expect.poll(async () => /data-fallback/.test(await drawing(page))).toBe(false);
     const files = await drawing(page);
     release();
@@ -308,13 +328,14 @@ describe('face editor', () => {
     await page.addStyleTag({ content: '.handle-layer { display: none }' });
     const picture = () => stableScreenshot(page, 'svg.canvas');
     const shown = await picture();
-    const split = await saved(page, '#save-split', 7);
-    expect(split.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml', 'hair.svg']);
-    expect(split[1]!.xml).toMatch(/<overlay id="hair" url="hair\.svg"/);
-    expect(split[6]!.bytes.equals(readFileSync(join(import.meta.dirname, '../../facedata', name === 'default' ? '' : `faces/${name}`, 'hair.svg')))).toBe(true);
+    const own = builtInFiles(name as 'default' | 'rosa');
+    const split = await saved(page, '#save-split', own.xml.length + own.images.length);
+    expect(split.map((f) => f.name)).toEqual([...own.xml, ...own.images]);
+    expect(split.find((f) => f.xml.includes('<overlay id="hair"'))!.xml).toMatch(/<overlay id="hair" url="hair\.svg"/);
+    expect(split.find((f) => f.name === 'hair.svg')!.bytes.equals(readFileSync(join(import.meta.dirname, '../../facedata', name === 'default' ? '' : `faces/${name}`, 'hair.svg')))).toBe(true);
     expect(await page.locator('#messages').textContent()).toContain('hair.svg');
-    const one = await saved(page, '#save-one', 2);
-    expect(one.map((f) => f.name)).toEqual(['face.xml', 'hair.svg']);
+    const one = await saved(page, '#save-one', 1 + own.images.length);
+    expect(one.map((f) => f.name)).toEqual(['face.xml', ...own.images]);
     // opened again where the other face's images are (so nothing but the saved files can give its hair)
     for (const files of [split, one]) {
       await openBuiltin(other);
@@ -335,13 +356,14 @@ describe('face editor', () => {
   it('says which overlay image it could not save, and why, and still saves the face', async () => {
     const e = await openEditor();
     const { page } = e;
-    // the face's hair named at a URL that is not there
+    // the face's hair (its default hair style's) named at a URL that is not there
     await page.evaluate(() => {
       const ed = (window as any).editor;
-      ed.edit('hair elsewhere', (d: any) => ({ ...d, overlays: d.overlays.map((o: any) => ({ ...o, url: 'gone/hair.svg' })) }));
+      const gone = (o: any) => (o.id === 'hair' ? { ...o, url: 'gone/hair.svg' } : o);
+      ed.edit('hair elsewhere', (d: any) => ({ ...d, overlays: d.overlays.map(gone), styles: d.styles?.map((st: any) => ({ ...st, overlays: st.overlays.map(gone) })) }));
     });
-    const files = await saved(page, '#save-split', 6);
-    expect(files[1]!.xml).toMatch(/<overlay id="hair" url="gone\/hair\.svg"/);
+    const files = await saved(page, '#save-split', SPLIT - 1);
+    expect(files.find((f) => f.xml.includes('<overlay id="hair"'))!.xml).toMatch(/<overlay id="hair" url="gone\/hair\.svg"/);
     const message = await page.locator('#messages').textContent();
     expect(message).toMatch(/The image of the overlay "hair" is not saved: \S*gone\/hair\.svg answered HTTP 404\. The saved Facedata still names it as "gone\/hair\.svg": put that image next to the saved files\./);
     expect(e.problems.filter((p) => !/404|gone\/hair/.test(p))).toEqual([]);
@@ -389,7 +411,7 @@ describe('face editor', () => {
     const far = await type('width', '1e9');
     expect(far.message).toBe('Segment head_crown, width: 1e9 is too far: a face\'s numbers lie within ±1000000');
     // nothing of it reached the face, which still saves and opens again
-    const files = await saved(page, '#save-one', 2);
+    const files = await saved(page, '#save-one', ONE);
     expect(files[0]!.xml).not.toContain('my skin');
     expect(files[0]!.xml).toContain('label="grief"');
     expect(feature).toBeGreaterThanOrEqual(0);
@@ -663,11 +685,12 @@ describe('face editor', () => {
     await expect.poll(() => drawing(page)).not.toBe(first);
     const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; baseUrl: string; x: number }[] } } }).editor.definition.overlays[0]!);
     expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/features.xml', -230]);
-    expect(await page.locator('#face-title').textContent()).toBe('muscles.xml, features.xml, emotions.xml, actions.xml, visemes.xml, expressions.xml');
+    expect(await page.locator('#face-title').textContent()).toBe(builtInFiles('rosa').xml.join(', '));
     await expect.poll(() => page.locator('#checks').textContent()).toContain('Every rule holds');
     await page.locator('#builtin-name').selectOption('default');
     await page.locator('#open-builtin').click();
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; x: number }[] } } }).editor.definition.overlays.map((o) => [o.url, o.x]))).toEqual([['hair', -190]]);
+    // the default face's hair is its default hair style's overlay
+    await expect.poll(() => page.evaluate(OVERLAYS).then((list) => list.filter((o) => o.id === 'hair').map((o) => [o.url, o.x]))).toEqual([['hair', -190]]);
     expect(e.problems).toEqual([]);
     await e.close();
   });
@@ -676,12 +699,15 @@ describe('face editor', () => {
     const e = await openEditor();
     const { page } = e;
     await page.locator('#outline details[data-branch="overlays"] > summary').click();
-    await page.locator('#outline button[data-select=\'{"kind":"overlay","index":0}\']').click();
+    // the hair: the default hair style's overlay
+    const short = await page.evaluate(() => (window as any).editor.definition.styles.findIndex((st: any) => st.kind === 'hair' && st.id === 'short'));
+    await page.locator(`#outline button[data-select='{"kind":"overlay","index":0,"style":${short}}']`).click();
     await frames(page);
-    expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair');
+    expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair (style hair short)');
+    const hair = () => page.evaluate(OVERLAYS).then((list) => list.find((o) => o.id === 'hair')!);
     const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50" viewBox="0 0 100 50"><rect x="5" y="5" width="90" height="40" fill="#ffffff" stroke="#262626"/></svg>';
     await page.locator('#overlay-file-0').setInputFiles({ name: 'long-hair.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url.slice(0, 19))).toBe('data:image/svg+xml;');
+    await expect.poll(() => hair().then((o) => String(o.url).slice(0, 19))).toBe('data:image/svg+xml;');
     await frames(page);
     await expect.poll(() => drawing(page)).toContain('data:image/svg+xml');
     // its place and size in face units, in the inspector
@@ -689,16 +715,16 @@ describe('face editor', () => {
       await page.locator('#inspector').getByLabel(label, { exact: true }).fill(value);
     }
     await frames(page);
-    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: Record<string, unknown>[] } } }).editor.definition.overlays[0]!);
+    const overlay = await hair();
     expect({ x: overlay.x, y: overlay.y, width: overlay.width, height: overlay.height }).toEqual({ x: -50, y: -260, width: 100, height: 50 });
     // saved: the Facedata names the image file, which is saved too, with what was read
-    const files = await saved(page, '#save-split', 7);
-    expect(files.map((f) => f.name)).toEqual(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'visemes.xml', 'expressions.xml', 'hair.svg']);
-    expect(files[6]!.xml).toBe(svg);
-    expect(files[1]!.xml).toMatch(/<overlay id="hair" url="hair\.svg" x="-50" y="-260" scale="1" alpha="1" width="100" height="50"/);
+    const files = await saved(page, '#save-split', SPLIT);
+    expect(files.map((f) => f.name)).toEqual([...DEFAULT.xml, ...DEFAULT.images]);
+    expect(files.find((f) => f.name === 'hair.svg')!.xml).toBe(svg);
+    expect(files.find((f) => f.xml.includes('<overlay id="hair"'))!.xml).toMatch(/<overlay id="hair" url="hair\.svg" x="-50" y="-260" scale="1" alpha="1" width="100" height="50"/);
     // undo gives the built-in hair back
     for (let i = 0; i < 5; i++) await page.locator('#undo').click();
-    await expect.poll(() => page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string }[] } } }).editor.definition.overlays[0]!.url)).toBe('hair');
+    await expect.poll(() => hair().then((o) => o.url)).toBe('hair');
     // a file that is not an image is refused with a message, and the hair stays
     await page.locator('#overlay-file-0').setInputFiles({ name: 'notes.txt', mimeType: 'text/plain', buffer: Buffer.from('hello') });
     await expect.poll(() => page.locator('#messages').textContent()).toContain('an overlay image must be SVG or PNG');
