@@ -65,17 +65,20 @@ export async function openFiles(files: readonly File[], imageBase = new URL('fac
   const sources = await Promise.all(xml.map(async (f) => ({ xml: await f.text(), url: f.name })));
   const opened = read(sources);
   const byName = new Map(images.map((f) => [f.name, f]));
-  const shown = async (o: OverlayDef): Promise<OverlayDef> => {
+  const definition = await mapOverlays(opened.definition, async (o) => {
     const name = baseName(o.url);
     const file = byName.get(name) ?? (extensionOf(name) ? undefined : byName.get(`${name}.svg`) ?? byName.get(`${name}.png`));
     if (file) return { ...o, url: await readImage(file) };
     return { ...o, baseUrl: new URL(o.baseUrl ?? '', imageBase).href };
-  };
-  // the face's own overlays and its styles' (the default face's hair is its default hair style)
-  const def = opened.definition;
-  const overlays = await Promise.all(def.overlays.map(shown));
-  const styles = def.styles && await Promise.all(def.styles.map(async (st) => (st.overlays.length ? { ...st, overlays: await Promise.all(st.overlays.map(shown)) } : st)));
-  return { ...opened, definition: { ...def, overlays, ...(styles && { styles }) } };
+  });
+  return { ...opened, definition };
+}
+
+/** The definition with every overlay mapped: its own and its styles' (the built-in face's hair is a style). */
+async function mapOverlays(def: FaceDefinition, map: (o: OverlayDef) => Promise<OverlayDef>): Promise<FaceDefinition> {
+  const overlays = await Promise.all(def.overlays.map(map));
+  const styles = def.styles && await Promise.all(def.styles.map(async (s) => ({ ...s, overlays: await Promise.all(s.overlays.map(map)) })));
+  return { ...def, overlays, ...(styles && { styles }) };
 }
 
 /** An image file as a data: URL, of a type an overlay may show. */
@@ -95,7 +98,7 @@ export function readImage(file: File, types: readonly string[] = Object.values(I
 
 /** The folder a definition's overlay images are found in, if it has an absolute one. */
 export function imageBaseOf(def: FaceDefinition): string | undefined {
-  const base = [...def.overlays, ...(def.styles ?? []).flatMap((st) => st.overlays)].find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
+  const base = [...def.overlays, ...(def.styles ?? []).flatMap((s) => s.overlays)].find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
   return base ? new URL('.', base).href : undefined;
 }
 
@@ -130,7 +133,8 @@ export interface ImageFile {
 
 /**
  * The definition as it is saved, with the image files to save next to it: every overlay image
- * the face shows (its styles' too: the built-in face's hair is its default hair style) from a file of its own (a data: URL from "Replace image…" or from opened files,
+ * the face has (its styles' too: the built-in face's hair is its default hair style), in the
+ * definition's order, from a file of its own (a data: URL from "Replace image…" or from opened files,
  * or a relative URL such as the built-in face's hair) is saved as `ID.svg` (or .png …) and the
  * Facedata names that file, so the saved files make the whole face wherever they are put. An
  * image at an absolute http(s) URL stays where it is. `problems`: the images that could not be
@@ -138,9 +142,9 @@ export interface ImageFile {
  */
 export async function withImageFiles(definition: FaceDefinition, fetchImage: typeof fetch = (u) => fetch(u)): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
   const problems: string[] = [];
-  // each overlay's image in the definition's order (the fetches end in any order)
+  // each overlay's image, listed in the definition's order below (the fetches end in any order)
   const found = new Map<OverlayDef, ImageFile>();
-  const saved = async (o: OverlayDef): Promise<OverlayDef> => {
+  const saved = await mapOverlays(definition, async (o): Promise<OverlayDef> => {
     if (o.url.startsWith('data:')) {
       const name = overlayFileName(o);
       found.set(o, { name, blob: dataUrlBlob(o.url) });
@@ -171,11 +175,9 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     const name = overlayFileName({ ...o, url: baseName(response.url || source.href) }, type);
     found.set(o, { name, blob });
     return { ...o, url: name };
-  };
-  const overlays = await Promise.all(definition.overlays.map(saved));
-  const styles = definition.styles && await Promise.all(definition.styles.map(async (st) => (st.overlays.length ? { ...st, overlays: await Promise.all(st.overlays.map(saved)) } : st)));
+  });
   const images = [...definition.overlays, ...(definition.styles ?? []).flatMap((st) => st.overlays)].flatMap((o) => found.get(o) ?? []);
-  return images.length ? { definition: { ...definition, overlays, ...(styles && { styles }) }, images, problems } : { definition, images, problems };
+  return images.length ? { definition: saved, images, problems } : { definition, images, problems };
 }
 
 function dataUrlBlob(url: string): Blob {

@@ -2,7 +2,8 @@
 //
 //   readable  = entry *( separator entry )        ; like the emotions attribute
 //   entry     = name ":" value                      ; also "="
-//             / "seed:" text                         ; identityFromSeed(text), under the other entries
+//             / "seed:" text                         ; identityFromSeed(text), under the other entries;
+//                                                    ; text runs to the next entry or code ("seed:Ada Lovelace")
 //             / named                                ; a named identity (NAMED_IDENTITIES), likewise
 //             / code                                 ; a short code, likewise
 //   value     = number                               ; a parameter (face_width:0.3)
@@ -38,7 +39,6 @@ const PARAMETER = new Map(IDENTITY_PARAMETERS.map((p) => [p.id, p]));
 const CHOICE = new Map(IDENTITY_CHOICES.map((c) => [c.kind, c]));
 const COLOR = new Map(IDENTITY_COLORS.map((c) => [c.slot, c]));
 
-
 /**
  * Reads an identity from either spelling (see the grammar above). Parameters are checked
  * against their ranges, the built-in face's choices against their styles and colours as #rgb or
@@ -58,7 +58,18 @@ function readIdentity(text: string, depth: number): Identity {
     for (const [k, v] of Object.entries(base.colors ?? {})) if (!given.has(`#${k}`)) colors[k] = v;
   };
   const bases: Identity[] = [];
-  for (const token of text.split(/[\s,;]+/).filter((t) => t !== '')) {
+  const tokens = [...text.matchAll(/[^\s,;]+/g)];
+  for (let t = 0; t < tokens.length; t++) {
+    const token = tokens[t]![0];
+    if (/^seed[:=]/.test(token)) {
+      // the seed runs on to the next entry or code, so that it may hold spaces ("seed:Ada Lovelace")
+      const start = tokens[t]!.index + 5;
+      while (t + 1 < tokens.length && !/^(?:[^:=]+[:=]|~)/.test(tokens[t + 1]![0])) t++;
+      const seed = text.slice(start, tokens[t]!.index + tokens[t]![0].length);
+      if (seed === '') throw new IdentitySyntaxError(token, 'the seed is missing (like "seed:ada")');
+      bases.push(identityFromSeed(seed));
+      continue;
+    }
     if (token.startsWith('~')) { bases.push(readCode(token)); continue; }
     const sep = token.search(/[:=]/);
     if (sep < 0) {
@@ -73,7 +84,6 @@ function readIdentity(text: string, depth: number): Identity {
     if (name === '') throw new IdentitySyntaxError(token, 'the name is missing before the ":" (like "jaw:0.3")');
     if (!NAME.test(name) || name === '__proto__') throw new IdentitySyntaxError(token, `${JSON.stringify(clip(name))} is not a parameter, style or colour name`);
     if (raw === '') throw new IdentitySyntaxError(token, `the value is missing (like "${name}:${CHOICE.get(name)?.options[1] ?? (COLOR.has(name) ? '#8d5524' : '0.3')}")`);
-    if (name === 'seed') { bases.push(identityFromSeed(raw)); continue; }
     const key = raw.startsWith('#') ? `#${name}` : name;
     if (given.has(key)) throw new IdentitySyntaxError(token, `${JSON.stringify(name)} is given twice`);
     given.add(key);
@@ -152,7 +162,11 @@ export interface FormatIdentityOptions {
  * `readable`) the readable spelling, parameters rounded to 3 decimals.
  */
 export function formatIdentity(identity: Identity, options: FormatIdentityOptions = {}): string {
+  if (identity === null || typeof identity !== 'object') throw new TypeError(`formatIdentity(identity): identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
   const values = identity.values ?? {}, styles = identity.styles ?? {}, colors = identity.colors ?? {};
+  for (const [k, v] of Object.entries(values)) if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`formatIdentity(identity): values.${k} must be a finite number; got ${String(v)}`);
+  for (const [k, v] of Object.entries(styles)) if (typeof v !== 'string' || !NAME.test(v)) throw new TypeError(`formatIdentity(identity): styles.${k} must be a style name; got ${JSON.stringify(v)}`);
+  for (const [k, v] of Object.entries(colors)) if (!Number.isInteger(v) || v < 0 || v > 0xffffff) throw new TypeError(`formatIdentity(identity): colors.${k} must be a 24-bit RGB number such as 0x8d5524; got ${String(v)}`);
   const fits = Object.keys(values).every((k) => PARAMETER.has(k))
     && Object.entries(styles).every(([k, v]) => CHOICE.get(k)?.options.includes(v))
     && Object.keys(colors).every((k) => COLOR.has(k));
@@ -165,7 +179,7 @@ export function formatIdentity(identity: Identity, options: FormatIdentityOption
       const k = rgb === undefined ? -1 : c.palette.indexOf(rgb);
       if (rgb === undefined) code += UNSET;
       else if (k >= 0) code += DIGITS[k];
-      else code += CUSTOM + [18, 12, 6, 0].map((s) => DIGITS[((rgb & 0xffffff) >> s) & 63]).join('');
+      else code += CUSTOM + [18, 12, 6, 0].map((s) => DIGITS[(rgb >> s) & 63]).join('');
     }
     return code;
   }
@@ -175,6 +189,6 @@ export function formatIdentity(identity: Identity, options: FormatIdentityOption
     out.push(`${k}:${String(Math.round((p ? Math.min(p.max, Math.max(p.min, v)) : v) * 1000) / 1000)}`);
   }
   for (const [k, v] of Object.entries(styles)) out.push(`${k}:${v}`);
-  for (const [k, v] of Object.entries(colors)) out.push(`${k}:${hex(v & 0xffffff)}`);
+  for (const [k, v] of Object.entries(colors)) out.push(`${k}:${hex(v)}`);
   return out.join(' ');
 }

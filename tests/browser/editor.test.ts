@@ -10,6 +10,12 @@ import { readFacedata } from 'grimace-face';
 import { type DemoServer, comparePng, downloaded, stableScreenshot, useDemo } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
+/** The built-in face's files, in order (facedata/index.json): the default's and rosa's are the same names. */
+const FILES: readonly string[] = (JSON.parse(readFileSync(join(import.meta.dirname, '../../facedata/index.json'), 'utf8')) as { files: string[] }).files;
+/** The file holding the built-in face's hair (its default hair style). */
+const HAIR_FILE = FILES.indexOf('styles.xml');
+/** The overlays of the face in the editor, its styles' too (the built-in hair is a style). */
+const overlaysOf = (d: { overlays: unknown[]; styles?: { overlays: unknown[] }[] }): unknown[] => [...d.overlays, ...(d.styles ?? []).flatMap((st) => st.overlays)];
 
 /**
  * A built-in face's Facedata files (its index.json's order) and the images a save writes next
@@ -301,7 +307,7 @@ describe('face editor', () => {
     const files = await drawing(page);
     release();
     // the held face's files arrive and are read (their requests end), and are not shown
-    await expect.poll(() => page.evaluate(() => performance.getEntriesByType('resource').filter((r) => r.name.includes('/faces/rosa/') && r.name.endsWith('.xml')).length)).toBe(6);
+    await expect.poll(() => page.evaluate(() => performance.getEntriesByType('resource').filter((r) => r.name.includes('/faces/rosa/') && r.name.endsWith('.xml')).length)).toBe(builtInFiles('rosa').xml.length);
     await frames(page);
     expect(await page.locator('#face-title').textContent()).toBe(title);
     expect(firstDifference(files, await drawing(page))).toBe('');
@@ -699,11 +705,10 @@ describe('face editor', () => {
     const e = await openEditor();
     const { page } = e;
     await page.locator('#outline details[data-branch="overlays"] > summary').click();
-    // the hair: the default hair style's overlay
-    const short = await page.evaluate(() => (window as any).editor.definition.styles.findIndex((st: any) => st.kind === 'hair' && st.id === 'short'));
-    await page.locator(`#outline button[data-select='{"kind":"overlay","index":0,"style":${short}}']`).click();
+    // the hair: the default hair style's overlay, the first of the face's overlays
+    await page.locator('#outline button[data-select=\'{"kind":"overlay","index":0}\']').click();
     await frames(page);
-    expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair (style hair short)');
+    expect(await page.locator('#inspector h3').first().textContent()).toBe('Overlay hair');
     const hair = () => page.evaluate(OVERLAYS).then((list) => list.find((o) => o.id === 'hair')!);
     const svg = '<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50" viewBox="0 0 100 50"><rect x="5" y="5" width="90" height="40" fill="#ffffff" stroke="#262626"/></svg>';
     await page.locator('#overlay-file-0').setInputFiles({ name: 'long-hair.svg', mimeType: 'image/svg+xml', buffer: Buffer.from(svg) });

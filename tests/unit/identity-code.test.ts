@@ -48,6 +48,15 @@ describe('the short code', () => {
   });
 });
 
+describe('formatIdentity', () => {
+  it('rejects what it could not write back, naming it', () => {
+    expect(() => formatIdentity({ values: { jaw: Number.NaN } })).toThrow('formatIdentity(identity): values.jaw must be a finite number; got NaN');
+    expect(() => formatIdentity({ styles: { hair: 'two words' } })).toThrow('styles.hair must be a style name');
+    expect(() => formatIdentity({ colors: { skin: 0x1000000 } })).toThrow('colors.skin must be a 24-bit RGB number');
+    expect(() => formatIdentity(null as unknown as object)).toThrow(TypeError);
+  });
+});
+
 describe('the readable spelling', () => {
   it('reads parameters, styles and colours, like the emotions attribute', () => {
     expect(parseIdentity('face_width:0.3 jaw=-0.2, hair:bun; beard:none skin:#8d5524 hair:#2b1b10 iris:#abc')).toEqual({
@@ -77,10 +86,26 @@ describe('the readable spelling', () => {
     expect(over.styles).toEqual({ ...seeded.styles, beard: 'full' });
     expect(parseIdentity(`${formatIdentity(seeded)} glasses:round`).styles).toEqual({ ...seeded.styles, glasses: 'round' });
     expect(parseIdentity('mei')).toEqual(parseIdentity(NAMED_IDENTITIES['mei']!));
+    // a seed runs on to the next entry, spaces and commas and all
+    expect(parseIdentity('seed:Ada Lovelace, 1815')).toEqual(identityFromSeed('Ada Lovelace, 1815'));
+    expect(parseIdentity('  seed=Ada  Lovelace jaw:1 ').values).toEqual({ ...identityFromSeed('Ada  Lovelace').values, jaw: 1 });
   });
 
   it('passes names it does not know through (a face of ones own has its own morphs and styles)', () => {
     expect(parseIdentity('snout:0.5 hat:fez line:#000')).toEqual({ values: { snout: 0.5 }, styles: { hat: 'fez' }, colors: { line: 0 } });
+  });
+});
+
+describe('hostile text', () => {
+  it('is read in one pass: a long text is an error at once, its token clipped in the message', () => {
+    const long = 'x'.repeat(200_000);
+    expect(() => parseIdentity(`jaw:${long}`)).toThrow(IdentitySyntaxError);
+    expect(() => parseIdentity(`jaw:${long}`)).toThrow(/^identity: "jaw:x+…?"/);
+    expect((() => { try { parseIdentity(`jaw:${long}`); } catch (e) { return (e as Error).message.length; } })()).toBeLessThan(300);
+    // 100,000 entries: the first repeat is the error
+    expect(() => parseIdentity('jaw:0.1 '.repeat(100_000))).toThrow('"jaw" is given twice');
+    // a seed that never ends is one seed
+    expect(parseIdentity(`seed:${'a '.repeat(50_000)}`)).toEqual(identityFromSeed('a '.repeat(50_000).trimEnd()));
   });
 });
 
@@ -97,6 +122,7 @@ describe('errors name the token', () => {
     ['jaw:#123456', 'jaw:#123456', /not a colour slot/],
     ['jaw:0.1 jaw:0.2', 'jaw:0.2', /given twice/],
     ['jaw:', 'jaw:', /the value is missing/],
+    ['seed: jaw:1', 'seed:', /the seed is missing/],
     [':0.3', ':0.3', /the name is missing/],
     ['bob', 'bob', /not a named identity/],
     ['~2AAAA', '~2AAAA', /starts with "~1"/],

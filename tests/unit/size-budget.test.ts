@@ -29,13 +29,15 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * placement, choice, fade-time and easeOut checks failing through check.ts's fail and describe;
  * −12 render's copy of the point counts; −8 polynomials with exponents 1, 2, … written as their
  * values alone in the compact data; −6 one check for a bad emotion name), plus 10 for doubt's
- * narrowed eye (issue 24: set apart from thinking), plus 186 for issue 26's styles in the core
+ * narrowed eye (issue 24: set apart from thinking), plus 191 for issue 26's styles in the core
  * (compileFace draws a face's default styles: their check, resolveStyles, the compact form's
  * styles and fill ids, the default face's hair as its default style; morphs and the other styles
- * load with identities), plus 40 for the ids of the default face's six fills that its morphs
- * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), plus 25 measured with
- * facedata/styles.xml merged in (the built-in face's default styles in the compact data),
- * rounded up to the next 10.
+ * load with identities), plus 20 for the ids of the default face's six fills that its morphs
+ * move (iris, ear_skin, mouth_inside, tongue, teeth_lower, teeth_upper), plus 240 for
+ * createFace and randomFace (their import of grimace-face.identity.js, which has the parameter
+ * table, the short code, the generator, applyIdentity and the face's morphs and styles), the
+ * named identities' names in BUILT_IN_FACES, the element's `identity` attribute and Grimace's
+ * loadIdentity (228 over the styles' build, which measured 28,642), rounded up to the next 10.
  */
 const LIGHT_ENTRY_BUDGET = 28_870;
 
