@@ -10,12 +10,6 @@ import { readFacedata } from 'grimace-face';
 import { type DemoServer, comparePng, downloaded, stableScreenshot, useDemo } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
-/** The built-in face's files, in order (facedata/index.json): the default's and rosa's are the same names. */
-const FILES: readonly string[] = (JSON.parse(readFileSync(join(import.meta.dirname, '../../facedata/index.json'), 'utf8')) as { files: string[] }).files;
-/** The file holding the built-in face's hair (its default hair style). */
-const HAIR_FILE = FILES.indexOf('styles.xml');
-/** The overlays of the face in the editor, its styles' too (the built-in hair is a style). */
-const overlaysOf = (d: { overlays: unknown[]; styles?: { overlays: unknown[] }[] }): unknown[] => [...d.overlays, ...(d.styles ?? []).flatMap((st) => st.overlays)];
 
 /**
  * A built-in face's Facedata files (its index.json's order) and the images a save writes next
@@ -689,8 +683,9 @@ describe('face editor', () => {
     await page.locator('#builtin-name').selectOption('rosa');
     await page.locator('#open-builtin').click();
     await expect.poll(() => drawing(page)).not.toBe(first);
-    const overlay = await page.evaluate(() => (window as unknown as { editor: { definition: { overlays: { url: string; baseUrl: string; x: number }[] } } }).editor.definition.overlays[0]!);
-    expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/features.xml', -230]);
+    // rosa's hair: her default hair style's overlay
+    const overlay = (await page.evaluate(OVERLAYS))[0] as { url: string; baseUrl: string; x: number };
+    expect([overlay.url, new URL(overlay.baseUrl).pathname, overlay.x]).toEqual(['hair.svg', '/facedata/faces/rosa/styles.xml', -230]);
     expect(await page.locator('#face-title').textContent()).toBe(builtInFiles('rosa').xml.join(', '));
     await expect.poll(() => page.locator('#checks').textContent()).toContain('Every rule holds');
     await page.locator('#builtin-name').selectOption('default');
