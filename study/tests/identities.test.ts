@@ -81,6 +81,12 @@ describe('a stimulus names a person', () => {
     expect(study.stimuli.map((s) => s.face)).toEqual([{ identity: ADA }, { builtin: 'rosa' }, { identity: KOFI }]);
   });
 
+  it('a built-in face that is a named identity is that person, recorded as one', () => {
+    const study = readStudy(smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1 }, face: 'kofi' }, { id: 'b', emotions: { joy: 1 }, identity: 'kofi' }, { id: 'c', emotions: { joy: 1 }, face: 'rosa' }] }));
+    const kofi = formatIdentity(parseIdentity(NAMED_IDENTITIES['kofi']!));
+    expect(study.stimuli.map((s) => s.face)).toEqual([{ identity: kofi }, { identity: kofi }, { builtin: 'rosa' }]);
+  });
+
   it('loads each person once when the server starts, as a face of its own that shows the trial', async () => {
     const { study, faces } = await readStudyWithFaces(crossed(), 'study.json', undefined);
     expect([...faces.keys()].filter((k) => k.startsWith('identity:')).sort()).toEqual([`identity:${ADA}`, `identity:${formatIdentity(identityFromSeed('mei'))}`, `identity:${KOFI}`].sort());

@@ -4,7 +4,7 @@
 // file:line:column, like the Facedata reader's; nothing is skipped silently.
 import Ajv, { type ErrorObject } from 'ajv';
 import { readFileSync } from 'node:fs';
-import { BUILT_IN_FACES, emotionValues, getDefaultFace } from 'grimace-face';
+import { BUILT_IN_FACES, DRAWN_FACES, emotionValues, getDefaultFace, NAMED_IDENTITIES } from 'grimace-face';
 import { TEXTS } from './texts.js';
 import { identityCode } from './identity.js';
 import { JsonSyntaxError, parseLocated, type LocatedJson, type Position } from './json-locate.js';
@@ -185,9 +185,14 @@ const PROMPTS: Record<Question['type'], string> = {
   rating: 'How much does this face show each emotion?',
 };
 
-/** The file's face → the kit's: "builtin" is the default face. */
+/**
+ * The file's face → the kit's: "builtin" is the default face, and a built-in face that is a
+ * named identity (the default face as another person, "ada") is that person, so that the
+ * export records who was shown.
+ */
 function faceSource(raw: RawFace | undefined, fallback: FaceSource): FaceSource {
   if (raw === undefined) return fallback;
+  if (typeof raw === 'string' && Object.hasOwn(NAMED_IDENTITIES, raw) && !(DRAWN_FACES as readonly string[]).includes(raw)) return { identity: identityCode(raw) };
   if (typeof raw === 'string') return { builtin: raw === 'builtin' ? 'default' : raw };
   return { facedata: raw.facedata };
 }
