@@ -22,23 +22,14 @@ const grid = $('#people');
 const statusEl = $('#status');
 const reshuffle = $<HTMLButtonElement>('#reshuffle');
 
-/** A few numbers from a seed: integer hashing, the same on every platform. */
-function numbers(seed: string): () => number {
-  let h = hashSeed(seed);
-  return () => {
-    h = Math.imul(h ^ (h >>> 15), 0x2c1b3c6d) + 0x6d2b79f5 | 0;
-    h = Math.imul(h ^ (h >>> 12), 0x297a2d39);
-    return ((h ^ (h >>> 15)) >>> 0) / 4294967296;
-  };
-}
+/** A number in [0, 1) from a text: integer hashing (the library's hashSeed), the same on every platform. */
+const fraction = (text: string): number => hashSeed(text) / 2 ** 32;
 
 /** A person of a set: their seed, an expression (one emotion, or neutral now and then). */
 function personOf(setSeed: string, index: number): { seed: string; emotions: EmotionSet } {
   const seed = `${setSeed}-${index + 1}`;
-  const random = numbers(`${seed} expression`);
-  const pick = Math.floor(random() * (EMOTIONS.length + 1));
-  const emotion = EMOTIONS[pick];
-  const emotions: EmotionSet = emotion ? { [emotion]: Math.round((0.45 + 0.55 * random()) * 20) / 20 } : {};
+  const emotion = EMOTIONS[Math.floor(fraction(`${seed}\u0000emotion`) * (EMOTIONS.length + 1))];
+  const emotions: EmotionSet = emotion ? { [emotion]: Math.round((0.45 + 0.55 * fraction(`${seed}\u0000intensity`)) * 20) / 20 } : {};
   return { seed, emotions };
 }
 

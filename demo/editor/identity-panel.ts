@@ -3,11 +3,10 @@
 // identity's colours, a Random button (a new seed), the person drawn with the preview's
 // expression, and the person saved as Facedata (a face of its own, through the editor's save)
 // or as the short string, shown, copyable, and read back when one is pasted.
-import { compileFace, renderSVG } from '../../src/index.js';
+import { compileFace, parseIdentity, renderSVG, type FaceDefinition } from '../../src/index.js';
 import type { EditorState } from './state.js';
 import { h, hex, perFrame } from './dom.js';
 import { codeStep, identityControls, identityText, isNeutral, personDefinition, randomIdentity, snapIdentity, type Identity, type IdentityControls } from './identity.js';
-import { parseIdentity, type FaceDefinition } from '../../src/index.js';
 
 export interface IdentityPanel {
   render(): void;
@@ -119,7 +118,8 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
       const person = compileFace(personDefinition(state.definition, state.identity));
       face.innerHTML = renderSVG(person, state.preview, { width: 220, idPrefix: 'identity-face-' });
       face.dataset.face = String(state.history.depth.past);
-      face.dataset.identity = code.value;
+      // what it shows, for a test (or a tool) to wait for: the identity and the expression drawn
+      face.dataset.drawn = key;
     } catch (e) {
       showError(`This person cannot be drawn: ${e instanceof Error ? e.message : String(e)}`);
     }

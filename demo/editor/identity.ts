@@ -106,11 +106,9 @@ export function randomIdentity(def: FaceDefinition, seed: string): Identity {
   const generated = identityFromSeed(seed);
   const known = new Set(IDENTITY_PARAMETERS.map((p) => p.id));
   const values: Record<string, number> = { ...generated.values };
-  let h = hashSeed(`${seed} own morphs`);
   for (const m of def.morphs ?? []) {
     if (known.has(m.id)) continue;
-    h = Math.imul(h ^ (h >>> 15), 0x2c1b3c6d) + 0x6d2b79f5 | 0;
-    const u = ((h ^ (h >>> 13)) >>> 0) / 4294967296;
+    const u = hashSeed(`${seed}\u0000${m.id}`) / 2 ** 32;
     values[m.id] = round(m.min + (m.max - m.min) * (0.2 + 0.6 * u));
   }
   return fitIdentity(def, { ...generated, values });
@@ -168,10 +166,8 @@ export function readableIdentity(identity: Identity): string {
 
 /** Whether two identities say the same, to half the code's step (values) and exactly (styles, colours). */
 export function sameIdentity(a: Identity, b: Identity, step = codeStep({ min: -1, max: 1 }) / 2 + 1e-9): boolean {
-  const keys = (x?: Readonly<Record<string, unknown>>): string[] => Object.keys(x ?? {}).sort();
-  const values = new Set([...keys(a.values), ...keys(b.values)]);
+  const entries = (x?: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(x ?? {}).sort(([p], [q]) => (p < q ? -1 : p > q ? 1 : 0)));
+  const values = new Set([...Object.keys(a.values ?? {}), ...Object.keys(b.values ?? {})]);
   return [...values].every((k) => Math.abs((a.values?.[k] ?? 0) - (b.values?.[k] ?? 0)) <= step)
-    && JSON.stringify(keys(a.styles).map((k) => a.styles![k])) === JSON.stringify(keys(b.styles).map((k) => b.styles![k]))
-    && keys(a.styles).join() === keys(b.styles).join()
-    && keys(a.colors).join() === keys(b.colors).join() && keys(a.colors).every((k) => a.colors![k] === b.colors![k]);
+    && entries(a.styles) === entries(b.styles) && entries(a.colors) === entries(b.colors);
 }

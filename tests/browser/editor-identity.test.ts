@@ -35,11 +35,11 @@ const person = (page: Page): Promise<string[]> => page.$$eval('#identity .id-fac
 /** The face being edited, as the canvas draws it. */
 const canvas = (page: Page): Promise<string> => page.locator('svg.canvas .face-layer').innerHTML();
 const code = (page: Page): Promise<string> => page.locator('#identity-code').inputValue();
-/** The person drawn once the panel has caught up with the string it shows. */
+/** The person drawn once the panel has drawn the identity and the expression the editor holds now. */
 async function settled(page: Page): Promise<string[]> {
   await page.waitForFunction(() => {
-    const face = document.querySelector<HTMLElement>('#identity .id-face');
-    return face?.dataset.identity === document.querySelector<HTMLInputElement>('#identity-code')?.value;
+    const { identity, preview } = (window as unknown as { editor: { identity: unknown; preview: unknown } }).editor;
+    return document.querySelector<HTMLElement>('#identity .id-face')?.dataset.drawn === JSON.stringify([identity, preview]);
   });
   return person(page);
 }
