@@ -133,18 +133,21 @@ export interface ImageFile {
 
 /**
  * The definition as it is saved, with the image files to save next to it: every overlay image
- * the face shows from a file of its own (a data: URL from "Replace image…" or from opened files,
+ * the face has (its styles' too: the built-in face's hair is its default hair style), in the
+ * definition's order, from a file of its own (a data: URL from "Replace image…" or from opened files,
  * or a relative URL such as the built-in face's hair) is saved as `ID.svg` (or .png …) and the
  * Facedata names that file, so the saved files make the whole face wherever they are put. An
  * image at an absolute http(s) URL stays where it is. `problems`: the images that could not be
  * read, each saying why and what to do; their overlays keep the URL they had.
  */
 export async function withImageFiles(definition: FaceDefinition, fetchImage: typeof fetch = (u) => fetch(u)): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
-  const images: ImageFile[] = [], problems: string[] = [];
+  const problems: string[] = [];
+  // each overlay's image, listed in the definition's order below (the fetches end in any order)
+  const found = new Map<OverlayDef, ImageFile>();
   const saved = await mapOverlays(definition, async (o): Promise<OverlayDef> => {
     if (o.url.startsWith('data:')) {
       const name = overlayFileName(o);
-      images.push({ name, blob: dataUrlBlob(o.url) });
+      found.set(o, { name, blob: dataUrlBlob(o.url) });
       return { ...o, url: name };
     }
     if (/^[a-z][\w+.-]*:/i.test(o.url)) return o; // absolute: it loads from there
@@ -170,9 +173,10 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     const blob = await response.blob();
     const type = (response.headers.get('content-type') ?? blob.type).split(';')[0]!.trim();
     const name = overlayFileName({ ...o, url: baseName(response.url || source.href) }, type);
-    images.push({ name, blob });
+    found.set(o, { name, blob });
     return { ...o, url: name };
   });
+  const images = [...definition.overlays, ...(definition.styles ?? []).flatMap((st) => st.overlays)].flatMap((o) => found.get(o) ?? []);
   return images.length ? { definition: saved, images, problems } : { definition, images, problems };
 }
 
@@ -182,6 +186,17 @@ function dataUrlBlob(url: string): Blob {
   const type = head.split(';')[0] || 'application/octet-stream';
   if (/;base64$/i.test(head)) return new Blob([Uint8Array.from(atob(body), (c) => c.charCodeAt(0))], { type });
   return new Blob([decodeURIComponent(body)], { type });
+}
+
+/** Time between two downloads of one save: Chromium drops the downloads of a burst past ten. */
+const DOWNLOAD_GAP_MS = 150;
+
+/** Downloads the files in order, a little apart, so that a face with many images (hair styles) arrives whole. */
+export async function downloadAll(files: readonly (FacedataFile | ImageFile)[]): Promise<void> {
+  for (const [i, f] of files.entries()) {
+    if (i > 0) await new Promise((r) => setTimeout(r, DOWNLOAD_GAP_MS));
+    download(f);
+  }
 }
 
 export function download(file: FacedataFile | ImageFile): void {
