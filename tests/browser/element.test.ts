@@ -43,7 +43,7 @@ for (const type of ['loadcomplete', 'emotionset', 'capturecomplete', 'error']) {
 }
 </script>`;
 
-const FACEDATA = '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml';
+const FACEDATA = '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml /facedata/styles.xml';
 
 let h: Harness;
 let page: Page;
