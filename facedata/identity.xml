@@ -935,62 +935,63 @@
 	<!-- a wider (+1) or narrower (-1) mouth: the corners with the lips, the teeth, the creases
 	     beside the corners and the muscles that pull the corners -->
 	<morph id="mouth_width" label="mouth width" min="-1" max="1">
-		<move segment="lip_upper" node="1" dx="-2" dy="0"/>
-		<move segment="lip_upper" node="2" dx="-5" dy="0"/>
-		<move segment="lip_upper" node="3" dx="-6" dy="0"/>
-		<move segment="lip_lower" node="1" dx="-5" dy="0"/>
-		<move segment="lip_lower" node="2" dx="-2" dy="0"/>
-		<move segment="lip_lower_edge" node="1" dx="-1" dy="0"/>
-		<move segment="lip_lower_edge" node="2" dx="-1.5" dy="0"/>
-		<move fill="teeth_upper" dx="-6" dy="0" grow="0"/>
-		<move fill="teeth_lower" dx="-6" dy="0" grow="0"/>
-		<move segment="wr_corner_dimple" node="0" dx="-6" dy="0"/>
-		<move segment="wr_corner_dimple" node="1" dx="-6" dy="0"/>
-		<move segment="wr_corner_dimple" node="2" dx="-6" dy="0"/>
-		<move muscle="corner_dimples" dx="-6" dy="0"/>
-		<move segment="wr_nasolabial" node="2" dx="-2" dy="0"/>
-		<move segment="wr_nasolabial" node="3" dx="-4" dy="0"/>
-		<move muscle="zygomaticus_major" dx="-6" dy="0"/>
-		<move muscle="risorius" dx="-6" dy="0"/>
-		<move muscle="depressor_anguli_oris" dx="-6" dy="0"/>
-		<move muscle="orbicularis_oris" point="0" dx="-6" dy="0"/>
-		<move muscle="orbicularis_oris" point="1" dx="-4" dy="0"/>
-		<move muscle="buccinator" dx="-6" dy="0"/>
-		<move muscle="platysma" point="0" dx="-5" dy="0"/>
-		<move muscle="platysma" point="1" dx="-6" dy="0"/>
-		<move muscle="incisivus_labii" point="0" dx="-6" dy="0"/>
-		<move muscle="incisivus_labii" point="1" dx="-3" dy="0"/>
-		<move muscle="levator_labii" dx="-2" dy="0"/>
-		<move muscle="depressor_labii" dx="-2" dy="0"/>
+		<!-- at 1, wide but short of the width where smirk with a pressed mouth (PP) at exaggeration 2 folds the lower lip -->
+		<move segment="lip_upper" node="1" dx="-1.6" dy="0"/>
+		<move segment="lip_upper" node="2" dx="-4" dy="0"/>
+		<move segment="lip_upper" node="3" dx="-4.8" dy="0"/>
+		<move segment="lip_lower" node="1" dx="-4" dy="0"/>
+		<move segment="lip_lower" node="2" dx="-1.6" dy="0"/>
+		<move segment="lip_lower_edge" node="1" dx="-0.8" dy="0"/>
+		<move segment="lip_lower_edge" node="2" dx="-1.2" dy="0"/>
+		<move fill="teeth_upper" dx="-4.8" dy="0" grow="0"/>
+		<move fill="teeth_lower" dx="-4.8" dy="0" grow="0"/>
+		<move segment="wr_corner_dimple" node="0" dx="-4.8" dy="0"/>
+		<move segment="wr_corner_dimple" node="1" dx="-4.8" dy="0"/>
+		<move segment="wr_corner_dimple" node="2" dx="-4.8" dy="0"/>
+		<move muscle="corner_dimples" dx="-4.8" dy="0"/>
+		<move segment="wr_nasolabial" node="2" dx="-1.6" dy="0"/>
+		<move segment="wr_nasolabial" node="3" dx="-3.2" dy="0"/>
+		<move muscle="zygomaticus_major" dx="-4.8" dy="0"/>
+		<move muscle="risorius" dx="-4.8" dy="0"/>
+		<move muscle="depressor_anguli_oris" dx="-4.8" dy="0"/>
+		<move muscle="orbicularis_oris" point="0" dx="-4.8" dy="0"/>
+		<move muscle="orbicularis_oris" point="1" dx="-3.2" dy="0"/>
+		<move muscle="buccinator" dx="-4.8" dy="0"/>
+		<move muscle="platysma" point="0" dx="-4" dy="0"/>
+		<move muscle="platysma" point="1" dx="-4.8" dy="0"/>
+		<move muscle="incisivus_labii" point="0" dx="-4.8" dy="0"/>
+		<move muscle="incisivus_labii" point="1" dx="-2.4" dy="0"/>
+		<move muscle="levator_labii" dx="-1.6" dy="0"/>
+		<move muscle="depressor_labii" dx="-1.6" dy="0"/>
 		<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->
-		<move segment="beard_underlip" node="1" dx="-1" dy="0"/>
-		<move segment="beard_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="beard_corner" node="2" dx="-6" dy="0"/>
-		<move segment="beard_corner" node="3" dx="-6" dy="0"/>
-		<move segment="beard_overlip" node="0" dx="-6" dy="0"/>
-		<move segment="beard_overlip" node="1" dx="-6" dy="0"/>
-		<move segment="beard_overlip" node="2" dx="-2" dy="0"/>
-		<move segment="stubble_underlip" node="1" dx="-1" dy="0"/>
-		<move segment="stubble_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="stubble_corner" node="2" dx="-6" dy="0"/>
-		<move segment="stubble_corner" node="3" dx="-6" dy="0"/>
-		<move segment="stubble_overlip" node="0" dx="-6" dy="0"/>
-		<move segment="stubble_overlip" node="1" dx="-6" dy="0"/>
-		<move segment="stubble_overlip" node="2" dx="-2" dy="0"/>
-		<move segment="goatee_side" node="1" dx="-6" dy="0"/>
-		<move segment="goatee_side" node="2" dx="-6" dy="0"/>
-		<move segment="goatee_side" node="3" dx="-6" dy="0"/>
-		<move segment="goatee_underlip" node="1" dx="-1" dy="0"/>
-		<move segment="goatee_underlip" node="2" dx="-1.5" dy="0"/>
-		<move segment="goatee_corner" node="2" dx="-6" dy="0"/>
-		<move segment="goatee_corner" node="3" dx="-6" dy="0"/>
-		<move segment="goatee_overlip" node="0" dx="-6" dy="0"/>
-		<move segment="goatee_overlip" node="1" dx="-6" dy="0"/>
-		<move segment="goatee_overlip" node="2" dx="-2" dy="0"/>
-		<move segment="moustache_top" node="3" dx="-6" dy="0"/>
-		<move segment="moustache_overlip" node="0" dx="-6" dy="0"/>
-		<move segment="moustache_overlip" node="1" dx="-6" dy="0"/>
-		<move segment="moustache_overlip" node="2" dx="-2" dy="0"/>
+		<move segment="beard_underlip" node="1" dx="-0.8" dy="0"/>
+		<move segment="beard_underlip" node="2" dx="-1.2" dy="0"/>
+		<move segment="beard_corner" node="2" dx="-4.8" dy="0"/>
+		<move segment="beard_corner" node="3" dx="-4.8" dy="0"/>
+		<move segment="beard_overlip" node="0" dx="-4.8" dy="0"/>
+		<move segment="beard_overlip" node="1" dx="-4.8" dy="0"/>
+		<move segment="beard_overlip" node="2" dx="-1.6" dy="0"/>
+		<move segment="stubble_underlip" node="1" dx="-0.8" dy="0"/>
+		<move segment="stubble_underlip" node="2" dx="-1.2" dy="0"/>
+		<move segment="stubble_corner" node="2" dx="-4.8" dy="0"/>
+		<move segment="stubble_corner" node="3" dx="-4.8" dy="0"/>
+		<move segment="stubble_overlip" node="0" dx="-4.8" dy="0"/>
+		<move segment="stubble_overlip" node="1" dx="-4.8" dy="0"/>
+		<move segment="stubble_overlip" node="2" dx="-1.6" dy="0"/>
+		<move segment="goatee_side" node="1" dx="-4.8" dy="0"/>
+		<move segment="goatee_side" node="2" dx="-4.8" dy="0"/>
+		<move segment="goatee_side" node="3" dx="-4.8" dy="0"/>
+		<move segment="goatee_underlip" node="1" dx="-0.8" dy="0"/>
+		<move segment="goatee_underlip" node="2" dx="-1.2" dy="0"/>
+		<move segment="goatee_corner" node="2" dx="-4.8" dy="0"/>
+		<move segment="goatee_corner" node="3" dx="-4.8" dy="0"/>
+		<move segment="goatee_overlip" node="0" dx="-4.8" dy="0"/>
+		<move segment="goatee_overlip" node="1" dx="-4.8" dy="0"/>
+		<move segment="goatee_overlip" node="2" dx="-1.6" dy="0"/>
+		<move segment="moustache_top" node="3" dx="-4.8" dy="0"/>
+		<move segment="moustache_overlip" node="0" dx="-4.8" dy="0"/>
+		<move segment="moustache_overlip" node="1" dx="-4.8" dy="0"/>
+		<move segment="moustache_overlip" node="2" dx="-1.6" dy="0"/>
 		<!-- /styles -->
 	</morph>
 
