@@ -10,8 +10,14 @@ import { defineConfig } from 'vitest/config';
 //
 // Timeouts are outer bounds for a loaded machine, not speed checks: a test waits for the event
 // or state it expects, and only a hang runs into them.
-const NEEDS_BUILD = ['package-consumer', 'element-node', 'readme', 'size-budget', 'render-svg-output', 'start'].map((f) => `tests/unit/${f}.test.ts`);
-const STUDY_QUICK = ['study/tests/analysis.test.ts', 'study/tests/study-file.test.ts', 'jspsych/tests/read-trial.test.ts'];
+const NEEDS_BUILD = ['package-consumer', 'element-node', 'readme', 'size-budget', 'render-svg-output', 'start'].map(
+  (f) => `tests/unit/${f}.test.ts`,
+);
+const STUDY_QUICK = [
+  'study/tests/analysis.test.ts',
+  'study/tests/study-file.test.ts',
+  'jspsych/tests/read-trial.test.ts',
+];
 // The study kit imports the library by its package name, which resolves to dist/. The quick project
 // tests the source, so that it runs on a fresh clone with no build: there `grimace-face` is src/index.ts.
 const SOURCE_ENTRY = { find: /^grimace-face$/, replacement: fileURLToPath(new URL('src/index.ts', import.meta.url)) };
@@ -35,7 +41,12 @@ export default defineConfig({
         extends: true,
         test: {
           name: 'full',
-          include: ['tests/browser/**/*.test.ts', 'study/tests/**/*.test.ts', 'jspsych/tests/**/*.test.ts', ...NEEDS_BUILD],
+          include: [
+            'tests/browser/**/*.test.ts',
+            'study/tests/**/*.test.ts',
+            'jspsych/tests/**/*.test.ts',
+            ...NEEDS_BUILD,
+          ],
           exclude: STUDY_QUICK,
           globalSetup: ['tests/global-setup.ts'],
         },

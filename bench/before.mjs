@@ -28,16 +28,27 @@ export async function compareBefore(root, rev) {
     execFileSync('git', ['-C', root, 'worktree', 'add', '--detach', dir, rev], { stdio: 'pipe' });
     symlinkSync(join(root, 'node_modules'), join(dir, 'node_modules'));
     execFileSync(process.execPath, ['scripts/build.mjs'], { cwd: dir, stdio: 'pipe' });
-    const libs = { before: await import(pathToFileURL(join(dir, 'dist/grimace-face.js')).href), after: await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href) };
+    const libs = {
+      before: await import(pathToFileURL(join(dir, 'dist/grimace-face.js')).href),
+      after: await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href),
+    };
     const sweep = Array.from({ length: 64 }, (_, i) => ({ anger: i / 63, sadness: 1 - i / 63 }));
     const node = { before: [], after: [] };
     for (let r = 0; r < 6; r++) {
       for (const v of ['before', 'after']) {
-        const lib = libs[v], face = lib.parseFacedata([syntheticFace()]), frame = lib.createFrame(face);
-        node[v].push(timeRounds((k) => lib.evaluateFrame(face, sweep[k % 64], frame), { rounds: 3, iterations: 2000, unit: 'µs' }).median);
+        const lib = libs[v],
+          face = lib.parseFacedata([syntheticFace()]),
+          frame = lib.createFrame(face);
+        node[v].push(
+          timeRounds((k) => lib.evaluateFrame(face, sweep[k % 64], frame), { rounds: 3, iterations: 2000, unit: 'µs' })
+            .median,
+        );
       }
     }
-    const servers = { before: await startStaticServer({ mounts: [['/', dir]] }), after: await startStaticServer({ mounts: [['/', root]] }) };
+    const servers = {
+      before: await startStaticServer({ mounts: [['/', dir]] }),
+      after: await startStaticServer({ mounts: [['/', root]] }),
+    };
     const browser = await launchChromium();
     const live = { before: [], after: [] };
     try {
@@ -51,7 +62,8 @@ export async function compareBefore(root, rev) {
       }
       // Many short alternating rounds: this shared machine drifts by tens of percent within a minute.
       for (let r = 0; r < 12; r++) {
-        for (const v of r % 2 ? ['after', 'before'] : ['before', 'after']) live[v].push(...await pages[v].evaluate(() => window.bench.liveFrameJs(3, 200)));
+        for (const v of r % 2 ? ['after', 'before'] : ['before', 'after'])
+          live[v].push(...(await pages[v].evaluate(() => window.bench.liveFrameJs(3, 200))));
       }
     } finally {
       await browser.close();
@@ -63,6 +75,10 @@ export async function compareBefore(root, rev) {
       ['one live frame, JS only (built-in face, six primaries)', s(live.before, 'µs'), s(live.after, 'µs')],
     ];
   } finally {
-    try { execFileSync('git', ['-C', root, 'worktree', 'remove', '--force', dir], { stdio: 'pipe' }); } catch { rmSync(dir, { recursive: true, force: true }); }
+    try {
+      execFileSync('git', ['-C', root, 'worktree', 'remove', '--force', dir], { stdio: 'pipe' });
+    } catch {
+      rmSync(dir, { recursive: true, force: true });
+    }
   }
 }

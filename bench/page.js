@@ -6,13 +6,16 @@ import * as G from '/dist/grimace-face.js';
 /** 64 emotion sets sweeping through blends of the six primaries: a face that keeps moving, both sides alike (contempt is one-sided). */
 const names = G.getDefaultFace().emotions.filter((n) => n !== 'contempt');
 export const SWEEP = Array.from({ length: 64 }, (_, k) => {
-  const a = names[k % names.length], b = names[(k * 5 + 1) % names.length];
+  const a = names[k % names.length],
+    b = names[(k * 5 + 1) % names.length];
   const u = (k % 16) / 15;
   return a === b ? { [a]: u } : { [a]: 1 - u * 0.75, [b]: 0.25 + u * 0.75 };
 });
 
 /** The same sweep with its two emotions on opposite sides of the face: every frame asymmetric. */
-export const SWEEP_SIDES = SWEEP.map((set) => Object.fromEntries(Object.entries(set).map(([k, v], i) => [`${k}.${i === 0 ? 'left' : 'right'}`, v])));
+export const SWEEP_SIDES = SWEEP.map((set) =>
+  Object.fromEntries(Object.entries(set).map(([k, v], i) => [`${k}.${i === 0 ? 'left' : 'right'}`, v])),
+);
 
 /**
  * Frame timing over `frames` animation frames. In each frame, `work(n)` runs in the frame's
@@ -26,12 +29,19 @@ export const SWEEP_SIDES = SWEEP.map((set) => Object.fromEntries(Object.entries(
 export function frameTiming(frames, work = () => {}, maxMs = 10000) {
   return new Promise((resolve) => {
     const channel = new MessageChannel();
-    const costs = [], intervals = [];
-    let n = 0, start = 0, last = 0, done = false;
+    const costs = [],
+      intervals = [];
+    let n = 0,
+      start = 0,
+      last = 0,
+      done = false;
     const end = performance.now() + maxMs; // a slow page gets fewer frames, not a longer wait
     channel.port1.onmessage = () => {
       costs.push(performance.now() - start);
-      if (done) { channel.port1.close(); resolve({ costs, intervals }); }
+      if (done) {
+        channel.port1.close();
+        resolve({ costs, intervals });
+      }
     };
     const tick = (timestamp) => {
       start = performance.now();
@@ -84,11 +94,15 @@ function animate(faces, fadeSeconds) {
   let on = true;
   faces.forEach((el, i) => {
     let k = (i * 7) % 64;
-    const next = () => { if (on) el.setEmotion(SWEEP[(k = (k + 1) % 64)], fadeSeconds); };
+    const next = () => {
+      if (on) el.setEmotion(SWEEP[(k = (k + 1) % 64)], fadeSeconds);
+    };
     el.addEventListener('emotionset', next);
     next();
   });
-  return () => { on = false; };
+  return () => {
+    on = false;
+  };
 }
 
 /**
@@ -98,11 +112,17 @@ function animate(faces, fadeSeconds) {
  */
 function sweepPaths(el, svg) {
   const paths = [...svg.querySelectorAll('path')];
-  const precomputed = SWEEP.map((set) => { el.setEmotion(set); return paths.map((p) => p.getAttribute('d') ?? ''); });
+  const precomputed = SWEEP.map((set) => {
+    el.setEmotion(set);
+    return paths.map((p) => p.getAttribute('d') ?? '');
+  });
   // A path with no d yet takes the first one it gets, so the floor never writes an empty d.
   paths.forEach((_, i) => {
     const first = precomputed.find((ds) => ds[i] !== '')?.[i] ?? '';
-    for (const ds of precomputed) { if (ds[i] !== '') break; ds[i] = first; }
+    for (const ds of precomputed) {
+      if (ds[i] !== '') break;
+      ds[i] = first;
+    }
   });
   const changing = paths.map((_, i) => precomputed.some((ds) => ds[i] !== precomputed[0][i]));
   return { paths, precomputed, changing };
@@ -119,7 +139,10 @@ const DYNAMIC = ['d', 'opacity', 'display', 'transform'];
  */
 function sweepFrames(el, svg) {
   const els = [...svg.querySelectorAll('*')];
-  const states = SWEEP.map((set) => { el.setEmotion(set); return els.flatMap((e) => DYNAMIC.map((a) => e.getAttribute(a))); });
+  const states = SWEEP.map((set) => {
+    el.setEmotion(set);
+    return els.flatMap((e) => DYNAMIC.map((a) => e.getAttribute(a)));
+  });
   const changing = states[0].map((_, j) => states.some((st) => st[j] !== states[0][j]));
   const pairs = changing.flatMap((c, j) => (c ? [[Math.floor(j / DYNAMIC.length), DYNAMIC[j % DYNAMIC.length]]] : []));
   return { pairs, states: states.map((st) => st.filter((_, j) => changing[j])) };
@@ -128,8 +151,10 @@ function sweepFrames(el, svg) {
 /** Writes sweep state `values` into the targets ([element, attribute] pairs) of a copy. */
 function writeFrame(targets, values) {
   for (let i = 0; i < targets.length; i++) {
-    const [e, a] = targets[i], v = values[i];
-    if (v === null) e.removeAttribute(a); else e.setAttribute(a, v);
+    const [e, a] = targets[i],
+      v = values[i];
+    if (v === null) e.removeAttribute(a);
+    else e.setAttribute(a, v);
   }
 }
 
@@ -158,7 +183,9 @@ export async function oneFace(frames) {
   await nextFrame();
 
   let stop = () => {};
-  const ours = await frameTiming(frames, (n) => { if (n === 1) stop = animate([el], 0.5); });
+  const ours = await frameTiming(frames, (n) => {
+    if (n === 1) stop = animate([el], 0.5);
+  });
   stop();
   await nextFrame();
 
@@ -182,14 +209,24 @@ export async function oneFace(frames) {
   const frameTargets = whole.pairs.map(([i, a]) => [els[i], a]);
   await nextFrame();
   const floorFrames = await frameTiming(frames, (n) => writeFrame(frameTargets, whole.states[n % 64]));
-  return { ours, floor, floorFrames, dWrites: targets.length, attributeWrites: frameTargets.length, paths: paths.length, elements: svg.querySelectorAll('*').length };
+  return {
+    ours,
+    floor,
+    floorFrames,
+    dWrites: targets.length,
+    attributeWrites: frameTargets.length,
+    paths: paths.length,
+    elements: svg.querySelectorAll('*').length,
+  };
 }
 
 /** `count` faces fading at once: frame intervals and main-thread frame costs. */
 export async function manyFaces(count, frames) {
   const faces = await stage(count);
   let stop = () => {};
-  const timing = await frameTiming(frames, (n) => { if (n === 1) stop = animate(faces, 0.5); });
+  const timing = await frameTiming(frames, (n) => {
+    if (n === 1) stop = animate(faces, 0.5);
+  });
   stop();
   return timing;
 }
@@ -213,15 +250,21 @@ async function floorStage(count, what = 'd') {
     const targets = faces.map((el) => [...replaceWithCopy(el).querySelectorAll('path')].filter((_, i) => changing[i]));
     write = (n) => {
       for (let f = 0; f < targets.length; f++) {
-        const ds = strings[(n + f * 7) % 64], t = targets[f];
+        const ds = strings[(n + f * 7) % 64],
+          t = targets[f];
         for (let i = 0; i < t.length; i++) t[i].setAttribute('d', ds[i]);
       }
     };
   } else {
     const { pairs, states } = sweepFrames(faces[0], svg);
     faces[0].setEmotion({});
-    const targets = faces.map((el) => { const els = [...replaceWithCopy(el).querySelectorAll('*')]; return pairs.map(([i, a]) => [els[i], a]); });
-    write = (n) => { for (let f = 0; f < targets.length; f++) writeFrame(targets[f], states[(n + f * 7) % 64]); };
+    const targets = faces.map((el) => {
+      const els = [...replaceWithCopy(el).querySelectorAll('*')];
+      return pairs.map(([i, a]) => [els[i], a]);
+    });
+    write = (n) => {
+      for (let f = 0; f < targets.length; f++) writeFrame(targets[f], states[(n + f * 7) % 64]);
+    };
   }
   await nextFrame();
   return write;
@@ -232,10 +275,17 @@ export async function manyFloor(count, frames, what) {
 /** The floor running until stopFaces() (for a trace). */
 export async function startFloor(count, what) {
   const write = await floorStage(count, what);
-  let on = true, n = 0;
-  const loop = () => { if (!on) return; write(++n); requestAnimationFrame(loop); };
+  let on = true,
+    n = 0;
+  const loop = () => {
+    if (!on) return;
+    write(++n);
+    requestAnimationFrame(loop);
+  };
   requestAnimationFrame(loop);
-  window.__stop = () => { on = false; };
+  window.__stop = () => {
+    on = false;
+  };
   await nextFrame();
 }
 
@@ -261,7 +311,8 @@ export async function clear() {
 
 /** Columns of the stage's grid at 96 px in the 1280 px viewport (as the flex stage wraps). */
 const COLUMNS = Math.max(1, Math.floor(1280 / 96));
-const FACE_W = 96, FACE_H = Math.round(96 * 1.2);
+const FACE_W = 96,
+  FACE_H = Math.round(96 * 1.2);
 const wait = (ms) => new Promise((r) => setTimeout(r, ms));
 
 /** `count` elements drawn on canvases (renderer="canvas"), in the stage's grid, once their canvases are up. */
@@ -279,7 +330,8 @@ async function canvasStage(count) {
   }
   // The canvas renderer loads on first use; then the hair overlay (an image) loads.
   const start = performance.now();
-  while (!faces.every((el) => el.shadowRoot?.querySelector('canvas')) && performance.now() - start < 5000) await nextFrame();
+  while (!faces.every((el) => el.shadowRoot?.querySelector('canvas')) && performance.now() - start < 5000)
+    await nextFrame();
   await wait(300);
   await nextFrame();
   return faces;
@@ -296,7 +348,10 @@ async function crowdStage(count, options = {}) {
   root.appendChild(canvas);
   const crowd = G.createCrowd(canvas, options);
   const faces = [];
-  for (let i = 0; i < count; i++) faces.push(crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }));
+  for (let i = 0; i < count; i++)
+    faces.push(
+      crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }),
+    );
   await wait(300); // the hair overlay's image
   await nextFrame();
   await nextFrame();
@@ -315,7 +370,10 @@ async function workerCrowdStage(count, workers, options = {}) {
   root.appendChild(host);
   const crowd = G.createWorkerCrowd(host, { workers, ...options });
   const faces = [];
-  for (let i = 0; i < count; i++) faces.push(crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }));
+  for (let i = 0; i < count; i++)
+    faces.push(
+      crowd.add({ x: (i % COLUMNS) * FACE_W, y: Math.floor(i / COLUMNS) * FACE_H, width: FACE_W, height: FACE_H }),
+    );
   await wait(500); // the workers start; the hair overlay's image
   await nextFrame();
   return { crowd, faces };
@@ -331,12 +389,15 @@ export async function workerCrowd(count, workers, seconds, options = {}) {
   const stop = animate(faces, 0.5);
   await wait(1000);
   const samples = [];
-  let last = crowd.stats, t = performance.now();
+  let last = crowd.stats,
+    t = performance.now();
   for (let s = 0; s < seconds; s++) {
     await wait(1000);
-    const now = crowd.stats, tn = performance.now();
-    samples.push((now.frames - last.frames) * 1000 / (tn - t));
-    last = now; t = tn;
+    const now = crowd.stats,
+      tn = performance.now();
+    samples.push(((now.frames - last.frames) * 1000) / (tn - t));
+    last = now;
+    t = tn;
   }
   stop();
   const inWorkers = crowd.workers;
@@ -347,10 +408,23 @@ export async function workerCrowd(count, workers, seconds, options = {}) {
 /** Hit rates over a measured stretch: the crowd's faces drawn from the cache, and the shared cache's own lookups. */
 function hitRates(crowdBefore, crowdAfter) {
   const c = G.sharedFrameCache.stats;
-  const out = { cacheHits: c.hits, cacheMisses: c.misses, cacheHitRate: c.hits + c.misses ? c.hits / (c.hits + c.misses) : 0, cacheEntries: c.entries, cacheBytes: c.bytes, cacheEvictions: c.evictions };
+  const out = {
+    cacheHits: c.hits,
+    cacheMisses: c.misses,
+    cacheHitRate: c.hits + c.misses ? c.hits / (c.hits + c.misses) : 0,
+    cacheEntries: c.entries,
+    cacheBytes: c.bytes,
+    cacheEvictions: c.evictions,
+  };
   if (crowdBefore && crowdAfter) {
-    const cached = crowdAfter.cached - crowdBefore.cached, drawn = crowdAfter.drawn - crowdBefore.drawn;
-    Object.assign(out, { facesCached: cached, facesDrawn: drawn, crowdHitRate: cached + drawn ? cached / (cached + drawn) : 0, repaints: crowdAfter.frames - crowdBefore.frames });
+    const cached = crowdAfter.cached - crowdBefore.cached,
+      drawn = crowdAfter.drawn - crowdBefore.drawn;
+    Object.assign(out, {
+      facesCached: cached,
+      facesDrawn: drawn,
+      crowdHitRate: cached + drawn ? cached / (cached + drawn) : 0,
+      repaints: crowdAfter.frames - crowdBefore.frames,
+    });
   }
   return out;
 }
@@ -361,10 +435,14 @@ export async function manyKind(kind, count, frames, crowdOptions = {}) {
   if (kind === 'svg') faces = await stage(count);
   else if (kind === 'canvas') faces = await canvasStage(count);
   else ({ crowd, faces } = await crowdStage(count, crowdOptions));
-  let stop = () => {}, before;
+  let stop = () => {},
+    before;
   const timing = await frameTiming(frames, (n) => {
     if (n === 1) stop = animate(faces, 0.5);
-    if (n === 3) { G.sharedFrameCache.resetStats(); before = crowd?.stats; } // the frames measured (the first two are dropped)
+    if (n === 3) {
+      G.sharedFrameCache.resetStats();
+      before = crowd?.stats;
+    } // the frames measured (the first two are dropped)
   });
   stop();
   const rates = hitRates(before, crowd?.stats);
@@ -384,7 +462,8 @@ async function crowdFloorStage(count) {
   root.style.cssText = '';
   const canvas = document.createElement('canvas');
   const rows = Math.ceil(count / COLUMNS);
-  const width = COLUMNS * FACE_W, height = rows * FACE_H;
+  const width = COLUMNS * FACE_W,
+    height = rows * FACE_H;
   canvas.style.cssText = `display:block;width:${width}px;height:${height}px`;
   root.appendChild(canvas);
   const ratio = devicePixelRatio || 1;
@@ -400,7 +479,13 @@ async function crowdFloorStage(count) {
   return (n) => {
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, canvas.width, canvas.height);
-    for (let f = 0; f < count; f++) replayDrawing(ctx, states[(n + f * 7) % 64], (f % COLUMNS) * FACE_W * ratio, Math.floor(f / COLUMNS) * FACE_H * ratio);
+    for (let f = 0; f < count; f++)
+      replayDrawing(
+        ctx,
+        states[(n + f * 7) % 64],
+        (f % COLUMNS) * FACE_W * ratio,
+        Math.floor(f / COLUMNS) * FACE_H * ratio,
+      );
   };
 }
 export async function crowdFloor(count, frames) {
@@ -413,30 +498,93 @@ export async function crowdFloor(count, frames) {
  */
 function recordDrawing(draw) {
   const ops = [];
-  let m = new DOMMatrix(), saved = [], path = new Path2D();
-  const state = { globalAlpha: 1, fillStyle: '#000', strokeStyle: '#000', lineWidth: 1, lineCap: 'butt', lineJoin: 'miter', globalCompositeOperation: 'source-over' };
-  const pt = (x, y) => { const p = m.transformPoint({ x, y }); return [p.x, p.y]; };
+  let m = new DOMMatrix(),
+    saved = [],
+    path = new Path2D();
+  const state = {
+    globalAlpha: 1,
+    fillStyle: '#000',
+    strokeStyle: '#000',
+    lineWidth: 1,
+    lineCap: 'butt',
+    lineJoin: 'miter',
+    globalCompositeOperation: 'source-over',
+  };
+  const pt = (x, y) => {
+    const p = m.transformPoint({ x, y });
+    return [p.x, p.y];
+  };
   const paint = () => ({ ...state });
   const ctx = {
     ...state,
-    setTransform(a, b, c, d, e, f) { m = new DOMMatrix([a, b, c, d, e, f]); },
-    translate(x, y) { m = m.translate(x, y); },
-    scale(x, y) { m = m.scale(x, y); },
-    save() { saved.push([m, { ...this }]); ops.push({ op: 'save' }); },
-    restore() { const [sm, st] = saved.pop(); m = sm; Object.assign(this, st); ops.push({ op: 'restore' }); },
-    beginPath() { path = new Path2D(); },
-    moveTo(x, y) { path.moveTo(...pt(x, y)); },
-    lineTo(x, y) { path.lineTo(...pt(x, y)); },
-    quadraticCurveTo(a, b, x, y) { path.quadraticCurveTo(...pt(a, b), ...pt(x, y)); },
-    bezierCurveTo(a, b, c, d, x, y) { path.bezierCurveTo(...pt(a, b), ...pt(c, d), ...pt(x, y)); },
-    closePath() { path.closePath(); },
+    setTransform(a, b, c, d, e, f) {
+      m = new DOMMatrix([a, b, c, d, e, f]);
+    },
+    translate(x, y) {
+      m = m.translate(x, y);
+    },
+    scale(x, y) {
+      m = m.scale(x, y);
+    },
+    save() {
+      saved.push([m, { ...this }]);
+      ops.push({ op: 'save' });
+    },
+    restore() {
+      const [sm, st] = saved.pop();
+      m = sm;
+      Object.assign(this, st);
+      ops.push({ op: 'restore' });
+    },
+    beginPath() {
+      path = new Path2D();
+    },
+    moveTo(x, y) {
+      path.moveTo(...pt(x, y));
+    },
+    lineTo(x, y) {
+      path.lineTo(...pt(x, y));
+    },
+    quadraticCurveTo(a, b, x, y) {
+      path.quadraticCurveTo(...pt(a, b), ...pt(x, y));
+    },
+    bezierCurveTo(a, b, c, d, x, y) {
+      path.bezierCurveTo(...pt(a, b), ...pt(c, d), ...pt(x, y));
+    },
+    closePath() {
+      path.closePath();
+    },
     // A Path2D argument is in the current transform's units: kept with that transform.
-    fill(p, rule) { const own = p instanceof Path2D; ops.push({ op: 'fill', path: own ? p : path, m: own ? m : null, rule: own ? rule : p, paint: { ...paint(), ...this } }); },
+    fill(p, rule) {
+      const own = p instanceof Path2D;
+      ops.push({
+        op: 'fill',
+        path: own ? p : path,
+        m: own ? m : null,
+        rule: own ? rule : p,
+        paint: { ...paint(), ...this },
+      });
+    },
     // The current path is kept in pixels, so its line width is scaled to pixels too.
-    stroke(p) { const own = p instanceof Path2D; const scale = own ? 1 : Math.sqrt(Math.abs(m.a * m.d - m.b * m.c)); ops.push({ op: 'stroke', path: own ? p : path, m: own ? m : null, paint: { ...paint(), ...this, lineWidth: this.lineWidth * scale } }); },
-    clip() { ops.push({ op: 'clip', path }); },
-    drawImage(img, ...args) { ops.push({ op: 'image', img, args, m, paint: { ...paint(), ...this } }); },
-    fillRect(...args) { ops.push({ op: 'rect', args, m, paint: { ...paint(), ...this } }); },
+    stroke(p) {
+      const own = p instanceof Path2D;
+      const scale = own ? 1 : Math.sqrt(Math.abs(m.a * m.d - m.b * m.c));
+      ops.push({
+        op: 'stroke',
+        path: own ? p : path,
+        m: own ? m : null,
+        paint: { ...paint(), ...this, lineWidth: this.lineWidth * scale },
+      });
+    },
+    clip() {
+      ops.push({ op: 'clip', path });
+    },
+    drawImage(img, ...args) {
+      ops.push({ op: 'image', img, args, m, paint: { ...paint(), ...this } });
+    },
+    fillRect(...args) {
+      ops.push({ op: 'rect', args, m, paint: { ...paint(), ...this } });
+    },
   };
   draw(ctx);
   return ops;
@@ -444,15 +592,39 @@ function recordDrawing(draw) {
 
 function replayDrawing(ctx, ops, dx, dy) {
   const at = (m) => ctx.setTransform(m.a, m.b, m.c, m.d, m.e + dx, m.f + dy);
-  const style = (p) => { ctx.globalAlpha = p.globalAlpha; ctx.fillStyle = p.fillStyle; ctx.strokeStyle = p.strokeStyle; ctx.lineWidth = p.lineWidth; ctx.lineCap = p.lineCap; ctx.lineJoin = p.lineJoin; };
+  const style = (p) => {
+    ctx.globalAlpha = p.globalAlpha;
+    ctx.fillStyle = p.fillStyle;
+    ctx.strokeStyle = p.strokeStyle;
+    ctx.lineWidth = p.lineWidth;
+    ctx.lineCap = p.lineCap;
+    ctx.lineJoin = p.lineJoin;
+  };
   for (const o of ops) {
     if (o.op === 'save') ctx.save();
     else if (o.op === 'restore') ctx.restore();
-    else if (o.op === 'clip') { ctx.setTransform(1, 0, 0, 1, dx, dy); ctx.clip(o.path); }
-    else if (o.op === 'fill') { if (o.m) at(o.m); else ctx.setTransform(1, 0, 0, 1, dx, dy); style(o.paint); ctx.fill(o.path, o.rule ?? 'nonzero'); }
-    else if (o.op === 'stroke') { if (o.m) at(o.m); else ctx.setTransform(1, 0, 0, 1, dx, dy); style(o.paint); ctx.stroke(o.path); }
-    else if (o.op === 'image') { at(o.m); ctx.globalAlpha = o.paint.globalAlpha; ctx.drawImage(o.img, ...o.args); }
-    else if (o.op === 'rect') { at(o.m); style(o.paint); ctx.fillRect(...o.args); }
+    else if (o.op === 'clip') {
+      ctx.setTransform(1, 0, 0, 1, dx, dy);
+      ctx.clip(o.path);
+    } else if (o.op === 'fill') {
+      if (o.m) at(o.m);
+      else ctx.setTransform(1, 0, 0, 1, dx, dy);
+      style(o.paint);
+      ctx.fill(o.path, o.rule ?? 'nonzero');
+    } else if (o.op === 'stroke') {
+      if (o.m) at(o.m);
+      else ctx.setTransform(1, 0, 0, 1, dx, dy);
+      style(o.paint);
+      ctx.stroke(o.path);
+    } else if (o.op === 'image') {
+      at(o.m);
+      ctx.globalAlpha = o.paint.globalAlpha;
+      ctx.drawImage(o.img, ...o.args);
+    } else if (o.op === 'rect') {
+      at(o.m);
+      style(o.paint);
+      ctx.fillRect(...o.args);
+    }
   }
   ctx.setTransform(1, 0, 0, 1, 0, 0);
   ctx.globalAlpha = 1;
@@ -478,7 +650,10 @@ export async function crowdPresets(count, frames, every, cache = true) {
   await nextFrame();
   let before;
   const timing = await frameTiming(frames, (n) => {
-    if (n === 3) { G.sharedFrameCache.resetStats(); before = crowd.stats; }
+    if (n === 3) {
+      G.sharedFrameCache.resetStats();
+      before = crowd.stats;
+    }
     for (let f = 0; f < faces.length; f++) {
       if ((n + f) % every !== 0) continue;
       const step = (n + f) / every;
@@ -499,11 +674,14 @@ export async function oneFaceKind(renderer, frames) {
   el.style.cssText = 'width:300px;height:360px;display:inline-block';
   root.appendChild(el);
   const start = performance.now();
-  while (!el.shadowRoot?.querySelector(renderer === 'canvas' ? 'canvas' : 'svg') && performance.now() - start < 5000) await nextFrame();
+  while (!el.shadowRoot?.querySelector(renderer === 'canvas' ? 'canvas' : 'svg') && performance.now() - start < 5000)
+    await nextFrame();
   await wait(300);
   await nextFrame();
   let stop = () => {};
-  const timing = await frameTiming(frames, (n) => { if (n === 1) stop = animate([el], 0.5); });
+  const timing = await frameTiming(frames, (n) => {
+    if (n === 1) stop = animate([el], 0.5);
+  });
   stop();
   return timing;
 }
@@ -512,7 +690,10 @@ export async function oneFaceKind(renderer, frames) {
 export async function startCrowd(count) {
   const { crowd, faces } = await crowdStage(count);
   const stop = animate(faces, 0.5);
-  window.__stop = () => { stop(); crowd.destroy(); };
+  window.__stop = () => {
+    stop();
+    crowd.destroy();
+  };
   await nextFrame();
 }
 
@@ -558,7 +739,8 @@ export async function crowdMoving(motion, count, frames, mode) {
   const { crowd, faces } = await crowdStage(count);
   faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
   if (mode !== 'fade') faces.forEach((f, i) => MOTIONS[motion].crowd(f, i, 120));
-  let stop = () => {}, before = 0;
+  let stop = () => {},
+    before = 0;
   const timing = await frameTiming(frames, (n) => {
     if (n === 1 && mode !== motion) stop = animate(faces, 0.5);
     if (n === 3) before = crowd.stats.frames; // the frames measured (the first two are dropped)
@@ -579,18 +761,29 @@ export async function workerCrowdMoving(motion, count, workers, seconds, mode) {
   faces.forEach((f, i) => f.setEmotion(SWEEP[(i * 7) % 64], 0));
   if (mode !== 'fade') faces.forEach((f, i) => MOTIONS[motion].crowd(f, i, seconds + 30));
   const stop = mode === motion ? () => {} : animate(faces, 0.5);
-  let pageFrames = 0, on = true;
-  const tick = () => { if (!on) return; pageFrames++; requestAnimationFrame(tick); };
+  let pageFrames = 0,
+    on = true;
+  const tick = () => {
+    if (!on) return;
+    pageFrames++;
+    requestAnimationFrame(tick);
+  };
   requestAnimationFrame(tick);
   await wait(1000);
-  const samples = [], pageFps = [];
-  let last = crowd.stats, lastPage = pageFrames, t = performance.now();
+  const samples = [],
+    pageFps = [];
+  let last = crowd.stats,
+    lastPage = pageFrames,
+    t = performance.now();
   for (let s = 0; s < seconds; s++) {
     await wait(1000);
-    const now = crowd.stats, tn = performance.now();
-    samples.push((now.frames - last.frames) * 1000 / (tn - t));
-    pageFps.push((pageFrames - lastPage) * 1000 / (tn - t));
-    last = now; lastPage = pageFrames; t = tn;
+    const now = crowd.stats,
+      tn = performance.now();
+    samples.push(((now.frames - last.frames) * 1000) / (tn - t));
+    pageFps.push(((pageFrames - lastPage) * 1000) / (tn - t));
+    last = now;
+    lastPage = pageFrames;
+    t = tn;
   }
   on = false;
   stop();
@@ -609,7 +802,9 @@ export async function oneFaceMoving(motion, mode, frames) {
   const end = mode === 'fade' ? () => {} : await MOTIONS[motion].one(el);
   await nextFrame();
   let stop = () => {};
-  const timing = await frameTiming(frames, (n) => { if (n === 1 && mode !== motion) stop = animate([el], 0.5); });
+  const timing = await frameTiming(frames, (n) => {
+    if (n === 1 && mode !== motion) stop = animate([el], 0.5);
+  });
   stop();
   await end();
   return timing;

@@ -9,7 +9,10 @@ import { common, lazyFiles } from '../scripts/build-config.mjs';
 
 const GROUPS = [
   ['built-in face data (generated, incl. the hair SVG)', /^src\/faces\/generated\//],
-  ['built-in face decoder and the format tables', /^src\/faces\/(default-face|built-in-faces|create-face)\.ts$|^src\/core\/compact-format\.ts$|^src\/facedata\/types\.ts$/],
+  [
+    'built-in face decoder and the format tables',
+    /^src\/faces\/(default-face|built-in-faces|create-face)\.ts$|^src\/core\/compact-format\.ts$|^src\/facedata\/types\.ts$/,
+  ],
   ['core (compile, evaluate, mappings, splines)', /^src\/core\//],
   ['render (scene, live renderer, brush, fills, paths)', /^src\/render\//],
   ['Grimace API (grimace, state, fade, ticker)', /^src\/element\/(grimace|state|fade|ticker|render-adapter)\.ts$/],
@@ -19,7 +22,14 @@ const GROUPS = [
 
 /** Rows [label, minified bytes, gzip share] for the element entry, built as the build does (esbuild stage). */
 export async function elementBreakdown(root) {
-  const options = { ...common, write: false, absWorkingDir: root, entryPoints: ['src/element/entry.ts'], outfile: 'out.js', plugins: [lazyFiles] };
+  const options = {
+    ...common,
+    write: false,
+    absWorkingDir: root,
+    entryPoints: ['src/element/entry.ts'],
+    outfile: 'out.js',
+    plugins: [lazyFiles],
+  };
   const minified = await build({ ...options, minify: true, metafile: true });
   const inputs = Object.values(minified.metafile.outputs)[0].inputs;
   // The same bundle with identifiers and syntax minified but its `// src/…` module comments
@@ -35,8 +45,13 @@ export async function elementBreakdown(root) {
     return g;
   };
   return GROUPS.map(([label], g) => {
-    const bytes = Object.entries(inputs).filter(([p]) => groupOf(p) === g).reduce((n, [, v]) => n + v.bytesInOutput, 0);
-    const without = parts.filter((p) => groupOf(p.path) !== g).map((p) => p.code).join('');
+    const bytes = Object.entries(inputs)
+      .filter(([p]) => groupOf(p) === g)
+      .reduce((n, [, v]) => n + v.bytesInOutput, 0);
+    const without = parts
+      .filter((p) => groupOf(p.path) !== g)
+      .map((p) => p.code)
+      .join('');
     return [label, bytes, Math.round((whole - gz(without)) * scale)];
   });
 }

@@ -3,7 +3,15 @@
 // (createWorkerCrowd), as 100 <grimace-face renderer="canvas"> elements or as 100 SVG
 // elements; the frame rate and the frame cache's hit rate on screen, and a life switch (each
 // face blinks and looks around on its own). Bundled by scripts/serve.mjs like demo.ts.
-import { createCrowd, createWorkerCrowd, type Crowd, defineGrimaceFace, type EmotionSet, sharedFrameCache, type WorkerCrowd } from '../src/index.js';
+import {
+  createCrowd,
+  createWorkerCrowd,
+  type Crowd,
+  defineGrimaceFace,
+  type EmotionSet,
+  sharedFrameCache,
+  type WorkerCrowd,
+} from '../src/index.js';
 
 defineGrimaceFace();
 
@@ -95,8 +103,13 @@ function gridFor(width: number): Grid {
 }
 
 /** A crowd's faces in the grid's boxes, row by row. */
-function placeInGrid(faces: readonly { setBox(box: { x: number; y: number; width: number; height: number }): void }[], g: Grid): void {
-  faces.forEach((f, i) => f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }));
+function placeInGrid(
+  faces: readonly { setBox(box: { x: number; y: number; width: number; height: number }): void }[],
+  g: Grid,
+): void {
+  faces.forEach((f, i) =>
+    f.setBox({ x: g.x0 + (i % g.cols) * g.w, y: Math.floor(i / g.cols) * g.h, width: g.w, height: g.h }),
+  );
 }
 
 function showCrowd(): Shown {
@@ -106,7 +119,9 @@ function showCrowd(): Shown {
   const crowd = createCrowd(canvas);
   const faces = Array.from({ length: COUNT }, () => crowd.add({ x: 0, y: 0, width: 1, height: 1 }));
   return {
-    renderer: 'crowd', faces, crowd,
+    renderer: 'crowd',
+    faces,
+    crowd,
     layout(g) {
       canvas.style.height = `${g.rows * g.h}px`;
       placeInGrid(faces, g);
@@ -126,7 +141,9 @@ function showWorkers(): Shown {
   const crowd = createWorkerCrowd(host);
   const faces = Array.from({ length: COUNT }, () => crowd.add({ x: 0, y: 0, width: 1, height: 1 }));
   return {
-    renderer: 'workers', faces, workerCrowd: crowd,
+    renderer: 'workers',
+    faces,
+    workerCrowd: crowd,
     layout(g) {
       host.style.height = `${g.rows * g.h}px`;
       placeInGrid(faces, g);
@@ -148,7 +165,8 @@ function showElements(renderer: 'canvas' | 'svg'): Shown {
   });
   facesEl.append(...faces);
   return {
-    renderer, faces,
+    renderer,
+    faces,
     layout() {}, // CSS lays them out from --cols and --face-w
     destroy() {
       for (const el of faces) el.remove();
@@ -221,7 +239,9 @@ function show(renderer: Renderer): void {
   shown = renderer === 'workers' ? showWorkers() : renderer === 'crowd' ? showCrowd() : showElements(renderer);
   facesEl.dataset.renderer = renderer;
   facesEl.setAttribute('role', 'img');
-  const how = { workers: 'in workers', crowd: 'on one canvas', canvas: 'as canvas elements', svg: 'as SVG elements' }[renderer];
+  const how = { workers: 'in workers', crowd: 'on one canvas', canvas: 'as canvas elements', svg: 'as SVG elements' }[
+    renderer
+  ];
   facesEl.setAttribute('aria-label', `${COUNT} animated faces, drawn ${how}`);
   lastWidth = -1;
   layout();
@@ -317,7 +337,9 @@ function meter(now: number): void {
     shownAt = now;
     // A worker crowd: its own repaints (the page's frames go on while the workers draw).
     const fps = workers
-      ? repaints.length > 1 ? ((repaints.at(-1)!.frames - repaints[0]!.frames) * 1000) / (now - repaints[0]!.t) : 0
+      ? repaints.length > 1
+        ? ((repaints.at(-1)!.frames - repaints[0]!.frames) * 1000) / (now - repaints[0]!.t)
+        : 0
       : ((times.length - 1) * 1000) / (now - times[0]!);
     fpsEl.textContent = fps.toFixed(fps < 10 ? 1 : 0);
   }
@@ -326,8 +348,10 @@ function meter(now: number): void {
   if (now - cacheAt.t >= 1000) {
     const crowd = workers ?? shown?.crowd;
     const { hits, misses } = crowd ? { hits: crowd.stats.cached, misses: crowd.stats.drawn } : sharedFrameCache.stats;
-    const dh = hits - cacheAt.hits, dm = misses - cacheAt.misses;
-    hitEl.textContent = shown?.renderer === 'svg' ? 'n/a' : dh + dm > 0 ? `${Math.round((dh / (dh + dm)) * 100)} %` : '–';
+    const dh = hits - cacheAt.hits,
+      dm = misses - cacheAt.misses;
+    hitEl.textContent =
+      shown?.renderer === 'svg' ? 'n/a' : dh + dm > 0 ? `${Math.round((dh / (dh + dm)) * 100)} %` : '–';
     cacheAt = { hits, misses, t: now };
   }
   requestAnimationFrame(meter);
@@ -339,8 +363,10 @@ const query = new URLSearchParams(location.search);
 const first = (['workers', 'crowd', 'canvas', 'svg'] as const).find((r) => r === query.get('renderer')) ?? 'crowd';
 motion = query.get('motion') === 'presets' ? 'presets' : 'fade';
 alive = lifeInput.checked = query.get('life') === 'on';
-for (const input of document.querySelectorAll<HTMLInputElement>('input[name="renderer"]')) input.checked = input.value === first;
-for (const input of document.querySelectorAll<HTMLInputElement>('input[name="motion"]')) input.checked = input.value === motion;
+for (const input of document.querySelectorAll<HTMLInputElement>('input[name="renderer"]'))
+  input.checked = input.value === first;
+for (const input of document.querySelectorAll<HTMLInputElement>('input[name="motion"]'))
+  input.checked = input.value === motion;
 setPaused(paused);
 show(first);
 requestAnimationFrame(meter);

@@ -2,11 +2,51 @@
 // follows the pointer and a life switch, presets, theme, export, custom faces, shareable hash.
 // Bundled by scripts/serve.mjs with the project's own sources, so the page needs no network
 // beyond its own server.
-import { BUILT_IN_FACES, type BuiltInFaceName, createCrowd, createFace, type CrowdFace, defineGrimaceFace, type Face, FacedataError, type FacedataProblem, getBuiltInFace, getDefaultFace, type GrimaceFaceElement, MOOD_ANGLES, moodToEmotions, parseFacedata, SKIN_TONES } from '../src/index.js';
 import {
-  THEME_LABELS, TINTS, active, channelKeys, clampExaggeration, describe, formatLink, fromEmotionSet, moodAt, moodKey,
-  moodText, orderLabels, parseLink, presets, sameValues, sideKey, sidedPercents, sideValues, slug, snippet, themeDefaults,
-  orderThemes, toEmotionSet, type Mood, type Percents, type Side,
+  BUILT_IN_FACES,
+  type BuiltInFaceName,
+  createCrowd,
+  createFace,
+  type CrowdFace,
+  defineGrimaceFace,
+  type Face,
+  FacedataError,
+  type FacedataProblem,
+  getBuiltInFace,
+  getDefaultFace,
+  type GrimaceFaceElement,
+  MOOD_ANGLES,
+  moodToEmotions,
+  parseFacedata,
+  SKIN_TONES,
+} from '../src/index.js';
+import {
+  THEME_LABELS,
+  TINTS,
+  active,
+  channelKeys,
+  clampExaggeration,
+  describe,
+  formatLink,
+  fromEmotionSet,
+  moodAt,
+  moodKey,
+  moodText,
+  orderLabels,
+  parseLink,
+  presets,
+  sameValues,
+  sideKey,
+  sidedPercents,
+  sideValues,
+  slug,
+  snippet,
+  themeDefaults,
+  orderThemes,
+  toEmotionSet,
+  type Mood,
+  type Percents,
+  type Side,
 } from './state.js';
 
 type FaceElement = GrimaceFaceElement;
@@ -50,7 +90,8 @@ let builtIn: { name: BuiltInFaceName; face: Face } = { name: 'default', face: ge
 let person: { text: string; face: Face } | undefined;
 const currentFace = (): Face => customFace?.face ?? person?.face ?? builtIn.face;
 /** What a link or the snippet names: the built-in face, or the person, or nothing for a face of the user's own. */
-const linkFace = (): { face?: string; identity?: string } => (customFace ? {} : person ? { identity: person.text } : { face: builtIn.name });
+const linkFace = (): { face?: string; identity?: string } =>
+  customFace ? {} : person ? { identity: person.text } : { face: builtIn.name };
 const facePicker = $<HTMLSelectElement>('#face-picker');
 /** The emotion labels, in slider order. */
 let labels: string[] = [];
@@ -83,26 +124,28 @@ const exaggeration = (): number => clampExaggeration(exaggerationInput.valueAsNu
 // ---------------------------------------------------------------- sliders
 
 function buildSliders(): void {
-  slidersEl.replaceChildren(...labels.map((label) => {
-    const row = document.createElement('div');
-    row.className = 'slider';
-    row.dataset.emotion = label;
-    if (TINTS[label]) row.style.setProperty('--tint', TINTS[label]);
-    const id = `emotion-${label.replace(/[^\w-]/g, '_')}`;
-    const name = document.createElement('label');
-    name.htmlFor = id;
-    name.textContent = label[0]!.toUpperCase() + label.slice(1);
-    const input = percentSlider(id);
-    input.value = String(values[label] ?? 0);
-    const output = document.createElement('output');
-    output.htmlFor.add(id);
-    input.addEventListener('input', () => {
-      values[label] = input.valueAsNumber;
-      changed();
-    });
-    row.append(name, input, output);
-    return row;
-  }));
+  slidersEl.replaceChildren(
+    ...labels.map((label) => {
+      const row = document.createElement('div');
+      row.className = 'slider';
+      row.dataset.emotion = label;
+      if (TINTS[label]) row.style.setProperty('--tint', TINTS[label]);
+      const id = `emotion-${label.replace(/[^\w-]/g, '_')}`;
+      const name = document.createElement('label');
+      name.htmlFor = id;
+      name.textContent = label[0]!.toUpperCase() + label.slice(1);
+      const input = percentSlider(id);
+      input.value = String(values[label] ?? 0);
+      const output = document.createElement('output');
+      output.htmlFor.add(id);
+      input.addEventListener('input', () => {
+        values[label] = input.valueAsNumber;
+        changed();
+      });
+      row.append(name, input, output);
+      return row;
+    }),
+  );
 }
 
 /** "60 %", or "L 60 · R 30" when the sides differ (the face's own left and right). */
@@ -135,7 +178,8 @@ function showSliderValues(): void {
     input.setAttribute('aria-valuetext', `${v} % ${SIDE_TEXT[side]}; the face shows ${shown.label}`);
     row.querySelector('output')!.textContent = shown.text;
     row.classList.toggle('active', shown.on);
-    for (const radio of row.querySelectorAll<HTMLInputElement>('input[type="radio"]')) radio.checked = radio.value === side;
+    for (const radio of row.querySelectorAll<HTMLInputElement>('input[type="radio"]'))
+      radio.checked = radio.value === side;
   }
   const count = actions.filter((id) => shownValue(id).on).length;
   actionCount.textContent = count ? `${count} active` : '';
@@ -146,68 +190,74 @@ function showSliderValues(): void {
 const actionsCard = $<HTMLDetailsElement>('#actions-card');
 const actionList = $('#action-list');
 const actionCount = $('#action-count');
-const SIDE_TEXT: Record<Side, string> = { left: "on the face's left", both: 'on both sides', right: "on the face's right" };
+const SIDE_TEXT: Record<Side, string> = {
+  left: "on the face's left",
+  both: 'on both sides',
+  right: "on the face's right",
+};
 
 /** One row per action of the face: its name, a left / both / right choice, and a slider. */
 function buildActions(): void {
   const face = currentFace();
   const labelOf = new Map(face.definition.actions.map((a) => [a.id, a.label]));
   actionsCard.hidden = actions.length === 0;
-  actionList.replaceChildren(...actions.map((id) => {
-    const safe = id.replace(/[^\w-]/g, '_');
-    const row = document.createElement('div');
-    row.className = 'au';
-    row.dataset.action = id;
-    const inputId = `action-${safe}`;
-    const name = document.createElement('label');
-    name.className = 'au-name';
-    name.htmlFor = inputId;
-    const code = document.createElement('b');
-    code.textContent = id;
-    const text = labelOf.get(id);
-    name.append(code, ...(text && text !== id ? [' ', text] : []));
-    name.title = text && text !== id ? `${id} ${text}` : id;
-    const output = document.createElement('output');
-    output.htmlFor.add(inputId);
+  actionList.replaceChildren(
+    ...actions.map((id) => {
+      const safe = id.replace(/[^\w-]/g, '_');
+      const row = document.createElement('div');
+      row.className = 'au';
+      row.dataset.action = id;
+      const inputId = `action-${safe}`;
+      const name = document.createElement('label');
+      name.className = 'au-name';
+      name.htmlFor = inputId;
+      const code = document.createElement('b');
+      code.textContent = id;
+      const text = labelOf.get(id);
+      name.append(code, ...(text && text !== id ? [' ', text] : []));
+      name.title = text && text !== id ? `${id} ${text}` : id;
+      const output = document.createElement('output');
+      output.htmlFor.add(inputId);
 
-    const group = document.createElement('div');
-    group.className = 'sides';
-    group.setAttribute('role', 'radiogroup');
-    group.setAttribute('aria-label', `${id}: which side the slider sets`);
-    for (const [side, short, title] of [
-      ['left', 'L', "the face's left (on your right)"],
-      ['both', 'both', 'both sides'],
-      ['right', 'R', "the face's right (on your left)"],
-    ] as const) {
-      const option = document.createElement('label');
-      option.title = title;
-      const radio = document.createElement('input');
-      radio.type = 'radio';
-      radio.name = `side-${safe}`;
-      radio.value = side;
-      radio.className = 'visually-hidden';
-      radio.setAttribute('aria-label', title);
-      radio.checked = (sides[id] ?? 'both') === side;
-      radio.addEventListener('change', () => {
-        if (!radio.checked) return;
-        sides[id] = side;
-        showSliderValues();
+      const group = document.createElement('div');
+      group.className = 'sides';
+      group.setAttribute('role', 'radiogroup');
+      group.setAttribute('aria-label', `${id}: which side the slider sets`);
+      for (const [side, short, title] of [
+        ['left', 'L', "the face's left (on your right)"],
+        ['both', 'both', 'both sides'],
+        ['right', 'R', "the face's right (on your left)"],
+      ] as const) {
+        const option = document.createElement('label');
+        option.title = title;
+        const radio = document.createElement('input');
+        radio.type = 'radio';
+        radio.name = `side-${safe}`;
+        radio.value = side;
+        radio.className = 'visually-hidden';
+        radio.setAttribute('aria-label', title);
+        radio.checked = (sides[id] ?? 'both') === side;
+        radio.addEventListener('change', () => {
+          if (!radio.checked) return;
+          sides[id] = side;
+          showSliderValues();
+        });
+        const span = document.createElement('span');
+        span.textContent = short;
+        span.setAttribute('aria-hidden', 'true');
+        option.append(radio, span);
+        group.append(option);
+      }
+
+      const input = percentSlider(inputId);
+      input.addEventListener('input', () => {
+        values[sideKey(id, sides[id] ?? 'both')] = input.valueAsNumber;
+        changed();
       });
-      const span = document.createElement('span');
-      span.textContent = short;
-      span.setAttribute('aria-hidden', 'true');
-      option.append(radio, span);
-      group.append(option);
-    }
-
-    const input = percentSlider(inputId);
-    input.addEventListener('input', () => {
-      values[sideKey(id, sides[id] ?? 'both')] = input.valueAsNumber;
-      changed();
-    });
-    row.append(name, output, group, input);
-    return row;
-  }));
+      row.append(name, output, group, input);
+      return row;
+    }),
+  );
 }
 
 $('#actions-clear').addEventListener('click', () => {
@@ -235,7 +285,7 @@ function showMood(): void {
 function paintPad(): void {
   const stops = Object.entries(MOOD_ANGLES)
     .filter(([l]) => labels.includes(l) && TINTS[l])
-    .map(([l, deg]) => [((90 - deg) % 360 + 360) % 360, TINTS[l]!] as const)
+    .map(([l, deg]) => [(((90 - deg) % 360) + 360) % 360, TINTS[l]!] as const)
     .sort((a, b) => a[0] - b[0]);
   if (stops.length < 2) {
     pad.style.removeProperty('--wheel');
@@ -327,7 +377,7 @@ function apply(next: Percents, fadeTime: number, from?: Mood): void {
  */
 function sideShowing(id: string): Side {
   const set = (['both', 'left', 'right'] as const).filter((side) => (values[sideKey(id, side)] ?? 0) > 0);
-  return set.length === 1 ? set[0]! : sides[id] ?? 'both';
+  return set.length === 1 ? set[0]! : (sides[id] ?? 'both');
 }
 
 /** Shows what a share link holds: the exaggeration, the values, and the mood pad where it was. */
@@ -335,10 +385,14 @@ function applyLink(hash: string, fadeTime: number): void {
   const link = parseLink(hash, keys);
   // The link's face first (its channels are the ones the values name); a name that is not a
   // built-in face is ignored. A face of the user's own stays.
-  const name = (BUILT_IN_FACES as readonly string[]).includes(link.face ?? 'default') ? (link.face ?? 'default') as BuiltInFaceName : 'default';
+  const name = (BUILT_IN_FACES as readonly string[]).includes(link.face ?? 'default')
+    ? ((link.face ?? 'default') as BuiltInFaceName)
+    : 'default';
   // A person (identity=) is made first, then shown; one that names no one leaves the face as it was.
   if (!customFace && link.identity && link.identity !== person?.text) {
-    void pickPerson(link.identity).then((ok) => { if (ok) applyLink(hash, fadeTime); });
+    void pickPerson(link.identity).then((ok) => {
+      if (ok) applyLink(hash, fadeTime);
+    });
     return;
   }
   if (!customFace && !link.identity && person) {
@@ -346,7 +400,9 @@ function applyLink(hash: string, fadeTime: number): void {
     switchFace(undefined);
   }
   if (!customFace && !person && name !== builtIn.name) {
-    void pickBuiltIn(name).then((ok) => { if (ok) applyLink(hash, fadeTime); });
+    void pickBuiltIn(name).then((ok) => {
+      if (ok) applyLink(hash, fadeTime);
+    });
     return;
   }
   setExaggeration(link.exaggeration, fadeTime);
@@ -437,7 +493,9 @@ let presetFaces: { face: CrowdFace; spot: HTMLElement }[] = [];
 /** Where a preset's face goes on the canvas (CSS pixels), or undefined while its box has no size. */
 function spotBox(spot: HTMLElement, origin: DOMRect) {
   const r = spot.getBoundingClientRect();
-  return r.width > 0 && r.height > 0 ? { x: r.left - origin.left, y: r.top - origin.top, width: r.width, height: r.height } : undefined;
+  return r.width > 0 && r.height > 0
+    ? { x: r.left - origin.left, y: r.top - origin.top, width: r.width, height: r.height }
+    : undefined;
 }
 
 /** Puts each face back over its button (the grid's layout changed). */
@@ -452,8 +510,10 @@ new ResizeObserver(placePresetFaces).observe(presetGrid);
 
 /** The page's theme on the presets' canvas: the named tone's colours, then the picked ones. */
 function themePresets(): void {
-  for (const name of [...presetCanvas.style].filter((p) => p.startsWith('--grimace-'))) presetCanvas.style.removeProperty(name);
-  for (const [slot, value] of Object.entries((skinTone && TONES[skinTone]) || {})) if (value) presetCanvas.style.setProperty(`--grimace-${slot}`, value);
+  for (const name of [...presetCanvas.style].filter((p) => p.startsWith('--grimace-')))
+    presetCanvas.style.removeProperty(name);
+  for (const [slot, value] of Object.entries((skinTone && TONES[skinTone]) || {}))
+    if (value) presetCanvas.style.setProperty(`--grimace-${slot}`, value);
   for (const [name, value] of Object.entries(themed)) presetCanvas.style.setProperty(name, value);
   presetCrowd.refreshTheme();
 }
@@ -484,7 +544,8 @@ function buildPresets(): void {
     const row = presetGrid.querySelector<HTMLElement>(`.preset-row.${name}`)!;
     row.replaceChildren(...list);
     row.hidden = list.length === 0;
-    (row.previousElementSibling as HTMLElement).hidden = list.length === 0 || (name === 'primaries' && rows.blends.length === 0 && rows.expressions.length === 0);
+    (row.previousElementSibling as HTMLElement).hidden =
+      list.length === 0 || (name === 'primaries' && rows.blends.length === 0 && rows.expressions.length === 0);
   }
   // The faces, once the buttons are laid out (a box of no size yet is placed when the grid resizes).
   const origin = presetCanvas.getBoundingClientRect();
@@ -492,7 +553,9 @@ function buildPresets(): void {
     const spot = buttons[index]!.querySelector<HTMLElement>('.preset-face')!;
     const face = presetCrowd.add({
       ...(spotBox(spot, origin) ?? { x: 0, y: 0, width: 1, height: 1 }),
-      face: currentFace(), emotions: toEmotionSet(preset.values, keys), exaggeration: exaggeration() / 100,
+      face: currentFace(),
+      emotions: toEmotionSet(preset.values, keys),
+      exaggeration: exaggeration() / 100,
     });
     return { face, spot };
   });
@@ -547,32 +610,34 @@ function shownColour(slot: string, defaults: Record<string, string>): string {
 /** One colour picker per themable colour of the current face, showing what the face shows. */
 function buildTheme(): void {
   const defaults = themeDefaults(currentFace().definition);
-  themeGrid.replaceChildren(...orderThemes(Object.keys(defaults)).flatMap((slot) => {
-    const property = `--grimace-${slot}`;
-    const id = `theme-${slot}`;
-    const label = document.createElement('label');
-    label.htmlFor = id;
-    label.textContent = THEME_LABELS[slot] ?? slot[0]!.toUpperCase() + slot.slice(1);
-    const row = document.createElement('div');
-    row.className = 'row';
-    const picker = document.createElement('input');
-    picker.type = 'color';
-    picker.id = id;
-    picker.dataset.slot = slot;
-    picker.value = shownColour(slot, defaults);
-    picker.addEventListener('input', () => setProperty(property, picker.value));
-    if (slot === 'skin' && Object.keys(SKIN_TONES).length) {
-      const select = document.createElement('select');
-      select.id = 'skin-tone';
-      select.setAttribute('aria-label', 'Skin tone');
-      select.append(new Option('Named tone…', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
-      select.value = skinTone;
-      select.addEventListener('change', () => setSkinTone(select.value));
-      row.append(select);
-    }
-    row.append(picker);
-    return [label, row];
-  }));
+  themeGrid.replaceChildren(
+    ...orderThemes(Object.keys(defaults)).flatMap((slot) => {
+      const property = `--grimace-${slot}`;
+      const id = `theme-${slot}`;
+      const label = document.createElement('label');
+      label.htmlFor = id;
+      label.textContent = THEME_LABELS[slot] ?? slot[0]!.toUpperCase() + slot.slice(1);
+      const row = document.createElement('div');
+      row.className = 'row';
+      const picker = document.createElement('input');
+      picker.type = 'color';
+      picker.id = id;
+      picker.dataset.slot = slot;
+      picker.value = shownColour(slot, defaults);
+      picker.addEventListener('input', () => setProperty(property, picker.value));
+      if (slot === 'skin' && Object.keys(SKIN_TONES).length) {
+        const select = document.createElement('select');
+        select.id = 'skin-tone';
+        select.setAttribute('aria-label', 'Skin tone');
+        select.append(new Option('Named tone…', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
+        select.value = skinTone;
+        select.addEventListener('change', () => setSkinTone(select.value));
+        row.append(select);
+      }
+      row.append(picker);
+      return [label, row];
+    }),
+  );
 }
 
 /**
@@ -610,8 +675,13 @@ function themeForSnippet() {
   // setMood sets emotions only: the snippet offers it only when the face is the mood's set alone.
   const moodOnly = mood && active(values, channelKeys(actions)).length === 0 ? mood : undefined;
   return {
-    properties: { ...themed }, skin: skinTone || undefined, debug: debugInput.checked, fade: fade(), ...linkFace(),
-    exaggeration: exaggeration(), mood: moodOnly,
+    properties: { ...themed },
+    skin: skinTone || undefined,
+    debug: debugInput.checked,
+    fade: fade(),
+    ...linkFace(),
+    exaggeration: exaggeration(),
+    mood: moodOnly,
   };
 }
 
@@ -663,13 +733,17 @@ function showErrors(title: string, problems: readonly FacedataProblem[], error?:
   const list = document.createElement('ul');
   const items = problems.length
     ? problems.map((p) => {
-      const li = document.createElement('li');
-      const where = document.createElement('code');
-      where.textContent = p.line > 0 ? `${p.file}, line ${p.line}:${p.column}` : p.file;
-      li.append(where, ` ${p.element ? `<${p.element}> ` : ''}${p.message}`);
-      return li;
-    })
-    : [Object.assign(document.createElement('li'), { textContent: error instanceof Error ? error.message : String(error) })];
+        const li = document.createElement('li');
+        const where = document.createElement('code');
+        where.textContent = p.line > 0 ? `${p.file}, line ${p.line}:${p.column}` : p.file;
+        li.append(where, ` ${p.element ? `<${p.element}> ` : ''}${p.message}`);
+        return li;
+      })
+    : [
+        Object.assign(document.createElement('li'), {
+          textContent: error instanceof Error ? error.message : String(error),
+        }),
+      ];
   list.append(...items);
   errorsEl.replaceChildren(heading, list);
   errorsEl.hidden = false;
@@ -693,7 +767,9 @@ async function openFiles(files: readonly File[]): Promise<void> {
     const n = problems.length;
     showErrors(
       `${names.join(', ')} could not be loaded${n ? ` (${n} problem${n > 1 ? 's' : ''})` : ''}; the face stays as it was.`,
-      problems, e);
+      problems,
+      e,
+    );
     return;
   }
   clearErrors();
@@ -707,10 +783,20 @@ function switchFace(next: { face: Face; names: string[] } | undefined): void {
   useChannels(face);
   values = Object.fromEntries(keys.map((k) => [k, kept[k] ?? 0]));
   for (const id of Object.keys(sides)) if (!actions.includes(id)) delete sides[id];
-  if (mood && !sameValues(fromEmotionSet(moodToEmotions(mood.valence, mood.arousal), labels), values, channelKeys(labels))) mood = undefined;
+  if (
+    mood &&
+    !sameValues(fromEmotionSet(moodToEmotions(mood.valence, mood.arousal), labels), values, channelKeys(labels))
+  )
+    mood = undefined;
   faceEl.face = face;
   faceEl.setEmotion(toEmotionSet(values, keys), 0);
-  faceNameEl.textContent = next ? next.names.join(' + ') : person ? `a person of the built-in face (${person.text})` : builtIn.name === 'default' ? 'the built-in face' : `the built-in face “${builtIn.name}”`;
+  faceNameEl.textContent = next
+    ? next.names.join(' + ')
+    : person
+      ? `a person of the built-in face (${person.text})`
+      : builtIn.name === 'default'
+        ? 'the built-in face'
+        : `the built-in face “${builtIn.name}”`;
   facePicker.value = builtIn.name;
   builtinButton.hidden = !next && !person;
   buildSliders();
@@ -745,7 +831,11 @@ async function pickPerson(text: string): Promise<boolean> {
   try {
     face = await createFace(text);
   } catch (e) {
-    showErrors(`The link's identity “${text.length > 60 ? `${text.slice(0, 60)}…` : text}” names no one; the face stays as it was.`, [], e);
+    showErrors(
+      `The link's identity “${text.length > 60 ? `${text.slice(0, 60)}…` : text}” names no one; the face stays as it was.`,
+      [],
+      e,
+    );
     return false;
   }
   clearErrors();
@@ -769,7 +859,9 @@ async function pickBuiltIn(name: BuiltInFaceName): Promise<boolean> {
   return true;
 }
 
-facePicker.replaceChildren(...BUILT_IN_FACES.map((name) => Object.assign(document.createElement('option'), { value: name, textContent: name })));
+facePicker.replaceChildren(
+  ...BUILT_IN_FACES.map((name) => Object.assign(document.createElement('option'), { value: name, textContent: name })),
+);
 facePicker.value = builtIn.name;
 facePicker.addEventListener('change', () => void pickBuiltIn(facePicker.value as BuiltInFaceName));
 

@@ -3,7 +3,15 @@
 // person (`#identity=<short code>&joy=70`). The page's hash keeps the set's seed
 // (`#seed=k3v9q2`), so a set can be shared; Reshuffle picks a new one. The faces are made a
 // few per frame, so the page answers while it fills. Bundled by scripts/serve.mjs like demo.ts.
-import { createFace, formatIdentity, hashSeed, identityFromSeed, renderSVG, type EmotionSet, type Face } from '../src/index.js';
+import {
+  createFace,
+  formatIdentity,
+  hashSeed,
+  identityFromSeed,
+  renderSVG,
+  type EmotionSet,
+  type Face,
+} from '../src/index.js';
 
 /** How many people the page shows. */
 export const PEOPLE = 48;
@@ -29,16 +37,23 @@ const fraction = (text: string): number => hashSeed(text) / 2 ** 32;
 function personOf(setSeed: string, index: number): { seed: string; emotions: EmotionSet } {
   const seed = `${setSeed}-${index + 1}`;
   const emotion = EMOTIONS[Math.floor(fraction(`${seed}\u0000emotion`) * (EMOTIONS.length + 1))];
-  const emotions: EmotionSet = emotion ? { [emotion]: Math.round((0.45 + 0.55 * fraction(`${seed}\u0000intensity`)) * 20) / 20 } : {};
+  const emotions: EmotionSet = emotion
+    ? { [emotion]: Math.round((0.45 + 0.55 * fraction(`${seed}\u0000intensity`)) * 20) / 20 }
+    : {};
   return { seed, emotions };
 }
 
 /** The demo's hash for a person and an expression: the same form as the demo's own links (demo/state.ts). */
 function demoHash(code: string, emotions: EmotionSet): string {
-  return `#identity=${encodeURIComponent(code)}${Object.entries(emotions).map(([k, v]) => `&${k}=${Math.round(v * 100)}`).join('')}`;
+  return `#identity=${encodeURIComponent(code)}${Object.entries(emotions)
+    .map(([k, v]) => `&${k}=${Math.round(v * 100)}`)
+    .join('')}`;
 }
 
-const describe = (emotions: EmotionSet): string => Object.entries(emotions).map(([k, v]) => `${k} ${Math.round(v * 100)} %`).join(', ') || 'neutral';
+const describe = (emotions: EmotionSet): string =>
+  Object.entries(emotions)
+    .map(([k, v]) => `${k} ${Math.round(v * 100)} %`)
+    .join(', ') || 'neutral';
 
 /** A new set's seed: six letters and digits from the browser's random numbers. */
 function newSetSeed(): string {

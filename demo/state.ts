@@ -159,7 +159,9 @@ export function clampExaggeration(percent: number): number {
 
 /** `0.6,-0.2` (or a space, `+` in a URL, between) → a mood; anything else → undefined. */
 export function parseMoodText(text: string): Mood | undefined {
-  const parts = String(text).trim().split(/[\s,;]+/);
+  const parts = String(text)
+    .trim()
+    .split(/[\s,;]+/);
   if (parts.length !== 2) return undefined;
   const [v, a] = parts.map((p) => (/^[+-]?(\d+\.?\d*|\.\d+)$/.test(p) ? Number(p) : NaN));
   return Number.isFinite(v) && Number.isFinite(a) ? { valence: clampMood(v!), arousal: clampMood(a!) } : undefined;
@@ -197,7 +199,13 @@ export function parseLink(hash: string, keys: readonly string[]): LinkState {
       exaggeration = Number.isFinite(x) ? clampExaggeration(x) : 100;
     }
   }
-  return { ...(face && face !== 'default' && { face }), ...(identity && { identity }), values, ...(mood && { mood }), exaggeration };
+  return {
+    ...(face && face !== 'default' && { face }),
+    ...(identity && { identity }),
+    values,
+    ...(mood && { mood }),
+    exaggeration,
+  };
 }
 
 /** The hash for a link: the face (when not the default) or the identity, the active values in key order, then the mood and the exaggeration (when not 100). */
@@ -229,7 +237,9 @@ function fraction(v: number): string {
 
 /** The `emotions` attribute for these values: "joy:0.75 surprise:0.5" ('' when neutral). */
 export function emotionsAttribute(values: Percents, labels: readonly string[]): string {
-  return active(values, labels).map(([l, v]) => `${l}:${fraction(v)}`).join(' ');
+  return active(values, labels)
+    .map(([l, v]) => `${l}:${fraction(v)}`)
+    .join(' ');
 }
 
 export interface SnippetTheme {
@@ -265,20 +275,26 @@ export function snippet(values: Percents, labels: readonly string[], theme: Snip
   if (exaggeration !== 100) attrs.push(`exaggeration="${fraction(exaggeration)}"`);
   if (theme.skin) attrs.push(`skin="${escapeAttr(theme.skin)}"`);
   if (theme.debug) attrs.push('debug');
-  const style = Object.entries(theme.properties).map(([k, v]) => `${k}: ${v}`).join('; ');
+  const style = Object.entries(theme.properties)
+    .map(([k, v]) => `${k}: ${v}`)
+    .join('; ');
   if (style) attrs.push(`style="${escapeAttr(style)}"`);
   const html = `<grimace-face${attrs.map((a) => ' ' + a).join('')}></grimace-face>`;
 
-  const set = active(values, labels).map(([l, v]) => `${/^[A-Za-z_$][\w$]*$/.test(l) ? l : JSON.stringify(l)}: ${fraction(v)}`);
+  const set = active(values, labels).map(
+    ([l, v]) => `${/^[A-Za-z_$][\w$]*$/.test(l) ? l : JSON.stringify(l)}: ${fraction(v)}`,
+  );
   const fade = Number((theme.fade ?? 0).toFixed(2));
   const args = fade > 0 ? `, ${fade}` : '';
   const calls: string[] = [];
   if (exaggeration !== 100) calls.push(`face.setExaggeration(${fraction(exaggeration)});`);
-  calls.push(set.length
-    ? `face.setEmotion({ ${set.join(', ')} }${args});`
-    : `face.resetEmotion(${fade > 0 ? fade : ''});`);
+  calls.push(
+    set.length ? `face.setEmotion({ ${set.join(', ')} }${args});` : `face.resetEmotion(${fade > 0 ? fade : ''});`,
+  );
   if (theme.mood) {
-    calls.push(`// or, from the mood pad: face.setMood(${moodNumber(theme.mood.valence)}, ${moodNumber(theme.mood.arousal)}${args});`);
+    calls.push(
+      `// or, from the mood pad: face.setMood(${moodNumber(theme.mood.valence)}, ${moodNumber(theme.mood.arousal)}${args});`,
+    );
   }
   return [
     '<!-- HTML -->',
@@ -321,16 +337,29 @@ export function presets(labels: readonly string[], expressions: readonly Express
   const primaries = basic.length ? basic : [...labels];
   const others = labels.filter((l) => !primaries.includes(l));
   const zero = (): Percents => Object.fromEntries(labels.map((l) => [l, 0]));
-  const list: Preset[] = primaries.map((l) => ({ name: l, caption: l, values: { ...zero(), [l]: 100 }, kind: 'primary', primary: true }));
+  const list: Preset[] = primaries.map((l) => ({
+    name: l,
+    caption: l,
+    values: { ...zero(), [l]: 100 },
+    kind: 'primary',
+    primary: true,
+  }));
   primaries.forEach((a, i) => {
     primaries.slice(i + 1).forEach((b) => {
       const name = `${a} + ${b}`;
       list.push({ name, caption: name, values: { ...zero(), [a]: 100, [b]: 100 }, kind: 'blend', primary: false });
     });
   });
-  for (const l of others) list.push({ name: l, caption: l, values: { ...zero(), [l]: 100 }, kind: 'expression', primary: false });
+  for (const l of others)
+    list.push({ name: l, caption: l, values: { ...zero(), [l]: 100 }, kind: 'expression', primary: false });
   for (const e of expressions) {
-    list.push({ name: e.name, caption: e.label || e.name, values: { ...e.values }, kind: 'expression', primary: false });
+    list.push({
+      name: e.name,
+      caption: e.label || e.name,
+      values: { ...e.values },
+      kind: 'expression',
+      primary: false,
+    });
   }
   return list;
 }
@@ -343,7 +372,7 @@ export const MOOD_QUADRANTS: readonly string[] = QUADRANTS;
 /** The quadrant a mood lies in ('neutral' at the centre). */
 export function moodQuadrant({ valence: v, arousal: a }: Mood): string {
   if (v === 0 && a === 0) return 'neutral';
-  return a >= 0 ? (v >= 0 ? QUADRANTS[0] : QUADRANTS[1]) : (v < 0 ? QUADRANTS[2] : QUADRANTS[3]);
+  return a >= 0 ? (v >= 0 ? QUADRANTS[0] : QUADRANTS[1]) : v < 0 ? QUADRANTS[2] : QUADRANTS[3];
 }
 
 function signed(x: number): string {
@@ -367,14 +396,24 @@ export function moodAt(x: number, y: number, width: number, height: number): Moo
 /** The mood after a key on the pad: arrows 0.05 (Shift 0.25), Home or Enter the centre; undefined for other keys. */
 export function moodKey(mood: Mood, key: string, shift = false): Mood | undefined {
   const step = shift ? 0.25 : 0.05;
-  const at = (dv: number, da: number): Mood => ({ valence: clampMood(mood.valence + dv), arousal: clampMood(mood.arousal + da) });
+  const at = (dv: number, da: number): Mood => ({
+    valence: clampMood(mood.valence + dv),
+    arousal: clampMood(mood.arousal + da),
+  });
   switch (key) {
-    case 'ArrowRight': return at(step, 0);
-    case 'ArrowLeft': return at(-step, 0);
-    case 'ArrowUp': return at(0, step);
-    case 'ArrowDown': return at(0, -step);
-    case 'Home': case 'Enter': return { valence: 0, arousal: 0 };
-    default: return undefined;
+    case 'ArrowRight':
+      return at(step, 0);
+    case 'ArrowLeft':
+      return at(-step, 0);
+    case 'ArrowUp':
+      return at(0, step);
+    case 'ArrowDown':
+      return at(0, -step);
+    case 'Home':
+    case 'Enter':
+      return { valence: 0, arousal: 0 };
+    default:
+      return undefined;
   }
 }
 
@@ -395,5 +434,9 @@ export function orderThemes(names: readonly string[]): string[] {
 }
 
 export const THEME_LABELS: Readonly<Record<string, string>> = {
-  skin: 'Skin', hair: 'Hair', iris: 'Iris', lips: 'Lips', line: 'Lines',
+  skin: 'Skin',
+  hair: 'Hair',
+  iris: 'Iris',
+  lips: 'Lips',
+  line: 'Lines',
 };

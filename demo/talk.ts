@@ -51,7 +51,10 @@ let voices: SpeechSynthesisVoice[] = [];
 function listVoices(): void {
   voices = synth?.getVoices() ?? [];
   const chosen = voiceSelect.value;
-  voiceSelect.replaceChildren(new Option("the browser's default", ''), ...voices.map((v) => new Option(`${v.name} (${v.lang})${v.default ? ' · default' : ''}`, v.voiceURI)));
+  voiceSelect.replaceChildren(
+    new Option("the browser's default", ''),
+    ...voices.map((v) => new Option(`${v.name} (${v.lang})${v.default ? ' · default' : ''}`, v.voiceURI)),
+  );
   if (voices.some((v) => v.voiceURI === chosen)) voiceSelect.value = chosen;
   voiceSelect.disabled = voices.length === 0;
   voicesNote.textContent = !synth
@@ -90,7 +93,9 @@ $('#speak').addEventListener('click', () => {
     return;
   }
   const voice = voices.find((v) => v.voiceURI === voiceSelect.value);
-  void talk('Speaking', () => face.speak(text, { rate: Number(rateInput.value), ...(voice ? { voice } : {}) })).catch((e: unknown) => status(`Could not speak: ${errorText(e)}`));
+  void talk('Speaking', () => face.speak(text, { rate: Number(rateInput.value), ...(voice ? { voice } : {}) })).catch(
+    (e: unknown) => status(`Could not speak: ${errorText(e)}`),
+  );
 });
 
 $('#stop').addEventListener('click', () => {
@@ -102,14 +107,44 @@ $('#stop').addEventListener('click', () => {
 
 // Our own examples, in each service's documented format ("Hello world").
 const POLLY_EXAMPLE = [
-  [0, 'sil'], [60, 'k'], [120, 'e'], [220, 't'], [290, 'o'], [420, 'u'], [520, 'E'], [610, 't'], [700, 't'], [780, 'sil'],
-].map(([time, value]) => JSON.stringify({ time, type: 'viseme', value })).join('\n');
-const AZURE_EXAMPLE = JSON.stringify([
-  [0, 0], [50, 12], [110, 4], [200, 14], [260, 8], [400, 7], [500, 5], [610, 14], [700, 19], [800, 0],
-].map(([ms, visemeId]) => ({ visemeId, audioOffset: ms! * 10_000 })), null, 1);
+  [0, 'sil'],
+  [60, 'k'],
+  [120, 'e'],
+  [220, 't'],
+  [290, 'o'],
+  [420, 'u'],
+  [520, 'E'],
+  [610, 't'],
+  [700, 't'],
+  [780, 'sil'],
+]
+  .map(([time, value]) => JSON.stringify({ time, type: 'viseme', value }))
+  .join('\n');
+const AZURE_EXAMPLE = JSON.stringify(
+  [
+    [0, 0],
+    [50, 12],
+    [110, 4],
+    [200, 14],
+    [260, 8],
+    [400, 7],
+    [500, 5],
+    [610, 14],
+    [700, 19],
+    [800, 0],
+  ].map(([ms, visemeId]) => ({ visemeId, audioOffset: ms! * 10_000 })),
+  null,
+  1,
+);
 
-$('#example-polly').addEventListener('click', () => { timelineInput.value = POLLY_EXAMPLE; invalid(null); });
-$('#example-azure').addEventListener('click', () => { timelineInput.value = AZURE_EXAMPLE; invalid(null); });
+$('#example-polly').addEventListener('click', () => {
+  timelineInput.value = POLLY_EXAMPLE;
+  invalid(null);
+});
+$('#example-azure').addEventListener('click', () => {
+  timelineInput.value = AZURE_EXAMPLE;
+  invalid(null);
+});
 timelineInput.addEventListener('input', () => invalid(null));
 
 function invalid(text: string | null): void {
@@ -128,7 +163,9 @@ audioInput.addEventListener('change', () => {
   audio?.pause();
   const file = audioInput.files?.[0];
   audio = file ? new Audio((audioUrl = URL.createObjectURL(file))) : null;
-  audioNote.textContent = file ? `The timeline plays with ${file.name}, on its clock.` : 'Without an audio file the timeline plays silently, on its own clock.';
+  audioNote.textContent = file
+    ? `The timeline plays with ${file.name}, on its clock.`
+    : 'Without an audio file the timeline plays silently, on its own clock.';
 });
 
 $('#play').addEventListener('click', () => {
@@ -156,10 +193,14 @@ $('#play').addEventListener('click', () => {
     }
     await sound.play().catch((e: unknown) => {
       face.stopSpeaking();
-      throw new AudioFileError(`The audio file cannot be played (${errorText(e)}): try another, or play the timeline without one.`);
+      throw new AudioFileError(
+        `The audio file cannot be played (${errorText(e)}): try another, or play the timeline without one.`,
+      );
     });
     await played;
-  }).catch((e: unknown) => invalid(e instanceof AudioFileError ? e.message : `This timeline cannot be played: ${errorText(e)}`));
+  }).catch((e: unknown) =>
+    invalid(e instanceof AudioFileError ? e.message : `This timeline cannot be played: ${errorText(e)}`),
+  );
 });
 
 // ---------------------------------------------------------------- the microphone
@@ -175,7 +216,10 @@ micInput.addEventListener('change', async () => {
   }
   if (!navigator.mediaDevices?.getUserMedia) {
     micInput.checked = false;
-    message(micError, 'This page cannot use a microphone here (the browser allows it only on https:// or localhost pages).');
+    message(
+      micError,
+      'This page cannot use a microphone here (the browser allows it only on https:// or localhost pages).',
+    );
     return;
   }
   const n = ++talks; // a speech it replaces says nothing when it ends
@@ -187,11 +231,14 @@ micInput.addEventListener('change', async () => {
     await stopMic();
     micInput.checked = false;
     const name = e instanceof DOMException ? e.name : '';
-    message(micError, name === 'NotAllowedError' || name === 'SecurityError'
-      ? 'The microphone was refused. Allow it for this page in the browser (the icon in the address bar), then switch it on again.'
-      : name === 'NotFoundError'
-        ? 'No microphone was found. Plug one in, then switch it on again.'
-        : `The microphone could not be used: ${errorText(e)}`);
+    message(
+      micError,
+      name === 'NotAllowedError' || name === 'SecurityError'
+        ? 'The microphone was refused. Allow it for this page in the browser (the icon in the address bar), then switch it on again.'
+        : name === 'NotFoundError'
+          ? 'No microphone was found. Plug one in, then switch it on again.'
+          : `The microphone could not be used: ${errorText(e)}`,
+    );
   }
 });
 

@@ -24,25 +24,37 @@ import { launchChromium } from './chromium.mjs';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const PRIMARIES = ['joy', 'surprise', 'anger', 'fear', 'disgust', 'sadness'];
 const SETS = {
-  blends: { size: 300, sets: PRIMARIES.flatMap((a, i) => PRIMARIES.slice(i + 1).map((b) => ({ [a]: 0.75, [b]: 0.75 }))) },
+  blends: {
+    size: 300,
+    sets: PRIMARIES.flatMap((a, i) => PRIMARIES.slice(i + 1).map((b) => ({ [a]: 0.75, [b]: 0.75 }))),
+  },
   small: { size: 64, sets: PRIMARIES.flatMap((e) => [{ [e]: 0.5 }, { [e]: 1 }]) },
   tiny: { size: 32, sets: PRIMARIES.map((e) => ({ [e]: 1 })) },
-  expressions: { size: 300, sets: (face) => [...face.emotions.filter((e) => e === 'contempt'), ...face.expressions].map((x) => ({ [x]: 1 })) },
+  expressions: {
+    size: 300,
+    sets: (face) => [...face.emotions.filter((e) => e === 'contempt'), ...face.expressions].map((x) => ({ [x]: 1 })),
+  },
   visemes: { size: 300, sets: ['aa', 'oh', 'ou', 'PP', 'FF', 'E', 'sil'].map((v) => ({ [v]: 1 })) },
-  people: { size: 300, sets: () => PEOPLE.flatMap((seed, i) => [0, 1, 2, 3].map((k) => ({ seed, set: { [PRIMARIES[(i + k) % 6]]: 1 } }))) },
+  people: {
+    size: 300,
+    sets: () => PEOPLE.flatMap((seed, i) => [0, 1, 2, 3].map((k) => ({ seed, set: { [PRIMARIES[(i + k) % 6]]: 1 } }))),
+  },
 };
 /** The people set's seeds: random, so a helper cannot know the faces from an earlier round. */
 const PEOPLE = Array.from({ length: 6 }, () => `blind ${randomInt(1e9)}`);
 
 function usage(message) {
   if (message) console.error(`blind: ${message}`);
-  console.error('usage: node scripts/blind.mjs --set blends|small|tiny|expressions|visemes|people --face default|rosa --out DIR --key FILE.json [--size PX]');
+  console.error(
+    'usage: node scripts/blind.mjs --set blends|small|tiny|expressions|visemes|people --face default|rosa --out DIR --key FILE.json [--size PX]',
+  );
   process.exit(message ? 2 : 0);
 }
 const opts = { set: null, face: 'default', out: null, key: null, size: null };
 const argv = process.argv.slice(2);
 for (let i = 0; i < argv.length; i++) {
-  const a = argv[i], v = argv[i + 1];
+  const a = argv[i],
+    v = argv[i + 1];
   if (a === '--help' || a === '-h') usage();
   else if (['--set', '--face', '--out', '--key', '--size'].includes(a)) {
     if (v === undefined) usage(`${a} needs a value`);
@@ -52,9 +64,11 @@ for (let i = 0; i < argv.length; i++) {
 }
 if (!(opts.set in SETS)) usage(`--set must be one of ${Object.keys(SETS).join(', ')}`);
 if (!opts.out || !opts.key) usage('--out and --key are both needed');
-const out = resolve(opts.out), keyFile = resolve(opts.key);
+const out = resolve(opts.out),
+  keyFile = resolve(opts.key);
 if (!relative(out, keyFile).startsWith('..')) usage('the key must not be inside the folder the helper gets');
-if (existsSync(out) && readdirSync(out).length) usage(`${out} is not empty: a helper's folder holds one round's pictures only`);
+if (existsSync(out) && readdirSync(out).length)
+  usage(`${out} is not empty: a helper's folder holds one round's pictures only`);
 const size = opts.size === null ? SETS[opts.set].size : Number(opts.size);
 if (!(size >= 16 && size <= 1000)) usage('--size must be a number of pixels from 16 to 1000');
 
@@ -79,15 +93,21 @@ mkdirSync(dirname(keyFile), { recursive: true });
 const key = { face: opts.face, set: opts.set, size, pictures: {} };
 const browser = await launchChromium();
 try {
-  const page = await browser.newPage({ viewport: { width: Math.max(size, 100), height: Math.max(height, 100) }, deviceScaleFactor: 1 });
+  const page = await browser.newPage({
+    viewport: { width: Math.max(size, 100), height: Math.max(height, 100) },
+    deviceScaleFactor: 1,
+  });
   for (const [i, set] of order.entries()) {
     const name = String(i + 1).padStart(digits, '0');
     // A picture of the people set names its person: { seed, set }.
     const [shown, emotions] = set.seed ? [await randomFace(set.seed), set.set] : [face, set];
     const svg = renderSVG(shown, emotions, { idPrefix: 'f', pixelWidth: size });
-    await page.setContent(`<!doctype html><html><head><style>html,body{margin:0;background:#fff}` +
-      `#f{width:${size}px;height:${height}px}#f svg{width:100%;height:100%;display:block}</style></head>` +
-      `<body><div id="f">${svg}</div></body></html>`, { waitUntil: 'load' });
+    await page.setContent(
+      `<!doctype html><html><head><style>html,body{margin:0;background:#fff}` +
+        `#f{width:${size}px;height:${height}px}#f svg{width:100%;height:100%;display:block}</style></head>` +
+        `<body><div id="f">${svg}</div></body></html>`,
+      { waitUntil: 'load' },
+    );
     await page.locator('#f').screenshot({ path: join(out, `${name}.png`) });
     key.pictures[name] = set;
   }

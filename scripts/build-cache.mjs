@@ -46,15 +46,46 @@ export function writeStamp(stamp, hash) {
 }
 
 /** What `npm run build` reads: the sources (src/faces/generated is made from facedata/), the face data, the build scripts, the tools. */
-const PACKAGE_INPUTS = ['src', 'facedata', 'tsconfig.json', 'package.json', 'scripts/build.mjs', 'scripts/build-config.mjs', 'scripts/build-cache.mjs', 'scripts/default-face.mjs', 'scripts/custom-elements.mjs', 'scripts/attribute-types.mjs'];
+const PACKAGE_INPUTS = [
+  'src',
+  'facedata',
+  'tsconfig.json',
+  'package.json',
+  'scripts/build.mjs',
+  'scripts/build-config.mjs',
+  'scripts/build-cache.mjs',
+  'scripts/default-face.mjs',
+  'scripts/custom-elements.mjs',
+  'scripts/attribute-types.mjs',
+];
 /** What it writes; a missing one means building again. */
-const PACKAGE_OUTPUTS = ['dist/esm/index.js', 'dist/grimace-face.js', 'dist/grimace-face.element.js', 'dist/types/index.d.ts', 'src/faces/generated/default-face.ts', 'custom-elements.json'];
+const PACKAGE_OUTPUTS = [
+  'dist/esm/index.js',
+  'dist/grimace-face.js',
+  'dist/grimace-face.element.js',
+  'dist/types/index.d.ts',
+  'src/faces/generated/default-face.ts',
+  'custom-elements.json',
+];
 
 /** The package build's stamp file, the hash of its inputs now, and whether dist/ already matches them. */
 export function packageBuildState(root) {
   const files = inputFiles(root, PACKAGE_INPUTS, (p) => p === 'src/faces/generated');
-  const hash = hashInputs(root, files, ['esbuild', 'terser', 'typescript'].map((p) => `${p}@${versionOf(root, p)}`).join(' ') + ` node@${process.versions.node.split('.')[0]}`);
+  const hash = hashInputs(
+    root,
+    files,
+    ['esbuild', 'terser', 'typescript'].map((p) => `${p}@${versionOf(root, p)}`).join(' ') +
+      ` node@${process.versions.node.split('.')[0]}`,
+  );
   // Beside the other build caches, not in dist/ (which is packed).
   const stamp = join(root, 'node_modules/.cache/grimace/package-build.hash');
-  return { stamp, hash, fresh: isFresh(stamp, hash, PACKAGE_OUTPUTS.map((o) => join(root, o))) };
+  return {
+    stamp,
+    hash,
+    fresh: isFresh(
+      stamp,
+      hash,
+      PACKAGE_OUTPUTS.map((o) => join(root, o)),
+    ),
+  };
 }

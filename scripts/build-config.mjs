@@ -40,6 +40,10 @@ export const lazy = {
 export const lazyFiles = {
   name: 'lazy-files',
   setup(b) {
-    b.onResolve({ filter: /^\.\/[\w-]+\.js$/ }, (a) => (a.kind === 'dynamic-import' && Object.hasOwn(lazy, a.path) ? { path: './' + lazy[a.path][1], external: true } : undefined));
+    b.onResolve({ filter: /^\.\/[\w-]+\.js$/ }, (a) =>
+      a.kind === 'dynamic-import' && Object.hasOwn(lazy, a.path)
+        ? { path: './' + lazy[a.path][1], external: true }
+        : undefined,
+    );
   },
 };

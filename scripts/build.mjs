@@ -37,30 +37,60 @@ const workerFile = {
   setup(b) {
     b.onLoad({ filter: /crowd-bands\.ts$/ }, (a) => {
       const source = readFileSync(a.path, 'utf8');
-      if (!source.includes("new URL('./crowd-worker.js', import.meta.url)")) throw new Error('build: crowd-bands.ts no longer starts ./crowd-worker.js as the build expects');
-      return { contents: source.replace("new URL('./crowd-worker.js', import.meta.url)", "new URL('./grimace-face.crowd-worker.js', import.meta.url)"), loader: 'ts' };
+      if (!source.includes("new URL('./crowd-worker.js', import.meta.url)"))
+        throw new Error('build: crowd-bands.ts no longer starts ./crowd-worker.js as the build expects');
+      return {
+        contents: source.replace(
+          "new URL('./crowd-worker.js', import.meta.url)",
+          "new URL('./grimace-face.crowd-worker.js', import.meta.url)",
+        ),
+        loader: 'ts',
+      };
     });
   },
 };
 rmSync(join(root, 'dist'), { recursive: true, force: true });
 mkdirSync(join(root, 'dist'), { recursive: true });
 // The package's modules, one file each, so that importing a few functions costs only those.
-await build({ ...common, bundle: false, entryPoints: sourceFiles(join(root, 'src')), outbase: join(root, 'src'), outdir: join(root, 'dist/esm') });
+await build({
+  ...common,
+  bundle: false,
+  entryPoints: sourceFiles(join(root, 'src')),
+  outbase: join(root, 'src'),
+  outdir: join(root, 'dist/esm'),
+});
 // The full module: everything in one self-contained file (dynamic imports are inlined), and the
 // worker a worker crowd starts, self-contained too, next to it (under its one-file name).
-await build({ ...common, entryPoints: [join(root, 'src/bundle.ts')], outfile: join(root, 'dist/grimace-face.js'), plugins: [workerFile] });
-await build({ ...common, minify: true, entryPoints: [join(root, 'src/crowd/crowd-worker.ts')], outfile: join(root, 'dist/grimace-face.crowd-worker.js') });
+await build({
+  ...common,
+  entryPoints: [join(root, 'src/bundle.ts')],
+  outfile: join(root, 'dist/grimace-face.js'),
+  plugins: [workerFile],
+});
+await build({
+  ...common,
+  minify: true,
+  entryPoints: [join(root, 'src/crowd/crowd-worker.ts')],
+  outfile: join(root, 'dist/grimace-face.crowd-worker.js'),
+});
 
 // The light entry: the element with the built-in face, minified, and its lazily loaded files.
 const light = { ...common, minify: true };
-await build({ ...light, entryPoints: [join(root, 'src/element/entry.ts')], outfile: join(root, 'dist/grimace-face.element.js'), plugins: [lazyFiles] });
+await build({
+  ...light,
+  entryPoints: [join(root, 'src/element/entry.ts')],
+  outfile: join(root, 'dist/grimace-face.element.js'),
+  plugins: [lazyFiles],
+});
 await shrink(join(root, 'dist/grimace-face.element.js'));
 for (const [source, file] of Object.values(lazy)) {
   await build({ ...light, entryPoints: [join(root, source)], outfile: join(root, 'dist', file) });
   await shrink(join(root, 'dist', file));
 }
 function sourceFiles(dir) {
-  return readdirSync(dir, { recursive: true }).filter((f) => f.endsWith('.ts') && !f.endsWith('.d.ts') && f !== 'bundle.ts').map((f) => join(dir, f));
+  return readdirSync(dir, { recursive: true })
+    .filter((f) => f.endsWith('.ts') && !f.endsWith('.d.ts') && f !== 'bundle.ts')
+    .map((f) => join(dir, f));
 }
 
 /**
@@ -69,11 +99,22 @@ function sourceFiles(dir) {
  * esbuild stays the bundler (fast, TypeScript); terser only rewrites the finished file.
  */
 async function shrink(file) {
-  const { code } = await minify(readFileSync(file, 'utf8'), { module: true, ecma: 2020, compress: { passes: 2 }, mangle: true });
+  const { code } = await minify(readFileSync(file, 'utf8'), {
+    module: true,
+    ecma: 2020,
+    compress: { passes: 2 },
+    mangle: true,
+  });
   writeFileSync(file, code);
 }
 
 writeCustomElementsManifest(root);
-execFileSync(process.execPath, [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'], { stdio: ['ignore', 2, 2] });
+execFileSync(
+  process.execPath,
+  [join(root, 'node_modules/typescript/bin/tsc'), '-p', join(root, 'tsconfig.json'), '--emitDeclarationOnly'],
+  { stdio: ['ignore', 2, 2] },
+);
 writeStamp(state.stamp, state.hash);
-console.error(`built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`);
+console.error(
+  `built dist/grimace-face.js and dist/grimace-face.element.js in ${Math.round(performance.now() - t0)} ms`,
+);

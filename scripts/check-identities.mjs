@@ -15,8 +15,10 @@ import { fileURLToPath, pathToFileURL } from 'node:url';
 const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const lib = await import(pathToFileURL(join(root, 'dist/esm/index.js')).href);
 const tools = await import(pathToFileURL(join(root, 'dist/esm/tools.js')).href);
-const arg = (name, fallback) => (process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : fallback);
-const count = arg('--seeds', 1000), from = arg('--from', 0);
+const arg = (name, fallback) =>
+  process.argv.includes(name) ? Number(process.argv[process.argv.indexOf(name) + 1]) : fallback;
+const count = arg('--seeds', 1000),
+  from = arg('--from', 0);
 
 const faces = [
   ...Object.keys(lib.NAMED_IDENTITIES).map((name) => [name, () => lib.createFace(name)]),
@@ -28,7 +30,12 @@ for (const [i, [name, make]] of faces.entries()) {
   const violations = tools.checkGeometryRules(await make(), { exaggerations: [1, 2] });
   for (const v of violations) console.log(`${name}: ${v.channel} at ${v.intensity}: ${v.message}`);
   if (violations.length) bad++;
-  if ((i + 1) % 50 === 0) console.error(`${i + 1} of ${faces.length} faces checked, ${bad} with violations (${((performance.now() - t0) / 1000).toFixed(0)} s)`);
+  if ((i + 1) % 50 === 0)
+    console.error(
+      `${i + 1} of ${faces.length} faces checked, ${bad} with violations (${((performance.now() - t0) / 1000).toFixed(0)} s)`,
+    );
 }
-console.error(`${faces.length} faces checked in ${((performance.now() - t0) / 1000).toFixed(0)} s: ${bad} with violations`);
+console.error(
+  `${faces.length} faces checked in ${((performance.now() - t0) / 1000).toFixed(0)} s: ${bad} with violations`,
+);
 process.exit(bad ? 1 : 0);

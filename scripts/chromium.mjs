@@ -7,27 +7,63 @@ import { homedir } from 'node:os';
 import { extname, join } from 'node:path';
 
 /** Headless flags for a container: no sandbox, software raster, nothing phoning home. */
-export const CHROMIUM_ARGS = ['--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run'];
+export const CHROMIUM_ARGS = [
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+];
 
 /** Where a system browser is installed, per platform. */
 export function systemBrowserPaths(platform = process.platform, env = process.env) {
   if (platform === 'darwin') {
-    return ['Google Chrome', 'Chromium', 'Google Chrome Canary', 'Microsoft Edge'].map((app) => `/Applications/${app}.app/Contents/MacOS/${app}`);
+    return ['Google Chrome', 'Chromium', 'Google Chrome Canary', 'Microsoft Edge'].map(
+      (app) => `/Applications/${app}.app/Contents/MacOS/${app}`,
+    );
   }
   if (platform === 'win32') {
     const roots = [env.LOCALAPPDATA, env.PROGRAMFILES, env['PROGRAMFILES(X86)']].filter(Boolean);
-    return roots.flatMap((r) => [join(r, 'Google/Chrome/Application/chrome.exe'), join(r, 'Chromium/Application/chrome.exe'), join(r, 'Microsoft/Edge/Application/msedge.exe')]);
+    return roots.flatMap((r) => [
+      join(r, 'Google/Chrome/Application/chrome.exe'),
+      join(r, 'Chromium/Application/chrome.exe'),
+      join(r, 'Microsoft/Edge/Application/msedge.exe'),
+    ]);
   }
-  return ['/usr/bin/chromium', '/usr/bin/chromium-browser', '/usr/bin/google-chrome', '/usr/bin/google-chrome-stable', '/snap/bin/chromium', '/opt/google/chrome/chrome'];
+  return [
+    '/usr/bin/chromium',
+    '/usr/bin/chromium-browser',
+    '/usr/bin/google-chrome',
+    '/usr/bin/google-chrome-stable',
+    '/snap/bin/chromium',
+    '/opt/google/chrome/chrome',
+  ];
 }
 
 /** Playwright's downloaded Chromium builds, newest first. */
 export function playwrightBrowserPaths(platform = process.platform, env = process.env) {
-  const cache = env.PLAYWRIGHT_BROWSERS_PATH || (platform === 'darwin' ? join(homedir(), 'Library/Caches/ms-playwright') : platform === 'win32' ? join(env.LOCALAPPDATA ?? homedir(), 'ms-playwright') : join(homedir(), '.cache/ms-playwright'));
+  const cache =
+    env.PLAYWRIGHT_BROWSERS_PATH ||
+    (platform === 'darwin'
+      ? join(homedir(), 'Library/Caches/ms-playwright')
+      : platform === 'win32'
+        ? join(env.LOCALAPPDATA ?? homedir(), 'ms-playwright')
+        : join(homedir(), '.cache/ms-playwright'));
   if (!existsSync(cache)) return [];
-  const inside = platform === 'darwin' ? ['chrome-mac/Chromium.app/Contents/MacOS/Chromium', 'chrome-mac-arm64/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing', 'chrome-mac/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing']
-    : platform === 'win32' ? ['chrome-win/chrome.exe', 'chrome-win64/chrome.exe'] : ['chrome-linux/chrome', 'chrome-linux64/chrome'];
-  return readdirSync(cache).filter((d) => /^chromium-\d+$/.test(d)).sort((a, b) => Number(b.slice(9)) - Number(a.slice(9)))
+  const inside =
+    platform === 'darwin'
+      ? [
+          'chrome-mac/Chromium.app/Contents/MacOS/Chromium',
+          'chrome-mac-arm64/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing',
+          'chrome-mac/Google Chrome for Testing.app/Contents/MacOS/Google Chrome for Testing',
+        ]
+      : platform === 'win32'
+        ? ['chrome-win/chrome.exe', 'chrome-win64/chrome.exe']
+        : ['chrome-linux/chrome', 'chrome-linux64/chrome'];
+  return readdirSync(cache)
+    .filter((d) => /^chromium-\d+$/.test(d))
+    .sort((a, b) => Number(b.slice(9)) - Number(a.slice(9)))
     .flatMap((d) => inside.map((p) => join(cache, d, p)));
 }
 
@@ -40,9 +76,15 @@ export function findChromium({ platform = process.platform, env = process.env, e
   const tried = [...systemBrowserPaths(platform, env), ...playwrightBrowserPaths(platform, env)];
   const found = tried.find((p) => exists(p));
   if (found) return found;
-  const install = platform === 'darwin' ? 'install Google Chrome (or `brew install --cask chromium`)'
-    : platform === 'win32' ? 'install Google Chrome' : 'install Chromium (Debian/Ubuntu: `apt-get install -y chromium`)';
-  throw new Error(`No Chromium or Chrome found for the browser tests: ${install}, or run \`npx playwright install chromium\`, or set CHROMIUM_PATH to a Chromium-based browser. Looked in: ${tried.join(', ')}`);
+  const install =
+    platform === 'darwin'
+      ? 'install Google Chrome (or `brew install --cask chromium`)'
+      : platform === 'win32'
+        ? 'install Google Chrome'
+        : 'install Chromium (Debian/Ubuntu: `apt-get install -y chromium`)';
+  throw new Error(
+    `No Chromium or Chrome found for the browser tests: ${install}, or run \`npx playwright install chromium\`, or set CHROMIUM_PATH to a Chromium-based browser. Looked in: ${tried.join(', ')}`,
+  );
 }
 
 /**
@@ -64,10 +106,14 @@ export async function launchChromium(extraArgs = [], { own = false } = {}) {
     try {
       return withStepTimeout(await chromium.connect(shared, { timeout: 60_000 }));
     } catch (e) {
-      console.warn(`The shared Chromium at ${shared} cannot be reached (${String(e?.message ?? e).split('\n')[0]}); launching one for this process`);
+      console.warn(
+        `The shared Chromium at ${shared} cannot be reached (${String(e?.message ?? e).split('\n')[0]}); launching one for this process`,
+      );
     }
   }
-  return withStepTimeout(await chromium.launch({ executablePath: findChromium(), args: [...CHROMIUM_ARGS, ...extraArgs] }));
+  return withStepTimeout(
+    await chromium.launch({ executablePath: findChromium(), args: [...CHROMIUM_ARGS, ...extraArgs] }),
+  );
 }
 
 /**
@@ -85,7 +131,14 @@ function withStepTimeout(browser) {
 }
 
 const REPO_HOST = 'http://grimace-repo.invalid';
-const REPO_TYPES = { '.js': 'text/javascript', '.svg': 'image/svg+xml', '.xml': 'application/xml', '.html': 'text/html', '.json': 'application/json', '.css': 'text/css' };
+const REPO_TYPES = {
+  '.js': 'text/javascript',
+  '.svg': 'image/svg+xml',
+  '.xml': 'application/xml',
+  '.html': 'text/html',
+  '.json': 'application/json',
+  '.css': 'text/css',
+};
 
 /**
  * A page of `browser` that serves the repository's files (`root`) at its origin, and `body` (HTML
@@ -96,10 +149,19 @@ export async function repoPage(browser, root, body, options = {}) {
   const page = await browser.newPage(options);
   await page.route(REPO_HOST + '/**', async (route) => {
     const path = decodeURIComponent(new URL(route.request().url()).pathname);
-    if (path === '/page.html') return route.fulfill({ status: 200, contentType: 'text/html', body: `<!doctype html><meta charset="utf-8"><body style="margin:0;background:#fff">${body}</body>` });
+    if (path === '/page.html')
+      return route.fulfill({
+        status: 200,
+        contentType: 'text/html',
+        body: `<!doctype html><meta charset="utf-8"><body style="margin:0;background:#fff">${body}</body>`,
+      });
     const file = join(root, path);
     if (!file.startsWith(root) || !existsSync(file)) return route.fulfill({ status: 404, body: 'not found' });
-    return route.fulfill({ status: 200, contentType: REPO_TYPES[extname(file)] ?? 'application/octet-stream', body: readFileSync(file) });
+    return route.fulfill({
+      status: 200,
+      contentType: REPO_TYPES[extname(file)] ?? 'application/octet-stream',
+      body: readFileSync(file),
+    });
   });
   await page.goto(REPO_HOST + '/page.html');
   return page;

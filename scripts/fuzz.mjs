@@ -31,13 +31,19 @@ const { values } = parseArgs({
   },
 });
 const libUrl = pathToFileURL(values.lib).href;
-const timeoutMs = Number(values.timeout), slowMs = Number(values.slow), memoryMb = Number(values.memory);
+const timeoutMs = Number(values.timeout),
+  slowMs = Number(values.slow),
+  memoryMb = Number(values.memory);
 
 /** A worker that checks one case at a time; run() resolves with { result, ms } or { failure }. */
 function startWorker() {
   const worker = new Worker(new URL('./fuzz/worker.mjs', import.meta.url), {
     workerData: { lib: libUrl },
-    resourceLimits: { maxOldGenerationSizeMb: memoryMb, maxYoungGenerationSizeMb: Math.min(64, memoryMb / 4), stackSizeMb: 4 },
+    resourceLimits: {
+      maxOldGenerationSizeMb: memoryMb,
+      maxYoungGenerationSizeMb: Math.min(64, memoryMb / 4),
+      stackSizeMb: 4,
+    },
   });
   let pending = null;
   let dead = null;
@@ -52,11 +58,17 @@ function startWorker() {
     pending = null;
     resolve(value);
   };
-  worker.on('message', (m) => { if (!m.ready) settle({ result: m.result, ms: m.ms }); });
+  worker.on('message', (m) => {
+    if (!m.ready) settle({ result: m.result, ms: m.ms });
+  });
   worker.on('error', (e) => {
     dead = e;
     const oom = e?.code === 'ERR_WORKER_OUT_OF_MEMORY';
-    settle({ failure: oom ? `unbounded allocation: the case used more than the ${memoryMb} MB heap limit` : `the worker died: ${e?.stack ?? e}` });
+    settle({
+      failure: oom
+        ? `unbounded allocation: the case used more than the ${memoryMb} MB heap limit`
+        : `the worker died: ${e?.stack ?? e}`,
+    });
   });
   worker.on('exit', (code) => {
     dead ??= new Error(`exit ${code}`);
@@ -64,7 +76,9 @@ function startWorker() {
   });
   return {
     ready,
-    get dead() { return dead; },
+    get dead() {
+      return dead;
+    },
     run(sources) {
       return new Promise((resolve) => {
         const timer = setTimeout(() => {
@@ -118,36 +132,43 @@ if (values.replay) {
 
 const { files } = JSON.parse(readFileSync(join(root, 'facedata/index.json'), 'utf8'));
 const builtin = files.map((f) => ({ url: f, xml: readFileSync(join(root, 'facedata', f), 'utf8') }));
-const runs = Number(values.runs), seed = Number(values.seed);
+const runs = Number(values.runs),
+  seed = Number(values.seed);
 const t0 = performance.now();
 const counts = { accepted: 0, rejected: 0 };
 const failures = [];
-let slowest = 0, next = 0, done = 0;
+let slowest = 0,
+  next = 0,
+  done = 0;
 const slots = Array.from({ length: Number(values.workers) }, () => ({}));
-await Promise.all(slots.map(async (slot) => {
-  while (next < runs) {
-    const caseSeed = seed + next++;
-    let mutated;
-    try {
-      mutated = caseFor(builtin, caseSeed);
-    } catch (e) {
-      // A bug in the fuzzer itself: report it and go on with the other cases.
-      console.log(`FUZZER BUG seed ${caseSeed}: a mutation threw ${e?.stack ?? e}`);
-      failures.push({ seed: caseSeed, reason: 'the mutation threw', sources: [], dir: '' });
-      continue;
+await Promise.all(
+  slots.map(async (slot) => {
+    while (next < runs) {
+      const caseSeed = seed + next++;
+      let mutated;
+      try {
+        mutated = caseFor(builtin, caseSeed);
+      } catch (e) {
+        // A bug in the fuzzer itself: report it and go on with the other cases.
+        console.log(`FUZZER BUG seed ${caseSeed}: a mutation threw ${e?.stack ?? e}`);
+        failures.push({ seed: caseSeed, reason: 'the mutation threw', sources: [], dir: '' });
+        continue;
+      }
+      const { sources, applied } = mutated;
+      const r = await checkInWorker(slot, sources);
+      slowest = Math.max(slowest, r.ms);
+      if (r.failure) {
+        const dir = join(values.out, String(caseSeed));
+        saveCase(dir, sources, `seed ${caseSeed} (${applied.join('; ')}): ${r.failure}`);
+        console.log(
+          `FAIL seed ${caseSeed} (${applied.join('; ')}): ${r.failure}\n  saved: ${dir}  replay: npm run fuzz -- --replay ${dir}`,
+        );
+        failures.push({ seed: caseSeed, reason: r.failure, sources, dir });
+      } else counts[r.outcome]++;
+      if (++done % 1000 === 0) console.log(`… ${done} cases, ${failures.length} failures`);
     }
-    const { sources, applied } = mutated;
-    const r = await checkInWorker(slot, sources);
-    slowest = Math.max(slowest, r.ms);
-    if (r.failure) {
-      const dir = join(values.out, String(caseSeed));
-      saveCase(dir, sources, `seed ${caseSeed} (${applied.join('; ')}): ${r.failure}`);
-      console.log(`FAIL seed ${caseSeed} (${applied.join('; ')}): ${r.failure}\n  saved: ${dir}  replay: npm run fuzz -- --replay ${dir}`);
-      failures.push({ seed: caseSeed, reason: r.failure, sources, dir });
-    } else counts[r.outcome]++;
-    if (++done % 1000 === 0) console.log(`… ${done} cases, ${failures.length} failures`);
-  }
-}));
+  }),
+);
 await Promise.all(slots.map((s) => s.w?.close()));
 
 if (values.minimize && failures.length) {
@@ -157,8 +178,12 @@ if (values.minimize && failures.length) {
     const small = minimize(lib, f.sources, f.reason);
     const again = checkCase(lib, small);
     saveCase(join(f.dir, 'min'), small, `seed ${f.seed}, minimised: ${again.failure}`);
-    console.log(`  seed ${f.seed} minimised to ${small.map((s) => `${s.url} (${s.xml.length} chars)`).join(', ')}: ${join(f.dir, 'min')}`);
+    console.log(
+      `  seed ${f.seed} minimised to ${small.map((s) => `${s.url} (${s.xml.length} chars)`).join(', ')}: ${join(f.dir, 'min')}`,
+    );
   }
 }
-console.log(`${runs} cases from seed ${seed} in ${((performance.now() - t0) / 1000).toFixed(1)} s (${slots.length} workers): ${counts.accepted} accepted, ${counts.rejected} rejected with a FacedataError, ${failures.length} failures (slowest case ${slowest.toFixed(0)} ms)`);
+console.log(
+  `${runs} cases from seed ${seed} in ${((performance.now() - t0) / 1000).toFixed(1)} s (${slots.length} workers): ${counts.accepted} accepted, ${counts.rejected} rejected with a FacedataError, ${failures.length} failures (slowest case ${slowest.toFixed(0)} ms)`,
+);
 process.exit(failures.length ? 1 : 0);

@@ -26,33 +26,69 @@ const out = args.includes('--out') ? args[args.indexOf('--out') + 1] : join(root
 /** Nodes: [segment, point index, x, y]. A node shared by two segments is moved once. */
 const NODES = [
   // head: a narrower, softer oval with a smaller, rounder chin
-  ['head_crown', 1, -100, -238], ['head_crown', 2, -156, -150], ['head_crown', 3, -155, -30],
+  ['head_crown', 1, -100, -238],
+  ['head_crown', 2, -156, -150],
+  ['head_crown', 3, -155, -30],
   ['head_crown', 0, 0, -238],
-  ['head_cheek', 1, -157, 40], ['head_cheek', 2, -145, 100], ['head_cheek', 3, -116, 150],
-  ['head_jaw', 1, -90, 200], ['head_jaw', 2, -52, 236], ['head_jaw', 3, 0, 236],
+  ['head_cheek', 1, -157, 40],
+  ['head_cheek', 2, -145, 100],
+  ['head_cheek', 3, -116, 150],
+  ['head_jaw', 1, -90, 200],
+  ['head_jaw', 2, -52, 236],
+  ['head_jaw', 3, 0, 236],
   // eyes: wider almond eyes with the outer corner lifted
-  ['lid_upper', 0, -101, -4], ['lid_upper', 1, -89, -25], ['lid_upper', 2, -46, -25],
-  ['lid_lower', 1, -45, 20], ['lid_lower', 2, -87, 18],
+  ['lid_upper', 0, -101, -4],
+  ['lid_upper', 1, -89, -25],
+  ['lid_upper', 2, -46, -25],
+  ['lid_lower', 1, -45, 20],
+  ['lid_lower', 2, -87, 18],
   // brows: higher, thinner, arched
-  ['brow_line', 0, -32, -55], ['brow_line', 1, -52, -71], ['brow_line', 2, -84, -74], ['brow_line', 3, -108, -58],
+  ['brow_line', 0, -32, -55],
+  ['brow_line', 1, -52, -71],
+  ['brow_line', 2, -84, -74],
+  ['brow_line', 3, -108, -58],
   // nose: smaller and narrower
-  ['nose_tip', 0, 0, 93], ['nose_tip', 1, -6, 93], ['nose_tip', 2, -11, 92], ['nose_tip', 3, -15, 88],
-  ['nose_wing', 1, -24, 85], ['nose_wing', 2, -26, 73], ['nose_wing', 3, -17, 69],
-  ['nose_side', 0, -11, 46], ['nose_side', 1, -12, 57], ['nose_side', 2, -15, 64],
+  ['nose_tip', 0, 0, 93],
+  ['nose_tip', 1, -6, 93],
+  ['nose_tip', 2, -11, 92],
+  ['nose_tip', 3, -15, 88],
+  ['nose_wing', 1, -24, 85],
+  ['nose_wing', 2, -26, 73],
+  ['nose_wing', 3, -17, 69],
+  ['nose_side', 0, -11, 46],
+  ['nose_side', 1, -12, 57],
+  ['nose_side', 2, -15, 64],
   // mouth: narrower, with a fuller lower lip
-  ['lip_upper', 1, -14, 148], ['lip_upper', 2, -34, 148], ['lip_upper', 3, -44, 146],
-  ['lip_lower', 1, -34, 148], ['lip_lower', 2, -14, 148],
-  ['lip_lower_edge', 0, 0, 174], ['lip_lower_edge', 1, -9, 174], ['lip_lower_edge', 2, -19, 172.5], ['lip_lower_edge', 3, -27, 166],
+  ['lip_upper', 1, -14, 148],
+  ['lip_upper', 2, -34, 148],
+  ['lip_upper', 3, -44, 146],
+  ['lip_lower', 1, -34, 148],
+  ['lip_lower', 2, -14, 148],
+  ['lip_lower_edge', 0, 0, 174],
+  ['lip_lower_edge', 1, -9, 174],
+  ['lip_lower_edge', 2, -19, 172.5],
+  ['lip_lower_edge', 3, -27, 166],
   // the wrinkles beside the mouth follow the narrower mouth
-  ['wr_corner_dimple', 0, -48, 139], ['wr_corner_dimple', 1, -53.5, 146], ['wr_corner_dimple', 2, -49, 153],
-  ['wr_nasolabial', 2, -53, 108], ['wr_nasolabial', 3, -54, 130],
+  ['wr_corner_dimple', 0, -48, 139],
+  ['wr_corner_dimple', 1, -53.5, 146],
+  ['wr_corner_dimple', 2, -49, 153],
+  ['wr_nasolabial', 2, -53, 108],
+  ['wr_nasolabial', 3, -54, 130],
 ];
 
 /** Muscles moved with their features: [muscle, dx, dy] (every point translated). */
 const MUSCLES = [
-  ['frontalis_medial', 0, -7], ['frontalis_lateral', 0, -10], ['procerus', 0, -7], ['corrugator', 0, -7],
-  ['zygomaticus_major', 6, 0], ['risorius', 6, 0], ['depressor_anguli_oris', 6, 0], ['orbicularis_oris', 6, 0],
-  ['buccinator', 6, 0], ['platysma', 6, 0], ['incisivus_labii', 6, 0],
+  ['frontalis_medial', 0, -7],
+  ['frontalis_lateral', 0, -10],
+  ['procerus', 0, -7],
+  ['corrugator', 0, -7],
+  ['zygomaticus_major', 6, 0],
+  ['risorius', 6, 0],
+  ['depressor_anguli_oris', 6, 0],
+  ['orbicularis_oris', 6, 0],
+  ['buccinator', 6, 0],
+  ['platysma', 6, 0],
+  ['incisivus_labii', 6, 0],
 ];
 
 /** Muscle points moved on their own: [muscle, point, x, y]. */
@@ -64,9 +100,15 @@ const SEGMENT_FIELDS = [
   ['lid_upper', 'start width', '7'],
   // the taller eye: the lid closer (orbicularis oculi, pars palpebralis) moves the upper lid's
   // control points further, so that a closed eye (AU43, a blink) still lands where it did
-  ['lid_upper', '4: weight', '0.9'], ['lid_upper', '5: weight', '1'], ['lid_upper', 'max width', '6.5'], ['lid_upper', 'width', '4'],
+  ['lid_upper', '4: weight', '0.9'],
+  ['lid_upper', '5: weight', '1'],
+  ['lid_upper', 'max width', '6.5'],
+  ['lid_upper', 'width', '4'],
   // thinner brows
-  ['brow_line', 'width', '5'], ['brow_line', 'start width', '5.5'], ['brow_line', 'max width', '7'], ['brow_line', 'end width', '1.2'],
+  ['brow_line', 'width', '5'],
+  ['brow_line', 'start width', '5.5'],
+  ['brow_line', 'max width', '7'],
+  ['brow_line', 'end width', '1.2'],
   // a slightly fuller line for the lower lip
   ['lip_lower_edge', 'max width', '3'],
 ];
@@ -77,7 +119,13 @@ const FILL_FIELDS = [['lid_upper', '5. beginFill color', '#5f8a4e']];
 const HAIR = join(root, 'art/rosa-hair.svg');
 /** The overlay: where the new hair goes and its fallback colour (the theme slot stays "hair"). */
 // width and height: the image's size in face units, so the face's bounds take the long hair in
-const OVERLAY_FIELDS = [['x', '-230'], ['y', '-286'], ['width', '460'], ['height', '548'], ['tint', '#8a4a2b']];
+const OVERLAY_FIELDS = [
+  ['x', '-230'],
+  ['y', '-286'],
+  ['width', '460'],
+  ['height', '548'],
+  ['tint', '#8a4a2b'],
+];
 
 const server = await startServer({ port: 0 });
 const browser = await launchChromium();
@@ -86,7 +134,9 @@ try {
   const page = await context.newPage();
   const problems = [];
   page.on('pageerror', (e) => problems.push(e.message));
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(m.text()); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(m.text());
+  });
   await page.goto(`${server.url}editor.html`);
   await page.waitForSelector('html[data-ready="true"]');
   // start from OUR built-in face, whatever the browser's storage held
@@ -104,7 +154,8 @@ try {
     await page.waitForFunction((s) => JSON.stringify(window.editor.selection) === s, JSON.stringify(selection));
     await frames(); // the inspector shows the new selection's form
   };
-  const frames = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+  const frames = () =>
+    page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
   const field = async (label, value) => {
     const input = inspector.getByLabel(label, { exact: true });
     await input.fill(String(value));
@@ -114,13 +165,18 @@ try {
     await frames();
   };
   /** The outline's selection for a node: its key and address as the outline lists them. */
-  const nodeSelection = (segment, point) => page.evaluate(([seg, p]) => {
-    const b = [...document.querySelectorAll('#outline button[data-select]')].map((x) => JSON.parse(x.dataset.select))
-      .filter((s) => s.kind === 'node' && s.address.startsWith(`${seg}:`));
-    const s = window.editor.definition.features.flatMap((f) => f.segments).find((x) => x.id === seg);
-    const key = s.spline.points[p].node;
-    return b.find((x) => x.key === key) ?? null;
-  }, [segment, point]);
+  const nodeSelection = (segment, point) =>
+    page.evaluate(
+      ([seg, p]) => {
+        const b = [...document.querySelectorAll('#outline button[data-select]')]
+          .map((x) => JSON.parse(x.dataset.select))
+          .filter((s) => s.kind === 'node' && s.address.startsWith(`${seg}:`));
+        const s = window.editor.definition.features.flatMap((f) => f.segments).find((x) => x.id === seg);
+        const key = s.spline.points[p].node;
+        return b.find((x) => x.key === key) ?? null;
+      },
+      [segment, point],
+    );
 
   for (const [segment, point, x, y] of NODES) {
     const sel = await nodeSelection(segment, point);
@@ -131,7 +187,14 @@ try {
   }
   for (const [muscle, dx, dy] of MUSCLES) {
     await select({ kind: 'muscle', muscle });
-    const points = await page.evaluate((m) => window.editor.definition.muscleGroups.flatMap((g) => g.muscles).find((x) => x.id === m).spline.points.map((p) => [p.x, p.y]), muscle);
+    const points = await page.evaluate(
+      (m) =>
+        window.editor.definition.muscleGroups
+          .flatMap((g) => g.muscles)
+          .find((x) => x.id === m)
+          .spline.points.map((p) => [p.x, p.y]),
+      muscle,
+    );
     for (const [i, [x, y]] of points.entries()) {
       await field(`point ${i} x`, x + dx);
       await field(`point ${i} y`, y + dy);
@@ -147,7 +210,10 @@ try {
     await field(label, value);
   }
   for (const [segment, label, value] of FILL_FIELDS) {
-    const feature = await page.evaluate((id) => window.editor.definition.features.findIndex((f) => f.segments.some((s) => s.id === id)), segment);
+    const feature = await page.evaluate(
+      (id) => window.editor.definition.features.findIndex((f) => f.segments.some((s) => s.id === id)),
+      segment,
+    );
     await select({ kind: 'feature', feature });
     await field(label, value);
   }

@@ -59,14 +59,20 @@ function demoIsFresh() {
   try {
     const stamp = JSON.parse(readFileSync(DEMO_STAMP, 'utf8'));
     if (stamp.key !== demoKey() || !stamp.outputs.every((o) => existsSync(join(root, o)))) return false;
-    return Object.entries(stamp.inputs).every(([file, hash]) => existsSync(join(root, file)) && hashInputs(root, [join(root, file)]) === hash);
+    return Object.entries(stamp.inputs).every(
+      ([file, hash]) => existsSync(join(root, file)) && hashInputs(root, [join(root, file)]) === hash,
+    );
   } catch {
     return false;
   }
 }
 
 function writeDemoStamp(metafile) {
-  const inputs = Object.fromEntries(Object.keys(metafile.inputs).filter((f) => !f.includes(':')).map((f) => [f, hashInputs(root, [join(root, f)])]));
+  const inputs = Object.fromEntries(
+    Object.keys(metafile.inputs)
+      .filter((f) => !f.includes(':'))
+      .map((f) => [f, hashInputs(root, [join(root, f)])]),
+  );
   mkdirSync(dirname(DEMO_STAMP), { recursive: true });
   writeFileSync(DEMO_STAMP, JSON.stringify({ key: demoKey(), outputs: Object.keys(metafile.outputs), inputs }));
 }
@@ -81,7 +87,10 @@ export async function buildDemo({ full = false } = {}) {
   if (full && fresh) {
     console.error('dist/ is up to date: no source changed since it was built');
   } else if (full) {
-    execFileSync(process.execPath, [join(root, 'scripts/build.mjs')], { stdio: ['ignore', 'inherit', 'inherit'], cwd: root });
+    execFileSync(process.execPath, [join(root, 'scripts/build.mjs')], {
+      stdio: ['ignore', 'inherit', 'inherit'],
+      cwd: root,
+    });
   } else {
     await writeDefaultFace(root);
   }
@@ -98,30 +107,51 @@ const RELOAD_SCRIPT = `<script type="module">new EventSource('/__dev/events').ad
  * watch (rebuild demo/build/ on change), reload (implies watch: pages reload after a rebuild;
  * `onRebuild(ms, errors)` is told of each rebuild).
  */
-export async function startServer({ port = 0, host = '127.0.0.1', build: mode = 'demo', watch = false, reload = false, onRebuild } = {}) {
+export async function startServer({
+  port = 0,
+  host = '127.0.0.1',
+  build: mode = 'demo',
+  watch = false,
+  reload = false,
+  onRebuild,
+} = {}) {
   if (mode) await buildDemo({ full: mode === 'full' });
   const clients = new Set();
-  const routes = reload ? {
-    '/__dev/events': (req, res) => {
-      res.writeHead(200, { 'Content-Type': 'text/event-stream', 'Cache-Control': 'no-store', Connection: 'keep-alive' });
-      res.write(': connected\n\n');
-      clients.add(res);
-      req.on('close', () => clients.delete(res));
-    },
-  } : {};
-  const html = reload ? (text) => (text.includes('</body>') ? text.replace('</body>', `${RELOAD_SCRIPT}</body>`) : text + RELOAD_SCRIPT) : undefined;
+  const routes = reload
+    ? {
+        '/__dev/events': (req, res) => {
+          res.writeHead(200, {
+            'Content-Type': 'text/event-stream',
+            'Cache-Control': 'no-store',
+            Connection: 'keep-alive',
+          });
+          res.write(': connected\n\n');
+          clients.add(res);
+          req.on('close', () => clients.delete(res));
+        },
+      }
+    : {};
+  const html = reload
+    ? (text) => (text.includes('</body>') ? text.replace('</body>', `${RELOAD_SCRIPT}</body>`) : text + RELOAD_SCRIPT)
+    : undefined;
   // The port first: a busy one (main() then tries the next) must not leave a watcher behind.
   const server = await startStaticServer({ mounts: MOUNTS, port, host, index: true, routes, html });
   let ctx;
   if (watch || reload) {
     // The watcher's first build only confirms what is there: no page reloads for it, and the
     // server is ready once it is done, so that every later change is a rebuild.
-    let started = 0, builds = 0, firstDone;
-    const first = new Promise((resolve) => { firstDone = resolve; });
+    let started = 0,
+      builds = 0,
+      firstDone;
+    const first = new Promise((resolve) => {
+      firstDone = resolve;
+    });
     const report = {
       name: 'rebuilt',
       setup(b) {
-        b.onStart(() => { started = performance.now(); });
+        b.onStart(() => {
+          started = performance.now();
+        });
         b.onEnd((result) => {
           if (result.metafile) writeDemoStamp(result.metafile);
           if (builds++ === 0) return firstDone();
@@ -152,7 +182,11 @@ async function main() {
   await buildDemo({ full: true });
   let server;
   const onRebuild = (ms, errors) => {
-    console.log(errors.length ? `demo rebuild failed (${errors.length} error${errors.length === 1 ? '' : 's'}): the pages keep the last good build` : `demo rebuilt in ${Math.round(ms)} ms${dev ? ', pages reloading' : ''}`);
+    console.log(
+      errors.length
+        ? `demo rebuild failed (${errors.length} error${errors.length === 1 ? '' : 's'}): the pages keep the last good build`
+        : `demo rebuilt in ${Math.round(ms)} ms${dev ? ', pages reloading' : ''}`,
+    );
   };
   for (let port = fixed ? Number(process.env.PORT) : 8080; ; port++) {
     try {
@@ -164,14 +198,20 @@ async function main() {
   }
   console.log(`grimace-face demo ready in ${Math.round(performance.now() - t0)} ms: ${server.url}`);
   console.log(`the face editor: ${server.url}editor.html`);
-  console.log(dev ? '(demo/ is rebuilt on change and open pages reload; Ctrl+C stops)' : '(demo/ is rebuilt on change; Ctrl+C stops)');
+  console.log(
+    dev
+      ? '(demo/ is rebuilt on change and open pages reload; Ctrl+C stops)'
+      : '(demo/ is rebuilt on change; Ctrl+C stops)',
+  );
   const stop = () => server.close().then(() => process.exit(0));
   process.on('SIGINT', stop);
   process.on('SIGTERM', stop);
   // npm does not pass every way of stopping it on (a kill of npm itself): when the process that
   // started this one is gone, stop too, rather than keep the port.
   const parent = process.ppid;
-  setInterval(() => { if (process.ppid !== parent) stop(); }, 1000).unref();
+  setInterval(() => {
+    if (process.ppid !== parent) stop();
+  }, 1000).unref();
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === normalize(process.argv[1])) {

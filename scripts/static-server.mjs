@@ -75,7 +75,11 @@ export async function startStaticServer({ mounts, port = 0, host = '127.0.0.1', 
       res.end(req.method === 'HEAD' ? undefined : body);
       return;
     }
-    res.writeHead(200, { 'Content-Type': typeOf(file), 'Content-Length': statSync(file).size, 'Cache-Control': 'no-store' });
+    res.writeHead(200, {
+      'Content-Type': typeOf(file),
+      'Content-Length': statSync(file).size,
+      'Cache-Control': 'no-store',
+    });
     if (req.method === 'HEAD') res.end();
     else createReadStream(file).pipe(res);
   });
@@ -94,9 +98,10 @@ export async function startStaticServer({ mounts, port = 0, host = '127.0.0.1', 
     file(path, body, type = TYPES[extname(path).toLowerCase()] ?? 'text/plain; charset=utf-8') {
       memory.set(path, { body, type });
     },
-    close: () => new Promise((resolve) => {
-      server.closeAllConnections();
-      server.close(() => resolve());
-    }),
+    close: () =>
+      new Promise((resolve) => {
+        server.closeAllConnections();
+        server.close(() => resolve());
+      }),
   };
 }

@@ -32,25 +32,43 @@ const before = readFileSync(idFile, 'utf8');
 let idXml = before.replace(BLOCK, '');
 
 const files = JSON.parse(readFileSync(join(root, 'facedata/index.json'), 'utf8')).files;
-const DEF = readFacedata(files.map((f) => ({ xml: f === 'identity.xml' ? idXml : readFileSync(join(root, 'facedata', f), 'utf8'), url: f })));
+const DEF = readFacedata(
+  files.map((f) => ({ xml: f === 'identity.xml' ? idXml : readFileSync(join(root, 'facedata', f), 'utf8'), url: f })),
+);
 // every style drawn at once (each its own kind, each the default), to read all their nodes
 const ALL = { ...DEF, styles: DEF.styles.map((s) => ({ ...s, kind: `${s.kind}_${s.id}`, isDefault: true })) };
-const points = (def) => new Map(def.features.flatMap((f) => f.segments.map((s) => [s.id, s.spline.points.map((p) => [p.x, p.y])])));
+const points = (def) =>
+  new Map(def.features.flatMap((f) => f.segments.map((s) => [s.id, s.spline.points.map((p) => [p.x, p.y])])));
 const base = points(applyIdentity(ALL, {}));
-const bern = (t) => { const u = 1 - t; return [u * u * u, 3 * u * u * t, 3 * u * t * t, t * t * t]; };
-const at = (ctrl, t) => { const b = bern(t); return [0, 1].map((c) => b.reduce((a, w, j) => a + w * ctrl[j][c], 0)); };
+const bern = (t) => {
+  const u = 1 - t;
+  return [u * u * u, 3 * u * u * t, 3 * u * t * t, t * t * t];
+};
+const at = (ctrl, t) => {
+  const b = bern(t);
+  return [0, 1].map((c) => b.reduce((a, w, j) => a + w * ctrl[j][c], 0));
+};
 const fmt = (n) => String(+n.toFixed(2));
 const styles = DEF.styles.filter((s) => !s.isDefault);
 
 /** The lowest point of an overlay's SVG within |x| < 72, in face units (paths of M, L, C, Q, Z). */
 function lowestNearMidline(o) {
-  const svg = readFileSync(join(root, 'facedata', /\.svg$/.test(o.url) ? o.url : `${o.url}.svg`), 'utf8').replace(/<!--[\s\S]*?-->/g, '');
-  const vb = /viewBox="([^"]*)"/.exec(svg)[1].trim().split(/[\s,]+/).map(Number);
+  const svg = readFileSync(join(root, 'facedata', /\.svg$/.test(o.url) ? o.url : `${o.url}.svg`), 'utf8').replace(
+    /<!--[\s\S]*?-->/g,
+    '',
+  );
+  const vb = /viewBox="([^"]*)"/
+    .exec(svg)[1]
+    .trim()
+    .split(/[\s,]+/)
+    .map(Number);
   const face = ([x, y]) => [o.x + (x - vb[0]) * (o.width / vb[2]), o.y + (y - vb[1]) * (o.height / vb[3])];
   let low = -Infinity;
   for (const m of svg.matchAll(/\sd="([^"]*)"/g)) {
     const t = m[1].match(/[A-Za-z]|-?\d*\.?\d+/g);
-    let i = 0, cur = [0, 0], cmd = '';
+    let i = 0,
+      cur = [0, 0],
+      cmd = '';
     const pt = () => [Number(t[i++]), Number(t[i++])];
     while (i < t.length) {
       if (/[A-Za-z]/.test(t[i])) cmd = t[i++];
@@ -58,7 +76,10 @@ function lowestNearMidline(o) {
       const got = cmd === 'C' ? [pt(), pt(), pt()] : cmd === 'Q' ? [pt(), pt()] : [pt()];
       const end = got[got.length - 1];
       const ctrl = cmd === 'C' ? [cur, ...got] : cmd === 'Q' ? [cur, got[0], got[0], end] : [cur, cur, end, end];
-      for (let k = cmd === 'M' ? 16 : 0; k <= 16; k++) { const [x, y] = face(at(ctrl, k / 16)); if (Math.abs(x) < 72) low = Math.max(low, y); }
+      for (let k = cmd === 'M' ? 16 : 0; k <= 16; k++) {
+        const [x, y] = face(at(ctrl, k / 16));
+        if (Math.abs(x) < 72) low = Math.max(low, y);
+      }
       cur = end;
       if (cmd === 'M') cmd = 'L';
     }
@@ -73,13 +94,25 @@ for (const morph of DEF.morphs ?? []) {
   const disp = (id) => base.get(id).map((p, k) => [moved.get(id)[k][0] - p[0], moved.get(id)[k][1] - p[1]]);
   const out = [];
   // the head's outline, sampled, with the displacement of each sample
-  const head = ['head_crown', 'head_cheek', 'head_jaw'].flatMap((id) => Array.from({ length: 121 }, (_, i) => ({ p: at(base.get(id), i / 120), d: at(disp(id), i / 120) })));
-  const nearHead = ([x, y]) => head.reduce((a, s) => { const d = Math.hypot(s.p[0] - x, s.p[1] - y); return d < a.dist ? { d: s.d, dist: d } : a; }, { d: [0, 0], dist: Infinity });
+  const head = ['head_crown', 'head_cheek', 'head_jaw'].flatMap((id) =>
+    Array.from({ length: 121 }, (_, i) => ({ p: at(base.get(id), i / 120), d: at(disp(id), i / 120) })),
+  );
+  const nearHead = ([x, y]) =>
+    head.reduce(
+      (a, s) => {
+        const d = Math.hypot(s.p[0] - x, s.p[1] - y);
+        return d < a.dist ? { d: s.d, dist: d } : a;
+      },
+      { d: [0, 0], dist: Infinity },
+    );
   const nodesOf = (ids) => ids.flatMap((id) => base.get(id).map((p, k) => ({ p, d: disp(id)[k] })));
-  const lips = nodesOf(['lip_upper', 'lip_lower', 'lip_lower_edge']), nose = nodesOf(['nose_tip']);
-  const nearest = (list, [x, y]) => list.reduce((a, n) => (Math.hypot(n.p[0] - x, n.p[1] - y) < Math.hypot(a.p[0] - x, a.p[1] - y) ? n : a)).d;
+  const lips = nodesOf(['lip_upper', 'lip_lower', 'lip_lower_edge']),
+    nose = nodesOf(['nose_tip']);
+  const nearest = (list, [x, y]) =>
+    list.reduce((a, n) => (Math.hypot(n.p[0] - x, n.p[1] - y) < Math.hypot(a.p[0] - x, a.p[1] - y) ? n : a)).d;
   // the eye: its corners' mean move and its width's growth, about its centre
-  const lid = base.get('lid_upper'), lidMove = disp('lid_upper');
+  const lid = base.get('lid_upper'),
+    lidMove = disp('lid_upper');
   const shift = [(lidMove[0][0] + lidMove[3][0]) / 2, (lidMove[0][1] + lidMove[3][1]) / 2];
   const grow = (lidMove[3][0] - lidMove[0][0]) / (lid[3][0] - lid[0][0]);
   const centre = [(lid[0][0] + lid[3][0]) / 2, 4];
@@ -93,32 +126,60 @@ for (const morph of DEF.morphs ?? []) {
     const hairDx = shortHair?.dx ?? 0;
     for (const f of s.features) {
       for (const g of f.segments) {
-        const p = base.get(g.id), n = p.length;
+        const p = base.get(g.id),
+          n = p.length;
         const d = p.map((q, k) => {
           if (s.kind === 'hair') return [widen * q[0] + hairDx, widen * (q[1] + 150) + hairDy];
           if (s.kind === 'glasses') {
             const rim = withEye(q);
             if (g.id.endsWith('_bridge')) return rim.map((v) => (v * Math.abs(q[0])) / Math.abs(p[0][0]));
-            if (g.id.endsWith('_arm')) { const h = nearHead(p[n - 1]).d, t = (q[0] - p[0][0]) / (p[n - 1][0] - p[0][0]); return [0, 1].map((c) => rim[c] * (1 - t) + h[c] * t); }
+            if (g.id.endsWith('_arm')) {
+              const h = nearHead(p[n - 1]).d,
+                t = (q[0] - p[0][0]) / (p[n - 1][0] - p[0][0]);
+              return [0, 1].map((c) => rim[c] * (1 - t) + h[c] * t);
+            }
             return rim;
           }
-          if (/_(underlip|corner|overlip)$/.test(g.id) || (g.id === 'moustache_top' && k === n - 1) || (g.id === 'goatee_side' && k > 0)) return nearest(lips, q);
-          if (/_undernose$|^moustache_top$/.test(g.id) && q[1] < 112) { const v = nearest(nose, q); return [v[0] * 0.5, v[1]]; }
-          const h = nearHead(q), w = h.dist <= 6 ? 1 : h.dist >= 30 ? 0 : (30 - h.dist) / 24;
+          if (
+            /_(underlip|corner|overlip)$/.test(g.id) ||
+            (g.id === 'moustache_top' && k === n - 1) ||
+            (g.id === 'goatee_side' && k > 0)
+          )
+            return nearest(lips, q);
+          if (/_undernose$|^moustache_top$/.test(g.id) && q[1] < 112) {
+            const v = nearest(nose, q);
+            return [v[0] * 0.5, v[1]];
+          }
+          const h = nearHead(q),
+            w = h.dist <= 6 ? 1 : h.dist >= 30 ? 0 : (30 - h.dist) / 24;
           return [h.d[0] * w, h.d[1] * w];
         });
         if (f.mirrored && !f.static) {
-          if (p[0][0] === 0) { d[0][0] = 0; if (n > 2) d[1][1] = d[0][1]; }
-          if (p[n - 1][0] === 0) { d[n - 1][0] = 0; if (n > 2) d[n - 2][1] = d[n - 1][1]; }
+          if (p[0][0] === 0) {
+            d[0][0] = 0;
+            if (n > 2) d[1][1] = d[0][1];
+          }
+          if (p[n - 1][0] === 0) {
+            d[n - 1][0] = 0;
+            if (n > 2) d[n - 2][1] = d[n - 1][1];
+          }
         }
-        d.forEach(([dx, dy], k) => { if (Math.abs(dx) > 0.04 || Math.abs(dy) > 0.04) out.push(`\t\t<move segment="${g.id}" node="${k}" dx="${fmt(dx)}" dy="${fmt(dy)}"/>`); });
+        d.forEach(([dx, dy], k) => {
+          if (Math.abs(dx) > 0.04 || Math.abs(dy) > 0.04)
+            out.push(`\t\t<move segment="${g.id}" node="${k}" dx="${fmt(dx)}" dy="${fmt(dy)}"/>`);
+        });
       }
     }
     for (const o of s.overlays) {
       // scaled about (0, -150) as the hair features are, and moved as the short hair is
-      const dw = o.width * widen, dh = o.height * widen;
-      const dx = -dw / 2 - (o.x + o.width / 2) * widen + hairDx, dy = (o.y + 150) * widen + hairDy;
-      if (Math.abs(dw) > 0.04 || Math.abs(dx) > 0.04 || Math.abs(dy) > 0.04) out.push(`\t\t<move overlay="${o.id}" dx="${fmt(dx)}" dy="${fmt(dy)}" dwidth="${fmt(dw)}" dheight="${fmt(dh)}"/>`);
+      const dw = o.width * widen,
+        dh = o.height * widen;
+      const dx = -dw / 2 - (o.x + o.width / 2) * widen + hairDx,
+        dy = (o.y + 150) * widen + hairDy;
+      if (Math.abs(dw) > 0.04 || Math.abs(dx) > 0.04 || Math.abs(dy) > 0.04)
+        out.push(
+          `\t\t<move overlay="${o.id}" dx="${fmt(dx)}" dy="${fmt(dy)}" dwidth="${fmt(dw)}" dheight="${fmt(dh)}"/>`,
+        );
     }
   }
   if (out.length) blocks.set(morph.id, out);
@@ -130,9 +191,14 @@ idXml = idXml.replace(/(<morph id="([\w-]+)"[\s\S]*?)(\t<\/morph>)/g, (all, body
   return `${body}\t\t<!-- the styles (styles.xml) follow: written by scripts/style-moves.mjs from the moves above -->\n${lines.join('\n')}\n\t\t<!-- /styles -->\n${end}`;
 });
 if (process.argv.includes('--check')) {
-  if (idXml !== before) { console.error('facedata/identity.xml: the styles\' moves are out of date; run node scripts/style-moves.mjs'); process.exit(1); }
-  console.log('facedata/identity.xml: the styles\' moves are up to date');
+  if (idXml !== before) {
+    console.error("facedata/identity.xml: the styles' moves are out of date; run node scripts/style-moves.mjs");
+    process.exit(1);
+  }
+  console.log("facedata/identity.xml: the styles' moves are up to date");
 } else {
   writeFileSync(idFile, idXml);
-  console.log(`facedata/identity.xml: the styles follow ${[...blocks].map(([k, v]) => `${k} (${v.length})`).join(', ')}`);
+  console.log(
+    `facedata/identity.xml: the styles follow ${[...blocks].map(([k, v]) => `${k} (${v.length})`).join(', ')}`,
+  );
 }

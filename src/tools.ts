@@ -7,8 +7,18 @@
  * @module
  */
 export {
-  findMuscle, moveNodes, musclePointAddress, nodeAddress, nodeKeyAt, nodePosition, nodeUses, nodenumOf, pointOfNodenum,
-  setMusclePoint, setNodePosition, type NodeUse,
+  findMuscle,
+  moveNodes,
+  musclePointAddress,
+  nodeAddress,
+  nodeKeyAt,
+  nodePosition,
+  nodeUses,
+  nodenumOf,
+  pointOfNodenum,
+  setMusclePoint,
+  setNodePosition,
+  type NodeUse,
 } from './core/node-identity.js';
 export { checkGeometryRules, type FaceCheckOptions, type RuleViolation } from './core/geometry-rules.js';
 export { GAZE_ACTIONS, gazeSet, hasGaze } from './core/gaze.js';
@@ -21,6 +31,7 @@ export { THEME_NAME, channelNameProblem } from './facedata/names.js';
 export { DRAW_COMMANDS, POINT_COUNT } from './facedata/types.js';
 export { hexColor, themeColors } from './render/color.js';
 export { overlaySource } from './render/url.js';
-// A face of one's own as one of its people (the editor's identity panel): the main entry's createFace does this for the built-in face.
+// A face of one's own as one of its people (the editor's identity panel): the main entry's createFace does this for the
+// built-in face.
 export { applyIdentity } from './identity/apply.js';
 export { lineForSkin } from './identity/parameters.js';

@@ -18,7 +18,9 @@ export default async function setup(): Promise<() => Promise<void>> {
   } catch (e) {
     const why = e instanceof Error ? e.message : String(e);
     // One message, and the run ends: the message is the whole story (no stack, no list of files).
-    console.error(`\nnpm test needs Chromium for its browser tests, and found none.\n${why}\n(\`npm run test:quick\` runs the unit tests without a browser.)\n`);
+    console.error(
+      `\nnpm test needs Chromium for its browser tests, and found none.\n${why}\n(\`npm run test:quick\` runs the unit tests without a browser.)\n`,
+    );
     process.exit(1);
   }
   await buildDemo({ full: true });

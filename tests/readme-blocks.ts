@@ -30,7 +30,9 @@ export interface Block {
 
 /** The pages whose blocks are tested: the README, then every page under docs/. */
 export function docPages(): string[] {
-  const pages = readdirSync(join(ROOT, 'docs')).filter((f) => f.endsWith('.md')).sort();
+  const pages = readdirSync(join(ROOT, 'docs'))
+    .filter((f) => f.endsWith('.md'))
+    .sort();
   return ['README.md', ...pages.map((f) => `docs/${f}`)];
 }
 
@@ -52,7 +54,13 @@ export function readmeBlocks(text = readFileSync(join(ROOT, 'README.md'), 'utf8'
     while (end < lines.length && !/^```\s*$/.test(lines[end]!)) end++;
     const marker = /^<!-- test: (\w+)/.exec(lines[i - 1] ?? '');
     const lang = open[1]!;
-    blocks.push({ file, lang, mode: marker?.[1] ?? defaultMode(lang), code: lines.slice(i + 1, end).join('\n'), line: i + 1 });
+    blocks.push({
+      file,
+      lang,
+      mode: marker?.[1] ?? defaultMode(lang),
+      code: lines.slice(i + 1, end).join('\n'),
+      line: i + 1,
+    });
     i = end;
   }
   return blocks;
@@ -71,18 +79,21 @@ function defaultMode(lang: string): string {
  * expected, line) after the statement. `imports` rewrites the import lines (for a page).
  */
 export function checkedScript(block: Block, imports: (line: string) => string = (l) => l): string {
-  return block.code.split('\n').map((text, k) => {
-    const line = block.line + 1 + k;
-    if (/^\s*import\b/.test(text)) return imports(text);
-    const m = /^(\s*)(.*?);?\s*\/\/ → (.*)$/.exec(text);
-    if (!m) return text;
-    const [, indent, code, expected] = m;
-    const declared = /^(?:const|let|var)\s+(\w+)\s*=/.exec(code!);
-    const statement = declared ? `${code};` : '';
-    const actual = declared ? declared[1] : `(${code})`;
-    // What follows ' — ' is commentary.
-    return `${indent}${statement}__check(${actual}, ${JSON.stringify(expected!.split(' — ')[0]!.trim())}, ${line});`;
-  }).join('\n');
+  return block.code
+    .split('\n')
+    .map((text, k) => {
+      const line = block.line + 1 + k;
+      if (/^\s*import\b/.test(text)) return imports(text);
+      const m = /^(\s*)(.*?);?\s*\/\/ → (.*)$/.exec(text);
+      if (!m) return text;
+      const [, indent, code, expected] = m;
+      const declared = /^(?:const|let|var)\s+(\w+)\s*=/.exec(code!);
+      const statement = declared ? `${code};` : '';
+      const actual = declared ? declared[1] : `(${code})`;
+      // What follows ' — ' is commentary.
+      return `${indent}${statement}__check(${actual}, ${JSON.stringify(expected!.split(' — ')[0]!.trim())}, ${line});`;
+    })
+    .join('\n');
 }
 
 /** The source of __check and its matcher, to put in front of a checked script (Node or page). */

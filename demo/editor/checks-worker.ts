@@ -4,7 +4,10 @@
 import { compileFace, type FaceDefinition } from '../../src/index.js';
 import { checkGeometryRules, hasGaze } from '../../src/tools.js';
 
-interface Request { id: number; definition: FaceDefinition }
+interface Request {
+  id: number;
+  definition: FaceDefinition;
+}
 
 /** Every channel in steps of 0.05 from 0 to 1: a rule can break between coarser levels (sadness's lips did, from 0.52 to 0.68). */
 const LEVELS = Array.from({ length: 20 }, (_, i) => (i + 1) / 20);

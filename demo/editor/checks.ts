@@ -6,7 +6,13 @@ import type { EditorState } from './state.js';
 import { h, num } from './dom.js';
 
 /** `gaze`: the face has gaze, so the checks also looked in the nine directions. */
-interface Answer { id: number; violations?: RuleViolation[]; error?: string; ms?: number; gaze?: boolean }
+interface Answer {
+  id: number;
+  violations?: RuleViolation[];
+  error?: string;
+  ms?: number;
+  gaze?: boolean;
+}
 
 export function createChecks(root: HTMLElement, state: EditorState, workerUrl: string): { render(): void } {
   let worker: Worker | undefined;
@@ -26,11 +32,30 @@ export function createChecks(root: HTMLElement, state: EditorState, workerUrl: s
     }
     const v = a.violations ?? [];
     root.dataset.count = String(v.length);
-    status.textContent = v.length === 0 ? `Every rule holds (every channel from 0 to 1, every pair of emotions${a.gaze ? ', every channel looking nine ways' : ''}; ${Math.round(a.ms ?? 0)} ms).` : `${v.length} rule${v.length === 1 ? '' : 's'} broken:`;
-    list.replaceChildren(...v.map((x) => h('li', {}, h('button', {
-      type: 'button', class: 'link', 'data-channel': x.channel, 'data-intensity': x.intensity,
-      onclick: () => state.setPreview({ ...x.set }),
-    }, `${x.channel} at ${num(x.intensity)}`), `: ${x.message}`)));
+    status.textContent =
+      v.length === 0
+        ? `Every rule holds (every channel from 0 to 1, every pair of emotions${a.gaze ? ', every channel looking nine ways' : ''}; ${Math.round(a.ms ?? 0)} ms).`
+        : `${v.length} rule${v.length === 1 ? '' : 's'} broken:`;
+    list.replaceChildren(
+      ...v.map((x) =>
+        h(
+          'li',
+          {},
+          h(
+            'button',
+            {
+              type: 'button',
+              class: 'link',
+              'data-channel': x.channel,
+              'data-intensity': x.intensity,
+              onclick: () => state.setPreview({ ...x.set }),
+            },
+            `${x.channel} at ${num(x.intensity)}`,
+          ),
+          `: ${x.message}`,
+        ),
+      ),
+    );
   }
 
   function run(): void {
@@ -39,8 +64,14 @@ export function createChecks(root: HTMLElement, state: EditorState, workerUrl: s
     status.textContent = 'Checking…';
     try {
       worker ??= new Worker(workerUrl, { type: 'module' });
-      worker.onmessage = (e: MessageEvent<Answer>) => { root.dataset.state = 'done'; show(e.data); };
-      worker.onerror = (e) => { root.dataset.state = 'done'; status.textContent = `The checks could not run: ${e.message}`; };
+      worker.onmessage = (e: MessageEvent<Answer>) => {
+        root.dataset.state = 'done';
+        show(e.data);
+      };
+      worker.onerror = (e) => {
+        root.dataset.state = 'done';
+        status.textContent = `The checks could not run: ${e.message}`;
+      };
       worker.postMessage(req);
     } catch (e) {
       status.textContent = `The checks could not run: ${e instanceof Error ? e.message : String(e)}`;

@@ -2,7 +2,18 @@
 // part they do not change (so the undo history holds many versions cheaply, and views can tell
 // by identity what changed). The node edits live in src/core/node-identity.ts; these are the
 // editor's own.
-import type { ActionDef, ChannelValueDef, EmotionDef, FaceDefinition, InfluenceDef, MappingDef, OverlayDef, SegmentDef, SplineType, VisemeDef } from '../../src/index.js';
+import type {
+  ActionDef,
+  ChannelValueDef,
+  EmotionDef,
+  FaceDefinition,
+  InfluenceDef,
+  MappingDef,
+  OverlayDef,
+  SegmentDef,
+  SplineType,
+  VisemeDef,
+} from '../../src/index.js';
 import { POINT_COUNT } from '../../src/tools.js';
 
 type Path = readonly (string | number)[];
@@ -39,7 +50,9 @@ export function getIn(obj: unknown, path: Path): unknown {
 export function overlayPaths(def: FaceDefinition): { readonly overlay: OverlayDef; readonly path: Path }[] {
   return [
     ...def.overlays.map((overlay, i) => ({ overlay, path: ['overlays', i] })),
-    ...(def.styles ?? []).flatMap((s, si) => s.overlays.map((overlay, i) => ({ overlay, path: ['styles', si, 'overlays', i] }))),
+    ...(def.styles ?? []).flatMap((s, si) =>
+      s.overlays.map((overlay, i) => ({ overlay, path: ['styles', si, 'overlays', i] })),
+    ),
   ];
 }
 
@@ -82,24 +95,45 @@ export function addInfluence(def: FaceDefinition, c: ChannelRef, group: string, 
   const list = channelDefs(def, c.kind)[c.index]!.influences;
   if (list.some((i) => i.muscle === muscle && i.side === undefined)) return def;
   // located where its channel is, so the writer keeps it in the channel's file
-  const inf: InfluenceDef = { group, muscle, priority: 1, mapping: NEW_MAPPING, loc: channelDefs(def, c.kind)[c.index]!.loc };
+  const inf: InfluenceDef = {
+    group,
+    muscle,
+    priority: 1,
+    mapping: NEW_MAPPING,
+    loc: channelDefs(def, c.kind)[c.index]!.loc,
+  };
   return setIn(def, [c.kind, c.index, 'influences'], [...list, inf]);
 }
 
 export function removeInfluence(def: FaceDefinition, c: ChannelRef, index: number): FaceDefinition {
   const list = channelDefs(def, c.kind)[c.index]!.influences;
-  return setIn(def, [c.kind, c.index, 'influences'], list.filter((_, i) => i !== index));
+  return setIn(
+    def,
+    [c.kind, c.index, 'influences'],
+    list.filter((_, i) => i !== index),
+  );
 }
 
 /** The same mapping in another type, keeping its shape roughly: the values at 0 and 1. */
 export function convertMapping(m: MappingDef, type: MappingDef['type'], at: (x: number) => number): MappingDef {
   if (m.type === type) return m;
-  const y0 = round(at(0)), y1 = round(at(1));
+  const y0 = round(at(0)),
+    y1 = round(at(1));
   switch (type) {
     case 'sine':
       return { type, x0: 0, x1: 1, y0, y1 };
     case 'polynomial':
-      return { type, x0: 0, terms: y0 === 0 ? [{ exponent: 1, value: y1 }] : [{ exponent: 0, value: y0 }, { exponent: 1, value: round(y1 - y0) }] };
+      return {
+        type,
+        x0: 0,
+        terms:
+          y0 === 0
+            ? [{ exponent: 1, value: y1 }]
+            : [
+                { exponent: 0, value: y0 },
+                { exponent: 1, value: round(y1 - y0) },
+              ],
+      };
     case 'gauss':
       // a bump at 1 whose height there is y1
       return { type, mean: 1, variance: 0.1, value: round(y1 * Math.sqrt(2 * Math.PI * 0.1)) || 0.5 };
@@ -127,7 +161,8 @@ export function changeSplineType(def: FaceDefinition, segment: SegmentDef, type:
   const old = segment.spline.points;
   const count = POINT_COUNT[type];
   if (segment.spline.type === type) return segment;
-  const first = old[0]!, last = old[old.length - 1]!;
+  const first = old[0]!,
+    last = old[old.length - 1]!;
   const taken = new Set<string>();
   const points = Array.from({ length: count }, (_, i) => {
     if (i === 0) return first;
@@ -140,7 +175,9 @@ export function changeSplineType(def: FaceDefinition, segment: SegmentDef, type:
     return { x: round(first.x + (last.x - first.x) * t), y: round(first.y + (last.y - first.y) * t), node };
   });
   const nodes = type === 'joiner' ? 6 : count;
-  const muscles = segment.muscles.filter((m) => m.node === undefined || (m.node < nodes && !(type === 'joiner' && (m.node === 2 || m.node === 3))));
+  const muscles = segment.muscles.filter(
+    (m) => m.node === undefined || (m.node < nodes && !(type === 'joiner' && (m.node === 2 || m.node === 3))),
+  );
   return { ...segment, spline: { ...segment.spline, type, points }, muscles };
 }
 

@@ -6,7 +6,17 @@
 import { compileFace, parseIdentity, renderSVG, type FaceDefinition } from '../../src/index.js';
 import type { EditorState } from './state.js';
 import { h, hex, perFrame } from './dom.js';
-import { codeStep, identityControls, identityText, isNeutral, personDefinition, randomIdentity, snapIdentity, type Identity, type IdentityControls } from './identity.js';
+import {
+  codeStep,
+  identityControls,
+  identityText,
+  isNeutral,
+  personDefinition,
+  randomIdentity,
+  snapIdentity,
+  type Identity,
+  type IdentityControls,
+} from './identity.js';
 
 export interface IdentityPanel {
   render(): void;
@@ -20,7 +30,10 @@ export interface IdentityHost {
 
 /** A new seed for Random: eight letters and digits from the browser's random numbers. */
 function newSeed(): string {
-  return Array.from(crypto.getRandomValues(new Uint8Array(8)), (b) => '0123456789abcdefghijklmnopqrstuvwxyz'[b % 36]).join('');
+  return Array.from(
+    crypto.getRandomValues(new Uint8Array(8)),
+    (b) => '0123456789abcdefghijklmnopqrstuvwxyz'[b % 36],
+  ).join('');
 }
 
 export function createIdentityPanel(root: HTMLElement, state: EditorState, host: IdentityHost): IdentityPanel {
@@ -29,7 +42,14 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
   const selects = new Map<string, HTMLSelectElement>();
   const colors = new Map<string, HTMLInputElement>();
   const face = h('div', { class: 'id-face', role: 'img', 'aria-label': 'The person' });
-  const code = h('input', { type: 'text', id: 'identity-code', class: 'id-code', spellcheck: 'false', autocomplete: 'off', 'aria-describedby': 'identity-code-help identity-error' });
+  const code = h('input', {
+    type: 'text',
+    id: 'identity-code',
+    class: 'id-code',
+    spellcheck: 'false',
+    autocomplete: 'off',
+    'aria-describedby': 'identity-code-help identity-error',
+  });
   const error = h('p', { id: 'identity-error', class: 'id-error', role: 'alert', hidden: true });
   const seedNote = h('p', { class: 'hint', id: 'identity-seed' });
   /** The seed the identity came from (Random), until something else changes it. */
@@ -51,21 +71,39 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
     sliders.clear();
     selects.clear();
     colors.clear();
-    const groups = controls.groups.map((g) => h('fieldset', { class: 'id-group' }, h('legend', {}, g.name),
-      ...g.parameters.map((p) => {
-        const id = `id-${p.id}`;
-        const input = h('input', { type: 'range', id, min: p.min, max: p.max, step: (p.max - p.min) / 100, value: 0, 'data-morph': p.id });
-        const out = h('output', { for: id }, '0');
-        input.addEventListener('input', () => {
-          out.textContent = input.value;
-          set({ ...state.identity, values: { ...state.identity.values, [p.id]: input.valueAsNumber } });
-        });
-        sliders.set(p.id, input);
-        return h('div', { class: 'id-slider' }, h('label', { for: id }, p.label), input, out);
-      })));
+    const groups = controls.groups.map((g) =>
+      h(
+        'fieldset',
+        { class: 'id-group' },
+        h('legend', {}, g.name),
+        ...g.parameters.map((p) => {
+          const id = `id-${p.id}`;
+          const input = h('input', {
+            type: 'range',
+            id,
+            min: p.min,
+            max: p.max,
+            step: (p.max - p.min) / 100,
+            value: 0,
+            'data-morph': p.id,
+          });
+          const out = h('output', { for: id }, '0');
+          input.addEventListener('input', () => {
+            out.textContent = input.value;
+            set({ ...state.identity, values: { ...state.identity.values, [p.id]: input.valueAsNumber } });
+          });
+          sliders.set(p.id, input);
+          return h('div', { class: 'id-slider' }, h('label', { for: id }, p.label), input, out);
+        }),
+      ),
+    );
     const choices = controls.choices.map((c) => {
       const id = `id-style-${c.kind}`;
-      const select = h('select', { id, 'data-kind': c.kind }, ...c.options.map((o) => h('option', { value: o.id }, o.id === c.fallback ? `${o.label} (default)` : o.label)));
+      const select = h(
+        'select',
+        { id, 'data-kind': c.kind },
+        ...c.options.map((o) => h('option', { value: o.id }, o.id === c.fallback ? `${o.label} (default)` : o.label)),
+      );
       select.addEventListener('change', () => {
         const styles = { ...state.identity.styles, [c.kind]: select.value };
         if (select.value === c.fallback) delete styles[c.kind];
@@ -88,23 +126,70 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
     });
     const none = !controls.groups.length && !controls.choices.length;
     root.replaceChildren(
-      h('div', { class: 'id-person' },
+      h(
+        'div',
+        { class: 'id-person' },
         face,
-        h('div', { class: 'id-buttons' },
-          h('button', { type: 'button', id: 'identity-random', class: 'primary', onclick: () => { const s = newSeed(); set(randomIdentity(state.definition, s), s); } }, 'Random'),
+        h(
+          'div',
+          { class: 'id-buttons' },
+          h(
+            'button',
+            {
+              type: 'button',
+              id: 'identity-random',
+              class: 'primary',
+              onclick: () => {
+                const s = newSeed();
+                set(randomIdentity(state.definition, s), s);
+              },
+            },
+            'Random',
+          ),
           h('button', { type: 'button', id: 'identity-neutral', onclick: () => set({}) }, 'As drawn'),
-          h('button', { type: 'button', id: 'identity-save', onclick: () => void saveFacedata() }, 'Save as Facedata')),
+          h('button', { type: 'button', id: 'identity-save', onclick: () => void saveFacedata() }, 'Save as Facedata'),
+        ),
         seedNote,
         h('label', { for: 'identity-code', class: 'id-code-label' }, 'Short string'),
-        h('div', { class: 'id-code-row' }, code,
+        h(
+          'div',
+          { class: 'id-code-row' },
+          code,
           h('button', { type: 'button', id: 'identity-copy', onclick: () => void copy() }, 'Copy'),
-          h('button', { type: 'button', id: 'identity-apply', onclick: () => read() }, 'Use')),
-        h('p', { class: 'hint', id: 'identity-code-help' }, 'For share links and study files: ', h('code', {}, 'identity="…"'), ' on the element, or paste one here and press Enter.'),
-        error),
-      h('div', { class: 'id-controls' },
-        none ? h('p', { class: 'hint' }, 'This face has no identity parameters (no <morph> or <style> in its Facedata): only its colours can change. docs/face-authoring.md says how to add them.') : '',
+          h('button', { type: 'button', id: 'identity-apply', onclick: () => read() }, 'Use'),
+        ),
+        h(
+          'p',
+          { class: 'hint', id: 'identity-code-help' },
+          'For share links and study files: ',
+          h('code', {}, 'identity="…"'),
+          ' on the element, or paste one here and press Enter.',
+        ),
+        error,
+      ),
+      h(
+        'div',
+        { class: 'id-controls' },
+        none
+          ? h(
+              'p',
+              { class: 'hint' },
+              'This face has no identity parameters (no <morph> or <style> in its Facedata): only its colours can change. docs/face-authoring.md says how to add them.',
+            )
+          : '',
         ...groups,
-        ...(choices.length || colorRows.length ? [h('fieldset', { class: 'id-group id-discrete' }, h('legend', {}, 'styles and colours'), ...choices, ...colorRows)] : [])),
+        ...(choices.length || colorRows.length
+          ? [
+              h(
+                'fieldset',
+                { class: 'id-group id-discrete' },
+                h('legend', {}, 'styles and colours'),
+                ...choices,
+                ...colorRows,
+              ),
+            ]
+          : []),
+      ),
     );
   }
 
@@ -144,10 +229,17 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
       showError(`${e instanceof Error ? e.message : String(e)} The person stays as it was.`);
     }
   }
-  code.addEventListener('input', () => { typing = true; });
-  code.addEventListener('change', () => { if (typing) read(); });
+  code.addEventListener('input', () => {
+    typing = true;
+  });
+  code.addEventListener('change', () => {
+    if (typing) read();
+  });
   code.addEventListener('keydown', (e) => {
-    if (e.key === 'Enter') { e.preventDefault(); read(); }
+    if (e.key === 'Enter') {
+      e.preventDefault();
+      read();
+    }
   });
 
   async function copy(): Promise<void> {
@@ -188,7 +280,9 @@ export function createIdentityPanel(root: HTMLElement, state: EditorState, host:
     const text = identityText(identity);
     if (!typing && error.hidden) code.value = text;
     code.dataset.identity = text;
-    seedNote.textContent = seed ? `From the seed “${seed}”: the element's identity="seed:${seed}" is the same person.` : '';
+    seedNote.textContent = seed
+      ? `From the seed “${seed}”: the element's identity="seed:${seed}" is the same person.`
+      : '';
     draw();
   }
 

@@ -3,7 +3,17 @@
 // fitted to a face (names it lacks dropped, values clamped), a random one from a seed, the
 // person as a face of its own (applyIdentity, with no morphs or styles left to apply twice),
 // and the identity as text. No DOM: the Node tests drive it.
-import { formatIdentity, hashSeed, IDENTITY_CHOICES, IDENTITY_COLORS, IDENTITY_PARAMETERS, identityFromSeed, parseIdentity, type FaceDefinition, type Identity } from '../../src/index.js';
+import {
+  formatIdentity,
+  hashSeed,
+  IDENTITY_CHOICES,
+  IDENTITY_COLORS,
+  IDENTITY_PARAMETERS,
+  identityFromSeed,
+  parseIdentity,
+  type FaceDefinition,
+  type Identity,
+} from '../../src/index.js';
 import { applyIdentity, hexColor, lineForSkin, themeColors } from '../../src/tools.js';
 
 export type { Identity } from '../../src/index.js';
@@ -39,12 +49,19 @@ export interface IdentityControls {
 export function identityControls(def: FaceDefinition): IdentityControls {
   const table = new Map(IDENTITY_PARAMETERS.map((p, i) => [p.id, { ...p, order: i }]));
   const groups = new Map<string, Parameter[]>();
-  const morphs = [...(def.morphs ?? [])].sort((a, b) => (table.get(a.id)?.order ?? Infinity) - (table.get(b.id)?.order ?? Infinity));
+  const morphs = [...(def.morphs ?? [])].sort(
+    (a, b) => (table.get(a.id)?.order ?? Infinity) - (table.get(b.id)?.order ?? Infinity),
+  );
   for (const m of morphs) {
     const group = table.get(m.id)?.group ?? 'other';
     const list = groups.get(group) ?? [];
     groups.set(group, list);
-    list.push({ id: m.id, label: m.label ?? table.get(m.id)?.label ?? m.id.replace(/_/g, ' '), min: m.min, max: m.max });
+    list.push({
+      id: m.id,
+      label: m.label ?? table.get(m.id)?.label ?? m.id.replace(/_/g, ' '),
+      min: m.min,
+      max: m.max,
+    });
   }
   const kinds = new Map<string, { id: string; label: string; isDefault: boolean }[]>();
   for (const s of def.styles ?? []) {
@@ -55,11 +72,18 @@ export function identityControls(def: FaceDefinition): IdentityControls {
   const choices = [...kinds].map(([kind, list]): Choice => ({
     kind,
     label: IDENTITY_CHOICES.find((c) => c.kind === kind)?.label ?? kind,
-    options: [...(list.some((s) => s.id === 'none') ? [] : [{ id: 'none', label: 'none' }]), ...list.map(({ id, label }) => ({ id, label }))],
+    options: [
+      ...(list.some((s) => s.id === 'none') ? [] : [{ id: 'none', label: 'none' }]),
+      ...list.map(({ id, label }) => ({ id, label })),
+    ],
     fallback: list.find((s) => s.isDefault)?.id ?? 'none',
   }));
   const slots = themeColors(def);
-  const colors = IDENTITY_COLORS.filter((c) => slots.has(c.slot)).map(({ slot, label }) => ({ slot, label, color: hexColor(slots.get(slot)!) }));
+  const colors = IDENTITY_COLORS.filter((c) => slots.has(c.slot)).map(({ slot, label }) => ({
+    slot,
+    label,
+    color: hexColor(slots.get(slot)!),
+  }));
   return { groups: [...groups].map(([name, parameters]) => ({ name, parameters })), choices, colors };
 }
 
@@ -85,7 +109,8 @@ export function fitIdentity(def: FaceDefinition, identity: Identity): Identity {
   }
   const slots = themeColors(def);
   const colors: Record<string, number> = {};
-  for (const [slot, rgb] of Object.entries(identity.colors ?? {})) if (slots.has(slot) && Number.isInteger(rgb)) colors[slot] = rgb & 0xffffff;
+  for (const [slot, rgb] of Object.entries(identity.colors ?? {}))
+    if (slots.has(slot) && Number.isInteger(rgb)) colors[slot] = rgb & 0xffffff;
   return {
     ...(Object.keys(values).length && { values }),
     ...(Object.keys(styles).length && { styles }),
@@ -95,7 +120,9 @@ export function fitIdentity(def: FaceDefinition, identity: Identity): Identity {
 
 /** Whether the identity changes nothing (the face as drawn). */
 export const isNeutral = (identity: Identity): boolean =>
-  !Object.keys(identity.values ?? {}).length && !Object.keys(identity.styles ?? {}).length && !Object.keys(identity.colors ?? {}).length;
+  !Object.keys(identity.values ?? {}).length &&
+  !Object.keys(identity.styles ?? {}).length &&
+  !Object.keys(identity.colors ?? {}).length;
 
 /**
  * A random person for this face from a seed: the library's generator for the parameters it
@@ -123,8 +150,15 @@ export function personDefinition(def: FaceDefinition, identity: Identity): FaceD
   const fitted = fitIdentity(def, identity);
   // the ink a skin tone needs, as createFace gives it, where the face has an ink slot and the identity none
   const skin = fitted.colors?.['skin'];
-  const line = skin !== undefined && fitted.colors?.['line'] === undefined && themeColors(def).has('line') ? lineForSkin(skin) : undefined;
-  const { morphs: _m, styles: _s, ...person } = applyIdentity(def, line === undefined ? fitted : { ...fitted, colors: { ...fitted.colors, line } });
+  const line =
+    skin !== undefined && fitted.colors?.['line'] === undefined && themeColors(def).has('line')
+      ? lineForSkin(skin)
+      : undefined;
+  const {
+    morphs: _m,
+    styles: _s,
+    ...person
+  } = applyIdentity(def, line === undefined ? fitted : { ...fitted, colors: { ...fitted.colors, line } });
   return person;
 }
 
@@ -166,8 +200,12 @@ export function readableIdentity(identity: Identity): string {
 
 /** Whether two identities say the same, to half the code's step (values) and exactly (styles, colours). */
 export function sameIdentity(a: Identity, b: Identity, step = codeStep({ min: -1, max: 1 }) / 2 + 1e-9): boolean {
-  const entries = (x?: Readonly<Record<string, unknown>>): string => JSON.stringify(Object.entries(x ?? {}).sort(([p], [q]) => (p < q ? -1 : p > q ? 1 : 0)));
+  const entries = (x?: Readonly<Record<string, unknown>>): string =>
+    JSON.stringify(Object.entries(x ?? {}).sort(([p], [q]) => (p < q ? -1 : p > q ? 1 : 0)));
   const values = new Set([...Object.keys(a.values ?? {}), ...Object.keys(b.values ?? {})]);
-  return [...values].every((k) => Math.abs((a.values?.[k] ?? 0) - (b.values?.[k] ?? 0)) <= step)
-    && entries(a.styles) === entries(b.styles) && entries(a.colors) === entries(b.colors);
+  return (
+    [...values].every((k) => Math.abs((a.values?.[k] ?? 0) - (b.values?.[k] ?? 0)) <= step) &&
+    entries(a.styles) === entries(b.styles) &&
+    entries(a.colors) === entries(b.colors)
+  );
 }

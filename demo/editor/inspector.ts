@@ -35,11 +35,18 @@ export function createInspector(root: HTMLElement, state: EditorState, report: R
     let input: HTMLInputElement | HTMLSelectElement | HTMLOutputElement;
     if (f.type === 'readonly') {
       input = h('output', { id });
-      refreshers.push(() => { input.textContent = String(f.get(state.definition)); });
+      refreshers.push(() => {
+        input.textContent = String(f.get(state.definition));
+      });
     } else if (f.type === 'select') {
       input = h('select', { id }, ...f.options!.map(([v, t]) => h('option', { value: v }, t)));
     } else {
-      input = h('input', { id, type: f.type === 'checkbox' ? 'checkbox' : f.type === 'color' ? 'color' : f.type === 'number' ? 'number' : 'text', ...(f.step !== undefined && { step: f.step }) });
+      input = h('input', {
+        id,
+        type:
+          f.type === 'checkbox' ? 'checkbox' : f.type === 'color' ? 'color' : f.type === 'number' ? 'number' : 'text',
+        ...(f.step !== undefined && { step: f.step }),
+      });
     }
     if (f.type !== 'readonly') {
       const el = input as HTMLInputElement | HTMLSelectElement;
@@ -69,7 +76,9 @@ export function createInspector(root: HTMLElement, state: EditorState, report: R
       if (immediate) el.addEventListener('change', () => apply(true));
       else {
         el.addEventListener('input', () => apply(false));
-        el.addEventListener('change', () => { if (el.getAttribute('aria-invalid') === 'true') apply(true); });
+        el.addEventListener('change', () => {
+          if (el.getAttribute('aria-invalid') === 'true') apply(true);
+        });
       }
       el.addEventListener('change', () => state.seal());
       el.addEventListener('blur', () => state.seal());
@@ -88,22 +97,40 @@ export function createInspector(root: HTMLElement, state: EditorState, report: R
     const def = state.definition;
     const key = sel ? JSON.stringify(sel) : '';
     const list = sel ? sections(def, sel, { state, edit }) : [];
-    const nextShape = key + '|' + list.map((s) => s.title + ':' + s.fields.map((f) => f.label + f.type).join(',')).join(';');
+    const nextShape =
+      key + '|' + list.map((s) => s.title + ':' + s.fields.map((f) => f.label + f.type).join(',')).join(';');
     if (nextShape !== shape || key !== selectionKey) {
-      const focused = document.activeElement instanceof HTMLElement && root.contains(document.activeElement) ? document.activeElement.id : '';
+      const focused =
+        document.activeElement instanceof HTMLElement && root.contains(document.activeElement)
+          ? document.activeElement.id
+          : '';
       shape = nextShape;
       selectionKey = key;
       refreshers = [];
       extras = [];
       if (!sel || list.length === 0) {
-        root.replaceChildren(h('p', { class: 'note' }, 'Select a node on the face (or with n on the canvas), or anything in the outline or the emotions table.'));
+        root.replaceChildren(
+          h(
+            'p',
+            { class: 'note' },
+            'Select a node on the face (or with n on the canvas), or anything in the outline or the emotions table.',
+          ),
+        );
         return;
       }
-      root.replaceChildren(...list.map((s) => {
-        const host = h('div', { class: 'extra-host' });
-        if (s.extra) extras.push({ host, make: s.extra });
-        return h('section', {}, h('h3', {}, s.title), h('div', { class: 'fields' }, ...s.fields.map((f) => fieldRow(f, `${key}:${s.title}`, s.title))), host);
-      }));
+      root.replaceChildren(
+        ...list.map((s) => {
+          const host = h('div', { class: 'extra-host' });
+          if (s.extra) extras.push({ host, make: s.extra });
+          return h(
+            'section',
+            {},
+            h('h3', {}, s.title),
+            h('div', { class: 'fields' }, ...s.fields.map((f) => fieldRow(f, `${key}:${s.title}`, s.title))),
+            host,
+          );
+        }),
+      );
       if (focused) document.getElementById(focused)?.focus();
     }
     for (const r of refreshers) r();
@@ -112,14 +139,22 @@ export function createInspector(root: HTMLElement, state: EditorState, report: R
       const focusables = (): HTMLElement[] => [...x.host.querySelectorAll<HTMLElement>('button, select, input')];
       const active = document.activeElement as HTMLElement | null;
       const at = active && x.host.contains(active) ? focusables().indexOf(active) : -1;
-      const values = focusables().map((e) => (e instanceof HTMLSelectElement || e instanceof HTMLInputElement ? e.value : ''));
+      const values = focusables().map((e) =>
+        e instanceof HTMLSelectElement || e instanceof HTMLInputElement ? e.value : '',
+      );
       const el = x.make();
       x.host.replaceChildren(...(el ? [el] : []));
-      focusables().forEach((e, i) => { if ((e instanceof HTMLSelectElement || e instanceof HTMLInputElement) && values[i] !== undefined && values[i] !== '') e.value = values[i]!; });
+      focusables().forEach((e, i) => {
+        if (
+          (e instanceof HTMLSelectElement || e instanceof HTMLInputElement) &&
+          values[i] !== undefined &&
+          values[i] !== ''
+        )
+          e.value = values[i]!;
+      });
       if (at >= 0) (focusables()[at] ?? focusables()[focusables().length - 1])?.focus();
     }
   }
 
   return { render };
 }
-

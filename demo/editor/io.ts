@@ -5,7 +5,17 @@
 // (src/facedata/write.ts) as one file or in the face's original split, with every overlay image
 // it names as a file next to it, and a snippet shows the face in a page. The work is kept in
 // the browser's storage after every change, so a reload loses nothing.
-import { compileFace, FacedataError, type FacedataFile, type FacedataProblem, type FacedataSource, type FaceDefinition, type OverlayDef, readFacedata, writeFacedata } from '../../src/index.js';
+import {
+  compileFace,
+  FacedataError,
+  type FacedataFile,
+  type FacedataProblem,
+  type FacedataSource,
+  type FaceDefinition,
+  type OverlayDef,
+  readFacedata,
+  writeFacedata,
+} from '../../src/index.js';
 import { fetchSources, overlaySource } from '../../src/tools.js';
 import { explainRefusal } from './explain.js';
 
@@ -17,7 +27,10 @@ export interface Opened {
 
 /** What went wrong opening a face: the reader's located problems, or one message. */
 export class OpenError extends Error {
-  constructor(message: string, readonly problems: readonly FacedataProblem[] = []) {
+  constructor(
+    message: string,
+    readonly problems: readonly FacedataProblem[] = [],
+  ) {
     super(message);
   }
 }
@@ -35,9 +48,18 @@ function read(sources: readonly FacedataSource[]): Opened {
   try {
     compileFace(definition); // a face that reads but does not compile is refused here too
   } catch (e) {
-    throw new OpenError(explainRefusal(e instanceof Error ? e.message : String(e), definition, { lead: 'it does not make a face', advice: 'Mend that in the file and open it again.', would: 'is' }).text);
+    throw new OpenError(
+      explainRefusal(e instanceof Error ? e.message : String(e), definition, {
+        lead: 'it does not make a face',
+        advice: 'Mend that in the file and open it again.',
+        would: 'is',
+      }).text,
+    );
   }
-  return { definition, names: sources.map((s) => (typeof s === 'string' ? 'face.xml' : baseName(s.url ?? 'face.xml'))) };
+  return {
+    definition,
+    names: sources.map((s) => (typeof s === 'string' ? 'face.xml' : baseName(s.url ?? 'face.xml'))),
+  };
 }
 
 /** The built-in face from the server's facedata/ folder, in its files. */
@@ -49,7 +71,14 @@ export async function openBuiltin(base = new URL('facedata/', location.href).hre
 }
 
 /** Image files an overlay may show, by extension: what a picker or a drop may hold beside the Facedata. */
-const IMAGE_TYPES: Readonly<Record<string, string>> = { svg: 'image/svg+xml', png: 'image/png', jpg: 'image/jpeg', jpeg: 'image/jpeg', gif: 'image/gif', webp: 'image/webp' };
+const IMAGE_TYPES: Readonly<Record<string, string>> = {
+  svg: 'image/svg+xml',
+  png: 'image/png',
+  jpg: 'image/jpeg',
+  jpeg: 'image/jpeg',
+  gif: 'image/gif',
+  webp: 'image/webp',
+};
 const extensionOf = (name: string): string => /\.([a-z0-9]+)$/i.exec(name)?.[1]!.toLowerCase() ?? '';
 const isImageFile = (f: File): boolean => f.type.startsWith('image/') || extensionOf(f.name) in IMAGE_TYPES;
 
@@ -59,15 +88,23 @@ const isImageFile = (f: File): boolean => f.type.startsWith('image/') || extensi
  * shows. An overlay whose image is not among the files is looked for at `imageBase` (the folder
  * of the face that was open), so a face saved and opened again without its images keeps its hair.
  */
-export async function openFiles(files: readonly File[], imageBase = new URL('facedata/', location.href).href): Promise<Opened> {
-  const images = files.filter(isImageFile), xml = files.filter((f) => !isImageFile(f));
-  if (!xml.length) throw new OpenError(`${files.map((f) => f.name).join(', ')}: no Facedata among these files; open the face's XML files, with the images it names if you like.`);
+export async function openFiles(
+  files: readonly File[],
+  imageBase = new URL('facedata/', location.href).href,
+): Promise<Opened> {
+  const images = files.filter(isImageFile),
+    xml = files.filter((f) => !isImageFile(f));
+  if (!xml.length)
+    throw new OpenError(
+      `${files.map((f) => f.name).join(', ')}: no Facedata among these files; open the face's XML files, with the images it names if you like.`,
+    );
   const sources = await Promise.all(xml.map(async (f) => ({ xml: await f.text(), url: f.name })));
   const opened = read(sources);
   const byName = new Map(images.map((f) => [f.name, f]));
   const definition = await mapOverlays(opened.definition, async (o) => {
     const name = baseName(o.url);
-    const file = byName.get(name) ?? (extensionOf(name) ? undefined : byName.get(`${name}.svg`) ?? byName.get(`${name}.png`));
+    const file =
+      byName.get(name) ?? (extensionOf(name) ? undefined : (byName.get(`${name}.svg`) ?? byName.get(`${name}.png`)));
     if (file) return { ...o, url: await readImage(file) };
     return { ...o, baseUrl: new URL(o.baseUrl ?? '', imageBase).href };
   });
@@ -77,7 +114,9 @@ export async function openFiles(files: readonly File[], imageBase = new URL('fac
 /** The definition with every overlay mapped: its own and its styles' (the built-in face's hair is a style). */
 async function mapOverlays(def: FaceDefinition, map: (o: OverlayDef) => Promise<OverlayDef>): Promise<FaceDefinition> {
   const overlays = await Promise.all(def.overlays.map(map));
-  const styles = def.styles && await Promise.all(def.styles.map(async (s) => ({ ...s, overlays: await Promise.all(s.overlays.map(map)) })));
+  const styles =
+    def.styles &&
+    (await Promise.all(def.styles.map(async (s) => ({ ...s, overlays: await Promise.all(s.overlays.map(map)) }))));
   return { ...def, overlays, ...(styles && { styles }) };
 }
 
@@ -86,7 +125,11 @@ export function readImage(file: File, types: readonly string[] = Object.values(I
   const type = file.type || IMAGE_TYPES[extensionOf(file.name)] || '';
   if (!types.includes(type)) {
     const names = [...new Set(types.map((t) => t.replace(/^image\/|\+xml$/g, '').toUpperCase()))];
-    return Promise.reject(new Error(`${file.name}: an overlay image must be ${names.slice(0, -1).join(', ')}${names.length > 1 ? ' or ' : ''}${names[names.length - 1]}`));
+    return Promise.reject(
+      new Error(
+        `${file.name}: an overlay image must be ${names.slice(0, -1).join(', ')}${names.length > 1 ? ' or ' : ''}${names[names.length - 1]}`,
+      ),
+    );
   }
   return new Promise((resolve, reject) => {
     const reader = new FileReader();
@@ -98,7 +141,9 @@ export function readImage(file: File, types: readonly string[] = Object.values(I
 
 /** The folder a definition's overlay images are found in, if it has an absolute one. */
 export function imageBaseOf(def: FaceDefinition): string | undefined {
-  const base = [...def.overlays, ...(def.styles ?? []).flatMap((s) => s.overlays)].find((o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl))?.baseUrl;
+  const base = [...def.overlays, ...(def.styles ?? []).flatMap((s) => s.overlays)].find(
+    (o) => o.baseUrl && /^[a-z][\w+.-]*:/i.test(o.baseUrl),
+  )?.baseUrl;
   return base ? new URL('.', base).href : undefined;
 }
 
@@ -115,13 +160,22 @@ export async function openUrls(urls: readonly string[]): Promise<Opened> {
 }
 
 /** The face as Facedata files: one file, or the split it was read from. */
-export function facedataFiles(definition: FaceDefinition, split: 'one' | 'original', name = 'face.xml'): FacedataFile[] {
+export function facedataFiles(
+  definition: FaceDefinition,
+  split: 'one' | 'original',
+  name = 'face.xml',
+): FacedataFile[] {
   return writeFacedata(definition, split === 'one' ? { split, name } : { split });
 }
 
 /** The file an overlay's image is saved as: its id, with the extension of its type. */
-export function overlayFileName(o: OverlayDef, type = o.url.startsWith('data:') ? o.url.slice(5, o.url.search(/[;,]/)) : ''): string {
-  const ext = Object.entries(IMAGE_TYPES).find(([, t]) => t === type.toLowerCase())?.[0] ?? (extensionOf(baseName(o.url)) || 'svg');
+export function overlayFileName(
+  o: OverlayDef,
+  type = o.url.startsWith('data:') ? o.url.slice(5, o.url.search(/[;,]/)) : '',
+): string {
+  const ext =
+    Object.entries(IMAGE_TYPES).find(([, t]) => t === type.toLowerCase())?.[0] ??
+    (extensionOf(baseName(o.url)) || 'svg');
   return `${o.id}.${ext}`;
 }
 
@@ -140,7 +194,10 @@ export interface ImageFile {
  * image at an absolute http(s) URL stays where it is. `problems`: the images that could not be
  * read, each saying why and what to do; their overlays keep the URL they had.
  */
-export async function withImageFiles(definition: FaceDefinition, fetchImage: typeof fetch = (u) => fetch(u)): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
+export async function withImageFiles(
+  definition: FaceDefinition,
+  fetchImage: typeof fetch = (u) => fetch(u),
+): Promise<{ definition: FaceDefinition; images: ImageFile[]; problems: string[] }> {
   const problems: string[] = [];
   // each overlay's image, listed in the definition's order below (the fetches end in any order)
   const found = new Map<OverlayDef, ImageFile>();
@@ -153,11 +210,14 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     if (/^[a-z][\w+.-]*:/i.test(o.url)) return o; // absolute: it loads from there
     const source = overlaySource(o.url, o.baseUrl);
     const cannot = (why: string): OverlayDef => {
-      problems.push(`The image of the overlay "${o.id}" is not saved: ${why}. The saved Facedata still names it as "${o.url}": put that image next to the saved files.`);
+      problems.push(
+        `The image of the overlay "${o.id}" is not saved: ${why}. The saved Facedata still names it as "${o.url}": put that image next to the saved files.`,
+      );
       return o;
     };
     if ('error' in source) return cannot(source.error);
-    let response: Response | undefined, why = '';
+    let response: Response | undefined,
+      why = '';
     for (const href of [source.href, source.fallback]) {
       if (!href) continue;
       try {
@@ -176,13 +236,16 @@ export async function withImageFiles(definition: FaceDefinition, fetchImage: typ
     found.set(o, { name, blob });
     return { ...o, url: name };
   });
-  const images = [...definition.overlays, ...(definition.styles ?? []).flatMap((st) => st.overlays)].flatMap((o) => found.get(o) ?? []);
+  const images = [...definition.overlays, ...(definition.styles ?? []).flatMap((st) => st.overlays)].flatMap(
+    (o) => found.get(o) ?? [],
+  );
   return images.length ? { definition: saved, images, problems } : { definition, images, problems };
 }
 
 function dataUrlBlob(url: string): Blob {
   const comma = url.indexOf(',');
-  const head = url.slice(5, comma), body = url.slice(comma + 1);
+  const head = url.slice(5, comma),
+    body = url.slice(comma + 1);
   const type = head.split(';')[0] || 'application/octet-stream';
   if (/;base64$/i.test(head)) return new Blob([Uint8Array.from(atob(body), (c) => c.charCodeAt(0))], { type });
   return new Blob([decodeURIComponent(body)], { type });
@@ -212,7 +275,10 @@ export function download(file: FacedataFile | ImageFile): void {
 
 /** HTML that shows the face from its saved files (served next to the page). */
 export function snippet(files: readonly FacedataFile[]): string {
-  const names = files.map((f) => f.name).join(' ').replace(/[&"<>]/g, (c) => `&#${c.charCodeAt(0)};`);
+  const names = files
+    .map((f) => f.name)
+    .join(' ')
+    .replace(/[&"<>]/g, (c) => `&#${c.charCodeAt(0)};`);
   return `<script type="module" src="grimace-face.element.js"></script>\n<grimace-face facedata="${names}"></grimace-face>`;
 }
 
@@ -232,7 +298,8 @@ export interface Stored {
 let holding = false;
 
 export function store(value: Stored): string | undefined {
-  if (holding) return 'The work is not kept in the browser\'s storage: it is full, and holds earlier work that could not be restored. Download that work and forget it (see the message above), or save this face.';
+  if (holding)
+    return "The work is not kept in the browser's storage: it is full, and holds earlier work that could not be restored. Download that work and forget it (see the message above), or save this face.";
   try {
     localStorage.setItem(KEY, JSON.stringify(value));
     return undefined;
@@ -273,11 +340,15 @@ export function restore(): { stored?: Stored; unrestored: Unrestored[] } {
           compileFace(value.definition);
           stored = value;
         } catch (e) {
-          reason = explainRefusal(e instanceof Error ? e.message : String(e), value.definition, { lead: 'it no longer makes a face', advice: '', would: 'is' }).text.replace(/\.$/, '');
+          reason = explainRefusal(e instanceof Error ? e.message : String(e), value.definition, {
+            lead: 'it no longer makes a face',
+            advice: '',
+            would: 'is',
+          }).text.replace(/\.$/, '');
         }
       }
     } catch {
-      reason = 'it is cut off or damaged: it does not read as the editor\'s work';
+      reason = "it is cut off or damaged: it does not read as the editor's work";
     }
     if (!stored) setAside(text, reason!);
   }
@@ -304,7 +375,9 @@ export function unrestored(): Unrestored[] {
       const { text, reason } = JSON.parse(localStorage.getItem(key) ?? '{}') as { text?: string; reason?: string };
       out.push({ key, text: text ?? '', at: key.slice(UNRESTORED.length), ...(reason && { reason }) });
     }
-  } catch { /* storage unavailable */ }
+  } catch {
+    /* storage unavailable */
+  }
   return out.sort((a, b) => a.at.localeCompare(b.at));
 }
 
@@ -312,11 +385,15 @@ export function unrestored(): Unrestored[] {
 export function forgetUnrestored(keys: readonly string[]): void {
   try {
     for (const k of keys) localStorage.removeItem(k);
-  } catch { /* storage unavailable */ }
+  } catch {
+    /* storage unavailable */
+  }
 }
 
 export function forget(): void {
   try {
     localStorage.removeItem(KEY);
-  } catch { /* storage unavailable: nothing kept */ }
+  } catch {
+    /* storage unavailable: nothing kept */
+  }
 }

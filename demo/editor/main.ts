@@ -12,26 +12,56 @@ import { createTable } from './table.js';
 import { createPreview } from './preview.js';
 import { createChecks } from './checks.js';
 import { createIdentityPanel } from './identity-panel.js';
-import { OpenError, download, downloadAll, facedataFiles, forgetUnrestored, imageBaseOf, openBuiltin, openFiles, openUrls, restore, snippet, store, withImageFiles, type Opened, type Unrestored } from './io.js';
+import {
+  OpenError,
+  download,
+  downloadAll,
+  facedataFiles,
+  forgetUnrestored,
+  imageBaseOf,
+  openBuiltin,
+  openFiles,
+  openUrls,
+  restore,
+  snippet,
+  store,
+  withImageFiles,
+  type Opened,
+  type Unrestored,
+} from './io.js';
 import { $, h, perFrame } from './dom.js';
 import { channelKeys, parseLink, toEmotionSet } from '../state.js';
 
 const messages = $('#messages');
 /** Shows a message (an error of an edit, of opening a face, a note), with a button to what it is about. */
-function report(message: string, problems: readonly { file: string; line: number; column: number; message: string }[] = [], kind: 'error' | 'note' = 'error',
-  action?: { readonly label: string; readonly run: () => void }): void {
+function report(
+  message: string,
+  problems: readonly { file: string; line: number; column: number; message: string }[] = [],
+  kind: 'error' | 'note' = 'error',
+  action?: { readonly label: string; readonly run: () => void },
+): void {
   // the same message again (a field left with the value it refused): kept, so that a click on
   // its button, which left the field, still lands
   const shown = messages.querySelector<HTMLElement>('.message');
   if (shown?.dataset.text === message && !problems.length) return;
-  messages.replaceChildren(h('div', { class: `message ${kind}`, role: kind === 'error' ? 'alert' : 'status', 'data-text': message },
-    h('p', {}, message),
-    problems.length ? h('ul', {}, ...problems.map((p) => h('li', {}, `${p.file}:${p.line}:${p.column}: ${p.message}`))) : '',
-    action ? h('button', { type: 'button', class: 'link', 'data-action': 'go', onclick: action.run }, action.label) : '',
-    h('button', { type: 'button', class: 'link', onclick: () => messages.replaceChildren() }, 'Dismiss')));
+  messages.replaceChildren(
+    h(
+      'div',
+      { class: `message ${kind}`, role: kind === 'error' ? 'alert' : 'status', 'data-text': message },
+      h('p', {}, message),
+      problems.length
+        ? h('ul', {}, ...problems.map((p) => h('li', {}, `${p.file}:${p.line}:${p.column}: ${p.message}`)))
+        : '',
+      action
+        ? h('button', { type: 'button', class: 'link', 'data-action': 'go', onclick: action.run }, action.label)
+        : '',
+      h('button', { type: 'button', class: 'link', onclick: () => messages.replaceChildren() }, 'Dismiss'),
+    ),
+  );
 }
 /** An edit's message: an error pointing at what it is about. */
-const reportEdit = (message: string, action?: { readonly label: string; readonly run: () => void }): void => report(message, [], 'error', action);
+const reportEdit = (message: string, action?: { readonly label: string; readonly run: () => void }): void =>
+  report(message, [], 'error', action);
 
 /**
  * Work kept in the browser that could not be restored: said, kept (set aside, so no edit stores
@@ -40,11 +70,47 @@ const reportEdit = (message: string, action?: { readonly label: string; readonly
 function showUnrestored(list: readonly Unrestored[]): void {
   const box = $('#unrestored');
   box.hidden = list.length === 0;
-  box.replaceChildren(...list.map((u) => h('div', { class: 'message error', role: 'alert', 'data-key': u.key },
-    h('p', {}, `The work kept in this browser on ${new Date(u.at).toLocaleString()} could not be restored: ${u.reason ?? 'it does not read as the editor\'s work'}. `
-      + `It is kept as it was (${u.text.length} characters), and the editor opened another face: download it to keep it or to mend it by hand.`),
-    h('button', { type: 'button', class: 'link', 'data-action': 'download', onclick: () => download({ name: `grimace-face-editor-work-${u.at.replace(/[:.]/g, '-')}.json`, blob: new Blob([u.text], { type: 'application/json' }) }) }, 'Download it'),
-    h('button', { type: 'button', class: 'link', 'data-action': 'forget', onclick: () => { forgetUnrestored([u.key]); showUnrestored(list.filter((x) => x !== u)); } }, 'Forget it'))));
+  box.replaceChildren(
+    ...list.map((u) =>
+      h(
+        'div',
+        { class: 'message error', role: 'alert', 'data-key': u.key },
+        h(
+          'p',
+          {},
+          `The work kept in this browser on ${new Date(u.at).toLocaleString()} could not be restored: ${u.reason ?? "it does not read as the editor's work"}. ` +
+            `It is kept as it was (${u.text.length} characters), and the editor opened another face: download it to keep it or to mend it by hand.`,
+        ),
+        h(
+          'button',
+          {
+            type: 'button',
+            class: 'link',
+            'data-action': 'download',
+            onclick: () =>
+              download({
+                name: `grimace-face-editor-work-${u.at.replace(/[:.]/g, '-')}.json`,
+                blob: new Blob([u.text], { type: 'application/json' }),
+              }),
+          },
+          'Download it',
+        ),
+        h(
+          'button',
+          {
+            type: 'button',
+            class: 'link',
+            'data-action': 'forget',
+            onclick: () => {
+              forgetUnrestored([u.key]);
+              showUnrestored(list.filter((x) => x !== u));
+            },
+          },
+          'Forget it',
+        ),
+      ),
+    ),
+  );
 }
 
 async function start(): Promise<void> {
@@ -63,11 +129,18 @@ async function start(): Promise<void> {
   const state = new EditorState(first.definition, first.names, { dirty: first.dirty ?? false });
   // the work survives a reload, its undo history does not: said where it is missed
   let restoredWork = stored !== undefined;
-  if (restoredWork) report('Your work was restored from this browser\'s storage. The undo history starts afresh after a reload: the steps before it cannot be undone.', [], 'note');
+  if (restoredWork)
+    report(
+      "Your work was restored from this browser's storage. The undo history starts afresh after a reload: the steps before it cannot be undone.",
+      [],
+      'note',
+    );
 
   // (under the canvas, not above it: a line above would move the handles between two clicks)
   const canvasNote = $('#canvas-note');
-  const canvas = createCanvas($('#canvas'), state, reportEdit, (m) => { canvasNote.textContent = m; });
+  const canvas = createCanvas($('#canvas'), state, reportEdit, (m) => {
+    canvasNote.textContent = m;
+  });
   const outline = createOutline($('#outline'), state);
   const inspector = createInspector($('#inspector'), state, reportEdit);
   const table = createTable($('#table'), state, reportEdit);
@@ -79,7 +152,8 @@ async function start(): Promise<void> {
     note: (message) => report(message, [], 'note'),
   });
 
-  const undoButton = $<HTMLButtonElement>('#undo'), redoButton = $<HTMLButtonElement>('#redo');
+  const undoButton = $<HTMLButtonElement>('#undo'),
+    redoButton = $<HTMLButtonElement>('#redo');
   const debugBox = $<HTMLInputElement>('#debug');
   const title = $('#face-title');
   const selectionStatus = $('#selection-status');
@@ -88,7 +162,11 @@ async function start(): Promise<void> {
   function toolbar(): void {
     undoButton.disabled = !state.history.canUndo;
     redoButton.disabled = !state.history.canRedo;
-    undoButton.title = state.history.undoLabel ? `Undo: ${state.history.undoLabel} (Ctrl+Z)` : restoredWork ? 'Nothing to undo: the work was restored after a reload, and the undo history starts afresh then' : 'Nothing to undo';
+    undoButton.title = state.history.undoLabel
+      ? `Undo: ${state.history.undoLabel} (Ctrl+Z)`
+      : restoredWork
+        ? 'Nothing to undo: the work was restored after a reload, and the undo history starts afresh then'
+        : 'Nothing to undo';
     redoButton.title = state.history.redoLabel ? `Redo: ${state.history.redoLabel} (Ctrl+Shift+Z)` : 'Nothing to redo';
     debugBox.checked = state.debug;
     title.textContent = state.names.join(', ');
@@ -127,7 +205,11 @@ async function start(): Promise<void> {
   const renderViews = perFrame(() => {
     const kinds = new Set(pending);
     pending.clear();
-    if (kinds.has('face') || kinds.has('selection')) { outline.render(); inspector.render(); table.render(); }
+    if (kinds.has('face') || kinds.has('selection')) {
+      outline.render();
+      inspector.render();
+      table.render();
+    }
     if (kinds.has('face') || kinds.has('preview')) preview.render();
     if (kinds.has('face')) checks.render();
     if (kinds.has('face') || kinds.has('identity') || kinds.has('preview')) identityPanel.render();
@@ -153,14 +235,19 @@ async function start(): Promise<void> {
   // Opens can overlap (a slow fetch, then files picked): the one asked for last is the one shown.
   let opening = 0;
   async function open(what: () => Promise<Opened>, confirmLoss = true): Promise<void> {
-    if (confirmLoss && state.dirty && !confirm('Open another face? The changes to this one have not been saved.')) return;
+    if (confirmLoss && state.dirty && !confirm('Open another face? The changes to this one have not been saved.'))
+      return;
     const mine = ++opening;
     try {
       const opened = await what();
       if (mine === opening) use(opened);
     } catch (e) {
       if (mine !== opening) return;
-      if (e instanceof OpenError) report(`The face could not be opened; the face you had stays. ${e.problems.length ? '' : e.message}`, e.problems);
+      if (e instanceof OpenError)
+        report(
+          `The face could not be opened; the face you had stays. ${e.problems.length ? '' : e.message}`,
+          e.problems,
+        );
       else report(`The face could not be opened: ${e instanceof Error ? e.message : String(e)}`);
     }
   }
@@ -171,7 +258,9 @@ async function start(): Promise<void> {
   builtinName.replaceChildren(...DRAWN_FACES.map((name) => h('option', { value: name }, name)));
   $('#open-builtin').addEventListener('click', () => {
     const name = builtinName.value;
-    void open(() => openBuiltin(new URL(name === 'default' ? 'facedata/' : `facedata/faces/${name}/`, location.href).href));
+    void open(() =>
+      openBuiltin(new URL(name === 'default' ? 'facedata/' : `facedata/faces/${name}/`, location.href).href),
+    );
   });
   const fileInput = $<HTMLInputElement>('#open-files');
   fileInput.addEventListener('change', () => {
@@ -185,9 +274,14 @@ async function start(): Promise<void> {
     if (urls.length) void open(() => openUrls(urls));
   });
   document.addEventListener('dragover', (e) => {
-    if (e.dataTransfer?.types.includes('Files')) { e.preventDefault(); document.body.classList.add('dropping'); }
+    if (e.dataTransfer?.types.includes('Files')) {
+      e.preventDefault();
+      document.body.classList.add('dropping');
+    }
   });
-  document.addEventListener('dragleave', (e) => { if (!e.relatedTarget) document.body.classList.remove('dropping'); });
+  document.addEventListener('dragleave', (e) => {
+    if (!e.relatedTarget) document.body.classList.remove('dropping');
+  });
   document.addEventListener('drop', (e) => {
     e.preventDefault();
     document.body.classList.remove('dropping');
@@ -235,10 +329,19 @@ async function start(): Promise<void> {
   document.addEventListener('keydown', (e) => {
     if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
     const t = e.target as HTMLElement;
-    if (t instanceof HTMLInputElement && (t.type === 'text' || t.type === 'number') || t instanceof HTMLTextAreaElement) return;
+    if (
+      (t instanceof HTMLInputElement && (t.type === 'text' || t.type === 'number')) ||
+      t instanceof HTMLTextAreaElement
+    )
+      return;
     const k = e.key.toLowerCase();
-    if (k === 'z' && !e.shiftKey) { e.preventDefault(); state.undo(); }
-    else if ((k === 'z' && e.shiftKey) || k === 'y') { e.preventDefault(); state.redo(); }
+    if (k === 'z' && !e.shiftKey) {
+      e.preventDefault();
+      state.undo();
+    } else if ((k === 'z' && e.shiftKey) || k === 'y') {
+      e.preventDefault();
+      state.redo();
+    }
   });
 
   addEventListener('beforeunload', (e) => {
@@ -247,14 +350,18 @@ async function start(): Promise<void> {
     e.preventDefault();
     e.returnValue = '';
   });
-  addEventListener('pagehide', () => { if (storeTimer !== undefined) keep(); });
+  addEventListener('pagehide', () => {
+    if (storeTimer !== undefined) keep();
+  });
 
   // A share link of the demo (#joy=75&AU12.left=60, as the study kit's links give): the preview shows it.
   if (location.hash.length > 1) {
     const keys = channelKeys(state.face.channels);
     const link = parseLink(location.hash, keys);
     const set = toEmotionSet(link.values, keys);
-    state.setPreview(Object.keys(set).length || !link.mood ? set : moodForFace(state.face, link.mood.valence, link.mood.arousal));
+    state.setPreview(
+      Object.keys(set).length || !link.mood ? set : moodForFace(state.face, link.mood.valence, link.mood.arousal),
+    );
   }
   for (const k of ['face', 'selection', 'preview', 'identity', 'view'] as const) pending.add(k);
   canvas.render();
@@ -262,7 +369,9 @@ async function start(): Promise<void> {
   renderViews();
   if (!stored) keep();
   (window as unknown as { editor: EditorState }).editor = state;
-  requestAnimationFrame(() => { document.documentElement.dataset.ready = 'true'; });
+  requestAnimationFrame(() => {
+    document.documentElement.dataset.ready = 'true';
+  });
 }
 
 start().catch((e) => report(`The editor could not start: ${e instanceof Error ? e.message : String(e)}`));

@@ -13,15 +13,18 @@ export function patchSvg(target: Element, markup: string): void {
 }
 
 function patchChildren(target: Element, source: Element): void {
-  const a = target.children, b = source.children;
+  const a = target.children,
+    b = source.children;
   // the same shape: patch in place; otherwise take the new children
   if (a.length !== b.length) {
     target.replaceChildren(...[...b]);
     return;
   }
-  if (target.childElementCount === 0 && target.textContent !== source.textContent) target.textContent = source.textContent;
+  if (target.childElementCount === 0 && target.textContent !== source.textContent)
+    target.textContent = source.textContent;
   for (let i = 0; i < b.length; i++) {
-    const x = a[i]!, y = b[i]!;
+    const x = a[i]!,
+      y = b[i]!;
     if (x.tagName !== y.tagName) {
       x.replaceWith(y.cloneNode(true));
       continue;

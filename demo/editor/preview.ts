@@ -8,9 +8,14 @@ import { h } from './dom.js';
 import { patchSvg } from './patch.js';
 
 /** Time per frame for the small faces (ms), and the least time between two passes over the strip. */
-const BUDGET_MS = 4, PASS_MS = 120;
+const BUDGET_MS = 4,
+  PASS_MS = 120;
 
-export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, state: EditorState): { render(): void; renderStrip(): void } {
+export function createPreview(
+  sliderRoot: HTMLElement,
+  stripRoot: HTMLElement,
+  state: EditorState,
+): { render(): void; renderStrip(): void } {
   let channelsKey = '';
   let lastFace: unknown;
   const inputs = new Map<string, HTMLInputElement>();
@@ -34,8 +39,30 @@ export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, s
     const reset = h('button', { type: 'button', onclick: () => state.setPreview({}) }, 'Neutral');
     sliderRoot.replaceChildren(
       h('div', { class: 'pv-emotions' }, ...face.emotions.map((e) => row(e))),
-      h('details', { class: 'pv-actions' }, h('summary', {}, `Actions (${face.actions.length})`), h('div', { class: 'pv-grid' }, ...face.actions.map((a) => row(a, state.definition.actions.find((x) => x.id === a)?.label ?? a)))),
-      ...(face.visemes.length ? [h('details', { class: 'pv-visemes' }, h('summary', {}, `Visemes (${face.visemes.length})`), h('div', { class: 'pv-grid' }, ...face.visemes.map((v) => row(v, state.definition.visemes?.find((x) => x.id === v)?.label ?? v))))] : []),
+      h(
+        'details',
+        { class: 'pv-actions' },
+        h('summary', {}, `Actions (${face.actions.length})`),
+        h(
+          'div',
+          { class: 'pv-grid' },
+          ...face.actions.map((a) => row(a, state.definition.actions.find((x) => x.id === a)?.label ?? a)),
+        ),
+      ),
+      ...(face.visemes.length
+        ? [
+            h(
+              'details',
+              { class: 'pv-visemes' },
+              h('summary', {}, `Visemes (${face.visemes.length})`),
+              h(
+                'div',
+                { class: 'pv-grid' },
+                ...face.visemes.map((v) => row(v, state.definition.visemes?.find((x) => x.id === v)?.label ?? v)),
+              ),
+            ),
+          ]
+        : []),
       reset,
     );
   }
@@ -60,7 +87,9 @@ export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, s
   let stripKey = '';
   let queued = false;
   /** When the current pass over the strip began, whether it is still going, whether a pass waits. */
-  let passStart = -Infinity, passing = false, waiting = false;
+  let passStart = -Infinity,
+    passing = false,
+    waiting = false;
 
   /**
    * Draws the small faces that do not show the present face yet, as many as fit in a few
@@ -76,7 +105,11 @@ export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, s
     if (!passing && wait > 0) {
       if (!waiting) {
         waiting = true;
-        setTimeout(() => { waiting = false; lastFace = undefined; renderStrip(); }, wait);
+        setTimeout(() => {
+          waiting = false;
+          lastFace = undefined;
+          renderStrip();
+        }, wait);
       }
       return;
     }
@@ -86,11 +119,19 @@ export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, s
     const key = face.emotions.join(' ');
     if (key !== stripKey) {
       stripKey = key;
-      cells = face.emotions.flatMap((e, i) => [0.5, 1].map((v) => {
-        const el = h('button', { type: 'button', class: 'strip-face', 'data-emotion': e, 'data-value': v, title: `${e} ${v * 100} %: show on the canvas` });
-        el.addEventListener('click', () => state.setPreview({ [e]: v }));
-        return { el, emotion: e, value: v, prefix: `st${i}${v === 1 ? 'b' : 'a'}`, face: undefined as unknown };
-      }));
+      cells = face.emotions.flatMap((e, i) =>
+        [0.5, 1].map((v) => {
+          const el = h('button', {
+            type: 'button',
+            class: 'strip-face',
+            'data-emotion': e,
+            'data-value': v,
+            title: `${e} ${v * 100} %: show on the canvas`,
+          });
+          el.addEventListener('click', () => state.setPreview({ [e]: v }));
+          return { el, emotion: e, value: v, prefix: `st${i}${v === 1 ? 'b' : 'a'}`, face: undefined as unknown };
+        }),
+      );
       stripRoot.replaceChildren(...cells.map((c) => c.el));
     }
     const t0 = performance.now();
@@ -115,7 +156,11 @@ export function createPreview(sliderRoot: HTMLElement, stripRoot: HTMLElement, s
     stripRoot.dataset.current = String(!stale);
     if (stale && !queued) {
       queued = true;
-      requestAnimationFrame(() => { queued = false; lastFace = undefined; renderStrip(); });
+      requestAnimationFrame(() => {
+        queued = false;
+        lastFace = undefined;
+        renderStrip();
+      });
     }
   }
 

@@ -11,6 +11,12 @@ export type Selection =
   | { readonly kind: 'group'; readonly group: string }
   | { readonly kind: 'muscle'; readonly muscle: string }
   | { readonly kind: 'channel'; readonly channel: ChannelKind; readonly index: number }
-  | { readonly kind: 'influence'; readonly channel: ChannelKind; readonly index: number; readonly muscle: string; readonly side?: string }
+  | {
+      readonly kind: 'influence';
+      readonly channel: ChannelKind;
+      readonly index: number;
+      readonly muscle: string;
+      readonly side?: string;
+    }
   | { readonly kind: 'expression'; readonly index: number }
   | { readonly kind: 'overlay'; readonly index: number };

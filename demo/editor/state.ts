@@ -41,7 +41,11 @@ export class EditorState {
   #batch = 0;
 
   /** `dirty`: the definition holds work not saved yet (restored from the browser's storage). */
-  constructor(definition: FaceDefinition, names: readonly string[] = definition.files, { dirty = false }: { dirty?: boolean } = {}) {
+  constructor(
+    definition: FaceDefinition,
+    names: readonly string[] = definition.files,
+    { dirty = false }: { dirty?: boolean } = {},
+  ) {
     this.#face = compileFace(definition);
     this.history = new History(definition);
     this.names = names;
@@ -145,7 +149,9 @@ export class EditorState {
   }
 
   setPreview(set: Record<string, number>): void {
-    this.#preview = Object.fromEntries(Object.entries(set).filter(([k, v]) => v > 0 && this.#face.channelIndex.has(k.replace(/\.(left|right)$/, ''))));
+    this.#preview = Object.fromEntries(
+      Object.entries(set).filter(([k, v]) => v > 0 && this.#face.channelIndex.has(k.replace(/\.(left|right)$/, ''))),
+    );
     this.#notify('preview');
   }
 
@@ -189,7 +195,9 @@ export class EditorState {
       this.#selection = undefined;
       this.#pending.add('selection');
     }
-    const preview = Object.fromEntries(Object.entries(this.#preview).filter(([k]) => this.#face.channelIndex.has(k.replace(/\.(left|right)$/, ''))));
+    const preview = Object.fromEntries(
+      Object.entries(this.#preview).filter(([k]) => this.#face.channelIndex.has(k.replace(/\.(left|right)$/, ''))),
+    );
     if (Object.keys(preview).length !== Object.keys(this.#preview).length) {
       this.#preview = preview;
       this.#pending.add('preview');
@@ -221,7 +229,10 @@ export function selectionExists(def: FaceDefinition, s: Selection): boolean {
     case 'channel':
       return s.index < channelDefs(def, s.channel).length;
     case 'influence':
-      return s.index < channelDefs(def, s.channel).length && channelDefs(def, s.channel)[s.index]!.influences.some((i) => i.muscle === s.muscle && i.side === s.side);
+      return (
+        s.index < channelDefs(def, s.channel).length &&
+        channelDefs(def, s.channel)[s.index]!.influences.some((i) => i.muscle === s.muscle && i.side === s.side)
+      );
     case 'expression':
       return s.index < def.expressions.length;
     case 'overlay':

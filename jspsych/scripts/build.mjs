@@ -17,7 +17,8 @@ const jsPsychGlobal = {
   setup(b) {
     b.onResolve({ filter: /^jspsych$/ }, () => ({ path: 'jspsych', namespace: 'jspsych-global' }));
     b.onLoad({ filter: /.*/, namespace: 'jspsych-global' }, () => ({
-      contents: "if (typeof jsPsychModule === 'undefined') throw new Error('@grimace-face/jspsych: load jsPsych (its dist/index.browser.min.js) before this plugin');\nexport const ParameterType = jsPsychModule.ParameterType;",
+      contents:
+        "if (typeof jsPsychModule === 'undefined') throw new Error('@grimace-face/jspsych: load jsPsych (its dist/index.browser.min.js) before this plugin');\nexport const ParameterType = jsPsychModule.ParameterType;",
       loader: 'js',
     }));
   },
@@ -27,9 +28,18 @@ export async function buildPlugin({ types = true } = {}) {
   const t0 = performance.now();
   rmSync(join(here, 'dist'), { recursive: true, force: true });
   const common = { target: 'es2022', legalComments: 'none', logLevel: 'warning' };
-  const sources = readdirSync(join(here, 'src')).filter((f) => f.endsWith('.ts') && f !== 'global.ts').map((f) => join(here, 'src', f));
+  const sources = readdirSync(join(here, 'src'))
+    .filter((f) => f.endsWith('.ts') && f !== 'global.ts')
+    .map((f) => join(here, 'src', f));
   await build({ ...common, entryPoints: sources, outdir: join(here, 'dist'), format: 'esm', bundle: false });
-  await build({ ...common, entryPoints: [join(here, 'src/global.ts')], outfile: join(here, 'dist/index.global.js'), format: 'iife', bundle: true, plugins: [jsPsychGlobal] });
+  await build({
+    ...common,
+    entryPoints: [join(here, 'src/global.ts')],
+    outfile: join(here, 'dist/index.global.js'),
+    format: 'iife',
+    bundle: true,
+    plugins: [jsPsychGlobal],
+  });
   if (types) {
     const tsc = createRequire(import.meta.url).resolve('typescript/bin/tsc');
     execFileSync(process.execPath, [tsc, '-p', join(here, 'tsconfig.json')], { stdio: 'inherit' });

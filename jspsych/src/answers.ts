@@ -20,7 +20,12 @@ function option(plan: TrialPlan, i: number): string | number {
  * Listens for answers on `stage`'s buttons and the plan's keys (compared as jsPsych compares
  * keys); calls `onAnswer` for each. Returns the function that stops listening.
  */
-export function listenForAnswers(stage: Stage, plan: TrialPlan, compareKeys: (a: string, b: string) => boolean, onAnswer: (a: Answer) => void): () => void {
+export function listenForAnswers(
+  stage: Stage,
+  plan: TrialPlan,
+  compareKeys: (a: string, b: string) => boolean,
+  onAnswer: (a: Answer) => void,
+): () => void {
   const onKey = (e: KeyboardEvent): void => {
     if (e.repeat || plan.keys === 'NO_KEYS') return;
     if (plan.keys === 'ALL_KEYS') return onAnswer({ response: e.key, source: 'key', at: e.timeStamp });
@@ -29,7 +34,8 @@ export function listenForAnswers(stage: Stage, plan: TrialPlan, compareKeys: (a:
   };
   const onClick = (e: MouseEvent): void => {
     const button = (e.target as Element | null)?.closest?.('button[data-choice]');
-    if (button instanceof HTMLElement && stage.responses.contains(button)) onAnswer({ response: option(plan, Number(button.dataset.choice)), source: 'button', at: e.timeStamp });
+    if (button instanceof HTMLElement && stage.responses.contains(button))
+      onAnswer({ response: option(plan, Number(button.dataset.choice)), source: 'button', at: e.timeStamp });
   };
   // In the capture phase: the keydown jsPsych's simulation sends to its display does not bubble.
   document.addEventListener('keydown', onKey, true);

@@ -25,7 +25,13 @@ export default class GrimaceFacePlugin implements JsPsychPlugin<Info> {
 
   trial(display: HTMLElement, trial: TrialType<Info>, onLoad?: () => void): Promise<Record<string, unknown>> {
     const built: { root?: HTMLElement } = {};
-    return runTrial(this.jsPsych, display, trial as unknown as Record<string, unknown>, onLoad ?? (() => {}), built).catch((e: unknown) => {
+    return runTrial(
+      this.jsPsych,
+      display,
+      trial as unknown as Record<string, unknown>,
+      onLoad ?? (() => {}),
+      built,
+    ).catch((e: unknown) => {
       const error = e instanceof Error ? e : new Error(String(e));
       // Shown unless jsPsych has moved on (the trial was ended while its face loaded).
       if (!built.root || built.root.isConnected) showError(display, error.message);
@@ -34,7 +40,12 @@ export default class GrimaceFacePlugin implements JsPsychPlugin<Info> {
   }
 
   /** jsPsych.simulate(): "data-only" makes the data without a page; "visual" answers the real trial. */
-  async simulate(trial: TrialType<Info>, mode: 'data-only' | 'visual', options: { data?: Record<string, unknown> }, onLoad?: () => void): Promise<Record<string, unknown>> {
+  async simulate(
+    trial: TrialType<Info>,
+    mode: 'data-only' | 'visual',
+    options: { data?: Record<string, unknown> },
+    onLoad?: () => void,
+  ): Promise<Record<string, unknown>> {
     const params = trial as unknown as Record<string, unknown>;
     const plan = readTrial(params);
     const answer = simulatedAnswer(this.jsPsych, plan, options.data);
@@ -50,7 +61,8 @@ export default class GrimaceFacePlugin implements JsPsychPlugin<Info> {
       if (answer.rt === null) return;
       const api = this.jsPsych.pluginAPI;
       if (answer.key !== null) api.pressKey(answer.key, answer.rt);
-      else api.clickTarget(display.querySelectorAll('.grimace-responses button[data-choice]')[answer.button!]!, answer.rt);
+      else
+        api.clickTarget(display.querySelectorAll('.grimace-responses button[data-choice]')[answer.button!]!, answer.rt);
     });
   }
 }
@@ -58,7 +70,16 @@ export default class GrimaceFacePlugin implements JsPsychPlugin<Info> {
 function elementDefined(): Promise<void> {
   if (customElements.get('grimace-face')) return Promise.resolve();
   return new Promise((resolve, reject) => {
-    const timer = setTimeout(() => reject(new TrialError('face', 'the <grimace-face> element is not defined on this page: load grimace-face\'s dist/grimace-face.element.js with <script type="module">, or import "@grimace-face/jspsych" in a bundle')), DEFINE_TIMEOUT_MS);
+    const timer = setTimeout(
+      () =>
+        reject(
+          new TrialError(
+            'face',
+            'the <grimace-face> element is not defined on this page: load grimace-face\'s dist/grimace-face.element.js with <script type="module">, or import "@grimace-face/jspsych" in a bundle',
+          ),
+        ),
+      DEFINE_TIMEOUT_MS,
+    );
     customElements.whenDefined('grimace-face').then(() => {
       clearTimeout(timer);
       resolve();
@@ -69,11 +90,15 @@ function elementDefined(): Promise<void> {
 async function loadFace(face: GrimaceFaceElement, plan: TrialPlan): Promise<void> {
   try {
     if (plan.facedata.length) await face.loadFacedata(plan.facedata);
-    else if (plan.face !== 'default') await face.grimace.loadBuiltInFace(plan.face as Parameters<GrimaceFaceElement['grimace']['loadBuiltInFace']>[0]);
+    else if (plan.face !== 'default')
+      await face.grimace.loadBuiltInFace(plan.face as Parameters<GrimaceFaceElement['grimace']['loadBuiltInFace']>[0]);
   } catch (e) {
     const message = e instanceof Error ? e.message : String(e);
     if (plan.facedata.length) throw new TrialError('facedata', message);
-    throw new TrialError('face', e instanceof TypeError ? `${JSON.stringify(plan.face)} is not a built-in face: ${message}` : message);
+    throw new TrialError(
+      'face',
+      e instanceof TypeError ? `${JSON.stringify(plan.face)} is not a built-in face: ${message}` : message,
+    );
   }
 }
 
@@ -91,13 +116,24 @@ function setExpression(face: GrimaceFaceElement, plan: TrialPlan, fade: number):
 function checkLabel(face: GrimaceFaceElement, plan: TrialPlan): void {
   const words = plan.label.toLowerCase().split(/[^\p{L}\p{N}]+/u);
   const named = [...face.emotionLabels, ...face.expressions].find((n) => words.includes(n.toLowerCase()));
-  if (named) throw new TrialError('label', `${JSON.stringify(plan.label)} names "${named}": give the face a neutral label, such as "face"`);
+  if (named)
+    throw new TrialError(
+      'label',
+      `${JSON.stringify(plan.label)} names "${named}": give the face a neutral label, such as "face"`,
+    );
 }
 
-const reducedMotion = (): boolean => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+const reducedMotion = (): boolean =>
+  typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 const round = (x: number, digits = 2): number => Math.round(x * 10 ** digits) / 10 ** digits;
 
-async function runTrial(jsPsych: JsPsych, display: HTMLElement, params: Record<string, unknown>, onLoad: () => void, built: { root?: HTMLElement }): Promise<Record<string, unknown>> {
+async function runTrial(
+  jsPsych: JsPsych,
+  display: HTMLElement,
+  params: Record<string, unknown>,
+  onLoad: () => void,
+  built: { root?: HTMLElement },
+): Promise<Record<string, unknown>> {
   const plan = readTrial(params);
   await elementDefined();
   const stage = buildStage(display, plan);
@@ -126,20 +162,26 @@ async function runTrial(jsPsych: JsPsych, display: HTMLElement, params: Record<s
     const shows = present(stage, plan, interval, (onset) => {
       if (fade > 0) setExpression(face, plan, fade);
       screen = measure(stage.face);
-      if (plan.trialDuration !== null) jsPsych.pluginAPI.setTimeout(end, Math.max(0, plan.trialDuration - (performance.now() - onset)));
+      if (plan.trialDuration !== null)
+        jsPsych.pluginAPI.setTimeout(end, Math.max(0, plan.trialDuration - (performance.now() - onset)));
       onLoad();
     });
     const onArrive = (e: Event): void => {
       if (arrived === null && !Number.isNaN(shows.onset)) arrived = round(e.timeStamp - shows.onset, 1);
     };
     face.addEventListener('emotionset', onArrive);
-    const stopListening = listenForAnswers(stage, plan, (a, b) => jsPsych.pluginAPI.compareKeys(a, b), (a) => {
-      // The first answer after the onset counts (input queued before the face appeared does not).
-      if (answer || ended || Number.isNaN(shows.onset) || a.at < shows.onset) return;
-      answer = a;
-      for (const b of stage.buttons) b.disabled = true;
-      if (plan.responseEndsTrial) end();
-    });
+    const stopListening = listenForAnswers(
+      stage,
+      plan,
+      (a, b) => jsPsych.pluginAPI.compareKeys(a, b),
+      (a) => {
+        // The first answer after the onset counts (input queued before the face appeared does not).
+        if (answer || ended || Number.isNaN(shows.onset) || a.at < shows.onset) return;
+        answer = a;
+        for (const b of stage.buttons) b.disabled = true;
+        if (plan.responseEndsTrial) end();
+      },
+    );
 
     function end(): void {
       if (ended) return;

@@ -18,13 +18,21 @@ export interface SimulatedAnswer {
  * An answer the trial would accept, at a response time drawn as jsPsych's plugins draw it;
  * `given` (simulation_options.data) sets the rt, and the response when it is one of the answers.
  */
-export function simulatedAnswer(jsPsych: JsPsych, plan: TrialPlan, given: Record<string, unknown> = {}): SimulatedAnswer {
+export function simulatedAnswer(
+  jsPsych: JsPsych,
+  plan: TrialPlan,
+  given: Record<string, unknown> = {},
+): SimulatedAnswer {
   const drawn = drawAnswer(jsPsych, plan);
   const rt = typeof given.rt === 'number' ? Math.round(given.rt) : drawn.rt;
-  const i = plan.options.findIndex((o, i) => o === given.response || (plan.rating && plan.rating.min + i === given.response));
+  const i = plan.options.findIndex(
+    (o, i) => o === given.response || (plan.rating && plan.rating.min + i === given.response),
+  );
   if (i < 0) return { ...drawn, rt };
   const response = plan.rating ? plan.rating.min + i : plan.options[i]!;
-  return Array.isArray(plan.keys) ? { response, source: 'key', key: plan.keys[i]!, button: null, rt } : { response, source: 'button', key: null, button: i, rt };
+  return Array.isArray(plan.keys)
+    ? { response, source: 'key', key: plan.keys[i]!, button: null, rt }
+    : { response, source: 'button', key: null, button: i, rt };
 }
 
 function drawAnswer(jsPsych: JsPsych, plan: TrialPlan): SimulatedAnswer {
@@ -33,11 +41,23 @@ function drawAnswer(jsPsych: JsPsych, plan: TrialPlan): SimulatedAnswer {
   if (Array.isArray(plan.keys) && plan.keys.length) {
     const i = Math.floor(Math.random() * plan.keys.length);
     const key = plan.keys[i]!;
-    return { response: options ? (plan.rating ? plan.rating.min + i : plan.options[i]!) : key, source: 'key', key, button: null, rt };
+    return {
+      response: options ? (plan.rating ? plan.rating.min + i : plan.options[i]!) : key,
+      source: 'key',
+      key,
+      button: null,
+      rt,
+    };
   }
   if (options) {
     const i = Math.floor(Math.random() * options);
-    return { response: plan.rating ? plan.rating.min + i : plan.options[i]!, source: 'button', key: null, button: i, rt };
+    return {
+      response: plan.rating ? plan.rating.min + i : plan.options[i]!,
+      source: 'button',
+      key: null,
+      button: i,
+      rt,
+    };
   }
   if (plan.keys === 'ALL_KEYS') {
     const key = jsPsych.pluginAPI.getValidKey('ALL_KEYS') as string;

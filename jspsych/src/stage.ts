@@ -80,7 +80,9 @@ export function buildStage(display: HTMLElement, plan: TrialPlan): Stage {
   // The width the study asked for, smaller on a small screen (at most 90 % of its width, and
   // half its height, leaving room for the answers on a phone); the height follows (5:6). Whole
   // CSS pixels, so that scrolling the face into view shows all of it.
-  const width = Math.floor(Math.min(plan.size, 0.9 * document.documentElement.clientWidth, (0.5 * window.innerHeight * 5) / 6));
+  const width = Math.floor(
+    Math.min(plan.size, 0.9 * document.documentElement.clientWidth, (0.5 * window.innerHeight * 5) / 6),
+  );
   box.style.width = `${width}px`;
   box.style.height = `${Math.round((width * 6) / 5)}px`;
   const face = document.createElement('grimace-face');

@@ -59,7 +59,9 @@ function plainPage(script: string, body = '', init = ''): string {
   // Digits only: a random name in letters can spell an emotion ("…joy…"), which the tests that
   // scan the page (its URL included) for emotion names would find.
   const path = `/__jspsych/page-${++pages}-${Math.floor(Math.random() * 1e9)}.html`;
-  h.server.file(path, `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+  h.server.file(
+    path,
+    `<!doctype html><html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <link rel="stylesheet" href="/node_modules/jspsych/css/jspsych.css">
 <script src="/node_modules/jspsych/dist/index.browser.min.js"></script>
 <script type="module">import { getDefaultFace } from '/dist/grimace-face.element.js'; window.__defaultFace = getDefaultFace();</script>
@@ -69,14 +71,26 @@ ${RECORDER}
 window.__done = false;
 window.jsPsych = initJsPsych({ ${init} on_finish() { window.__done = true; } });
 ${script}
-</script></body></html>`);
+</script></body></html>`,
+  );
   return h.server.url + path;
 }
 
-interface Frame { t: number; face: number; visible: boolean; fixation: boolean; answer: boolean; mask: boolean; isDefault: boolean | null; drawing: number; inView: boolean | null }
+interface Frame {
+  t: number;
+  face: number;
+  visible: boolean;
+  fixation: boolean;
+  answer: boolean;
+  mask: boolean;
+  isDefault: boolean | null;
+  drawing: number;
+  inView: boolean | null;
+}
 
 const frames = (page: Page): Promise<Frame[]> => page.evaluate(() => (window as any).__frames);
-const results = (page: Page): Promise<Record<string, any>[]> => page.evaluate(() => (window as any).jsPsych.data.get().values());
+const results = (page: Page): Promise<Record<string, any>[]> =>
+  page.evaluate(() => (window as any).jsPsych.data.get().values());
 const inputs = (page: Page): Promise<{ type: string; t: number }[]> => page.evaluate(() => (window as any).__inputs);
 
 /**
@@ -84,11 +98,14 @@ const inputs = (page: Page): Promise<{ type: string; t: number }[]> => page.eval
  * and for at least `count` recorded frames (a busy machine may give few frames in that time).
  */
 async function waitShown(page: Page, n: number, ms = 120, count = 1): Promise<void> {
-  await page.waitForFunction(([n, ms, count]) => {
-    const f = (window as any).__frames as Frame[];
-    const shown = f.filter((x) => x.face === n && x.visible);
-    return shown.length >= count && f[f.length - 1]!.t - shown[0]!.t >= ms;
-  }, [n, ms, count] as const);
+  await page.waitForFunction(
+    ([n, ms, count]) => {
+      const f = (window as any).__frames as Frame[];
+      const shown = f.filter((x) => x.face === n && x.visible);
+      return shown.length >= count && f[f.length - 1]!.t - shown[0]!.t >= ms;
+    },
+    [n, ms, count] as const,
+  );
 }
 
 /** The onset the recorder saw: the first frame after which face `n` was visible; the frame before it had it hidden. */
@@ -99,10 +116,26 @@ function onsetOf(list: Frame[], n: number): Frame {
   return list[i]!;
 }
 
-async function openPage(script: string, options: { width?: number; height?: number; scale?: number; reducedMotion?: 'reduce'; body?: string; init?: string; requests?: string[] } = {}): Promise<Page> {
-  const page = await h.browser.newPage({ viewport: { width: options.width ?? 800, height: options.height ?? 600 }, deviceScaleFactor: options.scale ?? 1 });
+async function openPage(
+  script: string,
+  options: {
+    width?: number;
+    height?: number;
+    scale?: number;
+    reducedMotion?: 'reduce';
+    body?: string;
+    init?: string;
+    requests?: string[];
+  } = {},
+): Promise<Page> {
+  const page = await h.browser.newPage({
+    viewport: { width: options.width ?? 800, height: options.height ?? 600 },
+    deviceScaleFactor: options.scale ?? 1,
+  });
   page.on('pageerror', (e) => h.problems.push({ kind: 'pageerror', text: String(e.stack ?? e) }));
-  page.on('console', (m) => { if (m.type() === 'error') h.problems.push({ kind: 'console', text: m.text() }); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') h.problems.push({ kind: 'console', text: m.text() });
+  });
   if (options.reducedMotion) await page.emulateMedia({ reducedMotion: options.reducedMotion });
   page.on('request', (r) => options.requests?.push(r.url()));
   await page.goto(plainPage(script, options.body, options.init));
@@ -126,9 +159,20 @@ describe('a timeline in jsPsych', () => {
     const [data, list, input] = await Promise.all([results(page), frames(page), inputs(page)]);
     await page.close();
 
-    expect(data.map((d) => [d.response, d.response_source])).toEqual([['no', 'key'], ['second', 'button'], [4, 'button']]);
+    expect(data.map((d) => [d.response, d.response_source])).toEqual([
+      ['no', 'key'],
+      ['second', 'button'],
+      [4, 'button'],
+    ]);
     expect(data.map((d) => d.face)).toEqual(['default', 'rosa', 'default']);
-    expect(data[0]).toMatchObject({ emotions: { joy: 0.75 }, mood: null, exaggeration: 1, fade: 0, expression_arrived: 0, exposure_frames: null });
+    expect(data[0]).toMatchObject({
+      emotions: { joy: 0.75 },
+      mood: null,
+      exaggeration: 1,
+      fade: 0,
+      expression_arrived: 0,
+      exposure_frames: null,
+    });
     expect(data[1]!.emotions).toEqual({ sadness: 0.5 });
     // The mood is recorded, and the emotions it became on this face.
     expect(data[2]).toMatchObject({ mood: [0.6, 0.4], exaggeration: 1.4 });
@@ -141,7 +185,12 @@ describe('a timeline in jsPsych', () => {
       expect(data[n]!.rt).toBe(Math.round(answers[n]!.t - onset.t));
       expect(data[n]!.rt).toBeGreaterThanOrEqual(120);
       // The face, its size and the screen, as they were.
-      expect(data[n]).toMatchObject({ viewport_width: 800, viewport_height: 600, device_pixel_ratio: 1, face_in_view: true });
+      expect(data[n]).toMatchObject({
+        viewport_width: 800,
+        viewport_height: 600,
+        device_pixel_ratio: 1,
+        face_in_view: true,
+      });
     }
     expect([data[0]!.face_width_css, data[0]!.face_height_css]).toEqual([250, 300]); // 300 px asked, at most 50vh × 5/6
     expect([data[1]!.face_width_css, data[1]!.face_height_css, data[1]!.face_width_device]).toEqual([200, 240, 200]);
@@ -150,10 +199,19 @@ describe('a timeline in jsPsych', () => {
 
   it('on a phone (375 × 667 at 2x), each face is wholly in view from its first frame: below a tall header, and after a trial that was scrolled down', async () => {
     const long = `prompt: '<p>' + 'A long question. '.repeat(30) + '</p>', choices: ['a', 'b', 'c', 'd', 'e', 'f'], keys: ['a', 'b', 'c', 'd', 'e', 'f']`;
-    const page = await openPage(`jsPsych.run([
+    const page = await openPage(
+      `jsPsych.run([
       { type: jsPsychGrimaceFace, emotions: { surprise: 1 }, ${long} },
       { type: jsPsychGrimaceFace, emotions: { fear: 1 }, ${long} },
-    ]);`, { width: 375, height: 667, scale: 2, body: '<header style="height: 900px">The study</header><div id="experiment"></div>', init: "display_element: 'experiment'," });
+    ]);`,
+      {
+        width: 375,
+        height: 667,
+        scale: 2,
+        body: '<header style="height: 900px">The study</header><div id="experiment"></div>',
+        init: "display_element: 'experiment',",
+      },
+    );
     await waitShown(page, 0, 300, 4);
     const beforeScroll = await page.evaluate(() => performance.now());
     await page.getByRole('button', { name: 'f' }).click(); // below the fold: the page scrolls down to it
@@ -252,7 +310,9 @@ describe('answers and time limits', () => {
 });
 
 describe('the face shown is the face recorded', () => {
-  const FACEDATA = JSON.stringify(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml'].map((f) => `/facedata/${f}`));
+  const FACEDATA = JSON.stringify(
+    ['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml'].map((f) => `/facedata/${f}`),
+  );
 
   it('a loaded face (Facedata files, or rosa) is drawn before it shows, and its fade morphs from neutral', async () => {
     const page = await openPage(`jsPsych.run([
@@ -282,9 +342,12 @@ describe('the face shown is the face recorded', () => {
   });
 
   it('with reduced motion the fade is skipped, and recorded as 0', async () => {
-    const page = await openPage(`jsPsych.run([
+    const page = await openPage(
+      `jsPsych.run([
       { type: jsPsychGrimaceFace, emotions: { disgust: 0.9 }, fade: 1.5, choices: ['ok'] },
-    ]);`, { reducedMotion: 'reduce' });
+    ]);`,
+      { reducedMotion: 'reduce' },
+    );
     await waitShown(page, 0, 300);
     await page.getByRole('button', { name: 'ok' }).click();
     await page.waitForFunction(() => (window as any).__done);
@@ -301,16 +364,37 @@ describe('nothing tells the participant the answer', () => {
   // own script holds the timeline. Neither is read out, shown, or in a URL.)
   it('no emotion name or percentage in the DOM (shadow roots too), the accessibility tree or a request: the face is an image named "face"', async () => {
     const requests: string[] = [];
-    const page = await openPage(`jsPsych.run([
+    const page = await openPage(
+      `jsPsych.run([
       { type: jsPsychGrimaceFace, face: 'rosa', emotions: { fear: 0.7, surprise: 0.4 }, fade: 0.3, choices: ['first', 'second'] },
-    ]);`, { requests });
-    const scan = () => page.evaluate(() => {
-      const face = document.querySelector('grimace-face') as any;
-      const names = [...face.emotionLabels, ...face.expressions] as string[];
-      const html = (root: Document | ShadowRoot): string => [...root.querySelectorAll('*')].map((el) => el.outerHTML + (el.shadowRoot ? html(el.shadowRoot) : '')).join('');
-      const text = html(document).replace(/<script[^]*?<\/script>/g, '').toLowerCase() + document.title.toLowerCase() + location.href.toLowerCase();
-      return { names, found: names.filter((n) => text.includes(n.toLowerCase())).map((n) => { const i = text.indexOf(n.toLowerCase()); return `${n} in …${text.slice(Math.max(0, i - 120), i + 60)}…`; }), values: ['70%', '40%', '70 %', '40 %'].filter((v) => text.includes(v)) };
-    });
+    ]);`,
+      { requests },
+    );
+    const scan = () =>
+      page.evaluate(() => {
+        const face = document.querySelector('grimace-face') as any;
+        const names = [...face.emotionLabels, ...face.expressions] as string[];
+        const html = (root: Document | ShadowRoot): string =>
+          [...root.querySelectorAll('*')]
+            .map((el) => el.outerHTML + (el.shadowRoot ? html(el.shadowRoot) : ''))
+            .join('');
+        const text =
+          html(document)
+            .replace(/<script[^]*?<\/script>/g, '')
+            .toLowerCase() +
+          document.title.toLowerCase() +
+          location.href.toLowerCase();
+        return {
+          names,
+          found: names
+            .filter((n) => text.includes(n.toLowerCase()))
+            .map((n) => {
+              const i = text.indexOf(n.toLowerCase());
+              return `${n} in …${text.slice(Math.max(0, i - 120), i + 60)}…`;
+            }),
+          values: ['70%', '40%', '70 %', '40 %'].filter((v) => text.includes(v)),
+        };
+      });
     await waitShown(page, 0, 0);
     const atOnset = await scan();
     await waitShown(page, 0, 500);
@@ -347,7 +431,10 @@ describe('bad parameters', () => {
         const box = document.createElement('div');
         document.body.append(box);
         const jsPsych = (window as any).initJsPsych({ display_element: box });
-        const rejected = await jsPsych.run([{ type: (window as any).jsPsychGrimaceFace, ...params }]).then(() => 'resolved', (e: Error) => e.message);
+        const rejected = await jsPsych.run([{ type: (window as any).jsPsychGrimaceFace, ...params }]).then(
+          () => 'resolved',
+          (e: Error) => e.message,
+        );
         result[name] = { rejected, shown: box.querySelector('[role="alert"]')?.textContent ?? '' };
         box.remove();
       }
@@ -358,9 +445,13 @@ describe('bad parameters', () => {
     expect(out['unknown emotion']!.rejected).toMatch(/^grimace-face plugin: emotions: .*"suprise"/);
     expect(out['unknown face']!.rejected).toMatch(/^grimace-face plugin: face: "bob" is not a built-in face: .*"rosa"/);
     expect(out['missing file']!.rejected).toMatch(/^grimace-face plugin: facedata: .*nope\.xml/);
-    expect(out['emotions and mood']!.rejected).toBe('grimace-face plugin: mood: give emotions or mood, not both: which one the face shows would be a guess');
+    expect(out['emotions and mood']!.rejected).toBe(
+      'grimace-face plugin: mood: give emotions or mood, not both: which one the face shows would be a guess',
+    );
     expect(out['a label that tells']!.rejected).toMatch(/^grimace-face plugin: label: "Joy face" names "joy"/);
-    expect(out['keys without choices to match']!.rejected).toMatch(/^grimace-face plugin: keys: give one key per choice/);
+    expect(out['keys without choices to match']!.rejected).toMatch(
+      /^grimace-face plugin: keys: give one key per choice/,
+    );
     expect(h.unexpected([/nope\.xml/, /status of 404/])).toEqual([]);
     h.problems.splice(0); // the 404 this test provoked is accounted for; later tests start clean
   });
@@ -373,8 +464,9 @@ describe("jsPsych's simulation", () => {
     { type: jsPsychGrimaceFace, mood: [0.5, 0.5], rating: { min: 1, max: 5 }, simulation_options: { data: { rt: 321, response: 4 } } },
   ]`;
 
-  it('data-only makes each trial\'s data without drawing a face', async () => {
-    const page = await openPage(`window.__faces = 0; new MutationObserver(() => { window.__faces += document.querySelectorAll('grimace-face').length; }).observe(document.body, { childList: true, subtree: true });
+  it("data-only makes each trial's data without drawing a face", async () => {
+    const page =
+      await openPage(`window.__faces = 0; new MutationObserver(() => { window.__faces += document.querySelectorAll('grimace-face').length; }).observe(document.body, { childList: true, subtree: true });
       jsPsych.simulate(${timeline}, 'data-only');`);
     await page.waitForFunction(() => (window as any).__done);
     const [data, faces] = await Promise.all([results(page), page.evaluate(() => (window as any).__faces)]);
@@ -413,24 +505,33 @@ describe('the example', () => {
     const page = await h.browser.newPage({ viewport: { width: 375, height: 667 } });
     const problems: string[] = [];
     page.on('pageerror', (e) => problems.push(String(e)));
-    page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(m.text()); });
-    await page.goto(h.server.url + '/jspsych/examples/index.html');
-    const shown = () => page.waitForFunction(() => {
-      const f = document.querySelector('grimace-face');
-      return !!f && getComputedStyle(f).visibility === 'visible';
+    page.on('console', (m) => {
+      if (m.type() === 'error' || m.type() === 'warning') problems.push(m.text());
     });
+    await page.goto(h.server.url + '/jspsych/examples/index.html');
+    const shown = () =>
+      page.waitForFunction(() => {
+        const f = document.querySelector('grimace-face');
+        return !!f && getComputedStyle(f).visibility === 'visible';
+      });
     await shown();
     await page.keyboard.press('2');
     await page.getByRole('button', { name: '6' }).waitFor();
     await shown();
     await page.getByRole('button', { name: '6' }).click();
-    await page.waitForFunction(() => document.querySelector('.grimace-mask') && getComputedStyle(document.querySelector('.grimace-mask')!).visibility === 'visible');
+    await page.waitForFunction(
+      () =>
+        document.querySelector('.grimace-mask') &&
+        getComputedStyle(document.querySelector('.grimace-mask')!).visibility === 'visible',
+    );
     await page.keyboard.press('f');
     const text = await page.locator('pre').textContent();
     await page.close();
     expect(text).toContain('trial 1: default face, {"joy":0.75}\n  response "joy"');
     expect(text).toContain('trial 2: rosa face, {"sadness":0.6,"fear":0.3}\n  response 6');
-    expect(text).toMatch(/trial 3: default face, \{"anger":1\}\n  response "yes" after \d+ ms, fade 0 s, exposure \d+ frames/);
+    expect(text).toMatch(
+      /trial 3: default face, \{"anger":1\}\n  response "yes" after \d+ ms, fade 0 s, exposure \d+ frames/,
+    );
     expect(problems).toEqual([]);
   });
 });
@@ -438,15 +539,25 @@ describe('the example', () => {
 describe('from a bundle', () => {
   it('imports jspsych and @grimace-face/jspsych (which registers <grimace-face>) and runs a trial', async () => {
     const out = await build({
-      stdin: { contents: `import { initJsPsych } from 'jspsych';
+      stdin: {
+        contents: `import { initJsPsych } from 'jspsych';
 import GrimaceFace from '@grimace-face/jspsych';
 const jsPsych = initJsPsych({ on_finish() { window.__done = true; } });
 window.jsPsych = jsPsych;
-jsPsych.run([{ type: GrimaceFace, emotions: { joy: 0.5 }, keys: [' '], trial_duration: 5000 }]);`, resolveDir: ROOT, loader: 'js' },
-      bundle: true, format: 'esm', write: false, logLevel: 'silent',
+jsPsych.run([{ type: GrimaceFace, emotions: { joy: 0.5 }, keys: [' '], trial_duration: 5000 }]);`,
+        resolveDir: ROOT,
+        loader: 'js',
+      },
+      bundle: true,
+      format: 'esm',
+      write: false,
+      logLevel: 'silent',
     });
     h.server.file('/__jspsych/bundle.js', out.outputFiles[0]!.text, 'text/javascript');
-    h.server.file('/__jspsych/bundle.html', `<!doctype html><meta charset="utf-8"><script type="module" src="/__jspsych/bundle.js"></script>${RECORDER}`);
+    h.server.file(
+      '/__jspsych/bundle.html',
+      `<!doctype html><meta charset="utf-8"><script type="module" src="/__jspsych/bundle.js"></script>${RECORDER}`,
+    );
     const page = await h.browser.newPage({ viewport: { width: 800, height: 600 } });
     await page.goto(h.server.url + '/__jspsych/bundle.html');
     await waitShown(page, 0);

@@ -5,9 +5,26 @@ import { readTrial, TrialError } from '../src/read-trial.js';
 
 /** A trial as jsPsych hands it over: the declared defaults, then the trial's own values. */
 const trial = (own: Record<string, unknown>) => ({
-  face: 'default', facedata: [], emotions: {}, mood: null, exaggeration: 1, fade: 0, size: 300, label: 'face', prompt: null,
-  choices: [], keys: 'NO_KEYS', rating: null, stimulus_duration: null, trial_duration: null, response_ends_trial: true,
-  fixation_duration: 0, fixation: '+', mask: null, mask_duration: null, ...own,
+  face: 'default',
+  facedata: [],
+  emotions: {},
+  mood: null,
+  exaggeration: 1,
+  fade: 0,
+  size: 300,
+  label: 'face',
+  prompt: null,
+  choices: [],
+  keys: 'NO_KEYS',
+  rating: null,
+  stimulus_duration: null,
+  trial_duration: null,
+  response_ends_trial: true,
+  fixation_duration: 0,
+  fixation: '+',
+  mask: null,
+  mask_duration: null,
+  ...own,
 });
 
 const refusal = (own: Record<string, unknown>): TrialError => {
@@ -22,14 +39,36 @@ const refusal = (own: Record<string, unknown>): TrialError => {
 
 describe('readTrial', () => {
   it('reads choices with one key each, a rating as its points, and a timed exposure with a mask', () => {
-    const p = readTrial(trial({ emotions: { joy: 0.75 }, choices: ['yes', 'no'], keys: ['f', 'j'], stimulus_duration: 150, mask: true, mask_duration: 200 }));
-    expect(p).toMatchObject({ face: 'default', emotions: { joy: 0.75 }, options: ['yes', 'no'], keys: ['f', 'j'], stimulusDuration: 150, mask: true, maskDuration: 200, rating: null });
+    const p = readTrial(
+      trial({
+        emotions: { joy: 0.75 },
+        choices: ['yes', 'no'],
+        keys: ['f', 'j'],
+        stimulus_duration: 150,
+        mask: true,
+        mask_duration: 200,
+      }),
+    );
+    expect(p).toMatchObject({
+      face: 'default',
+      emotions: { joy: 0.75 },
+      options: ['yes', 'no'],
+      keys: ['f', 'j'],
+      stimulusDuration: 150,
+      mask: true,
+      maskDuration: 200,
+      rating: null,
+    });
     const r = readTrial(trial({ rating: { min: 1, max: 5, max_label: 'very' }, face: 'rosa' }));
     expect(r.options).toEqual(['1', '2', '3', '4', '5']);
     expect(r.rating).toEqual({ min: 1, max: 5, minLabel: null, maxLabel: 'very' });
     expect(r.face).toBe('rosa');
     // Facedata URLs win over a face's name, as the element's attributes do.
-    expect(readTrial(trial({ face: 'rosa', facedata: ['a.xml', 'b.xml'], keys: 'ALL_KEYS' }))).toMatchObject({ face: null, facedata: ['a.xml', 'b.xml'], keys: 'ALL_KEYS' });
+    expect(readTrial(trial({ face: 'rosa', facedata: ['a.xml', 'b.xml'], keys: 'ALL_KEYS' }))).toMatchObject({
+      face: null,
+      facedata: ['a.xml', 'b.xml'],
+      keys: 'ALL_KEYS',
+    });
   });
 
   it.each([

@@ -6,7 +6,15 @@
 import { XMLValidator } from 'fast-xml-parser';
 import { elementExtent, mutate, rng, tags } from './mutate.mjs';
 
-const EMOTION_SETS = [{}, { joy: 1 }, { anger: 0.75, fear: 0.25 }, { surprise: 0.5, sadness: 1, disgust: 0.3 }, 'all', 'sides', 'expressions'];
+const EMOTION_SETS = [
+  {},
+  { joy: 1 },
+  { anger: 0.75, fear: 0.25 },
+  { surprise: 0.5, sadness: 1, disgust: 0.3 },
+  'all',
+  'sides',
+  'expressions',
+];
 
 /** The mutated sources of case `seed` (the same seed gives the same case). */
 export function caseFor(files, seed) {
@@ -19,7 +27,8 @@ export function checkCase(lib, sources) {
   try {
     face = lib.parseFacedata(sources);
   } catch (err) {
-    if (!(err instanceof lib.FacedataError)) return { failure: `threw ${err?.name ?? typeof err}: ${err?.message ?? err}` };
+    if (!(err instanceof lib.FacedataError))
+      return { failure: `threw ${err?.name ?? typeof err}: ${err?.message ?? err}` };
     if (!err.errors.length) return { failure: 'FacedataError with no problems listed' };
     for (const p of err.errors) {
       if (typeof p.file !== 'string' || !p.file) return { failure: `problem without a file: ${JSON.stringify(p)}` };
@@ -30,10 +39,16 @@ export function checkCase(lib, sources) {
   }
   for (const base of EMOTION_SETS) {
     // Every channel at once; each channel on alternating sides (exaggerated); every expression.
-    const set = base === 'all' ? Object.fromEntries(face.channels.map((k) => [k, 1]))
-      : base === 'sides' ? Object.fromEntries(face.channels.map((k, i) => [`${k}.${i % 2 ? 'left' : 'right'}`, 1 - i / (2 * face.channels.length)]))
-      : base === 'expressions' ? Object.fromEntries(face.expressions.map((k) => [k, 1]))
-      : Object.fromEntries(Object.entries(base).filter(([k]) => face.emotions.includes(k)));
+    const set =
+      base === 'all'
+        ? Object.fromEntries(face.channels.map((k) => [k, 1]))
+        : base === 'sides'
+          ? Object.fromEntries(
+              face.channels.map((k, i) => [`${k}.${i % 2 ? 'left' : 'right'}`, 1 - i / (2 * face.channels.length)]),
+            )
+          : base === 'expressions'
+            ? Object.fromEntries(face.expressions.map((k) => [k, 1]))
+            : Object.fromEntries(Object.entries(base).filter(([k]) => face.emotions.includes(k)));
     const options = base === 'all' ? { debug: true } : base === 'sides' ? { exaggeration: 2 } : {};
     let g, svg;
     try {
@@ -55,7 +70,8 @@ export function checkCase(lib, sources) {
 /** The attribute values that hold numbers (not ids, classes, URLs or the face's names: a segment may be called "Infinity"). */
 function numericText(svg) {
   let out = '';
-  for (const m of svg.matchAll(/\s([\w:-]+)="([^"]*)"/g)) if (!/^(?:data-.*|href|class|id)$/.test(m[1])) out += ` ${m[2]}`;
+  for (const m of svg.matchAll(/\s([\w:-]+)="([^"]*)"/g))
+    if (!/^(?:data-.*|href|class|id)$/.test(m[1])) out += ` ${m[2]}`;
   return out;
 }
 
@@ -109,7 +125,9 @@ export function fuzz(lib, files, { runs = 200, seed = 1, maxCaseMs = 2000 } = {}
 
 /** The kind of a failure, for minimising: its reason without numbers, names and quoted parts. */
 export function failureKind(reason) {
-  return String(reason).replace(/"[^"]*"|\{[^}]*\}|\d+(?:\.\d+)?/g, '…').slice(0, 80);
+  return String(reason)
+    .replace(/"[^"]*"|\{[^}]*\}|\d+(?:\.\d+)?/g, '…')
+    .slice(0, 80);
 }
 
 /**
@@ -133,14 +151,16 @@ export function minimize(lib, sources, reason, { maxChecks = 3000 } = {}) {
   // Elements, attributes (not the XML declaration's), comments and blank lines.
   const pieces = (xml) => [
     ...elementExtents(xml),
-    ...[...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)].filter((m) => xml.lastIndexOf('<?', m.index) <= xml.lastIndexOf('>', m.index)).map((m) => [m.index, m.index + m[0].length]),
+    ...[...xml.matchAll(/\s[A-Za-z_][\w-]*="[^"]*"/g)]
+      .filter((m) => xml.lastIndexOf('<?', m.index) <= xml.lastIndexOf('>', m.index))
+      .map((m) => [m.index, m.index + m[0].length]),
     ...[...xml.matchAll(/<!--[\s\S]*?-->|\n\s*\n/g)].map((m) => [m.index, m.index + m[0].length]),
   ];
-  for (let changed = true; changed && checks < maxChecks; ) {
+  for (let changed = true; changed && checks < maxChecks;) {
     changed = false;
     for (let i = 0; i < cur.length && checks < maxChecks; i++) {
       // Largest pieces first: a dropped <feature> saves more checks than its points.
-      const cuts = pieces(cur[i].xml).sort((a, b) => (b[1] - b[0]) - (a[1] - a[0]));
+      const cuts = pieces(cur[i].xml).sort((a, b) => b[1] - b[0] - (a[1] - a[0]));
       for (const [a, b] of cuts) {
         if (checks >= maxChecks) break;
         const xml = cur[i].xml;
@@ -159,5 +179,8 @@ export function minimize(lib, sources, reason, { maxChecks = 3000 } = {}) {
 
 /** Every element's extent but the root's, in document order (unclosed ones left out). */
 function elementExtents(xml) {
-  return tags(xml).filter((t) => t.name !== 'facedata').map((t) => elementExtent(xml, t)).filter((e) => e !== null);
+  return tags(xml)
+    .filter((t) => t.name !== 'facedata')
+    .map((t) => elementExtent(xml, t))
+    .filter((e) => e !== null);
 }

@@ -17,16 +17,45 @@ export function rng(seed) {
 }
 
 const NASTY_VALUES = [
-  '', ' ', '-1', '-1e308', '1e308', '1e999', 'NaN', 'Infinity', '-Infinity', '0x', '0xZZZZZZ', '#12', 'abc',
-  'ünïcødé', '日本', '\u202e', '9'.repeat(400), '1'.repeat(20000), '0.5.5', '+', '1e-400', 'true', 'null',
-  '&amp;', '&lt;script&gt;', 'javascript:alert(1)', 'data:text/html,<b>x</b>', '../../../etc/passwd', '7', '0', '2',
+  '',
+  ' ',
+  '-1',
+  '-1e308',
+  '1e308',
+  '1e999',
+  'NaN',
+  'Infinity',
+  '-Infinity',
+  '0x',
+  '0xZZZZZZ',
+  '#12',
+  'abc',
+  'ünïcødé',
+  '日本',
+  '\u202e',
+  '9'.repeat(400),
+  '1'.repeat(20000),
+  '0.5.5',
+  '+',
+  '1e-400',
+  'true',
+  'null',
+  '&amp;',
+  '&lt;script&gt;',
+  'javascript:alert(1)',
+  'data:text/html,<b>x</b>',
+  '../../../etc/passwd',
+  '7',
+  '0',
+  '2',
 ];
 
 /** Start tags with their extents: { name, start, end (after '>'), selfClosing }. */
 export function tags(xml) {
   const out = [];
   const re = /<([A-Za-z_][\w.-]*)\b[^<>]*?(\/?)>/g;
-  for (let m; (m = re.exec(xml)); ) out.push({ name: m[1], start: m.index, end: re.lastIndex, selfClosing: m[2] === '/' });
+  for (let m; (m = re.exec(xml));)
+    out.push({ name: m[1], start: m.index, end: re.lastIndex, selfClosing: m[2] === '/' });
   return out;
 }
 
@@ -36,7 +65,7 @@ export function elementExtent(xml, t) {
   const re = new RegExp(`<(/?)${t.name}\\b[^<>]*?(/?)>`, 'g');
   re.lastIndex = t.end;
   let depth = 1;
-  for (let m; (m = re.exec(xml)); ) {
+  for (let m; (m = re.exec(xml));) {
     if (m[1]) depth--;
     else if (!m[2]) depth++;
     if (depth === 0) return [t.start, re.lastIndex];
@@ -84,7 +113,17 @@ export const MUTATIONS = {
     const nums = [...xml.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
     if (!nums.length) return xml;
     const m = r.pick(nums);
-    const v = r.pick(['0', '-0', '1e6', '-1e6', '1e200', '-1e200', '1e-300', String(-Number(m[1])), String(Number(m[1]) * 1000)]);
+    const v = r.pick([
+      '0',
+      '-0',
+      '1e6',
+      '-1e6',
+      '1e200',
+      '-1e200',
+      '1e-300',
+      String(-Number(m[1])),
+      String(Number(m[1]) * 1000),
+    ]);
     const at = m.index + 2;
     return splice(xml, at, at + m[1].length, v);
   },
@@ -93,7 +132,23 @@ export const MUTATIONS = {
   edgeNumber(xml, r) {
     const nums = [...xml.matchAll(/="(-?\d+(?:\.\d+)?)"/g)];
     if (!nums.length) return xml;
-    const v = r.pick(['0', '-0', '1e6', '-1e6', '999999.9999999', '1e-300', '5e-324', '-5e-324', '1e-7', '-1', '0.5', '1', '2', '-2', '3']);
+    const v = r.pick([
+      '0',
+      '-0',
+      '1e6',
+      '-1e6',
+      '999999.9999999',
+      '1e-300',
+      '5e-324',
+      '-5e-324',
+      '1e-7',
+      '-1',
+      '0.5',
+      '1',
+      '2',
+      '-2',
+      '3',
+    ]);
     // Several at once, so that neighbours (x0 and x1, a point and the next) can coincide.
     let out = xml;
     for (let k = 1 + r.int(4); k > 0; k--) {
@@ -145,10 +200,26 @@ export const MUTATIONS = {
       () => '<overlay id="o" url="javascript:alert(1)"/><overlay id="p" url="data:text/html,&lt;script&gt;"/>',
       () => '<emotion id="__proto__" label="constructor"/>',
       // The extensions: actions, expressions, sides.
-      () => `<action id="${r.pick(['AU12', 'AU1', 'joy', 'x.left', '__proto__', 'a'])}" label="${r.pick(NASTY_VALUES)}"/>`,
-      () => `<expression id="${r.pick(['doubt', 'wink', 'joy', 'e.right', 'x'])}" set="${r.pick(['AU12.left:1', 'joy:2', 'doubt:1', 'AU12.up:1', 'x:1 x:1', ' '.repeat(5000), 'joy:1,'.repeat(2000), r.pick(NASTY_VALUES)]).replace(/"/g, '&quot;').replace(/</g, '&lt;')}"/>`,
-      () => '<action id="s"><addinfluence group="mouth" muscle="jaw" side="both"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence></action>',
-      () => '<action id="t"><addinfluence group="mouth" muscle="jaw" side="left"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1e6"/></mapping></addinfluence></action>',
+      () =>
+        `<action id="${r.pick(['AU12', 'AU1', 'joy', 'x.left', '__proto__', 'a'])}" label="${r.pick(NASTY_VALUES)}"/>`,
+      () =>
+        `<expression id="${r.pick(['doubt', 'wink', 'joy', 'e.right', 'x'])}" set="${r
+          .pick([
+            'AU12.left:1',
+            'joy:2',
+            'doubt:1',
+            'AU12.up:1',
+            'x:1 x:1',
+            ' '.repeat(5000),
+            'joy:1,'.repeat(2000),
+            r.pick(NASTY_VALUES),
+          ])
+          .replace(/"/g, '&quot;')
+          .replace(/</g, '&lt;')}"/>`,
+      () =>
+        '<action id="s"><addinfluence group="mouth" muscle="jaw" side="both"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence></action>',
+      () =>
+        '<action id="t"><addinfluence group="mouth" muscle="jaw" side="left"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1e6"/></mapping></addinfluence></action>',
     ])();
     return r() < 0.5 ? splice(xml, at.start, at.start, piece) : splice(xml, at.end, at.end, piece);
   },
@@ -156,13 +227,36 @@ export const MUTATIONS = {
   // case must stay fast: the fuzzer's per-case time limit catches super-linear reading).
   growRun(xml, r) {
     const at = r.int(xml.length + 1);
-    const unit = r.pick(['<', 'a', ' ', '&', '"', "'", '=', '/', '<a', '<!', '<?', '&#', '0', '.', ':', '\u00a0', '\u0000']);
+    const unit = r.pick([
+      '<',
+      'a',
+      ' ',
+      '&',
+      '"',
+      "'",
+      '=',
+      '/',
+      '<a',
+      '<!',
+      '<?',
+      '&#',
+      '0',
+      '.',
+      ':',
+      '\u00a0',
+      '\u0000',
+    ]);
     return splice(xml, at, at, unit.repeat(r.pick([1000, 20000, 100000, 400000]) / unit.length));
   },
   growName(xml, r) {
     const at = r.pick(tags(xml)) ?? { end: 0 };
     const name = 'a'.repeat(r.pick([5000, 80000, 300000]));
-    return splice(xml, at.end, at.end, r.pick([`<${name}`, `<${name}>`, `</${name}>`, `<feature ${name}="1"/>`, `<point id="${name}"/>`]));
+    return splice(
+      xml,
+      at.end,
+      at.end,
+      r.pick([`<${name}`, `<${name}>`, `</${name}>`, `<feature ${name}="1"/>`, `<point id="${name}"/>`]),
+    );
   },
   growNesting(xml, r) {
     const at = r.pick(tags(xml)) ?? { end: 0 };
@@ -172,7 +266,12 @@ export const MUTATIONS = {
   growAttributes(xml, r) {
     const at = r.pick(tags(xml)) ?? { end: 0 };
     const count = r.pick([99, 100, 101, 5000, 100000]);
-    return splice(xml, at.end, at.end, `<segment${Array.from({ length: count }, (_, i) => ` a${i}="${i}"`).join('')}/>`);
+    return splice(
+      xml,
+      at.end,
+      at.end,
+      `<segment${Array.from({ length: count }, (_, i) => ` a${i}="${i}"`).join('')}/>`,
+    );
   },
   growElements(xml, r) {
     const at = xml.lastIndexOf('</facedata>');
@@ -184,12 +283,33 @@ export const MUTATIONS = {
   },
   unclosedConstruct(xml, r) {
     const at = r.int(xml.length + 1);
-    return splice(xml, at, at, r.pick(['<!--', '<![CDATA[', '<?xml', '<!DOCTYPE facedata [', '<feature id="', "<feature id='", '<', '&amp', '<![', '<!']) + r.pick(['', 'x'.repeat(100000), ' '.repeat(100000)]));
+    return splice(
+      xml,
+      at,
+      at,
+      r.pick([
+        '<!--',
+        '<![CDATA[',
+        '<?xml',
+        '<!DOCTYPE facedata [',
+        '<feature id="',
+        "<feature id='",
+        '<',
+        '&amp',
+        '<![',
+        '<!',
+      ]) + r.pick(['', 'x'.repeat(100000), ' '.repeat(100000)]),
+    );
   },
   growSet(xml, r) {
     const at = r.pick(tags(xml)) ?? { end: 0 };
     const count = r.pick([1000, 50000]);
-    return splice(xml, at.end, at.end, `<expression id="big" set="${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%'])}${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%']).repeat(count)}"/>`);
+    return splice(
+      xml,
+      at.end,
+      at.end,
+      `<expression id="big" set="${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%'])}${r.pick(['joy:1 ', ' ', ':', 'AU12.left:0.5,', '%']).repeat(count)}"/>`,
+    );
   },
   flipBytes(xml, r) {
     const chars = [...xml];

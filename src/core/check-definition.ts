@@ -21,13 +21,42 @@ const MAGNITUDE = MAX_MAGNITUDE;
  * for a list of it; `?` first: may be left out.
  */
 const SHAPES: Readonly<Record<string, Readonly<Record<string, string>>>> = {
-  definition: { muscleGroups: '[group', features: '[feature', emotions: '[emotion', actions: '[action', visemes: '?[viseme', expressions: '[expression', overlays: '[overlay', underlays: '[object', files: '[string', styles: '?[style' },
+  definition: {
+    muscleGroups: '[group',
+    features: '[feature',
+    emotions: '[emotion',
+    actions: '[action',
+    visemes: '?[viseme',
+    expressions: '[expression',
+    overlays: '[overlay',
+    underlays: '[object',
+    files: '[string',
+    styles: '?[style',
+  },
   group: { id: 'name', color: 'color', width: 'num', alpha: 'num', zindex: 'num', visible: 'bool', muscles: '[muscle' },
   muscle: { id: 'muscleId', group: 'string', label: '?string', initTension: 'num', spline: 'spline' },
   spline: { type: 'splineType', points: '[point' },
   point: { x: 'num', y: 'num', node: 'string' },
-  feature: { stroked: 'bool', filled: 'bool', mirrored: 'bool', static: 'bool', zindex: 'num', segments: '[segment', fills: '[fill' },
-  segment: { id: 'name', label: '?string', color: 'color', width: 'num', alpha: 'num', spline: 'spline', brush: '?brush', alphaMapping: '?alphaMapping', muscles: '[nodeMuscle' },
+  feature: {
+    stroked: 'bool',
+    filled: 'bool',
+    mirrored: 'bool',
+    static: 'bool',
+    zindex: 'num',
+    segments: '[segment',
+    fills: '[fill',
+  },
+  segment: {
+    id: 'name',
+    label: '?string',
+    color: 'color',
+    width: 'num',
+    alpha: 'num',
+    spline: 'spline',
+    brush: '?brush',
+    alphaMapping: '?alphaMapping',
+    muscles: '[nodeMuscle',
+  },
   brush: { startWidth: 'num', maxWidth: 'num', endWidth: 'num', color: 'color', alpha: 'num' },
   alphaMapping: { muscle: 'muscleRef', mapping: 'mapping' },
   nodeMuscle: { muscle: 'muscleRef', node: '?nodenum', weight: 'num' },
@@ -39,7 +68,18 @@ const SHAPES: Readonly<Record<string, Readonly<Record<string, string>>>> = {
   influence: { muscle: 'muscleRef', priority: 'num', mapping: 'mapping', side: '?side' },
   expression: { id: 'expressionId', label: '?string', set: '[entry' },
   entry: { channel: 'channelRef', side: '?side', value: 'num' },
-  overlay: { id: 'name', url: 'string', baseUrl: '?string', x: 'num', y: 'num', scale: 'num', alpha: 'num', width: '?num', height: '?num', tint: '?color' },
+  overlay: {
+    id: 'name',
+    url: 'string',
+    baseUrl: '?string',
+    x: 'num',
+    y: 'num',
+    scale: 'num',
+    alpha: 'num',
+    width: '?num',
+    height: '?num',
+    tint: '?color',
+  },
   color: { rgb: 'rgb', theme: '?string' },
   style: { kind: 'name', id: 'name', label: '?string', isDefault: 'bool', features: '[feature', overlays: '[overlay' },
   sine: { x0: 'num', x1: 'num', y0: 'num', y1: 'num' },
@@ -56,7 +96,10 @@ class Walk {
   readonly expressions = new Set<string>();
   /** The node count of the segment being checked (its spline comes before its muscles). */
   nodes = 0;
-  /** `themes`: receives the theme slots of the definition's colours (its styles' too), each with its first colour, in the order found. */
+  /**
+   * `themes`: receives the theme slots of the definition's colours (its styles' too), each with its first colour, in
+   * the order found.
+   */
   constructor(readonly themes?: Map<string, number>) {}
 
   value(v: unknown, kind: string, at: string): void {
@@ -70,13 +113,17 @@ class Walk {
   }
 
   object(v: unknown, kind: string, at: string): void {
-    if (v === null || typeof v !== 'object' || Array.isArray(v)) fail(FN, at, `${kind === 'definition' ? 'a FaceDefinition (from readFacedata)' : `an object (a ${kind})`}`, v);
+    if (v === null || typeof v !== 'object' || Array.isArray(v))
+      fail(FN, at, `${kind === 'definition' ? 'a FaceDefinition (from readFacedata)' : `an object (a ${kind})`}`, v);
     const o = v as Readonly<Record<string, unknown>>;
     const shape = SHAPES[kind]!;
     for (const k in shape) this.value(o[k], shape[k]!, `${at}.${k}`);
-    if (kind === 'color' && o.theme !== undefined && !this.themes?.has(o.theme as string)) this.themes?.set(o.theme as string, o.rgb as number);
+    if (kind === 'color' && o.theme !== undefined && !this.themes?.has(o.theme as string))
+      this.themes?.set(o.theme as string, o.rgb as number);
     if (kind === 'spline') {
-      const type = o.type as keyof typeof POINT_COUNT, count = POINT_COUNT[type], points = o.points as unknown[];
+      const type = o.type as keyof typeof POINT_COUNT,
+        count = POINT_COUNT[type],
+        points = o.points as unknown[];
       if (points.length !== count) fail(FN, `${at}.points`, `${count} points for a ${type}`, points);
       this.nodes = type === 'joiner' ? 6 : count;
     }
@@ -86,7 +133,8 @@ class Walk {
     const s = typeof v === 'string' ? v : undefined;
     switch (kind) {
       case 'num':
-        if (typeof v !== 'number' || !(v >= -MAGNITUDE && v <= MAGNITUDE)) fail(FN, at, `a finite number within ±${MAGNITUDE}`, v);
+        if (typeof v !== 'number' || !(v >= -MAGNITUDE && v <= MAGNITUDE))
+          fail(FN, at, `a finite number within ±${MAGNITUDE}`, v);
         return;
       case 'bool':
         if (typeof v !== 'boolean') fail(FN, at, 'true or false', v);
@@ -95,33 +143,40 @@ class Walk {
         if (s === undefined) fail(FN, at, 'a string', v);
         return;
       case 'rgb':
-        if (!Number.isInteger(v) || (v as number) < 0 || (v as number) > 0xffffff) fail(FN, at, 'an integer from 0 to 0xFFFFFF', v);
+        if (!Number.isInteger(v) || (v as number) < 0 || (v as number) > 0xffffff)
+          fail(FN, at, 'an integer from 0 to 0xFFFFFF', v);
         return;
       case 'side':
         if (v !== 'left' && v !== 'right') fail(FN, at, "'left', 'right' (or left out)", v);
         return;
       case 'splineType':
-        if (s === undefined || !Object.hasOwn(POINT_COUNT, s)) fail(FN, at, `one of ${Object.keys(POINT_COUNT).join(', ')}`, v);
+        if (s === undefined || !Object.hasOwn(POINT_COUNT, s))
+          fail(FN, at, `one of ${Object.keys(POINT_COUNT).join(', ')}`, v);
         return;
       case 'nodenum':
-        if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= this.nodes) fail(FN, at, `a nodenum from 0 to ${this.nodes - 1} (or left out: every node)`, v);
+        if (!Number.isInteger(v) || (v as number) < 0 || (v as number) >= this.nodes)
+          fail(FN, at, `a nodenum from 0 to ${this.nodes - 1} (or left out: every node)`, v);
         return;
       case 'muscleRef':
         if (s === undefined || !this.muscles.has(s)) fail(FN, at, 'the id of a muscle the definition defines', v);
         return;
       case 'channelRef':
-        if (s === undefined || !this.channels.has(s)) fail(FN, at, 'the name of an emotion, action or viseme the definition defines', v);
+        if (s === undefined || !this.channels.has(s))
+          fail(FN, at, 'the name of an emotion, action or viseme the definition defines', v);
         return;
       case 'mapping': {
         const type = (v as { type?: unknown } | null)?.type;
-        if (type !== 'sine' && type !== 'gauss' && type !== 'polynomial') fail(FN, `${at}.type`, "'sine', 'gauss' or 'polynomial'", type);
+        if (type !== 'sine' && type !== 'gauss' && type !== 'polynomial')
+          fail(FN, `${at}.type`, "'sine', 'gauss' or 'polynomial'", type);
         this.object(v, type, at);
         return;
       }
       case 'command': {
         const op = (v as { op?: unknown } | null)?.op;
-        if (typeof op !== 'string' || !Object.hasOwn(DRAW_COMMANDS, op)) fail(FN, `${at}.op`, `one of ${Object.keys(DRAW_COMMANDS).join(', ')}`, op);
-        for (const k of DRAW_COMMANDS[op]!) this.value((v as Record<string, unknown>)[k], k === 'color' ? 'color' : 'num', `${at}.${k}`);
+        if (typeof op !== 'string' || !Object.hasOwn(DRAW_COMMANDS, op))
+          fail(FN, `${at}.op`, `one of ${Object.keys(DRAW_COMMANDS).join(', ')}`, op);
+        for (const k of DRAW_COMMANDS[op]!)
+          this.value((v as Record<string, unknown>)[k], k === 'color' ? 'color' : 'num', `${at}.${k}`);
         return;
       }
     }
@@ -129,9 +184,22 @@ class Walk {
     // emotion sets. Refused (not cleaned) when they hold control characters: a cleaned name
     // would name something else.
     if (s === undefined || s === '' || CONTROL.test(s)) fail(FN, at, 'a non-empty name without control characters', v);
-    const set = kind === 'muscleId' ? this.muscles : kind === 'channel' ? this.channels : kind === 'expressionId' ? this.expressions : undefined;
+    const set =
+      kind === 'muscleId'
+        ? this.muscles
+        : kind === 'channel'
+          ? this.channels
+          : kind === 'expressionId'
+            ? this.expressions
+            : undefined;
     if (set) {
-      if (set.has(s) || (kind === 'expressionId' && this.channels.has(s))) fail(FN, at, `unique (no other ${kind === 'muscleId' ? 'muscle' : 'emotion, action, viseme or expression'} is called so)`, v);
+      if (set.has(s) || (kind === 'expressionId' && this.channels.has(s)))
+        fail(
+          FN,
+          at,
+          `unique (no other ${kind === 'muscleId' ? 'muscle' : 'emotion, action, viseme or expression'} is called so)`,
+          v,
+        );
       set.add(s);
     }
   }
@@ -139,7 +207,14 @@ class Walk {
 
 /** Throws a TypeError naming the first problem; returns the definition typed. */
 export function checkDefinition(definition: unknown, themes?: Map<string, number>): FaceDefinition {
-  if (isFace(definition)) fail(FN, 'definition', 'a FaceDefinition (from readFacedata)', definition, 'a compiled Face (it is compiled already: use it as it is)');
+  if (isFace(definition))
+    fail(
+      FN,
+      'definition',
+      'a FaceDefinition (from readFacedata)',
+      definition,
+      'a compiled Face (it is compiled already: use it as it is)',
+    );
   new Walk(themes).object(definition, 'definition', 'definition');
   return definition as FaceDefinition;
 }

@@ -1,7 +1,8 @@
 // Argument checks for the public functions, in one place, so every one of them refuses wrong
 // arguments the same way: a TypeError that names the function, the argument, what it expected
 // and what it got —
-//   renderSVG(face, emotionSet, options): face must be a Face from parseFacedata, compileFace or getDefaultFace; got null
+//   renderSVG(face, emotionSet, options): face must be a Face from parseFacedata, compileFace or getDefaultFace; got
+// null
 // A message is built only when a check fails: the checks themselves allocate nothing, so
 // computeTensions and applyTensions can run them every animation frame.
 import type { Face, Frame } from './types.js';
@@ -47,15 +48,23 @@ export function fail(fn: string, what: string, expected: string, got: unknown, g
 /** A value as a message shows it: short, and never the whole of a huge string. */
 export function describe(v: unknown): string {
   switch (typeof v) {
-    case 'string': return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
-    case 'number': case 'boolean': case 'undefined': return String(v);
-    case 'bigint': return `${v}n`;
-    case 'symbol': return 'a symbol';
-    case 'function': return 'a function';
+    case 'string':
+      return JSON.stringify(v.length > 40 ? v.slice(0, 40) + '…' : v);
+    case 'number':
+    case 'boolean':
+    case 'undefined':
+      return String(v);
+    case 'bigint':
+      return `${v}n`;
+    case 'symbol':
+      return 'a symbol';
+    case 'function':
+      return 'a function';
   }
   if (v === null) return 'null';
   if (Array.isArray(v)) return `an array of length ${v.length}`;
-  if (ArrayBuffer.isView(v) && 'length' in v) return `${article(v.constructor.name)} of length ${(v as unknown as ArrayLike<unknown>).length}`;
+  if (ArrayBuffer.isView(v) && 'length' in v)
+    return `${article(v.constructor.name)} of length ${(v as unknown as ArrayLike<unknown>).length}`;
   let name: unknown;
   try {
     name = (Object.getPrototypeOf(v) as { constructor?: { name?: unknown } } | null)?.constructor?.name;
@@ -73,8 +82,10 @@ function notAFace(v: unknown): string {
   if (v === null || typeof v !== 'object') return describe(v);
   try {
     const o = v as Record<string, unknown>;
-    if (Array.isArray(o.muscleGroups) && Array.isArray(o.features)) return 'a FaceDefinition (compileFace(definition) makes a Face of it)';
-    if ('channels' in o && 'muscles' in o) return 'an object shaped like a Face that compileFace did not make (a copy, or made by hand)';
+    if (Array.isArray(o.muscleGroups) && Array.isArray(o.features))
+      return 'a FaceDefinition (compileFace(definition) makes a Face of it)';
+    if ('channels' in o && 'muscles' in o)
+      return 'an object shaped like a Face that compileFace did not make (a copy, or made by hand)';
   } catch {
     // a Proxy or a getter that throws
   }
@@ -91,8 +102,15 @@ export function checkFace(fn: string, face: unknown, what = 'face'): asserts fac
 }
 
 /** A Float64Array of exactly `length` entries. */
-export function checkArray(fn: string, what: string, v: unknown, length: number, expected: string): asserts v is Float64Array {
-  if (!(v instanceof Float64Array) || v.length !== length) fail(fn, what, `a Float64Array of ${length} entries (${expected})`, v);
+export function checkArray(
+  fn: string,
+  what: string,
+  v: unknown,
+  length: number,
+  expected: string,
+): asserts v is Float64Array {
+  if (!(v instanceof Float64Array) || v.length !== length)
+    fail(fn, what, `a Float64Array of ${length} entries (${expected})`, v);
 }
 
 /** A frame made for `face`: by createFrame(face), or one with arrays of the face's sizes. */
@@ -102,20 +120,42 @@ export function checkFrame(fn: string, face: Face, frame: unknown, what = 'frame
   const owner = registry.frames.get(frame);
   if (owner !== undefined && owner !== face) fail(fn, what, expected, frame, 'a Frame made for another face');
   const f = frame as Frame;
-  const m2 = 2 * face.muscles.length, n2 = 2 * face.nodeCount, s = face.segments.length, f2 = 2 * face.fills.length;
-  if (!(f.tensions instanceof Float64Array) || f.tensions.length !== m2 || !(f.nodes instanceof Float64Array) || f.nodes.length !== n2
-    || !(f.mirrorNodes instanceof Float64Array) || f.mirrorNodes.length !== n2 || !(f.opacities instanceof Float64Array) || f.opacities.length !== s
-    || !(f.mirrorOpacities instanceof Float64Array) || f.mirrorOpacities.length !== s || !(f.fillOffsets instanceof Float64Array) || f.fillOffsets.length !== f2) {
+  const m2 = 2 * face.muscles.length,
+    n2 = 2 * face.nodeCount,
+    s = face.segments.length,
+    f2 = 2 * face.fills.length;
+  if (
+    !(f.tensions instanceof Float64Array) ||
+    f.tensions.length !== m2 ||
+    !(f.nodes instanceof Float64Array) ||
+    f.nodes.length !== n2 ||
+    !(f.mirrorNodes instanceof Float64Array) ||
+    f.mirrorNodes.length !== n2 ||
+    !(f.opacities instanceof Float64Array) ||
+    f.opacities.length !== s ||
+    !(f.mirrorOpacities instanceof Float64Array) ||
+    f.mirrorOpacities.length !== s ||
+    !(f.fillOffsets instanceof Float64Array) ||
+    f.fillOffsets.length !== f2
+  ) {
     fail(fn, what, expected, frame, frameShape(f, m2, n2, s, f2));
   }
 }
 
 function frameShape(f: Frame, m2: number, n2: number, s: number, f2: number): string {
   const wrong: string[] = [];
-  const want: [keyof Frame, number][] = [['tensions', m2], ['nodes', n2], ['mirrorNodes', n2], ['opacities', s], ['mirrorOpacities', s], ['fillOffsets', f2]];
+  const want: [keyof Frame, number][] = [
+    ['tensions', m2],
+    ['nodes', n2],
+    ['mirrorNodes', n2],
+    ['opacities', s],
+    ['mirrorOpacities', s],
+    ['fillOffsets', f2],
+  ];
   for (const [k, n] of want) {
     const a = f[k];
-    if (!(a instanceof Float64Array) || a.length !== n) wrong.push(`${k} is ${describe(a)}, this face needs ${n} entries`);
+    if (!(a instanceof Float64Array) || a.length !== n)
+      wrong.push(`${k} is ${describe(a)}, this face needs ${n} entries`);
   }
   return `a frame of another size or shape (${wrong.join('; ')})`;
 }
@@ -133,7 +173,13 @@ export function checkExaggeration(fn: string, k: unknown, what = 'options.exagge
 }
 
 /** An optional field of an options object: absent (undefined), or passing `ok`. */
-export function checkField(fn: string, options: object | undefined, field: string, ok: (v: unknown) => boolean, expected: string): void {
+export function checkField(
+  fn: string,
+  options: object | undefined,
+  field: string,
+  ok: (v: unknown) => boolean,
+  expected: string,
+): void {
   const v = (options as Readonly<Record<string, unknown>> | undefined)?.[field];
   if (v !== undefined && !ok(v)) fail(fn, `options.${field}`, expected, v);
 }
@@ -151,7 +197,10 @@ export const isObject = (v: unknown): boolean => v !== null && typeof v === 'obj
  * linear.
  */
 export const UNWRITABLE = /[\u0000-\u0008\u000b\u000c\u000e-\u001f\u007f-\u009f\ud800-\udfff\ufffe\uffff]/u;
-/** UNWRITABLE and tab, newline, carriage return: what a name (an id, written as an attribute) may not hold. One character class: linear. */
+/**
+ * UNWRITABLE and tab, newline, carriage return: what a name (an id, written as an attribute) may not hold. One
+ * character class: linear.
+ */
 export const CONTROL = /[\u0000-\u001f\u007f-\u009f\ud800-\udfff\ufffe\uffff]/u;
 
 /** The `urls` and `options` of loadFacedata (both entries). */
@@ -172,6 +221,11 @@ const isTimeout = (v: unknown): boolean => typeof v === 'number' && v >= 0;
 /** An AbortSignal, or one from another realm or a polyfill: what the loader uses of it. */
 const isSignal = (v: unknown): boolean => {
   const s = v as Partial<AbortSignal> | null;
-  return typeof s === 'object' && s !== null && typeof s.aborted === 'boolean' && typeof s.addEventListener === 'function' && typeof s.removeEventListener === 'function';
+  return (
+    typeof s === 'object' &&
+    s !== null &&
+    typeof s.aborted === 'boolean' &&
+    typeof s.addEventListener === 'function' &&
+    typeof s.removeEventListener === 'function'
+  );
 };
-

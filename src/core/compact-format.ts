@@ -6,14 +6,34 @@
 // network nor the XML parser, and the bundle stays small.
 import { DRAW_COMMANDS, POINT_COUNT, type SplineType } from '../facedata/types.js';
 import type {
-  ChannelValueDef, Color, DrawCommand, InfluenceDef, FaceDefinition, FeatureDef, FillDef, FillMuscleDef, MappingDef, MuscleGroupDef, NodeMuscleDef,
-  MorphDef, MorphMoveDef, OverlayDef, PointDef, SegmentDef, SourceLocation, SplineDef, UnderlayGroupDef,
+  ChannelValueDef,
+  Color,
+  DrawCommand,
+  InfluenceDef,
+  FaceDefinition,
+  FeatureDef,
+  FillDef,
+  FillMuscleDef,
+  MappingDef,
+  MuscleGroupDef,
+  NodeMuscleDef,
+  MorphDef,
+  MorphMoveDef,
+  OverlayDef,
+  PointDef,
+  SegmentDef,
+  SourceLocation,
+  SplineDef,
+  UnderlayGroupDef,
 } from '../facedata/types.js';
 
 export const SPLINE_TYPES = Object.keys(POINT_COUNT) as readonly SplineType[];
 
 /** Each drawing command's op and fields, in their compact order. */
-export const DRAW_OPS: readonly (readonly string[])[] = Object.entries(DRAW_COMMANDS).map(([op, fields]) => [op, ...fields]);
+export const DRAW_OPS: readonly (readonly string[])[] = Object.entries(DRAW_COMMANDS).map(([op, fields]) => [
+  op,
+  ...fields,
+]);
 
 /** The side of an influence or an expression entry: both, the face's left, its right. */
 export const SIDE_CODES = [undefined, 'left', 'right'] as const;
@@ -41,7 +61,16 @@ type CBrush = readonly [number, number, number, CColor, number];
  * [id, color, width, alpha, spline, [muscle, node (−1: all), weight, …], brush (0: none)?,
  * [muscle, mapping, true (keepsmall)?] (alpha mapping)?]. Muscles are indices in the face's muscle list.
  */
-type CSegment = readonly [string, CColor, number, number, CSpline, readonly number[], (CBrush | 0)?, (readonly [number, CMapping, true?])?];
+type CSegment = readonly [
+  string,
+  CColor,
+  number,
+  number,
+  CSpline,
+  readonly number[],
+  (CBrush | 0)?,
+  (readonly [number, CMapping, true?])?,
+];
 /** [[op (index in DRAW_OPS), its fields…, op, …], [muscle, weight, muscle, weight, …]?, id?] */
 type CFill = readonly [readonly (number | CColor)[], (readonly number[])?, string?];
 /** [flags (1 stroked, 2 filled, 4 mirrored, 8 static), zindex, segments, fills] */
@@ -69,27 +98,54 @@ type CStyle = readonly [string, string, number, readonly CFeature[], readonly Om
 /** The kinds of morph move, in their compact order. */
 export const MOVE_KINDS = ['node', 'muscle', 'fill', 'overlay', 'tension'] as const;
 
-/** What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files, actions, expressions, visemes?, morphs?, styles?]. */
+/**
+ * What scripts/default-face.mjs writes: [groups, features, emotions, overlays, underlays, files, actions, expressions,
+ * visemes?, morphs?, styles?].
+ */
 export type CompactDefinition = readonly [
-  readonly CGroup[], readonly CFeature[], readonly CEmotion[],
-  readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[], readonly Omit<UnderlayGroupDef, 'loc'>[], readonly string[],
-  readonly CAction[], readonly CExpression[], (readonly CViseme[])?, (readonly CMorph[])?, (readonly CStyle[])?,
+  readonly CGroup[],
+  readonly CFeature[],
+  readonly CEmotion[],
+  readonly Omit<OverlayDef, 'loc' | 'baseUrl'>[],
+  readonly Omit<UnderlayGroupDef, 'loc'>[],
+  readonly string[],
+  readonly CAction[],
+  readonly CExpression[],
+  (readonly CViseme[])?,
+  (readonly CMorph[])?,
+  (readonly CStyle[])?,
 ];
-
 
 /** Where the built-in face's parts come from, for any message that names a location. */
 const BUILT_IN: SourceLocation = Object.freeze({ file: 'built-in face', line: 0, column: 0 });
 
-/** The compact definition as a FaceDefinition, with a location on every part that has one; its morphs are left to expandMorphs (a face shown without an identity needs none). */
-export function expandDefinition([groups, features, emotions, overlays, underlays, files, actions, expressions, visemes = [], , styles]: CompactDefinition): FaceDefinition {
+/**
+ * The compact definition as a FaceDefinition, with a location on every part that has one; its morphs are left to
+ * expandMorphs (a face shown without an identity needs none).
+ */
+export function expandDefinition([
+  groups,
+  features,
+  emotions,
+  overlays,
+  underlays,
+  files,
+  actions,
+  expressions,
+  visemes = [],
+  ,
+  styles,
+]: CompactDefinition): FaceDefinition {
   const loc = BUILT_IN;
   const color = (c: CColor): Color => (typeof c === 'number' ? { rgb: c } : { rgb: c[0], theme: c[1] });
   const mapping = (m: CMapping): MappingDef => {
     if (m[0] === 0) return { type: 'sine', x0: m[1]!, x1: m[2]!, y0: m[3]!, y1: m[4]! };
     if (m[0] === 1) return { type: 'gauss', mean: m[1]!, variance: m[2]!, value: m[3]! };
     // 2: a value for each exponent from 1 up; 3: exponent, value pairs
-    const pairs = m[0] === 3, terms = [];
-    for (let i = 2; i < m.length; i += pairs ? 2 : 1) terms.push({ exponent: pairs ? m[i]! : i - 1, value: m[pairs ? i + 1 : i]! });
+    const pairs = m[0] === 3,
+      terms = [];
+    for (let i = 2; i < m.length; i += pairs ? 2 : 1)
+      terms.push({ exponent: pairs ? m[i]! : i - 1, value: m[pairs ? i + 1 : i]! });
     return { type: 'polynomial', x0: m[1]!, terms };
   };
   let nodes = 0;
@@ -103,20 +159,49 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
   };
 
   const muscleGroups: MuscleGroupDef[] = groups.map(([id, c, width, alpha, visible, zindex, muscles]) => ({
-    id, color: color(c), width, alpha, visible: visible === 1, zindex, loc,
+    id,
+    color: color(c),
+    width,
+    alpha,
+    visible: visible === 1,
+    zindex,
+    loc,
     muscles: muscles.map(([mid, initTension, s]) => ({ id: mid, group: id, initTension, spline: spline(s), loc })),
   }));
   const muscleList = muscleGroups.flatMap((g) => g.muscles);
-  const muscle = (i: number): { group: string; muscle: string } => ({ group: muscleList[i]!.group, muscle: muscleList[i]!.id });
+  const muscle = (i: number): { group: string; muscle: string } => ({
+    group: muscleList[i]!.group,
+    muscle: muscleList[i]!.id,
+  });
 
   const segment = ([id, c, width, alpha, s, nm, brush, alphaMapping]: CSegment): SegmentDef => {
     const muscles: NodeMuscleDef[] = [];
     for (let i = 0; i < nm.length; i += 3) {
-      muscles.push(nm[i + 1]! < 0 ? { ...muscle(nm[i]!), weight: nm[i + 2]! } : { ...muscle(nm[i]!), node: nm[i + 1]!, weight: nm[i + 2]! });
+      muscles.push(
+        nm[i + 1]! < 0
+          ? { ...muscle(nm[i]!), weight: nm[i + 2]! }
+          : { ...muscle(nm[i]!), node: nm[i + 1]!, weight: nm[i + 2]! },
+      );
     }
-    const def: { -readonly [K in keyof SegmentDef]: SegmentDef[K] } = { id, color: color(c), width, alpha, spline: spline(s), muscles, loc };
-    if (brush) def.brush = { startWidth: brush[0], maxWidth: brush[1], endWidth: brush[2], color: color(brush[3]), alpha: brush[4] };
-    if (alphaMapping) def.alphaMapping = { ...muscle(alphaMapping[0]), mapping: mapping(alphaMapping[1]), keepSmall: alphaMapping[2] };
+    const def: { -readonly [K in keyof SegmentDef]: SegmentDef[K] } = {
+      id,
+      color: color(c),
+      width,
+      alpha,
+      spline: spline(s),
+      muscles,
+      loc,
+    };
+    if (brush)
+      def.brush = {
+        startWidth: brush[0],
+        maxWidth: brush[1],
+        endWidth: brush[2],
+        color: color(brush[3]),
+        alpha: brush[4],
+      };
+    if (alphaMapping)
+      def.alphaMapping = { ...muscle(alphaMapping[0]), mapping: mapping(alphaMapping[1]), keepSmall: alphaMapping[2] };
     return def;
   };
   const fill = ([flat, m, id]: CFill): FillDef => {
@@ -132,15 +217,27 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     return { ...(id && { id }), commands, muscles, loc };
   };
   const feature = ([flags, zindex, segments, fills]: CFeature): FeatureDef => ({
-    stroked: (flags & 1) > 0, filled: (flags & 2) > 0, mirrored: (flags & 4) > 0, static: (flags & 8) > 0,
-    zindex, segments: segments.map(segment), fills: fills.map(fill), loc,
+    stroked: (flags & 1) > 0,
+    filled: (flags & 2) > 0,
+    mirrored: (flags & 4) > 0,
+    static: (flags & 8) > 0,
+    zindex,
+    segments: segments.map(segment),
+    fills: fills.map(fill),
+    loc,
   });
   const featureDefs = features.map(feature);
   const influences = (flat: CInfluences): InfluenceDef[] => {
     const out: InfluenceDef[] = [];
     for (let i = 0; i < flat.length; i += 4) {
       const side = SIDE_CODES[flat[i + 3] as number];
-      out.push({ ...muscle(flat[i] as number), priority: flat[i + 1] as number, mapping: mapping(flat[i + 2] as CMapping), ...(side && { side }), loc });
+      out.push({
+        ...muscle(flat[i] as number),
+        priority: flat[i + 1] as number,
+        mapping: mapping(flat[i + 2] as CMapping),
+        ...(side && { side }),
+        loc,
+      });
     }
     return out;
   };
@@ -163,26 +260,47 @@ export function expandDefinition([groups, features, emotions, overlays, underlay
     overlays: overlays.map((o) => ({ ...o, loc })),
     underlays: underlays.map((u) => ({ ...u, loc })),
     // Styles last: their nodes are numbered after the features'.
-    ...(styles?.[0] && { styles: styles.map(([kind, id, isDefault, f, o]) => ({ kind, id, isDefault: isDefault === 1, features: f.map(feature), overlays: o.map((x) => ({ ...x, loc })), loc })) }),
+    ...(styles?.[0] && {
+      styles: styles.map(([kind, id, isDefault, f, o]) => ({
+        kind,
+        id,
+        isDefault: isDefault === 1,
+        features: f.map(feature),
+        overlays: o.map((x) => ({ ...x, loc })),
+        loc,
+      })),
+    }),
     files,
   };
 }
 
-
 /** Move fields after the kind, by kind (MOVE_KINDS); `muscle` is an index in the face's muscle list. */
-const MOVE_FIELDS = [['segment', 'node', 'dx', 'dy'], ['muscle', 'point', 'dx', 'dy'], ['fill', 'dx', 'dy', 'grow'], ['overlay', 'dx', 'dy', 'dwidth', 'dheight'], ['muscle', 'value']];
+const MOVE_FIELDS = [
+  ['segment', 'node', 'dx', 'dy'],
+  ['muscle', 'point', 'dx', 'dy'],
+  ['fill', 'dx', 'dy', 'grow'],
+  ['overlay', 'dx', 'dy', 'dwidth', 'dheight'],
+  ['muscle', 'value'],
+];
 
-/** The compact definition's morphs (none: undefined), apart from expandDefinition so that the light entry, which shows faces without identities, does not carry their decoder. */
+/**
+ * The compact definition's morphs (none: undefined), apart from expandDefinition so that the light entry, which shows
+ * faces without identities, does not carry their decoder.
+ */
 export function expandMorphs(compact: CompactDefinition): MorphDef[] | undefined {
   const muscles = compact[0].flatMap((g) => g[6].map((m) => m[0]));
-  return compact[9]?.[0] && compact[9].map(([id, min, max, flat]) => {
-    const moves: MorphMoveDef[] = [];
-    for (let i = 0; i < flat.length;) {
-      const k = flat[i++] as number, move: Record<string, unknown> = { kind: MOVE_KINDS[k] };
-      for (const f of MOVE_FIELDS[k]!) move[f] = f === 'muscle' ? muscles[flat[i++] as number] : flat[i++];
-      if (move.point === -1) delete move.point;
-      moves.push(move as unknown as MorphMoveDef);
-    }
-    return { id, min, max, moves, loc: BUILT_IN };
-  });
+  return (
+    compact[9]?.[0] &&
+    compact[9].map(([id, min, max, flat]) => {
+      const moves: MorphMoveDef[] = [];
+      for (let i = 0; i < flat.length;) {
+        const k = flat[i++] as number,
+          move: Record<string, unknown> = { kind: MOVE_KINDS[k] };
+        for (const f of MOVE_FIELDS[k]!) move[f] = f === 'muscle' ? muscles[flat[i++] as number] : flat[i++];
+        if (move.point === -1) delete move.point;
+        moves.push(move as unknown as MorphMoveDef);
+      }
+      return { id, min, max, moves, loc: BUILT_IN };
+    })
+  );
 }

@@ -3,9 +3,28 @@
 // applyTensions write into a Frame and allocate nothing, so a live face can run them every
 // animation frame; `evaluate` wraps them and returns plain JSON. Each exported function checks
 // its arguments (check.ts) and then runs an unchecked one, which the others share.
-import { type EmotionSet, type EvaluateOptions, type Face, type Frame, type Geometry, type MuscleGeometry, type SegmentGeometry, type Vec2, LEFT, MIDLINE } from './types.js';
+import {
+  type EmotionSet,
+  type EvaluateOptions,
+  type Face,
+  type Frame,
+  type Geometry,
+  type MuscleGeometry,
+  type SegmentGeometry,
+  type Vec2,
+  LEFT,
+  MIDLINE,
+} from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
-import { checkArray, checkExaggeration, checkFace, checkFrame, checkOptions, describe, registerFrame } from './check.js';
+import {
+  checkArray,
+  checkExaggeration,
+  checkFace,
+  checkFrame,
+  checkOptions,
+  describe,
+  registerFrame,
+} from './check.js';
 import { isSideKey } from '../facedata/emotion-syntax.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
@@ -34,7 +53,8 @@ export function newFrame(face: Face): Frame {
 /** What the face knows, for messages. */
 function known(face: Face): string {
   const parts = [`emotions ${face.emotions.join(', ') || '(none)'}`];
-  for (const k of ['actions', 'visemes', 'expressions'] as const) if (face[k].length) parts.push(`${k} ${face[k].join(', ')}`);
+  for (const k of ['actions', 'visemes', 'expressions'] as const)
+    if (face[k].length) parts.push(`${k} ${face[k].join(', ')}`);
   return `This face knows: ${parts.join('; ')} (any emotion, action or viseme also as NAME.left / NAME.right)`;
 }
 
@@ -79,12 +99,16 @@ export function emotionValues(face: Face, set: EmotionSet, out?: Float64Array): 
 export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: string): Float64Array {
   const p = fn === '' ? '' : `${fn}: `;
   if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
-    throw new TypeError(`${p}An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`);
+    throw new TypeError(
+      `${p}An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`,
+    );
   }
-  const c = face.channels.length, index = face.channelIndex;
+  const c = face.channels.length,
+    index = face.channelIndex;
   const keys = Object.keys(set);
   // Check everything before the first write, so a bad entry changes nothing.
-  let expressions = false, sides = false;
+  let expressions = false,
+    sides = false;
   for (let k = 0; k < keys.length; k++) {
     const name = keys[k]!;
     checkValue(face, name, set[name], p);
@@ -93,7 +117,10 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
     else if (isKnownName(face, name)) sides = true;
     else {
       const dot = name.lastIndexOf('.');
-      const what = dot > 0 && face.expressionValues.has(name.slice(0, dot)) ? `Unknown name "${name}": an expression has no sides` : `Unknown emotion "${name}"`;
+      const what =
+        dot > 0 && face.expressionValues.has(name.slice(0, dot))
+          ? `Unknown name "${name}": an expression has no sides`
+          : `Unknown emotion "${name}"`;
       throw new TypeError(`${p}${what}. ${known(face)}`);
     }
   }
@@ -121,7 +148,8 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
 }
 
 function checkValue(face: Face, name: string, v: unknown, p: string): void {
-  if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${p}"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
+  if (typeof v !== 'number' || !Number.isFinite(v))
+    throw new TypeError(`${p}"${name}" needs a finite number in [0, 1]; got ${describe(v)}. ${known(face)}`);
 }
 
 /**
@@ -150,7 +178,8 @@ export function tensionsOf(face: Face, values: Float64Array, out: Float64Array, 
   // How far past full intensity: the largest k·v, less the stronger a second channel is, and
   // not at all once it reaches half (a blend of strong channels is already the face's
   // strongest, and pushing it on folds the lips).
-  let first = 0, second = 0;
+  let first = 0,
+    second = 0;
   const c = face.channels.length;
   for (let i = 0; i < values.length; i++) {
     const u = exaggeration * values[i]!;
@@ -158,17 +187,24 @@ export function tensionsOf(face: Face, values: Float64Array, out: Float64Array, 
   }
   for (let i = 0; i < c; i++) {
     const u = exaggeration * Math.max(values[i]!, values[c + i]!);
-    if (u > first) { second = first; first = u; } else if (u > second) second = u;
+    if (u > first) {
+      second = first;
+      first = u;
+    } else if (u > second) second = u;
   }
   const beyond = first > 1 && second < 0.5 ? 1 + (first - 1) * (1 - 2 * second) : 1;
   blendTensions(face, scaled, out);
   if (beyond > 1) {
-    const muscles = face.muscles, m = muscles.length;
+    const muscles = face.muscles,
+      m = muscles.length;
     for (let side = 0; side < 2; side++) {
       for (let i = 0; i < m; i++) {
-        const muscle = muscles[i]!, t = out[side * m + i]!, rest = muscle.initTension;
+        const muscle = muscles[i]!,
+          t = out[side * m + i]!,
+          rest = muscle.initTension;
         // Past full intensity a muscle goes no further than any of its channels takes it.
-        const lo = t < muscle.range[0] ? t : muscle.range[0], hi = t > muscle.range[1] ? t : muscle.range[1];
+        const lo = t < muscle.range[0] ? t : muscle.range[0],
+          hi = t > muscle.range[1] ? t : muscle.range[1];
         const e = rest + beyond * (t - rest);
         out[side * m + i] = e < lo ? lo : e > hi ? hi : e;
       }
@@ -180,27 +216,52 @@ const scaledCache = new WeakMap<Face, Float64Array>();
 
 function blendTensions(face: Face, values: Float64Array, out: Float64Array): Float64Array {
   const muscles = face.muscles;
-  const m = muscles.length, c = face.channels.length, speech = c - face.visemes.length;
+  const m = muscles.length,
+    c = face.channels.length,
+    speech = c - face.visemes.length;
   let same = true;
-  for (let i = 0; i < c; i++) if (values[i] !== values[c + i]) { same = false; break; }
+  for (let i = 0; i < c; i++)
+    if (values[i] !== values[c + i]) {
+      same = false;
+      break;
+    }
   for (let side = 0; side < 2; side++) {
-    const vo = side * c, mask = side === LEFT ? 1 : 2;
+    const vo = side * c,
+      mask = side === LEFT ? 1 : 2;
     for (let i = 0; i < m; i++) {
       const muscle = muscles[i]!;
       // Both sides alike: the right side's tension is the left's (unless a one-sided influence pulls it).
-      if (side === 1 && same && !muscle.oneSided) { out[m + i] = out[i]!; continue; }
+      if (side === 1 && same && !muscle.oneSided) {
+        out[m + i] = out[i]!;
+        continue;
+      }
       // Visemes act on a muscle as one influence, their mappings summed (a mouth between two
       // shapes is between them, not half of each), at most one viseme's worth.
-      let num = 0, den = 0, vw = 0, vy = 0, vv = 0;
+      let num = 0,
+        den = 0,
+        vw = 0,
+        vy = 0,
+        vv = 0;
       for (const inf of muscle.influences) {
         if ((inf.sides & mask) === 0) continue;
         const v = values[vo + inf.channel]!;
         if (v > 0) {
-          const w = v * inf.priority, y = evaluateMapping(inf.mapping, v);
-          if (inf.channel < speech) { num += w * y; den += w; } else { vw += w; vy += y; vv += v; }
+          const w = v * inf.priority,
+            y = evaluateMapping(inf.mapping, v);
+          if (inf.channel < speech) {
+            num += w * y;
+            den += w;
+          } else {
+            vw += w;
+            vy += y;
+            vv += v;
+          }
         }
       }
-      if (vv > 1) { vw /= vv; vy /= vv; }
+      if (vv > 1) {
+        vw /= vv;
+        vy /= vv;
+      }
       num += vw * vy;
       den += vw;
       out[side * m + i] = muscle.initTension + (den > 0 ? num / den : 0);
@@ -229,7 +290,11 @@ export function applyFrame(face: Face, frame: Frame): Frame {
   const { tensions, nodes, mirrorNodes, opacities, mirrorOpacities, fillOffsets } = frame;
   const m = f.muscles.length;
   let symmetric = true;
-  for (let i = 0; i < m; i++) if (tensions[i] !== tensions[m + i]) { symmetric = false; break; }
+  for (let i = 0; i < m; i++)
+    if (tensions[i] !== tensions[m + i]) {
+      symmetric = false;
+      break;
+    }
   frame.symmetric = symmetric;
   // Each muscle's displacement from its rest point, once per muscle and side: [left…, right…].
   const disp = displacement(f, tensions, symmetric);
@@ -259,7 +324,10 @@ export function applyFrame(face: Face, frame: Frame): Frame {
     const a = seg.alphaMuscle;
     const own = seg.side === MIDLINE ? 0.5 * (tensions[a]! + tensions[m + a]!) : tensions[seg.side * m + a]!;
     opacities[s] = clamp01(evaluateMapping(seg.alphaMapping!, own));
-    mirrorOpacities[s] = symmetric || seg.side === MIDLINE ? opacities[s]! : clamp01(evaluateMapping(seg.alphaMapping!, tensions[(1 - seg.side) * m + a]!));
+    mirrorOpacities[s] =
+      symmetric || seg.side === MIDLINE
+        ? opacities[s]!
+        : clamp01(evaluateMapping(seg.alphaMapping!, tensions[(1 - seg.side) * m + a]!));
   }
   // A fill is drawn once for both halves: it moves by the mean of the two sides, never
   // reflected, so in a mirrored feature both copies (both irises) move the same way on screen.
@@ -267,9 +335,11 @@ export function applyFrame(face: Face, frame: Frame): Frame {
   const fills = f.fills;
   for (let i = 0; i < fills.length; i++) {
     const { muscles: fm, weights } = fills[i]!;
-    let x = 0, y = 0;
+    let x = 0,
+      y = 0;
     for (let j = 0; j < fm.length; j++) {
-      const k = 2 * fm[j]!, w = 0.5 * weights[j]!;
+      const k = 2 * fm[j]!,
+        w = 0.5 * weights[j]!;
       x += w * (disp[k]! + disp[r + k]!);
       y += w * (disp[k + 1]! + disp[r + k + 1]!);
     }
@@ -285,13 +355,17 @@ export function applyFrame(face: Face, frame: Frame): Frame {
  */
 function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean, out: Float64Array): void {
   const { start, muscle, weight } = f.nodeMuscles;
-  const init = f.initialNodes, sides = f.nodeSides, count = f.nodeCount;
+  const init = f.initialNodes,
+    sides = f.nodeSides,
+    count = f.nodeCount;
   if (r === 0) {
     // Both sides alike: one displacement per muscle for every node.
     for (let n = 0; n < count; n++) {
-      let x = init[2 * n]!, y = init[2 * n + 1]!;
+      let x = init[2 * n]!,
+        y = init[2 * n + 1]!;
       for (let k = start[n]!, end = start[n + 1]!; k < end; k++) {
-        const d = 2 * muscle[k]!, w = weight[k]!;
+        const d = 2 * muscle[k]!,
+          w = weight[k]!;
         x += w * disp[d]!;
         y += w * disp[d + 1]!;
       }
@@ -305,18 +379,21 @@ function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean
   const list = flip ? f.mirrorNodeList : null;
   for (let j = 0, end = list ? list.length : count; j < end; j++) {
     const n = list ? list[j]! : j;
-    let x = init[2 * n]!, y = init[2 * n + 1]!;
+    let x = init[2 * n]!,
+      y = init[2 * n + 1]!;
     const side = sides[n]!;
     if (side !== MIDLINE) {
       const o = (side === LEFT) !== flip ? 0 : r;
       for (let k = start[n]!, e = start[n + 1]!; k < e; k++) {
-        const d = o + 2 * muscle[k]!, w = weight[k]!;
+        const d = o + 2 * muscle[k]!,
+          w = weight[k]!;
         x += w * disp[d]!;
         y += w * disp[d + 1]!;
       }
     } else {
       for (let k = start[n]!, e = start[n + 1]!; k < e; k++) {
-        const d = 2 * muscle[k]!, w = 0.5 * weight[k]!;
+        const d = 2 * muscle[k]!,
+          w = 0.5 * weight[k]!;
         x += w * (disp[d]! + disp[r + d]!);
         y += w * (disp[d + 1]! + disp[r + d + 1]!);
       }
@@ -345,7 +422,10 @@ function displacement(face: Face, tensions: Float64Array, symmetric: boolean): F
 
 const valuesCache = new WeakMap<Face, Float64Array<ArrayBuffer>>();
 
-/** A face's buffer of channel values, for unchecked callers that read a set and use it at once (evaluateInto, FaceState). */
+/**
+ * A face's buffer of channel values, for unchecked callers that read a set and use it at once (evaluateInto,
+ * FaceState).
+ */
 export function valuesBuffer(face: Face): Float64Array {
   let values = valuesCache.get(face);
   if (!values) valuesCache.set(face, (values = new Float64Array(face.channels.length * 2)));
@@ -390,8 +470,10 @@ function points(nodes: Float64Array, list: Int32Array): Vec2[] {
 
 /** The tension of muscle i on the side it is drawn on (on the midline: the mean of both sides). */
 export function drawnTension(face: Face, frame: Frame, i: number): number {
-  const m = face.muscles.length, side = face.muscles[i]!.side;
-  const l = frame.tensions[i]!, r = frame.tensions[m + i]!;
+  const m = face.muscles.length,
+    side = face.muscles[i]!.side;
+  const l = frame.tensions[i]!,
+    r = frame.tensions[m + i]!;
   return side === MIDLINE ? 0.5 * (l + r) : side === LEFT ? l : r;
 }
 
@@ -409,9 +491,13 @@ function geometry(face: Face, frame: Frame): Geometry {
   const muscles: Geometry['muscles'] = {};
   for (let i = 0; i < m; i++) {
     const mu = face.muscles[i]!;
-    const l = tensions[i]!, r = tensions[m + i]!;
+    const l = tensions[i]!,
+      r = tensions[m + i]!;
     const tension = drawnTension(face, frame, i);
-    const g: { -readonly [K in keyof MuscleGeometry]: MuscleGeometry[K] } = { tension, point: musclePoint(face, i, tension) };
+    const g: { -readonly [K in keyof MuscleGeometry]: MuscleGeometry[K] } = {
+      tension,
+      point: musclePoint(face, i, tension),
+    };
     if (l !== r && mu.side !== MIDLINE) {
       const other = mu.side === LEFT ? r : l;
       g.mirror = { tension: other, point: musclePoint(face, i, other, -1) };
@@ -421,10 +507,15 @@ function geometry(face: Face, frame: Frame): Geometry {
   const segments: Geometry['segments'] = {};
   for (let i = 0; i < face.segments.length; i++) {
     const s = face.segments[i]!;
-    const g: { -readonly [K in keyof SegmentGeometry]: SegmentGeometry[K] } = { points: points(nodes, s.nodes), opacity: opacities[i]! };
+    const g: { -readonly [K in keyof SegmentGeometry]: SegmentGeometry[K] } = {
+      points: points(nodes, s.nodes),
+      opacity: opacities[i]!,
+    };
     if (!frame.symmetric && face.features[s.feature]!.mirrored) {
       const mirror = { points: points(mirrorNodes, s.nodes), opacity: mirrorOpacities[i]! };
-      const same = mirror.opacity === g.opacity && mirror.points.every(([x, y], k) => x === -g.points[k]![0] && y === g.points[k]![1]);
+      const same =
+        mirror.opacity === g.opacity &&
+        mirror.points.every(([x, y], k) => x === -g.points[k]![0] && y === g.points[k]![1]);
       if (!same) g.mirror = mirror;
     }
     segments[s.id] = g;

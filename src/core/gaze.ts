@@ -11,15 +11,19 @@ export const GAZE_ACTIONS = ['AU61', 'AU62', 'AU63', 'AU64'] as const;
 
 /** The gaze direction (x, y), each clamped to −1…1, as channel values; only the non-zero ones. */
 export function gazeSet(x: number, y: number): Record<string, number> {
-  const cx = x < -1 ? -1 : x > 1 ? 1 : x, cy = y < -1 ? -1 : y > 1 ? 1 : y;
+  const cx = x < -1 ? -1 : x > 1 ? 1 : x,
+    cy = y < -1 ? -1 : y > 1 ? 1 : y;
   const out: Record<string, number> = {};
-  if (cx > 0) out.AU61 = cx; else if (cx < 0) out.AU62 = -cx;
-  if (cy > 0) out.AU63 = cy; else if (cy < 0) out.AU64 = -cy;
+  if (cx > 0) out.AU61 = cx;
+  else if (cx < 0) out.AU62 = -cx;
+  if (cy > 0) out.AU63 = cy;
+  else if (cy < 0) out.AU64 = -cy;
   return out;
 }
 
 /** Whether a face has gaze: all four gaze actions. */
-export const hasGaze = (face: { readonly actions: readonly string[] }): boolean => GAZE_ACTIONS.every((a) => face.actions.includes(a));
+export const hasGaze = (face: { readonly actions: readonly string[] }): boolean =>
+  GAZE_ACTIONS.every((a) => face.actions.includes(a));
 
 /** Where a face's eyes are on the page (CSS px, client coordinates), and how far its gaze reaches: one box width. */
 export interface Eyes {
@@ -32,7 +36,11 @@ export interface Eyes {
  * The eyes of a face whose `bounds` (face units) are fitted, centred with proportions kept, into
  * `box` (client coordinates): on the face's middle line at height `eyeY` (NaN: the box's middle).
  */
-export function eyesIn(bounds: { readonly x: number; readonly y: number; readonly width: number; readonly height: number }, box: { readonly left: number; readonly top: number; readonly width: number; readonly height: number }, eyeY: number): Eyes {
+export function eyesIn(
+  bounds: { readonly x: number; readonly y: number; readonly width: number; readonly height: number },
+  box: { readonly left: number; readonly top: number; readonly width: number; readonly height: number },
+  eyeY: number,
+): Eyes {
   const s = Math.min(box.width / bounds.width, box.height / bounds.height) || 1;
   return {
     x: box.left + box.width / 2 - (bounds.x + bounds.width / 2) * s,
@@ -46,13 +54,17 @@ export function eyesIn(bounds: { readonly x: number; readonly y: number; readonl
  * (px, py): each axis saturating, d / √(d² + reach²), so a point one reach away gives 0.71.
  */
 export function gazeTowards(eyes: Eyes, px: number, py: number): [number, number] {
-  const dx = px - eyes.x, dy = eyes.y - py;
+  const dx = px - eyes.x,
+    dy = eyes.y - py;
   return [dx / Math.hypot(dx, eyes.reach), dy / Math.hypot(dy, eyes.reach)];
 }
 
 const eyeLines = new WeakMap<Face, number>();
 
-/** The height of the eyes in face units: the mean of the lids' nodes (what AU45 moves) as `frame` shows them, once per face; NaN for a face without AU45. */
+/**
+ * The height of the eyes in face units: the mean of the lids' nodes (what AU45 moves) as `frame` shows them, once per
+ * face; NaN for a face without AU45.
+ */
 export function eyeLine(face: Face, frame: Frame): number {
   let y = eyeLines.get(face);
   if (y !== undefined) return y;
@@ -61,7 +73,8 @@ export function eyeLine(face: Face, frame: Frame): number {
   const lids = new Set<number>();
   face.muscles.forEach((m, i) => m.influences.some((inf) => inf.channel === blink) && lids.add(i));
   const { start, muscle } = f.nodeMuscles;
-  let sum = 0, n = 0;
+  let sum = 0,
+    n = 0;
   for (let node = 0; node < f.nodeCount; node++) {
     for (let k = start[node]!; k < start[node + 1]!; k++) {
       if (lids.has(muscle[k]!)) {

@@ -60,11 +60,14 @@ export function maxGap(upper: readonly Vec2[], lower: readonly Vec2[]): number {
  */
 export function minGap(upper: readonly Vec2[], lower: readonly Vec2[]): number {
   const xs = upper.map((p) => p[0]);
-  const lo = Math.min(...xs), hi = Math.max(...xs), margin = 0.05 * (hi - lo);
+  const lo = Math.min(...xs),
+    hi = Math.max(...xs),
+    margin = 0.05 * (hi - lo);
   let gap = Infinity;
   for (let i = 0; i <= 40; i++) {
     const x = lo + margin + ((hi - lo - 2 * margin) * i) / 40;
-    const yu = yAt(upper, x), yl = yAt(lower, x);
+    const yu = yAt(upper, x),
+      yl = yAt(lower, x);
     if (yu !== undefined && yl !== undefined) gap = Math.min(gap, yl - yu);
   }
   return gap;
@@ -74,16 +77,26 @@ export function minGap(upper: readonly Vec2[], lower: readonly Vec2[]): number {
 export function insidePolygon(polygon: readonly Vec2[], [x, y]: Vec2): boolean {
   let inside = false;
   for (let i = 0, j = polygon.length - 1; i < polygon.length; j = i++) {
-    const [xi, yi] = polygon[i]!, [xj, yj] = polygon[j]!;
+    const [xi, yi] = polygon[i]!,
+      [xj, yj] = polygon[j]!;
     if (yi > y !== yj > y && x < ((xj - xi) * (y - yi)) / (yj - yi) + xi) inside = !inside;
   }
   return inside;
 }
 
 /** The head outline of a mirrored face (both halves) as a polygon, from its neutral segments. */
-export function headPolygon(points: (id: string) => readonly Vec2[], ids: readonly string[] = ['head_crown', 'head_cheek', 'head_jaw']): Vec2[] {
+export function headPolygon(
+  points: (id: string) => readonly Vec2[],
+  ids: readonly string[] = ['head_crown', 'head_cheek', 'head_jaw'],
+): Vec2[] {
   const half = ids.flatMap((id) => sample(points(id), 24));
-  return [...half, ...half.slice().reverse().map(([x, y]): Vec2 => [-x, y])];
+  return [
+    ...half,
+    ...half
+      .slice()
+      .reverse()
+      .map(([x, y]): Vec2 => [-x, y]),
+  ];
 }
 
 // ------------------------------------------------------------------------------------- halves
@@ -97,11 +110,14 @@ export function half(g: Geometry, id: string, side: Half): { points: Vec2[]; opa
   const s = g.segments[id];
   if (!s) throw new Error(`no segment ${id}`);
   if (side === 'right') return { points: s.points, opacity: s.opacity };
-  return s.mirror ? { points: s.mirror.points, opacity: s.mirror.opacity } : { points: reflect(s.points), opacity: s.opacity };
+  return s.mirror
+    ? { points: s.mirror.points, opacity: s.mirror.opacity }
+    : { points: reflect(s.points), opacity: s.opacity };
 }
 
 /** A half as if it were the defined one (x < 0), so that one set of rules checks both. */
-export const asDefined = (g: Geometry, id: string, side: Half): Vec2[] => (side === 'right' ? half(g, id, side).points : reflect(half(g, id, side).points));
+export const asDefined = (g: Geometry, id: string, side: Half): Vec2[] =>
+  side === 'right' ? half(g, id, side).points : reflect(half(g, id, side).points);
 
 // -------------------------------------------------------------------------------------- rules
 
@@ -151,7 +167,11 @@ export interface Iris {
  * the largest circle whose centre lies inside that half's eye at rest. Missing for a half whose
  * eye has no circle in it (a face drawn another way has no iris rule).
  */
-export function findIrises(face: Face, neutral: Geometry, lids: readonly [string, string]): Partial<Record<Half, Iris>> {
+export function findIrises(
+  face: Face,
+  neutral: Geometry,
+  lids: readonly [string, string],
+): Partial<Record<Half, Iris>> {
   const seg = face.segments.find((s) => s.id === lids[0]);
   const out: Partial<Record<Half, Iris>> = {};
   if (!seg) return out;
@@ -185,12 +205,19 @@ export interface EyeLids {
  */
 export function pupilOutside(now: EyeLids, rest: EyeLids, pupil: Vec2, radius: number): string | undefined {
   const xs = now.upper.map((p) => p[0]);
-  const lo = Math.min(...xs), hi = Math.max(...xs), [x, y] = pupil;
+  const lo = Math.min(...xs),
+    hi = Math.max(...xs),
+    [x, y] = pupil;
   if (x < lo + radius || x > hi - radius) return 'beyond the eye corner';
-  let top = Infinity, bottom = -Infinity;
+  let top = Infinity,
+    bottom = -Infinity;
   for (const eye of [now, rest]) {
-    const yu = yAt(eye.upper, x), yl = yAt(eye.lower, x);
-    if (yu !== undefined && yl !== undefined && yl > yu) { top = Math.min(top, yu); bottom = Math.max(bottom, yl); }
+    const yu = yAt(eye.upper, x),
+      yl = yAt(eye.lower, x);
+    if (yu !== undefined && yl !== undefined && yl > yu) {
+      top = Math.min(top, yu);
+      bottom = Math.max(bottom, yl);
+    }
   }
   if (y < top) return 'above the upper lid';
   if (y > bottom) return 'below the lower lid';
@@ -218,16 +245,26 @@ export function ruleChecker(face: Face, segments: RuleSegments = BUILT_IN_SEGMEN
   const brow = lids && isCubic(segments.brow);
   const lips = segments.lips.every(isCubic);
   const edge = lips && byId.has(segments.lowerLipEdge);
-  const head = segments.head.length > 0 && segments.head.every(isCubic)
-    ? headPolygon((id) => neutral.segments[id]!.points, segments.head) : undefined;
+  const head =
+    segments.head.length > 0 && segments.head.every(isCubic)
+      ? headPolygon((id) => neutral.segments[id]!.points, segments.head)
+      : undefined;
   const moving = ids.filter((id) => !isStatic(id) && !segments.head.includes(id));
   const irises = lids ? findIrises(face, neutral, segments.lids) : {};
-  const eyeAt = (g: Geometry, side: Half): EyeLids => ({ upper: sample(asDefined(g, segments.lids[0], side)), lower: sample(asDefined(g, segments.lids[1], side)).reverse() });
-  const restingEyes = { right: lids ? eyeAt(neutral, 'right') : undefined, left: lids ? eyeAt(neutral, 'left') : undefined };
+  const eyeAt = (g: Geometry, side: Half): EyeLids => ({
+    upper: sample(asDefined(g, segments.lids[0], side)),
+    lower: sample(asDefined(g, segments.lids[1], side)).reverse(),
+  });
+  const restingEyes = {
+    right: lids ? eyeAt(neutral, 'right') : undefined,
+    left: lids ? eyeAt(neutral, 'left') : undefined,
+  };
   /** Mirrored segments that end on the midline: [id, end node, its neighbouring control point]. */
   const midlineEnds: [string, number, number][] = face.segments.flatMap((s): [string, number, number][] => {
     if (!mirrored(s.id) || s.type === 'line' || isStatic(s.id)) return [];
-    const p = neutral.segments[s.id]!.points, last = p.length - 1, joiner = s.type === 'joiner';
+    const p = neutral.segments[s.id]!.points,
+      last = p.length - 1,
+      joiner = s.type === 'joiner';
     const out: [string, number, number][] = [];
     if (p[0]![0] === 0) out.push([s.id, 0, joiner ? 2 : 1]);
     if (p[last]![0] === 0) out.push([s.id, last, joiner ? 3 : last - 1]);
@@ -238,22 +275,26 @@ export function ruleChecker(face: Face, segments: RuleSegments = BUILT_IN_SEGMEN
     const out: string[] = [];
     for (const side of ['right', 'left'] as const) {
       if (lids) {
-        const upper = sample(asDefined(g, segments.lids[0], side)), lower = sample(asDefined(g, segments.lids[1], side)).reverse();
+        const upper = sample(asDefined(g, segments.lids[0], side)),
+          lower = sample(asDefined(g, segments.lids[1], side)).reverse();
         if (!monotonicX(upper) || !monotonicX(lower)) out.push(`${side}: a lid folds over`);
         const gap = minGap(upper, lower);
         if (gap < -0.01) out.push(`${side}: lids cross (${gap.toFixed(2)})`);
-        if (brow && !(minGap(sample(asDefined(g, segments.brow, side)).reverse(), upper) > 4)) out.push(`${side}: brow on the lid`);
+        if (brow && !(minGap(sample(asDefined(g, segments.brow, side)).reverse(), upper) > 4))
+          out.push(`${side}: brow on the lid`);
         // the pupil stays in the eye: the fill's offset is on screen, the lids here as defined
         const iris = irises[side];
         if (iris) {
-          const [ox, oy] = g.fills[iris.fill]!.offset, sx = side === 'right' ? 1 : -1;
+          const [ox, oy] = g.fills[iris.fill]!.offset,
+            sx = side === 'right' ? 1 : -1;
           const pupil: Vec2 = [sx * (iris.x + ox), iris.y + oy];
           const where = pupilOutside({ upper, lower }, restingEyes[side]!, pupil, iris.radius);
           if (where) out.push(`${side}: the pupil at ${fmt([iris.x + ox, iris.y + oy])} is ${where}`);
         }
       }
       if (lips) {
-        const lipU = sample(asDefined(g, segments.lips[0], side)), lipL = sample(asDefined(g, segments.lips[1], side)).reverse();
+        const lipU = sample(asDefined(g, segments.lips[0], side)),
+          lipL = sample(asDefined(g, segments.lips[1], side)).reverse();
         if (!monotonicX(lipU) || !monotonicX(lipL)) out.push(`${side}: a lip folds over`);
         const gap = minGap(lipU, lipL);
         if (gap < -0.5) out.push(`${side}: lips cross (${gap.toFixed(2)})`);
@@ -262,42 +303,59 @@ export function ruleChecker(face: Face, segments: RuleSegments = BUILT_IN_SEGMEN
           const inner = sample(asDefined(g, segments.lips[1], side));
           for (const p of asDefined(g, segments.lowerLipEdge, side)) {
             const y = yAt(inner, p[0]);
-            if (y !== undefined && p[1] < y + 3) out.push(`${side}: the lower lip's outer edge at ${fmt(p)} meets its inner edge`);
+            if (y !== undefined && p[1] < y + 3)
+              out.push(`${side}: the lower lip's outer edge at ${fmt(p)} meets its inner edge`);
           }
         }
       }
       if (head) {
         for (const id of moving) {
-          for (const p of half(g, id, side).points) if (!insidePolygon(head, p)) out.push(`${side}: ${id} leaves the head at ${fmt(p)}`);
+          for (const p of half(g, id, side).points)
+            if (!insidePolygon(head, p)) out.push(`${side}: ${id} leaves the head at ${fmt(p)}`);
         }
       }
     }
     // the halves meet on the midline: the end stays on x = 0, both halves share it, and it lies
     // between the two neighbouring control points (no tent, no notch)
     for (const [id, end, next] of midlineEnds) {
-      const r = half(g, id, 'right').points, l = half(g, id, 'left').points;
+      const r = half(g, id, 'right').points,
+        l = half(g, id, 'left').points;
       if (Math.abs(r[end]![0]) > 1e-9 || Math.abs(l[end]![0]) > 1e-9) out.push(`${id} leaves the midline`);
       if (Math.abs(r[end]![1] - l[end]![1]) > 1e-9) out.push(`${id}: the halves do not meet`);
-      const m = r[end]!, a = r[next]!, b = l[next]!;
-      const ua: Vec2 = [a[0] - m[0], a[1] - m[1]], ub: Vec2 = [b[0] - m[0], b[1] - m[1]];
-      const la = Math.hypot(...ua), lb = Math.hypot(...ub);
-      if (la > 1e-6 && lb > 1e-6 && Math.abs(ua[0] * ub[1] - ua[1] * ub[0]) / (la * lb) > 0.01) out.push(`${id} meets its mirror at a corner`);
+      const m = r[end]!,
+        a = r[next]!,
+        b = l[next]!;
+      const ua: Vec2 = [a[0] - m[0], a[1] - m[1]],
+        ub: Vec2 = [b[0] - m[0], b[1] - m[1]];
+      const la = Math.hypot(...ua),
+        lb = Math.hypot(...ub);
+      if (la > 1e-6 && lb > 1e-6 && Math.abs(ua[0] * ub[1] - ua[1] * ub[0]) / (la * lb) > 0.01)
+        out.push(`${id} meets its mirror at a corner`);
     }
     return out;
   }
 
-  function jumps(set: EmotionSet, options: EvaluateOptions & { steps?: number; limits?: Partial<JumpLimits> } = {}): string[] {
+  function jumps(
+    set: EmotionSet,
+    options: EvaluateOptions & { steps?: number; limits?: Partial<JumpLimits> } = {},
+  ): string[] {
     const { steps = 40, limits = {}, ...evaluateOptions } = options;
     const { move, opacity } = { ...JUMP_LIMITS, ...limits };
     const out: string[] = [];
     let prev = evaluate(face, {}, evaluateOptions);
     for (let i = 1; i <= steps; i++) {
-      const g = evaluate(face, Object.fromEntries(Object.entries(set).map(([k, v]) => [k, (v * i) / steps])), evaluateOptions);
+      const g = evaluate(
+        face,
+        Object.fromEntries(Object.entries(set).map(([k, v]) => [k, (v * i) / steps])),
+        evaluateOptions,
+      );
       for (const id of ids) {
         for (const side of ['right', 'left'] as const) {
-          const p = half(g, id, side), q = half(prev, id, side);
+          const p = half(g, id, side),
+            q = half(prev, id, side);
           p.points.forEach((pt, k) => {
-            if (Math.hypot(pt[0] - q.points[k]![0], pt[1] - q.points[k]![1]) >= move) out.push(`${i}/${steps}: ${id} node ${k} (${side})`);
+            if (Math.hypot(pt[0] - q.points[k]![0], pt[1] - q.points[k]![1]) >= move)
+              out.push(`${i}/${steps}: ${id} node ${k} (${side})`);
           });
           if (Math.abs(p.opacity - q.opacity) >= opacity) out.push(`${i}/${steps}: ${id} opacity (${side})`);
         }
@@ -382,13 +440,20 @@ export function checkGeometryRules(face: Face, options: FaceCheckOptions = {}): 
       const named = exaggeration === 1 ? channel : `${channel}, exaggeration ${exaggeration}`;
       for (const v of levels) {
         const set = { [channel]: v };
-        for (const message of checker.broken(evaluate(face, set, { exaggeration }))) found.push({ set, channel: named, intensity: v, rule: 'shape', message });
+        for (const message of checker.broken(evaluate(face, set, { exaggeration })))
+          found.push({ set, channel: named, intensity: v, rule: 'shape', message });
         if (found.length >= perChannel) break levels;
       }
     }
     for (const message of steps > 0 ? checker.jumps({ [channel]: 1 }, { steps }) : []) {
       const i = Number(message.slice(0, message.indexOf('/')));
-      found.push({ set: { [channel]: i / steps }, channel, intensity: i / steps, rule: 'jump', message: `jumps at ${message}` });
+      found.push({
+        set: { [channel]: i / steps },
+        channel,
+        intensity: i / steps,
+        rule: 'jump',
+        message: `jumps at ${message}`,
+      });
       break;
     }
     found.sort((a, b) => a.intensity - b.intensity);
@@ -398,7 +463,8 @@ export function checkGeometryRules(face: Face, options: FaceCheckOptions = {}): 
   out.push(...visemeViolations(face, checker, options.visemes ?? channels.filter((c) => face.visemes.includes(c))));
   for (let i = 0; i < pairs.length; i++) {
     for (let j = i + 1; j < pairs.length; j++) {
-      const a = pairs[i]!, b = pairs[j]!;
+      const a = pairs[i]!,
+        b = pairs[j]!;
       for (const v of [0.75, 1]) {
         const set = { [a]: v, [b]: v };
         const messages = checker.broken(evaluate(face, set));
@@ -427,7 +493,13 @@ function visemeViolations(face: Face, checker: RuleChecker, visemes: readonly st
           const messages = checker.broken(evaluate(face, set, { exaggeration }));
           if (messages.length) {
             const k = exaggeration === 1 ? '' : ', exaggeration 2';
-            out.push({ set, channel: `${mood ? `${mood} ${v} + ` : ''}${viseme}${k}`, intensity: 1, rule: 'shape', message: messages[0]! });
+            out.push({
+              set,
+              channel: `${mood ? `${mood} ${v} + ` : ''}${viseme}${k}`,
+              intensity: 1,
+              rule: 'shape',
+              message: messages[0]!,
+            });
             break search;
           }
         }
@@ -441,7 +513,12 @@ function visemeViolations(face: Face, checker: RuleChecker, visemes: readonly st
  * The rules over gaze × channels × exaggeration: every channel at 1 (and none), looking in each
  * direction of the grid, at exaggeration 1 and 2; the first violation per channel.
  */
-function gazeViolations(face: Face, checker: RuleChecker, channels: readonly string[], grid: readonly number[]): RuleViolation[] {
+function gazeViolations(
+  face: Face,
+  checker: RuleChecker,
+  channels: readonly string[],
+  grid: readonly number[],
+): RuleViolation[] {
   const out: RuleViolation[] = [];
   for (const channel of ['', ...channels]) {
     search: for (const x of grid) {
@@ -451,7 +528,13 @@ function gazeViolations(face: Face, checker: RuleChecker, channels: readonly str
           const messages = checker.broken(evaluate(face, set, { exaggeration }));
           if (messages.length) {
             const k = exaggeration === 1 ? '' : ', exaggeration 2';
-            out.push({ set, channel: `${channel || 'neutral'} + gaze ${x}, ${y}${k}`, intensity: 1, rule: 'shape', message: messages[0]! });
+            out.push({
+              set,
+              channel: `${channel || 'neutral'} + gaze ${x}, ${y}${k}`,
+              intensity: 1,
+              rule: 'shape',
+              message: messages[0]!,
+            });
             break search;
           }
         }

@@ -21,9 +21,11 @@ function computeStill(face: CompiledFace): boolean[] {
   for (const j of [...face.joiners, ...face.mirrorJoiners]) {
     if (moving[j.a] || moving[j.r0] || moving[j.r3] || moving[j.b]) moving[j.r1] = moving[j.r2] = 1;
   }
-  return face.features.map((f) =>
-    f.segments.every((s) => {
-      const seg = face.segments[s]!;
-      return seg.alphaMuscle < 0 && Array.from(seg.nodes).every((n) => !moving[n]);
-    }) && f.fills.every((k) => face.fills[k]!.muscles.length === 0));
+  return face.features.map(
+    (f) =>
+      f.segments.every((s) => {
+        const seg = face.segments[s]!;
+        return seg.alphaMuscle < 0 && Array.from(seg.nodes).every((n) => !moving[n]);
+      }) && f.fills.every((k) => face.fills[k]!.muscles.length === 0),
+  );
 }

@@ -5,14 +5,16 @@
 // definitions; a changed definition shares every part it did not change with the old one.
 import type { FaceDefinition, FeatureDef, MuscleDef, PointDef, SegmentDef, SplineType } from '../facedata/types.js';
 
-/** The node number (nodenum) of a spline's given point: a joiner's four points are its nodes A, R0, R3, B (0, 1, 4, 5). */
+/**
+ * The node number (nodenum) of a spline's given point: a joiner's four points are its nodes A, R0, R3, B (0, 1, 4, 5).
+ */
 export function nodenumOf(type: SplineType, point: number): number {
   return type === 'joiner' ? [0, 1, 4, 5][point]! : point;
 }
 
 /** The given point of a node number, or -1 for a joiner's derived control points (2, 3). */
 export function pointOfNodenum(type: SplineType, nodenum: number): number {
-  return type === 'joiner' ? [0, 1, -1, -1, 2, 3][nodenum] ?? -1 : nodenum;
+  return type === 'joiner' ? ([0, 1, -1, -1, 2, 3][nodenum] ?? -1) : nodenum;
 }
 
 /** One place a node is used: a point of a segment. */
@@ -31,12 +33,24 @@ export interface NodeUse {
 /** Every feature node of a definition by key, each with its uses in document order. */
 export function nodeUses(def: FaceDefinition): Map<string, NodeUse[]> {
   const out = new Map<string, NodeUse[]>();
-  def.features.forEach((f, fi) => f.segments.forEach((s, si) => s.spline.points.forEach((p, pi) => {
-    const use: NodeUse = { feature: fi, segment: si, segmentId: s.id, point: pi, nodenum: nodenumOf(s.spline.type, pi), mirrored: f.mirrored, static: f.static };
-    const list = out.get(p.node);
-    if (list) list.push(use);
-    else out.set(p.node, [use]);
-  })));
+  def.features.forEach((f, fi) =>
+    f.segments.forEach((s, si) =>
+      s.spline.points.forEach((p, pi) => {
+        const use: NodeUse = {
+          feature: fi,
+          segment: si,
+          segmentId: s.id,
+          point: pi,
+          nodenum: nodenumOf(s.spline.type, pi),
+          mirrored: f.mirrored,
+          static: f.static,
+        };
+        const list = out.get(p.node);
+        if (list) list.push(use);
+        else out.set(p.node, [use]);
+      }),
+    ),
+  );
   return out;
 }
 
@@ -57,7 +71,8 @@ export function nodeKeyAt(def: FaceDefinition, segmentId: string, nodenum: numbe
 
 /** Where a node is (its first point), or undefined. */
 export function nodePosition(def: FaceDefinition, key: string): { x: number; y: number } | undefined {
-  for (const f of def.features) for (const s of f.segments) for (const p of s.spline.points) if (p.node === key) return { x: p.x, y: p.y };
+  for (const f of def.features)
+    for (const s of f.segments) for (const p of s.spline.points) if (p.node === key) return { x: p.x, y: p.y };
   return undefined;
 }
 
@@ -113,7 +128,10 @@ export function moveNodes(def: FaceDefinition, keys: Iterable<string>, dx: numbe
 export const musclePointAddress = (muscleId: string, point: number): string => `muscle:${muscleId}:${point}`;
 
 /** A muscle by id, with its group's index and its own. */
-export function findMuscle(def: FaceDefinition, muscleId: string): { group: number; index: number; muscle: MuscleDef } | undefined {
+export function findMuscle(
+  def: FaceDefinition,
+  muscleId: string,
+): { group: number; index: number; muscle: MuscleDef } | undefined {
   for (let g = 0; g < def.muscleGroups.length; g++) {
     const list = def.muscleGroups[g]!.muscles;
     const index = list.findIndex((m) => m.id === muscleId);
@@ -123,11 +141,19 @@ export function findMuscle(def: FaceDefinition, muscleId: string): { group: numb
 }
 
 /** The definition with point `point` of a muscle's spline at (x, y). */
-export function setMusclePoint(def: FaceDefinition, muscleId: string, point: number, x: number, y: number): FaceDefinition {
+export function setMusclePoint(
+  def: FaceDefinition,
+  muscleId: string,
+  point: number,
+  x: number,
+  y: number,
+): FaceDefinition {
   const found = findMuscle(def, muscleId);
   if (!found || !found.muscle.spline.points[point]) return def;
   const { group, index, muscle } = found;
   const points = muscle.spline.points.map((p, i) => (i === point ? { ...p, x, y } : p));
-  const muscles = def.muscleGroups[group]!.muscles.map((m, i) => (i === index ? { ...muscle, spline: { ...muscle.spline, points } } : m));
+  const muscles = def.muscleGroups[group]!.muscles.map((m, i) =>
+    i === index ? { ...muscle, spline: { ...muscle.spline, points } } : m,
+  );
   return { ...def, muscleGroups: def.muscleGroups.map((g, i) => (i === group ? { ...g, muscles } : g)) };
 }

@@ -7,7 +7,8 @@
 // Sides: every channel (emotion, action or viseme) has a value per side of the face, and every muscle
 // a tension per side. The face's own left is x > 0 (the viewer's right), its right x < 0. A
 // node takes the tensions of the side it rests on; a node on the midline (x = 0) moves by the
-// mean of both sides, and a muscle on the midline (a jaw) has the mean of both as its tension. A mirrored feature is evaluated twice, once per half: the core writes
+// mean of both sides, and a muscle on the midline (a jaw) has the mean of both as its tension. A mirrored feature is
+// evaluated twice, once per half: the core writes
 // its mirror half already reflected (x → −x), so renderers draw what they are given.
 import type { Color, DrawCommand, MappingDef, OverlayDef, SplineType } from '../facedata/types.js';
 
@@ -15,7 +16,9 @@ import type { Color, DrawCommand, MappingDef, OverlayDef, SplineType } from '../
 export type { EmotionSet } from '../facedata/emotion-syntax.js';
 
 /** Side codes: 0 the face's left (x > 0), 1 its right (x < 0), 2 the midline (both, averaged). */
-export const LEFT = 0, RIGHT = 1, MIDLINE = 2;
+export const LEFT = 0,
+  RIGHT = 1,
+  MIDLINE = 2;
 
 /** An influence as evaluation uses it: a channel's index, the sides it acts on, its priority and mapping. */
 export interface CompiledInfluence {
@@ -91,7 +94,9 @@ export interface CompiledSegment {
   readonly side: number;
 }
 
-/** A fill compiled for drawing: its commands, its feature, and the muscles (indices) that move it, with their weights. */
+/**
+ * A fill compiled for drawing: its commands, its feature, and the muscles (indices) that move it, with their weights.
+ */
 export interface CompiledFill {
   readonly commands: readonly DrawCommand[];
   readonly feature: number;
@@ -123,7 +128,9 @@ export type CompiledOverlay = Omit<OverlayDef, 'loc'>;
  * included (core/check.ts).
  */
 export interface Face {
-  /** The definition the face was compiled from, for tools (editors, writers); evaluation and rendering do not read it. */
+  /**
+   * The definition the face was compiled from, for tools (editors, writers); evaluation and rendering do not read it.
+   */
   readonly definition: import('../facedata/types.js').FaceDefinition;
   /** The emotion labels the face defines, in document order. */
   readonly emotions: readonly string[];
@@ -150,7 +157,10 @@ export interface Face {
   readonly drawOrder: readonly number[];
   readonly overlays: readonly CompiledOverlay[];
   readonly muscleIndex: ReadonlyMap<string, number>;
-  /** The themable colour slots the face's colours use (`skin:0xF1C27D`), each with the first colour given for it, in the order found. */
+  /**
+   * The themable colour slots the face's colours use (`skin:0xF1C27D`), each with the first colour given for it, in the
+   * order found.
+   */
   readonly themeSlots: ReadonlyMap<string, number>;
 }
 

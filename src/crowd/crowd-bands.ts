@@ -80,13 +80,13 @@ const faceIds = new WeakMap<Face, number>();
 let faceCount = 0;
 export const faceId = (face: Face): number => faceIds.get(face) ?? (faceIds.set(face, ++faceCount), faceCount);
 
-
 /** A band drawn on the page's thread, into a canvas of the page; the page's ticker runs its fades. */
 export function pageBand(host: BandHost): Band {
   const canvas = host.newCanvas();
   const ctx = canvas.getContext('2d')!;
   const renderers = new Map<number, CanvasRenderer>();
-  let faces: readonly BandFace[] = [], r = 1;
+  let faces: readonly BandFace[] = [],
+    r = 1;
   const band: Band = {
     canvas,
     inWorker: false,
@@ -103,11 +103,24 @@ export function pageBand(host: BandHost): Band {
       faces = list;
       band.members = own;
       const listed = new Set(list.map((f) => f.id));
-      for (const [id, renderer] of renderers) if (!listed.has(id)) { renderer.destroy(); renderers.delete(id); }
+      for (const [id, renderer] of renderers)
+        if (!listed.has(id)) {
+          renderer.destroy();
+          renderers.delete(id);
+        }
       for (const m of own) {
         const renderer = renderers.get(m.id);
         if (renderer) renderer.setTheme(m.theme);
-        else renderers.set(m.id, createCanvasRenderer(m.face, { theme: m.theme, cache: host.cache, onChange: () => band.paint(), onWarning: (w) => console.warn(`grimace-face crowd: ${w}`) }));
+        else
+          renderers.set(
+            m.id,
+            createCanvasRenderer(m.face, {
+              theme: m.theme,
+              cache: host.cache,
+              onChange: () => band.paint(),
+              onWarning: (w) => console.warn(`grimace-face crowd: ${w}`),
+            }),
+          );
       }
       band.paint();
     },
@@ -128,7 +141,6 @@ export function pageBand(host: BandHost): Band {
   };
   return band;
 }
-
 
 /** A band drawn by a worker of its own, which also runs its faces' fades; if the worker fails, by the page. */
 export function workerBand(host: BandHost): Band {
@@ -198,20 +210,27 @@ export function workerBand(host: BandHost): Band {
         if (m && m.band === band) spoken(m.api, seq);
       }
     } else if (data.type === 'warning') console.warn(`grimace-face crowd: ${data.message}`);
-    else if (data.type === 'image') void overlayBitmap(data.href, data.fallback).then((image) => post({ type: 'image', request: data.request, image }, image ? [image.bitmap] : []));
+    else if (data.type === 'image')
+      void overlayBitmap(data.href, data.fallback).then((image) =>
+        post({ type: 'image', request: data.request, image }, image ? [image.bitmap] : []),
+      );
   };
   worker.onerror = (e) => {
     e.preventDefault();
     if (host.destroyed) return;
-    console.warn(`grimace-face crowd: a worker failed (${e.message || 'it did not load'}); its faces are drawn on the page's thread`);
+    console.warn(
+      `grimace-face crowd: a worker failed (${e.message || 'it did not load'}); its faces are drawn on the page's thread`,
+    );
     host.failed(band, last);
   };
   return band;
 }
 
-
 /** An overlay image for a worker: loaded by the page, rasterised once at twice its natural size. */
-async function overlayBitmap(href: string, fallback: string | undefined): Promise<{ bitmap: ImageBitmap; width: number; height: number } | null> {
+async function overlayBitmap(
+  href: string,
+  fallback: string | undefined,
+): Promise<{ bitmap: ImageBitmap; width: number; height: number } | null> {
   const img = await pageImage(href, fallback);
   if (!img || !(img.naturalWidth > 0 && img.naturalHeight > 0)) return null;
   const { naturalWidth: width, naturalHeight: height } = img;

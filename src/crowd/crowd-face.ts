@@ -19,11 +19,14 @@ import type { CrowdCall, CrowdFace, CrowdFaceHooks, CrowdFaceOptions, CrowdSpeec
 import { reducedMotion } from './crowd-page.js';
 
 export function checkBox(fn: string, box: CanvasBox): CanvasBox {
-  if (typeof box !== 'object' || box === null) throw new TypeError(`${fn}: the box must be an object { x, y, width, height }`);
+  if (typeof box !== 'object' || box === null)
+    throw new TypeError(`${fn}: the box must be an object { x, y, width, height }`);
   for (const k of ['x', 'y', 'width', 'height'] as const) {
     const v = box[k];
     if (typeof v !== 'number' || !Number.isFinite(v) || ((k === 'width' || k === 'height') && !(v > 0))) {
-      throw new TypeError(`${fn}: ${k} must be a finite number${k === 'width' || k === 'height' ? ' above 0' : ''}; got ${String(v)}`);
+      throw new TypeError(
+        `${fn}: ${k} must be a finite number${k === 'width' || k === 'height' ? ' above 0' : ''}; got ${String(v)}`,
+      );
     }
   }
   return { x: box.x, y: box.y, width: box.width, height: box.height };
@@ -31,7 +34,8 @@ export function checkBox(fn: string, box: CanvasBox): CanvasBox {
 
 /** The box, face and state of a face given to crowd.add (checked: a TypeError names what is wrong). */
 export function newCrowdFace(o: CrowdFaceOptions): { box: CanvasBox; face: Face; state: FaceState; life: CrowdLife } {
-  if (typeof o !== 'object' || o === null) throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
+  if (typeof o !== 'object' || o === null)
+    throw new TypeError('crowd.add(options): options must be an object with x, y, width and height');
   const box = checkBox('crowd.add(options)', o);
   const face = o.face ?? getDefaultFace();
   const state = new FaceState(face, o.emotions ?? {}, o.exaggeration ?? 1);
@@ -47,7 +51,9 @@ const bounds = new WeakMap<Face, ReturnType<typeof faceBoundsOf>>();
 /** What ends a crowd face's timeline number `seq` when the thread that plays it says it has ended. */
 const speechEnds = new WeakMap<EventTarget, (seq: number) => void>();
 
-/** A crowd face's timeline `seq` has played (its promise resolves, `grimace-speechend`), unless another has replaced it. */
+/**
+ * A crowd face's timeline `seq` has played (its promise resolves, `grimace-speechend`), unless another has replaced it.
+ */
 export function spoken(api: EventTarget, seq: number): void {
   speechEnds.get(api)?.(seq);
 }
@@ -57,7 +63,8 @@ function checkSpeechOptions(o: CrowdSpeechOptions): CrowdSpeechOptions {
   const fn = 'playVisemes(timeline, options)';
   if (o === null || typeof o !== 'object') fail(fn, 'options', 'an object like { at: 0.5 }', o);
   for (const k of Object.keys(o)) if (k !== 'at') fail(fn, `options.${k}`, 'at (a crowd face plays no audio)', k);
-  if (o.at !== undefined && !(typeof o.at === 'number' && o.at >= 0 && o.at < Infinity)) fail(fn, 'options.at', 'a time in seconds ≥ 0', o.at);
+  if (o.at !== undefined && !(typeof o.at === 'number' && o.at >= 0 && o.at < Infinity))
+    fail(fn, 'options.at', 'a time in seconds ≥ 0', o.at);
   return o;
 }
 
@@ -67,15 +74,29 @@ export function blinked(api: EventTarget, times: readonly number[]): void {
 }
 
 /** The life call for setLife's checked options (false: off), the engine's settings as reduced motion has them now. */
-const lifeCall = (options: LifeOptions | false, seed: string, from?: number): LifeCall => options === false ? { kind: 'life', settings: false }
-  : { kind: 'life', settings: lifeSettings(options, seed, reducedMotion()), ...(options.at === undefined ? { from } : { at: options.at }) };
+const lifeCall = (options: LifeOptions | false, seed: string, from?: number): LifeCall =>
+  options === false
+    ? { kind: 'life', settings: false }
+    : {
+        kind: 'life',
+        settings: lifeSettings(options, seed, reducedMotion()),
+        ...(options.at === undefined ? { from } : { at: options.at }),
+      };
 
 /** A crowd face's API over its state and life (the same for every kind of crowd); `hooks` tell the crowd. */
-export function crowdFace(face: Face, state: FaceState, life: CrowdLife, seed: string, box: CanvasBox, hooks: CrowdFaceHooks): CrowdFace {
+export function crowdFace(
+  face: Face,
+  state: FaceState,
+  life: CrowdLife,
+  seed: string,
+  box: CanvasBox,
+  hooks: CrowdFaceHooks,
+): CrowdFace {
   const events = new EventTarget();
   const arrive = (progress: 'arrived' | 'fading', call: CrowdCall): void => {
     hooks.changed(call);
-    if (progress === 'arrived') events.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: state.getEmotion() } }));
+    if (progress === 'arrived')
+      events.dispatchEvent(new CustomEvent('emotionset', { detail: { emotions: state.getEmotion() } }));
   };
   let removed = false;
   let options: LifeOptions | false = false;
@@ -84,7 +105,15 @@ export function crowdFace(face: Face, state: FaceState, life: CrowdLife, seed: s
     let b = bounds.get(face);
     if (!b) bounds.set(face, (b = faceBoundsOf(face)));
     const o = hooks.origin();
-    return gazeTowards(eyesIn(b, { left: o.x + box.x, top: o.y + box.y, width: box.width, height: box.height }, eyeLine(face, state.frame)), px, py);
+    return gazeTowards(
+      eyesIn(
+        b,
+        { left: o.x + box.x, top: o.y + box.y, width: box.width, height: box.height },
+        eyeLine(face, state.frame),
+      ),
+      px,
+      py,
+    );
   };
   const look = (x: number, y: number, ms: number): void => {
     const call: LifeCall = { kind: 'gaze', x, y, fadeMs: ms };
@@ -157,7 +186,13 @@ export function crowdFace(face: Face, state: FaceState, life: CrowdLife, seed: s
       try {
         const { at } = checkSpeechOptions(given);
         timeline = readTimeline(input, 'playVisemes(timeline)');
-        speak({ kind: 'speech', seq: ++speeches, timeline, epoch: toEpoch(performance.now()), ...(at === undefined ? {} : { at }) });
+        speak({
+          kind: 'speech',
+          seq: ++speeches,
+          timeline,
+          epoch: toEpoch(performance.now()),
+          ...(at === undefined ? {} : { at }),
+        });
       } catch (e) {
         return Promise.reject(e);
       }

@@ -12,16 +12,20 @@ import type { CanvasBox } from '../render/canvas.js';
 import type { FaceState } from '../element/state.js';
 import { CrowdSpeech, type SpeechCall } from './crowd-speech.js';
 
-/** A change of a face's life or gaze, as made (a worker crowd makes it again in its worker); no `emotionset` follows. */
+/**
+ * A change of a face's life or gaze, as made (a worker crowd makes it again in its worker); no `emotionset` follows.
+ */
 export type LifeCall =
   /** Life on (the engine's settings, its clock from `from` ms or 0, or held at `at` ms) or off. */
   | { readonly kind: 'life'; readonly settings: LifeSettings | false; readonly at?: number; readonly from?: number }
   | { readonly kind: 'gaze'; readonly x: number; readonly y: number; readonly fadeMs: number };
 
-export const isLifeCall = (call: { readonly kind: string }): call is LifeCall => call.kind === 'life' || call.kind === 'gaze';
+export const isLifeCall = (call: { readonly kind: string }): call is LifeCall =>
+  call.kind === 'life' || call.kind === 'gaze';
 
 /** A change made on top of the face's target (life, gaze or speech): no fade, no `emotionset`. */
-export const isOverlayCall = (call: { readonly kind: string }): call is LifeCall | SpeechCall => isLifeCall(call) || call.kind === 'speech';
+export const isOverlayCall = (call: { readonly kind: string }): call is LifeCall | SpeechCall =>
+  isLifeCall(call) || call.kind === 'speech';
 
 /** Makes a life, gaze or speech call in a face's life. */
 export function applyLifeCall(life: CrowdLife, call: LifeCall | SpeechCall, now: number): void {
@@ -91,10 +95,17 @@ export class CrowdLife {
 
   /** Whether the next frame may differ: something changed, the gaze fades, life runs or the face speaks. */
   get moving(): boolean {
-    return this.stale || !this.#landed || (this.#life !== null && !this.#paused && !this.#frozen) || (this.#speech?.moving ?? false);
+    return (
+      this.stale ||
+      !this.#landed ||
+      (this.#life !== null && !this.#paused && !this.#frozen) ||
+      (this.#speech?.moving ?? false)
+    );
   }
 
-  /** The face's speech (null until it first speaks): its call, and the seq of a timeline that ended in the last frame. */
+  /**
+   * The face's speech (null until it first speaks): its call, and the seq of a timeline that ended in the last frame.
+   */
   get speech(): CrowdSpeech | null {
     return this.#speech;
   }
@@ -124,7 +135,10 @@ export class CrowdLife {
     return this.lift(height, ratio) !== this.#drawn;
   }
 
-  /** The box to draw in: `box` lifted by breathing now (`box` itself at rest, else the same object until the lift or the box changes). */
+  /**
+   * The box to draw in: `box` lifted by breathing now (`box` itself at rest, else the same object until the lift or the
+   * box changes).
+   */
   boxFor(box: CanvasBox, ratio: number): CanvasBox {
     const dy = (this.#drawn = this.lift(box.height, ratio));
     if (dy === 0) return box;
@@ -190,7 +204,8 @@ export class CrowdLife {
       const t = this.elapsed(now);
       this.#life.sample(t, s);
       // Only near a blink (or after a long frame that may have skipped one): no array per frame.
-      if (this.#life.settings.blink && t > this.#last && (s.blink > 0 || t - this.#last > 80)) this.blinks.push(...this.#life.blinksBetween(this.#last, t));
+      if (this.#life.settings.blink && t > this.#last && (s.blink > 0 || t - this.#last > 80))
+        this.blinks.push(...this.#life.blinksBetween(this.#last, t));
       this.#last = t;
     } else s.blink = s.gazeX = s.gazeY = s.breathe = 0;
     const e = fadeProgress(now, this.#start, this.#ms);

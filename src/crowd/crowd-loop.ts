@@ -20,10 +20,16 @@ export interface StepEvents<M> {
   arrived(face: M): void;
 }
 
-/** stepFace's flags: the face must be drawn again; it is still moving (a fade, or life), so the loop runs another frame. */
-export const REPAINT = 1, MOVING = 2;
+/**
+ * stepFace's flags: the face must be drawn again; it is still moving (a fade, or life), so the loop runs another frame.
+ */
+export const REPAINT = 1,
+  MOVING = 2;
 
-/** Steps one face's life and fade to `now` (page pixel ratio `ratio`), reporting its events; returns REPAINT | MOVING flags. */
+/**
+ * Steps one face's life and fade to `now` (page pixel ratio `ratio`), reporting its events; returns REPAINT | MOVING
+ * flags.
+ */
 export function stepFace<M extends LoopFace>(m: M, now: number, ratio: number, on: StepEvents<M>): number {
   let flags = 0;
   if (m.life.moving) {
@@ -51,7 +57,14 @@ export interface DrawCounts {
  * frame skips the cache (its key would be wasted work); a living face at rest between its blinks
  * and glances is a picture drawn before.
  */
-export function drawFace(ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D, renderer: CanvasRenderer, m: LoopFace, box: CanvasBox, ratio: number, counts: DrawCounts): void {
+export function drawFace(
+  ctx: CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D,
+  renderer: CanvasRenderer,
+  m: LoopFace,
+  box: CanvasBox,
+  ratio: number,
+  counts: DrawCounts,
+): void {
   if (renderer.draw(ctx, m.state.frame, m.life.boxFor(box, ratio), ratio, m.moved) === 'cache') counts.cached++;
   else counts.drawn++;
 }

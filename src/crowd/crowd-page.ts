@@ -17,10 +17,19 @@ export const MAX_CROWD_PIXEL_RATIO = 8;
 export function checkCrowdOptions(fn: string, options: CrowdOptions): void {
   if (typeof options !== 'object' || options === null) fail(fn, 'options', 'an object', options);
   const { pixelRatio, cache } = options as { pixelRatio?: unknown; cache?: unknown };
-  if (pixelRatio !== undefined && !(typeof pixelRatio === 'number' && pixelRatio > 0 && pixelRatio <= MAX_CROWD_PIXEL_RATIO)) {
-    fail(fn, 'pixelRatio', `a number above 0 and at most ${MAX_CROWD_PIXEL_RATIO} (device pixels per CSS pixel)`, pixelRatio);
+  if (
+    pixelRatio !== undefined &&
+    !(typeof pixelRatio === 'number' && pixelRatio > 0 && pixelRatio <= MAX_CROWD_PIXEL_RATIO)
+  ) {
+    fail(
+      fn,
+      'pixelRatio',
+      `a number above 0 and at most ${MAX_CROWD_PIXEL_RATIO} (device pixels per CSS pixel)`,
+      pixelRatio,
+    );
   }
-  if (cache !== undefined && cache !== false && !(cache instanceof FrameCache)) fail(fn, 'cache', 'a FrameCache (new FrameCache(maxBytes)), or false for none', cache);
+  if (cache !== undefined && cache !== false && !(cache instanceof FrameCache))
+    fail(fn, 'cache', 'a FrameCache (new FrameCache(maxBytes)), or false for none', cache);
 }
 
 /**
@@ -36,7 +45,11 @@ export function countLabel(host: Element): (count: number) => void {
 }
 
 /** A crowd face's colours: its host's --grimace-* CSS (once the host is in a page), then its own. */
-export function crowdTheme(host: Element, face: Face, own: Readonly<Record<string, string>> | undefined): Record<string, string> {
+export function crowdTheme(
+  host: Element,
+  face: Face,
+  own: Readonly<Record<string, string>> | undefined,
+): Record<string, string> {
   return { ...(host.isConnected ? cssTheme(host, face) : {}), ...own };
 }
 
@@ -50,11 +63,17 @@ export function contentOrigin(el: Element): { x: number; y: number } {
  * The faces of one crowd that follow the pointer: one pointermove listener on `doc`, there only
  * while some face follows. Returns what adds or takes away a face's aim, and what ends it all.
  */
-export function pointerFollowers(doc: Document): { follow(aim: (px: number, py: number) => void, on: boolean): void; destroy(): void } {
+export function pointerFollowers(doc: Document): {
+  follow(aim: (px: number, py: number) => void, on: boolean): void;
+  destroy(): void;
+} {
   const aims = new Set<(px: number, py: number) => void>();
   let ended = false;
-  const onMove = (e: PointerEvent): void => { for (const aim of aims) aim(e.clientX, e.clientY); };
-  const listen = (): void => doc[aims.size > 0 ? 'addEventListener' : 'removeEventListener']('pointermove', onMove as EventListener);
+  const onMove = (e: PointerEvent): void => {
+    for (const aim of aims) aim(e.clientX, e.clientY);
+  };
+  const listen = (): void =>
+    doc[aims.size > 0 ? 'addEventListener' : 'removeEventListener']('pointermove', onMove as EventListener);
   return {
     follow(aim, on) {
       if (on && !ended) aims.add(aim);
@@ -87,19 +106,21 @@ export function watchMotion(onChange: () => void): () => void {
  */
 export function watchShown(el: Element, onChange: (shown: boolean) => void): () => void {
   const doc = el.ownerDocument;
-  let onScreen = true, shown = true;
+  let onScreen = true,
+    shown = true;
   const update = (): void => {
     const now = onScreen && doc.visibilityState !== 'hidden';
     if (now === shown) return;
     shown = now;
     onChange(shown);
   };
-  const io = typeof IntersectionObserver === 'function'
-    ? new IntersectionObserver((entries) => {
-      onScreen = entries[entries.length - 1]!.isIntersecting;
-      update();
-    })
-    : null;
+  const io =
+    typeof IntersectionObserver === 'function'
+      ? new IntersectionObserver((entries) => {
+          onScreen = entries[entries.length - 1]!.isIntersecting;
+          update();
+        })
+      : null;
   io?.observe(el);
   doc.addEventListener('visibilitychange', update);
   update();
@@ -109,7 +130,10 @@ export function watchShown(el: Element, onChange: (shown: boolean) => void): () 
   };
 }
 
-/** A crowd's watch on its page (watchPage): whether it is paused now, what its faces follow the pointer with, and what ends the watch. */
+/**
+ * A crowd's watch on its page (watchPage): whether it is paused now, what its faces follow the pointer with, and what
+ * ends the watch.
+ */
 export interface PageWatch {
   readonly paused: boolean;
   readonly follow: ReturnType<typeof pointerFollowers>['follow'];
@@ -121,9 +145,15 @@ export interface PageWatch {
  * follows it), the pointer (for faces that follow it), and whether the crowd is shown (life
  * pauses off screen and in a hidden page: each face's clock stops, then `onPause` tells the crowd).
  */
-export function watchPage(host: Element, faces: () => Iterable<{ readonly life: CrowdLife }>, onPause: (paused: boolean) => void): PageWatch {
+export function watchPage(
+  host: Element,
+  faces: () => Iterable<{ readonly life: CrowdLife }>,
+  onPause: (paused: boolean) => void,
+): PageWatch {
   let paused = false;
-  const unmotion = watchMotion(() => { for (const m of faces()) m.life.remotion(); });
+  const unmotion = watchMotion(() => {
+    for (const m of faces()) m.life.remotion();
+  });
   const followers = pointerFollowers(host.ownerDocument);
   const unwatch = watchShown(host, (shown) => {
     paused = !shown;

@@ -29,21 +29,48 @@ export interface BandFace {
 
 export type ToWorker =
   /** The band's canvas and its frame cache's budget (false: no cache). */
-  | { readonly type: 'init'; readonly canvas: OffscreenCanvas; readonly cacheBytes: number | false; readonly paused: boolean }
+  | {
+      readonly type: 'init';
+      readonly canvas: OffscreenCanvas;
+      readonly cacheBytes: number | false;
+      readonly paused: boolean;
+    }
   /** The crowd went off screen or the page was hidden (life's clocks stop), or it is shown again. */
   | { readonly type: 'pause'; readonly paused: boolean }
   /** A face definition (a structured clone of a compiled Face), sent once before its first use. */
   | { readonly type: 'face'; readonly faceId: number; readonly face: Face }
   /** The band's size in device pixels and its faces; faces not listed leave. */
-  | { readonly type: 'layout'; readonly width: number; readonly height: number; readonly ratio: number; readonly faces: readonly BandFace[] }
-  /** A change of a face's state (`seq` counts the face's fading changes, so an old fade's arrival is not reported as the new one's; a life call leaves it). */
+  | {
+      readonly type: 'layout';
+      readonly width: number;
+      readonly height: number;
+      readonly ratio: number;
+      readonly faces: readonly BandFace[];
+    }
+  /**
+   * A change of a face's state (`seq` counts the face's fading changes, so an old fade's arrival is not reported as the
+   * new one's; a life call leaves it).
+   */
   | { readonly type: 'call'; readonly id: number; readonly seq: number; readonly call: CrowdCall }
   /** The answer to an image request: the picture as a bitmap, with its natural size. */
-  | { readonly type: 'image'; readonly request: number; readonly image: { readonly bitmap: ImageBitmap; readonly width: number; readonly height: number } | null };
+  | {
+      readonly type: 'image';
+      readonly request: number;
+      readonly image: { readonly bitmap: ImageBitmap; readonly width: number; readonly height: number } | null;
+    };
 
 export type FromWorker =
-  /** The canvas was repainted: faces drawn from the frame cache, and drawn in full; faces whose fades ended ([id, seq]); blinks begun ([id, time on its life clock]). */
-  | { readonly type: 'painted'; readonly cached: number; readonly drawn: number; readonly arrived: readonly (readonly [number, number])[]; readonly blinks: readonly (readonly [number, number])[] }
+  /**
+   * The canvas was repainted: faces drawn from the frame cache, and drawn in full; faces whose fades ended ([id, seq]);
+   * blinks begun ([id, time on its life clock]).
+   */
+  | {
+      readonly type: 'painted';
+      readonly cached: number;
+      readonly drawn: number;
+      readonly arrived: readonly (readonly [number, number])[];
+      readonly blinks: readonly (readonly [number, number])[];
+    }
   /** An overlay image the worker cannot decode itself (an SVG): the page loads it. */
   /** Timelines that have played to their end ([id, seq]). */
   | { readonly type: 'spoken'; readonly faces: readonly (readonly [number, number])[] }

@@ -14,7 +14,13 @@ import type { Overlay } from '../element/overlay.js';
  * `seq` counts the face's timelines, so that the end of an old one is not taken for the new one's.
  */
 export type SpeechCall =
-  | { readonly kind: 'speech'; readonly seq: number; readonly timeline: Timeline; readonly epoch: number; readonly at?: number }
+  | {
+      readonly kind: 'speech';
+      readonly seq: number;
+      readonly timeline: Timeline;
+      readonly epoch: number;
+      readonly at?: number;
+    }
   | { readonly kind: 'speech'; readonly seq: number; readonly timeline: false };
 
 /** The epoch time (ms) of `now` on this thread's clock, and back. */

@@ -35,7 +35,9 @@ interface Member extends LoopFace {
 const members = new Map<number, Member>();
 const requests = new Map<number, (image: OverlayImage | null) => void>();
 let requestCount = 0;
-let dirty = false, scheduled = false, paused = false;
+let dirty = false,
+  scheduled = false,
+  paused = false;
 
 /** Overlay images by URL: asked of the page once, shared by every face of the worker. */
 const images = new Map<string, Promise<OverlayImage | null>>();
@@ -53,7 +55,9 @@ const loadImage = (href: string, fallback: string | undefined): Promise<OverlayI
   return image;
 };
 const warn = (message: string): void => scope.postMessage({ type: 'warning', message });
-const frameLater = scope.requestAnimationFrame?.bind(scope) ?? ((f: (now: number) => void) => setTimeout(() => f(performance.now()), 16));
+const frameLater =
+  scope.requestAnimationFrame?.bind(scope) ??
+  ((f: (now: number) => void) => setTimeout(() => f(performance.now()), 16));
 
 function changed(): void {
   dirty = true;
@@ -70,7 +74,9 @@ const arrived: [number, number][] = [];
 const blinks: [number, number][] = [];
 const said: [number, number][] = [];
 const events: StepEvents<Member> = {
-  blinked: (m, times) => { for (const time of times) blinks.push([m.id, time]); },
+  blinked: (m, times) => {
+    for (const time of times) blinks.push([m.id, time]);
+  },
   spoken: (m, seq) => said.push([m.id, seq]),
   arrived: (m) => arrived.push([m.id, m.seq]),
 };
@@ -129,7 +135,13 @@ scope.onmessage = ({ data }) => {
           continue;
         }
         const face = faces.get(f.faceId)!;
-        const renderer = createCanvasRenderer(face, { theme: f.theme, cache, onChange: changed, onWarning: warn, loadImage });
+        const renderer = createCanvasRenderer(face, {
+          theme: f.theme,
+          cache,
+          onChange: changed,
+          onWarning: warn,
+          loadImage,
+        });
         const state = new FaceState(face, f.emotions, f.exaggeration);
         const life = new CrowdLife(state);
         const now = performance.now();
@@ -139,7 +151,11 @@ scope.onmessage = ({ data }) => {
         if (f.speech) life.speak(f.speech);
         members.set(f.id, { id: f.id, state, life, renderer, box: f.box, seq: 0, moved: false });
       }
-      for (const [id, m] of members) if (!listed.has(id)) { m.renderer.destroy(); members.delete(id); }
+      for (const [id, m] of members)
+        if (!listed.has(id)) {
+          m.renderer.destroy();
+          members.delete(id);
+        }
       changed();
       break;
     }

@@ -27,7 +27,10 @@ export interface WorkerCrowdOptions extends CrowdOptions {
   readonly workers?: number;
 }
 
-/** Many faces drawn in workers, made by `createWorkerCrowd`: a canvas per band of faces, each drawn by a worker of its own. */
+/**
+ * Many faces drawn in workers, made by `createWorkerCrowd`: a canvas per band of faces, each drawn by a worker of its
+ * own.
+ */
 export interface WorkerCrowd {
   /** The element the crowd's canvases are in (it is given position: relative when static). */
   readonly element: HTMLElement;
@@ -53,16 +56,27 @@ const settle = (state: FaceState): void => void state.step(Infinity);
 
 /** Whether this browser can draw a canvas in a module worker. */
 const canUseWorkers = (): boolean =>
-  typeof Worker === 'function' && typeof OffscreenCanvas === 'function' && typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
+  typeof Worker === 'function' &&
+  typeof OffscreenCanvas === 'function' &&
+  typeof HTMLCanvasElement.prototype.transferControlToOffscreen === 'function';
 
-/** Draws many faces in workers, off the page's thread: splits them into bands by position and hands each band's canvas (put inside `element`) to a worker of its own. A band whose worker cannot start or fails is drawn on the page's thread. */
+/**
+ * Draws many faces in workers, off the page's thread: splits them into bands by position and hands each band's canvas
+ * (put inside `element`) to a worker of its own. A band whose worker cannot start or fails is drawn on the page's
+ * thread.
+ */
 export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOptions = {}): WorkerCrowd {
   if (!element || typeof element.appendChild !== 'function' || element instanceof HTMLCanvasElement) {
-    throw new TypeError('createWorkerCrowd(element, options): element must be an element to hold the canvases (not a <canvas>: use createCrowd for one canvas)');
+    throw new TypeError(
+      'createWorkerCrowd(element, options): element must be an element to hold the canvases (not a <canvas>: use createCrowd for one canvas)',
+    );
   }
   checkCrowdOptions('createWorkerCrowd(element, options)', options);
   const count = options.workers ?? 2;
-  if (!Number.isInteger(count) || count < 1 || count > 8) throw new TypeError(`createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got ${String(count)}`);
+  if (!Number.isInteger(count) || count < 1 || count > 8)
+    throw new TypeError(
+      `createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got ${String(count)}`,
+    );
   const cache: FrameCache | false = options.cache ?? sharedFrameCache;
   // Each worker has a frame cache of its own (bitmaps cannot be shared): the budget is split.
   const cacheBytes = cache === false ? false : Math.floor(cache.maxBytes / count);
@@ -75,7 +89,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   /** Faces of page bands whose frames changed since those bands last painted. */
   const pending = new Set<Member>();
   let ids = 0;
-  let placed = false, destroyed = false;
+  let placed = false,
+    destroyed = false;
   /** Set once the bands exist (it may pause them at once); until then the crowd is not paused. */
   let page: PageWatch | undefined;
   let shownRatio = 0;
@@ -109,7 +124,9 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       try {
         return workerBand(host);
       } catch (e) {
-        console.warn(`grimace-face crowd: no worker (${e instanceof Error ? e.message : String(e)}); the faces are drawn on the page's thread`);
+        console.warn(
+          `grimace-face crowd: no worker (${e instanceof Error ? e.message : String(e)}); the faces are drawn on the page's thread`,
+        );
       }
     }
     return pageBand(host);
@@ -146,7 +163,12 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
     const r = (shownRatio = ratio());
     bandPlacement(members, bands.length, r).forEach(({ own, px0, py0, width, height }, k) => {
       const band = bands[k]!;
-      Object.assign(band.canvas.style, { left: `${px0 / r}px`, top: `${py0 / r}px`, width: `${width / r}px`, height: `${height / r}px` });
+      Object.assign(band.canvas.style, {
+        left: `${px0 / r}px`,
+        top: `${py0 / r}px`,
+        width: `${width / r}px`,
+        height: `${height / r}px`,
+      });
       const joining: Member[] = [];
       const faces = own.map((m): BandFace => {
         // A face new to this band starts where it was added (then its queued changes), or at its target.
@@ -154,8 +176,21 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         if (m.band !== band) joining.push(m);
         const start = fresh ? m.start : { emotions: m.state.getEmotion(), exaggeration: m.state.exaggeration };
         // Its life goes on where it was (the page's copy of its clock); a gaze fade is at its end.
-        const life = { life: m.life.settings, lifeMs: m.life.elapsed(now), lifeFrozen: m.life.frozen, gaze: m.life.gaze, speech: m.life.speech?.call ?? null };
-        return { id: m.id, faceId: faceId(m.face), box: { x: m.box.x - px0 / r, y: m.box.y - py0 / r, width: m.box.width, height: m.box.height }, theme: m.theme, ...start, ...life };
+        const life = {
+          life: m.life.settings,
+          lifeMs: m.life.elapsed(now),
+          lifeFrozen: m.life.frozen,
+          gaze: m.life.gaze,
+          speech: m.life.speech?.call ?? null,
+        };
+        return {
+          id: m.id,
+          faceId: faceId(m.face),
+          box: { x: m.box.x - px0 / r, y: m.box.y - py0 / r, width: m.box.width, height: m.box.height },
+          theme: m.theme,
+          ...start,
+          ...life,
+        };
       });
       band.layout(width, height, r, faces, own);
       for (const m of joining) {
@@ -189,7 +224,8 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       if (!placed || ratio() !== shownRatio) place();
       // The page steps only the faces it draws; workers run their own. (A copy: an event's
       // listener may add or remove faces.)
-      for (const m of [...members]) if (m.band?.inWorker === false && stepFace(m, now, shownRatio, events) & REPAINT) pending.add(m);
+      for (const m of [...members])
+        if (m.band?.inWorker === false && stepFace(m, now, shownRatio, events) & REPAINT) pending.add(m);
       for (const band of bands) if (!band.inWorker && band.members.some((m) => pending.has(m))) band.paint();
       pending.clear();
       // On while the page has fades to step, or faces to place (a listener may have started either).
@@ -218,10 +254,14 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
   watchResolution();
 
   // Paused, the workers' clocks stop too.
-  page = watchPage(element, () => members, (paused) => {
-    for (const band of bands) band.pause(paused);
-    wake();
-  });
+  page = watchPage(
+    element,
+    () => members,
+    (paused) => {
+      for (const band of bands) band.pause(paused);
+      wake();
+    },
+  );
 
   const label = (): void => labelCount(members.length);
 
@@ -280,7 +320,19 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
         },
       });
       const member: Member = {
-        id, api, state, life, moved: false, face, box, own: o.theme, theme: crowdTheme(element, face, o.theme), band: null, seq: 0, awaiting: 0, queued: [],
+        id,
+        api,
+        state,
+        life,
+        moved: false,
+        face,
+        box,
+        own: o.theme,
+        theme: crowdTheme(element, face, o.theme),
+        band: null,
+        seq: 0,
+        awaiting: 0,
+        queued: [],
         start: { emotions: state.getEmotion(), exaggeration: state.exaggeration },
       };
       members.push(member);
@@ -297,7 +349,10 @@ export function createWorkerCrowd(element: HTMLElement, options: WorkerCrowdOpti
       const drawing = bands.filter((b) => b.members.length > 0);
       return {
         bands: bands.map((b) => ({ frames: b.frames, cached: b.cached, drawn: b.drawn })),
-        frames: drawing.length ? Math.min(...drawing.map((b) => b.frames)) : 0, cached: bands.reduce((a, b) => a + b.cached, 0), drawn: bands.reduce((a, b) => a + b.drawn, 0) };
+        frames: drawing.length ? Math.min(...drawing.map((b) => b.frames)) : 0,
+        cached: bands.reduce((a, b) => a + b.cached, 0),
+        drawn: bands.reduce((a, b) => a + b.drawn, 0),
+      };
     },
     destroy() {
       if (destroyed) return;
@@ -322,13 +377,26 @@ export interface BandPlace<M> {
   readonly height: number;
 }
 
-/** Where `n` bands go at pixel ratio `r`: the faces sorted by position, cut by bandCuts, each band the bounds of its boxes on whole device pixels (so its pixels are the page's). */
-export function bandPlacement<M extends { readonly box: CanvasBox }>(faces: readonly M[], n: number, r: number): BandPlace<M>[] {
+/**
+ * Where `n` bands go at pixel ratio `r`: the faces sorted by position, cut by bandCuts, each band the bounds of its
+ * boxes on whole device pixels (so its pixels are the page's).
+ */
+export function bandPlacement<M extends { readonly box: CanvasBox }>(
+  faces: readonly M[],
+  n: number,
+  r: number,
+): BandPlace<M>[] {
   const sorted = [...faces].sort((a, b) => a.box.y - b.box.y || a.box.x - b.box.x);
-  const cuts = bandCuts(sorted.map((m) => m.box.y), n);
+  const cuts = bandCuts(
+    sorted.map((m) => m.box.y),
+    n,
+  );
   return Array.from({ length: n }, (_, k) => {
     const own = sorted.slice(cuts[k], cuts[k + 1]);
-    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    let x0 = Infinity,
+      y0 = Infinity,
+      x1 = -Infinity,
+      y1 = -Infinity;
     for (const m of own) {
       x0 = Math.min(x0, m.box.x);
       y0 = Math.min(y0, m.box.y);
@@ -336,7 +404,8 @@ export function bandPlacement<M extends { readonly box: CanvasBox }>(faces: read
       y1 = Math.max(y1, m.box.y + m.box.height);
     }
     if (own.length === 0) x0 = y0 = x1 = y1 = 0;
-    const px0 = Math.floor(x0 * r), py0 = Math.floor(y0 * r);
+    const px0 = Math.floor(x0 * r),
+      py0 = Math.floor(y0 * r);
     return { own, px0, py0, width: Math.max(1, Math.ceil(x1 * r) - px0), height: Math.max(1, Math.ceil(y1 * r) - py0) };
   });
 }
@@ -352,12 +421,17 @@ export function bandCuts(ys: readonly number[], n: number): number[] {
     const even = Math.round(k * per);
     let cut = even;
     for (let d = 0; d <= per / 2; d++) {
-      if (even - d > cuts[k - 1]! && ys[even - d] !== ys[even - d - 1]) { cut = even - d; break; }
-      if (even + d < ys.length && even + d > cuts[k - 1]! && ys[even + d] !== ys[even + d - 1]) { cut = even + d; break; }
+      if (even - d > cuts[k - 1]! && ys[even - d] !== ys[even - d - 1]) {
+        cut = even - d;
+        break;
+      }
+      if (even + d < ys.length && even + d > cuts[k - 1]! && ys[even + d] !== ys[even + d - 1]) {
+        cut = even + d;
+        break;
+      }
     }
     cuts.push(Math.max(cuts[k - 1]!, Math.min(ys.length, cut)));
   }
   cuts.push(ys.length);
   return cuts;
 }
-

@@ -3,7 +3,8 @@
 // loop. Each face has the emotion API of Grimace (setEmotion with fades, setMood,
 // setExaggeration, getEmotion) and an `emotionset` event, and life and gaze of its own
 // (setLife, lookAt, a `blink` event), which pause while the canvas is off screen or the page
-// hidden, and speech (playVisemes: a timeline played on the crowd's clock); the canvas has role="img" and a label that says how many faces it shows (a page can
+// hidden, and speech (playVisemes: a timeline played on the crowd's clock); the canvas has role="img" and a label that
+// says how many faces it shows (a page can
 // give its own).
 import { type CanvasBox, type CanvasRenderer, createCanvasRenderer } from '../render/canvas.js';
 import { sharedFrameCache } from '../render/frame-cache.js';
@@ -18,10 +19,10 @@ import { blinked, crowdFace, faceSeed, newCrowdFace, spoken } from './crowd-face
 
 export type * from './crowd-types.js';
 
-
 /** A crowd drawn on `canvas` (its CSS size is the drawing's size; the pixels follow it). */
 export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {}): Crowd {
-  if (!canvas || typeof canvas.getContext !== 'function') throw new TypeError('createCrowd(canvas, options): canvas must be a <canvas> element');
+  if (!canvas || typeof canvas.getContext !== 'function')
+    throw new TypeError('createCrowd(canvas, options): canvas must be a <canvas> element');
   checkCrowdOptions('createCrowd(canvas, options)', options);
   const ctx = canvas.getContext('2d');
   if (!ctx) throw new Error('createCrowd: no 2D canvas context');
@@ -81,7 +82,11 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
   const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => wake()) : null;
   resize?.observe(canvas);
   // Paused, its faces' clocks stop and the crowd leaves the loop.
-  const page = watchPage(canvas, () => members, () => wake());
+  const page = watchPage(
+    canvas,
+    () => members,
+    () => wake(),
+  );
 
   const crowd: Crowd = {
     canvas,
@@ -92,7 +97,12 @@ export function createCrowd(canvas: HTMLCanvasElement, options: CrowdOptions = {
       if (destroyed) throw new Error('crowd.add: the crowd was destroyed');
       const { box, face, state, life } = newCrowdFace(o);
       life.setPaused(page.paused, performance.now());
-      const renderer = createCanvasRenderer(face, { cache, theme: crowdTheme(canvas, face, o.theme), onChange: wake, onWarning: (m) => console.warn(`grimace-face crowd: ${m}`) });
+      const renderer = createCanvasRenderer(face, {
+        cache,
+        theme: crowdTheme(canvas, face, o.theme),
+        onChange: wake,
+        onWarning: (m) => console.warn(`grimace-face crowd: ${m}`),
+      });
       const api = crowdFace(face, state, life, faceSeed(++added), box, {
         changed: () => wake(),
         moved(next) {

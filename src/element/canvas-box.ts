@@ -11,9 +11,13 @@ export function displayRatio(element: Element): number {
  * Gives the canvas as many pixels as its CSS box has at `ratio`, clears them and resets the
  * transform. Returns the context and the box in CSS pixels, or null when there is nothing to draw on.
  */
-export function clearToBox(canvas: HTMLCanvasElement, ratio: number): { ctx: Ctx; width: number; height: number } | null {
+export function clearToBox(
+  canvas: HTMLCanvasElement,
+  ratio: number,
+): { ctx: Ctx; width: number; height: number } | null {
   const box = canvas.getBoundingClientRect();
-  const w = Math.max(1, Math.round(box.width * ratio)), h = Math.max(1, Math.round(box.height * ratio));
+  const w = Math.max(1, Math.round(box.width * ratio)),
+    h = Math.max(1, Math.round(box.height * ratio));
   if (canvas.width !== w || canvas.height !== h) {
     canvas.width = w;
     canvas.height = h;

@@ -37,7 +37,13 @@ export function createCanvasView(doc: Document, face: Face, warn: (message: stri
   }
 
   // A new size (the element resized, the page zoomed) or a new pixel ratio (moved to another display).
-  const resize = typeof ResizeObserver === 'function' ? new ResizeObserver(() => { refreshTheme(); draw(); }) : null;
+  const resize =
+    typeof ResizeObserver === 'function'
+      ? new ResizeObserver(() => {
+          refreshTheme();
+          draw();
+        })
+      : null;
   resize?.observe(canvas);
   let ratioQuery: MediaQueryList | null = null;
   const onRatio = (): void => {

@@ -20,9 +20,14 @@ export interface CaptureRequest {
   readonly options: unknown;
   /** The face's box as it is shown, in CSS pixels: the size when the options give none. */
   readonly shown: { readonly width: number; readonly height: number };
-  /** Aborting it (Grimace's timeout, destroy, the element leaving the page) cancels the fetches and rejects with its reason. */
+  /**
+   * Aborting it (Grimace's timeout, destroy, the element leaving the page) cancels the fetches and rejects with its
+   * reason.
+   */
   readonly signal: AbortSignal;
-  /** What the capture is waiting for now ("the overlay image <url>"), kept up to date here, for the timeout's message. */
+  /**
+   * What the capture is waiting for now ("the overlay image <url>"), kept up to date here, for the timeout's message.
+   */
   readonly waiting: Set<string>;
 }
 
@@ -37,7 +42,8 @@ interface Sized {
 
 export async function captureFile(r: CaptureRequest): Promise<Blob> {
   const { format } = r;
-  if (format !== 'svg' && format !== 'png') throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
+  if (format !== 'svg' && format !== 'png')
+    throw new TypeError(`capture: the format must be "svg" or "png"; got ${JSON.stringify(String(format))}`);
   const size = captureSize(r.options, r.shown);
   const text = await standaloneSVG(r, size);
   r.signal.throwIfAborted();
@@ -46,16 +52,21 @@ export async function captureFile(r: CaptureRequest): Promise<Blob> {
 
 /** The capture's size: the options, checked, over the face's box as shown. */
 function captureSize(options: unknown, shown: CaptureRequest['shown']): Sized {
-  if (typeof options !== 'object' || options === null) throw new TypeError('capture(format, options): options must be an object');
+  if (typeof options !== 'object' || options === null)
+    throw new TypeError('capture(format, options): options must be an object');
   const given = options as { width?: unknown; height?: unknown; pixelRatio?: unknown };
   const size = (name: 'width' | 'height'): number | undefined => {
     const v = given[name];
     if (v === undefined) return undefined;
-    if (typeof v !== 'number' || !(v >= 1 && v <= MAX_CAPTURE_SIZE)) throw new TypeError(`capture: ${name} must be a number of CSS pixels from 1 to ${MAX_CAPTURE_SIZE}; got ${String(v)}`);
+    if (typeof v !== 'number' || !(v >= 1 && v <= MAX_CAPTURE_SIZE))
+      throw new TypeError(
+        `capture: ${name} must be a number of CSS pixels from 1 to ${MAX_CAPTURE_SIZE}; got ${String(v)}`,
+      );
     return v;
   };
   const pixelRatio = given.pixelRatio ?? 1;
-  if (typeof pixelRatio !== 'number' || !(pixelRatio > 0 && pixelRatio <= 8)) throw new TypeError(`capture: pixelRatio must be a number above 0 and at most 8; got ${String(pixelRatio)}`);
+  if (typeof pixelRatio !== 'number' || !(pixelRatio > 0 && pixelRatio <= 8))
+    throw new TypeError(`capture: pixelRatio must be a number above 0 and at most 8; got ${String(pixelRatio)}`);
   let width = size('width');
   let height = size('height');
   if (width === undefined && height === undefined) [width, height] = [shown.width, shown.height];
@@ -64,7 +75,9 @@ function captureSize(options: unknown, shown: CaptureRequest['shown']): Sized {
   width = Math.max(1, Math.round(width!));
   height = Math.max(1, Math.round(height!));
   if (Math.round(width * pixelRatio) > MAX_CAPTURE_SIZE || Math.round(height * pixelRatio) > MAX_CAPTURE_SIZE) {
-    throw new TypeError(`capture: ${width} × ${height} at pixelRatio ${pixelRatio} is more than ${MAX_CAPTURE_SIZE} pixels on a side`);
+    throw new TypeError(
+      `capture: ${width} × ${height} at pixelRatio ${pixelRatio} is more than ${MAX_CAPTURE_SIZE} pixels on a side`,
+    );
   }
   return { width, height, pixelRatio };
 }
@@ -84,7 +97,8 @@ async function standaloneSVG(r: CaptureRequest, { width, height, pixelRatio }: S
   const { face, frame, svg, debug } = r;
   const theme = cssTheme(svg, face);
   // Drawn for its size, as the page draws a face that small (plan-size.ts).
-  const b = faceBoundsOf(face), pixelWidth = Math.min(width / b.width, height / b.height) * b.width * pixelRatio;
+  const b = faceBoundsOf(face),
+    pixelWidth = Math.min(width / b.width, height / b.height) * b.width * pixelRatio;
   const text = renderFrameDocument(face, frame, { theme, debug, width, height, pixelWidth });
   // Our own serialised SVG, not input: [^>]* stops at each tag's end.
   if (!/<image\b[^>]*\bhref="(?!data:)/.test(text)) return text;
@@ -158,7 +172,8 @@ async function rasterise(svgText: string, size: Sized, r: CaptureRequest): Promi
     if (!ctx) throw new Error('capture: no 2D canvas context');
     ctx.drawImage(img, 0, 0, width, height);
     const encoded = new Promise<Blob>((resolve, reject) =>
-      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture: the PNG could not be encoded'))), 'image/png'));
+      canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('capture: the PNG could not be encoded'))), 'image/png'),
+    );
     return await waitingFor(r, 'the PNG to be encoded', () => untilAborted(encoded, signal));
   } finally {
     if (signal.aborted) img.removeAttribute('src'); // stop decoding what nobody waits for

@@ -15,7 +15,12 @@ export interface Captures {
    * and hands the file to `done` before the promise resolves. A failure that is not an abort
    * goes to `failed` before it rejects; `dropped`: the face was destroyed (an AbortError).
    */
-  run(snapshot: () => CaptureSnapshot, done: (blob: Blob) => void, failed: (e: unknown) => void, dropped: boolean): Promise<Blob>;
+  run(
+    snapshot: () => CaptureSnapshot,
+    done: (blob: Blob) => void,
+    failed: (e: unknown) => void,
+    dropped: boolean,
+  ): Promise<Blob>;
   /** Drops the captures in flight: they reject with an AbortError whose message ends in `why`. */
   abort(why: string): void;
 }
@@ -32,7 +37,12 @@ export function createCaptures(): Captures {
       const waiting = new Set<string>();
       const timer = setTimeout(() => {
         const what = waiting.size ? [...waiting].join(', ') : 'the capture to finish';
-        controller.abort(Object.assign(new Error(`capture: not done within ${CAPTURE_TIMEOUT_MS / 1000} s, still waiting for ${what}`), { name: 'TimeoutError' }));
+        controller.abort(
+          Object.assign(
+            new Error(`capture: not done within ${CAPTURE_TIMEOUT_MS / 1000} s, still waiting for ${what}`),
+            { name: 'TimeoutError' },
+          ),
+        );
       }, CAPTURE_TIMEOUT_MS);
       inFlight.add(controller);
       try {
@@ -40,7 +50,9 @@ export function createCaptures(): Captures {
         const request: CaptureRequest = { ...snapshot(), signal, waiting };
         waiting.add('the capture code');
         // The capture code may not arrive: the abort (the timeout among them) rejects without it.
-        const aborted = new Promise<never>((_, reject) => signal.addEventListener('abort', () => reject(signal.reason), { once: true }));
+        const aborted = new Promise<never>((_, reject) =>
+          signal.addEventListener('abort', () => reject(signal.reason), { once: true }),
+        );
         const { captureFile } = await Promise.race([import('./capture.js'), aborted]);
         waiting.delete('the capture code');
         const blob = await captureFile(request);

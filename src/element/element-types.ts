@@ -6,7 +6,10 @@ import type { GrimaceEventMap } from './grimace-types.js';
 export interface Attribute<E> {
   /** The property mirroring it (default: the attribute's name). */
   readonly property?: keyof GrimaceFaceAttributeProperties;
-  /** How the property writes it: its text; removed for null or '' (optional); present or not (boolean); an emotion set formatted (set). */
+  /**
+   * How the property writes it: its text; removed for null or '' (optional); present or not (boolean); an emotion set
+   * formatted (set).
+   */
   readonly reflect: 'text' | 'optional' | 'boolean' | 'set';
   /** What the property reads (default: the attribute's text, '' when absent). */
   readonly get?: (el: E) => unknown;

@@ -12,7 +12,10 @@
 import { getDefaultFace } from '../faces/default-face.js';
 import { BUILT_IN_FACES, builtInFaceIfLoaded, isBuiltInFace, type BuiltInFaceName } from '../faces/built-in-faces.js';
 import type { EmotionSet, Face } from '../core/types.js';
-import type { GrimaceFaceAttributeName as AttributeName, GrimaceFaceAttributeProperties } from './attribute-properties.js';
+import type {
+  GrimaceFaceAttributeName as AttributeName,
+  GrimaceFaceAttributeProperties,
+} from './attribute-properties.js';
 import type { Attribute, GrimaceFaceElementEventMap } from './element-types.js';
 import { formatEmotions, parseExaggeration, parseFadeTime, parseMood } from './emotions-attr.js';
 import { emotionsController } from './emotions-controller.js';
@@ -27,24 +30,64 @@ import { canvasViewsLoaded } from './view-factory.js';
 export { SKIN_TONES, type Skin, type SkinTone } from './skin.js';
 export type { GrimaceFaceElementEventMap } from './element-types.js';
 
-
 /** An identity load the element started: its text, its token, and the face it made once done. */
-interface IdentityLoad { readonly text: string; readonly token: object; face?: Face }
+interface IdentityLoad {
+  readonly text: string;
+  readonly token: object;
+  face?: Face;
+}
 
 // In Node (no DOM) the class still loads, over an empty base; it is only registered where
 // customElements exists.
-const Base: typeof HTMLElement = 'HTMLElement' in globalThis ? globalThis.HTMLElement : (class {} as unknown as typeof HTMLElement);
+const Base: typeof HTMLElement =
+  'HTMLElement' in globalThis ? globalThis.HTMLElement : (class {} as unknown as typeof HTMLElement);
 
 /** Grimace's methods the element has as they are: each calls the element's Grimace. */
-const FORWARDED = ['setExaggeration', 'lookAt', 'setLife', 'speak', 'stopSpeaking', 'playVisemes', 'lipSyncAudio', 'getExaggeration', 'getEmotion', 'getGeometry', 'refreshTheme', 'draw', 'restart', 'capture', 'getScale', 'setMaxBounds', 'getMaxBounds', 'setPosition', 'getPosition'] as const satisfies readonly (keyof Grimace)[];
+const FORWARDED = [
+  'setExaggeration',
+  'lookAt',
+  'setLife',
+  'speak',
+  'stopSpeaking',
+  'playVisemes',
+  'lipSyncAudio',
+  'getExaggeration',
+  'getEmotion',
+  'getGeometry',
+  'refreshTheme',
+  'draw',
+  'restart',
+  'capture',
+  'getScale',
+  'setMaxBounds',
+  'getMaxBounds',
+  'setPosition',
+  'getPosition',
+] as const satisfies readonly (keyof Grimace)[];
 
 // The class has the attribute properties (their types generated from the table's tags), the
 // forwarded methods, and listeners typed by its events.
 export interface GrimaceFaceElement extends GrimaceFaceAttributeProperties, Pick<Grimace, (typeof FORWARDED)[number]> {
-  addEventListener<K extends keyof GrimaceFaceElementEventMap>(type: K, listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown, options?: boolean | AddEventListenerOptions): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
-  removeEventListener<K extends keyof GrimaceFaceElementEventMap>(type: K, listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown, options?: boolean | EventListenerOptions): void;
-  removeEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | EventListenerOptions): void;
+  addEventListener<K extends keyof GrimaceFaceElementEventMap>(
+    type: K,
+    listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  addEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  removeEventListener<K extends keyof GrimaceFaceElementEventMap>(
+    type: K,
+    listener: (this: GrimaceFaceElement, event: GrimaceFaceElementEventMap[K]) => unknown,
+    options?: boolean | EventListenerOptions,
+  ): void;
+  removeEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject,
+    options?: boolean | EventListenerOptions,
+  ): void;
 }
 
 /**
@@ -81,64 +124,151 @@ export class GrimaceFaceElement extends Base {
    * entry's doc is its property's; @get, @set and @jsx give the property's and JSX's types.
    */
   static readonly #attributes = {
-    /** A built-in face by name (BUILT_IN_FACES): "default" (absent), "rosa" or a named identity ("ada", …). The property `faceName` is the name in use: the attribute's last good value; '' = "default". @get string @set string | null @jsx BuiltInFaceName */
-    face: { property: 'faceName', reflect: 'optional', get: (el) => el.#faceName, apply(el, value) {
-      // checked here, so a bad name is reported as the `face` attribute's
-      if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
-        throw new TypeError(`face: ${JSON.stringify(value)} — not a built-in face; use one of ${BUILT_IN_FACES.join(', ')} (or facedata="…" for a face of your own)`);
-      }
-      el.#faceName = value?.trim() ?? '';
-      if ((el.getAttribute('facedata') ?? '').trim() === '') el.#loadFace(null);
-    } },
-    /** Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). @get string @set string | null @jsx string */
+    /**
+     * A built-in face by name (BUILT_IN_FACES): "default" (absent), "rosa" or a named identity ("ada", …). The property
+     * `faceName` is the name in use: the attribute's last good value; '' = "default". @get string @set string | null
+     * @jsx BuiltInFaceName
+     */
+    face: {
+      property: 'faceName',
+      reflect: 'optional',
+      get: (el) => el.#faceName,
+      apply(el, value) {
+        // checked here, so a bad name is reported as the `face` attribute's
+        if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
+          throw new TypeError(
+            `face: ${JSON.stringify(value)} — not a built-in face; use one of ${BUILT_IN_FACES.join(', ')} (or facedata="…" for a face of your own)`,
+          );
+        }
+        el.#faceName = value?.trim() ?? '';
+        if ((el.getAttribute('facedata') ?? '').trim() === '') el.#loadFace(null);
+      },
+    },
+    /**
+     * Space-separated Facedata URLs; '' or null = the built-in face (the `face` attribute's). @get string @set string |
+     * null @jsx string
+     */
     facedata: { reflect: 'optional', apply: (el, value) => el.#loadFace(value) },
-    /** A person: the built-in face as createFace(identity) — "seed:ada", a named identity ("ada"), a parameter string ("jaw:-0.2 hair:bun skin:#8d5524") or a short code ("~1…"); wins over `face`. A bad value fires `error` and keeps the face shown. @get string @set string | null @jsx string */
-    identity: { reflect: 'optional', apply(el) {
-      if ((el.getAttribute('facedata') ?? '').trim() === '') el.#loadFace(null);
-    } },
+    /**
+     * A person: the built-in face as createFace(identity) — "seed:ada", a named identity ("ada"), a parameter string
+     * ("jaw:-0.2 hair:bun skin:#8d5524") or a short code ("~1…"); wins over `face`. A bad value fires `error` and keeps
+     * the face shown. @get string @set string | null @jsx string
+     */
+    identity: {
+      reflect: 'optional',
+      apply(el) {
+        if ((el.getAttribute('facedata') ?? '').trim() === '') el.#loadFace(null);
+      },
+    },
     /** Seconds a change of `emotions` takes (0–60; also "300ms"). @get number @jsx number | string */
-    fade: { reflect: 'text', get(el) {
-      const text = el.getAttribute('fade');
-      try {
-        return text === null ? 0 : parseFadeTime(text);
-      } catch {
-        return el.#fade; // the last good value, which is the one in use
-      }
-    }, apply: (el, value) => void (el.#fade = value === null ? 0 : parseFadeTime(value)) },
+    fade: {
+      reflect: 'text',
+      get(el) {
+        const text = el.getAttribute('fade');
+        try {
+          return text === null ? 0 : parseFadeTime(text);
+        } catch {
+          return el.#fade; // the last good value, which is the one in use
+        }
+      },
+      apply: (el, value) => void (el.#fade = value === null ? 0 : parseFadeTime(value)),
+    },
     /** 'showAll' (default) or 'noScale'. @get ScaleMode */
-    'scale-mode': { property: 'scaleMode', reflect: 'text', get(el) {
-      try {
-        return parseScaleMode(el.getAttribute('scale-mode'));
-      } catch {
-        return el.#grimace?.getScaleMode() ?? 'showAll';
-      }
-    }, apply: (el, value) => el.#grimace!.setScaleMode(parseScaleMode(value)) },
+    'scale-mode': {
+      property: 'scaleMode',
+      reflect: 'text',
+      get(el) {
+        try {
+          return parseScaleMode(el.getAttribute('scale-mode'));
+        } catch {
+          return el.#grimace?.getScaleMode() ?? 'showAll';
+        }
+      },
+      apply: (el, value) => el.#grimace!.setScaleMode(parseScaleMode(value)),
+    },
     /** Shows muscles and nodes (the 2009 Facemap view). @get boolean */
-    debug: { reflect: 'boolean', get: (el) => el.hasAttribute('debug'), apply: (el, value) => el.#grimace!.setDebug(value !== null) },
-    /** The skin in use: a named tone (see SKIN_TONES) or a colour (#rgb, #rrggbb), or null. A bad value set keeps the one before. @get Skin | null @jsx Skin */
-    skin: { reflect: 'optional', get: (el) => el.#skin, apply(el, value) {
-      // Its own rule, written only for a good value: a bad one keeps the skin that shows.
-      skinStyle(el.shadowRoot!).textContent = skinRule(value);
-      el.#skin = value as Skin | null;
-      el.#grimace!.refreshTheme();
-    } },
+    debug: {
+      reflect: 'boolean',
+      get: (el) => el.hasAttribute('debug'),
+      apply: (el, value) => el.#grimace!.setDebug(value !== null),
+    },
+    /**
+     * The skin in use: a named tone (see SKIN_TONES) or a colour (#rgb, #rrggbb), or null. A bad value set keeps the
+     * one before. @get Skin | null @jsx Skin
+     */
+    skin: {
+      reflect: 'optional',
+      get: (el) => el.#skin,
+      apply(el, value) {
+        // Its own rule, written only for a good value: a bad one keeps the skin that shows.
+        skinStyle(el.shadowRoot!).textContent = skinRule(value);
+        el.#skin = value as Skin | null;
+        el.#grimace!.refreshTheme();
+      },
+    },
     /** 0…2, 1 as defined (the default). @get number @jsx number | string */
-    exaggeration: { reflect: 'text', again: true, get: (el) => el.#grimace?.getExaggeration() ?? 1, apply: (el, value, fade) => el.#grimace!.setExaggeration(value === null ? 1 : parseExaggeration(value), fade) },
-    /** 'svg' (default) or 'canvas': the picture drawn on a canvas, for pages with many faces (loaded on first use). @get RendererKind */
-    renderer: { reflect: 'text', get: (el) => (el.getAttribute('renderer') === 'canvas' ? 'canvas' : 'svg'), apply(el, value) {
-      const kind = oneOf('renderer', 'renderer', value === null ? 'svg' : value.trim().toLowerCase(), 'svg', 'canvas');
-      el.#grimace!.setRenderer(kind).then(() => el.#watchTheme(kind === 'canvas'), (e: unknown) => reportAttribute(el, el.#reported, 'renderer', e));
-    } },
-    /** Where the eyes look: "x y", each −1…1 (x to the page's right, y up; e.g. "0.3 -0.2"), fading like `emotions`, or "pointer" to follow the pointer; absent = straight ahead. @get string @set string | null @jsx string */
-    gaze: { reflect: 'optional', apply: (el, value, fade) => void el.#grimace!.lookAt(value ?? '', fade).catch((e: unknown) => reportAttribute(el, el.#reported, 'gaze', e)) },
-    /** Idle life on top of the expression (blinks, small gaze shifts, breathing; docs/life.md); the attribute's value, if any, is its seed. @get boolean */
-    alive: { reflect: 'boolean', get: (el) => el.hasAttribute('alive'), apply: (el, value) => void el.#grimace!.setLife(value === null ? false : value.trim() === '' ? {} : { seed: value.trim() }) },
-    /** "valence arousal", each −1…1 (e.g. "0.6 -0.2"); used when `emotions` is absent or empty. @get string @set string | null @jsx string */
-    mood: { reflect: 'optional', again: true, apply(el, value, fade) {
-      if (value !== null && value.trim() !== '') parseMood(value); // a bad mood is reported even while emotions wins
-      if ((el.getAttribute('emotions') ?? '').trim() === '') el.#emotions.apply(el.#grimace!, fade, true);
-    } },
-    /** The emotion set ("joy:0.75 surprise:0.5"); the property also takes an object, which it formats. @get string @set string | EmotionSet */
+    exaggeration: {
+      reflect: 'text',
+      again: true,
+      get: (el) => el.#grimace?.getExaggeration() ?? 1,
+      apply: (el, value, fade) => el.#grimace!.setExaggeration(value === null ? 1 : parseExaggeration(value), fade),
+    },
+    /**
+     * 'svg' (default) or 'canvas': the picture drawn on a canvas, for pages with many faces (loaded on first use). @get
+     * RendererKind
+     */
+    renderer: {
+      reflect: 'text',
+      get: (el) => (el.getAttribute('renderer') === 'canvas' ? 'canvas' : 'svg'),
+      apply(el, value) {
+        const kind = oneOf(
+          'renderer',
+          'renderer',
+          value === null ? 'svg' : value.trim().toLowerCase(),
+          'svg',
+          'canvas',
+        );
+        el.#grimace!.setRenderer(kind).then(
+          () => el.#watchTheme(kind === 'canvas'),
+          (e: unknown) => reportAttribute(el, el.#reported, 'renderer', e),
+        );
+      },
+    },
+    /**
+     * Where the eyes look: "x y", each −1…1 (x to the page's right, y up; e.g. "0.3 -0.2"), fading like `emotions`, or
+     * "pointer" to follow the pointer; absent = straight ahead. @get string @set string | null @jsx string
+     */
+    gaze: {
+      reflect: 'optional',
+      apply: (el, value, fade) =>
+        void el.#grimace!.lookAt(value ?? '', fade).catch((e: unknown) => reportAttribute(el, el.#reported, 'gaze', e)),
+    },
+    /**
+     * Idle life on top of the expression (blinks, small gaze shifts, breathing; docs/life.md); the attribute's value,
+     * if any, is its seed. @get boolean
+     */
+    alive: {
+      reflect: 'boolean',
+      get: (el) => el.hasAttribute('alive'),
+      apply: (el, value) =>
+        void el.#grimace!.setLife(value === null ? false : value.trim() === '' ? {} : { seed: value.trim() }),
+    },
+    /**
+     * "valence arousal", each −1…1 (e.g. "0.6 -0.2"); used when `emotions` is absent or empty. @get string @set string
+     * | null @jsx string
+     */
+    mood: {
+      reflect: 'optional',
+      again: true,
+      apply(el, value, fade) {
+        if (value !== null && value.trim() !== '') parseMood(value); // a bad mood is reported even while emotions wins
+        if ((el.getAttribute('emotions') ?? '').trim() === '') el.#emotions.apply(el.#grimace!, fade, true);
+      },
+    },
+    /**
+     * The emotion set ("joy:0.75 surprise:0.5"); the property also takes an object, which it formats. @get string @set
+     * string | EmotionSet
+     */
     emotions: { reflect: 'set', again: true, apply: (el, _, fade) => el.#emotions.apply(el.#grimace!, fade, true) },
   } satisfies Record<AttributeName, Attribute<GrimaceFaceElement>>;
 
@@ -150,7 +280,8 @@ export class GrimaceFaceElement extends Base {
 
   static {
     // Members as a class's are: configurable, not enumerable.
-    const define = (name: string, member: PropertyDescriptor): void => void Object.defineProperty(this.prototype, name, { configurable: true, ...member });
+    const define = (name: string, member: PropertyDescriptor): void =>
+      void Object.defineProperty(this.prototype, name, { configurable: true, ...member });
     for (const [name, a] of Object.entries(this.#attributes as Record<string, Attribute<GrimaceFaceElement>>)) {
       const property = a.property ?? name;
       (this.#upgraded as string[]).push(property);
@@ -161,7 +292,11 @@ export class GrimaceFaceElement extends Base {
         set(this: GrimaceFaceElement, v: unknown) {
           if (a.reflect === 'boolean') this.toggleAttribute(name, !!v);
           else if (a.reflect === 'optional' && (v === null || v === '')) this.removeAttribute(name);
-          else this.setAttribute(name, a.reflect === 'set' && typeof v === 'object' && v !== null ? formatEmotions(v as EmotionSet) : String(v));
+          else
+            this.setAttribute(
+              name,
+              a.reflect === 'set' && typeof v === 'object' && v !== null ? formatEmotions(v as EmotionSet) : String(v),
+            );
         },
       });
     }
@@ -335,7 +470,10 @@ export class GrimaceFaceElement extends Base {
     return grimace;
   }
 
-  /** A canvas face reads its colours from CSS: again when the element's style or class changes (the canvas module watches). */
+  /**
+   * A canvas face reads its colours from CSS: again when the element's style or class changes (the canvas module
+   * watches).
+   */
   #watchTheme(on: boolean): void {
     this.#themeObserver?.disconnect();
     this.#themeObserver = (on && canvasViewsLoaded()?.watchTheme(this, () => this.#grimace?.refreshTheme())) || null;
@@ -362,7 +500,7 @@ export class GrimaceFaceElement extends Base {
   #loadFace(value: string | null): void {
     const grimace = this.#grimace!;
     const urls = (value ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
-    const identity = urls.length === 0 ? this.getAttribute('identity')?.trim() ?? '' : '';
+    const identity = urls.length === 0 ? (this.getAttribute('identity')?.trim() ?? '') : '';
     const given = this.getAttribute('face')?.trim() || 'default';
     // A name that is not one was reported when the attribute was set: the default shows.
     const name: BuiltInFaceName = isBuiltInFace(given) ? given : 'default';
@@ -374,21 +512,37 @@ export class GrimaceFaceElement extends Base {
     }
     if (identity === '' && urls.length === 0 && grimace.face === builtInFaceIfLoaded(name) && grimace.isReady()) return;
     const last = this.#identity;
-    if (identity !== '' && last?.text === identity && (this.#facedataLoad === last.token || (grimace.face === last.face && grimace.isReady()))) return;
+    if (
+      identity !== '' &&
+      last?.text === identity &&
+      (this.#facedataLoad === last.token || (grimace.face === last.face && grimace.isReady()))
+    )
+      return;
     const token = {};
     const ended = (): void => void (this.#facedataLoad === token && (this.#facedataLoad = undefined));
     const made: IdentityLoad | undefined = (this.#identity = identity ? { text: identity, token } : undefined);
-    (urls.length ? grimace.loadFacedata(urls) : identity ? grimace.loadIdentity(identity) : grimace.loadBuiltInFace(name)).then((face) => {
-      if (made) made.face = face;
-      ended();
-    }, (e: unknown) => {
-      ended();
-      // Grimace has dispatched the error event; the console says what was wrong.
-      if (!isAbort(e)) console.warn(`<grimace-face> ${urls.length ? `facedata="${urls.join(' ')}"` : identity ? `identity="${identity}"` : `face="${name}"`}: ${e instanceof Error ? e.message : String(e)}`, e);
-    });
+    (urls.length
+      ? grimace.loadFacedata(urls)
+      : identity
+        ? grimace.loadIdentity(identity)
+        : grimace.loadBuiltInFace(name)
+    ).then(
+      (face) => {
+        if (made) made.face = face;
+        ended();
+      },
+      (e: unknown) => {
+        ended();
+        // Grimace has dispatched the error event; the console says what was wrong.
+        if (!isAbort(e))
+          console.warn(
+            `<grimace-face> ${urls.length ? `facedata="${urls.join(' ')}"` : identity ? `identity="${identity}"` : `face="${name}"`}: ${e instanceof Error ? e.message : String(e)}`,
+            e,
+          );
+      },
+    );
     this.#facedataLoad = token;
   }
-
 }
 
 declare global {

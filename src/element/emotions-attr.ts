@@ -27,17 +27,26 @@ export function parseFadeTime(text: string): number {
   const num = m[1]!;
   const seconds = NUMBER.test(num) ? Number(num) / (m[2]?.toLowerCase() === 'ms' ? 1000 : 1) : NaN;
   if (!isFadeTime(seconds)) {
-    throw new TypeError(`fade: ${JSON.stringify(clip(t))} — ${FADE_TIME_RULE}, like 0.5 (or a CSS time like 0.5s or 500ms)`);
+    throw new TypeError(
+      `fade: ${JSON.stringify(clip(t))} — ${FADE_TIME_RULE}, like 0.5 (or a CSS time like 0.5s or 500ms)`,
+    );
   }
   return seconds;
 }
 
-/** The `mood` attribute: "valence arousal" (two numbers, spaces or a comma between; moodToEmotions clamps them to −1…1, as for setMood). */
+/**
+ * The `mood` attribute: "valence arousal" (two numbers, spaces or a comma between; moodToEmotions clamps them to −1…1,
+ * as for setMood).
+ */
 export function parseMood(text: string): [number, number] {
-  const parts = String(text).trim().split(/[\s,]+/); // one character class, nothing to backtrack: linear
+  const parts = String(text)
+    .trim()
+    .split(/[\s,]+/); // one character class, nothing to backtrack: linear
   const nums = parts.map((p) => (NUMBER.test(p) ? Number(p) : NaN));
   if (parts.length !== 2 || !nums.every(Number.isFinite)) {
-    throw new TypeError(`mood: ${JSON.stringify(clip(String(text)))} — a mood is two numbers from -1 to 1, valence then arousal, like "0.6 -0.2"`);
+    throw new TypeError(
+      `mood: ${JSON.stringify(clip(String(text)))} — a mood is two numbers from -1 to 1, valence then arousal, like "0.6 -0.2"`,
+    );
   }
   return [nums[0]!, nums[1]!];
 }
@@ -47,6 +56,9 @@ export function parseExaggeration(text: string): number {
   const t = String(text).trim();
   const k = Number(t);
   // One message for a malformed value and one out of range, as the other attributes have.
-  if (!NUMBER.test(t) || !(k >= 0 && k <= 2)) throw new TypeError(`exaggeration: ${JSON.stringify(clip(t))} — the exaggeration must be a number from 0 to 2, like 1.5`);
+  if (!NUMBER.test(t) || !(k >= 0 && k <= 2))
+    throw new TypeError(
+      `exaggeration: ${JSON.stringify(clip(t))} — the exaggeration must be a number from 0 to 2, like 1.5`,
+    );
   return k;
 }

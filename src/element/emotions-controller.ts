@@ -76,7 +76,8 @@ export function emotionsController(host: Element, report: Report): EmotionsContr
     loaded(grimace, ok) {
       // Applied before the loaded face's loadcomplete, its emotionset is said after it.
       if (ok && held === undefined) [held, untilLoad] = [null, true];
-      if (deferred && byApi) deferred = false; // an API call came after the attribute: it stays
+      if (deferred && byApi)
+        deferred = false; // an API call came after the attribute: it stays
       else if (deferred) c.apply(grimace, 0, true);
       else if (ok && !byApi) c.apply(grimace, 0);
     },

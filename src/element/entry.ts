@@ -14,7 +14,18 @@ import { defineGrimaceFace } from './define.js';
 
 export type * from '../core/types.js';
 export type * from '../facedata/types.js';
-export { compileFace, createFrame, emotionValues, computeTensions, applyTensions, evaluateFrame, evaluate, toGeometry, moodToEmotions, MOOD_ANGLES } from '../core/index.js';
+export {
+  compileFace,
+  createFrame,
+  emotionValues,
+  computeTensions,
+  applyTensions,
+  evaluateFrame,
+  evaluate,
+  toGeometry,
+  moodToEmotions,
+  MOOD_ANGLES,
+} from '../core/index.js';
 export { getDefaultFace } from '../faces/default-face.js';
 export { BUILT_IN_FACES, getBuiltInFace, type BuiltInFaceName } from '../faces/built-in-faces.js';
 export { createFace, randomFace } from '../faces/create-face.js';

@@ -13,7 +13,10 @@ function ease(x: number): number {
   return 1 - u * u;
 }
 
-/** How far a fade of `duration` ms begun at `start` has come at `now`, eased out: 0…1, and 1 once over (or with no duration). */
+/**
+ * How far a fade of `duration` ms begun at `start` has come at `now`, eased out: 0…1, and 1 once over (or with no
+ * duration).
+ */
 export function fadeProgress(now: number, start: number, duration: number): number {
   const x = duration > 0 ? (now - start) / duration : 1;
   return x >= 1 ? 1 : ease(x > 0 ? x : 0);
@@ -69,7 +72,8 @@ export const FADE_TIME_RULE = `the fade time must be a number of seconds from 0 
 /**
  * The one rule for fade times, in seconds: the `fade` attribute (parseFadeTime), setEmotion's
  * fadeTime and every other fading call of Grimace (fadeMs, which converts to the milliseconds
- * FaceState takes) and FaceState all check with it, so they accept and refuse exactly the same values: 0 to MAX_FADE_SECONDS,
+ * FaceState takes) and FaceState all check with it, so they accept and refuse exactly the same values: 0 to
+ * MAX_FADE_SECONDS,
  * both included (NaN, Infinity and non-numbers are refused).
  */
 export function isFadeTime(seconds: unknown): seconds is number {
@@ -80,7 +84,8 @@ let reducedMotionQuery: MediaQueryList | null | undefined;
 
 function prefersReducedMotion(): boolean {
   if (reducedMotionQuery === undefined) {
-    reducedMotionQuery = typeof globalThis.matchMedia === 'function' ? globalThis.matchMedia('(prefers-reduced-motion: reduce)') : null;
+    reducedMotionQuery =
+      typeof globalThis.matchMedia === 'function' ? globalThis.matchMedia('(prefers-reduced-motion: reduce)') : null;
   }
   return reducedMotionQuery?.matches ?? false;
 }

@@ -44,7 +44,10 @@ export interface GrimaceOptions {
   readonly onLoadEnd?: (ok: boolean) => void;
 }
 
-/** The `detail` of `loadcomplete`: the face now shown, and the URLs it was loaded from (`[]` for a built-in face or one given to `setFace`). */
+/**
+ * The `detail` of `loadcomplete`: the face now shown, and the URLs it was loaded from (`[]` for a built-in face or one
+ * given to `setFace`).
+ */
 export interface LoadCompleteDetail {
   readonly face: Face;
   readonly urls: readonly string[];
@@ -83,7 +86,10 @@ export interface GrimaceEventMap {
   'grimace-viseme': CustomEvent<VisemeDetail>;
 }
 
-/** How a face speaks: a voice (speak with speech synthesis), a timeline played silently (speak without a voice), a timeline (playVisemes) or audio (lipSyncAudio). */
+/**
+ * How a face speaks: a voice (speak with speech synthesis), a timeline played silently (speak without a voice), a
+ * timeline (playVisemes) or audio (lipSyncAudio).
+ */
 export type SpeechSource = 'voice' | 'silent' | 'timeline' | 'audio';
 
 /** The `detail` of `grimace-speechstart` and `grimace-speechend`. */
@@ -91,7 +97,10 @@ export interface SpeechDetail {
   readonly source: SpeechSource;
 }
 
-/** The `detail` of `grimace-viseme`: the mouth shape that now weighs most ('sil' when it closes), at `time` seconds into the speech. */
+/**
+ * The `detail` of `grimace-viseme`: the mouth shape that now weighs most ('sil' when it closes), at `time` seconds into
+ * the speech.
+ */
 export interface VisemeDetail {
   readonly viseme: Viseme;
   readonly time: number;
@@ -107,11 +116,17 @@ export interface SpeakOptions {
 
 /** playVisemes()'s options. */
 export interface PlayVisemesOptions {
-  /** The audio the timeline belongs to: the mouth follows its clock (playing, paused, seeking), and the play ends with it. */
+  /**
+   * The audio the timeline belongs to: the mouth follows its clock (playing, paused, seeking), and the play ends with
+   * it.
+   */
   readonly audio?: HTMLMediaElement;
 }
 
-/** A viseme timeline as playVisemes reads it: `[{ time, viseme }]` (seconds, our names), Azure Speech viseme events (`[{ visemeId, audioOffset }]`) or Amazon Polly speech marks (JSON lines, or parsed). */
+/**
+ * A viseme timeline as playVisemes reads it: `[{ time, viseme }]` (seconds, our names), Azure Speech viseme events (`[{
+ * visemeId, audioOffset }]`) or Amazon Polly speech marks (JSON lines, or parsed).
+ */
 export type TimelineInput = readonly object[] | string;
 
 /** A blink's start on the face's life clock: ms of life shown since setLife (paused time not counted). */
@@ -139,14 +154,15 @@ export interface PagePoint {
   readonly y: number;
 }
 
-/** capture()'s options: the size in CSS pixels (default: the face's box as shown) and the PNG's pixels per CSS pixel. */
+/**
+ * capture()'s options: the size in CSS pixels (default: the face's box as shown) and the PNG's pixels per CSS pixel.
+ */
 export interface CaptureOptions {
   readonly width?: number;
   readonly height?: number;
   /** PNG only: 2 gives a picture sharp on a 2× display (default 1). */
   readonly pixelRatio?: number;
 }
-
 
 /** What Grimace does, member by member: the class (grimace.ts) implements it, and its docs are these. */
 export interface GrimaceApi {
@@ -160,7 +176,10 @@ export interface GrimaceApi {
   readonly actions: readonly string[];
   /** The face's named expressions, in document order. */
   readonly expressions: readonly string[];
-  /** The <svg> the face is drawn into (a new one after each loadFacedata or restart); null while it is drawn on a canvas. */
+  /**
+   * The <svg> the face is drawn into (a new one after each loadFacedata or restart); null while it is drawn on a
+   * canvas.
+   */
   readonly svg: SVGSVGElement | null;
   /** The <svg> or <canvas> the face is drawn into. */
   readonly element: SVGSVGElement | HTMLCanvasElement;
@@ -227,7 +246,10 @@ export interface GrimaceApi {
    */
   lookAt(x: number, y: number, fadeTime?: number): Promise<void>;
   lookAt(point: PagePoint | 'pointer' | string, fadeTime?: number): Promise<void>;
-  /** Idle life on top of whatever the face shows (blinks, gaze shifts, breathing), or off with false. Loads on first use. */
+  /**
+   * Idle life on top of whatever the face shows (blinks, gaze shifts, breathing), or off with false. Loads on first
+   * use.
+   */
   setLife(options?: LifeOptions | false): Promise<void>;
   /**
    * Says `text` with the browser's speech synthesis, the mouth following the voice (the text's
@@ -238,7 +260,10 @@ export interface GrimaceApi {
    * before. The speech code loads on first use (docs/speech.md).
    */
   speak(text: string, options?: SpeakOptions): Promise<void>;
-  /** Ends the speech (speak, playVisemes, lipSyncAudio): the voice is cancelled, the mouth closes smoothly, the promise resolves. */
+  /**
+   * Ends the speech (speak, playVisemes, lipSyncAudio): the voice is cancelled, the mouth closes smoothly, the promise
+   * resolves.
+   */
   stopSpeaking(): void;
   /**
    * Plays a viseme timeline (TimelineInput: a speech service's, or our own) on the page's clock,
@@ -280,7 +305,9 @@ export interface GrimaceApi {
   getScale(): number;
   /** In 'showAll' mode the face fits into at most width × height CSS px (Infinity: no limit). */
   setMaxBounds(width: number, height: number): void;
-  /** The face's bounds (the same for every expression): in face units, or with `scaled` in CSS px at the current scale. */
+  /**
+   * The face's bounds (the same for every expression): in face units, or with `scaled` in CSS px at the current scale.
+   */
   getMaxBounds(scaled?: boolean): Bounds;
   /** Moves the face by x, y CSS px from where its scale mode puts it. */
   setPosition(x: number, y: number): void;
@@ -305,7 +332,9 @@ export interface GrimaceApi {
   readonly animating: boolean;
   /** Stops animating (a fade in progress is held and resumes, on time, with resume()). */
   suspend(): void;
-  /** Animates again after suspend(); the view watches its size again (the element calls it when put back in the page). */
+  /**
+   * Animates again after suspend(); the view watches its size again (the element calls it when put back in the page).
+   */
   resume(): void;
   /**
    * Drops the work in flight, and nothing else: a loadFacedata and the captures reject with an

@@ -18,13 +18,34 @@ import type { FaceView } from '../render/view.js';
 import { createCaptures } from './captures.js';
 import { asError, finiteNumber, oneOf } from './errors.js';
 import { fadeMs } from './fade.js';
-import type { CaptureFormat, CaptureOptions, GrimaceApi, GrimaceEventMap, GrimaceEventType, GrimaceOptions, LifeOptions, PagePoint, PlayVisemesOptions, RendererKind, SpeakOptions, TimelineInput } from './grimace-types.js';
+import type {
+  CaptureFormat,
+  CaptureOptions,
+  GrimaceApi,
+  GrimaceEventMap,
+  GrimaceEventType,
+  GrimaceOptions,
+  LifeOptions,
+  PagePoint,
+  PlayVisemesOptions,
+  RendererKind,
+  SpeakOptions,
+  TimelineInput,
+} from './grimace-types.js';
 import type { LifeController } from './life-controller.js';
 import type { Part, PartHost } from './part.js';
 import type { SpeechController } from './speech-controller.js';
 import { writeLabel } from './label.js';
 import { createLoader } from './loader.js';
-import { checkScaleMode, placed, placementStyle, scaledBounds, shownScale, type Placement, type ScaleMode } from './placement.js';
+import {
+  checkScaleMode,
+  placed,
+  placementStyle,
+  scaledBounds,
+  shownScale,
+  type Placement,
+  type ScaleMode,
+} from './placement.js';
 import { randomEmotion } from './random-emotion.js';
 import { carried, FaceState, type Progress } from './state.js';
 import { sharedTicker, type TickerClient } from './ticker.js';
@@ -38,7 +59,11 @@ let instances = 0;
 
 const DESTROYED = 'the face was destroyed';
 
-/** The 2009 component's API (GrimaceApi, with each member's doc) over any container: shows a face, sets its emotions with fades, loads Facedata, captures pictures, and dispatches `loadcomplete`, `emotionset`, `capturecomplete` and `error`. The `<grimace-face>` element is built on it. */
+/**
+ * The 2009 component's API (GrimaceApi, with each member's doc) over any container: shows a face, sets its emotions
+ * with fades, loads Facedata, captures pictures, and dispatches `loadcomplete`, `emotionset`, `capturecomplete` and
+ * `error`. The `<grimace-face>` element is built on it.
+ */
 export class Grimace implements GrimaceApi {
   readonly container: Element | ShadowRoot;
   readonly #options: GrimaceOptions;
@@ -60,7 +85,10 @@ export class Grimace implements GrimaceApi {
   #debug: boolean;
   #suspended = false;
   #destroyed = false;
-  /** Gaze and life (life-controller.ts), loaded by the first lookAt or setLife; speech (speech-controller.ts), by the first speak, playVisemes or lipSyncAudio. */
+  /**
+   * Gaze and life (life-controller.ts), loaded by the first lookAt or setLife; speech (speech-controller.ts), by the
+   * first speak, playVisemes or lipSyncAudio.
+   */
   #life: Promise<LifeController> | undefined;
   #speech: Promise<SpeechController> | undefined;
   /** The parts loaded, driven each frame before the state steps. */
@@ -88,7 +116,8 @@ export class Grimace implements GrimaceApi {
     // unless a load or another face has come first (that one says so when it is shown).
     const first = this.#state;
     queueMicrotask(() => {
-      if (this.#state === first && !this.#loader.busy && !this.#destroyed) this.#emit('loadcomplete', { face: first.face, urls: [] });
+      if (this.#state === first && !this.#loader.busy && !this.#destroyed)
+        this.#emit('loadcomplete', { face: first.face, urls: [] });
     });
   }
 
@@ -143,7 +172,8 @@ export class Grimace implements GrimaceApi {
 
   async loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
     return this.#load(async (signal) => {
-      // The Facedata reader (fetching, the XML parser, the URLs' check) loads with the first loadFacedata, not with the element.
+      // The Facedata reader (fetching, the XML parser, the URLs' check) loads with the first loadFacedata, not with the
+      // element.
       const { facedataUrls, fetchFacedata } = await import('./facedata-reader.js');
       const given = facedataUrls(urls);
       signal.throwIfAborted();
@@ -170,7 +200,10 @@ export class Grimace implements GrimaceApi {
     });
   }
 
-  /** A load (loadFacedata, loadBuiltInFace, loadIdentity): `get` makes the face and its URLs; the rest is the same for both. */
+  /**
+   * A load (loadFacedata, loadBuiltInFace, loadIdentity): `get` makes the face and its URLs; the rest is the same for
+   * both.
+   */
   async #load(get: (signal: AbortSignal) => Promise<[Face, string[]]>): Promise<Face> {
     const { onLoadEnd } = this.#options;
     return this.#loader.run(
@@ -255,15 +288,18 @@ export class Grimace implements GrimaceApi {
 
   /** A part, once its module has loaded: made over this face, and driven with the others. */
   async #loadPart<C extends Part>(module: Promise<(host: PartHost, seed: string) => C>): Promise<C> {
-    const c = (await module)({
-      state: () => this.#state,
-      picture: () => this.#view.element,
-      bounds: () => this.#view.bounds,
-      box: this.container instanceof Element ? this.container : (this.container as ShadowRoot).host,
-      wake: () => this.#suspended || this.#destroyed || sharedTicker().add(this.#client),
-      emit: (type, detail) => this.#emit(type, detail),
-      api: this,
-    }, this.#idBase);
+    const c = (await module)(
+      {
+        state: () => this.#state,
+        picture: () => this.#view.element,
+        bounds: () => this.#view.bounds,
+        box: this.container instanceof Element ? this.container : (this.container as ShadowRoot).host,
+        wake: () => this.#suspended || this.#destroyed || sharedTicker().add(this.#client),
+        emit: (type, detail) => this.#emit(type, detail),
+        api: this,
+      },
+      this.#idBase,
+    );
     this.#parts.push(c);
     return c;
   }
@@ -339,7 +375,10 @@ export class Grimace implements GrimaceApi {
   }
 
   setMaxBounds(width: number, height: number): void {
-    for (const [n, v] of [['width', width], ['height', height]] as const) {
+    for (const [n, v] of [
+      ['width', width],
+      ['height', height],
+    ] as const) {
       if (typeof v !== 'number' || !(v > 0)) fail('setMaxBounds', n, 'a number > 0 (or Infinity)', v);
     }
     this.#layout({ maxWidth: width, maxHeight: height });
@@ -365,7 +404,15 @@ export class Grimace implements GrimaceApi {
         const el = this.#view.element;
         const box = el.getBoundingClientRect?.();
         const shown = box && box.width > 0 && box.height > 0 ? box : this.getMaxBounds(true);
-        return { face: this.#state.face, frame: this.#state.frame, svg: el, debug: this.#debug, format, options, shown };
+        return {
+          face: this.#state.face,
+          frame: this.#state.frame,
+          svg: el,
+          debug: this.#debug,
+          format,
+          options,
+          shown,
+        };
       },
       (blob) => this.#emit('capturecomplete', { format, blob }),
       (e) => this.#emit('error', asError(e)),
@@ -373,15 +420,39 @@ export class Grimace implements GrimaceApi {
     );
   }
 
-  addEventListener<K extends GrimaceEventType>(type: K, listener: (event: GrimaceEventMap[K]) => void, options?: boolean | AddEventListenerOptions): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void;
-  addEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | AddEventListenerOptions): void {
+  addEventListener<K extends GrimaceEventType>(
+    type: K,
+    listener: (event: GrimaceEventMap[K]) => void,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  addEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject | null,
+    options?: boolean | AddEventListenerOptions,
+  ): void;
+  addEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject | null,
+    options?: boolean | AddEventListenerOptions,
+  ): void {
     this.#events.addEventListener(type, listener, options);
   }
 
-  removeEventListener<K extends GrimaceEventType>(type: K, listener: (event: GrimaceEventMap[K]) => void, options?: boolean | EventListenerOptions): void;
-  removeEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void;
-  removeEventListener(type: string, listener: EventListenerOrEventListenerObject | null, options?: boolean | EventListenerOptions): void {
+  removeEventListener<K extends GrimaceEventType>(
+    type: K,
+    listener: (event: GrimaceEventMap[K]) => void,
+    options?: boolean | EventListenerOptions,
+  ): void;
+  removeEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject | null,
+    options?: boolean | EventListenerOptions,
+  ): void;
+  removeEventListener(
+    type: string,
+    listener: EventListenerOrEventListenerObject | null,
+    options?: boolean | EventListenerOptions,
+  ): void {
     this.#events.removeEventListener(type, listener, options);
   }
 
@@ -452,7 +523,13 @@ export class Grimace implements GrimaceApi {
   #build(state: FaceState): FaceView {
     const doc = (this.container as Node).ownerDocument ?? document;
     const idPrefix = `${this.#idBase}-${++this.#builds}-`;
-    const view = drawnView(doc, state.face, state.frame, { canvas: this.#canvas, debug: this.#debug, idPrefix }, this.#options);
+    const view = drawnView(
+      doc,
+      state.face,
+      state.frame,
+      { canvas: this.#canvas, debug: this.#debug, idPrefix },
+      this.#options,
+    );
     this.#layout({}, view);
     return view;
   }
@@ -471,7 +548,8 @@ export class Grimace implements GrimaceApi {
     else this.container.appendChild(view.element);
     old.destroy();
     this.#updateLabel();
-    if (this.#parts.length && !this.#suspended) sharedTicker().add(this.#client); // the new face gets the gaze, life and speech
+    // the new face gets the gaze, life and speech
+    if (this.#parts.length && !this.#suspended) sharedTicker().add(this.#client);
     if (!wasFading) return;
     // The same state in a new drawing (setRenderer) fades on; a fade cut short by a new face
     // still arrives: the new face shows its target at once.
@@ -488,6 +566,10 @@ export class Grimace implements GrimaceApi {
 
   #updateLabel(): void {
     const { labelTarget } = this.#options;
-    this.#label = writeLabel(labelTarget === undefined ? this.#view.element : labelTarget, this.#label, this.getEmotion());
+    this.#label = writeLabel(
+      labelTarget === undefined ? this.#view.element : labelTarget,
+      this.#label,
+      this.getEmotion(),
+    );
   }
 }

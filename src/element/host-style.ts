@@ -1,6 +1,7 @@
 // The element's own stylesheet in its shadow root: its default size, and [hidden].
 
-const CSS = ':host{display:inline-block;width:300px;height:360px;vertical-align:middle;overflow:hidden}:host([hidden]){display:none}';
+const CSS =
+  ':host{display:inline-block;width:300px;height:360px;vertical-align:middle;overflow:hidden}:host([hidden]){display:none}';
 
 let sheet: CSSStyleSheet | undefined;
 export function styleInto(root: ShadowRoot): void {

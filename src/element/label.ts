@@ -3,7 +3,10 @@
 import type { EmotionSet } from '../core/types.js';
 import { describeEmotions } from './emotions-attr.js';
 
-/** Labels `target` with `set` unless its aria-label is the page's own (not `written`, the one written last); returns the one written last now. */
+/**
+ * Labels `target` with `set` unless its aria-label is the page's own (not `written`, the one written last); returns the
+ * one written last now.
+ */
 export function writeLabel(target: Element | null, written: string | null, set: EmotionSet): string | null {
   if (!target) return written;
   if (!target.hasAttribute('role')) target.setAttribute('role', 'img');

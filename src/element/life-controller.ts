@@ -19,7 +19,10 @@ import { fadeMs, fadeProgress } from './fade.js';
 export type LifeHost = Omit<PartHost, 'api'>;
 
 export interface LifeController extends Part {
-  /** Grimace's lookAt, its arguments checked here: (x, y, fadeTime), (point, fadeTime), ('pointer') or (the `gaze` attribute's text, fadeTime). */
+  /**
+   * Grimace's lookAt, its arguments checked here: (x, y, fadeTime), (point, fadeTime), ('pointer') or (the `gaze`
+   * attribute's text, fadeTime).
+   */
   lookAt(x: unknown, y: unknown, fadeTime: unknown): void;
   setLife(options: LifeOptions | false): void;
 }
@@ -30,20 +33,35 @@ export const BREATH_SHARE = 0.004;
 export const FOLLOW_MS = 90;
 const WHO = 'setLife(options)';
 
-const reducedMotion = (): boolean => typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+const reducedMotion = (): boolean =>
+  typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 
 export function createLifeController(host: LifeHost, defaultSeed: string): LifeController {
   let state: FaceState | null = null;
   let overlay: Overlay | null = null;
   let blinkChannel = -1; // the overlay's AU45 (−1: the face has none)
   // The gaze: a fade from → to, eased out (like the fades of expressions).
-  let fromX = 0, fromY = 0, toX = 0, toY = 0, start = 0, duration = 0, restart = false;
-  let curX = 0, curY = 0;
+  let fromX = 0,
+    fromY = 0,
+    toX = 0,
+    toY = 0,
+    start = 0,
+    duration = 0,
+    restart = false;
+  let curX = 0,
+    curY = 0;
   // Pointer following: the last pointer position, waiting for the next frame.
-  let following = false, pointerX = 0, pointerY = 0, pointerNew = false;
+  let following = false,
+    pointerX = 0,
+    pointerY = 0,
+    pointerNew = false;
   // Life: the engine, its clock (ms of life shown; it stands still while paused), the last frame's time.
   let life: Life | null = null;
-  let clock = 0, frozen = false, last = -1, onScreen = true, reduced = false;
+  let clock = 0,
+    frozen = false,
+    last = -1,
+    onScreen = true,
+    reduced = false;
   let options: LifeOptions = {};
   const sample: LifeSample = { blink: 0, gazeX: 0, gazeY: 0, breathe: 0 };
   let observer: IntersectionObserver | null = null;
@@ -94,7 +112,10 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
     }
     if (typeof document === 'undefined') return;
     document[on ? 'addEventListener' : 'removeEventListener']('visibilitychange', onVisibility);
-    document[following && !suspended ? 'addEventListener' : 'removeEventListener']('pointermove', onPointer as EventListener);
+    document[following && !suspended ? 'addEventListener' : 'removeEventListener'](
+      'pointermove',
+      onPointer as EventListener,
+    );
   }
 
   function aim(x: number, y: number, ms: number, now: number): void {
@@ -110,7 +131,11 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
 
   /** The direction from the eyes to a point of the page (core/gaze.ts's rule). */
   function towards(px: number, py: number): [number, number] {
-    return gazeTowards(eyesIn(host.bounds(), host.picture().getBoundingClientRect(), eyeLine(state!.face, state!.frame)), px, py);
+    return gazeTowards(
+      eyesIn(host.bounds(), host.picture().getBoundingClientRect(), eyeLine(state!.face, state!.frame)),
+      px,
+      py,
+    );
   }
 
   function drive(now: number): boolean {
@@ -138,14 +163,16 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
     curX = fromX + (toX - fromX) * e;
     curY = fromY + (toY - fromY) * e;
     let moving = e < 1;
-    let gx = curX, gy = curY;
+    let gx = curX,
+      gy = curY;
     if (life) {
       const running = onScreen && !frozen && !(typeof document !== 'undefined' && document.hidden);
       if (running) {
         const from = clock;
         if (last >= 0) clock += Math.min(now - last, 250); // a long gap (a stalled page) is not lived through
         last = now;
-        if (life.settings.blink) for (const time of life.blinksBetween(from, clock)) host.emit('grimace-blink', { time });
+        if (life.settings.blink)
+          for (const time of life.blinksBetween(from, clock)) host.emit('grimace-blink', { time });
         moving = true;
       } else last = -1;
       life.sample(clock, sample);
@@ -158,7 +185,10 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
     return moving;
   }
 
-  /** Breathing moves the whole picture a little: the CSS translate property, in % of its own height (no redraw, no layout). */
+  /**
+   * Breathing moves the whole picture a little: the CSS translate property, in % of its own height (no redraw, no
+   * layout).
+   */
   function breathe(share: number): void {
     const el = host.picture() as HTMLElement;
     const text = share === 0 ? '' : `0 ${(-share * 100).toFixed(3)}%`;
@@ -206,47 +236,80 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
   };
 }
 
-/** The engine's settings for setLife's options (each part on unless false), under reduced motion slower blinks only (the crowds use it too). */
+/**
+ * The engine's settings for setLife's options (each part on unless false), under reduced motion slower blinks only (the
+ * crowds use it too).
+ */
 export function lifeSettings(options: LifeOptions, defaultSeed: string, reduced: boolean): LifeSettings {
   const { blink = true, gaze = true, breathe = true, seed = defaultSeed } = options;
-  return reduced ? { blink, gaze: false, breathe: false, seed, blinkRate: BLINK.ratePerMinute / 2 } : { blink, gaze, breathe, seed };
+  return reduced
+    ? { blink, gaze: false, breathe: false, seed, blinkRate: BLINK.ratePerMinute / 2 }
+    : { blink, gaze, breathe, seed };
 }
 
-/** The `gaze` attribute (and lookAt's text): "x y" (each −1…1, x to the page's right, y up), "pointer", or '' (straight ahead). */
+/**
+ * The `gaze` attribute (and lookAt's text): "x y" (each −1…1, x to the page's right, y up), "pointer", or '' (straight
+ * ahead).
+ */
 export function parseGaze(text: string): [number, number] | 'pointer' {
   const t = text.trim();
   if (t.toLowerCase() === 'pointer') return 'pointer';
   if (t === '') return [0, 0];
   const nums = t.split(/[\s,]+/).map((p) => (NUMBER.test(p) ? Number(p) : NaN));
   if (nums.length !== 2 || !nums.every((v) => v >= -1 && v <= 1)) {
-    throw new TypeError(`gaze: ${JSON.stringify(clip(t))} — a gaze is two numbers from -1 to 1, x (to the page's right) then y (up), like "0.3 -0.2", or "pointer"`);
+    throw new TypeError(
+      `gaze: ${JSON.stringify(clip(t))} — a gaze is two numbers from -1 to 1, x (to the page's right) then y (up), like "0.3 -0.2", or "pointer"`,
+    );
   }
   return nums as [number, number];
 }
 
-/** lookAt's arguments, checked (Grimace's and a crowd face's): a direction, a point of the page or 'pointer', and the fade in ms. */
-export function readLookAt(x: unknown, y: unknown, fadeTime: unknown): { gaze: [number, number] | PagePoint | 'pointer'; ms: number } {
-  const [gaze, seconds] = typeof x === 'string' ? [parseGaze(x), y] : typeof x === 'object' && x !== null ? [checkPoint(x), y] : [checkDirection(x, y), fadeTime];
+/**
+ * lookAt's arguments, checked (Grimace's and a crowd face's): a direction, a point of the page or 'pointer', and the
+ * fade in ms.
+ */
+export function readLookAt(
+  x: unknown,
+  y: unknown,
+  fadeTime: unknown,
+): { gaze: [number, number] | PagePoint | 'pointer'; ms: number } {
+  const [gaze, seconds] =
+    typeof x === 'string'
+      ? [parseGaze(x), y]
+      : typeof x === 'object' && x !== null
+        ? [checkPoint(x), y]
+        : [checkDirection(x, y), fadeTime];
   return { gaze, ms: fadeMs(seconds ?? 0) };
 }
 
 function checkPoint(p: object): PagePoint {
   const { x, y } = p as PagePoint;
-  if (!Number.isFinite(x) || !Number.isFinite(y)) fail('lookAt(point, fadeTime)', 'point', 'an { x, y } of finite client coordinates', p);
+  if (!Number.isFinite(x) || !Number.isFinite(y))
+    fail('lookAt(point, fadeTime)', 'point', 'an { x, y } of finite client coordinates', p);
   return { x, y };
 }
 
 export function checkDirection(x: unknown, y: unknown): [number, number] {
-  for (const [n, v] of [['x', x], ['y', y]] as const) if (typeof v !== 'number' || !(v >= -1 && v <= 1)) fail('lookAt(x, y, fadeTime)', n, 'a number from -1 to 1', v);
+  for (const [n, v] of [
+    ['x', x],
+    ['y', y],
+  ] as const)
+    if (typeof v !== 'number' || !(v >= -1 && v <= 1)) fail('lookAt(x, y, fadeTime)', n, 'a number from -1 to 1', v);
   return [x as number, y as number];
 }
 
 /** The options, checked: booleans, a seed (string or number), a time ≥ 0. */
 export function checkLife(o: LifeOptions): LifeOptions {
-  if (o === null || typeof o !== 'object') fail(WHO, 'options', 'an object like { blink: true, seed: "a" }, or false', o);
-  for (const k of Object.keys(o)) if (!['blink', 'gaze', 'breathe', 'seed', 'at'].includes(k)) fail(WHO, `options.${k}`, 'one of blink, gaze, breathe, seed, at', k);
-  for (const k of ['blink', 'gaze', 'breathe'] as const) if (o[k] !== undefined && typeof o[k] !== 'boolean') fail(WHO, `options.${k}`, 'true or false', o[k]);
-  if (o.seed !== undefined && typeof o.seed !== 'string' && !(typeof o.seed === 'number' && Number.isFinite(o.seed))) fail(WHO, 'options.seed', 'a string or a finite number', o.seed);
-  if (o.at !== undefined && !(typeof o.at === 'number' && o.at >= 0 && o.at < Infinity)) fail(WHO, 'options.at', 'a time in ms ≥ 0', o.at);
+  if (o === null || typeof o !== 'object')
+    fail(WHO, 'options', 'an object like { blink: true, seed: "a" }, or false', o);
+  for (const k of Object.keys(o))
+    if (!['blink', 'gaze', 'breathe', 'seed', 'at'].includes(k))
+      fail(WHO, `options.${k}`, 'one of blink, gaze, breathe, seed, at', k);
+  for (const k of ['blink', 'gaze', 'breathe'] as const)
+    if (o[k] !== undefined && typeof o[k] !== 'boolean') fail(WHO, `options.${k}`, 'true or false', o[k]);
+  if (o.seed !== undefined && typeof o.seed !== 'string' && !(typeof o.seed === 'number' && Number.isFinite(o.seed)))
+    fail(WHO, 'options.seed', 'a string or a finite number', o.seed);
+  if (o.at !== undefined && !(typeof o.at === 'number' && o.at >= 0 && o.at < Infinity))
+    fail(WHO, 'options.at', 'a time in ms ≥ 0', o.at);
   return { ...o };
 }

@@ -11,7 +11,12 @@ export interface Loader {
    * to `failed` before the promise rejects; a dropped load rejects with the drop's AbortError.
    * `dropped`: there is nothing to load into (the face was destroyed).
    */
-  run<T, R>(get: (signal: AbortSignal) => Promise<T>, show: (got: T) => R, failed: (e: unknown) => void, dropped: string | false): Promise<R>;
+  run<T, R>(
+    get: (signal: AbortSignal) => Promise<T>,
+    show: (got: T) => R,
+    failed: (e: unknown) => void,
+    dropped: string | false,
+  ): Promise<R>;
   /** Drops the load in flight, if any. */
   drop(why: string): void;
 }

@@ -18,9 +18,14 @@ export const GAZE_CHANNELS = ['AU61', 'AU62', 'AU63', 'AU64'] as const;
  * files each bundle this module, and both must find the same one (as core/check.ts's registry).
  */
 const KEY = Symbol.for('grimace-face/overlays/1');
-const overlays: WeakMap<FaceState, Overlay> = ((globalThis as unknown as Record<symbol, WeakMap<FaceState, Overlay>>)[KEY] ??= new WeakMap());
+const overlays: WeakMap<FaceState, Overlay> = ((globalThis as unknown as Record<symbol, WeakMap<FaceState, Overlay>>)[
+  KEY
+] ??= new WeakMap());
 
-/** The state's overlay, made and attached on first use: the one gaze, life and speech all write into (each its own channels). */
+/**
+ * The state's overlay, made and attached on first use: the one gaze, life and speech all write into (each its own
+ * channels).
+ */
 export function overlayOf(state: FaceState): Overlay {
   let o = overlays.get(state);
   if (!o) overlays.set(state, (o = new Overlay(state)));
@@ -42,7 +47,8 @@ export class Overlay implements OverlayHook {
   /** An overlay on `state`'s face, attached to it (its values all 0 until set). */
   constructor(state: FaceState) {
     const face = (this.face = state.face);
-    const c = face.channels.length * 2, m = face.muscles.length * 2;
+    const c = face.channels.length * 2,
+      m = face.muscles.length * 2;
     this.plain = new Float64Array(m);
     this.#values = new Float64Array(c);
     this.#target = new Float64Array(c);
@@ -57,7 +63,10 @@ export class Overlay implements OverlayHook {
     return this.face.channelIndex.get(name) ?? -1;
   }
 
-  /** Sets a channel's value (both sides; clamped to 0…1, NaN as 0); a channel of −1 is ignored. Applied by the state's next step. */
+  /**
+   * Sets a channel's value (both sides; clamped to 0…1, NaN as 0); a channel of −1 is ignored. Applied by the state's
+   * next step.
+   */
   set(channel: number, value: number): void {
     if (channel < 0) return;
     const v = value > 0 ? (value < 1 ? value : 1) : 0;
@@ -84,7 +93,10 @@ export class Overlay implements OverlayHook {
   }
   #gaze: number[] | undefined;
 
-  /** The mouth of speech (docs/speech.md): one weight per viseme, in VISEMES order; a face without a viseme's channel ignores it. */
+  /**
+   * The mouth of speech (docs/speech.md): one weight per viseme, in VISEMES order; a face without a viseme's channel
+   * ignores it.
+   */
   setVisemes(weights: ArrayLike<number>): void {
     const v = (this.#visemes ??= VISEMES.map((n) => this.channel(n)));
     for (let i = 0; i < v.length; i++) this.set(v[i]!, weights[i]!);
@@ -109,9 +121,14 @@ export class Overlay implements OverlayHook {
   }
 
   compose(frame: Frame): void {
-    const delta = this.#delta, plain = this.plain, tensions = frame.tensions;
+    const delta = this.#delta,
+      plain = this.plain,
+      tensions = frame.tensions;
     if (this.changed) {
-      const values = this.#values, target = this.#target, sum = this.#sum, base = this.#base;
+      const values = this.#values,
+        target = this.#target,
+        sum = this.#sum,
+        base = this.#base;
       let any = false;
       for (let i = 0; i < sum.length; i++) {
         const v = target[i]! + values[i]!;

@@ -3,7 +3,10 @@
 import type { Bounds } from '../render/scene.js';
 import { oneOf } from './errors.js';
 
-/** How a face is placed in its container: `showAll` fits it and follows the container's size; `noScale` draws it at a fixed scale (`setScale`). */
+/**
+ * How a face is placed in its container: `showAll` fits it and follows the container's size; `noScale` draws it at a
+ * fixed scale (`setScale`).
+ */
 export type ScaleMode = 'noScale' | 'showAll';
 
 export interface Placement {
@@ -25,7 +28,10 @@ export function placed(mode: ScaleMode): Placement {
 }
 
 type Size = Pick<Bounds, 'width' | 'height'>;
-export type PlacementStyle = Pick<CSSStyleDeclaration, 'display' | 'position' | 'left' | 'top' | 'width' | 'height' | 'maxWidth' | 'maxHeight'>;
+export type PlacementStyle = Pick<
+  CSSStyleDeclaration,
+  'display' | 'position' | 'left' | 'top' | 'width' | 'height' | 'maxWidth' | 'maxHeight'
+>;
 
 const px = (v: number): string => `${v}px`;
 const limit = (v: number): string => (Number.isFinite(v) ? px(v) : '');
@@ -61,7 +67,11 @@ export function shownScale(p: Placement, bounds: Size, measure: () => Size): num
 /** The `scale-mode` attribute's value: either mode, in any case, with or without a hyphen; absent: 'showAll'. */
 export function parseScaleMode(value: string | null): ScaleMode {
   const v = value?.trim().toLowerCase().replace(/-/g, '');
-  return v === undefined || v === 'showall' ? 'showAll' : v === 'noscale' ? 'noScale' : oneOf('scale-mode', 'scale mode', value, 'showAll', 'noScale');
+  return v === undefined || v === 'showall'
+    ? 'showAll'
+    : v === 'noscale'
+      ? 'noScale'
+      : oneOf('scale-mode', 'scale mode', value, 'showAll', 'noScale');
 }
 
 /** A scale mode given to the API (`who`: the method or option), checked. */

@@ -7,13 +7,20 @@ import { asError } from './errors.js';
  * per value (`reported` holds the values said already), so applying it again (the `emotions`
  * attribute re-applied to a face that has loaded) does not report it again.
  */
-export function reportAttribute<N extends string>(host: Element, reported: Map<N, string | null>, name: N, error: unknown): void {
+export function reportAttribute<N extends string>(
+  host: Element,
+  reported: Map<N, string | null>,
+  name: N,
+  error: unknown,
+): void {
   const value = host.getAttribute(name);
   if (reported.has(name) && reported.get(name) === value) return; // said already
   reported.set(name, value);
   const given = asError(error);
   // Every report names its attribute, as the attribute parsers' messages do (the event's Error too).
-  const detail = given.message.startsWith(`${name}:`) ? given : new TypeError(`${name}: ${JSON.stringify(clip(value ?? ''))} — ${given.message}`, { cause: given });
+  const detail = given.message.startsWith(`${name}:`)
+    ? given
+    : new TypeError(`${name}: ${JSON.stringify(clip(value ?? ''))} — ${given.message}`, { cause: given });
   console.warn(`<grimace-face>: ${detail.message}`);
   // Like an element's own error event in the platform, it does not bubble to window's error trackers.
   host.dispatchEvent(new CustomEvent('error', { detail }));

@@ -71,7 +71,10 @@ export function createSpeechController(host: PartHost): SpeechController {
   let dominant: Viseme = 'sil';
   let lastTime = 0;
   let suspended = false;
-  /** Counts the calls that start or stop speech: a speak() still waiting for the voices list is superseded by any later one. */
+  /**
+   * Counts the calls that start or stop speech: a speak() still waiting for the voices list is superseded by any later
+   * one.
+   */
   let calls = 0;
 
   function drive(now: number): boolean {
@@ -151,7 +154,8 @@ export function createSpeechController(host: PartHost): SpeechController {
 
   /** The page's clock for a speech, from its start: seconds shown, standing still while the face is suspended. */
   function pageClock(): { tick(now: number): number; pause(): void } {
-    let last = -1, ms = 0;
+    let last = -1,
+      ms = 0;
     return {
       tick(now) {
         if (last >= 0) ms += Math.min(Math.max(now - last, 0), MAX_STEP_MS);
@@ -167,7 +171,11 @@ export function createSpeechController(host: PartHost): SpeechController {
     const clock = pageClock();
     const endTime = mouth.end(timeline);
     return {
-      kind, started: true, cues, next: 0, done,
+      kind,
+      started: true,
+      cues,
+      next: 0,
+      done,
       frame(now, out) {
         const t = clock.tick(now);
         if (t > endTime) return -1;
@@ -189,7 +197,11 @@ export function createSpeechController(host: PartHost): SpeechController {
     for (const type of woken) audio.addEventListener(type, wake);
     for (const type of ends) audio.addEventListener(type, over);
     const p: Playing = {
-      kind: 'timeline', started: true, cues: [], next: 0, done,
+      kind: 'timeline',
+      started: true,
+      cues: [],
+      next: 0,
+      done,
       frame(_now, out) {
         const t = audio.currentTime;
         mouth.sample(timeline, t, out);
@@ -211,7 +223,13 @@ export function createSpeechController(host: PartHost): SpeechController {
    * started within START_WAIT_MS gives way to the timeline played silently; one that has not ended
    * END_SLACK_MS after twice the planned duration is given up.
    */
-  function voiced(plan: SpeechPlan, synth: SpeechSynthesis, voice: SpeechSynthesisVoice | undefined, rate: number, done: () => void): Playing {
+  function voiced(
+    plan: SpeechPlan,
+    synth: SpeechSynthesis,
+    voice: SpeechSynthesisVoice | undefined,
+    rate: number,
+    done: () => void,
+  ): Playing {
     const { words, timeline } = plan;
     const duration = Math.max(0, mouth.end(timeline)); // an empty timeline ends at −∞
     const u = new SpeechSynthesisUtterance(plan.spoken);
@@ -221,12 +239,17 @@ export function createSpeechController(host: PartHost): SpeechController {
       u.lang = voice.lang;
     }
     // The clock: the plan's time `at` was reached at `since` (a performance.now() time; −1: not started).
-    let at = 0, since = -1, hold = Infinity;
+    let at = 0,
+      since = -1,
+      hold = Infinity;
     let silent: Playing | null = null;
     let timer: ReturnType<typeof setTimeout> | undefined;
     const guard = (): void => {
       clearTimeout(timer);
-      timer = setTimeout(() => (since < 0 ? fallBack() : end(p)), since < 0 ? START_WAIT_MS : 2 * duration * 1000 + END_SLACK_MS);
+      timer = setTimeout(
+        () => (since < 0 ? fallBack() : end(p)),
+        since < 0 ? START_WAIT_MS : 2 * duration * 1000 + END_SLACK_MS,
+      );
     };
     const fallBack = (): void => {
       if (current !== p) return;
@@ -258,14 +281,19 @@ export function createSpeechController(host: PartHost): SpeechController {
       over = true;
       end(p);
     };
-    // An error before the start (Chrome's "not-allowed" without a user gesture) is no voice: the mouth says it silently.
+    // An error before the start (Chrome's "not-allowed" without a user gesture) is no voice: the mouth says it
+    // silently.
     u.onerror = () => {
       over = true;
       if (since < 0) fallBack();
       else end(p);
     };
     const p: Playing = {
-      kind: 'voice', started: false, cues: plan.cues, next: 0, done,
+      kind: 'voice',
+      started: false,
+      cues: plan.cues,
+      next: 0,
+      done,
       frame(now, out) {
         if (silent) return silent.frame(now, out);
         if (since < 0) {
@@ -324,9 +352,14 @@ export function createSpeechController(host: PartHost): SpeechController {
     const audioMouth = createAudioMouth();
     const wake = (): void => host.wake();
     media?.addEventListener('play', wake);
-    let last = -1, time = 0;
+    let last = -1,
+      time = 0;
     return {
-      kind: 'audio', started: true, cues: [], next: 0, done,
+      kind: 'audio',
+      started: true,
+      cues: [],
+      next: 0,
+      done,
       frame(now, out) {
         if (stream && !stream.active) return -1; // every track has ended: so has the speech
         const dt = last < 0 ? 0 : Math.min(Math.max(now - last, 0), MAX_STEP_MS) / 1000;
@@ -366,7 +399,8 @@ export function createSpeechController(host: PartHost): SpeechController {
     async playVisemes(timeline, options) {
       const WHO = 'playVisemes(timeline, options)';
       const o = checkOptions(WHO, options, ['audio']) as { audio?: unknown };
-      if (o.audio !== undefined && !(typeof HTMLMediaElement === 'function' && o.audio instanceof HTMLMediaElement)) fail(WHO, 'options.audio', 'an HTMLMediaElement (an <audio> or <video>)', o.audio);
+      if (o.audio !== undefined && !(typeof HTMLMediaElement === 'function' && o.audio instanceof HTMLMediaElement))
+        fail(WHO, 'options.audio', 'an HTMLMediaElement (an <audio> or <video>)', o.audio);
       const read = readTimeline(timeline, WHO);
       calls++;
       const audio = o.audio as HTMLMediaElement | undefined;
@@ -382,8 +416,10 @@ export function createSpeechController(host: PartHost): SpeechController {
       }
       const isMedia = typeof HTMLMediaElement === 'function' && source instanceof HTMLMediaElement;
       const isStream = typeof MediaStream === 'function' && source instanceof MediaStream;
-      if (!isMedia && !isStream) fail('lipSyncAudio(source)', 'source', 'an HTMLMediaElement, a MediaStream or false', source);
-      if (typeof AudioContext !== 'function') throw new TypeError('lipSyncAudio(source): this browser has no Web Audio (AudioContext)');
+      if (!isMedia && !isStream)
+        fail('lipSyncAudio(source)', 'source', 'an HTMLMediaElement, a MediaStream or false', source);
+      if (typeof AudioContext !== 'function')
+        throw new TypeError('lipSyncAudio(source): this browser has no Web Audio (AudioContext)');
       // Resolves once the mouth follows the sound; the speech itself ends with false or stopSpeaking().
       const p = listened(source as HTMLMediaElement | MediaStream, () => {});
       calls++;
@@ -431,31 +467,54 @@ function listVoices(synth: SpeechSynthesis): Promise<SpeechSynthesisVoice[]> {
   });
 }
 
-/** The voice asked for: a voice of the list (or one like it, by name), a name, or a language ("en-GB", "en"); else the default English voice, else the browser's. */
-function chooseVoice(voices: readonly SpeechSynthesisVoice[], want: SpeechSynthesisVoice | string | undefined): SpeechSynthesisVoice | undefined {
+/**
+ * The voice asked for: a voice of the list (or one like it, by name), a name, or a language ("en-GB", "en"); else the
+ * default English voice, else the browser's.
+ */
+function chooseVoice(
+  voices: readonly SpeechSynthesisVoice[],
+  want: SpeechSynthesisVoice | string | undefined,
+): SpeechSynthesisVoice | undefined {
   const name = typeof want === 'string' ? want.trim() : want?.name;
   const lang = (v: SpeechSynthesisVoice): string => v.lang.toLowerCase();
   const asked = name?.toLowerCase();
-  return (name !== undefined && (voices.find((v) => v.name === name) ?? voices.find((v) => lang(v) === asked) ?? voices.find((v) => lang(v).startsWith(`${asked}-`))))
-    || voices.find((v) => v.default && lang(v).startsWith('en')) || voices.find((v) => lang(v).startsWith('en')) || undefined;
+  return (
+    (name !== undefined &&
+      (voices.find((v) => v.name === name) ??
+        voices.find((v) => lang(v) === asked) ??
+        voices.find((v) => lang(v).startsWith(`${asked}-`)))) ||
+    voices.find((v) => v.default && lang(v).startsWith('en')) ||
+    voices.find((v) => lang(v).startsWith('en')) ||
+    undefined
+  );
 }
 
 function checkOptions(who: string, options: unknown, keys: readonly string[]): Record<string, unknown> {
   if (options === undefined) return {};
-  if (options === null || typeof options !== 'object') fail(who, 'options', `an object with ${keys.join(', ')}`, options);
-  for (const k of Object.keys(options)) if (!keys.includes(k)) fail(who, `options.${k}`, `one of ${keys.join(', ')}`, k);
+  if (options === null || typeof options !== 'object')
+    fail(who, 'options', `an object with ${keys.join(', ')}`, options);
+  for (const k of Object.keys(options))
+    if (!keys.includes(k)) fail(who, `options.${k}`, `one of ${keys.join(', ')}`, k);
   return options as Record<string, unknown>;
 }
 
 /** speak()'s arguments, checked: a string, a voice (a SpeechSynthesisVoice or a name), a rate of 0.1 to 10. */
-function checkSpeak(text: unknown, options: unknown): { voice: SpeechSynthesisVoice | string | undefined; rate: number } {
+function checkSpeak(
+  text: unknown,
+  options: unknown,
+): { voice: SpeechSynthesisVoice | string | undefined; rate: number } {
   const WHO = 'speak(text, options)';
   if (typeof text !== 'string') fail(WHO, 'text', 'a string', text);
   const { voice, rate = 1 } = checkOptions(WHO, options, ['voice', 'rate']);
-  if (voice !== undefined && typeof voice !== 'string' && !(typeof voice === 'object' && voice !== null && typeof (voice as SpeechSynthesisVoice).name === 'string')) {
+  if (
+    voice !== undefined &&
+    typeof voice !== 'string' &&
+    !(typeof voice === 'object' && voice !== null && typeof (voice as SpeechSynthesisVoice).name === 'string')
+  ) {
     fail(WHO, 'options.voice', 'a voice of speechSynthesis.getVoices(), or its name or language', voice);
   }
   if (typeof rate !== 'number') fail(WHO, 'options.rate', 'a number from 0.1 to 10', rate);
-  if (!(rate >= 0.1 && rate <= 10)) throw new RangeError(`${WHO}: options.rate must be from 0.1 to 10; got ${describe(rate)}`);
+  if (!(rate >= 0.1 && rate <= 10))
+    throw new RangeError(`${WHO}: options.rate must be from 0.1 to 10; got ${describe(rate)}`);
   return { voice: voice as SpeechSynthesisVoice | string | undefined, rate };
 }

@@ -10,7 +10,15 @@
 //
 // An overlay (overlay.ts: gaze, life and speech, loaded with them) adds channel values on top of the
 // target's, outside getEmotion(); the state hands it the plain tensions and the target.
-import { applyFrame, isKnownName, newFrame, normalizeSet, readSet, tensionsOf, valuesBuffer } from '../core/evaluate.js';
+import {
+  applyFrame,
+  isKnownName,
+  newFrame,
+  normalizeSet,
+  readSet,
+  tensionsOf,
+  valuesBuffer,
+} from '../core/evaluate.js';
 import type { EmotionSet, Face, Frame } from '../core/types.js';
 import { FADE_TIME_RULE, MAX_FADE_SECONDS, TensionFade } from './fade.js';
 
@@ -113,7 +121,10 @@ export class FaceState {
   }
 }
 
-/** What FaceState asks of an overlay (overlay.ts): its own copy of the plain tensions (the target's or the fade's), a flag, and two steps. */
+/**
+ * What FaceState asks of an overlay (overlay.ts): its own copy of the plain tensions (the target's or the fade's), a
+ * flag, and two steps.
+ */
 export interface OverlayHook {
   readonly plain: Float64Array;
   /** The overlay's values changed since the last compose. */
@@ -131,7 +142,8 @@ function target(face: Face, set: EmotionSet): EmotionSet {
 
 /** The fade rule (fade.ts isFadeTime), in milliseconds. */
 function checkFade(fadeMs: number): void {
-  if (typeof fadeMs !== 'number' || !(fadeMs >= 0 && fadeMs <= MAX_FADE_SECONDS * 1000)) throw new TypeError(`fadeTime: ${String(fadeMs)} ms — ${FADE_TIME_RULE}`);
+  if (typeof fadeMs !== 'number' || !(fadeMs >= 0 && fadeMs <= MAX_FADE_SECONDS * 1000))
+    throw new TypeError(`fadeTime: ${String(fadeMs)} ms — ${FADE_TIME_RULE}`);
 }
 
 /** A state for `face` with the emotions it knows of `state`'s, and its exaggeration. */

@@ -24,7 +24,10 @@ type CancelFrame = (handle: number) => void;
 export function createTicker(
   request: RequestFrame = (cb) => globalThis.requestAnimationFrame(cb),
   cancel: CancelFrame = (h) => globalThis.cancelAnimationFrame(h),
-  onError: (e: unknown) => void = (e) => queueMicrotask(() => { throw e; }),
+  onError: (e: unknown) => void = (e) =>
+    queueMicrotask(() => {
+      throw e;
+    }),
 ): Ticker {
   const clients = new Set<TickerClient>();
   let handle = 0;

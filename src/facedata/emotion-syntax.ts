@@ -21,7 +21,10 @@ export type EmotionSet = Readonly<Record<string, number>>;
 /** A malformed emotion set text; `token` is the part that is wrong. */
 export class EmotionsSyntaxError extends SyntaxError {
   override readonly name = 'EmotionsSyntaxError';
-  constructor(readonly token: string, what: string) {
+  constructor(
+    readonly token: string,
+    what: string,
+  ) {
     super(`emotions: ${JSON.stringify(clip(token))} — ${what}`);
   }
 }
@@ -39,9 +42,13 @@ const SPACE = /\s/;
  */
 function tokens(text: string): string[] {
   const parts: string[] = [];
-  let last = '', start = 0;
+  let last = '',
+    start = 0;
   for (let i = 0; i < text.length;) {
-    if (!SPACE.test(text[i]!)) { last = text[i++]!; continue; }
+    if (!SPACE.test(text[i]!)) {
+      last = text[i++]!;
+      continue;
+    }
     parts.push(text.slice(start, i));
     let j = i + 1;
     while (j < text.length && SPACE.test(text[j]!)) j++;
@@ -50,7 +57,10 @@ function tokens(text: string): string[] {
     i = start = j;
   }
   parts.push(text.slice(start));
-  return parts.join('').split(/[\s,;]+/).filter((t) => t !== '');
+  return parts
+    .join('')
+    .split(/[\s,;]+/)
+    .filter((t) => t !== '');
 }
 
 /** Parses the text into an emotion set (names in the order given). Throws EmotionsSyntaxError. */
@@ -59,12 +69,17 @@ export function parseEmotions(text: string): Record<string, number> {
   for (const token of tokens(String(text))) {
     const sep = token.search(/[:=]/);
     if (sep < 0) {
-      throw new EmotionsSyntaxError(token, `an entry is a name and a value, like "${NAME.test(token) ? token : 'joy'}:0.75"`);
+      throw new EmotionsSyntaxError(
+        token,
+        `an entry is a name and a value, like "${NAME.test(token) ? token : 'joy'}:0.75"`,
+      );
     }
     const name = token.slice(0, sep);
     const raw = token.slice(sep + 1);
-    if (name === '') throw new EmotionsSyntaxError(token, 'the emotion name is missing before the ":" (like "joy:0.75")');
-    if (!NAME.test(name) || name === '__proto__') throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is not an emotion name`);
+    if (name === '')
+      throw new EmotionsSyntaxError(token, 'the emotion name is missing before the ":" (like "joy:0.75")');
+    if (!NAME.test(name) || name === '__proto__')
+      throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is not an emotion name`);
     if (raw === '') throw new EmotionsSyntaxError(token, `the value is missing (like "${name}:0.75" or "${name}:75%")`);
     const percent = raw.endsWith('%');
     const num = percent ? raw.slice(0, -1) : raw;
@@ -73,9 +88,13 @@ export function parseEmotions(text: string): Record<string, number> {
     }
     const value = percent ? Number(num) / 100 : Number(num);
     if (!(value >= 0 && value <= 1)) {
-      throw new EmotionsSyntaxError(token, percent ? 'a percentage must be between 0% and 100%' : 'the value must be between 0 and 1 (or 0% and 100%)');
+      throw new EmotionsSyntaxError(
+        token,
+        percent ? 'a percentage must be between 0% and 100%' : 'the value must be between 0 and 1 (or 0% and 100%)',
+      );
     }
-    if (Object.prototype.hasOwnProperty.call(set, name)) throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is given twice`);
+    if (Object.prototype.hasOwnProperty.call(set, name))
+      throw new EmotionsSyntaxError(token, `${JSON.stringify(clip(name))} is given twice`);
     set[name] = value;
   }
   // A plain object from here on (callers may spread or JSON it).
@@ -107,6 +126,8 @@ export function clip(s: string): string {
 export function checkSet(fn: string, set: unknown): void {
   const proto = typeof set === 'object' && set !== null ? Object.getPrototypeOf(set) : undefined;
   if (proto !== Object.prototype && proto !== null) {
-    throw new TypeError(`${fn}: set must be an emotion set, a plain object like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`);
+    throw new TypeError(
+      `${fn}: set must be an emotion set, a plain object like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`,
+    );
   }
 }

@@ -38,7 +38,10 @@ export function clip(text: string, max = 40): string {
  * characters that look like a space or nothing show (" 1" with a no-break space is "\u00a01").
  */
 export function quote(text: string, max = 40): string {
-  return JSON.stringify(clip(text, max)).replace(INVISIBLE, (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
+  return JSON.stringify(clip(text, max)).replace(
+    INVISIBLE,
+    (c) => `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`,
+  );
 }
 // C1 controls, no-break and other Unicode spaces, soft hyphen, zero-width and direction marks,
 // line and paragraph separators, the byte order mark. One character class: linear.

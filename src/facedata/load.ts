@@ -4,7 +4,8 @@ import { FacedataError } from './errors.js';
 import { LIMITS } from './xml.js';
 
 /** What the loader uses of a fetch Response; with a `body` stream, an oversized file is not read to the end. */
-export type LoadResponse = Pick<Response, 'ok' | 'status' | 'statusText' | 'text'> & Partial<Pick<Response, 'body' | 'headers'>>;
+export type LoadResponse = Pick<Response, 'ok' | 'status' | 'statusText' | 'text'> &
+  Partial<Pick<Response, 'body' | 'headers'>>;
 
 /** How fetchSources and loadFacedata fetch a face's files. */
 export interface LoadOptions {
@@ -27,7 +28,9 @@ export async function fetchSources(
   { urlPrefix, fetch = globalThis.fetch, timeout = 30_000, signal }: LoadOptions = {},
 ): Promise<{ xml: string; url: string }[]> {
   if (typeof timeout !== 'number' || !(timeout >= 0)) {
-    throw new TypeError(`fetchSources: the timeout option must be a number of milliseconds ≥ 0 (0 or Infinity: none), not ${String(timeout)}`);
+    throw new TypeError(
+      `fetchSources: the timeout option must be a number of milliseconds ≥ 0 (0 or Infinity: none), not ${String(timeout)}`,
+    );
   }
   if (signal?.aborted) throw abortError(signal);
   const resolved = urls.map((url) => applyUrlPrefix(url, urlPrefix));
@@ -43,33 +46,42 @@ export async function fetchSources(
   aborted.catch(() => {}); // only the race below reports it
   const onAbort = (): void => controller.abort(abortError(signal!));
   signal?.addEventListener('abort', onAbort, { once: true });
-  const timedOut = (): FacedataError => new FacedataError(resolved.filter((_, i) => !done[i])
-    .map((url) => problem(url, `could not be fetched: no complete answer within ${timeout / 1000} s`)));
+  const timedOut = (): FacedataError =>
+    new FacedataError(
+      resolved
+        .filter((_, i) => !done[i])
+        .map((url) => problem(url, `could not be fetched: no complete answer within ${timeout / 1000} s`)),
+    );
   // Capped because setTimeout fires at once beyond 2^31 - 1 ms (about 25 days).
-  const timer = timeout > 0 && timeout !== Infinity
-    ? setTimeout(() => controller.abort(timedOut()), Math.min(timeout, 2 ** 31 - 1))
-    : undefined;
+  const timer =
+    timeout > 0 && timeout !== Infinity
+      ? setTimeout(() => controller.abort(timedOut()), Math.min(timeout, 2 ** 31 - 1))
+      : undefined;
 
-  const files = Promise.all(resolved.map(async (url, i) => {
-    const fail = (message: string): FacedataError => new FacedataError([problem(url, message)]);
-    let response;
-    try {
-      response = await fetch(url, { signal: controller.signal });
-    } catch (e) {
-      throw fail(`could not be fetched: ${e instanceof Error ? e.message : String(e)}`);
-    }
-    if (!response.ok) {
-      throw fail(`could not be fetched: HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`);
-    }
-    try {
-      const xml = await readText(response, fail);
-      done[i] = true;
-      return { xml, url };
-    } catch (e) {
-      if (e instanceof FacedataError) throw e;
-      throw fail(`could not be read: ${e instanceof Error ? e.message : String(e)}`); // e.g. the connection dropped
-    }
-  }));
+  const files = Promise.all(
+    resolved.map(async (url, i) => {
+      const fail = (message: string): FacedataError => new FacedataError([problem(url, message)]);
+      let response;
+      try {
+        response = await fetch(url, { signal: controller.signal });
+      } catch (e) {
+        throw fail(`could not be fetched: ${e instanceof Error ? e.message : String(e)}`);
+      }
+      if (!response.ok) {
+        throw fail(
+          `could not be fetched: HTTP ${response.status}${response.statusText ? ` ${response.statusText}` : ''}`,
+        );
+      }
+      try {
+        const xml = await readText(response, fail);
+        done[i] = true;
+        return { xml, url };
+      } catch (e) {
+        if (e instanceof FacedataError) throw e;
+        throw fail(`could not be read: ${e instanceof Error ? e.message : String(e)}`); // e.g. the connection dropped
+      }
+    }),
+  );
   try {
     return await Promise.race([files, aborted]);
   } catch (e) {
@@ -84,7 +96,9 @@ export async function fetchSources(
 /** The caller's reason when it is an AbortError, so callers can tell an abort from a failure. */
 function abortError(signal: AbortSignal): Error {
   const reason: unknown = signal.reason;
-  return reason instanceof Error && reason.name === 'AbortError' ? reason : new DOMException('The Facedata load was aborted', 'AbortError');
+  return reason instanceof Error && reason.name === 'AbortError'
+    ? reason
+    : new DOMException('The Facedata load was aborted', 'AbortError');
 }
 
 /**
@@ -101,7 +115,13 @@ async function readText(response: LoadResponse, fail: (message: string) => Faced
   // UTF-8 takes at most 4 bytes per character (counted in UTF-16 units, as the limit is).
   if (bytes > 4 * limit) throw fail(tooLong);
   const body = response.body;
-  if (!body || typeof body.getReader !== 'function' || typeof TextDecoder !== 'function' || typeof document !== 'undefined') return response.text();
+  if (
+    !body ||
+    typeof body.getReader !== 'function' ||
+    typeof TextDecoder !== 'function' ||
+    typeof document !== 'undefined'
+  )
+    return response.text();
   const reader = body.getReader();
   const decoder = new TextDecoder();
   let text = '';

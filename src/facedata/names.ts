@@ -19,10 +19,15 @@ export const STYLE_KIND = /^[a-z][a-z0-9_]*$/;
  * person's words, or undefined when it can. `owner(name)`: what else of the face already has
  * that name (such as `the emotion "joy"`), or undefined.
  */
-export function channelNameProblem(name: string, owner: (name: string) => string | undefined = () => undefined): string | undefined {
+export function channelNameProblem(
+  name: string,
+  owner: (name: string) => string | undefined = () => undefined,
+): string | undefined {
   if (name === '') return 'a name is needed';
   if (name === RESERVED) return `"${RESERVED}" is reserved`;
   if (isSideKey(name)) return 'a name may not end in .left or .right, which name the sides';
   const other = owner(name);
-  return other === undefined ? undefined : `${other} already has this name (emotions, actions and expressions each need a name of their own)`;
+  return other === undefined
+    ? undefined
+    : `${other} already has this name (emotions, actions and expressions each need a name of their own)`;
 }

@@ -17,7 +17,10 @@ import { readOverlay, readUnderlays } from './read/overlays.js';
 import { checkPendingRefs } from './read/refs.js';
 import { checkMoves, readMorph, readStyle } from './read/identity.js';
 
-/** A Facedata file to read: its XML, or `{ xml, url }`, where `url` names it in errors and resolves its overlays' relative URLs. */
+/**
+ * A Facedata file to read: its XML, or `{ xml, url }`, where `url` names it in errors and resolves its overlays'
+ * relative URLs.
+ */
 export type FacedataSource = string | { readonly xml: string; readonly url?: string };
 
 /**
@@ -57,14 +60,18 @@ function checkSources(sources: unknown): { xml: string; url: string | undefined 
     }
     const bytes = source instanceof Uint8Array || source instanceof ArrayBuffer;
     if (typeof source !== 'object' || source === null || bytes || Array.isArray(source)) {
-      throw new TypeError(`Facedata source ${i} (sources[${i}]) must be ${SOURCE_FORMS}; got ${describe(source)}${bytes ? ' (decode it first, e.g. new TextDecoder().decode(bytes))' : ''}`);
+      throw new TypeError(
+        `Facedata source ${i} (sources[${i}]) must be ${SOURCE_FORMS}; got ${describe(source)}${bytes ? ' (decode it first, e.g. new TextDecoder().decode(bytes))' : ''}`,
+      );
     }
     const { xml, url } = source as { xml?: unknown; url?: unknown };
     if (typeof xml !== 'string') {
       throw new TypeError(`Facedata source ${i} (sources[${i}]) must be ${SOURCE_FORMS}; its xml is ${describe(xml)}`);
     }
     if (url !== undefined && typeof url !== 'string') {
-      throw new TypeError(`Facedata source ${i} (sources[${i}]) has a url that is ${describe(url)}; a url is a string, or left out`);
+      throw new TypeError(
+        `Facedata source ${i} (sources[${i}]) has a url that is ${describe(url)}; a url is a string, or left out`,
+      );
     }
     files.push({ xml, url });
   }
@@ -77,8 +84,10 @@ function describe(value: unknown): string {
   if (Array.isArray(value)) return 'an array';
   if (value instanceof Uint8Array) return `a ${value.constructor.name} of bytes`;
   if (value instanceof ArrayBuffer) return 'an ArrayBuffer';
-  if (typeof value === 'object') return `an object${value.constructor && value.constructor !== Object ? ` (${clip(String(value.constructor.name), 30)})` : ''}`;
-  return typeof value === 'undefined' ? 'undefined' : `a ${typeof value}`; // number, string, boolean, bigint, symbol, function
+  if (typeof value === 'object')
+    return `an object${value.constructor && value.constructor !== Object ? ` (${clip(String(value.constructor.name), 30)})` : ''}`;
+  // number, string, boolean, bigint, symbol, function
+  return typeof value === 'undefined' ? 'undefined' : `a ${typeof value}`;
 }
 
 /** What reads each part of a face, and where it goes: one entry per element the schema allows in <facedata>. */

@@ -19,11 +19,26 @@ const ONE = [1, 1] as const;
 const OPTIONAL = [0, 1] as const;
 
 /** What <facedata> holds: the parts of a face, each with a reader of its own (read.ts's table). */
-export const FACEDATA_PARTS = { musclegroup: ANY, feature: ANY, emotion: ANY, action: ANY, viseme: ANY, expression: ANY, overlay: ANY, underlays: ANY, morph: ANY, style: ANY } as const;
+export const FACEDATA_PARTS = {
+  musclegroup: ANY,
+  feature: ANY,
+  emotion: ANY,
+  action: ANY,
+  viseme: ANY,
+  expression: ANY,
+  overlay: ANY,
+  underlays: ANY,
+  morph: ANY,
+  style: ANY,
+} as const;
 
 export const SPEC: Readonly<Record<string, ElementSpec>> = {
   facedata: { children: FACEDATA_PARTS },
-  musclegroup: { required: ['id', 'color', 'width', 'alpha', 'visible'], optional: ['zindex'], children: { muscle: ANY } },
+  musclegroup: {
+    required: ['id', 'color', 'width', 'alpha', 'visible'],
+    optional: ['zindex'],
+    children: { muscle: ANY },
+  },
   muscle: { required: ['id'], optional: ['label', 'inittension'], children: { spline: ONE } },
   spline: { required: ['type'], optional: ['id'], children: { point: [1, Infinity] } },
   point: { optional: ['id', 'ref', 'x', 'y'] },
@@ -54,7 +69,9 @@ export const SPEC: Readonly<Record<string, ElementSpec>> = {
   image: { required: ['id', 'url'], optional: ['dx', 'dy', 'alpha', 'scale'] },
   // Extensions: identities (read/identity.ts). A move names one target: segment (with node), muscle, fill or overlay.
   morph: { required: ['id'], optional: ['label', 'min', 'max'], children: { move: ANY, tension: ANY } },
-  move: { optional: ['segment', 'node', 'muscle', 'point', 'fill', 'overlay', 'dx', 'dy', 'grow', 'dwidth', 'dheight'] },
+  move: {
+    optional: ['segment', 'node', 'muscle', 'point', 'fill', 'overlay', 'dx', 'dy', 'grow', 'dwidth', 'dheight'],
+  },
   tension: { required: ['muscle', 'value'] },
   style: { required: ['kind', 'id'], optional: ['label', 'default'], children: { feature: ANY, overlay: ANY } },
 };

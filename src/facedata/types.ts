@@ -19,7 +19,10 @@ export interface Color {
   readonly theme?: string;
 }
 
-/** A spline's `type` attribute: a line, a quadratic or cubic Bézier, or a joiner (a cubic whose inner control points are derived so it continues its neighbours smoothly). */
+/**
+ * A spline's `type` attribute: a line, a quadratic or cubic Bézier, or a joiner (a cubic whose inner control points are
+ * derived so it continues its neighbours smoothly).
+ */
 export type SplineType = 'line' | 'quadraticbezier' | 'cubicbezier' | 'joiner';
 
 /** Points per spline type as written in the file. */
@@ -60,11 +63,18 @@ export interface SplineDef {
   readonly points: readonly PointDef[];
 }
 
-/** How a channel's value (or a muscle's tension, for an alpha mapping) becomes a number: a `sine`, `gauss` or `polynomial` mapping, with its parameters. */
+/**
+ * How a channel's value (or a muscle's tension, for an alpha mapping) becomes a number: a `sine`, `gauss` or
+ * `polynomial` mapping, with its parameters.
+ */
 export type MappingDef =
   | { readonly type: 'sine'; readonly x0: number; readonly x1: number; readonly y0: number; readonly y1: number }
   | { readonly type: 'gauss'; readonly mean: number; readonly variance: number; readonly value: number }
-  | { readonly type: 'polynomial'; readonly x0: number; readonly terms: readonly { readonly exponent: number; readonly value: number }[] };
+  | {
+      readonly type: 'polynomial';
+      readonly x0: number;
+      readonly terms: readonly { readonly exponent: number; readonly value: number }[];
+    };
 
 /** A `<muscle>`: the spline its point travels along as its tension goes from 0 to 1, and its tension at rest. */
 export interface MuscleDef {
@@ -111,11 +121,17 @@ export interface AlphaMappingDef {
   readonly group: string;
   readonly muscle: string;
   readonly mapping: MappingDef;
-  /** `keepsmall="true"`: the wrinkle that names an expression, drawn at least a device pixel wide on small faces instead of fading there. */
+  /**
+   * `keepsmall="true"`: the wrinkle that names an expression, drawn at least a device pixel wide on small faces instead
+   * of fading there.
+   */
   readonly keepSmall?: boolean;
 }
 
-/** A `<segment>`: one spline of a feature, with its colour, width, optional brush and alpha mapping, and the muscles that move its nodes. */
+/**
+ * A `<segment>`: one spline of a feature, with its colour, width, optional brush and alpha mapping, and the muscles
+ * that move its nodes.
+ */
 export interface SegmentDef {
   readonly id: string;
   readonly label?: string;
@@ -136,11 +152,29 @@ export type DrawCommand =
   | { readonly op: 'lineStyle'; readonly thickness: number; readonly color: Color; readonly alpha: number }
   | { readonly op: 'moveTo'; readonly x: number; readonly y: number }
   | { readonly op: 'lineTo'; readonly x: number; readonly y: number }
-  | { readonly op: 'curveTo'; readonly controlX: number; readonly controlY: number; readonly anchorX: number; readonly anchorY: number }
+  | {
+      readonly op: 'curveTo';
+      readonly controlX: number;
+      readonly controlY: number;
+      readonly anchorX: number;
+      readonly anchorY: number;
+    }
   | { readonly op: 'drawCircle'; readonly x: number; readonly y: number; readonly radius: number }
   /** x, y: the top-left corner of the ellipse's bounding box (as in Flash). */
-  | { readonly op: 'drawEllipse'; readonly x: number; readonly y: number; readonly width: number; readonly height: number }
-  | { readonly op: 'drawRect'; readonly x: number; readonly y: number; readonly width: number; readonly height: number };
+  | {
+      readonly op: 'drawEllipse';
+      readonly x: number;
+      readonly y: number;
+      readonly width: number;
+      readonly height: number;
+    }
+  | {
+      readonly op: 'drawRect';
+      readonly x: number;
+      readonly y: number;
+      readonly width: number;
+      readonly height: number;
+    };
 
 /** A muscle that moves a whole fill, by its displacement times weight. */
 export interface FillMuscleDef {
@@ -162,7 +196,10 @@ export interface FillDef {
   readonly loc: SourceLocation;
 }
 
-/** A `<feature>`: segments and fills drawn together, with how they are drawn (stroked, filled, mirrored, static) and their place in the drawing order. */
+/**
+ * A `<feature>`: segments and fills drawn together, with how they are drawn (stroked, filled, mirrored, static) and
+ * their place in the drawing order.
+ */
 export interface FeatureDef {
   readonly stroked: boolean;
   readonly filled: boolean;
@@ -235,7 +272,9 @@ export interface ExpressionDef {
   readonly loc: SourceLocation;
 }
 
-/** An `<overlay>`: an image drawn over the face (such as the hair), with its place, scale, opacity and optional tint. */
+/**
+ * An `<overlay>`: an image drawn over the face (such as the hair), with its place, scale, opacity and optional tint.
+ */
 export interface OverlayDef {
   readonly id: string;
   /** As written in the file (2009 files omit the extension). */
@@ -283,12 +322,28 @@ export interface UnderlayGroupDef {
  */
 export type MorphMoveDef =
   | { readonly kind: 'node'; readonly segment: string; readonly node: number; readonly dx: number; readonly dy: number }
-  | { readonly kind: 'muscle'; readonly muscle: string; readonly point?: number; readonly dx: number; readonly dy: number }
+  | {
+      readonly kind: 'muscle';
+      readonly muscle: string;
+      readonly point?: number;
+      readonly dx: number;
+      readonly dy: number;
+    }
   | { readonly kind: 'fill'; readonly fill: string; readonly dx: number; readonly dy: number; readonly grow: number }
-  | { readonly kind: 'overlay'; readonly overlay: string; readonly dx: number; readonly dy: number; readonly dwidth: number; readonly dheight: number }
+  | {
+      readonly kind: 'overlay';
+      readonly overlay: string;
+      readonly dx: number;
+      readonly dy: number;
+      readonly dwidth: number;
+      readonly dheight: number;
+    }
   | { readonly kind: 'tension'; readonly muscle: string; readonly value: number };
 
-/** Extension: a `<morph>`, a morph target: a continuous identity parameter from min to max (0: the face as drawn), its moves linear in its value. */
+/**
+ * Extension: a `<morph>`, a morph target: a continuous identity parameter from min to max (0: the face as drawn), its
+ * moves linear in its value.
+ */
 export interface MorphDef {
   readonly id: string;
   readonly label?: string;

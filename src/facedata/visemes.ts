@@ -3,7 +3,23 @@
 // timelines. A fact of the format, so it sits with the format's names; imports nothing.
 
 /** The 15 visemes, each a channel of the face: silence, then consonant groups, then vowels. */
-export const VISEMES = ['sil', 'PP', 'FF', 'TH', 'DD', 'kk', 'CH', 'SS', 'nn', 'RR', 'aa', 'E', 'ih', 'oh', 'ou'] as const;
+export const VISEMES = [
+  'sil',
+  'PP',
+  'FF',
+  'TH',
+  'DD',
+  'kk',
+  'CH',
+  'SS',
+  'nn',
+  'RR',
+  'aa',
+  'E',
+  'ih',
+  'oh',
+  'ou',
+] as const;
 
 export type Viseme = (typeof VISEMES)[number];
 

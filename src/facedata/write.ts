@@ -8,9 +8,31 @@
 import { LIMITS, NOT_XML_CHAR } from './xml.js';
 import { ID, RESERVED, THEME_NAME } from './names.js';
 import type {
-  ActionDef, AlphaMappingDef, BrushDef, Color, DrawCommand, EmotionDef, ExpressionDef, FaceDefinition, FeatureDef,
-  FillDef, InfluenceDef, MappingDef, MorphDef, MorphMoveDef, MuscleDef, MuscleGroupDef, NodeMuscleDef, OverlayDef, PointDef,
-  SegmentDef, SourceLocation, SplineDef, StyleDef, UnderlayGroupDef, VisemeDef,
+  ActionDef,
+  AlphaMappingDef,
+  BrushDef,
+  Color,
+  DrawCommand,
+  EmotionDef,
+  ExpressionDef,
+  FaceDefinition,
+  FeatureDef,
+  FillDef,
+  InfluenceDef,
+  MappingDef,
+  MorphDef,
+  MorphMoveDef,
+  MuscleDef,
+  MuscleGroupDef,
+  NodeMuscleDef,
+  OverlayDef,
+  PointDef,
+  SegmentDef,
+  SourceLocation,
+  SplineDef,
+  StyleDef,
+  UnderlayGroupDef,
+  VisemeDef,
 } from './types.js';
 import { DRAW_COMMANDS } from './types.js';
 
@@ -57,22 +79,45 @@ export interface FacedataFile {
 /** The shape writeFacedata reads; what readFacedata returns has it. A Face is named as the easy mistake it is. */
 function checkDefinitionArgument(definition: unknown): asserts definition is FaceDefinition {
   const d = definition as Partial<Record<string, unknown>> | null;
-  if (typeof d !== 'object' || d === null) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata, or a face's face.definition); got ${d === null ? 'null' : typeof d}`);
-  if ('definition' in d && typeof d.definition === 'object') throw new TypeError(`${FN}: definition must be a FaceDefinition; got a compiled Face: pass face.definition`);
-  for (const key of ['files', 'muscleGroups', 'features', 'emotions', 'actions', 'expressions', 'overlays', 'underlays']) {
-    if (!Array.isArray(d[key])) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
+  if (typeof d !== 'object' || d === null)
+    throw new TypeError(
+      `${FN}: definition must be a FaceDefinition (from readFacedata, or a face's face.definition); got ${d === null ? 'null' : typeof d}`,
+    );
+  if ('definition' in d && typeof d.definition === 'object')
+    throw new TypeError(`${FN}: definition must be a FaceDefinition; got a compiled Face: pass face.definition`);
+  for (const key of [
+    'files',
+    'muscleGroups',
+    'features',
+    'emotions',
+    'actions',
+    'expressions',
+    'overlays',
+    'underlays',
+  ]) {
+    if (!Array.isArray(d[key]))
+      throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
   }
   for (const key of ['visemes', 'morphs', 'styles']) {
-    if (d[key] !== undefined && !Array.isArray(d[key])) throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
+    if (d[key] !== undefined && !Array.isArray(d[key]))
+      throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata); its ${key} is not a list`);
   }
 }
 
-/** The reader's inverse: a `FaceDefinition` as Facedata files `[{ name, xml }]`, valid against the DTD and stable (the same definition gives the same bytes); reading them back gives the same face. Throws a `TypeError` for what Facedata cannot hold. */
+/**
+ * The reader's inverse: a `FaceDefinition` as Facedata files `[{ name, xml }]`, valid against the DTD and stable (the
+ * same definition gives the same bytes); reading them back gives the same face. Throws a `TypeError` for what Facedata
+ * cannot hold.
+ */
 export function writeFacedata(definition: FaceDefinition, options: WriteOptions = {}): FacedataFile[] {
   checkDefinitionArgument(definition);
-  if (typeof options !== 'object' || options === null) throw new TypeError(`${FN}: options must be an object like { split: 'original' }; got ${options === null ? 'null' : typeof options}`);
+  if (typeof options !== 'object' || options === null)
+    throw new TypeError(
+      `${FN}: options must be an object like { split: 'original' }; got ${options === null ? 'null' : typeof options}`,
+    );
   const { split = 'one', name = 'facedata.xml' } = options;
-  if (split !== 'one' && split !== 'original') throw new TypeError(`${FN}: options.split must be 'one' or 'original'; got ${String(split)}`);
+  if (split !== 'one' && split !== 'original')
+    throw new TypeError(`${FN}: options.split must be 'one' or 'original'; got ${String(split)}`);
   if (typeof name !== 'string' || name === '') throw new TypeError(`${FN}: options.name must be a non-empty string`);
   const files = fileList(definition);
   const placed = placeTopLevel(definition, files);
@@ -103,7 +148,20 @@ function fileList(definition: FaceDefinition): OutputFile[] {
 }
 
 function topLevelLocations(d: FaceDefinition): (SourceLocation | undefined)[] {
-  return [d.muscleGroups, d.features, d.emotions, d.actions, d.visemes ?? [], d.expressions, d.overlays, d.underlays, d.morphs ?? [], d.styles ?? []].flat().map((e) => e.loc);
+  return [
+    d.muscleGroups,
+    d.features,
+    d.emotions,
+    d.actions,
+    d.visemes ?? [],
+    d.expressions,
+    d.overlays,
+    d.underlays,
+    d.morphs ?? [],
+    d.styles ?? [],
+  ]
+    .flat()
+    .map((e) => e.loc);
 }
 
 /** The last part of a URL's path ("faces/joy.xml?v=2" → "joy.xml"); a string source (`#2`) has none. */
@@ -146,8 +204,15 @@ function placeTopLevel(d: FaceDefinition, files: readonly OutputFile[]): Placed<
   const index = new Map<string, number>();
   files.forEach((f, i) => index.has(f.source) || index.set(f.source, i));
   const fileOf = (loc: SourceLocation | undefined): number | undefined => (loc?.file ? index.get(loc.file) : undefined);
-  const list = <T extends { readonly loc?: SourceLocation }>(items: readonly T[], kind: string, build: (item: T, nodes: NodeWriter) => XmlNode) =>
-    place(items, fileOf, files.length - 1).map((p) => ({ ...p, item: { kind, build: (nodes: NodeWriter) => build(p.item, nodes) } }));
+  const list = <T extends { readonly loc?: SourceLocation }>(
+    items: readonly T[],
+    kind: string,
+    build: (item: T, nodes: NodeWriter) => XmlNode,
+  ) =>
+    place(items, fileOf, files.length - 1).map((p) => ({
+      ...p,
+      item: { kind, build: (nodes: NodeWriter) => build(p.item, nodes) },
+    }));
   return merge([
     list(d.muscleGroups, 'musclegroup', muscleGroupNode),
     list(d.features, 'feature', featureNode),
@@ -168,17 +233,21 @@ function placeTopLevel(d: FaceDefinition, files: readonly OutputFile[]): Placed<
  * file takes the position of its neighbour there.
  */
 function place<T extends { readonly loc?: SourceLocation }>(
-  items: readonly T[], fileOf: (loc: SourceLocation | undefined) => number | undefined, fallback: number,
+  items: readonly T[],
+  fileOf: (loc: SourceLocation | undefined) => number | undefined,
+  fallback: number,
 ): Placed<T>[] {
   const own = items.map((item) => fileOf(item.loc));
   const first = own.find((f) => f !== undefined) ?? fallback;
   const files: number[] = [];
-  const at: ((readonly [number, number]) | undefined)[] = [];
+  const at: (readonly [number, number] | undefined)[] = [];
   items.forEach((item, i) => {
     const before = i > 0 ? files[i - 1]! : first;
     const file = Math.max(own[i] ?? before, before);
     files.push(file);
-    at.push(own[i] === file ? [item.loc!.line, item.loc!.column] : i > 0 && files[i - 1] === file ? at[i - 1] : undefined);
+    at.push(
+      own[i] === file ? [item.loc!.line, item.loc!.column] : i > 0 && files[i - 1] === file ? at[i - 1] : undefined,
+    );
   });
   // Elements at the start of a file with no position: just before the next one (or at the end).
   for (let i = items.length - 1; i >= 0; i--) {
@@ -216,7 +285,16 @@ function underlayRuns(placed: readonly Placed<TopLevel>[]): { file: number; buil
     else if (last?.groups && last.file === file) last.groups.push(item);
     else {
       const groups = [item];
-      runs.push({ file, groups, build: (nodes) => element('underlays', {}, groups.map((g) => g.build(nodes))) });
+      runs.push({
+        file,
+        groups,
+        build: (nodes) =>
+          element(
+            'underlays',
+            {},
+            groups.map((g) => g.build(nodes)),
+          ),
+      });
     }
   }
   return runs;
@@ -260,15 +338,29 @@ function nodeNames(d: FaceDefinition): Map<string, string> {
 function allIds(d: FaceDefinition): Set<string> {
   return new Set([
     ...d.muscleGroups.flatMap((g) => [g.id, ...g.muscles.map((m) => m.id)]),
-    ...allFeatures(d).flatMap((f) => [...f.segments.map((s) => s.id), ...f.fills.flatMap((fl) => (fl.id === undefined ? [] : [fl.id]))]),
-    ...[...d.emotions, ...d.actions, ...(d.visemes ?? []), ...d.expressions, ...d.overlays, ...(d.morphs ?? []), ...(d.styles ?? [])].map((e) => e.id),
+    ...allFeatures(d).flatMap((f) => [
+      ...f.segments.map((s) => s.id),
+      ...f.fills.flatMap((fl) => (fl.id === undefined ? [] : [fl.id])),
+    ]),
+    ...[
+      ...d.emotions,
+      ...d.actions,
+      ...(d.visemes ?? []),
+      ...d.expressions,
+      ...d.overlays,
+      ...(d.morphs ?? []),
+      ...(d.styles ?? []),
+    ].map((e) => e.id),
     ...(d.styles ?? []).flatMap((s) => s.overlays.map((o) => o.id)),
     ...allSplines(d).flatMap((s) => [...(s.id === undefined ? [] : [s.id]), ...s.points.map((p) => p.node)]),
   ]);
 }
 
 function allSplines(d: FaceDefinition): SplineDef[] {
-  return [...d.muscleGroups.flatMap((g) => g.muscles.map((m) => m.spline)), ...allFeatures(d).flatMap((f) => f.segments.map((s) => s.spline))];
+  return [
+    ...d.muscleGroups.flatMap((g) => g.muscles.map((m) => m.spline)),
+    ...allFeatures(d).flatMap((f) => f.segments.map((s) => s.spline)),
+  ];
 }
 
 /** The features outside styles and in them. */
@@ -290,7 +382,9 @@ class NodeWriter {
       return element('point', { id, x: p.x, y: p.y });
     }
     if (!sameNumber(first.x, p.x) || !sameNumber(first.y, p.y)) {
-      throw new TypeError(`${FN}: node ${JSON.stringify(p.node)} is at (${first.x}, ${first.y}) and at (${p.x}, ${p.y}); the points of one node share one position`);
+      throw new TypeError(
+        `${FN}: node ${JSON.stringify(p.node)} is at (${first.x}, ${first.y}) and at (${p.x}, ${p.y}); the points of one node share one position`,
+      );
     }
     return element('point', { ref: id });
   }
@@ -317,15 +411,25 @@ function element(name: string, attrs: XmlNode['attrs'], children: readonly XmlNo
 
 function muscleGroupNode(g: MuscleGroupDef, nodes: NodeWriter): XmlNode {
   const attrs = { id: g.id, color: g.color, width: g.width, alpha: g.alpha, visible: g.visible, zindex: g.zindex };
-  return element('musclegroup', attrs, g.muscles.map((m) => muscleNode(m, nodes)));
+  return element(
+    'musclegroup',
+    attrs,
+    g.muscles.map((m) => muscleNode(m, nodes)),
+  );
 }
 
 function muscleNode(m: MuscleDef, nodes: NodeWriter): XmlNode {
-  return element('muscle', { id: m.id, label: m.label, inittension: m.initTension }, [splineNode(m.spline, nodes, false)]);
+  return element('muscle', { id: m.id, label: m.label, inittension: m.initTension }, [
+    splineNode(m.spline, nodes, false),
+  ]);
 }
 
 function splineNode(s: SplineDef, nodes: NodeWriter, isNode: boolean): XmlNode {
-  return element('spline', { id: s.id, type: s.type }, s.points.map((p) => nodes.point(p, isNode)));
+  return element(
+    'spline',
+    { id: s.id, type: s.type },
+    s.points.map((p) => nodes.point(p, isNode)),
+  );
 }
 
 function featureNode(f: FeatureDef, nodes: NodeWriter): XmlNode {
@@ -335,7 +439,11 @@ function featureNode(f: FeatureDef, nodes: NodeWriter): XmlNode {
     place(f.segments, () => 0, 0).map((p) => ({ ...p, item: () => segmentNode(p.item, nodes) })),
     place(f.fills, () => 0, 0).map((p) => ({ ...p, item: () => fillNode(p.item) })),
   ]);
-  return element('feature', attrs, children.map((c) => c.item()));
+  return element(
+    'feature',
+    attrs,
+    children.map((c) => c.item()),
+  );
 }
 
 function segmentNode(s: SegmentDef, nodes: NodeWriter): XmlNode {
@@ -348,12 +456,20 @@ function segmentNode(s: SegmentDef, nodes: NodeWriter): XmlNode {
 }
 
 function brushNode(b: BrushDef): XmlNode {
-  const values = element('values', { startwidth: b.startWidth, maxwidth: b.maxWidth, endwidth: b.endWidth, color: b.color, alpha: b.alpha });
+  const values = element('values', {
+    startwidth: b.startWidth,
+    maxwidth: b.maxWidth,
+    endwidth: b.endWidth,
+    color: b.color,
+    alpha: b.alpha,
+  });
   return element('strokestyle', { type: 'brush' }, [values], true);
 }
 
 function alphaMappingNode(a: AlphaMappingDef): XmlNode {
-  return element('alphamapping', { group: a.group, sourcemuscle: a.muscle, keepsmall: a.keepSmall || undefined }, [mappingNode(a.mapping)]);
+  return element('alphamapping', { group: a.group, sourcemuscle: a.muscle, keepsmall: a.keepSmall || undefined }, [
+    mappingNode(a.mapping),
+  ]);
 }
 
 function nodeMuscleNode(m: NodeMuscleDef): XmlNode {
@@ -367,7 +483,10 @@ function fillNode(f: FillDef): XmlNode {
 
 function drawNode(c: DrawCommand): XmlNode {
   // Object.hasOwn: an op named "constructor" must not find Object's.
-  if (!Object.hasOwn(DRAW_COMMANDS, c.op)) throw new TypeError(`${FN}: ${JSON.stringify(c.op)} is not a drawing command (${Object.keys(DRAW_COMMANDS).join(', ')})`);
+  if (!Object.hasOwn(DRAW_COMMANDS, c.op))
+    throw new TypeError(
+      `${FN}: ${JSON.stringify(c.op)} is not a drawing command (${Object.keys(DRAW_COMMANDS).join(', ')})`,
+    );
   const values = c as unknown as Readonly<Record<string, AttrValue>>;
   return element(c.op, Object.fromEntries(DRAW_COMMANDS[c.op]!.map((n) => [n, values[n]])));
 }
@@ -385,7 +504,9 @@ function visemeNode(v: VisemeDef): XmlNode {
 }
 
 function influenceNode(i: InfluenceDef): XmlNode {
-  return element('addinfluence', { group: i.group, muscle: i.muscle, priority: i.priority, side: i.side }, [mappingNode(i.mapping)]);
+  return element('addinfluence', { group: i.group, muscle: i.muscle, priority: i.priority, side: i.side }, [
+    mappingNode(i.mapping),
+  ]);
 }
 
 function mappingNode(m: MappingDef): XmlNode {
@@ -396,18 +517,33 @@ function mappingNode(m: MappingDef): XmlNode {
 function mappingParts(m: MappingDef): [XmlNode['attrs'], XmlNode[]] {
   if (m.type === 'sine') return [{ x0: m.x0, x1: m.x1, y0: m.y0, y1: m.y1 }, []];
   if (m.type === 'gauss') return [{ mean: m.mean, variance: m.variance, value: m.value }, []];
-  if (m.type === 'polynomial') return [{ x0: m.x0 }, m.terms.map((t) => element('param', { exponent: t.exponent, value: t.value }))];
-  throw new TypeError(`${FN}: ${JSON.stringify((m as { type: unknown }).type)} is not a mapping type (sine, gauss, polynomial)`);
+  if (m.type === 'polynomial')
+    return [{ x0: m.x0 }, m.terms.map((t) => element('param', { exponent: t.exponent, value: t.value }))];
+  throw new TypeError(
+    `${FN}: ${JSON.stringify((m as { type: unknown }).type)} is not a mapping type (sine, gauss, polynomial)`,
+  );
 }
 
 /** The set in the emotions grammar: "AU1.left:0.4 AU17:0.3". */
 function expressionNode(e: ExpressionDef): XmlNode {
-  const set = e.set.map((v) => `${v.channel}${v.side ? `.${v.side}` : ''}:${formatNumber(v.value, `<expression id="${e.id}"> set`)}`).join(' ');
+  const set = e.set
+    .map((v) => `${v.channel}${v.side ? `.${v.side}` : ''}:${formatNumber(v.value, `<expression id="${e.id}"> set`)}`)
+    .join(' ');
   return element('expression', { id: e.id, label: e.label, set });
 }
 
 function overlayNode(o: OverlayDef): XmlNode {
-  return element('overlay', { id: o.id, url: o.url, x: o.x, y: o.y, scale: o.scale, alpha: o.alpha, width: o.width, height: o.height, tint: o.tint });
+  return element('overlay', {
+    id: o.id,
+    url: o.url,
+    x: o.x,
+    y: o.y,
+    scale: o.scale,
+    alpha: o.alpha,
+    width: o.width,
+    height: o.height,
+    tint: o.tint,
+  });
 }
 
 function morphNode(m: MorphDef): XmlNode {
@@ -416,13 +552,20 @@ function morphNode(m: MorphDef): XmlNode {
 
 function moveNode(m: MorphMoveDef): XmlNode {
   switch (m.kind) {
-    case 'node': return element('move', { segment: m.segment, node: m.node, dx: m.dx, dy: m.dy });
-    case 'muscle': return element('move', { muscle: m.muscle, point: m.point, dx: m.dx, dy: m.dy });
-    case 'fill': return element('move', { fill: m.fill, dx: m.dx, dy: m.dy, grow: m.grow });
-    case 'overlay': return element('move', { overlay: m.overlay, dx: m.dx, dy: m.dy, dwidth: m.dwidth, dheight: m.dheight });
-    case 'tension': return element('tension', { muscle: m.muscle, value: m.value });
+    case 'node':
+      return element('move', { segment: m.segment, node: m.node, dx: m.dx, dy: m.dy });
+    case 'muscle':
+      return element('move', { muscle: m.muscle, point: m.point, dx: m.dx, dy: m.dy });
+    case 'fill':
+      return element('move', { fill: m.fill, dx: m.dx, dy: m.dy, grow: m.grow });
+    case 'overlay':
+      return element('move', { overlay: m.overlay, dx: m.dx, dy: m.dy, dwidth: m.dwidth, dheight: m.dheight });
+    case 'tension':
+      return element('tension', { muscle: m.muscle, value: m.value });
   }
-  throw new TypeError(`${FN}: ${JSON.stringify((m as { kind: unknown }).kind)} is not a kind of morph move (node, muscle, fill, overlay, tension)`);
+  throw new TypeError(
+    `${FN}: ${JSON.stringify((m as { kind: unknown }).kind)} is not a kind of morph move (node, muscle, fill, overlay, tension)`,
+  );
 }
 
 function styleNode(s: StyleDef, nodes: NodeWriter): XmlNode {
@@ -431,11 +574,17 @@ function styleNode(s: StyleDef, nodes: NodeWriter): XmlNode {
     place(s.features, () => 0, 0).map((p) => ({ ...p, item: () => featureNode(p.item, nodes) })),
     place(s.overlays, () => 0, 0).map((p) => ({ ...p, item: () => overlayNode(p.item) })),
   ]);
-  return element('style', { kind: s.kind, id: s.id, label: s.label, default: s.isDefault || undefined }, children.map((c) => c.item()));
+  return element(
+    'style',
+    { kind: s.kind, id: s.id, label: s.label, default: s.isDefault || undefined },
+    children.map((c) => c.item()),
+  );
 }
 
 function underlayGroupNode(g: UnderlayGroupDef): XmlNode {
-  const images = g.images.map((i) => element('image', { id: i.id, url: i.url, dx: i.dx, dy: i.dy, alpha: i.alpha, scale: i.scale }));
+  const images = g.images.map((i) =>
+    element('image', { id: i.id, url: i.url, dx: i.dx, dy: i.dy, alpha: i.alpha, scale: i.scale }),
+  );
   return element('underlaygroup', { id: g.id, base_url: g.baseUrl }, images);
 }
 
@@ -465,7 +614,9 @@ function printNode(node: XmlNode, indent: string, path: string, lines: string[])
 function inlineNode(node: XmlNode, path: string): string {
   const where = `${path}<${node.name}>`;
   const open = `<${node.name}${attributes(node, where)}`;
-  return node.children.length === 0 ? `${open}/>` : `${open}>${node.children.map((c) => inlineNode(c, where)).join('')}</${node.name}>`;
+  return node.children.length === 0
+    ? `${open}/>`
+    : `${open}>${node.children.map((c) => inlineNode(c, where)).join('')}</${node.name}>`;
 }
 
 function attributes(node: XmlNode, where: string): string {
@@ -499,15 +650,30 @@ export function formatNumber(value: number, where = 'a number'): string {
 /** 0xRRGGBB, or theme:0xRRGGBB for a themable colour. */
 function formatColor(color: Color, where: string): string {
   const { rgb, theme } = color;
-  if (!Number.isInteger(rgb) || rgb < 0 || rgb > 0xffffff) throw new TypeError(`${FN}: ${where} has rgb ${String(rgb)}; a colour is an integer from 0 to 0xFFFFFF`);
-  if (theme !== undefined && !THEME_NAME.test(theme)) throw new TypeError(`${FN}: ${where} has theme ${JSON.stringify(theme)}; a theme name is lower case letters, digits and hyphens`);
+  if (!Number.isInteger(rgb) || rgb < 0 || rgb > 0xffffff)
+    throw new TypeError(`${FN}: ${where} has rgb ${String(rgb)}; a colour is an integer from 0 to 0xFFFFFF`);
+  if (theme !== undefined && !THEME_NAME.test(theme))
+    throw new TypeError(
+      `${FN}: ${where} has theme ${JSON.stringify(theme)}; a theme name is lower case letters, digits and hyphens`,
+    );
   const hex = `0x${rgb.toString(16).toUpperCase().padStart(6, '0')}`;
   return theme === undefined ? hex : `${theme}:${hex}`;
 }
 
-const ESCAPES: Readonly<Record<string, string>> = { '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', '\t': '&#9;', '\n': '&#10;', '\r': '&#13;' };
+const ESCAPES: Readonly<Record<string, string>> = {
+  '&': '&amp;',
+  '<': '&lt;',
+  '>': '&gt;',
+  '"': '&quot;',
+  '\t': '&#9;',
+  '\n': '&#10;',
+  '\r': '&#13;',
+};
 
-/** The value as a double-quoted attribute; tab, LF and CR as references, which XML keeps (literal ones it reads as spaces). */
+/**
+ * The value as a double-quoted attribute; tab, LF and CR as references, which XML keeps (literal ones it reads as
+ * spaces).
+ */
 function escapeAttribute(value: string, where: string): string {
   const bad = value.search(NOT_XML_CHAR);
   if (bad >= 0) {

@@ -47,15 +47,31 @@ const NO_CHILDREN: readonly XmlElement[] = Object.freeze([]);
  * entity in a value, text in an element, a second root) are reported and reading goes on;
  * malformed XML and the limits end it at the first one, as in any XML parser.
  */
-export function parseXml(text: string, file: string, problems: ProblemList = new ProblemList()): XmlElement | undefined {
+export function parseXml(
+  text: string,
+  file: string,
+  problems: ProblemList = new ProblemList(),
+): XmlElement | undefined {
   if (text.length > LIMITS.sourceLength) {
-    problems.add({ file, line: 0, column: 0, element: '', message: `is ${text.length} characters long; the limit is ${LIMITS.sourceLength}` });
+    problems.add({
+      file,
+      line: 0,
+      column: 0,
+      element: '',
+      message: `is ${text.length} characters long; the limit is ${LIMITS.sourceLength}`,
+    });
     return undefined;
   }
   let blank = true;
   for (let i = 0; i < text.length && blank; i++) blank = isXmlSpace(text.charCodeAt(i));
   if (blank) {
-    problems.add({ file, line: 0, column: 0, element: '', message: 'is empty; a Facedata file has a <facedata> element' });
+    problems.add({
+      file,
+      line: 0,
+      column: 0,
+      element: '',
+      message: 'is empty; a Facedata file has a <facedata> element',
+    });
     return undefined;
   }
   const scanner = new Scanner(text, file, problems);
@@ -89,7 +105,10 @@ class Scanner extends Cursor {
     if (bad !== -1) {
       this.fail(bad, `contains the character ${charAt(text, bad)}, which XML does not allow`);
     }
-    if (text.startsWith('<?xml', this.pos) && (isXmlSpace(text.charCodeAt(this.pos + 5)) || text.startsWith('?>', this.pos + 5))) {
+    if (
+      text.startsWith('<?xml', this.pos) &&
+      (isXmlSpace(text.charCodeAt(this.pos + 5)) || text.startsWith('?>', this.pos + 5))
+    ) {
       xmlDeclaration(this);
     }
 
@@ -103,7 +122,10 @@ class Scanner extends Cursor {
       if (text.charCodeAt(at) !== 0x3c /* < */) {
         const end = text.indexOf('<', at);
         const content = text.slice(at, end === -1 ? text.length : end);
-        this.fail(at, `text ${quote(trimEnd(content), 20)} ${seenRoot ? 'after' : 'before'} the root element; only comments, processing instructions and white space may stand outside it`);
+        this.fail(
+          at,
+          `text ${quote(trimEnd(content), 20)} ${seenRoot ? 'after' : 'before'} the root element; only comments, processing instructions and white space may stand outside it`,
+        );
       }
       if (text.startsWith('<!--', at)) comment(this);
       else if (text.startsWith('<?', at)) processingInstruction(this);
@@ -114,11 +136,13 @@ class Scanner extends Cursor {
         doctype(this);
       } else if (text.startsWith('<![CDATA[', at)) this.fail(at, 'a CDATA section is allowed only inside an element');
       else if (text.startsWith('<!', at)) unknownDeclaration(this);
-      else if (text.startsWith('</', at)) this.fail(at, `the end tag </${clip(this.nameAt(at + 2) ?? '')}> closes no element`);
+      else if (text.startsWith('</', at))
+        this.fail(at, `the end tag </${clip(this.nameAt(at + 2) ?? '')}> closes no element`);
       else {
         const element = this.element();
         if (seenRoot) this.report(at, element.name, 'is a second root element; a file has one <facedata>');
-        else if (element.name !== 'facedata') this.report(at, element.name, 'is the root element; a Facedata file has <facedata> as its root');
+        else if (element.name !== 'facedata')
+          this.report(at, element.name, 'is the root element; a Facedata file has <facedata> as its root');
         else root = element;
         seenRoot = true;
       }
@@ -137,12 +161,20 @@ class Scanner extends Cursor {
       const lt = text.indexOf('<', this.pos);
       if (lt !== this.pos) this.content(parent, lt === -1 ? text.length : lt);
       if (lt === -1) {
-        this.fail(text.length, `the file ends here, but <${clip(parent.name)}> opened at ${this.at(parent.offset)} is never closed`);
+        this.fail(
+          text.length,
+          `the file ends here, but <${clip(parent.name)}> opened at ${this.at(parent.offset)} is never closed`,
+        );
       }
       if (text.startsWith('</', lt)) {
         this.endTag(parent);
         stack.pop();
-        done = { name: parent.name, attrs: parent.attrs, children: parent.children.length > 0 ? parent.children : NO_CHILDREN, loc: parent.loc };
+        done = {
+          name: parent.name,
+          attrs: parent.attrs,
+          children: parent.children.length > 0 ? parent.children : NO_CHILDREN,
+          loc: parent.loc,
+        };
         const outer = stack[stack.length - 1];
         if (outer) outer.children.push(done);
       } else if (text.startsWith('<!--', lt)) comment(this);
@@ -168,7 +200,11 @@ class Scanner extends Cursor {
   }
 
   private reportText(parent: Open, content: string): void {
-    this.report(parent.offset, parent.name, `contains text ${quote(trimEnd(content), 20)}; Facedata elements hold only elements`);
+    this.report(
+      parent.offset,
+      parent.name,
+      `contains text ${quote(trimEnd(content), 20)}; Facedata elements hold only elements`,
+    );
   }
 
   /**
@@ -182,9 +218,15 @@ class Scanner extends Cursor {
     if (name === undefined) {
       const open = this.stack[this.stack.length - 1];
       if (start + 1 >= text.length) {
-        this.fail(text.length, `the file ends after "<"${open ? `, and <${clip(open.name)}> opened at ${this.at(open.offset)} is never closed` : ''}`);
+        this.fail(
+          text.length,
+          `the file ends after "<"${open ? `, and <${clip(open.name)}> opened at ${this.at(open.offset)} is never closed` : ''}`,
+        );
       }
-      this.fail(start, `"<" must start a tag, a comment or a declaration; here it is followed by ${charAt(text, start + 1)} (write &lt; for a "<" in text)`);
+      this.fail(
+        start,
+        `"<" must start a tag, a comment or a declaration; here it is followed by ${charAt(text, start + 1)} (write &lt; for a "<" in text)`,
+      );
     }
     if (++this.elements > LIMITS.elements) {
       this.fail(start, `is element number ${this.elements}; the limit is ${LIMITS.elements} elements per file`, '');
@@ -211,15 +253,22 @@ class Scanner extends Cursor {
     const name = this.nameAt(start + 2);
     if (name === undefined) {
       if (start + 2 >= text.length) this.endsInside(`the end tag of <${clip(open.name)}>`, start);
-      this.fail(start, `"</" must be followed by the name of the element it closes, <${clip(open.name)}> opened at ${this.at(open.offset)}`);
+      this.fail(
+        start,
+        `"</" must be followed by the name of the element it closes, <${clip(open.name)}> opened at ${this.at(open.offset)}`,
+      );
     }
     this.pos = start + 2 + name.length;
     this.skipSpace();
     if (this.pos >= text.length) this.endsInside(`the </${clip(name)}> tag`, start);
-    if (text.charCodeAt(this.pos) !== 0x3e) this.fail(this.pos, `${charAt(text, this.pos)} is not allowed in the </${clip(name)}> tag`);
+    if (text.charCodeAt(this.pos) !== 0x3e)
+      this.fail(this.pos, `${charAt(text, this.pos)} is not allowed in the </${clip(name)}> tag`);
     if (name !== open.name) {
       const { line, column } = this.locate(open.offset);
-      this.fail(start, `Expected closing tag '${clip(open.name)}' (opened in line ${line}, col ${column}) instead of closing tag '${clip(name)}'.`);
+      this.fail(
+        start,
+        `Expected closing tag '${clip(open.name)}' (opened in line ${line}, col ${column}) instead of closing tag '${clip(name)}'.`,
+      );
     }
     this.pos++;
   }

@@ -59,7 +59,9 @@ export function getBuiltInFace(name: BuiltInFaceName): Promise<Face> {
   if (name === 'default') return Promise.resolve(getDefaultFace());
   let face = loading.get(name);
   if (!face) {
-    face = (name === 'rosa' ? MODULES[name]().then((m) => compileFace(expandDefinition(m.default))) : createFace(name)).then((compiled) => {
+    face = (
+      name === 'rosa' ? MODULES[name]().then((m) => compileFace(expandDefinition(m.default))) : createFace(name)
+    ).then((compiled) => {
       loaded.set(name, compiled);
       return compiled;
     });

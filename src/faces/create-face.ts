@@ -15,7 +15,10 @@ export function createFace(identity: Identity | string): Promise<Face> {
   return import('./identity.js').then((m) => compileFace(m.faceDefinition(identity)));
 }
 
-/** The built-in face as the person of a seed (any string: a user name, an e-mail address); the same face on every platform. */
+/**
+ * The built-in face as the person of a seed (any string: a user name, an e-mail address); the same face on every
+ * platform.
+ */
 export function randomFace(seed: string): Promise<Face> {
   return import('./identity.js').then((m) => compileFace(m.seedDefinition(seed)));
 }

@@ -11,6 +11,13 @@ let face: Face | undefined;
 /** The built-in face, compiled on first use. Takes no arguments (it is one face): any given is a TypeError. */
 export function getDefaultFace(): Face {
   // eslint-disable-next-line prefer-rest-params
-  if (arguments.length > 0) fail('getDefaultFace()', 'the argument list', 'empty (there is one built-in face; parseFacedata or loadFacedata read others)', arguments.length, `${arguments.length} argument${arguments.length > 1 ? 's' : ''}`);
+  if (arguments.length > 0)
+    fail(
+      'getDefaultFace()',
+      'the argument list',
+      'empty (there is one built-in face; parseFacedata or loadFacedata read others)',
+      arguments.length,
+      `${arguments.length} argument${arguments.length > 1 ? 's' : ''}`,
+    );
   return (face ??= compileFace(expandDefinition(compact)));
 }

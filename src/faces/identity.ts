@@ -6,7 +6,8 @@ import { personDefinition, seedDefinition as seeded, type Identity } from '../id
 import { identityDefinition } from './identity-faces.js';
 
 /** The default face's definition as the person `identity` describes (createFace). */
-export const faceDefinition = (identity: Identity | string): FaceDefinition => personDefinition(identityDefinition(), identity);
+export const faceDefinition = (identity: Identity | string): FaceDefinition =>
+  personDefinition(identityDefinition(), identity);
 
 /** The default face's definition as the person of a seed (randomFace). */
 export const seedDefinition = (seed: string): FaceDefinition => seeded(identityDefinition(), seed);

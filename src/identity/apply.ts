@@ -3,7 +3,15 @@
 import { clip } from '../facedata/errors.js';
 import { resolveStyles } from '../facedata/styles.js';
 import type {
-  Color, DrawCommand, FaceDefinition, FeatureDef, FillDef, MuscleGroupDef, OverlayDef, PointDef, SegmentDef,
+  Color,
+  DrawCommand,
+  FaceDefinition,
+  FeatureDef,
+  FillDef,
+  MuscleGroupDef,
+  OverlayDef,
+  PointDef,
+  SegmentDef,
 } from '../facedata/types.js';
 
 /** Who the face is: morph values, styles and colours. Every part may be left out. */
@@ -12,7 +20,10 @@ export interface Identity {
   readonly values?: Readonly<Record<string, number>>;
   /** The chosen style per kind (`{ hair: 'bun', beard: 'none' }`); missing kind = its default; 'none' = nothing. */
   readonly styles?: Readonly<Record<string, string>>;
-  /** Fallback colours of theme slots by name (`{ skin: 0x8D5524, hair: 0x2B1B10, iris: 0x3C6E9F }`), 24-bit RGB; CSS still overrides them. */
+  /**
+   * Fallback colours of theme slots by name (`{ skin: 0x8D5524, hair: 0x2B1B10, iris: 0x3C6E9F }`), 24-bit RGB; CSS
+   * still overrides them.
+   */
   readonly colors?: Readonly<Record<string, number>>;
 }
 
@@ -29,9 +40,13 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
   if (definition === null || typeof definition !== 'object' || !Array.isArray(definition.features)) {
     throw new TypeError(`${FN}: definition must be a FaceDefinition (from readFacedata or expandDefinition)`);
   }
-  if (identity === null || typeof identity !== 'object') throw new TypeError(`${FN}: identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
+  if (identity === null || typeof identity !== 'object')
+    throw new TypeError(
+      `${FN}: identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`,
+    );
   const unknown = Object.keys(identity).filter((k) => k !== 'values' && k !== 'styles' && k !== 'colors');
-  if (unknown.length) throw new TypeError(`${FN}: identity has ${names(unknown)}; an identity has values, styles and colors`);
+  if (unknown.length)
+    throw new TypeError(`${FN}: identity has ${names(unknown)}; an identity has values, styles and colors`);
   const values = record(identity.values, 'values');
   const styles = record(identity.styles, 'styles');
   const colors = record(identity.colors, 'colors');
@@ -40,7 +55,8 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
   const morphValues = checkValues(definition, values);
   const recolor = colorMap(definition, colors);
 
-  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>); // morphs: of a face without styles
+  // morphs: of a face without styles
+  const { morphs: _morphs, ...drawn } = resolveStyles(definition, styles as Record<string, string>);
   const moves = collectMoves(definition, drawn, morphValues);
   if (moves.empty && recolor.size === 0) return drawn;
   return transform(drawn, moves, recolor);
@@ -49,13 +65,19 @@ export function applyIdentity(definition: FaceDefinition, identity: Identity): F
 /** An optional part of the identity: a plain object, or absent. */
 function record(v: unknown, name: string): Readonly<Record<string, unknown>> {
   if (v === undefined) return {};
-  if (v === null || typeof v !== 'object' || Array.isArray(v)) throw new TypeError(`${FN}: identity.${name} must be an object (by name) or left out; got ${v === null ? 'null' : Array.isArray(v) ? 'an array' : typeof v}`);
+  if (v === null || typeof v !== 'object' || Array.isArray(v))
+    throw new TypeError(
+      `${FN}: identity.${name} must be an object (by name) or left out; got ${v === null ? 'null' : Array.isArray(v) ? 'an array' : typeof v}`,
+    );
   return v as Readonly<Record<string, unknown>>;
 }
 
 /** Names in a message: quoted and clipped, the first few, and how many more. */
 function names(list: readonly string[], max = 12): string {
-  const shown = list.slice(0, max).map((n) => JSON.stringify(clip(n))).join(', ');
+  const shown = list
+    .slice(0, max)
+    .map((n) => JSON.stringify(clip(n)))
+    .join(', ');
   return list.length > max ? `${shown} and ${list.length - max} more` : shown || 'none';
 }
 
@@ -78,7 +100,9 @@ function checkMorphs(def: FaceDefinition): void {
   const morphs: unknown = def.morphs;
   if (morphs === undefined) return;
   const bad = (at: string, what: string, v: unknown): never => {
-    throw new TypeError(`${FN}: definition.${at} must be ${what}; got ${typeof v === 'string' ? JSON.stringify(v) : v === null ? 'null' : typeof v === 'object' ? 'an object' : String(v)}`);
+    throw new TypeError(
+      `${FN}: definition.${at} must be ${what}; got ${typeof v === 'string' ? JSON.stringify(v) : v === null ? 'null' : typeof v === 'object' ? 'an object' : String(v)}`,
+    );
   };
   if (!Array.isArray(morphs)) bad('morphs', 'a list of morphs (or left out)', morphs);
   (morphs as unknown[]).forEach((m, i) => {
@@ -87,11 +111,21 @@ function checkMorphs(def: FaceDefinition): void {
     const { id, min, max, moves } = m as Record<string, unknown>;
     if (typeof id !== 'string' || id === '') bad(`${at}.id`, 'a name', id);
     if (!FIELD_KINDS.n![0](min)) bad(`${at}.min`, 'a finite number', min);
-    if (!FIELD_KINDS.n![0](max) || !((min as number) < (max as number) && (min as number) <= 0 && (max as number) >= 0)) bad(`${at}.max`, `a number above min (${String(min)}), with 0 from min to max`, max);
+    if (!FIELD_KINDS.n![0](max) || !((min as number) < (max as number) && (min as number) <= 0 && (max as number) >= 0))
+      bad(`${at}.max`, `a number above min (${String(min)}), with 0 from min to max`, max);
     if (!Array.isArray(moves)) bad(`${at}.moves`, 'a list of moves', moves);
     (moves as unknown[]).forEach((move, k) => {
       const kind = (move as { kind?: unknown } | null)?.kind;
-      const fields = typeof kind === 'string' && Object.hasOwn(MOVE_FIELDS, kind) ? MOVE_FIELDS[kind]! : bad(`${at}.moves[${k}].kind`, Object.keys(MOVE_FIELDS).map((n) => `'${n}'`).join(', '), kind);
+      const fields =
+        typeof kind === 'string' && Object.hasOwn(MOVE_FIELDS, kind)
+          ? MOVE_FIELDS[kind]!
+          : bad(
+              `${at}.moves[${k}].kind`,
+              Object.keys(MOVE_FIELDS)
+                .map((n) => `'${n}'`)
+                .join(', '),
+              kind,
+            );
       for (const [name, type] of Object.entries(fields)) {
         const v = (move as Record<string, unknown>)[name];
         if (type[0] === '?' && v === undefined) continue;
@@ -109,15 +143,23 @@ function checkStyles(def: FaceDefinition, chosen: Readonly<Record<string, unknow
     let ids = byKind.get(s.kind);
     if (!ids) byKind.set(s.kind, (ids = []));
     ids.push(s.id);
-    if (s.isDefault && defaults.has(s.kind)) throw new TypeError(`${FN}: definition.styles has two defaults of kind ${JSON.stringify(s.kind)} (the second: ${JSON.stringify(s.id)}); a kind has at most one`);
+    if (s.isDefault && defaults.has(s.kind))
+      throw new TypeError(
+        `${FN}: definition.styles has two defaults of kind ${JSON.stringify(s.kind)} (the second: ${JSON.stringify(s.id)}); a kind has at most one`,
+      );
     if (s.isDefault) defaults.add(s.kind);
   }
   const unknownKinds = Object.keys(chosen).filter((k) => !byKind.has(k));
-  if (unknownKinds.length) throw new TypeError(`${FN}: identity.styles names ${unknownKinds.length > 1 ? 'kinds' : 'a kind'} of style this face does not have: ${names(unknownKinds)} (it has ${names([...byKind.keys()])})`);
+  if (unknownKinds.length)
+    throw new TypeError(
+      `${FN}: identity.styles names ${unknownKinds.length > 1 ? 'kinds' : 'a kind'} of style this face does not have: ${names(unknownKinds)} (it has ${names([...byKind.keys()])})`,
+    );
   for (const [kind, id] of Object.entries(chosen)) {
     const ids = byKind.get(kind)!;
     if (typeof id !== 'string' || (id !== 'none' && !ids.includes(id))) {
-      throw new TypeError(`${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(clip(id)) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`);
+      throw new TypeError(
+        `${FN}: identity.styles.${kind} is ${typeof id === 'string' ? JSON.stringify(clip(id)) : String(id)}, which is not a ${kind} style of this face (${names(ids, 20)}, or "none")`,
+      );
     }
   }
 }
@@ -126,10 +168,16 @@ function checkStyles(def: FaceDefinition, chosen: Readonly<Record<string, unknow
 function checkValues(def: FaceDefinition, values: Readonly<Record<string, unknown>>): Map<string, number> {
   const morphs = new Map((def.morphs ?? []).map((m) => [m.id, m] as const));
   const unknown = Object.keys(values).filter((k) => !morphs.has(k));
-  if (unknown.length) throw new TypeError(`${FN}: identity.values names ${unknown.length > 1 ? 'morphs' : 'a morph'} this face does not have: ${names(unknown)} (it has ${names([...morphs.keys()])})`);
+  if (unknown.length)
+    throw new TypeError(
+      `${FN}: identity.values names ${unknown.length > 1 ? 'morphs' : 'a morph'} this face does not have: ${names(unknown)} (it has ${names([...morphs.keys()])})`,
+    );
   const out = new Map<string, number>();
   for (const [id, v] of Object.entries(values)) {
-    if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`${FN}: identity.values.${id} is ${typeof v === 'number' ? String(v) : typeof v}; a morph value is a finite number`);
+    if (typeof v !== 'number' || !Number.isFinite(v))
+      throw new TypeError(
+        `${FN}: identity.values.${id} is ${typeof v === 'number' ? String(v) : typeof v}; a morph value is a finite number`,
+      );
     const m = morphs.get(id)!;
     const clamped = v < m.min ? m.min : v > m.max ? m.max : v;
     if (clamped !== 0) out.set(id, clamped);
@@ -142,18 +190,29 @@ function colorMap(def: FaceDefinition, colors: Readonly<Record<string, unknown>>
   const out = new Map<string, number>();
   if (Object.keys(colors).length === 0) return out;
   const slots = new Set<string>();
-  const add = (c: Color | undefined): void => { if (c?.theme !== undefined) slots.add(c.theme); };
+  const add = (c: Color | undefined): void => {
+    if (c?.theme !== undefined) slots.add(c.theme);
+  };
   for (const g of def.muscleGroups) add(g.color);
   const features = [...def.features, ...(def.styles ?? []).flatMap((s) => s.features)];
   for (const f of features) {
-    for (const s of f.segments) { add(s.color); add(s.brush?.color); }
+    for (const s of f.segments) {
+      add(s.color);
+      add(s.brush?.color);
+    }
     for (const fl of f.fills) for (const c of fl.commands) if ('color' in c) add(c.color);
   }
   for (const o of [...def.overlays, ...(def.styles ?? []).flatMap((s) => s.overlays)]) add(o.tint);
   const unknown = Object.keys(colors).filter((k) => !slots.has(k));
-  if (unknown.length) throw new TypeError(`${FN}: identity.colors names ${unknown.length > 1 ? 'theme slots' : 'a theme slot'} this face does not have: ${names(unknown)} (it has ${names([...slots])})`);
+  if (unknown.length)
+    throw new TypeError(
+      `${FN}: identity.colors names ${unknown.length > 1 ? 'theme slots' : 'a theme slot'} this face does not have: ${names(unknown)} (it has ${names([...slots])})`,
+    );
   for (const [slot, rgb] of Object.entries(colors)) {
-    if (!Number.isInteger(rgb) || (rgb as number) < 0 || (rgb as number) > 0xffffff) throw new TypeError(`${FN}: identity.colors.${slot} is ${String(rgb)}; a colour is an integer from 0 to 0xFFFFFF (24-bit RGB, like 0x8D5524)`);
+    if (!Number.isInteger(rgb) || (rgb as number) < 0 || (rgb as number) > 0xffffff)
+      throw new TypeError(
+        `${FN}: identity.colors.${slot} is ${String(rgb)}; a colour is an integer from 0 to 0xFFFFFF (24-bit RGB, like 0x8D5524)`,
+      );
     out.set(slot, rgb as number);
   }
   return out;
@@ -181,7 +240,14 @@ function collectMoves(def: FaceDefinition, drawn: FaceDefinition, values: Readon
   const segments = new Map<string, SegmentDef>();
   for (const f of drawn.features) for (const s of f.segments) if (!segments.has(s.id)) segments.set(s.id, s);
   const muscles = new Map(drawn.muscleGroups.flatMap((g) => g.muscles.map((m) => [m.id, m] as const)));
-  const moves: Moves = { empty: true, nodes: new Map(), musclePoints: new Map(), tensions: new Map(), fills: new Map(), overlays: new Map() };
+  const moves: Moves = {
+    empty: true,
+    nodes: new Map(),
+    musclePoints: new Map(),
+    tensions: new Map(),
+    fills: new Map(),
+    overlays: new Map(),
+  };
   const sum = <T extends number[]>(map: Map<string, T>, key: string, zero: () => T, add: readonly number[]): void => {
     let acc = map.get(key);
     if (!acc) map.set(key, (acc = zero()));
@@ -194,7 +260,7 @@ function collectMoves(def: FaceDefinition, drawn: FaceDefinition, values: Readon
       // A move whose target is not drawn (a style not chosen) does nothing.
       if (m.kind === 'node') {
         const s = segments.get(m.segment);
-        const index = s?.spline.type === 'joiner' ? JOINER_POINT[m.node] ?? -1 : m.node;
+        const index = s?.spline.type === 'joiner' ? (JOINER_POINT[m.node] ?? -1) : m.node;
         const p = s?.spline.points[index];
         if (p) sum(moves.nodes, p.node, () => [0, 0], [v * m.dx, v * m.dy]);
       } else if (m.kind === 'muscle') {
@@ -217,12 +283,14 @@ function collectMoves(def: FaceDefinition, drawn: FaceDefinition, values: Readon
       }
     }
   }
-  const empty = !moves.nodes.size && !moves.musclePoints.size && !moves.tensions.size && !moves.fills.size && !moves.overlays.size;
+  const empty =
+    !moves.nodes.size && !moves.musclePoints.size && !moves.tensions.size && !moves.fills.size && !moves.overlays.size;
   return { ...moves, empty };
 }
 
 function transform(def: FaceDefinition, moves: Moves, recolor: ReadonlyMap<string, number>): FaceDefinition {
-  const color = (c: Color): Color => (c.theme !== undefined && recolor.has(c.theme) ? { rgb: recolor.get(c.theme)!, theme: c.theme } : c);
+  const color = (c: Color): Color =>
+    c.theme !== undefined && recolor.has(c.theme) ? { rgb: recolor.get(c.theme)!, theme: c.theme } : c;
   const point = (p: PointDef): PointDef => {
     const d = moves.nodes.get(p.node);
     return d ? { ...p, x: p.x + d[0], y: p.y + d[1] } : p;
@@ -233,7 +301,11 @@ function transform(def: FaceDefinition, moves: Moves, recolor: ReadonlyMap<strin
     spline: { ...s.spline, points: s.spline.points.map(point) },
     ...(s.brush && { brush: { ...s.brush, color: color(s.brush.color) } }),
   });
-  const feature = (f: FeatureDef): FeatureDef => ({ ...f, segments: f.segments.map(segment), fills: f.fills.map((fl) => fill(fl, moves, color)) });
+  const feature = (f: FeatureDef): FeatureDef => ({
+    ...f,
+    segments: f.segments.map(segment),
+    fills: f.fills.map((fl) => fill(fl, moves, color)),
+  });
   const muscleGroup = (g: MuscleGroupDef): MuscleGroupDef => ({
     ...g,
     color: color(g.color),
@@ -241,17 +313,23 @@ function transform(def: FaceDefinition, moves: Moves, recolor: ReadonlyMap<strin
       const d = moves.musclePoints.get(m.id);
       const rise = moves.tensions.get(m.id) ?? 0;
       if (!d && rise === 0) return m;
-      const points = d ? m.spline.points.map((p, k) => ({ ...p, x: p.x + d[2 * k]!, y: p.y + d[2 * k + 1]! })) : m.spline.points;
+      const points = d
+        ? m.spline.points.map((p, k) => ({ ...p, x: p.x + d[2 * k]!, y: p.y + d[2 * k + 1]! }))
+        : m.spline.points;
       return { ...m, initTension: m.initTension + rise, spline: { ...m.spline, points } };
     }),
   });
   const overlay = (o: OverlayDef): OverlayDef => {
     const d = moves.overlays.get(o.id);
-    const moved = d ? {
-      ...o, x: o.x + d[0], y: o.y + d[1],
-      ...(o.width !== undefined && { width: Math.max(0, o.width + d[2]) }),
-      ...(o.height !== undefined && { height: Math.max(0, o.height + d[3]) }),
-    } : o;
+    const moved = d
+      ? {
+          ...o,
+          x: o.x + d[0],
+          y: o.y + d[1],
+          ...(o.width !== undefined && { width: Math.max(0, o.width + d[2]) }),
+          ...(o.height !== undefined && { height: Math.max(0, o.height + d[3]) }),
+        }
+      : o;
     return o.tint ? { ...moved, tint: color(o.tint) } : moved;
   };
   return {
@@ -262,7 +340,10 @@ function transform(def: FaceDefinition, moves: Moves, recolor: ReadonlyMap<strin
   };
 }
 
-/** A fill moved by the mirror rule (its left half one way, its right half the other) and grown about each command's centre. */
+/**
+ * A fill moved by the mirror rule (its left half one way, its right half the other) and grown about each command's
+ * centre.
+ */
 function fill(f: FillDef, moves: Moves, color: (c: Color) => Color): FillDef {
   const d = f.id === undefined ? undefined : moves.fills.get(f.id);
   const [dx, dy, grow] = d ?? [0, 0, 0];
@@ -279,15 +360,25 @@ function fill(f: FillDef, moves: Moves, color: (c: Color) => Color): FillDef {
       case 'lineTo':
         return d ? { ...c, x: shift(c.x), y: c.y + dy } : c;
       case 'curveTo':
-        return d ? { ...c, controlX: shift(c.controlX), controlY: c.controlY + dy, anchorX: shift(c.anchorX), anchorY: c.anchorY + dy } : c;
+        return d
+          ? {
+              ...c,
+              controlX: shift(c.controlX),
+              controlY: c.controlY + dy,
+              anchorX: shift(c.anchorX),
+              anchorY: c.anchorY + dy,
+            }
+          : c;
       case 'drawCircle':
         return d ? { ...c, x: shift(c.x), y: c.y + dy, radius: c.radius * g } : c;
       case 'drawEllipse':
       case 'drawRect': {
         if (!d) return c;
         // x, y is the top-left corner: the centre moves, the size grows about it.
-        const cx = shift(c.x + c.width / 2), cy = c.y + c.height / 2 + dy;
-        const width = c.width * g, height = c.height * g;
+        const cx = shift(c.x + c.width / 2),
+          cy = c.y + c.height / 2 + dy;
+        const width = c.width * g,
+          height = c.height * g;
         return { ...c, x: cx - width / 2, y: cy - height / 2, width, height };
       }
     }

@@ -23,7 +23,10 @@ import { identityFromSeed } from './seed.js';
 /** A malformed identity text; `token` is the part that is wrong. */
 export class IdentitySyntaxError extends SyntaxError {
   override readonly name = 'IdentitySyntaxError';
-  constructor(readonly token: string, what: string) {
+  constructor(
+    readonly token: string,
+    what: string,
+  ) {
     super(`identity: ${JSON.stringify(clip(token))} — ${what}`);
   }
 }
@@ -31,7 +34,8 @@ export class IdentitySyntaxError extends SyntaxError {
 const DIGITS = 'ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_';
 const PREFIX = '~1';
 const CODE_LENGTH = PREFIX.length + IDENTITY_PARAMETERS.length + IDENTITY_CHOICES.length + IDENTITY_COLORS.length;
-const UNSET = '.', CUSTOM = '_';
+const UNSET = '.',
+  CUSTOM = '_';
 const NAME = /^[A-Za-z_][\w-]*$/;
 const HEX = /^#(?:[0-9a-f]{3}|[0-9a-f]{6})$/i;
 
@@ -50,7 +54,9 @@ export function parseIdentity(text: string): Identity {
 }
 
 function readIdentity(text: string, depth: number): Identity {
-  const values: Record<string, number> = {}, styles: Record<string, string> = {}, colors: Record<string, number> = {};
+  const values: Record<string, number> = {},
+    styles: Record<string, string> = {},
+    colors: Record<string, number> = {};
   const given = new Set<string>();
   const under = (base: Identity): void => {
     for (const [k, v] of Object.entries(base.values ?? {})) if (!given.has(k)) values[k] = v;
@@ -70,38 +76,59 @@ function readIdentity(text: string, depth: number): Identity {
       bases.push(identityFromSeed(seed));
       continue;
     }
-    if (token.startsWith('~')) { bases.push(readCode(token)); continue; }
+    if (token.startsWith('~')) {
+      bases.push(readCode(token));
+      continue;
+    }
     const sep = token.search(/[:=]/);
     if (sep < 0) {
       const named = Object.hasOwn(NAMED_IDENTITIES, token) ? NAMED_IDENTITIES[token] : undefined;
       if (named === undefined || depth > 0) {
-        throw new IdentitySyntaxError(token, `not a named identity (${Object.keys(NAMED_IDENTITIES).join(', ')}); an entry is a name and a value, like "face_width:0.3" or "seed:ada"`);
+        throw new IdentitySyntaxError(
+          token,
+          `not a named identity (${Object.keys(NAMED_IDENTITIES).join(', ')}); an entry is a name and a value, like "face_width:0.3" or "seed:ada"`,
+        );
       }
       bases.push(readIdentity(named, depth + 1));
       continue;
     }
-    const name = token.slice(0, sep), raw = token.slice(sep + 1);
+    const name = token.slice(0, sep),
+      raw = token.slice(sep + 1);
     if (name === '') throw new IdentitySyntaxError(token, 'the name is missing before the ":" (like "jaw:0.3")');
-    if (!NAME.test(name) || name === '__proto__') throw new IdentitySyntaxError(token, `${JSON.stringify(clip(name))} is not a parameter, style or colour name`);
-    if (raw === '') throw new IdentitySyntaxError(token, `the value is missing (like "${name}:${CHOICE.get(name)?.options[1] ?? (COLOR.has(name) ? '#8d5524' : '0.3')}")`);
+    if (!NAME.test(name) || name === '__proto__')
+      throw new IdentitySyntaxError(token, `${JSON.stringify(clip(name))} is not a parameter, style or colour name`);
+    if (raw === '')
+      throw new IdentitySyntaxError(
+        token,
+        `the value is missing (like "${name}:${CHOICE.get(name)?.options[1] ?? (COLOR.has(name) ? '#8d5524' : '0.3')}")`,
+      );
     const key = raw.startsWith('#') ? `#${name}` : name;
     if (given.has(key)) throw new IdentitySyntaxError(token, `${JSON.stringify(name)} is given twice`);
     given.add(key);
-    const parameter = PARAMETER.get(name), choice = CHOICE.get(name), color = COLOR.get(name);
+    const parameter = PARAMETER.get(name),
+      choice = CHOICE.get(name),
+      color = COLOR.get(name);
     if (raw.startsWith('#')) {
       if (parameter || (choice && !color)) throw new IdentitySyntaxError(token, `${name} is not a colour slot`);
       if (!HEX.test(raw)) throw new IdentitySyntaxError(token, 'a colour is #rgb or #rrggbb, like #8d5524');
       colors[name] = hexValue(raw);
     } else if (parameter || NUMBER.test(raw)) {
-      if (!parameter && (choice || color)) throw new IdentitySyntaxError(token, choice ? `${name} is a style: one of ${choice.options.join(', ')}` : `${name} is a colour, like #8d5524`);
-      if (!NUMBER.test(raw)) throw new IdentitySyntaxError(token, `${name} takes a number from ${parameter!.min} to ${parameter!.max}`);
+      if (!parameter && (choice || color))
+        throw new IdentitySyntaxError(
+          token,
+          choice ? `${name} is a style: one of ${choice.options.join(', ')}` : `${name} is a colour, like #8d5524`,
+        );
+      if (!NUMBER.test(raw))
+        throw new IdentitySyntaxError(token, `${name} takes a number from ${parameter!.min} to ${parameter!.max}`);
       const v = Number(raw);
-      if (parameter && !(v >= parameter.min && v <= parameter.max)) throw new IdentitySyntaxError(token, `${name} is from ${parameter.min} to ${parameter.max}`);
+      if (parameter && !(v >= parameter.min && v <= parameter.max))
+        throw new IdentitySyntaxError(token, `${name} is from ${parameter.min} to ${parameter.max}`);
       if (!Number.isFinite(v)) throw new IdentitySyntaxError(token, 'the value must be a finite number');
       values[name] = v;
     } else {
       if (color && !choice) throw new IdentitySyntaxError(token, `${name} is a colour, like #8d5524`);
-      if (choice && !choice.options.includes(raw)) throw new IdentitySyntaxError(token, `not a ${choice.label}; use one of ${choice.options.join(', ')}`);
+      if (choice && !choice.options.includes(raw))
+        throw new IdentitySyntaxError(token, `not a ${choice.label}; use one of ${choice.options.join(', ')}`);
       if (!NAME.test(raw)) throw new IdentitySyntaxError(token, `${JSON.stringify(clip(raw))} is not a style name`);
       styles[name] = raw;
     }
@@ -111,10 +138,16 @@ function readIdentity(text: string, depth: number): Identity {
 }
 
 function readCode(token: string): Identity {
-  if (!token.startsWith(PREFIX)) throw new IdentitySyntaxError(token, `a short code starts with "${PREFIX}" (this version reads no other)`);
-  const values: Record<string, number> = {}, styles: Record<string, string> = {}, colors: Record<string, number> = {};
-  let i = PREFIX.length, at = i;
-  const bad = (what: string): never => { throw new IdentitySyntaxError(token, `${what} (character ${at + 1})`); };
+  if (!token.startsWith(PREFIX))
+    throw new IdentitySyntaxError(token, `a short code starts with "${PREFIX}" (this version reads no other)`);
+  const values: Record<string, number> = {},
+    styles: Record<string, string> = {},
+    colors: Record<string, number> = {};
+  let i = PREFIX.length,
+    at = i;
+  const bad = (what: string): never => {
+    throw new IdentitySyntaxError(token, `${what} (character ${at + 1})`);
+  };
   const digit = (): number => {
     at = i;
     const d = DIGITS.indexOf(token[i++] ?? '');
@@ -126,12 +159,18 @@ function readCode(token: string): Identity {
     values[p.id] = stepValue(p, k);
   }
   for (const c of IDENTITY_CHOICES) {
-    if (token[i] === UNSET) { i++; continue; }
+    if (token[i] === UNSET) {
+      i++;
+      continue;
+    }
     const k = digit();
     styles[c.kind] = c.options[k] ?? bad(`${c.kind} has no style number ${k}`);
   }
   for (const c of IDENTITY_COLORS) {
-    if (token[i] === UNSET) { i++; continue; }
+    if (token[i] === UNSET) {
+      i++;
+      continue;
+    }
     if (token[i] === CUSTOM) {
       i++;
       let rgb = 0;
@@ -143,11 +182,16 @@ function readCode(token: string): Identity {
     const k = digit();
     colors[c.slot] = c.palette[k] ?? bad(`${c.slot} has no palette colour number ${k}`);
   }
-  if (i !== token.length) throw new IdentitySyntaxError(token, `a short code has ${CODE_LENGTH} characters or more (custom colours), not ${token.length}`);
+  if (i !== token.length)
+    throw new IdentitySyntaxError(
+      token,
+      `a short code has ${CODE_LENGTH} characters or more (custom colours), not ${token.length}`,
+    );
   return { values, styles, colors };
 }
 
-const hexValue = (raw: string): number => Number.parseInt(raw.length === 4 ? [...raw.slice(1)].map((c) => c + c).join('') : raw.slice(1), 16);
+const hexValue = (raw: string): number =>
+  Number.parseInt(raw.length === 4 ? [...raw.slice(1)].map((c) => c + c).join('') : raw.slice(1), 16);
 const hex = (rgb: number): string => `#${rgb.toString(16).padStart(6, '0')}`;
 
 /** Options of formatIdentity. */
@@ -162,18 +206,33 @@ export interface FormatIdentityOptions {
  * `readable`) the readable spelling, parameters rounded to 3 decimals.
  */
 export function formatIdentity(identity: Identity, options: FormatIdentityOptions = {}): string {
-  if (identity === null || typeof identity !== 'object') throw new TypeError(`formatIdentity(identity): identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`);
-  const values = identity.values ?? {}, styles = identity.styles ?? {}, colors = identity.colors ?? {};
-  for (const [k, v] of Object.entries(values)) if (typeof v !== 'number' || !Number.isFinite(v)) throw new TypeError(`formatIdentity(identity): values.${k} must be a finite number; got ${String(v)}`);
-  for (const [k, v] of Object.entries(styles)) if (typeof v !== 'string' || !NAME.test(v)) throw new TypeError(`formatIdentity(identity): styles.${k} must be a style name; got ${JSON.stringify(v)}`);
-  for (const [k, v] of Object.entries(colors)) if (!Number.isInteger(v) || v < 0 || v > 0xffffff) throw new TypeError(`formatIdentity(identity): colors.${k} must be a 24-bit RGB number such as 0x8d5524; got ${String(v)}`);
-  const fits = Object.keys(values).every((k) => PARAMETER.has(k))
-    && Object.entries(styles).every(([k, v]) => CHOICE.get(k)?.options.includes(v))
-    && Object.keys(colors).every((k) => COLOR.has(k));
+  if (identity === null || typeof identity !== 'object')
+    throw new TypeError(
+      `formatIdentity(identity): identity must be an object like { values, styles, colors }; got ${identity === null ? 'null' : typeof identity}`,
+    );
+  const values = identity.values ?? {},
+    styles = identity.styles ?? {},
+    colors = identity.colors ?? {};
+  for (const [k, v] of Object.entries(values))
+    if (typeof v !== 'number' || !Number.isFinite(v))
+      throw new TypeError(`formatIdentity(identity): values.${k} must be a finite number; got ${String(v)}`);
+  for (const [k, v] of Object.entries(styles))
+    if (typeof v !== 'string' || !NAME.test(v))
+      throw new TypeError(`formatIdentity(identity): styles.${k} must be a style name; got ${JSON.stringify(v)}`);
+  for (const [k, v] of Object.entries(colors))
+    if (!Number.isInteger(v) || v < 0 || v > 0xffffff)
+      throw new TypeError(
+        `formatIdentity(identity): colors.${k} must be a 24-bit RGB number such as 0x8d5524; got ${String(v)}`,
+      );
+  const fits =
+    Object.keys(values).every((k) => PARAMETER.has(k)) &&
+    Object.entries(styles).every(([k, v]) => CHOICE.get(k)?.options.includes(v)) &&
+    Object.keys(colors).every((k) => COLOR.has(k));
   if (!options.readable && fits) {
     let code = PREFIX;
     for (const p of IDENTITY_PARAMETERS) code += DIGITS[stepOf(p, values[p.id] ?? 0)];
-    for (const c of IDENTITY_CHOICES) code += styles[c.kind] === undefined ? UNSET : DIGITS[c.options.indexOf(styles[c.kind]!)];
+    for (const c of IDENTITY_CHOICES)
+      code += styles[c.kind] === undefined ? UNSET : DIGITS[c.options.indexOf(styles[c.kind]!)];
     for (const c of IDENTITY_COLORS) {
       const rgb = colors[c.slot];
       const k = rgb === undefined ? -1 : c.palette.indexOf(rgb);

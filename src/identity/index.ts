@@ -11,7 +11,15 @@ export { applyIdentity, type Identity } from './apply.js';
 export { parseIdentity, formatIdentity, IdentitySyntaxError, type FormatIdentityOptions } from './code.js';
 export { identityFromSeed } from './seed.js';
 export { NAMED_IDENTITIES } from './named.js';
-export { IDENTITY_PARAMETERS, IDENTITY_CHOICES, IDENTITY_COLORS, type IdentityParameter, type IdentityChoice, type IdentityColor, type IdentityGroup } from './parameters.js';
+export {
+  IDENTITY_PARAMETERS,
+  IDENTITY_CHOICES,
+  IDENTITY_COLORS,
+  type IdentityParameter,
+  type IdentityChoice,
+  type IdentityColor,
+  type IdentityGroup,
+} from './parameters.js';
 
 /**
  * The identity a createFace argument names: an Identity as given, or a string — `seed:TEXT`,
@@ -20,7 +28,9 @@ export { IDENTITY_PARAMETERS, IDENTITY_CHOICES, IDENTITY_COLORS, type IdentityPa
 export function resolveIdentity(identity: Identity | string): Identity {
   if (typeof identity === 'string') return parseIdentity(identity);
   if (typeof identity !== 'object' || identity === null || Array.isArray(identity)) {
-    throw new TypeError(`createFace(identity): identity must be an identity object ({ values, styles, colors }) or a string such as "seed:ada" (got ${identity === null ? 'null' : Array.isArray(identity) ? 'an array' : typeof identity})`);
+    throw new TypeError(
+      `createFace(identity): identity must be an identity object ({ values, styles, colors }) or a string such as "seed:ada" (got ${identity === null ? 'null' : Array.isArray(identity) ? 'an array' : typeof identity})`,
+    );
   }
   return identity;
 }
@@ -39,12 +49,20 @@ function onFace(base: FaceDefinition, identity: Identity): Identity {
   const styles = new Set((base.styles ?? []).map((s) => `${s.kind}:${s.id}`));
   const kinds = new Set((base.styles ?? []).map((s) => s.kind));
   // only plain records are narrowed: anything else goes to applyIdentity as given, for its message
-  const keep = <T>(part: Readonly<Record<string, T>> | undefined, has: (k: string, v: T) => boolean): Readonly<Record<string, T>> | undefined =>
-    part === null || typeof part !== 'object' || Array.isArray(part) ? part : Object.fromEntries(Object.entries(part).filter(([k, v]) => has(k, v)));
+  const keep = <T>(
+    part: Readonly<Record<string, T>> | undefined,
+    has: (k: string, v: T) => boolean,
+  ): Readonly<Record<string, T>> | undefined =>
+    part === null || typeof part !== 'object' || Array.isArray(part)
+      ? part
+      : Object.fromEntries(Object.entries(part).filter(([k, v]) => has(k, v)));
   return {
     ...identity,
     values: keep(identity.values, (k) => !DECLARED_VALUES.has(k) || morphs.has(k)),
-    styles: keep(identity.styles, (k, v) => !DECLARED_KINDS.has(k) || (kinds.has(k) && (v === 'none' || styles.has(`${k}:${v}`)))),
+    styles: keep(
+      identity.styles,
+      (k, v) => !DECLARED_KINDS.has(k) || (kinds.has(k) && (v === 'none' || styles.has(`${k}:${v}`))),
+    ),
   };
 }
 
@@ -59,6 +77,9 @@ export function personDefinition(base: FaceDefinition, identity: Identity | stri
 
 /** `base` as the person of a seed (identityFromSeed). */
 export function seedDefinition(base: FaceDefinition, seed: string): FaceDefinition {
-  if (typeof seed !== 'string') throw new TypeError(`randomFace(seed): seed must be a string, such as a user name (got ${seed === null ? 'null' : typeof seed})`);
+  if (typeof seed !== 'string')
+    throw new TypeError(
+      `randomFace(seed): seed must be a string, such as a user name (got ${seed === null ? 'null' : typeof seed})`,
+    );
   return personDefinition(base, identityFromSeed(seed));
 }

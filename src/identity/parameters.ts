@@ -15,7 +15,8 @@ export interface IdentityParameter {
   readonly max: number;
 }
 
-const p = (id: string, label: string, group: IdentityGroup, min = -1, max = 1): IdentityParameter => Object.freeze({ id, label, group, min, max });
+const p = (id: string, label: string, group: IdentityGroup, min = -1, max = 1): IdentityParameter =>
+  Object.freeze({ id, label, group, min, max });
 
 /** The continuous parameters, in the short code's order (new ones go at the end, with a new code version). */
 export const IDENTITY_PARAMETERS: readonly IdentityParameter[] = Object.freeze([
@@ -50,9 +51,21 @@ export interface IdentityChoice {
 
 /** The discrete choices, in the short code's order (options are appended, never reordered). */
 export const IDENTITY_CHOICES: readonly IdentityChoice[] = Object.freeze([
-  Object.freeze({ kind: 'hair', label: 'hair style', options: Object.freeze(['short', 'long', 'curly', 'bald', 'bun', 'buzz', 'bob', 'afro', 'ponytail', 'receding']) }),
-  Object.freeze({ kind: 'beard', label: 'beard', options: Object.freeze(['none', 'stubble', 'full', 'goatee', 'moustache']) }),
-  Object.freeze({ kind: 'glasses', label: 'glasses', options: Object.freeze(['none', 'round', 'rectangular', 'cat_eye']) }),
+  Object.freeze({
+    kind: 'hair',
+    label: 'hair style',
+    options: Object.freeze(['short', 'long', 'curly', 'bald', 'bun', 'buzz', 'bob', 'afro', 'ponytail', 'receding']),
+  }),
+  Object.freeze({
+    kind: 'beard',
+    label: 'beard',
+    options: Object.freeze(['none', 'stubble', 'full', 'goatee', 'moustache']),
+  }),
+  Object.freeze({
+    kind: 'glasses',
+    label: 'glasses',
+    options: Object.freeze(['none', 'round', 'rectangular', 'cat_eye']),
+  }),
 ]);
 
 /** A colour slot of the built-in face (its theme name) and the palette the generator draws from. */
@@ -69,15 +82,24 @@ export interface IdentityColor {
  */
 export const IDENTITY_COLORS: readonly IdentityColor[] = Object.freeze([
   Object.freeze({
-    slot: 'skin', label: 'skin tone',
-    palette: Object.freeze([0xf8e1d4, 0xf3d2bc, 0xedc3a5, 0xe4b28e, 0xd9a27c, 0xc98e66, 0xb87a52, 0xa36744, 0x8e5638, 0x78462d, 0x623824, 0x4e2c1d]),
+    slot: 'skin',
+    label: 'skin tone',
+    palette: Object.freeze([
+      0xf8e1d4, 0xf3d2bc, 0xedc3a5, 0xe4b28e, 0xd9a27c, 0xc98e66, 0xb87a52, 0xa36744, 0x8e5638, 0x78462d, 0x623824,
+      0x4e2c1d,
+    ]),
   }),
   Object.freeze({
-    slot: 'hair', label: 'hair colour',
-    palette: Object.freeze([0x17120f, 0x2b1b10, 0x4a3020, 0x5a3825, 0x7a4a2a, 0x8e3b1f, 0xb0552a, 0x9a7548, 0xc9a46a, 0xe0c690, 0x6e6862, 0x9c968f, 0xc9c4bd, 0xe8e4de]),
+    slot: 'hair',
+    label: 'hair colour',
+    palette: Object.freeze([
+      0x17120f, 0x2b1b10, 0x4a3020, 0x5a3825, 0x7a4a2a, 0x8e3b1f, 0xb0552a, 0x9a7548, 0xc9a46a, 0xe0c690, 0x6e6862,
+      0x9c968f, 0xc9c4bd, 0xe8e4de,
+    ]),
   }),
   Object.freeze({
-    slot: 'iris', label: 'eye colour',
+    slot: 'iris',
+    label: 'eye colour',
     palette: Object.freeze([0x2e1c12, 0x4b2e1a, 0x6a4524, 0x7a6234, 0x8d6a2e, 0x5e7a45, 0x6f8089, 0x4a7bb7, 0x7fa7cf]),
   }),
 ]);
@@ -85,13 +107,18 @@ export const IDENTITY_COLORS: readonly IdentityColor[] = Object.freeze([
 /** The palettes' indices the generator reads by meaning (hair: the greys and white, oldest last). */
 export const HAIR_GREYS: readonly number[] = Object.freeze([10, 11, 12, 13]);
 
-/** Steps of a parameter's range on the identity grid (63 values, so the middle, 0, is one of them): the short code's resolution. */
+/**
+ * Steps of a parameter's range on the identity grid (63 values, so the middle, 0, is one of them): the short code's
+ * resolution.
+ */
 export const CODE_STEPS = 62;
 
 /** A parameter's step on the grid (the value clamped to its range first). */
-export const stepOf = (p: IdentityParameter, v: number): number => Math.round(((Math.min(p.max, Math.max(p.min, v)) - p.min) / (p.max - p.min)) * CODE_STEPS);
+export const stepOf = (p: IdentityParameter, v: number): number =>
+  Math.round(((Math.min(p.max, Math.max(p.min, v)) - p.min) / (p.max - p.min)) * CODE_STEPS);
 /** The value of a step (the middle exactly). */
-export const stepValue = (p: IdentityParameter, k: number): number => (k * 2 === CODE_STEPS ? (p.min + p.max) / 2 : p.min + ((p.max - p.min) * k) / CODE_STEPS);
+export const stepValue = (p: IdentityParameter, k: number): number =>
+  k * 2 === CODE_STEPS ? (p.min + p.max) / 2 : p.min + ((p.max - p.min) * k) / CODE_STEPS;
 /** A parameter's value on the grid (clamped to its range). */
 export const quantize = (p: IdentityParameter, v: number): number => stepValue(p, stepOf(p, v));
 

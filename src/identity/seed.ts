@@ -36,7 +36,16 @@ const LEANS: Readonly<Record<string, readonly [age: number, presentation: number
 
 /** Hair styles by presentation, as relative weights: [masculine, feminine]; age adds to bald and receding. */
 const HAIR_WEIGHTS: Readonly<Record<string, readonly [number, number]>> = {
-  short: [5, 2], long: [0.6, 5], curly: [2, 3], bald: [1, 0.1], bun: [0.3, 3], buzz: [3, 0.4], bob: [0.2, 3], afro: [1.5, 1.5], ponytail: [0.4, 3], receding: [1.5, 0.05],
+  short: [5, 2],
+  long: [0.6, 5],
+  curly: [2, 3],
+  bald: [1, 0.1],
+  bun: [0.3, 3],
+  buzz: [3, 0.4],
+  bob: [0.2, 3],
+  afro: [1.5, 1.5],
+  ponytail: [0.4, 3],
+  receding: [1.5, 0.05],
 };
 const BEARDS = ['stubble', 'full', 'goatee', 'moustache'] as const;
 const GLASSES = ['round', 'rectangular', 'cat_eye'] as const;
@@ -73,7 +82,10 @@ export function identityFromSeed(seed: string): Identity {
   const shape = stream('shape');
   const values: Record<string, number> = {};
   for (const p of IDENTITY_PARAMETERS) {
-    if (p.id === 'age') { values[p.id] = quantize(p, age); continue; }
+    if (p.id === 'age') {
+      values[p.id] = quantize(p, age);
+      continue;
+    }
     const [a, q, n] = LEANS[p.id]!;
     values[p.id] = quantize(p, a * (2 * age - 1) + q * presentation + n * shape.normal());
   }
@@ -81,7 +93,8 @@ export function identityFromSeed(seed: string): Identity {
   const masc = (1 - presentation) / 2; // 0 … 1
   const choices = stream('choices');
   const weights: Record<string, number> = {};
-  for (const [id, [m, f]] of Object.entries(HAIR_WEIGHTS)) weights[id] = m * masc + f * (1 - masc) + (id === 'bald' || id === 'receding' ? 3 * masc * age * age : 0);
+  for (const [id, [m, f]] of Object.entries(HAIR_WEIGHTS))
+    weights[id] = m * masc + f * (1 - masc) + (id === 'bald' || id === 'receding' ? 3 * masc * age * age : 0);
   const hair = pick(weights, choices.next());
   // Beards: mostly with a masculine presentation, and only sometimes.
   const bearded = choices.next() < (presentation < 0 ? 0.15 + 0.35 * masc : 0.01);
@@ -90,21 +103,58 @@ export function identityFromSeed(seed: string): Identity {
   const glasses = spectacled ? GLASSES[Math.floor(choices.next() * GLASSES.length)]! : 'none';
 
   const colours = stream('colours');
-  const [skinSlot, hairSlot, irisSlot] = IDENTITY_COLORS as [typeof IDENTITY_COLORS[0], typeof IDENTITY_COLORS[0], typeof IDENTITY_COLORS[0]];
+  const [skinSlot, hairSlot, irisSlot] = IDENTITY_COLORS as [
+    (typeof IDENTITY_COLORS)[0],
+    (typeof IDENTITY_COLORS)[0],
+    (typeof IDENTITY_COLORS)[0],
+  ];
   const dark = skinIndex / (skinSlot.palette.length - 1); // 0 lightest … 1 deepest
-  const light = 1 - dark, light2 = light * light, light3 = light2 * light; // products, not **: exact everywhere
+  const light = 1 - dark,
+    light2 = light * light,
+    light3 = light2 * light; // products, not **: exact everywhere
   // Hair: greys with age (none below 0.5, most past 0.85, white only at the oldest), else a
   // colour likely for the skin tone.
   const greying = clamp((age - 0.5) * 2, 0, 1);
   const grey = colours.next() < clamp(greying * 1.3, 0, 1);
   const hairIndex = grey
     ? HAIR_GREYS[clamp(Math.floor(greying * (HAIR_GREYS.length - 1) + colours.next() * 1.2), 0, HAIR_GREYS.length - 1)]!
-    : pick({ 0: 1 + 5 * dark, 1: 2 + 3 * dark, 2: 2, 3: 2, 4: 1.5 - dark, 5: 0.6 * light, 6: 0.5 * light2, 7: light, 8: 0.8 * light2, 9: 0.5 * light3 }, colours.next());
-  const irisIndex = pick({ 0: 1 + 4 * dark, 1: 2 + 2 * dark, 2: 1.5, 3: 1, 4: 0.5, 5: 0.8 * light2, 6: 0.6 * light2, 7: 1.2 * light3, 8: 0.6 * light3 }, colours.next());
+    : pick(
+        {
+          0: 1 + 5 * dark,
+          1: 2 + 3 * dark,
+          2: 2,
+          3: 2,
+          4: 1.5 - dark,
+          5: 0.6 * light,
+          6: 0.5 * light2,
+          7: light,
+          8: 0.8 * light2,
+          9: 0.5 * light3,
+        },
+        colours.next(),
+      );
+  const irisIndex = pick(
+    {
+      0: 1 + 4 * dark,
+      1: 2 + 2 * dark,
+      2: 1.5,
+      3: 1,
+      4: 0.5,
+      5: 0.8 * light2,
+      6: 0.6 * light2,
+      7: 1.2 * light3,
+      8: 0.6 * light3,
+    },
+    colours.next(),
+  );
 
   return {
     values,
     styles: { hair, beard, glasses },
-    colors: { skin: skinSlot.palette[skinIndex]!, hair: hairSlot.palette[Number(hairIndex)]!, iris: irisSlot.palette[Number(irisIndex)]! },
+    colors: {
+      skin: skinSlot.palette[skinIndex]!,
+      hair: hairSlot.palette[Number(hairIndex)]!,
+      iris: irisSlot.palette[Number(irisIndex)]!,
+    },
   };
 }

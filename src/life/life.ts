@@ -1,7 +1,8 @@
 // Idle life for one face: spontaneous blinks, small gaze shifts (fixations joined by
 // saccades) and breathing, as a pure function of a seed and a time. DOM-free (it runs in
 // workers) and imports only the core's seeded random numbers (src/core/random.ts): the
-// element, Grimace and the crowds turn a LifeSample into channel values. The figures and their sources are in docs/life.md.
+// element, Grimace and the crowds turn a LifeSample into channel values. The figures and their sources are in
+// docs/life.md.
 //
 // Each of the three streams is a renewal process (an event, then a random interval, then the
 // next) drawn from its own PRNG. A stream keeps a cursor over its events; a time before the
@@ -23,7 +24,10 @@ export interface LifeSettings {
   readonly blinkRate?: number;
 }
 
-/** One moment of life. blink: the AU45 value 0…1; gazeX/gazeY: offsets added to the face's gaze (−1…1, x to the page's right, y up); breathe: the breathing phase −1 (breathed out) … 1 (in). */
+/**
+ * One moment of life. blink: the AU45 value 0…1; gazeX/gazeY: offsets added to the face's gaze (−1…1, x to the page's
+ * right, y up); breathe: the breathing phase −1 (breathed out) … 1 (in).
+ */
 export interface LifeSample {
   blink: number;
   gazeX: number;
@@ -34,7 +38,10 @@ export interface LifeSample {
 /** One face's life (createLife): its samples and its blinks, for its settings. */
 export interface Life {
   readonly settings: LifeSettings;
-  /** Pure in (settings, timeMs): the same seed and time give the same sample; allocation-free. Times before 0 are time 0. */
+  /**
+   * Pure in (settings, timeMs): the same seed and time give the same sample; allocation-free. Times before 0 are time
+   * 0.
+   */
   sample(timeMs: number, out: LifeSample): LifeSample;
   /** The start times of the blinks in [fromMs, toMs), for `blink` events. */
   blinksBetween(fromMs: number, toMs: number): number[];
@@ -85,7 +92,6 @@ export const BREATHE = {
   /** The inhalation's share of a breath (inspiration : expiration about 1 : 1.5). */
   inhaleShare: 0.4,
 } as const;
-
 
 /** Blink events: the current blink's start and duration, and the next one's start. */
 class Blinks {
@@ -140,7 +146,10 @@ class Blinks {
     return this.#random.logNormal(this.#medianMs, BLINK.intervalSigma);
   }
 
-  /** The lid at t (0 open … 1 closed), for t in the current blink or after it, written into out (a number returned from a call that is not inlined would be boxed). */
+  /**
+   * The lid at t (0 open … 1 closed), for t in the current blink or after it, written into out (a number returned from
+   * a call that is not inlined would be boxed).
+   */
   write(t: number, out: LifeSample): void {
     const p = (t - this.start) / this.duration;
     const c = BLINK.closeShare;
@@ -252,7 +261,8 @@ function smooth(p: number): number {
 export function createLife(settings: LifeSettings): Life {
   const own: LifeSettings = { ...settings };
   const rate = own.blinkRate ?? BLINK.ratePerMinute;
-  if (!(typeof rate === 'number' && rate > 0 && rate <= 120)) throw new TypeError(`blinkRate: ${String(rate)} — blinks per minute, more than 0 and at most 120`);
+  if (!(typeof rate === 'number' && rate > 0 && rate <= 120))
+    throw new TypeError(`blinkRate: ${String(rate)} — blinks per minute, more than 0 and at most 120`);
   const base = hashSeed(own.seed);
   const blinks = new Blinks(stream(base, 1), rate);
   const probe = new Blinks(stream(base, 1), rate); // blinksBetween's cursor, so sample's stays where it is

@@ -40,16 +40,31 @@ const EPS = 1e-9;
  * Unit normals at each control point, written into `out` (x,y interleaved, n points).
  * `p` has n = CURVE_POINTS[type] points.
  */
-export function brushNormals(type: CurveType, p: ArrayLike<number>, out: Float64Array = new Float64Array(2 * CURVE_POINTS[type])): Float64Array {
+export function brushNormals(
+  type: CurveType,
+  p: ArrayLike<number>,
+  out: Float64Array = new Float64Array(2 * CURVE_POINTS[type]),
+): Float64Array {
   const n = CURVE_POINTS[type];
-  const X = (i: number) => p[2 * i]!, Y = (i: number) => p[2 * i + 1]!;
+  const X = (i: number) => p[2 * i]!,
+    Y = (i: number) => p[2 * i + 1]!;
   // Fallback direction for fully degenerate spots: first → last, else the x axis.
-  let fx = X(n - 1) - X(0), fy = Y(n - 1) - Y(0);
-  if (Math.hypot(fx, fy) <= EPS) { fx = 1; fy = 0; }
+  let fx = X(n - 1) - X(0),
+    fy = Y(n - 1) - Y(0);
+  if (Math.hypot(fx, fy) <= EPS) {
+    fx = 1;
+    fy = 0;
+  }
   for (let i = 0; i < n; i++) {
-    let tx = 0, ty = 0, found = false;
+    let tx = 0,
+      ty = 0,
+      found = false;
     const tryDir = (ax: number, ay: number): void => {
-      if (!found && Math.hypot(ax, ay) > EPS) { tx = ax; ty = ay; found = true; }
+      if (!found && Math.hypot(ax, ay) > EPS) {
+        tx = ax;
+        ty = ay;
+        found = true;
+      }
     };
     if (i === 0) {
       for (let j = 1; j < n && !found; j++) tryDir(X(j) - X(0), Y(j) - Y(0));
@@ -60,10 +75,14 @@ export function brushNormals(type: CurveType, p: ArrayLike<number>, out: Float64
       tryDir(X(i + 1) - X(i), Y(i + 1) - Y(i));
       tryDir(X(i) - X(i - 1), Y(i) - Y(i - 1));
     }
-    if (!found) { tx = fx; ty = fy; }
+    if (!found) {
+      tx = fx;
+      ty = fy;
+    }
     const len = Math.hypot(tx, ty);
     // hypot of finite numbers can overflow only for |coords| > 1e308; then fall back too.
-    const ux = Number.isFinite(len) && len > 0 ? tx / len : 1, uy = Number.isFinite(len) && len > 0 ? ty / len : 0;
+    const ux = Number.isFinite(len) && len > 0 ? tx / len : 1,
+      uy = Number.isFinite(len) && len > 0 ? ty / len : 0;
     out[2 * i] = uy;
     out[2 * i + 1] = -ux;
   }
@@ -84,13 +103,23 @@ const MITRE_LIMIT = 4;
  * Writes the upper and lower offset control points of the brush outline into `upper` and
  * `lower` (each 2·n numbers). Widths below 0 count as 0. Allocates nothing.
  */
-export function brushOutlineInto(type: CurveType, p: ArrayLike<number>, w: BrushWidths, upper: Float64Array, lower: Float64Array, options: BrushOptions = {}): void {
+export function brushOutlineInto(
+  type: CurveType,
+  p: ArrayLike<number>,
+  w: BrushWidths,
+  upper: Float64Array,
+  lower: Float64Array,
+  options: BrushOptions = {},
+): void {
   const n = CURVE_POINTS[type];
   const nrm = brushNormals(type, p, normalScratch);
   for (let i = 0; i < n; i++) {
     const width = i === 0 ? w.startWidth : i === n - 1 ? w.endWidth : w.maxWidth;
     const h = width > 0 ? width / 2 : 0;
-    const x = p[2 * i]!, y = p[2 * i + 1]!, nx = nrm[2 * i]!, ny = nrm[2 * i + 1]!;
+    const x = p[2 * i]!,
+      y = p[2 * i + 1]!,
+      nx = nrm[2 * i]!,
+      ny = nrm[2 * i + 1]!;
     upper[2 * i] = x + h * nx;
     upper[2 * i + 1] = y + h * ny;
     lower[2 * i] = x - h * nx;
@@ -107,9 +136,15 @@ export function brushOutlineInto(type: CurveType, p: ArrayLike<number>, w: Brush
 }
 
 /** The brush outline of a spline (`p`: its control points, x,y interleaved). */
-export function brushOutline(type: CurveType, p: ArrayLike<number>, widths: BrushWidths, options: BrushOptions = {}): BrushOutline {
+export function brushOutline(
+  type: CurveType,
+  p: ArrayLike<number>,
+  widths: BrushWidths,
+  options: BrushOptions = {},
+): BrushOutline {
   const n = CURVE_POINTS[type];
-  const upper = new Float64Array(2 * n), lower = new Float64Array(2 * n);
+  const upper = new Float64Array(2 * n),
+    lower = new Float64Array(2 * n);
   brushOutlineInto(type, p, widths, upper, lower, options);
   return { type, upper, lower };
 }
@@ -122,7 +157,8 @@ export function brushOutline(type: CurveType, p: ArrayLike<number>, widths: Brus
  */
 export function writeBrushOutline(sink: PathSink, o: BrushOutline, sx = 1): void {
   const n = CURVE_POINTS[o.type];
-  const a = sx < 0 ? o.lower : o.upper, b = sx < 0 ? o.upper : o.lower;
+  const a = sx < 0 ? o.lower : o.upper,
+    b = sx < 0 ? o.upper : o.lower;
   sink.moveTo(sx * a[0]!, a[1]!);
   writeCurve(sink, o.type, a, sx);
   sink.lineTo(sx * b[2 * (n - 1)]!, b[2 * (n - 1) + 1]!);

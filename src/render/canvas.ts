@@ -15,7 +15,15 @@ import { type FrameCache, sharedFrameCache } from './frame-cache.js';
 import { type Paint, type Theme, compileTheme, resolveColor } from './color.js';
 import { fillShapes } from './fill.js';
 import { type FeaturePlan, type SegmentPlan, facePlan } from './plan.js';
-import { type Bounds, HALF, MIRROR_APART, neutralFrame, segmentHalves, writeFeatureOutline, writeSegment } from './scene.js';
+import {
+  type Bounds,
+  HALF,
+  MIRROR_APART,
+  neutralFrame,
+  segmentHalves,
+  writeFeatureOutline,
+  writeSegment,
+} from './scene.js';
 import { lineBoost } from './plan-size.js';
 
 type Ctx = CanvasRenderingContext2D | OffscreenCanvasRenderingContext2D;
@@ -36,7 +44,10 @@ interface CanvasPaint {
 /** A feature of the plan, its colours resolved and its fill shapes as Path2D. */
 interface CanvasFeature {
   readonly plan: FeaturePlan;
-  readonly fills: readonly { readonly fill: number; readonly shapes: readonly { readonly path: Path2D; readonly paint: CanvasPaint }[] }[];
+  readonly fills: readonly {
+    readonly fill: number;
+    readonly shapes: readonly { readonly path: Path2D; readonly paint: CanvasPaint }[];
+  }[];
   readonly segments: readonly { readonly plan: SegmentPlan; readonly paint: CanvasPaint }[];
 }
 
@@ -60,7 +71,10 @@ interface Program {
   readonly over: readonly OverlayOp[];
 }
 
-/** Where a face's pixels go: the whole device pixel of its box, the scale, the sub-pixel shift inside its bitmaps, their size. */
+/**
+ * Where a face's pixels go: the whole device pixel of its box, the scale, the sub-pixel shift inside its bitmaps, their
+ * size.
+ */
 interface Placement {
   readonly ox: number;
   readonly oy: number;
@@ -81,8 +95,17 @@ function placement(b: Bounds, box: CanvasBox, pixelRatio: number): Placement {
   const k = s * pixelRatio;
   const x = (box.x + (box.width - b.width * s) / 2) * pixelRatio;
   const y = (box.y + (box.height - b.height * s) / 2) * pixelRatio;
-  const ox = Math.floor(x), oy = Math.floor(y);
-  return { ox, oy, k, fx: Math.round((x - ox) * 16) / 16, fy: Math.round((y - oy) * 16) / 16, w: Math.max(1, Math.ceil(b.width * k) + 1), h: Math.max(1, Math.ceil(b.height * k) + 1) };
+  const ox = Math.floor(x),
+    oy = Math.floor(y);
+  return {
+    ox,
+    oy,
+    k,
+    fx: Math.round((x - ox) * 16) / 16,
+    fy: Math.round((y - oy) * 16) / 16,
+    w: Math.max(1, Math.ceil(b.width * k) + 1),
+    h: Math.max(1, Math.ceil(b.height * k) + 1),
+  };
 }
 
 /** The still bottom layer and the overlays on top, drawn once for a placement. */
@@ -93,7 +116,13 @@ interface Layers {
 }
 
 /** The layers of `program` at placement `p`, with the overlay images loaded so far. */
-function drawLayers(face: Face, program: Program, loaded: readonly (OverlayImage | null | undefined)[], p: Placement, key: string): Layers {
+function drawLayers(
+  face: Face,
+  program: Program,
+  loaded: readonly (OverlayImage | null | undefined)[],
+  p: Placement,
+  key: string,
+): Layers {
   const { bounds: b } = program;
   const make = (draw: (ctx: Ctx) => void, empty: boolean): Bitmap | null => {
     if (empty) return null;
@@ -108,7 +137,14 @@ function drawLayers(face: Face, program: Program, loaded: readonly (OverlayImage
   return {
     key,
     under: make((ctx) => drawFeatures(ctx, face, neutral, program.under, p.k), program.under.length === 0),
-    over: make((ctx) => program.over.forEach((op, i) => { const img = loaded[i]; if (img) drawOverlay(ctx, op, img, p.k); }), !program.over.some((_, i) => loaded[i])),
+    over: make(
+      (ctx) =>
+        program.over.forEach((op, i) => {
+          const img = loaded[i];
+          if (img) drawOverlay(ctx, op, img, p.k);
+        }),
+      !program.over.some((_, i) => loaded[i]),
+    ),
   };
 }
 
@@ -175,7 +211,8 @@ function faceId(face: Face): number {
 }
 
 /** A paint's alpha as SVG applies it: at most 1 (no attribute is written then), at least 0. */
-const alpha = (style: { readonly alpha: number } | undefined): number => (!style || style.alpha >= 1 ? 1 : Math.max(0, style.alpha));
+const alpha = (style: { readonly alpha: number } | undefined): number =>
+  !style || style.alpha >= 1 ? 1 : Math.max(0, style.alpha);
 
 function canvasPaint(p: Paint, theme: ReadonlyMap<string, string>): CanvasPaint {
   return {
@@ -198,14 +235,32 @@ function compileProgram(face: Face, theme: ReadonlyMap<string, string>, warn: (m
     if (f.fills.length === 0 && f.segments.length === 0) continue;
     features.push({
       plan: f,
-      fills: f.fills.map((fill) => ({ fill: fill.fill, shapes: fillShapes(fill.commands, () => new Path2D()).map((sh) => ({ path: sh.path, paint: canvasPaint(sh.paint, theme) })) })),
+      fills: f.fills.map((fill) => ({
+        fill: fill.fill,
+        shapes: fillShapes(fill.commands, () => new Path2D()).map((sh) => ({
+          path: sh.path,
+          paint: canvasPaint(sh.paint, theme),
+        })),
+      })),
       segments: f.segments.map((s) => ({ plan: s, paint: canvasPaint(s.paint, theme) })),
     });
   }
   const over: OverlayOp[] = [];
   for (const o of plan.overlays) {
-    if ('error' in o.source) { warn(`overlay "${o.id}": ${o.source.error}; not drawn`); continue; }
-    over.push({ ...o.source, width: o.width, height: o.height, x: o.x, y: o.y, scale: o.scale, alpha: o.alpha, tint: o.tint ? resolveColor(o.tint, theme) : null });
+    if ('error' in o.source) {
+      warn(`overlay "${o.id}": ${o.source.error}; not drawn`);
+      continue;
+    }
+    over.push({
+      ...o.source,
+      width: o.width,
+      height: o.height,
+      x: o.x,
+      y: o.y,
+      scale: o.scale,
+      alpha: o.alpha,
+      tint: o.tint ? resolveColor(o.tint, theme) : null,
+    });
   }
   // The still features before the first one that moves are the bottom layer.
   let split = features.findIndex((f) => !still[f.plan.feature]);
@@ -223,14 +278,17 @@ export function pageImage(href: string, fallback: string | undefined): Promise<H
   const key = href + '\n' + (fallback ?? '');
   let p = images.get(key);
   if (!p) {
-    const attempt = (url: string): Promise<HTMLImageElement> => new Promise((resolve, reject) => {
-      const img = new Image();
-      img.decoding = 'async';
-      img.onload = () => resolve(img);
-      img.onerror = () => reject(new Error(`the overlay image ${url} did not load`));
-      img.src = url;
-    });
-    p = attempt(href).catch((e: unknown) => (fallback ? attempt(fallback) : Promise.reject(e))).catch(() => null);
+    const attempt = (url: string): Promise<HTMLImageElement> =>
+      new Promise((resolve, reject) => {
+        const img = new Image();
+        img.decoding = 'async';
+        img.onload = () => resolve(img);
+        img.onerror = () => reject(new Error(`the overlay image ${url} did not load`));
+        img.src = url;
+      });
+    p = attempt(href)
+      .catch((e: unknown) => (fallback ? attempt(fallback) : Promise.reject(e)))
+      .catch(() => null);
     images.set(key, p);
   }
   return p;
@@ -253,7 +311,10 @@ function context(b: Bitmap): Ctx {
 // ---------------------------------------------------------------------------------------------
 // Drawing.
 
-/** `boost`: face units a segment is drawn wider at this size (plan-size.ts): a line's stroke, or a stroke of a brush's fill colour. */
+/**
+ * `boost`: face units a segment is drawn wider at this size (plan-size.ts): a line's stroke, or a stroke of a brush's
+ * fill colour.
+ */
 function applyPaint(ctx: Ctx, path: Path2D | null, p: CanvasPaint, k: number, alpha: number, boost = 0): void {
   if (p.fill) {
     ctx.globalAlpha = alpha * p.fillAlpha;
@@ -277,7 +338,9 @@ function stroke(ctx: Ctx, path: Path2D | null, color: string, width: number): vo
   else ctx.stroke();
 }
 
-/** A feature: its fills (clipped to its outline, each at its offset), then its segments' halves as segmentHalves says. */
+/**
+ * A feature: its fills (clipped to its outline, each at its offset), then its segments' halves as segmentHalves says.
+ */
 function drawFeature(ctx: Ctx, face: Face, frame: Frame, f: CanvasFeature, k: number): void {
   const { feature, mirrored, clipped } = f.plan;
   if (f.fills.length > 0) {
@@ -288,14 +351,18 @@ function drawFeature(ctx: Ctx, face: Face, frame: Frame, f: CanvasFeature, k: nu
       ctx.clip();
     }
     for (const fill of f.fills) {
-      const dx = frame.fillOffsets[2 * fill.fill]!, dy = frame.fillOffsets[2 * fill.fill + 1]!;
+      const dx = frame.fillOffsets[2 * fill.fill]!,
+        dy = frame.fillOffsets[2 * fill.fill + 1]!;
       if (dx !== 0 || dy !== 0) ctx.translate(dx, dy);
       for (const sh of fill.shapes) applyPaint(ctx, sh.path, sh.paint, k, 1);
       if (dx !== 0 || dy !== 0) ctx.translate(-dx, -dy);
     }
     ctx.restore();
   }
-  for (const { plan: { segment: s, brush }, paint } of f.segments) {
+  for (const {
+    plan: { segment: s, brush },
+    paint,
+  } of f.segments) {
     const halves = segmentHalves(frame, s, mirrored);
     const boost = lineBoost(face, s, k);
     if (halves & HALF) {
@@ -322,14 +389,16 @@ const loadPageImage = (href: string, fallback: string | undefined): Promise<Over
 /** An overlay, tinted as the SVG filter does (the image times the colour, its alpha kept). */
 function drawOverlay(ctx: Ctx, op: OverlayOp, image: OverlayImage, k: number): void {
   const img = image.source;
-  const w = op.width ?? image.width, h = op.height ?? image.height;
+  const w = op.width ?? image.width,
+    h = op.height ?? image.height;
   if (!(w > 0 && h > 0)) return;
   ctx.save();
   ctx.translate(op.x, op.y);
   ctx.scale(op.scale, op.scale);
   ctx.globalAlpha = Math.max(0, Math.min(1, op.alpha));
   if (op.tint) {
-    const pw = Math.max(1, Math.ceil(w * op.scale * k)), ph = Math.max(1, Math.ceil(h * op.scale * k));
+    const pw = Math.max(1, Math.ceil(w * op.scale * k)),
+      ph = Math.max(1, Math.ceil(h * op.scale * k));
     const tinted = newBitmap(pw, ph);
     const t = context(tinted);
     t.imageSmoothingQuality = 'high'; // a worker's bitmap has more pixels than drawn
@@ -352,7 +421,7 @@ function drawOverlay(ctx: Ctx, op: OverlayOp, image: OverlayImage, k: number): v
 /** A canvas renderer for `face`. Draw it into any 2D context with draw(). */
 export function createCanvasRenderer(face: Face, options: CanvasRendererOptions = {}): CanvasRenderer {
   const warn = options.onWarning ?? (() => {});
-  const cache = options.cache === false ? null : options.cache ?? sharedFrameCache;
+  const cache = options.cache === false ? null : (options.cache ?? sharedFrameCache);
   let theme: Theme = compileTheme(options.theme, face.themeSlots);
   for (const w of theme.warnings) warn(w);
   let program = compileProgram(face, theme.values, warn);
@@ -365,13 +434,15 @@ export function createCanvasRenderer(face: Face, options: CanvasRendererOptions 
   /** The layer bitmaps for the current program and pixel size. */
   let layers: Layers | null = null;
   program.over.forEach((op, i) => {
-    void load(op.href, op.fallback).catch(() => null).then((img) => {
-      if (destroyed) return;
-      loaded[i] = img;
-      if (!img) warn(`overlay ${op.href}: the image did not load; drawn without it`);
-      layers = null; // the top layer gains the image
-      options.onChange?.();
-    });
+    void load(op.href, op.fallback)
+      .catch(() => null)
+      .then((img) => {
+        if (destroyed) return;
+        loaded[i] = img;
+        if (!img) warn(`overlay ${op.href}: the image did not load; drawn without it`);
+        layers = null; // the top layer gains the image
+        options.onChange?.();
+      });
   });
   const overlaysPending = (): boolean => program.over.some((_, i) => loaded[i] === undefined);
 

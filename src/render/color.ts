@@ -26,14 +26,22 @@ const THEME_NAME = /^[a-z][a-z0-9-]*$/;
 // space, tab, newline or carriage return only: a theme value is refused (reported and left
 // out, like any value outside this grammar) rather than cleaned, and the other whitespace
 // \s would take (form feed, vertical tab, U+2028, …) is not CSS's or cannot be written into XML.
-const SAFE_COLOR = /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,% \t\n\r/+-]*\)|[a-z]{1,40})$/i;
+const SAFE_COLOR =
+  /^(?:#(?:[0-9a-f]{3,4}|[0-9a-f]{6}|[0-9a-f]{8})|(?:rgba?|hsla?)\([0-9a-z.,% \t\n\r/+-]*\)|[a-z]{1,40})$/i;
 
 // The CSS colour keywords (CSS Color 4), so a word that is not a colour is refused, not written.
 // Made on first use: a Set made at load time would stay in every bundle, whether used or not.
 let named: Set<string> | undefined;
-const namedColors = (): Set<string> => (named ??= new Set(('aliceblue antiquewhite aqua aquamarine azure beige bisque black blanchedalmond blue blueviolet brown burlywood cadetblue chartreuse chocolate coral cornflowerblue cornsilk crimson cyan darkblue darkcyan darkgoldenrod darkgray darkgreen darkgrey darkkhaki darkmagenta darkolivegreen darkorange darkorchid darkred darksalmon darkseagreen darkslateblue darkslategray darkslategrey darkturquoise darkviolet deeppink deepskyblue dimgray dimgrey dodgerblue firebrick floralwhite forestgreen fuchsia gainsboro ghostwhite gold goldenrod gray green greenyellow grey honeydew hotpink indianred indigo ivory khaki lavender lavenderblush lawngreen lemonchiffon lightblue lightcoral lightcyan lightgoldenrodyellow lightgray lightgreen lightgrey lightpink lightsalmon lightseagreen lightskyblue lightslategray lightslategrey lightsteelblue lightyellow lime limegreen linen magenta maroon mediumaquamarine mediumblue mediumorchid mediumpurple mediumseagreen mediumslateblue mediumspringgreen mediumturquoise mediumvioletred midnightblue mintcream mistyrose moccasin navajowhite navy oldlace olive olivedrab orange orangered orchid palegoldenrod palegreen paleturquoise palevioletred papayawhip peachpuff peru pink plum powderblue purple rebeccapurple red rosybrown royalblue saddlebrown salmon sandybrown seagreen seashell sienna silver skyblue slateblue slategray slategrey snow springgreen steelblue tan teal thistle tomato turquoise violet wheat white whitesmoke yellow yellowgreen transparent').split(' ')));
+const namedColors = (): Set<string> =>
+  (named ??= new Set(
+    'aliceblue antiquewhite aqua aquamarine azure beige bisque black blanchedalmond blue blueviolet brown burlywood cadetblue chartreuse chocolate coral cornflowerblue cornsilk crimson cyan darkblue darkcyan darkgoldenrod darkgray darkgreen darkgrey darkkhaki darkmagenta darkolivegreen darkorange darkorchid darkred darksalmon darkseagreen darkslateblue darkslategray darkslategrey darkturquoise darkviolet deeppink deepskyblue dimgray dimgrey dodgerblue firebrick floralwhite forestgreen fuchsia gainsboro ghostwhite gold goldenrod gray green greenyellow grey honeydew hotpink indianred indigo ivory khaki lavender lavenderblush lawngreen lemonchiffon lightblue lightcoral lightcyan lightgoldenrodyellow lightgray lightgreen lightgrey lightpink lightsalmon lightseagreen lightskyblue lightslategray lightslategrey lightsteelblue lightyellow lime limegreen linen magenta maroon mediumaquamarine mediumblue mediumorchid mediumpurple mediumseagreen mediumslateblue mediumspringgreen mediumturquoise mediumvioletred midnightblue mintcream mistyrose moccasin navajowhite navy oldlace olive olivedrab orange orangered orchid palegoldenrod palegreen paleturquoise palevioletred papayawhip peachpuff peru pink plum powderblue purple rebeccapurple red rosybrown royalblue saddlebrown salmon sandybrown seagreen seashell sienna silver skyblue slateblue slategray slategrey snow springgreen steelblue tan teal thistle tomato turquoise violet wheat white whitesmoke yellow yellowgreen transparent'.split(
+      ' ',
+    ),
+  ));
 
-/** True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a colour keyword. */
+/**
+ * True for CSS colours from the safe grammar: #hex, rgb()/rgba()/hsl()/hsla() with plain numbers, or a colour keyword.
+ */
 export function isSafeCssColor(v: unknown): v is string {
   if (typeof v !== 'string' || v.length > 100 || !SAFE_COLOR.test(v)) return false;
   return /^[a-z]+$/i.test(v) ? namedColors().has(v.toLowerCase()) : true;
@@ -53,14 +61,21 @@ export function hexColor(rgb: number): string {
  * Validates a `theme` option ({ skin: '#f1c27d', … }). Bad names or values are left out and
  * reported through `warn`, never written.
  */
-export function themeMap(theme: Readonly<Record<string, string>> | undefined, warn: (m: string) => void, slots?: ReadonlyMap<string, unknown>): Map<string, string> {
+export function themeMap(
+  theme: Readonly<Record<string, string>> | undefined,
+  warn: (m: string) => void,
+  slots?: ReadonlyMap<string, unknown>,
+): Map<string, string> {
   const out = new Map<string, string>();
   if (!theme) return out;
   for (const name of Object.keys(theme).sort()) {
     const value = theme[name];
-    if (!isThemeName(name)) warn(`theme: ignoring the slot name ${JSON.stringify(name)} (lowercase letters, digits and '-' only)`);
-    else if (slots && !slots.has(name)) warn(`theme: ignoring "${name}": the face has no such slot (it has ${[...slots.keys()].join(', ') || 'none'})`);
-    else if (!isSafeCssColor(value)) warn(`theme: ignoring the value of "${name}": not a plain CSS colour (#hex, rgb(), hsl() or a colour name)`);
+    if (!isThemeName(name))
+      warn(`theme: ignoring the slot name ${JSON.stringify(name)} (lowercase letters, digits and '-' only)`);
+    else if (slots && !slots.has(name))
+      warn(`theme: ignoring "${name}": the face has no such slot (it has ${[...slots.keys()].join(', ') || 'none'})`);
+    else if (!isSafeCssColor(value))
+      warn(`theme: ignoring the value of "${name}": not a plain CSS colour (#hex, rgb(), hsl() or a colour name)`);
     else out.set(name, value.toLowerCase());
   }
   return out;
@@ -78,7 +93,10 @@ export interface Theme {
 }
 
 /** A `theme` option ({ skin: '#f1c27d' }) compiled for a face with these slots. */
-export function compileTheme(theme: Readonly<Record<string, string>> | undefined, slots?: ReadonlyMap<string, unknown>): Theme {
+export function compileTheme(
+  theme: Readonly<Record<string, string>> | undefined,
+  slots?: ReadonlyMap<string, unknown>,
+): Theme {
   const warnings: string[] = [];
   const values = themeMap(theme, (m) => warnings.push(m), slots);
   return { values, key: [...values].map(([k, v]) => `${k}=${v}`).join(','), warnings };
@@ -92,7 +110,8 @@ export function resolveColor(color: Color, theme: ReadonlyMap<string, string>): 
 /** The colour as a value for `prop` (fill, stroke, flood-color): an attribute, or a style declaration. */
 export function paint(prop: 'fill' | 'stroke' | 'flood-color', color: Color, ctx: PaintContext): Attr {
   const value = resolveColor(color, ctx.theme);
-  if (color.theme !== undefined && isThemeName(color.theme) && ctx.mode === 'css') return ['style', `${prop}:var(--grimace-${color.theme}, ${value})`];
+  if (color.theme !== undefined && isThemeName(color.theme) && ctx.mode === 'css')
+    return ['style', `${prop}:var(--grimace-${color.theme}, ${value})`];
   return [prop, value];
 }
 

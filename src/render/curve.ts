@@ -17,7 +17,9 @@ export const CURVE_POINTS: Readonly<Record<CurveType, number>> = POINT_COUNT;
 export function writeCurve(sink: PathSink, type: CurveType, p: ArrayLike<number>, sx = 1, reverse = false): void {
   // The points in drawing order, as indices into p (no closures: this runs for every segment of every frame).
   const last = 2 * (CURVE_POINTS[type] - 1);
-  const a = reverse ? last - 2 : 2, b = reverse ? last - 4 : 4, c = reverse ? 0 : last;
+  const a = reverse ? last - 2 : 2,
+    b = reverse ? last - 4 : 4,
+    c = reverse ? 0 : last;
   if (type === 'line') sink.lineTo(sx * p[c]!, p[c + 1]!);
   else if (type === 'quadraticbezier') sink.quadraticCurveTo(sx * p[a]!, p[a + 1]!, sx * p[c]!, p[c + 1]!);
   else sink.bezierCurveTo(sx * p[a]!, p[a + 1]!, sx * p[b]!, p[b + 1]!, sx * p[c]!, p[c + 1]!);

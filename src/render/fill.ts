@@ -17,7 +17,8 @@ const KAPPA = 0.5522847498307936;
 
 /** An axis-aligned ellipse as four cubics, starting and ending at (cx + rx, cy). */
 export function writeEllipse(p: PathSink, cx: number, cy: number, rx: number, ry: number): void {
-  const kx = KAPPA * rx, ky = KAPPA * ry;
+  const kx = KAPPA * rx,
+    ky = KAPPA * ry;
   p.moveTo(cx + rx, cy);
   p.bezierCurveTo(cx + rx, cy + ky, cx + kx, cy + ry, cx, cy + ry);
   p.bezierCurveTo(cx - kx, cy + ry, cx - rx, cy + ky, cx - rx, cy);
@@ -26,12 +27,18 @@ export function writeEllipse(p: PathSink, cx: number, cy: number, rx: number, ry
   p.closePath();
 }
 
-/** The shapes the commands draw, in drawing order, each path written into a new sink from `newPath` (an SVG path builder, a Path2D). */
+/**
+ * The shapes the commands draw, in drawing order, each path written into a new sink from `newPath` (an SVG path
+ * builder, a Path2D).
+ */
 export function fillShapes<P extends PathSink>(commands: readonly DrawCommand[], newPath: () => P): FillShape<P>[] {
   const shapes: FillShape<P>[] = [];
   let fill: Extract<DrawCommand, { op: 'beginFill' }> | undefined;
   let line: Extract<DrawCommand, { op: 'lineStyle' }> | undefined;
-  let penX = 0, penY = 0, hasCurrent = false, empty = true;
+  let penX = 0,
+    penY = 0,
+    hasCurrent = false,
+    empty = true;
   let run = newPath();
 
   const flush = (): void => {
@@ -65,28 +72,39 @@ export function fillShapes<P extends PathSink>(commands: readonly DrawCommand[],
         break;
       case 'moveTo':
         run.moveTo(c.x, c.y);
-        penX = c.x; penY = c.y; hasCurrent = true;
+        penX = c.x;
+        penY = c.y;
+        hasCurrent = true;
         break;
       case 'lineTo':
         start();
         run.lineTo(c.x, c.y);
-        penX = c.x; penY = c.y;
+        penX = c.x;
+        penY = c.y;
         break;
       case 'curveTo':
         start();
         run.quadraticCurveTo(c.controlX, c.controlY, c.anchorX, c.anchorY);
-        penX = c.anchorX; penY = c.anchorY;
+        penX = c.anchorX;
+        penY = c.anchorY;
         break;
       case 'drawCircle': {
         const r = Math.abs(c.radius);
         writeEllipse(run, c.x, c.y, r, r);
-        penX = c.x + r; penY = c.y; hasCurrent = true; empty = false;
+        penX = c.x + r;
+        penY = c.y;
+        hasCurrent = true;
+        empty = false;
         break;
       }
       case 'drawEllipse': {
-        const rx = c.width / 2, ry = c.height / 2;
+        const rx = c.width / 2,
+          ry = c.height / 2;
         writeEllipse(run, c.x + rx, c.y + ry, Math.abs(rx), Math.abs(ry));
-        penX = c.x + rx + Math.abs(rx); penY = c.y + ry; hasCurrent = true; empty = false;
+        penX = c.x + rx + Math.abs(rx);
+        penY = c.y + ry;
+        hasCurrent = true;
+        empty = false;
         break;
       }
       case 'drawRect':
@@ -95,7 +113,10 @@ export function fillShapes<P extends PathSink>(commands: readonly DrawCommand[],
         run.lineTo(c.x + c.width, c.y + c.height);
         run.lineTo(c.x, c.y + c.height);
         run.closePath();
-        penX = c.x; penY = c.y; hasCurrent = true; empty = false;
+        penX = c.x;
+        penY = c.y;
+        hasCurrent = true;
+        empty = false;
         break;
     }
   }

@@ -6,7 +6,10 @@
 
 type Bitmap = HTMLCanvasElement | OffscreenCanvas;
 
-/** What `FrameCache.stats` reports: lookups that hit and missed, the pictures kept and their bytes, the budget, and the pictures dropped for it. */
+/**
+ * What `FrameCache.stats` reports: lookups that hit and missed, the pictures kept and their bytes, the budget, and the
+ * pictures dropped for it.
+ */
 export interface FrameCacheStats {
   readonly hits: number;
   readonly misses: number;
@@ -22,7 +25,10 @@ const QUANTUM = 4096;
 /** Keys remembered as seen once, waiting for a second request. */
 const SEEN_LIMIT = 4096;
 
-/** Pictures of whole faces that canvas faces share, drawn once and copied when a face shows the same frame again; `sharedFrameCache` is the page's one. */
+/**
+ * Pictures of whole faces that canvas faces share, drawn once and copied when a face shows the same frame again;
+ * `sharedFrameCache` is the page's one.
+ */
 export class FrameCache {
   #maxBytes: number;
   #bytes = 0;
@@ -88,7 +94,14 @@ export class FrameCache {
 
   /** Counts since the last resetStats(). */
   get stats(): FrameCacheStats {
-    return { hits: this.#hits, misses: this.#misses, entries: this.#entries.size, bytes: this.#bytes, maxBytes: this.#maxBytes, evictions: this.#evictions };
+    return {
+      hits: this.#hits,
+      misses: this.#misses,
+      entries: this.#entries.size,
+      bytes: this.#bytes,
+      maxBytes: this.#maxBytes,
+      evictions: this.#evictions,
+    };
   }
 
   resetStats(): void {
@@ -113,7 +126,8 @@ export class FrameCache {
 }
 
 function checkBytes(bytes: number): number {
-  if (typeof bytes !== 'number' || !(bytes >= 0) || !Number.isFinite(bytes)) throw new TypeError(`FrameCache: maxBytes must be a number of bytes, 0 or more; got ${String(bytes)}`);
+  if (typeof bytes !== 'number' || !(bytes >= 0) || !Number.isFinite(bytes))
+    throw new TypeError(`FrameCache: maxBytes must be a number of bytes, 0 or more; got ${String(bytes)}`);
   return bytes;
 }
 

@@ -16,7 +16,15 @@ export type { ColorMode, Paint, Theme } from './color.js';
 export { compileTheme, hexColor, isSafeCssColor } from './color.js';
 export { isAllowedImageUrl, overlaySource, resolveUrl } from './url.js';
 export type { Bounds } from './scene.js';
-export { faceBounds, neutralFrame, segmentHalves, writeFeatureOutline, writeSegment, writeSegmentBrush, writeSegmentStroke } from './scene.js';
+export {
+  faceBounds,
+  neutralFrame,
+  segmentHalves,
+  writeFeatureOutline,
+  writeSegment,
+  writeSegmentBrush,
+  writeSegmentStroke,
+} from './scene.js';
 export type { FacePlan, FeaturePlan, FillPlan, OverlayPlan, SegmentPlan } from './plan.js';
 export { facePlan } from './plan.js';
 export type { Dyn, DynValues, SceneElement } from './svg-element.js';

@@ -88,7 +88,12 @@ interface Entry {
  * mode, so `--grimace-<theme>` custom properties on the page theme the face. Sets the viewBox
  * to faceBounds(face) only if the <svg> has none. Nothing is drawn until the first update.
  */
-export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: LiveRendererOptions = {}, sized = false): LiveRenderer {
+export function createLiveRenderer(
+  svg: SVGSVGElement,
+  face: Face,
+  options: LiveRendererOptions = {},
+  sized = false,
+): LiveRenderer {
   const scene = buildScene(face, { ...options, colorMode: options.colorMode ?? 'css' });
   const doc = svg.ownerDocument;
   const root = doc.createElementNS(SVG_NS, 'g') as SVGGElement;
@@ -105,13 +110,35 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     for (const [k, v] of e.attrs) el.setAttribute(k, v);
     return el;
   };
-  /** An entry for a scene element with a dyn: drawn into `el`, or (lazy, el null) created after `anchor` when first visible. */
-  const addEntry = (e: SceneElement, dyn: Dyn, el: Element | null, anchor: Element | null, evaluate: typeof evaluateDyn, debugOnly: boolean): void => {
+  /**
+   * An entry for a scene element with a dyn: drawn into `el`, or (lazy, el null) created after `anchor` when first
+   * visible.
+   */
+  const addEntry = (
+    e: SceneElement,
+    dyn: Dyn,
+    el: Element | null,
+    anchor: Element | null,
+    evaluate: typeof evaluateDyn,
+    debugOnly: boolean,
+  ): void => {
     const nodes = inputNodes(face, dyn);
     const mirrored = isMirrored(face, dyn);
     entries.push({
-      el, scene: e, anchor, dyn, evaluate, debugOnly, done: false, nodes, mirrored,
-      last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length), d: null, opacity: null, transform: null, hidden: el === null,
+      el,
+      scene: e,
+      anchor,
+      dyn,
+      evaluate,
+      debugOnly,
+      done: false,
+      nodes,
+      mirrored,
+      last: nodes && new Float64Array(3 + (mirrored ? 4 : 2) * nodes.length),
+      d: null,
+      opacity: null,
+      transform: null,
+      hidden: el === null,
     });
   };
   let previous: Element | null = null;
@@ -153,7 +180,10 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     en.evaluate(face, frame, en.dyn, values);
     en.done = true;
     if (!values.visible) {
-      if (!en.hidden) { en.el!.setAttribute('display', 'none'); en.hidden = true; }
+      if (!en.hidden) {
+        en.el!.setAttribute('display', 'none');
+        en.hidden = true;
+      }
       return;
     }
     if (!en.el) {
@@ -163,7 +193,10 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       en.hidden = false;
     }
     const el = en.el;
-    if (en.hidden) { el.removeAttribute('display'); en.hidden = false; }
+    if (en.hidden) {
+      el.removeAttribute('display');
+      en.hidden = false;
+    }
     if (values.d !== en.d) put(el, 'd', (en.d = values.d));
     if (values.opacity !== en.opacity) put(el, 'opacity', (en.opacity = values.opacity));
     if (values.transform !== en.transform) put(el, 'transform', (en.transform = values.transform));
@@ -177,13 +210,20 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
     build(drawing.debugElement(scene), root, false, drawing.evaluateDebugDyn);
     if (lastFrame) renderer.update(lastFrame);
   };
-  /** Builds the debug drawing now if it is at hand; with `load`, loads it first if need be (a failed load is tried again next time). */
+  /**
+   * Builds the debug drawing now if it is at hand; with `load`, loads it first if need be (a failed load is tried again
+   * next time).
+   */
   const wantDebug = (load: boolean): void => {
     const warn = options.onWarning ?? console.warn;
     if (debugBuilt) return;
     if (debugDrawing) addDebug(debugDrawing);
     else if (load) {
-      import('./scene-debug.js').then((m) => addDebug((debugDrawing = m)), (e: unknown) => warn(`debug drawing: could not be loaded (${message(e)})`))
+      import('./scene-debug.js')
+        .then(
+          (m) => addDebug((debugDrawing = m)),
+          (e: unknown) => warn(`debug drawing: could not be loaded (${message(e)})`),
+        )
         .catch((e: unknown) => warn(`debug drawing: ${message(e)}`));
     }
   };
@@ -193,20 +233,26 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
   // Observed only while in the page: a face taken out lets go (connected and update observe it again).
   let watch = (): void => {};
   if (View) {
-    let painted = false, observing = false;
+    let painted = false,
+      observing = false;
     const ro = new View(() => {
       if (!svg.isConnected) {
         ro.unobserve(svg);
         observing = false;
         return;
       }
-      const r = svg.getBoundingClientRect(), b = scene.bounds;
+      const r = svg.getBoundingClientRect(),
+        b = scene.bounds;
       const px = Math.min(r.width / b.width, r.height / b.height) * b.width * (doc.defaultView!.devicePixelRatio || 1);
       // A large face draws as defined: the rule is not loaded until the face is shown small.
-      if (px > 0 && (px < SMALL_FACE || painted)) import('./plan-size.js').then((m) => {
-        painted = true;
-        if (!destroyed) m.sizeEntries(face, px, scene.ctx, entries, repaint);
-      }, () => {});
+      if (px > 0 && (px < SMALL_FACE || painted))
+        import('./plan-size.js').then(
+          (m) => {
+            painted = true;
+            if (!destroyed) m.sizeEntries(face, px, scene.ctx, entries, repaint);
+          },
+          () => {},
+        );
     });
     watch = () => {
       if (observing || destroyed || !svg.isConnected) return;
@@ -238,7 +284,8 @@ export function createLiveRenderer(svg: SVGSVGElement, face: Face, options: Live
       debug = on;
       if (on) wantDebug(true);
       for (const el of debugEls) {
-        if (on) el.removeAttribute('display'); else el.setAttribute('display', 'none');
+        if (on) el.removeAttribute('display');
+        else el.setAttribute('display', 'none');
       }
       if (on && lastFrame) for (const en of entries) if (en.debugOnly) write(en, lastFrame);
     },
@@ -286,9 +333,15 @@ function inputNodes(face: Face, dyn: Dyn): Int32Array | null {
 function sameInputs(en: Entry, frame: Frame): boolean {
   const { nodes, last, dyn } = en;
   if (!nodes || !last) return false;
-  let a = 0, b = 0;
-  if (dyn.kind === 'segment' || dyn.kind === 'mirror') { a = frame.opacities[dyn.segment]!; b = frame.mirrorOpacities[dyn.segment]!; }
-  else if (dyn.kind === 'fill') { a = frame.fillOffsets[2 * dyn.fill]!; b = frame.fillOffsets[2 * dyn.fill + 1]!; }
+  let a = 0,
+    b = 0;
+  if (dyn.kind === 'segment' || dyn.kind === 'mirror') {
+    a = frame.opacities[dyn.segment]!;
+    b = frame.mirrorOpacities[dyn.segment]!;
+  } else if (dyn.kind === 'fill') {
+    a = frame.fillOffsets[2 * dyn.fill]!;
+    b = frame.fillOffsets[2 * dyn.fill + 1]!;
+  }
   let same = last[0] === a && last[1] === b;
   last[0] = a;
   last[1] = b;
@@ -301,8 +354,13 @@ function sameInputs(en: Entry, frame: Frame): boolean {
   for (let half = 0; half < (en.mirrored && !reflection ? 2 : 1); half++) {
     const xy = half === 0 ? frame.nodes : frame.mirrorNodes;
     for (let i = 0; i < nodes.length; i++, k += 2) {
-      const x = xy[2 * nodes[i]!]!, y = xy[2 * nodes[i]! + 1]!;
-      if (last[k] !== x || last[k + 1] !== y) { same = false; last[k] = x; last[k + 1] = y; }
+      const x = xy[2 * nodes[i]!]!,
+        y = xy[2 * nodes[i]! + 1]!;
+      if (last[k] !== x || last[k + 1] !== y) {
+        same = false;
+        last[k] = x;
+        last[k + 1] = y;
+      }
     }
   }
   return same;
@@ -310,6 +368,7 @@ function sameInputs(en: Entry, frame: Frame): boolean {
 
 /** Sets a segment path's paint attributes afresh (a brush's stroke comes and goes with its size). */
 function repaint(el: Element, attrs: readonly Attr[]): void {
-  for (const n of ['stroke', 'stroke-width', 'stroke-linecap', 'stroke-linejoin', 'stroke-opacity', 'style']) el.removeAttribute(n);
+  for (const n of ['stroke', 'stroke-width', 'stroke-linecap', 'stroke-linejoin', 'stroke-opacity', 'style'])
+    el.removeAttribute(n);
   for (const [k, v] of attrs) el.setAttribute(k, v);
 }

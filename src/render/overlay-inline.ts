@@ -46,45 +46,198 @@ export interface InlineOverlay {
  * scale; undefined: it stays an image; null: it is not drawn. svg-scene.ts calls it only for the
  * string renderer's 'inline' mode.
  */
-export type OverlayInliner = (overlay: OverlayPlan, href: string, idPrefix: string, warn: (message: string) => void) =>
+export type OverlayInliner = (
+  overlay: OverlayPlan,
+  href: string,
+  idPrefix: string,
+  warn: (message: string) => void,
+) =>
   { readonly svg: SceneElement; readonly size: { readonly width: number; readonly height: number } } | null | undefined;
 
 // ---------------------------------------------------------------------------------------------
 // The rule: what an inline overlay may hold.
 
-const CONTAINERS = ['svg', 'g', 'defs', 'symbol', 'use', 'clipPath', 'mask', 'pattern', 'linearGradient', 'radialGradient', 'stop'];
+const CONTAINERS = [
+  'svg',
+  'g',
+  'defs',
+  'symbol',
+  'use',
+  'clipPath',
+  'mask',
+  'pattern',
+  'linearGradient',
+  'radialGradient',
+  'stop',
+];
 const SHAPES = ['path', 'rect', 'circle', 'ellipse', 'line', 'polyline', 'polygon'];
-const FILTERS = ['filter', 'feBlend', 'feColorMatrix', 'feComponentTransfer', 'feComposite', 'feConvolveMatrix', 'feDiffuseLighting',
-  'feDisplacementMap', 'feDistantLight', 'feDropShadow', 'feFlood', 'feFuncA', 'feFuncB', 'feFuncG', 'feFuncR', 'feGaussianBlur',
-  'feMerge', 'feMergeNode', 'feMorphology', 'feOffset', 'fePointLight', 'feSpecularLighting', 'feSpotLight', 'feTile', 'feTurbulence'];
+const FILTERS = [
+  'filter',
+  'feBlend',
+  'feColorMatrix',
+  'feComponentTransfer',
+  'feComposite',
+  'feConvolveMatrix',
+  'feDiffuseLighting',
+  'feDisplacementMap',
+  'feDistantLight',
+  'feDropShadow',
+  'feFlood',
+  'feFuncA',
+  'feFuncB',
+  'feFuncG',
+  'feFuncR',
+  'feGaussianBlur',
+  'feMerge',
+  'feMergeNode',
+  'feMorphology',
+  'feOffset',
+  'fePointLight',
+  'feSpecularLighting',
+  'feSpotLight',
+  'feTile',
+  'feTurbulence',
+];
 const ELEMENTS: ReadonlySet<string> = new Set([...CONTAINERS, ...SHAPES, ...FILTERS]);
 /** Documentation, not drawing: left out without a word. */
 const QUIET_ELEMENTS: ReadonlySet<string> = new Set(['title', 'desc', 'metadata']);
 
 /** Presentation properties: allowed as attributes and in `style`. */
 const PRESENTATION: ReadonlySet<string> = new Set([
-  'fill', 'fill-opacity', 'fill-rule', 'stroke', 'stroke-width', 'stroke-opacity', 'stroke-linecap', 'stroke-linejoin',
-  'stroke-miterlimit', 'stroke-dasharray', 'stroke-dashoffset', 'opacity', 'clip-path', 'clip-rule', 'mask', 'filter',
-  'stop-color', 'stop-opacity', 'color', 'display', 'visibility', 'vector-effect', 'paint-order', 'shape-rendering',
-  'color-interpolation', 'color-interpolation-filters', 'flood-color', 'flood-opacity', 'lighting-color', 'overflow',
-  'mix-blend-mode', 'isolation',
+  'fill',
+  'fill-opacity',
+  'fill-rule',
+  'stroke',
+  'stroke-width',
+  'stroke-opacity',
+  'stroke-linecap',
+  'stroke-linejoin',
+  'stroke-miterlimit',
+  'stroke-dasharray',
+  'stroke-dashoffset',
+  'opacity',
+  'clip-path',
+  'clip-rule',
+  'mask',
+  'filter',
+  'stop-color',
+  'stop-opacity',
+  'color',
+  'display',
+  'visibility',
+  'vector-effect',
+  'paint-order',
+  'shape-rendering',
+  'color-interpolation',
+  'color-interpolation-filters',
+  'flood-color',
+  'flood-opacity',
+  'lighting-color',
+  'overflow',
+  'mix-blend-mode',
+  'isolation',
 ]);
 /** Geometry and filter attributes (the rest of what may be written on a kept element). */
 const GEOMETRY: ReadonlySet<string> = new Set([
-  'd', 'x', 'y', 'width', 'height', 'rx', 'ry', 'cx', 'cy', 'r', 'fx', 'fy', 'fr', 'x1', 'y1', 'x2', 'y2', 'points',
-  'viewBox', 'preserveAspectRatio', 'transform', 'pathLength', 'offset', 'gradientUnits', 'gradientTransform',
-  'spreadMethod', 'patternUnits', 'patternContentUnits', 'patternTransform', 'clipPathUnits', 'maskUnits',
-  'maskContentUnits', 'filterUnits', 'primitiveUnits',
-  'in', 'in2', 'result', 'stdDeviation', 'dx', 'dy', 'operator', 'k1', 'k2', 'k3', 'k4', 'mode', 'type', 'values',
-  'tableValues', 'slope', 'intercept', 'amplitude', 'exponent', 'baseFrequency', 'numOctaves', 'seed', 'stitchTiles',
-  'scale', 'xChannelSelector', 'yChannelSelector', 'radius', 'order', 'kernelMatrix', 'divisor', 'bias', 'targetX',
-  'targetY', 'edgeMode', 'preserveAlpha', 'surfaceScale', 'diffuseConstant', 'specularConstant', 'specularExponent',
-  'kernelUnitLength', 'azimuth', 'elevation', 'z', 'pointsAtX', 'pointsAtY', 'pointsAtZ', 'limitingConeAngle',
+  'd',
+  'x',
+  'y',
+  'width',
+  'height',
+  'rx',
+  'ry',
+  'cx',
+  'cy',
+  'r',
+  'fx',
+  'fy',
+  'fr',
+  'x1',
+  'y1',
+  'x2',
+  'y2',
+  'points',
+  'viewBox',
+  'preserveAspectRatio',
+  'transform',
+  'pathLength',
+  'offset',
+  'gradientUnits',
+  'gradientTransform',
+  'spreadMethod',
+  'patternUnits',
+  'patternContentUnits',
+  'patternTransform',
+  'clipPathUnits',
+  'maskUnits',
+  'maskContentUnits',
+  'filterUnits',
+  'primitiveUnits',
+  'in',
+  'in2',
+  'result',
+  'stdDeviation',
+  'dx',
+  'dy',
+  'operator',
+  'k1',
+  'k2',
+  'k3',
+  'k4',
+  'mode',
+  'type',
+  'values',
+  'tableValues',
+  'slope',
+  'intercept',
+  'amplitude',
+  'exponent',
+  'baseFrequency',
+  'numOctaves',
+  'seed',
+  'stitchTiles',
+  'scale',
+  'xChannelSelector',
+  'yChannelSelector',
+  'radius',
+  'order',
+  'kernelMatrix',
+  'divisor',
+  'bias',
+  'targetX',
+  'targetY',
+  'edgeMode',
+  'preserveAlpha',
+  'surfaceScale',
+  'diffuseConstant',
+  'specularConstant',
+  'specularExponent',
+  'kernelUnitLength',
+  'azimuth',
+  'elevation',
+  'z',
+  'pointsAtX',
+  'pointsAtY',
+  'pointsAtZ',
+  'limitingConeAngle',
 ]);
 /** Attributes left out without a word: namespace declarations and document metadata. */
-const isQuietAttribute = (name: string): boolean => name === 'xmlns' || name.startsWith('xmlns:') || name === 'version' || name === 'baseProfile' || name === 'xml:space';
+const isQuietAttribute = (name: string): boolean =>
+  name === 'xmlns' || name.startsWith('xmlns:') || name === 'version' || name === 'baseProfile' || name === 'xml:space';
 /** Functions a value may call (url() only as a local reference). */
-const FUNCTIONS: ReadonlySet<string> = new Set(['url', 'rgb', 'rgba', 'hsl', 'hsla', 'matrix', 'translate', 'scale', 'rotate', 'skewx', 'skewy']);
+const FUNCTIONS: ReadonlySet<string> = new Set([
+  'url',
+  'rgb',
+  'rgba',
+  'hsl',
+  'hsla',
+  'matrix',
+  'translate',
+  'scale',
+  'rotate',
+  'skewx',
+  'skewy',
+]);
 
 // One character class, anchored: linear.
 const PLAIN_VALUE = /^[A-Za-z0-9#%.,+\-_ ()]*$/;
@@ -110,11 +263,15 @@ interface Context {
 function checkValue(value: string, ctx: Context): string | undefined {
   if (!PLAIN_VALUE.test(value)) return undefined;
   // Function names: the letters and '-' right before each '('. One forward pass: linear.
-  let start = -1, urls = 0;
+  let start = -1,
+    urls = 0;
   for (let i = 0; i < value.length; i++) {
     const c = value.charCodeAt(i);
     const letter = (c >= 0x41 && c <= 0x5a) || (c >= 0x61 && c <= 0x7a) || c === 0x2d;
-    if (letter) { if (start < 0) start = i; continue; }
+    if (letter) {
+      if (start < 0) start = i;
+      continue;
+    }
     if (c === 0x28 /* ( */) {
       const name = start < 0 ? '' : value.slice(start, i).toLowerCase();
       if (!FUNCTIONS.has(name)) return undefined;
@@ -123,7 +280,8 @@ function checkValue(value: string, ctx: Context): string | undefined {
     start = -1;
   }
   if (urls === 0) return value;
-  let ok = true, found = 0;
+  let ok = true,
+    found = 0;
   const out = value.replace(LOCAL_URL, (_, id: string) => {
     found++;
     if (!ctx.ids.has(id)) ok = false;
@@ -153,13 +311,19 @@ function checkAttrs(e: XmlElement, ctx: Context, skip?: ReadonlySet<string>): At
     const name = raw === 'xlink:href' ? 'href' : raw;
     if (skip?.has(name)) continue;
     // href and xlink:href both given: href counts (as in SVG 2), written once.
-    if (raw === 'xlink:href' && e.attrs.has('href')) { ctx.dropped.add(raw); continue; }
+    if (raw === 'xlink:href' && e.attrs.has('href')) {
+      ctx.dropped.add(raw);
+      continue;
+    }
     let kept: string | undefined;
     if (name === 'id') kept = ID.test(value) ? ctx.prefix + value : undefined;
     else if (name === 'href') {
       const id = LOCAL_HREF.exec(value)?.[1];
       // A <use> may not point at something that holds a <use>: no cycles, no fan-out.
-      kept = id !== undefined && ctx.ids.has(id) && !(e.name === 'use' && ctx.ids.get(id)) ? `#${ctx.prefix}${id}` : undefined;
+      kept =
+        id !== undefined && ctx.ids.has(id) && !(e.name === 'use' && ctx.ids.get(id))
+          ? `#${ctx.prefix}${id}`
+          : undefined;
     } else if (name === 'style') kept = checkStyle(value, ctx);
     else if (PRESENTATION.has(name) || GEOMETRY.has(name)) kept = checkValue(value, ctx);
     else if (isQuietAttribute(name)) continue;
@@ -204,8 +368,12 @@ export function svgDataText(url: string): string | { readonly error: string } | 
   const params = url.slice(5, comma).split(';');
   if (params[0]!.toLowerCase() !== 'image/svg+xml') return undefined;
   const base64 = params.slice(1).some((p) => p.toLowerCase() === 'base64');
-  const charset = params.find((p) => p.toLowerCase().startsWith('charset='))?.slice(8).toLowerCase();
-  if (charset !== undefined && charset !== 'utf-8' && charset !== 'us-ascii') return { error: `its charset ${JSON.stringify(charset)} is not read (only UTF-8)` };
+  const charset = params
+    .find((p) => p.toLowerCase().startsWith('charset='))
+    ?.slice(8)
+    .toLowerCase();
+  if (charset !== undefined && charset !== 'utf-8' && charset !== 'us-ascii')
+    return { error: `its charset ${JSON.stringify(charset)} is not read (only UTF-8)` };
   // As in a browser, a '#' ends the data (what follows is a fragment).
   const hash = url.indexOf('#', comma);
   const body = url.slice(comma + 1, hash < 0 ? url.length : hash);
@@ -234,9 +402,11 @@ function rootStart(text: string): number {
       let q = '';
       for (i += 9; i < text.length; i++) {
         const c = text[i]!;
-        if (q) { if (c === q) q = ''; }
-        else if (c === '"' || c === "'") q = c;
-        else if (c === '[') return -1; // an internal subset: declarations we do not read
+        if (q) {
+          if (c === q) q = '';
+        } else if (c === '"' || c === "'") q = c;
+        else if (c === '[')
+          return -1; // an internal subset: declarations we do not read
         else if (c === '>') break;
       }
       i = i < text.length ? i + 1 : -1;
@@ -266,8 +436,15 @@ function viewBoxNumbers(v: string | undefined): number[] | undefined {
 
 const ROOT_HANDLED: ReadonlySet<string> = new Set(['x', 'y', 'width', 'height', 'viewBox']);
 
-/** The inline form of an overlay at `href` (an SVG data: URL), its ids prefixed with `idPrefix`; undefined for other URLs. */
-export function inlineOverlay(href: string, idPrefix: string, warn: (message: string) => void): InlineOverlay | { readonly error: string } | undefined {
+/**
+ * The inline form of an overlay at `href` (an SVG data: URL), its ids prefixed with `idPrefix`; undefined for other
+ * URLs.
+ */
+export function inlineOverlay(
+  href: string,
+  idPrefix: string,
+  warn: (message: string) => void,
+): InlineOverlay | { readonly error: string } | undefined {
   const text = svgDataText(href);
   if (text === undefined) {
     // Raster data: URLs draw in any tool; a URL to load cannot be inlined by a synchronous renderer.
@@ -276,7 +453,8 @@ export function inlineOverlay(href: string, idPrefix: string, warn: (message: st
   }
   if (typeof text !== 'string') return text;
   const start = rootStart(text);
-  if (start < 0) return { error: 'its markup does not start with an <svg> element (or has a DOCTYPE with declarations)' };
+  if (start < 0)
+    return { error: 'its markup does not start with an <svg> element (or has a DOCTYPE with declarations)' };
   const problems = new ProblemList();
   const wrapper = parseXml(`<facedata>${text.slice(start)}</facedata>`, 'the overlay', problems);
   const roots = wrapper?.children ?? [];
@@ -286,7 +464,13 @@ export function inlineOverlay(href: string, idPrefix: string, warn: (message: st
   // What the reader left out and went on: said, except text (an inline overlay draws none, and
   // <title>, <style> and <text> hold it).
   const skipped = problems.kept.filter((p) => !p.message.startsWith('contains text'));
-  if (skipped.length) warn(`left out of the inline markup: ${skipped.slice(0, 3).map((p) => `<${p.element}> ${p.message}`).join('; ')}${skipped.length > 3 ? ` and ${skipped.length - 3} more` : ''}`);
+  if (skipped.length)
+    warn(
+      `left out of the inline markup: ${skipped
+        .slice(0, 3)
+        .map((p) => `<${p.element}> ${p.message}`)
+        .join('; ')}${skipped.length > 3 ? ` and ${skipped.length - 3} more` : ''}`,
+    );
   const ids = new Map<string, boolean>();
   collectIds(root, ids);
   const ctx: Context = { prefix: idPrefix, ids, dropped: new Set() };
@@ -294,12 +478,18 @@ export function inlineOverlay(href: string, idPrefix: string, warn: (message: st
   const kids = children(root, ctx);
   if (ctx.dropped.size) {
     const list = [...ctx.dropped];
-    warn(`left out of the inline markup (not allowed there): ${list.slice(0, 10).join(', ')}${list.length > 10 ? ` and ${list.length - 10} more` : ''}`);
+    warn(
+      `left out of the inline markup (not allowed there): ${list.slice(0, 10).join(', ')}${list.length > 10 ? ` and ${list.length - 10} more` : ''}`,
+    );
   }
   const vb = viewBoxNumbers(root.attrs.get('viewBox'));
   const width = userUnits(root.attrs.get('width')) ?? vb?.[2];
   const height = userUnits(root.attrs.get('height')) ?? vb?.[3];
-  const viewBox = vb ? vb.join(' ') : width !== undefined && height !== undefined ? `0 0 ${width} ${height}` : undefined;
+  const viewBox = vb
+    ? vb.join(' ')
+    : width !== undefined && height !== undefined
+      ? `0 0 ${width} ${height}`
+      : undefined;
   return { width, height, viewBox, attrs, children: kids };
 }
 
@@ -312,13 +502,23 @@ export function inlineOverlay(href: string, idPrefix: string, warn: (message: st
 export const inlineOverlayElement: OverlayInliner = (o, href, idPrefix, warn) => {
   const markup = inlineOverlay(href, idPrefix, warn);
   if (!markup) return undefined;
-  if ('error' in markup) { warn(`${markup.error}; not drawn`); return null; }
+  if ('error' in markup) {
+    warn(`${markup.error}; not drawn`);
+    return null;
+  }
   const ratio = markup.width !== undefined && markup.height !== undefined ? markup.width / markup.height : undefined;
-  const gw = o.width, gh = o.height;
+  const gw = o.width,
+    gh = o.height;
   const width = gw ?? (gh !== undefined && ratio !== undefined ? gh * ratio : markup.width);
   const height = gh ?? (gw !== undefined && ratio !== undefined ? gw / ratio : markup.height);
-  if (width === undefined || height === undefined) { warn('its size is unknown (no width and height in the Facedata or in its <svg>); drawn as an image'); return undefined; }
-  const attrs: Attr[] = [['width', formatNumber(width)], ['height', formatNumber(height)]];
+  if (width === undefined || height === undefined) {
+    warn('its size is unknown (no width and height in the Facedata or in its <svg>); drawn as an image');
+    return undefined;
+  }
+  const attrs: Attr[] = [
+    ['width', formatNumber(width)],
+    ['height', formatNumber(height)],
+  ];
   if (markup.viewBox !== undefined) attrs.push(['viewBox', markup.viewBox]);
   return { svg: el('svg', [...attrs, ...markup.attrs], [...markup.children]), size: { width, height } };
 };

@@ -36,7 +36,10 @@ export function formatNumber(v: number, decimals = 2): string {
   if (k === 100) return sign + whole + HUNDREDTHS[frac];
   if (frac === 0) return sign + whole;
   let digits = decimals;
-  while (frac % 10 === 0) { frac /= 10; digits--; }
+  while (frac % 10 === 0) {
+    frac /= 10;
+    digits--;
+  }
   const f = '' + frac;
   return sign + whole + (f.length < digits ? ZEROS[digits - f.length] : '.') + f;
 }
@@ -64,7 +67,19 @@ export class SVGPathBuilder implements PathSink {
   }
 
   bezierCurveTo(c1x: number, c1y: number, c2x: number, c2y: number, x: number, y: number): void {
-    this.d += 'C' + formatNumber(c1x) + ' ' + formatNumber(c1y) + ' ' + formatNumber(c2x) + ' ' + formatNumber(c2y) + ' ' + formatNumber(x) + ' ' + formatNumber(y);
+    this.d +=
+      'C' +
+      formatNumber(c1x) +
+      ' ' +
+      formatNumber(c1y) +
+      ' ' +
+      formatNumber(c2x) +
+      ' ' +
+      formatNumber(c2y) +
+      ' ' +
+      formatNumber(x) +
+      ' ' +
+      formatNumber(y);
   }
 
   closePath(): void {

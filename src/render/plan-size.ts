@@ -25,23 +25,32 @@ export const LINE_FLOOR = 1;
 
 const widths = new WeakMap<Face, Float64Array>();
 
-/** Per segment: the width the floor is measured against (a line's, a brush's widest), or -1 for a segment the floor leaves alone. */
+/**
+ * Per segment: the width the floor is measured against (a line's, a brush's widest), or -1 for a segment the floor
+ * leaves alone.
+ */
 function floorWidths(face: Face): Float64Array {
   let out = widths.get(face);
   if (out) return out;
-  const nodes = neutralFrame(face).nodes, faceWidth = faceBoundsOf(face).width;
+  const nodes = neutralFrame(face).nodes,
+    faceWidth = faceBoundsOf(face).width;
   // Each feature's size at rest: the larger side of its nodes' box.
   const box = face.features.map(() => [Infinity, -Infinity, Infinity, -Infinity]);
   for (const s of face.segments) {
     const b = box[s.feature]!;
     for (const n of s.nodes) {
-      const x = nodes[2 * n]!, y = nodes[2 * n + 1]!;
-      b[0] = Math.min(b[0]!, x); b[1] = Math.max(b[1]!, x); b[2] = Math.min(b[2]!, y); b[3] = Math.max(b[3]!, y);
+      const x = nodes[2 * n]!,
+        y = nodes[2 * n + 1]!;
+      b[0] = Math.min(b[0]!, x);
+      b[1] = Math.max(b[1]!, x);
+      b[2] = Math.min(b[2]!, y);
+      b[3] = Math.max(b[3]!, y);
     }
   }
   out = new Float64Array(face.segments.length);
   face.segments.forEach((s, i) => {
-    const b = box[s.feature]!, size = Math.max(b[1]! - b[0]!, b[3]! - b[2]!) / faceWidth;
+    const b = box[s.feature]!,
+      size = Math.max(b[1]! - b[0]!, b[3]! - b[2]!) / faceWidth;
     const kept = !s.keepSmall && (s.alphaMapping || size < 0.15 || (face.features[s.feature]!.filled && size < 0.2));
     out![i] = kept ? -1 : s.brush ? s.brush.maxWidth : s.width;
   });
@@ -49,12 +58,17 @@ function floorWidths(face: Face): Float64Array {
   return out;
 }
 
-/** The floor (device pixels) for a face drawn `px` device pixels wide: none from SMALL_FACE up, LINE_FLOOR from 96 down. */
+/**
+ * The floor (device pixels) for a face drawn `px` device pixels wide: none from SMALL_FACE up, LINE_FLOOR from 96 down.
+ */
 export function lineFloor(px: number): number {
   return LINE_FLOOR * Math.min(1, Math.max(0, (SMALL_FACE - px) / (SMALL_FACE - 96)));
 }
 
-/** How much wider (face units) to draw segment s at k device pixels per unit: 0 when it carries as it is (or k is not known). */
+/**
+ * How much wider (face units) to draw segment s at k device pixels per unit: 0 when it carries as it is (or k is not
+ * known).
+ */
 export function lineBoost(face: Face, s: number, k: number): number {
   const w = floorWidths(face)[s]!;
   const b = w < 0 || !(k > 0) ? 0 : lineFloor(k * faceBoundsOf(face).width) / k - w;
@@ -65,7 +79,9 @@ export function lineBoost(face: Face, s: number, k: number): number {
 export function boostedPaint(paint: Paint, boost: number): Paint {
   if (boost === 0) return paint;
   if (paint.stroke) return { ...paint, stroke: { ...paint.stroke, thickness: paint.stroke.thickness + boost } };
-  return paint.fill ? { ...paint, stroke: { color: paint.fill.color, alpha: paint.fill.alpha, thickness: boost } } : paint;
+  return paint.fill
+    ? { ...paint, stroke: { color: paint.fill.color, alpha: paint.fill.alpha, thickness: boost } }
+    : paint;
 }
 
 /** The paint of each segment of a face shown `pixelWidth` device pixels wide (buildScene's paintOf). */
@@ -79,8 +95,15 @@ export function sizedPaints(face: Face, pixelWidth: number): (segment: SegmentPl
  * each segment entry gets its paint's attributes for that size (kept for a path made later)
  * and `repaint` sets them on its path.
  */
-export function sizeEntries(face: Face, pixelWidth: number, ctx: PaintContext, entries: readonly { readonly dyn: Dyn; readonly el: Element | null; paint?: Attr[] }[], repaint: (el: Element, attrs: readonly Attr[]) => void): void {
-  const plans: SegmentPlan[] = [], paintOf = sizedPaints(face, pixelWidth);
+export function sizeEntries(
+  face: Face,
+  pixelWidth: number,
+  ctx: PaintContext,
+  entries: readonly { readonly dyn: Dyn; readonly el: Element | null; paint?: Attr[] }[],
+  repaint: (el: Element, attrs: readonly Attr[]) => void,
+): void {
+  const plans: SegmentPlan[] = [],
+    paintOf = sizedPaints(face, pixelWidth);
   for (const f of facePlan(face).features) for (const p of f.segments) plans[p.segment] = p;
   for (const en of entries) {
     const d = en.dyn;

@@ -93,12 +93,16 @@ function buildPlan(face: Face): FacePlan {
       mirrored: f.mirrored,
       clipped: f.filled,
       fills: f.fills.map((k) => ({ fill: k, commands: face.fills[k]!.commands })),
-      segments: !f.stroked ? [] : f.segments.map((s): SegmentPlan => {
-        const { id, brush, color, width } = face.segments[s]!;
-        // A brush is a filled outline (non-zero), a line a stroke; the segment's opacity is the frame's.
-        const paint: Paint = brush ? { fill: { color: brush.color, alpha: 1 } } : { stroke: { color, alpha: 1, thickness: width } };
-        return { segment: s, id, brush: !!brush, paint };
-      }),
+      segments: !f.stroked
+        ? []
+        : f.segments.map((s): SegmentPlan => {
+            const { id, brush, color, width } = face.segments[s]!;
+            // A brush is a filled outline (non-zero), a line a stroke; the segment's opacity is the frame's.
+            const paint: Paint = brush
+              ? { fill: { color: brush.color, alpha: 1 } }
+              : { stroke: { color, alpha: 1, thickness: width } };
+            return { segment: s, id, brush: !!brush, paint };
+          }),
     };
   });
   const overlays = face.overlays.map((o): OverlayPlan => ({

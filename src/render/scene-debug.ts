@@ -24,15 +24,37 @@ export function debugElement(scene: Scene): SceneElement {
       const cm = face.muscles[mi]!;
       const d = new SVGPathBuilder();
       writeCurvePath(d, cm.type, cm.points);
-      children.push(el('path', [['data-muscle', cm.id], ['fill', 'none'], ['d', d.toString()]]));
-      children.push(el('circle', [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], paint('fill', g.color, ctx)], [], { dyn: { kind: 'tension', muscle: mi } }));
+      children.push(
+        el('path', [
+          ['data-muscle', cm.id],
+          ['fill', 'none'],
+          ['d', d.toString()],
+        ]),
+      );
+      children.push(
+        el(
+          'circle',
+          [['r', formatNumber(Math.max(dot * 1.5, g.width))], ['stroke', 'none'], paint('fill', g.color, ctx)],
+          [],
+          { dyn: { kind: 'tension', muscle: mi } },
+        ),
+      );
     }
     const attrs: Attr[] = [['class', 'grimace-muscle-group'], ['data-group', g.id], paint('stroke', g.color, ctx)];
     lineAttrs(g.width, attrs);
     if (g.alpha < 1) attrs.push(['opacity', formatNumber(Math.max(0, g.alpha), 3)]);
     return el('g', attrs, children, { debugOnly: !g.visible });
   });
-  const nodes = el('path', [['class', 'grimace-nodes'], ['fill', '#e0218a'], ['stroke', 'none']], [], { dyn: { kind: 'nodes', radius: dot }, debugOnly: true });
+  const nodes = el(
+    'path',
+    [
+      ['class', 'grimace-nodes'],
+      ['fill', '#e0218a'],
+      ['stroke', 'none'],
+    ],
+    [],
+    { dyn: { kind: 'nodes', radius: dot }, debugOnly: true },
+  );
   return el('g', [['class', 'grimace-debug']], [...groups, nodes]);
 }
 

@@ -34,7 +34,8 @@ export function neutralFrame(face: Face): Frame {
 }
 
 const pts = new Float64Array(8);
-const upper = new Float64Array(8), lower = new Float64Array(8);
+const upper = new Float64Array(8),
+  lower = new Float64Array(8);
 
 /** The drawn control points of segment s (a joiner: its cubic R0..R3) into `out`; returns the curve type. */
 export function segmentCurve(face: Face, s: number, nodes: Float64Array, out: Float64Array): CurveType {
@@ -70,28 +71,43 @@ export function writeSymmetricBrush(sink: PathSink, face: Face, s: number, nodes
   writeBrushOutline(sink, outline, -1);
 }
 /** The outline last written (into `upper`, `lower`), reused so a frame allocates nothing. */
-const outline: { type: CurveType; readonly upper: Float64Array; readonly lower: Float64Array } = { type: 'line', upper, lower };
-const MIRROR_AXIS = { mirrorAxis: true }, NO_AXIS = { mirrorAxis: false };
+const outline: { type: CurveType; readonly upper: Float64Array; readonly lower: Float64Array } = {
+  type: 'line',
+  upper,
+  lower,
+};
+const MIRROR_AXIS = { mirrorAxis: true },
+  NO_AXIS = { mirrorAxis: false };
 
 /**
  * A feature's closed outline: its segments in order, each joined to the previous one's end by
  * a line when they do not meet, closed back to the start. Mirrored: the mirror half follows,
  * traversed backwards so it winds the same way.
  */
-export function writeFeatureOutline(sink: PathSink, face: Face, feature: number, frame: Frame, mirrored: boolean): void {
+export function writeFeatureOutline(
+  sink: PathSink,
+  face: Face,
+  feature: number,
+  frame: Frame,
+  mirrored: boolean,
+): void {
   writeChain(sink, face, feature, frame.nodes, false);
   if (mirrored) writeChain(sink, face, feature, frame.mirrorNodes, true);
 }
 
 function writeChain(sink: PathSink, face: Face, feature: number, nodes: Float64Array, reverse: boolean): void {
   const segs = face.features[feature]!.segments;
-  let first = true, cx = 0, cy = 0;
+  let first = true,
+    cx = 0,
+    cy = 0;
   for (let k = 0; k < segs.length; k++) {
     const s = segs[reverse ? segs.length - 1 - k : k]!;
     const type = segmentCurve(face, s, nodes, pts);
     const last = CURVE_POINTS[type] - 1;
-    const a = reverse ? last : 0, b = reverse ? 0 : last;
-    const ax = pts[2 * a]!, ay = pts[2 * a + 1]!;
+    const a = reverse ? last : 0,
+      b = reverse ? 0 : last;
+    const ax = pts[2 * a]!,
+      ay = pts[2 * a + 1]!;
     if (first) sink.moveTo(ax, ay);
     else if (Math.abs(ax - cx) > 1e-6 || Math.abs(ay - cy) > 1e-6) sink.lineTo(ax, ay);
     writeCurve(sink, type, pts, 1, reverse);
@@ -118,8 +134,9 @@ export function segmentHalves(frame: Frame, s: number, mirrored: boolean): numbe
   let h = o > 0 ? HALF : 0;
   if (mirrored) {
     const m = frame.mirrorOpacities[s]!;
-    if (m === o) { if (h) h |= TOGETHER; }
-    else if (m > 0) h |= MIRROR_APART;
+    if (m === o) {
+      if (h) h |= TOGETHER;
+    } else if (m > 0) h |= MIRROR_APART;
   }
   return h;
 }
@@ -128,7 +145,16 @@ export function segmentHalves(frame: Frame, s: number, mirrored: boolean): numbe
  * Segment s's path for `frame` into the sink: with `apart` false, its half (and its mirror
  * half when `halves` has TOGETHER); with `apart` true, the mirror half alone.
  */
-export function writeSegment(sink: PathSink, face: Face, frame: Frame, s: number, brush: boolean, mirrored: boolean, halves: number, apart: boolean): void {
+export function writeSegment(
+  sink: PathSink,
+  face: Face,
+  frame: Frame,
+  s: number,
+  brush: boolean,
+  mirrored: boolean,
+  halves: number,
+  apart: boolean,
+): void {
   if (apart) writeHalf(sink, face, s, frame.mirrorNodes, brush, true);
   else if (halves & TOGETHER && frame.symmetric && brush) writeSymmetricBrush(sink, face, s, frame.nodes);
   else {
@@ -138,7 +164,14 @@ export function writeSegment(sink: PathSink, face: Face, frame: Frame, s: number
 }
 
 /** One half of a segment (`nodes`: the frame's nodes, or its mirror nodes) into the sink. */
-function writeHalf(sink: PathSink, face: Face, s: number, nodes: Float64Array, brush: boolean, mirrored: boolean): void {
+function writeHalf(
+  sink: PathSink,
+  face: Face,
+  s: number,
+  nodes: Float64Array,
+  brush: boolean,
+  mirrored: boolean,
+): void {
   if (brush) writeSegmentBrush(sink, face, s, nodes, mirrored);
   else writeSegmentStroke(sink, face, s, nodes);
 }
@@ -156,7 +189,10 @@ export function faceBounds(face: Face): Bounds {
 
 /** faceBounds without the check, for the renderers (their callers checked the face). */
 export function faceBoundsOf(face: Face): Bounds {
-  let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    y0 = Infinity,
+    x1 = -Infinity,
+    y1 = -Infinity;
   const add = (x: number, y: number): void => {
     if (!Number.isFinite(x) || !Number.isFinite(y)) return;
     if (x < x0) x0 = x;

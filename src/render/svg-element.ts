@@ -7,7 +7,10 @@ import { type Attr, mergeStyles } from './color.js';
 import type { OverlaySource } from './url.js';
 
 export type Dyn =
-  /** A stroked or brush segment (in a mirrored feature, with the mirror half while both share an opacity): `d` and `opacity`; not drawn at opacity 0. */
+  /**
+   * A stroked or brush segment (in a mirrored feature, with the mirror half while both share an opacity): `d` and
+   * `opacity`; not drawn at opacity 0.
+   */
   | { readonly kind: 'segment'; readonly segment: number; readonly brush: boolean; readonly mirrored: boolean }
   /** A mirrored segment's mirror half, drawn on its own only while its opacity differs from its half's. */
   | { readonly kind: 'mirror'; readonly segment: number; readonly brush: boolean }
@@ -35,7 +38,12 @@ export interface SceneElement {
 }
 
 /** A scene element; its `style` attributes joined into one. */
-export const el = (tag: string, attrs: Attr[], children: SceneElement[] = [], extra: Partial<SceneElement> = {}): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
+export const el = (
+  tag: string,
+  attrs: Attr[],
+  children: SceneElement[] = [],
+  extra: Partial<SceneElement> = {},
+): SceneElement => ({ tag, attrs: mergeStyles(attrs), children, ...extra });
 
 /** What a Dyn gives for one frame. Fields not applicable to the Dyn's kind are null. */
 export interface DynValues {

@@ -29,7 +29,10 @@ export interface SceneOptions {
    * `theme` option; the live renderer themes through CSS instead).
    */
   readonly themeValues?: ReadonlyMap<string, string>;
-  /** Prefix of the scene's ids: clip paths, filters, an inline overlay's own (letters, digits, '-', '_'; default 'g'; renderSVG's default is one per call). */
+  /**
+   * Prefix of the scene's ids: clip paths, filters, an inline overlay's own (letters, digits, '-', '_'; default 'g';
+   * renderSVG's default is one per call).
+   */
   readonly idPrefix?: string;
   /** Receives what was left out: unsafe overlay URLs, bad theme values. */
   readonly onWarning?: (message: string) => void;
@@ -65,7 +68,9 @@ function opacityText(o: number): string | null {
   return opacity === '1' ? null : opacity;
 }
 
-/** Computes the dynamic attributes of `dyn` for `frame` into `out` (debug kinds: evaluateDebugDyn in scene-debug.ts). */
+/**
+ * Computes the dynamic attributes of `dyn` for `frame` into `out` (debug kinds: evaluateDebugDyn in scene-debug.ts).
+ */
 export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues = createDynValues()): DynValues {
   out.visible = true;
   out.d = out.opacity = out.transform = null;
@@ -75,7 +80,10 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
       const apart = dyn.kind === 'mirror';
       const mirrored = apart || dyn.mirrored;
       const halves = segmentHalves(frame, dyn.segment, mirrored);
-      if (!(halves & (apart ? MIRROR_APART : 1))) { out.visible = false; break; }
+      if (!(halves & (apart ? MIRROR_APART : 1))) {
+        out.visible = false;
+        break;
+      }
       out.opacity = opacityText((apart ? frame.mirrorOpacities : frame.opacities)[dyn.segment]!);
       builder.reset();
       writeSegment(builder, face, frame, dyn.segment, dyn.brush, mirrored, halves, apart);
@@ -88,7 +96,12 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
       out.d = builder.toString();
       break;
     case 'fill':
-      out.transform = 'translate(' + formatNumber(frame.fillOffsets[2 * dyn.fill]!) + ',' + formatNumber(frame.fillOffsets[2 * dyn.fill + 1]!) + ')';
+      out.transform =
+        'translate(' +
+        formatNumber(frame.fillOffsets[2 * dyn.fill]!) +
+        ',' +
+        formatNumber(frame.fillOffsets[2 * dyn.fill + 1]!) +
+        ')';
       break;
   }
   return out;
@@ -104,7 +117,10 @@ export function evaluateDyn(face: Face, frame: Frame, dyn: Dyn, out: DynValues =
  */
 export function buildScene(face: Face, options: SceneOptions = {}, inline?: OverlayInliner): Scene {
   const prefix = options.idPrefix ?? 'g';
-  if (typeof prefix !== 'string' || !ID_PREFIX.test(prefix)) throw new TypeError(`idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`);
+  if (typeof prefix !== 'string' || !ID_PREFIX.test(prefix))
+    throw new TypeError(
+      `idPrefix must start with a letter or '_' and hold only letters, digits, '-' and '_'; got ${JSON.stringify(prefix)}`,
+    );
   const ctx: PaintContext = { mode: options.colorMode ?? 'resolved', theme: options.themeValues ?? new Map() };
   const plan = facePlan(face);
   const defs: SceneElement[] = [];
@@ -112,20 +128,62 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
   const features = plan.features.map((f) => {
     const children: SceneElement[] = [];
     if (f.fills.length > 0) {
-      const fills = f.fills.map((fill) => el('g', [['data-fill', String(fill.fill)]], fillShapes(fill.commands, () => new SVGPathBuilder()).map((sh) =>
-        el('path', [...paintAttrs(sh.paint, ctx), ['d', sh.path.toString()]])), { dyn: { kind: 'fill', fill: fill.fill } }));
+      const fills = f.fills.map((fill) =>
+        el(
+          'g',
+          [['data-fill', String(fill.fill)]],
+          fillShapes(fill.commands, () => new SVGPathBuilder()).map((sh) =>
+            el('path', [...paintAttrs(sh.paint, ctx), ['d', sh.path.toString()]]),
+          ),
+          { dyn: { kind: 'fill', fill: fill.fill } },
+        ),
+      );
       if (f.clipped) {
         const id = `${prefix}-clip-${f.feature}`;
-        children.push(el('clipPath', [['id', id]], [el('path', [], [], { dyn: { kind: 'outline', feature: f.feature, mirrored: f.mirrored } })]));
-        children.push(el('g', [['class', 'grimace-fills'], ['clip-path', `url(#${id})`]], fills));
+        children.push(
+          el(
+            'clipPath',
+            [['id', id]],
+            [el('path', [], [], { dyn: { kind: 'outline', feature: f.feature, mirrored: f.mirrored } })],
+          ),
+        );
+        children.push(
+          el(
+            'g',
+            [
+              ['class', 'grimace-fills'],
+              ['clip-path', `url(#${id})`],
+            ],
+            fills,
+          ),
+        );
       } else children.push(el('g', [['class', 'grimace-fills']], fills));
     }
     for (const s of f.segments) {
-      const attrs: Attr[] = [['class', s.brush ? 'grimace-segment grimace-brush' : 'grimace-segment'], ['data-segment', s.id], ...paintAttrs(options.paintOf?.(s) ?? s.paint, ctx)];
-      children.push(el('path', attrs, [], { dyn: { kind: 'segment', segment: s.segment, brush: s.brush, mirrored: f.mirrored } }));
-      if (f.mirrored) children.push(el('path', [...attrs, ['data-half', 'mirror']], [], { dyn: { kind: 'mirror', segment: s.segment, brush: s.brush }, lazy: true }));
+      const attrs: Attr[] = [
+        ['class', s.brush ? 'grimace-segment grimace-brush' : 'grimace-segment'],
+        ['data-segment', s.id],
+        ...paintAttrs(options.paintOf?.(s) ?? s.paint, ctx),
+      ];
+      children.push(
+        el('path', attrs, [], { dyn: { kind: 'segment', segment: s.segment, brush: s.brush, mirrored: f.mirrored } }),
+      );
+      if (f.mirrored)
+        children.push(
+          el('path', [...attrs, ['data-half', 'mirror']], [], {
+            dyn: { kind: 'mirror', segment: s.segment, brush: s.brush },
+            lazy: true,
+          }),
+        );
     }
-    return el('g', [['class', 'grimace-feature'], ['data-feature', String(f.feature)]], children);
+    return el(
+      'g',
+      [
+        ['class', 'grimace-feature'],
+        ['data-feature', String(f.feature)],
+      ],
+      children,
+    );
   });
 
   let tints = 0;
@@ -133,11 +191,17 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
   plan.overlays.forEach((o, k) => {
     const src = o.source;
     const warn = (m: string): void => options.onWarning?.(`overlay "${o.id}": ${m}`);
-    if ('error' in src) { warn(`${src.error}; not drawn`); return; }
+    if ('error' in src) {
+      warn(`${src.error}; not drawn`);
+      return;
+    }
     const drawn = inline?.(o, src.href, `${prefix}-overlay${k}-`, warn);
     if (drawn === null) return;
     // Placed, faded and tinted the same way, as an image or as inline markup.
-    const attrs: Attr[] = [['class', 'grimace-overlay'], ['data-overlay', o.id]];
+    const attrs: Attr[] = [
+      ['class', 'grimace-overlay'],
+      ['data-overlay', o.id],
+    ];
     if (!drawn) {
       attrs.push(['href', src.href]);
       // An URL written without extension is tried as .svg, then as this (live renderer, capture).
@@ -145,7 +209,10 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
       if (o.width !== undefined) attrs.push(['width', formatNumber(o.width)]);
       if (o.height !== undefined) attrs.push(['height', formatNumber(o.height)]);
     }
-    attrs.push(['transform', `translate(${formatNumber(o.x)},${formatNumber(o.y)}) scale(${formatNumber(o.scale, 4)})`]);
+    attrs.push([
+      'transform',
+      `translate(${formatNumber(o.x)},${formatNumber(o.y)}) scale(${formatNumber(o.scale, 4)})`,
+    ]);
     if (o.alpha < 1) attrs.push(['opacity', formatNumber(o.alpha, 3)]);
     if (o.tint) {
       const id = `${prefix}-tint-${tints++}`;
@@ -169,12 +236,40 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
  * channel by channel on premultiplied values (arithmetic k1 = 1), so the result is
  * (S·C, α). The colour is themable (flood-color accepts var() in a style declaration).
  */
-function tintFilter(id: string, color: Color, ctx: PaintContext, size?: { readonly width: number; readonly height: number }): SceneElement {
+function tintFilter(
+  id: string,
+  color: Color,
+  ctx: PaintContext,
+  size?: { readonly width: number; readonly height: number },
+): SceneElement {
   const region: Attr[] = size
-    ? [['filterUnits', 'userSpaceOnUse'], ['x', '0'], ['y', '0'], ['width', formatNumber(size.width)], ['height', formatNumber(size.height)]]
-    : [['x', '0'], ['y', '0'], ['width', '1'], ['height', '1']];
-  return el('filter', [['id', id], ...region, ['color-interpolation-filters', 'sRGB']], [
-    el('feFlood', [paint('flood-color', color, ctx), ['result', 'tint']]),
-    el('feComposite', [['in', 'SourceGraphic'], ['in2', 'tint'], ['operator', 'arithmetic'], ['k1', '1'], ['k2', '0'], ['k3', '0'], ['k4', '0']]),
-  ]);
+    ? [
+        ['filterUnits', 'userSpaceOnUse'],
+        ['x', '0'],
+        ['y', '0'],
+        ['width', formatNumber(size.width)],
+        ['height', formatNumber(size.height)],
+      ]
+    : [
+        ['x', '0'],
+        ['y', '0'],
+        ['width', '1'],
+        ['height', '1'],
+      ];
+  return el(
+    'filter',
+    [['id', id], ...region, ['color-interpolation-filters', 'sRGB']],
+    [
+      el('feFlood', [paint('flood-color', color, ctx), ['result', 'tint']]),
+      el('feComposite', [
+        ['in', 'SourceGraphic'],
+        ['in2', 'tint'],
+        ['operator', 'arithmetic'],
+        ['k1', '1'],
+        ['k2', '0'],
+        ['k3', '0'],
+        ['k4', '0'],
+      ]),
+    ],
+  );
 }

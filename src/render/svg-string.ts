@@ -2,7 +2,17 @@
 // (or a precomputed Frame). Works in Node with no DOM; same input and idPrefix → same bytes.
 import type { EmotionSet, EvaluateOptions, Face, Frame } from '../core/types.js';
 import { checkEvaluateOptions } from '../core/evaluate.js';
-import { UNWRITABLE, checkFace, checkField, checkFrame, fail, isBoolean, isFunction, isObject, isString } from '../core/check.js';
+import {
+  UNWRITABLE,
+  checkFace,
+  checkField,
+  checkFrame,
+  fail,
+  isBoolean,
+  isFunction,
+  isObject,
+  isString,
+} from '../core/check.js';
 import { compileTheme } from './color.js';
 import type { OverlayInliner } from './overlay-inline.js';
 import { formatNumber } from './path.js';
@@ -14,7 +24,10 @@ import { debugElement, evaluateDebugDyn, isDebugDyn } from './scene-debug.js';
 
 /** Options of `renderSVG` and `renderSVGFrame` (all optional). */
 export interface RenderOptions extends Omit<SceneOptions, 'themeValues' | 'idPrefix'>, EvaluateOptions {
-  /** Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only (others are reported and left out). */
+  /**
+   * Values for themable colour slots, e.g. { skin: '#e0ac69' }: plain CSS colours only (others are reported and left
+   * out).
+   */
   readonly theme?: Readonly<Record<string, string>>;
   /**
    * The document's width/height attributes (user units or CSS lengths like '300px'). Both
@@ -70,7 +83,8 @@ export function escapeXml(s: string): string {
 // is \d+ and the character after a run of digits decides the branch ('.', a unit letter or the
 // end), so a failing match gives back at most one run of digits once: linear.
 const LENGTH = /^(\d+(?:\.\d+)?|\.\d+)(px|em|rem|%|pt|cm|mm|in|vw|vh)?$/;
-const isLength = (v: unknown): boolean => (typeof v === 'number' && Number.isFinite(v) && v > 0) || (typeof v === 'string' && LENGTH.test(v));
+const isLength = (v: unknown): boolean =>
+  (typeof v === 'number' && Number.isFinite(v) && v > 0) || (typeof v === 'string' && LENGTH.test(v));
 const LENGTH_RULE = "a positive number or a CSS length like '300px'";
 
 /**
@@ -78,9 +92,16 @@ const LENGTH_RULE = "a positive number or a CSS length like '300px'";
  * given, the other in the bounds' aspect ratio, in its unit (undefined for a percentage alone,
  * which is of the other axis); neither, the bounds' size.
  */
-export function documentSize(b: Bounds, width?: number | string, height?: number | string): { readonly width?: string; readonly height?: string } {
+export function documentSize(
+  b: Bounds,
+  width?: number | string,
+  height?: number | string,
+): { readonly width?: string; readonly height?: string } {
   const fn = 'renderScene(scene, frame, options)';
-  for (const [name, v] of [['width', width], ['height', height]] as const) {
+  for (const [name, v] of [
+    ['width', width],
+    ['height', height],
+  ] as const) {
     if (v !== undefined && !isLength(v)) fail(fn, `options.${name}`, LENGTH_RULE, v);
   }
   const text = (v: number | string): string => (typeof v === 'number' ? formatNumber(v) : v);
@@ -101,7 +122,10 @@ const isOverlayMode = (v: unknown): boolean => v === 'image' || v === 'inline';
 const isPositive = (v: unknown): boolean => typeof v === 'number' && Number.isFinite(v) && v > 0;
 const isIdPrefix = (v: unknown): boolean => typeof v === 'string' && ID_PREFIX.test(v);
 
-/** The render options, checked: fields of the right types (theme values are checked by compileTheme, which reports and drops bad ones). */
+/**
+ * The render options, checked: fields of the right types (theme values are checked by compileTheme, which reports and
+ * drops bad ones).
+ */
 export function checkRenderOptions(fn: string, options: RenderOptions | undefined): number {
   const k = checkEvaluateOptions(fn, options);
   const o = options as Readonly<Record<string, unknown>> | undefined;
@@ -111,7 +135,13 @@ export function checkRenderOptions(fn: string, options: RenderOptions | undefine
   checkField(fn, o, 'debug', isBoolean, 'true or false');
   checkField(fn, o, 'theme', isObject, "an object of colours like { skin: '#c08a5b' }");
   checkField(fn, o, 'colorMode', isColorMode, "'resolved' or 'css'");
-  checkField(fn, o, 'idPrefix', isIdPrefix, "a string that starts with a letter or '_' and holds only letters, digits, '-' and '_'");
+  checkField(
+    fn,
+    o,
+    'idPrefix',
+    isIdPrefix,
+    "a string that starts with a letter or '_' and holds only letters, digits, '-' and '_'",
+  );
   checkField(fn, o, 'onWarning', isFunction, 'a function (message: string) => void');
   checkField(fn, o, 'overlays', isOverlayMode, "'image' or 'inline'");
   checkField(fn, o, 'pixelWidth', isPositive, 'a positive number of device pixels');
@@ -119,7 +149,11 @@ export function checkRenderOptions(fn: string, options: RenderOptions | undefine
 }
 
 /** The scene with its debug drawing (last, on top of everything). */
-export function buildDebugScene(face: Face, options: SceneOptions = {}, inline?: Parameters<typeof buildScene>[2]): Scene {
+export function buildDebugScene(
+  face: Face,
+  options: SceneOptions = {},
+  inline?: Parameters<typeof buildScene>[2],
+): Scene {
   const scene = buildScene(face, options, inline);
   return { ...scene, elements: [...scene.elements, debugElement(scene)] };
 }
@@ -145,11 +179,23 @@ export function renderFrameDocument(face: Face, frame: Frame, options: RenderOpt
   const themeValues = theme.values;
   const idPrefix = options.idPrefix ?? `grimace-svg${++documents}`;
   const paintOf = options.pixelWidth ? sizedPaints(face, options.pixelWidth) : undefined;
-  return renderScene(buildDebugScene(face, { ...options, themeValues, idPrefix, paintOf }, options.overlays === 'inline' ? inline : undefined), frame, options);
+  return renderScene(
+    buildDebugScene(
+      face,
+      { ...options, themeValues, idPrefix, paintOf },
+      options.overlays === 'inline' ? inline : undefined,
+    ),
+    frame,
+    options,
+  );
 }
 
 /** A built scene (with its debug drawing: buildDebugScene) for a frame as a standalone SVG document. */
-export function renderScene(scene: Scene, frame: Frame, options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {}): string {
+export function renderScene(
+  scene: Scene,
+  frame: Frame,
+  options: Pick<RenderOptions, 'width' | 'height' | 'debug' | 'title'> = {},
+): string {
   const b = scene.bounds;
   const size = documentSize(b, options.width, options.height);
   let out = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${viewBoxOf(b)}"`;

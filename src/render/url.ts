@@ -14,7 +14,10 @@ export interface OverlaySource {
   readonly fallback?: string;
 }
 
-/** Whether the URL's last path segment has an extension (`hair.png`, not `hair` or `v1.0/hair`); a data: URL (any case: `DATA:`) needs none. */
+/**
+ * Whether the URL's last path segment has an extension (`hair.png`, not `hair` or `v1.0/hair`); a data: URL (any case:
+ * `DATA:`) needs none.
+ */
 export function hasExtension(url: string): boolean {
   if (urlScheme(url) === 'data') return true;
   const cut = url.search(/[?#]/); // one character class: linear
@@ -32,7 +35,9 @@ function withExtension(url: string, ext: string): string {
 export function overlaySource(url: string, baseUrl?: string): OverlaySource | { readonly error: string } {
   const resolved = resolveUrl(url, baseUrl);
   if (!isAllowedImageUrl(resolved)) {
-    return { error: `overlay URL ${JSON.stringify(resolved.length > 60 ? resolved.slice(0, 60) + '…' : resolved)} is not allowed (${ALLOWED_IMAGE_URLS})` };
+    return {
+      error: `overlay URL ${JSON.stringify(resolved.length > 60 ? resolved.slice(0, 60) + '…' : resolved)} is not allowed (${ALLOWED_IMAGE_URLS})`,
+    };
   }
   if (hasExtension(resolved)) return { href: resolved };
   return { href: withExtension(resolved, '.svg'), fallback: withExtension(resolved, '.png') };

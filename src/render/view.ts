@@ -8,7 +8,9 @@ export interface FaceView {
   readonly element: SVGSVGElement | HTMLCanvasElement;
   /** The face's bounds, in face units. */
   readonly bounds: Bounds;
-  /** Draws the frame. `fading`: a fade is running, so a frame is unlikely to repeat (a view may skip its frame cache). */
+  /**
+   * Draws the frame. `fading`: a fade is running, so a frame is unlikely to repeat (a view may skip its frame cache).
+   */
   update(frame: Frame, fading?: boolean): void;
   /** Shows or hides the debug drawing, where the medium has one. */
   setDebug(on: boolean): void;

@@ -27,13 +27,23 @@ export interface AudioMouthOptions {
 /** What createAudioMouth makes: one update per frame, and a reset for a new sound. */
 export interface AudioMouth {
   /** The weights (VISEMES order, summing to 1) after `dtSeconds` more of this spectrum, written into `out`. */
-  update(frequencyDb: Float32Array | Float64Array, sampleRate: number, dtSeconds: number, out: Float64Array): Float64Array;
+  update(
+    frequencyDb: Float32Array | Float64Array,
+    sampleRate: number,
+    dtSeconds: number,
+    out: Float64Array,
+  ): Float64Array;
   /** Closes the mouth at once, as before any sound. */
   reset(): void;
 }
 
 /** The defaults of AudioMouthOptions. */
-export const AUDIO_MOUTH_DEFAULTS: Required<AudioMouthOptions> = Object.freeze({ floorDb: -65, fullDb: -20, attack: 0.05, release: 0.15 });
+export const AUDIO_MOUTH_DEFAULTS: Required<AudioMouthOptions> = Object.freeze({
+  floorDb: -65,
+  fullDb: -20,
+  attack: 0.05,
+  release: 0.15,
+});
 
 /** The bands, in Hz: the speech band for loudness, and the low and high bands whose ratio gives the shape. */
 export const AUDIO_BANDS = Object.freeze({ speech: [100, 4000], low: [100, 1000], high: [1500, 4000] } as const);
@@ -47,38 +57,60 @@ export const AUDIO_SHAPE = Object.freeze({ pivotDb: -25, spanDb: 10, seconds: 0.
 /** Below this smoothed openness the mouth is shut (sil 1): the exponential release ends exactly. */
 const SHUT = 0.02;
 const WHO = 'audioMouth.update(frequencyDb, sampleRate, dtSeconds, out)';
-const I = { sil: visemeIndex('sil'), aa: visemeIndex('aa'), E: visemeIndex('E'), ih: visemeIndex('ih'), oh: visemeIndex('oh'), ou: visemeIndex('ou') };
+const I = {
+  sil: visemeIndex('sil'),
+  aa: visemeIndex('aa'),
+  E: visemeIndex('E'),
+  ih: visemeIndex('ih'),
+  oh: visemeIndex('oh'),
+  ou: visemeIndex('ou'),
+};
 
 /** Makes an audio mouth (closed until sound comes). */
 export function createAudioMouth(options: AudioMouthOptions = {}): AudioMouth {
   const o = { ...AUDIO_MOUTH_DEFAULTS, ...options };
   for (const key of ['floorDb', 'fullDb', 'attack', 'release'] as const) {
-    if (typeof o[key] !== 'number' || !Number.isFinite(o[key])) throw new RangeError(`createAudioMouth(options): options.${key} must be a finite number, not ${String(o[key])}`);
+    if (typeof o[key] !== 'number' || !Number.isFinite(o[key]))
+      throw new RangeError(`createAudioMouth(options): options.${key} must be a finite number, not ${String(o[key])}`);
   }
-  if (!(o.fullDb > o.floorDb)) throw new RangeError(`createAudioMouth(options): options.fullDb (${o.fullDb}) must be above options.floorDb (${o.floorDb})`);
-  if (!(o.attack > 0 && o.release > 0)) throw new RangeError('createAudioMouth(options): options.attack and options.release must be > 0 seconds');
+  if (!(o.fullDb > o.floorDb))
+    throw new RangeError(
+      `createAudioMouth(options): options.fullDb (${o.fullDb}) must be above options.floorDb (${o.floorDb})`,
+    );
+  if (!(o.attack > 0 && o.release > 0))
+    throw new RangeError('createAudioMouth(options): options.attack and options.release must be > 0 seconds');
   // exponential time constants: 95% of the way in `attack`; from 1 down to SHUT in `release`
-  const tauOpen = o.attack / 3, tauClose = o.release / Math.log(1 / SHUT);
+  const tauOpen = o.attack / 3,
+    tauClose = o.release / Math.log(1 / SHUT);
 
-  let open = 0, shape = 0; // smoothed openness (0…1) and roundness (−1 wide … 1 round)
+  let open = 0,
+    shape = 0; // smoothed openness (0…1) and roundness (−1 wide … 1 round)
 
   return {
     update(frequencyDb, sampleRate, dtSeconds, out) {
       if (!(frequencyDb instanceof Float32Array || frequencyDb instanceof Float64Array)) {
-        throw new TypeError(`${WHO}: frequencyDb must be a Float32Array from AnalyserNode.getFloatFrequencyData, not ${frequencyDb === null ? 'null' : typeof frequencyDb}`);
+        throw new TypeError(
+          `${WHO}: frequencyDb must be a Float32Array from AnalyserNode.getFloatFrequencyData, not ${frequencyDb === null ? 'null' : typeof frequencyDb}`,
+        );
       }
-      if (typeof sampleRate !== 'number' || !(sampleRate > 0) || sampleRate === Infinity) throw new RangeError(`${WHO}: sampleRate must be a number of Hz > 0, not ${String(sampleRate)}`);
-      if (typeof dtSeconds !== 'number' || !(dtSeconds >= 0) || dtSeconds === Infinity) throw new RangeError(`${WHO}: dtSeconds must be a number of seconds ≥ 0, not ${String(dtSeconds)}`);
+      if (typeof sampleRate !== 'number' || !(sampleRate > 0) || sampleRate === Infinity)
+        throw new RangeError(`${WHO}: sampleRate must be a number of Hz > 0, not ${String(sampleRate)}`);
+      if (typeof dtSeconds !== 'number' || !(dtSeconds >= 0) || dtSeconds === Infinity)
+        throw new RangeError(`${WHO}: dtSeconds must be a number of seconds ≥ 0, not ${String(dtSeconds)}`);
       checkArray(WHO, 'out', out, VISEMES.length, 'one weight per viseme, in VISEMES order');
 
       // band powers: bin k is at k · sampleRate / fftSize, and fftSize is twice the bin count
       const hzPerBin = sampleRate / (2 * frequencyDb.length);
-      let speech = 0, low = 0, high = 0;
-      const first = Math.max(1, Math.ceil(AUDIO_BANDS.speech[0] / hzPerBin)), last = Math.min(frequencyDb.length - 1, Math.floor(AUDIO_BANDS.speech[1] / hzPerBin));
+      let speech = 0,
+        low = 0,
+        high = 0;
+      const first = Math.max(1, Math.ceil(AUDIO_BANDS.speech[0] / hzPerBin)),
+        last = Math.min(frequencyDb.length - 1, Math.floor(AUDIO_BANDS.speech[1] / hzPerBin));
       for (let k = first; k <= last; k++) {
         const db = frequencyDb[k]!;
         if (!(db > -400)) continue; // −Infinity (digital silence) and NaN carry no power
-        const p = Math.pow(10, db / 10), f = k * hzPerBin;
+        const p = Math.pow(10, db / 10),
+          f = k * hzPerBin;
         speech += p;
         if (f < AUDIO_BANDS.low[1]) low += p;
         else if (f >= AUDIO_BANDS.high[0]) high += p;
@@ -95,7 +127,8 @@ export function createAudioMouth(options: AudioMouthOptions = {}): AudioMouth {
       }
 
       const a = open <= SHUT ? 0 : (open - SHUT) / (1 - SHUT);
-      const rounded = Math.max(0, shape), wide = Math.max(0, -shape);
+      const rounded = Math.max(0, shape),
+        wide = Math.max(0, -shape);
       out.fill(0);
       out[I.sil] = 1 - a;
       out[I.aa] = a * (1 - rounded - wide);

@@ -53,14 +53,48 @@ export const SPEECH_TIMING = Object.freeze({ vowel: 0.09, consonant: 0.06, comma
  * up without variation selectors and skin tones. An emoji not listed is removed and sets nothing.
  */
 export const EMOJI_EMOTIONS: Readonly<Record<string, string>> = Object.freeze({
-  '🙂': 'joy:0.5', '☺': 'joy:0.6', '😊': 'joy:0.8', '😀': 'joy:0.9', '😃': 'joy:0.9', '😄': 'joy:1', '😁': 'joy:1',
-  '😆': 'joy:1', '😂': 'joy:1', '🤣': 'joy:1', '😍': 'joy:0.9', '🥰': 'joy:0.9', '😌': 'joy:0.4', '😅': 'joy:0.6 fear:0.3',
-  '😠': 'anger:0.7', '😡': 'anger:1', '🤬': 'anger:1', '😤': 'anger:0.6',
-  '🙁': 'sadness:0.4', '☹': 'sadness:0.6', '😔': 'sadness:0.5', '😞': 'sadness:0.6', '😥': 'sadness:0.6', '😢': 'sadness:0.7', '😭': 'sadness:1',
-  '😯': 'surprise:0.5', '😳': 'surprise:0.6', '😮': 'surprise:0.7', '😲': 'surprise:1', '🤯': 'surprise:1',
-  '😬': 'fear:0.4', '😧': 'fear:0.5', '😰': 'fear:0.6', '😨': 'fear:0.7', '😱': 'fear:1',
-  '🙄': 'disgust:0.3', '😒': 'disgust:0.4', '🤢': 'disgust:0.7', '🤮': 'disgust:1',
-  '😐': '', '😑': '', '😶': '',
+  '🙂': 'joy:0.5',
+  '☺': 'joy:0.6',
+  '😊': 'joy:0.8',
+  '😀': 'joy:0.9',
+  '😃': 'joy:0.9',
+  '😄': 'joy:1',
+  '😁': 'joy:1',
+  '😆': 'joy:1',
+  '😂': 'joy:1',
+  '🤣': 'joy:1',
+  '😍': 'joy:0.9',
+  '🥰': 'joy:0.9',
+  '😌': 'joy:0.4',
+  '😅': 'joy:0.6 fear:0.3',
+  '😠': 'anger:0.7',
+  '😡': 'anger:1',
+  '🤬': 'anger:1',
+  '😤': 'anger:0.6',
+  '🙁': 'sadness:0.4',
+  '☹': 'sadness:0.6',
+  '😔': 'sadness:0.5',
+  '😞': 'sadness:0.6',
+  '😥': 'sadness:0.6',
+  '😢': 'sadness:0.7',
+  '😭': 'sadness:1',
+  '😯': 'surprise:0.5',
+  '😳': 'surprise:0.6',
+  '😮': 'surprise:0.7',
+  '😲': 'surprise:1',
+  '🤯': 'surprise:1',
+  '😬': 'fear:0.4',
+  '😧': 'fear:0.5',
+  '😰': 'fear:0.6',
+  '😨': 'fear:0.7',
+  '😱': 'fear:1',
+  '🙄': 'disgust:0.3',
+  '😒': 'disgust:0.4',
+  '🤢': 'disgust:0.7',
+  '🤮': 'disgust:1',
+  '😐': '',
+  '😑': '',
+  '😶': '',
 });
 
 /** Times to the microsecond, so that sums of durations print as they were meant. */
@@ -85,7 +119,10 @@ type Rule = readonly [letters: string, visemes: string, when?: (at: At) => boole
 const isVowelLetter = (c: string | undefined): boolean => c !== undefined && 'aeiouy'.includes(c);
 const atStart = ({ i }: At): boolean => i === 0;
 const atEnd = ({ word, j }: At): boolean => j === word.length;
-const before = (letters: string) => ({ word, j }: At): boolean => word[j] !== undefined && letters.includes(word[j]!);
+const before =
+  (letters: string) =>
+  ({ word, j }: At): boolean =>
+    word[j] !== undefined && letters.includes(word[j]!);
 /** r after a vowel colours it (car, her, for) unless a vowel or another r follows (very, carry). */
 const rColoured = ({ word, j }: At): boolean => !isVowelLetter(word[j]) && word[j] !== 'r';
 /** A vowel made long by a silent e after one consonant: make, time, home, cute, named, makes. */
@@ -94,11 +131,19 @@ const hasVowelBefore = (word: string, i: number): boolean => [...word.slice(0, i
 /** Whether the letter before the group is one of `letters`. */
 const i_after = ({ word, i }: At, letters: string): boolean => i > 0 && letters.includes(word[i - 1]!);
 /** An unstressed final -ice, -ive, -ine (office, active, engine): short, whatever the e says. */
-const laterSyllableEnd = (at: At): boolean => hasVowelBefore(at.word, at.i) && ['', 's', 'd'].includes(at.word.slice(at.j));
+const laterSyllableEnd = (at: At): boolean =>
+  hasVowelBefore(at.word, at.i) && ['', 's', 'd'].includes(at.word.slice(at.j));
 /** A final e (or e before a final s or d) after a consonant, in a word with an earlier vowel, is silent. */
 const silentE = ({ word, i }: At): boolean => {
-  const rest = word.slice(i + 1), prev = word[i - 1];
-  if (!(rest === '' || rest === 's' || rest === 'd') || prev === undefined || isVowelLetter(prev) || !hasVowelBefore(word, i)) return false;
+  const rest = word.slice(i + 1),
+    prev = word[i - 1];
+  if (
+    !(rest === '' || rest === 's' || rest === 'd') ||
+    prev === undefined ||
+    isVowelLetter(prev) ||
+    !hasVowelBefore(word, i)
+  )
+    return false;
   if (rest === 'd' && 'td'.includes(prev)) return false; // wanted, needed
   if (rest === 's' && 'sxzh'.includes(prev)) return false; // boxes, wishes
   return true;
@@ -111,35 +156,124 @@ const silentE = ({ word, i }: At): boolean => {
  */
 export const RULES: readonly Rule[] = [
   // consonant groups
-  ['tch', 'CH'], ['dge', 'CH'], ['sch', 'SS kk'], ['tion', 'CH aa nn'], ['sion', 'CH aa nn'], ['ture', 'CH RR'],
+  ['tch', 'CH'],
+  ['dge', 'CH'],
+  ['sch', 'SS kk'],
+  ['tion', 'CH aa nn'],
+  ['sion', 'CH aa nn'],
+  ['ture', 'CH RR'],
   ['nge', 'nn CH', (at) => ['', 's', 'd'].includes(at.word.slice(at.j))],
-  ['th', 'TH'], ['sh', 'CH'], ['ch', 'CH'], ['ph', 'FF'], ['wh', 'ou'], ['ck', 'kk'], ['ng', 'kk'], ['nk', 'kk'], ['qu', 'kk ou'],
-  ['kn', 'nn', atStart], ['gn', 'nn', atStart], ['gn', 'nn', atEnd], ['wr', 'RR', atStart], ['ps', 'SS', atStart], ['mb', 'PP', atEnd],
-  ['gh', 'kk', atStart], ['gh', ''],
+  ['th', 'TH'],
+  ['sh', 'CH'],
+  ['ch', 'CH'],
+  ['ph', 'FF'],
+  ['wh', 'ou'],
+  ['ck', 'kk'],
+  ['ng', 'kk'],
+  ['nk', 'kk'],
+  ['qu', 'kk ou'],
+  ['kn', 'nn', atStart],
+  ['gn', 'nn', atStart],
+  ['gn', 'nn', atEnd],
+  ['wr', 'RR', atStart],
+  ['ps', 'SS', atStart],
+  ['mb', 'PP', atEnd],
+  ['gh', 'kk', atStart],
+  ['gh', ''],
   // vowel groups
-  ['eigh', 'E ih'], ['augh', 'oh'], ['ough', 'oh'], ['igh', 'aa ih'],
-  ['ee', 'ih'], ['ea', 'ih'], ['ie', 'aa ih', (at) => atEnd(at) && at.word.length === 3], ['ie', 'ih'], ['oe', 'oh ou'], ['oo', 'ou'], ['ou', 'aa ou'], ['oa', 'oh ou'], ['oi', 'oh ih'], ['oy', 'oh ih'],
-  ['ai', 'E ih'], ['ay', 'E ih'], ['ei', 'E ih'], ['ey', 'ih', (at) => atEnd(at) && at.word.length > 4], ['ey', 'E ih'],
-  ['au', 'oh'], ['aw', 'oh'], ['ew', 'ou'], ['ue', 'ou'], ['ui', 'ou'],
-  ['ow', 'aa ou', (at) => !atEnd(at) || at.word.length <= 3], ['ow', 'oh ou'],
-  ['ar', 'aa RR', rColoured], ['or', 'RR', (at) => i_after(at, 'w') && rColoured(at)], ['or', 'oh RR', rColoured], ['er', 'RR', rColoured], ['ir', 'RR', rColoured], ['ur', 'RR', rColoured],
-  ['ice', 'ih SS', laterSyllableEnd], ['ive', 'ih FF', laterSyllableEnd], ['ine', 'ih nn', laterSyllableEnd],
+  ['eigh', 'E ih'],
+  ['augh', 'oh'],
+  ['ough', 'oh'],
+  ['igh', 'aa ih'],
+  ['ee', 'ih'],
+  ['ea', 'ih'],
+  ['ie', 'aa ih', (at) => atEnd(at) && at.word.length === 3],
+  ['ie', 'ih'],
+  ['oe', 'oh ou'],
+  ['oo', 'ou'],
+  ['ou', 'aa ou'],
+  ['oa', 'oh ou'],
+  ['oi', 'oh ih'],
+  ['oy', 'oh ih'],
+  ['ai', 'E ih'],
+  ['ay', 'E ih'],
+  ['ei', 'E ih'],
+  ['ey', 'ih', (at) => atEnd(at) && at.word.length > 4],
+  ['ey', 'E ih'],
+  ['au', 'oh'],
+  ['aw', 'oh'],
+  ['ew', 'ou'],
+  ['ue', 'ou'],
+  ['ui', 'ou'],
+  ['ow', 'aa ou', (at) => !atEnd(at) || at.word.length <= 3],
+  ['ow', 'oh ou'],
+  ['ar', 'aa RR', rColoured],
+  ['or', 'RR', (at) => i_after(at, 'w') && rColoured(at)],
+  ['or', 'oh RR', rColoured],
+  ['er', 'RR', rColoured],
+  ['ir', 'RR', rColoured],
+  ['ur', 'RR', rColoured],
+  ['ice', 'ih SS', laterSyllableEnd],
+  ['ive', 'ih FF', laterSyllableEnd],
+  ['ine', 'ih nn', laterSyllableEnd],
   ['oor', 'oh RR'],
-  ['ind', 'aa ih nn DD', atEnd], ['ild', 'aa ih nn DD', atEnd], ['old', 'oh ou nn DD'], ['all', 'oh nn', (at) => atEnd(at) || before('s')(at)], ['alk', 'oh kk'],
+  ['ind', 'aa ih nn DD', atEnd],
+  ['ild', 'aa ih nn DD', atEnd],
+  ['old', 'oh ou nn DD'],
+  ['all', 'oh nn', (at) => atEnd(at) || before('s')(at)],
+  ['alk', 'oh kk'],
   // single vowels
-  ['a', 'E ih', magicE], ['a', 'aa'],
-  ['e', '', silentE], ['e', 'ih', magicE], ['e', 'ih', (at) => atEnd(at) && !hasVowelBefore(at.word, at.i)], ['e', 'E'],
-  ['i', 'aa ih', magicE], ['i', 'aa ih', atEnd], ['i', 'ih'],
-  ['o', 'oh ou', magicE], ['o', 'oh ou', atEnd], ['o', 'aa'],
-  ['u', 'ou', (at) => magicE(at) && i_after(at, 'rlj')], ['u', 'ih ou', magicE], ['u', 'ou', ({ word, j }) => word.startsWith('ll', j) || word.startsWith('sh', j)], ['u', 'aa'],
+  ['a', 'E ih', magicE],
+  ['a', 'aa'],
+  ['e', '', silentE],
+  ['e', 'ih', magicE],
+  ['e', 'ih', (at) => atEnd(at) && !hasVowelBefore(at.word, at.i)],
+  ['e', 'E'],
+  ['i', 'aa ih', magicE],
+  ['i', 'aa ih', atEnd],
+  ['i', 'ih'],
+  ['o', 'oh ou', magicE],
+  ['o', 'oh ou', atEnd],
+  ['o', 'aa'],
+  ['u', 'ou', (at) => magicE(at) && i_after(at, 'rlj')],
+  ['u', 'ih ou', magicE],
+  ['u', 'ou', ({ word, j }) => word.startsWith('ll', j) || word.startsWith('sh', j)],
+  ['u', 'aa'],
   ['y', 'ih', (at) => atStart(at) && isVowelLetter(at.word[1])],
-  ['y', 'aa ih', (at) => magicE(at) || (atEnd(at) && !hasVowelBefore(at.word, at.i))], ['y', 'ih'],
+  ['y', 'aa ih', (at) => magicE(at) || (atEnd(at) && !hasVowelBefore(at.word, at.i))],
+  ['y', 'ih'],
   // single consonants
-  ['c', 'SS', before('eiy')], ['c', 'kk'], ['g', 'CH', (at) => before('eiy')(at) && at.word[at.i - 1] !== 'g'], ['g', 'kk'], ['x', 'SS', atStart], ['x', 'kk SS'],
-  ['b', 'PP'], ['m', 'PP'], ['p', 'PP'], ['f', 'FF'], ['v', 'FF'], ['d', 'DD'], ['t', 'DD'], ['n', 'nn'], ['l', 'nn'],
-  ['r', 'RR'], ['s', 'SS'], ['z', 'SS'], ['j', 'CH'], ['k', 'kk'], ['q', 'kk'], ['w', 'ou'], ['h', ''],
+  ['c', 'SS', before('eiy')],
+  ['c', 'kk'],
+  ['g', 'CH', (at) => before('eiy')(at) && at.word[at.i - 1] !== 'g'],
+  ['g', 'kk'],
+  ['x', 'SS', atStart],
+  ['x', 'kk SS'],
+  ['b', 'PP'],
+  ['m', 'PP'],
+  ['p', 'PP'],
+  ['f', 'FF'],
+  ['v', 'FF'],
+  ['d', 'DD'],
+  ['t', 'DD'],
+  ['n', 'nn'],
+  ['l', 'nn'],
+  ['r', 'RR'],
+  ['s', 'SS'],
+  ['z', 'SS'],
+  ['j', 'CH'],
+  ['k', 'kk'],
+  ['q', 'kk'],
+  ['w', 'ou'],
+  ['h', ''],
   // letters that are not a–z after accents are taken off
-  ['ß', 'SS'], ['æ', 'aa'], ['ø', 'oh'], ['œ', 'E'], ['þ', 'TH'], ['ð', 'TH'], ['ł', 'nn'],
+  ['ß', 'SS'],
+  ['æ', 'aa'],
+  ['ø', 'oh'],
+  ['œ', 'E'],
+  ['þ', 'TH'],
+  ['ð', 'TH'],
+  ['ł', 'nn'],
 ];
 
 /** Titles whose full stop does not end a sentence (their visemes are in EXCEPTIONS). */
@@ -147,17 +281,76 @@ const TITLES: ReadonlySet<string> = new Set(['mr', 'mrs', 'ms', 'dr', 'st']);
 
 /** Very common words the rules get wrong, as said (visemes space-separated). */
 export const EXCEPTIONS: Readonly<Record<string, string>> = Object.freeze({
-  the: 'TH aa', a: 'aa', oh: 'oh ou', i: 'aa ih', of: 'aa FF', to: 'DD ou', do: 'DD ou', two: 'DD ou', who: 'ou', you: 'ih ou', your: 'ih oh RR',
-  are: 'aa RR', one: 'ou aa nn', once: 'ou aa nn SS', were: 'ou RR', where: 'ou E RR', there: 'TH E RR', their: 'TH E RR',
-  have: 'aa FF', give: 'kk ih FF', live: 'nn ih FF', love: 'nn aa FF', come: 'kk aa PP', some: 'SS aa PP', done: 'DD aa nn',
-  none: 'nn aa nn', gone: 'kk aa nn', said: 'SS E DD', says: 'SS E SS', does: 'DD aa SS', any: 'E nn ih', many: 'PP E nn ih',
-  eye: 'aa ih', friend: 'FF RR E nn DD', people: 'PP ih PP nn', put: 'PP ou DD', could: 'kk ou DD', would: 'ou DD',
-  should: 'CH ou DD', "don't": 'DD oh ou nn DD', "won't": 'ou oh ou nn DD', get: 'kk E DD', girl: 'kk RR nn', begin: 'PP ih kk ih nn',
-  together: 'DD aa kk E TH RR', forget: 'FF oh RR kk E DD', own: 'oh ou nn', through: 'TH RR ou', though: 'TH oh ou', enough: 'ih nn aa FF', key: 'kk ih', ok: 'oh ou kk E ih', okay: 'oh ou kk E ih',
-  only: 'oh ou nn ih', over: 'oh ou FF RR', most: 'PP oh ou SS DD', almost: 'oh nn PP oh ou SS DD', both: 'PP oh ou TH',
-  open: 'oh ou PP E nn', woman: 'ou PP aa nn', women: 'ou ih PP ih nn',
-  "i'm": 'aa ih PP', "i'll": 'aa ih nn', "i've": 'aa ih FF', "i'd": 'aa ih DD',
-  mr: 'PP ih SS DD RR', mrs: 'PP ih SS ih SS', ms: 'PP ih SS', dr: 'DD aa kk DD RR', st: 'SS E ih nn DD',
+  the: 'TH aa',
+  a: 'aa',
+  oh: 'oh ou',
+  i: 'aa ih',
+  of: 'aa FF',
+  to: 'DD ou',
+  do: 'DD ou',
+  two: 'DD ou',
+  who: 'ou',
+  you: 'ih ou',
+  your: 'ih oh RR',
+  are: 'aa RR',
+  one: 'ou aa nn',
+  once: 'ou aa nn SS',
+  were: 'ou RR',
+  where: 'ou E RR',
+  there: 'TH E RR',
+  their: 'TH E RR',
+  have: 'aa FF',
+  give: 'kk ih FF',
+  live: 'nn ih FF',
+  love: 'nn aa FF',
+  come: 'kk aa PP',
+  some: 'SS aa PP',
+  done: 'DD aa nn',
+  none: 'nn aa nn',
+  gone: 'kk aa nn',
+  said: 'SS E DD',
+  says: 'SS E SS',
+  does: 'DD aa SS',
+  any: 'E nn ih',
+  many: 'PP E nn ih',
+  eye: 'aa ih',
+  friend: 'FF RR E nn DD',
+  people: 'PP ih PP nn',
+  put: 'PP ou DD',
+  could: 'kk ou DD',
+  would: 'ou DD',
+  should: 'CH ou DD',
+  "don't": 'DD oh ou nn DD',
+  "won't": 'ou oh ou nn DD',
+  get: 'kk E DD',
+  girl: 'kk RR nn',
+  begin: 'PP ih kk ih nn',
+  together: 'DD aa kk E TH RR',
+  forget: 'FF oh RR kk E DD',
+  own: 'oh ou nn',
+  through: 'TH RR ou',
+  though: 'TH oh ou',
+  enough: 'ih nn aa FF',
+  key: 'kk ih',
+  ok: 'oh ou kk E ih',
+  okay: 'oh ou kk E ih',
+  only: 'oh ou nn ih',
+  over: 'oh ou FF RR',
+  most: 'PP oh ou SS DD',
+  almost: 'oh nn PP oh ou SS DD',
+  both: 'PP oh ou TH',
+  open: 'oh ou PP E nn',
+  woman: 'ou PP aa nn',
+  women: 'ou ih PP ih nn',
+  "i'm": 'aa ih PP',
+  "i'll": 'aa ih nn',
+  "i've": 'aa ih FF',
+  "i'd": 'aa ih DD',
+  mr: 'PP ih SS DD RR',
+  mrs: 'PP ih SS ih SS',
+  ms: 'PP ih SS',
+  dr: 'DD aa kk DD RR',
+  st: 'SS E ih nn DD',
 });
 
 const RULES_AT = ((): ReadonlyMap<string, readonly Rule[]> => {
@@ -190,7 +383,9 @@ export function wordVisemes(word: string): Viseme[] {
   const out: Viseme[] = [];
   for (let i = 0; i < letters.length;) {
     const c = letters[i]!;
-    const rule = RULES_AT.get(c)?.find(([group, , when]) => letters.startsWith(group, i) && (!when || when({ word: letters, i, j: i + group.length })));
+    const rule = RULES_AT.get(c)?.find(
+      ([group, , when]) => letters.startsWith(group, i) && (!when || when({ word: letters, i, j: i + group.length })),
+    );
     if (rule) {
       for (const v of split(rule[1])) add(out, v);
       i += rule[0].length;
@@ -206,8 +401,28 @@ export function wordVisemes(word: string): Viseme[] {
 // ---------------------------------------------------------------------------------------------
 // Numbers as words
 
-const ONES = ['zero', 'one', 'two', 'three', 'four', 'five', 'six', 'seven', 'eight', 'nine', 'ten', 'eleven', 'twelve',
-  'thirteen', 'fourteen', 'fifteen', 'sixteen', 'seventeen', 'eighteen', 'nineteen'];
+const ONES = [
+  'zero',
+  'one',
+  'two',
+  'three',
+  'four',
+  'five',
+  'six',
+  'seven',
+  'eight',
+  'nine',
+  'ten',
+  'eleven',
+  'twelve',
+  'thirteen',
+  'fourteen',
+  'fifteen',
+  'sixteen',
+  'seventeen',
+  'eighteen',
+  'nineteen',
+];
 const TENS = ['', '', 'twenty', 'thirty', 'forty', 'fifty', 'sixty', 'seventy', 'eighty', 'ninety'];
 const SCALES = ['', 'thousand', 'million', 'billion', 'trillion'];
 
@@ -241,9 +456,11 @@ export function numberWords(digits: string): string[] {
 // A text: emoji out, words and pauses, times
 
 // An emoji with its modifiers, variation selectors and zero-width-joined parts, or a flag; © and ® are text.
-const EMOJI = /(?![©®])\p{Extended_Pictographic}(?:\p{Emoji_Modifier}|\uFE0F|\u20E3)*(?:\u200D\p{Extended_Pictographic}(?:\p{Emoji_Modifier}|\uFE0F)*)*|\p{Regional_Indicator}{2}/gu;
+const EMOJI =
+  /(?![©®])\p{Extended_Pictographic}(?:\p{Emoji_Modifier}|\uFE0F|\u20E3)*(?:\u200D\p{Extended_Pictographic}(?:\p{Emoji_Modifier}|\uFE0F)*)*|\p{Regional_Indicator}{2}/gu;
 // A number (1,250.5), a word (letters with inner apostrophes), or pause punctuation.
-const TOKEN = /(\d{1,3}(?:,\d{3})+(?:\.\d+)?|\d+(?:\.\d+)?)|([\p{L}\p{M}]+(?:['’][\p{L}\p{M}]+)*)|([.!?…]+)|([,;:()\u2013\u2014]|\s-\s)/gu;
+const TOKEN =
+  /(\d{1,3}(?:,\d{3})+(?:\.\d+)?|\d+(?:\.\d+)?)|([\p{L}\p{M}]+(?:['’][\p{L}\p{M}]+)*)|([.!?…]+)|([,;:()\u2013\u2014]|\s-\s)/gu;
 
 /**
  * Plans the speaking of an English text: its timeline, its words with their place in `spoken`
@@ -252,10 +469,13 @@ const TOKEN = /(\d{1,3}(?:,\d{3})+(?:\.\d+)?|\d+(?:\.\d+)?)|([\p{L}\p{M}]+(?:['�
  * text, at the first word of the sentence it ends ("I won! 😄" smiles while it says so).
  */
 export function planSpeech(text: string, options: PlanOptions = {}): SpeechPlan {
-  if (typeof text !== 'string') throw new TypeError(`planSpeech(text, options): text must be a string, not ${describe(text)}`);
+  if (typeof text !== 'string')
+    throw new TypeError(`planSpeech(text, options): text must be a string, not ${describe(text)}`);
   const rate = options?.rate ?? 1;
   if (typeof rate !== 'number' || !(rate >= 0.1 && rate <= 10)) {
-    throw new RangeError(`planSpeech(text, options): options.rate must be a number from 0.1 to 10 (1 is normal), not ${describe(rate)}`);
+    throw new RangeError(
+      `planSpeech(text, options): options.rate must be a number from 0.1 to 10 (1 is normal), not ${describe(rate)}`,
+    );
   }
   const { spoken, emoji } = removeEmoji(text);
 
@@ -309,9 +529,13 @@ export function planSpeech(text: string, options: PlanOptions = {}): SpeechPlan 
   });
 }
 
-/** The text without emoji (without the space an emoji leaves doubled, with one where it joined two words), and where each listed one was. */
+/**
+ * The text without emoji (without the space an emoji leaves doubled, with one where it joined two words), and where
+ * each listed one was.
+ */
 function removeEmoji(text: string): { spoken: string; emoji: { at: number; emotions: string }[] } {
-  let spoken = '', pos = 0;
+  let spoken = '',
+    pos = 0;
   const emoji: { at: number; emotions: string }[] = [];
   for (const m of text.matchAll(EMOJI)) {
     spoken += text.slice(pos, m.index);

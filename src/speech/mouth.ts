@@ -35,7 +35,11 @@ export interface Mouth {
 }
 
 /** The defaults of MouthOptions. */
-export const MOUTH_DEFAULTS: Required<MouthOptions> = Object.freeze({ smoothing: 0.07, anticipation: 0.05, tail: 0.12 });
+export const MOUTH_DEFAULTS: Required<MouthOptions> = Object.freeze({
+  smoothing: 0.07,
+  anticipation: 0.05,
+  tail: 0.12,
+});
 
 /**
  * How strongly a viseme holds its shape against its neighbours (Cohen–Massaro's dominance): the
@@ -67,7 +71,13 @@ export function createMouth(options: MouthOptions = {}): Mouth {
 
   return {
     sample(timeline, t, out) {
-      checkArray('mouth.sample(timeline, t, out)', 'out', out, VISEMES.length, 'one weight per viseme, in VISEMES order');
+      checkArray(
+        'mouth.sample(timeline, t, out)',
+        'out',
+        out,
+        VISEMES.length,
+        'one weight per viseme, in VISEMES order',
+      );
       out.fill(0);
       const n = timeline.length;
       if (n === 0 || !(t > boundary(timeline, 0) - h && t < boundary(timeline, n) + h)) {
@@ -75,7 +85,8 @@ export function createMouth(options: MouthOptions = {}): Mouth {
         return out;
       }
       // The first cue whose segment can reach into the window: segments end at or before the next cue.
-      let lo = 0, hi = n;
+      let lo = 0,
+        hi = n;
       while (lo < hi) {
         const mid = (lo + hi) >> 1;
         if (timeline[mid]!.time > t - h) hi = mid;

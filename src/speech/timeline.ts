@@ -102,7 +102,12 @@ export function readTimeline(input: unknown, who: string, options: ReadTimelineO
   const entries = toEntries(input, who);
   if (entries.length === 0) return Object.freeze([]);
   const format = forced ?? detect(entries, who);
-  const cues = format === 'plain' ? readPlain(entries, who) : format === 'azure' ? readAzure(entries, who) : readPolly(entries, who);
+  const cues =
+    format === 'plain'
+      ? readPlain(entries, who)
+      : format === 'azure'
+        ? readAzure(entries, who)
+        : readPolly(entries, who);
   return Object.freeze(cues);
 }
 
@@ -111,7 +116,9 @@ function toEntries(input: unknown, who: string): Entry[] {
   // Array.from, not map: a hole in a sparse array is an entry too (undefined), and is refused by name
   if (Array.isArray(input)) return Array.from(input as unknown[], (value, i) => ({ value, name: `timeline[${i}]` }));
   if (typeof input !== 'string') {
-    throw new TypeError(`${who}: timeline must be an array of cues ({ time, viseme }, Azure viseme events or Polly speech marks) or Polly speech-mark text, not ${describe(input)}`);
+    throw new TypeError(
+      `${who}: timeline must be an array of cues ({ time, viseme }, Azure viseme events or Polly speech marks) or Polly speech-mark text, not ${describe(input)}`,
+    );
   }
   const text = input.trim();
   if (text.startsWith('[')) {
@@ -139,7 +146,8 @@ function toEntries(input: unknown, who: string): Entry[] {
 }
 
 const isObject = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
-const field = (o: Record<string, unknown>, lower: string, upper: string): unknown => (o[lower] !== undefined ? o[lower] : o[upper]);
+const field = (o: Record<string, unknown>, lower: string, upper: string): unknown =>
+  o[lower] !== undefined ? o[lower] : o[upper];
 
 /** The format of the first entry that is an object: the keys say which service made it. */
 function detect(entries: readonly Entry[], who: string): TimelineFormat {
@@ -152,7 +160,9 @@ function detect(entries: readonly Entry[], who: string): TimelineFormat {
   }
   const keys = isObject(o) ? Object.keys(o) : [];
   const got = keys.length ? `an object with keys ${keys.slice(0, 6).join(', ')}` : describe(o);
-  throw new TypeError(`${who}: ${first.name} must be a cue { time, viseme }, an Azure viseme event { visemeId, audioOffset } or a Polly speech mark { time, type, value }, not ${got}`);
+  throw new TypeError(
+    `${who}: ${first.name} must be a cue { time, viseme }, an Azure viseme event { visemeId, audioOffset } or a Polly speech mark { time, type, value }, not ${got}`,
+  );
 }
 
 function needObject(e: Entry, who: string, shape: string): Record<string, unknown> {
@@ -169,9 +179,18 @@ function needTime(v: unknown, what: string, unit: string, who: string): number {
 }
 
 /** Cues in order: a cue before the one it follows is refused, naming both. */
-function push(cues: VisemeCue[], time: number, viseme: Viseme, what: string, previous: { what: string; time: number }, who: string): void {
+function push(
+  cues: VisemeCue[],
+  time: number,
+  viseme: Viseme,
+  what: string,
+  previous: { what: string; time: number },
+  who: string,
+): void {
   if (cues.length && time < previous.time) {
-    throw new RangeError(`${who}: ${what} (${time}) is before ${previous.what} (${previous.time}): a timeline must be sorted by time`);
+    throw new RangeError(
+      `${who}: ${what} (${time}) is before ${previous.what} (${previous.time}): a timeline must be sorted by time`,
+    );
   }
   cues.push(Object.freeze({ time, viseme }));
   previous.what = what;
@@ -185,10 +204,13 @@ function readPlain(entries: readonly Entry[], who: string): VisemeCue[] {
     const o = needObject(e, who, 'a cue { time, viseme }');
     const time = needTime(o.time, `${e.name}.time`, 'seconds', who);
     const v = o.viseme;
-    if (typeof v !== 'string') throw new TypeError(`${who}: ${e.name}.viseme must be a viseme name (${VISEMES.join(', ')}), not ${describe(v)}`);
+    if (typeof v !== 'string')
+      throw new TypeError(`${who}: ${e.name}.viseme must be a viseme name (${VISEMES.join(', ')}), not ${describe(v)}`);
     if (visemeIndex(v) < 0) {
       const near = VISEMES.find((name) => name.toLowerCase() === v.toLowerCase());
-      throw new RangeError(`${who}: ${e.name}.viseme must be one of ${VISEMES.join(', ')}, not ${describe(v)}${near ? ` (did you mean "${near}"?)` : ''}`);
+      throw new RangeError(
+        `${who}: ${e.name}.viseme must be one of ${VISEMES.join(', ')}, not ${describe(v)}${near ? ` (did you mean "${near}"?)` : ''}`,
+      );
     }
     push(cues, time, v as Viseme, `${e.name}.time`, previous, who);
   }
@@ -201,7 +223,8 @@ function readAzure(entries: readonly Entry[], who: string): VisemeCue[] {
   for (const e of entries) {
     const o = needObject(e, who, 'an Azure viseme event { visemeId, audioOffset }');
     const upper = o.visemeId === undefined && o.VisemeId !== undefined;
-    const idKey = upper ? 'VisemeId' : 'visemeId', offsetKey = upper ? 'AudioOffset' : 'audioOffset';
+    const idKey = upper ? 'VisemeId' : 'visemeId',
+      offsetKey = upper ? 'AudioOffset' : 'audioOffset';
     const id = o[idKey];
     const idMessage = `${who}: ${e.name}.${idKey} must be an Azure viseme id, a whole number 0–21, not ${describe(id)}`;
     if (typeof id !== 'number') throw new TypeError(idMessage);
@@ -217,18 +240,25 @@ function readPolly(entries: readonly Entry[], who: string): VisemeCue[] {
   const previous = { what: '', time: 0 };
   for (const e of entries) {
     const o = needObject(e, who, 'a Polly speech mark { time, type, value }');
-    if (typeof o.type !== 'string') throw new TypeError(`${who}: ${e.name}.type must be a speech-mark type ("viseme", "word", "sentence" or "ssml"), not ${describe(o.type)}`);
+    if (typeof o.type !== 'string')
+      throw new TypeError(
+        `${who}: ${e.name}.type must be a speech-mark type ("viseme", "word", "sentence" or "ssml"), not ${describe(o.type)}`,
+      );
     if (o.type !== 'viseme') continue;
     const ms = needTime(o.time, `${e.name}.time`, 'milliseconds', who);
     const v = o.value;
     const names = Object.keys(POLLY_VISEMES).join(' ');
-    if (typeof v !== 'string') throw new TypeError(`${who}: ${e.name}.value must be a Polly viseme name (${names}), not ${describe(v)}`);
+    if (typeof v !== 'string')
+      throw new TypeError(`${who}: ${e.name}.value must be a Polly viseme name (${names}), not ${describe(v)}`);
     const ours = Object.hasOwn(POLLY_VISEMES, v) ? POLLY_VISEMES[v] : undefined;
-    if (!ours) throw new RangeError(`${who}: ${e.name}.value must be one of Polly's visemes ${names}, not ${describe(v)}`);
+    if (!ours)
+      throw new RangeError(`${who}: ${e.name}.value must be one of Polly's visemes ${names}, not ${describe(v)}`);
     push(cues, ms / 1000, ours, `${e.name}.time`, previous, who);
   }
   if (cues.length === 0) {
-    throw new RangeError(`${who}: timeline has ${entries.length} Polly speech marks but none of type "viseme" (ask Polly for SpeechMarkTypes ["viseme"])`);
+    throw new RangeError(
+      `${who}: timeline has ${entries.length} Polly speech marks but none of type "viseme" (ask Polly for SpeechMarkTypes ["viseme"])`,
+    );
   }
   return cues;
 }

@@ -17,7 +17,9 @@ function checkBuild() {
   const repo = join(studyDir, '..');
   const missing = ['dist/grimace-face.element.js', 'dist/esm/index.js'].filter((f) => !existsSync(join(repo, f)));
   if (missing.length) {
-    console.error(`missing ${missing.join(' and ')}: run \`npm run build\` at the repository root first (\`npm run study\` does)`);
+    console.error(
+      `missing ${missing.join(' and ')}: run \`npm run build\` at the repository root first (\`npm run study\` does)`,
+    );
     process.exit(1);
   }
 }

@@ -68,7 +68,18 @@ export function readExport(text) {
   if (t.startsWith('{') || t.startsWith('[')) {
     const doc = JSON.parse(t);
     const rows = Array.isArray(doc) ? doc : doc.answers;
-    return rows.map((r) => ({ stimulusId: r.stimulus_id, kind: r.kind, participant: r.participant, version: r.study_version, practice: r.practice === true, shown: r.shown, identity: r.identity ?? '', answered: r.answered, rtMs: r.rt_ms, demoLink: r.demo_link }));
+    return rows.map((r) => ({
+      stimulusId: r.stimulus_id,
+      kind: r.kind,
+      participant: r.participant,
+      version: r.study_version,
+      practice: r.practice === true,
+      shown: r.shown,
+      identity: r.identity ?? '',
+      answered: r.answered,
+      rtMs: r.rt_ms,
+      demoLink: r.demo_link,
+    }));
   }
   return parseCsv(text).map((r) => ({
     stimulusId: r.stimulus_id,

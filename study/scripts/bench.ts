@@ -30,7 +30,14 @@ try {
   // face first (people take longer), so the latency is the server's, not a queue's.
   const stress = await runLoad(server.url, participants, answers, () => storedAnswerIds(server), 1);
   console.log(formatLoad(`${kind}, back to back`, stress));
-  const paced = await runLoad(server.url, participants, Math.min(answers, 5), () => storedAnswerIds(server), 2, [1000, 3000]);
+  const paced = await runLoad(
+    server.url,
+    participants,
+    Math.min(answers, 5),
+    () => storedAnswerIds(server),
+    2,
+    [1000, 3000],
+  );
   console.log(formatLoad(`${kind}, 1–3 s per face`, paced));
   for (const r of [stress, paced]) {
     if (r.stored !== r.answers) {

@@ -18,7 +18,10 @@ const browser: Browser = await launchChromium();
 const base = run.server.url;
 
 async function page(width: number): Promise<Page> {
-  const p = await browser.newPage({ viewport: { width, height: width > 600 ? 900 : 740 }, deviceScaleFactor: width > 600 ? 1 : 2 });
+  const p = await browser.newPage({
+    viewport: { width, height: width > 600 ? 900 : 740 },
+    deviceScaleFactor: width > 600 ? 1 : 2,
+  });
   p.on('pageerror', (e) => console.error('page error:', e));
   p.on('console', (m) => m.type() === 'error' && console.error('console:', m.text()));
   return p;
@@ -26,7 +29,10 @@ async function page(width: number): Promise<Page> {
 
 try {
   await simulateCrowd(base, 30, Infinity, 7);
-  for (const [width, tag] of [[1280, 'desktop'], [375, 'phone']] as const) {
+  for (const [width, tag] of [
+    [1280, 'desktop'],
+    [375, 'phone'],
+  ] as const) {
     const p = await page(width);
     await p.goto(`${base}/`);
     await p.waitForSelector('form.consent');
@@ -46,17 +52,27 @@ try {
   const p = await page(375);
   await p.goto(`${base}/`);
   const { hash } = (await (await fetch(`${base}/api/study`)).json()) as { hash: string };
-  await p.evaluate(([k, id]) => localStorage.setItem(k!, JSON.stringify({ participantId: id })), [`grimace-study:${hash}`, done!.participantId]);
+  await p.evaluate(
+    ([k, id]) => localStorage.setItem(k!, JSON.stringify({ participantId: id })),
+    [`grimace-study:${hash}`, done!.participantId],
+  );
   await p.reload();
   await p.waitForSelector('.end');
   await p.screenshot({ path: join(out, 'end-phone.png') });
   await p.close();
-  for (const [width, tag] of [[1280, 'desktop'], [375, 'phone']] as const) {
+  for (const [width, tag] of [
+    [1280, 'desktop'],
+    [375, 'phone'],
+  ] as const) {
     const r = await page(width);
     await r.goto(`${base}/researcher#token=${run.token}`);
     await r.waitForSelector('#confusion table');
     // The phone picture stops after the first plots: the rest is the same page, narrower.
-    await r.screenshot({ path: join(out, `researcher-${tag}.png`), fullPage: true, ...(width < 600 && { clip: { x: 0, y: 0, width, height: 1500 } }) });
+    await r.screenshot({
+      path: join(out, `researcher-${tag}.png`),
+      fullPage: true,
+      ...(width < 600 && { clip: { x: 0, y: 0, width, height: 1500 } }),
+    });
     await r.close();
   }
   console.log(`screenshots in ${out}`);

@@ -20,7 +20,8 @@ interface Args {
   demoUrl?: string;
 }
 
-const USAGE = 'usage: npm run study -- --study FILE [--data DIR] [--port N] [--demo-url URL]   (DATABASE_URL=postgres://… uses that server)';
+const USAGE =
+  'usage: npm run study -- --study FILE [--data DIR] [--port N] [--demo-url URL]   (DATABASE_URL=postgres://… uses that server)';
 
 function parseArgs(argv: readonly string[]): Args {
   const args: Args = {};
@@ -53,7 +54,9 @@ export async function main(argv = process.argv.slice(2)): Promise<void> {
   try {
     source = readFileSync(file, 'utf8');
   } catch (e) {
-    throw new StudyFileError([{ file, line: 0, column: 0, path: '', message: `cannot read the study file: ${(e as Error).message}` }]);
+    throw new StudyFileError([
+      { file, line: 0, column: 0, path: '', message: `cannot read the study file: ${(e as Error).message}` },
+    ]);
   }
   // Every face is loaded and checked now: a study that would show another face than it records does not start.
   const { study, faces } = await readStudyWithFaces(source, file, dirname(file));
@@ -66,15 +69,25 @@ export async function main(argv = process.argv.slice(2)): Promise<void> {
   await migrate(db);
   const record = await registerStudy(db, study, source, softwareVersions());
   const token = await researcherToken(db);
-  const server = await startStudyServer({ db, record, faces, token, port, filesDir: dirname(file), ...(args.demoUrl && { demoUrl: args.demoUrl }) });
+  const server = await startStudyServer({
+    db,
+    record,
+    faces,
+    token,
+    port,
+    filesDir: dirname(file),
+    ...(args.demoUrl && { demoUrl: args.demoUrl }),
+  });
 
   console.log(`study "${study.title}" (${study.id}, version ${record.version}, ${record.hash.slice(0, 12)})`);
   const versions = await listVersions(db, study.id);
   if (versions.length > 1) {
     const others = versions.filter((v) => v.id !== record.id);
     const isNew = versions[versions.length - 1]!.id === record.id && record.createdAt.getTime() > Date.now() - 60_000;
-    console.log(`${isNew ? 'the study file has changed: this is a new version' : 'an earlier version of the study file'} (version ${record.version} of ${versions.length}).`
-      + ` The other versions keep their data (${others.map((v) => `version ${v.version}: ${v.participants} participants`).join(', ')}): the researcher page shows each version or all of them.`);
+    console.log(
+      `${isNew ? 'the study file has changed: this is a new version' : 'an earlier version of the study file'} (version ${record.version} of ${versions.length}).` +
+        ` The other versions keep their data (${others.map((v) => `version ${v.version}: ${v.participants} participants`).join(', ')}): the researcher page shows each version or all of them.`,
+    );
   }
   console.log(`data: ${url ? 'PostgreSQL at DATABASE_URL' : dataDir}`);
   console.log(`participant link: ${server.url}/`);
@@ -91,10 +104,14 @@ export async function main(argv = process.argv.slice(2)): Promise<void> {
   // Killing npm does not pass on to this process (npm run study execs it): when the process that
   // started it is gone, stop too, rather than keep the port.
   const parent = process.ppid;
-  setInterval(() => { if (process.ppid !== parent) void stop(); }, 1000).unref();
+  setInterval(() => {
+    if (process.ppid !== parent) void stop();
+  }, 1000).unref();
 }
 
 main().catch((e: unknown) => {
-  console.error(e instanceof StudyFileError ? `the study file has problems:\n${e.message}` : e instanceof Error ? e.message : e);
+  console.error(
+    e instanceof StudyFileError ? `the study file has problems:\n${e.message}` : e instanceof Error ? e.message : e,
+  );
   process.exit(1);
 });

@@ -20,7 +20,11 @@ async function main(argv: readonly string[]): Promise<void> {
   try {
     await migrate(from);
     const copied = await copyDatabase(from, target);
-    console.log(`copied ${Object.entries(copied).map(([t, n]) => `${n} ${t}`).join(', ')}; start the study with DATABASE_URL set to the target`);
+    console.log(
+      `copied ${Object.entries(copied)
+        .map(([t, n]) => `${n} ${t}`)
+        .join(', ')}; start the study with DATABASE_URL set to the target`,
+    );
   } finally {
     await from.close();
     await target.close();

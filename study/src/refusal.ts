@@ -2,7 +2,10 @@
 // what was wrong. Thrown by the store and the routes, turned into a response in one place.
 export class Refusal extends Error {
   override readonly name = 'Refusal';
-  constructor(readonly status: number, message: string) {
+  constructor(
+    readonly status: number,
+    message: string,
+  ) {
     super(message);
   }
 }

@@ -17,7 +17,11 @@ export interface RunningStudy {
   close(): Promise<void>;
 }
 
-export async function startStudy(source: string, db: { url?: string; dataDir?: string } = {}, filesDir?: string): Promise<RunningStudy> {
+export async function startStudy(
+  source: string,
+  db: { url?: string; dataDir?: string } = {},
+  filesDir?: string,
+): Promise<RunningStudy> {
   const { study, faces } = await readStudyWithFaces(source, 'study.json', filesDir);
   const database = await openDatabase(db);
   await migrate(database);

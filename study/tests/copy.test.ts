@@ -29,8 +29,20 @@ describe.skipIf(postgres.unavailable !== undefined)('copying a PGlite folder to 
     const source = await openDatabase(from);
     const target = await openDatabase((await postgres.fresh()).options);
     try {
-      expect(await copyDatabase(source, target)).toEqual({ studies: 1, researcher_tokens: 1, participants: 4, answers: 24, deletions: 0 });
-      expect(await copyDatabase(source, target)).toEqual({ studies: 0, researcher_tokens: 0, participants: 0, answers: 0, deletions: 0 });
+      expect(await copyDatabase(source, target)).toEqual({
+        studies: 1,
+        researcher_tokens: 1,
+        participants: 4,
+        answers: 24,
+        deletions: 0,
+      });
+      expect(await copyDatabase(source, target)).toEqual({
+        studies: 0,
+        researcher_tokens: 0,
+        participants: 0,
+        answers: 0,
+        deletions: 0,
+      });
       const study = readStudy(EXAMPLE);
       const a = await registerStudy(source, study, EXAMPLE, softwareVersions());
       const b = await registerStudy(target, study, EXAMPLE, softwareVersions());

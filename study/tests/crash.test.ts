@@ -30,13 +30,21 @@ interface Sent {
 }
 
 async function post(url: string, body: unknown): Promise<number> {
-  const res = await fetch(url, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) });
+  const res = await fetch(url, {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json' },
+    body: JSON.stringify(body),
+  });
   await res.arrayBuffer();
   return res.status;
 }
 
-async function storedAnswers(server: CliServer): Promise<{ answer_id: string; participant: string; position: number }[]> {
-  const res = await fetch(`${server.url}/api/researcher/export.json`, { headers: { Authorization: `Bearer ${server.token}` } });
+async function storedAnswers(
+  server: CliServer,
+): Promise<{ answer_id: string; participant: string; position: number }[]> {
+  const res = await fetch(`${server.url}/api/researcher/export.json`, {
+    headers: { Authorization: `Bearer ${server.token}` },
+  });
   expect(res.status).toBe(200);
   return ((await res.json()) as { answers: { answer_id: string; participant: string; position: number }[] }).answers;
 }
@@ -55,12 +63,24 @@ for (const backend of backends()) {
 
       // Each participant answers its trials one after another until the server dies.
       const participant = async (n: number): Promise<void> => {
-        const res = await fetch(`${server.url}/api/participants`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: '{"consent":true}' });
+        const res = await fetch(`${server.url}/api/participants`, {
+          method: 'POST',
+          headers: { 'Content-Type': 'application/json' },
+          body: '{"consent":true}',
+        });
         const p = (await res.json()) as { id: string; trials: ApiTrial[] };
         people.push(p);
         const random = randomSequence(n + 1);
         for (const t of p.trials) {
-          const body = { answerId: randomUUID(), participantId: p.id, position: t.position, token: t.token, response: plausibleResponse(study.question, t, random), rtMs: 1000 + n, display: SIMULATED_DISPLAY };
+          const body = {
+            answerId: randomUUID(),
+            participantId: p.id,
+            position: t.position,
+            token: t.token,
+            response: plausibleResponse(study.question, t, random),
+            rtMs: 1000 + n,
+            display: SIMULATED_DISPLAY,
+          };
           const entry: Sent = { body, acked: false };
           sent.set(body.answerId, entry);
           let status: number;

@@ -27,7 +27,9 @@ describe('Latin squares', () => {
       for (const row of rows) expect([...row].sort()).toEqual([...Array(n).keys()]);
       for (let pos = 0; pos < n; pos++) expect(new Set(rows.map((r) => r[pos])).size).toBe(n);
       const follows = new Map<string, number>();
-      for (const row of rows) for (let i = 1; i < n; i++) follows.set(`${row[i - 1]}>${row[i]}`, (follows.get(`${row[i - 1]}>${row[i]}`) ?? 0) + 1);
+      for (const row of rows)
+        for (let i = 1; i < n; i++)
+          follows.set(`${row[i - 1]}>${row[i]}`, (follows.get(`${row[i - 1]}>${row[i]}`) ?? 0) + 1);
       expect(follows.size).toBe(n * (n - 1));
       expect(new Set(follows.values()).size).toBe(1);
       // The square repeats: participant n (or 2n) gets row 0 again.
@@ -37,34 +39,67 @@ describe('Latin squares', () => {
 });
 
 describe('plans', () => {
-  const study = readStudy(smallStudy({
-    conditions: ['calm', 'quick'],
-    order: { blocks: ['a', 'b', 'c'], counterbalance: 'latin', randomize: false },
-    stimuli: [
-      { id: 'try-1', emotions: { joy: 1 }, practice: true },
-      { id: 'a1', emotions: { joy: 0.5 }, block: 'a' }, { id: 'b1', emotions: { fear: 0.5 }, block: 'b' },
-      { id: 'c1', emotions: { anger: 0.5 }, block: 'c', condition: 'calm' }, { id: 'c2', emotions: { anger: 1 }, block: 'c', condition: 'quick' },
-    ],
-    attentionChecks: [{ id: 'check', after: 2, prompt: 'Choose anger.', answer: 'anger' }],
-  }));
+  const study = readStudy(
+    smallStudy({
+      conditions: ['calm', 'quick'],
+      order: { blocks: ['a', 'b', 'c'], counterbalance: 'latin', randomize: false },
+      stimuli: [
+        { id: 'try-1', emotions: { joy: 1 }, practice: true },
+        { id: 'a1', emotions: { joy: 0.5 }, block: 'a' },
+        { id: 'b1', emotions: { fear: 0.5 }, block: 'b' },
+        { id: 'c1', emotions: { anger: 0.5 }, block: 'c', condition: 'calm' },
+        { id: 'c2', emotions: { anger: 1 }, block: 'c', condition: 'quick' },
+      ],
+      attentionChecks: [{ id: 'check', after: 2, prompt: 'Choose anger.', answer: 'anger' }],
+    }),
+  );
 
-  it('practice first and flagged; checks count the other trials; a condition sees its own stimuli; blocks in the square\'s row', () => {
+  it("practice first and flagged; checks count the other trials; a condition sees its own stimuli; blocks in the square's row", () => {
     const calm0 = planTrials(study, 'p', { condition: 'calm', index: 0 });
     expect(calm0.map((t) => t.stimulusId)).toEqual(['try-1', 'a1', 'b1', 'check', 'c1']);
     expect(calm0.map((t) => t.practice === true)).toEqual([true, false, false, false, false]);
-    expect(planTrials(study, 'p', { condition: 'calm', index: 1 }).map((t) => t.stimulusId)).toEqual(['try-1', 'b1', 'c1', 'check', 'a1']);
-    expect(planTrials(study, 'p', { condition: 'quick', index: 0 }).map((t) => t.stimulusId)).toEqual(['try-1', 'a1', 'b1', 'check', 'c2']);
+    expect(planTrials(study, 'p', { condition: 'calm', index: 1 }).map((t) => t.stimulusId)).toEqual([
+      'try-1',
+      'b1',
+      'c1',
+      'check',
+      'a1',
+    ]);
+    expect(planTrials(study, 'p', { condition: 'quick', index: 0 }).map((t) => t.stimulusId)).toEqual([
+      'try-1',
+      'a1',
+      'b1',
+      'check',
+      'c2',
+    ]);
   });
 
   it('practice answers are left out of the results', () => {
     const trials = planTrials(study, 'p', { condition: 'calm', index: 0 });
     const record = { id: 1, version: 1, hash: 'h', study, source: '', software: {}, createdAt: new Date() };
     const answer = (position: number, choice: string) => ({
-      answer_id: `a${position}`, participant_id: 'p', participant_number: 1, position, stimulus_id: trials[position]!.stimulusId, trial: trials[position]!,
-      response: { choice }, intensity: 3, free_text: null, rt_ms: 1000, check_passed: null, received_at: new Date(), display: null, demographics: {}, client: { userAgent: '' }, condition: 'calm',
+      answer_id: `a${position}`,
+      participant_id: 'p',
+      participant_number: 1,
+      position,
+      stimulus_id: trials[position]!.stimulusId,
+      trial: trials[position]!,
+      response: { choice },
+      intensity: 3,
+      free_text: null,
+      rt_ms: 1000,
+      check_passed: null,
+      received_at: new Date(),
+      display: null,
+      demographics: {},
+      client: { userAgent: '' },
+      condition: 'calm',
     });
     const rows = exportRows(record, [answer(0, 'fear'), answer(1, 'joy')], linkBases());
-    expect(rows.map((r) => [r.stimulus_id, r.practice, r.condition])).toEqual([['try-1', true, 'calm'], ['a1', false, 'calm']]);
+    expect(rows.map((r) => [r.stimulus_id, r.practice, r.condition])).toEqual([
+      ['try-1', true, 'calm'],
+      ['a1', false, 'calm'],
+    ]);
     const summary = summarise(study, rows);
     expect(summary.answers).toBe(1);
     expect(summary.stimuli.map((s) => s.id)).not.toContain('try-1');
@@ -72,10 +107,28 @@ describe('plans', () => {
   });
 
   it('refuses a condition not listed, a mask without an exposure, a square of one block', () => {
-    expect(() => readStudy(smallStudy({ conditions: ['x', 'y'], stimuli: [{ id: 'a', emotions: { joy: 1 }, condition: 'z' }, { id: 'b' }, { id: 'c' }] }))).toThrow(/"z" is not in conditions/);
-    expect(() => readStudy(smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1 }, mask: 100 }, { id: 'b' }, { id: 'c' }] }))).toThrow(/a mask follows a timed exposure/);
-    expect(() => readStudy(smallStudy({ order: { blocks: ['a'], counterbalance: 'latin' }, stimuli: [{ id: 'a', block: 'a' }, { id: 'b' }, { id: 'c' }] }))).toThrow(/at least two blocks/);
-    expect(() => readStudy(smallStudy({ texts: { nxet: 'Weiter' } }))).toThrow(/"nxet" is not a text of the participant page/);
+    expect(() =>
+      readStudy(
+        smallStudy({
+          conditions: ['x', 'y'],
+          stimuli: [{ id: 'a', emotions: { joy: 1 }, condition: 'z' }, { id: 'b' }, { id: 'c' }],
+        }),
+      ),
+    ).toThrow(/"z" is not in conditions/);
+    expect(() =>
+      readStudy(smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1 }, mask: 100 }, { id: 'b' }, { id: 'c' }] })),
+    ).toThrow(/a mask follows a timed exposure/);
+    expect(() =>
+      readStudy(
+        smallStudy({
+          order: { blocks: ['a'], counterbalance: 'latin' },
+          stimuli: [{ id: 'a', block: 'a' }, { id: 'b' }, { id: 'c' }],
+        }),
+      ),
+    ).toThrow(/at least two blocks/);
+    expect(() => readStudy(smallStudy({ texts: { nxet: 'Weiter' } }))).toThrow(
+      /"nxet" is not a text of the participant page/,
+    );
   });
 });
 
@@ -83,12 +136,19 @@ for (const backend of backends()) {
   describe.skipIf(backend.unavailable !== undefined)(`assignment on ${backend.name}`, () => {
     let run: RunningStudy;
     beforeAll(async () => {
-      run = await startStudy(smallStudy({
-        conditions: ['a', 'b', 'c'],
-        order: { blocks: ['x', 'y'], counterbalance: 'latin' },
-        stimuli: [{ id: 'x1', emotions: { joy: 1 }, block: 'x' }, { id: 'y1', emotions: { fear: 1 }, block: 'y' }, { id: 'z', emotions: { anger: 1 } }],
-        attentionChecks: [],
-      }), (await backend.fresh()).options);
+      run = await startStudy(
+        smallStudy({
+          conditions: ['a', 'b', 'c'],
+          order: { blocks: ['x', 'y'], counterbalance: 'latin' },
+          stimuli: [
+            { id: 'x1', emotions: { joy: 1 }, block: 'x' },
+            { id: 'y1', emotions: { fear: 1 }, block: 'y' },
+            { id: 'z', emotions: { anger: 1 } },
+          ],
+          attentionChecks: [],
+        }),
+        (await backend.fresh()).options,
+      );
     });
     afterAll(async () => {
       await run?.close();
@@ -96,9 +156,16 @@ for (const backend of backends()) {
     });
 
     it('200 participants arriving at once: conditions balanced within 1, Latin rows in turn within each', async () => {
-      const replies = await Promise.all(Array.from({ length: 200 }, () => call(run.server.url, 'POST', '/api/participants', { consent: true, demographics: { age: 30 } })));
+      const replies = await Promise.all(
+        Array.from({ length: 200 }, () =>
+          call(run.server.url, 'POST', '/api/participants', { consent: true, demographics: { age: 30 } }),
+        ),
+      );
       expect(replies.every((r) => r.status === 201)).toBe(true);
-      const rows = await run.db.query<{ condition: string; arrival: number; plan: { stimulusId: string }[] }>('SELECT condition, arrival, plan FROM participants WHERE study_id = $1', [run.record.id]);
+      const rows = await run.db.query<{ condition: string; arrival: number; plan: { stimulusId: string }[] }>(
+        'SELECT condition, arrival, plan FROM participants WHERE study_id = $1',
+        [run.record.id],
+      );
       const per = ['a', 'b', 'c'].map((c) => rows.filter((r) => r.condition === c));
       const sizes = per.map((p) => p.length);
       expect(Math.max(...sizes) - Math.min(...sizes)).toBeLessThanOrEqual(1);
@@ -117,11 +184,24 @@ describe('in Chromium', () => {
   let run: RunningStudy;
   const pg = backends()[0]!;
   beforeAll(async () => {
-    [browser, run] = await Promise.all([launchChromium() as Promise<Browser>, (async () => startStudy(smallStudy({
-      demographics: [], intensity: undefined, freeText: undefined, attentionChecks: [],
-      stimuli: [{ id: 'brief', emotions: { fear: 1 }, exposure: 200, fixation: 300, mask: 150, iti: 100 }, { id: 'still', emotions: { joy: 1 } }],
-      order: { randomize: false },
-    }), (await pg.fresh()).options))()]);
+    [browser, run] = await Promise.all([
+      launchChromium() as Promise<Browser>,
+      (async () =>
+        startStudy(
+          smallStudy({
+            demographics: [],
+            intensity: undefined,
+            freeText: undefined,
+            attentionChecks: [],
+            stimuli: [
+              { id: 'brief', emotions: { fear: 1 }, exposure: 200, fixation: 300, mask: 150, iti: 100 },
+              { id: 'still', emotions: { joy: 1 } },
+            ],
+            order: { randomize: false },
+          }),
+          (await pg.fresh()).options,
+        ))(),
+    ]);
   });
   afterAll(async () => {
     await browser?.close();
@@ -153,9 +233,13 @@ describe('in Chromium', () => {
     await page.goto(`${run.server.url}/`);
     await page.locator('form.consent button[type=submit]').click();
     await page.waitForSelector('form.trial[data-position="0"][data-ready]');
-    await page.waitForFunction(() => (window as unknown as { __frames: { mask: boolean }[] }).__frames.some((f) => f.mask));
+    await page.waitForFunction(() =>
+      (window as unknown as { __frames: { mask: boolean }[] }).__frames.some((f) => f.mask),
+    );
     await page.waitForFunction(() => !document.querySelector('.mask'));
-    const frames = await page.evaluate(() => (window as unknown as { __frames: { t: number; face: boolean; cross: boolean; mask: boolean }[] }).__frames);
+    const frames = await page.evaluate(
+      () => (window as unknown as { __frames: { t: number; face: boolean; cross: boolean; mask: boolean }[] }).__frames,
+    );
     const firstCross = frames.findIndex((f) => f.cross);
     const firstFace = frames.findIndex((f) => f.face);
     const lastFace = frames.length - 1 - [...frames].reverse().findIndex((f) => f.face);
@@ -167,20 +251,30 @@ describe('in Chromium', () => {
     await page.getByLabel('fear').check();
     await page.locator('button[type=submit]').click();
     await page.waitForSelector('form.trial[data-position="1"][data-ready]');
-    const [row] = await run.db.query<{ display: { exposureFrames: number; exposureMs: number } }>("SELECT display FROM answers WHERE stimulus_id = 'brief'");
+    const [row] = await run.db.query<{ display: { exposureFrames: number; exposureMs: number } }>(
+      "SELECT display FROM answers WHERE stimulus_id = 'brief'",
+    );
     const { exposureFrames, exposureMs } = row!.display;
     // What was achieved: the recorder saw about as many frames with the face (its own rAF may differ by one).
     expect(Math.abs(exposureFrames - (lastFace - firstFace + 1))).toBeLessThanOrEqual(1);
-    const deltas = frames.slice(firstFace, lastFace + 2).map((f, i, a) => (i ? f.t - a[i - 1]!.t : 0)).slice(1);
+    const deltas = frames
+      .slice(firstFace, lastFace + 2)
+      .map((f, i, a) => (i ? f.t - a[i - 1]!.t : 0))
+      .slice(1);
     const longest = Math.max(...deltas);
     expect(Math.abs(exposureMs - 200)).toBeLessThanOrEqual(longest);
     await page.close();
   });
 
   it('translations: the German example sets lang and every text, the English defaults none', async () => {
-    const de = JSON.parse(readFileSync(join(STUDY_DIR, 'examples/grimace-2009.de.json'), 'utf8')) as { texts: Record<string, string> };
+    const de = JSON.parse(readFileSync(join(STUDY_DIR, 'examples/grimace-2009.de.json'), 'utf8')) as {
+      texts: Record<string, string>;
+    };
     expect(Object.keys(de.texts).sort()).toEqual(Object.keys(TEXTS).sort());
-    const german = await startStudy(readFileSync(join(STUDY_DIR, 'examples/grimace-2009.de.json'), 'utf8'), (await pg.fresh()).options);
+    const german = await startStudy(
+      readFileSync(join(STUDY_DIR, 'examples/grimace-2009.de.json'), 'utf8'),
+      (await pg.fresh()).options,
+    );
     try {
       const page = await browser.newPage();
       await page.goto(`${german.server.url}/`);

@@ -32,9 +32,19 @@ async function refused(text: string): Promise<StudyProblem[]> {
 
 describe('faces by name', () => {
   it('"rosa" and "default" load; "builtin" is the default face', async () => {
-    const text = smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1 }, face: 'rosa' }, { id: 'b', emotions: { fear: 1 }, face: 'builtin' }, { id: 'c', emotions: { anger: 1 } }] });
+    const text = smallStudy({
+      stimuli: [
+        { id: 'a', emotions: { joy: 1 }, face: 'rosa' },
+        { id: 'b', emotions: { fear: 1 }, face: 'builtin' },
+        { id: 'c', emotions: { anger: 1 } },
+      ],
+    });
     const { study, faces } = await readStudyWithFaces(text, 'study.json', dir);
-    expect(study.stimuli.map((s) => s.face)).toEqual([{ builtin: 'rosa' }, { builtin: 'default' }, { builtin: 'default' }]);
+    expect(study.stimuli.map((s) => s.face)).toEqual([
+      { builtin: 'rosa' },
+      { builtin: 'default' },
+      { builtin: 'default' },
+    ]);
     expect([...faces.keys()].sort()).toEqual(['builtin:default', 'builtin:rosa']);
     expect(faces.get('builtin:default')).toBe(getDefaultFace());
     expect(faces.get('builtin:rosa')).not.toBe(getDefaultFace());
@@ -60,28 +70,77 @@ describe('custom faces are checked at start', () => {
   });
 
   const cases: [string, () => unknown, RegExp][] = [
-    ['a misspelt file', () => ({ defaults: { face: custom(['muscles.xml', 'featurs.xml']) } }), /defaults\.face: the face file "featurs\.xml" is not there/],
-    ['an emotion the face does not know', () => ({ defaults: { face: custom() }, stimuli: [{ id: 'a', emotions: { suprise: 1 } }, { id: 'b' }, { id: 'c' }] }), /stimuli\[0\]: the face muscles\.xml \+ .* cannot show this: Unknown emotion "suprise"/],
-    ['a face lacking an emotion the study names', () => ({ defaults: { face: custom(['muscles.xml', 'features.xml']) } }), /stimuli\[0\]: the face muscles\.xml \+ features\.xml cannot show this: Unknown emotion "joy"/],
-    ['a malformed file', () => {
-      writeFileSync(join(dir, 'broken.xml'), '<facedata>\n  <muscle id="m1" \n</facedata>');
-      return { defaults: { face: custom(['muscles.xml', 'broken.xml']) } };
-    }, /defaults\.face: the face cannot be read:\n {2}broken\.xml:\d+:\d+/],
-    ['a 6 MB file', () => {
-      writeFileSync(join(dir, 'big.xml'), ' '.repeat(6 * 1024 * 1024));
-      return { defaults: { face: custom(['muscles.xml', 'big.xml']) } };
-    }, new RegExp(`"big\\.xml" is 6\\.0 MB; a Facedata file may be at most ${MAX_FACE_FILE / 1048576} MB`)],
-    ['a javascript: overlay', () => {
-      writeFileSync(join(dir, 'styles-js.xml'), readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="javascript:alert(1)"'));
-      return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-js.xml']) } };
-    }, /styles-js\.xml:\d+:\d+: <overlay> has url="javascript:alert\(1\)", which is not allowed/],
-    ['an overlay whose image is missing', () => {
-      writeFileSync(join(dir, 'styles-bald.xml'), readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="hare"'));
-      return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-bald.xml']) } };
-    }, /styles-bald\.xml:\d+:\d+: overlay "hair": its image "hare\.svg" or "hare\.png" is not there/],
-    ['a URL instead of a file beside the study', () => ({ defaults: { face: { facedata: ['https://example.org/face.xml'] } } }), /must be a path beside the study file/],
-    ['a path out of the folder', () => ({ defaults: { face: { facedata: ['../secret.xml'] } } }), /must be a path beside the study file/],
-    ['both emotions and mood', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, mood: [0.5, 0.5] }] }), /stimuli\[0\]: give "emotions" or "mood", not both/],
+    [
+      'a misspelt file',
+      () => ({ defaults: { face: custom(['muscles.xml', 'featurs.xml']) } }),
+      /defaults\.face: the face file "featurs\.xml" is not there/,
+    ],
+    [
+      'an emotion the face does not know',
+      () => ({
+        defaults: { face: custom() },
+        stimuli: [{ id: 'a', emotions: { suprise: 1 } }, { id: 'b' }, { id: 'c' }],
+      }),
+      /stimuli\[0\]: the face muscles\.xml \+ .* cannot show this: Unknown emotion "suprise"/,
+    ],
+    [
+      'a face lacking an emotion the study names',
+      () => ({ defaults: { face: custom(['muscles.xml', 'features.xml']) } }),
+      /stimuli\[0\]: the face muscles\.xml \+ features\.xml cannot show this: Unknown emotion "joy"/,
+    ],
+    [
+      'a malformed file',
+      () => {
+        writeFileSync(join(dir, 'broken.xml'), '<facedata>\n  <muscle id="m1" \n</facedata>');
+        return { defaults: { face: custom(['muscles.xml', 'broken.xml']) } };
+      },
+      /defaults\.face: the face cannot be read:\n {2}broken\.xml:\d+:\d+/,
+    ],
+    [
+      'a 6 MB file',
+      () => {
+        writeFileSync(join(dir, 'big.xml'), ' '.repeat(6 * 1024 * 1024));
+        return { defaults: { face: custom(['muscles.xml', 'big.xml']) } };
+      },
+      new RegExp(`"big\\.xml" is 6\\.0 MB; a Facedata file may be at most ${MAX_FACE_FILE / 1048576} MB`),
+    ],
+    [
+      'a javascript: overlay',
+      () => {
+        writeFileSync(
+          join(dir, 'styles-js.xml'),
+          readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="javascript:alert(1)"'),
+        );
+        return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-js.xml']) } };
+      },
+      /styles-js\.xml:\d+:\d+: <overlay> has url="javascript:alert\(1\)", which is not allowed/,
+    ],
+    [
+      'an overlay whose image is missing',
+      () => {
+        writeFileSync(
+          join(dir, 'styles-bald.xml'),
+          readFileSync(join(dir, 'styles.xml'), 'utf8').replace('url="hair"', 'url="hare"'),
+        );
+        return { defaults: { face: custom(['muscles.xml', 'features.xml', 'emotions.xml', 'styles-bald.xml']) } };
+      },
+      /styles-bald\.xml:\d+:\d+: overlay "hair": its image "hare\.svg" or "hare\.png" is not there/,
+    ],
+    [
+      'a URL instead of a file beside the study',
+      () => ({ defaults: { face: { facedata: ['https://example.org/face.xml'] } } }),
+      /must be a path beside the study file/,
+    ],
+    [
+      'a path out of the folder',
+      () => ({ defaults: { face: { facedata: ['../secret.xml'] } } }),
+      /must be a path beside the study file/,
+    ],
+    [
+      'both emotions and mood',
+      () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, mood: [0.5, 0.5] }] }),
+      /stimuli\[0\]: give "emotions" or "mood", not both/,
+    ],
   ];
   for (const [what, make, message] of cases) {
     it(`refuses ${what}, with file:line:column`, async () => {

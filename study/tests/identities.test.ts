@@ -9,7 +9,16 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { randomUUID } from 'node:crypto';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { launchChromium } from '../../scripts/chromium.mjs';
-import { createFace, formatIdentity, getDefaultFace, identityFromSeed, NAMED_IDENTITIES, parseIdentity, renderSVG, type Face } from 'grimace-face';
+import {
+  createFace,
+  formatIdentity,
+  getDefaultFace,
+  identityFromSeed,
+  NAMED_IDENTITIES,
+  parseIdentity,
+  renderSVG,
+  type Face,
+} from 'grimace-face';
 import { readExport } from '../src/analysis/export.js';
 import { faceKey, readStudyWithFaces, trialValues } from '../src/study/faces.js';
 import { identityCode } from '../src/study/identity.js';
@@ -25,16 +34,26 @@ const ADA = formatIdentity(identityFromSeed('ada'));
 const KOFI = formatIdentity(identityFromSeed('kofi'));
 
 /** Two people × two emotions, and a check on a third person. */
-const crossed = (extra: Record<string, unknown> = {}): string => smallStudy({
-  stimuli: [
-    { id: 'ada-joy', identity: 'seed:ada', emotions: { joy: 0.75 } },
-    { id: 'ada-fear', identity: 'seed:ada', emotions: { fear: 1 } },
-    { id: 'kofi-joy', identity: 'seed:kofi', emotions: { joy: 0.75 } },
-    { id: 'kofi-fear', identity: KOFI, emotions: { fear: 1 } },
-  ],
-  attentionChecks: [{ id: 'check', after: 2, prompt: 'Attention check: choose anger.', answer: 'anger', emotions: { anger: 1 }, identity: 'seed:mei' }],
-  ...extra,
-});
+const crossed = (extra: Record<string, unknown> = {}): string =>
+  smallStudy({
+    stimuli: [
+      { id: 'ada-joy', identity: 'seed:ada', emotions: { joy: 0.75 } },
+      { id: 'ada-fear', identity: 'seed:ada', emotions: { fear: 1 } },
+      { id: 'kofi-joy', identity: 'seed:kofi', emotions: { joy: 0.75 } },
+      { id: 'kofi-fear', identity: KOFI, emotions: { fear: 1 } },
+    ],
+    attentionChecks: [
+      {
+        id: 'check',
+        after: 2,
+        prompt: 'Attention check: choose anger.',
+        answer: 'anger',
+        emotions: { anger: 1 },
+        identity: 'seed:mei',
+      },
+    ],
+    ...extra,
+  });
 
 async function refused(text: string): Promise<StudyProblem[]> {
   try {
@@ -64,32 +83,58 @@ describe('a stimulus names a person', () => {
 
   it('crosses people with emotions: every trial carries its person, the check its own', () => {
     const study = readStudy(crossed());
-    expect(study.stimuli.map((s) => s.face)).toEqual([{ identity: ADA }, { identity: ADA }, { identity: KOFI }, { identity: KOFI }]);
+    expect(study.stimuli.map((s) => s.face)).toEqual([
+      { identity: ADA },
+      { identity: ADA },
+      { identity: KOFI },
+      { identity: KOFI },
+    ]);
     expect(study.attentionChecks[0]!.face).toEqual({ identity: formatIdentity(identityFromSeed('mei')) });
     const trials = planTrials(study, 'p1');
-    expect(new Set(trials.map((t) => `${t.stimulusId} ${JSON.stringify(t.face)}`))).toEqual(new Set([
-      `ada-joy {"identity":"${ADA}"}`, `ada-fear {"identity":"${ADA}"}`, `kofi-joy {"identity":"${KOFI}"}`, `kofi-fear {"identity":"${KOFI}"}`,
-      `check {"identity":"${formatIdentity(identityFromSeed('mei'))}"}`,
-    ]));
+    expect(new Set(trials.map((t) => `${t.stimulusId} ${JSON.stringify(t.face)}`))).toEqual(
+      new Set([
+        `ada-joy {"identity":"${ADA}"}`,
+        `ada-fear {"identity":"${ADA}"}`,
+        `kofi-joy {"identity":"${KOFI}"}`,
+        `kofi-fear {"identity":"${KOFI}"}`,
+        `check {"identity":"${formatIdentity(identityFromSeed('mei'))}"}`,
+      ]),
+    );
   });
 
-  it('the closest presentation wins: a stimulus\'s face over the defaults\' person, and its person over the defaults\' face', () => {
-    const study = readStudy(smallStudy({
-      defaults: { identity: 'seed:ada' },
-      stimuli: [{ id: 'a', emotions: { joy: 1 } }, { id: 'b', emotions: { joy: 1 }, face: 'rosa' }, { id: 'c', emotions: { joy: 1 }, identity: 'seed:kofi' }],
-    }));
+  it("the closest presentation wins: a stimulus's face over the defaults' person, and its person over the defaults' face", () => {
+    const study = readStudy(
+      smallStudy({
+        defaults: { identity: 'seed:ada' },
+        stimuli: [
+          { id: 'a', emotions: { joy: 1 } },
+          { id: 'b', emotions: { joy: 1 }, face: 'rosa' },
+          { id: 'c', emotions: { joy: 1 }, identity: 'seed:kofi' },
+        ],
+      }),
+    );
     expect(study.stimuli.map((s) => s.face)).toEqual([{ identity: ADA }, { builtin: 'rosa' }, { identity: KOFI }]);
   });
 
   it('a built-in face that is a named identity is that person, recorded as one', () => {
-    const study = readStudy(smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1 }, face: 'kofi' }, { id: 'b', emotions: { joy: 1 }, identity: 'kofi' }, { id: 'c', emotions: { joy: 1 }, face: 'rosa' }] }));
+    const study = readStudy(
+      smallStudy({
+        stimuli: [
+          { id: 'a', emotions: { joy: 1 }, face: 'kofi' },
+          { id: 'b', emotions: { joy: 1 }, identity: 'kofi' },
+          { id: 'c', emotions: { joy: 1 }, face: 'rosa' },
+        ],
+      }),
+    );
     const kofi = formatIdentity(parseIdentity(NAMED_IDENTITIES['kofi']!));
     expect(study.stimuli.map((s) => s.face)).toEqual([{ identity: kofi }, { identity: kofi }, { builtin: 'rosa' }]);
   });
 
   it('loads each person once when the server starts, as a face of its own that shows the trial', async () => {
     const { study, faces } = await readStudyWithFaces(crossed(), 'study.json', undefined);
-    expect([...faces.keys()].filter((k) => k.startsWith('identity:')).sort()).toEqual([`identity:${ADA}`, `identity:${formatIdentity(identityFromSeed('mei'))}`, `identity:${KOFI}`].sort());
+    expect([...faces.keys()].filter((k) => k.startsWith('identity:')).sort()).toEqual(
+      [`identity:${ADA}`, `identity:${formatIdentity(identityFromSeed('mei'))}`, `identity:${KOFI}`].sort(),
+    );
     const ada = faces.get(faceKey({ identity: ADA }))!;
     const kofi = faces.get(faceKey({ identity: KOFI }))!;
     // the people are themselves, not the default face
@@ -102,11 +147,36 @@ describe('a stimulus names a person', () => {
   });
 
   const cases: [string, () => Record<string, unknown>, string, RegExp][] = [
-    ['a person who is no one', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 'face_widht:0.3' }] }), 'face_widht', /stimuli\[0\]\.identity: "face_widht:0\.3" names no one: the built-in face has no "face_widht"/],
-    ['an empty seed', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 'seed:' }] }), '"seed:"', /stimuli\[0\]\.identity: "seed:" names no one: identity: "seed:"/],
-    ['a face and a person at once', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, face: 'rosa', identity: 'seed:ada' }] }), '"seed:ada"', /stimuli\[0\]: give "face" or "identity", not both/],
-    ['a bad person in the defaults', () => ({ defaults: { identity: 'hair:mohawk' } }), 'mohawk', /defaults\.identity: "hair:mohawk" names no one/],
-    ['a person that is not a string', () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 3 }] }), '"identity": 3', /stimuli\[0\]\.identity: must be string/],
+    [
+      'a person who is no one',
+      () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 'face_widht:0.3' }] }),
+      'face_widht',
+      /stimuli\[0\]\.identity: "face_widht:0\.3" names no one: the built-in face has no "face_widht"/,
+    ],
+    [
+      'an empty seed',
+      () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 'seed:' }] }),
+      '"seed:"',
+      /stimuli\[0\]\.identity: "seed:" names no one: identity: "seed:"/,
+    ],
+    [
+      'a face and a person at once',
+      () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, face: 'rosa', identity: 'seed:ada' }] }),
+      '"seed:ada"',
+      /stimuli\[0\]: give "face" or "identity", not both/,
+    ],
+    [
+      'a bad person in the defaults',
+      () => ({ defaults: { identity: 'hair:mohawk' } }),
+      'mohawk',
+      /defaults\.identity: "hair:mohawk" names no one/,
+    ],
+    [
+      'a person that is not a string',
+      () => ({ stimuli: [{ id: 'a', emotions: { joy: 1 }, identity: 3 }] }),
+      '"identity": 3',
+      /stimuli\[0\]\.identity: must be string/,
+    ],
   ];
   for (const [what, make, needle, message] of cases) {
     it(`refuses ${what}, at its line`, async () => {
@@ -124,7 +194,10 @@ describe('the person shown is the person recorded', () => {
   let run: RunningStudy;
   const pglite = pgliteBackend();
   beforeAll(async () => {
-    [browser, run] = await Promise.all([launchChromium() as Promise<Browser>, startStudy(crossed(), (await pglite.fresh()).options)]);
+    [browser, run] = await Promise.all([
+      launchChromium() as Promise<Browser>,
+      startStudy(crossed(), (await pglite.fresh()).options),
+    ]);
   });
   afterAll(async () => {
     await browser?.close();
@@ -133,7 +206,7 @@ describe('the person shown is the person recorded', () => {
   });
   const auth = () => ({ Authorization: `Bearer ${run.token}` });
 
-  it('the page shows each trial\'s person (its short code on the element), drawn as that person', async () => {
+  it("the page shows each trial's person (its short code on the element), drawn as that person", async () => {
     const context = await browser.newContext({ viewport: { width: 800, height: 900 } });
     const page = await context.newPage();
     const problems: string[] = [];
@@ -143,15 +216,26 @@ describe('the person shown is the person recorded', () => {
     await page.fill('#demo-age', '41');
     await page.keyboard.press('Enter');
     await page.waitForSelector('form.trial[data-position="0"][data-ready]');
-    const id = await page.evaluate(() => JSON.parse(localStorage.getItem(Object.keys(localStorage).find((k) => k.startsWith('grimace-study:'))!)!).participantId as string);
-    const plan = (await run.db.query<{ plan: { stimulusId: string; face: { identity: string } }[] }>('SELECT plan FROM participants WHERE id = $1', [id]))[0]!.plan;
+    const id = await page.evaluate(
+      () =>
+        JSON.parse(localStorage.getItem(Object.keys(localStorage).find((k) => k.startsWith('grimace-study:'))!)!)
+          .participantId as string,
+    );
+    const plan = (
+      await run.db.query<{ plan: { stimulusId: string; face: { identity: string } }[] }>(
+        'SELECT plan FROM participants WHERE id = $1',
+        [id],
+      )
+    )[0]!.plan;
     const drawings = new Map<string, string>();
     for (let at = 0; at < plan.length; at++) {
       await page.waitForSelector(`form.trial[data-position="${at}"][data-ready]`);
       const face = page.locator('grimace-face');
       expect(await face.getAttribute('identity')).toBe(plan[at]!.face.identity);
       // what the element draws, neutral: the person's own face
-      const drawing = await page.evaluate(() => (document.querySelector('grimace-face') as unknown as { face: { definition: unknown } }).face.definition);
+      const drawing = await page.evaluate(
+        () => (document.querySelector('grimace-face') as unknown as { face: { definition: unknown } }).face.definition,
+      );
       drawings.set(plan[at]!.face.identity, JSON.stringify(drawing));
       await page.keyboard.press(at === 2 ? '6' : '1');
       await page.keyboard.press('Tab');
@@ -171,15 +255,32 @@ describe('the person shown is the person recorded', () => {
     const r = await call(run.server.url, 'POST', '/api/participants', { consent: true, demographics: { age: 30 } });
     const trials = r.body.trials as (ApiTrial & { face: unknown })[];
     // the page gets the person, as the code, with the values: nothing more
-    expect(new Set(trials.map((t) => JSON.stringify(t.face)))).toEqual(new Set([ADA, KOFI, formatIdentity(identityFromSeed('mei'))].map((i) => JSON.stringify({ identity: i }))));
+    expect(new Set(trials.map((t) => JSON.stringify(t.face)))).toEqual(
+      new Set([ADA, KOFI, formatIdentity(identityFromSeed('mei'))].map((i) => JSON.stringify({ identity: i }))),
+    );
     for (const t of trials) {
       const a = await call(run.server.url, 'POST', '/api/answers', {
-        answerId: randomUUID(), participantId: r.body.id, position: t.position, token: t.token, response: { choice: 'joy' }, intensity: 3, rtMs: 1200, display: SIMULATED_DISPLAY,
+        answerId: randomUUID(),
+        participantId: r.body.id,
+        position: t.position,
+        token: t.token,
+        response: { choice: 'joy' },
+        intensity: 3,
+        rtMs: 1200,
+        display: SIMULATED_DISPLAY,
       });
       expect(a.status, a.text).toBe(201);
     }
     const json = await call(run.server.url, 'GET', '/api/researcher/export.json', undefined, auth());
-    const rows = (json.body.answers as { participant: string; stimulus_id: string; identity: string; face: string; demo_link: string }[]).filter((x) => x.participant === r.body.id);
+    const rows = (
+      json.body.answers as {
+        participant: string;
+        stimulus_id: string;
+        identity: string;
+        face: string;
+        demo_link: string;
+      }[]
+    ).filter((x) => x.participant === r.body.id);
     const byId = Object.fromEntries(rows.map((x) => [x.stimulus_id, x]));
     expect(byId['ada-joy']).toMatchObject({ identity: ADA, face: 'default' });
     expect(byId['ada-fear']!.identity).toBe(ADA);
@@ -191,6 +292,12 @@ describe('the person shown is the person recorded', () => {
     expect(csv.text.split('\r\n')[0]).toContain(',face,identity,');
     const fromCsv = readExport(csv.text).filter((x) => x.participant === r.body.id);
     expect(fromCsv).toEqual(readExport(json.text).filter((x) => x.participant === r.body.id));
-    expect(Object.fromEntries(fromCsv.map((x) => [x.stimulusId, x.identity]))).toEqual({ 'ada-joy': ADA, 'ada-fear': ADA, 'kofi-joy': KOFI, 'kofi-fear': KOFI, check: formatIdentity(identityFromSeed('mei')) });
+    expect(Object.fromEntries(fromCsv.map((x) => [x.stimulusId, x.identity]))).toEqual({
+      'ada-joy': ADA,
+      'ada-fear': ADA,
+      'kofi-joy': KOFI,
+      'kofi-fear': KOFI,
+      check: formatIdentity(identityFromSeed('mei')),
+    });
   });
 });

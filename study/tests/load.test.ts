@@ -19,14 +19,22 @@ for (const backend of backends()) {
       try {
         const t0 = performance.now();
         // 0.1–0.5 s per face: all 200 busy at once, without the test measuring only its own queue.
-        const result = await runLoad(server.url, 200, 3, () => storedAnswerIds(server), 1, [100, 500]).catch((e: unknown) => {
-          throw new Error(`${String(e)}; the server said:\n${server.output()}`);
-        });
+        const result = await runLoad(server.url, 200, 3, () => storedAnswerIds(server), 1, [100, 500]).catch(
+          (e: unknown) => {
+            throw new Error(`${String(e)}; the server said:\n${server.output()}`);
+          },
+        );
         console.log(formatLoad(backend.name, result));
         expect(result.answers).toBe(600);
         expect(result.stored).toBe(600);
-        const summary = await fetch(`${server.url}/api/researcher/summary`, { headers: { Authorization: `Bearer ${server.token}` } });
-        expect(((await summary.json()) as { counts: unknown }).counts).toEqual({ participants: 200, completed: 0, answers: 600 });
+        const summary = await fetch(`${server.url}/api/researcher/summary`, {
+          headers: { Authorization: `Bearer ${server.token}` },
+        });
+        expect(((await summary.json()) as { counts: unknown }).counts).toEqual({
+          participants: 200,
+          completed: 0,
+          answers: 600,
+        });
         // A loose bound that catches a server that stalls; no bound on the whole run's time, which
         // a shared machine can stretch many times over (the bench reports the real figures).
         console.log(`the run took ${Math.round(performance.now() - t0)} ms`);

@@ -27,7 +27,8 @@ async function newPage(width = 800): Promise<Page> {
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('console', (m) => {
     // A request the test itself cut off shows as a failed load; nothing else may.
-    if (m.type() === 'error' && !/net::ERR_FAILED|ERR_INTERNET_DISCONNECTED/.test(m.text())) problems.push(`console: ${m.text()}`);
+    if (m.type() === 'error' && !/net::ERR_FAILED|ERR_INTERNET_DISCONNECTED/.test(m.text()))
+      problems.push(`console: ${m.text()}`);
   });
   return page;
 }
@@ -47,12 +48,22 @@ afterAll(async () => {
 });
 
 const position = (page: Page): Promise<number> => page.locator('form.trial').getAttribute('data-position').then(Number);
-const answersOf = async (id: string) => run.db.query<{ position: number; response: { choice: string }; intensity: number; free_text: string | null; check_passed: boolean | null }>(
-  'SELECT position, response, intensity, free_text, check_passed FROM answers WHERE participant_id = $1 ORDER BY position', [id]);
-const participantOf = (page: Page): Promise<string> => page.evaluate(() => {
-  const key = Object.keys(localStorage).find((k) => k.startsWith('grimace-study:'))!;
-  return JSON.parse(localStorage.getItem(key)!).participantId as string;
-});
+const answersOf = async (id: string) =>
+  run.db.query<{
+    position: number;
+    response: { choice: string };
+    intensity: number;
+    free_text: string | null;
+    check_passed: boolean | null;
+  }>(
+    'SELECT position, response, intensity, free_text, check_passed FROM answers WHERE participant_id = $1 ORDER BY position',
+    [id],
+  );
+const participantOf = (page: Page): Promise<string> =>
+  page.evaluate(() => {
+    const key = Object.keys(localStorage).find((k) => k.startsWith('grimace-study:'))!;
+    return JSON.parse(localStorage.getItem(key)!).participantId as string;
+  });
 
 /** Consent by keyboard: Tab to the age field, type, Enter. */
 async function consent(page: Page): Promise<void> {
@@ -67,7 +78,9 @@ async function consent(page: Page): Promise<void> {
 
 /** The expression the page's face shows now (the element's API). */
 const shownEmotions = (page: Page): Promise<Record<string, number>> =>
-  page.evaluate(() => (document.querySelector('grimace-face') as unknown as { getEmotion(): Record<string, number> }).getEmotion());
+  page.evaluate(() =>
+    (document.querySelector('grimace-face') as unknown as { getEmotion(): Record<string, number> }).getEmotion(),
+  );
 
 /** One single-choice trial by keyboard: a digit picks the label, Tab to the intensity, Space and arrows, Enter. */
 async function answerByKeyboard(page: Page, digit: string, arrows: number, comment = ''): Promise<void> {
@@ -93,7 +106,12 @@ describe('the participant page', () => {
     await consent(page);
     const id = await participantOf(page);
     const face = page.locator('grimace-face');
-    const plan = (await run.db.query<{ plan: { stimulusId: string; emotions: Record<string, number> }[] }>('SELECT plan FROM participants WHERE id = $1', [id]))[0]!.plan;
+    const plan = (
+      await run.db.query<{ plan: { stimulusId: string; emotions: Record<string, number> }[] }>(
+        'SELECT plan FROM participants WHERE id = $1',
+        [id],
+      )
+    )[0]!.plan;
     // The trial's expression, set through the API: no attribute names it, the label is neutral.
     expect(await shownEmotions(page)).toEqual(plan[0]!.emotions);
     expect(await face.getAttribute('emotions')).toBeNull();
@@ -105,11 +123,14 @@ describe('the participant page', () => {
     // through before, however quickly the page retries.
     let tries = 0;
     let release!: () => void;
-    const looked = new Promise<void>((r) => { release = r; });
+    const looked = new Promise<void>((r) => {
+      release = r;
+    });
     await page.route('**/api/answers', async (route) => {
       const n = ++tries;
       if (n > 1) await looked;
-      if (n <= 2) await route.abort('internetdisconnected').catch(() => {}); // (a try the page gave up on meanwhile is gone already)
+      if (n <= 2)
+        await route.abort('internetdisconnected').catch(() => {}); // (a try the page gave up on meanwhile is gone already)
       else await route.continue();
     });
     await page.keyboard.press('1');
@@ -141,7 +162,12 @@ describe('the participant page', () => {
     expect(await page.locator('.status').textContent()).toBe('All 4 answers are saved.');
 
     const stored = await answersOf(id);
-    expect(stored.map((a) => [a.position, a.response.choice, a.intensity])).toEqual([[0, 'joy', 2], [1, 'fear', 1], [2, 'anger', 5], [3, 'surprise', 3]]);
+    expect(stored.map((a) => [a.position, a.response.choice, a.intensity])).toEqual([
+      [0, 'joy', 2],
+      [1, 'fear', 1],
+      [2, 'anger', 5],
+      [3, 'surprise', 3],
+    ]);
     expect(stored[0]!.free_text).toBe('a smile');
     expect(stored[2]!.check_passed).toBe(true);
     await page.context().close();
@@ -152,7 +178,12 @@ describe('the participant page', () => {
     const page = await newPage();
     await consent(page);
     const id = await participantOf(page);
-    const order = (await run.db.query<{ plan: { emotions: Record<string, number> }[] }>('SELECT plan FROM participants WHERE id = $1', [id]))[0]!.plan.map((t) => t.emotions);
+    const order = (
+      await run.db.query<{ plan: { emotions: Record<string, number> }[] }>(
+        'SELECT plan FROM participants WHERE id = $1',
+        [id],
+      )
+    )[0]!.plan.map((t) => t.emotions);
     await answerByKeyboard(page, '1', 1);
     await answerByKeyboard(page, '2', 1);
     await page.reload();
@@ -210,9 +241,13 @@ describe('the participant page', () => {
     await page.keyboard.press('Tab');
     await page.keyboard.press('Space');
     // A NUL character in the comment: the server refuses it (400), naming the field.
-    await page.locator('textarea').evaluate((t) => { (t as HTMLTextAreaElement).value = 'a\u0000b'; });
+    await page.locator('textarea').evaluate((t) => {
+      (t as HTMLTextAreaElement).value = 'a\u0000b';
+    });
     await page.locator('button[type=submit]').click();
-    await expect.poll(() => page.locator('.status').textContent()).toMatch(/Not saved: text \(your comment\) contains a NUL character/);
+    await expect
+      .poll(() => page.locator('.status').textContent())
+      .toMatch(/Not saved: text \(your comment\) contains a NUL character/);
     expect(await page.locator('button[type=submit]').isDisabled()).toBe(false);
     expect(await answersOf(id)).toHaveLength(0);
     await page.locator('textarea').fill('ab');
@@ -239,7 +274,10 @@ describe('the participant page', () => {
       intensity: undefined,
       freeText: undefined,
       question: { type: 'rating', labels: ['joy', 'fear', 'anger'] },
-      stimuli: [{ id: 'joy-50', emotions: { joy: 0.5 } }, { id: 'anger-100', emotions: { anger: 1 } }],
+      stimuli: [
+        { id: 'joy-50', emotions: { joy: 0.5 } },
+        { id: 'anger-100', emotions: { anger: 1 } },
+      ],
       attentionChecks: [],
     });
     const { study, faces } = await readStudyWithFaces(source, 'rating.json', undefined);
@@ -251,7 +289,10 @@ describe('the participant page', () => {
       await page.waitForSelector('form.consent');
       await page.keyboard.press('Tab');
       await page.keyboard.press('Enter');
-      for (const values of [[2, 0, 1], [0, 1, 4]]) {
+      for (const values of [
+        [2, 0, 1],
+        [0, 1, 4],
+      ]) {
         await page.waitForSelector('form.trial[data-ready]');
         const at = await position(page);
         // The first group has the focus already.
@@ -264,8 +305,14 @@ describe('the participant page', () => {
         await page.waitForFunction((p) => !document.querySelector(`form.trial[data-position="${p}"]`), at);
       }
       await page.waitForSelector('.end');
-      const rows = await run.db.query<{ response: unknown }>('SELECT response FROM answers WHERE study_id = $1 ORDER BY position', [record.id]);
-      expect(rows.map((r) => r.response)).toEqual([{ ratings: { joy: 2, fear: 0, anger: 1 } }, { ratings: { joy: 0, fear: 1, anger: 4 } }]);
+      const rows = await run.db.query<{ response: unknown }>(
+        'SELECT response FROM answers WHERE study_id = $1 ORDER BY position',
+        [record.id],
+      );
+      expect(rows.map((r) => r.response)).toEqual([
+        { ratings: { joy: 2, fear: 0, anger: 1 } },
+        { ratings: { joy: 0, fear: 1, anger: 4 } },
+      ]);
       await page.context().close();
     } finally {
       await rating.close();
@@ -293,11 +340,15 @@ describe('the researcher page', () => {
     const page = await newPage();
     for (const hash of ['#token=%ZZ', '#token=', `#token=${run.token}x`]) {
       await page.goto(`${base}/researcher${hash}`);
-      await expect.poll(() => page.locator('.token-form [role=alert]').textContent(), { message: hash }).toMatch(/this link's token is malformed or wrong/i);
+      await expect
+        .poll(() => page.locator('.token-form [role=alert]').textContent(), { message: hash })
+        .toMatch(/this link's token is malformed or wrong/i);
       expect(page.url()).toBe(`${base}/researcher`);
     }
     // The same tab, a good link pasted: only the hash changes.
-    await page.evaluate((t) => { location.hash = `token=${t}`; }, run.token);
+    await page.evaluate((t) => {
+      location.hash = `token=${t}`;
+    }, run.token);
     await page.waitForSelector('#confusion');
     await page.context().close();
     expect(problems.filter((p) => !/status of 403/.test(p))).toEqual([]);
@@ -316,7 +367,12 @@ describe('the researcher page', () => {
     const res = await fetch(`${base}/api/researcher/export.csv`, { headers: { Authorization: `Bearer ${run.token}` } });
     const rows = parseCsv(await res.text());
     const stat = (name: string) => page.locator(`[data-stat="${name}"]`).textContent();
-    const people = (await run.db.query<{ n: number; done: number }>('SELECT count(*)::int AS n, count(completed_at)::int AS done FROM participants WHERE study_id = $1', [run.record.id]))[0]!;
+    const people = (
+      await run.db.query<{ n: number; done: number }>(
+        'SELECT count(*)::int AS n, count(completed_at)::int AS done FROM participants WHERE study_id = $1',
+        [run.record.id],
+      )
+    )[0]!;
     expect(await stat('participants')).toBe(String(people.n));
     expect(await stat('completed')).toBe(String(people.done));
     expect(await stat('answers')).toBe(String(rows.length));
@@ -332,21 +388,33 @@ describe('the researcher page', () => {
       expect(await page.locator(`[data-row-total="${shown}"]`).textContent()).toBe(String(mine.length));
       for (const answered of labels) {
         const count = mine.filter((r) => r[`chose_${answered}`] === '1').length;
-        expect(await page.locator(`td[data-shown="${shown}"][data-answered="${answered}"]`).getAttribute('data-count'), `${shown} → ${answered}`).toBe(String(count));
+        expect(
+          await page.locator(`td[data-shown="${shown}"][data-answered="${answered}"]`).getAttribute('data-count'),
+          `${shown} → ${answered}`,
+        ).toBe(String(count));
       }
     }
     for (const id of ['joy-75', 'fear-100', 'joy+surprise']) {
-      expect(await page.locator(`tr[data-stimulus="${id}"] td[data-n]`).textContent()).toBe(String(stimuli.filter((r) => r.stimulus_id === id).length));
+      expect(await page.locator(`tr[data-stimulus="${id}"] td[data-n]`).textContent()).toBe(
+        String(stimuli.filter((r) => r.stimulus_id === id).length),
+      );
     }
     // Blends and response times are tables too, not only bars and boxes with tooltips.
-    expect(await page.locator('table.blend-table tr[data-stimulus="joy+surprise"] td.num').first().textContent())
-      .toBe(String(stimuli.filter((r) => r.stimulus_id === 'joy+surprise').length));
+    expect(await page.locator('table.blend-table tr[data-stimulus="joy+surprise"] td.num').first().textContent()).toBe(
+      String(stimuli.filter((r) => r.stimulus_id === 'joy+surprise').length),
+    );
     expect(await page.locator('table.rt-table tbody tr').count()).toBeGreaterThan(0);
     // A stimulus opens in the demo and the editor with the demo's hash.
-    expect(await page.locator('tr[data-stimulus="joy+surprise"] a').evaluateAll((as) => as.map((a) => a.getAttribute('href')))).toEqual([
-      'http://127.0.0.1:8080/#joy=75&surprise=75', 'http://127.0.0.1:8080/editor.html#joy=75&surprise=75']);
+    expect(
+      await page
+        .locator('tr[data-stimulus="joy+surprise"] a')
+        .evaluateAll((as) => as.map((a) => a.getAttribute('href'))),
+    ).toEqual(['http://127.0.0.1:8080/#joy=75&surprise=75', 'http://127.0.0.1:8080/editor.html#joy=75&surprise=75']);
     // The CSV download is the same export.
-    const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Download CSV' }).click()]);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.getByRole('button', { name: 'Download CSV' }).click(),
+    ]);
     expect(download.suggestedFilename()).toBe('small-v1-answers.csv');
     await page.context().close();
     expect(problems).toEqual([]);

@@ -20,8 +20,10 @@ for (const backend of backends()) {
     let base: string;
     let dbUrl: string | undefined;
     const auth = () => ({ Authorization: `Bearer ${run.token}` });
-    const stored = async (): Promise<number> => (await run.db.query<{ n: number }>('SELECT count(*)::int AS n FROM answers'))[0]!.n;
-    const participants = async (): Promise<number> => (await run.db.query<{ n: number }>('SELECT count(*)::int AS n FROM participants'))[0]!.n;
+    const stored = async (): Promise<number> =>
+      (await run.db.query<{ n: number }>('SELECT count(*)::int AS n FROM answers'))[0]!.n;
+    const participants = async (): Promise<number> =>
+      (await run.db.query<{ n: number }>('SELECT count(*)::int AS n FROM participants'))[0]!.n;
 
     beforeAll(async () => {
       const { options } = await backend.fresh();
@@ -40,8 +42,15 @@ for (const backend of backends()) {
       return { id: r.body.id as string, trials: r.body.trials as ApiTrial[] };
     }
     const answer = (p: { id: string; trials: ApiTrial[] }, position: number, extra: Record<string, unknown> = {}) => ({
-      answerId: randomUUID(), participantId: p.id, position, token: p.trials[position]!.token,
-      response: { choice: position === 2 ? 'anger' : 'joy' }, intensity: 3, rtMs: 1500 + position, display: SIMULATED_DISPLAY, ...extra,
+      answerId: randomUUID(),
+      participantId: p.id,
+      position,
+      token: p.trials[position]!.token,
+      response: { choice: position === 2 ? 'anger' : 'joy' },
+      intensity: 3,
+      rtMs: 1500 + position,
+      display: SIMULATED_DISPLAY,
+      ...extra,
     });
 
     it('a whole participation: consent, every trial in order, the end, the export', async () => {
@@ -65,8 +74,22 @@ for (const backend of backends()) {
       const json = await call(base, 'GET', '/api/researcher/export.json', undefined, auth());
       const rows = (json.body.answers as Record<string, unknown>[]).filter((r) => r.participant === p.id);
       expect(rows).toHaveLength(4);
-      expect(rows[2]).toMatchObject({ kind: 'check', check_passed: true, response: { choice: 'anger' }, answered: { anger: 1 } });
-      expect(rows[0]).toMatchObject({ free_text: 'looks happy', intensity: 3, demographics: { age: 30 }, face: 'default', size: 300, face_css: [300, 360], fade_played: 0, in_view: true });
+      expect(rows[2]).toMatchObject({
+        kind: 'check',
+        check_passed: true,
+        response: { choice: 'anger' },
+        answered: { anger: 1 },
+      });
+      expect(rows[0]).toMatchObject({
+        free_text: 'looks happy',
+        intensity: 3,
+        demographics: { age: 30 },
+        face: 'default',
+        size: 300,
+        face_css: [300, 360],
+        fade_played: 0,
+        in_view: true,
+      });
       const csv = await call(base, 'GET', '/api/researcher/export.csv', undefined, auth());
       expect(csv.status).toBe(200);
       // Both exports read back into the library's emotion sets, the same from either.
@@ -86,20 +109,40 @@ for (const backend of backends()) {
     });
 
     it('participant responses name no stimulus, emotion or intensity; the completion code comes with the last answer', async () => {
-      const secret = ['joy-75', 'fear-100', 'joy+surprise', '"check"', 'joy', 'surprise', 'fear', 'anger', '75%', 'C0DE', 'stimulus', 'emotions'];
+      const secret = [
+        'joy-75',
+        'fear-100',
+        'joy+surprise',
+        '"check"',
+        'joy',
+        'surprise',
+        'fear',
+        'anger',
+        '75%',
+        'C0DE',
+        'stimulus',
+        'emotions',
+      ];
       const texts: string[] = [];
       const r = await call(base, 'POST', '/api/participants', { consent: true, demographics: { age: 30 } });
       const p = { id: r.body.id as string, trials: r.body.trials as ApiTrial[] };
       for (let i = 0; i < p.trials.length; i++) {
         // The check's own instruction names its answer (as it must); everything else is numbers.
-        texts.push(JSON.stringify({ ...r.body, trials: (r.body.trials as ApiTrial[]).map(({ prompt: _, ...t }) => t) }));
+        texts.push(
+          JSON.stringify({ ...r.body, trials: (r.body.trials as ApiTrial[]).map(({ prompt: _, ...t }) => t) }),
+        );
         const a = await call(base, 'POST', '/api/answers', answer(p, i));
         if (i < p.trials.length - 1) texts.push(a.text);
         else expect(a.body).toMatchObject({ completed: true, completionCode: 'C0DE' });
         const state = await call(base, 'GET', `/api/participants/${p.id}`);
         if (i < p.trials.length - 1) {
           expect(state.body.completionCode).toBeUndefined();
-          texts.push(JSON.stringify({ ...state.body, trials: (state.body.trials as ApiTrial[]).map(({ prompt: _, ...t }) => t) }));
+          texts.push(
+            JSON.stringify({
+              ...state.body,
+              trials: (state.body.trials as ApiTrial[]).map(({ prompt: _, ...t }) => t),
+            }),
+          );
         } else expect(state.body.completionCode).toBe('C0DE');
       }
       texts.push((await call(base, 'GET', '/api/study')).text.replace(/"question":\{.*?\}\}/, ''));
@@ -107,7 +150,12 @@ for (const backend of backends()) {
       // The values are what the face shows, in its channel order: joy 0.75 on both sides.
       const face = getDefaultFace();
       const joy = face.channels.indexOf('joy');
-      const stored = (await run.db.query<{ plan: { token: string; stimulusId: string }[] }>('SELECT plan FROM participants WHERE id = $1', [p.id]))[0]!.plan;
+      const stored = (
+        await run.db.query<{ plan: { token: string; stimulusId: string }[] }>(
+          'SELECT plan FROM participants WHERE id = $1',
+          [p.id],
+        )
+      )[0]!.plan;
       const at = stored.findIndex((t) => t.stimulusId === 'joy-75');
       expect(p.trials[at]!.values).toHaveLength(face.channels.length * 2);
       expect([p.trials[at]!.values[joy], p.trials[at]!.values[face.channels.length + joy]]).toEqual([0.75, 0.75]);
@@ -121,26 +169,81 @@ for (const backend of backends()) {
       const before = await stored();
       const peopleBefore = await participants();
       const cases: [string, Promise<{ status: number; body: Record<string, unknown> }>, number, RegExp][] = [
-        ['not JSON', call(base, 'POST', '/api/answers', 'answer=joy', { 'Content-Type': 'text/plain' }), 415, /application\/json/],
+        [
+          'not JSON',
+          call(base, 'POST', '/api/answers', 'answer=joy', { 'Content-Type': 'text/plain' }),
+          415,
+          /application\/json/,
+        ],
         ['malformed JSON', call(base, 'POST', '/api/answers', '{"answerId": '), 400, /not valid JSON/],
         ['not an object', call(base, 'POST', '/api/answers', [1, 2]), 400, /JSON object/],
-        ['oversized', call(base, 'POST', '/api/answers', { ...answer(p, 1), text: 'x'.repeat(20_000) }), 413, /larger than/],
-        ['unknown participant', call(base, 'POST', '/api/answers', { ...answer(p, 1), participantId: randomUUID() }), 404, /unknown participant/],
+        [
+          'oversized',
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), text: 'x'.repeat(20_000) }),
+          413,
+          /larger than/,
+        ],
+        [
+          'unknown participant',
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), participantId: randomUUID() }),
+          404,
+          /unknown participant/,
+        ],
         ['malformed participant id', call(base, 'GET', '/api/participants/42'), 400, /UUID/],
-        ['unknown participant (GET)', call(base, 'GET', `/api/participants/${randomUUID()}`), 404, /unknown participant/],
-        ['another trial\'s token', call(base, 'POST', '/api/answers', { ...answer(p, 1), token: p.trials[3]!.token }), 400, /not trial 1's token/],
-        ['no display record', call(base, 'POST', '/api/answers', { ...answer(p, 1), display: undefined }), 400, /display must be an object/],
-        ['outside the options', call(base, 'POST', '/api/answers', { ...answer(p, 1), response: { choice: 'contempt' } }), 400, /one of/],
-        ['outside the intensity', call(base, 'POST', '/api/answers', { ...answer(p, 1), intensity: 6 }), 400, /intensity/],
+        [
+          'unknown participant (GET)',
+          call(base, 'GET', `/api/participants/${randomUUID()}`),
+          404,
+          /unknown participant/,
+        ],
+        [
+          "another trial's token",
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), token: p.trials[3]!.token }),
+          400,
+          /not trial 1's token/,
+        ],
+        [
+          'no display record',
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), display: undefined }),
+          400,
+          /display must be an object/,
+        ],
+        [
+          'outside the options',
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), response: { choice: 'contempt' } }),
+          400,
+          /one of/,
+        ],
+        [
+          'outside the intensity',
+          call(base, 'POST', '/api/answers', { ...answer(p, 1), intensity: 6 }),
+          400,
+          /intensity/,
+        ],
         ['out of turn', call(base, 'POST', '/api/answers', { ...answer(p, 2) }), 409, /trial 1 comes first/],
         ['past the end', call(base, 'POST', '/api/answers', { ...answer(p, 1), position: 4 }), 404, /unknown trial/],
         ['answered again', call(base, 'POST', '/api/answers', { ...answer(p, 0) }), 409, /already answered/],
         ['reused answer id', call(base, 'POST', '/api/answers', { ...first, rtMs: 999 }), 409, /already used/],
         ['no consent', call(base, 'POST', '/api/participants', { demographics: { age: 30 } }), 400, /consent/],
-        ['bad demographics', call(base, 'POST', '/api/participants', { consent: true, demographics: { age: 5 } }), 400, /Age: must be from 16/],
-        ['missing demographics', call(base, 'POST', '/api/participants', { consent: true }), 400, /Age: an answer is required/],
+        [
+          'bad demographics',
+          call(base, 'POST', '/api/participants', { consent: true, demographics: { age: 5 } }),
+          400,
+          /Age: must be from 16/,
+        ],
+        [
+          'missing demographics',
+          call(base, 'POST', '/api/participants', { consent: true }),
+          400,
+          /Age: an answer is required/,
+        ],
         ['no token', call(base, 'GET', '/api/researcher/export.json'), 401, /token is missing/],
-        ['wrong token', call(base, 'GET', '/api/researcher/summary', undefined, { Authorization: 'Bearer nope' }), 403, /token is wrong/],
+        [
+          'wrong token',
+          call(base, 'GET', '/api/researcher/summary', undefined, { Authorization: 'Bearer nope' }),
+          403,
+          /token is wrong/,
+        ],
         ['wrong method', call(base, 'DELETE', '/api/answers'), 405, /use POST/],
         ['nothing there', call(base, 'GET', '/api/secrets'), 404, /nothing at/],
       ];
@@ -176,7 +279,9 @@ for (const backend of backends()) {
       const a = answer(p, 0, { text: odd });
       expect((await call(base, 'POST', '/api/answers', a)).status).toBe(201);
       expect((await call(base, 'POST', '/api/answers', a)).body).toMatchObject({ duplicate: true });
-      const [row] = await run.db.query<{ free_text: string }>('SELECT free_text FROM answers WHERE id = $1', [a.answerId]);
+      const [row] = await run.db.query<{ free_text: string }>('SELECT free_text FROM answers WHERE id = $1', [
+        a.answerId,
+      ]);
       expect(row!.free_text).toBe(odd);
     });
 
@@ -192,45 +297,56 @@ for (const backend of backends()) {
       }
     });
 
-    it.skipIf(backend.name !== 'postgres')('a connection the database ends (pg_terminate_backend): 503 meanwhile, then answers again', async () => {
-      const p = await enrol();
-      const { default: pg } = await import('pg');
-      const admin = new pg.Client({ connectionString: dbUrl });
-      await admin.connect();
-      try {
-        // Another session holds the participant's row: the answer's transaction waits on it.
-        await admin.query('BEGIN');
-        await admin.query('SELECT 1 FROM participants WHERE id = $1 FOR UPDATE', [p.id]);
-        const a = answer(p, 0);
-        const reply = call(base, 'POST', '/api/answers', a);
-        let pid: number | undefined;
-        await expect.poll(async () => {
-          pid = (await admin.query<{ pid: number }>("SELECT pid FROM pg_stat_activity WHERE wait_event_type = 'Lock' AND datname = current_database()")).rows[0]?.pid;
-          return pid;
-        }).toBeDefined();
-        await admin.query('SELECT pg_terminate_backend($1)', [pid]);
-        const r = await reply;
-        expect(r.status).toBe(503);
-        expect(String(r.body.error)).toMatch(/cannot store answers this moment/);
-        await admin.query('ROLLBACK');
-        // Every other connection of the server ends too (its idle pool).
-        await admin.query('SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE datname = current_database() AND pid <> pg_backend_pid()');
-        // The page resends the same answer until it is stored: the server reconnects (as soon
-        // as it can: a busy machine may take seconds, so the bound is a generous minute).
-        let status = 0;
-        for (const end = performance.now() + 60_000; status !== 201 && performance.now() < end;) {
-          status = (await call(base, 'POST', '/api/answers', a)).status;
-          if (status !== 201) {
-            expect(status).toBe(503);
-            await new Promise((res) => setTimeout(res, 100));
+    it.skipIf(backend.name !== 'postgres')(
+      'a connection the database ends (pg_terminate_backend): 503 meanwhile, then answers again',
+      async () => {
+        const p = await enrol();
+        const { default: pg } = await import('pg');
+        const admin = new pg.Client({ connectionString: dbUrl });
+        await admin.connect();
+        try {
+          // Another session holds the participant's row: the answer's transaction waits on it.
+          await admin.query('BEGIN');
+          await admin.query('SELECT 1 FROM participants WHERE id = $1 FOR UPDATE', [p.id]);
+          const a = answer(p, 0);
+          const reply = call(base, 'POST', '/api/answers', a);
+          let pid: number | undefined;
+          await expect
+            .poll(async () => {
+              pid = (
+                await admin.query<{ pid: number }>(
+                  "SELECT pid FROM pg_stat_activity WHERE wait_event_type = 'Lock' AND datname = current_database()",
+                )
+              ).rows[0]?.pid;
+              return pid;
+            })
+            .toBeDefined();
+          await admin.query('SELECT pg_terminate_backend($1)', [pid]);
+          const r = await reply;
+          expect(r.status).toBe(503);
+          expect(String(r.body.error)).toMatch(/cannot store answers this moment/);
+          await admin.query('ROLLBACK');
+          // Every other connection of the server ends too (its idle pool).
+          await admin.query(
+            'SELECT pg_terminate_backend(pid) FROM pg_stat_activity WHERE datname = current_database() AND pid <> pg_backend_pid()',
+          );
+          // The page resends the same answer until it is stored: the server reconnects (as soon
+          // as it can: a busy machine may take seconds, so the bound is a generous minute).
+          let status = 0;
+          for (const end = performance.now() + 60_000; status !== 201 && performance.now() < end;) {
+            status = (await call(base, 'POST', '/api/answers', a)).status;
+            if (status !== 201) {
+              expect(status).toBe(503);
+              await new Promise((res) => setTimeout(res, 100));
+            }
           }
+          expect(status).toBe(201);
+          expect((await call(base, 'GET', `/api/participants/${p.id}`)).body).toMatchObject({ answered: 1 });
+        } finally {
+          await admin.end();
         }
-        expect(status).toBe(201);
-        expect((await call(base, 'GET', `/api/participants/${p.id}`)).body).toMatchObject({ answered: 1 });
-      } finally {
-        await admin.end();
-      }
-    });
+      },
+    );
 
     it('concurrent resends of one answer store it once', async () => {
       const p = await enrol();
@@ -247,12 +363,26 @@ for (const backend of backends()) {
       writeFileSync(join(dir, 'study.json'), smallStudy());
       const files = await startStudy(smallStudy({ id: 'files' }), (await backend.fresh()).options, dir);
       try {
-        const get = (path: string) => fetch(files.server.url + path).then(async (r) => ({ status: r.status, type: r.headers.get('content-type'), body: await r.text() }));
-        expect(await get('/lib/grimace-face.element.js')).toMatchObject({ status: 200, type: expect.stringMatching(/javascript/) });
+        const get = (path: string) =>
+          fetch(files.server.url + path).then(async (r) => ({
+            status: r.status,
+            type: r.headers.get('content-type'),
+            body: await r.text(),
+          }));
+        expect(await get('/lib/grimace-face.element.js')).toMatchObject({
+          status: 200,
+          type: expect.stringMatching(/javascript/),
+        });
         expect((await get('/facedata/index.json')).status).toBe(200);
         expect(await get('/files/face.xml')).toMatchObject({ status: 200, body: '<facedata/>' });
         // The study file holds the checks' answers: never served, nor anything outside the folders.
-        for (const path of ['/files/study.json', '/files/../package.json', '/lib/../package.json', '/lib/%2e%2e/package.json', '/facedata/../README.md']) {
+        for (const path of [
+          '/files/study.json',
+          '/files/../package.json',
+          '/lib/../package.json',
+          '/lib/%2e%2e/package.json',
+          '/facedata/../README.md',
+        ]) {
           expect((await get(path)).status, path).toBe(404);
         }
         const page = await get('/');

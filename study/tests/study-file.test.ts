@@ -38,7 +38,12 @@ describe('the 2009 protocol (examples/grimace-2009.json)', () => {
     expect(blends).toHaveLength(15);
     const emotions = ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'];
     for (const e of emotions) {
-      expect(primaries.filter((s) => e in s.emotions).map((s) => s.emotions[e]).sort()).toEqual([0.25, 0.5, 0.75, 1]);
+      expect(
+        primaries
+          .filter((s) => e in s.emotions)
+          .map((s) => s.emotions[e])
+          .sort(),
+      ).toEqual([0.25, 0.5, 0.75, 1]);
     }
     const pairs = new Set(blends.map((b) => Object.keys(b.emotions).sort().join('+')));
     expect(pairs.size).toBe(15);
@@ -62,13 +67,22 @@ describe('located errors', () => {
 
   it('an unterminated string and a duplicate key', () => {
     expect(problems('{\n "id": "x')[0]).toMatchObject({ line: 2, column: 8, message: 'unterminated string' });
-    expect(problems('{\n "id": "x\n}')[0]).toMatchObject({ line: 2, column: 10, message: expect.stringMatching(/control character/) });
+    expect(problems('{\n "id": "x\n}')[0]).toMatchObject({
+      line: 2,
+      column: 10,
+      message: expect.stringMatching(/control character/),
+    });
     const dup = '{\n "id": "a",\n "id": "b"\n}';
     expect(problems(dup)[0]).toMatchObject({ line: 3, column: 2, message: 'property "id" is given twice' });
   });
 
   it('schema problems point at the value, an unknown property at its key', () => {
-    const text = smallStudy({ stimuli: [{ id: 'a', emotions: { joy: 1.5 } }, { id: 'b', colour: 'red' }] });
+    const text = smallStudy({
+      stimuli: [
+        { id: 'a', emotions: { joy: 1.5 } },
+        { id: 'b', colour: 'red' },
+      ],
+    });
     const list = problems(text);
     const joy = list.find((p) => p.path === '/stimuli/0/emotions/joy');
     expect(joy).toMatchObject({ ...where(text, '1.5') });
@@ -81,10 +95,12 @@ describe('located errors', () => {
   it('a missing property, a wrong enum, a bad face', () => {
     const text = smallStudy({ question: { type: 'pick', labels: ['joy', 'fear'] }, defaults: { face: 'My face!' } });
     const list = problems(text);
-    expect(list.map((p) => p.message)).toEqual(expect.arrayContaining([
-      'question.type: must be one of "single", "multiple", "rating"',
-      'defaults.face: a face is a built-in face\'s name ("default", "rosa") or { "facedata": ["face.xml", …] }',
-    ]));
+    expect(list.map((p) => p.message)).toEqual(
+      expect.arrayContaining([
+        'question.type: must be one of "single", "multiple", "rating"',
+        'defaults.face: a face is a built-in face\'s name ("default", "rosa") or { "facedata": ["face.xml", …] }',
+      ]),
+    );
     expect(list.find((p) => p.message.startsWith('question.type'))).toMatchObject(where(text, '"pick"'));
     const noTitle = JSON.parse(smallStudy());
     delete noTitle.title;
@@ -93,13 +109,18 @@ describe('located errors', () => {
 
   it('meaning: unknown emotion names (the face says why), duplicate ids, checks that cannot pass', () => {
     const text = smallStudy({
-      stimuli: [{ id: 'a', emotions: { jyo: 0.5 } }, { id: 'a', emotions: { joy: 0.5 } }],
+      stimuli: [
+        { id: 'a', emotions: { jyo: 0.5 } },
+        { id: 'a', emotions: { joy: 0.5 } },
+      ],
       attentionChecks: [{ id: 'c', after: 5, prompt: 'choose x', answer: 'contempt' }],
     });
     const list = problems(text);
     const messages = list.map((p) => p.message);
     expect(messages.find((m) => m.startsWith('stimuli[0].emotions'))).toMatch(/built-in face cannot show this: .*jyo/);
-    expect(list.find((p) => p.message.startsWith('stimuli[0].emotions'))).toMatchObject(where(text, '{\n        "jyo"'));
+    expect(list.find((p) => p.message.startsWith('stimuli[0].emotions'))).toMatchObject(
+      where(text, '{\n        "jyo"'),
+    );
     expect(messages).toContain('stimuli[1].id: id "a" is already used by stimuli[0]');
     expect(messages).toContain('attentionChecks[0].answer: "contempt" is not one of question.labels');
     expect(messages).toContain('attentionChecks[0].after: 5 is past the last of the 2 stimulus trials');
@@ -127,11 +148,17 @@ describe('trial plans', () => {
   });
 
   it('blocks in order, repeats, no shuffling when asked', () => {
-    const s = readStudy(smallStudy({
-      stimuli: [{ id: 'x', emotions: { joy: 1 }, block: 'second' }, { id: 'y', emotions: { fear: 1 }, block: 'first', repeat: 3 }, { id: 'z' }],
-      order: { blocks: ['first', 'second'], randomize: false },
-      attentionChecks: [],
-    }));
+    const s = readStudy(
+      smallStudy({
+        stimuli: [
+          { id: 'x', emotions: { joy: 1 }, block: 'second' },
+          { id: 'y', emotions: { fear: 1 }, block: 'first', repeat: 3 },
+          { id: 'z' },
+        ],
+        order: { blocks: ['first', 'second'], randomize: false },
+        attentionChecks: [],
+      }),
+    );
     const plan = planTrials(s, 'p');
     expect(plan.map((t) => `${t.stimulusId}${t.repetition}`)).toEqual(['y1', 'y2', 'y3', 'x1', 'z1']);
   });
@@ -141,11 +168,13 @@ describe('answers against the question', () => {
   const single = readStudy(smallStudy());
   const rating = readStudy(EXAMPLE);
 
-  it('accepts the question\'s options only', () => {
+  it("accepts the question's options only", () => {
     expect(checkResponse(single.question, { choice: 'joy' })).toEqual({ choice: 'joy' });
     expect(checkResponse(single.question, { choice: 'contempt' })).toMatch(/choice must be one of/);
     expect(checkResponse(single.question, { choices: ['joy'] })).toMatch(/must be \{ "choice"/);
-    const multiple = readStudy(smallStudy({ question: { type: 'multiple', labels: ['joy', 'fear', 'neutral'] }, attentionChecks: [] })).question;
+    const multiple = readStudy(
+      smallStudy({ question: { type: 'multiple', labels: ['joy', 'fear', 'neutral'] }, attentionChecks: [] }),
+    ).question;
     expect(checkResponse(multiple, { choices: ['fear', 'joy'] })).toEqual({ choices: ['joy', 'fear'] });
     expect(checkResponse(multiple, { choices: [] })).toMatch(/at least one/);
     expect(checkResponse(multiple, { choices: ['joy', 'joy'] })).toMatch(/twice/);
@@ -158,7 +187,16 @@ describe('answers against the question', () => {
   });
 
   it('whole bodies: ids, intensity, text length, unknown fields', () => {
-    const ok = { answerId: '00000000-0000-4000-8000-000000000001', participantId: '00000000-0000-4000-8000-000000000002', position: 0, token: '0a1b2c', response: { choice: 'joy' }, intensity: 3, rtMs: 1200, display: SIMULATED_DISPLAY };
+    const ok = {
+      answerId: '00000000-0000-4000-8000-000000000001',
+      participantId: '00000000-0000-4000-8000-000000000002',
+      position: 0,
+      token: '0a1b2c',
+      response: { choice: 'joy' },
+      intensity: 3,
+      rtMs: 1200,
+      display: SIMULATED_DISPLAY,
+    };
     expect(checkAnswerBody(single, ok)).toMatchObject({ position: 0, intensity: 3 });
     expect(checkAnswerBody(single, { ...ok, answerId: 'x' })).toMatch(/answerId/);
     expect(checkAnswerBody(single, { ...ok, intensity: 9 })).toMatch(/intensity/);
@@ -177,7 +215,9 @@ describe('answers against the question', () => {
   });
 
   it('reads back as emotion sets; attention checks pass on their label', () => {
-    expect(answeredSet(rating.question, { ratings: { joy: 4, surprise: 2, fear: 0, sadness: 0, disgust: 0, anger: 1 } })).toEqual({ joy: 1, surprise: 0.5, anger: 0.25 });
+    expect(
+      answeredSet(rating.question, { ratings: { joy: 4, surprise: 2, fear: 0, sadness: 0, disgust: 0, anger: 1 } }),
+    ).toEqual({ joy: 1, surprise: 0.5, anger: 0.25 });
     expect(answeredSet(single.question, { choice: 'fear' })).toEqual({ fear: 1 });
     expect(passesCheck({ choice: 'anger' }, 'anger')).toBe(true);
     expect(passesCheck({ ratings: { joy: 4, anger: 4 } }, 'joy')).toBe(false);

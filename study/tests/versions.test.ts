@@ -31,16 +31,38 @@ describe('a study file that changes', () => {
       await kill(server, 'SIGTERM');
     }
     // The researcher edits the prompt: a new version.
-    writeFileSync(file, smallStudy({ question: { type: 'single', prompt: 'Which feeling?', labels: ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'] } }));
+    writeFileSync(
+      file,
+      smallStudy({
+        question: {
+          type: 'single',
+          prompt: 'Which feeling?',
+          labels: ['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger'],
+        },
+      }),
+    );
     server = await startCli(file, dataArgs, env);
     try {
-      expect(server.output()).toMatch(/the study file has changed: this is a new version \(version 2 of 2\)\. The other versions keep their data \(version 1: 3 participants\)/);
+      expect(server.output()).toMatch(
+        /the study file has changed: this is a new version \(version 2 of 2\)\. The other versions keep their data \(version 1: 3 participants\)/,
+      );
       await simulateCrowd(server.url, 1, Infinity, 6);
-      const get = async (path: string) => (await fetch(server.url + path, { headers: { Authorization: `Bearer ${server.token}` } }));
-      const versions = (await (await get('/api/researcher/versions')).json()) as { current: number; versions: { version: number; participants: number; answers: number }[] };
+      const get = async (path: string) =>
+        await fetch(server.url + path, { headers: { Authorization: `Bearer ${server.token}` } });
+      const versions = (await (await get('/api/researcher/versions')).json()) as {
+        current: number;
+        versions: { version: number; participants: number; answers: number }[];
+      };
       expect(versions.current).toBe(2);
-      expect(versions.versions.map((v) => [v.version, v.participants, v.answers])).toEqual([[1, 3, 12], [2, 1, 4]]);
-      const summary = async (q: string) => ((await (await get(`/api/researcher/summary${q}`)).json()) as { counts: { participants: number }; version: number | string });
+      expect(versions.versions.map((v) => [v.version, v.participants, v.answers])).toEqual([
+        [1, 3, 12],
+        [2, 1, 4],
+      ]);
+      const summary = async (q: string) =>
+        (await (await get(`/api/researcher/summary${q}`)).json()) as {
+          counts: { participants: number };
+          version: number | string;
+        };
       expect(await summary('')).toMatchObject({ version: 2, counts: { participants: 1 } });
       expect(await summary('?version=1')).toMatchObject({ version: 1, counts: { participants: 3 } });
       expect(await summary('?version=all')).toMatchObject({ version: 'all', counts: { participants: 4 } });
@@ -50,7 +72,9 @@ describe('a study file that changes', () => {
       expect(rows.filter((r) => r.study_version === '2')).toHaveLength(4);
       const people = parseCsv(await (await get('/api/researcher/participants.csv?version=all')).text());
       expect(people.map((p) => p.study_version).sort()).toEqual(['1', '1', '1', '2']);
-      expect((await get('/api/researcher/export.csv?version=1')).headers.get('content-disposition')).toMatch(/small-v1-answers\.csv/);
+      expect((await get('/api/researcher/export.csv?version=1')).headers.get('content-disposition')).toMatch(
+        /small-v1-answers\.csv/,
+      );
     } finally {
       await kill(server, 'SIGTERM');
     }

@@ -108,34 +108,57 @@ beforeAll(async () => {
   await page.evaluate(HELPERS);
 });
 
-const SETS = [{ joy: 1 }, { sadness: 1 }, { surprise: 0.7, fear: 0.5 }, { anger: 1 }, { 'AU2.left': 1, 'AU12.right': 0.8 }, { disgust: 1 }];
+const SETS = [
+  { joy: 1 },
+  { sadness: 1 },
+  { surprise: 0.7, fear: 0.5 },
+  { anger: 1 },
+  { 'AU2.left': 1, 'AU12.right': 0.8 },
+  { disgust: 1 },
+];
 
 describe('createWorkerCrowd draws what the one-canvas crowd draws', () => {
   for (const ratio of [1, 2]) {
     it(`six faces in two workers at ${ratio}×`, async () => {
-      const r = await page.evaluate(async ([sets, ratio]) => {
-        const { G, T } = window as any;
-        const W = 360, H = 240;
-        const a = T.host(W, H);
-        const crowd = G.createWorkerCrowd(a, { workers: 2, pixelRatio: ratio, cache: false });
-        sets.forEach((set: any, i: number) => crowd.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }));
-        const canvas = document.createElement('canvas');
-        canvas.style.cssText = `display:block;width:${W}px;height:${H}px`;
-        document.getElementById('box')!.append(canvas);
-        const single = G.createCrowd(canvas, { pixelRatio: ratio, cache: false });
-        sets.forEach((set: any, i: number) => single.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }));
-        await T.painted(crowd);
-        const ours = T.picture(crowd, W, H, ratio);
-        const theirs = canvas.getContext('2d')!.getImageData(0, 0, W * ratio, H * ratio).data;
-        const result = { workers: crowd.workers, bands: crowd.canvases.map((c: HTMLCanvasElement) => c.style.top), inked: T.inked(ours), ...T.diff(ours, theirs) };
-        // Another expression in one box must show as a clear difference (the comparison can fail).
-        crowd.faces[4].setEmotion({ joy: 1 });
-        await T.painted(crowd);
-        const changed = T.diff(T.picture(crowd, W, H, ratio), theirs);
-        changed.off *= 6; // of the one box that changed, not of all six
-        crowd.destroy(); single.destroy(); a.remove(); canvas.remove();
-        return { ...result, changed };
-      }, [SETS, ratio] as const);
+      const r = await page.evaluate(
+        async ([sets, ratio]) => {
+          const { G, T } = window as any;
+          const W = 360,
+            H = 240;
+          const a = T.host(W, H);
+          const crowd = G.createWorkerCrowd(a, { workers: 2, pixelRatio: ratio, cache: false });
+          sets.forEach((set: any, i: number) =>
+            crowd.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }),
+          );
+          const canvas = document.createElement('canvas');
+          canvas.style.cssText = `display:block;width:${W}px;height:${H}px`;
+          document.getElementById('box')!.append(canvas);
+          const single = G.createCrowd(canvas, { pixelRatio: ratio, cache: false });
+          sets.forEach((set: any, i: number) =>
+            single.add({ x: (i % 3) * 120, y: Math.floor(i / 3) * 120, width: 120, height: 120, emotions: set }),
+          );
+          await T.painted(crowd);
+          const ours = T.picture(crowd, W, H, ratio);
+          const theirs = canvas.getContext('2d')!.getImageData(0, 0, W * ratio, H * ratio).data;
+          const result = {
+            workers: crowd.workers,
+            bands: crowd.canvases.map((c: HTMLCanvasElement) => c.style.top),
+            inked: T.inked(ours),
+            ...T.diff(ours, theirs),
+          };
+          // Another expression in one box must show as a clear difference (the comparison can fail).
+          crowd.faces[4].setEmotion({ joy: 1 });
+          await T.painted(crowd);
+          const changed = T.diff(T.picture(crowd, W, H, ratio), theirs);
+          changed.off *= 6; // of the one box that changed, not of all six
+          crowd.destroy();
+          single.destroy();
+          a.remove();
+          canvas.remove();
+          return { ...result, changed };
+        },
+        [SETS, ratio] as const,
+      );
       expect(r.workers).toBe(2);
       expect(r.bands).toEqual(['0px', '120px']); // a row each
       expect(r.inked).toBeGreaterThan(0.4 * 360 * 240 * ratio * ratio);
@@ -165,7 +188,11 @@ describe('the faces of a worker crowd', () => {
       await T.until(() => seen.length >= 2);
       const frames = crowd.stats.bands[0].frames - frames0; // a's band (b's stood still)
       let bad = '';
-      try { a.setEmotion({ joy: 'lots' }); } catch (e: any) { bad = `${e.name}: ${e.message}`; }
+      try {
+        a.setEmotion({ joy: 'lots' });
+      } catch (e: any) {
+        bad = `${e.name}: ${e.message}`;
+      }
       a.setExaggeration(1.5, 0.2);
       await T.until(() => seen.length >= 3);
       const after = { a: a.getEmotion(), count: seen.length };
@@ -186,11 +213,18 @@ describe('the faces of a worker crowd', () => {
       const el = T.host(500, 240);
       el.style.setProperty('--grimace-skin', 'rgb(0, 0, 255)');
       const crowd = G.createWorkerCrowd(el, { workers: 2, pixelRatio: 1 });
-      const faces = Array.from({ length: 40 }, (_, i) => crowd.add({ x: (i % 10) * 50, y: Math.floor(i / 10) * 60, width: 50, height: 60 }));
-      const a11y = { role: el.getAttribute('role'), label: el.getAttribute('aria-label'), hidden: crowd.canvases.map((c: HTMLCanvasElement) => c.getAttribute('aria-hidden')) };
+      const faces = Array.from({ length: 40 }, (_, i) =>
+        crowd.add({ x: (i % 10) * 50, y: Math.floor(i / 10) * 60, width: 50, height: 60 }),
+      );
+      const a11y = {
+        role: el.getAttribute('role'),
+        label: el.getAttribute('aria-label'),
+        hidden: crowd.canvases.map((c: HTMLCanvasElement) => c.getAttribute('aria-hidden')),
+      };
       await T.painted(crowd);
       // The middle of the first face's cheek: the skin colour.
-      const pixel = (d: Uint8ClampedArray, x: number, y: number) => Array.from(d.slice((y * 500 + x) * 4, (y * 500 + x) * 4 + 4));
+      const pixel = (d: Uint8ClampedArray, x: number, y: number) =>
+        Array.from(d.slice((y * 500 + x) * 4, (y * 500 + x) * 4 + 4));
       const blue = pixel(T.picture(crowd, 500, 240, 1), 15, 38);
       el.style.setProperty('--grimace-skin', 'rgb(255, 0, 0)');
       crowd.refreshTheme();
@@ -198,10 +232,18 @@ describe('the faces of a worker crowd', () => {
       const red = pixel(T.picture(crowd, 500, 240, 1), 15, 38);
       for (const f of faces) f.remove();
       await T.painted(crowd);
-      const emptied = { faces: crowd.faces.length, inked: T.inked(T.picture(crowd, 500, 240, 1)), label: el.getAttribute('aria-label') };
+      const emptied = {
+        faces: crowd.faces.length,
+        inked: T.inked(T.picture(crowd, 500, 240, 1)),
+        label: el.getAttribute('aria-label'),
+      };
       crowd.destroy();
       let afterDestroy = '';
-      try { crowd.add({ x: 0, y: 0, width: 10, height: 10 }); } catch (e: any) { afterDestroy = e.message; }
+      try {
+        crowd.add({ x: 0, y: 0, width: 10, height: 10 });
+      } catch (e: any) {
+        afterDestroy = e.message;
+      }
       return { a11y, blue, red, emptied, canvasesLeft: el.querySelectorAll('canvas').length, afterDestroy };
     });
     expect(r.a11y).toEqual({ role: 'img', label: '40 faces', hidden: ['true', 'true'] });
@@ -216,19 +258,42 @@ describe('the faces of a worker crowd', () => {
     const r = await page.evaluate(() => {
       const { G } = window as any;
       const div = () => document.createElement('div');
-      const tries = [() => G.createWorkerCrowd(document.createElement('canvas')), () => G.createWorkerCrowd(null), () => G.createWorkerCrowd(div(), { workers: 0 }), () => G.createWorkerCrowd(div(), { workers: 1.5 }),
-        () => G.createWorkerCrowd(div(), { pixelRatio: 0 }), () => G.createCrowd(document.createElement('canvas'), { pixelRatio: NaN }),
-        () => G.createWorkerCrowd(div(), { pixelRatio: 1e4 }), () => G.createCrowd(document.createElement('canvas'), { pixelRatio: 1e308 }),
-        () => G.createWorkerCrowd(div(), { cache: { maxBytes: 1 } }), () => G.createCrowd(document.createElement('canvas'), { cache: new Map() }),
-        () => G.createCrowd(document.createElement('canvas'), { cache: true }), () => G.createCrowd(document.createElement('canvas'), { pixelRatio: Infinity })];
+      const tries = [
+        () => G.createWorkerCrowd(document.createElement('canvas')),
+        () => G.createWorkerCrowd(null),
+        () => G.createWorkerCrowd(div(), { workers: 0 }),
+        () => G.createWorkerCrowd(div(), { workers: 1.5 }),
+        () => G.createWorkerCrowd(div(), { pixelRatio: 0 }),
+        () => G.createCrowd(document.createElement('canvas'), { pixelRatio: NaN }),
+        () => G.createWorkerCrowd(div(), { pixelRatio: 1e4 }),
+        () => G.createCrowd(document.createElement('canvas'), { pixelRatio: 1e308 }),
+        () => G.createWorkerCrowd(div(), { cache: { maxBytes: 1 } }),
+        () => G.createCrowd(document.createElement('canvas'), { cache: new Map() }),
+        () => G.createCrowd(document.createElement('canvas'), { cache: true }),
+        () => G.createCrowd(document.createElement('canvas'), { pixelRatio: Infinity }),
+      ];
       // what is allowed at the bounds still makes a crowd
-      const ok = [G.createCrowd(document.createElement('canvas'), { pixelRatio: 8, cache: new G.FrameCache(1024) }), G.createCrowd(document.createElement('canvas'), { cache: false })];
+      const ok = [
+        G.createCrowd(document.createElement('canvas'), { pixelRatio: 8, cache: new G.FrameCache(1024) }),
+        G.createCrowd(document.createElement('canvas'), { cache: false }),
+      ];
       ok.forEach((c) => c.destroy());
-      return tries.map((t) => { try { t(); return 'no error'; } catch (e: any) { return `${e.name}: ${e.message}`; } });
+      return tries.map((t) => {
+        try {
+          t();
+          return 'no error';
+        } catch (e: any) {
+          return `${e.name}: ${e.message}`;
+        }
+      });
     });
-    expect(r[0]).toMatch(/^TypeError: createWorkerCrowd\(element, options\): element must be an element .*not a <canvas>/);
+    expect(r[0]).toMatch(
+      /^TypeError: createWorkerCrowd\(element, options\): element must be an element .*not a <canvas>/,
+    );
     expect(r[1]).toMatch(/^TypeError: createWorkerCrowd/);
-    expect(r[2]).toBe('TypeError: createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got 0');
+    expect(r[2]).toBe(
+      'TypeError: createWorkerCrowd(element, options): workers must be a whole number from 1 to 8; got 0',
+    );
     expect(r[3]).toMatch(/got 1\.5$/);
     const ratio = 'pixelRatio must be a number above 0 and at most 8 (device pixels per CSS pixel)';
     expect(r[4]).toBe(`TypeError: createWorkerCrowd(element, options): ${ratio}; got 0`);
@@ -244,21 +309,24 @@ describe('the faces of a worker crowd', () => {
 });
 
 /** Two faces in a worker crowd, one fading to `set`: what was drawn on the page's canvases and what arrived. */
-const twoFaces = (p: Page, set: Record<string, number>) => p.evaluate(async (set) => {
-  const { G, T } = window as any;
-  const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
-  const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
-  crowd.add({ x: 100, y: 0, width: 100, height: 120 });
-  const seen: string[] = [];
-  a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
-  a.setEmotion(set, 0.3);
-  await T.until(() => seen.length >= 1);
-  for (let i = 0; i < 2; i++) await new Promise((f) => requestAnimationFrame(f)); // drawn
-  const inked = crowd.canvases.map((c: HTMLCanvasElement) => T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data));
-  const workers = crowd.workers;
-  crowd.destroy();
-  return { workers, inked, seen };
-}, set);
+const twoFaces = (p: Page, set: Record<string, number>) =>
+  p.evaluate(async (set) => {
+    const { G, T } = window as any;
+    const crowd = G.createWorkerCrowd(T.host(200, 120), { workers: 2 });
+    const a = crowd.add({ x: 0, y: 0, width: 100, height: 120 });
+    crowd.add({ x: 100, y: 0, width: 100, height: 120 });
+    const seen: string[] = [];
+    a.addEventListener('emotionset', (e: any) => seen.push(JSON.stringify(e.detail.emotions)));
+    a.setEmotion(set, 0.3);
+    await T.until(() => seen.length >= 1);
+    for (let i = 0; i < 2; i++) await new Promise((f) => requestAnimationFrame(f)); // drawn
+    const inked = crowd.canvases.map((c: HTMLCanvasElement) =>
+      T.inked(c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data),
+    );
+    const workers = crowd.workers;
+    crowd.destroy();
+    return { workers, inked, seen };
+  }, set);
 
 describe('where workers cannot draw, the page does', () => {
   it('without OffscreenCanvas: the bands are drawn on the page, the same faces and events', async () => {
@@ -274,7 +342,11 @@ describe('where workers cannot draw, the page does', () => {
   it('a worker that fails to start: its band moves to the page, with a warning, and its faces go on', async () => {
     const h2 = await startHarness();
     try {
-      h2.server.file('/dist/grimace-face.crowd-worker.js', 'throw new Error("a broken worker file");', 'text/javascript');
+      h2.server.file(
+        '/dist/grimace-face.crowd-worker.js',
+        'throw new Error("a broken worker file");',
+        'text/javascript',
+      );
       const p = await h2.open('<div id="box"></div>');
       await p.evaluate(HELPERS);
       const r = await twoFaces(p, { surprise: 1 });
@@ -295,8 +367,14 @@ describe('where workers cannot draw, the page does', () => {
  */
 async function crashingWorkers(delay: number, crashId?: number): Promise<Harness> {
   const h2 = await startHarness();
-  h2.server.file('/dist/real-crowd-worker.js', readFileSync(join(ROOT, 'dist/grimace-face.crowd-worker.js')), 'text/javascript');
-  h2.server.file('/dist/grimace-face.crowd-worker.js', `import './real-crowd-worker.js';
+  h2.server.file(
+    '/dist/real-crowd-worker.js',
+    readFileSync(join(ROOT, 'dist/grimace-face.crowd-worker.js')),
+    'text/javascript',
+  );
+  h2.server.file(
+    '/dist/grimace-face.crowd-worker.js',
+    `import './real-crowd-worker.js';
 const real = self.onmessage;
 let first = true;
 self.onmessage = (e) => {
@@ -304,7 +382,9 @@ self.onmessage = (e) => {
   if (e.data.type !== 'layout' || !first) return;
   first = false;
   if (${crashId === undefined ? 'true' : `e.data.faces.some((f) => f.id === ${crashId})`}) setTimeout(() => { throw new Error('a worker that breaks'); }, ${delay});
-};`, 'text/javascript');
+};`,
+    'text/javascript',
+  );
   return h2;
 }
 
@@ -347,7 +427,11 @@ describe('every emotionset once, wherever a face is drawn', () => {
         await T.until(() => seen.length >= 1);
         a.setEmotion({ fear: 1 }, 2); // still fading when the worker breaks
         await T.until(() => crowd.workers === 0 && seen.length >= 2);
-        const out = { seen, workers: crowd.workers, inked: T.inked(crowd.canvases[0].getContext('2d').getImageData(0, 0, 100, 120).data) };
+        const out = {
+          seen,
+          workers: crowd.workers,
+          inked: T.inked(crowd.canvases[0].getContext('2d').getImageData(0, 0, 100, 120).data),
+        };
         crowd.destroy();
         return out;
       });
@@ -360,7 +444,7 @@ describe('every emotionset once, wherever a face is drawn', () => {
     }
   });
 
-  it('faces moved mid-fade between a band on the page and a worker\'s arrive once, at the move', async () => {
+  it("faces moved mid-fade between a band on the page and a worker's arrive once, at the move", async () => {
     const h2 = await crashingWorkers(0, 1); // the first band's worker breaks: that band is the page's
     try {
       const p = await h2.open('<div id="box"></div>');
@@ -368,9 +452,16 @@ describe('every emotionset once, wherever a face is drawn', () => {
       const r = await p.evaluate(async () => {
         const { G, T } = window as any;
         const crowd = G.createWorkerCrowd(T.host(300, 240), { workers: 2 });
-        const f = [[0, 0], [100, 0], [0, 120], [100, 120]].map(([x, y]) => crowd.add({ x, y, width: 100, height: 120 }));
+        const f = [
+          [0, 0],
+          [100, 0],
+          [0, 120],
+          [100, 120],
+        ].map(([x, y]) => crowd.add({ x, y, width: 100, height: 120 }));
         const seen: string[] = [];
-        f.forEach((face: any, i: number) => face.addEventListener('emotionset', (e: any) => seen.push(`${i + 1} ${JSON.stringify(e.detail.emotions)}`)));
+        f.forEach((face: any, i: number) =>
+          face.addEventListener('emotionset', (e: any) => seen.push(`${i + 1} ${JSON.stringify(e.detail.emotions)}`)),
+        );
         await T.until(() => crowd.workers === 1);
         const mixed = crowd.workers;
         // Fades far longer than the test: each can only arrive by its move, however slow the machine.

@@ -4,7 +4,14 @@ import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { moodToEmotions } from '../../src/core/mood.js';
 import {
-  canvasPicture, facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
+  canvasPicture,
+  facePaths,
+  launchChromium,
+  openDemo,
+  sliderValues,
+  startDemoServer,
+  type DemoPage,
+  type DemoServer,
 } from './demo-support.js';
 
 let server: DemoServer;
@@ -23,8 +30,12 @@ afterAll(async () => {
   await server?.close();
 });
 
-const emotionOf = (page: Page) => page.evaluate(() => document.querySelector<HTMLElement & { getEmotion(): Record<string, number> }>('#face')!.getEmotion());
-const exaggerationOf = (page: Page) => page.evaluate(() => document.querySelector<HTMLElement & { getExaggeration(): number }>('#face')!.getExaggeration());
+const emotionOf = (page: Page) =>
+  page.evaluate(() =>
+    document.querySelector<HTMLElement & { getEmotion(): Record<string, number> }>('#face')!.getEmotion(),
+  );
+const exaggerationOf = (page: Page) =>
+  page.evaluate(() => document.querySelector<HTMLElement & { getExaggeration(): number }>('#face')!.getExaggeration());
 const hashOf = (page: Page) => page.evaluate(() => location.hash);
 const action = (page: Page, id: string) => page.locator(`.au[data-action="${id}"]`);
 
@@ -42,17 +53,26 @@ describe('demo: actions', () => {
   it('has one slider per action of the face, labelled with its id and name', async () => {
     const d = await open();
     const { actions, labels } = await d.page.evaluate(() => {
-      const el = document.querySelector<HTMLElement & { grimace: { face: { actions: string[]; definition: { actions: { id: string; label?: string }[] } } } }>('#face')!;
+      const el = document.querySelector<
+        HTMLElement & {
+          grimace: { face: { actions: string[]; definition: { actions: { id: string; label?: string }[] } } };
+        }
+      >('#face')!;
       const face = el.grimace.face;
       return { actions: face.actions, labels: face.definition.actions.map((a) => a.label ?? '') };
     });
     expect(actions.length).toBeGreaterThan(0);
     expect(await d.page.locator('.au').count()).toBe(actions.length);
     const i = Math.max(0, actions.indexOf('AU12'));
-    expect((await action(d.page, actions[i]!).locator('.au-name').textContent())?.trim()).toBe(`${actions[i]} ${labels[i]}`.trim());
+    expect((await action(d.page, actions[i]!).locator('.au-name').textContent())?.trim()).toBe(
+      `${actions[i]} ${labels[i]}`.trim(),
+    );
     // Each has a left / both / right choice, "both" to begin with.
-    expect(await action(d.page, actions[i]!).locator('input[type="radio"]').evaluateAll((rs) => rs.map((r) => (r as HTMLInputElement).value)))
-      .toEqual(['left', 'both', 'right']);
+    expect(
+      await action(d.page, actions[i]!)
+        .locator('input[type="radio"]')
+        .evaluateAll((rs) => rs.map((r) => (r as HTMLInputElement).value)),
+    ).toEqual(['left', 'both', 'right']);
     expect(await action(d.page, actions[i]!).locator('input[type="radio"]:checked').getAttribute('value')).toBe('both');
     expect(d.problems).toEqual([]);
     await d.close();
@@ -83,7 +103,9 @@ describe('demo: actions', () => {
     await slider.fill('20');
     expect(await emotionOf(d.page)).toEqual({ AU12: 0.2, 'AU12.left': 0.6, 'AU12.right': 0.3 });
     expect(await hashOf(d.page)).toBe('#AU12=20&AU12.left=60&AU12.right=30');
-    expect(await d.page.locator('#snippet').textContent()).toContain('emotions="AU12:0.2 AU12.left:0.6 AU12.right:0.3"');
+    expect(await d.page.locator('#snippet').textContent()).toContain(
+      'emotions="AU12:0.2 AU12.left:0.6 AU12.right:0.3"',
+    );
 
     // The face's left only and its right only are mirror images, not the same drawing.
     await d.page.locator('#actions-clear').click();
@@ -100,9 +122,14 @@ describe('demo: actions', () => {
 
 describe('demo: mood pad', () => {
   /** The sliders moodToEmotions gives (whole percents, zeros left out). */
-  const expected = (v: number, a: number): Record<string, number> => Object.fromEntries(
-    Object.entries(moodToEmotions(v, a)).map(([k, x]) => [k, Math.round(x * 100)] as const).filter(([, x]) => x !== 0));
-  const activeSliders = async (page: Page) => Object.fromEntries(Object.entries(await sliderValues(page)).filter(([, v]) => v > 0));
+  const expected = (v: number, a: number): Record<string, number> =>
+    Object.fromEntries(
+      Object.entries(moodToEmotions(v, a))
+        .map(([k, x]) => [k, Math.round(x * 100)] as const)
+        .filter(([, x]) => x !== 0),
+    );
+  const activeSliders = async (page: Page) =>
+    Object.fromEntries(Object.entries(await sliderValues(page)).filter(([, v]) => v > 0));
 
   it('moves with the arrow keys and sets the emotion sliders and the face', async () => {
     const d = await open();
@@ -176,7 +203,9 @@ describe('demo: exaggeration', () => {
     expect(await d.page.locator('#exaggeration-value').textContent()).toBe('150 %');
     expect(await facePaths(d.page)).not.toBe(normal);
     expect(await hashOf(d.page)).toBe('#joy=100&exaggeration=150');
-    expect(await d.page.locator('#snippet').textContent()).toContain('<grimace-face emotions="joy:1" exaggeration="1.5"></grimace-face>');
+    expect(await d.page.locator('#snippet').textContent()).toContain(
+      '<grimace-face emotions="joy:1" exaggeration="1.5"></grimace-face>',
+    );
     // 0 % is the neutral face whatever the emotions.
     await input.fill('0');
     expect(await exaggerationOf(d.page)).toBe(0);
@@ -198,7 +227,7 @@ describe('demo: exaggeration', () => {
 });
 
 describe('demo: expression presets', () => {
-  it('shows the face\'s named expressions and its other emotions in an Expressions row', async () => {
+  it("shows the face's named expressions and its other emotions in an Expressions row", async () => {
     const d = await open();
     const { expressions, emotions } = await d.page.evaluate(() => {
       const el = document.querySelector<HTMLElement & { expressions: string[]; emotionLabels: string[] }>('#face')!;
@@ -229,11 +258,19 @@ describe('demo: expression presets', () => {
     expect(await facePaths(d.page)).not.toBe(neutral);
     // The same drawing as the element's own expression at intensity 1.
     const byName = await openDemo(browser, server.url);
-    await byName.page.evaluate((n) => document.querySelector<HTMLElement & { setEmotion(s: object): void }>('#face')!.setEmotion({ [n]: 1 }), name);
+    await byName.page.evaluate(
+      (n) => document.querySelector<HTMLElement & { setEmotion(s: object): void }>('#face')!.setEmotion({ [n]: 1 }),
+      name,
+    );
     expect(await facePaths(d.page)).toBe(await facePaths(byName.page));
     await byName.close();
     // A key set on one side alone shows on its slider with that side chosen.
-    const sided = Object.keys(set).find((k) => /\.(left|right)$/.test(k) && !Object.keys(set).some((o) => o !== k && o.startsWith(k.replace(/\.(left|right)$/, '') + '.')) && !(k.replace(/\.(left|right)$/, '') in set));
+    const sided = Object.keys(set).find(
+      (k) =>
+        /\.(left|right)$/.test(k) &&
+        !Object.keys(set).some((o) => o !== k && o.startsWith(k.replace(/\.(left|right)$/, '') + '.')) &&
+        !(k.replace(/\.(left|right)$/, '') in set),
+    );
     if (sided) {
       const [id, side] = sided.split(/\.(?=left$|right$)/) as [string, string];
       const au = action(d.page, id);
@@ -304,11 +341,17 @@ describe('demo: share links', () => {
     const want = Object.entries(moodToEmotions(0.6, -0.2)).map(([k, v]) => [k, Math.round(v * 100)]);
     const sliders = await sliderValues(m.page);
     for (const [k, v] of want) expect(sliders[k as string]).toBe(v);
-    expect(await m.page.locator('#mood-pad').getAttribute('aria-valuetext')).toBe('valence 0.60, arousal −0.20 (calm / content)');
+    expect(await m.page.locator('#mood-pad').getAttribute('aria-valuetext')).toBe(
+      'valence 0.60, arousal −0.20 (calm / content)',
+    );
     expect(await facePaths(m.page)).not.toBe(neutral);
     await m.close();
 
-    for (const hash of ['#mood=abc&AU12.left=x&exaggeration=9999&%E0%A4%A', '#AU12.middle=5&wink=100&joy.left.right=3&=&&', '#exaggeration=-5&mood=1,2,3']) {
+    for (const hash of [
+      '#mood=abc&AU12.left=x&exaggeration=9999&%E0%A4%A',
+      '#AU12.middle=5&wink=100&joy.left.right=3&=&&',
+      '#exaggeration=-5&mood=1,2,3',
+    ]) {
       const d = await openDemo(browser, server.url, hash);
       expect(d.problems, hash).toEqual([]);
       const x = await exaggerationOf(d.page);
@@ -326,7 +369,9 @@ describe('demo: phone layout', () => {
     expect(pad.width).toBeGreaterThanOrEqual(200);
     expect(Math.abs(pad.width - pad.height)).toBeLessThan(2);
     const au = action(d.page, 'AU12');
-    for (const box of await au.locator('.sides label').evaluateAll((ls) => ls.map((l) => l.getBoundingClientRect().toJSON() as DOMRect))) {
+    for (const box of await au
+      .locator('.sides label')
+      .evaluateAll((ls) => ls.map((l) => l.getBoundingClientRect().toJSON() as DOMRect))) {
       expect(box.height).toBeGreaterThanOrEqual(24);
       expect(box.width).toBeGreaterThanOrEqual(24);
     }

@@ -16,8 +16,17 @@ interface CrowdPage {
 }
 
 /** Opens crowd.html (with a query), recording console errors, page errors and failed requests. */
-async function openCrowd(suffix = '', reducedMotion: 'reduce' | 'no-preference' = 'no-preference', viewport = { width: 1280, height: 900 }): Promise<CrowdPage> {
-  const context = await setup.browser.newContext({ reducedMotion, viewport, deviceScaleFactor: 1, colorScheme: 'light' });
+async function openCrowd(
+  suffix = '',
+  reducedMotion: 'reduce' | 'no-preference' = 'no-preference',
+  viewport = { width: 1280, height: 900 },
+): Promise<CrowdPage> {
+  const context = await setup.browser.newContext({
+    reducedMotion,
+    viewport,
+    deviceScaleFactor: 1,
+    colorScheme: 'light',
+  });
   const page = await context.newPage();
   const problems: string[] = [];
   page.on('console', (m) => {
@@ -36,50 +45,58 @@ async function openCrowd(suffix = '', reducedMotion: 'reduce' | 'no-preference' 
 const CANVAS = '#faces canvas';
 const fps = async (page: Page) => Number(await page.locator('#fps').textContent());
 /** How the faces are shown now: canvases and elements in the grid, and what the elements hold. */
-const shown = (page: Page) => page.evaluate(() => {
-  const faces = document.querySelector('#faces')!;
-  const els = [...faces.querySelectorAll('grimace-face')];
-  return {
-    renderer: (faces as HTMLElement).dataset.renderer,
-    canvases: faces.querySelectorAll(':scope > canvas').length,
-    elements: els.length,
-    withSvg: els.filter((el) => el.shadowRoot?.querySelector('svg path')).length,
-    withCanvas: els.filter((el) => el.getAttribute('renderer') === 'canvas' && el.shadowRoot?.querySelector('canvas')).length,
-    label: faces.getAttribute('aria-label'),
-    role: faces.getAttribute('role'),
-  };
-});
+const shown = (page: Page) =>
+  page.evaluate(() => {
+    const faces = document.querySelector('#faces')!;
+    const els = [...faces.querySelectorAll('grimace-face')];
+    return {
+      renderer: (faces as HTMLElement).dataset.renderer,
+      canvases: faces.querySelectorAll(':scope > canvas').length,
+      elements: els.length,
+      withSvg: els.filter((el) => el.shadowRoot?.querySelector('svg path')).length,
+      withCanvas: els.filter((el) => el.getAttribute('renderer') === 'canvas' && el.shadowRoot?.querySelector('canvas'))
+        .length,
+      label: faces.getAttribute('aria-label'),
+      role: faces.getAttribute('role'),
+    };
+  });
 
 /** A worker crowd's bands, read through copies of their CSS size (the workers own them). */
-const workerBands = (page: Page) => page.evaluate(() => {
-  let painted = 0, area = 0, digest = 0;
-  const canvases = [...document.querySelectorAll<HTMLCanvasElement>('#faces .worker-crowd canvas')];
-  for (const canvas of canvases) {
-    const { width, height } = canvas.getBoundingClientRect();
-    const copy = document.createElement('canvas');
-    copy.width = Math.round(width); copy.height = Math.round(height);
-    const ctx = copy.getContext('2d', { willReadFrequently: true })!;
-    ctx.drawImage(canvas, 0, 0, copy.width, copy.height);
-    const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i + 3]! > 0) painted++;
-      digest = (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16)) | 0;
+const workerBands = (page: Page) =>
+  page.evaluate(() => {
+    let painted = 0,
+      area = 0,
+      digest = 0;
+    const canvases = [...document.querySelectorAll<HTMLCanvasElement>('#faces .worker-crowd canvas')];
+    for (const canvas of canvases) {
+      const { width, height } = canvas.getBoundingClientRect();
+      const copy = document.createElement('canvas');
+      copy.width = Math.round(width);
+      copy.height = Math.round(height);
+      const ctx = copy.getContext('2d', { willReadFrequently: true })!;
+      ctx.drawImage(canvas, 0, 0, copy.width, copy.height);
+      const data = ctx.getImageData(0, 0, copy.width, copy.height).data;
+      for (let i = 0; i < data.length; i += 4) {
+        if (data[i + 3]! > 0) painted++;
+        digest = (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16)) | 0;
+      }
+      area += copy.width * copy.height;
     }
-    area += copy.width * copy.height;
-  }
-  return { count: canvases.length, painted: area ? painted / area : 0, digest };
-});
+    return { count: canvases.length, painted: area ? painted / area : 0, digest };
+  });
 
 /** Resolves once the picture (`read`) is the same over 400 ms: it never would while anything moves. */
 async function standsStill(page: Page, read: () => Promise<{ digest: number }>): Promise<{ digest: number }> {
   let last = await read();
-  await expect.poll(async () => {
-    await page.waitForTimeout(400);
-    const now = await read();
-    const same = now.digest === last.digest;
-    last = now;
-    return same;
-  }).toBe(true);
+  await expect
+    .poll(async () => {
+      await page.waitForTimeout(400);
+      const now = await read();
+      const same = now.digest === last.digest;
+      last = now;
+      return same;
+    })
+    .toBe(true);
   return last;
 }
 
@@ -97,13 +114,22 @@ describe('crowd page', () => {
 
   it('draws 100 animating faces on one canvas, with the frame rate and the cache hit rate on screen', async () => {
     const c = await openCrowd();
-    expect(await shown(c.page)).toMatchObject({ renderer: 'crowd', canvases: 1, elements: 0, role: 'img', label: '100 animated faces, drawn on one canvas' });
+    expect(await shown(c.page)).toMatchObject({
+      renderer: 'crowd',
+      canvases: 1,
+      elements: 0,
+      role: 'img',
+      label: '100 animated faces, drawn on one canvas',
+    });
     expect(await c.page.locator(CANVAS).getAttribute('aria-hidden')).toBe('true');
     // Drawn: a good part of the canvas is faces.
     await expect.poll(async () => (await canvasPicture(c.page, CANVAS)).painted).toBeGreaterThan(0.3);
     // The canvas covers 100 faces' boxes, 6:5 tall, at most 96 px wide.
-    const size = await c.page.locator(CANVAS).evaluate((el) => ({ w: el.getBoundingClientRect().width, h: el.getBoundingClientRect().height }));
-    const cols = Math.ceil(size.w / 96), w = Math.floor(size.w / cols);
+    const size = await c.page
+      .locator(CANVAS)
+      .evaluate((el) => ({ w: el.getBoundingClientRect().width, h: el.getBoundingClientRect().height }));
+    const cols = Math.ceil(size.w / 96),
+      w = Math.floor(size.w / cols);
     expect(size.h).toBe(Math.ceil(100 / cols) * Math.round(w * 1.2));
     // Animating: the picture changes from one moment to the next.
     const a = await canvasPicture(c.page, CANVAS);
@@ -116,9 +142,14 @@ describe('crowd page', () => {
     await c.close();
   });
 
-  it('draws the crowd in workers, with its own repaint rate, and presets from the workers\' caches', async () => {
+  it("draws the crowd in workers, with its own repaint rate, and presets from the workers' caches", async () => {
     const c = await openCrowd('?renderer=workers');
-    expect(await shown(c.page)).toMatchObject({ renderer: 'workers', canvases: 0, elements: 0, label: '100 animated faces, drawn in workers' });
+    expect(await shown(c.page)).toMatchObject({
+      renderer: 'workers',
+      canvases: 0,
+      elements: 0,
+      label: '100 animated faces, drawn in workers',
+    });
     const bands = () => workerBands(c.page);
     await expect.poll(async () => (await bands()).painted).toBeGreaterThan(0.3);
     const a = await bands();
@@ -128,7 +159,9 @@ describe('crowd page', () => {
     expect(await fps(c.page)).toBeLessThan(500);
     await c.page.getByLabel('presets, no fade').check();
     expect(new URL(c.page.url()).search).toBe('?renderer=workers&motion=presets');
-    await expect.poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10)).toBeGreaterThanOrEqual(80);
+    await expect
+      .poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10))
+      .toBeGreaterThanOrEqual(80);
     expect(c.problems).toEqual([]);
     await c.close();
   });
@@ -136,13 +169,24 @@ describe('crowd page', () => {
   it('switches between the crowd canvas, canvas elements and SVG elements, and to presets from the cache', async () => {
     const c = await openCrowd();
     await c.page.getByLabel('100 SVG elements').check();
-    await expect.poll(() => shown(c.page)).toMatchObject({ renderer: 'svg', canvases: 0, elements: 100, withSvg: 100, withCanvas: 0, label: '100 animated faces, drawn as SVG elements' });
+    await expect
+      .poll(() => shown(c.page))
+      .toMatchObject({
+        renderer: 'svg',
+        canvases: 0,
+        elements: 100,
+        withSvg: 100,
+        withCanvas: 0,
+        label: '100 animated faces, drawn as SVG elements',
+      });
     expect(new URL(c.page.url()).search).toBe('?renderer=svg');
     await expect.poll(() => c.page.locator('#hit-rate').textContent()).toBe('n/a');
     await expect.poll(() => fps(c.page)).toBeGreaterThan(0);
 
     await c.page.getByLabel('100 canvas elements').check();
-    await expect.poll(() => shown(c.page)).toMatchObject({ renderer: 'canvas', canvases: 0, elements: 100, withCanvas: 100 });
+    await expect
+      .poll(() => shown(c.page))
+      .toMatchObject({ renderer: 'canvas', canvases: 0, elements: 100, withCanvas: 100 });
     expect(new URL(c.page.url()).search).toBe('?renderer=canvas');
     await expect.poll(() => c.page.locator('#hit-rate').textContent()).toMatch(/^\d+ %$/);
 
@@ -154,7 +198,9 @@ describe('crowd page', () => {
     // Presets with no fade: after the first second, nearly every face comes from the frame cache.
     await c.page.getByLabel('presets, no fade').check();
     expect(new URL(c.page.url()).search).toBe('?motion=presets');
-    await expect.poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10)).toBeGreaterThanOrEqual(80);
+    await expect
+      .poll(async () => parseInt((await c.page.locator('#hit-rate').textContent())!, 10))
+      .toBeGreaterThanOrEqual(80);
     expect(c.problems).toEqual([]);
     await c.close();
   });
@@ -174,13 +220,15 @@ describe('crowd page', () => {
     // The fades under way end (each 1.2 s at most); then the picture stands still: the same over
     // 400 ms (it never would, were the crowd still playing).
     let still = await canvasPicture(p.page, CANVAS);
-    await expect.poll(async () => {
-      await p.page.waitForTimeout(400);
-      const now = await canvasPicture(p.page, CANVAS);
-      const same = now.digest === still.digest;
-      still = now;
-      return same;
-    }).toBe(true);
+    await expect
+      .poll(async () => {
+        await p.page.waitForTimeout(400);
+        const now = await canvasPicture(p.page, CANVAS);
+        const same = now.digest === still.digest;
+        still = now;
+        return same;
+      })
+      .toBe(true);
     await pause.click();
     await expect.poll(async () => (await canvasPicture(p.page, CANVAS)).digest).not.toBe(still.digest);
     expect(p.problems).toEqual([]);
@@ -218,7 +266,9 @@ describe('crowd page', () => {
   it('gives every element the alive attribute with the life switch', async () => {
     const c = await openCrowd('?renderer=svg&life=on', 'reduce');
     expect(await c.page.getByLabel('Life').isChecked()).toBe(true);
-    await expect.poll(() => c.page.evaluate(() => document.querySelectorAll('#faces grimace-face[alive]').length)).toBe(100);
+    await expect
+      .poll(() => c.page.evaluate(() => document.querySelectorAll('#faces grimace-face[alive]').length))
+      .toBe(100);
     await c.page.getByLabel('Life').uncheck();
     expect(await c.page.evaluate(() => document.querySelectorAll('#faces grimace-face[alive]').length)).toBe(0);
     expect(c.problems).toEqual([]);
@@ -228,9 +278,16 @@ describe('crowd page', () => {
   it('fits a phone: the faces in columns across the width, the controls inside the page', async () => {
     const c = await openCrowd('', 'reduce', { width: 390, height: 844 });
     const fit = await c.page.evaluate(() => {
-      const over = [...document.querySelectorAll('.crowd-controls *')].filter((el) => el.getBoundingClientRect().right > document.documentElement.clientWidth);
+      const over = [...document.querySelectorAll('.crowd-controls *')].filter(
+        (el) => el.getBoundingClientRect().right > document.documentElement.clientWidth,
+      );
       const canvas = document.querySelector('#faces canvas')!.getBoundingClientRect();
-      return { over: over.length, scrollWidth: document.documentElement.scrollWidth, width: document.documentElement.clientWidth, canvasRight: canvas.right };
+      return {
+        over: over.length,
+        scrollWidth: document.documentElement.scrollWidth,
+        width: document.documentElement.clientWidth,
+        canvasRight: canvas.right,
+      };
     });
     expect(fit.over).toBe(0);
     expect(fit.scrollWidth).toBe(fit.width);

@@ -7,13 +7,27 @@ import { facePaths, openDemo, sliderValues, useDemo } from './demo-support.js';
 const setup = useDemo();
 
 /** The overlay's place on the big face: which built-in face is shown. */
-const hairX = (page: import('playwright-core').Page) => page.evaluate(() => (document.querySelector('#face') as unknown as { face: { definition: { overlays: { x: number }[] } } }).face.definition.overlays[0]!.x);
+const hairX = (page: import('playwright-core').Page) =>
+  page.evaluate(
+    () =>
+      (document.querySelector('#face') as unknown as { face: { definition: { overlays: { x: number }[] } } }).face
+        .definition.overlays[0]!.x,
+  );
 
 describe('demo: built-in faces', () => {
   it('picks the second face, keeps the expression, and puts face= in the link; back to the default leaves it out', async () => {
     const d = await openDemo(setup.browser, setup.server.url, '#joy=75');
     const { page } = d;
-    expect(await page.locator('#face-picker option').allTextContents()).toEqual(['default', 'rosa', 'ada', 'kofi', 'mei', 'arjun', 'elena', 'tom']);
+    expect(await page.locator('#face-picker option').allTextContents()).toEqual([
+      'default',
+      'rosa',
+      'ada',
+      'kofi',
+      'mei',
+      'arjun',
+      'elena',
+      'tom',
+    ]);
     expect(await page.locator('#face-picker').inputValue()).toBe('default');
     const before = await facePaths(page);
     await page.locator('#face-picker').selectOption('rosa');
@@ -36,7 +50,9 @@ describe('demo: built-in faces', () => {
     expect(await d.page.locator('#face-picker').inputValue()).toBe('rosa');
     expect((await sliderValues(d.page)).surprise).toBe(60);
     expect(await d.page.evaluate(() => location.hash)).toBe('#face=rosa&surprise=60');
-    await d.page.evaluate(() => { location.hash = '#face=nobody&joy=20'; });
+    await d.page.evaluate(() => {
+      location.hash = '#face=nobody&joy=20';
+    });
     await expect.poll(() => hairX(d.page)).toBe(-190);
     expect((await sliderValues(d.page)).joy).toBe(20);
     expect(d.problems).toEqual([]);

@@ -18,27 +18,40 @@ interface PeoplePage {
 }
 
 async function openPeople(suffix = '', viewport = { width: 1280, height: 900 }): Promise<PeoplePage> {
-  const context = await setup.browser.newContext({ viewport, deviceScaleFactor: 1, colorScheme: 'light', reducedMotion: 'reduce' });
+  const context = await setup.browser.newContext({
+    viewport,
+    deviceScaleFactor: 1,
+    colorScheme: 'light',
+    reducedMotion: 'reduce',
+  });
   const page = await context.newPage();
   const problems: string[] = [];
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`); });
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
   await page.goto(`${setup.server.url}people.html${suffix}`);
   await page.waitForSelector('html[data-ready="true"]');
   return { page, context, problems, close: () => context.close() };
 }
 
 /** The people shown: each link's person (the short code), seed, target and whether it has a drawn face. */
-const people = (page: Page) => page.$$eval('#people .person a', (links) => links.map((a) => ({
-  identity: (a as HTMLAnchorElement).dataset.identity!,
-  seed: (a as HTMLAnchorElement).dataset.seed!,
-  href: (a as HTMLAnchorElement).getAttribute('href')!,
-  paths: a.querySelectorAll('svg path').length,
-  label: a.getAttribute('aria-label'),
-})));
-const setSeed = (page: Page): Promise<string | undefined> => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('seed') ?? undefined);
+const people = (page: Page) =>
+  page.$$eval('#people .person a', (links) =>
+    links.map((a) => ({
+      identity: (a as HTMLAnchorElement).dataset.identity!,
+      seed: (a as HTMLAnchorElement).dataset.seed!,
+      href: (a as HTMLAnchorElement).getAttribute('href')!,
+      paths: a.querySelectorAll('svg path').length,
+      label: a.getAttribute('aria-label'),
+    })),
+  );
+const setSeed = (page: Page): Promise<string | undefined> =>
+  page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('seed') ?? undefined);
 
 describe('people page', () => {
   it('is linked from the demo, and shows 48 drawn people, each the person of its seed', async () => {
@@ -58,7 +71,11 @@ describe('people page', () => {
     list.forEach((p, i) => {
       expect(p.seed).toBe(`${set}-${i + 1}`);
       expect(p.identity).toBe(formatIdentity(identityFromSeed(p.seed)));
-      expect(p.href).toMatch(new RegExp(`^\\./#identity=${encodeURIComponent(p.identity).replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}(&\\w+=\\d+)?$`));
+      expect(p.href).toMatch(
+        new RegExp(
+          `^\\./#identity=${encodeURIComponent(p.identity).replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}(&\\w+=\\d+)?$`,
+        ),
+      );
     });
     // the expressions vary: several emotions, and the links say what each face shows
     expect(new Set(list.map((p) => /&(\w+)=/.exec(p.href)?.[1] ?? 'neutral')).size).toBeGreaterThanOrEqual(4);
@@ -100,14 +117,20 @@ describe('people page', () => {
     const chosen = list[index]!;
     await p.page.locator('#people .person a').nth(index).click();
     await p.page.waitForSelector('html[data-ready="true"]');
-    await p.page.waitForFunction((code) => (document.querySelector('#face-name')?.textContent ?? '').includes(code), chosen.identity);
+    await p.page.waitForFunction(
+      (code) => (document.querySelector('#face-name')?.textContent ?? '').includes(code),
+      chosen.identity,
+    );
     const url = new URL(p.page.url());
     expect(url.pathname).toBe('/');
     expect(new URLSearchParams(url.hash.slice(1)).get('identity')).toBe(chosen.identity);
     const [, emotion, percent] = /&(\w+)=(\d+)$/.exec(chosen.href)!;
     // the element shows the person (the face createFace makes of the code) and the expression
     const shown = await p.page.evaluate(() => {
-      const el = document.querySelector('#face') as unknown as { face: { definition: unknown }; getEmotion(): Record<string, number> };
+      const el = document.querySelector('#face') as unknown as {
+        face: { definition: unknown };
+        getEmotion(): Record<string, number>;
+      };
       return { definition: JSON.stringify(el.face.definition), emotions: el.getEmotion() };
     });
     expect(shown.definition).toBe(JSON.stringify((await createFace(chosen.identity)).definition));
@@ -123,8 +146,14 @@ describe('people page', () => {
     const p = await openPeople('#seed=people-phone', { width: 390, height: 844 });
     expect(await people(p.page)).toHaveLength(48);
     const layout = await p.page.evaluate(() => {
-      const boxes = [...document.querySelectorAll('#people .person')].slice(0, 4).map((li) => li.getBoundingClientRect());
-      return { overflow: document.documentElement.scrollWidth - innerWidth, tops: boxes.map((b) => Math.round(b.top)), width: Math.round(boxes[0]!.width) };
+      const boxes = [...document.querySelectorAll('#people .person')]
+        .slice(0, 4)
+        .map((li) => li.getBoundingClientRect());
+      return {
+        overflow: document.documentElement.scrollWidth - innerWidth,
+        tops: boxes.map((b) => Math.round(b.top)),
+        width: Math.round(boxes[0]!.width),
+      };
     });
     expect(layout.overflow).toBeLessThanOrEqual(0);
     expect(layout.tops[0]).toBe(layout.tops[2]);
@@ -141,7 +170,9 @@ describe('demo with an identity in its link', () => {
     await p.page.goto(`${setup.server.url}#identity=hair:mohawk&joy=50`);
     await p.page.waitForSelector('html[data-ready="true"]');
     await expect.poll(() => p.page.locator('#errors').textContent()).toMatch(/names no one; the face stays as it was/);
-    const definition = await p.page.evaluate(() => JSON.stringify((document.querySelector('#face') as unknown as { face: { definition: unknown } }).face.definition));
+    const definition = await p.page.evaluate(() =>
+      JSON.stringify((document.querySelector('#face') as unknown as { face: { definition: unknown } }).face.definition),
+    );
     expect(definition).toBe(JSON.stringify(getDefaultFace().definition));
     await p.close();
   });

@@ -7,11 +7,12 @@ import { facePaths, openDemo, useDemo } from './demo-support.js';
 const setup = useDemo();
 
 /** The face's box in the viewport, and how much of it is visible. */
-const faceInView = (page: import('playwright-core').Page) => page.evaluate(() => {
-  const r = document.querySelector('#face')!.getBoundingClientRect();
-  const visible = Math.max(0, Math.min(r.bottom, innerHeight) - Math.max(r.top, 0));
-  return { top: r.top, height: r.height, visible: visible / r.height, share: r.height / innerHeight };
-});
+const faceInView = (page: import('playwright-core').Page) =>
+  page.evaluate(() => {
+    const r = document.querySelector('#face')!.getBoundingClientRect();
+    const visible = Math.max(0, Math.min(r.bottom, innerHeight) - Math.max(r.top, 0));
+    return { top: r.top, height: r.height, visible: visible / r.height, share: r.height / innerHeight };
+  });
 
 describe('the demo on a phone', () => {
   it('keeps the whole face in view while the sliders and the presets scroll, and it follows a slider', async () => {
@@ -24,11 +25,14 @@ describe('the demo on a phone', () => {
       const view = await faceInView(page);
       expect(view.visible, target).toBe(1);
       // … and the control is on screen, not under the face.
-      expect(await page.locator(target).evaluate((el) => {
-        const r = el.getBoundingClientRect();
-        const frame = document.querySelector('.face-frame')!.getBoundingClientRect();
-        return r.top >= frame.bottom - 1 && r.top < innerHeight;
-      }), target).toBe(true);
+      expect(
+        await page.locator(target).evaluate((el) => {
+          const r = el.getBoundingClientRect();
+          const frame = document.querySelector('.face-frame')!.getBoundingClientRect();
+          return r.top >= frame.bottom - 1 && r.top < innerHeight;
+        }),
+        target,
+      ).toBe(true);
     }
     // The control and the face are on screen together: moving it changes what is shown.
     const slider = page.locator('#sliders .slider[data-emotion="anger"] input');
@@ -44,7 +48,11 @@ describe('the demo on a phone', () => {
 
   it('on a desktop, the face column stays beside the controls', async () => {
     const demo = await openDemo(setup.browser, setup.server.url, '', { viewport: { width: 1280, height: 800 } });
-    const boxes = await demo.page.evaluate(() => [document.querySelector('.stage')!, document.querySelector('.panels')!].map((e) => e.getBoundingClientRect().left));
+    const boxes = await demo.page.evaluate(() =>
+      [document.querySelector('.stage')!, document.querySelector('.panels')!].map(
+        (e) => e.getBoundingClientRect().left,
+      ),
+    );
     expect(boxes[1]! - boxes[0]!).toBeGreaterThan(300);
     await demo.close();
   });

@@ -16,10 +16,16 @@ export interface DemoServer {
  * The demo server and Chromium for a test file: started before its tests, closed after them.
  * The browser is the suite's shared one, or with `ownBrowser`, one of the file's own.
  */
-export function useDemo(options: { ownBrowser?: boolean } = {}): { readonly server: DemoServer; readonly browser: Browser } {
+export function useDemo(options: { ownBrowser?: boolean } = {}): {
+  readonly server: DemoServer;
+  readonly browser: Browser;
+} {
   const demo = {} as { server: DemoServer; browser: Browser };
   beforeAll(async () => {
-    [demo.server, demo.browser] = await Promise.all([startDemoServer(), launchChromium({ own: options.ownBrowser ?? false })]);
+    [demo.server, demo.browser] = await Promise.all([
+      startDemoServer(),
+      launchChromium({ own: options.ownBrowser ?? false }),
+    ]);
   });
   afterAll(async () => {
     await demo.browser?.close();
@@ -46,9 +52,14 @@ export interface DemoPage {
 }
 
 /** Opens the demo (optionally with a hash or query) and waits until the face is drawn. */
-export async function openDemo(browser: Browser, base: string, suffix = '', options: {
-  viewport?: { width: number; height: number };
-} = {}): Promise<DemoPage> {
+export async function openDemo(
+  browser: Browser,
+  base: string,
+  suffix = '',
+  options: {
+    viewport?: { width: number; height: number };
+  } = {},
+): Promise<DemoPage> {
   const context = await browser.newContext({
     acceptDownloads: true,
     reducedMotion: 'reduce',
@@ -93,10 +104,14 @@ export function facePaths(page: Page, selector = '#face'): Promise<string> {
 
 /** Slider values shown on the page, by emotion. */
 export function sliderValues(page: Page): Promise<Record<string, number>> {
-  return page.$$eval('#sliders .slider', (rows) => Object.fromEntries(rows.map((r) => [
-    (r as HTMLElement).dataset.emotion!,
-    (r.querySelector('input') as HTMLInputElement).valueAsNumber,
-  ])));
+  return page.$$eval('#sliders .slider', (rows) =>
+    Object.fromEntries(
+      rows.map((r) => [
+        (r as HTMLElement).dataset.emotion!,
+        (r.querySelector('input') as HTMLInputElement).valueAsNumber,
+      ]),
+    ),
+  );
 }
 
 /**
@@ -109,7 +124,7 @@ export async function stableScreenshot(page: Page, selector: string): Promise<Bu
     const images: { href: string; fallback: string | null }[] = [];
     const walk = (root: ParentNode): void => {
       for (const el of root.querySelectorAll('*')) {
-        const href = el.localName === 'image' ? el.getAttribute('href') ?? el.getAttribute('xlink:href') : null;
+        const href = el.localName === 'image' ? (el.getAttribute('href') ?? el.getAttribute('xlink:href')) : null;
         if (href) images.push({ href, fallback: el.getAttribute('data-fallback') });
         if (el.shadowRoot) walk(el.shadowRoot);
       }
@@ -122,7 +137,13 @@ export async function stableScreenshot(page: Page, selector: string): Promise<Bu
       return img.decode();
     };
     // The fallback only where the first choice fails, as the renderer does.
-    await Promise.all(images.map(({ href, fallback }) => decoded(href).catch(() => (fallback ? decoded(fallback) : undefined)).catch(() => {})));
+    await Promise.all(
+      images.map(({ href, fallback }) =>
+        decoded(href)
+          .catch(() => (fallback ? decoded(fallback) : undefined))
+          .catch(() => {}),
+      ),
+    );
   }, selector);
   const el = page.locator(selector);
   let previous = await el.screenshot({ animations: 'disabled' });
@@ -175,7 +196,10 @@ export function comparePng(expected: Buffer, actual: Buffer, threshold = 40): Pi
  * digest of its pixels (equal digests: the same picture). For the presets' faces, which the
  * demo draws on one canvas over the grid, and the crowd page.
  */
-export function canvasPicture(page: Page, selector: string): Promise<{ width: number; height: number; painted: number; digest: number }> {
+export function canvasPicture(
+  page: Page,
+  selector: string,
+): Promise<{ width: number; height: number; painted: number; digest: number }> {
   return page.evaluate((sel) => {
     const canvas = document.querySelector<HTMLCanvasElement>(sel);
     if (!canvas || !canvas.width || !canvas.height) return { width: 0, height: 0, painted: 0, digest: 0 };
@@ -187,10 +211,12 @@ export function canvasPicture(page: Page, selector: string): Promise<{ width: nu
     const ctx = copy.getContext('2d', { willReadFrequently: true })!;
     ctx.drawImage(canvas, 0, 0);
     const data = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
-    let painted = 0, digest = 0;
+    let painted = 0,
+      digest = 0;
     for (let i = 0; i < data.length; i += 4) {
       if (data[i + 3]! > 0) painted++;
-      digest = (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16) + (data[i + 3]! << 24)) | 0;
+      digest =
+        (Math.imul(digest, 31) + data[i]! + (data[i + 1]! << 8) + (data[i + 2]! << 16) + (data[i + 3]! << 24)) | 0;
     }
     return { width: canvas.width, height: canvas.height, painted: painted / (canvas.width * canvas.height), digest };
   }, selector);

@@ -34,7 +34,9 @@ const setup = useDemo();
 describe('demo face screenshots', () => {
   it.each(STATES)('%s matches its baseline', async (name, hash) => {
     // A fixed window and no motion: fades are instant, animations off.
-    const d = await openDemo(setup.browser, setup.server.url, `?visual=${name}${hash}`, { viewport: { width: 1200, height: 900 } });
+    const d = await openDemo(setup.browser, setup.server.url, `?visual=${name}${hash}`, {
+      viewport: { width: 1200, height: 900 },
+    });
     // The face alone at a fixed size on white, so that restyling the page leaves the baselines be.
     await d.page.addStyleTag({
       content: `*, *::before, *::after { transition: none !important; animation: none !important; }
@@ -60,7 +62,9 @@ describe('demo face screenshots', () => {
       writeFileSync(join(output, `${name}.diff.png`), PNG.sync.write(result.diff));
     }
     expect(result.sizeMismatch, `${name}: screenshot size differs from the baseline`).toBe(false);
-    expect(result.differing / result.total, `${name}: share of differing pixels (see tests/output/demo-visual/)`)
-      .toBeLessThanOrEqual(TOLERANCE);
+    expect(
+      result.differing / result.total,
+      `${name}: share of differing pixels (see tests/output/demo-visual/)`,
+    ).toBeLessThanOrEqual(TOLERANCE);
   });
 });

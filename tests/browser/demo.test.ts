@@ -5,7 +5,15 @@ import type { Browser } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import {
-  canvasPicture, downloaded, facePaths, launchChromium, openDemo, sliderValues, startDemoServer, type DemoPage, type DemoServer,
+  canvasPicture,
+  downloaded,
+  facePaths,
+  launchChromium,
+  openDemo,
+  sliderValues,
+  startDemoServer,
+  type DemoPage,
+  type DemoServer,
 } from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
@@ -57,15 +65,19 @@ describe('demo page', () => {
     const presets = d.page.locator('#preset-grid canvas.preset-faces');
     expect(await presets.getAttribute('aria-hidden')).toBe('true');
     expect(await presets.getAttribute('data-faces')).toBe(String(count));
-    expect(await d.page.locator('#preset-grid .preset').evaluateAll((bs) => bs.every((b) => b.textContent!.trim() !== ''))).toBe(true);
+    expect(
+      await d.page.locator('#preset-grid .preset').evaluateAll((bs) => bs.every((b) => b.textContent!.trim() !== '')),
+    ).toBe(true);
     const drawnIn = await d.page.evaluate(() => {
       const canvas = document.querySelector<HTMLCanvasElement>('#preset-grid canvas.preset-faces')!;
-      const origin = canvas.getBoundingClientRect(), k = canvas.width / origin.width;
+      const origin = canvas.getBoundingClientRect(),
+        k = canvas.width / origin.width;
       const data = canvas.getContext('2d')!.getImageData(0, 0, canvas.width, canvas.height).data;
       return [...document.querySelectorAll('#preset-grid .preset-face')].map((spot) => {
         const r = spot.getBoundingClientRect();
         // The middle of the box (the nose, on every face) is painted; a corner is not.
-        const at = (x: number, y: number) => data[(Math.round((y - origin.top) * k) * canvas.width + Math.round((x - origin.left) * k)) * 4 + 3]!;
+        const at = (x: number, y: number) =>
+          data[(Math.round((y - origin.top) * k) * canvas.width + Math.round((x - origin.left) * k)) * 4 + 3]!;
         return at(r.left + r.width / 2, r.top + r.height / 2) > 0 && at(r.left + 1, r.top + 1) === 0;
       });
     });
@@ -131,7 +143,9 @@ describe('demo page', () => {
     await page.locator('.preset[data-preset="joy + surprise"]').click();
     const values = await sliderValues(page);
     expect(values).toEqual(sliders({ joy: 100, surprise: 100 }));
-    await expect.poll(() => page.locator('.preset[data-preset="joy + surprise"]').getAttribute('aria-pressed')).toBe('true');
+    await expect
+      .poll(() => page.locator('.preset[data-preset="joy + surprise"]').getAttribute('aria-pressed'))
+      .toBe('true');
     const blended = await facePaths(page);
     expect(blended).not.toBe(neutral);
     // The same face as moving the two sliders by hand.
@@ -200,7 +214,9 @@ describe('demo page', () => {
     const d = await openDemo(browser, server.url, '#joy=50');
     const before = await facePaths(d.page);
     await d.page.locator('#files').setInputFiles({
-      name: 'broken-face.xml', mimeType: 'application/xml', buffer: readFileSync(join(fixtures, 'broken-face.xml')),
+      name: 'broken-face.xml',
+      mimeType: 'application/xml',
+      buffer: readFileSync(join(fixtures, 'broken-face.xml')),
     });
     const errors = d.page.locator('#errors');
     await expect.poll(() => errors.isVisible()).toBe(true);
@@ -216,7 +232,9 @@ describe('demo page', () => {
   it('loads a valid facedata file, then returns to the built-in face', async () => {
     const d = await openDemo(browser, server.url);
     await d.page.locator('#files').setInputFiles({
-      name: 'button-face.xml', mimeType: 'application/xml', buffer: readFileSync(join(fixtures, 'button-face.xml')),
+      name: 'button-face.xml',
+      mimeType: 'application/xml',
+      buffer: readFileSync(join(fixtures, 'button-face.xml')),
     });
     await expect.poll(() => d.page.locator('#face-name').textContent()).toBe('button-face.xml');
     expect(await d.page.locator('#errors').isVisible()).toBe(false);
@@ -240,8 +258,11 @@ describe('demo page', () => {
 describe('demo page, theme and drag-and-drop', () => {
   it('applies a named skin tone and a hair colour, and puts them in the snippet', async () => {
     const d = await openDemo(browser, server.url, '#joy=40');
-    const style = (name: string, sel = '#face') => d.page.evaluate(([s, n]) =>
-      getComputedStyle(document.querySelector(s!)!).getPropertyValue(n!).trim(), [sel, name]);
+    const style = (name: string, sel = '#face') =>
+      d.page.evaluate(
+        ([s, n]) => getComputedStyle(document.querySelector(s!)!).getPropertyValue(n!).trim(),
+        [sel, name],
+      );
     const presetsBefore = await canvasPicture(d.page, '#preset-grid canvas.preset-faces');
     await d.page.locator('#skin-tone').selectOption('brown');
     expect(await d.page.locator('#face').getAttribute('skin')).toBe('brown');
@@ -257,7 +278,9 @@ describe('demo page, theme and drag-and-drop', () => {
     expect(await style('--grimace-hair')).toBe('#d4a017');
     expect(await style('--grimace-hair', presets)).toBe('#d4a017');
     const snippet = await d.page.locator('#snippet').textContent();
-    expect(snippet).toContain('<grimace-face emotions="joy:0.4" skin="brown" style="--grimace-hair: #d4a017"></grimace-face>');
+    expect(snippet).toContain(
+      '<grimace-face emotions="joy:0.4" skin="brown" style="--grimace-hair: #d4a017"></grimace-face>',
+    );
     await d.page.locator('#theme-reset').click();
     expect(await d.page.locator('#face').getAttribute('skin')).toBe(null);
     expect(await style('--grimace-hair')).not.toBe('#d4a017');
@@ -267,11 +290,16 @@ describe('demo page, theme and drag-and-drop', () => {
 
   it('loads a face dropped onto the drop zone', async () => {
     const d = await openDemo(browser, server.url);
-    await d.page.evaluate((xml) => {
-      const data = new DataTransfer();
-      data.items.add(new File([xml], 'dropped-face.xml', { type: 'application/xml' }));
-      document.querySelector('#drop')!.dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
-    }, readFileSync(join(fixtures, 'button-face.xml'), 'utf8'));
+    await d.page.evaluate(
+      (xml) => {
+        const data = new DataTransfer();
+        data.items.add(new File([xml], 'dropped-face.xml', { type: 'application/xml' }));
+        document
+          .querySelector('#drop')!
+          .dispatchEvent(new DragEvent('drop', { dataTransfer: data, bubbles: true, cancelable: true }));
+      },
+      readFileSync(join(fixtures, 'button-face.xml'), 'utf8'),
+    );
     await expect.poll(() => d.page.locator('#face-name').textContent()).toBe('dropped-face.xml');
     expect(await facePaths(d.page)).not.toBe(neutral);
     await d.close();

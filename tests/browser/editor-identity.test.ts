@@ -5,7 +5,14 @@
 // Facedata downloads the person as a face of its own that reads back (in Node) as the same drawing.
 import type { BrowserContext, Download, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { compileFace, formatIdentity, IDENTITY_PARAMETERS, identityFromSeed, readFacedata, renderSVG } from 'grimace-face';
+import {
+  compileFace,
+  formatIdentity,
+  IDENTITY_PARAMETERS,
+  identityFromSeed,
+  readFacedata,
+  renderSVG,
+} from 'grimace-face';
 import { downloaded, useDemo } from './demo-support.js';
 
 const setup = useDemo();
@@ -18,12 +25,21 @@ interface EditorPage {
 }
 
 async function openEditor(width = 1440): Promise<EditorPage> {
-  const context = await setup.browser.newContext({ acceptDownloads: true, viewport: { width, height: 1000 }, deviceScaleFactor: 1, reducedMotion: 'reduce' });
+  const context = await setup.browser.newContext({
+    acceptDownloads: true,
+    viewport: { width, height: 1000 },
+    deviceScaleFactor: 1,
+    reducedMotion: 'reduce',
+  });
   const page = await context.newPage();
   const problems: string[] = [];
-  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('console', (m) => {
+    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
   await page.goto(`${setup.server.url}editor.html`);
   await page.waitForSelector('html[data-ready="true"]');
   await page.waitForSelector('#identity .id-face path', { state: 'attached' });
@@ -31,7 +47,8 @@ async function openEditor(width = 1440): Promise<EditorPage> {
 }
 
 /** The person as the panel draws it: every path's `d`, in order. */
-const person = (page: Page): Promise<string[]> => page.$$eval('#identity .id-face path', (ps) => ps.map((p) => p.getAttribute('d') ?? ''));
+const person = (page: Page): Promise<string[]> =>
+  page.$$eval('#identity .id-face path', (ps) => ps.map((p) => p.getAttribute('d') ?? ''));
 /** The face being edited, as the canvas draws it. */
 const canvas = (page: Page): Promise<string> => page.locator('svg.canvas .face-layer').innerHTML();
 const code = (page: Page): Promise<string> => page.locator('#identity-code').inputValue();
@@ -39,24 +56,34 @@ const code = (page: Page): Promise<string> => page.locator('#identity-code').inp
 async function settled(page: Page): Promise<string[]> {
   await page.waitForFunction(() => {
     const { identity, preview } = (window as unknown as { editor: { identity: unknown; preview: unknown } }).editor;
-    return document.querySelector<HTMLElement>('#identity .id-face')?.dataset.drawn === JSON.stringify([identity, preview]);
+    return (
+      document.querySelector<HTMLElement>('#identity .id-face')?.dataset.drawn === JSON.stringify([identity, preview])
+    );
   });
   return person(page);
 }
 
 describe("the editor's identity panel", () => {
-  it('has a slider per morph of the face, in the table\'s groups, and a choice per kind of style', async () => {
+  it("has a slider per morph of the face, in the table's groups, and a choice per kind of style", async () => {
     const e = await openEditor();
     const { page } = e;
     const offered = await page.evaluate(() => {
-      const def = (window as unknown as { editor: { definition: { morphs?: { id: string }[]; styles?: { kind: string }[] } } }).editor.definition;
+      const def = (
+        window as unknown as { editor: { definition: { morphs?: { id: string }[]; styles?: { kind: string }[] } } }
+      ).editor.definition;
       return {
         morphs: (def.morphs ?? []).map((m) => m.id).sort(),
         kinds: [...new Set((def.styles ?? []).map((s) => s.kind))].sort(),
-        sliders: [...document.querySelectorAll<HTMLInputElement>('#identity input[data-morph]')].map((i) => i.dataset.morph!).sort(),
-        selects: [...document.querySelectorAll<HTMLSelectElement>('#identity select[data-kind]')].map((s) => s.dataset.kind!).sort(),
+        sliders: [...document.querySelectorAll<HTMLInputElement>('#identity input[data-morph]')]
+          .map((i) => i.dataset.morph!)
+          .sort(),
+        selects: [...document.querySelectorAll<HTMLSelectElement>('#identity select[data-kind]')]
+          .map((s) => s.dataset.kind!)
+          .sort(),
         groups: [...document.querySelectorAll('#identity .id-group legend')].map((l) => l.textContent),
-        colors: [...document.querySelectorAll<HTMLInputElement>('#identity input[type=color]')].map((i) => i.dataset.slot).sort(),
+        colors: [...document.querySelectorAll<HTMLInputElement>('#identity input[type=color]')]
+          .map((i) => i.dataset.slot)
+          .sort(),
       };
     });
     // the built-in face has every parameter of the table
@@ -104,7 +131,9 @@ describe("the editor's identity panel", () => {
     // a string that names no one: said, next to the field; the person stays
     await page.locator('#identity-code').fill('hair:mohawk');
     await page.locator('#identity-code').press('Enter');
-    await expect.poll(() => page.locator('#identity-error').textContent()).toMatch(/mohawk.*The person stays as it was/);
+    await expect
+      .poll(() => page.locator('#identity-error').textContent())
+      .toMatch(/mohawk.*The person stays as it was/);
     expect(await page.locator('#identity-code').getAttribute('aria-invalid')).toBe('true');
     expect(await person(page)).toEqual(chosen);
     expect(e.problems).toEqual([]);

@@ -9,7 +9,9 @@ let page: Page;
 
 beforeAll(async () => {
   h = await startHarness();
-  page = await h.open('<grimace-face id="a"></grimace-face><grimace-face id="b" mood="0.8 0.3" emotions="joy:0.4"></grimace-face>');
+  page = await h.open(
+    '<grimace-face id="a"></grimace-face><grimace-face id="b" mood="0.8 0.3" emotions="joy:0.4"></grimace-face>',
+  );
 });
 
 afterAll(async () => {
@@ -28,7 +30,13 @@ describe('channels on the element', () => {
       el.setEmotion({ joy: 1, 'joy.left': 0 });
       const switchedOff = el.getEmotion();
       el.emotions = { joy: 0.5, 'joy.right': 0 };
-      return { fromAttribute, fromApi, switchedOff, attribute: el.getAttribute('emotions'), label: el.getAttribute('aria-label') };
+      return {
+        fromAttribute,
+        fromApi,
+        switchedOff,
+        attribute: el.getAttribute('emotions'),
+        label: el.getAttribute('aria-label'),
+      };
     });
     expect(r.fromAttribute.set).toEqual({ joy: 0.4, 'surprise.right': 0.8 });
     expect(r.fromApi).toEqual(r.fromAttribute);
@@ -66,7 +74,13 @@ describe('channels on the element', () => {
       const attribute = { k: el.getExaggeration(), geometry: el.grimace.getGeometry() };
       el.setExaggeration(1);
       const back = el.grimace.getGeometry();
-      return { plain, attribute, back, expected: G.evaluate(el.face, { joy: 0.5 }, { exaggeration: 1.5 }), none: G.evaluate(el.face, { joy: 0.5 }) };
+      return {
+        plain,
+        attribute,
+        back,
+        expected: G.evaluate(el.face, { joy: 0.5 }, { exaggeration: 1.5 }),
+        none: G.evaluate(el.face, { joy: 0.5 }),
+      };
     });
     expect(r.attribute.k).toBe(1.5);
     expect(r.attribute.geometry).toEqual(r.expected);
@@ -84,9 +98,17 @@ describe('channels on the element', () => {
       el.addEventListener('error', (e: CustomEvent) => errors.push(String((e.detail as Error).message)));
       const thrown: string[] = [];
       for (const bad of [{ 'joy.up': 1 }, new Map([['joy', 1]]), { 'wink.left': 1 }]) {
-        try { el.setEmotion(bad); } catch (e) { thrown.push((e as Error).message); }
+        try {
+          el.setEmotion(bad);
+        } catch (e) {
+          thrown.push((e as Error).message);
+        }
       }
-      try { el.setExaggeration(3); } catch (e) { thrown.push((e as Error).message); }
+      try {
+        el.setExaggeration(3);
+      } catch (e) {
+        thrown.push((e as Error).message);
+      }
       el.setAttribute('emotions', 'joy.up:1');
       el.setAttribute('exaggeration', 'lots');
       el.setAttribute('mood', 'up');
@@ -115,7 +137,10 @@ describe('channels on the element', () => {
       const arrived = new Promise((resolve) => el.addEventListener('emotionset', resolve, { once: true }));
       el.setEmotion({ 'joy.left': 1, 'anger.right': 0.5 }, 0.2);
       await arrived;
-      return { geometry: el.grimace.getGeometry(), expected: G.evaluate(el.face, { 'joy.left': 1, 'anger.right': 0.5 }) };
+      return {
+        geometry: el.grimace.getGeometry(),
+        expected: G.evaluate(el.face, { 'joy.left': 1, 'anger.right': 0.5 }),
+      };
     });
     expect(r.geometry).toEqual(r.expected);
     expect(r.geometry.segments.lip_upper.mirror).toBeDefined();

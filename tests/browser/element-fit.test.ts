@@ -19,13 +19,14 @@ afterAll(async () => {
 });
 
 /** A new element in #box, connected, with `attributes`. */
-const make = (attributes: Record<string, string> = {}) => page.evaluate((attributes) => {
-  const el = document.createElement('grimace-face');
-  el.id = 'x' + Math.random().toString(36).slice(2);
-  for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
-  document.getElementById('box')!.append(el);
-  return el.id;
-}, attributes);
+const make = (attributes: Record<string, string> = {}) =>
+  page.evaluate((attributes) => {
+    const el = document.createElement('grimace-face');
+    el.id = 'x' + Math.random().toString(36).slice(2);
+    for (const [k, v] of Object.entries(attributes)) el.setAttribute(k, v);
+    document.getElementById('box')!.append(el);
+    return el.id;
+  }, attributes);
 
 const drop = () => page.evaluate(() => document.getElementById('box')!.replaceChildren());
 
@@ -41,7 +42,13 @@ describe('accessibility', () => {
       el.removeAttribute('aria-label');
       el.setEmotion({ anger: 0.25 });
       const back = el.getAttribute('aria-label');
-      return { live, kept, back, role: el.getAttribute('role'), svgHidden: el.shadowRoot.querySelector('svg').getAttribute('aria-hidden') };
+      return {
+        live,
+        kept,
+        back,
+        role: el.getAttribute('role'),
+        svgHidden: el.shadowRoot.querySelector('svg').getAttribute('aria-hidden'),
+      };
     }, id);
     expect(r).toEqual({ live: 'joy 50%', kept: 'Our guide, Sam', back: 'anger 25%', role: 'img', svgHidden: 'true' });
     // Removing the author's label brings the live one back at once, not at the next change.
@@ -79,7 +86,9 @@ describe('errors', () => {
       window.addEventListener('error', onWindow);
       document.addEventListener('error', onDocument);
       let detail: unknown;
-      el.addEventListener('error', (e) => { detail = e.detail; });
+      el.addEventListener('error', (e) => {
+        detail = e.detail;
+      });
       el.setAttribute('emotions', 'joy:lots');
       window.removeEventListener('error', onWindow);
       document.removeEventListener('error', onDocument);
@@ -107,24 +116,41 @@ describe('a bad value of any attribute keeps the face exactly as it was', () => 
   for (const [name, good, bad] of cases) {
     it(`${name}="${bad}" after "${good}"`, async () => {
       const id = await make({ [name]: good });
-      const look = () => page.evaluate((id) => {
-        const el = document.getElementById(id) as any;
-        const svg = el.shadowRoot.querySelector('svg');
-        const style = getComputedStyle(svg);
-        return {
-          paths: [...svg.querySelectorAll('path')].map((p: Element) => p.getAttribute('d') + ' ' + (p.getAttribute('fill') ?? '') + ' ' + (p.getAttribute('opacity') ?? '')).join('|'),
-          size: [svg.getBoundingClientRect().width, svg.getBoundingClientRect().height],
-          colours: ['skin', 'line', 'hair'].map((k) => style.getPropertyValue('--grimace-' + k).trim()),
-          fills: [...svg.querySelectorAll('[fill]')].map((p: Element) => getComputedStyle(p).fill).join(' '),
-          emotion: el.getEmotion(),
-          fade: el.fade,
-          face: el.face === (window as any).G.getDefaultFace(),
-        };
-      }, id);
+      const look = () =>
+        page.evaluate((id) => {
+          const el = document.getElementById(id) as any;
+          const svg = el.shadowRoot.querySelector('svg');
+          const style = getComputedStyle(svg);
+          return {
+            paths: [...svg.querySelectorAll('path')]
+              .map(
+                (p: Element) =>
+                  p.getAttribute('d') + ' ' + (p.getAttribute('fill') ?? '') + ' ' + (p.getAttribute('opacity') ?? ''),
+              )
+              .join('|'),
+            size: [svg.getBoundingClientRect().width, svg.getBoundingClientRect().height],
+            colours: ['skin', 'line', 'hair'].map((k) => style.getPropertyValue('--grimace-' + k).trim()),
+            fills: [...svg.querySelectorAll('[fill]')].map((p: Element) => getComputedStyle(p).fill).join(' '),
+            emotion: el.getEmotion(),
+            fade: el.fade,
+            face: el.face === (window as any).G.getDefaultFace(),
+          };
+        }, id);
       await page.waitForTimeout(30);
       const before = await look();
-      const errored = page.evaluate((id) => new Promise<string>((resolve) => document.getElementById(id)!.addEventListener('error', (e: any) => resolve(e.detail.message), { once: true })), id);
-      await page.evaluate(([id, name, bad]) => document.getElementById(id!)!.setAttribute(name!, bad!), [id, name, bad]);
+      const errored = page.evaluate(
+        (id) =>
+          new Promise<string>((resolve) =>
+            document
+              .getElementById(id)!
+              .addEventListener('error', (e: any) => resolve(e.detail.message), { once: true }),
+          ),
+        id,
+      );
+      await page.evaluate(
+        ([id, name, bad]) => document.getElementById(id!)!.setAttribute(name!, bad!),
+        [id, name, bad],
+      );
       expect(await errored).toBeTruthy();
       await page.waitForTimeout(50);
       expect(await look()).toEqual(before);
@@ -134,14 +160,19 @@ describe('a bad value of any attribute keeps the face exactly as it was', () => 
 
   it('skin takes a tone or a colour, and sets the colours it names', async () => {
     const id = await make({ skin: 'brown' });
-    const colours = () => page.evaluate((id) => {
-      const style = getComputedStyle((document.getElementById(id) as any).shadowRoot.querySelector('svg'));
-      return ['skin', 'line', 'hair'].map((k) => style.getPropertyValue('--grimace-' + k).trim());
-    }, id);
+    const colours = () =>
+      page.evaluate((id) => {
+        const style = getComputedStyle((document.getElementById(id) as any).shadowRoot.querySelector('svg'));
+        return ['skin', 'line', 'hair'].map((k) => style.getPropertyValue('--grimace-' + k).trim());
+      }, id);
     expect(await colours()).toEqual(['#8f5b3a', '#1c120c', '#1f1712']);
-    await page.evaluate((id) => { (document.getElementById(id) as any).skin = '#a1b2c3'; }, id);
+    await page.evaluate((id) => {
+      (document.getElementById(id) as any).skin = '#a1b2c3';
+    }, id);
     expect((await colours())[0]).toBe('#a1b2c3');
-    await page.evaluate((id) => { (document.getElementById(id) as any).skin = null; }, id);
+    await page.evaluate((id) => {
+      (document.getElementById(id) as any).skin = null;
+    }, id);
     expect((await colours())[0]).toBe('');
     await drop();
   });
@@ -152,7 +183,10 @@ describe('what the element says and holds', () => {
     const log = await page.evaluate(async () => {
       const log: string[] = [];
       const el = document.createElement('grimace-face') as any;
-      for (const t of ['loadcomplete', 'emotionset']) el.addEventListener(t, (e: any) => log.push(t + (t === 'emotionset' ? ' ' + JSON.stringify(e.detail.emotions) : '')));
+      for (const t of ['loadcomplete', 'emotionset'])
+        el.addEventListener(t, (e: any) =>
+          log.push(t + (t === 'emotionset' ? ' ' + JSON.stringify(e.detail.emotions) : '')),
+        );
       el.exaggeration = 1.3; // as a framework sets properties before connecting
       el.setAttribute('emotions', 'joy:0.75');
       document.getElementById('box')!.append(el);
@@ -180,13 +214,20 @@ describe('what the element says and holds', () => {
     const r = await page.evaluate(async () => {
       const box = document.getElementById('box')!;
       const out: Record<string, unknown> = {};
-      for (const [attr, value] of [['face', 'rosa'], ['facedata', '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml']]) {
+      for (const [attr, value] of [
+        ['face', 'rosa'],
+        ['facedata', '/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml'],
+      ]) {
         const el = document.createElement('grimace-face') as any;
         el.setAttribute('emotions', 'joy:0.2');
         el.setAttribute(attr!, value!);
         box.append(el);
         el.setEmotion({ fear: 0.5 }); // while the face loads
-        await new Promise((f) => el.addEventListener('loadcomplete', (e: any) => { if (e.detail.face !== (window as any).G.getDefaultFace()) f(null); }));
+        await new Promise((f) =>
+          el.addEventListener('loadcomplete', (e: any) => {
+            if (e.detail.face !== (window as any).G.getDefaultFace()) f(null);
+          }),
+        );
         await new Promise((f) => setTimeout(f, 30));
         out[attr!] = el.getEmotion();
         el.setAttribute('emotions', 'anger:1'); // and the attribute, set later, wins again
@@ -195,7 +236,12 @@ describe('what the element says and holds', () => {
       }
       return out;
     });
-    expect(r).toEqual({ face: { fear: 0.5 }, 'face then attribute': { anger: 1 }, facedata: { fear: 0.5 }, 'facedata then attribute': { anger: 1 } });
+    expect(r).toEqual({
+      face: { fear: 0.5 },
+      'face then attribute': { anger: 1 },
+      facedata: { fear: 0.5 },
+      'facedata then attribute': { anger: 1 },
+    });
   });
 
   it('the skin property is the skin in use: a bad value set keeps the one before', async () => {
@@ -217,7 +263,10 @@ describe('loadcomplete on every path', () => {
     const r = await page.evaluate(async () => {
       const { G } = window as any;
       const log: string[] = [];
-      const note = (where: string) => (e: any) => log.push(`${where}: ${e.detail.urls.length} url(s), ${e.detail.face === G.getDefaultFace() ? 'built-in' : 'other'}`);
+      const note = (where: string) => (e: any) =>
+        log.push(
+          `${where}: ${e.detail.urls.length} url(s), ${e.detail.face === G.getDefaultFace() ? 'built-in' : 'other'}`,
+        );
       const el = document.createElement('grimace-face');
       el.addEventListener('loadcomplete', note('new element'));
       document.getElementById('box')!.append(el);
@@ -254,24 +303,28 @@ describe('loadcomplete on every path', () => {
 });
 
 describe('capture size', () => {
-  const capture = (id: string, format: string, options?: object) => page.evaluate(async ([id, format, options]) => {
-    const el = document.getElementById(id as string) as any;
-    try {
-      const blob: Blob = await el.capture(format, options);
-      const bytes = new Uint8Array(await blob.arrayBuffer());
-      let bin = '';
-      for (const b of bytes) bin += String.fromCharCode(b);
-      return { b64: btoa(bin), text: format === 'svg' ? await blob.text() : '' };
-    } catch (e: any) {
-      return { error: `${e.name}: ${e.message}` };
-    }
-  }, [id, format, options] as const);
+  const capture = (id: string, format: string, options?: object) =>
+    page.evaluate(
+      async ([id, format, options]) => {
+        const el = document.getElementById(id as string) as any;
+        try {
+          const blob: Blob = await el.capture(format, options);
+          const bytes = new Uint8Array(await blob.arrayBuffer());
+          let bin = '';
+          for (const b of bytes) bin += String.fromCharCode(b);
+          return { b64: btoa(bin), text: format === 'svg' ? await blob.text() : '' };
+        } catch (e: any) {
+          return { error: `${e.name}: ${e.message}` };
+        }
+      },
+      [id, format, options] as const,
+    );
   const size = (r: { b64?: string }) => {
     const png = PNG.sync.read(Buffer.from(r.b64!, 'base64'));
     return [png.width, png.height];
   };
 
-  it('a PNG is the element\'s size by default; pixelRatio, width or height change it; bad options change nothing', async () => {
+  it("a PNG is the element's size by default; pixelRatio, width or height change it; bad options change nothing", async () => {
     const id = await make({ style: 'width: 120px; height: 144px', emotions: 'joy:1' });
     expect(size(await capture(id, 'png'))).toEqual([120, 144]);
     expect(size(await capture(id, 'png', { pixelRatio: 2 }))).toEqual([240, 288]);
@@ -279,11 +332,19 @@ describe('capture size', () => {
     expect(size(await capture(id, 'png', { height: 72, pixelRatio: 1.5 }))).toEqual([90, 108]);
     const svg = await capture(id, 'svg', { width: 240, height: 288 });
     expect(svg.text).toMatch(/^<svg[^>]* width="240" height="288"/);
-    for (const bad of [{ width: 0 }, { pixelRatio: -1 }, { width: NaN }, { height: '100' }, { width: 8000, pixelRatio: 2 }]) {
+    for (const bad of [
+      { width: 0 },
+      { pixelRatio: -1 },
+      { width: NaN },
+      { height: '100' },
+      { width: 8000, pixelRatio: 2 },
+    ]) {
       expect((await capture(id, 'png', bad)).error).toMatch(/^TypeError: capture: /);
     }
     expect((await capture(id, 'gif')).error).toBe('TypeError: capture: the format must be "svg" or "png"; got "gif"');
-    expect((await capture(id, 'png', { width: 8000, pixelRatio: 2 })).error).toBe('TypeError: capture: 8000 × 9600 at pixelRatio 2 is more than 8192 pixels on a side');
+    expect((await capture(id, 'png', { width: 8000, pixelRatio: 2 })).error).toBe(
+      'TypeError: capture: 8000 × 9600 at pixelRatio 2 is more than 8192 pixels on a side',
+    );
     expect(size(await capture(id, 'png'))).toEqual([120, 144]);
     await drop();
   });
@@ -295,15 +356,21 @@ describe('capture size', () => {
     let diff = 0;
     let detailed = 0;
     let blocks = 0;
-    for (let y = 0; y < r1.height; y++) for (let x = 0; x < r1.width; x++) {
-      const at = (png: PNG, px: number, py: number, c: number) => png.data[(py * png.width + px) * 4 + c]!;
-      const quad = [[0, 0], [1, 0], [0, 1], [1, 1]].map(([dx, dy]) => at(r2, 2 * x + dx!, 2 * y + dy!, 1) * at(r2, 2 * x + dx!, 2 * y + dy!, 3) / 255);
-      diff += Math.abs(quad.reduce((a, b) => a + b) / 4 - at(r1, x, y, 1) * at(r1, x, y, 3) / 255);
-      if (at(r1, x, y, 3) > 0) {
-        blocks++;
-        if (Math.max(...quad) - Math.min(...quad) > 24) detailed++;
+    for (let y = 0; y < r1.height; y++)
+      for (let x = 0; x < r1.width; x++) {
+        const at = (png: PNG, px: number, py: number, c: number) => png.data[(py * png.width + px) * 4 + c]!;
+        const quad = [
+          [0, 0],
+          [1, 0],
+          [0, 1],
+          [1, 1],
+        ].map(([dx, dy]) => (at(r2, 2 * x + dx!, 2 * y + dy!, 1) * at(r2, 2 * x + dx!, 2 * y + dy!, 3)) / 255);
+        diff += Math.abs(quad.reduce((a, b) => a + b) / 4 - (at(r1, x, y, 1) * at(r1, x, y, 3)) / 255);
+        if (at(r1, x, y, 3) > 0) {
+          blocks++;
+          if (Math.max(...quad) - Math.min(...quad) > 24) detailed++;
+        }
       }
-    }
     expect(diff / (r1.width * r1.height)).toBeLessThan(6); // the same picture, on average within a few levels
     expect(detailed / blocks).toBeGreaterThan(0.03); // an enlarged 1× picture would have uniform 2 × 2 blocks
     await drop();
@@ -316,11 +383,19 @@ describe('from a third newcomer run', () => {
       const el = document.createElement('grimace-face') as any;
       el.setAttribute('renderer', 'canvas');
       document.getElementById('box')!.append(el);
-      const arrived = new Promise((f) => el.addEventListener('emotionset', (e: any) => { if (e.detail.emotions.sadness) f(null); }));
+      const arrived = new Promise((f) =>
+        el.addEventListener('emotionset', (e: any) => {
+          if (e.detail.emotions.sadness) f(null);
+        }),
+      );
       el.setEmotion({ sadness: 1 }, 0.3); // while the canvas renderer is still loading
       await arrived;
       const tension = (s: any) => Math.max(...Object.values(s.muscles).map((m: any) => m.tension));
-      const out = { renderer: el.grimace.getRenderer(), drawn: tension(el.getGeometry()), expected: tension((window as any).G.evaluate(el.face, { sadness: 1 })) };
+      const out = {
+        renderer: el.grimace.getRenderer(),
+        drawn: tension(el.getGeometry()),
+        expected: tension((window as any).G.evaluate(el.face, { sadness: 1 })),
+      };
       el.remove();
       return out;
     });
@@ -332,14 +407,31 @@ describe('from a third newcomer run', () => {
     const r = await page.evaluate(async () => {
       const el = document.createElement('grimace-face') as any;
       const log: string[] = [];
-      for (const t of ['loadcomplete', 'emotionset']) el.addEventListener(t, (e: any) => log.push(t + ' ' + (t === 'emotionset' ? JSON.stringify(e.detail.emotions) : e.detail.face === (window as any).G.getDefaultFace() ? 'default' : 'rosa')));
+      for (const t of ['loadcomplete', 'emotionset'])
+        el.addEventListener(t, (e: any) =>
+          log.push(
+            t +
+              ' ' +
+              (t === 'emotionset'
+                ? JSON.stringify(e.detail.emotions)
+                : e.detail.face === (window as any).G.getDefaultFace()
+                  ? 'default'
+                  : 'rosa'),
+          ),
+        );
       el.setAttribute('face', 'rosa');
       el.setAttribute('emotions', 'joy:0.75');
       document.getElementById('box')!.append(el);
       await new Promise((f) => el.addEventListener('loadcomplete', f, { once: true }));
       await new Promise((f) => setTimeout(f, 30));
       let message = '';
-      el.addEventListener('error', (e: any) => { message = e.detail.message; }, { once: true });
+      el.addEventListener(
+        'error',
+        (e: any) => {
+          message = e.detail.message;
+        },
+        { once: true },
+      );
       el.setAttribute('face', 'nobody');
       const named = el.faceName;
       el.remove();
@@ -355,11 +447,22 @@ describe('from a third newcomer run', () => {
     const r = await page.evaluate((id) => {
       const el = document.getElementById(id) as any;
       let message = '';
-      el.addEventListener('error', (e: any) => { message = e.detail.message; }, { once: true });
+      el.addEventListener(
+        'error',
+        (e: any) => {
+          message = e.detail.message;
+        },
+        { once: true },
+      );
       el.setAttribute('emotions', 'happy:1');
       el.setDebug(true);
       el.setRenderer('canvas');
-      return { message, geometry: typeof el.getGeometry().segments, debug: el.hasAttribute('debug'), renderer: el.getAttribute('renderer') };
+      return {
+        message,
+        geometry: typeof el.getGeometry().segments,
+        debug: el.hasAttribute('debug'),
+        renderer: el.getAttribute('renderer'),
+      };
     }, id);
     expect(r.message).toMatch(/^emotions: "happy:1" — Unknown emotion "happy"/);
     expect(r).toMatchObject({ geometry: 'object', debug: true, renderer: 'canvas' });

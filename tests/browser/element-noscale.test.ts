@@ -11,7 +11,9 @@ let page: Page;
 
 beforeAll(async () => {
   h = await startHarness();
-  page = await h.open('<style>body { margin: 0; background: #fff; } #box { position: absolute; left: 20px; top: 20px; }</style><div id="box"></div>');
+  page = await h.open(
+    '<style>body { margin: 0; background: #fff; } #box { position: absolute; left: 20px; top: 20px; }</style><div id="box"></div>',
+  );
 });
 
 afterAll(async () => {
@@ -19,19 +21,25 @@ afterAll(async () => {
 });
 
 /** An element of 100 × 120 CSS px drawn at 1 px per face unit (about 4 times its box), and the painted pixels right of and below its box. */
-async function outside(renderer: 'svg' | 'canvas', style = ''): Promise<{ right: number; below: number; inside: number; drawn: boolean }> {
-  await page.evaluate(async ([renderer, style]) => {
-    const box = document.getElementById('box')!;
-    box.replaceChildren();
-    const el = document.createElement('grimace-face') as any;
-    el.setAttribute('style', `width: 100px; height: 120px; ${style}`);
-    el.setAttribute('renderer', renderer!);
-    el.setAttribute('scale-mode', 'noScale');
-    box.append(el);
-    await el.ready;
-    el.setScale(1);
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-  }, [renderer, style]);
+async function outside(
+  renderer: 'svg' | 'canvas',
+  style = '',
+): Promise<{ right: number; below: number; inside: number; drawn: boolean }> {
+  await page.evaluate(
+    async ([renderer, style]) => {
+      const box = document.getElementById('box')!;
+      box.replaceChildren();
+      const el = document.createElement('grimace-face') as any;
+      el.setAttribute('style', `width: 100px; height: 120px; ${style}`);
+      el.setAttribute('renderer', renderer!);
+      el.setAttribute('scale-mode', 'noScale');
+      box.append(el);
+      await el.ready;
+      el.setScale(1);
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    },
+    [renderer, style],
+  );
   const drawn = await page.evaluate(() => {
     const el = document.querySelector('grimace-face') as any;
     const r = el.shadowRoot.querySelector('svg, canvas').getBoundingClientRect();
@@ -40,13 +48,19 @@ async function outside(renderer: 'svg' | 'canvas', style = ''): Promise<{ right:
   const shot = PNG.sync.read(await page.screenshot({ clip: { x: 0, y: 0, width: 600, height: 600 } }));
   const painted = (x0: number, y0: number, x1: number, y1: number): number => {
     let n = 0;
-    for (let y = y0; y < y1; y++) for (let x = x0; x < x1; x++) {
-      const i = (y * shot.width + x) * 4;
-      if (shot.data[i]! < 240 || shot.data[i + 1]! < 240 || shot.data[i + 2]! < 240) n++;
-    }
+    for (let y = y0; y < y1; y++)
+      for (let x = x0; x < x1; x++) {
+        const i = (y * shot.width + x) * 4;
+        if (shot.data[i]! < 240 || shot.data[i + 1]! < 240 || shot.data[i + 2]! < 240) n++;
+      }
     return n;
   };
-  return { right: painted(125, 0, 600, 600), below: painted(0, 145, 125, 600), inside: painted(20, 20, 120, 140), drawn };
+  return {
+    right: painted(125, 0, 600, 600),
+    below: painted(0, 145, 125, 600),
+    inside: painted(20, 20, 120, 140),
+    drawn,
+  };
 }
 
 describe('scale-mode="noScale"', () => {

@@ -50,7 +50,10 @@ let page: Page;
 
 beforeAll(async () => {
   h = await startHarness();
-  h.server.file('/__test/broken.xml', '<?xml version="1.0"?>\n<facedata version="0.1">\n  <muscles>\n    <musclegroup id="oops"\n</facedata>\n');
+  h.server.file(
+    '/__test/broken.xml',
+    '<?xml version="1.0"?>\n<facedata version="0.1">\n  <muscles>\n    <musclegroup id="oops"\n</facedata>\n',
+  );
   page = await h.open('<grimace-face id="a"></grimace-face>', { head: HELPERS });
   await page.waitForFunction(() => !!(window as any).T);
 });
@@ -61,8 +64,9 @@ afterAll(async () => {
 
 /** Clears the event log. */
 const resetEvents = () => page.evaluate(() => void ((window as any).T.events.length = 0));
-const events = (): Promise<{ type: string; target: string; composed: boolean; bubbles: boolean; detail: string | null }[]> =>
-  page.evaluate(() => (window as any).T.events);
+const events = (): Promise<
+  { type: string; target: string; composed: boolean; bubbles: boolean; detail: string | null }[]
+> => page.evaluate(() => (window as any).T.events);
 
 describe('<grimace-face>', () => {
   it('renders the built-in face, 300 × 360 by default, labelled', async () => {
@@ -98,7 +102,7 @@ describe('<grimace-face>', () => {
     expect(r.ready).toBe(true);
   });
 
-  it('changing `emotions` changes the paths to the string renderer\'s, and the label', async () => {
+  it("changing `emotions` changes the paths to the string renderer's, and the label", async () => {
     await resetEvents();
     const r = await page.evaluate(() => {
       const { T, G } = window as any;
@@ -111,7 +115,9 @@ describe('<grimace-face>', () => {
         expected: T.stringPaths(G.renderSVG(el.face, { joy: 0.75, surprise: 0.5 })),
         emotion: el.getEmotion(),
         label: el.getAttribute('aria-label'),
-        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 0.75, surprise: 0.5 })),
+        exact:
+          JSON.stringify(el.grimace.getGeometry()) ===
+          JSON.stringify(G.evaluate(el.face, { joy: 0.75, surprise: 0.5 })),
       };
     });
     expect(r.after).not.toEqual(r.before);
@@ -135,7 +141,13 @@ describe('<grimace-face>', () => {
       const clock = T.holdClock();
       const t0 = clock.at;
       let took = -1;
-      el.addEventListener('emotionset', () => { took = clock.at - t0; }, { once: true });
+      el.addEventListener(
+        'emotionset',
+        () => {
+          took = clock.at - t0;
+        },
+        { once: true },
+      );
       const arrived = T.next(el, 'emotionset');
       el.emotions = 'anger:1';
       const inLoop = el.grimace.animating;
@@ -150,7 +162,9 @@ describe('<grimace-face>', () => {
       clock.release();
       await T.wait(150);
       return {
-        inLoop, took, before,
+        inLoop,
+        took,
+        before,
         midIsNew: mid !== start && mid !== end,
         exact: geometry() === end,
         paths: T.paths(T.svg(el)),
@@ -186,13 +200,19 @@ describe('<grimace-face>', () => {
       const after = tension();
       const target = Object.values(G.evaluate(el.face, { joy: 1 }).muscles).map((m: any) => m.tension);
       const dist = (a: number[], b: number[]) => Math.max(...a.map((t, i) => Math.abs(t - b[i]!)));
-      const jump = dist(before, after), way = dist(before, target);
+      const jump = dist(before, after),
+        way = dist(before, target);
       const arrived = T.next(el, 'emotionset');
       clock.set(t0 + 1300);
       await arrived;
       clock.release();
       await T.wait(100);
-      return { midway, jump, way, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
+      return {
+        midway,
+        jump,
+        way,
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })),
+      };
     });
     expect(r.midway).toBe(true);
     expect(r.way).toBeGreaterThan(0.01);
@@ -205,7 +225,10 @@ describe('<grimace-face>', () => {
   it('one animation frame loop for many faces; removing a face stops it, re-adding resumes', async () => {
     const r = await page.evaluate(async () => {
       const { T } = window as any;
-      const faces = Array.from({ length: 5 }, () => document.body.appendChild(document.createElement('grimace-face')) as any);
+      const faces = Array.from(
+        { length: 5 },
+        () => document.body.appendChild(document.createElement('grimace-face')) as any,
+      );
       // The clock is held: the face is removed a quarter into the fades, however slow the machine.
       const clock = T.holdClock();
       const t0 = clock.at;
@@ -213,7 +236,10 @@ describe('<grimace-face>', () => {
       const raf = window.requestAnimationFrame;
       window.requestAnimationFrame = (cb) => (requests++, raf.call(window, cb));
       let frames = 0;
-      const count = () => { frames++; if (frames < 1000) raf.call(window, count); };
+      const count = () => {
+        frames++;
+        if (frames < 1000) raf.call(window, count);
+      };
       raf.call(window, count);
       // Each of the others says when its fade has arrived: the test waits for that, not for a time.
       const arrivals = faces.slice(1).map((f) => T.next(f, 'emotionset'));
@@ -281,7 +307,13 @@ describe('<grimace-face>', () => {
       el.facedata = urls;
       const readyWhileLoading = el.isReady();
       await loaded;
-      return { readyWhileLoading, ready: el.isReady(), newFace: el.face !== before, emotion: el.getEmotion(), paths: T.paths(T.svg(el)).length };
+      return {
+        readyWhileLoading,
+        ready: el.isReady(),
+        newFace: el.face !== before,
+        emotion: el.getEmotion(),
+        paths: T.paths(T.svg(el)).length,
+      };
     }, FACEDATA);
     expect(r.readyWhileLoading).toBe(false);
     expect(r.ready).toBe(true);
@@ -290,7 +322,9 @@ describe('<grimace-face>', () => {
     // word stays on the loaded face
     expect(r.emotion).toEqual({ joy: 0.5 });
     expect(r.paths).toBeGreaterThan(10);
-    expect((await events()).filter((e) => e.type === 'loadcomplete')).toEqual([{ type: 'loadcomplete', target: 'a', composed: true, bubbles: true, detail: null }]);
+    expect((await events()).filter((e) => e.type === 'loadcomplete')).toEqual([
+      { type: 'loadcomplete', target: 'a', composed: true, bubbles: true, detail: null },
+    ]);
   });
 
   it('keeps the face and emotions on bad input: 404, broken XML, bad emotions, unknown emotion', async () => {
@@ -304,7 +338,10 @@ describe('<grimace-face>', () => {
       el.emotions = 'joy:0.5';
       const face = el.face;
       const paths = JSON.stringify(T.paths(T.svg(el)));
-      const same = () => el.face === face && JSON.stringify(T.paths(T.svg(el))) === paths && JSON.stringify(el.getEmotion()) === '{"joy":0.5}';
+      const same = () =>
+        el.face === face &&
+        JSON.stringify(T.paths(T.svg(el))) === paths &&
+        JSON.stringify(el.getEmotion()) === '{"joy":0.5}';
       const out: Record<string, boolean> = {};
       let failed = T.next(el, 'error');
       el.facedata = '/__test/missing.xml';
@@ -321,14 +358,27 @@ describe('<grimace-face>', () => {
       el.emotions = 'glee:1';
       out.afterUnknown = same();
       let threw = '';
-      try { el.setEmotion({ joy: NaN }); } catch (e: any) { threw = e.name; }
+      try {
+        el.setEmotion({ joy: NaN });
+      } catch (e: any) {
+        threw = e.name;
+      }
       out.afterNaN = same() && threw === 'TypeError';
       let rejected = '';
-      await el.loadFacedata(['/__test/missing.xml']).catch((e: any) => { rejected = e.name; });
+      await el.loadFacedata(['/__test/missing.xml']).catch((e: any) => {
+        rejected = e.name;
+      });
       out.rejected = rejected === 'FacedataError' && same();
       return out;
     });
-    expect(r).toEqual({ after404: true, afterBrokenXml: true, afterMalformed: true, afterUnknown: true, afterNaN: true, rejected: true });
+    expect(r).toEqual({
+      after404: true,
+      afterBrokenXml: true,
+      afterMalformed: true,
+      afterUnknown: true,
+      afterNaN: true,
+      rejected: true,
+    });
     const errors = (await events()).filter((e) => e.type === 'error');
     expect(errors.map((e) => e.detail)).toEqual([
       expect.stringMatching(/missing\.xml.*404/),
@@ -378,12 +428,15 @@ describe('<grimace-face>', () => {
     const png = new PNG({ width: 2, height: 2 });
     png.data.fill(255);
     h.server.file('/__test/fb/hat.png', PNG.sync.write(png), 'image/png');
-    h.server.file('/__test/fb/face.xml', `<facedata>
+    h.server.file(
+      '/__test/fb/face.xml',
+      `<facedata>
       <feature stroked="true"><segment id="s" color="0x000000" width="2" alpha="1">
         <spline type="line"><point x="0" y="0"/><point x="40" y="40"/></spline>
       </segment></feature>
       <overlay id="hat" url="hat" x="0" y="0" width="10" height="10" scale="1" alpha="1"/>
-    </facedata>`);
+    </facedata>`,
+    );
     const svg = await page.evaluate(async () => {
       const { T } = window as any;
       const box = document.body.appendChild(document.createElement('div'));
@@ -434,7 +487,10 @@ describe('<grimace-face>', () => {
       const { G } = window as any;
       const el = document.getElementById('a') as any;
       el.setEmotion({ surprise: 1 }, 2);
-      return { animating: el.grimace.animating, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { surprise: 1 })) };
+      return {
+        animating: el.grimace.animating,
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { surprise: 1 })),
+      };
     });
     await page.emulateMedia({ reducedMotion: 'no-preference' });
     expect(r).toEqual({ animating: false, exact: true });
@@ -463,7 +519,9 @@ describe('<grimace-face>', () => {
       await loaded;
       const out = {
         emotion: el.getEmotion(),
-        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { sadness: 0.5, disgust: 0.25 })),
+        exact:
+          JSON.stringify(el.grimace.getGeometry()) ===
+          JSON.stringify(G.evaluate(el.face, { sadness: 0.5, disgust: 0.25 })),
         label: el.getAttribute('aria-label'),
         plain: T.paths(T.svg(el)).length,
         debug: 0,
@@ -536,7 +594,12 @@ describe('<grimace-face>', () => {
       await clock.frame();
       clock.release();
       await T.wait(100);
-      const out = { midway, arrived, animating: el.grimace.animating, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })) };
+      const out = {
+        midway,
+        arrived,
+        animating: el.grimace.animating,
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { joy: 1 })),
+      };
       box.remove();
       return out;
     });
@@ -576,11 +639,15 @@ describe('<grimace-face>', () => {
       div.style.cssText = 'width: 400px; height: 200px';
       const g = new G.Grimace(div);
       const seen: string[] = [];
-      for (const t of ['loadcomplete', 'emotionset', 'capturecomplete', 'error']) g.addEventListener(t, (e: any) => seen.push(t));
+      for (const t of ['loadcomplete', 'emotionset', 'capturecomplete', 'error'])
+        g.addEventListener(t, (e: any) => seen.push(t));
       const out: Record<string, unknown> = {};
       out.label = g.svg.getAttribute('aria-label');
       out.showAll = g.getScale() === Math.min(400 / g.getMaxBounds().width, 200 / g.getMaxBounds().height);
-      const loading = g.loadFacedata(urls.split(' ').map((u: string) => u.replace('/facedata/', '')), '/facedata/');
+      const loading = g.loadFacedata(
+        urls.split(' ').map((u: string) => u.replace('/facedata/', '')),
+        '/facedata/',
+      );
       out.readyWhileLoading = g.isReady();
       g.setEmotion({ fear: 0.5, anger: 2 }); // set during the load, clamped: applies to the loaded face
       await loading;
@@ -592,13 +659,25 @@ describe('<grimace-face>', () => {
       const svgText = await (await g.capture('svg')).text();
       out.inlined = !/<image\b[^>]*href="(?!data:)/.test(svgText) && /<image\b/.test(svgText);
       let bad = '';
-      try { g.setEmotion(null); } catch (e: any) { bad = e.name; }
-      try { g.setScaleMode('fit'); } catch (e: any) { bad += ' ' + e.name; }
+      try {
+        g.setEmotion(null);
+      } catch (e: any) {
+        bad = e.name;
+      }
+      try {
+        g.setScaleMode('fit');
+      } catch (e: any) {
+        bad += ' ' + e.name;
+      }
       out.bad = bad;
       const set = g.setRandomEmotion();
       // (getEmotion keeps the set's order, which is the order the names were drawn in: compare sorted.)
       const sorted = (o: Record<string, number>) => JSON.stringify(Object.entries(o).sort());
-      out.random = Object.keys(set).length >= 1 && Object.keys(set).length <= 2 && sorted(g.getEmotion()) === sorted(Object.fromEntries(g.emotions.filter((n: string) => n in set).map((n: string) => [n, set[n]])));
+      out.random =
+        Object.keys(set).length >= 1 &&
+        Object.keys(set).length <= 2 &&
+        sorted(g.getEmotion()) ===
+          sorted(Object.fromEntries(g.emotions.filter((n: string) => n in set).map((n: string) => [n, set[n]])));
       g.restart();
       out.restarted = JSON.stringify(g.getEmotion());
       g.destroy();
@@ -653,12 +732,15 @@ describe('<grimace-face>', () => {
       el.debug = true;
       return out;
     });
-    for (const [skin, b64] of Object.entries(captures)) writeFileSync(join(dir, `capture-${skin}.png`), Buffer.from(b64, 'base64'));
+    for (const [skin, b64] of Object.entries(captures))
+      writeFileSync(join(dir, `capture-${skin}.png`), Buffer.from(b64, 'base64'));
     writeFileSync(join(dir, 'debug-joy-0-5.png'), await page.locator('#a').screenshot());
     await page.evaluate(() => ((document.getElementById('a') as any).debug = false));
   });
 
   it('no console errors, page errors or failed requests beyond the provoked ones', () => {
-    expect(h.unexpected([/__test\/missing\.xml/, /__test\/fb\/hat\.svg/, /the server responded with a status of 404/])).toEqual([]);
+    expect(
+      h.unexpected([/__test\/missing\.xml/, /__test\/fb\/hat\.svg/, /the server responded with a status of 404/]),
+    ).toEqual([]);
   });
 });

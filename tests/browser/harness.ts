@@ -65,7 +65,9 @@ export async function startHarness(): Promise<Harness> {
       if (m.type() === 'warning') warnings.push(m.text());
     });
     page.on('pageerror', (e) => problems.push({ kind: 'pageerror', text: String(e.stack ?? e) }));
-    page.on('requestfailed', (r) => problems.push({ kind: 'requestfailed', text: `${r.url()}: ${r.failure()?.errorText ?? ''}` }));
+    page.on('requestfailed', (r) =>
+      problems.push({ kind: 'requestfailed', text: `${r.url()}: ${r.failure()?.errorText ?? ''}` }),
+    );
     page.on('response', (r) => {
       if (r.status() >= 400) problems.push({ kind: 'http', text: `${r.status()} ${r.url()}` });
     });
@@ -79,9 +81,12 @@ export async function startHarness(): Promise<Harness> {
     newPage,
     async open(body = '', { head = '' } = {}) {
       const path = `/__test/page${++pages}.html`;
-      server.file(path, `<!doctype html><html><head><meta charset="utf-8">${head}
+      server.file(
+        path,
+        `<!doctype html><html><head><meta charset="utf-8">${head}
 <script type="module">import * as G from '/dist/grimace-face.js'; window.G = G; window.__ready = true;</script>
-</head><body>${body}</body></html>`);
+</head><body>${body}</body></html>`,
+      );
       const page = await newPage();
       await page.goto(server.url + path);
       await page.waitForFunction(() => (window as unknown as { __ready?: boolean }).__ready === true);

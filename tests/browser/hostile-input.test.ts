@@ -59,13 +59,23 @@ interface Holding {
 
 function startHoldingServer(): Promise<Holding> {
   const held = new Set<ServerResponse>();
-  const state = { requests: [] as string[], cancelled: 0, answers: new Map<string, { body: string | Buffer; type: string }>() };
+  const state = {
+    requests: [] as string[],
+    cancelled: 0,
+    answers: new Map<string, { body: string | Buffer; type: string }>(),
+  };
   const server: Server = createServer((req, res) => {
     const path = new URL(req.url ?? '/', 'http://x').pathname;
     state.requests.push(path);
     const answer = state.answers.get(path);
     if (answer) {
-      res.writeHead(200, { 'Content-Type': answer.type, 'Access-Control-Allow-Origin': '*', 'Cache-Control': 'no-store' }).end(answer.body);
+      res
+        .writeHead(200, {
+          'Content-Type': answer.type,
+          'Access-Control-Allow-Origin': '*',
+          'Cache-Control': 'no-store',
+        })
+        .end(answer.body);
       return;
     }
     held.add(res);
@@ -74,16 +84,21 @@ function startHoldingServer(): Promise<Holding> {
       if (!res.writableEnded) state.cancelled++;
     });
   });
-  return new Promise((resolve) => server.listen(0, '127.0.0.1', () => {
-    const { port } = server.address() as AddressInfo;
-    resolve(Object.assign(state, {
-      url: `http://127.0.0.1:${port}`,
-      close: () => new Promise<void>((done) => {
-        server.closeAllConnections();
-        server.close(() => done());
-      }),
-    }));
-  }));
+  return new Promise((resolve) =>
+    server.listen(0, '127.0.0.1', () => {
+      const { port } = server.address() as AddressInfo;
+      resolve(
+        Object.assign(state, {
+          url: `http://127.0.0.1:${port}`,
+          close: () =>
+            new Promise<void>((done) => {
+              server.closeAllConnections();
+              server.close(() => done());
+            }),
+        }),
+      );
+    }),
+  );
 }
 
 let h: Harness;
@@ -94,12 +109,15 @@ beforeAll(async () => {
   [h, hold] = await Promise.all([startHarness(), startHoldingServer()]);
   h.server.file('/favicon.ico', Buffer.alloc(0), 'image/x-icon'); // (Chromium asks for it; a 404 would be a console error)
   // A face whose overlay lives on the server that never answers.
-  h.server.file('/__h13/hang-overlay.xml', `<facedata>
+  h.server.file(
+    '/__h13/hang-overlay.xml',
+    `<facedata>
   <feature stroked="true"><segment id="s" color="0x000000" width="2" alpha="1">
     <spline type="line"><point x="0" y="0"/><point x="40" y="40"/></spline>
   </segment></feature>
   <overlay id="hat" url="${hold.url}/hat.png" x="0" y="0" width="10" height="10" scale="1" alpha="1"/>
-</facedata>`);
+</facedata>`,
+  );
   page = await h.open('<div id="host"></div>', { head: INSTRUMENT });
   await page.waitForFunction(() => !!(window as any).H && !!customElements.get('grimace-face'));
   // How many requests for a path the holding server has received: a fetch the page aborts before
@@ -135,8 +153,14 @@ describe('capture() with an overlay whose server never answers', () => {
       const events = H.record(el);
       const t0 = performance.now();
       const times: number[] = [];
-      const results = await Promise.all(Array.from({ length: 20 }, (_, i) =>
-        H.outcome(el.capture(i % 2 ? 'png' : 'svg')).then((o: string) => { times.push(performance.now() - t0); return o; })));
+      const results = await Promise.all(
+        Array.from({ length: 20 }, (_, i) =>
+          H.outcome(el.capture(i % 2 ? 'png' : 'svg')).then((o: string) => {
+            times.push(performance.now() - t0);
+            return o;
+          }),
+        ),
+      );
       await H.wait(50);
       return { results, events, min: Math.min(...times), max: Math.max(...times), ready: el.isReady() };
     });
@@ -167,7 +191,12 @@ describe('capture() with an overlay whose server never answers', () => {
       await H.until(() => H.fetchesOf(overlay).length > before);
       const gFetch = H.fetchesOf(overlay).at(-1);
       g.destroy();
-      out.destroyed = { result: await gCapture, aborted: gFetch.signal.aborted, events: gEvents, after: await H.outcome(g.capture('svg')) };
+      out.destroyed = {
+        result: await gCapture,
+        aborted: gFetch.signal.aborted,
+        events: gEvents,
+        after: await H.outcome(g.capture('svg')),
+      };
       div.remove();
 
       // The element: removed from the page.
@@ -224,7 +253,12 @@ describe('fade times have one upper bound, shared by the attribute and the API',
         el.fade = 0.125;
         const events = H.record(el, ['error']);
         el.fade = v;
-        row.attribute = events.length === 0 && el.fade === v ? 'accepted' : events.length === 1 && el.fade === 0.125 ? `refused (${events[0][1].split(':')[0]})` : `odd: ${JSON.stringify(events)} fade ${el.fade}`;
+        row.attribute =
+          events.length === 0 && el.fade === v
+            ? 'accepted'
+            : events.length === 1 && el.fade === 0.125
+              ? `refused (${events[0][1].split(':')[0]})`
+              : `odd: ${JSON.stringify(events)} fade ${el.fade}`;
         el.removeAttribute('fade');
         // The API: accepted (fading, or at once for 0) or a TypeError with nothing changed.
         for (const [name, call] of [
@@ -240,7 +274,10 @@ describe('fade times have one upper bound, shared by the attribute and the API',
             (call as () => void)();
             row[name] = 'accepted';
           } catch (e: any) {
-            row[name] = JSON.stringify([el.getEmotion(), el.getExaggeration()]) === before && !el.grimace.animating ? `refused (${e.name})` : 'refused, CHANGED';
+            row[name] =
+              JSON.stringify([el.getEmotion(), el.getExaggeration()]) === before && !el.grimace.animating
+                ? `refused (${e.name})`
+                : 'refused, CHANGED';
           }
         }
         out[String(v)] = row;
@@ -252,11 +289,22 @@ describe('fade times have one upper bound, shared by the attribute and the API',
     for (const v of VALUES) {
       const accepted = v >= 0 && v <= 60;
       const want = accepted ? 'accepted' : 'refused (TypeError)';
-      expect(r[String(v)], `fade ${v}`).toEqual({ attribute: want, setEmotion: want, setMood: want, setExaggeration: want, 'grimace.setEmotion': want });
+      expect(r[String(v)], `fade ${v}`).toEqual({
+        attribute: want,
+        setEmotion: want,
+        setMood: want,
+        setExaggeration: want,
+        'grimace.setEmotion': want,
+      });
     }
     // One warning per refused attribute value, naming the rule.
     const refused = VALUES.filter((v) => !(v >= 0 && v <= 60));
-    expect(warnings()).toEqual(refused.map((v) => `<grimace-face>: fade: ${JSON.stringify(String(v))} — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)`));
+    expect(warnings()).toEqual(
+      refused.map(
+        (v) =>
+          `<grimace-face>: fade: ${JSON.stringify(String(v))} — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)`,
+      ),
+    );
     expect(await escaped()).toEqual([]);
   });
 
@@ -291,29 +339,32 @@ describe('a removed element drops its Facedata load', () => {
     const warnings = warningsFrom();
     const cancelledBefore = hold.cancelled;
     hold.answers.delete('/face3.xml');
-    const r = await page.evaluate(async ([holdUrl, arrivedBefore]) => {
-      const { H } = window as any;
-      const url = `${holdUrl}/face3.xml`;
-      const host = document.getElementById('host')!;
-      const el = document.createElement('grimace-face') as any;
-      const events = H.record(el);
-      el.setAttribute('facedata', url);
-      el.setAttribute('emotions', 'joy:0.5'); // known to the face that loads, not to the built-in one
-      host.append(el);
-      await H.until(() => H.fetchesOf(url).length === 1);
-      await H.until(async () => (await (window as any).arrivedAtHold('/face3.xml')) > arrivedBefore);
-      const first = H.fetchesOf(url)[0];
-      // Moved (removed and put back in the same task): it keeps loading.
-      const other = document.body.appendChild(document.createElement('div'));
-      other.append(el);
-      await H.wait(20);
-      const moved = { aborted: first.signal.aborted, fetches: H.fetchesOf(url).length, ready: el.isReady() };
-      el.remove();
-      await H.wait(20);
-      const removed = { aborted: first.signal.aborted, ready: el.isReady(), events: [...events] };
-      other.remove();
-      return { moved, removed };
-    }, [hold.url, hold.requests.filter((p) => p === '/face3.xml').length] as const);
+    const r = await page.evaluate(
+      async ([holdUrl, arrivedBefore]) => {
+        const { H } = window as any;
+        const url = `${holdUrl}/face3.xml`;
+        const host = document.getElementById('host')!;
+        const el = document.createElement('grimace-face') as any;
+        const events = H.record(el);
+        el.setAttribute('facedata', url);
+        el.setAttribute('emotions', 'joy:0.5'); // known to the face that loads, not to the built-in one
+        host.append(el);
+        await H.until(() => H.fetchesOf(url).length === 1);
+        await H.until(async () => (await (window as any).arrivedAtHold('/face3.xml')) > arrivedBefore);
+        const first = H.fetchesOf(url)[0];
+        // Moved (removed and put back in the same task): it keeps loading.
+        const other = document.body.appendChild(document.createElement('div'));
+        other.append(el);
+        await H.wait(20);
+        const moved = { aborted: first.signal.aborted, fetches: H.fetchesOf(url).length, ready: el.isReady() };
+        el.remove();
+        await H.wait(20);
+        const removed = { aborted: first.signal.aborted, ready: el.isReady(), events: [...events] };
+        other.remove();
+        return { moved, removed };
+      },
+      [hold.url, hold.requests.filter((p) => p === '/face3.xml').length] as const,
+    );
     expect(r.moved).toEqual({ aborted: false, fetches: 1, ready: false });
     expect(r.removed).toEqual({ aborted: true, ready: true, events: [] });
     await expect.poll(() => hold.cancelled - cancelledBefore).toBe(1);
@@ -326,24 +377,30 @@ describe('a removed element drops its Facedata load', () => {
     const warnings = warningsFrom();
     hold.answers.delete('/face3b.xml');
     const cancelledBefore = hold.cancelled;
-    const first = await page.evaluate(async ([holdUrl, arrivedBefore]) => {
-      const { H } = window as any;
-      const url = `${holdUrl}/face3b.xml`;
-      const el = document.createElement('grimace-face') as any;
-      (window as any).__el = el;
-      (window as any).__events = H.record(el);
-      el.setAttribute('facedata', url);
-      el.setAttribute('emotions', 'joy:0.5');
-      document.getElementById('host')!.append(el);
-      await H.until(() => H.fetchesOf(url).length === 1);
-      await H.until(async () => (await (window as any).arrivedAtHold('/face3b.xml')) > arrivedBefore);
-      el.remove();
-      await H.wait(20);
-      return { aborted: H.fetchesOf(url)[0].signal.aborted, fetches: H.fetchesOf(url).length };
-    }, [hold.url, hold.requests.filter((p) => p === '/face3b.xml').length] as const);
+    const first = await page.evaluate(
+      async ([holdUrl, arrivedBefore]) => {
+        const { H } = window as any;
+        const url = `${holdUrl}/face3b.xml`;
+        const el = document.createElement('grimace-face') as any;
+        (window as any).__el = el;
+        (window as any).__events = H.record(el);
+        el.setAttribute('facedata', url);
+        el.setAttribute('emotions', 'joy:0.5');
+        document.getElementById('host')!.append(el);
+        await H.until(() => H.fetchesOf(url).length === 1);
+        await H.until(async () => (await (window as any).arrivedAtHold('/face3b.xml')) > arrivedBefore);
+        el.remove();
+        await H.wait(20);
+        return { aborted: H.fetchesOf(url)[0].signal.aborted, fetches: H.fetchesOf(url).length };
+      },
+      [hold.url, hold.requests.filter((p) => p === '/face3b.xml').length] as const,
+    );
     expect(first).toEqual({ aborted: true, fetches: 1 });
     await expect.poll(() => hold.cancelled - cancelledBefore).toBe(1);
-    hold.answers.set('/face3b.xml', { body: readFileSync(join(ROOT, 'tests/fixtures/minimal.xml')), type: 'application/xml' });
+    hold.answers.set('/face3b.xml', {
+      body: readFileSync(join(ROOT, 'tests/fixtures/minimal.xml')),
+      type: 'application/xml',
+    });
     const r = await page.evaluate(async (holdUrl) => {
       const { H } = window as any;
       const url = `${holdUrl}/face3b.xml`;
@@ -353,7 +410,13 @@ describe('a removed element drops its Facedata load', () => {
       document.getElementById('host')!.append(el);
       await loaded;
       await H.frames(2);
-      const out: Record<string, unknown> = { fetches: H.fetchesOf(url).length, labels: el.emotionLabels, emotion: el.getEmotion(), events: [...events], ready: el.isReady() };
+      const out: Record<string, unknown> = {
+        fetches: H.fetchesOf(url).length,
+        labels: el.emotionLabels,
+        emotion: el.getEmotion(),
+        events: [...events],
+        ready: el.isReady(),
+      };
       // A load through the method, dropped by removal: an AbortError, no event; back in the page nothing reloads.
       const pending = H.outcome(el.loadFacedata([`${holdUrl}/never.xml`]));
       await H.until(() => H.fetchesOf('/never.xml').length === 1);
@@ -362,7 +425,12 @@ describe('a removed element drops its Facedata load', () => {
       out.methodAborted = H.fetchesOf('/never.xml')[0].signal.aborted;
       document.getElementById('host')!.append(el);
       await H.wait(50);
-      out.afterMethod = { fetches: H.fetchesOf('/never.xml').length + H.fetchesOf(url).length, labels: el.emotionLabels, ready: el.isReady(), events: events.length };
+      out.afterMethod = {
+        fetches: H.fetchesOf('/never.xml').length + H.fetchesOf(url).length,
+        labels: el.emotionLabels,
+        ready: el.isReady(),
+        events: events.length,
+      };
       return out;
     }, hold.url);
     expect(r).toEqual({
@@ -426,34 +494,37 @@ describe('a detached element given bad attribute values', () => {
     ['never connected, with a face loading', 'loading'],
   ])('%s: attached, it fires exactly one error event and one console.warn per bad attribute', async (_, mode) => {
     const warnings = warningsFrom();
-    const r = await page.evaluate(async ({ mode, BAD }) => {
-      const { H } = window as any;
-      const host = document.getElementById('host')!;
-      const el = document.createElement('grimace-face') as any;
-      if (mode === 'removed' || mode === 'empty') {
+    const r = await page.evaluate(
+      async ({ mode, BAD }) => {
+        const { H } = window as any;
+        const host = document.getElementById('host')!;
+        const el = document.createElement('grimace-face') as any;
+        if (mode === 'removed' || mode === 'empty') {
+          host.append(el);
+          await H.frames(1);
+          el.remove();
+        }
+        const events = H.record(el, ['error', 'loadcomplete']);
+        for (const [name, value] of BAD) el.setAttribute(name, value);
+        if (mode === 'empty') el.setAttribute('emotions', '');
+        if (mode === 'loading') el.setAttribute('facedata', '/tests/fixtures/minimal.xml');
+        // A load is waited for (it may take long on a busy machine); the pauses leave room for anything more to come.
+        const loads = (n: number) => H.until(() => events.filter(([t]: string[]) => t === 'loadcomplete').length >= n);
         host.append(el);
-        await H.frames(1);
+        if (mode === 'loading') await loads(1);
+        await H.wait(300);
+        await H.frames(2);
+        // Removed and put back, and the face loaded again: still nothing new to say.
         el.remove();
-      }
-      const events = H.record(el, ['error', 'loadcomplete']);
-      for (const [name, value] of BAD) el.setAttribute(name, value);
-      if (mode === 'empty') el.setAttribute('emotions', '');
-      if (mode === 'loading') el.setAttribute('facedata', '/tests/fixtures/minimal.xml');
-      // A load is waited for (it may take long on a busy machine); the pauses leave room for anything more to come.
-      const loads = (n: number) => H.until(() => events.filter(([t]: string[]) => t === 'loadcomplete').length >= n);
-      host.append(el);
-      if (mode === 'loading') await loads(1);
-      await H.wait(300);
-      await H.frames(2);
-      // Removed and put back, and the face loaded again: still nothing new to say.
-      el.remove();
-      await H.wait(20);
-      host.append(el);
-      if (mode === 'loading') el.setAttribute('facedata', '/tests/fixtures/minimal.xml ');
-      if (mode === 'loading') await loads(2);
-      await H.wait(300);
-      return { events, emotion: el.getEmotion(), fade: el.fade };
-    }, { mode, BAD: BAD.map(([a, v]) => [a, v]) });
+        await H.wait(20);
+        host.append(el);
+        if (mode === 'loading') el.setAttribute('facedata', '/tests/fixtures/minimal.xml ');
+        if (mode === 'loading') await loads(2);
+        await H.wait(300);
+        return { events, emotion: el.getEmotion(), fade: el.fade };
+      },
+      { mode, BAD: BAD.map(([a, v]) => [a, v]) },
+    );
     const bad = mode === 'empty' ? BAD.filter(([a]) => a !== 'emotions') : BAD;
     const errors = r.events.filter(([t]) => t === 'error');
     expect(errors.map(([, m]) => m.split(':')[1]!.trim()).sort()).toEqual(bad.map(([a]) => a).sort());
@@ -461,7 +532,11 @@ describe('a detached element given bad attribute values', () => {
     if (mode === 'loading') expect(r.events.filter(([t]) => t === 'loadcomplete')).toHaveLength(2);
     const got = warnings();
     expect(got).toHaveLength(bad.length);
-    for (const [, , re] of bad) expect(got.filter((w) => re.test(w)), String(re)).toHaveLength(1);
+    for (const [, , re] of bad)
+      expect(
+        got.filter((w) => re.test(w)),
+        String(re),
+      ).toHaveLength(1);
     expect(r.emotion).toEqual({});
     expect(r.fade).toBe(0);
     expect(await escaped()).toEqual([]);
@@ -489,7 +564,10 @@ describe('a detached element given bad attribute values', () => {
 
     expect(r.once).toBe(1);
     expect(r.events.map(([, m]) => m.replace(/ — .*/, ''))).toEqual([
-      'TypeError: mood: "calm"', 'TypeError: mood: "very calm"', 'EmotionsSyntaxError: emotions: "joy:lots"', 'EmotionsSyntaxError: emotions: "joy:lots"',
+      'TypeError: mood: "calm"',
+      'TypeError: mood: "very calm"',
+      'EmotionsSyntaxError: emotions: "joy:lots"',
+      'EmotionsSyntaxError: emotions: "joy:lots"',
     ]);
     expect(r.emotion).toEqual({ joy: 0.5 });
     expect(warnings()).toHaveLength(4);

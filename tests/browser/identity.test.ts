@@ -12,9 +12,12 @@ const requested: string[] = [];
 beforeAll(async () => {
   h = await startHarness();
   h.server.file('/favicon.ico', '', 'image/x-icon');
-  h.server.file('/__identity/index.html', `<!doctype html><html><head><meta charset="utf-8">
+  h.server.file(
+    '/__identity/index.html',
+    `<!doctype html><html><head><meta charset="utf-8">
 <script type="module">import * as L from '/dist/grimace-face.element.js'; window.L = L; window.__ready = true;</script>
-</head><body><grimace-face id="f" emotions="joy:0.5"></grimace-face></body></html>`);
+</head><body><grimace-face id="f" emotions="joy:0.5"></grimace-face></body></html>`,
+  );
   page = await h.newPage();
   page.on('request', (r) => requested.push(new URL(r.url()).pathname));
   await page.goto(h.server.url + '/__identity/index.html');
@@ -34,14 +37,16 @@ afterAll(async () => {
 
 const events = (): Promise<string[]> => page.evaluate(() => [...(window as any).events]);
 /** Whether the element shows the face createFace(text) makes, drawn at the element's emotion: its geometry and its paths. */
-const showsIdentity = (text: string): Promise<boolean> => page.evaluate(async (t) => {
-  const L = (window as any).L, el = document.getElementById('f') as any;
-  if (!el.isReady() || el.face === L.getDefaultFace()) return false;
-  const made = await L.createFace(t);
-  const same = JSON.stringify(el.getGeometry()) === JSON.stringify(L.evaluate(made, el.getEmotion()));
-  // the same colours too (an identity sets the skin, hair and iris colours)
-  return same && JSON.stringify([...el.face.themeSlots]) === JSON.stringify([...made.themeSlots]);
-}, text);
+const showsIdentity = (text: string): Promise<boolean> =>
+  page.evaluate(async (t) => {
+    const L = (window as any).L,
+      el = document.getElementById('f') as any;
+    if (!el.isReady() || el.face === L.getDefaultFace()) return false;
+    const made = await L.createFace(t);
+    const same = JSON.stringify(el.getGeometry()) === JSON.stringify(L.evaluate(made, el.getEmotion()));
+    // the same colours too (an identity sets the skin, hair and iris colours)
+    return same && JSON.stringify([...el.face.themeSlots]) === JSON.stringify([...made.themeSlots]);
+  }, text);
 
 describe('<grimace-face identity>', () => {
   it('loads nothing for identities until one is asked for', () => {
@@ -81,7 +86,11 @@ describe('<grimace-face identity>', () => {
     expect(e[0]).toMatch(/^error: identity: "hair:mohawk" — not a hair style; use one of short, long/);
     const after = await page.evaluate(() => {
       const el = document.getElementById('f') as any;
-      return { same: el.face === (window as any).kept, svg: el.shadowRoot.querySelector('svg').innerHTML, ready: el.isReady() };
+      return {
+        same: el.face === (window as any).kept,
+        svg: el.shadowRoot.querySelector('svg').innerHTML,
+        ready: el.isReady(),
+      };
     });
     expect(after).toEqual({ same: true, svg: before, ready: true });
   });
@@ -94,10 +103,15 @@ describe('<grimace-face identity>', () => {
     });
     await expect.poll(() => showsIdentity('seed:someone')).toBe(true);
     await page.evaluate(() => document.getElementById('f')!.removeAttribute('identity'));
-    await expect.poll(() => page.evaluate(async () => {
-      const L = (window as any).L, el = document.getElementById('f') as any;
-      return el.isReady() && el.face === (await L.getBuiltInFace('rosa'));
-    })).toBe(true);
+    await expect
+      .poll(() =>
+        page.evaluate(async () => {
+          const L = (window as any).L,
+            el = document.getElementById('f') as any;
+          return el.isReady() && el.face === (await L.getBuiltInFace('rosa'));
+        }),
+      )
+      .toBe(true);
   });
 
   it('no console errors, page errors or failed requests', () => {

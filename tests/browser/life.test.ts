@@ -22,10 +22,14 @@ beforeAll(async () => {
     const w = window as any;
     w.gazeFace = w.G.parseFacedata([xml]);
     w.listeners = new Map<string, number>();
-    const add = document.addEventListener.bind(document), remove = document.removeEventListener.bind(document);
+    const add = document.addEventListener.bind(document),
+      remove = document.removeEventListener.bind(document);
     const seen = new Set<unknown>();
     document.addEventListener = ((type: string, fn: any, o: any) => {
-      if (!seen.has(fn)) { seen.add(fn); w.listeners.set(type, (w.listeners.get(type) ?? 0) + 1); }
+      if (!seen.has(fn)) {
+        seen.add(fn);
+        w.listeners.set(type, (w.listeners.get(type) ?? 0) + 1);
+      }
       add(type, fn, o);
     }) as typeof document.addEventListener;
     document.removeEventListener = ((type: string, fn: any, o: any) => {
@@ -44,7 +48,8 @@ beforeAll(async () => {
     /** The iris's middle and the lid's height, in face units. */
     w.eye = (el: any) => {
       const g = el.getGeometry();
-      const n = g.segments.iris.points, lid = g.segments.lid.points;
+      const n = g.segments.iris.points,
+        lid = g.segments.lid.points;
       return { x: (n[0][0] + n[1][0]) / 2, y: (n[0][1] + n[1][1]) / 2, lid: lid[0][1] };
     };
   }, GAZE_XML);
@@ -57,7 +62,7 @@ afterAll(async () => {
 const eye = (id = 'f') => page.evaluate((id) => (window as any).eye((window as any)[id]), id);
 
 describe('gaze', () => {
-  it('lookAt turns the eyes (x to the page\'s right, y up) and leaves the expression alone', async () => {
+  it("lookAt turns the eyes (x to the page's right, y up) and leaves the expression alone", async () => {
     await page.evaluate(async () => {
       const w = window as any;
       w.f = await w.makeFace();
@@ -73,7 +78,7 @@ describe('gaze', () => {
     expect(await page.evaluate(() => (window as any).f.getEmotion())).toEqual({ joy: 1 });
   });
 
-  it('fades to a gaze in the fade time, and refuses bad arguments in the library\'s words', async () => {
+  it("fades to a gaze in the fade time, and refuses bad arguments in the library's words", async () => {
     await page.evaluate(() => (window as any).f.lookAt(0, 0));
     await expect.poll(async () => (await eye()).x).toBeCloseTo(0, 6);
     await page.evaluate(() => (window as any).f.lookAt(1, 0, 1));
@@ -81,14 +86,26 @@ describe('gaze', () => {
     await expect.poll(async () => (await eye()).x).toBeCloseTo(10, 6); // AU61 at 1: the muscle's whole 10 units
     const errors = await page.evaluate(async () => {
       const f = (window as any).f;
-      const why = (p: Promise<void>) => p.then(() => 'resolved', (e: Error) => `${e.name}: ${e.message}`);
-      return [await why(f.lookAt(2, 0)), await why(f.lookAt(0, 0, -1)), await why(f.lookAt({ x: Number.NaN, y: 0 })), await why(f.lookAt('up')),
-        await why(f.setLife({ blink: 'yes' })), await why(f.setLife({ seed: 'a', speed: 2 }))];
+      const why = (p: Promise<void>) =>
+        p.then(
+          () => 'resolved',
+          (e: Error) => `${e.name}: ${e.message}`,
+        );
+      return [
+        await why(f.lookAt(2, 0)),
+        await why(f.lookAt(0, 0, -1)),
+        await why(f.lookAt({ x: Number.NaN, y: 0 })),
+        await why(f.lookAt('up')),
+        await why(f.setLife({ blink: 'yes' })),
+        await why(f.setLife({ seed: 'a', speed: 2 })),
+      ];
     });
     expect(errors).toEqual([
       'TypeError: lookAt(x, y, fadeTime): x must be a number from -1 to 1; got 2',
       'TypeError: fadeTime: -1 — the fade time must be a number of seconds from 0 to 60',
-      expect.stringMatching(/^TypeError: lookAt\(point, fadeTime\): point must be an \{ x, y \} of finite client coordinates; got /),
+      expect.stringMatching(
+        /^TypeError: lookAt\(point, fadeTime\): point must be an \{ x, y \} of finite client coordinates; got /,
+      ),
       expect.stringMatching(/^TypeError: gaze: "up" — a gaze is two numbers from -1 to 1/),
       'TypeError: setLife(options): options.blink must be true or false; got "yes"',
       'TypeError: setLife(options): options.speed must be one of blink, gaze, breathe, seed, at; got "speed"',
@@ -105,11 +122,14 @@ describe('gaze', () => {
     await page.evaluate(() => (window as any).f.setAttribute('gaze', '-0.3 0.2'));
     await expect.poll(async () => (await eye()).x).toBeLessThan(-0.05);
     expect((await eye()).y).toBeLessThan(-0.05);
-    const error = await page.evaluate(() => new Promise<string>((resolve) => {
-      const f = (window as any).f;
-      f.addEventListener('error', (e: CustomEvent<Error>) => resolve(e.detail.message), { once: true });
-      f.setAttribute('gaze', 'left');
-    }));
+    const error = await page.evaluate(
+      () =>
+        new Promise<string>((resolve) => {
+          const f = (window as any).f;
+          f.addEventListener('error', (e: CustomEvent<Error>) => resolve(e.detail.message), { once: true });
+          f.setAttribute('gaze', 'left');
+        }),
+    );
     expect(error).toMatch(/^gaze: "left" — a gaze is two numbers/);
   });
 
@@ -167,9 +187,13 @@ describe('life', () => {
   it('pauses off screen and in a hidden page, and costs nothing when off', async () => {
     const animating = () => page.evaluate(() => (window as any).f2.grimace.animating);
     expect(await animating()).toBe(true);
-    await page.evaluate(() => { (window as any).f2.style.top = '5000px'; });
+    await page.evaluate(() => {
+      (window as any).f2.style.top = '5000px';
+    });
     await expect.poll(animating).toBe(false);
-    await page.evaluate(() => { (window as any).f2.style.top = '100px'; });
+    await page.evaluate(() => {
+      (window as any).f2.style.top = '100px';
+    });
     await expect.poll(animating).toBe(true);
     await page.evaluate(() => {
       Object.defineProperty(document, 'hidden', { configurable: true, get: () => true });
@@ -215,9 +239,16 @@ describe('life', () => {
       const iris = () => JSON.stringify(el.getGeometry().segments.iris.points);
       const rest = iris();
       // A seed whose first blink comes within 1.5 s at the reduced rate.
-      const seed = Array.from({ length: 200 }, (_, i) => `s${i}`).find((s) => w.G.createLife({ blink: true, gaze: false, breathe: false, seed: s, blinkRate: 8.5 }).blinksBetween(0, 1500).length > 0);
-      let blinked = false, moved = false;
-      el.addEventListener('grimace-blink', () => { blinked = true; });
+      const seed = Array.from({ length: 200 }, (_, i) => `s${i}`).find(
+        (s) =>
+          w.G.createLife({ blink: true, gaze: false, breathe: false, seed: s, blinkRate: 8.5 }).blinksBetween(0, 1500)
+            .length > 0,
+      );
+      let blinked = false,
+        moved = false;
+      el.addEventListener('grimace-blink', () => {
+        blinked = true;
+      });
       await el.setLife({ seed });
       const start = performance.now();
       while (!blinked && performance.now() - start < 30_000) {
@@ -245,7 +276,10 @@ describe('life', () => {
         f.remove();
         return { lid, svg: await blob.text() };
       };
-      const a = await shot('canvas', t), b = await shot('canvas', t), c = await shot('svg', t), open = await shot('svg', 0);
+      const a = await shot('canvas', t),
+        b = await shot('canvas', t),
+        c = await shot('svg', t),
+        open = await shot('svg', 0);
       return { same: a.svg === b.svg && a.svg === c.svg, differs: open.svg !== a.svg, lid: a.lid, openLid: open.lid };
     });
     expect(shots.same).toBe(true);

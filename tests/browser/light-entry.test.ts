@@ -11,9 +11,12 @@ const requested: string[] = [];
 beforeAll(async () => {
   h = await startHarness();
   h.server.file('/favicon.ico', '', 'image/x-icon'); // Chromium asks for it; a 404 would be noise
-  h.server.file('/__light/index.html', `<!doctype html><html><head><meta charset="utf-8">
+  h.server.file(
+    '/__light/index.html',
+    `<!doctype html><html><head><meta charset="utf-8">
 <script type="module">import * as L from '/dist/grimace-face.element.js'; window.L = L; window.__ready = true;</script>
-</head><body><grimace-face id="f" emotions="joy:0.75"></grimace-face></body></html>`);
+</head><body><grimace-face id="f" emotions="joy:0.75"></grimace-face></body></html>`,
+  );
   page = await h.newPage();
   page.on('request', (r) => requested.push(new URL(r.url()).pathname));
   await page.goto(h.server.url + '/__light/index.html');
@@ -30,7 +33,11 @@ describe('the light entry', () => {
   it('shows the built-in face with nothing but its own file loaded', async () => {
     const r = await page.evaluate(() => {
       const el = document.getElementById('f') as any;
-      return { paths: el.shadowRoot.querySelectorAll('path[d]').length, label: el.getAttribute('aria-label'), emotion: el.getEmotion() };
+      return {
+        paths: el.shadowRoot.querySelectorAll('path[d]').length,
+        label: el.getAttribute('aria-label'),
+        emotion: el.getEmotion(),
+      };
     });
     expect(r.paths).toBeGreaterThan(20);
     expect(r.label).toBe('joy 75%');
@@ -42,12 +49,16 @@ describe('the light entry', () => {
   it('loads the reader on the first loadFacedata, the capture code on the first capture, the debug drawing with debug', async () => {
     const r = await page.evaluate(async () => {
       const el = document.getElementById('f') as any;
-      const face = await el.loadFacedata(['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml'], '/facedata/');
+      const face = await el.loadFacedata(
+        ['muscles.xml', 'features.xml', 'emotions.xml', 'actions.xml', 'expressions.xml'],
+        '/facedata/',
+      );
       const png = await el.capture('png');
       const before = el.shadowRoot.querySelectorAll('path[d]').length;
       el.debug = true;
       // The debug drawing loads on first use: wait for it (a generous bound for a busy machine).
-      for (let i = 0; i < 3000 && el.shadowRoot.querySelectorAll('path[d]').length === before; i++) await new Promise((res) => setTimeout(res, 20));
+      for (let i = 0; i < 3000 && el.shadowRoot.querySelectorAll('path[d]').length === before; i++)
+        await new Promise((res) => setTimeout(res, 20));
       return {
         emotions: face.emotions.length,
         actions: face.actions.length,
@@ -64,7 +75,10 @@ describe('the light entry', () => {
     expect(r.png).toEqual(['image/png', true]);
     expect(r.debugAdded).toBeGreaterThan(0);
     expect(scripts()).toEqual([
-      '/dist/grimace-face.element.js', '/dist/grimace-face.reader.js', '/dist/grimace-face.capture.js', '/dist/grimace-face.debug.js',
+      '/dist/grimace-face.element.js',
+      '/dist/grimace-face.reader.js',
+      '/dist/grimace-face.capture.js',
+      '/dist/grimace-face.debug.js',
     ]);
   });
 
@@ -79,9 +93,17 @@ describe('the light entry', () => {
       el.addEventListener('loadcomplete', () => events.push('loadcomplete'));
       el.addEventListener('error', (e: any) => events.push(`error: ${e.detail.message}`));
       document.body.append(el);
-      for (let i = 0; i < 6000 && !(el.isReady() && el.face !== L.getDefaultFace()); i++) await new Promise((res) => setTimeout(res, 10));
+      for (let i = 0; i < 6000 && !(el.isReady() && el.face !== L.getDefaultFace()); i++)
+        await new Promise((res) => setTimeout(res, 10));
       const rosa = await L.getBuiltInFace('rosa');
-      const out = { names: [...L.BUILT_IN_FACES], shown: el.face === rosa, faceName: el.faceName, emotion: el.getEmotion(), label: el.getAttribute('aria-label'), events: [...events] };
+      const out = {
+        names: [...L.BUILT_IN_FACES],
+        shown: el.face === rosa,
+        faceName: el.faceName,
+        emotion: el.getEmotion(),
+        label: el.getAttribute('aria-label'),
+        events: [...events],
+      };
       el.removeAttribute('face');
       const back = el.face === L.getDefaultFace();
       el.setAttribute('face', 'nobody');
@@ -97,7 +119,10 @@ describe('the light entry', () => {
     expect(r.events).toEqual(['loadcomplete']);
     expect(r.back).toBe(true);
     expect(r.kept).toBe(true);
-    expect(r.after).toEqual(['loadcomplete', 'error: face: "nobody" — not a built-in face; use one of default, rosa, ada, kofi, mei, arjun, elena, tom (or facedata="…" for a face of your own)']);
+    expect(r.after).toEqual([
+      'loadcomplete',
+      'error: face: "nobody" — not a built-in face; use one of default, rosa, ada, kofi, mei, arjun, elena, tom (or facedata="…" for a face of your own)',
+    ]);
     expect(scripts()).toContain('/dist/grimace-face.face-rosa.js');
   });
 

@@ -18,12 +18,20 @@ window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace: H.test
 `;
 
 beforeAll(async () => {
-  const bundle = await build({ stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' }, bundle: true, write: false, format: 'iife', logLevel: 'silent' });
+  const bundle = await build({
+    stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' },
+    bundle: true,
+    write: false,
+    format: 'iife',
+    logLevel: 'silent',
+  });
   browser = await launchChromium();
   page = await browser.newPage();
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  await page.setContent('<!doctype html><body><svg id="s" xmlns="http://www.w3.org/2000/svg" width="300" height="360"></svg></body>');
+  await page.setContent(
+    '<!doctype html><body><svg id="s" xmlns="http://www.w3.org/2000/svg" width="300" height="360"></svg></body>',
+  );
   await page.addScriptTag({ content: bundle.outputFiles[0]!.text });
   expect(errors).toEqual([]);
 });
@@ -45,12 +53,23 @@ describe('createLiveRenderer', () => {
       const frame = evaluateFrame(face, {});
       r.update(frame);
       const nodesBefore = Array.from(svg.querySelectorAll('*'));
-      const paths = () => Object.fromEntries(Array.from(svg.querySelectorAll('[data-segment]'), (e) => [e.getAttribute('data-segment'), { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') }]));
+      const paths = () =>
+        Object.fromEntries(
+          Array.from(svg.querySelectorAll('[data-segment]'), (e) => [
+            e.getAttribute('data-segment'),
+            { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') },
+          ]),
+        );
 
       let mutations: MutationRecord[] = [];
       const mo = new MutationObserver((m) => mutations.push(...m));
       mo.observe(svg, { attributes: true, childList: true, subtree: true });
-      const flush = async () => { await Promise.resolve(); const m = mutations.concat(mo.takeRecords()); mutations = []; return m; };
+      const flush = async () => {
+        await Promise.resolve();
+        const m = mutations.concat(mo.takeRecords());
+        mutations = [];
+        return m;
+      };
 
       // Same frame again: nothing written.
       r.update(frame);
@@ -60,14 +79,24 @@ describe('createLiveRenderer', () => {
       const set = { joy: 0.9, look: 0.5, sleepy: 0.4 };
       r.update(evaluateFrame(face, set, frame));
       const changed = await flush();
-      const kinds = [...new Set(changed.map((m) => m.type === 'attributes' ? m.attributeName : m.type))].sort();
+      const kinds = [...new Set(changed.map((m) => (m.type === 'attributes' ? m.attributeName : m.type)))].sort();
       const perTarget = new Map<Node, Set<string>>();
-      for (const m of changed) { const s = perTarget.get(m.target) ?? new Set(); if (s.has(m.attributeName!)) return { error: 'attribute written twice' }; s.add(m.attributeName!); perTarget.set(m.target, s); }
+      for (const m of changed) {
+        const s = perTarget.get(m.target) ?? new Set();
+        if (s.has(m.attributeName!)) return { error: 'attribute written twice' };
+        s.add(m.attributeName!);
+        perTarget.set(m.target, s);
+      }
 
       const live = paths();
       const ref = document.createElement('div');
       ref.innerHTML = renderSVGFrame(face, frame, { idPrefix: 'g' });
-      const fromString = Object.fromEntries(Array.from(ref.querySelectorAll('[data-segment]'), (e) => [e.getAttribute('data-segment'), { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') }]));
+      const fromString = Object.fromEntries(
+        Array.from(ref.querySelectorAll('[data-segment]'), (e) => [
+          e.getAttribute('data-segment'),
+          { d: e.getAttribute('d'), opacity: e.getAttribute('opacity'), display: e.getAttribute('display') },
+        ]),
+      );
       const clipLive = svg.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');
       const clipString = ref.querySelector('clipPath#g-clip-1 path')!.getAttribute('d');
       const fillLive = svg.querySelector('[data-fill="1"]')!.getAttribute('transform');
@@ -83,7 +112,20 @@ describe('createLiveRenderer', () => {
 
       mo.disconnect();
       r.destroy();
-      return { sameFrame, kinds, live, fromString, clipLive, clipString, fillLive, fillString, sameNodes, wrinkleWrites, wrinkleHidden: wrinkle.getAttribute('display'), leftAfterDestroy: svg.childNodes.length };
+      return {
+        sameFrame,
+        kinds,
+        live,
+        fromString,
+        clipLive,
+        clipString,
+        fillLive,
+        fillString,
+        sameNodes,
+        wrinkleWrites,
+        wrinkleHidden: wrinkle.getAttribute('display'),
+        leftAfterDestroy: svg.childNodes.length,
+      };
     });
     expect(result).not.toHaveProperty('error');
     expect(result.sameFrame).toBe(0);
@@ -108,15 +150,35 @@ describe('createLiveRenderer', () => {
       // segment fades with it: none may move; the opacity must follow the muscle.
       const f = H.face({
         muscleGroups: [H.group('g', [{ id: 'm', type: 'line', points: [H.P(0, 0), H.P(0, 20)] }])],
-        features: [H.feature([
-          H.segment('crease', 'line', [H.P(-20, 0), H.P(20, 0)], {
-            width: 1.5, muscles: [H.addMuscle('g', 'm')], alphaMapping: { group: 'g', muscle: 'm', mapping: H.sineMap(0, 1, 0, 1) },
-          }),
-          H.segment('crease_back', 'line', [H.P(20, 0), H.P(-20, 10)], { width: 1.5, muscles: [H.addMuscle('g', 'm')] }),
-        ], {
-          static: true, filled: true,
-          fills: [H.fill([{ op: 'beginFill', color: H.rgb(0xff0000), alpha: 1 }, { op: 'drawRect', x: -30, y: -30, width: 60, height: 60 }, { op: 'endFill' }], { group: 'g', muscle: 'm', weight: 1 })],
-        })],
+        features: [
+          H.feature(
+            [
+              H.segment('crease', 'line', [H.P(-20, 0), H.P(20, 0)], {
+                width: 1.5,
+                muscles: [H.addMuscle('g', 'm')],
+                alphaMapping: { group: 'g', muscle: 'm', mapping: H.sineMap(0, 1, 0, 1) },
+              }),
+              H.segment('crease_back', 'line', [H.P(20, 0), H.P(-20, 10)], {
+                width: 1.5,
+                muscles: [H.addMuscle('g', 'm')],
+              }),
+            ],
+            {
+              static: true,
+              filled: true,
+              fills: [
+                H.fill(
+                  [
+                    { op: 'beginFill', color: H.rgb(0xff0000), alpha: 1 },
+                    { op: 'drawRect', x: -30, y: -30, width: 60, height: 60 },
+                    { op: 'endFill' },
+                  ],
+                  { group: 'g', muscle: 'm', weight: 1 },
+                ),
+              ],
+            },
+          ),
+        ],
         emotions: [H.emotion('e', [{ group: 'g', muscle: 'm', mapping: H.sineMap(0, 1, 0, 1) }])],
       });
       const svg = document.getElementById('s') as unknown as SVGSVGElement;
@@ -125,23 +187,45 @@ describe('createLiveRenderer', () => {
       r.update(frame);
       const crease = svg.querySelector('[data-segment="crease"]')!;
       const state = () => ({
-        d: crease.getAttribute('d'), opacity: crease.getAttribute('opacity'),
-        clip: svg.querySelector('clipPath path')!.getAttribute('d'), fill: svg.querySelector('[data-fill="0"]')!.getAttribute('transform'),
+        d: crease.getAttribute('d'),
+        opacity: crease.getAttribute('opacity'),
+        clip: svg.querySelector('clipPath path')!.getAttribute('d'),
+        fill: svg.querySelector('[data-fill="0"]')!.getAttribute('transform'),
       });
       const first = state();
       const writes: string[] = [];
-      const mo = new MutationObserver((m) => writes.push(...m.map((x) => `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`)));
+      const mo = new MutationObserver((m) =>
+        writes.push(
+          ...m.map(
+            (x) =>
+              `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`,
+          ),
+        ),
+      );
       mo.observe(svg, { attributes: true, subtree: true });
       r.update(evaluateFrame(f, { e: 0.9 }, frame));
       await Promise.resolve();
-      writes.push(...mo.takeRecords().map((x) => `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`));
+      writes.push(
+        ...mo
+          .takeRecords()
+          .map(
+            (x) =>
+              `${(x.target as Element).getAttribute('data-segment') ?? (x.target as Element).tagName}:${x.attributeName}`,
+          ),
+      );
       mo.disconnect();
       const second = state();
       const ref = document.createElement('div');
       ref.innerHTML = renderSVGFrame(f, frame, {});
       const refCrease = ref.querySelector('[data-segment="crease"]')!;
       r.destroy();
-      return { first, second, writes, refD: refCrease.getAttribute('d'), refOpacity: refCrease.getAttribute('opacity') };
+      return {
+        first,
+        second,
+        writes,
+        refD: refCrease.getAttribute('d'),
+        refOpacity: refCrease.getAttribute('opacity'),
+      };
     });
     expect(result.second.d).toBe(result.first.d);
     expect(result.second.clip).toBe(result.first.clip);
@@ -168,7 +252,11 @@ describe('createLiveRenderer', () => {
       const nodes = svg.querySelector('.grimace-nodes')!;
       const before = { group: group.getAttribute('display'), nodesD: nodes.getAttribute('d') };
       r.setDebug(true);
-      const after = { group: group.getAttribute('display'), nodesD: (nodes.getAttribute('d') ?? '').length, dot: svg.querySelector('.grimace-muscle-group circle')!.getAttribute('transform') };
+      const after = {
+        group: group.getAttribute('display'),
+        nodesD: (nodes.getAttribute('d') ?? '').length,
+        dot: svg.querySelector('.grimace-muscle-group circle')!.getAttribute('transform'),
+      };
       r.setDebug(false);
       const off = group.getAttribute('display');
       r.destroy();
@@ -188,14 +276,19 @@ describe('createLiveRenderer', () => {
     const hrefs = await page.evaluate(async () => {
       const w = window as W;
       const { createLiveRenderer, evaluateFrame, testFace } = w.T;
-      const face = testFace({ overlays: [{ id: 'hair', url: 'missing-hair', x: 0, y: 0, scale: 1, alpha: 1, loc: { file: '#1', line: 1, column: 1 } }] });
+      const face = testFace({
+        overlays: [
+          { id: 'hair', url: 'missing-hair', x: 0, y: 0, scale: 1, alpha: 1, loc: { file: '#1', line: 1, column: 1 } },
+        ],
+      });
       const svg = document.getElementById('s') as unknown as SVGSVGElement;
       const r = createLiveRenderer(svg, face);
       r.update(evaluateFrame(face, {}));
       const img = svg.querySelector('image')!;
       const seen = [img.getAttribute('href')];
       // The .svg's 404 comes when it comes (a generous minute on a busy machine); then nothing more happens.
-      for (const end = performance.now() + 60_000; img.getAttribute('href') === seen[0] && performance.now() < end;) await new Promise((res) => setTimeout(res, 20));
+      for (const end = performance.now() + 60_000; img.getAttribute('href') === seen[0] && performance.now() < end;)
+        await new Promise((res) => setTimeout(res, 20));
       seen.push(img.getAttribute('href'));
       await new Promise((res) => setTimeout(res, 300));
       seen.push(img.getAttribute('href'));
@@ -210,35 +303,67 @@ describe('overlay tint', () => {
   it('multiplies the image by the colour and keeps its alpha (resolved and CSS-themed)', async () => {
     const { PNG } = await import('pngjs');
     // A 40×40 image: left half light gray (#c0c0c0), right half transparent.
-    const img = 'data:image/svg+xml,' + encodeURIComponent('<svg xmlns="http://www.w3.org/2000/svg" width="40" height="40"><rect width="20" height="40" fill="#c0c0c0"/></svg>');
-    const px = (buf: Buffer, x: number, y: number) => { const p = PNG.sync.read(buf); const i = (y * p.width + x) * 4; return [p.data[i], p.data[i + 1], p.data[i + 2]]; };
+    const img =
+      'data:image/svg+xml,' +
+      encodeURIComponent(
+        '<svg xmlns="http://www.w3.org/2000/svg" width="40" height="40"><rect width="20" height="40" fill="#c0c0c0"/></svg>',
+      );
+    const px = (buf: Buffer, x: number, y: number) => {
+      const p = PNG.sync.read(buf);
+      const i = (y * p.width + x) * 4;
+      return [p.data[i], p.data[i + 1], p.data[i + 2]];
+    };
     const mul = (c: number, g = 0xc0) => Math.round((c * g) / 255);
     const near = (a: (number | undefined)[], b: number[]) => a.every((v, i) => Math.abs(v! - b[i]!) <= 2);
     const expected = { resolved: [mul(0x5a), mul(0x38), mul(0x25)], css: [mul(0x20), mul(0x40), mul(0x80)] };
     const shots: Buffer[] = [];
     for (const mode of ['resolved', 'css'] as const) {
-      await page.evaluate(({ img, mode }) => {
-        const w = window as W;
-        const { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace } = w.T;
-        const loc = { file: '#1', line: 1, column: 1 };
-        const face = testFace({ features: [], overlays: [{ id: 'o', url: img, x: -20, y: -20, scale: 1, alpha: 1, width: 40, height: 40, tint: { rgb: 0x5a3825, theme: 'hair' }, loc }] });
-        document.body.innerHTML = '<div id="host" style="width:40px;height:40px;background:#fff"></div>';
-        const host = document.getElementById('host')!;
-        if (mode === 'resolved') {
-          host.innerHTML = renderSVGFrame(face, evaluateFrame(face, {}), { width: 40, height: 40 }).replace(/viewBox="[^"]*"/, 'viewBox="-20 -20 40 40"');
-        } else {
-          const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
-          svg.setAttribute('viewBox', '-20 -20 40 40');
-          svg.setAttribute('width', '40');
-          svg.setAttribute('height', '40');
-          svg.style.setProperty('--grimace-hair', '#204080');
-          host.appendChild(svg);
-          createLiveRenderer(svg, face).update(evaluateFrame(face, {}));
-        }
-      }, { img, mode });
+      await page.evaluate(
+        ({ img, mode }) => {
+          const w = window as W;
+          const { createLiveRenderer, renderSVGFrame, evaluateFrame, testFace } = w.T;
+          const loc = { file: '#1', line: 1, column: 1 };
+          const face = testFace({
+            features: [],
+            overlays: [
+              {
+                id: 'o',
+                url: img,
+                x: -20,
+                y: -20,
+                scale: 1,
+                alpha: 1,
+                width: 40,
+                height: 40,
+                tint: { rgb: 0x5a3825, theme: 'hair' },
+                loc,
+              },
+            ],
+          });
+          document.body.innerHTML = '<div id="host" style="width:40px;height:40px;background:#fff"></div>';
+          const host = document.getElementById('host')!;
+          if (mode === 'resolved') {
+            host.innerHTML = renderSVGFrame(face, evaluateFrame(face, {}), { width: 40, height: 40 }).replace(
+              /viewBox="[^"]*"/,
+              'viewBox="-20 -20 40 40"',
+            );
+          } else {
+            const svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
+            svg.setAttribute('viewBox', '-20 -20 40 40');
+            svg.setAttribute('width', '40');
+            svg.setAttribute('height', '40');
+            svg.style.setProperty('--grimace-hair', '#204080');
+            host.appendChild(svg);
+            createLiveRenderer(svg, face).update(evaluateFrame(face, {}));
+          }
+        },
+        { img, mode },
+      );
       // The image decodes when it does: wait for the tinted picture (a white one until then).
       let shot = Buffer.alloc(0);
-      await expect.poll(async () => near(px((shot = await page.locator('#host').screenshot()), 10, 20), expected[mode])).toBe(true);
+      await expect
+        .poll(async () => near(px((shot = await page.locator('#host').screenshot()), 10, 20), expected[mode]))
+        .toBe(true);
       shots.push(shot);
     }
     // Left: gray × colour. Right: transparent stays transparent (white page shows).

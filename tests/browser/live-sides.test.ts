@@ -23,10 +23,18 @@ window.T = { createLiveRenderer, renderSVGFrame, evaluateFrame, compileFace, rea
 `;
 
 beforeAll(async () => {
-  const bundle = await build({ stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' }, bundle: true, write: false, format: 'iife', logLevel: 'silent' });
+  const bundle = await build({
+    stdin: { contents: ENTRY, resolveDir: root, loader: 'ts' },
+    bundle: true,
+    write: false,
+    format: 'iife',
+    logLevel: 'silent',
+  });
   browser = await launchChromium();
   page = await browser.newPage();
-  await page.setContent('<!doctype html><body><svg id="s" xmlns="http://www.w3.org/2000/svg" width="300" height="360"></svg></body>');
+  await page.setContent(
+    '<!doctype html><body><svg id="s" xmlns="http://www.w3.org/2000/svg" width="300" height="360"></svg></body>',
+  );
   await page.addScriptTag({ content: bundle.outputFiles[0]!.text });
 });
 
@@ -40,29 +48,63 @@ describe('live renderer, one side at a time', () => {
   for (const which of ['sides fixture', 'built-in face'] as const) {
     it(`matches the string renderer frame by frame (${which})`, async () => {
       const sets = [
-        {}, { 'joy.left': 1 }, {}, { 'joy.left': 1 }, { joy: 0.6, 'joy.right': 0 }, { 'surprise.left': 0.7, anger: 0.3 }, { joy: 1 }, {},
-        { 'AU1.left': 0.5 }, { AU1: 0.5 }, { 'AU1.right': 1, AU12: 0.4 }, { doubt: 1 }, { smirk: 1 }, {},
+        {},
+        { 'joy.left': 1 },
+        {},
+        { 'joy.left': 1 },
+        { joy: 0.6, 'joy.right': 0 },
+        { 'surprise.left': 0.7, anger: 0.3 },
+        { joy: 1 },
+        {},
+        { 'AU1.left': 0.5 },
+        { AU1: 0.5 },
+        { 'AU1.right': 1, AU12: 0.4 },
+        { doubt: 1 },
+        { smirk: 1 },
+        {},
       ];
-      const result = await page.evaluate(({ xml, which, sets }) => {
-        const { createLiveRenderer, renderSVGFrame, evaluateFrame, compileFace, readFacedata, getDefaultFace } = (window as any).T;
-        const face = which === 'built-in face' ? getDefaultFace() : compileFace(readFacedata([{ xml, url: 'sides.xml' }]));
-        const svg = document.getElementById('s')!;
-        svg.replaceChildren();
-        const r = createLiveRenderer(svg, face, { colorMode: 'resolved', idPrefix: 'g' });
-        const drawn = (root: Element): Drawn => Array.from(root.querySelectorAll('[data-segment]'))
-          .filter((e) => e.getAttribute('display') !== 'none')
-          .map((e) => [e.getAttribute('data-segment')!, e.getAttribute('data-half'), e.getAttribute('d'), e.getAttribute('opacity')]);
-        const out: { set: string; live: Drawn; string: Drawn; elements: number }[] = [];
-        for (const set of sets) {
-          const known = Object.keys(set).every((k) => face.channelIndex.has(k.replace(/\.(left|right)$/, '')) || face.expressionValues.has(k));
-          if (!known) continue;
-          const frame = evaluateFrame(face, set);
-          r.update(frame);
-          const doc = new DOMParser().parseFromString(renderSVGFrame(face, frame, { idPrefix: 'g' }), 'image/svg+xml');
-          out.push({ set: JSON.stringify(set), live: drawn(svg), string: drawn(doc.documentElement), elements: svg.querySelectorAll('*').length });
-        }
-        return out;
-      }, { xml, which, sets });
+      const result = await page.evaluate(
+        ({ xml, which, sets }) => {
+          const { createLiveRenderer, renderSVGFrame, evaluateFrame, compileFace, readFacedata, getDefaultFace } = (
+            window as any
+          ).T;
+          const face =
+            which === 'built-in face' ? getDefaultFace() : compileFace(readFacedata([{ xml, url: 'sides.xml' }]));
+          const svg = document.getElementById('s')!;
+          svg.replaceChildren();
+          const r = createLiveRenderer(svg, face, { colorMode: 'resolved', idPrefix: 'g' });
+          const drawn = (root: Element): Drawn =>
+            Array.from(root.querySelectorAll('[data-segment]'))
+              .filter((e) => e.getAttribute('display') !== 'none')
+              .map((e) => [
+                e.getAttribute('data-segment')!,
+                e.getAttribute('data-half'),
+                e.getAttribute('d'),
+                e.getAttribute('opacity'),
+              ]);
+          const out: { set: string; live: Drawn; string: Drawn; elements: number }[] = [];
+          for (const set of sets) {
+            const known = Object.keys(set).every(
+              (k) => face.channelIndex.has(k.replace(/\.(left|right)$/, '')) || face.expressionValues.has(k),
+            );
+            if (!known) continue;
+            const frame = evaluateFrame(face, set);
+            r.update(frame);
+            const doc = new DOMParser().parseFromString(
+              renderSVGFrame(face, frame, { idPrefix: 'g' }),
+              'image/svg+xml',
+            );
+            out.push({
+              set: JSON.stringify(set),
+              live: drawn(svg),
+              string: drawn(doc.documentElement),
+              elements: svg.querySelectorAll('*').length,
+            });
+          }
+          return out;
+        },
+        { xml, which, sets },
+      );
       expect(result.length).toBeGreaterThanOrEqual(which === 'built-in face' ? 6 : 10);
       for (const r of result) expect(r.live, r.set).toEqual(r.string);
       // the mirror halves appear only for frames that need one, and they are created once

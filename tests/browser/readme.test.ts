@@ -25,7 +25,11 @@ async function freshPage(body: string): Promise<Page> {
   await page.route('https://example.org/**', (route) => {
     const name = new URL(route.request().url()).pathname.split('/').pop()!;
     try {
-      route.fulfill({ status: 200, contentType: name.endsWith('.svg') ? 'image/svg+xml' : 'application/xml', body: readFileSync(join(ROOT, 'facedata', name)) });
+      route.fulfill({
+        status: 200,
+        contentType: name.endsWith('.svg') ? 'image/svg+xml' : 'application/xml',
+        body: readFileSync(join(ROOT, 'facedata', name)),
+      });
     } catch {
       route.fulfill({ status: 404, body: 'not found' });
     }
@@ -45,10 +49,12 @@ const fromPage = (line: string): string => {
 describe('page examples of the README and docs/', () => {
   for (const block of blocks.filter((b) => b.mode === 'browser' && (b.lang === 'js' || b.lang === 'ts'))) {
     it(`${blockName(block)}: runs in a page and gives what it says`, async () => {
-      const page = await freshPage('<div id="face" style="width: 300px; height: 360px"></div><grimace-face id="el"></grimace-face>');
+      const page = await freshPage(
+        '<div id="face" style="width: 300px; height: 360px"></div><grimace-face id="el"></grimace-face>',
+      );
       const body = `${CHECK_SOURCE}\nconst el = document.getElementById('el');\n${checkedScript(block, fromPage)}\nreturn __results;`;
       const seen = h.problems.length;
-      const results = await page.evaluate(`(async () => {\n${body}\n})()`) as { ok: boolean }[];
+      const results = (await page.evaluate(`(async () => {\n${body}\n})()`)) as { ok: boolean }[];
       expect(results.filter((r) => !r.ok)).toEqual([]);
       expect(results).toHaveLength(checkCount(block));
       expect(h.problems.slice(seen)).toEqual([]);
@@ -64,14 +70,23 @@ describe('page examples of the README and docs/', () => {
       const page = await freshPage(block.code.replace(/<script[^>]*src="[^"]*grimace-face[^"]*"[^>]*><\/script>/g, ''));
       const faces = await page.evaluate(async () => {
         // Each face ready (one with facedata or a second built-in face loads it first), however long that takes.
-        const ready = () => [...document.querySelectorAll('grimace-face')].every((el: any) => typeof el.isReady === 'function' && el.isReady());
-        for (const end = performance.now() + 60_000; !ready() && performance.now() < end;) await new Promise((f) => setTimeout(f, 20));
+        const ready = () =>
+          [...document.querySelectorAll('grimace-face')].every(
+            (el: any) => typeof el.isReady === 'function' && el.isReady(),
+          );
+        for (const end = performance.now() + 60_000; !ready() && performance.now() < end;)
+          await new Promise((f) => setTimeout(f, 20));
         await new Promise((f) => setTimeout(f, 100));
         const G = (window as any).G;
         return [...document.querySelectorAll('grimace-face')].map((el: any) => {
           const attribute = el.getAttribute('emotions');
           const expected = attribute ? G.parseEmotions(attribute) : {};
-          return { drawn: el.shadowRoot?.querySelectorAll('svg path').length > 10, emotions: JSON.stringify(el.getEmotion()) === JSON.stringify(expected) || (attribute === null && el.hasAttribute('mood')) };
+          return {
+            drawn: el.shadowRoot?.querySelectorAll('svg path').length > 10,
+            emotions:
+              JSON.stringify(el.getEmotion()) === JSON.stringify(expected) ||
+              (attribute === null && el.hasAttribute('mood')),
+          };
         });
       });
       expect(faces.length).toBeGreaterThan(0);
@@ -91,7 +106,11 @@ describe('page examples of the README and docs/', () => {
         document.adoptedStyleSheets = [sheet];
         const rules = [...sheet.cssRules] as CSSStyleRule[];
         const declared = css.split('}').filter((s) => s.includes('{')).length;
-        return { rules: rules.length, declared, empty: rules.filter((r) => r.style && r.style.length === 0).map((r) => r.selectorText) };
+        return {
+          rules: rules.length,
+          declared,
+          empty: rules.filter((r) => r.style && r.style.length === 0).map((r) => r.selectorText),
+        };
       }, block.code);
       expect(r.rules).toBe(r.declared);
       expect(r.empty).toEqual([]);

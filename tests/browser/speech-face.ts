@@ -5,7 +5,8 @@
 import { VISEMES } from '../../src/facedata/visemes.js';
 
 const line = (y: number): string => `<spline type="line"><point x="0" y="${y}"/><point x="10" y="${y}"/></spline>`;
-const influence = (muscle: string): string => `<addinfluence group="g" muscle="${muscle}"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence>`;
+const influence = (muscle: string): string =>
+  `<addinfluence group="g" muscle="${muscle}"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence>`;
 const moved = ['lid', 'smile', ...VISEMES.map((v) => `v_${v}`)];
 
 export const SPEECH_FACE_XML = `<?xml version="1.0" encoding="UTF-8"?>

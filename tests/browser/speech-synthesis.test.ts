@@ -46,9 +46,12 @@ async function open(init: string): Promise<Page> {
   const p = await h.newPage();
   if (init) await p.addInitScript(init);
   const path = `/__test/speech-synthesis${++pages}.html`;
-  h.server.file(path, `<!doctype html><html><head><meta charset="utf-8">
+  h.server.file(
+    path,
+    `<!doctype html><html><head><meta charset="utf-8">
 <script type="module">import * as G from '/dist/grimace-face.js'; import { planSpeech } from '/dist/esm/speech/english.js'; window.G = G; window.plan = planSpeech; window.__ready = true;</script>
-</head><body></body></html>`);
+</head><body></body></html>`,
+  );
   await p.goto(h.server.url + path);
   await p.waitForFunction(() => (window as unknown as { __ready?: boolean }).__ready === true);
   await p.evaluate(SPEECH_PAGE_HELPERS);
@@ -66,14 +69,26 @@ afterAll(async () => {
 
 const js = <T>(fn: string, p = page): Promise<T> => p.evaluate(fn) as Promise<T>;
 
-interface Word { text: string; charIndex: number; start: number; end: number }
+interface Word {
+  text: string;
+  charIndex: number;
+  start: number;
+  end: number;
+}
 
 describe('speak() with speech synthesis (mocked)', () => {
   const TEXT = '😊 Pop, bob! Fife Vivi. Oho, so slow.';
   const RATE = 0.1; // slow: a viseme lasts 0.6 s or more, and the voice's clock cannot run to the later words before the test sends their boundaries
 
   it('speaks the text without its emoji, in the voice and at the rate asked for; speechstart when the voice starts', async () => {
-    const said = await js<{ text: string; rate: number; voice: string; lang: string; spoken: string; log: string[] }>(`(async () => {
+    const said = await js<{
+      text: string;
+      rate: number;
+      voice: string;
+      lang: string;
+      spoken: string;
+      log: string[];
+    }>(`(async () => {
       window.f = makeFace();
       window.log = record(f);
       window.p = plan(${JSON.stringify(TEXT)}, { rate: ${RATE} });
@@ -82,7 +97,14 @@ describe('speak() with speech synthesis (mocked)', () => {
       const u = speechSynthesis.spoken[0];
       return { text: u.text, rate: u.rate, voice: u.voice.name, lang: u.lang, spoken: p.spoken, log: [...log] };
     })()`);
-    expect(said).toEqual({ text: said.spoken, rate: RATE, voice: 'Test English', lang: 'en-US', spoken: expect.not.stringContaining('😊'), log: [] });
+    expect(said).toEqual({
+      text: said.spoken,
+      rate: RATE,
+      voice: 'Test English',
+      lang: 'en-US',
+      spoken: expect.not.stringContaining('😊'),
+      log: [],
+    });
     expect(said.text).toContain('Pop, bob!');
     expect(await js('drawn(f)')).toBe('closed'); // nothing moves before the voice starts
     await js('speechSynthesis.start()');
@@ -98,11 +120,16 @@ describe('speak() with speech synthesis (mocked)', () => {
   it('the mouth follows the boundary events: the clock re-anchors at the word the voice has reached, forwards and back', async () => {
     const words = await js<Word[]>('p.words');
     /** The visemes of word k: the cues from its start to the next word's. */
-    const visemesOf = (k: number) => js<string[]>(`p.timeline.filter((c) => c.time >= p.words[${k}].start && c.time < p.words[${k}].end).map((c) => c.viseme)`);
+    const visemesOf = (k: number) =>
+      js<string[]>(
+        `p.timeline.filter((c) => c.time >= p.words[${k}].start && c.time < p.words[${k}].end).map((c) => c.viseme)`,
+      );
     const [w1, w5] = [await visemesOf(1), await visemesOf(5)];
     expect(w1.filter((v) => w5.includes(v))).toEqual([]); // the test can tell "bob" from "so"
     for (const k of [5, 1]) {
-      await js(`window.seen = []; f.addEventListener('grimace-viseme', (e) => seen.push(e.detail), { once: true }); speechSynthesis.boundary(${words[k]!.charIndex})`);
+      await js(
+        `window.seen = []; f.addEventListener('grimace-viseme', (e) => seen.push(e.detail), { once: true }); speechSynthesis.boundary(${words[k]!.charIndex})`,
+      );
       await expect.poll(() => js<unknown[]>('seen.length')).toBe(1);
       const { viseme, time } = (await js<{ viseme: string; time: number }[]>('seen'))[0]!;
       expect(time).toBeGreaterThanOrEqual(words[k]!.start);
@@ -195,17 +222,30 @@ describe('speak() with speech synthesis (mocked)', () => {
 describe('speak() without speech synthesis, or without voices', () => {
   const TEXT = 'Hello 😠 there, how are you?';
 
-  for (const [name, init] of [['no speechSynthesis at all', NO_SYNTHESIS], ['headless Chromium\'s, with no voices', '']] as const) {
+  for (const [name, init] of [
+    ['no speechSynthesis at all', NO_SYNTHESIS],
+    ["headless Chromium's, with no voices", ''],
+  ] as const) {
     it(`${name}: plays the text silently at its rate, with the emoji's expression, and resolves`, async () => {
       const p = await open(init);
-      const seen = await js<{ log: string[]; times: number[]; end: number; emotions: unknown; want: unknown; voices: number }>(`(async () => {
+      const seen = await js<{
+        log: string[];
+        times: number[];
+        end: number;
+        emotions: unknown;
+        want: unknown;
+        voices: number;
+      }>(
+        `(async () => {
         const f = makeFace();
         const log = record(f), times = [];
         f.addEventListener('grimace-viseme', (e) => times.push(e.detail.time));
         const p = plan(${JSON.stringify(TEXT)}, { rate: 2 });
         await f.speak(${JSON.stringify(TEXT)}, { rate: 2 });
         return { log, times, end: p.timeline.at(-1).time, emotions: f.getEmotion(), want: G.parseEmotions(p.cues[0].emotions), voices: window.speechSynthesis?.getVoices().length ?? -1 };
-      })()`, p);
+      })()`,
+        p,
+      );
       expect(seen.voices).toBeLessThanOrEqual(0);
       expect(seen.log[0]).toBe('speechstart:silent');
       expect(seen.log.at(-1)).toBe('speechend:silent');

@@ -14,10 +14,19 @@ let page: Page;
 
 // Cues far apart, so that mid-cue the cue's viseme is the one drawn whatever the coarticulation.
 const TIMELINE = [
-  { time: 0, viseme: 'sil' }, { time: 0.2, viseme: 'aa' }, { time: 0.8, viseme: 'PP' },
-  { time: 1.4, viseme: 'oh' }, { time: 2.0, viseme: 'FF' }, { time: 2.6, viseme: 'sil' },
+  { time: 0, viseme: 'sil' },
+  { time: 0.2, viseme: 'aa' },
+  { time: 0.8, viseme: 'PP' },
+  { time: 1.4, viseme: 'oh' },
+  { time: 2.0, viseme: 'FF' },
+  { time: 2.6, viseme: 'sil' },
 ];
-const MIDDLES: [number, string][] = [[0.5, 'aa'], [1.1, 'PP'], [1.7, 'oh'], [2.3, 'FF']];
+const MIDDLES: [number, string][] = [
+  [0.5, 'aa'],
+  [1.1, 'PP'],
+  [1.7, 'oh'],
+  [2.3, 'FF'],
+];
 
 beforeAll(async () => {
   h = await startHarness();
@@ -32,7 +41,7 @@ afterAll(async () => {
 const js = <T>(fn: string): Promise<T> => page.evaluate(fn) as Promise<T>;
 
 describe('playVisemes', () => {
-  it('on an audio element\'s clock: the viseme drawn at time t is the timeline\'s, as the test sets the time', async () => {
+  it("on an audio element's clock: the viseme drawn at time t is the timeline's, as the test sets the time", async () => {
     await js(`(async () => {
       window.f = makeFace();
       window.audio = await silentAudio(3);
@@ -55,20 +64,39 @@ describe('playVisemes', () => {
     await expect.poll(() => js('f.grimace.animating')).toBe(false);
   });
 
-  it('on the page\'s clock: plays the timeline through, with the events in order, and resolves', async () => {
+  it("on the page's clock: plays the timeline through, with the events in order, and resolves", async () => {
     const log = await js<string[]>(`(async () => {
       const log = record(f);
       await f.playVisemes(${JSON.stringify(TIMELINE)});
       log.push('resolved');
       return log;
     })()`);
-    expect(log).toEqual(['speechstart:timeline', 'viseme:aa', 'viseme:PP', 'viseme:oh', 'viseme:FF', 'viseme:sil', 'speechend:timeline', 'resolved']);
+    expect(log).toEqual([
+      'speechstart:timeline',
+      'viseme:aa',
+      'viseme:PP',
+      'viseme:oh',
+      'viseme:FF',
+      'viseme:sil',
+      'speechend:timeline',
+      'resolved',
+    ]);
     await expect.poll(() => js('drawn(f)')).toBe('closed');
   });
 
   it('reads Azure viseme events and Polly speech marks', async () => {
-    const azure = [{ visemeId: 0, audioOffset: 0 }, { visemeId: 2, audioOffset: 2_000_000 }, { visemeId: 21, audioOffset: 8_000_000 }, { visemeId: 0, audioOffset: 14_000_000 }];
-    const polly = ['{"time":0,"type":"viseme","value":"sil"}', '{"time":200,"type":"viseme","value":"a"}', '{"time":800,"type":"viseme","value":"p"}', '{"time":1400,"type":"viseme","value":"sil"}'].join('\n');
+    const azure = [
+      { visemeId: 0, audioOffset: 0 },
+      { visemeId: 2, audioOffset: 2_000_000 },
+      { visemeId: 21, audioOffset: 8_000_000 },
+      { visemeId: 0, audioOffset: 14_000_000 },
+    ];
+    const polly = [
+      '{"time":0,"type":"viseme","value":"sil"}',
+      '{"time":200,"type":"viseme","value":"a"}',
+      '{"time":800,"type":"viseme","value":"p"}',
+      '{"time":1400,"type":"viseme","value":"sil"}',
+    ].join('\n');
     for (const timeline of [azure, polly]) {
       await js(`seek(audio, 0.5)`);
       await js(`window.played = f.playVisemes(${JSON.stringify(timeline)}, { audio }); 0`);
@@ -93,8 +121,12 @@ describe('playVisemes', () => {
     })()`);
     expect(errors[0]).toMatch(/^(TypeError|RangeError): .*timeline\[1\]\.time/);
     expect(errors[1]).toMatch(/^(TypeError|RangeError): .*timeline\[1\]\.viseme/);
-    expect(errors[2]).toBe('TypeError: playVisemes(timeline, options): options.audio must be an HTMLMediaElement (an <audio> or <video>); got "song.mp3"');
-    expect(errors[3]).toBe('TypeError: playVisemes(timeline, options): options.clock must be one of audio; got "clock"');
+    expect(errors[2]).toBe(
+      'TypeError: playVisemes(timeline, options): options.audio must be an HTMLMediaElement (an <audio> or <video>); got "song.mp3"',
+    );
+    expect(errors[3]).toBe(
+      'TypeError: playVisemes(timeline, options): options.clock must be one of audio; got "clock"',
+    );
     // The timeline playing plays on.
     await js('seek(audio, 1.1)');
     await expect.poll(() => js('drawn(f)')).toBe('PP');
@@ -112,7 +144,14 @@ describe('playVisemes', () => {
       return log;
     })()`);
     // The first ends (its mouth goes to rest: viseme sil) before the second starts; stopped at once, the second says no viseme.
-    expect(log).toEqual(['viseme:sil', 'speechend:timeline', 'speechstart:timeline', 'first resolved', 'speechend:timeline', 'second resolved']);
+    expect(log).toEqual([
+      'viseme:sil',
+      'speechend:timeline',
+      'speechstart:timeline',
+      'first resolved',
+      'speechend:timeline',
+      'second resolved',
+    ]);
     await expect.poll(() => js('drawn(f)')).toBe('closed'); // the mouth closes (smoothly: over CLOSE_MS)
     await expect.poll(() => js('f.grimace.animating')).toBe(false);
   });
@@ -129,7 +168,9 @@ describe('speech with the rest of the face', () => {
     await expect.poll(() => js('drawn(f)')).toBe('aa');
     expect(await js<number>('smile(f)')).toBeGreaterThan(0.9);
     // Held mid-blink: the lid shuts while the mouth still says aa and the smile stays.
-    const blink = await js<number>('G.createLife({ blink: true, gaze: false, breathe: false, seed: 1 }).blinksBetween(0, 60000)[0]');
+    const blink = await js<number>(
+      'G.createLife({ blink: true, gaze: false, breathe: false, seed: 1 }).blinksBetween(0, 60000)[0]',
+    );
     await js(`f.setLife({ seed: 1, at: ${blink + 40}, gaze: false, breathe: false })`);
     await expect.poll(() => js<number>('lid(f)')).toBeGreaterThan(0.3);
     expect(await js('drawn(f)')).toBe('aa');
@@ -176,7 +217,7 @@ describe('speech with the rest of the face', () => {
 });
 
 describe('the built-in faces', () => {
-  it('draw at time t the timeline\'s viseme blended with the expression: evaluate(face, expression + viseme), SVG and canvas alike', async () => {
+  it("draw at time t the timeline's viseme blended with the expression: evaluate(face, expression + viseme), SVG and canvas alike", async () => {
     const seen = await js<{ face: string; renderer: string; moved: boolean }[]>(`(async () => {
       const audio = await silentAudio(3);
       await seek(audio, 1.7); // inside oh's segment, beyond the blending window: oh alone, at 1
@@ -204,15 +245,22 @@ describe('the built-in faces', () => {
       }
       return out;
     })()`);
-    expect(seen).toEqual([{ face: 'default', renderer: 'svg', moved: true }, { face: 'default', renderer: 'canvas', moved: true }, { face: 'rosa', renderer: 'svg', moved: true }]);
+    expect(seen).toEqual([
+      { face: 'default', renderer: 'svg', moved: true },
+      { face: 'default', renderer: 'canvas', moved: true },
+      { face: 'rosa', renderer: 'svg', moved: true },
+    ]);
   });
 });
 
 describe('from the light entry', () => {
   it('loads grimace-face.speech.js with the first speech call, not before, and speaks', async () => {
-    h.server.file('/__test/speech-light.html', `<!doctype html><html><head><meta charset="utf-8">
+    h.server.file(
+      '/__test/speech-light.html',
+      `<!doctype html><html><head><meta charset="utf-8">
 <script type="module">import '/dist/grimace-face.element.js'; window.__ready = true;</script>
-</head><body><grimace-face id="f" emotions="joy:0.5"></grimace-face></body></html>`);
+</head><body><grimace-face id="f" emotions="joy:0.5"></grimace-face></body></html>`,
+    );
     const p = await h.newPage();
     const requested: string[] = [];
     p.on('request', (r) => requested.push(new URL(r.url()).pathname));
@@ -224,7 +272,10 @@ describe('from the light entry', () => {
       const f = document.getElementById('f') as any;
       const log: string[] = [];
       f.addEventListener('grimace-speechend', () => log.push('end'));
-      await f.playVisemes([{ time: 0, viseme: 'aa' }, { time: 0.2, viseme: 'sil' }]);
+      await f.playVisemes([
+        { time: 0, viseme: 'aa' },
+        { time: 0.2, viseme: 'sil' },
+      ]);
       f.stopSpeaking();
       return log;
     });
@@ -261,10 +312,12 @@ describe('lipSyncAudio', () => {
     await expect.poll(() => js<string[]>('log')).toContain('speechend:audio');
     await expect.poll(() => js('l.grimace.animating')).toBe(false);
     const errors = await js<string>(`l.lipSyncAudio('mic').then(() => 'resolved', (e) => e.name + ': ' + e.message)`);
-    expect(errors).toBe('TypeError: lipSyncAudio(source): source must be an HTMLMediaElement, a MediaStream or false; got "mic"');
+    expect(errors).toBe(
+      'TypeError: lipSyncAudio(source): source must be an HTMLMediaElement, a MediaStream or false; got "mic"',
+    );
   });
 
-  it('follows an <audio> element\'s sound (a generated WAV: a tone, then silence), and can again after it stopped', async () => {
+  it("follows an <audio> element's sound (a generated WAV: a tone, then silence), and can again after it stopped", async () => {
     await js(`(async () => {
       window.tone = await silentAudio(4, 1.5);
       window.m = makeFace();
@@ -278,7 +331,12 @@ describe('lipSyncAudio', () => {
     await expect.poll(open).toBeLessThan(0.02); // the silence after it
     await js('m.lipSyncAudio(false); tone.pause(); tone.currentTime = 0');
     await expect.poll(() => js<string>('mlog.at(-1)')).toBe('speechend:audio');
-    expect(await js<string[]>('mlog')).toEqual(['speechstart:audio', ...(await js<string[]>('mlog.slice(1, -2)')), 'viseme:sil', 'speechend:audio']);
+    expect(await js<string[]>('mlog')).toEqual([
+      'speechstart:audio',
+      ...(await js<string[]>('mlog.slice(1, -2)')),
+      'viseme:sil',
+      'speechend:audio',
+    ]);
     // Again: the element keeps its one source node, and still plays through the speakers.
     await js('m.lipSyncAudio(tone).then(() => tone.play())');
     await expect.poll(open).toBeGreaterThan(0.3);

@@ -112,7 +112,14 @@ const UNREACHABLE = 'http://127.0.0.1:9/unreachable.xml';
 const MARKUP = '/__ss/markup.xml';
 // Requests the tests provoke on purpose (Chromium logs them as console errors), and Facedata
 // fetches cancelled because their load was superseded (the random run does that often).
-const PROVOKED = [/missing\.xml/, /unreachable\.xml/, /127\.0\.0\.1:9\b/, /ERR_CONNECTION_REFUSED|ERR_UNSAFE_PORT/, /status of 404/, /\.xml: net::ERR_ABORTED$/];
+const PROVOKED = [
+  /missing\.xml/,
+  /unreachable\.xml/,
+  /127\.0\.0\.1:9\b/,
+  /ERR_CONNECTION_REFUSED|ERR_UNSAFE_PORT/,
+  /status of 404/,
+  /\.xml: net::ERR_ABORTED$/,
+];
 
 let h: Harness;
 let page: Page;
@@ -120,9 +127,14 @@ let page: Page;
 beforeAll(async () => {
   h = await startHarness();
   h.server.file(BROKEN, '<?xml version="1.0"?>\n<facedata>\n  <feature>\n    <segment id="oops"\n</facedata>\n');
-  h.server.file(BAD_MODEL, '<facedata>\n  <feature><segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point x="0" y="0"/><point x="1" y="1"/></spline>\n    <addmuscle group="nope" muscle="nope" nodenum="0" weight="1"/></segment></feature>\n</facedata>\n');
+  h.server.file(
+    BAD_MODEL,
+    '<facedata>\n  <feature><segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point x="0" y="0"/><point x="1" y="1"/></spline>\n    <addmuscle group="nope" muscle="nope" nodenum="0" weight="1"/></segment></feature>\n</facedata>\n',
+  );
   // Emotion labels with markup in them (escaped in the XML, as a real file would have them).
-  h.server.file(MARKUP, `<facedata>
+  h.server.file(
+    MARKUP,
+    `<facedata>
   <musclegroup id="g" color="0x336699" width="1" alpha="1" visible="false">
     <muscle id="m"><spline type="line"><point x="0" y="0"/><point x="0" y="-10"/></spline></muscle>
   </musclegroup>
@@ -134,7 +146,8 @@ beforeAll(async () => {
   <emotion id="e2" label="&lt;script&gt;alert(2)&lt;/script&gt;">
     <addinfluence group="g" muscle="m"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="0.5"/></mapping></addinfluence>
   </emotion>
-</facedata>`);
+</facedata>`,
+  );
   page = await h.open('<grimace-face id="a"></grimace-face>', { head: INSTRUMENT });
   await page.waitForFunction(() => !!(window as any).S && !!customElements.get('grimace-face'));
 });
@@ -153,102 +166,183 @@ describe('a failed loadFacedata', () => {
     ['a bad model', BAD_MODEL, /bad-model\.xml:\d+:\d+: <addmuscle> names/],
   ];
 
-  it.each(failures)('(%s) leaves the face and emotions, and is reported once: one error event, one rejection, with details', async (_, url, message) => {
-    const r = await page.evaluate(async ({ url }) => {
-      const { S, G } = window as any;
-      const el = document.getElementById('a') as any;
-      el.removeAttribute('facedata');
-      el.setEmotion({ joy: 0.6, surprise: 0.3 });
-      await S.settle(el);
-      const out: Record<string, unknown> = {};
-      const errors: any[] = [];
-      const onError = (e: any) => errors.push(e.detail);
-      el.addEventListener('error', onError);
-      // 1. The element's method.
-      let before = S.mark(el);
-      let rejections = 0, rejected: any;
-      await el.loadFacedata([url]).then(() => {}, (e: any) => { rejections++; rejected = e; });
-      await S.settle(el);
-      out.method = { same: S.state(el) === before, rejections, events: errors.length, sameError: errors[0] === rejected, name: rejected?.name, problems: rejected?.errors?.length, ready: el.isReady() };
-      // 2. The facedata attribute.
-      errors.length = 0;
-      before = S.mark(el);
-      el.setAttribute('facedata', url);
-      await S.wait(100);
-      await S.settle(el);
-      out.attribute = { same: S.state(el) === before, events: errors.length, name: errors[0]?.name, attr: el.getAttribute('facedata'), ready: el.isReady() };
-      el.removeEventListener('error', onError);
-      // 3. The Grimace API, with a fade in progress when the load fails.
-      const div = document.body.appendChild(document.createElement('div'));
-      div.style.cssText = 'width:100px;height:120px';
-      const g = new G.Grimace(div);
-      const gErrors: any[] = [];
-      g.addEventListener('error', (e: any) => gErrors.push(e.detail));
-      g.setEmotion({ anger: 1 });
-      const gFace = g.face, gSvg = g.svg, gGeo = JSON.stringify(g.getGeometry()), gEmo = JSON.stringify(g.getEmotion());
-      let gRejections = 0, gRejected: any;
-      await g.loadFacedata(url).then(() => {}, (e: any) => { gRejections++; gRejected = e; });
-      out.api = {
-        same: g.face === gFace && g.svg === gSvg && JSON.stringify(g.getGeometry()) === gGeo && JSON.stringify(g.getEmotion()) === gEmo && g.svg.isConnected,
-        rejections: gRejections, events: gErrors.length, sameError: gErrors[0] === gRejected, ready: g.isReady(),
-        message: String(gRejected?.message), problem: gRejected?.errors?.[0],
-      };
-      g.destroy();
-      div.remove();
-      out.check = S.check(el);
-      return out;
-    }, { url });
-    expect(r.method).toEqual({ same: true, rejections: 1, events: 1, sameError: true, name: 'FacedataError', problems: 1, ready: true });
-    expect(r.attribute).toEqual({ same: true, events: 1, name: 'FacedataError', attr: url, ready: true });
-    expect(r.api).toMatchObject({ same: true, rejections: 1, events: 1, sameError: true, ready: true, message: expect.stringMatching(message) });
-    expect(r.api.problem).toMatchObject({ file: expect.stringContaining(url.replace(/^\//, '')), line: expect.any(Number), message: expect.any(String) });
-    expect(r.check).toEqual([]);
-    expect(await escaped()).toEqual([]);
-  });
+  it.each(failures)(
+    '(%s) leaves the face and emotions, and is reported once: one error event, one rejection, with details',
+    async (_, url, message) => {
+      const r = await page.evaluate(
+        async ({ url }) => {
+          const { S, G } = window as any;
+          const el = document.getElementById('a') as any;
+          el.removeAttribute('facedata');
+          el.setEmotion({ joy: 0.6, surprise: 0.3 });
+          await S.settle(el);
+          const out: Record<string, unknown> = {};
+          const errors: any[] = [];
+          const onError = (e: any) => errors.push(e.detail);
+          el.addEventListener('error', onError);
+          // 1. The element's method.
+          let before = S.mark(el);
+          let rejections = 0,
+            rejected: any;
+          await el.loadFacedata([url]).then(
+            () => {},
+            (e: any) => {
+              rejections++;
+              rejected = e;
+            },
+          );
+          await S.settle(el);
+          out.method = {
+            same: S.state(el) === before,
+            rejections,
+            events: errors.length,
+            sameError: errors[0] === rejected,
+            name: rejected?.name,
+            problems: rejected?.errors?.length,
+            ready: el.isReady(),
+          };
+          // 2. The facedata attribute.
+          errors.length = 0;
+          before = S.mark(el);
+          el.setAttribute('facedata', url);
+          await S.wait(100);
+          await S.settle(el);
+          out.attribute = {
+            same: S.state(el) === before,
+            events: errors.length,
+            name: errors[0]?.name,
+            attr: el.getAttribute('facedata'),
+            ready: el.isReady(),
+          };
+          el.removeEventListener('error', onError);
+          // 3. The Grimace API, with a fade in progress when the load fails.
+          const div = document.body.appendChild(document.createElement('div'));
+          div.style.cssText = 'width:100px;height:120px';
+          const g = new G.Grimace(div);
+          const gErrors: any[] = [];
+          g.addEventListener('error', (e: any) => gErrors.push(e.detail));
+          g.setEmotion({ anger: 1 });
+          const gFace = g.face,
+            gSvg = g.svg,
+            gGeo = JSON.stringify(g.getGeometry()),
+            gEmo = JSON.stringify(g.getEmotion());
+          let gRejections = 0,
+            gRejected: any;
+          await g.loadFacedata(url).then(
+            () => {},
+            (e: any) => {
+              gRejections++;
+              gRejected = e;
+            },
+          );
+          out.api = {
+            same:
+              g.face === gFace &&
+              g.svg === gSvg &&
+              JSON.stringify(g.getGeometry()) === gGeo &&
+              JSON.stringify(g.getEmotion()) === gEmo &&
+              g.svg.isConnected,
+            rejections: gRejections,
+            events: gErrors.length,
+            sameError: gErrors[0] === gRejected,
+            ready: g.isReady(),
+            message: String(gRejected?.message),
+            problem: gRejected?.errors?.[0],
+          };
+          g.destroy();
+          div.remove();
+          out.check = S.check(el);
+          return out;
+        },
+        { url },
+      );
+      expect(r.method).toEqual({
+        same: true,
+        rejections: 1,
+        events: 1,
+        sameError: true,
+        name: 'FacedataError',
+        problems: 1,
+        ready: true,
+      });
+      expect(r.attribute).toEqual({ same: true, events: 1, name: 'FacedataError', attr: url, ready: true });
+      expect(r.api).toMatchObject({
+        same: true,
+        rejections: 1,
+        events: 1,
+        sameError: true,
+        ready: true,
+        message: expect.stringMatching(message),
+      });
+      expect(r.api.problem).toMatchObject({
+        file: expect.stringContaining(url.replace(/^\//, '')),
+        line: expect.any(Number),
+        message: expect.any(String),
+      });
+      expect(r.check).toEqual([]);
+      expect(await escaped()).toEqual([]);
+    },
+  );
 
   it('a load superseded by a later one rejects with AbortError and fires nothing; the later one wins', async () => {
-    const r = await page.evaluate(async ({ MISSING, MINIMAL }) => {
-      const { S } = window as any;
-      const el = document.getElementById('a') as any;
-      el.removeAttribute('facedata');
-      await S.settle(el);
-      const events: string[] = [];
-      const on = (e: Event) => events.push(e.type);
-      el.addEventListener('error', on);
-      el.addEventListener('loadcomplete', on);
-      const first = el.loadFacedata([MISSING]).then(() => 'resolved', (e: any) => e.name);
-      const second = el.loadFacedata([MINIMAL]).then(() => 'resolved', (e: any) => e.name);
-      const results = [await first, await second];
-      await S.settle(el);
-      el.removeEventListener('error', on);
-      el.removeEventListener('loadcomplete', on);
-      const labels = el.emotionLabels;
-      el.removeAttribute('facedata');
-      el.grimace.setFace((window as any).G.getDefaultFace());
-      await S.settle(el);
-      return { results, events, labels, check: S.check(el) };
-    }, { MISSING, MINIMAL });
+    const r = await page.evaluate(
+      async ({ MISSING, MINIMAL }) => {
+        const { S } = window as any;
+        const el = document.getElementById('a') as any;
+        el.removeAttribute('facedata');
+        await S.settle(el);
+        const events: string[] = [];
+        const on = (e: Event) => events.push(e.type);
+        el.addEventListener('error', on);
+        el.addEventListener('loadcomplete', on);
+        const first = el.loadFacedata([MISSING]).then(
+          () => 'resolved',
+          (e: any) => e.name,
+        );
+        const second = el.loadFacedata([MINIMAL]).then(
+          () => 'resolved',
+          (e: any) => e.name,
+        );
+        const results = [await first, await second];
+        await S.settle(el);
+        el.removeEventListener('error', on);
+        el.removeEventListener('loadcomplete', on);
+        const labels = el.emotionLabels;
+        el.removeAttribute('facedata');
+        el.grimace.setFace((window as any).G.getDefaultFace());
+        await S.settle(el);
+        return { results, events, labels, check: S.check(el) };
+      },
+      { MISSING, MINIMAL },
+    );
     expect(r).toEqual({ results: ['AbortError', 'resolved'], events: ['loadcomplete'], labels: ['joy'], check: [] });
     expect(await escaped()).toEqual([]);
   });
 
-  it('a load dropped by a later load, setFace or destroy has its fetch aborted, and says nothing (only setFace\'s own face says loadcomplete)', async () => {
+  it("a load dropped by a later load, setFace or destroy has its fetch aborted, and says nothing (only setFace's own face says loadcomplete)", async () => {
     const r = await page.evaluate(async () => {
       const { G } = window as any;
       // A server that never answers: each fetch waits until its signal aborts.
       const signals: AbortSignal[] = [];
-      const fetch = (_url: string, init?: { signal?: AbortSignal }) => new Promise((_, reject) => {
-        const signal = init!.signal!;
-        signals.push(signal);
-        signal.addEventListener('abort', () => reject(signal.reason));
-      });
+      const fetch = (_url: string, init?: { signal?: AbortSignal }) =>
+        new Promise((_, reject) => {
+          const signal = init!.signal!;
+          signals.push(signal);
+          signal.addEventListener('abort', () => reject(signal.reason));
+        });
       const div = document.createElement('div');
       document.body.append(div);
       const g = new G.Grimace(div, { fetch });
       const events: string[] = [];
       for (const type of ['error', 'loadcomplete']) g.addEventListener(type, (e: Event) => events.push(e.type));
-      const outcome = (p: Promise<unknown>) => p.then(() => 'resolved', (e: any) => `${e.name}: ${e.message}`);
-      const until = async (n: number) => { while (signals.length < n) await new Promise((f) => setTimeout(f, 5)); };
+      const outcome = (p: Promise<unknown>) =>
+        p.then(
+          () => 'resolved',
+          (e: any) => `${e.name}: ${e.message}`,
+        );
+      const until = async (n: number) => {
+        while (signals.length < n) await new Promise((f) => setTimeout(f, 5));
+      };
       const first = outcome(g.loadFacedata('a.xml'));
       await until(1);
       const second = outcome(g.loadFacedata('b.xml')); // supersedes the first
@@ -262,7 +356,15 @@ describe('a failed loadFacedata', () => {
       const fourth = outcome(g.loadFacedata('d.xml')); // after destroy: nothing to load into
       const results = [await first, await second, await third, await fourth];
       div.remove();
-      return { afterLoad, afterSetFace, afterDestroy: signals[2]!.aborted, fetches: signals.length, results, events, ready: g.isReady() };
+      return {
+        afterLoad,
+        afterSetFace,
+        afterDestroy: signals[2]!.aborted,
+        fetches: signals.length,
+        results,
+        events,
+        ready: g.isReady(),
+      };
     });
     expect(r.afterLoad).toEqual([true, false]);
     expect(r.afterSetFace).toBe(true);
@@ -288,16 +390,47 @@ describe('invalid setEmotion input', () => {
       el.removeAttribute('facedata');
       el.setEmotion({ sadness: 0.4 });
       await S.settle(el);
-      const getter = { get joy() { throw new Error('getter'); } };
-      const keysThrow = new Proxy({}, { ownKeys() { throw new Error('ownKeys'); } });
+      const getter = {
+        get joy() {
+          throw new Error('getter');
+        },
+      };
+      const keysThrow = new Proxy(
+        {},
+        {
+          ownKeys() {
+            throw new Error('ownKeys');
+          },
+        },
+      );
       const inherited = Object.create({ joy: 1 });
       const inputs: [string, unknown, unknown?][] = [
-        ['unknown name', { glee: 1 }], ['unknown with known', { joy: 1, glee: 1 }], ['NaN', { joy: NaN }], ['Infinity', { joy: Infinity }],
-        ['string value', { joy: '0.5' }], ['null value', { joy: null }], ['undefined value', { joy: undefined }], ['bigint', { joy: 1n }],
-        ['object value', { joy: { valueOf: () => 1 } }], ['null', null], ['undefined', undefined], ['string', 'joy'], ['number', 1],
-        ['array', [0.5]], ['array of pairs', [['joy', 1]]], ['function', () => 1], ['throwing getter', getter], ['throwing ownKeys', keysThrow],
-        ['__proto__ key', JSON.parse('{"__proto__": 1}')], ['constructor', { constructor: 1 }], ['toString', { toString: 1 }],
-        ['fade NaN', { joy: 1 }, NaN], ['fade negative', { joy: 1 }, -1], ['fade string', { joy: 1 }, '1'], ['fade Infinity', { joy: 1 }, Infinity], ['fade null', { joy: 1 }, null],
+        ['unknown name', { glee: 1 }],
+        ['unknown with known', { joy: 1, glee: 1 }],
+        ['NaN', { joy: NaN }],
+        ['Infinity', { joy: Infinity }],
+        ['string value', { joy: '0.5' }],
+        ['null value', { joy: null }],
+        ['undefined value', { joy: undefined }],
+        ['bigint', { joy: 1n }],
+        ['object value', { joy: { valueOf: () => 1 } }],
+        ['null', null],
+        ['undefined', undefined],
+        ['string', 'joy'],
+        ['number', 1],
+        ['array', [0.5]],
+        ['array of pairs', [['joy', 1]]],
+        ['function', () => 1],
+        ['throwing getter', getter],
+        ['throwing ownKeys', keysThrow],
+        ['__proto__ key', JSON.parse('{"__proto__": 1}')],
+        ['constructor', { constructor: 1 }],
+        ['toString', { toString: 1 }],
+        ['fade NaN', { joy: 1 }, NaN],
+        ['fade negative', { joy: 1 }, -1],
+        ['fade string', { joy: 1 }, '1'],
+        ['fade Infinity', { joy: 1 }, Infinity],
+        ['fade null', { joy: 1 }, null],
       ];
       const out: Record<string, string> = {};
       const events: string[] = [];
@@ -307,7 +440,8 @@ describe('invalid setEmotion input', () => {
         const before = S.mark(el);
         let thrown = 'nothing';
         try {
-          if (fade === undefined) el.setEmotion(set); else el.setEmotion(set, fade);
+          if (fade === undefined) el.setEmotion(set);
+          else el.setEmotion(set, fade);
         } catch (e: any) {
           thrown = e instanceof TypeError ? 'TypeError' : `${e?.name}: ${e?.message}`;
         }
@@ -316,10 +450,18 @@ describe('invalid setEmotion input', () => {
         out[name] = `${thrown}${same ? '' : ', CHANGED'}`;
       }
       // The same through the Grimace API, and through resetEmotion / setRandomEmotion fade times.
-      for (const [name, f] of [['reset NaN', () => el.resetEmotion(NaN)], ['random -1', () => el.setRandomEmotion(-1)], ['grimace null', () => el.grimace.setEmotion(null)]] as const) {
+      for (const [name, f] of [
+        ['reset NaN', () => el.resetEmotion(NaN)],
+        ['random -1', () => el.setRandomEmotion(-1)],
+        ['grimace null', () => el.grimace.setEmotion(null)],
+      ] as const) {
         const before = S.mark(el);
         let thrown = 'nothing';
-        try { (f as () => void)(); } catch (e: any) { thrown = e.name; }
+        try {
+          (f as () => void)();
+        } catch (e: any) {
+          thrown = e.name;
+        }
         out[name] = `${thrown}${S.state(el) === before ? '' : ', CHANGED'}`;
       }
       el.removeEventListener('emotionset', on);
@@ -342,7 +484,23 @@ describe('invalid setEmotion input', () => {
       const el = document.getElementById('a') as any;
       el.emotions = 'fear:0.5';
       await S.settle(el);
-      const values = ['joy', 'joy:', ':1', 'joy:2', 'joy:-1', 'joy:NaN', 'joy:1e999', 'joy:50%%', 'joy:1 joy:1', 'glee:1', '__proto__:1', 'constructor:1', 'joy:0x1', 'joy:1,,fear', '<b>:1'];
+      const values = [
+        'joy',
+        'joy:',
+        ':1',
+        'joy:2',
+        'joy:-1',
+        'joy:NaN',
+        'joy:1e999',
+        'joy:50%%',
+        'joy:1 joy:1',
+        'glee:1',
+        '__proto__:1',
+        'constructor:1',
+        'joy:0x1',
+        'joy:1,,fear',
+        '<b>:1',
+      ];
       const out: Record<string, string> = {};
       for (const v of values) {
         const errors: string[] = [];
@@ -363,8 +521,10 @@ describe('invalid setEmotion input', () => {
 });
 
 describe('properties set before the element is defined', () => {
-  it('are not lost: on upgrade they go through the element\'s setters', async () => {
-    h.server.file('/__ss/early.html', `<!doctype html><html><head><meta charset="utf-8"></head><body>
+  it("are not lost: on upgrade they go through the element's setters", async () => {
+    h.server.file(
+      '/__ss/early.html',
+      `<!doctype html><html><head><meta charset="utf-8"></head><body>
 <grimace-face id="early" style="width:100px;height:120px"></grimace-face>
 <script>
   // A page script that runs before the (deferred) module defines <grimace-face>.
@@ -375,7 +535,8 @@ describe('properties set before the element is defined', () => {
   el.fade = 0.25;
 </script>
 <script type="module">import * as G from '/dist/grimace-face.js'; window.G = G; window.__ready = true;</script>
-</body></html>`);
+</body></html>`,
+    );
     const early = await h.newPage();
     await early.goto(h.server.url + '/__ss/early.html');
     await early.waitForFunction(() => (window as any).__ready === true);
@@ -383,13 +544,23 @@ describe('properties set before the element is defined', () => {
       const el = document.getElementById('early') as any;
       await new Promise((res) => requestAnimationFrame(() => requestAnimationFrame(res)));
       const own = ['emotions', 'debug', 'skin', 'fade'].filter((p) => Object.prototype.hasOwnProperty.call(el, p));
-      const before = { emotion: el.getEmotion(), attrs: ['emotions', 'debug', 'skin', 'fade'].map((a) => el.getAttribute(a)), own };
+      const before = {
+        emotion: el.getEmotion(),
+        attrs: ['emotions', 'debug', 'skin', 'fade'].map((a) => el.getAttribute(a)),
+        own,
+      };
       el.emotions = 'surprise:1'; // and later sets still reach the element
       await new Promise((res) => setTimeout(res, 400));
       return { ...before, later: el.getEmotion(), label: el.getAttribute('aria-label') };
     });
     await early.close();
-    expect(r).toEqual({ emotion: { joy: 0.5 }, attrs: ['joy:0.5', '', 'tan', '0.25'], own: [], later: { surprise: 1 }, label: 'surprise 100%' });
+    expect(r).toEqual({
+      emotion: { joy: 0.5 },
+      attrs: ['joy:0.5', '', 'tan', '0.25'],
+      own: [],
+      later: { surprise: 1 },
+      label: 'surprise 100%',
+    });
   });
 });
 
@@ -420,7 +591,11 @@ describe('calls from inside event listeners', () => {
       el.setAttribute('fade', '0.05');
       const steps = ['fear:0.5', 'disgust:0.7'];
       const seen2: string[] = [];
-      const next2 = (e: any) => { seen2.push(JSON.stringify(e.detail.emotions)); const v = steps.shift(); if (v) el.setAttribute('emotions', v); };
+      const next2 = (e: any) => {
+        seen2.push(JSON.stringify(e.detail.emotions));
+        const v = steps.shift();
+        if (v) el.setAttribute('emotions', v);
+      };
       el.addEventListener('emotionset', next2);
       el.setAttribute('emotions', 'joy:0.3');
       const end2 = performance.now() + 30000;
@@ -428,10 +603,23 @@ describe('calls from inside event listeners', () => {
       await S.settle(el);
       el.removeEventListener('emotionset', next2);
       el.removeAttribute('fade');
-      return { viaMethod, viaAttribute: { seen: seen2, emotion: el.getEmotion(), check: S.check(el) }, exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { disgust: 0.7 })) };
+      return {
+        viaMethod,
+        viaAttribute: { seen: seen2, emotion: el.getEmotion(), check: S.check(el) },
+        exact: JSON.stringify(el.grimace.getGeometry()) === JSON.stringify(G.evaluate(el.face, { disgust: 0.7 })),
+      };
     });
-    expect(r.viaMethod).toEqual({ seen: ['{"sadness":1}', '{"joy":1}', '{"surprise":0.8}', '{"anger":0.6}'], emotion: { anger: 0.6 }, check: [], fading: false });
-    expect(r.viaAttribute).toEqual({ seen: ['{"joy":0.3}', '{"fear":0.5}', '{"disgust":0.7}'], emotion: { disgust: 0.7 }, check: [] });
+    expect(r.viaMethod).toEqual({
+      seen: ['{"sadness":1}', '{"joy":1}', '{"surprise":0.8}', '{"anger":0.6}'],
+      emotion: { anger: 0.6 },
+      check: [],
+      fading: false,
+    });
+    expect(r.viaAttribute).toEqual({
+      seen: ['{"joy":0.3}', '{"fear":0.5}', '{"disgust":0.7}'],
+      emotion: { disgust: 0.7 },
+      check: [],
+    });
     expect(r.exact).toBe(true);
     expect(await escaped()).toEqual([]);
   });
@@ -442,96 +630,215 @@ describe('a seeded run of random calls', () => {
   const STEPS = Number(process.env.STATE_STEPS ?? 2500);
 
   it(`${STEPS} random API calls and attribute changes end at evaluate(face, getEmotion()), nothing escaping (seed ${SEED})`, async () => {
-    const r = await page.evaluate(async ({ SEED, STEPS, MINIMAL, MISSING, BROKEN, BAD_MODEL }) => {
-      const { S, G } = window as any;
-      // mulberry32
-      let a = SEED >>> 0;
-      const rnd = () => { a = (a + 0x6d2b79f5) >>> 0; let t = a; t = Math.imul(t ^ (t >>> 15), t | 1); t ^= t + Math.imul(t ^ (t >>> 7), t | 61); return ((t ^ (t >>> 14)) >>> 0) / 4294967296; };
-      const int = (n: number) => Math.floor(rnd() * n);
-      const pick = <T,>(list: readonly T[]): T => list[int(list.length)]!;
-      const fade = () => (rnd() < 0.4 ? 0 : pick([0.01, 0.03, 0.08, 0.15]));
-      const el = document.getElementById('a') as any;
-      el.removeAttribute('facedata');
-      el.removeAttribute('emotions');
-      el.removeAttribute('fade');
-      el.debug = false;
-      el.grimace.setFace(G.getDefaultFace());
-      const host = el.parentNode;
-      const problems: string[] = [];
-      const log: string[] = [];
-      const names = () => el.emotionLabels as string[];
-      const randomSet = (valid: boolean) => {
-        const set: Record<string, unknown> = {};
-        for (let k = int(3); k >= 0; k--) set[pick(names())] = pick([0, 0.25, 0.5, 1, rnd(), 1.5, -0.5]);
-        if (!valid) set[pick(['glee', 'joy'])] = pick([NaN, '0.5', null, Infinity, undefined, {}]);
-        return set;
-      };
-      const attrText = () => {
-        if (rnd() < 0.25) return pick(['joy', 'joy:', 'glee:1', 'joy:2', 'joy:lots', ';;', '', 'joy:1 joy:0.5', 'surprise=150%']);
-        return Object.entries(randomSet(true)).map(([k, v]) => (rnd() < 0.5 ? `${k}:${Math.min(1, Math.max(0, v as number))}` : `${k}=${Math.round(Math.min(1, Math.max(0, v as number)) * 100)}%`)).join(pick([' ', ', ', ';']));
-      };
-      const ops: [number, string, () => unknown][] = [
-        [20, 'setEmotion', () => el.setEmotion(randomSet(true), fade())],
-        [4, 'setEmotion (invalid)', () => { try { el.setEmotion(randomSet(false), fade()); return 'no throw'; } catch (e: any) { if (!(e instanceof TypeError)) throw e; } }],
-        [4, 'resetEmotion', () => el.resetEmotion(fade())],
-        [5, 'setRandomEmotion', () => el.setRandomEmotion(fade())],
-        [10, 'emotions attribute', () => el.setAttribute('emotions', attrText())],
-        [2, 'remove emotions', () => el.removeAttribute('emotions')],
-        [3, 'fade attribute', () => el.setAttribute('fade', pick(['0', '0.02', '50ms', '0.1s', 'slow', '-1']))],
-        [2, 'load good (attribute)', () => el.setAttribute('facedata', pick([MINIMAL, `/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml`]))],
-        [2, 'load bad (attribute)', () => el.setAttribute('facedata', pick([MISSING, BROKEN, BAD_MODEL]))],
-        [2, 'built-in face', () => el.removeAttribute('facedata')],
-        [2, 'loadFacedata', () => el.loadFacedata([pick([MINIMAL, BROKEN, MISSING])]).catch((e: any) => { if (!['FacedataError', 'AbortError'].includes(e.name)) problems.push(`loadFacedata rejected with ${e.name}: ${e.message}`); })],
-        [3, 'remove and re-add', async () => { el.remove(); if (rnd() < 0.5) await S.frames(1 + int(2)); host.appendChild(el); }],
-        [2, 'remove (for a while)', () => el.remove()],
-        [3, 'resize', () => { el.style.width = `${50 + int(400)}px`; el.style.height = `${50 + int(400)}px`; }],
-        [2, 'debug toggle', () => { el.debug = !el.debug; }],
-        [1, 'scale mode', () => (rnd() < 0.5 ? el.setScaleMode(pick(['showAll', 'noScale'])) : el.setAttribute('scale-mode', pick(['showAll', 'no-scale', 'bogus'])))],
-        [1, 'position', () => el.setPosition(int(20) - 10, int(20) - 10)],
-        [1, 'restart', () => el.restart()],
-        [1, 'draw', () => el.draw()],
-        [1, 'skin', () => el.setAttribute('skin', pick(['tan', 'deep', 'nope']))],
-        [1, 'setFace', () => el.grimace.setFace(rnd() < 0.5 ? G.getDefaultFace() : el.face)],
-        [1, 'suspend, resume', async () => { el.grimace.suspend(); await S.frames(int(3)); el.grimace.resume(); }],
-        [1, 'emotions property', () => { el.emotions = randomSet(true); }],
-        // A capture still in flight when the element leaves the page is dropped (an AbortError).
-        [1, 'capture', () => el.capture(pick(['svg', 'png'])).then(() => {}, (e: any) => { if (e?.name !== 'AbortError' || el.isConnected) problems.push(`capture rejected: ${e?.name}: ${e?.message}`); })],
-        [1, 'bounds', () => (rnd() < 0.5 ? el.setMaxBounds(50 + int(300), rnd() < 0.5 ? Infinity : 50 + int(300)) : el.setScale(0.2 + rnd()))],
-        [2, 'chain from emotionset', () => el.addEventListener('emotionset', () => { try { el.setEmotion(randomSet(true), fade()); } catch (e: any) { problems.push(`setEmotion in a listener threw ${e?.name}: ${e?.message}`); } }, { once: true })],
-        [6, 'wait frames', () => S.frames(1 + int(3))],
-        [1, 'wait loads', () => S.wait(20)],
-      ];
-      const total = ops.reduce((s, o) => s + o[0], 0);
-      for (let step = 0; step < STEPS && problems.length === 0; step++) {
-        let roll = rnd() * total;
-        const op = ops.find((o) => (roll -= o[0]) < 0) ?? ops[0]!;
-        log.push(op[1]);
-        if (log.length > 12) log.shift();
-        try {
-          await op[2]();
-        } catch (e: any) {
-          problems.push(`step ${step} (${op[1]}) threw ${e?.name}: ${e?.message}`);
+    const r = await page.evaluate(
+      async ({ SEED, STEPS, MINIMAL, MISSING, BROKEN, BAD_MODEL }) => {
+        const { S, G } = window as any;
+        // mulberry32
+        let a = SEED >>> 0;
+        const rnd = () => {
+          a = (a + 0x6d2b79f5) >>> 0;
+          let t = a;
+          t = Math.imul(t ^ (t >>> 15), t | 1);
+          t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+          return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+        };
+        const int = (n: number) => Math.floor(rnd() * n);
+        const pick = <T>(list: readonly T[]): T => list[int(list.length)]!;
+        const fade = () => (rnd() < 0.4 ? 0 : pick([0.01, 0.03, 0.08, 0.15]));
+        const el = document.getElementById('a') as any;
+        el.removeAttribute('facedata');
+        el.removeAttribute('emotions');
+        el.removeAttribute('fade');
+        el.debug = false;
+        el.grimace.setFace(G.getDefaultFace());
+        const host = el.parentNode;
+        const problems: string[] = [];
+        const log: string[] = [];
+        const names = () => el.emotionLabels as string[];
+        const randomSet = (valid: boolean) => {
+          const set: Record<string, unknown> = {};
+          for (let k = int(3); k >= 0; k--) set[pick(names())] = pick([0, 0.25, 0.5, 1, rnd(), 1.5, -0.5]);
+          if (!valid) set[pick(['glee', 'joy'])] = pick([NaN, '0.5', null, Infinity, undefined, {}]);
+          return set;
+        };
+        const attrText = () => {
+          if (rnd() < 0.25)
+            return pick(['joy', 'joy:', 'glee:1', 'joy:2', 'joy:lots', ';;', '', 'joy:1 joy:0.5', 'surprise=150%']);
+          return Object.entries(randomSet(true))
+            .map(([k, v]) =>
+              rnd() < 0.5
+                ? `${k}:${Math.min(1, Math.max(0, v as number))}`
+                : `${k}=${Math.round(Math.min(1, Math.max(0, v as number)) * 100)}%`,
+            )
+            .join(pick([' ', ', ', ';']));
+        };
+        const ops: [number, string, () => unknown][] = [
+          [20, 'setEmotion', () => el.setEmotion(randomSet(true), fade())],
+          [
+            4,
+            'setEmotion (invalid)',
+            () => {
+              try {
+                el.setEmotion(randomSet(false), fade());
+                return 'no throw';
+              } catch (e: any) {
+                if (!(e instanceof TypeError)) throw e;
+              }
+            },
+          ],
+          [4, 'resetEmotion', () => el.resetEmotion(fade())],
+          [5, 'setRandomEmotion', () => el.setRandomEmotion(fade())],
+          [10, 'emotions attribute', () => el.setAttribute('emotions', attrText())],
+          [2, 'remove emotions', () => el.removeAttribute('emotions')],
+          [3, 'fade attribute', () => el.setAttribute('fade', pick(['0', '0.02', '50ms', '0.1s', 'slow', '-1']))],
+          [
+            2,
+            'load good (attribute)',
+            () =>
+              el.setAttribute(
+                'facedata',
+                pick([MINIMAL, `/facedata/muscles.xml /facedata/features.xml /facedata/emotions.xml`]),
+              ),
+          ],
+          [2, 'load bad (attribute)', () => el.setAttribute('facedata', pick([MISSING, BROKEN, BAD_MODEL]))],
+          [2, 'built-in face', () => el.removeAttribute('facedata')],
+          [
+            2,
+            'loadFacedata',
+            () =>
+              el.loadFacedata([pick([MINIMAL, BROKEN, MISSING])]).catch((e: any) => {
+                if (!['FacedataError', 'AbortError'].includes(e.name))
+                  problems.push(`loadFacedata rejected with ${e.name}: ${e.message}`);
+              }),
+          ],
+          [
+            3,
+            'remove and re-add',
+            async () => {
+              el.remove();
+              if (rnd() < 0.5) await S.frames(1 + int(2));
+              host.appendChild(el);
+            },
+          ],
+          [2, 'remove (for a while)', () => el.remove()],
+          [
+            3,
+            'resize',
+            () => {
+              el.style.width = `${50 + int(400)}px`;
+              el.style.height = `${50 + int(400)}px`;
+            },
+          ],
+          [
+            2,
+            'debug toggle',
+            () => {
+              el.debug = !el.debug;
+            },
+          ],
+          [
+            1,
+            'scale mode',
+            () =>
+              rnd() < 0.5
+                ? el.setScaleMode(pick(['showAll', 'noScale']))
+                : el.setAttribute('scale-mode', pick(['showAll', 'no-scale', 'bogus'])),
+          ],
+          [1, 'position', () => el.setPosition(int(20) - 10, int(20) - 10)],
+          [1, 'restart', () => el.restart()],
+          [1, 'draw', () => el.draw()],
+          [1, 'skin', () => el.setAttribute('skin', pick(['tan', 'deep', 'nope']))],
+          [1, 'setFace', () => el.grimace.setFace(rnd() < 0.5 ? G.getDefaultFace() : el.face)],
+          [
+            1,
+            'suspend, resume',
+            async () => {
+              el.grimace.suspend();
+              await S.frames(int(3));
+              el.grimace.resume();
+            },
+          ],
+          [
+            1,
+            'emotions property',
+            () => {
+              el.emotions = randomSet(true);
+            },
+          ],
+          // A capture still in flight when the element leaves the page is dropped (an AbortError).
+          [
+            1,
+            'capture',
+            () =>
+              el.capture(pick(['svg', 'png'])).then(
+                () => {},
+                (e: any) => {
+                  if (e?.name !== 'AbortError' || el.isConnected)
+                    problems.push(`capture rejected: ${e?.name}: ${e?.message}`);
+                },
+              ),
+          ],
+          [
+            1,
+            'bounds',
+            () =>
+              rnd() < 0.5
+                ? el.setMaxBounds(50 + int(300), rnd() < 0.5 ? Infinity : 50 + int(300))
+                : el.setScale(0.2 + rnd()),
+          ],
+          [
+            2,
+            'chain from emotionset',
+            () =>
+              el.addEventListener(
+                'emotionset',
+                () => {
+                  try {
+                    el.setEmotion(randomSet(true), fade());
+                  } catch (e: any) {
+                    problems.push(`setEmotion in a listener threw ${e?.name}: ${e?.message}`);
+                  }
+                },
+                { once: true },
+              ),
+          ],
+          [6, 'wait frames', () => S.frames(1 + int(3))],
+          [1, 'wait loads', () => S.wait(20)],
+        ];
+        const total = ops.reduce((s, o) => s + o[0], 0);
+        for (let step = 0; step < STEPS && problems.length === 0; step++) {
+          let roll = rnd() * total;
+          const op = ops.find((o) => (roll -= o[0]) < 0) ?? ops[0]!;
+          log.push(op[1]);
+          if (log.length > 12) log.shift();
+          try {
+            await op[2]();
+          } catch (e: any) {
+            problems.push(`step ${step} (${op[1]}) threw ${e?.name}: ${e?.message}`);
+          }
+          if (!el.isConnected && rnd() < 0.3) host.appendChild(el);
+          if (S.escaped.length) problems.push(`step ${step} (${op[1]}): ${S.escaped.splice(0).join('; ')}`);
+          // Checkpoints: settle and compare, now and then and at the end.
+          if (step % 250 === 249 || step === STEPS - 1) {
+            if (!el.isConnected) host.appendChild(el);
+            if (!(await S.settle(el)))
+              problems.push(`step ${step}: did not settle (animating ${el.grimace.animating}, ready ${el.isReady()})`);
+            await S.wait(30);
+            await S.settle(el);
+            for (const p of S.check(el)) problems.push(`step ${step}: ${p} (last calls: ${log.join(', ')})`);
+          }
         }
-        if (!el.isConnected && rnd() < 0.3) host.appendChild(el);
-        if (S.escaped.length) problems.push(`step ${step} (${op[1]}): ${S.escaped.splice(0).join('; ')}`);
-        // Checkpoints: settle and compare, now and then and at the end.
-        if (step % 250 === 249 || step === STEPS - 1) {
-          if (!el.isConnected) host.appendChild(el);
-          if (!(await S.settle(el))) problems.push(`step ${step}: did not settle (animating ${el.grimace.animating}, ready ${el.isReady()})`);
-          await S.wait(30);
-          await S.settle(el);
-          for (const p of S.check(el)) problems.push(`step ${step}: ${p} (last calls: ${log.join(', ')})`);
-        }
-      }
-      // The oracle notices a face that is off: tamper with a drawn path.
-      const path = S.svg(el).querySelector('path[d]');
-      const d = path.getAttribute('d');
-      path.setAttribute('d', 'M0 0L1 1');
-      const noticed = S.check(el).length > 0;
-      path.setAttribute('d', d);
-      await S.frames(1);
-      return { problems, noticed, escaped: S.escaped.splice(0) };
-    }, { SEED, STEPS, MINIMAL, MISSING, BROKEN, BAD_MODEL });
+        // The oracle notices a face that is off: tamper with a drawn path.
+        const path = S.svg(el).querySelector('path[d]');
+        const d = path.getAttribute('d');
+        path.setAttribute('d', 'M0 0L1 1');
+        const noticed = S.check(el).length > 0;
+        path.setAttribute('d', d);
+        await S.frames(1);
+        return { problems, noticed, escaped: S.escaped.splice(0) };
+      },
+      { SEED, STEPS, MINIMAL, MISSING, BROKEN, BAD_MODEL },
+    );
     expect(r.problems, `seed ${SEED} (rerun with STATE_SEED=${SEED})`).toEqual([]);
     expect(r.noticed).toBe(true);
     expect(r.escaped, `seed ${SEED}`).toEqual([]);
@@ -560,7 +867,12 @@ describe('no leaks', () => {
           const gs = divs.map((d) => new G.Grimace(d, { emotions: { fear: 0.5 } }));
           gs.forEach((g: any) => g.setEmotion({ anger: 1 }, 1));
           await S.frames(2);
-          els.forEach((el, i) => { if (i % 4 === 0) { el.remove(); document.body.appendChild(el); } });
+          els.forEach((el, i) => {
+            if (i % 4 === 0) {
+              el.remove();
+              document.body.appendChild(el);
+            }
+          });
           await S.frames(1);
           els.forEach((el) => el.remove());
           gs.forEach((g: any) => g.destroy());
@@ -589,8 +901,10 @@ describe('no leaks', () => {
       cancelAnimationFrame(frame);
       clearInterval(interval);
       const noticed = {
-        frames: leaking.frames - after.frames, intervals: leaking.intervals - after.intervals,
-        observing: leaking.observing.length - after.observing.length, listeners: leaking.listeners.length - after.listeners.length,
+        frames: leaking.frames - after.frames,
+        intervals: leaking.intervals - after.intervals,
+        observing: leaking.observing.length - after.observing.length,
+        listeners: leaking.listeners.length - after.listeners.length,
         clean: JSON.stringify(S.snapshot()) === JSON.stringify(after),
       };
       return { before, after, noticed, inPage: document.querySelectorAll('grimace-face').length };
@@ -630,12 +944,19 @@ describe('text the element writes', () => {
       const doc = new DOMParser().parseFromString(svgText, 'image/svg+xml');
       await S.wait(50);
       const out = {
-        labels: el.emotionLabels, label1, label2, label3,
-        injected: document.querySelectorAll('img, [onerror]').length + [...document.scripts].filter((x) => x.text.includes('alert(2)')).length +
+        labels: el.emotionLabels,
+        label1,
+        label2,
+        label3,
+        injected:
+          document.querySelectorAll('img, [onerror]').length +
+          [...document.scripts].filter((x) => x.text.includes('alert(2)')).length +
           el.shadowRoot.querySelectorAll('img, script, foreignObject, [onerror], [onload]').length,
         xss: (window as any).__xss ?? null,
         shadowHtml: el.shadowRoot.innerHTML.includes('<img') || el.shadowRoot.innerHTML.includes('<script'),
-        capture: doc.querySelectorAll('parsererror, script, foreignObject, [onerror], [onload]').length + (/javascript|evil\.test|alert\(/.test(svgText) ? 100 : 0),
+        capture:
+          doc.querySelectorAll('parsererror, script, foreignObject, [onerror], [onload]').length +
+          (/javascript|evil\.test|alert\(/.test(svgText) ? 100 : 0),
         check: S.check(el),
       };
       el.removeAttribute('emotions');

@@ -23,7 +23,10 @@ export const REFERENCE = '../shared/reference/facedataexample.xml';
 
 /** A file-name-safe form of a case name ('fear & dread-1' → 'fear_dread-1'). */
 const safe = (s) => s.replace(/[^A-Za-z0-9.+-]+/g, '_');
-const named = (set) => Object.entries(set).map(([k, v]) => `${k}-${v}`).join('+');
+const named = (set) =>
+  Object.entries(set)
+    .map(([k, v]) => `${k}-${v}`)
+    .join('+');
 const c = (name, set, options = {}) => ({ name: safe(name), set, options });
 
 /** The built-in face: neutral, every emotion at four levels, every pair, uneven mixes, options. */
@@ -40,7 +43,8 @@ export function defaultCases() {
     { joy: 0.8, surprise: 0.3 },
     { anger: 0.6, disgust: 0.4, sadness: 0.2 },
     { fear: 0.9, sadness: 0.5, surprise: 0.25 },
-  ]) out.push(c(`mix-${named(set)}`, set));
+  ])
+    out.push(c(`mix-${named(set)}`, set));
   out.push(c('debug-neutral', {}, { debug: true }));
   out.push(c('debug-joy-1', { joy: 1 }, { debug: true }));
   out.push(c('css-sadness-0.75', { sadness: 0.75 }, { colorMode: 'css' }));
@@ -77,7 +81,9 @@ function unique(cases, where) {
  * its emotions, so reading it waits until the caller knows the file is there.
  */
 export function goldenSuites(lib, root) {
-  const suites = [{ id: 'default', dir: 'default', face: () => lib.getDefaultFace(), cases: unique(defaultCases(), 'default') }];
+  const suites = [
+    { id: 'default', dir: 'default', face: () => lib.getDefaultFace(), cases: unique(defaultCases(), 'default') },
+  ];
   for (const f of FIXTURES) {
     const face = lib.parseFacedata(sources(f.files.map((p) => join(root, 'tests/fixtures', p))));
     suites.push({ id: f.id, dir: `fixtures/${f.id}`, face: () => face, cases: unique(faceCases(face.emotions), f.id) });

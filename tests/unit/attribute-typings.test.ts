@@ -18,6 +18,9 @@ describe('the attribute table', () => {
   it('gives the observed attributes and a property for each', () => {
     const table = attributeTable(root);
     expect(GrimaceFaceElement.observedAttributes).toEqual([...table.map((a) => a.name), 'aria-label']);
-    for (const a of table) expect(Object.getOwnPropertyDescriptor(GrimaceFaceElement.prototype, a.property)?.set, a.property).toBeTypeOf('function');
+    for (const a of table)
+      expect(Object.getOwnPropertyDescriptor(GrimaceFaceElement.prototype, a.property)?.set, a.property).toBeTypeOf(
+        'function',
+      );
   });
 });

@@ -15,7 +15,8 @@ export interface BuiltInFaceFiles {
 }
 
 /** The folder a built-in face's Facedata is in. */
-export const faceDir = (name: BuiltInFaceName): string => (name === 'default' ? 'facedata' : join('facedata/faces', name));
+export const faceDir = (name: BuiltInFaceName): string =>
+  name === 'default' ? 'facedata' : join('facedata/faces', name);
 
 /**
  * The built-in faces drawn in Facedata files of their own (the default, rosa), which the

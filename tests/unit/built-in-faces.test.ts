@@ -5,7 +5,14 @@
 import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { BUILT_IN_FACES, createFace, evaluate, getBuiltInFace, getDefaultFace, NAMED_IDENTITIES } from '../../src/index.js';
+import {
+  BUILT_IN_FACES,
+  createFace,
+  evaluate,
+  getBuiltInFace,
+  getDefaultFace,
+  NAMED_IDENTITIES,
+} from '../../src/index.js';
 import type { Face, FaceDefinition } from '../../src/index.js';
 import { DRAWN_FACES, faceDir, readBuiltInFace } from './built-in-face-files.js';
 
@@ -50,7 +57,9 @@ describe('built-in faces', () => {
     for (const bad of ['nobody', '', 'Default', null, 3] as unknown[]) {
       await expect(getBuiltInFace(bad as 'default')).rejects.toThrow(TypeError);
     }
-    await expect(getBuiltInFace('nobody' as 'default')).rejects.toThrow('getBuiltInFace(name): name must be one of "default", "rosa", "ada", "kofi", "mei", "arjun", "elena", "tom"; got "nobody"');
+    await expect(getBuiltInFace('nobody' as 'default')).rejects.toThrow(
+      'getBuiltInFace(name): name must be one of "default", "rosa", "ada", "kofi", "mei", "arjun", "elena", "tom"; got "nobody"',
+    );
   });
 
   it('has faces with the same emotions, actions, expressions and theme slots, drawn differently', async () => {
@@ -62,8 +71,20 @@ describe('built-in faces', () => {
       expect(face.expressions).toEqual(first.expressions);
       expect(themeSlots(face.definition)).toEqual(themeSlots(first.definition));
       // not the first drawing recoloured: the head, eyes, brows, nose and mouth are elsewhere
-      const a = evaluate(first, {}), b = evaluate(face, {});
-      for (const id of ['head_crown', 'head_cheek', 'head_jaw', 'lid_upper', 'lid_lower', 'brow_line', 'nose_tip', 'nose_wing', 'lip_upper', 'lip_lower']) {
+      const a = evaluate(first, {}),
+        b = evaluate(face, {});
+      for (const id of [
+        'head_crown',
+        'head_cheek',
+        'head_jaw',
+        'lid_upper',
+        'lid_lower',
+        'brow_line',
+        'nose_tip',
+        'nose_wing',
+        'lip_upper',
+        'lip_lower',
+      ]) {
         expect(b.segments[id]!.points, id).not.toEqual(a.segments[id]!.points);
       }
       // and its own hair
@@ -73,7 +94,8 @@ describe('built-in faces', () => {
 
   it('are the faces their Facedata files describe', async () => {
     for (const name of DRAWN_FACES) {
-      const built = await getBuiltInFace(name), read = readBuiltInFace(name).face;
+      const built = await getBuiltInFace(name),
+        read = readBuiltInFace(name).face;
       expect(evaluate(built, { joy: 0.5, surprise: 0.25 }), name).toEqual(evaluate(read, { joy: 0.5, surprise: 0.25 }));
     }
   });

@@ -23,26 +23,38 @@ type Case = readonly [label: string, make: (n: number) => string, base: number];
 
 /** The runs of one character every text function here is tried on. */
 const RUNS = [' ', ':', '=', '%', '0', '.', 'e', '/', '#', 'a'];
-const runs = (base: number, prefix = '', suffix = ''): Case[] => RUNS.map((c) => [`${prefix}${JSON.stringify(c)}×n${suffix}`, runOf(c, prefix, suffix), base]);
+const runs = (base: number, prefix = '', suffix = ''): Case[] =>
+  RUNS.map((c) => [`${prefix}${JSON.stringify(c)}×n${suffix}`, runOf(c, prefix, suffix), base]);
 
 /** n characters of entries "e0:0.5 e1:0.5 …" (distinct names, so nothing stops early) with `sep` between. */
-const entries = (sep: string, value = '0.5') => (n: number): string => {
-  const out: string[] = [];
-  for (let i = 0, len = 0; len < n; i++) { const e = `e${i}:${value}`; out.push(e); len += e.length + sep.length; }
-  return out.join(sep);
-};
+const entries =
+  (sep: string, value = '0.5') =>
+  (n: number): string => {
+    const out: string[] = [];
+    for (let i = 0, len = 0; len < n; i++) {
+      const e = `e${i}:${value}`;
+      out.push(e);
+      len += e.length + sep.length;
+    }
+    return out.join(sep);
+  };
 
 /** The cases whose ×64 / ×8 ratio is not under the limit, described. */
 function superlinear(run: (input: string) => unknown, cases: readonly Case[]): string[] {
   const slow: string[] = [];
   for (const [label, make, base] of cases) {
     const g = growth(make, run, base);
-    if (process.env.COMPLEXITY_LOG) console.log(`${label}: ${g.times.map((t) => t.toFixed(3)).join(' / ')} ms, ratio ${g.ratio.toFixed(1)}`);
-    if (!(g.ratio < LIMIT)) slow.push(`${label}: ×8 ${g.times[1]!.toFixed(3)} ms, ×64 ${g.times[2]!.toFixed(3)} ms (ratio ${g.ratio.toFixed(1)})`);
+    if (process.env.COMPLEXITY_LOG)
+      console.log(`${label}: ${g.times.map((t) => t.toFixed(3)).join(' / ')} ms, ratio ${g.ratio.toFixed(1)}`);
+    if (!(g.ratio < LIMIT))
+      slow.push(
+        `${label}: ×8 ${g.times[1]!.toFixed(3)} ms, ×64 ${g.times[2]!.toFixed(3)} ms (ratio ${g.ratio.toFixed(1)})`,
+      );
   }
   return slow;
 }
-const expectLinear = (run: (input: string) => unknown, cases: readonly Case[]): void => expect(superlinear(run, cases)).toEqual([]);
+const expectLinear = (run: (input: string) => unknown, cases: readonly Case[]): void =>
+  expect(superlinear(run, cases)).toEqual([]);
 
 // ×64: 64,000 characters (128 KB): large enough to show quadratic work, small enough to stay in
 // the caches, whose edge otherwise makes even linear work look up to twice as slow per character.
@@ -77,7 +89,10 @@ describe('the emotion set text (parseEmotions, formatEmotions, describeEmotions)
   // A set's entries are counted, not timed: what matters is the work these functions do on the
   // set, and V8 lists the keys of an object of over about 1,000 properties in n log n.
   it('formatEmotions and describeEmotions: the work on a set grows linearly with its entries (counted through a proxy)', () => {
-    const sets: [string, (i: number) => [string, number]][] = [['many entries', (i) => [`e${i}`, 0.5]], ['many side keys at 0', (i) => [`e${i}.left`, 0]]];
+    const sets: [string, (i: number) => [string, number]][] = [
+      ['many entries', (i) => [`e${i}`, 0.5]],
+      ['many side keys at 0', (i) => [`e${i}.left`, 0]],
+    ];
     for (const f of [formatEmotions, describeEmotions]) {
       for (const [label, entry] of sets) {
         const work = (n: number): number => {
@@ -85,16 +100,20 @@ describe('the emotion set text (parseEmotions, formatEmotions, describeEmotions)
           f(proxy);
           return count();
         };
-        const at8 = work(8 * B / 8), at64 = work(64 * B / 8);
+        const at8 = work((8 * B) / 8),
+          at64 = work((64 * B) / 8);
         expect(at64 / at8, `${f.name}, ${label}: ${at8} operations at ×8, ${at64} at ×64`).toBeLessThan(LIMIT);
       }
       const longName = (n: number): string => 'a'.repeat(n);
-      expect(superlinear((name) => f({ [name]: 0.5 }), [['a long name', longName, B]]), f.name).toEqual([]);
+      expect(
+        superlinear((name) => f({ [name]: 0.5 }), [['a long name', longName, B]]),
+        f.name,
+      ).toEqual([]);
     }
   });
 });
 
-describe('the element\'s other attribute texts (parseFadeTime, parseMood, parseExaggeration)', () => {
+describe("the element's other attribute texts (parseFadeTime, parseMood, parseExaggeration)", () => {
   const numbers: Case[] = [
     ...runs(B),
     ...runs(B, '0.5'),
@@ -107,7 +126,8 @@ describe('the element\'s other attribute texts (parseFadeTime, parseMood, parseE
   ];
   it('parseFadeTime', () => expectLinear(parseFadeTime, numbers));
   it('parseExaggeration', () => expectLinear(parseExaggeration, numbers));
-  it('parseMood', () => expectLinear(parseMood, [...numbers, ['many numbers', runOf('0.5 '), B], ['many commas', runOf('0.5,'), B]]));
+  it('parseMood', () =>
+    expectLinear(parseMood, [...numbers, ['many numbers', runOf('0.5 '), B], ['many commas', runOf('0.5,'), B]]));
 });
 
 describe('URLs (resolveUrl, overlaySource, isAllowedImageUrl, hasExtension, applyUrlPrefix)', () => {
@@ -136,16 +156,21 @@ describe('URLs (resolveUrl, overlaySource, isAllowedImageUrl, hasExtension, appl
     expectLinear((u) => overlaySource(u, 'https://faces.example/f/features.xml'), all);
     expectLinear((b) => overlaySource('hair', b), urls);
   });
-  it('applyUrlPrefix (loadFacedata\'s URLs and urlPrefix)', () => {
+  it("applyUrlPrefix (loadFacedata's URLs and urlPrefix)", () => {
     expectLinear((u) => applyUrlPrefix(u, 'https://faces.example/f/'), urls);
     expectLinear((u) => applyUrlPrefix(u, 'faces/'), urls);
     expectLinear((p) => applyUrlPrefix('face.xml', p), urls);
   });
 });
 
-describe('renderSVG\'s string options (title, theme, width, height, idPrefix) and escapeXml', () => {
+describe("renderSVG's string options (title, theme, width, height, idPrefix) and escapeXml", () => {
   const face = testFace();
-  const text: Case[] = [...runs(B), ['markup', runOf('<&>"\''), B], ['controls', runOf('\u0000\u001f\ud800'), B], ['pairs', runOf('\u{1F600}'), B]];
+  const text: Case[] = [
+    ...runs(B),
+    ['markup', runOf('<&>"\''), B],
+    ['controls', runOf('\u0000\u001f\ud800'), B],
+    ['pairs', runOf('\u{1F600}'), B],
+  ];
   it('escapeXml and the title', () => {
     expectLinear(escapeXml, text);
     expectLinear((title) => renderSVG(face, {}, { title }), text);
@@ -155,15 +180,24 @@ describe('renderSVG\'s string options (title, theme, width, height, idPrefix) an
     expectLinear((v) => renderSVG(face, {}, { theme: { skin: v, hair: v }, onWarning: () => {} }), runs(B, 'rgb('));
     // Many entries: counted through a proxy, as the emotion sets above are.
     const work = (n: number): number => {
-      const { proxy, count } = counted(Object.fromEntries(Array.from({ length: n }, (_, i) => [`slot-${i}`, i % 2 ? 'red' : `rgb(${i}, 0, 0`])));
+      const { proxy, count } = counted(
+        Object.fromEntries(Array.from({ length: n }, (_, i) => [`slot-${i}`, i % 2 ? 'red' : `rgb(${i}, 0, 0`])),
+      );
       renderSVG(face, {}, { theme: proxy, onWarning: () => {} });
       return count();
     };
-    const at8 = work(8 * B / 16), at64 = work(64 * B / 16);
+    const at8 = work((8 * B) / 16),
+      at64 = work((64 * B) / 16);
     expect(at64 / at8, `many theme entries: ${at8} operations at ×8, ${at64} at ×64`).toBeLessThan(LIMIT);
   });
   it('width, height and idPrefix (refused, or written as they are)', () => {
-    const cases: Case[] = [...runs(B), ['"0"×n, "px"', runOf('0', '', 'px'), B], ['a long length', runOf('1', '', 'px'), B], ['a long fraction', runOf('5', '1.', 'x'), B], ['a long prefix, then a bad character', runOf('a', '', ' '), B]];
+    const cases: Case[] = [
+      ...runs(B),
+      ['"0"×n, "px"', runOf('0', '', 'px'), B],
+      ['a long length', runOf('1', '', 'px'), B],
+      ['a long fraction', runOf('5', '1.', 'x'), B],
+      ['a long prefix, then a bad character', runOf('a', '', ' '), B],
+    ];
     expectLinear((width) => renderSVG(face, {}, { width }), cases);
     expectLinear((height) => renderSVG(face, {}, { height }), cases);
     expectLinear((idPrefix) => renderSVG(face, {}, { idPrefix }), cases);
@@ -173,7 +207,15 @@ describe('renderSVG\'s string options (title, theme, width, height, idPrefix) an
 describe('names in an emotion set (evaluate, emotionValues: an unknown name is an error)', () => {
   const face = testFace();
   it('long names', () => {
-    expectLinear((name) => emotionValues(face, { [name]: 1 }), [...runs(B), ...runs(B, 'joy'), ['".left"×n', runOf('.left'), B], ['a long name.left', runOf('a', '', '.left'), B]]);
+    expectLinear(
+      (name) => emotionValues(face, { [name]: 1 }),
+      [
+        ...runs(B),
+        ...runs(B, 'joy'),
+        ['".left"×n', runOf('.left'), B],
+        ['a long name.left', runOf('a', '', '.left'), B],
+      ],
+    );
     // Not "many names": the check stops at the first unknown one, and a set can hold only a few
     // known ones, so what a set of many names costs is Object.keys (V8's, n log n for objects of
     // over about 1,000 properties).
@@ -183,29 +225,40 @@ describe('names in an emotion set (evaluate, emotionValues: an unknown name is a
 
 describe('Facedata text (parseFacedata)', () => {
   const doc = (inner: string): string => `<facedata>${inner}</facedata>`;
-  const group = (i: number, x = '0', attrs = '') => `<musclegroup id="g${i}" color="0x0" width="1" alpha="1" visible="false"${attrs}><muscle id="m${i}"><spline type="line"><point x="${x}" y="0"/><point x="1" y="0"/></spline></muscle></musclegroup>`;
-  const groups = (x: string) => (n: number): string => doc(Array.from({ length: Math.ceil(n / 200) }, (_, i) => group(i, x)).join(''));
+  const group = (i: number, x = '0', attrs = '') =>
+    `<musclegroup id="g${i}" color="0x0" width="1" alpha="1" visible="false"${attrs}><muscle id="m${i}"><spline type="line"><point x="${x}" y="0"/><point x="1" y="0"/></spline></muscle></musclegroup>`;
+  const groups =
+    (x: string) =>
+    (n: number): string =>
+      doc(Array.from({ length: Math.ceil(n / 200) }, (_, i) => group(i, x)).join(''));
   it('runs, unclosed constructs, many elements and attributes, long values', () => {
-    expectLinear((xml) => parseFacedata([xml]), [
-      ...runs(B, '<facedata>', '</facedata>'),
-      ...runs(B, '<facedata><!--'), // an unclosed comment
-      ...runs(B, '<facedata><![CDATA['), // an unclosed CDATA section
-      ...runs(B, '<facedata '), // an unclosed start tag
-      ...runs(B, '<facedata a="'), // an unclosed attribute value
-      ['"<"×n', runOf('<', '<facedata>'), B],
-      ['"&"×n', runOf('&', '<facedata>'), B],
-      ['"&#"×n', runOf('&#', '<facedata>'), B],
-      ['"<!"×n', runOf('<!', '<facedata>'), B],
-      ['"<?"×n', runOf('<?', '<facedata>'), B],
-      ['"<a>"×n (unclosed elements, within the depth limit at once)', runOf('<a>', '<facedata>'), B],
-      ['a long DOCTYPE', runOf('a', '<!DOCTYPE facedata [', ']><facedata/>'), B],
-      // Within the reader's limits at ×64 (50,000 elements, 100 attributes, 10,000 characters a value), so it reads them all.
-      ['many empty elements', (n) => doc('<x/>'.repeat(Math.ceil(n / 8))), B],
-      ['many elements of 90 attributes', (n) => doc(`<x${Array.from({ length: 90 }, (_, i) => ` a${i}="v"`).join('')}/>`.repeat(Math.ceil(n / 1000))), B],
-      ['a long attribute value', (n) => doc(group(0, '0', ` label="${'l'.repeat(n / 16)}"`)), B],
-      ['a long expression set', (n) => doc(`<expression id="x" set="${entries(',')(n / 16)}"/>`), B],
-      ['many muscle groups', groups('0'), B],
-      ['many bad numbers', groups('1e'), B],
-    ]);
+    expectLinear(
+      (xml) => parseFacedata([xml]),
+      [
+        ...runs(B, '<facedata>', '</facedata>'),
+        ...runs(B, '<facedata><!--'), // an unclosed comment
+        ...runs(B, '<facedata><![CDATA['), // an unclosed CDATA section
+        ...runs(B, '<facedata '), // an unclosed start tag
+        ...runs(B, '<facedata a="'), // an unclosed attribute value
+        ['"<"×n', runOf('<', '<facedata>'), B],
+        ['"&"×n', runOf('&', '<facedata>'), B],
+        ['"&#"×n', runOf('&#', '<facedata>'), B],
+        ['"<!"×n', runOf('<!', '<facedata>'), B],
+        ['"<?"×n', runOf('<?', '<facedata>'), B],
+        ['"<a>"×n (unclosed elements, within the depth limit at once)', runOf('<a>', '<facedata>'), B],
+        ['a long DOCTYPE', runOf('a', '<!DOCTYPE facedata [', ']><facedata/>'), B],
+        // Within the reader's limits at ×64 (50,000 elements, 100 attributes, 10,000 characters a value), so it reads them all.
+        ['many empty elements', (n) => doc('<x/>'.repeat(Math.ceil(n / 8))), B],
+        [
+          'many elements of 90 attributes',
+          (n) => doc(`<x${Array.from({ length: 90 }, (_, i) => ` a${i}="v"`).join('')}/>`.repeat(Math.ceil(n / 1000))),
+          B,
+        ],
+        ['a long attribute value', (n) => doc(group(0, '0', ` label="${'l'.repeat(n / 16)}"`)), B],
+        ['a long expression set', (n) => doc(`<expression id="x" set="${entries(',')(n / 16)}"/>`), B],
+        ['many muscle groups', groups('0'), B],
+        ['many bad numbers', groups('1e'), B],
+      ],
+    );
   });
 });

@@ -40,7 +40,10 @@ function cpuMs(): number {
  * ×64, so that both run with the heap that ×64 grew (a first collection of the old generation
  * would otherwise fall between them and count as growth).
  */
-function measure(make: (k: number) => string, run: (input: string) => void): { times: Map<number, number>; overAt?: number; overMs?: number } {
+function measure(
+  make: (k: number) => string,
+  run: (input: string) => void,
+): { times: Map<number, number>; overAt?: number; overMs?: number } {
   const times = new Map<number, number>();
   for (const k of [...SCALES, 8]) {
     const input = make(k);
@@ -60,7 +63,8 @@ function measure(make: (k: number) => string, run: (input: string) => void): { t
 function expectLinear(make: (k: number) => string, run: (input: string) => void): void {
   const { times, overAt, overMs } = measure(make, run);
   const shown = [...times].map(([k, ms]) => `×${k} ${ms.toFixed(2)} ms`).join(', ');
-  if (process.env.COMPLEXITY_LOG) console.log(`${expect.getState().currentTestName}: ${shown}; ratio ${(times.get(64)! / times.get(8)!).toFixed(1)}`);
+  if (process.env.COMPLEXITY_LOG)
+    console.log(`${expect.getState().currentTestName}: ${shown}; ratio ${(times.get(64)! / times.get(8)!).toFixed(1)}`);
   expect(overAt, `one run at ×${overAt} took ${overMs?.toFixed(0)} ms of CPU time (${shown})`).toBeUndefined();
   const ratio = times.get(64)! / Math.max(times.get(8)!, 0.01);
   expect(ratio, `×64 / ×8 = ${ratio.toFixed(1)} (${shown})`).toBeLessThan(MAX_RATIO);
@@ -116,16 +120,45 @@ const HOSTILE: readonly Shape[] = [
 // Files that pass the scan, so that the tree and the reader do all their work.
 const WELL_FORMED: readonly Shape[] = [
   ['many elements', (k) => '<facedata>' + rep('<feature/>', 700 * k) + '</facedata>'],
-  ['nesting at the limit, wide', (k) => '<facedata>' + rep('<a>', 30) + rep('<b/>', 700 * k) + rep('</a>', 30) + '</facedata>'],
-  ['many attributes on many elements', (k) => `<facedata>${rep(`<feature${Array.from({ length: 100 }, (_, i) => ` a${i}="${i}"`).join('')}/>`, 7 * k)}</facedata>`],
-  ['long attribute values', (k) => `<facedata>${rep(`<emotion id="e" label="${'x'.repeat(9_999)}"/>`, 2 * k)}</facedata>`],
-  ['references in attribute values', (k) => `<facedata>${rep(`<emotion id="e" label="${'&amp;&#65;&#x42;'.repeat(600)}"/>`, 2 * k)}</facedata>`],
+  [
+    'nesting at the limit, wide',
+    (k) => '<facedata>' + rep('<a>', 30) + rep('<b/>', 700 * k) + rep('</a>', 30) + '</facedata>',
+  ],
+  [
+    'many attributes on many elements',
+    (k) =>
+      `<facedata>${rep(`<feature${Array.from({ length: 100 }, (_, i) => ` a${i}="${i}"`).join('')}/>`, 7 * k)}</facedata>`,
+  ],
+  [
+    'long attribute values',
+    (k) => `<facedata>${rep(`<emotion id="e" label="${'x'.repeat(9_999)}"/>`, 2 * k)}</facedata>`,
+  ],
+  [
+    'references in attribute values',
+    (k) => `<facedata>${rep(`<emotion id="e" label="${'&amp;&#65;&#x42;'.repeat(600)}"/>`, 2 * k)}</facedata>`,
+  ],
   ['comments and PIs', (k) => `<facedata>${rep('<!-- a - b --><?pi x?>', 1_000 * k)}</facedata>`],
-  ['many undefined muscles', (k) => `<facedata><feature><segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>${rep('<addmuscle group="g" muscle="m" weight="1"/>', 200 * k)}</segment></feature></facedata>`],
-  ['many dangling point refs', (k) => `<facedata><feature>${rep('<segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point ref="p"/><point x="q" y="0"/></spline></segment>', 50 * k)}</feature></facedata>`],
+  [
+    'many undefined muscles',
+    (k) =>
+      `<facedata><feature><segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>${rep('<addmuscle group="g" muscle="m" weight="1"/>', 200 * k)}</segment></feature></facedata>`,
+  ],
+  [
+    'many dangling point refs',
+    (k) =>
+      `<facedata><feature>${rep('<segment id="s" color="0x0" width="1" alpha="1"><spline type="line"><point ref="p"/><point x="q" y="0"/></spline></segment>', 50 * k)}</feature></facedata>`,
+  ],
   ['long ids, all the same', (k) => `<facedata>${rep(`<emotion id="${'e'.repeat(5_000)}"/>`, 2 * k)}</facedata>`],
-  ['many morph moves to nowhere', (k) => `<facedata><morph id="m">${rep('<move segment="s" node="0" dx="1"/><move muscle="x" dx="1"/><move fill="f" grow="1"/><tension muscle="y" value="1"/>', 60 * k)}</morph></facedata>`],
-  ['many default styles of one kind, all the same id', (k) => `<facedata>${rep('<style kind="hair" id="h" default="true"><overlay id="o" url="a.svg"/></style>', 100 * k)}</facedata>`],
+  [
+    'many morph moves to nowhere',
+    (k) =>
+      `<facedata><morph id="m">${rep('<move segment="s" node="0" dx="1"/><move muscle="x" dx="1"/><move fill="f" grow="1"/><tension muscle="y" value="1"/>', 60 * k)}</morph></facedata>`,
+  ],
+  [
+    'many default styles of one kind, all the same id',
+    (k) =>
+      `<facedata>${rep('<style kind="hair" id="h" default="true"><overlay id="o" url="a.svg"/></style>', 100 * k)}</facedata>`,
+  ],
 ];
 
 describe('the well-formed shapes', () => {
@@ -139,16 +172,19 @@ describe('the XML scan (parseXml) is linear', () => {
 });
 
 describe('readFacedata as a whole is linear', () => {
-  for (const [name, make] of [...HOSTILE.filter((_, i) => i % 3 === 0), ...WELL_FORMED]) it(name, TIMED, () => expectLinear(make, readStage));
+  for (const [name, make] of [...HOSTILE.filter((_, i) => i % 3 === 0), ...WELL_FORMED])
+    it(name, TIMED, () => expectLinear(make, readStage));
 });
 
 describe('attribute value parsing is linear', () => {
   // Values are at most LIMITS.attributeLength (10,000) characters: ×64 of 150. Each is parsed
   // many times over, so that a run lasts long enough to time.
   const TIMES = 1000;
-  const many = (f: (text: string) => unknown) => (input: string): void => {
-    for (let i = 0; i < TIMES; i++) f(input);
-  };
+  const many =
+    (f: (text: string) => unknown) =>
+    (input: string): void => {
+      for (let i = 0; i < TIMES; i++) f(input);
+    };
   const VALUES: readonly [string, (k: number) => string, (text: string) => unknown][] = [
     ['digits', (k) => rep('1', 150 * k), parseNumber],
     ['digits, then a letter', (k) => rep('1', 150 * k) + 'x', parseNumber],

@@ -5,7 +5,15 @@ import type { FeatureDef } from '../../src/facedata/types.js';
 import { face, lineMuscles, linear, loc, pts, segment } from './helpers/define.js';
 
 const feature = (parts: Partial<FeatureDef>): FeatureDef => ({
-  stroked: true, filled: false, mirrored: false, static: false, zindex: 0, segments: [], fills: [], loc, ...parts,
+  stroked: true,
+  filled: false,
+  mirrored: false,
+  static: false,
+  zindex: 0,
+  segments: [],
+  fills: [],
+  loc,
+  ...parts,
 });
 
 // Muscle "up" moves straight up by 10 over its range; "right" moves right by 20, resting at 0.5.
@@ -15,8 +23,18 @@ describe('tensions', () => {
   const def = face({
     muscleGroups: [muscles],
     emotions: [
-      { id: 'e1', label: 'joy', loc, influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }] },
-      { id: 'e2', label: 'fear', loc, influences: [{ group: 'g', muscle: 'up', priority: 3, mapping: linear(0, -1), loc }] },
+      {
+        id: 'e1',
+        label: 'joy',
+        loc,
+        influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }],
+      },
+      {
+        id: 'e2',
+        label: 'fear',
+        loc,
+        influences: [{ group: 'g', muscle: 'up', priority: 3, mapping: linear(0, -1), loc }],
+      },
     ],
   });
   const f = compileFace(def);
@@ -59,28 +77,50 @@ describe('tensions', () => {
 describe('nodes', () => {
   const def = face({
     muscleGroups: [muscles],
-    emotions: [{ id: 'e', label: 'joy', loc, influences: [
-      { group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc },
-      { group: 'g', muscle: 'right', priority: 1, mapping: linear(0, 0.5), loc }, // 0.5 + 0.5 = 1 at joy 1
-    ] }],
-    features: [feature({ segments: [
-      // Node "shared" is the end of a and the start of b: one node.
-      segment('a', 'line', pts([0, 0], [10, 0, 'shared']), { muscles: [
-        { group: 'g', muscle: 'up', node: 1, weight: 0.5 },
-        { group: 'g', muscle: 'up', node: 1, weight: 2 }, // replaces 0.5
-      ] }),
-      segment('b', 'quadraticbezier', pts([10, 0, 'shared'], [15, 5], [20, 0]), { muscles: [
-        { group: 'g', muscle: 'right', node: 2, weight: 1 },
-        { group: 'g', muscle: 'up', weight: 1 }, // no nodenum: every node
-      ] }),
-    ] })],
+    emotions: [
+      {
+        id: 'e',
+        label: 'joy',
+        loc,
+        influences: [
+          { group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc },
+          { group: 'g', muscle: 'right', priority: 1, mapping: linear(0, 0.5), loc }, // 0.5 + 0.5 = 1 at joy 1
+        ],
+      },
+    ],
+    features: [
+      feature({
+        segments: [
+          // Node "shared" is the end of a and the start of b: one node.
+          segment('a', 'line', pts([0, 0], [10, 0, 'shared']), {
+            muscles: [
+              { group: 'g', muscle: 'up', node: 1, weight: 0.5 },
+              { group: 'g', muscle: 'up', node: 1, weight: 2 }, // replaces 0.5
+            ],
+          }),
+          segment('b', 'quadraticbezier', pts([10, 0, 'shared'], [15, 5], [20, 0]), {
+            muscles: [
+              { group: 'g', muscle: 'right', node: 2, weight: 1 },
+              { group: 'g', muscle: 'up', weight: 1 }, // no nodenum: every node
+            ],
+          }),
+        ],
+      }),
+    ],
   });
   const f = compileFace(def);
 
   it('start where the file puts them', () => {
     const g = evaluate(f, {});
-    expect(g.segments.a!.points).toEqual([[0, 0], [10, 0]]);
-    expect(g.segments.b!.points).toEqual([[10, 0], [15, 5], [20, 0]]);
+    expect(g.segments.a!.points).toEqual([
+      [0, 0],
+      [10, 0],
+    ]);
+    expect(g.segments.b!.points).toEqual([
+      [10, 0],
+      [15, 5],
+      [20, 0],
+    ]);
   });
 
   it('move by Σ w·(M(tension) − M(initTension)), shared by every segment naming them', () => {
@@ -106,11 +146,24 @@ describe('nodes', () => {
 describe('joiners', () => {
   const def = face({
     muscleGroups: [muscles],
-    emotions: [{ id: 'e', label: 'joy', loc, influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }] }],
-    features: [feature({ segments: [
-      // A = (−3, 0), R0 = (0, 0), R3 = (6, 8), B = (6, 11)
-      segment('j', 'joiner', pts([-3, 0], [0, 0], [6, 8], [6, 11]), { muscles: [{ group: 'g', muscle: 'up', node: 5, weight: 1 }] }),
-    ] })],
+    emotions: [
+      {
+        id: 'e',
+        label: 'joy',
+        loc,
+        influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }],
+      },
+    ],
+    features: [
+      feature({
+        segments: [
+          // A = (−3, 0), R0 = (0, 0), R3 = (6, 8), B = (6, 11)
+          segment('j', 'joiner', pts([-3, 0], [0, 0], [6, 8], [6, 11]), {
+            muscles: [{ group: 'g', muscle: 'up', node: 5, weight: 1 }],
+          }),
+        ],
+      }),
+    ],
   });
   const f = compileFace(def);
 
@@ -136,21 +189,45 @@ describe('opacity and fills', () => {
   const def = face({
     muscleGroups: [muscles],
     emotions: [
-      { id: 'e', label: 'joy', loc, influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }] },
-      { id: 'g', label: 'glance', loc, influences: [{ group: 'g', muscle: 'right', priority: 1, mapping: linear(0, 1), loc }] },
+      {
+        id: 'e',
+        label: 'joy',
+        loc,
+        influences: [{ group: 'g', muscle: 'up', priority: 1, mapping: linear(0, 1), loc }],
+      },
+      {
+        id: 'g',
+        label: 'glance',
+        loc,
+        influences: [{ group: 'g', muscle: 'right', priority: 1, mapping: linear(0, 1), loc }],
+      },
     ],
-    features: [feature({
-      segments: [
-        segment('wrinkle', 'line', pts([0, 0], [1, 0]), { alphaMapping: { group: 'g', muscle: 'up', mapping: linear(-0.5, 1.5) } }),
-        segment('plain', 'line', pts([0, 0], [1, 0]), { alpha: 0.25 }),
-        segment('brushed', 'line', pts([0, 0], [1, 0]), { alpha: 0.25, brush: { startWidth: 1, maxWidth: 2, endWidth: 1, color: { rgb: 0 }, alpha: 0.75 } }),
-      ],
-      fills: [
-        { commands: [], muscles: [{ group: 'g', muscle: 'up', weight: 0.5 }], loc },
-        { commands: [], muscles: [], loc },
-        { commands: [], muscles: [{ group: 'g', muscle: 'up', weight: 0.5 }, { group: 'g', muscle: 'right', weight: 0.5 }], loc },
-      ],
-    })],
+    features: [
+      feature({
+        segments: [
+          segment('wrinkle', 'line', pts([0, 0], [1, 0]), {
+            alphaMapping: { group: 'g', muscle: 'up', mapping: linear(-0.5, 1.5) },
+          }),
+          segment('plain', 'line', pts([0, 0], [1, 0]), { alpha: 0.25 }),
+          segment('brushed', 'line', pts([0, 0], [1, 0]), {
+            alpha: 0.25,
+            brush: { startWidth: 1, maxWidth: 2, endWidth: 1, color: { rgb: 0 }, alpha: 0.75 },
+          }),
+        ],
+        fills: [
+          { commands: [], muscles: [{ group: 'g', muscle: 'up', weight: 0.5 }], loc },
+          { commands: [], muscles: [], loc },
+          {
+            commands: [],
+            muscles: [
+              { group: 'g', muscle: 'up', weight: 0.5 },
+              { group: 'g', muscle: 'right', weight: 0.5 },
+            ],
+            loc,
+          },
+        ],
+      }),
+    ],
   });
   const f = compileFace(def);
 

@@ -21,7 +21,8 @@ describe('hasGaze', () => {
   it('is true for the built-in face and false for a face without the four actions', () => {
     expect(GAZE_ACTIONS.every((a) => getDefaultFace().actions.includes(a))).toBe(true);
     expect(hasGaze(getDefaultFace())).toBe(true);
-    const xml = '<facedata><musclegroup id="g" color="0x0" width="1" alpha="1" visible="false"/><action id="AU61"/></facedata>';
+    const xml =
+      '<facedata><musclegroup id="g" color="0x0" width="1" alpha="1" visible="false"/><action id="AU61"/></facedata>';
     expect(hasGaze(parseFacedata([xml]))).toBe(false);
   });
 });

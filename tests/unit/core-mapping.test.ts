@@ -35,7 +35,11 @@ describe('gauss mapping', () => {
 describe('polynomial mapping', () => {
   it('sums a_k (x − x0)^k', () => {
     // 1 + 2(x−0.5) + 3(x−0.5)² at x = 1: 1 + 1 + 0.75
-    const terms = [{ exponent: 0, value: 1 }, { exponent: 1, value: 2 }, { exponent: 2, value: 3 }];
+    const terms = [
+      { exponent: 0, value: 1 },
+      { exponent: 1, value: 2 },
+      { exponent: 2, value: 3 },
+    ];
     expect(polynomial(1, 0.5, terms)).toBeCloseTo(2.75, 12);
     expect(polynomial(0.5, 0.5, terms)).toBeCloseTo(1, 12);
   });
@@ -47,11 +51,29 @@ describe('polynomial mapping', () => {
 describe('evaluateMapping', () => {
   it('dispatches on type', () => {
     expect(evaluateMapping({ type: 'sine', x0: 0, x1: 1, y0: 0, y1: 1 }, 0.5)).toBeCloseTo(0.5, 12);
-    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 0.5 }] }, 0.8)).toBeCloseTo(0.4, 12);
-    expect(evaluateMapping({ type: 'gauss', mean: 0, variance: 1, value: 1 }, 0)).toBeCloseTo(1 / Math.sqrt(2 * Math.PI), 12);
+    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 0.5 }] }, 0.8)).toBeCloseTo(
+      0.4,
+      12,
+    );
+    expect(evaluateMapping({ type: 'gauss', mean: 0, variance: 1, value: 1 }, 0)).toBeCloseTo(
+      1 / Math.sqrt(2 * Math.PI),
+      12,
+    );
   });
   it('bounds its output so that geometry stays finite', () => {
-    expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: 1, value: 1e308 }, { exponent: 0, value: 1e308 }] }, 1)).toBe(MAX_OUTPUT);
+    expect(
+      evaluateMapping(
+        {
+          type: 'polynomial',
+          x0: 0,
+          terms: [
+            { exponent: 1, value: 1e308 },
+            { exponent: 0, value: 1e308 },
+          ],
+        },
+        1,
+      ),
+    ).toBe(MAX_OUTPUT);
     expect(evaluateMapping({ type: 'polynomial', x0: 0, terms: [{ exponent: -1, value: -1 }] }, 0)).toBe(-MAX_OUTPUT);
     expect(evaluateMapping({ type: 'gauss', mean: 0.5, variance: 1e-300, value: 1 }, 0.5)).toBe(MAX_OUTPUT);
     // 0 · ∞ is NaN: no tension at all rather than NaN

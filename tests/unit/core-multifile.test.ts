@@ -62,7 +62,12 @@ describe('a face spanning three files', () => {
     const g = evaluate(face, {});
     expect(g.muscles.lid!.tension).toBe(0.25);
     expect(g.muscles.lid!.point).toEqual([0, -10]);
-    expect(g.segments.upper!.points).toEqual([[30, 0], [25, -10], [5, -10], [0, 0]]);
+    expect(g.segments.upper!.points).toEqual([
+      [30, 0],
+      [25, -10],
+      [5, -10],
+      [0, 0],
+    ]);
     expect(g.segments.lower!.points[0]).toEqual([0, 0]);
   });
 

@@ -12,7 +12,8 @@ const reflect = (p: readonly Vec2[]): Vec2[] => p.map(([x, y]) => [-x, y]);
 /** The half drawn on the face's left (x > 0) and on its right (x < 0), whatever the shape. */
 const leftHalf = (g: Geometry, id: string): Vec2[] => g.segments[id]!.mirror?.points ?? reflect(g.segments[id]!.points);
 const rightHalf = (g: Geometry, id: string): Vec2[] => g.segments[id]!.points;
-const moved = (a: readonly Vec2[], b: readonly Vec2[]): number[] => a.flatMap((p, i) => (Math.hypot(p[0] - b[i]![0], p[1] - b[i]![1]) > 1e-9 ? [i] : []));
+const moved = (a: readonly Vec2[], b: readonly Vec2[]): number[] =>
+  a.flatMap((p, i) => (Math.hypot(p[0] - b[i]![0], p[1] - b[i]![1]) > 1e-9 ? [i] : []));
 
 describe('channels', () => {
   it('lists emotions, actions and expressions', () => {
@@ -38,7 +39,7 @@ describe('sides', () => {
     expect(evaluateFrame(face, { AU12: 1 }).symmetric).toBe(true);
   });
 
-  it('.left moves only the face\'s left half (x > 0), .right only its right', () => {
+  it(".left moves only the face's left half (x > 0), .right only its right", () => {
     const l = evaluate(face, { 'AU12.left': 1 });
     expect(rightHalf(l, 'lip')).toEqual(rightHalf(NEUTRAL, 'lip'));
     expect(moved(leftHalf(l, 'lip'), leftHalf(NEUTRAL, 'lip'))).toEqual([2, 3]);
@@ -64,7 +65,9 @@ describe('sides', () => {
 
   it('a side key overrides the plain name on its side', () => {
     expect(evaluate(face, { AU12: 1, 'AU12.left': 0 })).toEqual(evaluate(face, { 'AU12.right': 1 }));
-    expect(evaluate(face, { 'AU12.right': 0.2, AU12: 1 })).toEqual(evaluate(face, { 'AU12.left': 1, 'AU12.right': 0.2 }));
+    expect(evaluate(face, { 'AU12.right': 0.2, AU12: 1 })).toEqual(
+      evaluate(face, { 'AU12.left': 1, 'AU12.right': 0.2 }),
+    );
   });
 
   it('a node on the midline moves by the mean of both sides', () => {
@@ -75,8 +78,9 @@ describe('sides', () => {
     expect(leftHalf(evaluate(face, { 'AU26.left': 1 }), 'lip')[0]).toEqual([-half[0], half[1]]);
   });
 
-  it('a feature drawn once takes each node\'s side from where it rests', () => {
-    const chin = (set: Record<string, number>) => moved(evaluate(face, set).segments.chin!.points, NEUTRAL.segments.chin!.points);
+  it("a feature drawn once takes each node's side from where it rests", () => {
+    const chin = (set: Record<string, number>) =>
+      moved(evaluate(face, set).segments.chin!.points, NEUTRAL.segments.chin!.points);
     expect(chin({ 'AU12.left': 1 })).toEqual([1]); // the node at x = 10
     expect(chin({ 'AU12.right': 1 })).toEqual([0]);
     expect(chin({ AU12: 1 })).toEqual([0, 1]);
@@ -93,9 +97,13 @@ describe('sides', () => {
     expect(g.segments.wrinkle!.mirror!.opacity).toBe(1);
     const svg = renderSVG(face, { 'AU1.left': 0.5 });
     expect(svg.match(/data-segment="wrinkle"/g)).toHaveLength(1);
-    expect(svg).toMatch(/<path [^>]*data-segment="wrinkle"[^>]*data-half="mirror" d="M28 -40L12 -40" opacity="0\.5"\/>/);
+    expect(svg).toMatch(
+      /<path [^>]*data-segment="wrinkle"[^>]*data-half="mirror" d="M28 -40L12 -40" opacity="0\.5"\/>/,
+    );
     // and the symmetric drawing keeps both halves in one path
-    expect(renderSVG(face, { AU1: 0.5 })).toMatch(/data-segment="wrinkle"[^>]* d="M-28 -40L-12 -40M28 -40L12 -40" opacity="0\.5"/);
+    expect(renderSVG(face, { AU1: 0.5 })).toMatch(
+      /data-segment="wrinkle"[^>]* d="M-28 -40L-12 -40M28 -40L12 -40" opacity="0\.5"/,
+    );
     expect(renderSVG(face, { AU1: 0.5 })).not.toMatch(/data-half/);
   });
 
@@ -115,16 +123,23 @@ describe('expressions', () => {
     expect(evaluate(face, { doubt: 1 })).toEqual(evaluate(face, { 'AU1.left': 1, AU12: 0.3 }));
   });
   it('shares a channel with another expression by the larger value; names given override it', () => {
-    expect(evaluate(face, { smirk: 1, doubt: 1 })).toEqual(evaluate(face, { 'AU1.left': 1, 'AU12.left': 0.8, 'AU12.right': 0.3 }));
+    expect(evaluate(face, { smirk: 1, doubt: 1 })).toEqual(
+      evaluate(face, { 'AU1.left': 1, 'AU12.left': 0.8, 'AU12.right': 0.3 }),
+    );
     expect(evaluate(face, { smirk: 1, AU12: 0.1 })).toEqual(evaluate(face, { AU12: 0.1 }));
-    expect(evaluate(face, { smirk: 1, 'AU12.right': 0.5 })).toEqual(evaluate(face, { 'AU12.left': 0.8, 'AU12.right': 0.5 }));
+    expect(evaluate(face, { smirk: 1, 'AU12.right': 0.5 })).toEqual(
+      evaluate(face, { 'AU12.left': 0.8, 'AU12.right': 0.5 }),
+    );
   });
 });
 
 describe('what the face refuses', () => {
   it('names it does not know, sides of expressions, and sets that are not plain objects', () => {
     const cases: [unknown, RegExp][] = [
-      [{ AU99: 1 }, /Unknown emotion "AU99"\. This face knows: emotions joy, contempt; actions AU12, AU26, AU1, gaze_right; expressions smirk, doubt/],
+      [
+        { AU99: 1 },
+        /Unknown emotion "AU99"\. This face knows: emotions joy, contempt; actions AU12, AU26, AU1, gaze_right; expressions smirk, doubt/,
+      ],
       [{ 'AU12.up': 1 }, /Unknown emotion "AU12\.up"/],
       [{ 'smirk.left': 1 }, /"smirk\.left": an expression has no sides/],
       [{ 'AU12.left': NaN }, /"AU12\.left" needs a finite number/],
@@ -132,7 +147,8 @@ describe('what the face refuses', () => {
       [new Date(0), /got a Date/],
       [/joy/, /got a RegExp/],
     ];
-    for (const [set, message] of cases) expect(() => evaluate(face, set as Record<string, number>), String(set)).toThrow(message);
+    for (const [set, message] of cases)
+      expect(() => evaluate(face, set as Record<string, number>), String(set)).toThrow(message);
   });
 });
 
@@ -143,7 +159,7 @@ describe('exaggeration', () => {
     expect(renderSVG(face, set, { exaggeration: 1 })).toBe(renderSVG(face, set));
     expect(evaluate(face, set, { exaggeration: 0 })).toEqual(NEUTRAL);
   });
-  it('scales each tension\'s offset from rest, within the muscle\'s range', () => {
+  it("scales each tension's offset from rest, within the muscle's range", () => {
     expect(evaluate(face, { AU12: 0.3 }, { exaggeration: 1.5 }).muscles.corner!.tension).toBeCloseTo(0.45, 12);
     expect(evaluate(face, { AU12: 0.8 }, { exaggeration: 2 }).muscles.corner!.tension).toBe(1);
     // linear muscle: node displacement scales the same way
@@ -158,7 +174,9 @@ describe('exaggeration', () => {
       prev = p;
     }
     for (const k of [-0.1, 2.01, NaN, Infinity, '1.5']) {
-      expect(() => evaluate(face, { joy: 1 }, { exaggeration: k as number })).toThrow(/exaggeration must be a number from 0 to 2/);
+      expect(() => evaluate(face, { joy: 1 }, { exaggeration: k as number })).toThrow(
+        /exaggeration must be a number from 0 to 2/,
+      );
     }
   });
 });
@@ -173,11 +191,15 @@ describe('reading actions, expressions and sides', () => {
     }
     return [];
   };
-  const group = '<musclegroup id="g" color="0x0" width="1" alpha="1" visible="false"><muscle id="m"><spline type="line"><point x="0" y="0"/><point x="0" y="1"/></spline></muscle></musclegroup>';
-  const influence = (attrs = '') => `<addinfluence group="g" muscle="m"${attrs}><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence>`;
+  const group =
+    '<musclegroup id="g" color="0x0" width="1" alpha="1" visible="false"><muscle id="m"><spline type="line"><point x="0" y="0"/><point x="0" y="1"/></spline></muscle></musclegroup>';
+  const influence = (attrs = '') =>
+    `<addinfluence group="g" muscle="m"${attrs}><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></addinfluence>`;
 
   it('reads them', () => {
-    expect(problems(`${group}<action id="AU1">${influence(' side="left"')}</action><expression id="x" set="AU1.right:1"/>`)).toEqual([]);
+    expect(
+      problems(`${group}<action id="AU1">${influence(' side="left"')}</action><expression id="x" set="AU1.right:1"/>`),
+    ).toEqual([]);
   });
   it('locates each mistake', () => {
     expect(problems(`${group}<action id="AU1">${influence(' side="up"')}</action>`)).toEqual([
@@ -190,7 +212,9 @@ describe('reading actions, expressions and sides', () => {
       expect.stringMatching(/<expression> has set="AU1:2": "AU1:2" — the value must be between 0 and 1/),
     ]);
     expect(problems(`<emotion id="e" label="AU1"/><action id="AU1"/>`)).toEqual([
-      expect.stringMatching(/^1:\d+ <action> has id "AU1", which the <emotion> at f\.xml:1:\d+ already has as its name/),
+      expect.stringMatching(
+        /^1:\d+ <action> has id "AU1", which the <emotion> at f\.xml:1:\d+ already has as its name/,
+      ),
     ]);
     expect(problems(`<action id="wink.left"/>`)).toEqual([expect.stringMatching(/may not end in \.left or \.right/)]);
     expect(problems(`<action id="a"/><expression id="e1" set="a:1"/><expression id="e2" set="e1:1"/>`)).toEqual([
@@ -198,7 +222,12 @@ describe('reading actions, expressions and sides', () => {
     ]);
   });
   it('a later influence on the same muscle and side replaces the earlier one; other sides stay', () => {
-    const f = parseFacedata([`<facedata>${group}<action id="a">${influence()}${influence(' side="left"')}${influence(' priority="2"')}</action></facedata>`]);
-    expect(f.definition.actions[0]!.influences.map((i) => [i.side, i.priority])).toEqual([[undefined, 2], ['left', 1]]);
+    const f = parseFacedata([
+      `<facedata>${group}<action id="a">${influence()}${influence(' side="left"')}${influence(' priority="2"')}</action></facedata>`,
+    ]);
+    expect(f.definition.actions[0]!.influences.map((i) => [i.side, i.priority])).toEqual([
+      [undefined, 2],
+      ['left', 1],
+    ]);
   });
 });

@@ -5,7 +5,8 @@ import { describe, expect, it } from 'vitest';
 import { bandCuts, bandPlacement } from '../../src/crowd/crowd-workers.js';
 
 /** The y of each face of a grid of `count` faces in rows of `columns`, sorted as the crowd sorts them. */
-const grid = (count: number, columns: number, h = 100): number[] => Array.from({ length: count }, (_, i) => Math.floor(i / columns) * h);
+const grid = (count: number, columns: number, h = 100): number[] =>
+  Array.from({ length: count }, (_, i) => Math.floor(i / columns) * h);
 
 describe('bandCuts', () => {
   it('cuts a grid at row boundaries, in bands of about equal counts', () => {
@@ -30,7 +31,9 @@ describe('bandCuts', () => {
 });
 
 describe('bandPlacement', () => {
-  const face = (x: number, y: number, size = 50): { box: { x: number; y: number; width: number; height: number } } => ({ box: { x, y, width: size, height: size } });
+  const face = (x: number, y: number, size = 50): { box: { x: number; y: number; width: number; height: number } } => ({
+    box: { x, y, width: size, height: size },
+  });
 
   it('gives each band the bounds of its faces, sorted top to bottom, on whole device pixels', () => {
     // given out of order: two rows of two

@@ -21,7 +21,7 @@ function run(life: CrowdLife, state: FaceState, from: number, to: number): numbe
   return blinks;
 }
 
-describe('a crowd face\'s life', () => {
+describe("a crowd face's life", () => {
   it('blinks when the engine says for its seed, on its own clock from setLife', () => {
     const state = new FaceState(getDefaultFace(), { joy: 1 });
     const life = new CrowdLife(state);
@@ -81,7 +81,8 @@ describe('a crowd face\'s life', () => {
     life.lookAt(0, 0, 0, 6000);
     life.frame(6000);
     state.step(6000);
-    const a = Array.from(state.frame.tensions), b = Array.from(plain.frame.tensions);
+    const a = Array.from(state.frame.tensions),
+      b = Array.from(plain.frame.tensions);
     a.forEach((v, i) => expect(v).toBeCloseTo(b[i]!, 12));
   });
 

@@ -13,8 +13,21 @@ let face: Face;
 const geo = (set: EmotionSet, options?: EvaluateOptions): Geometry => evaluate(face, set, options);
 let NEUTRAL: Geometry;
 /** A gaze direction as actions (x to the page's right, y up; docs/emotions.md). */
-const gazeSet = (x: number, y: number): EmotionSet => Object.fromEntries(([['AU61', x], ['AU62', -x], ['AU63', y], ['AU64', -y]] as const).filter(([, v]) => v > 0));
-const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
+const gazeSet = (x: number, y: number): EmotionSet =>
+  Object.fromEntries(
+    (
+      [
+        ['AU61', x],
+        ['AU62', -x],
+        ['AU63', y],
+        ['AU64', -y],
+      ] as const
+    ).filter(([, v]) => v > 0),
+  );
+const name = (set: EmotionSet): string =>
+  Object.entries(set)
+    .map(([e, v]) => `${e} ${v}`)
+    .join(' + ') || 'neutral';
 
 // ---------------------------------------------------------------------------------------------
 // What each action moves, from the FACS manual (Ekman, Friesen & Hager 2002): `moves` must move
@@ -25,7 +38,12 @@ const FOREHEAD = ['wr_forehead_1', 'wr_forehead_2', 'wr_forehead_3'];
 const CROWS_FEET = ['wr_crowsfeet_1', 'wr_crowsfeet_2', 'wr_crowsfeet_3'];
 
 /** `iris`: the action moves the eye's fill (irises, pupils, highlights) that way, in face units at 1. */
-interface ActionSpec { label: string; moves: string[]; may?: string[]; iris?: Vec2 }
+interface ActionSpec {
+  label: string;
+  moves: string[];
+  may?: string[];
+  iris?: Vec2;
+}
 const ACTIONS: Record<string, ActionSpec> = {
   AU1: { label: 'inner brow raiser', moves: ['brow_line', 'wr_forehead_1'], may: FOREHEAD },
   AU2: { label: 'outer brow raiser', moves: ['brow_line', 'wr_forehead_1'], may: FOREHEAD },
@@ -42,7 +60,11 @@ const ACTIONS: Record<string, ActionSpec> = {
     moves: ['wr_nose_1', 'wr_nose_2', 'nose_tip', 'nose_wing', 'lip_upper', 'wr_nasolabial', 'brow_line', 'lid_lower'],
     may: ['nose_side', 'lip_lower', 'lid_upper', 'wr_lowerlid'],
   },
-  AU10: { label: 'upper lip raiser', moves: ['lip_upper', 'nose_wing', 'wr_nasolabial'], may: ['nose_tip', 'nose_side', 'lip_lower'] },
+  AU10: {
+    label: 'upper lip raiser',
+    moves: ['lip_upper', 'nose_wing', 'wr_nasolabial'],
+    may: ['nose_tip', 'nose_side', 'lip_lower'],
+  },
   AU12: { label: 'lip corner puller', moves: ['lip_upper', 'lip_lower', 'wr_nasolabial'], may: ['lip_lower_edge'] },
   AU14: { label: 'dimpler', moves: ['lip_upper', 'lip_lower', 'wr_corner_dimple'], may: ['lip_lower_edge'] },
   AU15: { label: 'lip corner depressor', moves: ['lip_upper', 'lip_lower'], may: ['lip_lower_edge'] },
@@ -90,7 +112,8 @@ let MIDLINE: Map<string, number[]>;
 const EPS = 0.05; // px: movement below this is not movement
 /** How far a segment's half has moved from neutral (0 when it is invisible in both), and its opacity change. */
 function change(g: Geometry, id: string, side: Half, skipMidline = false): { move: number; alpha: number } {
-  const a = half(g, id, side), b = half(NEUTRAL, id, side);
+  const a = half(g, id, side),
+    b = half(NEUTRAL, id, side);
   const mid = skipMidline ? MIDLINE.get(id)! : [];
   let move = 0;
   a.points.forEach((p, k) => {
@@ -106,13 +129,18 @@ const movedOn = (g: Geometry, side: Half): string[] => SEGMENTS.filter((id) => c
 // The face's geometry rules (src/core/geometry-rules.ts, shared with the face editor), for both
 // halves of a geometry.
 
-const eyeOpening = (g: Geometry, side: Half): number => maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
+const eyeOpening = (g: Geometry, side: Half): number =>
+  maxGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
 
 let RULES: ReturnType<typeof ruleChecker>;
 /** Every rule broken by a geometry, on both halves, as messages (empty when all hold): src/core/geometry-rules.ts. */
 const broken = (g: Geometry): string[] => RULES.broken(g);
 
-const SIDES = [['', 'both sides'], ['.left', 'left'], ['.right', 'right']] as const;
+const SIDES = [
+  ['', 'both sides'],
+  ['.left', 'left'],
+  ['.right', 'right'],
+] as const;
 
 // ---------------------------------------------------------------------------------------------
 
@@ -122,7 +150,9 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
     NEUTRAL = geo({});
     SEGMENTS = face.segments.map((s) => s.id);
     EYE_FILL = face.features[face.segments.find((s) => s.id === 'lid_upper')!.feature]!.fills[0]!;
-    MIDLINE = new Map(SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]));
+    MIDLINE = new Map(
+      SEGMENTS.map((id) => [id, NEUTRAL.segments[id]!.points.flatMap((p, i) => (p[0] === 0 ? [i] : []))]),
+    );
     RULES = ruleChecker(face);
   });
 
@@ -141,17 +171,28 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
         const [ox, oy] = irisOffset(g);
         if (!iris) expect([ox, oy], `${au} ${v}: the irises stay`).toEqual([0, 0]);
         else expect(ox * iris[1] - oy * iris[0], `${au} ${v}: the irises go straight`).toBe(0);
-        if (iris) expect(ox * iris[0] + oy * iris[1], `${au} ${v}: the irises move its way`).toBeGreaterThanOrEqual(5 * v);
+        if (iris)
+          expect(ox * iris[0] + oy * iris[1], `${au} ${v}: the irises move its way`).toBeGreaterThanOrEqual(5 * v);
         for (const side of ['right', 'left'] as const) {
           const moved = movedOn(g, side);
-          expect(moved.filter((id) => !moves.includes(id) && !may.includes(id)), `${au} ${v}, ${side}: moves what it should not`).toEqual([]);
-          expect(moves.filter((id) => !moved.includes(id)), `${au} ${v}, ${side}: does not move`).toEqual([]);
+          expect(
+            moved.filter((id) => !moves.includes(id) && !may.includes(id)),
+            `${au} ${v}, ${side}: moves what it should not`,
+          ).toEqual([]);
+          expect(
+            moves.filter((id) => !moved.includes(id)),
+            `${au} ${v}, ${side}: does not move`,
+          ).toEqual([]);
         }
       }
       // and 0.25 is already visible: a node of something it moves goes 2 px, or a wrinkle fades
       // in, or the irises move (by more than 1.25: a pupil against the white shows less)
       const quarter = geo({ [au]: 0.25 });
-      const seen = moves.some((id) => { const c = change(quarter, id, 'right'); return c.move > 2 || c.alpha > 0.25; }) || Math.hypot(...irisOffset(quarter)) > 1.25;
+      const seen =
+        moves.some((id) => {
+          const c = change(quarter, id, 'right');
+          return c.move > 2 || c.alpha > 0.25;
+        }) || Math.hypot(...irisOffset(quarter)) > 1.25;
       expect(seen, `${au} 0.25 is visible`).toBe(true);
     });
 
@@ -166,31 +207,51 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       }
     });
 
-    it.each(AUS.filter((au) => !JAW.includes(au)))('%s: .left moves only the face\'s left half, .right only its right; the midline by half', (au) => {
-      const both = geo({ [au]: 1 });
-      for (const [key, mine, other] of [[`${au}.left`, 'left', 'right'], [`${au}.right`, 'right', 'left']] as const) {
-        const g = geo({ [key]: 1 });
-        // its own half moves like with both sides (the midline aside)
-        for (const id of SEGMENTS) {
-          const p = half(g, id, mine).points, q = half(both, id, mine).points, mid = MIDLINE.get(id)!;
-          p.forEach((pt, k) => {
-            if (!mid.includes(k)) expect(Math.hypot(pt[0] - q[k]![0], pt[1] - q[k]![1]), `${key}: ${id} node ${k}`).toBeLessThan(1e-9);
-          });
-          expect(half(g, id, mine).opacity, `${key}: ${id} opacity`).toBeCloseTo(half(both, id, mine).opacity, 12);
-        }
-        // the other half stays, except the midline nodes, which move half as far as with both sides
-        expect(SEGMENTS.filter((id) => changed(change(g, id, other, true))), `${key} moves the ${other} half`).toEqual([]);
-        for (const id of SEGMENTS) {
-          const n = NEUTRAL.segments[id]!.points, p = g.segments[id]!.points, q = both.segments[id]!.points;
-          for (const k of MIDLINE.get(id)!) {
-            expect(p[k]![0], `${key}: ${id} node ${k} on the midline`).toBeCloseTo(0, 9);
-            expect(p[k]![1] - n[k]![1], `${key}: ${id} node ${k} moves by the mean of the sides`).toBeCloseTo((q[k]![1] - n[k]![1]) / 2, 9);
+    it.each(AUS.filter((au) => !JAW.includes(au)))(
+      "%s: .left moves only the face's left half, .right only its right; the midline by half",
+      (au) => {
+        const both = geo({ [au]: 1 });
+        for (const [key, mine, other] of [
+          [`${au}.left`, 'left', 'right'],
+          [`${au}.right`, 'right', 'left'],
+        ] as const) {
+          const g = geo({ [key]: 1 });
+          // its own half moves like with both sides (the midline aside)
+          for (const id of SEGMENTS) {
+            const p = half(g, id, mine).points,
+              q = half(both, id, mine).points,
+              mid = MIDLINE.get(id)!;
+            p.forEach((pt, k) => {
+              if (!mid.includes(k))
+                expect(Math.hypot(pt[0] - q[k]![0], pt[1] - q[k]![1]), `${key}: ${id} node ${k}`).toBeLessThan(1e-9);
+            });
+            expect(half(g, id, mine).opacity, `${key}: ${id} opacity`).toBeCloseTo(half(both, id, mine).opacity, 12);
           }
+          // the other half stays, except the midline nodes, which move half as far as with both sides
+          expect(
+            SEGMENTS.filter((id) => changed(change(g, id, other, true))),
+            `${key} moves the ${other} half`,
+          ).toEqual([]);
+          for (const id of SEGMENTS) {
+            const n = NEUTRAL.segments[id]!.points,
+              p = g.segments[id]!.points,
+              q = both.segments[id]!.points;
+            for (const k of MIDLINE.get(id)!) {
+              expect(p[k]![0], `${key}: ${id} node ${k} on the midline`).toBeCloseTo(0, 9);
+              expect(p[k]![1] - n[k]![1], `${key}: ${id} node ${k} moves by the mean of the sides`).toBeCloseTo(
+                (q[k]![1] - n[k]![1]) / 2,
+                9,
+              );
+            }
+          }
+          // one side set is what FACS draws for that side
+          expect(
+            movedOn(g, mine).filter((id) => !ACTIONS[au]!.moves.includes(id) && !(ACTIONS[au]!.may ?? []).includes(id)),
+            key,
+          ).toEqual([]);
         }
-        // one side set is what FACS draws for that side
-        expect(movedOn(g, mine).filter((id) => !ACTIONS[au]!.moves.includes(id) && !(ACTIONS[au]!.may ?? []).includes(id)), key).toEqual([]);
-      }
-    });
+      },
+    );
 
     it('moves each action the way FACS says', () => {
       const N = NEUTRAL;
@@ -255,18 +316,22 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       expect(mouth(a('AU27'))).toBeGreaterThan(mouth(a('AU26')) + 12);
     });
 
-    it.each(AUS)('%s keeps the face\'s geometry rules at 0.25, 0.5 and 1, on both sides and on one, also exaggerated', (au) => {
-      for (const [suffix] of SIDES) {
-        for (const v of [0.25, 0.5, 1]) {
-          const set = { [au + suffix]: v };
-          expect(broken(geo(set)), name(set)).toEqual([]);
-          expect(broken(geo(set, { exaggeration: 2 })), `${name(set)}, exaggeration 2`).toEqual([]);
+    it.each(AUS)(
+      "%s keeps the face's geometry rules at 0.25, 0.5 and 1, on both sides and on one, also exaggerated",
+      (au) => {
+        for (const [suffix] of SIDES) {
+          for (const v of [0.25, 0.5, 1]) {
+            const set = { [au + suffix]: v };
+            expect(broken(geo(set)), name(set)).toEqual([]);
+            expect(broken(geo(set, { exaggeration: 2 })), `${name(set)}, exaggeration 2`).toEqual([]);
+          }
         }
-      }
-    });
+      },
+    );
 
     it('keeps a closed eye closed in blends: the closing actions hold the lower lid and the levator', () => {
-      const lids = (g: Geometry, side: Half): number => minGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
+      const lids = (g: Geometry, side: Half): number =>
+        minGap(sample(asDefined(g, 'lid_upper', side)), sample(asDefined(g, 'lid_lower', side)).reverse());
       for (const closing of ['AU43', 'AU45', 'AU46', 'wink', 'sleepy']) {
         for (const e of face.emotions) {
           const g = geo({ [closing]: 1, [e]: 1 });
@@ -294,7 +359,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
 
     it('at 0 is the face without it, exactly', () => {
       const zero = { AU61: 0, AU62: 0, AU63: 0, AU64: 0 };
-      for (const set of [{}, { joy: 1 }, { AU12: 1, 'AU45.left': 0.5 }, { doubt: 1 }]) expect(geo({ ...set, ...zero }), name(set)).toEqual(geo(set));
+      for (const set of [{}, { joy: 1 }, { AU12: 1, 'AU45.left': 0.5 }, { doubt: 1 }])
+        expect(geo({ ...set, ...zero }), name(set)).toEqual(geo(set));
     });
 
     it('moves only the irises, pupils, highlights and lids: every other segment and fill stays put', () => {
@@ -304,9 +370,12 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
           for (const y of GRID) {
             const g = geo({ ...base, ...gazeSet(x, y) });
             for (const id of SEGMENTS.filter((s) => !LIDS.includes(s))) {
-              for (const side of ['right', 'left'] as const) expect(half(g, id, side), `${name(base)}, gaze ${x}, ${y}: ${id} (${side})`).toEqual(half(b, id, side));
+              for (const side of ['right', 'left'] as const)
+                expect(half(g, id, side), `${name(base)}, gaze ${x}, ${y}: ${id} (${side})`).toEqual(half(b, id, side));
             }
-            g.fills.forEach((f, i) => { if (i !== EYE_FILL) expect(f, `${name(base)}, gaze ${x}, ${y}: fill ${i}`).toEqual(b.fills[i]); });
+            g.fills.forEach((f, i) => {
+              if (i !== EYE_FILL) expect(f, `${name(base)}, gaze ${x}, ${y}: fill ${i}`).toEqual(b.fills[i]);
+            });
           }
         }
       }
@@ -316,7 +385,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       // one fill draws both irises (a circle in each eye), so one offset moves both alike
       const circles = face.fills[EYE_FILL]!.commands.filter((c) => c.op === 'drawCircle');
       expect(circles.some((c) => c.x < 0) && circles.some((c) => c.x > 0)).toBe(true);
-      const [x1] = irisOffset(geo(gazeSet(1, 0))), [xh] = irisOffset(geo(gazeSet(0.5, 0)));
+      const [x1] = irisOffset(geo(gazeSet(1, 0))),
+        [xh] = irisOffset(geo(gazeSet(0.5, 0)));
       expect(x1).toBeGreaterThan(8); // the page's right: the viewer's right is the face's left
       // an ease-out, 1.5v − 0.5v²: half way out is 62.5 % of the turn, 0.3 already 40 %
       expect(xh).toBeCloseTo(0.625 * x1, 9);
@@ -324,10 +394,16 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       expect(irisOffset(geo(gazeSet(-1, 0)))[0]).toBeLessThan(-8);
       expect(irisOffset(geo(gazeSet(0, 1)))[1]).toBeLessThan(-4); // up is −y in face units
       expect(irisOffset(geo(gazeSet(0, -1)))[1]).toBeGreaterThan(4);
-      expect(irisOffset(geo(gazeSet(1, 1)))).toEqual([irisOffset(geo(gazeSet(1, 0)))[0], irisOffset(geo(gazeSet(0, 1)))[1]]);
-      const lid = (g: Geometry, side: Half): number => (half(g, 'lid_upper', side).points[1]![1] + half(g, 'lid_upper', side).points[2]![1]) / 2;
+      expect(irisOffset(geo(gazeSet(1, 1)))).toEqual([
+        irisOffset(geo(gazeSet(1, 0)))[0],
+        irisOffset(geo(gazeSet(0, 1)))[1],
+      ]);
+      const lid = (g: Geometry, side: Half): number =>
+        (half(g, 'lid_upper', side).points[1]![1] + half(g, 'lid_upper', side).points[2]![1]) / 2;
       for (const side of ['right', 'left'] as const) {
-        const n = lid(NEUTRAL, side), down = lid(geo(gazeSet(0, -1)), side) - n, up = n - lid(geo(gazeSet(0, 1)), side);
+        const n = lid(NEUTRAL, side),
+          down = lid(geo(gazeSet(0, -1)), side) - n,
+          up = n - lid(geo(gazeSet(0, 1)), side);
         expect(down, `${side}: looking down lowers the upper lid`).toBeGreaterThan(4);
         expect(up, `${side}: looking up raises it a little`).toBeGreaterThan(1);
         expect(up, `${side}: less than looking down lowers it`).toBeLessThan(down);
@@ -346,9 +422,18 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
             const g = geo({ ...base, ...gazeSet(x, y) }, { exaggeration: 2 });
             const [ox, oy] = irisOffset(g);
             for (const side of ['right', 'left'] as const) {
-              const outline = [...sample(half(g, 'lid_upper', side).points), ...sample(half(g, 'lid_lower', side).points)];
+              const outline = [
+                ...sample(half(g, 'lid_upper', side).points),
+                ...sample(half(g, 'lid_lower', side).points),
+              ];
               for (const [px, py] of outline) {
-                expect(px >= rect.x + ox && px <= rect.x + rect.width + ox && py >= rect.y + oy && py <= rect.y + rect.height + oy, `${name(base)}, gaze ${x}, ${y}: ${side} eye at ${px}, ${py}`).toBe(true);
+                expect(
+                  px >= rect.x + ox &&
+                    px <= rect.x + rect.width + ox &&
+                    py >= rect.y + oy &&
+                    py <= rect.y + rect.height + oy,
+                  `${name(base)}, gaze ${x}, ${y}: ${side} eye at ${px}, ${py}`,
+                ).toBe(true);
               }
             }
           }
@@ -358,7 +443,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
 
     it('set on one side turns both eyes half as far', () => {
       for (const au of ['AU61', 'AU62', 'AU63', 'AU64']) {
-        const [x, y] = irisOffset(geo({ [au]: 1 })), [lx, ly] = irisOffset(geo({ [`${au}.left`]: 1 }));
+        const [x, y] = irisOffset(geo({ [au]: 1 })),
+          [lx, ly] = irisOffset(geo({ [`${au}.left`]: 1 }));
         expect(lx, au).toBeCloseTo(x / 2, 9);
         expect(ly, au).toBeCloseTo(y / 2, 9);
       }
@@ -370,19 +456,34 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       expect([...face.emotions]).toEqual(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust', 'contempt']);
     });
 
-    it('is one-sided at the mouth: the face\'s left corner hooked up, the right one lowered; each side channel is its half with its lid', () => {
+    it("is one-sided at the mouth: the face's left corner hooked up, the right one lowered; each side channel is its half with its lid", () => {
       const mouth = ['lip_upper', 'lip_lower', 'lip_lower_edge'];
       for (const v of [0.25, 0.5, 1]) {
         const g = geo({ contempt: v });
-        expect(movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))), `contempt ${v}: the right half`).toEqual([...mouth, 'lid_upper']);
-        expect(movedOn(g, 'left').filter((id) => changed(change(g, id, 'left', true))).sort(), `contempt ${v}: the left half`).toEqual([...mouth, 'lid_upper', 'wr_corner_dimple'].sort());
+        expect(
+          movedOn(g, 'right').filter((id) => changed(change(g, id, 'right', true))),
+          `contempt ${v}: the right half`,
+        ).toEqual([...mouth, 'lid_upper']);
+        expect(
+          movedOn(g, 'left')
+            .filter((id) => changed(change(g, id, 'left', true)))
+            .sort(),
+          `contempt ${v}: the left half`,
+        ).toEqual([...mouth, 'lid_upper', 'wr_corner_dimple'].sort());
       }
       // each side channel is its half of the face, and turns the eyes (one muscle for both) half as far
       const both = geo({ contempt: 0.7 });
-      for (const [key, mine, other] of [['contempt.left', 'left', 'right'], ['contempt.right', 'right', 'left']] as const) {
+      for (const [key, mine, other] of [
+        ['contempt.left', 'left', 'right'],
+        ['contempt.right', 'right', 'left'],
+      ] as const) {
         const g = geo({ [key]: 0.7 });
-        expect(movedOn(g, other).filter((id) => changed(change(g, id, other, true))), `${key} leaves the ${other} half`).toEqual([]);
-        for (const id of [...mouth, 'wr_corner_dimple', 'lid_upper']) expect(half(g, id, mine), `${key}: ${id}`).toEqual(half(both, id, mine));
+        expect(
+          movedOn(g, other).filter((id) => changed(change(g, id, other, true))),
+          `${key} leaves the ${other} half`,
+        ).toEqual([]);
+        for (const id of [...mouth, 'wr_corner_dimple', 'lid_upper'])
+          expect(half(g, id, mine), `${key}: ${id}`).toEqual(half(both, id, mine));
         expect(irisOffset(g)[0], `${key}: the look`).toBeCloseTo(irisOffset(both)[0] / 2, 9);
       }
     });
@@ -391,25 +492,36 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
     // look down as thinking, an upper lip lifted over the teeth as a lip bite, and one corner
     // tucked a little up under heavy lids was named right but as too faint: contempt slants the
     // closed mouth, hooked up at one end, under heavy lids looking away sideways.
-    it('reads as disdain at a glance, not a smile or a smirk: a slanted closed mouth hooked up at one end, heavy lids, a sideways look; no cheeks, no crow\'s feet, no folds', () => {
+    it("reads as disdain at a glance, not a smile or a smirk: a slanted closed mouth hooked up at one end, heavy lids, a sideways look; no cheeks, no crow's feet, no folds", () => {
       const corner = (g: Geometry, side: Half): Vec2 => half(g, 'lip_upper', side).points[3]!;
       const rise = (g: Geometry, side: Half): number => corner(NEUTRAL, side)[1] - corner(g, side)[1];
       const sleepy = geo({ sleepy: 1 });
       for (const v of [0.5, 1]) {
-        const g = geo({ contempt: v }), at = `contempt ${v}`;
+        const g = geo({ contempt: v }),
+          at = `contempt ${v}`;
         expect(rise(g, 'left'), `${at}: the left corner goes up`).toBeGreaterThan(12 * v);
         expect(rise(g, 'right'), `${at}: the right corner goes down`).toBeLessThan(-5 * v);
-        expect(rise(g, 'left') - rise(g, 'right'), `${at}: the mouth slants (over 20 between its corners at 1)`).toBeGreaterThan(20 * v);
+        expect(
+          rise(g, 'left') - rise(g, 'right'),
+          `${at}: the mouth slants (over 20 between its corners at 1)`,
+        ).toBeGreaterThan(20 * v);
         // a smile pulls the corner out as far as up: contempt's is held in by the buccinator
         expect(corner(g, 'left')[0] - corner(NEUTRAL, 'left')[0], `${at}: and not out`).toBeLessThan(0.5);
         expect(half(g, 'wr_corner_dimple', 'left').opacity, `${at}: the crease`).toBeGreaterThan(0.5);
         for (const side of ['left', 'right'] as const) {
-          for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid']) expect(half(g, id, side).opacity, `${at}: ${id} (${side})`).toBe(0);
+          for (const id of ['wr_crowsfeet_2', 'wr_nasolabial', 'wr_lowerlid'])
+            expect(half(g, id, side).opacity, `${at}: ${id} (${side})`).toBe(0);
           const gap = half(g, 'lip_lower', side).points[1]![1] - half(g, 'lip_upper', side).points[2]![1];
           expect(gap, `${at}: the lips stay closed (${side})`).toBeLessThan(2);
-          expect(half(g, 'brow_line', side), `${at}: the brows stay (${side})`).toEqual(half(NEUTRAL, 'brow_line', side));
-          expect(eyeOpening(g, side), `${at}: heavy lids (${side})`).toBeLessThan((v === 1 ? 0.65 : 0.8) * eyeOpening(NEUTRAL, side));
-          expect(eyeOpening(g, side), `${at}: but open, twice sleepy's (${side})`).toBeGreaterThan(2 * eyeOpening(sleepy, side));
+          expect(half(g, 'brow_line', side), `${at}: the brows stay (${side})`).toEqual(
+            half(NEUTRAL, 'brow_line', side),
+          );
+          expect(eyeOpening(g, side), `${at}: heavy lids (${side})`).toBeLessThan(
+            (v === 1 ? 0.65 : 0.8) * eyeOpening(NEUTRAL, side),
+          );
+          expect(eyeOpening(g, side), `${at}: but open, twice sleepy's (${side})`).toBeGreaterThan(
+            2 * eyeOpening(sleepy, side),
+          );
         }
         const [x, y] = irisOffset(g);
         expect(x, `${at}: the eyes look away, to the face's right (the page's left)`).toBeLessThan(-5 * v);
@@ -427,11 +539,18 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
 
     it('keeps the geometry rules blended with every other emotion, action, viseme and expression, at exaggeration 1 and 2', () => {
       const found: string[] = [];
-      for (const other of [...face.emotions, ...face.actions, ...face.visemes, ...face.expressions].filter((c) => c !== 'contempt')) {
-        for (const [a, b] of [[1, 1], [1, 0.5], [0.5, 1]]) {
+      for (const other of [...face.emotions, ...face.actions, ...face.visemes, ...face.expressions].filter(
+        (c) => c !== 'contempt',
+      )) {
+        for (const [a, b] of [
+          [1, 1],
+          [1, 0.5],
+          [0.5, 1],
+        ]) {
           for (const exaggeration of [1, 2]) {
             const messages = broken(geo({ contempt: a, [other]: b }, { exaggeration }));
-            if (messages.length) found.push(`contempt ${a} + ${other} ${b}, exaggeration ${exaggeration}: ${messages[0]}`);
+            if (messages.length)
+              found.push(`contempt ${a} + ${other} ${b}, exaggeration ${exaggeration}: ${messages[0]}`);
           }
         }
       }
@@ -494,7 +613,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       // is doubt's, a frown read as displeasure), the mouth pushed to the left: both corners
       // move that way (+x), the right one tucked in with its crease, neither pulled down, the
       // chin not pushed up
-      const thinking = geo({ thinking: 1 }), look = geo({ AU61: 1, AU63: 1 });
+      const thinking = geo({ thinking: 1 }),
+        look = geo({ AU61: 1, AU63: 1 });
       expect(irisOffset(thinking)).toEqual(irisOffset(look));
       expect(irisOffset(thinking)[0]).toBeGreaterThan(5);
       expect(irisOffset(thinking)[1]).toBeLessThan(-5);

@@ -17,15 +17,25 @@ let DIR: string, files: string[], face: Face, compact: CompactDefinition, full: 
 
 const EMOTIONS = ['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust'] as const;
 const LEVELS = [0.1, 0.25, 0.5, 0.75, 0.9, 1];
-const PAIRS: [string, string][] = EMOTIONS.flatMap((a, i) => EMOTIONS.slice(i + 1).map((b): [string, string] => [a, b]));
+const PAIRS: [string, string][] = EMOTIONS.flatMap((a, i) =>
+  EMOTIONS.slice(i + 1).map((b): [string, string] => [a, b]),
+);
 
 /** Every emotion at several intensities, every pair at 0.75 and as uneven mixes. */
 const SETS: EmotionSet[] = [
   {},
   ...EMOTIONS.flatMap((e) => LEVELS.map((v) => ({ [e]: v }))),
-  ...PAIRS.flatMap(([a, b]) => [{ [a]: 0.75, [b]: 0.75 }, { [a]: 1, [b]: 0.35 }, { [a]: 0.35, [b]: 1 }, { [a]: 1, [b]: 1 }]),
+  ...PAIRS.flatMap(([a, b]) => [
+    { [a]: 0.75, [b]: 0.75 },
+    { [a]: 1, [b]: 0.35 },
+    { [a]: 0.35, [b]: 1 },
+    { [a]: 1, [b]: 1 },
+  ]),
 ];
-const name = (set: EmotionSet): string => Object.entries(set).map(([e, v]) => `${e} ${v}`).join(' + ') || 'neutral';
+const name = (set: EmotionSet): string =>
+  Object.entries(set)
+    .map(([e, v]) => `${e} ${v}`)
+    .join(' + ') || 'neutral';
 
 /** The exaggeration the geometry-rule tests evaluate at (they run at 1, 1.5 and 2). */
 let exaggeration = 1;
@@ -33,7 +43,11 @@ const geo = (set: EmotionSet): Geometry => evaluate(face, set, { exaggeration })
 /** Runs a rule test at each exaggeration: the rules hold for caricatures too. */
 const atEveryExaggeration = (test: () => void) => (k: number) => {
   exaggeration = k;
-  try { test(); } finally { exaggeration = 1; }
+  try {
+    test();
+  } finally {
+    exaggeration = 1;
+  }
 };
 const EXAGGERATIONS = [1, 1.5, 2];
 const pts = (g: Geometry, id: string): Vec2[] => {
@@ -74,9 +88,12 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       expect(built.muscles.map((m) => m.id)).toEqual(face.muscles.map((m) => m.id));
       expect(built.segments.map((s) => s.id)).toEqual(face.segments.map((s) => s.id));
       expect(Array.from(built.initialNodes)).toEqual(Array.from(face.initialNodes));
-      for (const set of SETS.filter((_, i) => i % 7 === 0)) expect(evaluate(built, set), name(set)).toEqual(evaluate(face, set));
+      for (const set of SETS.filter((_, i) => i % 7 === 0))
+        expect(evaluate(built, set), name(set)).toEqual(evaluate(face, set));
       const strip = ({ url, baseUrl, loc, ...o }: Record<string, unknown>) => o;
-      expect(built.definition.overlays.map((o) => strip({ ...o }))).toEqual(face.definition.overlays.map((o) => strip({ ...o })));
+      expect(built.definition.overlays.map((o) => strip({ ...o }))).toEqual(
+        face.definition.overlays.map((o) => strip({ ...o })),
+      );
     });
 
     it('decodes its compact form to the definition read from its files (less locations, labels, node key names)', () => {
@@ -96,11 +113,21 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
         }
         return o;
       };
-      const normalTop = (d: object) => { keys.clear(); return Object.fromEntries(Object.entries(d).map(([k, v]) => [k, k === 'emotions' ? v.map((e: object) => normal(e, 'emotions')) : normal(v)])); };
+      const normalTop = (d: object) => {
+        keys.clear();
+        return Object.fromEntries(
+          Object.entries(d).map(([k, v]) => [
+            k,
+            k === 'emotions' ? v.map((e: object) => normal(e, 'emotions')) : normal(v),
+          ]),
+        );
+      };
       // The module shown carries no morphs and only the default styles; the full one everything.
       const { morphs: _m, styles, ...rest } = read;
       const defaults = styles?.filter((st) => st.isDefault) ?? [];
-      expect(normalTop(expandDefinition(compact))).toEqual(normalTop(defaults.length ? { ...rest, styles: defaults } : rest));
+      expect(normalTop(expandDefinition(compact))).toEqual(
+        normalTop(defaults.length ? { ...rest, styles: defaults } : rest),
+      );
       const morphs = expandMorphs(full);
       expect(normalTop({ ...expandDefinition(full), ...(morphs && { morphs }) })).toEqual(normalTop(read));
     });
@@ -125,7 +152,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
     });
 
     it('joy keeps the corners up against surprise and fear', () => {
-      for (const other of ['surprise', 'fear']) expect(corner(geo({ joy: 0.75, [other]: 0.75 }))[1]).toBeLessThan(corner(NEUTRAL)[1] - 8);
+      for (const other of ['surprise', 'fear'])
+        expect(corner(geo({ joy: 0.75, [other]: 0.75 }))[1]).toBeLessThan(corner(NEUTRAL)[1] - 8);
     });
 
     it('surprise raises the whole brow, and fear and sadness its inner end', () => {
@@ -135,7 +163,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
         brow.forEach((p, i) => expect(p[1], `surprise ${v}, brow node ${i}`).toBeLessThan(neutral[i]![1] - 2));
       }
       expect(pts(geo({ surprise: 1 }), 'brow_line')[1]![1]).toBeLessThan(neutral[1]![1] - 20);
-      for (const e of ['fear', 'sadness']) expect(browInner(geo({ [e]: 0.75 }))[1], e).toBeLessThan(browInner(NEUTRAL)[1] - 8);
+      for (const e of ['fear', 'sadness'])
+        expect(browInner(geo({ [e]: 0.75 }))[1], e).toBeLessThan(browInner(NEUTRAL)[1] - 8);
     });
 
     it('anger lowers the inner brows and pulls them together', () => {
@@ -152,12 +181,15 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
     });
 
     it('surprise and fear open the eyes, joy narrows them', () => {
-      const opening = (g: Geometry): number => maxGap(sample(pts(g, 'lid_upper')), sample(pts(g, 'lid_lower')).reverse());
+      const opening = (g: Geometry): number =>
+        maxGap(sample(pts(g, 'lid_upper')), sample(pts(g, 'lid_lower')).reverse());
       const neutral = opening(NEUTRAL);
       expect(opening(geo({ surprise: 0.75 }))).toBeGreaterThan(neutral + 3);
       expect(opening(geo({ fear: 0.75 }))).toBeGreaterThan(neutral + 3);
       expect(opening(geo({ joy: 0.75 }))).toBeLessThan(neutral - 3);
-      expect(opening(geo({ surprise: 0.75, joy: 0.75 })), 'surprise keeps the eyes wide against joy').toBeGreaterThan(neutral);
+      expect(opening(geo({ surprise: 0.75, joy: 0.75 })), 'surprise keeps the eyes wide against joy').toBeGreaterThan(
+        neutral,
+      );
     });
 
     it('surprise drops the jaw and opens the mouth', () => {
@@ -190,7 +222,10 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       // above (below) the corner, so the ends are steep, and the one next to the midline is far
       // out, so the middle is flat
       for (const v of [0.9, 1]) {
-        const g = geo({ anger: v }), up = pts(g, 'lip_upper'), lo = pts(g, 'lip_lower'), c = corner(g);
+        const g = geo({ anger: v }),
+          up = pts(g, 'lip_upper'),
+          lo = pts(g, 'lip_lower'),
+          c = corner(g);
         expect(Math.abs(up[2]![0] - c[0]), `anger ${v}: upper lip end steep`).toBeLessThan(4);
         expect(Math.abs(lo[1]![0] - c[0]), `anger ${v}: lower lip end steep`).toBeLessThan(4);
         expect(c[1] - up[2]![1], `anger ${v}: upper side up`).toBeGreaterThan(10);
@@ -220,30 +255,50 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
 
     // A blend keeps the cue that names each part (docs/emotions.md, "Blends"): these three
     // lost one of them in a blind check.
-    it('keeps joy\'s smile in joy + disgust, with disgust\'s raised upper lip, nose wrinkles and lowered brows', () => {
-      const mix = geo({ joy: 0.75, disgust: 0.75 }), happy = geo({ joy: 0.75 }), yuck = geo({ disgust: 0.75 });
+    it("keeps joy's smile in joy + disgust, with disgust's raised upper lip, nose wrinkles and lowered brows", () => {
+      const mix = geo({ joy: 0.75, disgust: 0.75 }),
+        happy = geo({ joy: 0.75 }),
+        yuck = geo({ disgust: 0.75 });
       expect(Math.abs(corner(mix)[1] - corner(happy)[1]), 'the corners as high as in joy').toBeLessThan(1.5);
-      expect(pts(mix, 'lip_lower')[3]![1] - corner(mix)[1], 'the lower lip a smile\'s U').toBeGreaterThan(20);
+      expect(pts(mix, 'lip_lower')[3]![1] - corner(mix)[1], "the lower lip a smile's U").toBeGreaterThan(20);
       const raised = (g: Geometry) => pts(NEUTRAL, 'lip_upper')[0]![1] - pts(g, 'lip_upper')[0]![1];
       expect(raised(mix), 'the upper lip raised').toBeGreaterThan(0.75 * raised(yuck));
       expect(mix.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
       expect(browInner(mix)[1]).toBeGreaterThan(browInner(NEUTRAL)[1] + 8);
     });
 
-    it('keeps sadness\'s oblique brows and mouth in sadness + surprise, with surprise\'s raised brows and wide eyes', () => {
-      const mix = geo({ sadness: 0.75, surprise: 0.75 }), sad = geo({ sadness: 0.75 }), wow = geo({ surprise: 0.75 });
-      const slant = (g: Geometry) => pts(g, 'brow_line')[3]![1] - pts(g, 'brow_line')[0]![1] - (pts(NEUTRAL, 'brow_line')[3]![1] - pts(NEUTRAL, 'brow_line')[0]![1]);
+    it("keeps sadness's oblique brows and mouth in sadness + surprise, with surprise's raised brows and wide eyes", () => {
+      const mix = geo({ sadness: 0.75, surprise: 0.75 }),
+        sad = geo({ sadness: 0.75 }),
+        wow = geo({ surprise: 0.75 });
+      const slant = (g: Geometry) =>
+        pts(g, 'brow_line')[3]![1] -
+        pts(g, 'brow_line')[0]![1] -
+        (pts(NEUTRAL, 'brow_line')[3]![1] - pts(NEUTRAL, 'brow_line')[0]![1]);
       expect(slant(mix), 'the inner ends higher than the outer, as in sadness').toBeGreaterThan(0.5 * slant(sad));
-      for (const i of [0, 3]) expect(pts(mix, 'brow_line')[i]![1], `brow node ${i} raised`).toBeLessThan(pts(NEUTRAL, 'brow_line')[i]![1] - 5);
-      expect(mix.muscles.levator_palpebrae!.tension, 'eyes wide').toBeGreaterThan(NEUTRAL.muscles.levator_palpebrae!.tension + 0.2);
+      for (const i of [0, 3])
+        expect(pts(mix, 'brow_line')[i]![1], `brow node ${i} raised`).toBeLessThan(
+          pts(NEUTRAL, 'brow_line')[i]![1] - 5,
+        );
+      expect(mix.muscles.levator_palpebrae!.tension, 'eyes wide').toBeGreaterThan(
+        NEUTRAL.muscles.levator_palpebrae!.tension + 0.2,
+      );
       expect(corner(mix)[1] - pts(mix, 'lip_upper')[0]![1], 'the corners down, as in sadness').toBeGreaterThan(15);
-      expect(mix.muscles.jaw!.tension, 'the mouth sadness\'s, not surprise\'s open one').toBeLessThan(0.5 * wow.muscles.jaw!.tension);
+      expect(mix.muscles.jaw!.tension, "the mouth sadness's, not surprise's open one").toBeLessThan(
+        0.5 * wow.muscles.jaw!.tension,
+      );
     });
 
-    it('keeps surprise\'s raised brows and wide eyes in surprise + disgust, with disgust\'s raised upper lip and nose wrinkles', () => {
-      const mix = geo({ surprise: 0.75, disgust: 0.75 }), yuck = geo({ disgust: 0.75 });
-      for (const i of [0, 3]) expect(pts(mix, 'brow_line')[i]![1], `brow node ${i} raised`).toBeLessThan(pts(NEUTRAL, 'brow_line')[i]![1] - 8);
-      expect(mix.muscles.levator_palpebrae!.tension, 'eyes wide').toBeGreaterThan(NEUTRAL.muscles.levator_palpebrae!.tension + 0.2);
+    it("keeps surprise's raised brows and wide eyes in surprise + disgust, with disgust's raised upper lip and nose wrinkles", () => {
+      const mix = geo({ surprise: 0.75, disgust: 0.75 }),
+        yuck = geo({ disgust: 0.75 });
+      for (const i of [0, 3])
+        expect(pts(mix, 'brow_line')[i]![1], `brow node ${i} raised`).toBeLessThan(
+          pts(NEUTRAL, 'brow_line')[i]![1] - 8,
+        );
+      expect(mix.muscles.levator_palpebrae!.tension, 'eyes wide').toBeGreaterThan(
+        NEUTRAL.muscles.levator_palpebrae!.tension + 0.2,
+      );
       const raised = (g: Geometry) => pts(NEUTRAL, 'lip_upper')[0]![1] - pts(g, 'lip_upper')[0]![1];
       expect(raised(mix), 'the upper lip raised').toBeGreaterThan(0.8 * raised(yuck));
       expect(mix.segments.wr_nose_1!.opacity).toBeGreaterThan(0.6);
@@ -256,18 +311,23 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       const tall = (g: Geometry) => (corner(g)[1] - pts(g, 'lip_upper')[0]![1]) / (2 * Math.abs(corner(g)[0]));
       const vee = (g: Geometry) => pts(g, 'brow_line')[0]![1] - pts(g, 'brow_line')[3]![1];
       for (const v of [0.75, 1]) {
-        const mad = geo({ anger: v }), yuck = geo({ disgust: v });
-        expect(tall(yuck), `disgust ${v}: an arch more than twice as tall for its width as anger's`).toBeGreaterThan(2.2 * tall(mad));
+        const mad = geo({ anger: v }),
+          yuck = geo({ disgust: v });
+        expect(tall(yuck), `disgust ${v}: an arch more than twice as tall for its width as anger's`).toBeGreaterThan(
+          2.2 * tall(mad),
+        );
         expect(vee(mad), `anger ${v}: a deeper V than disgust's`).toBeGreaterThan(vee(yuck) + 9);
       }
     });
 
-    it('keeps anger\'s glare in joy + anger, where joy + disgust squints, and a dropped mouth from surprise in surprise + fear', () => {
+    it("keeps anger's glare in joy + anger, where joy + disgust squints, and a dropped mouth from surprise in surprise + fear", () => {
       const lid = (g: Geometry) => g.muscles.levator_palpebrae!.tension - NEUTRAL.muscles.levator_palpebrae!.tension;
       expect(lid(geo({ joy: 0.75, anger: 0.75 })), 'joy + anger: the lids up').toBeGreaterThan(0.05);
       expect(lid(geo({ joy: 0.75, disgust: 0.75 })), 'joy + disgust: the lids down').toBeLessThan(0);
       const mix = geo({ surprise: 0.75, fear: 0.75 });
-      expect(mix.muscles.jaw!.tension, 'the jaw mostly surprise\'s').toBeGreaterThan(0.8 * geo({ surprise: 0.75 }).muscles.jaw!.tension);
+      expect(mix.muscles.jaw!.tension, "the jaw mostly surprise's").toBeGreaterThan(
+        0.8 * geo({ surprise: 0.75 }).muscles.jaw!.tension,
+      );
       expect(corner(mix)[0], 'the corners stretched, as in fear').toBeLessThan(corner(NEUTRAL)[0] - 3);
     });
 
@@ -286,9 +346,12 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
       expect(afraid[0]![0]).toBeGreaterThan(n[0]![0]);
     });
 
-    it.each(EXAGGERATIONS)('keeps the lids inside the eye, the brows above them, the lips from crossing and every moving feature inside the head, for every emotion and blend (exaggeration %s)', atEveryExaggeration(() => {
-      for (const set of SETS) expect(RULES.broken(geo(set)), name(set)).toEqual([]);
-    }));
+    it.each(EXAGGERATIONS)(
+      'keeps the lids inside the eye, the brows above them, the lips from crossing and every moving feature inside the head, for every emotion and blend (exaggeration %s)',
+      atEveryExaggeration(() => {
+        for (const set of SETS) expect(RULES.broken(geo(set)), name(set)).toEqual([]);
+      }),
+    );
 
     it('joins the mirrored halves smoothly on the midline in every pose (no tent, no notch)', () => {
       // a mirrored segment that ends on x = 0 must keep that end on x = 0 and its neighbouring
@@ -301,13 +364,16 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
         if (p[0]![0] === 0) ends.push({ id: s.id, end: 0, next: s.type === 'joiner' ? 2 : 1 });
         if (p[last]![0] === 0) ends.push({ id: s.id, end: last, next: s.type === 'joiner' ? 3 : last - 1 });
       }
-      expect(ends.map((e) => e.id)).toEqual(expect.arrayContaining(['lip_upper', 'lip_lower', 'lip_lower_edge', 'nose_tip', 'wr_chin']));
+      expect(ends.map((e) => e.id)).toEqual(
+        expect.arrayContaining(['lip_upper', 'lip_lower', 'lip_lower_edge', 'nose_tip', 'wr_chin']),
+      );
       for (const set of SETS) {
         const g = geo(set);
         for (const { id, end, next } of ends) {
           const p = pts(g, id);
           expect(Math.abs(p[end]![0]), `${name(set)}: ${id} leaves the midline`).toBeLessThan(1e-9);
-          if (Math.abs(p[next]![0]) > 1e-9) expect(p[next]![1], `${name(set)}: ${id} meets its mirror at a corner`).toBeCloseTo(p[end]![1], 6);
+          if (Math.abs(p[next]![0]) > 1e-9)
+            expect(p[next]![1], `${name(set)}: ${id} meets its mirror at a corner`).toBeCloseTo(p[end]![1], 6);
         }
       }
     });
@@ -329,15 +395,20 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
         wr_chin: ['sadness'],
       };
       for (const [id, emotions] of Object.entries(expected)) {
-        for (const e of emotions) expect(geo({ [e]: 0.75 }).segments[id]!.opacity, `${id} with ${e}`).toBeGreaterThan(0.2);
+        for (const e of emotions)
+          expect(geo({ [e]: 0.75 }).segments[id]!.opacity, `${id} with ${e}`).toBeGreaterThan(0.2);
       }
       // and not with emotions that do not make them
       expect(geo({ surprise: 1 }).segments.wr_glabella!.opacity).toBe(0);
       expect(geo({ anger: 1 }).segments.wr_crowsfeet_2!.opacity).toBe(0);
     });
 
-    it.each(EXAGGERATIONS)('changes smoothly with intensity (nothing jumps) (exaggeration %s)', atEveryExaggeration(() => {
-      for (const e of EMOTIONS) expect(RULES.jumps({ [e]: 1 }, { exaggeration, limits: { move: 6 * exaggeration } }), e).toEqual([]);
-    }));
+    it.each(EXAGGERATIONS)(
+      'changes smoothly with intensity (nothing jumps) (exaggeration %s)',
+      atEveryExaggeration(() => {
+        for (const e of EMOTIONS)
+          expect(RULES.jumps({ [e]: 1 }, { exaggeration, limits: { move: 6 * exaggeration } }), e).toEqual([]);
+      }),
+    );
   });
 });

@@ -2,9 +2,29 @@
 // keys per side and the mood pad's arithmetic.
 import { describe, expect, it } from 'vitest';
 import {
-  MOOD_QUADRANTS, channelKeys, describe as describeValues, emotionsAttribute, formatHash, formatLink, moodAt, moodKey,
-  moodQuadrant, moodText, orderLabels, parseHash, parseLink, parseMoodText, presets, sameValues, sideKey, sidedPercents,
-  sideValues, slug, snippet, themeDefaults, toEmotionSet,
+  MOOD_QUADRANTS,
+  channelKeys,
+  describe as describeValues,
+  emotionsAttribute,
+  formatHash,
+  formatLink,
+  moodAt,
+  moodKey,
+  moodQuadrant,
+  moodText,
+  orderLabels,
+  parseHash,
+  parseLink,
+  parseMoodText,
+  presets,
+  sameValues,
+  sideKey,
+  sidedPercents,
+  sideValues,
+  slug,
+  snippet,
+  themeDefaults,
+  toEmotionSet,
 } from '../../demo/state.js';
 
 const LABELS = orderLabels(['joy', 'sadness', 'surprise', 'fear', 'anger', 'disgust']);
@@ -19,8 +39,14 @@ describe('demo state', () => {
     const values = parseHash('#joy=75&surprise=50', LABELS);
     expect(values).toEqual({ joy: 75, surprise: 50, fear: 0, sadness: 0, disgust: 0, anger: 0 });
     expect(formatHash(values, LABELS)).toBe('#joy=75&surprise=50');
-    expect(parseHash('#JOY=120&fear=-3&awe=50&anger=33.6%&sadness=x', LABELS))
-      .toEqual({ joy: 100, surprise: 0, fear: 0, sadness: 0, disgust: 0, anger: 34 });
+    expect(parseHash('#JOY=120&fear=-3&awe=50&anger=33.6%&sadness=x', LABELS)).toEqual({
+      joy: 100,
+      surprise: 0,
+      fear: 0,
+      sadness: 0,
+      disgust: 0,
+      anger: 34,
+    });
     expect(formatHash(parseHash('', LABELS), LABELS)).toBe('');
   });
 
@@ -33,14 +59,18 @@ describe('demo state', () => {
   });
 
   it('writes the HTML and the JavaScript call that reproduce the face', () => {
-    expect(snippet({ anger: 100 }, LABELS, { properties: { '--grimace-hair': '#222222' }, skin: 'tan', fade: 0.6 })).toBe([
-      '<!-- HTML -->',
-      '<grimace-face emotions="anger:1" skin="tan" style="--grimace-hair: #222222"></grimace-face>',
-      '',
-      '// JavaScript (fading over 0.6 s)',
-      "const face = document.querySelector('grimace-face');",
-      'face.setEmotion({ anger: 1 }, 0.6);',
-    ].join('\n'));
+    expect(
+      snippet({ anger: 100 }, LABELS, { properties: { '--grimace-hair': '#222222' }, skin: 'tan', fade: 0.6 }),
+    ).toBe(
+      [
+        '<!-- HTML -->',
+        '<grimace-face emotions="anger:1" skin="tan" style="--grimace-hair: #222222"></grimace-face>',
+        '',
+        '// JavaScript (fading over 0.6 s)',
+        "const face = document.querySelector('grimace-face');",
+        'face.setEmotion({ anger: 1 }, 0.6);',
+      ].join('\n'),
+    );
     expect(snippet({}, LABELS, { properties: {} })).toContain('<grimace-face></grimace-face>');
     expect(snippet({}, LABELS, { properties: {} })).toContain('face.resetEmotion();');
   });
@@ -53,8 +83,10 @@ describe('demo state', () => {
   });
 
   it('finds the themable colours of a face definition with their defaults', () => {
-    const def = { features: [{ color: { rgb: 0x3b2a20, theme: 'line' }, fills: [{ color: { rgb: 0xf4c9a6, theme: 'skin' } }] }],
-      overlays: [{ tint: { rgb: 0x5a3825, theme: 'hair' } }, { color: { rgb: 0 } }] };
+    const def = {
+      features: [{ color: { rgb: 0x3b2a20, theme: 'line' }, fills: [{ color: { rgb: 0xf4c9a6, theme: 'skin' } }] }],
+      overlays: [{ tint: { rgb: 0x5a3825, theme: 'hair' } }, { color: { rgb: 0 } }],
+    };
     expect(themeDefaults(def)).toEqual({ line: '#3b2a20', skin: '#f4c9a6', hair: '#5a3825' });
   });
 });
@@ -75,7 +107,11 @@ describe('demo state: channels and sides', () => {
     expect(sideValues({ AU12: 40 }, 'AU12')).toEqual({ left: 40, right: 40, sided: false });
     expect(sideValues({ AU12: 40, 'AU12.left': 70 }, 'AU12')).toEqual({ left: 70, right: 40, sided: true });
     expect(sideValues({ 'AU12.right': 55 }, 'AU12')).toEqual({ left: 0, right: 55, sided: true });
-    expect(sideValues({ AU12: 30, 'AU12.left': 0, 'AU12.right': 30 }, 'AU12')).toEqual({ left: 30, right: 30, sided: false });
+    expect(sideValues({ AU12: 30, 'AU12.left': 0, 'AU12.right': 30 }, 'AU12')).toEqual({
+      left: 30,
+      right: 30,
+      sided: false,
+    });
     expect(sideValues({}, 'AU12')).toEqual({ left: 0, right: 0, sided: false });
   });
 
@@ -88,7 +124,10 @@ describe('demo state: channels and sides', () => {
   });
 
   it('makes the element set from side keys, leaving zeros out', () => {
-    expect(toEmotionSet({ joy: 40, 'AU12.left': 60, 'AU12.right': 0, AU1: 0 }, KEYS)).toEqual({ joy: 0.4, 'AU12.left': 0.6 });
+    expect(toEmotionSet({ joy: 40, 'AU12.left': 60, 'AU12.right': 0, AU1: 0 }, KEYS)).toEqual({
+      joy: 0.4,
+      'AU12.left': 0.6,
+    });
   });
 });
 
@@ -103,7 +142,9 @@ describe('demo state: share links', () => {
     expect(parseLink('#face=default&joy=75', KEYS).face).toBeUndefined();
     expect(parseLink('#FACE=Rosa', KEYS).face).toBe('rosa');
     expect(parseLink('#face=%3Cscript%3E', KEYS).face).toBeUndefined();
-    expect(snippet({ joy: 75 }, KEYS, { properties: {}, face: 'rosa' })).toContain('<grimace-face face="rosa" emotions="joy:0.75"></grimace-face>');
+    expect(snippet({ joy: 75 }, KEYS, { properties: {}, face: 'rosa' })).toContain(
+      '<grimace-face face="rosa" emotions="joy:0.75"></grimace-face>',
+    );
   });
 
   it('carries a person with identity=, exactly as written, and gives it to the snippet', () => {
@@ -118,7 +159,9 @@ describe('demo state: share links', () => {
     expect(parseLink('#joy=75', KEYS).identity).toBeUndefined();
     expect(parseLink('#identity=', KEYS).identity).toBeUndefined();
     expect(parseLink(`#identity=${'a'.repeat(601)}`, KEYS).identity).toBeUndefined();
-    expect(snippet({ joy: 75 }, KEYS, { properties: {}, identity: '~1Ab3x' })).toContain('<grimace-face identity="~1Ab3x" emotions="joy:0.75"></grimace-face>');
+    expect(snippet({ joy: 75 }, KEYS, { properties: {}, identity: '~1Ab3x' })).toContain(
+      '<grimace-face identity="~1Ab3x" emotions="joy:0.75"></grimace-face>',
+    );
   });
 
   it('keeps old links working, exactly as before', () => {
@@ -144,16 +187,30 @@ describe('demo state: share links', () => {
     expect(sameValues(back.values, state.values, KEYS)).toBe(true);
     expect(formatLink(back, KEYS)).toBe(hash);
     // Keys in any order and case come back in key order.
-    expect(formatLink(parseLink('#au12.RIGHT=70&Joy=19&EXAGGERATION=150%', KEYS), KEYS)).toBe('#joy=19&AU12.right=70&exaggeration=150');
+    expect(formatLink(parseLink('#au12.RIGHT=70&Joy=19&EXAGGERATION=150%', KEYS), KEYS)).toBe(
+      '#joy=19&AU12.right=70&exaggeration=150',
+    );
     // A space (as + in a URL) between the mood's numbers works too.
     expect(parseLink('#mood=-0.6+0.7', KEYS).mood).toEqual({ valence: -0.6, arousal: 0.7 });
   });
 
   it('never throws on bad input, and ignores or clamps what it cannot use', () => {
     const bad = [
-      '#%E0%A4%A', '#=&&=&', '#mood=abc', '#mood=1,2,3', '#mood=NaN,0', '#mood=0x1,0', '#exaggeration=lots',
-      '#exaggeration=1e999', '#AU12.middle=50', '#AU99=50', '#joy.left.right=4', '#constructor=1&__proto__=5',
-      '#' + 'joy=1&'.repeat(5000), '#AU12=-5&AU12.left=1e9', 'no hash at all',
+      '#%E0%A4%A',
+      '#=&&=&',
+      '#mood=abc',
+      '#mood=1,2,3',
+      '#mood=NaN,0',
+      '#mood=0x1,0',
+      '#exaggeration=lots',
+      '#exaggeration=1e999',
+      '#AU12.middle=50',
+      '#AU99=50',
+      '#joy.left.right=4',
+      '#constructor=1&__proto__=5',
+      '#' + 'joy=1&'.repeat(5000),
+      '#AU12=-5&AU12.left=1e9',
+      'no hash at all',
     ];
     for (const hash of bad) {
       const link = parseLink(hash, KEYS);
@@ -181,22 +238,30 @@ describe('demo state: share links', () => {
 
 describe('demo state: the snippet with the new attributes', () => {
   it('writes side keys, the exaggeration, and offers setMood for a mood alone', () => {
-    expect(snippet({ joy: 19, 'AU12.left': 60 }, KEYS, { properties: {}, exaggeration: 150 })).toBe([
-      '<!-- HTML -->',
-      '<grimace-face emotions="joy:0.19 AU12.left:0.6" exaggeration="1.5"></grimace-face>',
-      '',
-      '// JavaScript',
-      "const face = document.querySelector('grimace-face');",
-      'face.setExaggeration(1.5);',
-      'face.setEmotion({ joy: 0.19, "AU12.left": 0.6 });',
-    ].join('\n'));
-    const withMood = snippet({ joy: 57, surprise: 8 }, KEYS, { properties: {}, fade: 0.6, mood: { valence: 0.6, arousal: -0.05 } });
+    expect(snippet({ joy: 19, 'AU12.left': 60 }, KEYS, { properties: {}, exaggeration: 150 })).toBe(
+      [
+        '<!-- HTML -->',
+        '<grimace-face emotions="joy:0.19 AU12.left:0.6" exaggeration="1.5"></grimace-face>',
+        '',
+        '// JavaScript',
+        "const face = document.querySelector('grimace-face');",
+        'face.setExaggeration(1.5);',
+        'face.setEmotion({ joy: 0.19, "AU12.left": 0.6 });',
+      ].join('\n'),
+    );
+    const withMood = snippet({ joy: 57, surprise: 8 }, KEYS, {
+      properties: {},
+      fade: 0.6,
+      mood: { valence: 0.6, arousal: -0.05 },
+    });
     expect(withMood).toContain('<grimace-face emotions="joy:0.57 surprise:0.08"></grimace-face>');
     expect(withMood).toContain('face.setEmotion({ joy: 0.57, surprise: 0.08 }, 0.6);');
     expect(withMood).toContain('// or, from the mood pad: face.setMood(0.6, -0.05, 0.6);');
     // 100 % is the default: nothing about it.
     expect(snippet({ joy: 50 }, KEYS, { properties: {}, exaggeration: 100 })).not.toContain('xaggeration');
-    expect(snippet({}, KEYS, { properties: {}, exaggeration: 0 })).toContain('<grimace-face exaggeration="0"></grimace-face>');
+    expect(snippet({}, KEYS, { properties: {}, exaggeration: 0 })).toContain(
+      '<grimace-face exaggeration="0"></grimace-face>',
+    );
   });
 
   it('describes and names side keys', () => {
@@ -211,16 +276,34 @@ describe('demo state: presets with other emotions and named expressions', () => 
       { name: 'wink', label: 'wink', values: { 'AU46.left': 100, 'AU12.left': 60 } },
       { name: 'doubt', values: { AU2: 90 } },
     ]);
-    expect(list.filter((p) => p.kind === 'primary').map((p) => p.name)).toEqual(['joy', 'surprise', 'fear', 'sadness', 'disgust', 'anger']);
+    expect(list.filter((p) => p.kind === 'primary').map((p) => p.name)).toEqual([
+      'joy',
+      'surprise',
+      'fear',
+      'sadness',
+      'disgust',
+      'anger',
+    ]);
     expect(list.filter((p) => p.kind === 'blend')).toHaveLength(15);
-    expect(list.filter((p) => p.kind === 'expression').map((p) => [p.name, p.caption])).toEqual([['contempt', 'contempt'], ['wink', 'wink'], ['doubt', 'doubt']]);
+    expect(list.filter((p) => p.kind === 'expression').map((p) => [p.name, p.caption])).toEqual([
+      ['contempt', 'contempt'],
+      ['wink', 'wink'],
+      ['doubt', 'doubt'],
+    ]);
     expect(list.find((p) => p.name === 'contempt')!.values).toMatchObject({ contempt: 100, joy: 0 });
-    expect(toEmotionSet(list.find((p) => p.name === 'wink')!.values, KEYS)).toEqual({ 'AU12.left': 0.6, 'AU46.left': 1 });
+    expect(toEmotionSet(list.find((p) => p.name === 'wink')!.values, KEYS)).toEqual({
+      'AU12.left': 0.6,
+      'AU46.left': 1,
+    });
   });
 
   it('treats every emotion as primary when a face has none of the basic six', () => {
     const list = presets(['zest', 'awe']);
-    expect(list.map((p) => [p.name, p.kind])).toEqual([['zest', 'primary'], ['awe', 'primary'], ['zest + awe', 'blend']]);
+    expect(list.map((p) => [p.name, p.kind])).toEqual([
+      ['zest', 'primary'],
+      ['awe', 'primary'],
+      ['zest + awe', 'blend'],
+    ]);
   });
 });
 

@@ -11,13 +11,19 @@ import { ROOT } from '../readme-blocks.js';
 
 /** The node whose doc comment documents a declaration (a `const` list shares its statement's). */
 function documentedNode(decl: ts.Declaration): ts.Node {
-  if (ts.isVariableDeclaration(decl) && ts.isVariableDeclarationList(decl.parent) && ts.isVariableStatement(decl.parent.parent)) return decl.parent.parent;
+  if (
+    ts.isVariableDeclaration(decl) &&
+    ts.isVariableDeclarationList(decl.parent) &&
+    ts.isVariableStatement(decl.parent.parent)
+  )
+    return decl.parent.parent;
   return decl;
 }
 
 function hasDocComment(decl: ts.Declaration): boolean {
-  return ts.getJSDocCommentsAndTags(documentedNode(decl)).some((doc) =>
-    ts.isJSDoc(doc) && (ts.getTextOfJSDocComment(doc.comment) ?? '').trim() !== '');
+  return ts
+    .getJSDocCommentsAndTags(documentedNode(decl))
+    .some((doc) => ts.isJSDoc(doc) && (ts.getTextOfJSDocComment(doc.comment) ?? '').trim() !== '');
 }
 
 /** Each export of the entries that has no doc comment, as `entry: name (file:line)`. */
@@ -44,7 +50,16 @@ export function undocumentedExports(entries: readonly string[], options: ts.Comp
 }
 
 function projectOptions(): ts.CompilerOptions {
-  const config = ts.getParsedCommandLineOfConfigFile(join(ROOT, 'tsconfig.json'), {}, { ...ts.sys, onUnRecoverableConfigFileDiagnostic: (d) => { throw new Error(ts.flattenDiagnosticMessageText(d.messageText, '\n')); } });
+  const config = ts.getParsedCommandLineOfConfigFile(
+    join(ROOT, 'tsconfig.json'),
+    {},
+    {
+      ...ts.sys,
+      onUnRecoverableConfigFileDiagnostic: (d) => {
+        throw new Error(ts.flattenDiagnosticMessageText(d.messageText, '\n'));
+      },
+    },
+  );
   if (!config) throw new Error('tsconfig.json cannot be read');
   return config.options;
 }
@@ -54,18 +69,26 @@ describe('doc comments on the public exports', () => {
     const dir = mkdtempSync(join(tmpdir(), 'grimace-doc-comments-'));
     try {
       writeFileSync(join(dir, 'b.ts'), '/** Documented. */\nexport const kept = 1;\nexport function bare(): void {}\n');
-      writeFileSync(join(dir, 'a.ts'), [
-        "export { kept, bare } from './b.js';",
-        '/** Both sides. */',
-        'export const LEFT = 0, RIGHT = 1;',
-        '/** */',
-        'export interface Empty {}',
-        'export type Plain = string;',
-        '// A line comment is not a doc comment.',
-        'export class Quiet {}',
-      ].join('\n'));
-      const found = undocumentedExports([join(dir, 'a.ts')], { module: ts.ModuleKind.ESNext, moduleResolution: ts.ModuleResolutionKind.Bundler, target: ts.ScriptTarget.ES2022, noLib: true, types: [] })
-        .map((line) => line.split(': ')[1]!.split(' ')[0]);
+      writeFileSync(
+        join(dir, 'a.ts'),
+        [
+          "export { kept, bare } from './b.js';",
+          '/** Both sides. */',
+          'export const LEFT = 0, RIGHT = 1;',
+          '/** */',
+          'export interface Empty {}',
+          'export type Plain = string;',
+          '// A line comment is not a doc comment.',
+          'export class Quiet {}',
+        ].join('\n'),
+      );
+      const found = undocumentedExports([join(dir, 'a.ts')], {
+        module: ts.ModuleKind.ESNext,
+        moduleResolution: ts.ModuleResolutionKind.Bundler,
+        target: ts.ScriptTarget.ES2022,
+        noLib: true,
+        types: [],
+      }).map((line) => line.split(': ')[1]!.split(' ')[0]);
       expect(found.sort()).toEqual(['Empty', 'Plain', 'Quiet', 'bare']);
     } finally {
       rmSync(dir, { recursive: true, force: true });

@@ -49,7 +49,9 @@ describe('links in the README and docs/', () => {
   it('finds headings as GitHub names them', () => {
     expect(headingSlug('In a page: the `<grimace-face>` element')).toBe('in-a-page-the-grimace-face-element');
     expect(headingSlug('Many faces: the canvas renderer and crowds')).toBe('many-faces-the-canvas-renderer-and-crowds');
-    expect(headingSlug('Actions, sides and named expressions (extensions)')).toBe('actions-sides-and-named-expressions-extensions');
+    expect(headingSlug('Actions, sides and named expressions (extensions)')).toBe(
+      'actions-sides-and-named-expressions-extensions',
+    );
   });
 
   it('the README stays a front page (at most 250 lines): the rest belongs in docs/', () => {
@@ -68,7 +70,7 @@ describe('links in the README and docs/', () => {
       prose(readFileSync(join(ROOT, page), 'utf8')).forEach((line, i) => {
         for (const m of line.matchAll(/!?\[[^\]]*\]\(([^)\s]+)(?:\s+"[^"]*")?\)/g)) {
           const target = m[1]!;
-          if (/^[a-z][a-z0-9+.-]*:/i.test(target)) continue;   // https:, mailto:: not ours to check
+          if (/^[a-z][a-z0-9+.-]*:/i.test(target)) continue; // https:, mailto:: not ours to check
           count++;
           const [path, anchor] = target.split('#') as [string, string | undefined];
           const file = path === '' ? join(ROOT, page) : join(dirname(join(ROOT, page)), decodeURI(path));
@@ -76,8 +78,10 @@ describe('links in the README and docs/', () => {
           if (!existsSync(file)) {
             dead.push(`${where} (no such file: ${relative(ROOT, file)})`);
           } else if (anchor !== undefined) {
-            if (!file.endsWith('.md') || statSync(file).isDirectory()) dead.push(`${where} (an anchor into a file that is not a page)`);
-            else if (!anchors(file).has(anchor)) dead.push(`${where} (no heading #${anchor} in ${relative(ROOT, file)})`);
+            if (!file.endsWith('.md') || statSync(file).isDirectory())
+              dead.push(`${where} (an anchor into a file that is not a page)`);
+            else if (!anchors(file).has(anchor))
+              dead.push(`${where} (no heading #${anchor} in ${relative(ROOT, file)})`);
           }
         }
       });

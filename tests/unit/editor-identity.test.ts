@@ -3,9 +3,26 @@
 // the string that says it (the short code, or the readable spelling for morphs the code has no
 // place for) and the person as a face of its own.
 import { describe, expect, it } from 'vitest';
-import { compileFace, createFace, formatIdentity, getDefaultFace, identityFromSeed, IDENTITY_PARAMETERS, parseIdentity, readFacedata, renderSVG } from '../../src/index.js';
+import {
+  compileFace,
+  createFace,
+  formatIdentity,
+  getDefaultFace,
+  identityFromSeed,
+  IDENTITY_PARAMETERS,
+  parseIdentity,
+  readFacedata,
+  renderSVG,
+} from '../../src/index.js';
 import type { FaceDefinition, MorphDef, StyleDef } from '../../src/index.js';
-import { fitIdentity, identityControls, identityText, personDefinition, randomIdentity, snapIdentity } from '../../demo/editor/identity.js';
+import {
+  fitIdentity,
+  identityControls,
+  identityText,
+  personDefinition,
+  randomIdentity,
+  snapIdentity,
+} from '../../demo/editor/identity.js';
 import { EditorState } from '../../demo/editor/state.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
@@ -15,20 +32,47 @@ const loc = { file: 'own.xml', line: 1, column: 1 };
 /** The built-in face with a morph and a kind of style of its own, which the library's tables do not know. */
 const OWN: FaceDefinition = {
   ...DEF,
-  morphs: [...(DEF.morphs ?? []), { id: 'freckles', label: 'freckle spread', min: 0, max: 2, moves: [], loc } as MorphDef],
-  styles: [...(DEF.styles ?? []), ...['cap', 'beanie'].map((id): StyleDef => ({ kind: 'hat', id, isDefault: false, features: [], overlays: [], loc }))],
+  morphs: [
+    ...(DEF.morphs ?? []),
+    { id: 'freckles', label: 'freckle spread', min: 0, max: 2, moves: [], loc } as MorphDef,
+  ],
+  styles: [
+    ...(DEF.styles ?? []),
+    ...['cap', 'beanie'].map((id): StyleDef => ({
+      kind: 'hat',
+      id,
+      isDefault: false,
+      features: [],
+      overlays: [],
+      loc,
+    })),
+  ],
 };
 
 describe('identity controls', () => {
-  it('offers a slider per morph, grouped as the table groups them, the face\'s own last, and a choice per kind of style', () => {
+  it("offers a slider per morph, grouped as the table groups them, the face's own last, and a choice per kind of style", () => {
     const c = identityControls(OWN);
     const ids = c.groups.flatMap((g) => g.parameters.map((p) => p.id));
     expect(ids).toEqual([...IDENTITY_PARAMETERS.map((p) => p.id), 'freckles']);
-    expect(c.groups.at(-1)).toEqual({ name: 'other', parameters: [{ id: 'freckles', label: 'freckle spread', min: 0, max: 2 }] });
+    expect(c.groups.at(-1)).toEqual({
+      name: 'other',
+      parameters: [{ id: 'freckles', label: 'freckle spread', min: 0, max: 2 }],
+    });
     expect(c.groups[0]!.name).toBe('face');
-    expect(c.choices.map((x) => x.kind).sort()).toEqual([...new Set([...(DEF.styles ?? []).map((x) => x.kind), 'hat'])].sort());
+    expect(c.choices.map((x) => x.kind).sort()).toEqual(
+      [...new Set([...(DEF.styles ?? []).map((x) => x.kind), 'hat'])].sort(),
+    );
     // a kind without a default draws nothing unless chosen
-    expect(c.choices.find((x) => x.kind === 'hat')).toEqual({ kind: 'hat', label: 'hat', fallback: 'none', options: [{ id: 'none', label: 'none' }, { id: 'cap', label: 'cap' }, { id: 'beanie', label: 'beanie' }] });
+    expect(c.choices.find((x) => x.kind === 'hat')).toEqual({
+      kind: 'hat',
+      label: 'hat',
+      fallback: 'none',
+      options: [
+        { id: 'none', label: 'none' },
+        { id: 'cap', label: 'cap' },
+        { id: 'beanie', label: 'beanie' },
+      ],
+    });
     expect(c.colors.map((x) => x.slot)).toEqual(['skin', 'hair', 'iris']);
   });
 
@@ -43,8 +87,13 @@ describe('identity controls', () => {
 
 describe('an identity fitted to a face', () => {
   it('drops what the face lacks, clamps values to their range, leaves zeros out', () => {
-    expect(fitIdentity(OWN, { values: { face_width: 3, jaw: 0, freckles: -1, nope: 1 }, styles: { hat: 'cap', hats: 'top', beard: 'mohawk' }, colors: { skin: 0x8d5524, nope: 1 } }))
-      .toEqual({ values: { face_width: 1 }, styles: { hat: 'cap' }, colors: { skin: 0x8d5524 } });
+    expect(
+      fitIdentity(OWN, {
+        values: { face_width: 3, jaw: 0, freckles: -1, nope: 1 },
+        styles: { hat: 'cap', hats: 'top', beard: 'mohawk' },
+        colors: { skin: 0x8d5524, nope: 1 },
+      }),
+    ).toEqual({ values: { face_width: 1 }, styles: { hat: 'cap' }, colors: { skin: 0x8d5524 } });
   });
 
   it('keeps the person a seed gives, and the editor state keeps it fitted through edits and a new face', () => {
@@ -87,7 +136,7 @@ describe('the identity as text, and the person as a face', () => {
     expect(renderSVG(compileFace(personDefinition(def, {})), { joy: 0.5 }, { idPrefix: 'p' })).toBe(drawn);
   });
 
-  it('draws the built-in face\'s person as createFace does (the ink a deep skin tone needs too)', async () => {
+  it("draws the built-in face's person as createFace does (the ink a deep skin tone needs too)", async () => {
     // every path with its colours (the overlays' images are files here, data: URLs in createFace's face)
     const paths = (svg: string): string[] => svg.match(/<path [^>]*>/g) ?? [];
     for (const seed of ['kofi@example.org', 'ada@example.org']) {

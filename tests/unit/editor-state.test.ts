@@ -8,7 +8,16 @@ import { History } from '../../demo/editor/history.js';
 import { EditorState } from '../../demo/editor/state.js';
 import { describePath, explainRefusal } from '../../demo/editor/explain.js';
 import { addInfluence, changeSplineType, removeInfluence, setIn } from '../../demo/editor/edits.js';
-import { moveNodes, nodeKeyAt, nodePosition, nodeUses, nodenumOf, pointOfNodenum, setMusclePoint, setNodePosition } from '../../src/core/node-identity.js';
+import {
+  moveNodes,
+  nodeKeyAt,
+  nodePosition,
+  nodeUses,
+  nodenumOf,
+  pointOfNodenum,
+  setMusclePoint,
+  setNodePosition,
+} from '../../src/core/node-identity.js';
 
 const DEF = getDefaultFace().definition;
 
@@ -73,16 +82,24 @@ describe('node identity', () => {
   });
 
   it('moves a shared node once, in every segment that uses it, and shares what it did not change', () => {
-    const shared = [...nodeUses(DEF)].find(([, uses]) => new Set(uses.map((u) => u.segmentId)).size > 1 && !uses[0]!.static)!;
+    const shared = [...nodeUses(DEF)].find(
+      ([, uses]) => new Set(uses.map((u) => u.segmentId)).size > 1 && !uses[0]!.static,
+    )!;
     expect(shared).toBeDefined();
     const [key, uses] = shared;
     const at = nodePosition(DEF, key)!;
     const moved = moveNodes(DEF, [key, key], 3, -2);
     expect(nodePosition(moved, key)).toEqual({ x: at.x + 3, y: at.y - 2 });
-    for (const u of uses) expect(moved.features[u.feature]!.segments[u.segment]!.spline.points[u.point]).toMatchObject({ x: at.x + 3, y: at.y - 2 });
+    for (const u of uses)
+      expect(moved.features[u.feature]!.segments[u.segment]!.spline.points[u.point]).toMatchObject({
+        x: at.x + 3,
+        y: at.y - 2,
+      });
     // features that do not use the node are the same objects
     const using = new Set(uses.map((u) => u.feature));
-    DEF.features.forEach((f, i) => { if (!using.has(i)) expect(moved.features[i]).toBe(f); });
+    DEF.features.forEach((f, i) => {
+      if (!using.has(i)) expect(moved.features[i]).toBe(f);
+    });
     expect(moved.emotions).toBe(DEF.emotions);
     // and the compiled face has the node there in every segment
     const seg = uses[0]!;
@@ -106,11 +123,14 @@ describe('EditorState', () => {
     const before = evaluate(state.face, { joy: 0.5 });
     const key = lipCorner();
     const p = nodePosition(DEF, key)!;
-    for (let i = 1; i <= 5; i++) expect(state.edit('drag', (d) => setNodePosition(d, key, p.x - i, p.y + i), 'drag 1').ok).toBe(true);
+    for (let i = 1; i <= 5; i++)
+      expect(state.edit('drag', (d) => setNodePosition(d, key, p.x - i, p.y + i), 'drag 1').ok).toBe(true);
     state.seal();
     expect(state.history.depth.past).toBe(1);
     expect(state.dirty).toBe(true);
-    expect(evaluate(state.face, { joy: 0.5 }).segments.lip_upper!.points[3]).not.toEqual(before.segments.lip_upper!.points[3]);
+    expect(evaluate(state.face, { joy: 0.5 }).segments.lip_upper!.points[3]).not.toEqual(
+      before.segments.lip_upper!.points[3],
+    );
     expect(state.undo()).toBe(true);
     expect(state.definition).toBe(DEF);
     expect(state.dirty).toBe(false);
@@ -126,7 +146,9 @@ describe('EditorState', () => {
     expect(r.ok).toBe(false);
     // in a person's words: the place as the outline names it, what it must be, and what to do
     const id = DEF.features[0]!.segments[0]!.id;
-    expect(r.error).toBe(`This change was not made: segment "${id}", width must be a finite number within ±1000000, and would be NaN. Change the value, or undo.`);
+    expect(r.error).toBe(
+      `This change was not made: segment "${id}", width must be a finite number within ±1000000, and would be NaN. Change the value, or undo.`,
+    );
     expect(r.error).not.toMatch(/compileFace|definition\./);
     expect(r.where).toEqual({ kind: 'segment', id });
     expect(state.face).toBe(face);
@@ -136,18 +158,32 @@ describe('EditorState', () => {
   it('names every kind of place a refusal can be about, as the outline does', () => {
     const joy = DEF.emotions.findIndex((e) => e.label === 'joy');
     const muscle = DEF.emotions[joy]!.influences[0]!.muscle;
-    const g = DEF.muscleGroups[0]!, m = g.muscles[0]!;
-    expect(describePath(DEF, `emotions[${joy}].influences[0].mapping.y1`)).toEqual({ place: `emotion "joy", its influence on "${muscle}", mapping, y1`, where: { kind: 'channel', channel: 'emotions', index: joy } });
-    expect(describePath(DEF, 'muscleGroups[0].muscles[0].initTension')).toEqual({ place: `muscle "${m.id}", rest tension`, where: { kind: 'muscle', muscle: m.id } });
-    expect(describePath(DEF, 'overlays[0].x')).toEqual({ place: 'overlay "hair", x', where: { kind: 'overlay', index: 0 } });
-    expect(explainRefusal('writeFacedata: something odd', DEF)).toEqual({ text: 'This change was not made: something odd' });
+    const g = DEF.muscleGroups[0]!,
+      m = g.muscles[0]!;
+    expect(describePath(DEF, `emotions[${joy}].influences[0].mapping.y1`)).toEqual({
+      place: `emotion "joy", its influence on "${muscle}", mapping, y1`,
+      where: { kind: 'channel', channel: 'emotions', index: joy },
+    });
+    expect(describePath(DEF, 'muscleGroups[0].muscles[0].initTension')).toEqual({
+      place: `muscle "${m.id}", rest tension`,
+      where: { kind: 'muscle', muscle: m.id },
+    });
+    expect(describePath(DEF, 'overlays[0].x')).toEqual({
+      place: 'overlay "hair", x',
+      where: { kind: 'overlay', index: 0 },
+    });
+    expect(explainRefusal('writeFacedata: something odd', DEF)).toEqual({
+      text: 'This change was not made: something odd',
+    });
   });
 
   it('adds and removes an influence, and the emotion changes with it', () => {
     const state = new EditorState(DEF);
     const joy = { kind: 'emotions', index: DEF.emotions.findIndex((e) => e.label === 'joy') } as const;
     // a muscle joy does not pull
-    const m = DEF.muscleGroups.flatMap((g) => g.muscles).find((x) => !DEF.emotions[joy.index]!.influences.some((i) => i.muscle === x.id))!;
+    const m = DEF.muscleGroups
+      .flatMap((g) => g.muscles)
+      .find((x) => !DEF.emotions[joy.index]!.influences.some((i) => i.muscle === x.id))!;
     const before = evaluate(state.face, { joy: 1 }).muscles[m.id]!.tension;
     expect(state.edit('add', (d) => addInfluence(d, joy, m.group, m.id)).ok).toBe(true);
     expect(evaluate(state.face, { joy: 1 }).muscles[m.id]!.tension).not.toBe(before);
@@ -161,18 +197,23 @@ describe('EditorState', () => {
     const seen: string[][] = [];
     state.subscribe((k) => seen.push([...k].sort()));
     const joy = { kind: 'emotions', index: 0 } as const;
-    const m = DEF.muscleGroups.flatMap((g) => g.muscles).find((x) => !DEF.emotions[0]!.influences.some((i) => i.muscle === x.id))!;
+    const m = DEF.muscleGroups
+      .flatMap((g) => g.muscles)
+      .find((x) => !DEF.emotions[0]!.influences.some((i) => i.muscle === x.id))!;
     expect(state.edit('add', (d) => addInfluence(d, joy, m.group, m.id)).ok).toBe(true);
     state.select({ kind: 'influence', channel: 'emotions', index: 0, muscle: m.id });
     state.undo();
     expect(state.selection).toBeUndefined();
     seen.length = 0;
-    state.batch(() => { state.setPreview({ joy: 0.5, nosuch: 1 }); state.setDebug(false); });
+    state.batch(() => {
+      state.setPreview({ joy: 0.5, nosuch: 1 });
+      state.setDebug(false);
+    });
     expect(seen).toEqual([['preview', 'view']]);
     expect(state.preview).toEqual({ joy: 0.5 });
   });
 
-  it('changes a segment\'s spline type, keeping its ends and giving new points fresh node keys', () => {
+  it("changes a segment's spline type, keeping its ends and giving new points fresh node keys", () => {
     const seg = DEF.features.flatMap((f) => f.segments).find((s) => s.spline.type === 'cubicbezier')!;
     const line = changeSplineType(DEF, seg, 'line');
     expect(line.spline.points).toEqual([seg.spline.points[0], seg.spline.points[3]]);

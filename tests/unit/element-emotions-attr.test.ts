@@ -1,12 +1,23 @@
 import { describe, expect, it } from 'vitest';
-import { describeEmotions, EmotionsSyntaxError, formatEmotions, parseEmotions, parseFadeTime } from '../../src/element/emotions-attr.js';
+import {
+  describeEmotions,
+  EmotionsSyntaxError,
+  formatEmotions,
+  parseEmotions,
+  parseFadeTime,
+} from '../../src/element/emotions-attr.js';
 
 describe('parseEmotions', () => {
   it('reads name:value pairs separated by spaces', () => {
     expect(parseEmotions('joy:0.75 surprise:0.5')).toEqual({ joy: 0.75, surprise: 0.5 });
   });
   it('takes = as well as :, commas and semicolons, and spaces around the colon', () => {
-    expect(parseEmotions(' joy=0.75,surprise : .5; ;anger:1\n\tfear: 0 ')).toEqual({ joy: 0.75, surprise: 0.5, anger: 1, fear: 0 });
+    expect(parseEmotions(' joy=0.75,surprise : .5; ;anger:1\n\tfear: 0 ')).toEqual({
+      joy: 0.75,
+      surprise: 0.5,
+      anger: 1,
+      fear: 0,
+    });
   });
   it('reads percentages', () => {
     expect(parseEmotions('joy:75% surprise=50%')).toEqual({ joy: 0.75, surprise: 0.5 });
@@ -87,7 +98,11 @@ describe('parseFadeTime', () => {
     for (const t of ['', 'slow', '-1', 'NaN', '1e999', '1 s', '5min', '61', '1e305', '60001ms']) {
       expect(() => parseFadeTime(t), t).toThrow(TypeError);
     }
-    expect(() => parseFadeTime('slow')).toThrow('fade: "slow" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)');
-    expect(() => parseFadeTime('1e305')).toThrow('fade: "1e305" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)');
+    expect(() => parseFadeTime('slow')).toThrow(
+      'fade: "slow" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)',
+    );
+    expect(() => parseFadeTime('1e305')).toThrow(
+      'fade: "1e305" — the fade time must be a number of seconds from 0 to 60, like 0.5 (or a CSS time like 0.5s or 500ms)',
+    );
   });
 });

@@ -13,8 +13,27 @@ const [a] = face.emotions as [string];
 
 /** Fade times in seconds around the edges of the range, and the hostile ones. */
 const FADE_SECONDS = [
-  0, -0, 1e-320, 0.001, 0.5, 3, 59.999, 60, 60 + 1e-12, 60.001, 61, 600, 3600, 1e9, 1e305, Number.MAX_VALUE, Infinity,
-  -1e-9, -1, -Infinity, NaN,
+  0,
+  -0,
+  1e-320,
+  0.001,
+  0.5,
+  3,
+  59.999,
+  60,
+  60 + 1e-12,
+  60.001,
+  61,
+  600,
+  3600,
+  1e9,
+  1e305,
+  Number.MAX_VALUE,
+  Infinity,
+  -1e-9,
+  -1,
+  -Infinity,
+  NaN,
 ];
 
 /** Whether the attribute text takes the value (its seconds, or 'refused'). */
@@ -59,7 +78,9 @@ describe('the fade time rule', () => {
         if (got !== 'refused') expect(got === v, `fade="${text}" reads as ${got}`).toBe(true); // (-0 is written "0")
       }
       const state = viaState(v);
-      expect(state === 'refused' ? 'refused' : 'accepted', `setEmotion(set, ${v})`).toBe(accepted ? 'accepted' : 'refused');
+      expect(state === 'refused' ? 'refused' : 'accepted', `setEmotion(set, ${v})`).toBe(
+        accepted ? 'accepted' : 'refused',
+      );
       expect(state).toBe(!accepted ? 'refused' : v * 1000 > 0 ? 'fading' : 'arrived');
     }
     // Milliseconds on the edge.

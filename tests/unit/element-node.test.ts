@@ -9,7 +9,16 @@ const dist = join(import.meta.dirname, '../../dist/grimace-face.js');
 it('imports in Node without touching the DOM', async () => {
   if (!existsSync(dist)) throw new Error('dist/grimace-face.js is missing: run `npm run build` first (npm test does)');
   const touched: string[] = [];
-  const traps = ['document', 'window', 'requestAnimationFrame', 'cancelAnimationFrame', 'matchMedia', 'ResizeObserver', 'MutationObserver', 'getComputedStyle'];
+  const traps = [
+    'document',
+    'window',
+    'requestAnimationFrame',
+    'cancelAnimationFrame',
+    'matchMedia',
+    'ResizeObserver',
+    'MutationObserver',
+    'getComputedStyle',
+  ];
   for (const name of traps) {
     Object.defineProperty(globalThis, name, { configurable: true, get: () => (touched.push(name), undefined) });
   }

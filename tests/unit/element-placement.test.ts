@@ -9,7 +9,14 @@ const at = (change: Partial<Placement>): Placement => ({ ...DEFAULT_PLACEMENT, .
 describe('placementStyle', () => {
   it("'showAll' fills the container (CSS fits the face) within the largest box, moved by x, y", () => {
     expect(placementStyle(DEFAULT_PLACEMENT, bounds)).toEqual({
-      display: 'block', position: 'relative', left: '0px', top: '0px', width: '100%', height: '100%', maxWidth: '', maxHeight: '',
+      display: 'block',
+      position: 'relative',
+      left: '0px',
+      top: '0px',
+      width: '100%',
+      height: '100%',
+      maxWidth: '',
+      maxHeight: '',
     });
     const style = placementStyle(at({ maxWidth: 200, maxHeight: Infinity, x: -3, y: 7.5 }), bounds);
     expect([style.maxWidth, style.maxHeight, style.left, style.top]).toEqual(['200px', '', '-3px', '7.5px']);
@@ -23,7 +30,11 @@ describe('placementStyle', () => {
 
 describe('shownScale', () => {
   it("is the scale given in 'noScale' mode, without measuring", () => {
-    expect(shownScale(at({ mode: 'noScale', scale: 2 }), bounds, () => { throw new Error('measured'); })).toBe(2);
+    expect(
+      shownScale(at({ mode: 'noScale', scale: 2 }), bounds, () => {
+        throw new Error('measured');
+      }),
+    ).toBe(2);
   });
 
   it("fits the bounds into the measured box in 'showAll' mode (the smaller ratio)", () => {

@@ -4,7 +4,13 @@ import { describe, expect, it, vi } from 'vitest';
 
 vi.mock('../../src/core/check.js', async (importOriginal) => {
   const real = await importOriginal<typeof import('../../src/core/check.js')>();
-  return { ...real, checkFace: vi.fn(real.checkFace), checkFrame: vi.fn(real.checkFrame), checkArray: vi.fn(real.checkArray), checkExaggeration: vi.fn(real.checkExaggeration) };
+  return {
+    ...real,
+    checkFace: vi.fn(real.checkFace),
+    checkFrame: vi.fn(real.checkFrame),
+    checkArray: vi.fn(real.checkArray),
+    checkExaggeration: vi.fn(real.checkExaggeration),
+  };
 });
 
 const check = await import('../../src/core/check.js');
@@ -18,7 +24,12 @@ describe('FaceState and the argument checks', () => {
     const [a] = face.emotions as [string];
     const s = new FaceState(face);
     expect(s.setEmotion({ [a]: 0.8 }, 1000, 0)).toBe('fading');
-    const spies = [check.checkFace, check.checkFrame, check.checkArray, check.checkExaggeration] as unknown as ReturnType<typeof vi.fn>[];
+    const spies = [
+      check.checkFace,
+      check.checkFrame,
+      check.checkArray,
+      check.checkExaggeration,
+    ] as unknown as ReturnType<typeof vi.fn>[];
     for (const spy of spies) spy.mockClear();
     for (let t = 16; t < 1000; t += 16) expect(s.step(t)).toBe('fading');
     expect(s.step(1000)).toBe('arrived');

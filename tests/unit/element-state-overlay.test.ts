@@ -61,9 +61,11 @@ describe('FaceState overlay', () => {
     expect(lit.step(500)).toBe('fading');
     plain.step(500);
     const delta = tensionsOf({ ...joy, AU45: 1 }).map((t, i) => t - tensionsOf(joy)[i]!);
-    for (let i = 0; i < delta.length; i++) expect(lit.frame.tensions[i]).toBeCloseTo(plain.frame.tensions[i]! + delta[i]!, 12);
+    for (let i = 0; i < delta.length; i++)
+      expect(lit.frame.tensions[i]).toBeCloseTo(plain.frame.tensions[i]! + delta[i]!, 12);
     expect(lit.step(1000)).toBe('arrived');
-    for (let i = 0; i < delta.length; i++) expect(lit.frame.tensions[i]).toBeCloseTo(tensionsOf({ ...joy, AU45: 1 })[i]!, 12);
+    for (let i = 0; i < delta.length; i++)
+      expect(lit.frame.tensions[i]).toBeCloseTo(tensionsOf({ ...joy, AU45: 1 })[i]!, 12);
     expect(lit.getEmotion()).toEqual(joy);
   });
 

@@ -49,7 +49,17 @@ describe('FaceState', () => {
     s.setEmotion({ [b]: 1 }, 1000, 0);
     s.step(300);
     const tensions = Float64Array.from(s.frame.tensions);
-    const bad: unknown[] = [null, 'joy', 42, [], { nosuchemotion: 1 }, { [a]: NaN }, { [a]: '0.5' }, { [a]: Infinity }, { [a]: null }];
+    const bad: unknown[] = [
+      null,
+      'joy',
+      42,
+      [],
+      { nosuchemotion: 1 },
+      { [a]: NaN },
+      { [a]: '0.5' },
+      { [a]: Infinity },
+      { [a]: null },
+    ];
     for (const set of bad) expect(() => s.setEmotion(set as never, 0, 300), JSON.stringify(set)).toThrow(TypeError);
     expect(() => s.setEmotion({ [a]: 1 }, NaN, 300)).toThrow(TypeError);
     expect(() => s.setEmotion({ [a]: 1 }, -1, 300)).toThrow(TypeError);

@@ -24,7 +24,9 @@ describe('ticker', () => {
     const frames = fakeFrames();
     const ticker = createTicker(frames.request, frames.cancel);
     const seen: string[] = [];
-    const client = (name: string, frames: number): TickerClient => ({ tick: (now) => (seen.push(`${name}@${now}`), --frames > 0) });
+    const client = (name: string, frames: number): TickerClient => ({
+      tick: (now) => (seen.push(`${name}@${now}`), --frames > 0),
+    });
     ticker.add(client('a', 2));
     ticker.add(client('b', 1));
     expect(frames.count).toBe(1); // one requestAnimationFrame, not one per face
@@ -72,7 +74,11 @@ describe('ticker', () => {
     const errors: unknown[] = [];
     const ticker = createTicker(frames.request, frames.cancel, (e) => errors.push(e));
     let ticks = 0;
-    ticker.add({ tick: () => { throw new Error('boom'); } });
+    ticker.add({
+      tick: () => {
+        throw new Error('boom');
+      },
+    });
     ticker.add({ tick: () => (ticks++, true) });
     frames.run(1);
     frames.run(2);

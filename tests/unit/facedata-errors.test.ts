@@ -27,7 +27,10 @@ function caught(sources: readonly FacedataSource[]): FacedataError {
 
 /** The formatted problems for features.xml (the given lines) read after muscles.xml. */
 function problems(...lines: string[]): string[] {
-  const sources = [{ xml: MUSCLES, url: 'muscles.xml' }, { xml: lines.join('\n'), url: 'features.xml' }];
+  const sources = [
+    { xml: MUSCLES, url: 'muscles.xml' },
+    { xml: lines.join('\n'), url: 'features.xml' },
+  ];
   return caught(sources).errors.map(formatProblem);
 }
 
@@ -35,45 +38,55 @@ const fixture = (name: string): string => readFileSync(`tests/fixtures/${name}`,
 
 describe('FacedataError', () => {
   it('carries every problem; its message is the first plus a count', () => {
-    const error = caught([{ xml: MUSCLES, url: 'muscles.xml' }, {
-      url: 'features.xml',
-      xml: [
-        '<facedata>',
-        '<feature>',
-        '  <segment id="s" color="0x0" width="1" alpha="1">',
-        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-        '    <addmuscle group="g" muscle="m99" nodenum="0" weight="1"/>',
-        '    <addmuscle group="g" muscle="m98" nodenum="0" weight="1"/>',
-        '  </segment>',
-        '</feature>',
-        '</facedata>',
-      ].join('\n'),
-    }]);
+    const error = caught([
+      { xml: MUSCLES, url: 'muscles.xml' },
+      {
+        url: 'features.xml',
+        xml: [
+          '<facedata>',
+          '<feature>',
+          '  <segment id="s" color="0x0" width="1" alpha="1">',
+          '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+          '    <addmuscle group="g" muscle="m99" nodenum="0" weight="1"/>',
+          '    <addmuscle group="g" muscle="m98" nodenum="0" weight="1"/>',
+          '  </segment>',
+          '</feature>',
+          '</facedata>',
+        ].join('\n'),
+      },
+    ]);
     expect(error).toBeInstanceOf(Error);
     expect(error.name).toBe('FacedataError');
     expect(error.errors[0]).toEqual({
-      file: 'features.xml', line: 5, column: 5, element: 'addmuscle',
+      file: 'features.xml',
+      line: 5,
+      column: 5,
+      element: 'addmuscle',
       message: 'names muscle "m99" in group "g", which is not defined',
     });
-    expect(error.message).toBe('features.xml:5:5: <addmuscle> names muscle "m99" in group "g", which is not defined (and 1 more)');
+    expect(error.message).toBe(
+      'features.xml:5:5: <addmuscle> names muscle "m99" in group "g", which is not defined (and 1 more)',
+    );
   });
 });
 
 describe('muscle references', () => {
   it('reports undefined muscles and groups, and muscles of another group', () => {
-    expect(problems(
-      '<facedata>',
-      '<feature>',
-      '  <segment id="s" color="0x0" width="1" alpha="1">',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '    <addmuscle group="g" muscle="m99" nodenum="0" weight="1"/>',
-      '    <addmuscle group="g" muscle="n" nodenum="0" weight="1"/>',
-      '    <addmuscle group="zz" muscle="m" nodenum="1" weight="1"/>',
-      '    <addmuscle group="s" muscle="m" weight="1"/>',
-      '  </segment>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<feature>',
+        '  <segment id="s" color="0x0" width="1" alpha="1">',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '    <addmuscle group="g" muscle="m99" nodenum="0" weight="1"/>',
+        '    <addmuscle group="g" muscle="n" nodenum="0" weight="1"/>',
+        '    <addmuscle group="zz" muscle="m" nodenum="1" weight="1"/>',
+        '    <addmuscle group="s" muscle="m" weight="1"/>',
+        '  </segment>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:5:5: <addmuscle> names muscle "m99" in group "g", which is not defined',
       'features.xml:6:5: <addmuscle> names muscle "n" in group "g", but that muscle is in group "h"',
       'features.xml:7:5: <addmuscle> names group "zz", which is not defined',
@@ -81,23 +94,25 @@ describe('muscle references', () => {
     ]);
   });
 
-  it('checks addinfluence, alphamapping and a fill\'s addmuscle alike', () => {
-    expect(problems(
-      '<facedata>',
-      '<emotion id="e">',
-      '  <addinfluence group="g" muscle="x">',
-      '    <mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping>',
-      '  </addinfluence>',
-      '</emotion>',
-      '<feature>',
-      '  <segment id="s" color="0x0" width="1" alpha="1">',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '    <alphamapping group="h" sourcemuscle="m"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping>',
-      '  </segment>',
-      '  <fill><draw/><addmuscle group="g" muscle="q" weight="1"/><addmuscle group="g" muscle="r" weight="x"/></fill>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+  it("checks addinfluence, alphamapping and a fill's addmuscle alike", () => {
+    expect(
+      problems(
+        '<facedata>',
+        '<emotion id="e">',
+        '  <addinfluence group="g" muscle="x">',
+        '    <mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping>',
+        '  </addinfluence>',
+        '</emotion>',
+        '<feature>',
+        '  <segment id="s" color="0x0" width="1" alpha="1">',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '    <alphamapping group="h" sourcemuscle="m"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping>',
+        '  </segment>',
+        '  <fill><draw/><addmuscle group="g" muscle="q" weight="1"/><addmuscle group="g" muscle="r" weight="x"/></fill>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:3:3: <addinfluence> names muscle "x" in group "g", which is not defined',
       'features.xml:10:5: <alphamapping> names muscle "m" in group "h", but that muscle is in group "g"',
       'features.xml:12:16: <addmuscle> names muscle "q" in group "g", which is not defined',
@@ -106,44 +121,48 @@ describe('muscle references', () => {
     ]);
   });
 
-  it('reads an alphamapping\'s keepsmall as true or false, and nothing else', () => {
-    expect(problems(
-      '<facedata><feature><segment id="s" color="0x0" width="1" alpha="1">',
-      '  <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '  <alphamapping group="g" sourcemuscle="m" keepsmall="yes"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping>',
-      '</segment></feature></facedata>',
-    )).toEqual(['features.xml:3:3: <alphamapping> attribute keepsmall="yes" is not true or false']);
+  it("reads an alphamapping's keepsmall as true or false, and nothing else", () => {
+    expect(
+      problems(
+        '<facedata><feature><segment id="s" color="0x0" width="1" alpha="1">',
+        '  <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '  <alphamapping group="g" sourcemuscle="m" keepsmall="yes"><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping>',
+        '</segment></feature></facedata>',
+      ),
+    ).toEqual(['features.xml:3:3: <alphamapping> attribute keepsmall="yes" is not true or false']);
   });
 });
 
 describe('splines and points', () => {
   it('reports point counts, spline types, missing coordinates and bad refs', () => {
-    expect(problems(
-      '<facedata>',
-      '<feature>',
-      '  <segment id="a" color="0x0" width="1" alpha="1">',
-      '    <spline type="cubicbezier"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/></spline>',
-      '  </segment>',
-      '  <segment id="b" color="0x0" width="1" alpha="1">',
-      '    <spline type="spiral"><point x="0" y="0"/></spline>',
-      '  </segment>',
-      '  <segment id="c" color="0x0" width="1" alpha="1">',
-      '    <spline type="joiner">',
-      '      <point x="0"/>',
-      '      <point ref="nowhere"/>',
-      '      <point ref="a" x="1" y="2"/>',
-      '      <point id="p1" ref="later"/>',
-      '    </spline>',
-      '  </segment>',
-      '  <segment id="d" color="0x0" width="1" alpha="1">',
-      '    <spline type="line"><point id="later" x="0" y="0"/><point x="1" y="1"/></spline>',
-      '  </segment>',
-      '  <segment id="e" color="0x0" width="1" alpha="1">',
-      '    <spline type="quadraticbezier"><point x="0" y="0"/><point x="1" y="1"/><point x="2" y="2"/><point x="3" y="3"/></spline>',
-      '  </segment>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<feature>',
+        '  <segment id="a" color="0x0" width="1" alpha="1">',
+        '    <spline type="cubicbezier"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/></spline>',
+        '  </segment>',
+        '  <segment id="b" color="0x0" width="1" alpha="1">',
+        '    <spline type="spiral"><point x="0" y="0"/></spline>',
+        '  </segment>',
+        '  <segment id="c" color="0x0" width="1" alpha="1">',
+        '    <spline type="joiner">',
+        '      <point x="0"/>',
+        '      <point ref="nowhere"/>',
+        '      <point ref="a" x="1" y="2"/>',
+        '      <point id="p1" ref="later"/>',
+        '    </spline>',
+        '  </segment>',
+        '  <segment id="d" color="0x0" width="1" alpha="1">',
+        '    <spline type="line"><point id="later" x="0" y="0"/><point x="1" y="1"/></spline>',
+        '  </segment>',
+        '  <segment id="e" color="0x0" width="1" alpha="1">',
+        '    <spline type="quadraticbezier"><point x="0" y="0"/><point x="1" y="1"/><point x="2" y="2"/><point x="3" y="3"/></spline>',
+        '  </segment>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:4:5: <spline> has 3 points; a cubicbezier has 4',
       'features.xml:7:5: <spline> has type "spiral"; the spline types are line, quadraticbezier, cubicbezier, joiner',
       'features.xml:11:7: <point> needs x and y, or ref',
@@ -180,14 +199,16 @@ describe('ids and labels', () => {
   });
 
   it('reports duplicate emotion labels (the label defaults to the id) and malformed ids', () => {
-    expect(problems(
-      '<facedata>',
-      '<emotion id="joy"/>',
-      '<emotion id="e2" label="joy"/>',
-      '<emotion id="joy" label="other"/>',
-      '<overlay id="no space" url="x"/>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<emotion id="joy"/>',
+        '<emotion id="e2" label="joy"/>',
+        '<emotion id="joy" label="other"/>',
+        '<overlay id="no space" url="x"/>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:3:1: <emotion> has label "joy", which the <emotion> at features.xml:2:1 already has',
       'features.xml:4:1: <emotion> has id "joy", which the <emotion> at features.xml:2:1 already has',
       'features.xml:5:1: <overlay> has id "no space", which is not a name (letters, digits, _ . -; starting with a letter or _)',
@@ -197,26 +218,28 @@ describe('ids and labels', () => {
 
 describe('elements and attributes', () => {
   it('reports unknown and misplaced elements, unknown and missing attributes, wrong child counts', () => {
-    expect(problems(
-      '<facedata>',
-      '<musclegroup id="g2" color="0x0" width="1" alpha="1">',
-      '  <muscle id="m2" tension="1"><spline type="line"><point x="0" y="0"/><point x="0" y="1"/></spline></muscle>',
-      '</musclegroup>',
-      '<feature>',
-      '  <segment id="s" color="0x0" alpha="1" colour="red">',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '    <bogus/>',
-      '    <muscle id="m3"/>',
-      '  </segment>',
-      '  <segment id="t" color="0x0" width="1" alpha="1"/>',
-      '  <segment id="u" color="0x0" width="1" alpha="1">',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '  </segment>',
-      '</feature>',
-      '<overlay id="o"/>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<musclegroup id="g2" color="0x0" width="1" alpha="1">',
+        '  <muscle id="m2" tension="1"><spline type="line"><point x="0" y="0"/><point x="0" y="1"/></spline></muscle>',
+        '</musclegroup>',
+        '<feature>',
+        '  <segment id="s" color="0x0" alpha="1" colour="red">',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '    <bogus/>',
+        '    <muscle id="m3"/>',
+        '  </segment>',
+        '  <segment id="t" color="0x0" width="1" alpha="1"/>',
+        '  <segment id="u" color="0x0" width="1" alpha="1">',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '  </segment>',
+        '</feature>',
+        '<overlay id="o"/>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:2:1: <musclegroup> needs attribute visible',
       'features.xml:3:3: <muscle> has an unknown attribute tension',
       'features.xml:6:3: <segment> has an unknown attribute colour',
@@ -231,14 +254,16 @@ describe('elements and attributes', () => {
 
   it('reports bad numbers (incl. empty, NaN, Infinity, overflow, hex), colours and booleans', () => {
     const colour = 'is not a colour (0xRRGGBB, #RRGGBB or name:0xRRGGBB)';
-    expect(problems(
-      '<facedata>',
-      '<musclegroup id="a" color="red" width="" alpha="NaN" visible="yes"/>',
-      '<musclegroup id="b" color="0x1234567" width="Infinity" alpha="1e999" visible="TRUE"/>',
-      '<musclegroup id="c" color="#FFF" width="0x10" alpha="12px" visible="true" zindex="1 2"/>',
-      '<musclegroup id="d" color="Skin:0x000000" width="1" alpha="1" visible="false"/>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<musclegroup id="a" color="red" width="" alpha="NaN" visible="yes"/>',
+        '<musclegroup id="b" color="0x1234567" width="Infinity" alpha="1e999" visible="TRUE"/>',
+        '<musclegroup id="c" color="#FFF" width="0x10" alpha="12px" visible="true" zindex="1 2"/>',
+        '<musclegroup id="d" color="Skin:0x000000" width="1" alpha="1" visible="false"/>',
+        '</facedata>',
+      ),
+    ).toEqual([
       `features.xml:2:1: <musclegroup> attribute color="red" ${colour}`,
       'features.xml:2:1: <musclegroup> attribute width="" is not a number',
       'features.xml:2:1: <musclegroup> attribute alpha="NaN" is not a number',
@@ -257,27 +282,29 @@ describe('elements and attributes', () => {
 
   it('reports node numbers out of range, and the derived nodes of a joiner', () => {
     const derived = 'nodes 2 and 3 of a joiner are R1 and R2, derived from its other nodes, so no muscle can move them';
-    expect(problems(
-      '<facedata>',
-      '<feature>',
-      '  <segment id="s" color="0x0" width="1" alpha="1">',
-      '    <spline type="cubicbezier"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/><point x="3" y="0"/></spline>',
-      '    <addmuscle group="g" muscle="m" nodenum="3" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="4" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="1.5" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="-1" weight="1"/>',
-      '  </segment>',
-      '  <segment id="j" color="0x0" width="1" alpha="1">',
-      '    <spline type="joiner"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/><point x="3" y="0"/></spline>',
-      '    <addmuscle group="g" muscle="m" nodenum="2" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="3" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="5" weight="1"/>',
-      '    <addmuscle group="g" muscle="m" nodenum="6" weight="1"/>',
-      '  </segment>',
-      '  <fill><draw/><addmuscle group="g" muscle="m" nodenum="0" weight="1"/></fill>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<feature>',
+        '  <segment id="s" color="0x0" width="1" alpha="1">',
+        '    <spline type="cubicbezier"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/><point x="3" y="0"/></spline>',
+        '    <addmuscle group="g" muscle="m" nodenum="3" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="4" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="1.5" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="-1" weight="1"/>',
+        '  </segment>',
+        '  <segment id="j" color="0x0" width="1" alpha="1">',
+        '    <spline type="joiner"><point x="0" y="0"/><point x="1" y="0"/><point x="2" y="0"/><point x="3" y="0"/></spline>',
+        '    <addmuscle group="g" muscle="m" nodenum="2" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="3" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="5" weight="1"/>',
+        '    <addmuscle group="g" muscle="m" nodenum="6" weight="1"/>',
+        '  </segment>',
+        '  <fill><draw/><addmuscle group="g" muscle="m" nodenum="0" weight="1"/></fill>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:6:5: <addmuscle> has nodenum 4, but a cubicbezier has 4 nodes (0–3)',
       'features.xml:7:5: <addmuscle> attribute nodenum="1.5" is not a node number (a whole number from 0)',
       'features.xml:8:5: <addmuscle> has nodenum -1, but a cubicbezier has 4 nodes (0–3)',
@@ -289,30 +316,32 @@ describe('elements and attributes', () => {
   });
 
   it('reports bad mappings, priorities, strokestyles', () => {
-    expect(problems(
-      '<facedata>',
-      '<emotion id="e">',
-      '  <addinfluence group="g" muscle="m" priority="0">',
-      '    <mapping type="cubic"><values x0="0"/></mapping>',
-      '  </addinfluence>',
-      '  <addinfluence group="g" muscle="m">',
-      '    <mapping type="sine"><values x0="0" x1="1" y0="0"/><param exponent="1" value="1"/></mapping>',
-      '  </addinfluence>',
-      '  <addinfluence group="g" muscle="m">',
-      '    <mapping type="gauss"><values mean="0" variance="0" value="1" x0="1"/></mapping>',
-      '  </addinfluence>',
-      '  <addinfluence group="g" muscle="m">',
-      '    <mapping type="polynomial"/>',
-      '  </addinfluence>',
-      '</emotion>',
-      '<feature>',
-      '  <segment id="s" color="0x0" width="1" alpha="1">',
-      '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
-      '    <strokestyle type="pencil"><values/></strokestyle>',
-      '  </segment>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<emotion id="e">',
+        '  <addinfluence group="g" muscle="m" priority="0">',
+        '    <mapping type="cubic"><values x0="0"/></mapping>',
+        '  </addinfluence>',
+        '  <addinfluence group="g" muscle="m">',
+        '    <mapping type="sine"><values x0="0" x1="1" y0="0"/><param exponent="1" value="1"/></mapping>',
+        '  </addinfluence>',
+        '  <addinfluence group="g" muscle="m">',
+        '    <mapping type="gauss"><values mean="0" variance="0" value="1" x0="1"/></mapping>',
+        '  </addinfluence>',
+        '  <addinfluence group="g" muscle="m">',
+        '    <mapping type="polynomial"/>',
+        '  </addinfluence>',
+        '</emotion>',
+        '<feature>',
+        '  <segment id="s" color="0x0" width="1" alpha="1">',
+        '    <spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline>',
+        '    <strokestyle type="pencil"><values/></strokestyle>',
+        '  </segment>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:3:3: <addinfluence> has priority 0; a priority must be greater than 0',
       'features.xml:4:5: <mapping> has type "cubic"; the mapping types are sine, gauss and polynomial',
       'features.xml:7:26: <values> needs attribute y1',
@@ -326,8 +355,7 @@ describe('elements and attributes', () => {
 });
 
 describe('malformed files', () => {
-  const only = (xml: string): string[] =>
-    caught([xml]).errors.map(formatProblem);
+  const only = (xml: string): string[] => caught([xml]).errors.map(formatProblem);
 
   it('reports malformed XML with line and column', () => {
     expect(only('<facedata>\n  <feature>\n</facedata>')).toEqual([
@@ -337,7 +365,9 @@ describe('malformed files', () => {
 
   it('reports the wrong root, a second root, text content and an empty file', () => {
     expect(only('<face/>')).toEqual(['#1:1:1: <face> is the root element; a Facedata file has <facedata> as its root']);
-    expect(only('<facedata/>\n<facedata/>')).toEqual(['#1:2:1: <facedata> is a second root element; a file has one <facedata>']);
+    expect(only('<facedata/>\n<facedata/>')).toEqual([
+      '#1:2:1: <facedata> is a second root element; a file has one <facedata>',
+    ]);
     expect(only('<facedata>\n  <feature>hello</feature>\n</facedata>')).toEqual([
       '#1:2:3: <feature> contains text "hello"; Facedata elements hold only elements',
     ]);
@@ -353,7 +383,16 @@ describe('malformed files', () => {
   });
 
   it('throws only FacedataErrors for garbage', () => {
-    for (const xml of ['<', '<facedata', '<<<>>>', '\u0000', '<facedata x="1" x="2"/>', '<facedata></feature>', '<?xml?>', '<facedata><![CDATA[x]]></facedata>']) {
+    for (const xml of [
+      '<',
+      '<facedata',
+      '<<<>>>',
+      '\u0000',
+      '<facedata x="1" x="2"/>',
+      '<facedata></feature>',
+      '<?xml?>',
+      '<facedata><![CDATA[x]]></facedata>',
+    ]) {
       expect(() => readFacedata([xml]), JSON.stringify(xml)).toThrow(FacedataError);
     }
   });
@@ -361,15 +400,17 @@ describe('malformed files', () => {
 
 describe('number range', () => {
   it('rejects numbers beyond ±1e6, which would overflow at extreme tensions (found by the fuzzer)', () => {
-    expect(problems(
-      '<facedata>',
-      '<feature>',
-      '  <segment id="s" color="0x0" width="1e200" alpha="1">',
-      '    <spline type="line"><point x="-2000000" y="0"/><point x="1000000" y="0"/></spline>',
-      '  </segment>',
-      '</feature>',
-      '</facedata>',
-    )).toEqual([
+    expect(
+      problems(
+        '<facedata>',
+        '<feature>',
+        '  <segment id="s" color="0x0" width="1e200" alpha="1">',
+        '    <spline type="line"><point x="-2000000" y="0"/><point x="1000000" y="0"/></spline>',
+        '  </segment>',
+        '</feature>',
+        '</facedata>',
+      ),
+    ).toEqual([
       'features.xml:3:3: <segment> attribute width="1e200" is out of range: numbers must lie within ±1000000',
       'features.xml:4:25: <point> attribute x="-2000000" is out of range: numbers must lie within ±1000000',
     ]);
@@ -390,8 +431,17 @@ describe('polynomial exponents', () => {
       '</emotion>',
       '</facedata>',
     ];
-    expect(problems(...emotion('0.5'))).toEqual(['features.xml:6:7: <param> has exponent 0.5; an exponent must be a whole number 0, 1, 2, …']);
-    expect(problems(...emotion('-1'))).toEqual(['features.xml:6:7: <param> has exponent -1; an exponent must be a whole number 0, 1, 2, …']);
-    expect(() => readFacedata([{ xml: MUSCLES, url: 'muscles.xml' }, { xml: emotion('2').join('\n'), url: 'features.xml' }])).not.toThrow();
+    expect(problems(...emotion('0.5'))).toEqual([
+      'features.xml:6:7: <param> has exponent 0.5; an exponent must be a whole number 0, 1, 2, …',
+    ]);
+    expect(problems(...emotion('-1'))).toEqual([
+      'features.xml:6:7: <param> has exponent -1; an exponent must be a whole number 0, 1, 2, …',
+    ]);
+    expect(() =>
+      readFacedata([
+        { xml: MUSCLES, url: 'muscles.xml' },
+        { xml: emotion('2').join('\n'), url: 'features.xml' },
+      ]),
+    ).not.toThrow();
   });
 });

@@ -30,16 +30,25 @@ async function rejection(promise: Promise<unknown>): Promise<FacedataError> {
 describe('fetchSources', () => {
   it('resolves each URL against the prefix and returns the files in order', async () => {
     const requested: string[] = [];
-    const fetch = fakeFetch({
-      'https://example.com/faces/muscles.xml': '<facedata/>',
-      'https://example.com/faces/extra/features.xml': '<facedata><feature/></facedata>',
-    }, requested);
-    const sources = await fetchSources(['muscles.xml', 'extra/features.xml'], { urlPrefix: 'https://example.com/faces/', fetch });
+    const fetch = fakeFetch(
+      {
+        'https://example.com/faces/muscles.xml': '<facedata/>',
+        'https://example.com/faces/extra/features.xml': '<facedata><feature/></facedata>',
+      },
+      requested,
+    );
+    const sources = await fetchSources(['muscles.xml', 'extra/features.xml'], {
+      urlPrefix: 'https://example.com/faces/',
+      fetch,
+    });
     expect(sources).toEqual([
       { xml: '<facedata/>', url: 'https://example.com/faces/muscles.xml' },
       { xml: '<facedata><feature/></facedata>', url: 'https://example.com/faces/extra/features.xml' },
     ]);
-    expect(requested).toEqual(['https://example.com/faces/muscles.xml', 'https://example.com/faces/extra/features.xml']);
+    expect(requested).toEqual([
+      'https://example.com/faces/muscles.xml',
+      'https://example.com/faces/extra/features.xml',
+    ]);
   });
 
   it('uses URLs as given without a prefix', async () => {
@@ -48,11 +57,18 @@ describe('fetchSources', () => {
   });
 
   it('names the URL and HTTP status of a failed response', async () => {
-    const error = await rejection(fetchSources(['missing.xml'], { urlPrefix: 'https://example.com/f/', fetch: fakeFetch({}) }));
-    expect(error.errors).toEqual([{
-      file: 'https://example.com/f/missing.xml', line: 0, column: 0, element: '',
-      message: 'could not be fetched: HTTP 404 Not Found',
-    }]);
+    const error = await rejection(
+      fetchSources(['missing.xml'], { urlPrefix: 'https://example.com/f/', fetch: fakeFetch({}) }),
+    );
+    expect(error.errors).toEqual([
+      {
+        file: 'https://example.com/f/missing.xml',
+        line: 0,
+        column: 0,
+        element: '',
+        message: 'could not be fetched: HTTP 404 Not Found',
+      },
+    ]);
     expect(error.message).toBe('https://example.com/f/missing.xml: could not be fetched: HTTP 404 Not Found');
   });
 
@@ -67,7 +83,10 @@ type Init = { signal?: AbortSignal };
 const never = <T>(): Promise<T> => new Promise<T>(() => {});
 
 /** A fetch that answers `answers[url]` (or never), recording the signal each request got. */
-function signalFetch(answers: Record<string, () => FakeResponse | Promise<FakeResponse>>, signals: Record<string, AbortSignal | undefined> = {}) {
+function signalFetch(
+  answers: Record<string, () => FakeResponse | Promise<FakeResponse>>,
+  signals: Record<string, AbortSignal | undefined> = {},
+) {
   return (url: string, init?: Init): Promise<FakeResponse> => {
     signals[url] = init?.signal;
     const answer = answers[url];
@@ -93,11 +112,18 @@ describe('fetchSources: timeout', () => {
 
   it('rejects with a FacedataError naming the URL when the fetch never answers, and aborts the fetch', async () => {
     const signals: Record<string, AbortSignal | undefined> = {};
-    const error = await rejection(fetchSources(['slow.xml'], { urlPrefix: 'https://example.com/', fetch: signalFetch({}, signals), timeout: 30 }));
-    expect(error.errors).toEqual([{
-      file: 'https://example.com/slow.xml', line: 0, column: 0, element: '',
-      message: 'could not be fetched: no complete answer within 0.03 s',
-    }]);
+    const error = await rejection(
+      fetchSources(['slow.xml'], { urlPrefix: 'https://example.com/', fetch: signalFetch({}, signals), timeout: 30 }),
+    );
+    expect(error.errors).toEqual([
+      {
+        file: 'https://example.com/slow.xml',
+        line: 0,
+        column: 0,
+        element: '',
+        message: 'could not be fetched: no complete answer within 0.03 s',
+      },
+    ]);
     expect(signals['https://example.com/slow.xml']?.aborted).toBe(true);
   });
 
@@ -127,7 +153,11 @@ describe('fetchSources: timeout', () => {
     vi.useFakeTimers();
     let settled = false;
     const load = fetchSources(['slow.xml'], { fetch: signalFetch({}) });
-    load.catch(() => {}).finally(() => { settled = true; });
+    load
+      .catch(() => {})
+      .finally(() => {
+        settled = true;
+      });
     await vi.advanceTimersByTimeAsync(29_999);
     expect(settled).toBe(false);
     await vi.advanceTimersByTimeAsync(1);
@@ -139,7 +169,11 @@ describe('fetchSources: timeout', () => {
     const controller = new AbortController();
     let settled = false;
     const load = fetchSources(['slow.xml'], { fetch: signalFetch({}), timeout, signal: controller.signal });
-    load.catch(() => {}).finally(() => { settled = true; });
+    load
+      .catch(() => {})
+      .finally(() => {
+        settled = true;
+      });
     expect(vi.getTimerCount()).toBe(0);
     await vi.advanceTimersByTimeAsync(10 ** 9);
     expect(settled).toBe(false);
@@ -147,13 +181,19 @@ describe('fetchSources: timeout', () => {
     expect((await abortRejection(load)) as Error).toMatchObject({ name: 'AbortError' });
   });
 
-  it.each([-1, NaN, -Infinity, '100'])('rejects timeout: %s with a TypeError naming the option, before fetching', async (timeout) => {
-    const requested: string[] = [];
-    const load = fetchSources(['a.xml'], { fetch: fakeFetch({ 'a.xml': '<facedata/>' }, requested), timeout: timeout as number });
-    await expect(load).rejects.toThrow(TypeError);
-    await expect(load).rejects.toThrow(/timeout/);
-    expect(requested).toEqual([]);
-  });
+  it.each([-1, NaN, -Infinity, '100'])(
+    'rejects timeout: %s with a TypeError naming the option, before fetching',
+    async (timeout) => {
+      const requested: string[] = [];
+      const load = fetchSources(['a.xml'], {
+        fetch: fakeFetch({ 'a.xml': '<facedata/>' }, requested),
+        timeout: timeout as number,
+      });
+      await expect(load).rejects.toThrow(TypeError);
+      await expect(load).rejects.toThrow(/timeout/);
+      expect(requested).toEqual([]);
+    },
+  );
 
   it('leaves no timer behind when a load succeeds or fails', async () => {
     vi.useFakeTimers();
@@ -180,8 +220,12 @@ describe('fetchSources: timeout', () => {
       // requests, which tests nothing: then again with a longer one.
       for (const timeout of [300, 1500, 5000, 30_000]) {
         closed = [];
-        const error = await rejection(fetchSources(['silent.xml', 'body.xml'], { urlPrefix: `http://127.0.0.1:${port}/`, timeout }));
-        expect(error.errors.map((p) => p.message)).toEqual(Array(2).fill(`could not be fetched: no complete answer within ${timeout / 1000} s`));
+        const error = await rejection(
+          fetchSources(['silent.xml', 'body.xml'], { urlPrefix: `http://127.0.0.1:${port}/`, timeout }),
+        );
+        expect(error.errors.map((p) => p.message)).toEqual(
+          Array(2).fill(`could not be fetched: no complete answer within ${timeout / 1000} s`),
+        );
         if (closed.length === 2) break;
       }
       expect(closed).toHaveLength(2);
@@ -198,13 +242,15 @@ describe('fetchSources: signal', () => {
     const requested: string[] = [];
     const controller = new AbortController();
     controller.abort();
-    const error = await abortRejection(fetchSources(['a.xml'], { fetch: fakeFetch({ 'a.xml': '<facedata/>' }, requested), signal: controller.signal }));
+    const error = await abortRejection(
+      fetchSources(['a.xml'], { fetch: fakeFetch({ 'a.xml': '<facedata/>' }, requested), signal: controller.signal }),
+    );
     expect(error).toBe(controller.signal.reason);
     expect(error).toMatchObject({ name: 'AbortError' });
     expect(requested).toEqual([]);
   });
 
-  it('rejects with the signal\'s AbortError when aborted during a fetch, and aborts the fetch', async () => {
+  it("rejects with the signal's AbortError when aborted during a fetch, and aborts the fetch", async () => {
     const signals: Record<string, AbortSignal | undefined> = {};
     const controller = new AbortController();
     const load = fetchSources(['a.xml'], { fetch: signalFetch({}, signals), signal: controller.signal });
@@ -217,7 +263,10 @@ describe('fetchSources: signal', () => {
 
   it('rejects with a DOMException AbortError, not a FacedataError, for another reason, also during the body', async () => {
     const controller = new AbortController();
-    const load = fetchSources(['a.xml'], { fetch: signalFetch({ 'a.xml': () => ({ ...ok(''), text: never }) }), signal: controller.signal });
+    const load = fetchSources(['a.xml'], {
+      fetch: signalFetch({ 'a.xml': () => ({ ...ok(''), text: never }) }),
+      signal: controller.signal,
+    });
     await new Promise((resolve) => setTimeout(resolve, 5));
     controller.abort(new Error('some other reason'));
     const error = await abortRejection(load);
@@ -226,10 +275,13 @@ describe('fetchSources: signal', () => {
     expect((error as DOMException).name).toBe('AbortError');
   });
 
-  it('stops following the caller\'s signal once the load has ended', async () => {
+  it("stops following the caller's signal once the load has ended", async () => {
     const signals: Record<string, AbortSignal | undefined> = {};
     const controller = new AbortController();
-    await fetchSources(['a.xml'], { fetch: signalFetch({ 'a.xml': () => ok('<facedata/>') }, signals), signal: controller.signal });
+    await fetchSources(['a.xml'], {
+      fetch: signalFetch({ 'a.xml': () => ok('<facedata/>') }, signals),
+      signal: controller.signal,
+    });
     controller.abort();
     expect(signals['a.xml']).toBeInstanceOf(AbortSignal);
     expect(signals['a.xml']?.aborted).toBe(false);
@@ -237,7 +289,10 @@ describe('fetchSources: signal', () => {
 
   it('aborts the other fetches when one file fails', async () => {
     const signals: Record<string, AbortSignal | undefined> = {};
-    const fetch = signalFetch({ 'missing.xml': () => ({ ok: false, status: 404, statusText: 'Not Found', text: async () => '' }) }, signals);
+    const fetch = signalFetch(
+      { 'missing.xml': () => ({ ok: false, status: 404, statusText: 'Not Found', text: async () => '' }) },
+      signals,
+    );
     const error = await rejection(fetchSources(['slow.xml', 'missing.xml'], { fetch }));
     expect(error.message).toBe('missing.xml: could not be fetched: HTTP 404 Not Found');
     expect(signals['slow.xml']?.aborted).toBe(true);

@@ -4,11 +4,29 @@ import { parseBoolean, parseColor, parseNumber } from '../../src/facedata/values
 
 describe('parseNumber', () => {
   it('reads decimal numbers', () => {
-    expect(['0', '12', '-3.5', '+2', '.5', '1.', '1e3', '2.5E-2', '-0'].map(parseNumber)).toEqual([0, 12, -3.5, 2, 0.5, 1, 1000, 0.025, -0]);
+    expect(['0', '12', '-3.5', '+2', '.5', '1.', '1e3', '2.5E-2', '-0'].map(parseNumber)).toEqual([
+      0, 12, -3.5, 2, 0.5, 1, 1000, 0.025, -0,
+    ]);
   });
 
   it('rejects what is not a finite decimal number', () => {
-    for (const text of ['', ' ', 'NaN', 'Infinity', '-Infinity', '1e999', '-1e999', '0x10', '1_000', '12px', '1,5', '1 2', '.', 'e3', '--1']) {
+    for (const text of [
+      '',
+      ' ',
+      'NaN',
+      'Infinity',
+      '-Infinity',
+      '1e999',
+      '-1e999',
+      '0x10',
+      '1_000',
+      '12px',
+      '1,5',
+      '1 2',
+      '.',
+      'e3',
+      '--1',
+    ]) {
       expect(parseNumber(text), JSON.stringify(text)).toBeUndefined();
     }
   });
@@ -28,7 +46,22 @@ describe('parseColor', () => {
   });
 
   it('rejects anything else', () => {
-    for (const text of ['', 'red', '0x', '0x1234567', '#FFF', '#GGGGGG', '0xF1C27D ', 'Skin:0x0', '2x:0x0', 'skin:', ':0x0', 'a:b:0x0', 'skin:red', 'red" onload="x']) {
+    for (const text of [
+      '',
+      'red',
+      '0x',
+      '0x1234567',
+      '#FFF',
+      '#GGGGGG',
+      '0xF1C27D ',
+      'Skin:0x0',
+      '2x:0x0',
+      'skin:',
+      ':0x0',
+      'a:b:0x0',
+      'skin:red',
+      'red" onload="x',
+    ]) {
       expect(parseColor(text), JSON.stringify(text)).toBeUndefined();
     }
   });
@@ -37,6 +70,12 @@ describe('parseColor', () => {
 describe('parseBoolean', () => {
   it('reads exactly true and false', () => {
     expect([parseBoolean('true'), parseBoolean('false')]).toEqual([true, false]);
-    expect(['TRUE', 'yes', '1', '', 'False'].map(parseBoolean)).toEqual([undefined, undefined, undefined, undefined, undefined]);
+    expect(['TRUE', 'yes', '1', '', 'False'].map(parseBoolean)).toEqual([
+      undefined,
+      undefined,
+      undefined,
+      undefined,
+      undefined,
+    ]);
   });
 });

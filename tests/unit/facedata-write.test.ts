@@ -5,7 +5,14 @@
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { FacedataError, readFacedata, writeFacedata, type FaceDefinition, type FacedataFile, type FacedataSource } from '../../src/facedata/index.js';
+import {
+  FacedataError,
+  readFacedata,
+  writeFacedata,
+  type FaceDefinition,
+  type FacedataFile,
+  type FacedataSource,
+} from '../../src/facedata/index.js';
 import { compileFace, evaluate, getDefaultFace, renderSVG, type EmotionSet, type Face } from '../../src/index.js';
 // @ts-expect-error: plain ES module shared with scripts/fuzz.mjs
 import { MUTATIONS, rng } from '../../scripts/fuzz/mutate.mjs';
@@ -15,7 +22,8 @@ type Source = { url: string; xml: string };
 type Split = 'one' | 'original';
 
 const root = join(import.meta.dirname, '../..');
-const readDir = (dir: string, names: readonly string[]): Source[] => names.map((url) => ({ url, xml: readFileSync(join(dir, url), 'utf8') }));
+const readDir = (dir: string, names: readonly string[]): Source[] =>
+  names.map((url) => ({ url, xml: readFileSync(join(dir, url), 'utf8') }));
 const BUILTIN_FILES: string[] = JSON.parse(readFileSync(join(root, 'facedata/index.json'), 'utf8')).files;
 const builtin = readDir(join(root, 'facedata'), BUILTIN_FILES);
 const fixtures = join(root, 'tests/fixtures');
@@ -28,7 +36,11 @@ function comparable(def: FaceDefinition, split: Split): unknown {
   const strip = (v: unknown): unknown => {
     if (Array.isArray(v)) return v.map(strip);
     if (v === null || typeof v !== 'object') return v;
-    return Object.fromEntries(Object.entries(v).filter(([k]) => !drop.has(k)).map(([k, x]) => [k, strip(x)]));
+    return Object.fromEntries(
+      Object.entries(v)
+        .filter(([k]) => !drop.has(k))
+        .map(([k, x]) => [k, strip(x)]),
+    );
   };
   return strip(def);
 }
@@ -62,19 +74,30 @@ function states(face: Face, few = false): EmotionSet[] {
 }
 
 function expectSameGeometry(a: FaceDefinition, b: FaceDefinition, few = false): void {
-  const fa = compileFace(a), fb = compileFace(b);
+  const fa = compileFace(a),
+    fb = compileFace(b);
   for (const set of states(fa, few)) expect(evaluate(fb, set), JSON.stringify(set)).toEqual(evaluate(fa, set));
 }
 
 /** Where two plain values first differ ('' when they are equal, +0 and -0 apart): for readable failures of the property tests. */
 function difference(a: unknown, b: unknown, path = ''): string {
   if (Object.is(a, b)) return '';
-  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null || Array.isArray(a) !== Array.isArray(b)) {
+  if (
+    typeof a !== 'object' ||
+    typeof b !== 'object' ||
+    a === null ||
+    b === null ||
+    Array.isArray(a) !== Array.isArray(b)
+  ) {
     return `${path || 'value'}: ${JSON.stringify(a) ?? String(a)} ≠ ${JSON.stringify(b) ?? String(b)}`;
   }
   const keys = new Set([...Object.keys(a), ...Object.keys(b)]);
   for (const k of keys) {
-    const d = difference((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k], Array.isArray(a) ? `${path}[${k}]` : `${path}.${k}`);
+    const d = difference(
+      (a as Record<string, unknown>)[k],
+      (b as Record<string, unknown>)[k],
+      Array.isArray(a) ? `${path}[${k}]` : `${path}.${k}`,
+    );
     if (d) return d;
   }
   return '';
@@ -88,7 +111,8 @@ function difference(a: unknown, b: unknown, path = ''): string {
 function roundTripProblems(def: FaceDefinition, split: Split): { files: FacedataFile[]; problems: string[] } {
   const { files, again } = roundTrip(def, split);
   const problems = [difference(comparable(again, split), comparable(def, split))];
-  const fa = compileFace(def), fb = compileFace(again);
+  const fa = compileFace(def),
+    fb = compileFace(again);
   for (const set of split === 'one' ? [] : states(fa, true)) {
     const d = difference(evaluate(fb, set), evaluate(fa, set));
     if (d) problems.push(`${JSON.stringify(set)}: ${d}`);
@@ -103,7 +127,17 @@ const svg = (def: FaceDefinition): string => renderSVG(compileFace(def), {}).rep
  * The fuzzer's mutations that often leave a face loadable (scripts/fuzz/mutate.mjs; not the
  * growing, cutting and byte-flipping ones, which the reader rejects), 1–3 of them per case.
  */
-const KEEP_LOADING = ['deleteElement', 'duplicateElement', 'moveElement', 'perturbNumber', 'edgeNumber', 'edgeNumber', 'deleteAttribute', 'swapAttributeValues', 'insertMarkup'];
+const KEEP_LOADING = [
+  'deleteElement',
+  'duplicateElement',
+  'moveElement',
+  'perturbNumber',
+  'edgeNumber',
+  'edgeNumber',
+  'deleteAttribute',
+  'swapAttributeValues',
+  'insertMarkup',
+];
 function mutant(seed: number): { sources: Source[]; applied: string[] } {
   const r = rng(seed) as Rng;
   const sources = builtin.map((s) => ({ ...s }));
@@ -123,7 +157,10 @@ function invalidFiles(files: readonly { name: string; xml: string }[]): Set<numb
 }
 
 /** The full round trip of one face, both ways of splitting it. */
-function expectRoundTrip(sources: readonly Source[] | readonly FacedataSource[]): { one: FacedataFile[]; original: FacedataFile[] } {
+function expectRoundTrip(sources: readonly Source[] | readonly FacedataSource[]): {
+  one: FacedataFile[];
+  original: FacedataFile[];
+} {
   const def = readFacedata(sources as FacedataSource[]);
   const written = { one: [] as FacedataFile[], original: [] as FacedataFile[] };
   for (const split of ['one', 'original'] as const) {
@@ -148,23 +185,29 @@ describe('writeFacedata: round trips', () => {
     expect(one.map((f) => f.name)).toEqual(['facedata.xml']);
   });
 
-  it('the built-in face read from URLs and from strings: names from the URL\'s last part, or facedata-N.xml', () => {
+  it("the built-in face read from URLs and from strings: names from the URL's last part, or facedata-N.xml", () => {
     const def = readFacedata(builtin.map((s) => ({ xml: s.xml, url: `https://example.org/faces/${s.url}?v=2` })));
     expect(writeFacedata(def, { split: 'original' }).map((f) => f.name)).toEqual(BUILTIN_FILES);
     const fromStrings = readFacedata(builtin.map((s) => s.xml));
-    expect(writeFacedata(fromStrings, { split: 'original' }).map((f) => f.name)).toEqual(BUILTIN_FILES.map((_, i) => `facedata-${i + 1}.xml`));
+    expect(writeFacedata(fromStrings, { split: 'original' }).map((f) => f.name)).toEqual(
+      BUILTIN_FILES.map((_, i) => `facedata-${i + 1}.xml`),
+    );
     expect(writeFacedata(fromStrings, { name: 'face.xml' }).map((f) => f.name)).toEqual(['face.xml']);
   });
 
-  const valid = (dir: string): string[] => readdirSync(join(fixtures, dir)).filter((n) => n.endsWith('.xml')).sort().filter((n) => {
-    try {
-      readFacedata([readFileSync(join(fixtures, dir, n), 'utf8')]);
-      return true;
-    } catch (e) {
-      if (e instanceof FacedataError) return false;
-      throw e;
-    }
-  });
+  const valid = (dir: string): string[] =>
+    readdirSync(join(fixtures, dir))
+      .filter((n) => n.endsWith('.xml'))
+      .sort()
+      .filter((n) => {
+        try {
+          readFacedata([readFileSync(join(fixtures, dir, n), 'utf8')]);
+          return true;
+        } catch (e) {
+          if (e instanceof FacedataError) return false;
+          throw e;
+        }
+      });
   const single = [...valid('.'), ...valid('demo').map((n) => `demo/${n}`)];
   const pairs = [['two-files-a.xml', 'two-files-b.xml']];
 
@@ -187,15 +230,18 @@ describe('writeFacedata: round trips', () => {
 
   // The 2009 documentation's example (CC BY-NC-SA): read where it is, never copied into the project.
   const reference = join(root, '../shared/reference/facedataexample.xml');
-  it.skipIf(!existsSync(reference))(`the 2009 example${existsSync(reference) ? '' : ' (skipped: ../shared/reference/ is not beside this checkout)'}`, () => {
-    expectRoundTrip([{ url: 'facedataexample.xml', xml: readFileSync(reference, 'utf8') }]);
-  });
+  it.skipIf(!existsSync(reference))(
+    `the 2009 example${existsSync(reference) ? '' : ' (skipped: ../shared/reference/ is not beside this checkout)'}`,
+    () => {
+      expectRoundTrip([{ url: 'facedataexample.xml', xml: readFileSync(reference, 'utf8') }]);
+    },
+  );
 });
 
 // ---- property tests ------------------------------------------------------------------------------
 
 describe('writeFacedata: property tests', () => {
-  it('mutants of the built-in face that still load (the fuzzer\'s mutations, seeded) round-trip', () => {
+  it("mutants of the built-in face that still load (the fuzzer's mutations, seeded) round-trip", () => {
     const failures: string[] = [];
     const written: { name: string; xml: string }[] = [];
     const inputs: { name: string; xml: string }[] = [];
@@ -214,7 +260,11 @@ describe('writeFacedata: property tests', () => {
         for (const split of ['one', 'original'] as const) {
           const { files, problems } = roundTripProblems(def, split);
           failures.push(...problems.map((p) => `seed ${seed} (${applied.join('; ')}): ${p}`));
-          if (split === 'original') files.forEach((f, i) => { written.push(f); inputs.push({ name: f.name, xml: sources[i]!.xml }); });
+          if (split === 'original')
+            files.forEach((f, i) => {
+              written.push(f);
+              inputs.push({ name: f.name, xml: sources[i]!.xml });
+            });
         }
       } catch (e) {
         failures.push(`seed ${seed} (${applied.join('; ')}): ${(e as Error).message.slice(0, 300)}`);
@@ -224,7 +274,8 @@ describe('writeFacedata: property tests', () => {
     expect(accepted).toBe(60);
     // A mutant may be DTD-invalid where the reader is more lenient (two kinds sharing an id in
     // one file): what was valid must stay valid.
-    const badOut = invalidFiles(written), badIn = invalidFiles(inputs);
+    const badOut = invalidFiles(written),
+      badIn = invalidFiles(inputs);
     expect([...badOut].filter((i) => !badIn.has(i)).map((i) => written[i]!.name)).toEqual([]);
   }, 120_000);
 
@@ -239,7 +290,8 @@ describe('writeFacedata: property tests', () => {
           const { files, problems } = roundTripProblems(def, split);
           failures.push(...problems.map((p) => `seed ${seed}: ${p}`));
           // Writing what was read back changes nothing: a fixed point.
-          if (difference(writeFacedata(readFacedata(asSources(def, files, split)), { split }), files)) failures.push(`seed ${seed}: ${split}: not a fixed point`);
+          if (difference(writeFacedata(readFacedata(asSources(def, files, split)), { split }), files))
+            failures.push(`seed ${seed}: ${split}: not a fixed point`);
           written.push(...files);
         }
       } catch (e) {
@@ -298,21 +350,48 @@ describe('writeFacedata: the output', () => {
   it('keeps themes, brushes, alpha mappings, fills, sides, actions, expressions, overlays and underlays', () => {
     const full = writeFacedata(readFacedata(readDir(fixtures, ['full.xml'])))[0]!.xml;
     expect(full).toMatch(/color="[a-z][a-z0-9-]*:0x[0-9A-F]{6}"/);
-    for (const tag of ['<strokestyle type="brush">', '<alphamapping ', '<fill>', '<drawEllipse ', '<overlay ', '<underlays>', '<image ']) expect(full).toContain(tag);
+    for (const tag of [
+      '<strokestyle type="brush">',
+      '<alphamapping ',
+      '<fill>',
+      '<drawEllipse ',
+      '<overlay ',
+      '<underlays>',
+      '<image ',
+    ])
+      expect(full).toContain(tag);
     const sides = writeFacedata(readFacedata(readDir(fixtures, ['sides.xml'])))[0]!.xml;
     for (const tag of ['<action ', 'side="left"', '<expression ']) expect(sides).toContain(tag);
     // the small-face mark on a wrinkle (the built-in face's nasolabial folds and nose wrinkles)
-    const def = readFacedata(builtin), again = readFacedata(writeFacedata(def).map((f) => f.xml));
-    const marked = (d: FaceDefinition): string[] => d.features.flatMap((f) => f.segments).filter((s) => s.alphaMapping?.keepSmall).map((s) => s.id);
+    const def = readFacedata(builtin),
+      again = readFacedata(writeFacedata(def).map((f) => f.xml));
+    const marked = (d: FaceDefinition): string[] =>
+      d.features
+        .flatMap((f) => f.segments)
+        .filter((s) => s.alphaMapping?.keepSmall)
+        .map((s) => s.id);
     expect(marked(def)).toEqual(['wr_nasolabial', 'wr_nose_1', 'wr_nose_2']);
     expect(marked(again)).toEqual(marked(def));
-    expect(marked(getDefaultFace().definition), 'the bundled face (the compact format) keeps it too').toEqual(marked(def));
+    expect(marked(getDefaultFace().definition), 'the bundled face (the compact format) keeps it too').toEqual(
+      marked(def),
+    );
   });
 
   it('writes numbers without float noise, and every number a file gives back exactly', () => {
     const values = [0.1 + 0.2, 1 / 3, -0, 5e-324, 1e-7, 999999.9999999, 123.456, -1e6, 0.000001, 2 ** -20];
     const xml = writeFacedata(tinyFace(values))[0]!.xml;
-    expect([...xml.matchAll(/<param exponent="\d+" value="([^"]*)"/g)].map((m) => m[1])).toEqual(['0.3', '0.333333333333333', '-0', '5e-324', '1e-7', '999999.9999999', '123.456', '-1000000', '0.000001', '9.5367431640625e-7']);
+    expect([...xml.matchAll(/<param exponent="\d+" value="([^"]*)"/g)].map((m) => m[1])).toEqual([
+      '0.3',
+      '0.333333333333333',
+      '-0',
+      '5e-324',
+      '1e-7',
+      '999999.9999999',
+      '123.456',
+      '-1000000',
+      '0.000001',
+      '9.5367431640625e-7',
+    ]);
     const mapping = readFacedata([xml]).emotions[0]!.influences[0]!.mapping;
     const back = mapping.type === 'polynomial' ? mapping.terms.map((t) => t.value) : [];
     expect(back).toEqual([0.3, 0.333333333333333, -0, 5e-324, 1e-7, 999999.9999999, 123.456, -1e6, 0.000001, 2 ** -20]);
@@ -350,23 +429,37 @@ describe('writeFacedata: definitions edited in code', () => {
 
   it('writes a moved node (everywhere it is used) and a changed weight, and reads them back', () => {
     const node = 'ear_top';
-    const move = (p: { x: number; y: number; node: string }) => (p.node === node ? { ...p, x: p.x + 0.5, y: p.y - 0.25 } : p);
+    const move = (p: { x: number; y: number; node: string }) =>
+      p.node === node ? { ...p, x: p.x + 0.5, y: p.y - 0.25 } : p;
     const edited: FaceDefinition = {
       ...def,
-      features: def.features.map((f) => ({ ...f, segments: f.segments.map((s) => ({ ...s, spline: { ...s.spline, points: s.spline.points.map(move) } })) })),
-      emotions: def.emotions.map((e, i) => (i !== 0 ? e : { ...e, influences: e.influences.map((inf, k) => (k !== 0 ? inf : { ...inf, priority: 2.5 })) })),
+      features: def.features.map((f) => ({
+        ...f,
+        segments: f.segments.map((s) => ({ ...s, spline: { ...s.spline, points: s.spline.points.map(move) } })),
+      })),
+      emotions: def.emotions.map((e, i) =>
+        i !== 0 ? e : { ...e, influences: e.influences.map((inf, k) => (k !== 0 ? inf : { ...inf, priority: 2.5 })) },
+      ),
     };
     const segment = edited.features.flatMap((f) => f.segments).find((s) => s.muscles.length > 0)!;
     const changed: FaceDefinition = {
       ...edited,
-      features: edited.features.map((f) => ({ ...f, segments: f.segments.map((s) => (s !== segment ? s : { ...s, muscles: s.muscles.map((m, k) => (k !== 0 ? m : { ...m, weight: 0.42 })) })) })),
+      features: edited.features.map((f) => ({
+        ...f,
+        segments: f.segments.map((s) =>
+          s !== segment ? s : { ...s, muscles: s.muscles.map((m, k) => (k !== 0 ? m : { ...m, weight: 0.42 })) },
+        ),
+      })),
     };
     const files = writeFacedata(changed, { split: 'original' });
     const features = files.find((f) => f.name === 'features.xml')!.xml;
     expect(features).toContain('<point id="ear_top" x="-159.5" y="-32.25"/>');
     const again = readFacedata(files.map((f) => ({ xml: f.xml, url: f.name })));
     expect(comparable(again, 'original')).toEqual(comparable(changed, 'original'));
-    const ear = again.features.flatMap((f) => f.segments).flatMap((s) => s.spline.points).filter((p) => p.node === node);
+    const ear = again.features
+      .flatMap((f) => f.segments)
+      .flatMap((s) => s.spline.points)
+      .filter((p) => p.node === node);
     expect(ear.length).toBeGreaterThan(1);
     for (const p of ear) expect(p).toEqual({ x: -159.5, y: -32.25, node });
     expect(again.emotions[0]!.influences[0]!.priority).toBe(2.5);
@@ -381,10 +474,15 @@ describe('writeFacedata: definitions edited in code', () => {
     const shared = { x: 1, y: 0, node: '~shared' };
     const two: FaceDefinition = {
       ...face,
-      features: [{ ...face.features[0]!, segments: [
-        { ...seg, spline: { type: 'line', points: [{ x: 0, y: 0, node: '~a' }, shared] } },
-        { ...seg, id: 't', spline: { type: 'line', points: [shared, { x: 2, y: 0, node: '~b' }] } },
-      ] }],
+      features: [
+        {
+          ...face.features[0]!,
+          segments: [
+            { ...seg, spline: { type: 'line', points: [{ x: 0, y: 0, node: '~a' }, shared] } },
+            { ...seg, id: 't', spline: { type: 'line', points: [shared, { x: 2, y: 0, node: '~b' }] } },
+          ],
+        },
+      ],
     };
     const xml = writeFacedata(two)[0]!.xml;
     expect(xml).toContain('<point id="s.1" x="1" y="0"/>');
@@ -396,13 +494,21 @@ describe('writeFacedata: definitions edited in code', () => {
     const pair = readFacedata(readDir(fixtures, ['two-files-a.xml', 'two-files-b.xml']));
     const [first, ...rest] = pair.emotions;
     expect(first?.loc.file).toBe('two-files-b.xml');
-    const extra = { ...first!, id: 'e_new', label: 'calm', loc: undefined } as unknown as (typeof pair.emotions)[number];
+    const extra = {
+      ...first!,
+      id: 'e_new',
+      label: 'calm',
+      loc: undefined,
+    } as unknown as (typeof pair.emotions)[number];
     const muscleGroup = pair.muscleGroups[0]!; // in two-files-a.xml
     const edited: FaceDefinition = {
       ...pair,
       emotions: [first!, extra, ...rest],
       // A group of the first file listed after one of the second: it moves to the second file, so the order holds.
-      muscleGroups: [{ ...muscleGroup, loc: { ...muscleGroup.loc, file: 'two-files-b.xml' } }, { ...muscleGroup, id: 'early', muscles: [] }],
+      muscleGroups: [
+        { ...muscleGroup, loc: { ...muscleGroup.loc, file: 'two-files-b.xml' } },
+        { ...muscleGroup, id: 'early', muscles: [] },
+      ],
     };
     const files = writeFacedata(edited, { split: 'original' });
     expect(files.map((f) => f.name)).toEqual(['two-files-a.xml', 'two-files-b.xml']);
@@ -437,11 +543,24 @@ describe('writeFacedata: definitions edited in code', () => {
     expect(() => writeFacedata(tinyFace([NaN]))).toThrow(/<param> value is NaN; a number must be finite/);
     expect(() => writeFacedata(tinyFace([2e6]))).toThrow(/within ±1000000/);
     const seg = face.features[0]!.segments[0]!;
-    const withSegment = (s: Partial<typeof seg>): FaceDefinition => ({ ...face, features: [{ ...face.features[0]!, segments: [{ ...seg, ...s }] }] });
-    expect(() => writeFacedata(withSegment({ color: { rgb: 0x1000000 } }))).toThrow(/<segment id="s"> color has rgb 16777216/);
+    const withSegment = (s: Partial<typeof seg>): FaceDefinition => ({
+      ...face,
+      features: [{ ...face.features[0]!, segments: [{ ...seg, ...s }] }],
+    });
+    expect(() => writeFacedata(withSegment({ color: { rgb: 0x1000000 } }))).toThrow(
+      /<segment id="s"> color has rgb 16777216/,
+    );
     expect(() => writeFacedata(withSegment({ color: { rgb: 0, theme: 'Skin!' } }))).toThrow(/theme "Skin!"/);
     expect(() => writeFacedata(withSegment({ label: 'bell\u0007' }))).toThrow(/U\+0007, which XML cannot carry/);
-    const twice = withSegment({ spline: { type: 'line', points: [{ x: 0, y: 0, node: 'p' }, { x: 1, y: 0, node: 'p' }] } });
+    const twice = withSegment({
+      spline: {
+        type: 'line',
+        points: [
+          { x: 0, y: 0, node: 'p' },
+          { x: 1, y: 0, node: 'p' },
+        ],
+      },
+    });
     expect(() => writeFacedata(twice)).toThrow(/node "p" is at \(0, 0\) and at \(1, 0\)/);
     expect(() => writeFacedata(face, { split: 'two' as 'one' })).toThrow(TypeError);
     expect(() => writeFacedata(face, { name: '' })).toThrow(TypeError);
@@ -453,24 +572,80 @@ describe('writeFacedata: definitions edited in code', () => {
 /** A one-segment face with an emotion whose polynomial mapping has one term per value. */
 function tinyFace(values: number[], file = '#1'): FaceDefinition {
   const loc = { file, line: 1, column: 1 };
-  const line = (x: number, key: string) => ({ type: 'line' as const, points: [{ x, y: 0, node: `~${key}.0` }, { x, y: 1, node: `~${key}.1` }] });
+  const line = (x: number, key: string) => ({
+    type: 'line' as const,
+    points: [
+      { x, y: 0, node: `~${key}.0` },
+      { x, y: 1, node: `~${key}.1` },
+    ],
+  });
   return {
-    muscleGroups: [{ id: 'g', color: { rgb: 0 }, width: 1, alpha: 1, visible: false, zindex: 0, loc, muscles: [{ id: 'm', group: 'g', initTension: 0, spline: line(0, 'm'), loc }] }],
-    features: [{
-      stroked: true, filled: false, mirrored: false, static: false, zindex: 0, fills: [], loc,
-      segments: [{ id: 's', color: { rgb: 0 }, width: 1, alpha: 1, spline: line(5, 's'), muscles: [{ group: 'g', muscle: 'm', node: 1, weight: 1 }], loc }],
-    }],
-    emotions: [{
-      id: 'e', label: 'e', loc,
-      influences: [{ group: 'g', muscle: 'm', priority: 1, loc, mapping: { type: 'polynomial', x0: 0, terms: values.map((value, exponent) => ({ exponent, value })) } }],
-    }],
-    actions: [], expressions: [], overlays: [], underlays: [], files: file ? [file] : [],
+    muscleGroups: [
+      {
+        id: 'g',
+        color: { rgb: 0 },
+        width: 1,
+        alpha: 1,
+        visible: false,
+        zindex: 0,
+        loc,
+        muscles: [{ id: 'm', group: 'g', initTension: 0, spline: line(0, 'm'), loc }],
+      },
+    ],
+    features: [
+      {
+        stroked: true,
+        filled: false,
+        mirrored: false,
+        static: false,
+        zindex: 0,
+        fills: [],
+        loc,
+        segments: [
+          {
+            id: 's',
+            color: { rgb: 0 },
+            width: 1,
+            alpha: 1,
+            spline: line(5, 's'),
+            muscles: [{ group: 'g', muscle: 'm', node: 1, weight: 1 }],
+            loc,
+          },
+        ],
+      },
+    ],
+    emotions: [
+      {
+        id: 'e',
+        label: 'e',
+        loc,
+        influences: [
+          {
+            group: 'g',
+            muscle: 'm',
+            priority: 1,
+            loc,
+            mapping: { type: 'polynomial', x0: 0, terms: values.map((value, exponent) => ({ exponent, value })) },
+          },
+        ],
+      },
+    ],
+    actions: [],
+    expressions: [],
+    overlays: [],
+    underlays: [],
+    files: file ? [file] : [],
   };
 }
 
-const attr = (s: string): string => s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+const attr = (s: string): string =>
+  s.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
 
-interface Rng { (): number; int(n: number): number; pick<T>(list: readonly T[]): T }
+interface Rng {
+  (): number;
+  int(n: number): number;
+  pick<T>(list: readonly T[]): T;
+}
 
 /**
  * A random valid face in 1–3 files (seeded): muscle groups, features with every spline type,
@@ -482,25 +657,39 @@ function generateFace(seed: number): Source[] {
   const r = rng(seed) as Rng;
   const chance = (p: number): boolean => r() < p;
   const count = (max: number): number => r.int(max + 1);
-  const num = (scale = 200): string => r.pick<() => string>([
-    () => String(r.int(2 * scale + 1) - scale),
-    () => (r() * 2 * scale - scale).toFixed(1 + r.int(4)),
-    () => `${chance(0.5) ? '-' : '+'}${r.int(9)}.${r.int(100)}0`,
-    () => `.${1 + r.int(99)}`,
-    () => `${1 + r.int(9)}e-${1 + r.int(6)}`,
-    () => '-0',
-  ])();
+  const num = (scale = 200): string =>
+    r.pick<() => string>([
+      () => String(r.int(2 * scale + 1) - scale),
+      () => (r() * 2 * scale - scale).toFixed(1 + r.int(4)),
+      () => `${chance(0.5) ? '-' : '+'}${r.int(9)}.${r.int(100)}0`,
+      () => `.${1 + r.int(99)}`,
+      () => `${1 + r.int(9)}e-${1 + r.int(6)}`,
+      () => '-0',
+    ])();
   const positive = (): string => String((1 + r.int(100)) / 20);
-  const colour = (): string => r.pick([`0x${r.int(0x1000000).toString(16)}`, `#${r.int(0x1000000).toString(16).padStart(6, '0')}`, `skin:0x${r.int(0x1000000).toString(16).toUpperCase()}`, 'line-2:#0a0B0c']);
-  const label = (): string => r.pick(['', ` label="${attr(r.pick(['brow', 'Tom & Jerry', '<b>"bold"</b>', "it's", 'ünï']))}"`]);
+  const colour = (): string =>
+    r.pick([
+      `0x${r.int(0x1000000).toString(16)}`,
+      `#${r.int(0x1000000).toString(16).padStart(6, '0')}`,
+      `skin:0x${r.int(0x1000000).toString(16).toUpperCase()}`,
+      'line-2:#0a0B0c',
+    ]);
+  const label = (): string =>
+    r.pick(['', ` label="${attr(r.pick(['brow', 'Tom & Jerry', '<b>"bold"</b>', "it's", 'ünï']))}"`]);
 
-  const groups = Array.from({ length: 1 + r.int(3) }, (_, g) => ({ id: `g${g}`, muscles: Array.from({ length: 1 + r.int(3) }, (_, m) => `m${g}_${m}`) }));
+  const groups = Array.from({ length: 1 + r.int(3) }, (_, g) => ({
+    id: `g${g}`,
+    muscles: Array.from({ length: 1 + r.int(3) }, (_, m) => `m${g}_${m}`),
+  }));
   const muscles = groups.flatMap((g) => g.muscles.map((m) => [g.id, m] as const));
   const muscleRef = (attrName = 'muscle'): string => {
     const [g, m] = r.pick(muscles);
     return `group="${g}" ${attrName}="${m}"`;
   };
-  const emotions = Array.from({ length: count(3) }, (_, i) => ({ id: `e${i}`, label: chance(0.5) ? `feel&<"'${i}` : undefined }));
+  const emotions = Array.from({ length: count(3) }, (_, i) => ({
+    id: `e${i}`,
+    label: chance(0.5) ? `feel&<"'${i}` : undefined,
+  }));
   const actions = Array.from({ length: count(3) }, (_, i) => `AU${i + 1}`);
   const channels = [...emotions.map((e) => e.label ?? e.id), ...actions];
 
@@ -513,61 +702,125 @@ function generateFace(seed: number): Source[] {
     return `<point id="p${n}" x="${num()}" y="${num()}"/>`;
   };
   const spline = (): { xml: string; type: string } => {
-    const [type, k] = r.pick([['line', 2], ['quadraticbezier', 3], ['cubicbezier', 4], ['joiner', 4]] as const);
-    return { type, xml: `<spline${chance(0.2) ? ` id="sp${++n}"` : ''} type="${type}">${Array.from({ length: k }, point).join('')}</spline>` };
+    const [type, k] = r.pick([
+      ['line', 2],
+      ['quadraticbezier', 3],
+      ['cubicbezier', 4],
+      ['joiner', 4],
+    ] as const);
+    return {
+      type,
+      xml: `<spline${chance(0.2) ? ` id="sp${++n}"` : ''} type="${type}">${Array.from({ length: k }, point).join('')}</spline>`,
+    };
   };
-  const mapping = (): string => r.pick<() => string>([
-    () => `<mapping type="sine"><values x0="${num(1)}" x1="${num(1)}" y0="${num(1)}" y1="${num(1)}"/></mapping>`,
-    () => `<mapping type="gauss"><values mean="${num(1)}" variance="${positive()}" value="${num(1)}"/></mapping>`,
-    () => `<mapping type="polynomial"><values${chance(0.7) ? ` x0="${num(1)}"` : ''}/>${Array.from({ length: count(3) }, () => `<param exponent="${r.int(4)}" value="${num(2)}"/>`).join('')}</mapping>`,
-  ])();
-  const influences = (): string => Array.from({ length: count(4) }, () =>
-    `<addinfluence ${muscleRef()}${chance(0.5) ? ` priority="${positive()}"` : ''}${chance(0.4) ? ` side="${r.pick(['left', 'right'])}"` : ''}>${mapping()}</addinfluence>`).join('');
+  const mapping = (): string =>
+    r.pick<() => string>([
+      () => `<mapping type="sine"><values x0="${num(1)}" x1="${num(1)}" y0="${num(1)}" y1="${num(1)}"/></mapping>`,
+      () => `<mapping type="gauss"><values mean="${num(1)}" variance="${positive()}" value="${num(1)}"/></mapping>`,
+      () =>
+        `<mapping type="polynomial"><values${chance(0.7) ? ` x0="${num(1)}"` : ''}/>${Array.from({ length: count(3) }, () => `<param exponent="${r.int(4)}" value="${num(2)}"/>`).join('')}</mapping>`,
+    ])();
+  const influences = (): string =>
+    Array.from(
+      { length: count(4) },
+      () =>
+        `<addinfluence ${muscleRef()}${chance(0.5) ? ` priority="${positive()}"` : ''}${chance(0.4) ? ` side="${r.pick(['left', 'right'])}"` : ''}>${mapping()}</addinfluence>`,
+    ).join('');
   const optional = (attrs: Record<string, () => string>): string =>
-    Object.entries(attrs).filter(() => chance(0.5)).map(([k, v]) => ` ${k}="${v()}"`).join('');
+    Object.entries(attrs)
+      .filter(() => chance(0.5))
+      .map(([k, v]) => ` ${k}="${v()}"`)
+      .join('');
 
   const segment = (): string => {
     const { xml, type } = spline();
-    const nodes = type === 'joiner' ? [0, 1, 4, 5] : type === 'line' ? [0, 1] : type === 'quadraticbezier' ? [0, 1, 2] : [0, 1, 2, 3];
-    const brush = chance(0.4) ? `<strokestyle type="brush"><values${optional({ startwidth: positive, maxwidth: positive, endwidth: positive, color: colour, alpha: () => num(1) })}/></strokestyle>` : '';
-    const alpha = chance(0.3) ? `<alphamapping ${muscleRef('sourcemuscle')}${chance(0.3) ? ` keepsmall="${r.pick(['true', 'false'])}"` : ''}>${mapping()}</alphamapping>` : '';
-    const adds = Array.from({ length: count(3) }, () => `<addmuscle ${muscleRef()}${chance(0.7) ? ` nodenum="${r.pick(nodes)}"` : ''} weight="${num(2)}"/>`).join('');
+    const nodes =
+      type === 'joiner'
+        ? [0, 1, 4, 5]
+        : type === 'line'
+          ? [0, 1]
+          : type === 'quadraticbezier'
+            ? [0, 1, 2]
+            : [0, 1, 2, 3];
+    const brush = chance(0.4)
+      ? `<strokestyle type="brush"><values${optional({ startwidth: positive, maxwidth: positive, endwidth: positive, color: colour, alpha: () => num(1) })}/></strokestyle>`
+      : '';
+    const alpha = chance(0.3)
+      ? `<alphamapping ${muscleRef('sourcemuscle')}${chance(0.3) ? ` keepsmall="${r.pick(['true', 'false'])}"` : ''}>${mapping()}</alphamapping>`
+      : '';
+    const adds = Array.from(
+      { length: count(3) },
+      () => `<addmuscle ${muscleRef()}${chance(0.7) ? ` nodenum="${r.pick(nodes)}"` : ''} weight="${num(2)}"/>`,
+    ).join('');
     return `<segment id="s${++n}"${label()} color="${colour()}" width="${positive()}" alpha="${num(1)}">${xml}${brush}${alpha}${adds}</segment>`;
   };
-  const draw = (): string => r.pick<() => string>([
-    () => `<beginFill color="${colour()}" alpha="${num(1)}"/>`, () => '<endFill/>',
-    () => `<lineStyle thickness="${positive()}" color="${colour()}" alpha="${num(1)}"/>`,
-    () => `<moveTo x="${num()}" y="${num()}"/>`, () => `<lineTo x="${num()}" y="${num()}"/>`,
-    () => `<curveTo controlX="${num()}" controlY="${num()}" anchorX="${num()}" anchorY="${num()}"/>`,
-    () => `<drawCircle x="${num()}" y="${num()}" radius="${positive()}"/>`,
-    () => `<drawEllipse x="${num()}" y="${num()}" width="${positive()}" height="${positive()}"/>`,
-    () => `<drawRect x="${num()}" y="${num()}" width="${positive()}" height="${positive()}"/>`,
-  ])();
+  const draw = (): string =>
+    r.pick<() => string>([
+      () => `<beginFill color="${colour()}" alpha="${num(1)}"/>`,
+      () => '<endFill/>',
+      () => `<lineStyle thickness="${positive()}" color="${colour()}" alpha="${num(1)}"/>`,
+      () => `<moveTo x="${num()}" y="${num()}"/>`,
+      () => `<lineTo x="${num()}" y="${num()}"/>`,
+      () => `<curveTo controlX="${num()}" controlY="${num()}" anchorX="${num()}" anchorY="${num()}"/>`,
+      () => `<drawCircle x="${num()}" y="${num()}" radius="${positive()}"/>`,
+      () => `<drawEllipse x="${num()}" y="${num()}" width="${positive()}" height="${positive()}"/>`,
+      () => `<drawRect x="${num()}" y="${num()}" width="${positive()}" height="${positive()}"/>`,
+    ])();
   // a fill takes several muscles (an extension), the same one twice included
-  const fill = (): string => `<fill><draw>${Array.from({ length: count(5) }, draw).join('')}</draw>${Array.from({ length: count(3) }, () => `<addmuscle ${muscleRef()} weight="${num(2)}"/>`).join('')}</fill>`;
+  const fill = (): string =>
+    `<fill><draw>${Array.from({ length: count(5) }, draw).join('')}</draw>${Array.from({ length: count(3) }, () => `<addmuscle ${muscleRef()} weight="${num(2)}"/>`).join('')}</fill>`;
   const bool = (): string => r.pick(['true', 'false']);
   const feature = (): string => {
-    const parts = [...Array.from({ length: 1 + r.int(3) }, () => segment), ...Array.from({ length: count(2) }, () => fill)];
-    const body = shuffle(parts, r).map((make) => make()).join('\n    ');
+    const parts = [
+      ...Array.from({ length: 1 + r.int(3) }, () => segment),
+      ...Array.from({ length: count(2) }, () => fill),
+    ];
+    const body = shuffle(parts, r)
+      .map((make) => make())
+      .join('\n    ');
     return `<feature${optional({ stroked: bool, filled: bool, mirrored: bool, static: bool, zindex: () => String(r.int(9) - 4) })}>\n    ${body}\n  </feature>`;
   };
   const expression = (i: number): string => {
     const keys = new Set<string>();
     for (let k = 1 + r.int(3); k > 0; k--) keys.add(`${r.pick(channels)}${r.pick(['', '.left', '.right'])}`);
-    const set = [...keys].map((key) => `${key}${r.pick([':', '='])}${r.pick(['0.5', '50%', '1', '.25', '0', '12.5%'])}`).join(r.pick([' ', ', ', ';']));
+    const set = [...keys]
+      .map((key) => `${key}${r.pick([':', '='])}${r.pick(['0.5', '50%', '1', '.25', '0', '12.5%'])}`)
+      .join(r.pick([' ', ', ', ';']));
     return `<expression id="x${i}"${label()} set="${attr(set)}"/>`;
   };
 
   const pieces: (() => string)[] = [
-    ...groups.map((g) => () => `<musclegroup id="${g.id}" color="${colour()}" width="${positive()}" alpha="${num(1)}" visible="${bool()}"${chance(0.5) ? ` zindex="${r.int(30)}"` : ''}>${
-      g.muscles.map((m) => `\n    <muscle id="${m}"${label()}${chance(0.4) ? ` inittension="${num(1)}"` : ''}>${spline().xml}</muscle>`).join('')}\n  </musclegroup>`),
+    ...groups.map(
+      (g) => () =>
+        `<musclegroup id="${g.id}" color="${colour()}" width="${positive()}" alpha="${num(1)}" visible="${bool()}"${chance(0.5) ? ` zindex="${r.int(30)}"` : ''}>${g.muscles
+          .map(
+            (m) =>
+              `\n    <muscle id="${m}"${label()}${chance(0.4) ? ` inittension="${num(1)}"` : ''}>${spline().xml}</muscle>`,
+          )
+          .join('')}\n  </musclegroup>`,
+    ),
     ...Array.from({ length: 1 + r.int(3) }, () => feature),
-    ...emotions.map((e) => () => `<emotion id="${e.id}"${e.label === undefined ? '' : ` label="${attr(e.label)}"`}>${influences()}</emotion>`),
+    ...emotions.map(
+      (e) => () =>
+        `<emotion id="${e.id}"${e.label === undefined ? '' : ` label="${attr(e.label)}"`}>${influences()}</emotion>`,
+    ),
     ...actions.map((a) => () => `<action id="${a}"${label()}>${influences()}</action>`),
     ...(channels.length ? Array.from({ length: count(2) }, (_, i) => () => expression(i)) : []),
-    ...Array.from({ length: count(2) }, (_, i) => () => `<overlay id="o${i}" url="${attr(r.pick(['hair/short', 'a%20b&c.png', 'x.svg?"q"']))}"${optional({ x: num, y: num, scale: positive, alpha: () => num(1), width: positive, height: positive, tint: colour })}/>`),
-    ...(chance(0.3) ? [() => `<underlays><underlaygroup id="${attr(r.pick(['front & side', 'guide <1>']))}" base_url="img/">${
-      Array.from({ length: count(2) }, (_, i) => `<image id="i${i} &quot;q&quot;" url="f${i}.png"${optional({ dx: num, dy: num, alpha: () => num(1), scale: positive })}/>`).join('')}</underlaygroup></underlays>`] : []),
+    ...Array.from(
+      { length: count(2) },
+      (_, i) => () =>
+        `<overlay id="o${i}" url="${attr(r.pick(['hair/short', 'a%20b&c.png', 'x.svg?"q"']))}"${optional({ x: num, y: num, scale: positive, alpha: () => num(1), width: positive, height: positive, tint: colour })}/>`,
+    ),
+    ...(chance(0.3)
+      ? [
+          () =>
+            `<underlays><underlaygroup id="${attr(r.pick(['front & side', 'guide <1>']))}" base_url="img/">${Array.from(
+              { length: count(2) },
+              (_, i) =>
+                `<image id="i${i} &quot;q&quot;" url="f${i}.png"${optional({ dx: num, dy: num, alpha: () => num(1), scale: positive })}/>`,
+            ).join('')}</underlaygroup></underlays>`,
+        ]
+      : []),
   ];
   // Files are filled in order, so a point ref always follows its point, possibly across files.
   const files: string[][] = [[]];
@@ -577,7 +830,10 @@ function generateFace(seed: number): Source[] {
     files[files.length - 1]!.push(make());
     if (chance(0.2)) files[files.length - 1]!.push('<!-- a comment -->');
   }
-  return files.map((body, i) => ({ url: `gen/f${i + 1}.xml`, xml: `<?xml version="1.0"?>\n<facedata>\n  ${body.join('\n  ')}\n</facedata>\n` }));
+  return files.map((body, i) => ({
+    url: `gen/f${i + 1}.xml`,
+    xml: `<?xml version="1.0"?>\n<facedata>\n  ${body.join('\n  ')}\n</facedata>\n`,
+  }));
 }
 
 function shuffle<T>(list: T[], r: Rng): T[] {
@@ -587,4 +843,3 @@ function shuffle<T>(list: T[], r: Rng): T[] {
   }
   return list;
 }
-

@@ -34,11 +34,14 @@ function timed(xml: string): { problems: string[]; ms: number } {
 }
 
 const label = (value: string): string => `<facedata><emotion id="e" label="${value}"/></facedata>`;
-const ENTITY_MESSAGE = '<!ENTITY> declarations are not allowed: grimace-face expands no entities beyond &amp; &lt; &gt; &quot; &apos;';
+const ENTITY_MESSAGE =
+  '<!ENTITY> declarations are not allowed: grimace-face expands no entities beyond &amp; &lt; &gt; &quot; &apos;';
 
 describe('entities', () => {
   it('decodes the five predefined entities and character references, once', () => {
-    const face = readFacedata([label('a &amp; b &lt;c&gt; &quot;d&quot; &apos;e&apos; &#38; &#x41;&#x1F600; &amp;lt;')]);
+    const face = readFacedata([
+      label('a &amp; b &lt;c&gt; &quot;d&quot; &apos;e&apos; &#38; &#x41;&#x1F600; &amp;lt;'),
+    ]);
     expect(face.emotions[0]?.label).toBe('a & b <c> "d" \'e\' & A\u{1F600} &lt;');
   });
 
@@ -46,10 +49,16 @@ describe('entities', () => {
     expect(problems(label('&nbsp;'))).toEqual([
       '#1:1:11: <emotion> attribute label: uses the entity &nbsp;, which grimace-face does not expand (only &amp; &lt; &gt; &quot; &apos; and character references)',
     ]);
-    expect(problems(label('&constructor;'))[0]).toMatch(/uses the entity &constructor;, which grimace-face does not expand/);
-    expect(problems(label('fish & chips'))).toEqual(['#1:1:11: <emotion> attribute label: has an "&" that starts no reference (write &amp;)']);
+    expect(problems(label('&constructor;'))[0]).toMatch(
+      /uses the entity &constructor;, which grimace-face does not expand/,
+    );
+    expect(problems(label('fish & chips'))).toEqual([
+      '#1:1:11: <emotion> attribute label: has an "&" that starts no reference (write &amp;)',
+    ]);
     expect(problems(label('&#0;'))).toEqual(['#1:1:11: <emotion> attribute label: &#0; is not a character XML allows']);
-    expect(problems(label('a<b'))).toEqual(['#1:1:11: <emotion> attribute label: "<" is not allowed in an attribute value (write &lt;)']);
+    expect(problems(label('a<b'))).toEqual([
+      '#1:1:11: <emotion> attribute label: "<" is not allowed in an attribute value (write &lt;)',
+    ]);
   });
 
   it('rejects billion laughs quickly, at the first entity declaration', () => {
@@ -59,17 +68,20 @@ describe('entities', () => {
   });
 
   it('rejects external and parameter entities', () => {
-    expect(problems(readFileSync('tests/fixtures/invalid/external-entity.xml', 'utf8'))).toEqual([`#1:3:3: ${ENTITY_MESSAGE}`]);
-    expect(problems('<!DOCTYPE facedata [\n <!ENTITY % ext SYSTEM "http://example.com/evil.dtd"> %ext;\n]>\n<facedata/>')).toEqual([
-      `#1:2:2: ${ENTITY_MESSAGE}`,
+    expect(problems(readFileSync('tests/fixtures/invalid/external-entity.xml', 'utf8'))).toEqual([
+      `#1:3:3: ${ENTITY_MESSAGE}`,
     ]);
+    expect(
+      problems('<!DOCTYPE facedata [\n <!ENTITY % ext SYSTEM "http://example.com/evil.dtd"> %ext;\n]>\n<facedata/>'),
+    ).toEqual([`#1:2:2: ${ENTITY_MESSAGE}`]);
   });
 });
 
 describe('external entities and DTDs: nothing is fetched or read', () => {
   afterEach(() => vi.unstubAllGlobals());
 
-  const entity = (decl: string): string => `<?xml version="1.0"?>\n<!DOCTYPE facedata [\n  ${decl}\n]>\n<facedata>\n  <emotion id="e1" label="&x;"/>\n</facedata>`;
+  const entity = (decl: string): string =>
+    `<?xml version="1.0"?>\n<!DOCTYPE facedata [\n  ${decl}\n]>\n<facedata>\n  <emotion id="e1" label="&x;"/>\n</facedata>`;
   const hostile = [
     entity('<!ENTITY x SYSTEM "file:///etc/passwd">'),
     entity('<!ENTITY x SYSTEM "http://127.0.0.1:9/secret">'),
@@ -91,21 +103,34 @@ describe('external entities and DTDs: nothing is fetched or read', () => {
 
   it('loadFacedata fetches the listed files and nothing they name (DTDs, entities)', async () => {
     const files: Record<string, string> = {
-      'https://faces.test/dtd.xml': '<!DOCTYPE facedata SYSTEM "https://evil.test/facedata.dtd">\n<facedata><feature/></facedata>',
-      'https://faces.test/public.xml': '<!DOCTYPE facedata PUBLIC "-//x//EN" "file:///etc/passwd">\n<facedata><feature/></facedata>',
+      'https://faces.test/dtd.xml':
+        '<!DOCTYPE facedata SYSTEM "https://evil.test/facedata.dtd">\n<facedata><feature/></facedata>',
+      'https://faces.test/public.xml':
+        '<!DOCTYPE facedata PUBLIC "-//x//EN" "file:///etc/passwd">\n<facedata><feature/></facedata>',
       'https://faces.test/entity.xml': hostile[1]!,
     };
     const fetch = vi.fn(async (url: string) => {
       const body = files[url];
-      return { ok: body !== undefined, status: body === undefined ? 404 : 200, statusText: '', text: async () => body ?? '' };
+      return {
+        ok: body !== undefined,
+        status: body === undefined ? 404 : 200,
+        statusText: '',
+        text: async () => body ?? '',
+      };
     });
     vi.stubGlobal('fetch', fetch);
     const face = await loadFacedata(['dtd.xml', 'public.xml'], { urlPrefix: 'https://faces.test/' });
     expect(face.definition.features).toHaveLength(2);
     const error = await loadFacedata(['entity.xml'], { urlPrefix: 'https://faces.test/' }).catch((e: unknown) => e);
     expect(error).toBeInstanceOf(FacedataError);
-    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`https://faces.test/entity.xml:3:3: ${ENTITY_MESSAGE}`]);
-    expect(fetch.mock.calls.map((c) => c[0])).toEqual(['https://faces.test/dtd.xml', 'https://faces.test/public.xml', 'https://faces.test/entity.xml']);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([
+      `https://faces.test/entity.xml:3:3: ${ENTITY_MESSAGE}`,
+    ]);
+    expect(fetch.mock.calls.map((c) => c[0])).toEqual([
+      'https://faces.test/dtd.xml',
+      'https://faces.test/public.xml',
+      'https://faces.test/entity.xml',
+    ]);
   });
 
   it('never puts what an entity names into the face or the error', () => {
@@ -160,14 +185,24 @@ describe('huge responses from a server', () => {
     let cancelled = false;
     const chunk = new TextEncoder().encode('<!-- ' + 'x'.repeat(65_530) + ' -->');
     const endless = new ReadableStream<Uint8Array>({
-      pull(c) { pulls++; c.enqueue(chunk); },
-      cancel() { cancelled = true; },
+      pull(c) {
+        pulls++;
+        c.enqueue(chunk);
+      },
+      cancel() {
+        cancelled = true;
+      },
     });
     const start = process.cpuUsage();
-    const error = await loadFacedata(['endless.xml'], { urlPrefix: 'https://faces.test/', fetch: async () => ok({ body: endless }) }).catch((e: unknown) => e);
+    const error = await loadFacedata(['endless.xml'], {
+      urlPrefix: 'https://faces.test/',
+      fetch: async () => ok({ body: endless }),
+    }).catch((e: unknown) => e);
     expect(cpuMsSince(start)).toBeLessThan(QUICK_MS);
     expect(error).toBeInstanceOf(FacedataError);
-    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`https://faces.test/endless.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`]);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([
+      `https://faces.test/endless.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`,
+    ]);
     expect(cancelled).toBe(true);
     // About the limit's worth of 64 KB chunks were read, not more.
     expect(pulls).toBeLessThan(LIMITS.sourceLength / 65_536 + 4);
@@ -175,9 +210,18 @@ describe('huge responses from a server', () => {
 
   it('a Content-Length over the limit is refused without reading the body', async () => {
     let pulls = 0;
-    const body = new ReadableStream<Uint8Array>({ pull(c) { pulls++; c.enqueue(new Uint8Array(1024)); } });
-    const error = await loadFacedata(['big.xml'], { fetch: async () => ok({ body, headers: { 'content-length': String(100_000_000) } }) }).catch((e: unknown) => e);
-    expect((error as FacedataError).errors.map(formatProblem)).toEqual([`big.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`]);
+    const body = new ReadableStream<Uint8Array>({
+      pull(c) {
+        pulls++;
+        c.enqueue(new Uint8Array(1024));
+      },
+    });
+    const error = await loadFacedata(['big.xml'], {
+      fetch: async () => ok({ body, headers: { 'content-length': String(100_000_000) } }),
+    }).catch((e: unknown) => e);
+    expect((error as FacedataError).errors.map(formatProblem)).toEqual([
+      `big.xml: is longer than ${LIMITS.sourceLength} characters (the limit); not read further`,
+    ]);
     expect(pulls).toBeLessThanOrEqual(1); // the stream may prefetch one chunk; nothing is read
   });
 
@@ -186,7 +230,10 @@ describe('huge responses from a server', () => {
     const body = new ReadableStream<Uint8Array>({
       pull(c) {
         if (sent) c.error(new TypeError('network error'));
-        else { sent = true; c.enqueue(new TextEncoder().encode('<facedata>')); }
+        else {
+          sent = true;
+          c.enqueue(new TextEncoder().encode('<facedata>'));
+        }
       },
     });
     const error = await loadFacedata(['drop.xml'], { fetch: async () => ok({ body }) }).catch((e: unknown) => e);
@@ -197,7 +244,10 @@ describe('huge responses from a server', () => {
   it('a file under the limit streams in whole, multi-byte characters split across chunks included', async () => {
     const xml = new TextEncoder().encode('<facedata><emotion id="e" label="日本 😀"/></facedata>');
     const body = new ReadableStream<Uint8Array>({
-      start(c) { for (let i = 0; i < xml.length; i += 3) c.enqueue(xml.slice(i, i + 3)); c.close(); },
+      start(c) {
+        for (let i = 0; i < xml.length; i += 3) c.enqueue(xml.slice(i, i + 3));
+        c.close();
+      },
     });
     const face = await loadFacedata(['ok.xml'], { fetch: async () => ok({ body }) });
     expect(face.emotions).toEqual(['日本 😀']);
@@ -231,7 +281,12 @@ describe('DOCTYPE', () => {
 describe('limits', () => {
   it('rejects nesting deeper than the limit, at the element that goes too deep', () => {
     const nested = (depth: number): string =>
-      ['<facedata>', ...Array.from({ length: depth - 1 }, () => '<x>'), ...Array.from({ length: depth - 1 }, () => '</x>'), '</facedata>'].join('\n');
+      [
+        '<facedata>',
+        ...Array.from({ length: depth - 1 }, () => '<x>'),
+        ...Array.from({ length: depth - 1 }, () => '</x>'),
+        '</facedata>',
+      ].join('\n');
     expect(LIMITS.depth).toBe(32);
     // At the limit the file is read (and its unknown element reported) ...
     expect(problems(nested(32))).toEqual(['#1:2:1: <x> is not a Facedata element']);
@@ -247,7 +302,9 @@ describe('limits', () => {
 
   it('rejects a huge attribute value', () => {
     expect(problems(label('x'.repeat(10_000)))).toEqual([]);
-    expect(problems(label('x'.repeat(10_001)))).toEqual(['#1:1:11: <emotion> attribute label is 10001 characters long; the limit is 10000']);
+    expect(problems(label('x'.repeat(10_001)))).toEqual([
+      '#1:1:11: <emotion> attribute label is 10001 characters long; the limit is 10000',
+    ]);
   });
 
   it('rejects a huge attribute value quickly, even one of megabytes', () => {
@@ -260,7 +317,9 @@ describe('limits', () => {
     const attrs = (n: number): string => Array.from({ length: n }, (_, i) => ` a${i}="${i}"`).join('');
     expect(LIMITS.attributes).toBe(100);
     expect(problems(`<facedata><feature${attrs(100)}/></facedata>`)).toHaveLength(100); // each an unknown attribute
-    expect(problems(`<facedata>\n<feature${attrs(101)}/></facedata>`)).toEqual(['#1:2:1: has 101 attributes; the limit is 100 per element']);
+    expect(problems(`<facedata>\n<feature${attrs(101)}/></facedata>`)).toEqual([
+      '#1:2:1: has 101 attributes; the limit is 100 per element',
+    ]);
     // 300,000 attributes in one tag (about 4 MB) took seconds to parse; now refused at once.
     const { problems: found, ms } = timed(`<facedata><feature${attrs(300_000)}/></facedata>`);
     expect(found).toEqual(['#1:1:11: has 300000 attributes; the limit is 100 per element']);
@@ -277,19 +336,25 @@ describe('limits', () => {
     const many = (n: number): string => `<facedata>${'<feature/>'.repeat(n)}</facedata>`;
     expect(readFacedata([many(49_999)]).features).toHaveLength(49_999);
     // <facedata> is element 1, so feature number 50000 is element 50001, at column 11 + 49999·10.
-    expect(problems(many(50_000))).toEqual(['#1:1:500001: is element number 50001; the limit is 50000 elements per file']);
+    expect(problems(many(50_000))).toEqual([
+      '#1:1:500001: is element number 50001; the limit is 50000 elements per file',
+    ]);
   });
 });
 
 describe('names that could reach JavaScript objects', () => {
   it('reports __proto__ and other object keys as problems, and pollutes nothing', () => {
-    expect(problems('<facedata><feature __proto__="x" constructor="x" toString="y" hasOwnProperty="z"/></facedata>')).toEqual([
+    expect(
+      problems('<facedata><feature __proto__="x" constructor="x" toString="y" hasOwnProperty="z"/></facedata>'),
+    ).toEqual([
       '#1:1:11: <feature> has an unknown attribute __proto__',
       '#1:1:11: <feature> has an unknown attribute constructor',
       '#1:1:11: <feature> has an unknown attribute toString',
       '#1:1:11: <feature> has an unknown attribute hasOwnProperty',
     ]);
-    expect(problems('<facedata>\n<constructor/><__proto__></__proto__><prototype x="1"/><toString/>\n</facedata>')).toEqual([
+    expect(
+      problems('<facedata>\n<constructor/><__proto__></__proto__><prototype x="1"/><toString/>\n</facedata>'),
+    ).toEqual([
       '#1:2:1: <constructor> is not a Facedata element',
       '#1:2:15: <__proto__> is not a Facedata element',
       '#1:2:38: <prototype> is not a Facedata element',
@@ -299,10 +364,12 @@ describe('names that could reach JavaScript objects', () => {
   });
   it('refuses __proto__ as an id or an emotion label: as a key of the geometry or getEmotion() it would vanish', () => {
     const minimal = readFileSync('tests/fixtures/minimal.xml', 'utf8');
-    const named = (name: string, label?: string): string => minimal
-      .replace('id="e1" label="joy"', label === undefined ? `id="${name}"` : `id="e1" label="${label}"`)
-      .replace('muscle id="smile"', `muscle id="${name}"`).replace(/muscle="smile"/g, `muscle="${name}"`)
-      .replace('segment id="lip"', `segment id="${name}"`);
+    const named = (name: string, label?: string): string =>
+      minimal
+        .replace('id="e1" label="joy"', label === undefined ? `id="${name}"` : `id="e1" label="${label}"`)
+        .replace('muscle id="smile"', `muscle id="${name}"`)
+        .replace(/muscle="smile"/g, `muscle="${name}"`)
+        .replace('segment id="lip"', `segment id="${name}"`);
     // (References to the refused muscle are reported too: it is not defined.)
     expect(problems(named('__proto__')).filter((p) => p.includes('reserved'))).toEqual([
       '#1:7:5: <muscle> has id "__proto__", which is reserved',

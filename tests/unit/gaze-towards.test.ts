@@ -36,23 +36,31 @@ describe('gazeTowards', () => {
 
 describe('eyesIn', () => {
   const bounds = { x: -50, y: -60, width: 100, height: 120 };
-  it('puts the eyes on the fitted face\'s middle line at the eye height, the reach one box wide', () => {
+  it("puts the eyes on the fitted face's middle line at the eye height, the reach one box wide", () => {
     // 200×120 box: the face fits at scale 1, centred.
     expect(eyesIn(bounds, { left: 10, top: 20, width: 200, height: 120 }, -10)).toEqual({ x: 110, y: 70, reach: 200 });
     // 100×240: scale 1, centred vertically; a face drawn off-centre in its bounds moves its eyes.
-    expect(eyesIn({ ...bounds, x: -40 }, { left: 0, top: 0, width: 100, height: 240 }, 0)).toEqual({ x: 40, y: 120, reach: 100 });
+    expect(eyesIn({ ...bounds, x: -40 }, { left: 0, top: 0, width: 100, height: 240 }, 0)).toEqual({
+      x: 40,
+      y: 120,
+      reach: 100,
+    });
     // Scale 2.
     expect(eyesIn(bounds, { left: 0, top: 0, width: 200, height: 240 }, -30)).toEqual({ x: 100, y: 60, reach: 200 });
   });
 
-  it('without an eye height, the box\'s middle; an empty box has reach 1', () => {
-    expect(eyesIn(bounds, { left: 0, top: 0, width: 100, height: 120 }, Number.NaN)).toEqual({ x: 50, y: 60, reach: 100 });
+  it("without an eye height, the box's middle; an empty box has reach 1", () => {
+    expect(eyesIn(bounds, { left: 0, top: 0, width: 100, height: 120 }, Number.NaN)).toEqual({
+      x: 50,
+      y: 60,
+      reach: 100,
+    });
     expect(eyesIn(bounds, { left: 5, top: 5, width: 0, height: 0 }, 0).reach).toBe(1);
   });
 });
 
 describe('eyeLine', () => {
-  it('is the lids\' height on the built-in face (in the middle third of its bounds), NaN for a face without AU45', () => {
+  it("is the lids' height on the built-in face (in the middle third of its bounds), NaN for a face without AU45", () => {
     const face = getDefaultFace();
     const y = eyeLine(face, evaluateFrame(face, {}));
     const b = faceBounds(face);

@@ -23,7 +23,11 @@ for (const s of suites) {
     const dir = join(golden, s.dir);
 
     it('has exactly one golden file per case', () => {
-      const files = existsSync(dir) ? readdirSync(dir).filter((f) => f.endsWith('.svg')).sort() : [];
+      const files = existsSync(dir)
+        ? readdirSync(dir)
+            .filter((f) => f.endsWith('.svg'))
+            .sort()
+        : [];
       expect(files).toEqual(s.cases.map((k) => `${k.name}.svg`).sort());
     });
 

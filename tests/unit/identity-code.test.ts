@@ -1,14 +1,27 @@
 // Identities as text (src/identity/code.ts): the readable spelling and the short code, both read
 // by parseIdentity; formatIdentity writes the short code, exact to its steps; errors name the token.
 import { describe, expect, it } from 'vitest';
-import { formatIdentity, IDENTITY_CHOICES, IDENTITY_COLORS, IDENTITY_PARAMETERS, identityFromSeed, IdentitySyntaxError, NAMED_IDENTITIES, parseIdentity } from '../../src/index.js';
+import {
+  formatIdentity,
+  IDENTITY_CHOICES,
+  IDENTITY_COLORS,
+  IDENTITY_PARAMETERS,
+  identityFromSeed,
+  IdentitySyntaxError,
+  NAMED_IDENTITIES,
+  parseIdentity,
+} from '../../src/index.js';
 import type { Identity } from '../../src/index.js';
 
 const STEP = 1 / 62; // of a parameter's range
 
 describe('the short code', () => {
   it('is a version prefix, then one URL-safe character per parameter, choice and colour', () => {
-    const code = formatIdentity({ values: { jaw: 0.3 }, styles: { hair: 'bun', beard: 'none' }, colors: { skin: 0x8e5638 } });
+    const code = formatIdentity({
+      values: { jaw: 0.3 },
+      styles: { hair: 'bun', beard: 'none' },
+      colors: { skin: 0x8e5638 },
+    });
     expect(code).toMatch(/^~1[A-Za-z0-9._-]+$/);
     expect(code).toHaveLength(2 + IDENTITY_PARAMETERS.length + IDENTITY_CHOICES.length + IDENTITY_COLORS.length);
     expect(encodeURIComponent(code)).toBe(code);
@@ -26,9 +39,10 @@ describe('the short code', () => {
 
   it('quantises other values to the nearest step, and clamps them to the range', () => {
     const values: Record<string, number> = {};
-    IDENTITY_PARAMETERS.forEach((p, i) => (values[p.id] = p.min + ((p.max - p.min) * ((i * 0.137) % 1))));
+    IDENTITY_PARAMETERS.forEach((p, i) => (values[p.id] = p.min + (p.max - p.min) * ((i * 0.137) % 1)));
     const back = parseIdentity(formatIdentity({ values }));
-    for (const p of IDENTITY_PARAMETERS) expect(Math.abs(back.values![p.id]! - values[p.id]!)).toBeLessThanOrEqual(((p.max - p.min) * STEP) / 2 + 1e-12);
+    for (const p of IDENTITY_PARAMETERS)
+      expect(Math.abs(back.values![p.id]! - values[p.id]!)).toBeLessThanOrEqual(((p.max - p.min) * STEP) / 2 + 1e-12);
     expect(parseIdentity(formatIdentity({ values: { jaw: 7, age: -3 } })).values).toMatchObject({ jaw: 1, age: 0 });
     // 0, the face as drawn, is one of the steps, exactly
     expect(parseIdentity(formatIdentity({ values: { jaw: 0.001 } })).values!['jaw']).toBe(0);
@@ -41,7 +55,11 @@ describe('the short code', () => {
   });
 
   it('is the readable spelling when the identity names what the built-in face does not have', () => {
-    const identity: Identity = { values: { snout: 0.5, jaw: -0.25 }, styles: { hat: 'fez' }, colors: { line: 0x101010 } };
+    const identity: Identity = {
+      values: { snout: 0.5, jaw: -0.25 },
+      styles: { hat: 'fez' },
+      colors: { line: 0x101010 },
+    };
     const text = formatIdentity(identity);
     expect(text).toBe('snout:0.5 jaw:-0.25 hat:fez line:#101010');
     expect(parseIdentity(text)).toEqual(identity);
@@ -50,7 +68,9 @@ describe('the short code', () => {
 
 describe('formatIdentity', () => {
   it('rejects what it could not write back, naming it', () => {
-    expect(() => formatIdentity({ values: { jaw: Number.NaN } })).toThrow('formatIdentity(identity): values.jaw must be a finite number; got NaN');
+    expect(() => formatIdentity({ values: { jaw: Number.NaN } })).toThrow(
+      'formatIdentity(identity): values.jaw must be a finite number; got NaN',
+    );
     expect(() => formatIdentity({ styles: { hair: 'two words' } })).toThrow('styles.hair must be a style name');
     expect(() => formatIdentity({ colors: { skin: 0x1000000 } })).toThrow('colors.skin must be a 24-bit RGB number');
     expect(() => formatIdentity(null as unknown as object)).toThrow(TypeError);
@@ -84,15 +104,25 @@ describe('the readable spelling', () => {
     const over = parseIdentity('beard:full seed:ada jaw:1');
     expect(over.values).toEqual({ ...seeded.values, jaw: 1 });
     expect(over.styles).toEqual({ ...seeded.styles, beard: 'full' });
-    expect(parseIdentity(`${formatIdentity(seeded)} glasses:round`).styles).toEqual({ ...seeded.styles, glasses: 'round' });
+    expect(parseIdentity(`${formatIdentity(seeded)} glasses:round`).styles).toEqual({
+      ...seeded.styles,
+      glasses: 'round',
+    });
     expect(parseIdentity('mei')).toEqual(parseIdentity(NAMED_IDENTITIES['mei']!));
     // a seed runs on to the next entry, spaces and commas and all
     expect(parseIdentity('seed:Ada Lovelace, 1815')).toEqual(identityFromSeed('Ada Lovelace, 1815'));
-    expect(parseIdentity('  seed=Ada  Lovelace jaw:1 ').values).toEqual({ ...identityFromSeed('Ada  Lovelace').values, jaw: 1 });
+    expect(parseIdentity('  seed=Ada  Lovelace jaw:1 ').values).toEqual({
+      ...identityFromSeed('Ada  Lovelace').values,
+      jaw: 1,
+    });
   });
 
   it('passes names it does not know through (a face of ones own has its own morphs and styles)', () => {
-    expect(parseIdentity('snout:0.5 hat:fez line:#000')).toEqual({ values: { snout: 0.5 }, styles: { hat: 'fez' }, colors: { line: 0 } });
+    expect(parseIdentity('snout:0.5 hat:fez line:#000')).toEqual({
+      values: { snout: 0.5 },
+      styles: { hat: 'fez' },
+      colors: { line: 0 },
+    });
   });
 });
 
@@ -101,7 +131,15 @@ describe('hostile text', () => {
     const long = 'x'.repeat(200_000);
     expect(() => parseIdentity(`jaw:${long}`)).toThrow(IdentitySyntaxError);
     expect(() => parseIdentity(`jaw:${long}`)).toThrow(/^identity: "jaw:x+…?"/);
-    expect((() => { try { parseIdentity(`jaw:${long}`); } catch (e) { return (e as Error).message.length; } })()).toBeLessThan(300);
+    expect(
+      (() => {
+        try {
+          parseIdentity(`jaw:${long}`);
+        } catch (e) {
+          return (e as Error).message.length;
+        }
+      })(),
+    ).toBeLessThan(300);
     // 100,000 entries: the first repeat is the error
     expect(() => parseIdentity('jaw:0.1 '.repeat(100_000))).toThrow('"jaw" is given twice');
     // a seed that never ends is one seed

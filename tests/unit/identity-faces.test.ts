@@ -1,7 +1,20 @@
 // Faces of people (createFace, randomFace): what they return and reject, the geometry rules on
 // 1,000 generated faces at exaggeration 2, and 100 seeds giving 100 different people.
 import { describe, expect, it } from 'vitest';
-import { compileFace, createFace, evaluate, formatIdentity, getBuiltInFace, getDefaultFace, IDENTITY_CHOICES, IDENTITY_PARAMETERS, identityFromSeed, IdentitySyntaxError, NAMED_IDENTITIES, randomFace } from '../../src/index.js';
+import {
+  compileFace,
+  createFace,
+  evaluate,
+  formatIdentity,
+  getBuiltInFace,
+  getDefaultFace,
+  IDENTITY_CHOICES,
+  IDENTITY_PARAMETERS,
+  identityFromSeed,
+  IdentitySyntaxError,
+  NAMED_IDENTITIES,
+  randomFace,
+} from '../../src/index.js';
 import type { Face, Geometry } from '../../src/index.js';
 import { checkGeometryRules, ruleChecker, type RuleViolation } from '../../src/core/geometry-rules.js';
 import { personDefinition } from '../../src/identity/index.js';
@@ -16,14 +29,19 @@ const faceOf = (seed: string): Face => compileFace(personDefinition(full, identi
 
 describe('the built-in face carries the declared identity space', () => {
   it.skipIf(!hasMorphs)('a morph target for each parameter, over its range', () => {
-    expect(full.morphs!.map((m) => [m.id, m.min, m.max]).sort()).toEqual(IDENTITY_PARAMETERS.map((p) => [p.id, p.min, p.max]).sort());
+    expect(full.morphs!.map((m) => [m.id, m.min, m.max]).sort()).toEqual(
+      IDENTITY_PARAMETERS.map((p) => [p.id, p.min, p.max]).sort(),
+    );
   });
 
   it.skipIf(!hasStyles)('a style for each option of each choice, the first the default (none: no default)', () => {
     for (const c of IDENTITY_CHOICES) {
       const styles = full.styles!.filter((s) => s.kind === c.kind);
       expect(styles.map((s) => s.id).sort(), c.kind).toEqual(c.options.filter((o) => o !== 'none').sort());
-      expect(styles.filter((s) => s.isDefault).map((s) => s.id), c.kind).toEqual(c.options[0] === 'none' ? [] : [c.options[0]]);
+      expect(
+        styles.filter((s) => s.isDefault).map((s) => s.id),
+        c.kind,
+      ).toEqual(c.options[0] === 'none' ? [] : [c.options[0]]);
     }
   });
 });
@@ -33,8 +51,12 @@ describe('createFace and randomFace', () => {
     const face = await randomFace('ada@example.org');
     expect(face.channels).toEqual(base.channels);
     expect(evaluate(face, { joy: 0.6 })).toEqual(evaluate(await createFace('seed:ada@example.org'), { joy: 0.6 }));
-    expect(evaluate(face, { joy: 0.6 })).toEqual(evaluate(await createFace(identityFromSeed('ada@example.org')), { joy: 0.6 }));
-    expect(evaluate(face, { joy: 0.6 })).toEqual(evaluate(await createFace(formatIdentity(identityFromSeed('ada@example.org'))), { joy: 0.6 }));
+    expect(evaluate(face, { joy: 0.6 })).toEqual(
+      evaluate(await createFace(identityFromSeed('ada@example.org')), { joy: 0.6 }),
+    );
+    expect(evaluate(face, { joy: 0.6 })).toEqual(
+      evaluate(await createFace(formatIdentity(identityFromSeed('ada@example.org'))), { joy: 0.6 }),
+    );
   });
 
   it('give the face as drawn for the empty identity', async () => {
@@ -44,7 +66,9 @@ describe('createFace and randomFace', () => {
 
   it('take a named identity as getBuiltInFace does', async () => {
     for (const name of Object.keys(NAMED_IDENTITIES).filter((n) => n !== 'rosa')) {
-      expect(evaluate(await createFace(name), { sadness: 0.5 }), name).toEqual(evaluate(await getBuiltInFace(name as 'ada'), { sadness: 0.5 }));
+      expect(evaluate(await createFace(name), { sadness: 0.5 }), name).toEqual(
+        evaluate(await getBuiltInFace(name as 'ada'), { sadness: 0.5 }),
+      );
     }
   });
 
@@ -53,7 +77,9 @@ describe('createFace and randomFace', () => {
     const named = evaluate(await createFace('rosa'), {});
     // her parameters were fitted to the drawn face: well under the default face's distance from it
     expect(distance(named, drawn)).toBeLessThan(0.8 * distance(evaluate(base, {}), drawn));
-    expect((await createFace('rosa')).themeSlots.get('hair')).toBe((await getBuiltInFace('rosa')).themeSlots.get('hair'));
+    expect((await createFace('rosa')).themeSlots.get('hair')).toBe(
+      (await getBuiltInFace('rosa')).themeSlots.get('hair'),
+    );
   });
 
   it('reject what is not an identity, naming it', async () => {
@@ -73,7 +99,8 @@ describe('the geometry rules on generated faces', () => {
   // 2 (its furthest); and on every 25th face and the named identities every channel (emotions,
   // actions, visemes) at 0.5 and 1 at exaggeration 2. The full check over 1,000 faces, at
   // exaggeration 1 and 2, is `node scripts/check-identities.mjs` (after `npm run build`).
-  const say = (seed: string, v: RuleViolation[]): string[] => v.map((x) => `${seed}: ${x.channel} at ${x.intensity}: ${x.message}`);
+  const say = (seed: string, v: RuleViolation[]): string[] =>
+    v.map((x) => `${seed}: ${x.channel} at ${x.intensity}: ${x.message}`);
 
   it('hold for 1,000 seeds: at rest and every emotion at 1, exaggeration 1 and 2', () => {
     const found: string[] = [];
@@ -82,7 +109,20 @@ describe('the geometry rules on generated faces', () => {
       const face = faceOf(seed);
       const rules = ruleChecker(face);
       found.push(...rules.broken(rules.neutral).map((m) => `${seed}: at rest: ${m}`));
-      found.push(...say(seed, checkGeometryRules(face, { channels: face.emotions, pairs: [], gaze: [], visemes: [], levels: [1], steps: 0, exaggerations: [1, 2] })));
+      found.push(
+        ...say(
+          seed,
+          checkGeometryRules(face, {
+            channels: face.emotions,
+            pairs: [],
+            gaze: [],
+            visemes: [],
+            levels: [1],
+            steps: 0,
+            exaggerations: [1, 2],
+          }),
+        ),
+      );
     }
     expect(found).toEqual([]);
   });
@@ -90,16 +130,24 @@ describe('the geometry rules on generated faces', () => {
   it('hold for every 25th seed and the named identities: every channel at 0.5 and 1, exaggeration 2', () => {
     const faces: [string, Face][] = [
       ...Array.from({ length: 40 }, (_, k) => [`rules ${k * 25}`, faceOf(`rules ${k * 25}`)] as [string, Face]),
-      ...Object.entries(NAMED_IDENTITIES).map(([name, text]) => [name, compileFace(personDefinition(full, text))] as [string, Face]),
+      ...Object.entries(NAMED_IDENTITIES).map(
+        ([name, text]) => [name, compileFace(personDefinition(full, text))] as [string, Face],
+      ),
     ];
-    const found = faces.flatMap(([name, face]) => say(name, checkGeometryRules(face, { pairs: [], gaze: [], visemes: [], levels: [0.5, 1], steps: 0, exaggerations: [2] })));
+    const found = faces.flatMap(([name, face]) =>
+      say(
+        name,
+        checkGeometryRules(face, { pairs: [], gaze: [], visemes: [], levels: [0.5, 1], steps: 0, exaggerations: [2] }),
+      ),
+    );
     expect(found).toEqual([]);
   });
 });
 
 /** The RMS distance (face units) between two faces' neutral geometry, over the segments both have, both halves. */
 function distance(a: Geometry, b: Geometry): number {
-  let sum = 0, n = 0;
+  let sum = 0,
+    n = 0;
   for (const [id, s] of Object.entries(a.segments)) {
     const t = b.segments[id];
     if (!t) continue;
@@ -124,7 +172,9 @@ describe.skipIf(!hasMorphs)('100 seeds, 100 people', () => {
     // than that overall would read as one person drawn twice. (RMS over every node of both
     // halves, in face units; the test prints the closest pair.)
     const rest = evaluate(compileFace(personDefinition(full, {})), {});
-    const single = IDENTITY_PARAMETERS.map((p) => distance(rest, evaluate(compileFace(personDefinition(full, { values: { [p.id]: p.max } })), {}))).sort((a, b) => a - b);
+    const single = IDENTITY_PARAMETERS.map((p) =>
+      distance(rest, evaluate(compileFace(personDefinition(full, { values: { [p.id]: p.max } })), {})),
+    ).sort((a, b) => a - b);
     const threshold = 0.5 * single[Math.floor(single.length / 2)]!;
     const neutral = Array.from({ length: 100 }, (_, i) => evaluate(faceOf(`people ${i}`), {}));
     let closest = { d: Infinity, i: -1, j: -1 };
@@ -134,7 +184,9 @@ describe.skipIf(!hasMorphs)('100 seeds, 100 people', () => {
         if (d < closest.d) closest = { d, i, j };
       }
     }
-    console.log(`closest pair of 100: people ${closest.i} and ${closest.j}, ${closest.d.toFixed(2)} face units apart (threshold ${threshold.toFixed(2)})`);
+    console.log(
+      `closest pair of 100: people ${closest.i} and ${closest.j}, ${closest.d.toFixed(2)} face units apart (threshold ${threshold.toFixed(2)})`,
+    );
     expect(threshold).toBeGreaterThan(0);
     expect(closest.d).toBeGreaterThan(threshold);
   });

@@ -2,18 +2,34 @@
 // written back, valid against the DTD, carried by the compact form; and applyIdentity's
 // semantics, on a small face of our own (written here, modelled on x < 0).
 import { describe, expect, it } from 'vitest';
-import { compileFace, evaluate, readFacedata, renderSVG, writeFacedata, type EmotionSet, type Face } from '../../src/index.js';
+import {
+  compileFace,
+  evaluate,
+  readFacedata,
+  renderSVG,
+  writeFacedata,
+  type EmotionSet,
+  type Face,
+} from '../../src/index.js';
 import { FacedataError } from '../../src/facedata/errors.js';
 import type { DrawCommand, FaceDefinition, MorphDef, OverlayDef, StyleDef } from '../../src/facedata/types.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import { DRAW_OPS, expandDefinition, expandMorphs, MOVE_KINDS, SIDE_CODES, SPLINE_TYPES } from '../../src/core/compact-format.js';
+import {
+  DRAW_OPS,
+  expandDefinition,
+  expandMorphs,
+  MOVE_KINDS,
+  SIDE_CODES,
+  SPLINE_TYPES,
+} from '../../src/core/compact-format.js';
 import { compactDefinition } from '../../scripts/default-face.mjs';
 import { dtdErrors } from './helpers/libxml2.js';
 import { setNodePosition } from '../../src/core/node-identity.js';
 import { identityDefinition } from '../../src/faces/identity-faces.js';
 import { getDefaultFace } from '../../src/index.js';
 
-const HAT = 'data:image/svg+xml,%3Csvg%20xmlns=%22http://www.w3.org/2000/svg%22%20width=%22100%22%20height=%2250%22%3E%3Crect%20width=%22100%22%20height=%2250%22%20fill=%22%23ccc%22/%3E%3C/svg%3E';
+const HAT =
+  'data:image/svg+xml,%3Csvg%20xmlns=%22http://www.w3.org/2000/svg%22%20width=%22100%22%20height=%2250%22%3E%3Crect%20width=%22100%22%20height=%2250%22%20fill=%22%23ccc%22/%3E%3C/svg%3E';
 
 const FACE = `<?xml version="1.0" encoding="UTF-8"?>
 <facedata>
@@ -90,7 +106,11 @@ const lineOf = (xml: string, text: string): number => xml.slice(0, xml.indexOf(t
 function plain(v: unknown): unknown {
   if (Array.isArray(v)) return v.map(plain);
   if (!v || typeof v !== 'object') return v;
-  return Object.fromEntries(Object.entries(v).filter(([k]) => k !== 'loc' && k !== 'baseUrl').map(([k, x]) => [k, plain(x)]));
+  return Object.fromEntries(
+    Object.entries(v)
+      .filter(([k]) => k !== 'loc' && k !== 'baseUrl')
+      .map(([k, x]) => [k, plain(x)]),
+  );
 }
 
 const morph = (id: string): MorphDef => def.morphs!.find((m) => m.id === id)!;
@@ -98,7 +118,10 @@ const style = (id: string): StyleDef => def.styles!.find((s) => s.id === id)!;
 
 describe('reading identities', () => {
   it('reads each kind of move, in document order, with the defaults filled in', () => {
-    expect(def.morphs!.map((m) => [m.id, m.label, m.min, m.max])).toEqual([['width', 'face width', -1, 1], ['age', undefined, 0, 1]]);
+    expect(def.morphs!.map((m) => [m.id, m.label, m.min, m.max])).toEqual([
+      ['width', 'face width', -1, 1],
+      ['age', undefined, 0, 1],
+    ]);
     expect(morph('width').moves).toEqual([
       { kind: 'node', segment: 'cheek', node: 0, dx: -10, dy: 0 },
       { kind: 'node', segment: 'lip', node: 0, dx: 0, dy: 5 },
@@ -114,9 +137,18 @@ describe('reading identities', () => {
 
   it('reads styles: kind, id, label, default, their features and overlays; and fill ids', () => {
     expect(def.styles!.map((s) => [s.kind, s.id, s.label, s.isDefault, s.features.length, s.overlays.length])).toEqual([
-      ['hair', 'cap', 'a cap', true, 0, 1], ['hair', 'bald', undefined, false, 0, 0], ['beard', 'goatee', undefined, false, 1, 0],
+      ['hair', 'cap', 'a cap', true, 0, 1],
+      ['hair', 'bald', undefined, false, 0, 0],
+      ['beard', 'goatee', undefined, false, 1, 0],
     ]);
-    expect(style('cap').overlays[0]).toMatchObject({ id: 'hat', x: -50, y: -80, width: 100, height: 50, tint: { rgb: 0x5a3825, theme: 'hair' } });
+    expect(style('cap').overlays[0]).toMatchObject({
+      id: 'hat',
+      x: -50,
+      y: -80,
+      width: 100,
+      height: 50,
+      tint: { rgb: 0x5a3825, theme: 'hair' },
+    });
     const beard = style('goatee').features[0]!.segments[0]!;
     expect(beard.spline.points[0]!.node).toBe('chin'); // a style's feature shares the face's nodes
     expect(beard.muscles).toEqual([{ group: 'g', muscle: 'jaw', weight: 1 }]);
@@ -134,12 +166,16 @@ describe('reading identities', () => {
   });
 
   it('lets a move name a target defined later, in another file', () => {
-    const morphFile = '<facedata><morph id="m"><move segment="cheek" node="1" dx="1"/><move fill="iris" dy="1"/><move overlay="hat" dx="1"/><tension muscle="jaw" value="0.1"/></morph></facedata>';
-    const both = readFacedata([{ xml: morphFile, url: 'identity.xml' }, { xml: FACE, url: 'face.xml' }]);
+    const morphFile =
+      '<facedata><morph id="m"><move segment="cheek" node="1" dx="1"/><move fill="iris" dy="1"/><move overlay="hat" dx="1"/><tension muscle="jaw" value="0.1"/></morph></facedata>';
+    const both = readFacedata([
+      { xml: morphFile, url: 'identity.xml' },
+      { xml: FACE, url: 'face.xml' },
+    ]);
     expect(both.morphs!.map((m) => m.id)).toEqual(['m', 'width', 'age']);
   });
 
-  it('reports each problem at its element, in the user\'s words', () => {
+  it("reports each problem at its element, in the user's words", () => {
     const bad = [
       '<morph id="m1"><move segment="nose" node="0" dx="1"/></morph>',
       '<morph id="m2"><move muscle="frown" dx="1"/><tension muscle="smile" value="1"/></morph>',
@@ -158,7 +194,8 @@ describe('reading identities', () => {
     ].join('\n  ');
     const xml = withExtra(`  ${bad}`);
     const at = (text: string): string => `face.xml:${lineOf(xml, text)}`;
-    const width = `face.xml:${lineOf(xml, '<morph id="width" label')}:3`, cap = `face.xml:${lineOf(xml, '<style kind="hair" id="cap" label')}:3`;
+    const width = `face.xml:${lineOf(xml, '<morph id="width" label')}:3`,
+      cap = `face.xml:${lineOf(xml, '<style kind="hair" id="cap" label')}:3`;
     // in file order (the targets are checked once every file is read, and sorted in with the rest)
     expect(problems([{ xml, url: 'face.xml' }])).toEqual([
       `${at('<morph id="m1"')}: <move> names segment "nose", which is not defined`,
@@ -186,7 +223,7 @@ describe('reading identities', () => {
     ]);
   });
 
-  it('refuses to change the size of an overlay drawn at its image\'s own size, and to move a joiner\'s derived nodes', () => {
+  it("refuses to change the size of an overlay drawn at its image's own size, and to move a joiner's derived nodes", () => {
     const xml = withExtra(`  <overlay id="sun" url="${HAT}" x="0" y="0"/>
   <feature><segment id="j" color="0x0" width="1" alpha="1"><spline type="joiner"><point x="-3" y="0"/><point x="-2" y="0"/><point x="-1" y="0"/><point x="0" y="0"/></spline></segment></feature>
   <morph id="m"><move overlay="sun" dx="1" dwidth="2"/><move overlay="sun" dx="1"/><move segment="j" node="2" dx="1"/><move segment="j" node="5" dx="1"/></morph>`);
@@ -219,7 +256,10 @@ describe('writing identities', () => {
 
   it('splits as read: each morph and style goes back to its file', () => {
     const morphFile = '<facedata>\n<morph id="m"><move segment="cheek" node="1" dx="1"/></morph>\n</facedata>';
-    const two = readFacedata([{ xml: FACE, url: 'face.xml' }, { xml: morphFile, url: 'identity.xml' }]);
+    const two = readFacedata([
+      { xml: FACE, url: 'face.xml' },
+      { xml: morphFile, url: 'identity.xml' },
+    ]);
     const files = writeFacedata(two, { split: 'original' });
     expect(files.map((f) => f.name)).toEqual(['face.xml', 'identity.xml']);
     expect(files[1]!.xml).toContain('<morph id="m" min="-1" max="1">');
@@ -232,7 +272,8 @@ describe('the compact form', () => {
   it('carries morphs, styles and fill ids (expandMorphs decodes the morphs)', () => {
     const compact = compactDefinition(def, '.', { SPLINE_TYPES, DRAW_OPS, SIDE_CODES, MOVE_KINDS });
     const expanded = expandDefinition(compact);
-    const noLabels = (v: unknown): unknown => JSON.parse(JSON.stringify(plain(v), (k, x) => (k === 'label' || k === 'node' ? undefined : x)));
+    const noLabels = (v: unknown): unknown =>
+      JSON.parse(JSON.stringify(plain(v), (k, x) => (k === 'label' || k === 'node' ? undefined : x)));
     expect(noLabels(expandMorphs(compact))).toEqual(noLabels(def.morphs));
     expect(noLabels(expanded.styles)).toEqual(noLabels(def.styles));
     expect(expanded.features[1]!.fills.map((f) => f.id)).toEqual(['iris', 'mark']);
@@ -247,7 +288,11 @@ describe('the compact form', () => {
 const plainDefaults = (d: FaceDefinition): FaceDefinition => {
   const { styles, morphs: _m, ...rest } = d;
   const chosen = styles!.filter((s) => s.isDefault);
-  return { ...rest, features: [...d.features, ...chosen.flatMap((s) => s.features)], overlays: [...d.overlays, ...chosen.flatMap((s) => s.overlays)] };
+  return {
+    ...rest,
+    features: [...d.features, ...chosen.flatMap((s) => s.features)],
+    overlays: [...d.overlays, ...chosen.flatMap((s) => s.overlays)],
+  };
 };
 
 describe('compileFace on a face with styles', () => {
@@ -264,7 +309,10 @@ describe('compileFace on a face with styles', () => {
   });
 
   it('refuses a hand-built style that is not one, naming where', () => {
-    const broken = { ...def, styles: [{ ...style('goatee'), features: [{ ...style('goatee').features[0]!, zindex: 'high' }] }] } as unknown as FaceDefinition;
+    const broken = {
+      ...def,
+      styles: [{ ...style('goatee'), features: [{ ...style('goatee').features[0]!, zindex: 'high' }] }],
+    } as unknown as FaceDefinition;
     expect(() => compileFace(broken)).toThrow(/definition\.styles\[0\]\.features\[0\]\.zindex must be a finite number/);
   });
 });
@@ -272,11 +320,13 @@ describe('compileFace on a face with styles', () => {
 describe('applyIdentity', () => {
   const face0 = compileFace(def);
   const at = (d: FaceDefinition, segment: string, i: number): number[] => {
-    for (const f of d.features) for (const s of f.segments) if (s.id === segment) return [s.spline.points[i]!.x, s.spline.points[i]!.y];
+    for (const f of d.features)
+      for (const s of f.segments) if (s.id === segment) return [s.spline.points[i]!.x, s.spline.points[i]!.y];
     throw new Error(`no segment ${segment}`);
   };
   const muscle = (d: FaceDefinition, id: string) => d.muscleGroups.flatMap((g) => g.muscles).find((m) => m.id === id)!;
-  const commands = (d: FaceDefinition, fill: string): readonly DrawCommand[] => d.features.flatMap((f) => f.fills).find((f) => f.id === fill)!.commands;
+  const commands = (d: FaceDefinition, fill: string): readonly DrawCommand[] =>
+    d.features.flatMap((f) => f.fills).find((f) => f.id === fill)!.commands;
   const overlay = (d: FaceDefinition, id: string): OverlayDef | undefined => d.overlays.find((o) => o.id === id);
 
   it('with no identity gives the same face as compileFace: same geometry, same picture', () => {
@@ -304,7 +354,7 @@ describe('applyIdentity', () => {
     expect(mirror[0]).toEqual([50, 0]);
   });
 
-  it('is linear in the value, and clamps it to the morph\'s range', () => {
+  it("is linear in the value, and clamps it to the morph's range", () => {
     expect(at(applyIdentity(def, { values: { width: 0.5 } }), 'cheek', 0)).toEqual([-45, 0]);
     expect(at(applyIdentity(def, { values: { width: -1 } }), 'cheek', 0)).toEqual([-30, 0]);
     expect(applyIdentity(def, { values: { width: 7 } })).toEqual(applyIdentity(def, { values: { width: 1 } }));
@@ -315,8 +365,14 @@ describe('applyIdentity', () => {
 
   it('moves muscle points (one, or every point) and raises tensions at rest', () => {
     const d = applyIdentity(def, { values: { width: 1 } });
-    expect(muscle(d, 'jaw').spline.points.map((p) => [p.x, p.y])).toEqual([[0, 45], [0, 65]]);
-    expect(muscle(d, 'lift').spline.points.map((p) => [p.x, p.y])).toEqual([[-20, 10], [-20, -4]]);
+    expect(muscle(d, 'jaw').spline.points.map((p) => [p.x, p.y])).toEqual([
+      [0, 45],
+      [0, 65],
+    ]);
+    expect(muscle(d, 'lift').spline.points.map((p) => [p.x, p.y])).toEqual([
+      [-20, 10],
+      [-20, -4],
+    ]);
     expect(muscle(d, 'jaw').initTension).toBeCloseTo(0.3, 12);
     // a moved end changes how far the muscle pulls: joy moves the lip's end along the longer lift
     const lip = (x: FaceDefinition): number[] => evaluate(compileFace(x), { joy: 1 }).segments.lip!.points[1]!;
@@ -324,7 +380,7 @@ describe('applyIdentity', () => {
     expect(lip(d)[1] - 45).toBeCloseTo(-14, 9);
   });
 
-  it('moves fills by the mirror rule and grows them about each command\'s centre', () => {
+  it("moves fills by the mirror rule and grows them about each command's centre", () => {
     const d = applyIdentity(def, { values: { width: 1 } });
     expect(commands(d, 'iris')).toEqual([
       { op: 'beginFill', color: { rgb: 0x3c6e9f, theme: 'iris' }, alpha: 1 },
@@ -342,15 +398,31 @@ describe('applyIdentity', () => {
   });
 
   it('moves and resizes overlays', () => {
-    expect(overlay(applyIdentity(def, { values: { width: 1 } }), 'hat')).toMatchObject({ x: -49, y: -78, width: 110, height: 46 });
-    expect(overlay(applyIdentity(def, { values: { width: -0.5 } }), 'hat')).toMatchObject({ x: -50.5, y: -81, width: 95, height: 52 });
+    expect(overlay(applyIdentity(def, { values: { width: 1 } }), 'hat')).toMatchObject({
+      x: -49,
+      y: -78,
+      width: 110,
+      height: 46,
+    });
+    expect(overlay(applyIdentity(def, { values: { width: -0.5 } }), 'hat')).toMatchObject({
+      x: -50.5,
+      y: -81,
+      width: 95,
+      height: 52,
+    });
   });
 
   it('draws the chosen style of each kind, the default when a kind is left out, nothing for "none"', () => {
-    const ids = (d: FaceDefinition) => [d.overlays.map((o) => o.id), d.features.flatMap((f) => f.segments.map((s) => s.id))];
+    const ids = (d: FaceDefinition) => [
+      d.overlays.map((o) => o.id),
+      d.features.flatMap((f) => f.segments.map((s) => s.id)),
+    ];
     expect(ids(applyIdentity(def, {}))).toEqual([['hat'], ['cheek', 'lip']]);
     expect(ids(applyIdentity(def, { styles: { hair: 'bald' } }))).toEqual([[], ['cheek', 'lip']]);
-    expect(ids(applyIdentity(def, { styles: { hair: 'none', beard: 'goatee' } }))).toEqual([[], ['cheek', 'lip', 'beard_line']]);
+    expect(ids(applyIdentity(def, { styles: { hair: 'none', beard: 'goatee' } }))).toEqual([
+      [],
+      ['cheek', 'lip', 'beard_line'],
+    ]);
     expect(ids(applyIdentity(def, { styles: { beard: 'goatee' } }))).toEqual([['hat'], ['cheek', 'lip', 'beard_line']]);
     // the chosen beard moves with the jaw, and with the morphs that name it; unchosen, those moves do nothing
     const bearded = applyIdentity(def, { styles: { beard: 'goatee' }, values: { age: 1 } });
@@ -361,7 +433,10 @@ describe('applyIdentity', () => {
   });
 
   it('sets the fallback colour of theme slots everywhere they are used, keeping the slot', () => {
-    const d = applyIdentity(def, { styles: { beard: 'goatee' }, colors: { hair: 0x112233, skin: 0x8d5524, iris: 0x446688 } });
+    const d = applyIdentity(def, {
+      styles: { beard: 'goatee' },
+      colors: { hair: 0x112233, skin: 0x8d5524, iris: 0x446688 },
+    });
     expect(overlay(d, 'hat')!.tint).toEqual({ rgb: 0x112233, theme: 'hair' });
     expect(d.features[2]!.segments[0]!.color).toEqual({ rgb: 0x112233, theme: 'hair' });
     expect(d.features[0]!.segments[0]!.color).toEqual({ rgb: 0x8d5524, theme: 'skin' });
@@ -375,18 +450,36 @@ describe('applyIdentity', () => {
 
   it('throws a TypeError naming unknown morphs, kinds, styles and slots, and bad values', () => {
     expect(() => applyIdentity(def, { values: { width: 1, nose: 1, chin: 2 } })).toThrow(TypeError);
-    expect(() => applyIdentity(def, { values: { width: 1, nose: 1, chin: 2 } })).toThrow(/names morphs this face does not have: "nose", "chin" \(it has "width", "age"\)/);
-    expect(() => applyIdentity(def, { styles: { glasses: 'round' } })).toThrow(/names a kind of style this face does not have: "glasses" \(it has "hair", "beard"\)/);
-    expect(() => applyIdentity(def, { styles: { hair: 'mohawk' } })).toThrow(/identity\.styles\.hair is "mohawk", which is not a hair style of this face \("cap", "bald", or "none"\)/);
+    expect(() => applyIdentity(def, { values: { width: 1, nose: 1, chin: 2 } })).toThrow(
+      /names morphs this face does not have: "nose", "chin" \(it has "width", "age"\)/,
+    );
+    expect(() => applyIdentity(def, { styles: { glasses: 'round' } })).toThrow(
+      /names a kind of style this face does not have: "glasses" \(it has "hair", "beard"\)/,
+    );
+    expect(() => applyIdentity(def, { styles: { hair: 'mohawk' } })).toThrow(
+      /identity\.styles\.hair is "mohawk", which is not a hair style of this face \("cap", "bald", or "none"\)/,
+    );
     expect(() => applyIdentity(def, { styles: { hair: 'goatee' } })).toThrow(/not a hair style/);
-    expect(() => applyIdentity(def, { colors: { lips: 0xff0000 } })).toThrow(/names a theme slot this face does not have: "lips"/);
-    expect(() => applyIdentity(def, { values: { width: Number.NaN } })).toThrow(/identity\.values\.width is NaN; a morph value is a finite number/);
-    expect(() => applyIdentity(def, { colors: { skin: -1 } })).toThrow(/identity\.colors\.skin is -1; a colour is an integer from 0 to 0xFFFFFF/);
+    expect(() => applyIdentity(def, { colors: { lips: 0xff0000 } })).toThrow(
+      /names a theme slot this face does not have: "lips"/,
+    );
+    expect(() => applyIdentity(def, { values: { width: Number.NaN } })).toThrow(
+      /identity\.values\.width is NaN; a morph value is a finite number/,
+    );
+    expect(() => applyIdentity(def, { colors: { skin: -1 } })).toThrow(
+      /identity\.colors\.skin is -1; a colour is an integer from 0 to 0xFFFFFF/,
+    );
     expect(() => applyIdentity(def, null as never)).toThrow(TypeError);
-    expect(() => applyIdentity(def, { value: { width: 1 } } as never)).toThrow(/identity has "value"; an identity has values, styles and colors/);
+    expect(() => applyIdentity(def, { value: { width: 1 } } as never)).toThrow(
+      /identity has "value"; an identity has values, styles and colors/,
+    );
     // a long name is clipped in the message
-    expect(() => applyIdentity(def, { values: { ['x'.repeat(100_000)]: 1 } })).toThrow(/names a morph this face does not have: "x{40}…" \(it has/);
-    expect(() => applyIdentity(def, { styles: { hair: 'y'.repeat(100_000) } })).toThrow(/is "y{40}…", which is not a hair style/);
+    expect(() => applyIdentity(def, { values: { ['x'.repeat(100_000)]: 1 } })).toThrow(
+      /names a morph this face does not have: "x{40}…" \(it has/,
+    );
+    expect(() => applyIdentity(def, { styles: { hair: 'y'.repeat(100_000) } })).toThrow(
+      /is "y{40}…", which is not a hair style/,
+    );
     const face2009 = plainDefaults(def);
     expect(() => applyIdentity(face2009, { values: { width: 1 } })).toThrow(/it has none/);
     expect(applyIdentity(face2009, {})).toEqual(face2009);
@@ -394,9 +487,15 @@ describe('applyIdentity', () => {
 
   it('refuses a hand-built morph that is not one', () => {
     const bad = (morphs: unknown) => () => applyIdentity({ ...def, morphs } as FaceDefinition, {});
-    expect(bad([{ id: 'm', min: 1, max: 2, moves: [] }])).toThrow(/definition\.morphs\[0\]\.max must be a number above min \(1\), with 0 from min to max/);
-    expect(bad([{ id: 'm', min: -1, max: 1, moves: [{ kind: 'spin' }] }])).toThrow(/definition\.morphs\[0\]\.moves\[0\]\.kind must be 'node', 'muscle'/);
-    expect(bad([{ id: 'm', min: -1, max: 1, moves: [{ kind: 'node', segment: 'cheek', node: -1, dx: 0, dy: 0 }] }])).toThrow(/moves\[0\]\.node must be a whole number from 0; got -1/);
+    expect(bad([{ id: 'm', min: 1, max: 2, moves: [] }])).toThrow(
+      /definition\.morphs\[0\]\.max must be a number above min \(1\), with 0 from min to max/,
+    );
+    expect(bad([{ id: 'm', min: -1, max: 1, moves: [{ kind: 'spin' }] }])).toThrow(
+      /definition\.morphs\[0\]\.moves\[0\]\.kind must be 'node', 'muscle'/,
+    );
+    expect(
+      bad([{ id: 'm', min: -1, max: 1, moves: [{ kind: 'node', segment: 'cheek', node: -1, dx: 0, dy: 0 }] }]),
+    ).toThrow(/moves\[0\]\.node must be a whole number from 0; got -1/);
   });
 
   it('is pure: the definition given is not changed', () => {
@@ -406,7 +505,7 @@ describe('applyIdentity', () => {
   });
 });
 
-describe('styles and the face\'s nodes', () => {
+describe("styles and the face's nodes", () => {
   it('moves a node a style shares with the face in the style too, so the face still saves', () => {
     const moved = setNodePosition(def, 'chin', 1, 52);
     expect(style('goatee').features[0]!.segments[0]!.spline.points[0]).toMatchObject({ x: 0, y: 50 });
@@ -422,6 +521,7 @@ describe('the built-in face for identities (identityDefinition)', () => {
     const full = identityDefinition();
     expect(full.styles!.filter((st) => st.isDefault).map((st) => [st.kind, st.id])).toContainEqual(['hair', 'short']);
     const face = compileFace(applyIdentity(full, {}));
-    for (const set of [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }]) expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
+    for (const set of [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }])
+      expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
   });
 });

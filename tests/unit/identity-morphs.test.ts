@@ -8,17 +8,38 @@ import { compileFace, evaluate } from '../../src/index.js';
 import type { EmotionSet, Face, FaceDefinition, Geometry, MorphDef } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import { asDefined, checkGeometryRules, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
+import {
+  asDefined,
+  checkGeometryRules,
+  half,
+  maxGap,
+  minGap,
+  ruleChecker,
+  sample,
+  type Half,
+} from '../../src/core/geometry-rules.js';
 import { gazeSet } from '../../src/core/gaze.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
 /** The parameters of ID.md section 2, in its order: face, eyes, brows, nose, mouth, ears, age. */
 const PARAMETERS = [
-  'face_width', 'jaw', 'chin', 'cheeks', 'forehead',
-  'eye_size', 'eye_spacing', 'eye_tilt', 'lid_fold',
-  'brow_thickness', 'brow_arch', 'brow_height',
-  'nose_length', 'nose_width', 'nose_tip',
-  'mouth_width', 'lip_fullness',
+  'face_width',
+  'jaw',
+  'chin',
+  'cheeks',
+  'forehead',
+  'eye_size',
+  'eye_spacing',
+  'eye_tilt',
+  'lid_fold',
+  'brow_thickness',
+  'brow_arch',
+  'brow_height',
+  'nose_length',
+  'nose_width',
+  'nose_tip',
+  'mouth_width',
+  'lip_fullness',
   'ears',
   'age',
 ];
@@ -33,7 +54,8 @@ const faceAt = (values: Record<string, number>): Face => compileFace(applyIdenti
 const CLOSING = ['AU43', 'AU45'];
 /** The gap between an eye's lids: [smallest (negative: crossed), largest (how far open)]. */
 function lids(g: Geometry, side: Half): [number, number] {
-  const upper = sample(asDefined(g, 'lid_upper', side)), lower = sample(asDefined(g, 'lid_lower', side)).reverse();
+  const upper = sample(asDefined(g, 'lid_upper', side)),
+    lower = sample(asDefined(g, 'lid_lower', side)).reverse();
   return [minGap(upper, lower), maxGap(upper, lower)];
 }
 
@@ -53,7 +75,13 @@ function broken(face: Face, closedWidth: number, wide = false): string[] {
   };
   for (const c of face.channels) for (const k of [1, 2]) at({ [c]: 1 }, k, c);
   for (const e of wide ? face.emotions : []) {
-    for (const [x, y] of [[-1, -1], [-1, 1], [1, -1], [1, 1]] as const) at({ [e]: 1, ...gazeSet(x, y) }, 2, `${e} + gaze ${x}, ${y}`);
+    for (const [x, y] of [
+      [-1, -1],
+      [-1, 1],
+      [1, -1],
+      [1, 1],
+    ] as const)
+      at({ [e]: 1, ...gazeSet(x, y) }, 2, `${e} + gaze ${x}, ${y}`);
     for (const v of face.visemes) at({ [e]: 1, [v]: 1 }, 2, `${e} + ${v}`);
   }
   for (const closing of CLOSING) {
@@ -79,43 +107,60 @@ beforeAll(() => {
   // the face as drawn, blinking, and a tenth of its eye's height open
   const g = evaluate(PLAIN, { AU45: 1 });
   const eye = lids(evaluate(PLAIN, {}), 'right')[1];
-  CLOSED = Math.max(...CLOSING.map((c) => lids(evaluate(PLAIN, { [c]: 1 }), 'right')[1]), lids(g, 'right')[1]) + 0.1 * eye;
+  CLOSED =
+    Math.max(...CLOSING.map((c) => lids(evaluate(PLAIN, { [c]: 1 }), 'right')[1]), lids(g, 'right')[1]) + 0.1 * eye;
 });
 
-describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
-  it('are the contract\'s parameters, in its order: -1..1 each, age 0..1', () => {
+describe("the built-in face's morph targets (facedata/identity.xml)", () => {
+  it("are the contract's parameters, in its order: -1..1 each, age 0..1", () => {
     expect(DEF.morphs!.map((m) => m.id)).toEqual(PARAMETERS);
     for (const m of DEF.morphs!) expect([m.id, m.min, m.max]).toEqual(m.id === 'age' ? ['age', 0, 1] : [m.id, -1, 1]);
   });
 
   it('draw the face as it is at 0', () => {
     const zero = faceAt(Object.fromEntries(PARAMETERS.map((id) => [id, 0])));
-    for (const set of [{}, { joy: 1 }, { surprise: 0.75, AU45: 1 }]) expect(evaluate(zero, set)).toEqual(evaluate(PLAIN, set));
+    for (const set of [{}, { joy: 1 }, { surprise: 0.75, AU45: 1 }])
+      expect(evaluate(zero, set)).toEqual(evaluate(PLAIN, set));
   });
 
   // A parameter changes the person: at each end it moves what it names by a few face units (the
   // head is about 330 across), and the face at -1 differs from the face at +1.
-  it.each(PARAMETERS.filter((id) => id !== 'age'))('%s changes the neutral face at each end, the two ends apart', (id) => {
-    const neutral = evaluate(PLAIN, {});
-    const furthest = (g: Geometry): number => Math.max(...Object.entries(g.segments).flatMap(([sid, s]) => s.points.map((p, k) => Math.hypot(p[0] - neutral.segments[sid]!.points[k]![0], p[1] - neutral.segments[sid]!.points[k]![1]))));
-    const lo = evaluate(faceAt({ [id]: -1 }), {}), hi = evaluate(faceAt({ [id]: 1 }), {});
-    for (const g of [lo, hi]) {
-      expect(furthest(g)).toBeGreaterThan(2.5);
-      expect(furthest(g)).toBeLessThan(20); // a person, not a caricature
-    }
-    expect(lo).not.toEqual(hi);
-  });
+  it.each(PARAMETERS.filter((id) => id !== 'age'))(
+    '%s changes the neutral face at each end, the two ends apart',
+    (id) => {
+      const neutral = evaluate(PLAIN, {});
+      const furthest = (g: Geometry): number =>
+        Math.max(
+          ...Object.entries(g.segments).flatMap(([sid, s]) =>
+            s.points.map((p, k) =>
+              Math.hypot(p[0] - neutral.segments[sid]!.points[k]![0], p[1] - neutral.segments[sid]!.points[k]![1]),
+            ),
+          ),
+        );
+      const lo = evaluate(faceAt({ [id]: -1 }), {}),
+        hi = evaluate(faceAt({ [id]: 1 }), {});
+      for (const g of [lo, hi]) {
+        expect(furthest(g)).toBeGreaterThan(2.5);
+        expect(furthest(g)).toBeLessThan(20); // a person, not a caricature
+      }
+      expect(lo).not.toEqual(hi);
+    },
+  );
 
   it('eye_size scales the eye and how far its lids travel: open at rest, wide open, narrowed in a smile', () => {
     const open = (f: Face, set: EmotionSet): number => lids(evaluate(f, set), 'right')[1];
-    for (const [v, k] of [[-1, 0.85], [1, 1.15]] as const) {
+    for (const [v, k] of [
+      [-1, 0.85],
+      [1, 1.15],
+    ] as const) {
       const f = faceAt({ eye_size: v });
       for (const set of [{}, { surprise: 1 }, { joy: 1 }]) expect(open(f, set) / open(PLAIN, set)).toBeCloseTo(k, 1);
     }
   });
 
-  it('age shows the forehead lines, the folds beside the nose and the crow\'s feet faintly at rest, and lowers the upper lid', () => {
-    const young = evaluate(PLAIN, {}), old = evaluate(faceAt({ age: 1 }), {});
+  it("age shows the forehead lines, the folds beside the nose and the crow's feet faintly at rest, and lowers the upper lid", () => {
+    const young = evaluate(PLAIN, {}),
+      old = evaluate(faceAt({ age: 1 }), {});
     for (const id of ['wr_forehead_1', 'wr_nasolabial', 'wr_crowsfeet_2']) {
       expect(young.segments[id]!.opacity, id).toBe(0);
       expect(old.segments[id]!.opacity, id).toBeGreaterThan(0.03);
@@ -124,7 +169,9 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
     const lidTop = (g: Geometry): number => Math.min(...sample(g.segments.lid_upper!.points).map((p) => p[1]));
     expect(lidTop(old) - lidTop(young)).toBeGreaterThan(1.5);
     // the lines at rest are where an expression starts from: a smile still creases more
-    expect(evaluate(faceAt({ age: 1 }), { joy: 1 }).segments.wr_crowsfeet_2!.opacity).toBeGreaterThan(old.segments.wr_crowsfeet_2!.opacity);
+    expect(evaluate(faceAt({ age: 1 }), { joy: 1 }).segments.wr_crowsfeet_2!.opacity).toBeGreaterThan(
+      old.segments.wr_crowsfeet_2!.opacity,
+    );
   });
 
   // The eye's white is one rectangle for both eyes, centred on the midline and moved by the gaze:
@@ -132,7 +179,10 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
   // wide-set and big the eyes are (or skin shows in the corner).
   it('keep the eyes white to their corners at the sideways gaze, for every end of the eye parameters and their pairs', () => {
     const eyes = ['eye_size', 'eye_spacing', 'eye_tilt', 'lid_fold'];
-    const identities = [...eyes.flatMap((id) => ends(id).map((v) => ({ [id]: v }))), ...[-1, 1].flatMap((a) => [-1, 1].map((b) => ({ eye_size: a, eye_spacing: b })))];
+    const identities = [
+      ...eyes.flatMap((id) => ends(id).map((v) => ({ [id]: v }))),
+      ...[-1, 1].flatMap((a) => [-1, 1].map((b) => ({ eye_size: a, eye_spacing: b }))),
+    ];
     for (const values of identities) {
       const face = faceAt(values);
       const fill = face.features[face.segments.find((s) => s.id === 'lid_upper')!.feature]!.fills[0]!;
@@ -140,7 +190,10 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
       for (const x of [-1, 1]) {
         const g = evaluate(face, gazeSet(x, 0));
         const [ox] = g.fills[fill]!.offset;
-        const corners = (['right', 'left'] as const).flatMap((side) => [half(g, 'lid_upper', side).points[0]![0], half(g, 'lid_upper', side).points[3]![0]]);
+        const corners = (['right', 'left'] as const).flatMap((side) => [
+          half(g, 'lid_upper', side).points[0]![0],
+          half(g, 'lid_upper', side).points[3]![0],
+        ]);
         expect(rect.x + ox, `${JSON.stringify(values)}, gaze ${x}`).toBeLessThan(Math.min(...corners));
         expect(rect.x + rect.width + ox, `${JSON.stringify(values)}, gaze ${x}`).toBeGreaterThan(Math.max(...corners));
       }
@@ -149,13 +202,18 @@ describe('the built-in face\'s morph targets (facedata/identity.xml)', () => {
 
   // Every parameter's ends: the whole sweep of checkGeometryRules (every channel at six
   // intensities and its jumps, every pair of emotions; gaze and visemes are in `broken`).
-  it.each(PARAMETERS)('keep the geometry rules at the ends of %s, for every channel, pair, gaze and viseme, at exaggeration 1 and 2, and a blink still closes', (id) => {
-    for (const v of ends(id)) {
-      const face = faceAt({ [id]: v });
-      const swept = checkGeometryRules(face, { gaze: [], visemes: [] }).map((x) => `${x.channel} at ${x.intensity}: ${x.message}`);
-      expect([...swept, ...broken(face, CLOSED, true)], `${id} ${v}`).toEqual([]);
-    }
-  });
+  it.each(PARAMETERS)(
+    'keep the geometry rules at the ends of %s, for every channel, pair, gaze and viseme, at exaggeration 1 and 2, and a blink still closes',
+    (id) => {
+      for (const v of ends(id)) {
+        const face = faceAt({ [id]: v });
+        const swept = checkGeometryRules(face, { gaze: [], visemes: [] }).map(
+          (x) => `${x.channel} at ${x.intensity}: ${x.message}`,
+        );
+        expect([...swept, ...broken(face, CLOSED, true)], `${id} ${v}`).toEqual([]);
+      }
+    },
+  );
 
   // Pairs: every parameter's ends with every other's (four faces a pair), for every channel at 1,
   // exaggeration 1 and 2, and the closed eye. Linear morphs can still add up where two move the same

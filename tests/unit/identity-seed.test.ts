@@ -2,16 +2,29 @@
 // over its range and every choice across seeds, coherent people (hair greys with age, beards
 // mostly with a masculine presentation), and skin tone independent of every shape parameter.
 import { describe, expect, it } from 'vitest';
-import { formatIdentity, IDENTITY_CHOICES, IDENTITY_COLORS, IDENTITY_PARAMETERS, identityFromSeed } from '../../src/index.js';
+import {
+  formatIdentity,
+  IDENTITY_CHOICES,
+  IDENTITY_COLORS,
+  IDENTITY_PARAMETERS,
+  identityFromSeed,
+} from '../../src/index.js';
 
 const SEEDS = Array.from({ length: 1000 }, (_, i) => `person ${i}`);
 const people = SEEDS.map(identityFromSeed);
 const values = (id: string): number[] => people.map((p) => p.values![id]!);
 const mean = (xs: readonly number[]): number => xs.reduce((a, b) => a + b, 0) / xs.length;
 function correlation(xs: readonly number[], ys: readonly number[]): number {
-  const mx = mean(xs), my = mean(ys);
-  let sxy = 0, sxx = 0, syy = 0;
-  xs.forEach((x, i) => { sxy += (x - mx) * (ys[i]! - my); sxx += (x - mx) ** 2; syy += (ys[i]! - my) ** 2; });
+  const mx = mean(xs),
+    my = mean(ys);
+  let sxy = 0,
+    sxx = 0,
+    syy = 0;
+  xs.forEach((x, i) => {
+    sxy += (x - mx) * (ys[i]! - my);
+    sxx += (x - mx) ** 2;
+    syy += (ys[i]! - my) ** 2;
+  });
   return sxy / Math.sqrt(sxx * syy);
 }
 
@@ -23,7 +36,9 @@ describe('identityFromSeed', () => {
     // generator changes it: then every stored "seed:…" face changes too, which is a break.
     expect(formatIdentity(identityFromSeed('ada@example.org'))).toBe('~1ZKqJlopTSF11OPdisX5EAABNF');
     expect(identityFromSeed('ada@example.org')).toEqual(identityFromSeed('ada@example.org'));
-    expect(formatIdentity(identityFromSeed('ada@example.org '))).not.toBe(formatIdentity(identityFromSeed('ada@example.org')));
+    expect(formatIdentity(identityFromSeed('ada@example.org '))).not.toBe(
+      formatIdentity(identityFromSeed('ada@example.org')),
+    );
   });
 
   it('gives every parameter, one style of each kind and the three colours', () => {
@@ -81,7 +96,9 @@ describe('identityFromSeed', () => {
     // presentation leans the jaw and brows: the bearded are clearly on the masculine side
     const shaven = people.filter((p) => p.styles!['beard'] === 'none');
     for (const id of ['jaw', 'brow_thickness']) {
-      expect(mean(bearded.map((p) => p.values![id]!)) - mean(shaven.map((p) => p.values![id]!)), id).toBeGreaterThan(0.2);
+      expect(mean(bearded.map((p) => p.values![id]!)) - mean(shaven.map((p) => p.values![id]!)), id).toBeGreaterThan(
+        0.2,
+      );
     }
     const glasses = people.filter((p) => p.styles!['glasses'] !== 'none').length / people.length;
     expect(glasses).toBeGreaterThan(0.15);

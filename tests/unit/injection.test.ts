@@ -11,18 +11,85 @@ import { hasExtension, isAllowedImageUrl, overlaySource, resolveUrl } from '../.
 import { isSafeCssColor } from '../../src/render/color.js';
 import { compileFace, parseFacedata, renderSVG, renderSVGFrame, evaluateFrame, type Face } from '../../src/index.js';
 import { wellFormedErrors } from './helpers/libxml2.js';
-import { definition, face as defFace, feature, fill, group, emotion, overlay, P, rgb, segment, sineMap, testFace } from './render-helpers.js';
+import {
+  definition,
+  face as defFace,
+  feature,
+  fill,
+  group,
+  emotion,
+  overlay,
+  P,
+  rgb,
+  segment,
+  sineMap,
+  testFace,
+} from './render-helpers.js';
 
 // ── Inspecting a rendered document ───────────────────────────────────────────────────────
 
 /** What the renderer writes; anything else in a document is an injection. */
-const TAGS = new Set(['svg', 'title', 'defs', 'g', 'path', 'circle', 'clipPath', 'filter', 'feFlood', 'feComposite', 'image']);
+const TAGS = new Set([
+  'svg',
+  'title',
+  'defs',
+  'g',
+  'path',
+  'circle',
+  'clipPath',
+  'filter',
+  'feFlood',
+  'feComposite',
+  'image',
+]);
 const ATTRS = new Set([
-  'xmlns', 'viewBox', 'width', 'height', 'class', 'id', 'd', 'fill', 'stroke', 'stroke-width', 'stroke-linecap', 'stroke-linejoin',
-  'stroke-miterlimit', 'fill-rule', 'opacity', 'fill-opacity', 'stroke-opacity', 'transform', 'style', 'clip-path', 'filter', 'href',
-  'x', 'y', 'r', 'cx', 'cy', 'display', 'color-interpolation-filters', 'flood-color', 'flood-opacity', 'in', 'in2', 'operator', 'result',
-  'k1', 'k2', 'k3', 'k4',
-  'data-feature', 'data-segment', 'data-fill', 'data-overlay', 'data-group', 'data-muscle', 'vector-effect', 'clipPathUnits',
+  'xmlns',
+  'viewBox',
+  'width',
+  'height',
+  'class',
+  'id',
+  'd',
+  'fill',
+  'stroke',
+  'stroke-width',
+  'stroke-linecap',
+  'stroke-linejoin',
+  'stroke-miterlimit',
+  'fill-rule',
+  'opacity',
+  'fill-opacity',
+  'stroke-opacity',
+  'transform',
+  'style',
+  'clip-path',
+  'filter',
+  'href',
+  'x',
+  'y',
+  'r',
+  'cx',
+  'cy',
+  'display',
+  'color-interpolation-filters',
+  'flood-color',
+  'flood-opacity',
+  'in',
+  'in2',
+  'operator',
+  'result',
+  'k1',
+  'k2',
+  'k3',
+  'k4',
+  'data-feature',
+  'data-segment',
+  'data-fill',
+  'data-overlay',
+  'data-group',
+  'data-muscle',
+  'vector-effect',
+  'clipPathUnits',
   'data-fallback',
 ]);
 const SAFE_STYLE = /^(?:(?:fill|stroke|flood-color):var\(--grimace-[a-z][a-z0-9-]*, #[0-9a-f]{6}\);?)+$/;
@@ -31,16 +98,37 @@ const SAFE_STYLE = /^(?:(?:fill|stroke|flood-color):var\(--grimace-[a-z][a-z0-9-
 function safeHref(v: string): boolean {
   if (v === '' || /[\u0000-\u0020\u007f-\u009f\\]/.test(v)) return false;
   const scheme = /^([^/?#]*):/.exec(v)?.[1]?.toLowerCase();
-  return scheme === undefined || scheme === 'http' || scheme === 'https' || /^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(v);
+  return (
+    scheme === undefined ||
+    scheme === 'http' ||
+    scheme === 'https' ||
+    /^data:image\/(?:png|jpeg|gif|webp|svg\+xml)[;,]/i.test(v)
+  );
 }
 
-interface Node { tag: string; attrs: Record<string, string>; children: Node[]; text: string[] }
+interface Node {
+  tag: string;
+  attrs: Record<string, string>;
+  children: Node[];
+  text: string[];
+}
 
 /** Parses an SVG document strictly; throws when it is not well-formed or not one <svg>. */
 function parseSvg(svg: string): Node {
   const valid = XMLValidator.validate(svg);
   if (valid !== true) throw new Error(`not well-formed: ${valid.err.msg} at ${valid.err.line}:${valid.err.col}`);
-  const raw = new XMLParser({ preserveOrder: true, ignoreAttributes: false, attributeNamePrefix: '', processEntities: true, htmlEntities: false, parseAttributeValue: false, parseTagValue: false, trimValues: false, commentPropName: '#comment', cdataPropName: '#cdata' }).parse(svg) as RawNode[];
+  const raw = new XMLParser({
+    preserveOrder: true,
+    ignoreAttributes: false,
+    attributeNamePrefix: '',
+    processEntities: true,
+    htmlEntities: false,
+    parseAttributeValue: false,
+    parseTagValue: false,
+    trimValues: false,
+    commentPropName: '#comment',
+    cdataPropName: '#cdata',
+  }).parse(svg) as RawNode[];
   const convert = (n: RawNode): Node => {
     const tag = Object.keys(n).find((k) => k !== ':@')!;
     const node: Node = { tag, attrs: (n[':@'] as Record<string, string>) ?? {}, children: [], text: [] };
@@ -52,7 +140,8 @@ function parseSvg(svg: string): Node {
     return node;
   };
   const roots = raw.map(convert);
-  if (roots.length !== 1 || roots[0]!.tag !== 'svg') throw new Error(`expected one <svg> root; got ${roots.map((r) => r.tag).join(', ')}`);
+  if (roots.length !== 1 || roots[0]!.tag !== 'svg')
+    throw new Error(`expected one <svg> root; got ${roots.map((r) => r.tag).join(', ')}`);
   return roots[0]!;
 }
 type RawNode = Record<string, unknown>;
@@ -73,10 +162,12 @@ function audit(svg: string): string[] {
       if (/^on/i.test(name)) found.push(`handler ${name} on <${n.tag}>`);
       else if (!ATTRS.has(name)) found.push(`attribute ${name} on <${n.tag}>`);
       // data-fallback: the .png an extensionless overlay URL is retried as; held to the href rules.
-      if ((name === 'href' || name === 'data-fallback') && (n.tag !== 'image' || !safeHref(value))) found.push(`${name} ${JSON.stringify(value)} on <${n.tag}>`);
+      if ((name === 'href' || name === 'data-fallback') && (n.tag !== 'image' || !safeHref(value)))
+        found.push(`${name} ${JSON.stringify(value)} on <${n.tag}>`);
       if (name === 'style' && !SAFE_STYLE.test(value)) found.push(`style ${JSON.stringify(value)}`);
       if (name !== 'href' && /url\(\s*(?!#[A-Za-z_][\w-]*\))/i.test(value)) found.push(`url() in ${name}: ${value}`);
-      if (name !== 'href' && /javascript:|expression\(|@import/i.test(value)) found.push(`${name}=${JSON.stringify(value)}`);
+      if (name !== 'href' && /javascript:|expression\(|@import/i.test(value))
+        found.push(`${name}=${JSON.stringify(value)}`);
     }
   }
   return found;
@@ -94,7 +185,17 @@ const problemsOf = (f: () => unknown): string[] => {
 
 // ── A face to attack: every place a Facedata value reaches the SVG ──────────────────────
 
-interface Holes { color?: string; segmentId?: string; segmentLabel?: string; emotionId?: string; emotionLabel?: string; overlayId?: string; url?: string; tint?: string; groupColor?: string }
+interface Holes {
+  color?: string;
+  segmentId?: string;
+  segmentLabel?: string;
+  emotionId?: string;
+  emotionLabel?: string;
+  overlayId?: string;
+  url?: string;
+  tint?: string;
+  groupColor?: string;
+}
 
 /** Attribute values are written as given: the tests put entity references in them on purpose. */
 function facedata(h: Holes = {}): string {
@@ -131,7 +232,10 @@ describe('the audit itself', () => {
     for (const svg of renderings(parseFacedata([facedata()]))) expect(audit(svg)).toEqual([]);
     expect(audit('<svg><g onload="x"/></svg>')).toEqual(['handler onload on <g>']);
     expect(audit('<svg><script>alert(1)</script></svg>')).toEqual(['element <script>', 'text in <script>: alert(1)']);
-    expect(audit('<svg><path style="fill:url(http://x)"/></svg>')).toEqual(['style "fill:url(http://x)"', 'url() in style: fill:url(http://x)']);
+    expect(audit('<svg><path style="fill:url(http://x)"/></svg>')).toEqual([
+      'style "fill:url(http://x)"',
+      'url() in style: fill:url(http://x)',
+    ]);
     expect(audit('<svg><image href="javascript:x"/></svg>')).toEqual(['href "javascript:x" on <image>']);
     expect(() => audit('<svg><g a="1" a="2"/></svg>')).toThrow(/not well-formed/);
   });
@@ -171,7 +275,11 @@ describe('colours in Facedata', () => {
 
   it('a theme name smuggled past the parser (a hand-built face) is dropped, the colour kept', () => {
     const evil = ['x);background:url(http://e/x', 'x, red) } * { color: red', 'x" onload="y', 'X'];
-    const g = defFace({ features: [feature(evil.map((t, i) => segment(`s${i}`, 'line', [P(0, 0), P(1, 0)], { color: rgb(0x123456, t) })))] });
+    const g = defFace({
+      features: [
+        feature(evil.map((t, i) => segment(`s${i}`, 'line', [P(0, 0), P(1, 0)], { color: rgb(0x123456, t) }))),
+      ],
+    });
     for (const s of renderings(g)) {
       expect(audit(s)).toEqual([]);
       expect(s).not.toMatch(/background|onload|\} \*/);
@@ -180,12 +288,23 @@ describe('colours in Facedata', () => {
 });
 
 describe('ids and labels', () => {
-  const markup = ['&lt;script&gt;alert(1)&lt;/script&gt;', 'a&quot;b', "a&apos;b", ']]&gt;', 'x&quot; onload=&quot;alert(1)', '&lt;!--', '--&gt;'];
+  const markup = [
+    '&lt;script&gt;alert(1)&lt;/script&gt;',
+    'a&quot;b',
+    'a&apos;b',
+    ']]&gt;',
+    'x&quot; onload=&quot;alert(1)',
+    '&lt;!--',
+    '--&gt;',
+  ];
 
   it.each(markup)('ids holding %s are refused, located', (id) => {
     for (const holes of [{ segmentId: id }, { emotionId: id }, { overlayId: id }]) {
       const found = problemsOf(() => parseFacedata([facedata(holes)]));
-      expect(found.some((p) => /has id .* which is not a name/.test(p)), `${JSON.stringify(holes)}: ${found.join('; ')}`).toBe(true);
+      expect(
+        found.some((p) => /has id .* which is not a name/.test(p)),
+        `${JSON.stringify(holes)}: ${found.join('; ')}`,
+      ).toBe(true);
     }
   });
 
@@ -200,12 +319,18 @@ describe('ids and labels', () => {
 
   it('ids and labels that got past the parser are escaped (hand-built face)', () => {
     const g = defFace({
-      features: [feature([segment('a"b<c>&\'d]]>', 'line', [P(0, 0), P(1, 0)], { label: '<script>alert(1)</script>' })])],
+      features: [
+        feature([segment('a"b<c>&\'d]]>', 'line', [P(0, 0), P(1, 0)], { label: '<script>alert(1)</script>' })]),
+      ],
       overlays: [overlay('o" onload="alert(1)', 'hair.png')],
     });
     for (const s of renderings(g)) {
       expect(audit(s)).toEqual([]);
-      expect(parseSvg(s).children.flatMap((c) => [...walk(c)]).find((n) => n.attrs['data-segment'])?.attrs['data-segment']).toBe('a"b<c>&\'d]]>');
+      expect(
+        parseSvg(s)
+          .children.flatMap((c) => [...walk(c)])
+          .find((n) => n.attrs['data-segment'])?.attrs['data-segment'],
+      ).toBe('a"b<c>&\'d]]>');
     }
   });
 });
@@ -264,7 +389,11 @@ describe('overlay URLs', () => {
     ['data:image/png;base64,AAAA', 'https://faces.example/f/features.xml', 'data:image/png;base64,AAAA'],
     // The XML reader trims attribute values (as XML normalises their whitespace).
     ['  data:image/png;base64,AAAA ', '', 'data:image/png;base64,AAAA'],
-    ['data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E', '', 'data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E'],
+    [
+      'data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E',
+      '',
+      'data:image/svg+xml,%3Csvg%20onload%3D%22alert(1)%22%2F%3E',
+    ],
     ['hair.png?a=1&amp;b=&quot;2&quot;', '', 'hair.png?a=1&b="2"'],
     // Schemes in any case (a DATA: URL was given an extension, "…AAAA.svg").
     ['DATA:image/png;base64,AAAA', 'https://faces.example/f/features.xml', 'DATA:image/png;base64,AAAA'],
@@ -281,9 +410,15 @@ describe('overlay URLs', () => {
     }
   });
 
-  it('the library\'s URL check agrees with this test\'s on every case above', () => {
-    const decode = (u: string): string => u.replace(/&#x([0-9a-f]+);/gi, (_, h) => String.fromCodePoint(parseInt(h, 16))).replace(/&#(\d+);/g, (_, d) => String.fromCodePoint(Number(d)))
-      .replace(/&lt;/g, '<').replace(/&gt;/g, '>').replace(/&quot;/g, '"').replace(/&amp;/g, '&');
+  it("the library's URL check agrees with this test's on every case above", () => {
+    const decode = (u: string): string =>
+      u
+        .replace(/&#x([0-9a-f]+);/gi, (_, h) => String.fromCodePoint(parseInt(h, 16)))
+        .replace(/&#(\d+);/g, (_, d) => String.fromCodePoint(Number(d)))
+        .replace(/&lt;/g, '<')
+        .replace(/&gt;/g, '>')
+        .replace(/&quot;/g, '"')
+        .replace(/&amp;/g, '&');
     for (const u of refused) expect(isAllowedImageUrl(decode(u)), u).toBe(false);
     for (const u of refused) expect(safeHref(decode(u)), u).toBe(false);
     for (const [, , href] of allowed) expect([isAllowedImageUrl(href), safeHref(href)], href).toEqual([true, true]);
@@ -297,7 +432,9 @@ describe('overlay URLs', () => {
         expect(s).not.toMatch(/href="(?:javascript|data:text|vbscript)/i);
       }
     }
-    expect(overlaySource('x', 'javascript:alert(1)//')).toMatchObject({ href: expect.not.stringMatching(/^javascript/i) });
+    expect(overlaySource('x', 'javascript:alert(1)//')).toMatchObject({
+      href: expect.not.stringMatching(/^javascript/i),
+    });
   });
 });
 
@@ -305,11 +442,28 @@ describe('options a page passes to renderSVG', () => {
   const face = (): Face => testFace();
 
   it('theme values are plain colours only; anything else is dropped and reported', () => {
-    const bad = ['red; background:url(x)', 'red;background:url(javascript:alert(1))', 'url(x)', 'red" onload="alert(1)', 'red</style><script>', 'var(--x)',
-      'expression(alert(1))', 'rgb(1,2,3);x:url(y)', 'rgb(1,2,3)) url(x', 'red\\;x', '#fff;', 'red !important', 'a'.repeat(101), '/* */red'];
+    const bad = [
+      'red; background:url(x)',
+      'red;background:url(javascript:alert(1))',
+      'url(x)',
+      'red" onload="alert(1)',
+      'red</style><script>',
+      'var(--x)',
+      'expression(alert(1))',
+      'rgb(1,2,3);x:url(y)',
+      'rgb(1,2,3)) url(x',
+      'red\\;x',
+      '#fff;',
+      'red !important',
+      'a'.repeat(101),
+      '/* */red',
+    ];
     for (const value of bad) {
       const warnings: string[] = [];
-      const svgs = renderings(face(), { theme: { skin: value, hair: value, iris: value, line: value }, onWarning: (m) => warnings.push(m) });
+      const svgs = renderings(face(), {
+        theme: { skin: value, hair: value, iris: value, line: value },
+        onWarning: (m) => warnings.push(m),
+      });
       for (const s of svgs) {
         expect(audit(s), value).toEqual([]);
         expect(s).not.toMatch(/background|onload|<script|!important|expression/);
@@ -321,17 +475,32 @@ describe('options a page passes to renderSVG', () => {
 
   it('theme names are checked too, and good values are written lowercased', () => {
     const warnings: string[] = [];
-    const svg = renderSVG(face(), {}, { theme: { 'skin" onload="x': '#fff', 'x;y': 'red', 'SKIN': 'red', skin: 'RGB(1, 2, 3)' }, onWarning: (m) => warnings.push(m) });
+    const svg = renderSVG(
+      face(),
+      {},
+      {
+        theme: { 'skin" onload="x': '#fff', 'x;y': 'red', SKIN: 'red', skin: 'RGB(1, 2, 3)' },
+        onWarning: (m) => warnings.push(m),
+      },
+    );
     expect(audit(svg)).toEqual([]);
     expect(warnings).toHaveLength(3);
     expect(svg).toContain('rgb(1, 2, 3)');
   });
 
   it('title, width and height are escaped or refused; idPrefix is checked', () => {
-    const svg = renderSVG(face(), {}, { title: '</title><script>alert(1)</script><title>', width: '300px', height: 200 });
+    const svg = renderSVG(
+      face(),
+      {},
+      { title: '</title><script>alert(1)</script><title>', width: '300px', height: 200 },
+    );
     expect(audit(svg)).toEqual([]);
     // Parsed back, the title is one text node (its markup was escaped), with no elements in it.
-    expect(parseSvg(svg).children[0]).toMatchObject({ tag: 'title', children: [], text: ['</title><script>alert(1)</script><title>'] });
+    expect(parseSvg(svg).children[0]).toMatchObject({
+      tag: 'title',
+      children: [],
+      text: ['</title><script>alert(1)</script><title>'],
+    });
     for (const width of ['300px" onload="x', '1e3', 'calc(1px)', '-1', 'Infinity', NaN, -1, Infinity]) {
       expect(() => renderSVG(face(), {}, { width: width as string })).toThrow(TypeError);
     }
@@ -343,17 +512,35 @@ describe('options a page passes to renderSVG', () => {
 
 describe('numbers', () => {
   it('are decimal, finite and bounded: anything else is a located problem, never text in the SVG', () => {
-    for (const n of ['1&quot; onload=&quot;x', '1e999', 'NaN', 'Infinity', '0x10', '1,5', '1 2', '1e7', '--1', '1)url(x']) {
+    for (const n of [
+      '1&quot; onload=&quot;x',
+      '1e999',
+      'NaN',
+      'Infinity',
+      '0x10',
+      '1,5',
+      '1 2',
+      '1e7',
+      '--1',
+      '1)url(x',
+    ]) {
       const xml = facedata().replace('<point x="-20" y="40"/>', `<point x="${n}" y="40"/>`);
       const found = problemsOf(() => parseFacedata([xml]));
-      expect(found, n).toEqual([expect.stringMatching(/^#1:\d+:\d+: <point> attribute x=.* (?:is not a number|is out of range)/)]);
+      expect(found, n).toEqual([
+        expect.stringMatching(/^#1:\d+:\d+: <point> attribute x=.* (?:is not a number|is out of range)/),
+      ]);
     }
   });
 });
 
 describe('schemes in any case', () => {
   it('data: in any case needs no extension and is never given one', () => {
-    for (const url of ['DATA:image/png;base64,AAAA', 'Data:image/png;base64,AAAA', 'dAtA:image/jpeg;base64,AAAA', 'data:image/png;base64,AAAA']) {
+    for (const url of [
+      'DATA:image/png;base64,AAAA',
+      'Data:image/png;base64,AAAA',
+      'dAtA:image/jpeg;base64,AAAA',
+      'data:image/png;base64,AAAA',
+    ]) {
       expect(hasExtension(url), url).toBe(true);
       expect(overlaySource(url), url).toEqual({ href: url });
       expect(overlaySource(url, 'https://faces.example/f/features.xml'), url).toEqual({ href: url });
@@ -364,8 +551,13 @@ describe('schemes in any case', () => {
   it('http: and https: in any case are absolute, allowed, and get an extension like lowercase ones', () => {
     for (const scheme of ['https', 'HTTPS', 'Https', 'http', 'HTTP']) {
       expect(isAllowedImageUrl(`${scheme}://cdn.example/hair`)).toBe(true);
-      expect(resolveUrl(`${scheme}://cdn.example/hair.png`, 'https://faces.example/f/')).toBe(`${scheme}://cdn.example/hair.png`);
-      expect(overlaySource(`${scheme}://cdn.example/img/hair?v=1`)).toEqual({ href: `${scheme}://cdn.example/img/hair.svg?v=1`, fallback: `${scheme}://cdn.example/img/hair.png?v=1` });
+      expect(resolveUrl(`${scheme}://cdn.example/hair.png`, 'https://faces.example/f/')).toBe(
+        `${scheme}://cdn.example/hair.png`,
+      );
+      expect(overlaySource(`${scheme}://cdn.example/img/hair?v=1`)).toEqual({
+        href: `${scheme}://cdn.example/img/hair.svg?v=1`,
+        fallback: `${scheme}://cdn.example/img/hair.png?v=1`,
+      });
     }
   });
 
@@ -387,13 +579,33 @@ function wellFormed(svg: string): void {
   const valid = XMLValidator.validate(svg);
   if (valid !== true) throw new Error(`not well-formed: ${valid.err.msg}`);
   const bad = NOT_XML_CHAR.exec(svg);
-  if (bad) throw new Error(`not well-formed: U+${bad[0].codePointAt(0)!.toString(16).padStart(4, '0')} at ${bad.index}: ${JSON.stringify(svg.slice(Math.max(0, bad.index - 30), bad.index + 10))}`);
+  if (bad)
+    throw new Error(
+      `not well-formed: U+${bad[0].codePointAt(0)!.toString(16).padStart(4, '0')} at ${bad.index}: ${JSON.stringify(svg.slice(Math.max(0, bad.index - 30), bad.index + 10))}`,
+    );
   const errors = wellFormedErrors(svg, 'render.svg');
   if (errors) throw new Error(`not well-formed (libxml2): ${errors}`);
 }
 
 /** Every character an XML document cannot hold, and the other controls (DEL, C1). */
-const CONTROLS = ['\u0000', '\u0001', '\u0008', '\u000b', '\u000c', '\u000e', '\u001b', '\u001f', '\u007f', '\u0080', '\u0085', '\u009f', '\udfff', '\ud800', '\ufffe', '\uffff']; // the surrogates: low, then high, so they are no pair
+const CONTROLS = [
+  '\u0000',
+  '\u0001',
+  '\u0008',
+  '\u000b',
+  '\u000c',
+  '\u000e',
+  '\u001b',
+  '\u001f',
+  '\u007f',
+  '\u0080',
+  '\u0085',
+  '\u009f',
+  '\udfff',
+  '\ud800',
+  '\ufffe',
+  '\uffff',
+]; // the surrogates: low, then high, so they are no pair
 const nasty = (s: string): string => `${s}${CONTROLS.join('')}\t\n\r${s}`;
 
 describe('control characters never make the SVG malformed', () => {
@@ -415,28 +627,63 @@ describe('control characters never make the SVG malformed', () => {
   });
 
   // Ids are names, written as attributes: a hand-built definition with one is refused (a cleaned id would name something else).
-  const withIds = (id: string) => definition({
-    muscleGroups: [group(`g${id}`, [{ id: `m${id}`, type: 'line', points: [P(0, 0), P(0, 10)] }])],
-  });
-  it.each(CONTROLS.concat(['\t', '\n', '\r']).map((c) => [JSON.stringify(c), c]))('an id holding %s is refused by compileFace', (_shown, c) => {
-    const cases: [string, () => unknown][] = [
-      ['muscleGroups[0].id', () => compileFace(withIds(c))],
-      ['features[0].segments[0].id', () => defFace({ features: [feature([segment(`s${c}`, 'line', [P(0, 0), P(1, 0)])])] })],
-      ['overlays[0].id', () => defFace({ overlays: [overlay(`o${c}`, 'hair.png')] })],
-      ['emotions[0].label', () => defFace({ emotions: [emotion(`joy${c}`, [])] })],
-    ];
-    for (const [path, build] of cases) expect(build, path).toThrow(new RegExp(`^compileFace\\(definition\\): definition\\.${path.replace(/[.[\]]/g, '\\$&')} must be a non-empty name without control characters`));
-  });
+  const withIds = (id: string) =>
+    definition({
+      muscleGroups: [group(`g${id}`, [{ id: `m${id}`, type: 'line', points: [P(0, 0), P(0, 10)] }])],
+    });
+  it.each(CONTROLS.concat(['\t', '\n', '\r']).map((c) => [JSON.stringify(c), c]))(
+    'an id holding %s is refused by compileFace',
+    (_shown, c) => {
+      const cases: [string, () => unknown][] = [
+        ['muscleGroups[0].id', () => compileFace(withIds(c))],
+        [
+          'features[0].segments[0].id',
+          () => defFace({ features: [feature([segment(`s${c}`, 'line', [P(0, 0), P(1, 0)])])] }),
+        ],
+        ['overlays[0].id', () => defFace({ overlays: [overlay(`o${c}`, 'hair.png')] })],
+        ['emotions[0].label', () => defFace({ emotions: [emotion(`joy${c}`, [])] })],
+      ];
+      for (const [path, build] of cases)
+        expect(build, path).toThrow(
+          new RegExp(
+            `^compileFace\\(definition\\): definition\\.${path.replace(/[.[\]]/g, '\\$&')} must be a non-empty name without control characters`,
+          ),
+        );
+    },
+  );
 
   it('a hand-built face full of them, everywhere else a string can go, renders well-formed in every way', () => {
     const c = nasty('');
     const face = defFace({
       files: [`file${c}`],
-      muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0, `node${c}`), P(0, 10)] }], { visible: true, color: rgb(0x00ff00, `theme${c}`) })],
-      features: [feature([
-        segment('s', 'line', [P(0, 0, `node${c}`), P(10, 0)], { label: `label${c}`, color: rgb(0x123456, `x${c}`), muscles: [{ group: 'g', muscle: 'm', weight: 1 }] }),
-        segment('t', 'line', [P(10, 0), P(10, 10)], { color: rgb(0x111111, 'iris') }),
-      ], { filled: true, mirrored: true, fills: [fill([{ op: 'beginFill', color: rgb(0xabcdef, `skin${c}`), alpha: 1 }, { op: 'drawCircle', x: 0, y: 0, radius: 5 }])] })],
+      muscleGroups: [
+        group('g', [{ id: 'm', type: 'line', points: [P(0, 0, `node${c}`), P(0, 10)] }], {
+          visible: true,
+          color: rgb(0x00ff00, `theme${c}`),
+        }),
+      ],
+      features: [
+        feature(
+          [
+            segment('s', 'line', [P(0, 0, `node${c}`), P(10, 0)], {
+              label: `label${c}`,
+              color: rgb(0x123456, `x${c}`),
+              muscles: [{ group: 'g', muscle: 'm', weight: 1 }],
+            }),
+            segment('t', 'line', [P(10, 0), P(10, 10)], { color: rgb(0x111111, 'iris') }),
+          ],
+          {
+            filled: true,
+            mirrored: true,
+            fills: [
+              fill([
+                { op: 'beginFill', color: rgb(0xabcdef, `skin${c}`), alpha: 1 },
+                { op: 'drawCircle', x: 0, y: 0, radius: 5 },
+              ]),
+            ],
+          },
+        ),
+      ],
       emotions: [{ ...emotion('joy', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }]), id: `e${c}` }],
       overlays: [
         overlay('o1', `hair${c}.png`),
@@ -447,8 +694,19 @@ describe('control characters never make the SVG malformed', () => {
       ],
     });
     const warnings: string[] = [];
-    const options = { title: `t${c}`, theme: { skin: `#fff${c}`, hair: `rgb(1,${c}2,3)`, [`line${c}`]: '#000', iris: '#ABCDEF' }, onWarning: (m: string) => warnings.push(m) };
-    const svgs = [...renderings(face, options), renderSVGFrame(face, evaluateFrame(face, { joy: 1, 'joy.left': 0.2 }), { ...options, colorMode: 'css', debug: true })];
+    const options = {
+      title: `t${c}`,
+      theme: { skin: `#fff${c}`, hair: `rgb(1,${c}2,3)`, [`line${c}`]: '#000', iris: '#ABCDEF' },
+      onWarning: (m: string) => warnings.push(m),
+    };
+    const svgs = [
+      ...renderings(face, options),
+      renderSVGFrame(face, evaluateFrame(face, { joy: 1, 'joy.left': 0.2 }), {
+        ...options,
+        colorMode: 'css',
+        debug: true,
+      }),
+    ];
     for (const svg of svgs) {
       wellFormed(svg);
       expect(audit(svg), svg).toEqual([]);
@@ -460,7 +718,11 @@ describe('control characters never make the SVG malformed', () => {
     expect(drawn).not.toContain('o2');
     expect(drawn).not.toContain('o4');
     expect(drawn).not.toContain('o5');
-    for (const id of ['o1', 'o2', 'o4', 'o5']) expect(warnings.some((w) => w.startsWith(`overlay "${id}": overlay URL`)), id).toBe(true);
+    for (const id of ['o1', 'o2', 'o4', 'o5'])
+      expect(
+        warnings.some((w) => w.startsWith(`overlay "${id}": overlay URL`)),
+        id,
+      ).toBe(true);
     // Theme values and names are refused (reported and left out); plain whitespace in rgb() is fine.
     expect(new Set(warnings.filter((w) => w.startsWith('theme: ignoring'))).size).toBe(3);
     expect(svgs[0]).toContain('stroke="#abcdef"');
@@ -478,16 +740,19 @@ describe('control characters never make the SVG malformed', () => {
   });
 
   it('idPrefix is a name: refused, with its control characters', () => {
-    for (const idPrefix of CONTROLS.concat('\t').map((c) => `g${c}`)) expect(() => renderSVG(testFace(), {}, { idPrefix })).toThrow(TypeError);
+    for (const idPrefix of CONTROLS.concat('\t').map((c) => `g${c}`))
+      expect(() => renderSVG(testFace(), {}, { idPrefix })).toThrow(TypeError);
   });
 
   it('the theme grammar takes no whitespace but space, tab, newline, carriage return', () => {
-    for (const w of ['\u000b', '\u000c', '\u00a0', '\u2028', '\ufeff', '\u0000']) expect(isSafeCssColor(`rgb(1,${w}2,3)`), JSON.stringify(w)).toBe(false);
+    for (const w of ['\u000b', '\u000c', '\u00a0', '\u2028', '\ufeff', '\u0000'])
+      expect(isSafeCssColor(`rgb(1,${w}2,3)`), JSON.stringify(w)).toBe(false);
     for (const w of [' ', '\t', '\n', '\r']) expect(isSafeCssColor(`rgb(1,${w}2,3)`), JSON.stringify(w)).toBe(true);
   });
 
   it('overlay URLs with lone surrogates or U+FFFE/U+FFFF are refused; a surrogate pair is fine', () => {
-    for (const u of ['a\ud800.png', 'a\udc00.png', 'a\ufffe.png', 'a\uffff.png', 'https://x/\ud83d']) expect(isAllowedImageUrl(u), JSON.stringify(u)).toBe(false);
+    for (const u of ['a\ud800.png', 'a\udc00.png', 'a\ufffe.png', 'a\uffff.png', 'https://x/\ud83d'])
+      expect(isAllowedImageUrl(u), JSON.stringify(u)).toBe(false);
     expect(isAllowedImageUrl('https://x/\u{1F600}.png')).toBe(true);
   });
 });

@@ -37,7 +37,8 @@ type Graph = ReadonlyMap<string, readonly string[]>;
 function sourceFiles(dir: string, root = SRC, names = /\.ts$/): string[] {
   return readdirSync(dir, { withFileTypes: true }).flatMap((d) => {
     const path = join(dir, d.name);
-    if (d.isDirectory()) return d.name === 'node_modules' || d.name.startsWith('.') ? [] : sourceFiles(path, root, names);
+    if (d.isDirectory())
+      return d.name === 'node_modules' || d.name.startsWith('.') ? [] : sourceFiles(path, root, names);
     return names.test(d.name) ? [relative(root, path)] : [];
   });
 }
@@ -88,15 +89,18 @@ function upwardImports(graph: Graph): string[] {
 
 /** Imports between parts of a folder that APART keeps apart. */
 function crossings(graph: Graph): string[] {
-  return [...graph].flatMap(([from, targets]) => targets
-    .filter((to) => APART.some(([a, b]) => a.test(from) && b.test(to)))
-    .map((to) => `${from} → ${to}`));
+  return [...graph].flatMap(([from, targets]) =>
+    targets.filter((to) => APART.some(([a, b]) => a.test(from) && b.test(to))).map((to) => `${from} → ${to}`),
+  );
 }
 
 /** The strongly connected components of more than one node, or a node importing itself (Tarjan). */
 function circles(graph: Graph): string[][] {
   let next = 0;
-  const index = new Map<string, number>(), low = new Map<string, number>(), stack: string[] = [], on = new Set<string>();
+  const index = new Map<string, number>(),
+    low = new Map<string, number>(),
+    stack: string[] = [],
+    on = new Set<string>();
   const found: string[][] = [];
   const visit = (v: string): void => {
     index.set(v, next);
@@ -140,7 +144,9 @@ describe('the source tree imports one way', () => {
 
   it('reads the tree: every relative import names a file of src/', () => {
     const files = new Set(graph.keys());
-    const missing = [...graph].flatMap(([from, targets]) => targets.filter((t) => !files.has(t)).map((t) => `${from} → ${t}`));
+    const missing = [...graph].flatMap(([from, targets]) =>
+      targets.filter((t) => !files.has(t)).map((t) => `${from} → ${t}`),
+    );
     expect(graph.size).toBeGreaterThan(40);
     expect(missing).toEqual([]);
   });
@@ -170,7 +176,9 @@ describe('the source tree imports one way', () => {
     expect(upwardImports(bad)).toEqual(['core/a.ts → render/b.ts: render is above core']);
     expect(circles(bad)).toEqual([['core/a.ts', 'render/b.ts', 'render/c.ts']]);
     expect(circles(folderGraph(bad))).toEqual([['core', 'render']]);
-    expect(crossings(new Map([['facedata/xml/markup.ts', ['facedata/read/context.ts', 'facedata/errors.ts']]]))).toEqual(['facedata/xml/markup.ts → facedata/read/context.ts']);
+    expect(
+      crossings(new Map([['facedata/xml/markup.ts', ['facedata/read/context.ts', 'facedata/errors.ts']]])),
+    ).toEqual(['facedata/xml/markup.ts → facedata/read/context.ts']);
   });
 });
 
@@ -182,7 +190,8 @@ describe('the applications import the library by its package name', () => {
   });
 
   it('finds one when there is one', () => {
-    const code = "import { getDefaultFace } from '../../../src/index.js';\nimport { x } from '../../lib/read-export.mjs';\nconst y = await import('../../../src/faces/rosa.js');\nimport 'grimace-face';\n";
+    const code =
+      "import { getDefaultFace } from '../../../src/index.js';\nimport { x } from '../../lib/read-export.mjs';\nconst y = await import('../../../src/faces/rosa.js');\nimport 'grimace-face';\n";
     expect(libraryInsides('study/src/study/read.ts', code)).toEqual([
       'study/src/study/read.ts → ../../../src/index.js',
       'study/src/study/read.ts → ../../../src/faces/rosa.js',

@@ -15,10 +15,16 @@ let dir: string;
 let files: string[];
 
 beforeAll(() => {
-  if (!existsSync(join(ROOT, 'dist/esm/index.js'))) throw new Error('dist/ is missing: run `npm run build` first (npm test does)');
+  if (!existsSync(join(ROOT, 'dist/esm/index.js')))
+    throw new Error('dist/ is missing: run `npm run build` first (npm test does)');
   dir = mkdtempSync(join(tmpdir(), 'grimace-consumer-'));
   // --ignore-scripts: the build has run; prepack would only build again.
-  const [packed] = JSON.parse(execFileSync('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', dir], { cwd: ROOT, encoding: 'utf8' }));
+  const [packed] = JSON.parse(
+    execFileSync('npm', ['pack', '--json', '--ignore-scripts', '--pack-destination', dir], {
+      cwd: ROOT,
+      encoding: 'utf8',
+    }),
+  );
   files = packed.files.map((f: { path: string }) => f.path).sort();
   const target = join(dir, 'node_modules/grimace-face');
   mkdirSync(target, { recursive: true });
@@ -41,8 +47,28 @@ function dirname(path: string): string {
 
 describe('npm pack', () => {
   it('has what a consumer needs, and nothing of the repository besides', () => {
-    for (const f of ['LICENSE', 'README.md', 'package.json', 'custom-elements.json', 'dist/esm/index.js', 'dist/esm/element/entry.js', 'dist/types/index.d.ts', 'dist/types/element/entry.d.ts',
-      'dist/grimace-face.js', 'dist/grimace-face.element.js', 'dist/grimace-face.reader.js', 'dist/grimace-face.canvas.js', 'dist/grimace-face.crowd-worker.js', 'dist/esm/crowd/crowd-worker.js', 'types/react.d.ts', 'types/jsx.d.ts', 'types/preact.d.ts', 'dtd/facedata.dtd', 'facedata/index.json', 'facedata/emotions.xml']) {
+    for (const f of [
+      'LICENSE',
+      'README.md',
+      'package.json',
+      'custom-elements.json',
+      'dist/esm/index.js',
+      'dist/esm/element/entry.js',
+      'dist/types/index.d.ts',
+      'dist/types/element/entry.d.ts',
+      'dist/grimace-face.js',
+      'dist/grimace-face.element.js',
+      'dist/grimace-face.reader.js',
+      'dist/grimace-face.canvas.js',
+      'dist/grimace-face.crowd-worker.js',
+      'dist/esm/crowd/crowd-worker.js',
+      'types/react.d.ts',
+      'types/jsx.d.ts',
+      'types/preact.d.ts',
+      'dtd/facedata.dtd',
+      'facedata/index.json',
+      'facedata/emotions.xml',
+    ]) {
       expect(files).toContain(f);
     }
     expect(files.filter((f) => /^(src|tests|study|demo|bench|scripts|node_modules)\//.test(f))).toEqual([]);
@@ -66,7 +92,14 @@ describe('npm pack', () => {
 
 describe('from Node', () => {
   it('CommonJS code can require it (Node 20.19 and later load an ES module through require)', () => {
-    const out = execFileSync(process.execPath, ['-e', `const { evaluate, getDefaultFace } = require('grimace-face'); console.log(Object.keys(evaluate(getDefaultFace(), { joy: 1 }).segments).length > 10)`], { cwd: dir, encoding: 'utf8', env: { ...process.env, NODE_NO_WARNINGS: '1' } });
+    const out = execFileSync(
+      process.execPath,
+      [
+        '-e',
+        `const { evaluate, getDefaultFace } = require('grimace-face'); console.log(Object.keys(evaluate(getDefaultFace(), { joy: 1 }).segments).length > 10)`,
+      ],
+      { cwd: dir, encoding: 'utf8', env: { ...process.env, NODE_NO_WARNINGS: '1' } },
+    );
     expect(out.trim()).toBe('true');
   });
 
@@ -77,7 +110,15 @@ describe('from Node', () => {
     const out = execFileSync(process.execPath, ['--input-type=module', '-e', script], { cwd: dir, encoding: 'utf8' });
     expect(JSON.parse(out)).toEqual({ segments: true, svg: true, ce: 'undefined', dtd: true });
     expect(existsSync(join(dir, 'node_modules/grimace-face/dtd/facedata.dtd'))).toBe(true);
-    const resolved = execFileSync(process.execPath, ['--input-type=module', '-e', `console.log(import.meta.resolve('grimace-face/dtd/facedata.dtd'), import.meta.resolve('grimace-face/custom-elements.json'))`], { cwd: dir, encoding: 'utf8' });
+    const resolved = execFileSync(
+      process.execPath,
+      [
+        '--input-type=module',
+        '-e',
+        `console.log(import.meta.resolve('grimace-face/dtd/facedata.dtd'), import.meta.resolve('grimace-face/custom-elements.json'))`,
+      ],
+      { cwd: dir, encoding: 'utf8' },
+    );
     expect(resolved).toMatch(/dtd\/facedata\.dtd .*custom-elements\.json/);
   });
 });
@@ -128,10 +169,21 @@ function tsc(name: string, compilerOptions: Record<string, unknown>, sources: Re
   const project = join(dir, name);
   mkdirSync(project, { recursive: true });
   for (const [file, text] of Object.entries(sources)) writeFileSync(join(project, file), text);
-  writeFileSync(join(project, 'tsconfig.json'), JSON.stringify({
-    compilerOptions: { strict: true, noEmit: true, target: 'ES2022', lib: ['ES2022', 'DOM', 'DOM.Iterable'], skipLibCheck: false, types: [], ...compilerOptions },
-    include: Object.keys(sources),
-  }));
+  writeFileSync(
+    join(project, 'tsconfig.json'),
+    JSON.stringify({
+      compilerOptions: {
+        strict: true,
+        noEmit: true,
+        target: 'ES2022',
+        lib: ['ES2022', 'DOM', 'DOM.Iterable'],
+        skipLibCheck: false,
+        types: [],
+        ...compilerOptions,
+      },
+      include: Object.keys(sources),
+    }),
+  );
   try {
     return execFileSync(process.execPath, [TSC, '-p', project], { cwd: project, encoding: 'utf8' });
   } catch (e) {
@@ -149,25 +201,45 @@ describe('from TypeScript', () => {
   it.each([
     ['bundler', { module: 'ESNext', moduleResolution: 'bundler' }],
     ['nodenext', { module: 'NodeNext', moduleResolution: 'nodenext' }],
-    ['node10 (TypeScript\'s default for CommonJS)', { module: 'CommonJS' }],
+    ["node10 (TypeScript's default for CommonJS)", { module: 'CommonJS' }],
   ])('types the element, its events and skins with moduleResolution %s', (name, options) => {
     expect(tsc('ts-' + name.split(' ')[0], options, { 'consumer.ts': CONSUMER_TS })).toBe('');
   });
 
   it('types <grimace-face> in React 19 TSX: attributes, ref, event props', () => {
-    expect(tsc('ts-react', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx' }, { 'app.tsx': REACT_TSX })).toBe('');
+    expect(
+      tsc('ts-react', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx' }, { 'app.tsx': REACT_TSX }),
+    ).toBe('');
   });
 
   it('types <grimace-face> in a JSX with the global namespace', () => {
-    expect(tsc('ts-jsx', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react', jsxFactory: 'h' }, { 'generic.tsx': GENERIC_TSX })).toBe('');
+    expect(
+      tsc(
+        'ts-jsx',
+        { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react', jsxFactory: 'h' },
+        { 'generic.tsx': GENERIC_TSX },
+      ),
+    ).toBe('');
   });
 
   it('types <grimace-face> in Preact TSX (its own JSX namespace)', () => {
-    expect(tsc('ts-preact', { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx', jsxImportSource: 'preact' }, { 'app.tsx': PREACT_TSX })).toBe('');
+    expect(
+      tsc(
+        'ts-preact',
+        { module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx', jsxImportSource: 'preact' },
+        { 'app.tsx': PREACT_TSX },
+      ),
+    ).toBe('');
   });
 
   it('the checks can fail: a wrong event detail is an error', () => {
-    const out = tsc('ts-fails', { module: 'ESNext', moduleResolution: 'bundler' }, { 'wrong.ts': `import type { GrimaceFaceElement } from 'grimace-face';\ndeclare const el: GrimaceFaceElement;\nel.addEventListener('emotionset', (e) => e.detail.blob);\n` });
+    const out = tsc(
+      'ts-fails',
+      { module: 'ESNext', moduleResolution: 'bundler' },
+      {
+        'wrong.ts': `import type { GrimaceFaceElement } from 'grimace-face';\ndeclare const el: GrimaceFaceElement;\nel.addEventListener('emotionset', (e) => e.detail.blob);\n`,
+      },
+    );
     expect(out).toMatch(/error TS2339: Property 'blob' does not exist/);
   });
 });
@@ -176,12 +248,24 @@ describe('from esbuild', () => {
   const bundle = async (code: string, options: Record<string, unknown> = {}) => {
     const entry = join(dir, `entry-${Math.random().toString(36).slice(2)}.js`);
     writeFileSync(entry, code);
-    const out = await build({ entryPoints: [entry], bundle: true, format: 'esm', minify: true, write: false, outdir: join(dir, 'out'), absWorkingDir: dir, logLevel: 'silent', ...options });
+    const out = await build({
+      entryPoints: [entry],
+      bundle: true,
+      format: 'esm',
+      minify: true,
+      write: false,
+      outdir: join(dir, 'out'),
+      absWorkingDir: dir,
+      logLevel: 'silent',
+      ...options,
+    });
     return out.outputFiles;
   };
 
   it('importing the core costs only the core, and registers nothing', async () => {
-    const [core] = await bundle(`import { evaluate, getDefaultFace } from 'grimace-face'; console.log(evaluate(getDefaultFace(), { joy: 1 }));`);
+    const [core] = await bundle(
+      `import { evaluate, getDefaultFace } from 'grimace-face'; console.log(evaluate(getDefaultFace(), { joy: 1 }));`,
+    );
     const [all] = await bundle(`import * as G from 'grimace-face'; console.log(G);`);
     expect(core!.text).not.toContain('customElements');
     expect(core!.text).not.toContain('<svg');
@@ -189,7 +273,10 @@ describe('from esbuild', () => {
   });
 
   it('a tree-shaken bundle keeps every option of what it imports (inline overlays of renderSVG)', async () => {
-    const [out] = await bundle(`import { renderSVG, getDefaultFace } from 'grimace-face'; console.log(renderSVG(getDefaultFace(), { joy: 1 }, { overlays: 'inline' }));`, { platform: 'node' });
+    const [out] = await bundle(
+      `import { renderSVG, getDefaultFace } from 'grimace-face'; console.log(renderSVG(getDefaultFace(), { joy: 1 }, { overlays: 'inline' }));`,
+      { platform: 'node' },
+    );
     const file = join(dir, 'inline-bundle.mjs');
     writeFileSync(file, out!.text);
     const svg = execFileSync(process.execPath, [file], { encoding: 'utf8' });
@@ -204,8 +291,12 @@ describe('from esbuild', () => {
     const entry = split.find((f) => f.path.endsWith('.js') && /entry-/.test(f.path))!;
     // What the entry loads at once: itself and the chunks it imports statically.
     const staticFiles = new Set([entry.path]);
-    for (const m of entry.text.matchAll(/from"\.\/([\w.-]+\.js)"|import"\.\/([\w.-]+\.js)"/g)) staticFiles.add(join(dir, 'out', m[1] ?? m[2]!));
-    const first = split.filter((f) => staticFiles.has(f.path)).map((f) => f.text).join('\n');
+    for (const m of entry.text.matchAll(/from"\.\/([\w.-]+\.js)"|import"\.\/([\w.-]+\.js)"/g))
+      staticFiles.add(join(dir, 'out', m[1] ?? m[2]!));
+    const first = split
+      .filter((f) => staticFiles.has(f.path))
+      .map((f) => f.text)
+      .join('\n');
     const reader = 'a Facedata file has a <facedata> element';
     expect(split.some((f) => f.text.includes(reader))).toBe(true);
     expect(first).not.toContain(reader);

@@ -13,12 +13,14 @@ const blocks = docBlocks();
 let dir: string;
 
 beforeAll(() => {
-  if (!existsSync(join(ROOT, 'dist/esm/index.js'))) throw new Error('dist/ is missing: run `npm run build` first (npm test does)');
+  if (!existsSync(join(ROOT, 'dist/esm/index.js')))
+    throw new Error('dist/ is missing: run `npm run build` first (npm test does)');
   dir = mkdtempSync(join(tmpdir(), 'grimace-readme-'));
   mkdirSync(join(dir, 'node_modules/@types'), { recursive: true });
   symlinkSync(ROOT, join(dir, 'node_modules/grimace-face'));
   for (const dep of ['@types/react', '@types/node', 'csstype', 'react', 'undici-types']) {
-    if (existsSync(join(ROOT, 'node_modules', dep))) symlinkSync(join(ROOT, 'node_modules', dep), join(dir, 'node_modules', dep));
+    if (existsSync(join(ROOT, 'node_modules', dep)))
+      symlinkSync(join(ROOT, 'node_modules', dep), join(dir, 'node_modules', dep));
   }
   writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'readme', private: true, type: 'module' }));
   // Files the examples read and write, as a reader of the README would have them.
@@ -48,7 +50,7 @@ describe('code blocks of the README and docs/', () => {
   }
 
   const typed = blocks.filter((b) => b.mode === 'types');
-  it.skipIf(typed.length === 0)('the typed blocks type-check as a consumer\'s files', () => {
+  it.skipIf(typed.length === 0)("the typed blocks type-check as a consumer's files", () => {
     const project = join(dir, 'types');
     mkdirSync(project, { recursive: true });
     const names = typed.map((b) => {
@@ -57,13 +59,29 @@ describe('code blocks of the README and docs/', () => {
       writeFileSync(join(project, name), `${b.code}\nexport {};\n`);
       return name;
     });
-    writeFileSync(join(project, 'tsconfig.json'), JSON.stringify({
-      compilerOptions: { strict: true, noEmit: true, target: 'ES2022', module: 'ESNext', moduleResolution: 'bundler', jsx: 'react-jsx', lib: ['ES2022', 'DOM', 'DOM.Iterable'], types: [], noUnusedLocals: false },
-      include: names,
-    }));
+    writeFileSync(
+      join(project, 'tsconfig.json'),
+      JSON.stringify({
+        compilerOptions: {
+          strict: true,
+          noEmit: true,
+          target: 'ES2022',
+          module: 'ESNext',
+          moduleResolution: 'bundler',
+          jsx: 'react-jsx',
+          lib: ['ES2022', 'DOM', 'DOM.Iterable'],
+          types: [],
+          noUnusedLocals: false,
+        },
+        include: names,
+      }),
+    );
     let out = '';
     try {
-      execFileSync(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', project], { cwd: project, encoding: 'utf8' });
+      execFileSync(process.execPath, [join(ROOT, 'node_modules/typescript/bin/tsc'), '-p', project], {
+        cwd: project,
+        encoding: 'utf8',
+      });
     } catch (e) {
       out = String((e as { stdout?: string }).stdout);
     }

@@ -34,7 +34,12 @@ describe('brush outline', () => {
   });
 
   it('coincident points never give NaN', () => {
-    for (const p of [[3, 3, 3, 3], [1, 1, 1, 1, 1, 1], [0, 0, 0, 0, 5, 0, 5, 0], [2, 2, 2, 2, 2, 2, 2, 2]]) {
+    for (const p of [
+      [3, 3, 3, 3],
+      [1, 1, 1, 1, 1, 1],
+      [0, 0, 0, 0, 5, 0, 5, 0],
+      [2, 2, 2, 2, 2, 2, 2, 2],
+    ]) {
       const type = p.length === 4 ? 'line' : p.length === 6 ? 'quadraticbezier' : 'cubicbezier';
       const o = brushOutline(type, p, widths(2, 4, 2));
       for (const v of [...o.upper, ...o.lower]) expect(Number.isFinite(v)).toBe(true);
@@ -63,7 +68,9 @@ describe('brush ends on the mirror axis', () => {
     expect(list(o.upper).slice(2)).toEqual(list(Float64Array.from([0, 10 + Math.SQRT2])));
     expect(list(o.lower).slice(2)).toEqual(list(Float64Array.from([0, 10 - Math.SQRT2])));
     // Without the option: a perpendicular cut.
-    expect(list(brushOutline('line', [10, 0, 0, 10], widths(2, 2, 2)).upper).slice(2)).toEqual(list(Float64Array.from([r, 10 + r])));
+    expect(list(brushOutline('line', [10, 0, 0, 10], widths(2, 2, 2)).upper).slice(2)).toEqual(
+      list(Float64Array.from([r, 10 + r])),
+    );
   });
   it('limit the mitre to 4× the half width when the curve runs along the axis', () => {
     const o = brushOutline('line', [0, 0, 0.0000001, 10], widths(2, 2, 2), { mirrorAxis: true });

@@ -18,7 +18,8 @@ describe('formatNumber', () => {
         if (formatNumber(v) !== expected) wrong.push(`${v}: ${formatNumber(v)}, not ${expected}`);
       }
     }
-    for (const i of [1, 5, 10, 50, 99, 101, 12_345_678]) if (formatNumber(i / 100) !== String(i / 100)) wrong.push(String(i / 100));
+    for (const i of [1, 5, 10, 50, 99, 101, 12_345_678])
+      if (formatNumber(i / 100) !== String(i / 100)) wrong.push(String(i / 100));
     expect(wrong.slice(0, 5)).toEqual([]);
   });
   it('never writes -0', () => {

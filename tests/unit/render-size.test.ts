@@ -16,7 +16,8 @@ function segmentPaints(svg: string): Map<string, Record<string, string>> {
   for (const m of svg.matchAll(/<path((?:\s+[\w:-]+="[^"]*")*)\s*\/?>/g)) {
     const attrs: Record<string, string> = {};
     for (const a of m[1]!.matchAll(/([\w:-]+)="([^"]*)"/g)) attrs[a[1]!] = a[2]!;
-    if (attrs['data-segment'] && !attrs['data-half'] && !out.has(attrs['data-segment'])) out.set(attrs['data-segment'], attrs);
+    if (attrs['data-segment'] && !attrs['data-half'] && !out.has(attrs['data-segment']))
+      out.set(attrs['data-segment'], attrs);
   }
   return out;
 }
@@ -27,7 +28,8 @@ describe('the size rule', () => {
 
   it('widens the head, the brows and the ears to the floor at 32 px, and nothing at 1000 px', () => {
     for (const id of ['head_crown', 'brow_line', 'ear_rim']) {
-      const s = face.segments[seg(id)]!, w = s.brush ? s.brush.maxWidth : s.width;
+      const s = face.segments[seg(id)]!,
+        w = s.brush ? s.brush.maxWidth : s.width;
       expect(w + lineBoost(face, seg(id), k32), id).toBeCloseTo(LINE_FLOOR / k32, 9);
       expect(lineBoost(face, seg(id), 1000 / b.width), id).toBe(0);
     }
@@ -42,14 +44,25 @@ describe('the size rule', () => {
   });
 
   it('leaves the eyes, the mouth, the nose and the wrinkles as they are, so nothing fills in, blots or smudges', () => {
-    for (const id of ['nose_side', 'nose_tip', 'lid_upper', 'lid_lower', 'lip_upper', 'lip_lower', 'lip_lower_edge', 'wr_forehead_1', 'wr_glabella', 'wr_crowsfeet_2']) {
+    for (const id of [
+      'nose_side',
+      'nose_tip',
+      'lid_upper',
+      'lid_lower',
+      'lip_upper',
+      'lip_lower',
+      'lip_lower_edge',
+      'wr_forehead_1',
+      'wr_glabella',
+      'wr_crowsfeet_2',
+    ]) {
       expect(lineBoost(face, seg(id), k32), id).toBe(0);
     }
   });
 
   // At 32 px disgust and anger are both lowered brows over teeth (on the second face they were
   // swapped in a blind check): disgust's folds and nose wrinkles are marked to stay drawn.
-  it('draws the wrinkles marked keepsmall (disgust\'s nasolabial folds and nose wrinkles) at the floor at 32 px, and as defined at 1000 px', () => {
+  it("draws the wrinkles marked keepsmall (disgust's nasolabial folds and nose wrinkles) at the floor at 32 px, and as defined at 1000 px", () => {
     const marked = face.segments.filter((s) => s.keepSmall).map((s) => s.id);
     expect(marked.sort()).toEqual(['wr_nasolabial', 'wr_nose_1', 'wr_nose_2']);
     for (const id of marked) {
@@ -60,14 +73,26 @@ describe('the size rule', () => {
   });
 
   it('follows the mark, not the segment: a face without it leaves those wrinkles too, one with it on another wrinkle widens that one', () => {
-    const xml = (id: string): string => `<facedata><musclegroup id="w" color="0x000000" width="1" alpha="1" visible="false"><muscle id="m"><spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline></muscle></musclegroup>` +
+    const xml = (id: string): string =>
+      `<facedata><musclegroup id="w" color="0x000000" width="1" alpha="1" visible="false"><muscle id="m"><spline type="line"><point x="0" y="0"/><point x="1" y="0"/></spline></muscle></musclegroup>` +
       `<feature stroked="true" mirrored="true"><segment id="head" color="0x000000" width="2" alpha="1"><spline type="line"><point x="-100" y="0"/><point x="-100" y="100"/></spline></segment>` +
-      ['a', 'b'].map((s) => `<segment id="${s}" color="0x000000" width="1" alpha="1"><spline type="line"><point x="-10" y="0"/><point x="-20" y="5"/></spline>` +
-        `<alphamapping group="w" sourcemuscle="m"${s === id ? ' keepsmall="true"' : ''}><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping></segment>`).join('') + `</feature></facedata>`;
+      ['a', 'b']
+        .map(
+          (s) =>
+            `<segment id="${s}" color="0x000000" width="1" alpha="1"><spline type="line"><point x="-10" y="0"/><point x="-20" y="5"/></spline>` +
+            `<alphamapping group="w" sourcemuscle="m"${s === id ? ' keepsmall="true"' : ''}><mapping type="sine"><values x0="0" x1="1" y0="0" y1="1"/></mapping></alphamapping></segment>`,
+        )
+        .join('') +
+      `</feature></facedata>`;
     for (const id of ['a', 'b']) {
-      const f = compileFace(readFacedata([xml(id)])), k = 32 / faceBounds(f).width;
+      const f = compileFace(readFacedata([xml(id)])),
+        k = 32 / faceBounds(f).width;
       const boosted = f.segments.map((s, i) => [s.id, lineBoost(f, i, k) > 0]);
-      expect(boosted, id).toEqual([['head', true], ['a', id === 'a'], ['b', id === 'b']]);
+      expect(boosted, id).toEqual([
+        ['head', true],
+        ['a', id === 'a'],
+        ['b', id === 'b'],
+      ]);
     }
   });
 
@@ -93,14 +118,19 @@ describe('renderSVG at a size (pixelWidth)', () => {
     const plain = segmentPaints(renderSVG(face, set, { idPrefix: 'a' }));
     const small = segmentPaints(renderSVG(face, set, { idPrefix: 'a', pixelWidth: 32 }));
     expect([...small.keys()]).toEqual([...plain.keys()]);
-    let widened = 0, stroked = 0;
+    let widened = 0,
+      stroked = 0;
     face.segments.forEach((s, i) => {
-      const p = small.get(s.id), q = plain.get(s.id);
+      const p = small.get(s.id),
+        q = plain.get(s.id);
       if (!p || !q) return; // not drawn in this expression
       const boost = lineBoost(face, i, k);
       if (s.brush) {
         expect(Number(p['stroke-width'] ?? 0), s.id).toBeCloseTo(boost, 1);
-        if (boost > 0) { stroked++; expect(p.stroke, s.id).toBe(p.fill); }
+        if (boost > 0) {
+          stroked++;
+          expect(p.stroke, s.id).toBe(p.fill);
+        }
       } else {
         expect(Number(p['stroke-width']), s.id).toBeCloseTo(Number(q['stroke-width']) + boost, 1);
         if (boost > 0) widened++;

@@ -17,7 +17,8 @@ import { face, overlay, rgb } from './render-helpers.js';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { launchChromium } from '../../scripts/chromium.mjs';
 
-const attr = (svg: string, name: string): string | undefined => new RegExp(`^<svg [^>]*?\\b${name}="([^"]*)"`).exec(svg)?.[1];
+const attr = (svg: string, name: string): string | undefined =>
+  new RegExp(`^<svg [^>]*?\\b${name}="([^"]*)"`).exec(svg)?.[1];
 const svgData = (markup: string): string => `data:image/svg+xml,${encodeURIComponent(markup)}`;
 
 /** Every id in the text, and every reference (url(#…), href="#…") with whether it resolves among `ids`. */
@@ -86,8 +87,11 @@ describe('renderSVG: width alone or height alone keeps the aspect ratio', () => 
   });
 
   it('in the unit given; a percentage alone leaves the other out', () => {
-    expect([attr(renderSVG(f, {}, { width: '10em' }), 'width'), attr(renderSVG(f, {}, { width: '10em' }), 'height')]).toEqual(['10em', `${Math.round(10 * k * 100) / 100}em`]);
-    expect(attr(renderSVG(f, {}, { height: '300px' }), 'width')).toBe(`${Math.round(300 / k * 100) / 100}px`);
+    expect([
+      attr(renderSVG(f, {}, { width: '10em' }), 'width'),
+      attr(renderSVG(f, {}, { width: '10em' }), 'height'),
+    ]).toEqual(['10em', `${Math.round(10 * k * 100) / 100}em`]);
+    expect(attr(renderSVG(f, {}, { height: '300px' }), 'width')).toBe(`${Math.round((300 / k) * 100) / 100}px`);
     const pct = renderSVG(f, {}, { width: '100%' });
     expect(attr(pct, 'width')).toBe('100%');
     expect(attr(pct, 'height')).toBeUndefined();
@@ -108,7 +112,7 @@ describe('renderSVG: width alone or height alone keeps the aspect ratio', () => 
 describe('renderSVG: ids are unique per call', () => {
   const f = getDefaultFace();
 
-  it('two renders in one document share no id, and each one\'s references resolve inside it', () => {
+  it("two renders in one document share no id, and each one's references resolve inside it", () => {
     for (const options of [{}, { debug: true }, { overlays: 'inline' as const }, { colorMode: 'css' as const }]) {
       const a = renderSVG(f, { joy: 1 }, options);
       const b = renderSVG(f, { anger: 1 }, options);
@@ -131,7 +135,7 @@ describe('renderSVG: ids are unique per call', () => {
     expect(a).toContain('filter="url(#face-a-tint-0)"');
   });
 
-  it('the default prefix is namespaced apart from the element\'s (grimace<n>-<n>-)', () => {
+  it("the default prefix is namespaced apart from the element's (grimace<n>-<n>-)", () => {
     expect(ids(renderSVG(f, {}))[0]).toMatch(/^grimace-svg\d+-(?:tint|clip)-\d+$/);
   });
 });
@@ -144,20 +148,30 @@ describe("renderSVG: overlays: 'inline'", () => {
     const svg = renderSVG(f, {}, { overlays: 'inline', idPrefix: 'g', onWarning: (m) => warnings.push(m) });
     expect(warnings).toEqual([]);
     expect(svg).not.toContain('<image');
-    expect(svg).toContain('<g class="grimace-overlay" data-overlay="hair" transform="translate(-190,-268) scale(1)" filter="url(#g-tint-0)"><svg width="380" height="240" viewBox="0 0 380 240"><g stroke-linecap="round"');
+    expect(svg).toContain(
+      '<g class="grimace-overlay" data-overlay="hair" transform="translate(-190,-268) scale(1)" filter="url(#g-tint-0)"><svg width="380" height="240" viewBox="0 0 380 240"><g stroke-linecap="round"',
+    );
     // The filter has the image's rectangle as its region, in user units.
-    expect(svg).toContain('<filter id="g-tint-0" filterUnits="userSpaceOnUse" x="0" y="0" width="380" height="240" color-interpolation-filters="sRGB"><feFlood flood-color="#5a3825"');
+    expect(svg).toContain(
+      '<filter id="g-tint-0" filterUnits="userSpaceOnUse" x="0" y="0" width="380" height="240" color-interpolation-filters="sRGB"><feFlood flood-color="#5a3825"',
+    );
     expect(audit(svg)).toEqual([]);
     // The themed colour and 'css' mode tint it the same way as the image.
-    expect(renderSVG(f, {}, { overlays: 'inline', theme: { hair: '#ff0000' } })).toContain('<feFlood flood-color="#ff0000"');
-    expect(renderSVG(f, {}, { overlays: 'inline', colorMode: 'css' })).toContain('<feFlood style="flood-color:var(--grimace-hair, #5a3825)"');
+    expect(renderSVG(f, {}, { overlays: 'inline', theme: { hair: '#ff0000' } })).toContain(
+      '<feFlood flood-color="#ff0000"',
+    );
+    expect(renderSVG(f, {}, { overlays: 'inline', colorMode: 'css' })).toContain(
+      '<feFlood style="flood-color:var(--grimace-hair, #5a3825)"',
+    );
     // The default stays the image.
     expect(renderSVG(f, {})).toContain('<image class="grimace-overlay" data-overlay="hair" href="data:image/svg+xml,');
     expect(renderSVG(f, {}, { overlays: 'image', idPrefix: 'g' })).toBe(renderSVG(f, {}, { idPrefix: 'g' }));
   });
 
   it('the option is checked', () => {
-    expect(() => renderSVG(f, {}, { overlays: 'svg' as never })).toThrow(/options\.overlays must be 'image' or 'inline'/);
+    expect(() => renderSVG(f, {}, { overlays: 'svg' as never })).toThrow(
+      /options\.overlays must be 'image' or 'inline'/,
+    );
   });
 
   const hostile = hostileMarkup;
@@ -171,23 +185,44 @@ describe("renderSVG: overlays: 'inline'", () => {
     // …and none of it once inlined.
     expect(audit(svg)).toEqual([]);
     expect(svg).toContain('<svg width="100" height="50" viewBox="0 0 100 50">');
-    expect(svg).toContain('<linearGradient id="p-overlay0-grad"><stop offset="0" stop-color="red"/><stop offset="1" stop-color="rgb(0, 0, 255)"/></linearGradient>');
-    expect(svg).toContain('<rect id="p-overlay0-r" width="10" height="10" fill="url(#p-overlay0-grad)" style="stroke:red;stroke-width:2"/>');
+    expect(svg).toContain(
+      '<linearGradient id="p-overlay0-grad"><stop offset="0" stop-color="red"/><stop offset="1" stop-color="rgb(0, 0, 255)"/></linearGradient>',
+    );
+    expect(svg).toContain(
+      '<rect id="p-overlay0-r" width="10" height="10" fill="url(#p-overlay0-grad)" style="stroke:red;stroke-width:2"/>',
+    );
     expect(svg).toContain('<rect width="5" height="5" opacity="0.5"/>');
     expect(svg).toContain('<use href="#p-overlay0-r" x="20"/><use/><use/><g id="p-overlay0-loop"><use/></g>');
     expect(svg).toContain('<path d="M0 0L1 1"/>');
-    expect(svg).toContain('<filter id="p-overlay0-f"><feGaussianBlur stdDeviation="1"/></filter><circle r="3" filter="url(#p-overlay0-f)"/>');
+    expect(svg).toContain(
+      '<filter id="p-overlay0-f"><feGaussianBlur stdDeviation="1"/></filter><circle r="3" filter="url(#p-overlay0-f)"/>',
+    );
     expect(warnings).toHaveLength(1);
     expect(warnings[0]).toMatch(/^overlay "o": left out of the inline markup \(not allowed there\): /);
-    for (const what of ['onload', 'class', '<script>', '<style>', '<foreignObject>', '<image>', '<a>', 'onclick', 'style fill', 'style behavior']) expect(warnings[0]).toContain(what);
+    for (const what of [
+      'onload',
+      'class',
+      '<script>',
+      '<style>',
+      '<foreignObject>',
+      '<image>',
+      '<a>',
+      'onclick',
+      'style fill',
+      'style behavior',
+    ])
+      expect(warnings[0]).toContain(what);
     expect(warnings[0]).toMatch(/and \d+ more$/);
   });
 
   it('base64 data, a viewBox without a size, one size in the Facedata: drawn at the size the image would have', () => {
-    const markup = '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 40 20"><rect width="40" height="20" fill="#fff"/></svg>';
+    const markup =
+      '<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 40 20"><rect width="40" height="20" fill="#fff"/></svg>';
     const g = face({ overlays: [overlay('o', `data:image/svg+xml;base64,${btoa(markup)}`, { width: 80 })] });
     const svg = renderSVG(g, {}, { overlays: 'inline', idPrefix: 'g' });
-    expect(svg).toContain('<g class="grimace-overlay" data-overlay="o" transform="translate(0,0) scale(1)"><svg width="80" height="40" viewBox="0 0 40 20"><rect width="40" height="20" fill="#fff"/></svg></g>');
+    expect(svg).toContain(
+      '<g class="grimace-overlay" data-overlay="o" transform="translate(0,0) scale(1)"><svg width="80" height="40" viewBox="0 0 40 20"><rect width="40" height="20" fill="#fff"/></svg></g>',
+    );
   });
 
   it('what cannot be inlined: raster data stays an image, a URL to load stays an image (said), unreadable markup is not drawn (said)', () => {
@@ -197,7 +232,10 @@ describe("renderSVG: overlays: 'inline'", () => {
         overlay('png', 'data:image/png;base64,AAAA'),
         overlay('url', 'hair.svg', { baseUrl: 'https://example.com/f/features.xml' }),
         overlay('broken', svgData('<svg xmlns="http://www.w3.org/2000/svg"><rect>')),
-        overlay('entity', svgData('<!DOCTYPE svg [<!ENTITY a "aaaa">]><svg xmlns="http://www.w3.org/2000/svg">&a;</svg>')),
+        overlay(
+          'entity',
+          svgData('<!DOCTYPE svg [<!ENTITY a "aaaa">]><svg xmlns="http://www.w3.org/2000/svg">&a;</svg>'),
+        ),
         overlay('html', svgData('<html><body/></html>')),
         overlay('nosize', svgData('<svg xmlns="http://www.w3.org/2000/svg"><rect width="1" height="1"/></svg>')),
         overlay('bad-encoding', 'data:image/svg+xml,%E0%A4%A'),
@@ -219,15 +257,25 @@ describe("renderSVG: overlays: 'inline'", () => {
 
   it('an entity is not expanded: the attribute is left out, and said', () => {
     const warnings: string[] = [];
-    const g = face({ overlays: [overlay('o', svgData('<svg xmlns="http://www.w3.org/2000/svg" width="1" height="1"><rect fill="&lol;"/></svg>'))] });
+    const g = face({
+      overlays: [
+        overlay(
+          'o',
+          svgData('<svg xmlns="http://www.w3.org/2000/svg" width="1" height="1"><rect fill="&lol;"/></svg>'),
+        ),
+      ],
+    });
     const svg = renderSVG(g, {}, { overlays: 'inline', onWarning: (m) => warnings.push(m) });
     expect(svg).toContain('<rect/>');
-    expect(warnings).toEqual(['overlay "o": left out of the inline markup: <rect> attribute fill: uses the entity &lol;, which grimace-face does not expand (only &amp; &lt; &gt; &quot; &apos; and character references)']);
+    expect(warnings).toEqual([
+      'overlay "o": left out of the inline markup: <rect> attribute fill: uses the entity &lol;, which grimace-face does not expand (only &amp; &lt; &gt; &quot; &apos; and character references)',
+    ]);
   });
 });
 
 describe('the inline markup takes time linear in its length', () => {
-  const svg = (body: string, attrs = '') => `<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"${attrs}>${body}</svg>`;
+  const svg = (body: string, attrs = '') =>
+    `<svg xmlns="http://www.w3.org/2000/svg" width="10" height="10"${attrs}>${body}</svg>`;
   /** `unit` repeated to about n characters. */
   const times = (unit: string, n: number) => unit.repeat(Math.max(1, Math.floor(n / unit.length)));
   // Attribute values are at most 10,000 characters (the reader's limit): those cases start at 150.
@@ -239,14 +287,22 @@ describe('the inline markup takes time linear in its length', () => {
     ['a style of ";:"', (n) => svg(`<path style="${times(';:', n)}"/>`), 150],
     ['a style of "fill:url(#a);"', (n) => svg(`<g id="a"/><path style="${times('fill:url(#a);', n)}"/>`), 150],
     ['many elements', (n) => svg(times('<g id="a"><use href="#a"/></g>', n)), 2000],
-    ['many ids and references', (n) => svg(Array.from({ length: Math.ceil(n / 40) }, (_, i) => `<path id="p${i}" fill="url(#p${i})"/>`).join('')), 2000],
+    [
+      'many ids and references',
+      (n) => svg(Array.from({ length: Math.ceil(n / 40) }, (_, i) => `<path id="p${i}" fill="url(#p${i})"/>`).join('')),
+      2000,
+    ],
     ['many comments before the root', (n) => times('<!-- - -->', n) + svg(''), 2000],
     ['many processing instructions before the root', (n) => times('<?a ?>', n) + svg(''), 2000],
     ['a DOCTYPE of quotes', (n) => `<!DOCTYPE svg ${times('"\'" ', n)}>` + svg(''), 2000],
     ['an unclosed DOCTYPE', (n) => `<!DOCTYPE svg ${times('a', n)}`, 2000],
   ];
   it.each(cases)('%s', (_label, make, base) => {
-    const g = growth((n) => svgData(make(n)), (url) => inlineOverlay(url, 'p-', () => {}), base);
+    const g = growth(
+      (n) => svgData(make(n)),
+      (url) => inlineOverlay(url, 'p-', () => {}),
+      base,
+    );
     expect(g.ratio, `${g.times.map((t) => t.toFixed(3)).join(' / ')} ms`).toBeLessThan(LIMIT);
   });
 });
@@ -269,9 +325,14 @@ function pixels(png: Buffer): { width: number; height: number; data: Uint8Array 
 }
 
 /** The share of pixels whose colour differs by more than `tolerance` in some channel, and the mean difference. */
-function difference(a: ReturnType<typeof pixels>, b: ReturnType<typeof pixels>, tolerance = 48): { differing: number; mean: number } {
+function difference(
+  a: ReturnType<typeof pixels>,
+  b: ReturnType<typeof pixels>,
+  tolerance = 48,
+): { differing: number; mean: number } {
   expect([a.width, a.height]).toEqual([b.width, b.height]);
-  let differing = 0, sum = 0;
+  let differing = 0,
+    sum = 0;
   for (let i = 0; i < a.data.length; i += 3) {
     let d = 0;
     for (let c = 0; c < 3; c++) d = Math.max(d, Math.abs(a.data[i + c]! - b.data[i + c]!));
@@ -291,42 +352,48 @@ function at(img: ReturnType<typeof pixels>, x: number, y: number): number[] {
   return [img.data[i]!, img.data[i + 1]!, img.data[i + 2]!];
 }
 
-describe.skipIf(!hasRsvg)(`overlays: 'inline' through rsvg-convert${hasRsvg ? '' : ' (skipped: no /usr/bin/rsvg-convert)'}`, () => {
-  const f = getDefaultFace();
-  const sets = [{}, { joy: 1 }, { anger: 0.8, surprise: 0.4 }];
+describe.skipIf(!hasRsvg)(
+  `overlays: 'inline' through rsvg-convert${hasRsvg ? '' : ' (skipped: no /usr/bin/rsvg-convert)'}`,
+  () => {
+    const f = getDefaultFace();
+    const sets = [{}, { joy: 1 }, { anger: 0.8, surprise: 0.4 }];
 
-  it('the hostile overlay\'s inline form converts without a complaint', () => {
-    const g = face({ overlays: [overlay('o', svgData(hostileMarkup))] });
-    const png = execFileSync(RSVG, ['-f', 'png'], { input: renderSVG(g, {}, { overlays: 'inline', width: 100 }), stdio: ['pipe', 'pipe', 'pipe'] });
-    expect(PNG.sync.read(png).width).toBe(100);
-  });
+    it("the hostile overlay's inline form converts without a complaint", () => {
+      const g = face({ overlays: [overlay('o', svgData(hostileMarkup))] });
+      const png = execFileSync(RSVG, ['-f', 'png'], {
+        input: renderSVG(g, {}, { overlays: 'inline', width: 100 }),
+        stdio: ['pipe', 'pipe', 'pipe'],
+      });
+      expect(PNG.sync.read(png).width).toBe(100);
+    });
 
-  it('the inline form draws like the image form (both through rsvg-convert), hair tinted', () => {
-    for (const set of sets) {
-      const inline = pixels(rsvg(renderSVG(f, set, { overlays: 'inline' })));
-      const image = pixels(rsvg(renderSVG(f, set)));
-      // rsvg draws an <image> of an SVG at its own resolution and resamples it (here by half a
-      // pixel): the hair's outline is a little softer than the inline markup's, nothing else.
-      const d = difference(inline, image);
-      expect(d.differing, JSON.stringify(set)).toBeLessThan(0.005);
-      expect(d.mean).toBeLessThan(1);
-      // The hair over the crown is the hair colour (#5a3825 times the overlay's white).
-      expect(at(inline, 0, -240).every((v, c) => Math.abs(v - [0x5a, 0x38, 0x25][c]!) < 12)).toBe(true);
-    }
-  });
+    it('the inline form draws like the image form (both through rsvg-convert), hair tinted', () => {
+      for (const set of sets) {
+        const inline = pixels(rsvg(renderSVG(f, set, { overlays: 'inline' })));
+        const image = pixels(rsvg(renderSVG(f, set)));
+        // rsvg draws an <image> of an SVG at its own resolution and resamples it (here by half a
+        // pixel): the hair's outline is a little softer than the inline markup's, nothing else.
+        const d = difference(inline, image);
+        expect(d.differing, JSON.stringify(set)).toBeLessThan(0.005);
+        expect(d.mean).toBeLessThan(1);
+        // The hair over the crown is the hair colour (#5a3825 times the overlay's white).
+        expect(at(inline, 0, -240).every((v, c) => Math.abs(v - [0x5a, 0x38, 0x25][c]!) < 12)).toBe(true);
+      }
+    });
 
-  it('a theme colour reaches the inline hair', () => {
-    const red = pixels(rsvg(renderSVG(f, {}, { overlays: 'inline', theme: { hair: '#ff0000' } })));
-    expect(at(red, 0, -240)).toEqual([255, 0, 0]);
-  });
+    it('a theme colour reaches the inline hair', () => {
+      const red = pixels(rsvg(renderSVG(f, {}, { overlays: 'inline', theme: { hair: '#ff0000' } })));
+      expect(at(red, 0, -240)).toEqual([255, 0, 0]);
+    });
 
-  it('a width alone gives a PNG of the face\'s aspect ratio', () => {
-    const b = faceBounds(f);
-    const p = PNG.sync.read(rsvg(renderSVG(f, {}, { width: 300, overlays: 'inline' })));
-    expect(p.width).toBe(300);
-    expect(p.height).toBe(Math.round(300 * b.height / b.width));
-  });
-});
+    it("a width alone gives a PNG of the face's aspect ratio", () => {
+      const b = faceBounds(f);
+      const p = PNG.sync.read(rsvg(renderSVG(f, {}, { width: 300, overlays: 'inline' })));
+      expect(p.width).toBe(300);
+      expect(p.height).toBe(Math.round((300 * b.height) / b.width));
+    });
+  },
+);
 
 describe('in Chromium', () => {
   let browser: Browser | undefined;
@@ -375,9 +442,13 @@ describe('in Chromium', () => {
       for (let i = 0; i < colours.length; i++) {
         const [alone] = await shots(svgs[i]!);
         // The same but for a few anti-aliased pixels (each <svg> sits at another x in the page).
-        expect(difference(pixels(together[i]!), pixels(alone!)).differing, `${overlays} ${colours[i]}`).toBeLessThan(0.0005);
+        expect(difference(pixels(together[i]!), pixels(alone!)).differing, `${overlays} ${colours[i]}`).toBeLessThan(
+          0.0005,
+        );
         const hair = at(pixels(together[i]!), 0, -240);
-        expect(hair.map((v) => v.toString(16).padStart(2, '0')).join(''), `${overlays} ${colours[i]}`).toBe(colours[i]!.slice(1));
+        expect(hair.map((v) => v.toString(16).padStart(2, '0')).join(''), `${overlays} ${colours[i]}`).toBe(
+          colours[i]!.slice(1),
+        );
       }
     }
   });

@@ -2,7 +2,21 @@ import { describe, expect, it } from 'vitest';
 import { evaluate, evaluateFrame } from '../../src/core/evaluate.js';
 import { sine } from '../../src/core/mapping.js';
 import { faceBounds, renderSVG, renderSVGFrame } from '../../src/render/index.js';
-import { P, addMuscle, brush, emotion, face, feature, fill, group, overlay, rgb, segment, sineMap, testFace } from './render-helpers.js';
+import {
+  P,
+  addMuscle,
+  brush,
+  emotion,
+  face,
+  feature,
+  fill,
+  group,
+  overlay,
+  rgb,
+  segment,
+  sineMap,
+  testFace,
+} from './render-helpers.js';
 
 /** All elements `<tag …>` with their attributes, in document order. */
 function elements(svg: string, tag = '[a-zA-Z]+'): { tag: string; attrs: Record<string, string>; index: number }[] {
@@ -16,7 +30,17 @@ function elements(svg: string, tag = '[a-zA-Z]+'): { tag: string; attrs: Record<
 }
 const segmentPath = (svg: string, id: string) => elements(svg, 'path').find((e) => e.attrs['data-segment'] === id);
 /** The numbers of a path's subpaths: [[x, y, x, y, …], …]. */
-const subpaths = (d: string) => d.split('M').filter(Boolean).map((s) => s.replace(/[A-Za-z]/g, ' ').trim().split(/\s+/).map(Number));
+const subpaths = (d: string) =>
+  d
+    .split('M')
+    .filter(Boolean)
+    .map((s) =>
+      s
+        .replace(/[A-Za-z]/g, ' ')
+        .trim()
+        .split(/\s+/)
+        .map(Number),
+    );
 
 describe('renderSVG: document', () => {
   const f = testFace();
@@ -59,7 +83,8 @@ describe('renderSVG: document', () => {
   });
 
   it('without an idPrefix, each call has ids of its own, and is otherwise the same', () => {
-    const a = renderSVG(f, { joy: 0.5 }), b = renderSVGFrame(f, evaluateFrame(f, { joy: 0.5 }));
+    const a = renderSVG(f, { joy: 0.5 }),
+      b = renderSVGFrame(f, evaluateFrame(f, { joy: 0.5 }));
     const prefix = (svg: string) => /id="(grimace-svg\d+)-clip-/.exec(svg)![1]!;
     expect(prefix(a)).not.toBe(prefix(b));
     expect(a.replaceAll(prefix(a), 'g')).toBe(renderSVG(f, { joy: 0.5 }, { idPrefix: 'g' }));
@@ -78,7 +103,25 @@ describe('renderSVG: document', () => {
 
   it('a degenerate face (all points on one spot, zero widths) still renders without NaN', () => {
     const g = face({
-      features: [feature([segment('a', 'cubicbezier', [P(0, 0), P(0, 0), P(0, 0), P(0, 0)], { brush: brush(0, 0, 0) }), segment('b', 'joiner', [P(0, 0), P(0, 0), P(0, 0), P(0, 0)], { width: 0 })], { filled: true, mirrored: true, fills: [fill([{ op: 'beginFill', color: rgb(1), alpha: 1 }, { op: 'drawCircle', x: 0, y: 0, radius: 0 }, { op: 'lineTo', x: 1, y: 1 }])] })],
+      features: [
+        feature(
+          [
+            segment('a', 'cubicbezier', [P(0, 0), P(0, 0), P(0, 0), P(0, 0)], { brush: brush(0, 0, 0) }),
+            segment('b', 'joiner', [P(0, 0), P(0, 0), P(0, 0), P(0, 0)], { width: 0 }),
+          ],
+          {
+            filled: true,
+            mirrored: true,
+            fills: [
+              fill([
+                { op: 'beginFill', color: rgb(1), alpha: 1 },
+                { op: 'drawCircle', x: 0, y: 0, radius: 0 },
+                { op: 'lineTo', x: 1, y: 1 },
+              ]),
+            ],
+          },
+        ),
+      ],
     });
     const svg = renderSVG(g, {}, { debug: true });
     expect(svg).not.toMatch(/NaN|Infinity/);
@@ -91,7 +134,13 @@ describe('renderSVG: drawing rules', () => {
 
   it('stroked segments: colour, width, round caps and joins, native curves', () => {
     const e = segmentPath(renderSVG(f, {}), 'lowerlid')!;
-    expect(e.attrs).toMatchObject({ fill: 'none', stroke: '#333333', 'stroke-width': '1.5', 'stroke-linecap': 'round', 'stroke-linejoin': 'round' });
+    expect(e.attrs).toMatchObject({
+      fill: 'none',
+      stroke: '#333333',
+      'stroke-width': '1.5',
+      'stroke-linecap': 'round',
+      'stroke-linejoin': 'round',
+    });
     expect(e.attrs.d).toBe('M15 -20C25 0 55 0 65 -20M-15 -20C-25 0 -55 0 -65 -20');
   });
 
@@ -104,7 +153,14 @@ describe('renderSVG: drawing rules', () => {
   });
 
   it('mirrored brush outlines keep their winding, so the halves add up where they touch', () => {
-    const area = (p: number[]) => { let a = 0; for (let i = 0; i < p.length; i += 2) { const j = (i + 2) % p.length; a += p[i]! * p[j + 1]! - p[j]! * p[i + 1]!; } return a; };
+    const area = (p: number[]) => {
+      let a = 0;
+      for (let i = 0; i < p.length; i += 2) {
+        const j = (i + 2) % p.length;
+        a += p[i]! * p[j + 1]! - p[j]! * p[i + 1]!;
+      }
+      return a;
+    };
     const [orig, mirror] = subpaths(segmentPath(renderSVG(f, {}), 'brow')!.attrs.d!);
     expect(Math.sign(area(orig!))).toBe(Math.sign(area(mirror!)));
     expect(Math.abs(area(orig!))).toBeCloseTo(Math.abs(area(mirror!)), 1);
@@ -122,8 +178,12 @@ describe('renderSVG: drawing rules', () => {
     const clip = elements(svg, 'clipPath').find((e) => e.attrs.id === 'g-clip-1')!;
     const clipD = elements(svg.slice(clip.index), 'path')[0]!.attrs.d!;
     // The eye outline: upper lid then lower lid, closed; the mirrored half reversed.
-    expect(clipD).toBe('M65 -20C55 -45 25 -45 15 -20C25 0 55 0 65 -20ZM-65 -20C-55 0 -25 0 -15 -20C-25 -45 -55 -45 -65 -20Z');
-    expect(svg).toContain('<g class="grimace-fills" clip-path="url(#g-clip-1)"><g data-fill="1" transform="translate(8,0)">');
+    expect(clipD).toBe(
+      'M65 -20C55 -45 25 -45 15 -20C25 0 55 0 65 -20ZM-65 -20C-55 0 -25 0 -15 -20C-25 -45 -55 -45 -65 -20Z',
+    );
+    expect(svg).toContain(
+      '<g class="grimace-fills" clip-path="url(#g-clip-1)"><g data-fill="1" transform="translate(8,0)">',
+    );
     // Neutral: no offset. The lids closing move the clip, not the fill.
     const sleepy = renderSVG(f, { sleepy: 1 }, { idPrefix: 'g' });
     expect(sleepy).toContain('<g data-fill="1" transform="translate(0,0)">');
@@ -136,32 +196,69 @@ describe('renderSVG: drawing rules', () => {
 
   it('fill commands: drawRect, drawCircle (centre), drawEllipse (top-left corner), curveTo as a quadratic, pen starting at 0,0', () => {
     const g = face({
-      features: [feature([], {
-        fills: [fill([
-          { op: 'beginFill', color: rgb(0x112233), alpha: 0.5 },
-          { op: 'drawEllipse', x: 10, y: 20, width: 40, height: 20 },
-          { op: 'endFill' },
-          { op: 'lineStyle', thickness: 2, color: rgb(0xff0000), alpha: 1 },
-          { op: 'lineTo', x: 5, y: 0 },
-          { op: 'curveTo', controlX: 10, controlY: 10, anchorX: 20, anchorY: 0 },
-        ])],
-      })],
+      features: [
+        feature([], {
+          fills: [
+            fill([
+              { op: 'beginFill', color: rgb(0x112233), alpha: 0.5 },
+              { op: 'drawEllipse', x: 10, y: 20, width: 40, height: 20 },
+              { op: 'endFill' },
+              { op: 'lineStyle', thickness: 2, color: rgb(0xff0000), alpha: 1 },
+              { op: 'lineTo', x: 5, y: 0 },
+              { op: 'curveTo', controlX: 10, controlY: 10, anchorX: 20, anchorY: 0 },
+            ]),
+          ],
+        }),
+      ],
     });
-    const paths = elements(renderSVG(g, {}), 'path').filter((e) => e.attrs['fill-rule'] || e.attrs.stroke === '#ff0000');
+    const paths = elements(renderSVG(g, {}), 'path').filter(
+      (e) => e.attrs['fill-rule'] || e.attrs.stroke === '#ff0000',
+    );
     expect(paths[0]!.attrs).toMatchObject({ fill: '#112233', 'fill-opacity': '0.5', 'fill-rule': 'evenodd' });
     // Centre (30, 30), radii 20 × 10: starts at the right end (50, 30).
     expect(paths[0]!.attrs.d).toMatch(/^M50 30C50 35.52 41.05 40 30 40C/);
     // The pen stays where the ellipse started (as in Flash).
-    expect(paths[1]!.attrs).toMatchObject({ fill: 'none', stroke: '#ff0000', 'stroke-width': '2', d: 'M50 30L5 0Q10 10 20 0' });
-    const pen = face({ features: [feature([], { fills: [fill([{ op: 'lineStyle', thickness: 0, color: rgb(0), alpha: 0.5 }, { op: 'lineTo', x: 5, y: 5 }])] })] });
+    expect(paths[1]!.attrs).toMatchObject({
+      fill: 'none',
+      stroke: '#ff0000',
+      'stroke-width': '2',
+      d: 'M50 30L5 0Q10 10 20 0',
+    });
+    const pen = face({
+      features: [
+        feature([], {
+          fills: [
+            fill([
+              { op: 'lineStyle', thickness: 0, color: rgb(0), alpha: 0.5 },
+              { op: 'lineTo', x: 5, y: 5 },
+            ]),
+          ],
+        }),
+      ],
+    });
     // The pen starts at 0,0; thickness 0 is a hairline.
-    expect(renderSVG(pen, {})).toContain('<path fill="none" stroke="#000000" stroke-opacity="0.5" stroke-width="1" vector-effect="non-scaling-stroke" stroke-linecap="round" stroke-linejoin="round" d="M0 0L5 5"/>');
+    expect(renderSVG(pen, {})).toContain(
+      '<path fill="none" stroke="#000000" stroke-opacity="0.5" stroke-width="1" vector-effect="non-scaling-stroke" stroke-linecap="round" stroke-linejoin="round" d="M0 0L5 5"/>',
+    );
     // Not a filled feature: no clip.
     expect(renderSVG(g, {})).not.toContain('clip-path');
   });
 
   it('stroked="false": the segments only outline the clip', () => {
-    const g = face({ features: [feature([segment('s', 'line', [P(0, 0), P(10, 0)]), segment('t', 'line', [P(10, 0), P(0, 10)])], { stroked: false, filled: true, fills: [fill([{ op: 'beginFill', color: rgb(0), alpha: 1 }, { op: 'drawRect', x: 0, y: 0, width: 9, height: 9 }])] })] });
+    const g = face({
+      features: [
+        feature([segment('s', 'line', [P(0, 0), P(10, 0)]), segment('t', 'line', [P(10, 0), P(0, 10)])], {
+          stroked: false,
+          filled: true,
+          fills: [
+            fill([
+              { op: 'beginFill', color: rgb(0), alpha: 1 },
+              { op: 'drawRect', x: 0, y: 0, width: 9, height: 9 },
+            ]),
+          ],
+        }),
+      ],
+    });
     const svg = renderSVG(g, {}, { idPrefix: 'g' });
     expect(svg).not.toContain('data-segment');
     expect(svg).toContain('<clipPath id="g-clip-0"><path d="M0 0L10 0L0 10Z"/></clipPath>');
@@ -169,7 +266,15 @@ describe('renderSVG: drawing rules', () => {
 
   it('features in zindex order, equal zindex in document order', () => {
     const line = (id: string) => segment(id, 'line', [P(0, 0), P(1, 1)]);
-    const g = face({ features: [feature([line('a')], { zindex: 2 }), feature([line('b')], { zindex: 0 }), feature([line('c')], { zindex: 1 }), feature([line('d')], { zindex: 0 }), feature([line('e')], { zindex: -1 })] });
+    const g = face({
+      features: [
+        feature([line('a')], { zindex: 2 }),
+        feature([line('b')], { zindex: 0 }),
+        feature([line('c')], { zindex: 1 }),
+        feature([line('d')], { zindex: 0 }),
+        feature([line('e')], { zindex: -1 }),
+      ],
+    });
     const order = elements(renderSVG(g, {}), 'path').map((e) => e.attrs['data-segment']);
     expect(order).toEqual(['e', 'b', 'd', 'c', 'a']);
   });
@@ -187,11 +292,16 @@ describe('renderSVG: drawing rules', () => {
   });
 
   it('static features are drawn from the neutral face whatever the emotions', () => {
-    const mk = (isStatic: boolean) => face({
-      muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0), P(0, 10)] }])],
-      features: [feature([segment('s', 'line', [P(0, 0), P(10, 0)], { muscles: [addMuscle('g', 'm')] })], { static: isStatic })],
-      emotions: [emotion('e', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }])],
-    });
+    const mk = (isStatic: boolean) =>
+      face({
+        muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0), P(0, 10)] }])],
+        features: [
+          feature([segment('s', 'line', [P(0, 0), P(10, 0)], { muscles: [addMuscle('g', 'm')] })], {
+            static: isStatic,
+          }),
+        ],
+        emotions: [emotion('e', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }])],
+      });
     expect(segmentPath(renderSVG(mk(true), { e: 1 }), 's')!.attrs.d).toBe('M0 0L10 0');
     expect(segmentPath(renderSVG(mk(false), { e: 1 }), 's')!.attrs.d).toBe('M0 10L10 10');
   });
@@ -199,10 +309,17 @@ describe('renderSVG: drawing rules', () => {
   it('a static segment with an alpha mapping keeps its shape but still fades with its muscle', () => {
     const f = face({
       muscleGroups: [group('g', [{ id: 'm', type: 'line', points: [P(0, 0), P(0, 10)] }])],
-      features: [feature([segment('s', 'line', [P(0, 0), P(10, 0)], {
-        muscles: [addMuscle('g', 'm')],
-        alphaMapping: { group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) },
-      })], { static: true })],
+      features: [
+        feature(
+          [
+            segment('s', 'line', [P(0, 0), P(10, 0)], {
+              muscles: [addMuscle('g', 'm')],
+              alphaMapping: { group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) },
+            }),
+          ],
+          { static: true },
+        ),
+      ],
       emotions: [emotion('e', [{ group: 'g', muscle: 'm', mapping: sineMap(0, 1, 0, 1) }])],
     });
     expect(segmentPath(renderSVG(f, {}), 's')).toBeUndefined(); // opacity 0: not drawn
@@ -228,14 +345,23 @@ describe('renderSVG: colours and themes', () => {
     expect(svg).toContain('style="fill:var(--grimace-skin, #f1c27d)"');
     expect(svg).toContain('style="fill:var(--grimace-eyes, #3a7bd5)"');
     expect(svg).toContain('fill="#ffffff"');
-    expect(renderSVG(f, {}, { colorMode: 'css', theme: { skin: 'peru' } })).toContain('style="fill:var(--grimace-skin, peru)"');
+    expect(renderSVG(f, {}, { colorMode: 'css', theme: { skin: 'peru' } })).toContain(
+      'style="fill:var(--grimace-skin, peru)"',
+    );
   });
 });
 
 describe('renderSVG: escaping and unsafe input', () => {
   it('theme values outside the safe colour grammar never reach the output', () => {
     const warnings: string[] = [];
-    const svg = renderSVG(testFace(), {}, { theme: { skin: 'red" onload="alert(1)', eyes: 'url(javascript:x)', 'x"><script>': '#fff' }, onWarning: (m) => warnings.push(m) });
+    const svg = renderSVG(
+      testFace(),
+      {},
+      {
+        theme: { skin: 'red" onload="alert(1)', eyes: 'url(javascript:x)', 'x"><script>': '#fff' },
+        onWarning: (m) => warnings.push(m),
+      },
+    );
     expect(svg).not.toMatch(/onload|javascript|<script/);
     expect(svg).toContain('fill="#f1c27d"');
     expect(warnings).toHaveLength(3);
@@ -255,9 +381,22 @@ describe('renderSVG: escaping and unsafe input', () => {
   });
 
   it('unsafe overlay URLs are not drawn and are reported', () => {
-    const bad = ['javascript:alert(1)', 'data:text/html,<script>alert(1)</script>', ' javascript:alert(1)', 'java\tscript:x', 'vbscript:x', 'file:///etc/passwd', 'data:image/svg+xml\\x', ''];
+    const bad = [
+      'javascript:alert(1)',
+      'data:text/html,<script>alert(1)</script>',
+      ' javascript:alert(1)',
+      'java\tscript:x',
+      'vbscript:x',
+      'file:///etc/passwd',
+      'data:image/svg+xml\\x',
+      '',
+    ];
     const warnings: string[] = [];
-    const svg = renderSVG(face({ overlays: bad.map((u, i) => overlay(`o${i}`, u)) }), {}, { onWarning: (m) => warnings.push(m) });
+    const svg = renderSVG(
+      face({ overlays: bad.map((u, i) => overlay(`o${i}`, u)) }),
+      {},
+      { onWarning: (m) => warnings.push(m) },
+    );
     expect(svg).not.toContain('<image');
     expect(warnings).toHaveLength(bad.length);
   });
@@ -266,20 +405,38 @@ describe('renderSVG: escaping and unsafe input', () => {
     const g = face({
       features: [feature([segment('s', 'line', [P(0, 0), P(1, 0)])], { zindex: 99 })],
       overlays: [
-        overlay('a', 'hairdo', { baseUrl: 'https://example.com/faces/features.xml', x: -239, y: -87, scale: 0.93, alpha: 0.5 }),
-        overlay('b', 'img/hair.png', { baseUrl: 'facedata/face.xml', width: 100, height: 50, tint: rgb(0x5a3825, 'hair') }),
+        overlay('a', 'hairdo', {
+          baseUrl: 'https://example.com/faces/features.xml',
+          x: -239,
+          y: -87,
+          scale: 0.93,
+          alpha: 0.5,
+        }),
+        overlay('b', 'img/hair.png', {
+          baseUrl: 'facedata/face.xml',
+          width: 100,
+          height: 50,
+          tint: rgb(0x5a3825, 'hair'),
+        }),
         overlay('c', 'data:image/png;base64,AAAA'),
         overlay('d', 'http://example.com/x.webp'),
       ],
     });
     const svg = renderSVG(g, {}, { idPrefix: 'g' });
     const imgs = elements(svg, 'image');
-    expect(imgs.map((i) => i.attrs.href)).toEqual(['https://example.com/faces/hairdo.svg', 'facedata/img/hair.png', 'data:image/png;base64,AAAA', 'http://example.com/x.webp']);
+    expect(imgs.map((i) => i.attrs.href)).toEqual([
+      'https://example.com/faces/hairdo.svg',
+      'facedata/img/hair.png',
+      'data:image/png;base64,AAAA',
+      'http://example.com/x.webp',
+    ]);
     expect(imgs[0]!.attrs).toMatchObject({ transform: 'translate(-239,-87) scale(0.93)', opacity: '0.5' });
     expect(imgs[1]!.attrs).toMatchObject({ width: '100', height: '50', filter: 'url(#g-tint-0)' });
     expect(svg).toContain('<filter id="g-tint-0"');
     expect(svg).toContain('<feFlood flood-color="#5a3825"');
-    expect(renderSVG(g, {}, { colorMode: 'css' })).toContain('<feFlood style="flood-color:var(--grimace-hair, #5a3825)"');
+    expect(renderSVG(g, {}, { colorMode: 'css' })).toContain(
+      '<feFlood style="flood-color:var(--grimace-hair, #5a3825)"',
+    );
     expect(svg.indexOf('<image')).toBeGreaterThan(svg.indexOf('data-segment="s"'));
     // Overlays with a known size count in the bounds.
     expect(faceBounds(g).y + faceBounds(g).height).toBeGreaterThan(50);
@@ -291,11 +448,26 @@ describe('renderSVG: debug', () => {
   it('muscles, tension dots and nodes only with debug; visible groups always', () => {
     expect(renderSVG(f, {})).not.toContain('grimace-muscle-group');
     const svg = renderSVG(f, { look: 1 }, { debug: true });
-    expect(svg).toContain('<g class="grimace-muscle-group" data-group="feature" stroke="#00aaff" stroke-width="1.5" stroke-linecap="round" stroke-linejoin="round" opacity="0.8">');
+    expect(svg).toContain(
+      '<g class="grimace-muscle-group" data-group="feature" stroke="#00aaff" stroke-width="1.5" stroke-linecap="round" stroke-linejoin="round" opacity="0.8">',
+    );
     expect(svg).toContain('<path data-muscle="m_iris" fill="none" d="M0 0L8 0"/>');
     expect(svg).toMatch(/<circle [^>]*transform="translate\(8,0\)"\/>/);
     expect(svg).toContain('class="grimace-nodes"');
-    const visible = testFace({ muscleGroups: [group('feature', [{ id: 'm_lid', type: 'line', points: [P(0, 0), P(0, 12)] }, { id: 'm_iris', type: 'line', points: [P(0, 0), P(8, 0)] }, { id: 'm_mouth', type: 'line', points: [P(0, 0), P(0, -20)] }, { id: 'm_brow', type: 'line', points: [P(0, 0), P(0, -10)] }], { visible: true })] });
+    const visible = testFace({
+      muscleGroups: [
+        group(
+          'feature',
+          [
+            { id: 'm_lid', type: 'line', points: [P(0, 0), P(0, 12)] },
+            { id: 'm_iris', type: 'line', points: [P(0, 0), P(8, 0)] },
+            { id: 'm_mouth', type: 'line', points: [P(0, 0), P(0, -20)] },
+            { id: 'm_brow', type: 'line', points: [P(0, 0), P(0, -10)] },
+          ],
+          { visible: true },
+        ),
+      ],
+    });
     const v = renderSVG(visible, {});
     expect(v).toContain('grimace-muscle-group');
     expect(v).not.toContain('grimace-nodes');
@@ -306,7 +478,11 @@ describe('theme values', () => {
   it('a word that is not a CSS colour, and a slot the face does not have, are left out and reported', async () => {
     const lib = await import('../../src/index.js');
     const warnings: string[] = [];
-    const svg = lib.renderSVG(lib.getDefaultFace(), {}, { idPrefix: 'g', theme: { iris: 'notacolor', bogus: '#fff', skin: 'Tan' }, onWarning: (m) => warnings.push(m) });
+    const svg = lib.renderSVG(
+      lib.getDefaultFace(),
+      {},
+      { idPrefix: 'g', theme: { iris: 'notacolor', bogus: '#fff', skin: 'Tan' }, onWarning: (m) => warnings.push(m) },
+    );
     expect(svg).not.toContain('notacolor');
     expect(svg).toContain('tan'); // a colour keyword, any case
     expect(warnings).toEqual([

@@ -6,7 +6,10 @@ import { describe, expect, it } from 'vitest';
 import { AUDIO_MOUTH_DEFAULTS, createAudioMouth } from '../../src/speech/audio.js';
 import { VISEMES, visemeIndex } from '../../src/facedata/visemes.js';
 
-const RATE = 48_000, BINS = 1024, HZ = RATE / (2 * BINS), FRAME = 1 / 60;
+const RATE = 48_000,
+  BINS = 1024,
+  HZ = RATE / (2 * BINS),
+  FRAME = 1 / 60;
 const at = (v: string): number => visemeIndex(v);
 
 /** A spectrum of `db` per bin from `fromHz` to `toHz` (several bands may be given), −120 dB elsewhere. */
@@ -17,7 +20,12 @@ function spectrum(...bands: [fromHz: number, toHz: number, db: number][]): Float
 }
 
 /** The weights after `seconds` of frames of one spectrum. */
-function feed(mouth: ReturnType<typeof createAudioMouth>, s: Float32Array, seconds: number, out = new Float64Array(VISEMES.length)): Float64Array {
+function feed(
+  mouth: ReturnType<typeof createAudioMouth>,
+  s: Float32Array,
+  seconds: number,
+  out = new Float64Array(VISEMES.length),
+): Float64Array {
   for (let t = 0; t < seconds - 1e-9; t += FRAME) mouth.update(s, RATE, FRAME, out);
   return out;
 }
@@ -35,7 +43,8 @@ describe('createAudioMouth().update', () => {
   });
 
   it('closes fully within the release time of silence, and not at once', () => {
-    const mouth = createAudioMouth(), out = new Float64Array(VISEMES.length);
+    const mouth = createAudioMouth(),
+      out = new Float64Array(VISEMES.length);
     feed(mouth, spectrum([200, 3500, -50]), 0.5, out);
     expect(openness(out)).toBeGreaterThan(0.8);
     const silence = new Float32Array(BINS).fill(-Infinity);
@@ -72,7 +81,8 @@ describe('createAudioMouth().update', () => {
   });
 
   it('keeps its shape while it closes, and reset() shuts it at once', () => {
-    const mouth = createAudioMouth(), out = new Float64Array(VISEMES.length);
+    const mouth = createAudioMouth(),
+      out = new Float64Array(VISEMES.length);
     feed(mouth, spectrum([150, 900, -50]), 0.5, out);
     feed(mouth, new Float32Array(BINS).fill(-Infinity), 0.05, out);
     expect(out[at('oh')]! + out[at('ou')]!).toBeCloseTo(openness(out), 4);
@@ -81,8 +91,12 @@ describe('createAudioMouth().update', () => {
   });
 
   it('refuses wrong arguments with the argument named', () => {
-    const mouth = createAudioMouth(), out = new Float64Array(VISEMES.length), s = spectrum();
-    expect(() => mouth.update([0, 1] as unknown as Float32Array, RATE, FRAME, out)).toThrow(/frequencyDb must be a Float32Array/);
+    const mouth = createAudioMouth(),
+      out = new Float64Array(VISEMES.length),
+      s = spectrum();
+    expect(() => mouth.update([0, 1] as unknown as Float32Array, RATE, FRAME, out)).toThrow(
+      /frequencyDb must be a Float32Array/,
+    );
     expect(() => mouth.update(s, 0, FRAME, out)).toThrow(RangeError);
     expect(() => mouth.update(s, RATE, -1, out)).toThrow(/dtSeconds must be a number of seconds ≥ 0, not -1/);
     expect(() => mouth.update(s, RATE, FRAME, new Float64Array(3))).toThrow(TypeError);
@@ -93,9 +107,11 @@ describe('createAudioMouth().update', () => {
 describe('createAudioMouth on generated audio, through the analyser’s arithmetic', () => {
   /** getFloatFrequencyData of one block (no smoothing): Blackman window, DFT / fftSize, dB; up to 5 kHz. */
   function analyse(samples: Float64Array): Float32Array {
-    const n = samples.length, out = new Float32Array(n / 2).fill(-Infinity);
-    for (let k = 1; k * RATE / n <= 5000; k++) {
-      let re = 0, im = 0;
+    const n = samples.length,
+      out = new Float32Array(n / 2).fill(-Infinity);
+    for (let k = 1; (k * RATE) / n <= 5000; k++) {
+      let re = 0,
+        im = 0;
       for (let i = 0; i < n; i++) {
         const w = 0.42 - 0.5 * Math.cos((2 * Math.PI * i) / n) + 0.08 * Math.cos((4 * Math.PI * i) / n);
         re += samples[i]! * w * Math.cos((2 * Math.PI * k * i) / n);
@@ -108,7 +124,8 @@ describe('createAudioMouth on generated audio, through the analyser’s arithmet
   /** A vowel-like tone: harmonics of 150 Hz up to 4 kHz falling 6 dB per octave, at an RMS in dBFS. */
   function voice(rmsDb: number, n = 2 * BINS): Float64Array {
     const s = new Float64Array(n);
-    for (let h = 1; h * 150 < 4000; h++) for (let i = 0; i < n; i++) s[i]! += Math.sin((2 * Math.PI * 150 * h * i) / RATE) / h;
+    for (let h = 1; h * 150 < 4000; h++)
+      for (let i = 0; i < n; i++) s[i]! += Math.sin((2 * Math.PI * 150 * h * i) / RATE) / h;
     const rms = Math.sqrt(s.reduce((a, x) => a + x * x, 0) / n);
     return s.map((x) => (x / rms) * 10 ** (rmsDb / 20));
   }

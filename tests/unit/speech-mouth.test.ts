@@ -22,10 +22,12 @@ function random(seed: number): () => number {
 /** `count` cues, no viseme twice in a row, gaps drawn from `gap()`, ending in sil. */
 function timeline(count: number, gap: () => number, pick: () => number): Timeline {
   const cues: VisemeCue[] = [];
-  let time = 0.3, last: Viseme = 'sil';
+  let time = 0.3,
+    last: Viseme = 'sil';
   for (let i = 0; i < count; i++) {
     let v: Viseme;
-    do v = SPOKEN[Math.floor(pick() * SPOKEN.length)]!; while (v === last);
+    do v = SPOKEN[Math.floor(pick() * SPOKEN.length)]!;
+    while (v === last);
     cues.push({ time, viseme: v });
     last = v;
     time += gap();
@@ -94,7 +96,8 @@ describe('createMouth().sample', () => {
       const rnd = random(seed);
       const t = timeline(90, () => 1 / 15, rnd);
       let least = 1;
-      for (const cue of t.slice(0, -1)) least = Math.min(least, mouth.sample(t, cue.time, out)[visemeIndex(cue.viseme)]!);
+      for (const cue of t.slice(0, -1))
+        least = Math.min(least, mouth.sample(t, cue.time, out)[visemeIndex(cue.viseme)]!);
       expect(least).toBeGreaterThanOrEqual(0.7);
     }
     // between two bilabials, which dominate, the weakest case
@@ -103,7 +106,11 @@ describe('createMouth().sample', () => {
   });
 
   it('holds a long segment’s shape fully, and blends where two cues meet', () => {
-    const t: Timeline = [{ time: 0.2, viseme: 'aa' }, { time: 1.2, viseme: 'oh' }, { time: 2.2, viseme: 'sil' }];
+    const t: Timeline = [
+      { time: 0.2, viseme: 'aa' },
+      { time: 1.2, viseme: 'oh' },
+      { time: 2.2, viseme: 'sil' },
+    ];
     expect(mouth.sample(t, 0.7, out)[visemeIndex('aa')]).toBe(1);
     mouth.sample(t, 1.2 - MOUTH_DEFAULTS.anticipation, out);
     expect(out[visemeIndex('aa')]).toBeCloseTo(0.5, 10);
@@ -114,7 +121,10 @@ describe('createMouth().sample', () => {
   });
 
   it('is closed (sil 1, the rest 0) before start() and after end(), and for an empty timeline', () => {
-    const t: Timeline = [{ time: 0.3, viseme: 'PP' }, { time: 0.4, viseme: 'aa' }];
+    const t: Timeline = [
+      { time: 0.3, viseme: 'PP' },
+      { time: 0.4, viseme: 'aa' },
+    ];
     const closed = (w: Float64Array): boolean => w[SIL] === 1 && w.every((x, k) => k === SIL || x === 0);
     expect(closed(mouth.sample(t, mouth.start(t), out))).toBe(true);
     expect(closed(mouth.sample(t, mouth.start(t) + 0.005, out))).toBe(false);
@@ -131,7 +141,10 @@ describe('createMouth().sample', () => {
 
   it('takes other time constants, and refuses a wrong one or a wrong output array', () => {
     const slow = createMouth({ smoothing: 0.2 });
-    const t: Timeline = [{ time: 0.5, viseme: 'ou' }, { time: 0.6, viseme: 'sil' }];
+    const t: Timeline = [
+      { time: 0.5, viseme: 'ou' },
+      { time: 0.6, viseme: 'sil' },
+    ];
     expect(slow.sample(t, 0.3, out)[visemeIndex('ou')]).toBeGreaterThan(0);
     expect(mouth.sample(t, 0.3, out)[visemeIndex('ou')]).toBe(0);
     expect(() => createMouth({ smoothing: 0 })).toThrow(RangeError);

@@ -18,7 +18,8 @@ describe('the shared overlay', () => {
 
   it('shows a viseme and a blink set by two writers at once, over joy: tensions(joy + oh + AU45)', () => {
     const s = new FaceState(face, { joy: 0.75 });
-    const speech = overlayOf(s), life = overlayOf(s);
+    const speech = overlayOf(s),
+      life = overlayOf(s);
     speech.set(speech.channel('oh'), 1);
     life.set(life.channel('AU45'), 1);
     expect(s.step(0)).toBe('overlay');

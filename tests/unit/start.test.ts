@@ -5,7 +5,19 @@
 // wrong): what is asserted is that nothing is rebuilt that need not be, and that a change
 // reaches the open page.
 import { spawn, execFileSync, type ChildProcess } from 'node:child_process';
-import { cpSync, existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, symlinkSync, utimesSync, writeFileSync } from 'node:fs';
+import {
+  cpSync,
+  existsSync,
+  mkdirSync,
+  mkdtempSync,
+  readdirSync,
+  readFileSync,
+  rmSync,
+  statSync,
+  symlinkSync,
+  utimesSync,
+  writeFileSync,
+} from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -21,7 +33,11 @@ describe('the build cache', () => {
       mkdirSync(join(dir, 'src/faces/generated'), { recursive: true });
       writeFileSync(join(dir, 'src/a.ts'), 'export const a = 1;\n');
       writeFileSync(join(dir, 'src/faces/generated/g.ts'), 'made from the others\n');
-      const hash = (): string => hashInputs(dir, inputFiles(dir, ['src'], (p: string) => p === 'src/faces/generated'));
+      const hash = (): string =>
+        hashInputs(
+          dir,
+          inputFiles(dir, ['src'], (p: string) => p === 'src/faces/generated'),
+        );
       const first = hash();
       utimesSync(join(dir, 'src/a.ts'), new Date(2030, 0, 1), new Date(2030, 0, 1));
       writeFileSync(join(dir, 'src/faces/generated/g.ts'), 'made again\n'); // skipped: an output, not an input
@@ -39,14 +55,18 @@ describe('the build cache', () => {
     }
   });
 
-  it('the checkout\'s dist/ is up to date (the suite brought it there once, before the test files)', () => {
+  it("the checkout's dist/ is up to date (the suite brought it there once, before the test files)", () => {
     expect(packageBuildState(ROOT).fresh).toBe(true);
   });
 });
 
 describe('npm pack --json', () => {
   it('prints only the JSON (the build, run first, speaks on stderr)', () => {
-    const out = execFileSync('npm', ['pack', '--json', '--dry-run'], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    const out = execFileSync('npm', ['pack', '--json', '--dry-run'], {
+      cwd: ROOT,
+      encoding: 'utf8',
+      stdio: ['ignore', 'pipe', 'pipe'],
+    });
     const [packed] = JSON.parse(out);
     expect(packed.name).toBe('grimace-face');
     expect(packed.files.map((f: { path: string }) => f.path)).toContain('dist/grimace-face.js');
@@ -56,7 +76,18 @@ describe('npm pack --json', () => {
 /** A copy of the checkout (node_modules linked, its build caches copied), fresh as the checkout is. */
 function copyCheckout(): string {
   const dir = mkdtempSync(join(tmpdir(), 'grimace-start-'));
-  for (const name of ['src', 'demo', 'scripts', 'facedata', 'dtd', 'dist', 'types', 'package.json', 'tsconfig.json', 'custom-elements.json']) {
+  for (const name of [
+    'src',
+    'demo',
+    'scripts',
+    'facedata',
+    'dtd',
+    'dist',
+    'types',
+    'package.json',
+    'tsconfig.json',
+    'custom-elements.json',
+  ]) {
     if (existsSync(join(ROOT, name))) cpSync(join(ROOT, name), join(dir, name), { recursive: true });
   }
   mkdirSync(join(dir, 'node_modules'));
@@ -78,12 +109,23 @@ interface Started {
 /** Starts `node scripts/serve.mjs [args]` in `dir` on a free port; resolves when it serves the demo. */
 async function serve(dir: string, args: string[] = []): Promise<Started> {
   const t0 = performance.now();
-  const child = spawn(process.execPath, [join(dir, 'scripts/serve.mjs'), ...args], { cwd: dir, env: { ...process.env, PORT: '0' }, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(process.execPath, [join(dir, 'scripts/serve.mjs'), ...args], {
+    cwd: dir,
+    env: { ...process.env, PORT: '0' },
+    stdio: ['ignore', 'pipe', 'pipe'],
+  });
   let out = '';
-  child.stdout!.on('data', (d) => { out += d; });
-  child.stderr!.on('data', (d) => { out += d; });
+  child.stdout!.on('data', (d) => {
+    out += d;
+  });
+  child.stderr!.on('data', (d) => {
+    out += d;
+  });
   const url = await new Promise<string>((resolve, reject) => {
-    const check = (): void => { const m = /ready in \d+ ms: (http:\/\/\S+)/.exec(out); if (m) resolve(m[1]!); };
+    const check = (): void => {
+      const m = /ready in \d+ ms: (http:\/\/\S+)/.exec(out);
+      if (m) resolve(m[1]!);
+    };
     child.stdout!.on('data', check);
     child.on('exit', (code) => reject(new Error(`serve.mjs ended (${code}) before serving:\n${out}`)));
   });
@@ -93,13 +135,18 @@ async function serve(dir: string, args: string[] = []): Promise<Started> {
 
 function stop(s: Started | undefined): Promise<void> {
   if (!s || s.child.exitCode !== null) return Promise.resolve();
-  return new Promise((resolve) => { s.child.once('exit', () => resolve()); s.child.kill('SIGTERM'); });
+  return new Promise((resolve) => {
+    s.child.once('exit', () => resolve());
+    s.child.kill('SIGTERM');
+  });
 }
 
 describe('npm start and npm run dev', () => {
   let dir = '';
   let running: Started | undefined;
-  beforeAll(() => { dir = copyCheckout(); });
+  beforeAll(() => {
+    dir = copyCheckout();
+  });
   afterAll(async () => {
     await stop(running);
     rmSync(dir, { recursive: true, force: true });
@@ -132,9 +179,14 @@ describe('npm start and npm run dev', () => {
     };
     await next(/: connected/);
     const t0 = performance.now();
-    writeFileSync(join(dir, 'demo/demo.ts'), readFileSync(join(dir, 'demo/demo.ts'), 'utf8') + '\n(globalThis as { devEdit?: number }).devEdit = 42;\n');
+    writeFileSync(
+      join(dir, 'demo/demo.ts'),
+      readFileSync(join(dir, 'demo/demo.ts'), 'utf8') + '\n(globalThis as { devEdit?: number }).devEdit = 42;\n',
+    );
     await next(/event: reload/);
-    console.log(`npm run dev: the page was told to reload ${Math.round(performance.now() - t0)} ms after the change (${/demo rebuilt in \d+ ms/.exec(running.output())?.[0] ?? 'no rebuild reported'})`);
+    console.log(
+      `npm run dev: the page was told to reload ${Math.round(performance.now() - t0)} ms after the change (${/demo rebuilt in \d+ ms/.exec(running.output())?.[0] ?? 'no rebuild reported'})`,
+    );
     expect(await (await fetch(`${running.url}build/demo.js`)).text()).toContain('devEdit = 42');
     expect(running.output()).toMatch(/demo rebuilt in \d+ ms, pages reloading/);
     await reader.cancel();
@@ -143,9 +195,19 @@ describe('npm start and npm run dev', () => {
 
 describe('without Chromium', () => {
   it('the run stops before any test with one message that says how to install it', () => {
-    let out = '', code = 0;
+    let out = '',
+      code = 0;
     try {
-      execFileSync(process.execPath, [join(ROOT, 'node_modules/vitest/vitest.mjs'), 'run', '--project', 'full', 'tests/browser/live-sides.test.ts'], { cwd: ROOT, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, CHROMIUM_PATH: '/nonexistent/chromium', GRIMACE_CHROMIUM_ENDPOINT: '' } });
+      execFileSync(
+        process.execPath,
+        [join(ROOT, 'node_modules/vitest/vitest.mjs'), 'run', '--project', 'full', 'tests/browser/live-sides.test.ts'],
+        {
+          cwd: ROOT,
+          encoding: 'utf8',
+          stdio: ['ignore', 'pipe', 'pipe'],
+          env: { ...process.env, CHROMIUM_PATH: '/nonexistent/chromium', GRIMACE_CHROMIUM_ENDPOINT: '' },
+        },
+      );
     } catch (e) {
       const err = e as { status: number; stdout: string; stderr: string };
       code = err.status;

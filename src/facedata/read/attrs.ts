@@ -16,7 +16,10 @@ export interface Reporter {
 }
 
 export class Attrs {
-  constructor(private readonly el: XmlElement, private readonly reporter: Reporter) {}
+  constructor(
+    private readonly el: XmlElement,
+    private readonly reporter: Reporter,
+  ) {}
 
   has(name: string): boolean {
     return this.el.attrs.has(name);
@@ -32,7 +35,10 @@ export class Attrs {
     const value = parseNumber(trimXmlSpace(text));
     if (value === undefined) this.reporter.report(this.el, `attribute ${name}=${show(text)} is not a number`);
     else if (Math.abs(value) > LIMITS.magnitude) {
-      this.reporter.report(this.el, `attribute ${name}=${show(text)} is out of range: numbers must lie within ±${LIMITS.magnitude}`);
+      this.reporter.report(
+        this.el,
+        `attribute ${name}=${show(text)} is out of range: numbers must lie within ±${LIMITS.magnitude}`,
+      );
       return fallback;
     }
     return value ?? fallback;
@@ -50,7 +56,8 @@ export class Attrs {
     const text = this.str(name);
     if (text === undefined) return fallback;
     const value = parseColor(trimXmlSpace(text));
-    if (value === undefined) this.reporter.report(this.el, `attribute ${name}=${show(text)} is not a colour (${COLOR_FORMS})`);
+    if (value === undefined)
+      this.reporter.report(this.el, `attribute ${name}=${show(text)} is not a colour (${COLOR_FORMS})`);
     return value ?? fallback;
   }
 }

@@ -37,7 +37,8 @@ export function readViseme(r: ReadContext, el: XmlElement): VisemeDef {
   const children = r.check(el);
   const a = r.attrs(el);
   const id = a.str('id') ?? '';
-  if (a.has('id') && visemeIndex(id) < 0) r.report(el, `has id ${show(id)}, which is not a viseme (${VISEMES.join(', ')})`);
+  if (a.has('id') && visemeIndex(id) < 0)
+    r.report(el, `has id ${show(id)}, which is not a viseme (${VISEMES.join(', ')})`);
   else if (r.defineId(el, a.str('id'))) nameChannel(r, el, id, 'id');
   const label = a.str('label');
   return { id, ...(label !== undefined && { label }), influences: readInfluences(r, children), loc: el.loc };
@@ -55,7 +56,10 @@ export function readExpression(r: ReadContext, el: XmlElement): PendingExpressio
     set = parseEmotions(a.str('set') ?? '');
   } catch (e) {
     if (!(e instanceof EmotionsSyntaxError)) throw e;
-    r.report(el, `has set=${show(a.str('set') ?? '')}: ${e.message.replace(/^emotions: /, '') /* anchored literal: constant time */}`);
+    r.report(
+      el,
+      `has set=${show(a.str('set') ?? '')}: ${e.message.replace(/^emotions: /, '') /* anchored literal: constant time */}`,
+    );
   }
   return { def: { id, ...(label !== undefined && { label }), set: [], loc: el.loc }, el, set };
 }
@@ -64,8 +68,13 @@ export function readExpression(r: ReadContext, el: XmlElement): PendingExpressio
 function nameChannel(r: ReadContext, el: XmlElement, name: string, attr: string): void {
   if (name === '') return;
   const earlier = r.channelNames.get(name);
-  if (earlier) r.report(el, `has ${attr} ${show(name)}, which the <${earlier.name}> at ${where(earlier.loc)} already has${earlier.name === el.name ? '' : ' as its name'}`);
-  else if (isSideKey(name)) r.report(el, `has ${attr} ${show(name)}; a name may not end in .left or .right, which name the sides`);
+  if (earlier)
+    r.report(
+      el,
+      `has ${attr} ${show(name)}, which the <${earlier.name}> at ${where(earlier.loc)} already has${earlier.name === el.name ? '' : ' as its name'}`,
+    );
+  else if (isSideKey(name))
+    r.report(el, `has ${attr} ${show(name)}; a name may not end in .left or .right, which name the sides`);
   else r.channelNames.set(name, el);
 }
 
@@ -79,7 +88,10 @@ export function resolveExpression(r: ReadContext, { def, el, set }: PendingExpre
     const channel = base && isChannel(r, base) ? base : key;
     const side = channel === base ? suffix : undefined;
     if (!isChannel(r, channel)) {
-      const what = r.channelNames.get(channel)?.name === 'expression' ? 'another expression (an expression is made of emotions, actions and visemes)' : 'no emotion, action or viseme of this face';
+      const what =
+        r.channelNames.get(channel)?.name === 'expression'
+          ? 'another expression (an expression is made of emotions, actions and visemes)'
+          : 'no emotion, action or viseme of this face';
       if (!r.incomplete) r.report(el, `has set entry ${show(key)}, which names ${what}`);
       continue;
     }
@@ -93,7 +105,10 @@ function isChannel(r: ReadContext, name: string): boolean {
   return el !== undefined && el.name !== 'expression';
 }
 
-/** A later influence on the same muscle and side replaces the earlier one (2009 files rely on this); Map.set keeps its position. */
+/**
+ * A later influence on the same muscle and side replaces the earlier one (2009 files rely on this); Map.set keeps its
+ * position.
+ */
 function readInfluences(r: ReadContext, children: readonly XmlElement[]): InfluenceDef[] {
   const influences = new Map<string, InfluenceDef>();
   for (const add of children) {
@@ -110,7 +125,8 @@ function readInfluence(r: ReadContext, el: XmlElement): InfluenceDef | undefined
   const priority = a.num('priority', 1);
   if (priority <= 0) r.report(el, `has priority ${priority}; a priority must be greater than 0`);
   const side = a.str('side');
-  if (side !== undefined && side !== 'left' && side !== 'right') r.report(el, `has side=${show(side)}; a side is "left" or "right" (the face's own)`);
+  if (side !== undefined && side !== 'left' && side !== 'right')
+    r.report(el, `has side=${show(side)}; a side is "left" or "right" (the face's own)`);
   const mapping = mappingEl && readMapping(r, mappingEl);
   return mapping && { ...ref, priority, mapping, ...((side === 'left' || side === 'right') && { side }), loc: el.loc };
 }

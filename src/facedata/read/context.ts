@@ -5,13 +5,23 @@
 import { clip, ProblemList } from '../errors.js';
 import { own, SPEC, type ElementSpec } from '../schema.js';
 import type {
-  ActionDef, EmotionDef, ExpressionDef, FeatureDef, MorphDef, MorphMoveDef, MuscleGroupDef, OverlayDef, PointDef, SourceLocation, StyleDef,
-  UnderlayGroupDef, VisemeDef,
+  ActionDef,
+  EmotionDef,
+  ExpressionDef,
+  FeatureDef,
+  MorphDef,
+  MorphMoveDef,
+  MuscleGroupDef,
+  OverlayDef,
+  PointDef,
+  SourceLocation,
+  StyleDef,
+  UnderlayGroupDef,
+  VisemeDef,
 } from '../types.js';
 import type { XmlElement } from '../xml.js';
 import { Attrs, show } from './attrs.js';
 import { ID, RESERVED } from '../names.js';
-
 
 export function where(loc: SourceLocation): string {
   return `${loc.file}:${loc.line}:${loc.column}`;
@@ -97,9 +107,12 @@ export class ReadContext {
     for (const child of el.children) {
       const range = own(allowed, child.name);
       if (!range) {
-        this.report(child, own(SPEC, child.name) || child.name === 'values'
-          ? `is not allowed inside <${el.name}>`
-          : 'is not a Facedata element');
+        this.report(
+          child,
+          own(SPEC, child.name) || child.name === 'values'
+            ? `is not allowed inside <${el.name}>`
+            : 'is not a Facedata element',
+        );
         continue;
       }
       const count = (counts.get(child.name) ?? 0) + 1;

@@ -3,7 +3,16 @@
 
 import { own, VALUES_SPEC } from '../schema.js';
 import type {
-  AlphaMappingDef, BrushDef, Color, DrawCommand, FeatureDef, FillDef, FillMuscleDef, NodeMuscleDef, SegmentDef, SplineType,
+  AlphaMappingDef,
+  BrushDef,
+  Color,
+  DrawCommand,
+  FeatureDef,
+  FillDef,
+  FillMuscleDef,
+  NodeMuscleDef,
+  SegmentDef,
+  SplineType,
 } from '../types.js';
 import { DRAW_COMMANDS, POINT_COUNT } from '../types.js';
 import { parseNumber, trimXmlSpace } from '../values.js';
@@ -67,7 +76,8 @@ function readSegment(r: ReadContext, el: XmlElement): SegmentDef {
 function readBrush(r: ReadContext, el: XmlElement, segmentColor: Color, segmentWidth: number): BrushDef | undefined {
   const [values] = r.check(el);
   const type = r.attrs(el).str('type');
-  if (type !== undefined && type !== 'brush') r.report(el, `has type ${show(type)}; the only strokestyle type is brush`);
+  if (type !== undefined && type !== 'brush')
+    r.report(el, `has type ${show(type)}; the only strokestyle type is brush`);
   if (!values || type !== 'brush') return undefined;
   r.check(values, VALUES_SPEC.brush);
   const v = r.attrs(values);
@@ -83,7 +93,8 @@ function readBrush(r: ReadContext, el: XmlElement, segmentColor: Color, segmentW
 
 function readAlphaMapping(r: ReadContext, el: XmlElement): AlphaMappingDef | undefined {
   const [mappingEl] = r.check(el);
-  const a = r.attrs(el), ref = muscleRef(r, el, a, 'sourcemuscle');
+  const a = r.attrs(el),
+    ref = muscleRef(r, el, a, 'sourcemuscle');
   const mapping = mappingEl && readMapping(r, mappingEl);
   return mapping && { ...ref, mapping, ...(a.bool('keepsmall') && { keepSmall: true }) };
 }
@@ -101,7 +112,10 @@ function readSegmentMuscle(r: ReadContext, el: XmlElement, type: SplineType): No
   } else if (node < 0 || node >= count) {
     r.report(el, `has nodenum ${node}, but a ${type} has ${count} nodes (0–${count - 1})`);
   } else if (type === 'joiner' && (node === 2 || node === 3)) {
-    r.report(el, `has nodenum ${node}: nodes 2 and 3 of a joiner are R1 and R2, derived from its other nodes, so no muscle can move them`);
+    r.report(
+      el,
+      `has nodenum ${node}: nodes 2 and 3 of a joiner are R1 and R2, derived from its other nodes, so no muscle can move them`,
+    );
   }
   return { ...ref, node: node ?? 0, weight: a.num('weight') };
 }

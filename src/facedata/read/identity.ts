@@ -27,9 +27,11 @@ export function readMorph(r: ReadContext, el: XmlElement): MorphDef {
   const a = r.attrs(el);
   const id = a.str('id') ?? '';
   r.defineId(el, a.str('id'));
-  const min = a.num('min', -1), max = a.num('max', 1);
+  const min = a.num('min', -1),
+    max = a.num('max', 1);
   if (min >= max) r.report(el, `has min ${min} and max ${max}; min must be less than max`);
-  else if (min > 0 || max < 0) r.report(el, `has the range ${min} to ${max}, which leaves out 0 (the face as drawn); the range must hold 0`);
+  else if (min > 0 || max < 0)
+    r.report(el, `has the range ${min} to ${max}, which leaves out 0 (the face as drawn); the range must hold 0`);
   const moves: MorphMoveDef[] = [];
   for (const child of children) {
     const move = child.name === 'tension' ? readTension(r, child) : readMove(r, child);
@@ -53,21 +55,27 @@ function readMove(r: ReadContext, el: XmlElement): MorphMoveDef | undefined {
   const a = r.attrs(el);
   const named = TARGETS.filter((t) => a.has(t));
   if (named.length !== 1) {
-    r.report(el, named.length === 0
-      ? 'needs a target: segment (with node), muscle, fill or overlay'
-      : `names ${named.join(' and ')}; a move names one target (segment, muscle, fill or overlay)`);
+    r.report(
+      el,
+      named.length === 0
+        ? 'needs a target: segment (with node), muscle, fill or overlay'
+        : `names ${named.join(' and ')}; a move names one target (segment, muscle, fill or overlay)`,
+    );
     return undefined;
   }
   const target = named[0]!;
   const takes: readonly string[] = MOVE_ATTRS[target];
   for (const name of el.attrs.keys()) {
-    if (!takes.includes(name) && !TARGETS.includes(name as Target)) r.report(el, `has ${name}, which a move of a ${target} does not take (it takes ${takes.slice(1).join(', ')})`);
+    if (!takes.includes(name) && !TARGETS.includes(name as Target))
+      r.report(el, `has ${name}, which a move of a ${target} does not take (it takes ${takes.slice(1).join(', ')})`);
   }
   const name = a.str(target)!;
-  const dx = a.num('dx'), dy = a.num('dy');
+  const dx = a.num('dx'),
+    dy = a.num('dy');
   let move: MorphMoveDef;
   if (target === 'segment') {
-    if (!a.has('node')) r.report(el, 'names a segment but no node: give its node number (node="0"), as nodenum in <addmuscle>');
+    if (!a.has('node'))
+      r.report(el, 'names a segment but no node: give its node number (node="0"), as nodenum in <addmuscle>');
     move = { kind: 'node', segment: name, node: wholeNumber(r, el, a, 'node') ?? 0, dx, dy };
   } else if (target === 'muscle') {
     const point = wholeNumber(r, el, a, 'point');
@@ -97,14 +105,22 @@ export function readStyle(r: ReadContext, el: XmlElement): StyleDef {
   const children = r.check(el);
   const a = r.attrs(el);
   const kind = a.str('kind') ?? '';
-  if (a.has('kind') && !STYLE_KIND.test(kind)) r.report(el, `has kind ${show(kind)}, which is not a kind name (lower-case letters, digits and _, starting with a letter)`);
+  if (a.has('kind') && !STYLE_KIND.test(kind))
+    r.report(
+      el,
+      `has kind ${show(kind)}, which is not a kind name (lower-case letters, digits and _, starting with a letter)`,
+    );
   const id = a.str('id') ?? '';
   if (id === 'none') r.report(el, 'has id "none", which means no style of its kind; give the style another id');
   else r.defineId(el, a.str('id'));
   const isDefault = a.bool('default');
   if (isDefault && a.has('kind')) {
     const earlier = r.defaultStyles.get(kind);
-    if (earlier) r.report(el, `is a second default for the kind ${show(kind)}: the <style> at ${where(earlier.loc)} is its default already; a kind has at most one`);
+    if (earlier)
+      r.report(
+        el,
+        `is a second default for the kind ${show(kind)}: the <style> at ${where(earlier.loc)} is its default already; a kind has at most one`,
+      );
     else r.defaultStyles.set(kind, el);
   }
   const label = a.str('label');
@@ -128,21 +144,38 @@ export function checkMoves(r: ReadContext): void {
   const overlays = new Map([...r.overlays, ...r.styles.flatMap((s) => s.overlays)].map((o) => [o.id, o] as const));
   const missing = (el: XmlElement, kind: string, name: string): void => {
     const other = r.otherKind(name, kind);
-    r.report(el, `names ${kind} ${show(name)}, which ${other ? `is a <${other.name}>, not a <${kind}>` : 'is not defined'}`);
+    r.report(
+      el,
+      `names ${kind} ${show(name)}, which ${other ? `is a <${other.name}>, not a <${kind}>` : 'is not defined'}`,
+    );
   };
   for (const { el, move } of r.pendingMoves) {
     if (move.kind === 'node') {
       const s = segments.get(move.segment);
-      if (!s) { missing(el, 'segment', move.segment); continue; }
+      if (!s) {
+        missing(el, 'segment', move.segment);
+        continue;
+      }
       const type = s.spline.type;
       const count = type === 'joiner' ? 6 : POINT_COUNT[type];
-      if (move.node >= count) r.report(el, `has node ${move.node}, but segment ${show(move.segment)} is a ${type} with ${count} nodes (0–${count - 1})`);
-      else if (type === 'joiner' && (move.node === 2 || move.node === 3)) r.report(el, `has node ${move.node}: nodes 2 and 3 of a joiner are R1 and R2, derived from its other nodes, so they cannot be moved`);
+      if (move.node >= count)
+        r.report(
+          el,
+          `has node ${move.node}, but segment ${show(move.segment)} is a ${type} with ${count} nodes (0–${count - 1})`,
+        );
+      else if (type === 'joiner' && (move.node === 2 || move.node === 3))
+        r.report(
+          el,
+          `has node ${move.node}: nodes 2 and 3 of a joiner are R1 and R2, derived from its other nodes, so they cannot be moved`,
+        );
     } else if (move.kind === 'muscle' || move.kind === 'tension') {
       const m = muscles.get(move.muscle);
       if (!m) missing(el, 'muscle', move.muscle);
       else if (move.kind === 'muscle' && move.point !== undefined && move.point >= m.spline.points.length) {
-        r.report(el, `has point ${move.point}, but muscle ${show(move.muscle)} has ${m.spline.points.length} points (0–${m.spline.points.length - 1})`);
+        r.report(
+          el,
+          `has point ${move.point}, but muscle ${show(move.muscle)} has ${m.spline.points.length} points (0–${m.spline.points.length - 1})`,
+        );
       }
     } else if (move.kind === 'fill') {
       if (!r.ids.get('fill')?.has(move.fill)) missing(el, 'fill', move.fill);
@@ -150,7 +183,10 @@ export function checkMoves(r: ReadContext): void {
       const o = overlays.get(move.overlay);
       if (!o) missing(el, 'overlay', move.overlay);
       else if ((move.dwidth !== 0 && o.width === undefined) || (move.dheight !== 0 && o.height === undefined)) {
-        r.report(el, `changes the size of overlay ${show(move.overlay)}, which gives no width and height (it is drawn at its image's own size); give the overlay width and height`);
+        r.report(
+          el,
+          `changes the size of overlay ${show(move.overlay)}, which gives no width and height (it is drawn at its image's own size); give the overlay width and height`,
+        );
       }
     }
   }

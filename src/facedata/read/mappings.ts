@@ -26,14 +26,17 @@ export function readMapping(r: ReadContext, el: XmlElement): MappingDef | undefi
     if (variance <= 0) r.report(values, `has variance ${variance}; a variance must be greater than 0`);
     return { type: spec, mean: v.num('mean'), variance, value: v.num('value') };
   }
-  const terms = children.filter((c) => c.name === 'param').map((p) => {
-    r.check(p);
-    const pa = r.attrs(p);
-    const exponent = pa.num('exponent');
-    // (x − x0)^k is a polynomial only for whole k ≥ 0: a fraction is NaN below x0, a negative
-    // power infinite at x0.
-    if (!Number.isInteger(exponent) || exponent < 0) r.report(p, `has exponent ${exponent}; an exponent must be a whole number 0, 1, 2, …`);
-    return { exponent, value: pa.num('value') };
-  });
+  const terms = children
+    .filter((c) => c.name === 'param')
+    .map((p) => {
+      r.check(p);
+      const pa = r.attrs(p);
+      const exponent = pa.num('exponent');
+      // (x − x0)^k is a polynomial only for whole k ≥ 0: a fraction is NaN below x0, a negative
+      // power infinite at x0.
+      if (!Number.isInteger(exponent) || exponent < 0)
+        r.report(p, `has exponent ${exponent}; an exponent must be a whole number 0, 1, 2, …`);
+      return { exponent, value: pa.num('value') };
+    });
   return { type: 'polynomial', x0: v.num('x0'), terms };
 }

@@ -54,7 +54,8 @@ export function readUnderlays(r: ReadContext, el: XmlElement): UnderlayGroupDef[
         const ia = r.attrs(img);
         const imageId = ia.str('id') ?? '';
         const twin = imageIds.get(imageId);
-        if (twin) r.report(img, `has id ${show(imageId)}, which the <image> at ${where(twin.loc)} in this group already uses`);
+        if (twin)
+          r.report(img, `has id ${show(imageId)}, which the <image> at ${where(twin.loc)} in this group already uses`);
         else imageIds.set(imageId, img);
         return {
           id: imageId,

@@ -32,8 +32,10 @@ function readPoint(r: ReadContext, el: XmlElement, key: string): PointDef {
   const id = a.str('id');
   const ref = a.str('ref');
   if (ref !== undefined) {
-    if (a.has('x') || a.has('y')) r.report(el, 'has both ref and x/y; a point either is new (x, y) or names an earlier one (ref)');
-    if (id !== undefined) r.report(el, 'has both id and ref; a ref point is the point it names and has no id of its own');
+    if (a.has('x') || a.has('y'))
+      r.report(el, 'has both ref and x/y; a point either is new (x, y) or names an earlier one (ref)');
+    if (id !== undefined)
+      r.report(el, 'has both id and ref; a ref point is the point it names and has no id of its own');
     const target = r.points.get(ref);
     if (!target) r.pendingPoints.push({ el, ref });
     return { x: target?.x ?? 0, y: target?.y ?? 0, node: ref };

@@ -25,7 +25,8 @@ export function attributes(c: Cursor, name: string, start: number): Map<string, 
     if (at >= text.length) c.endsInside(`the <${clip(name)}> tag`, start);
     const ch = text.charCodeAt(at);
     if (ch === 0x3e /* > */ || (ch === 0x2f /* / */ && text.charCodeAt(at + 1) === 0x3e)) {
-      if (count > LIMITS.attributes) c.fail(start, `has ${count} attributes; the limit is ${LIMITS.attributes} per element`, '');
+      if (count > LIMITS.attributes)
+        c.fail(start, `has ${count} attributes; the limit is ${LIMITS.attributes} per element`, '');
       return attrs;
     }
     if (ch === 0x2f) {
@@ -34,11 +35,15 @@ export function attributes(c: Cursor, name: string, start: number): Map<string, 
     }
     const attr = c.nameAt(at);
     if (attr === undefined) {
-      c.fail(at, ch === 0x3c
-        ? `the <${clip(name)}> tag opened at ${c.at(start)} is not closed: a "<" comes before its ">"`
-        : `${charAt(text, at)} is not allowed here in the <${clip(name)}> tag`);
+      c.fail(
+        at,
+        ch === 0x3c
+          ? `the <${clip(name)}> tag opened at ${c.at(start)} is not closed: a "<" comes before its ">"`
+          : `${charAt(text, at)} is not allowed here in the <${clip(name)}> tag`,
+      );
     }
-    if (!spaced) c.fail(at, `attribute ${clip(attr)} of <${clip(name)}> must be separated from what comes before it by a space`);
+    if (!spaced)
+      c.fail(at, `attribute ${clip(attr)} of <${clip(name)}> must be separated from what comes before it by a space`);
     c.pos = at + attr.length;
     c.skipSpace();
     if (text.charCodeAt(c.pos) !== 0x3d /* = */) {
@@ -66,7 +71,11 @@ export function attributes(c: Cursor, name: string, start: number): Map<string, 
     seen.add(attr);
     const length = close - open - 1;
     if (length > LIMITS.attributeLength) {
-      c.report(start, name, `attribute ${clip(attr)} is ${length} characters long; the limit is ${LIMITS.attributeLength}`);
+      c.report(
+        start,
+        name,
+        `attribute ${clip(attr)} is ${length} characters long; the limit is ${LIMITS.attributeLength}`,
+      );
       continue;
     }
     // Trimmed, as this reader always has (ids, urls, numbers): of XML white space only, so

@@ -26,10 +26,20 @@ export function nameEnd(text: string, i: number): number {
 // XML 1.0 (fifth edition) NameStartChar and NameChar, in the Basic Multilingual Plane.
 function isNameStart(c: number): boolean {
   if (c < 0x80) return (c >= 0x61 && c <= 0x7a) || (c >= 0x41 && c <= 0x5a) || c === 0x5f || c === 0x3a;
-  return (c >= 0xc0 && c <= 0xd6) || (c >= 0xd8 && c <= 0xf6) || (c >= 0xf8 && c <= 0x2ff) ||
-    (c >= 0x370 && c <= 0x37d) || (c >= 0x37f && c <= 0x1fff) || c === 0x200c || c === 0x200d ||
-    (c >= 0x2070 && c <= 0x218f) || (c >= 0x2c00 && c <= 0x2fef) || (c >= 0x3001 && c <= 0xd7ff) ||
-    (c >= 0xf900 && c <= 0xfdcf) || (c >= 0xfdf0 && c <= 0xfffd);
+  return (
+    (c >= 0xc0 && c <= 0xd6) ||
+    (c >= 0xd8 && c <= 0xf6) ||
+    (c >= 0xf8 && c <= 0x2ff) ||
+    (c >= 0x370 && c <= 0x37d) ||
+    (c >= 0x37f && c <= 0x1fff) ||
+    c === 0x200c ||
+    c === 0x200d ||
+    (c >= 0x2070 && c <= 0x218f) ||
+    (c >= 0x2c00 && c <= 0x2fef) ||
+    (c >= 0x3001 && c <= 0xd7ff) ||
+    (c >= 0xf900 && c <= 0xfdcf) ||
+    (c >= 0xfdf0 && c <= 0xfffd)
+  );
 }
 
 function isNameChar(c: number): boolean {
@@ -39,8 +49,15 @@ function isNameChar(c: number): boolean {
 
 /** PubidChar: space, CR, LF, ASCII letters and digits, and -'()+,./:=?;!*#@$_% */
 export function isPubidChar(c: number): boolean {
-  return c === 0x20 || c === 0xd || c === 0xa || (c >= 0x61 && c <= 0x7a) || (c >= 0x41 && c <= 0x5a) ||
-    (c >= 0x30 && c <= 0x39) || "-'()+,./:=?;!*#@$_%".includes(String.fromCharCode(c));
+  return (
+    c === 0x20 ||
+    c === 0xd ||
+    c === 0xa ||
+    (c >= 0x61 && c <= 0x7a) ||
+    (c >= 0x41 && c <= 0x5a) ||
+    (c >= 0x30 && c <= 0x39) ||
+    "-'()+,./:=?;!*#@$_%".includes(String.fromCharCode(c))
+  );
 }
 
 export function isVersion(value: string): boolean {
@@ -83,7 +100,9 @@ export function firstNonXmlChar(text: string): number {
 export function charAt(text: string, i: number): string {
   const code = text.codePointAt(i) ?? 0;
   const ch = String.fromCodePoint(code);
-  return code > 0x20 && code < 0x7f ? quote(ch) : `${quote(ch)} (U+${code.toString(16).toUpperCase().padStart(4, '0')})`;
+  return code > 0x20 && code < 0x7f
+    ? quote(ch)
+    : `${quote(ch)} (U+${code.toString(16).toUpperCase().padStart(4, '0')})`;
 }
 
 /** Text without the XML white space at its end (for showing it). */

@@ -16,7 +16,11 @@ export class Cursor {
   pos = 0;
   readonly locate: (offset: number) => SourceLocation;
 
-  constructor(readonly text: string, file: string, private readonly problems: ProblemList) {
+  constructor(
+    readonly text: string,
+    file: string,
+    private readonly problems: ProblemList,
+  ) {
     this.locate = locator(text, file);
   }
 

@@ -29,9 +29,12 @@ export function processingInstruction(c: Cursor): void {
     c.fail(start, '"<?" must be followed by the name of a processing instruction');
   }
   if (target.toLowerCase() === 'xml') {
-    c.fail(start, target === 'xml'
-      ? 'an XML declaration (<?xml …?>) is allowed only at the very start of the file'
-      : `<?${target} is not allowed: the name xml is reserved (an XML declaration is <?xml …?>, at the very start of the file)`);
+    c.fail(
+      start,
+      target === 'xml'
+        ? 'an XML declaration (<?xml …?>) is allowed only at the very start of the file'
+        : `<?${target} is not allowed: the name xml is reserved (an XML declaration is <?xml …?>, at the very start of the file)`,
+    );
   }
   const after = start + 2 + target.length;
   if (!text.startsWith('?>', after) && !isXmlSpace(text.charCodeAt(after))) {
@@ -62,13 +65,17 @@ export function xmlDeclaration(c: Cursor): void {
     const name = c.nameAt(at);
     const index = name === undefined ? -1 : expected.indexOf(name);
     if (name === undefined || !spaced || index < next || (next === 0 && index !== 0)) {
-      c.fail(at, 'the XML declaration is <?xml version="1.0" encoding="…" standalone="yes|no"?>, encoding and standalone optional, in this order');
+      c.fail(
+        at,
+        'the XML declaration is <?xml version="1.0" encoding="…" standalone="yes|no"?>, encoding and standalone optional, in this order',
+      );
     }
     next = index + 1;
     c.pos = at + name.length;
     c.skipSpace();
     if (c.pos >= text.length) c.endsInside('the XML declaration', start);
-    if (text.charCodeAt(c.pos) !== 0x3d) c.fail(c.pos, `${name} in the XML declaration needs "=" and a value in quotes`);
+    if (text.charCodeAt(c.pos) !== 0x3d)
+      c.fail(c.pos, `${name} in the XML declaration needs "=" and a value in quotes`);
     c.pos++;
     c.skipSpace();
     const q = text[c.pos];
@@ -76,7 +83,12 @@ export function xmlDeclaration(c: Cursor): void {
     if (close === -1 && (q === '"' || q === "'" || c.pos >= text.length)) c.endsInside('the XML declaration', start);
     if (close === -1) c.fail(c.pos, `${name} in the XML declaration needs a value in quotes`);
     const value = text.slice(c.pos + 1, close);
-    const ok = name === 'version' ? isVersion(value) : name === 'encoding' ? isEncodingName(value) : value === 'yes' || value === 'no';
+    const ok =
+      name === 'version'
+        ? isVersion(value)
+        : name === 'encoding'
+          ? isEncodingName(value)
+          : value === 'yes' || value === 'no';
     if (!ok) c.fail(c.pos, `${quote(value)} is not a valid ${name} in the XML declaration`);
     c.pos = close + 1;
   }
@@ -93,7 +105,7 @@ export function doctype(c: Cursor): void {
   };
   check(c.skipSpace(), c.pos, 'a space must follow <!DOCTYPE');
   const name = c.nameAt(c.pos);
-  check(name !== undefined, c.pos, '<!DOCTYPE must be followed by the root element\'s name');
+  check(name !== undefined, c.pos, "<!DOCTYPE must be followed by the root element's name");
   c.pos += name!.length;
   const spaced = c.skipSpace();
   const keyword = ['SYSTEM', 'PUBLIC'].find((k) => text.startsWith(k, c.pos));
@@ -147,7 +159,11 @@ function internalSubset(c: Cursor, doctype: number): void {
     if (text.startsWith('<!--', at)) comment(c);
     else if (text.startsWith('<?', at)) processingInstruction(c);
     else if (text.startsWith('<!ENTITY', at)) {
-      c.fail(at, '<!ENTITY> declarations are not allowed: grimace-face expands no entities beyond &amp; &lt; &gt; &quot; &apos;', '');
+      c.fail(
+        at,
+        '<!ENTITY> declarations are not allowed: grimace-face expands no entities beyond &amp; &lt; &gt; &quot; &apos;',
+        '',
+      );
     } else if (text[at] === '%') {
       c.fail(at, 'parameter entity references (%name;) are not allowed: grimace-face expands no entities');
     } else {
@@ -155,7 +171,10 @@ function internalSubset(c: Cursor, doctype: number): void {
       c.pos = at + (keyword?.length ?? 0);
       if (!keyword || !c.skipSpace()) {
         if (c.pos >= text.length) c.endsInside('the DOCTYPE', doctype);
-        c.fail(at, `${quote(text.slice(at, at + 10))} is not allowed in a DOCTYPE: it holds <!ELEMENT>, <!ATTLIST> and <!NOTATION> declarations, comments and processing instructions`);
+        c.fail(
+          at,
+          `${quote(text.slice(at, at + 10))} is not allowed in a DOCTYPE: it holds <!ELEMENT>, <!ATTLIST> and <!NOTATION> declarations, comments and processing instructions`,
+        );
       }
       if (c.nameAt(c.pos) === undefined) c.fail(c.pos, `${keyword} must be followed by a name`);
       // To the ">", over quoted literals (an ATTLIST default may hold ">").
@@ -185,5 +204,8 @@ export function unknownDeclaration(c: Cursor): never {
   }
   let end = at + 2;
   while (end < c.text.length && end < at + 12 && !isXmlSpace(c.text.charCodeAt(end)) && c.text[end] !== '>') end++;
-  return c.fail(at, `${quote(c.text.slice(at, end))} is not XML: "<!" starts only a comment (<!--), a CDATA section (<![CDATA[) or the DOCTYPE (<!DOCTYPE)`);
+  return c.fail(
+    at,
+    `${quote(c.text.slice(at, end))} is not XML: "<!" starts only a comment (<!--), a CDATA section (<![CDATA[) or the DOCTYPE (<!DOCTYPE)`,
+  );
 }

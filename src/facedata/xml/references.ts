@@ -27,22 +27,26 @@ export function decodeReferences(raw: string): string | { error: string } {
     let end: number;
     let decoded: string | undefined;
     if (raw.charCodeAt(i + 1) === 0x23 /* # */) {
-      const hex = raw.charCodeAt(i + 2) === 0x78 /* x */;
+      const hex = raw.charCodeAt(i + 2) === 0x78; /* x */
       const digits = i + (hex ? 3 : 2);
       end = digits;
       while (end < raw.length && (hex ? isHexDigit(raw.charCodeAt(end)) : isDigit(raw.charCodeAt(end)))) end++;
-      if (end === digits || raw.charCodeAt(end) !== 0x3b /* ; */) return { error: 'has an "&" that starts no reference (write &amp;)' };
+      if (end === digits || raw.charCodeAt(end) !== 0x3b /* ; */)
+        return { error: 'has an "&" that starts no reference (write &amp;)' };
       const name = raw.slice(i + 1, end);
       const code = parseInt(raw.slice(digits, end), hex ? 16 : 10); // Infinity for thousands of digits
       if (!isXmlCodePoint(code)) return { error: `&${clip(name)}; is not a character XML allows` };
       decoded = String.fromCodePoint(code);
     } else {
       end = nameEnd(raw, i + 1);
-      if (end === i + 1 || raw.charCodeAt(end) !== 0x3b) return { error: 'has an "&" that starts no reference (write &amp;)' };
+      if (end === i + 1 || raw.charCodeAt(end) !== 0x3b)
+        return { error: 'has an "&" that starts no reference (write &amp;)' };
       const name = raw.slice(i + 1, end);
       decoded = Object.hasOwn(PREDEFINED, name) ? PREDEFINED[name] : undefined;
       if (decoded === undefined) {
-        return { error: `uses the entity &${clip(name)};, which grimace-face does not expand (only &amp; &lt; &gt; &quot; &apos; and character references)` };
+        return {
+          error: `uses the entity &${clip(name)};, which grimace-face does not expand (only &amp; &lt; &gt; &quot; &apos; and character references)`,
+        };
       }
     }
     out += raw.slice(last, i) + decoded;
@@ -53,6 +57,12 @@ export function decodeReferences(raw: string): string | { error: string } {
 }
 
 function isXmlCodePoint(c: number): boolean {
-  return c === 0x9 || c === 0xa || c === 0xd || (c >= 0x20 && c <= 0xd7ff) ||
-    (c >= 0xe000 && c <= 0xfffd) || (c >= 0x10000 && c <= 0x10ffff);
+  return (
+    c === 0x9 ||
+    c === 0xa ||
+    c === 0xd ||
+    (c >= 0x20 && c <= 0xd7ff) ||
+    (c >= 0xe000 && c <= 0xfffd) ||
+    (c >= 0x10000 && c <= 0x10ffff)
+  );
 }

@@ -65,7 +65,14 @@ export function exportRows(record: StudyRecord, rows: readonly AnswerRow[], base
   const q = record.study.question;
   return rows.map((r) => {
     const t = storedTrial(r.trial);
-    const links = stimulusLinks(bases, t.emotions, t.mood, t.exaggeration, 'builtin' in t.face ? t.face.builtin : '', identityOf(t.face));
+    const links = stimulusLinks(
+      bases,
+      t.emotions,
+      t.mood,
+      t.exaggeration,
+      'builtin' in t.face ? t.face.builtin : '',
+      identityOf(t.face),
+    );
     return {
       study: record.study.id,
       study_version: record.version,
@@ -134,16 +141,90 @@ export function toCsv(study: Study, rows: readonly ExportRow[]): string {
   const q = study.question;
   const prefix = q.type === 'rating' ? 'rating_' : 'chose_';
   const demo = study.demographics.map((d) => d.id);
-  const head = ['study', 'study_version', 'study_hash', 'participant', 'participant_number', 'answer_id', 'position', 'kind', 'stimulus_id', 'repetition', 'block', 'practice', 'condition',
-    'emotions', 'mood', 'exaggeration', 'face', 'identity', 'size', 'fade', 'fade_played', 'face_css', 'face_device', 'viewport', 'dpr', 'in_view', 'exposure_frames',
-    ...q.labels.map((l) => prefix + l), 'answered', 'intensity', 'free_text', 'rt_ms',
-    'check_passed', 'received_at', ...demo.map((d) => `demographic_${d}`), 'user_agent', 'demo_link', 'editor_link'];
-  const lines = rows.map((r) => [r.study, r.study_version, r.study_hash, r.participant, r.participant_number, r.answer_id, r.position, r.kind, r.stimulus_id, r.repetition, r.block, r.practice, r.condition,
-    formatEmotions(r.shown), r.mood ? r.mood.join(' ') : '', r.exaggeration, r.face, r.identity, r.size, r.fade, r.fade_played ?? '',
-    r.face_css?.join('x') ?? '', r.face_device?.join('x') ?? '', r.viewport?.join('x') ?? '', r.dpr ?? '', r.in_view ?? '', r.exposure_frames ?? '',
-    ...q.labels.map((l) => labelColumn(r.response, l)),
-    formatEmotions(r.answered), r.intensity ?? '', r.free_text, r.rt_ms, r.check_passed ?? '', r.received_at, ...demo.map((d) => r.demographics[d] ?? ''),
-    r.user_agent, r.demo_link, r.editor_link].map(csvCell).join(','));
+  const head = [
+    'study',
+    'study_version',
+    'study_hash',
+    'participant',
+    'participant_number',
+    'answer_id',
+    'position',
+    'kind',
+    'stimulus_id',
+    'repetition',
+    'block',
+    'practice',
+    'condition',
+    'emotions',
+    'mood',
+    'exaggeration',
+    'face',
+    'identity',
+    'size',
+    'fade',
+    'fade_played',
+    'face_css',
+    'face_device',
+    'viewport',
+    'dpr',
+    'in_view',
+    'exposure_frames',
+    ...q.labels.map((l) => prefix + l),
+    'answered',
+    'intensity',
+    'free_text',
+    'rt_ms',
+    'check_passed',
+    'received_at',
+    ...demo.map((d) => `demographic_${d}`),
+    'user_agent',
+    'demo_link',
+    'editor_link',
+  ];
+  const lines = rows.map((r) =>
+    [
+      r.study,
+      r.study_version,
+      r.study_hash,
+      r.participant,
+      r.participant_number,
+      r.answer_id,
+      r.position,
+      r.kind,
+      r.stimulus_id,
+      r.repetition,
+      r.block,
+      r.practice,
+      r.condition,
+      formatEmotions(r.shown),
+      r.mood ? r.mood.join(' ') : '',
+      r.exaggeration,
+      r.face,
+      r.identity,
+      r.size,
+      r.fade,
+      r.fade_played ?? '',
+      r.face_css?.join('x') ?? '',
+      r.face_device?.join('x') ?? '',
+      r.viewport?.join('x') ?? '',
+      r.dpr ?? '',
+      r.in_view ?? '',
+      r.exposure_frames ?? '',
+      ...q.labels.map((l) => labelColumn(r.response, l)),
+      formatEmotions(r.answered),
+      r.intensity ?? '',
+      r.free_text,
+      r.rt_ms,
+      r.check_passed ?? '',
+      r.received_at,
+      ...demo.map((d) => r.demographics[d] ?? ''),
+      r.user_agent,
+      r.demo_link,
+      r.editor_link,
+    ]
+      .map(csvCell)
+      .join(','),
+  );
   return [head.join(','), ...lines].join('\r\n') + '\r\n';
 }
 
@@ -155,11 +236,44 @@ export { parseCsv, readExport, type ReadBack } from '../../lib/read-export.mjs';
 export function participantsCsv(study: Study, rows: readonly (ParticipantRow & { version?: number })[]): string {
   const demo = study.demographics.map((d) => d.id);
   const params = study.panel.params;
-  const head = ['study_version', 'participant', 'participant_number', 'participant_code', 'consented_at', 'completed_at', 'outcome', 'condition', 'answered', 'trials',
-    ...params.map((p) => `panel_${p}`), 'viewport', 'dpr', 'user_agent', ...demo.map((d) => `demographic_${d}`)];
+  const head = [
+    'study_version',
+    'participant',
+    'participant_number',
+    'participant_code',
+    'consented_at',
+    'completed_at',
+    'outcome',
+    'condition',
+    'answered',
+    'trials',
+    ...params.map((p) => `panel_${p}`),
+    'viewport',
+    'dpr',
+    'user_agent',
+    ...demo.map((d) => `demographic_${d}`),
+  ];
   const iso = (d: Date | null): string => (d ? new Date(d).toISOString() : '');
-  const lines = rows.map((r) => [r.version ?? '', r.participant_id, r.participant_number, r.code, iso(r.started_at), iso(r.completed_at), r.outcome ?? '', r.condition ?? '', r.answered, r.trial_count,
-    ...params.map((p) => r.panel[p] ?? ''), r.display?.viewport.join('x') ?? '', r.display?.dpr ?? '', r.client.userAgent ?? '', ...demo.map((d) => r.demographics[d] ?? '')]
-    .map(csvCell).join(','));
+  const lines = rows.map((r) =>
+    [
+      r.version ?? '',
+      r.participant_id,
+      r.participant_number,
+      r.code,
+      iso(r.started_at),
+      iso(r.completed_at),
+      r.outcome ?? '',
+      r.condition ?? '',
+      r.answered,
+      r.trial_count,
+      ...params.map((p) => r.panel[p] ?? ''),
+      r.display?.viewport.join('x') ?? '',
+      r.display?.dpr ?? '',
+      r.client.userAgent ?? '',
+      ...demo.map((d) => r.demographics[d] ?? ''),
+    ]
+      .map(csvCell)
+      .join(','),
+  );
   return [head.join(','), ...lines].join('\r\n') + '\r\n';
 }

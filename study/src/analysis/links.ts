@@ -18,19 +18,35 @@ export function linkBases(demo = 'http://127.0.0.1:8080/'): LinkBases {
 const fixed = (x: number): string => String(Number(x.toFixed(2)));
 
 /** The share-link hash for what a stimulus shows ('' for a neutral face); `identity`: the person's short code, shown as that person (`identity=~1…`). */
-export function demoHash(emotions: EmotionSet, mood?: readonly [number, number], exaggeration = 1, face = 'default', identity = ''): string {
+export function demoHash(
+  emotions: EmotionSet,
+  mood?: readonly [number, number],
+  exaggeration = 1,
+  face = 'default',
+  identity = '',
+): string {
   // A built-in face other than the default opens as itself (`face=rosa`); a face of Facedata files cannot be named in a link.
   const parts = /^[a-z][a-z0-9-]*$/.test(face) && face !== 'default' ? [`face=${face}`] : [];
   if (identity) parts.push(`identity=${encodeURIComponent(identity)}`);
-  parts.push(...Object.entries(emotions)
-    .filter(([, v]) => v > 0)
-    .map(([k, v]) => `${encodeURIComponent(k)}=${Math.round(v * 100)}`));
-  if (mood && !Object.keys(emotions).some((k) => emotions[k]! > 0)) parts.push(`mood=${fixed(mood[0])},${fixed(mood[1])}`);
+  parts.push(
+    ...Object.entries(emotions)
+      .filter(([, v]) => v > 0)
+      .map(([k, v]) => `${encodeURIComponent(k)}=${Math.round(v * 100)}`),
+  );
+  if (mood && !Object.keys(emotions).some((k) => emotions[k]! > 0))
+    parts.push(`mood=${fixed(mood[0])},${fixed(mood[1])}`);
   if (Math.round(exaggeration * 100) !== 100) parts.push(`exaggeration=${Math.round(exaggeration * 100)}`);
   return parts.length ? `#${parts.join('&')}` : '';
 }
 
-export function stimulusLinks(bases: LinkBases, emotions: EmotionSet, mood?: readonly [number, number], exaggeration = 1, face = 'default', identity = ''): { demo: string; editor: string } {
+export function stimulusLinks(
+  bases: LinkBases,
+  emotions: EmotionSet,
+  mood?: readonly [number, number],
+  exaggeration = 1,
+  face = 'default',
+  identity = '',
+): { demo: string; editor: string } {
   const hash = demoHash(emotions, mood, exaggeration, face, identity);
   return { demo: bases.demo + hash, editor: bases.editor + hash };
 }

@@ -47,7 +47,11 @@ export interface Summary {
   readonly checks: { readonly answers: number; readonly passed: number; readonly participantsFailing: number };
   readonly stimuli: StimulusSummary[];
   /** Shown emotion (primaries, by label order) → label → answers that picked it; `n` per row. */
-  readonly confusion: { readonly rows: string[]; readonly n: Record<string, number>; readonly picked: Record<string, Record<string, number>> };
+  readonly confusion: {
+    readonly rows: string[];
+    readonly n: Record<string, number>;
+    readonly picked: Record<string, Record<string, number>>;
+  };
   /** Emotion → intensity (as a string, e.g. "0.75") → share recognised and how many answers. */
   readonly recognition: Record<string, Record<string, { readonly rate: number; readonly n: number }>>;
   /** The same per face, when the study shows more than one face (pooled rates mix faces). */
@@ -83,7 +87,13 @@ export function spread(values: readonly number[]): Spread {
 }
 
 /** Links for a stimulus (links.ts's stimulusLinks with the server's bases). */
-export type LinksFor = (emotions: EmotionSet, mood: readonly [number, number] | undefined, exaggeration: number, face?: string, identity?: string) => { demo: string; editor: string };
+export type LinksFor = (
+  emotions: EmotionSet,
+  mood: readonly [number, number] | undefined,
+  exaggeration: number,
+  face?: string,
+  identity?: string,
+) => { demo: string; editor: string };
 
 export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: LinksFor): Summary {
   const labels = study.question.labels;
@@ -95,7 +105,8 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
 
   const byStimulus = new Map<string, ExportRow[]>();
   for (const s of study.stimuli) if (!s.practice) byStimulus.set(s.id, []);
-  for (const r of answers) (byStimulus.get(r.stimulus_id) ?? byStimulus.set(r.stimulus_id, []).get(r.stimulus_id)!).push(r);
+  for (const r of answers)
+    (byStimulus.get(r.stimulus_id) ?? byStimulus.set(r.stimulus_id, []).get(r.stimulus_id)!).push(r);
 
   const stimuli: StimulusSummary[] = [];
   for (const [id, list] of byStimulus) {
@@ -110,9 +121,12 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
       for (const l of labels) mean[l]! += (r.answered[l] ?? 0) / list.length;
     }
     const intensities = list.map((r) => r.intensity).filter((x): x is number => x !== null);
-    const face = def ? faceName(def.face) : list[0]?.face ?? 'default';
-    const identity = def ? identityOf(def.face) : list[0]?.identity ?? '';
-    const links = def && linksFor ? linksFor(def.emotions, def.mood, def.exaggeration, face, identity) : { demo: list[0]?.demo_link ?? '', editor: list[0]?.editor_link ?? '' };
+    const face = def ? faceName(def.face) : (list[0]?.face ?? 'default');
+    const identity = def ? identityOf(def.face) : (list[0]?.identity ?? '');
+    const links =
+      def && linksFor
+        ? linksFor(def.emotions, def.mood, def.exaggeration, face, identity)
+        : { demo: list[0]?.demo_link ?? '', editor: list[0]?.editor_link ?? '' };
     stimuli.push({
       id,
       shown,
@@ -132,7 +146,11 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
   }
 
   const rowsShown = labels.filter((l) => stimuli.some((s) => s.primary === l));
-  const confusion = { rows: rowsShown, n: {} as Record<string, number>, picked: {} as Record<string, Record<string, number>> };
+  const confusion = {
+    rows: rowsShown,
+    n: {} as Record<string, number>,
+    picked: {} as Record<string, Record<string, number>>,
+  };
   const recognitionOf = (list: readonly StimulusSummary[]): Summary['recognition'] => {
     const out: Summary['recognition'] = {};
     for (const e of rowsShown) {
@@ -150,7 +168,10 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
   };
   const recognition = recognitionOf(stimuli);
   const faces = [...new Set(stimuli.map((s) => s.face))];
-  const recognitionByFace = faces.length > 1 ? Object.fromEntries(faces.map((f) => [f, recognitionOf(stimuli.filter((s) => s.face === f))])) : {};
+  const recognitionByFace =
+    faces.length > 1
+      ? Object.fromEntries(faces.map((f) => [f, recognitionOf(stimuli.filter((s) => s.face === f))]))
+      : {};
   const rt: Record<string, Spread> = {};
   for (const e of rowsShown) {
     const mine = stimuli.filter((s) => s.primary === e);
@@ -165,7 +186,11 @@ export function summarise(study: Study, rows: readonly ExportRow[], linksFor?: L
   return {
     labels,
     answers: answers.length,
-    checks: { answers: checks.length, passed: checks.filter((r) => r.check_passed).length, participantsFailing: failing.size },
+    checks: {
+      answers: checks.length,
+      passed: checks.filter((r) => r.check_passed).length,
+      participantsFailing: failing.size,
+    },
     stimuli,
     confusion,
     recognition,

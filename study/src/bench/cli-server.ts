@@ -24,12 +24,21 @@ export interface CliServer {
   readonly output: () => string;
 }
 
-export async function startCli(studyFile: string, dataArgs: readonly string[], env: Record<string, string>, port?: number): Promise<CliServer> {
+export async function startCli(
+  studyFile: string,
+  dataArgs: readonly string[],
+  env: Record<string, string>,
+  port?: number,
+): Promise<CliServer> {
   const p = port ?? (await freePort());
-  const proc = spawn(process.execPath, [join(STUDY_DIR, 'bin/study.mjs'), '--study', studyFile, '--port', String(p), ...dataArgs], {
-    env: { ...process.env, ...env, INIT_CWD: STUDY_DIR },
-    stdio: ['ignore', 'pipe', 'pipe'],
-  });
+  const proc = spawn(
+    process.execPath,
+    [join(STUDY_DIR, 'bin/study.mjs'), '--study', studyFile, '--port', String(p), ...dataArgs],
+    {
+      env: { ...process.env, ...env, INIT_CWD: STUDY_DIR },
+      stdio: ['ignore', 'pipe', 'pipe'],
+    },
+  );
   let out = '';
   proc.stdout!.on('data', (d: Buffer) => (out += d.toString()));
   proc.stderr!.on('data', (d: Buffer) => (out += d.toString()));
@@ -53,7 +62,9 @@ export async function startCli(studyFile: string, dataArgs: readonly string[], e
 
 /** The ids of the answers the server has stored (from its JSON export). */
 export async function storedAnswerIds(server: CliServer): Promise<string[]> {
-  const res = await fetch(`${server.url}/api/researcher/export.json`, { headers: { Authorization: `Bearer ${server.token}` } });
+  const res = await fetch(`${server.url}/api/researcher/export.json`, {
+    headers: { Authorization: `Bearer ${server.token}` },
+  });
   if (!res.ok) throw new Error(`export: HTTP ${res.status}`);
   return ((await res.json()) as { answers: { answer_id: string }[] }).answers.map((a) => a.answer_id);
 }

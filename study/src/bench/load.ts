@@ -15,7 +15,14 @@ export interface LoadResult {
 }
 
 /** `storedIds` lists the answer ids the server has stored (cli-server.ts's storedAnswerIds). */
-export async function runLoad(base: string, participants: number, answers: number, storedIds: () => Promise<string[]>, seed = 1, thinkMs: readonly [number, number] = [0, 0]): Promise<LoadResult> {
+export async function runLoad(
+  base: string,
+  participants: number,
+  answers: number,
+  storedIds: () => Promise<string[]>,
+  seed = 1,
+  thinkMs: readonly [number, number] = [0, 0],
+): Promise<LoadResult> {
   const t0 = performance.now();
   const results = await simulateCrowd(base, participants, answers, seed, thinkMs);
   const seconds = (performance.now() - t0) / 1000;

@@ -4,7 +4,10 @@
 
 export class ApiError extends Error {
   override readonly name = 'ApiError';
-  constructor(readonly status: number, message: string) {
+  constructor(
+    readonly status: number,
+    message: string,
+  ) {
     super(message);
   }
 }
@@ -19,7 +22,12 @@ export interface RetryOptions {
 
 const sleep = (ms: number): Promise<void> => new Promise((r) => setTimeout(r, ms));
 
-export async function request<T>(method: string, url: string, body?: unknown, options: RetryOptions = {}): Promise<{ status: number; data: T }> {
+export async function request<T>(
+  method: string,
+  url: string,
+  body?: unknown,
+  options: RetryOptions = {},
+): Promise<{ status: number; data: T }> {
   for (let attempt = 0; ; attempt++) {
     let reason: string;
     let status = 0;
@@ -34,7 +42,8 @@ export async function request<T>(method: string, url: string, body?: unknown, op
       const text = await res.text();
       const data = text && (res.headers.get('content-type') ?? '').includes('json') ? JSON.parse(text) : text;
       if (res.ok) return { status: res.status, data: data as T };
-      const message = (data && typeof data === 'object' && 'error' in data ? String(data.error) : '') || `HTTP ${res.status}`;
+      const message =
+        (data && typeof data === 'object' && 'error' in data ? String(data.error) : '') || `HTTP ${res.status}`;
       if (res.status < 500 && res.status !== 408 && res.status !== 429) throw new ApiError(res.status, message);
       reason = `the server answered ${res.status}`;
       status = res.status;

@@ -92,7 +92,9 @@ async function main(): Promise<void> {
   }
   if (saved.participantId) {
     try {
-      const { data } = await request<ParticipantState>('GET', `/api/participants/${saved.participantId}`, undefined, { onWait: waiting });
+      const { data } = await request<ParticipantState>('GET', `/api/participants/${saved.participantId}`, undefined, {
+        onWait: waiting,
+      });
       return run(study, key, saved, data);
     } catch (e) {
       // 404: the server does not know us (its data was reset); 400: what was stored is not an id. Start again.
@@ -101,20 +103,33 @@ async function main(): Promise<void> {
       store(key, saved);
     }
   }
-  consentPage(study, async (demographics) => {
-    const { data } = await request<ParticipantState>('POST', '/api/participants', { consent: true, demographics, panel }, { onWait: waiting });
-    saved = { participantId: data.id, panel };
-    store(key, saved);
-    run(study, key, saved, data);
-  }, async () => {
-    // Declined: nothing is stored, here or on the server.
-    const { data } = await request<Ending>('POST', '/api/declines', { panel }, { onWait: waiting });
-    forget(key);
-    declinedPage(study, data);
-  });
+  consentPage(
+    study,
+    async (demographics) => {
+      const { data } = await request<ParticipantState>(
+        'POST',
+        '/api/participants',
+        { consent: true, demographics, panel },
+        { onWait: waiting },
+      );
+      saved = { participantId: data.id, panel };
+      store(key, saved);
+      run(study, key, saved, data);
+    },
+    async () => {
+      // Declined: nothing is stored, here or on the server.
+      const { data } = await request<Ending>('POST', '/api/declines', { panel }, { onWait: waiting });
+      forget(key);
+      declinedPage(study, data);
+    },
+  );
 }
 
-function consentPage(study: PublicStudy, start: (demographics: Record<string, string | number>) => Promise<void>, decline: () => Promise<void>): void {
+function consentPage(
+  study: PublicStudy,
+  start: (demographics: Record<string, string | number>) => Promise<void>,
+  decline: () => Promise<void>,
+): void {
   const fields = study.demographics.map((d) => demographicField(d));
   const button = h('button', { type: 'submit', class: 'primary' }, study.consent.agree);
   const no = h('button', { type: 'button', class: 'decline' }, study.consent.decline);
@@ -127,12 +142,17 @@ function consentPage(study: PublicStudy, start: (demographics: Record<string, st
       say(e instanceof Error ? e.message : String(e), 'error');
     });
   });
-  const form = h('form', { class: 'consent' },
+  const form = h(
+    'form',
+    { class: 'consent' },
     h('h1', {}, study.title),
     ...paragraphs(study.description),
     h('section', { class: 'consent-text', 'aria-label': 'Consent' }, ...paragraphs(study.consent.text)),
-    fields.length ? h('fieldset', { class: 'demographics' }, h('legend', {}, t('aboutYou')), ...fields.map((f) => f.row)) : null,
-    h('div', { class: 'actions' }, button, no));
+    fields.length
+      ? h('fieldset', { class: 'demographics' }, h('legend', {}, t('aboutYou')), ...fields.map((f) => f.row))
+      : null,
+    h('div', { class: 'actions' }, button, no),
+  );
   form.addEventListener('submit', (ev) => {
     ev.preventDefault();
     if (!form.reportValidity()) return;
@@ -155,11 +175,31 @@ function demographicField(d: Demographic): { id: string; row: HTMLElement; value
   const id = `demo-${d.id}`;
   let input: HTMLInputElement | HTMLSelectElement;
   if (d.type === 'choice') {
-    input = h('select', { id, name: d.id, required: d.required }, h('option', { value: '' }, '—'), ...d.options!.map((o) => h('option', { value: o }, o)));
+    input = h(
+      'select',
+      { id, name: d.id, required: d.required },
+      h('option', { value: '' }, '—'),
+      ...d.options!.map((o) => h('option', { value: o }, o)),
+    );
   } else {
-    input = h('input', { id, name: d.id, type: d.type === 'number' ? 'number' : 'text', inputmode: d.type === 'number' ? 'numeric' : undefined, min: d.min, max: d.max, maxlength: d.type === 'text' ? 200 : undefined, required: d.required, autocomplete: 'off' });
+    input = h('input', {
+      id,
+      name: d.id,
+      type: d.type === 'number' ? 'number' : 'text',
+      inputmode: d.type === 'number' ? 'numeric' : undefined,
+      min: d.min,
+      max: d.max,
+      maxlength: d.type === 'text' ? 200 : undefined,
+      required: d.required,
+      autocomplete: 'off',
+    });
   }
-  const row = h('div', { class: 'field' }, h('label', { for: id }, d.label, d.required ? '' : h('span', { class: 'optional' }, t('optional'))), input);
+  const row = h(
+    'div',
+    { class: 'field' },
+    h('label', { for: id }, d.label, d.required ? '' : h('span', { class: 'optional' }, t('optional'))),
+    input,
+  );
   return {
     id: d.id,
     row,
@@ -191,7 +231,9 @@ function run(study: PublicStudy, key: string, saved: Saved, state: ParticipantSt
       store(key, saved);
       say(t('saving'));
       try {
-        const { data } = await request<Ending & { completed: boolean }>('POST', '/api/answers', answer, { onWait: waiting });
+        const { data } = await request<Ending & { completed: boolean }>('POST', '/api/answers', answer, {
+          onWait: waiting,
+        });
         if (data.completed) ending = data;
         answered++;
       } catch (e) {
@@ -202,7 +244,9 @@ function run(study: PublicStudy, key: string, saved: Saved, state: ParticipantSt
           throw e;
         }
         // Answered already (another tab, or an earlier send): continue where the server is.
-        const { data } = await request<ParticipantState>('GET', `/api/participants/${state.id}`, undefined, { onWait: waiting });
+        const { data } = await request<ParticipantState>('GET', `/api/participants/${state.id}`, undefined, {
+          onWait: waiting,
+        });
         answered = data.answered;
         ending = data;
       }
@@ -216,23 +260,44 @@ function run(study: PublicStudy, key: string, saved: Saved, state: ParticipantSt
 
 function progressBar(done: number, total: number): HTMLElement {
   const pct = Math.round((done / total) * 100);
-  return h('div', { class: 'progress', role: 'progressbar', 'aria-valuemin': 0, 'aria-valuemax': total, 'aria-valuenow': done, 'aria-valuetext': t('progressValue', { done, total }), 'aria-label': t('progressLabel') },
+  return h(
+    'div',
+    {
+      class: 'progress',
+      role: 'progressbar',
+      'aria-valuemin': 0,
+      'aria-valuemax': total,
+      'aria-valuenow': done,
+      'aria-valuetext': t('progressValue', { done, total }),
+      'aria-label': t('progressLabel'),
+    },
     h('div', { class: 'progress-bar', style: `width: ${pct}%` }),
-    h('span', { class: 'progress-text' }, t('progressText', { done, total })));
+    h('span', { class: 'progress-text' }, t('progressText', { done, total })),
+  );
 }
 
 type Answer = Record<string, unknown> & { position: number; answerId: string };
 
-function trialPage(study: PublicStudy, trial: PageTrial, done: number, total: number, pending: Answer | undefined, submit: (a: Answer) => Promise<void>): void {
+function trialPage(
+  study: PublicStudy,
+  trial: PageTrial,
+  done: number,
+  total: number,
+  pending: Answer | undefined,
+  submit: (a: Answer) => Promise<void>,
+): void {
   const form: AnswerForm = answerForm(study, trial, texts);
   const button = h('button', { type: 'submit', class: 'primary' }, done + 1 === total ? t('finish') : t('next'));
   const box = h('div', { class: 'face-box' });
-  const el = h('form', { class: 'trial', 'data-position': trial.position, novalidate: true },
+  const el = h(
+    'form',
+    { class: 'trial', 'data-position': trial.position, novalidate: true },
     progressBar(done, total),
     trial.practice ? h('p', { class: 'practice-note' }, t('practice')) : null,
     box,
     form.element,
-    h('div', { class: 'actions' }, button));
+    h('div', { class: 'actions' }, button),
+  );
   // The answer waits for the face: nothing can be sent before the stimulus was shown.
   let shown: Awaited<ReturnType<typeof showStimulus>> | undefined;
   let sending = false;
@@ -256,7 +321,15 @@ function trialPage(study: PublicStudy, trial: PageTrial, done: number, total: nu
       form.focusFirstMissing();
       return;
     }
-    send({ answerId: uuid(), participantId: '', position: trial.position, token: trial.token, ...result, rtMs: Math.round(performance.now() - shown.shownAt), display: shown.display() });
+    send({
+      answerId: uuid(),
+      participantId: '',
+      position: trial.position,
+      token: trial.token,
+      ...result,
+      rtMs: Math.round(performance.now() - shown.shownAt),
+      display: shown.display(),
+    });
   });
   show(el);
   if (pending) {
@@ -265,12 +338,15 @@ function trialPage(study: PublicStudy, trial: PageTrial, done: number, total: nu
     send(pending);
   }
   form.disable();
-  showStimulus(box, trial, t('faceLabel', { n: done + 1, total }), t('fixation')).then((s) => {
-    shown = s;
-    el.dataset.ready = '';
-    if (!sending) form.enable();
-    if (!pending) form.focusFirst();
-  }, (e: unknown) => say(t('faceFailed', { reason: e instanceof Error ? e.message : String(e) }), 'error'));
+  showStimulus(box, trial, t('faceLabel', { n: done + 1, total }), t('fixation')).then(
+    (s) => {
+      shown = s;
+      el.dataset.ready = '';
+      if (!sending) form.enable();
+      if (!pending) form.focusFirst();
+    },
+    (e: unknown) => say(t('faceFailed', { reason: e instanceof Error ? e.message : String(e) }), 'error'),
+  );
 }
 
 /** A random UUID (v4). crypto.randomUUID exists only on HTTPS and localhost; getRandomValues everywhere. */
@@ -286,8 +362,21 @@ function uuid(): string {
 /** The panel's way back: its completion code, and a button to its redirect. */
 function panelParts(study: PublicStudy, ending: Ending): (HTMLElement | null)[] {
   return [
-    ending.completionCode ? h('p', { class: 'code' }, t('completionCode'), h('strong', { 'data-code': 'completion' }, ending.completionCode)) : null,
-    ending.redirect ? h('p', {}, h('a', { class: 'button primary', href: ending.redirect, rel: 'noreferrer' }, study.end.redirectText)) : null,
+    ending.completionCode
+      ? h(
+          'p',
+          { class: 'code' },
+          t('completionCode'),
+          h('strong', { 'data-code': 'completion' }, ending.completionCode),
+        )
+      : null,
+    ending.redirect
+      ? h(
+          'p',
+          {},
+          h('a', { class: 'button primary', href: ending.redirect, rel: 'noreferrer' }, study.end.redirectText),
+        )
+      : null,
   ];
 }
 
@@ -299,24 +388,50 @@ function endPage(study: PublicStudy, key: string, total: number, ending: Ending)
     forget(key);
     location.reload();
   });
-  show(h('section', { class: 'end' },
-    progressBar(total, total),
-    heading,
-    ...paragraphs(study.end.text),
-    ...panelParts(study, ending),
-    ending.participantCode ? h('p', { class: 'participant-code' }, t('participantCode'), h('strong', { 'data-code': 'participant' }, ending.participantCode),
-      t('participantCodeNote')) : null,
-    h('p', {}, again)));
+  show(
+    h(
+      'section',
+      { class: 'end' },
+      progressBar(total, total),
+      heading,
+      ...paragraphs(study.end.text),
+      ...panelParts(study, ending),
+      ending.participantCode
+        ? h(
+            'p',
+            { class: 'participant-code' },
+            t('participantCode'),
+            h('strong', { 'data-code': 'participant' }, ending.participantCode),
+            t('participantCodeNote'),
+          )
+        : null,
+      h('p', {}, again),
+    ),
+  );
   say(t('allSaved', { total }));
   heading.focus();
 }
 
 function declinedPage(study: PublicStudy, ending: Ending): void {
   const heading = h('h1', { tabindex: -1 }, t('declinedTitle'));
-  show(h('section', { class: 'end declined' }, heading, ...paragraphs(study.consent.declined), ...panelParts(study, ending)));
+  show(
+    h(
+      'section',
+      { class: 'end declined' },
+      heading,
+      ...paragraphs(study.consent.declined),
+      ...panelParts(study, ending),
+    ),
+  );
   heading.focus();
 }
 
 main().catch((e: unknown) => {
-  app.replaceChildren(h('p', { class: 'status', 'data-kind': 'error', role: 'alert' }, t('cannotStart', { reason: e instanceof Error ? e.message : String(e) })));
+  app.replaceChildren(
+    h(
+      'p',
+      { class: 'status', 'data-kind': 'error', role: 'alert' },
+      t('cannotStart', { reason: e instanceof Error ? e.message : String(e) }),
+    ),
+  );
 });

@@ -23,15 +23,38 @@ interface Settings {
 
 let forms = 0;
 
-function scaleGroup(name: string, legend: string, scale: Scale, cls: string, labelId?: string): { el: HTMLDivElement; value: () => number | undefined } {
+function scaleGroup(
+  name: string,
+  legend: string,
+  scale: Scale,
+  cls: string,
+  labelId?: string,
+): { el: HTMLDivElement; value: () => number | undefined } {
   const options = [];
   for (let v = scale.min; v <= scale.max; v++) {
-    const text = v === scale.min && scale.minText ? `${v}: ${scale.minText}` : v === scale.max && scale.maxText ? `${v}: ${scale.maxText}` : String(v);
-    options.push(h('label', { class: 'scale-option', title: text }, h('input', { type: 'radio', name, value: v, 'aria-label': text }), h('span', {}, v)));
+    const text =
+      v === scale.min && scale.minText
+        ? `${v}: ${scale.minText}`
+        : v === scale.max && scale.maxText
+          ? `${v}: ${scale.maxText}`
+          : String(v);
+    options.push(
+      h(
+        'label',
+        { class: 'scale-option', title: text },
+        h('input', { type: 'radio', name, value: v, 'aria-label': text }),
+        h('span', {}, v),
+      ),
+    );
   }
   // A labelled radiogroup rather than a fieldset: a legend cannot be laid out beside its options.
   const id = `${name}-label`;
-  const el = h('div', { class: cls, role: 'radiogroup', 'aria-labelledby': id, ...(labelId && { 'data-label': labelId }) }, h('span', { class: 'group-label', id }, legend), h('div', { class: 'scale' }, ...options));
+  const el = h(
+    'div',
+    { class: cls, role: 'radiogroup', 'aria-labelledby': id, ...(labelId && { 'data-label': labelId }) },
+    h('span', { class: 'group-label', id }, legend),
+    h('div', { class: 'scale' }, ...options),
+  );
   return {
     el,
     value: () => {
@@ -41,7 +64,11 @@ function scaleGroup(name: string, legend: string, scale: Scale, cls: string, lab
   };
 }
 
-export function answerForm(settings: Settings, trial: { readonly prompt?: string }, texts: Readonly<Record<string, string>> = TEXTS): AnswerForm {
+export function answerForm(
+  settings: Settings,
+  trial: { readonly prompt?: string },
+  texts: Readonly<Record<string, string>> = TEXTS,
+): AnswerForm {
   const t = (key: TextKey, values?: Record<string, string | number>): string => fill(texts[key] ?? TEXTS[key], values);
   const q = settings.question;
   const n = ++forms;
@@ -53,10 +80,15 @@ export function answerForm(settings: Settings, trial: { readonly prompt?: string
   if (q.type === 'rating') {
     const { min, max, minText, maxText } = q.scale;
     const groups = q.labels.map((l) => scaleGroup(`r${n}-${l}`, q.labelText[l]!, q.scale, 'rating', l));
-    parts.push(h('fieldset', { class: 'question ratings' },
-      h('legend', {}, prompt),
-      h('p', { class: 'hint' }, `${min} = ${minText ?? 'not at all'} … ${max} = ${maxText ?? 'very much'}`),
-      ...groups.map((g) => g.el)));
+    parts.push(
+      h(
+        'fieldset',
+        { class: 'question ratings' },
+        h('legend', {}, prompt),
+        h('p', { class: 'hint' }, `${min} = ${minText ?? 'not at all'} … ${max} = ${maxText ?? 'very much'}`),
+        ...groups.map((g) => g.el),
+      ),
+    );
     readResponse = () => {
       const ratings: Record<string, number> = {};
       for (const [i, g] of groups.entries()) {
@@ -70,8 +102,23 @@ export function answerForm(settings: Settings, trial: { readonly prompt?: string
   } else {
     const type = q.type === 'single' ? 'radio' : 'checkbox';
     const inputs = q.labels.map((l) => h('input', { type, name: `q${n}`, value: l }));
-    const options = q.labels.map((l, i) => h('label', { class: 'choice' }, inputs[i]!, h('span', {}, q.labelText[l]!), q.type === 'single' && i < 9 ? h('kbd', { 'aria-hidden': 'true' }, i + 1) : null));
-    parts.push(h('fieldset', { class: `question ${q.type}` }, h('legend', {}, prompt), h('div', { class: 'choices' }, ...options)));
+    const options = q.labels.map((l, i) =>
+      h(
+        'label',
+        { class: 'choice' },
+        inputs[i]!,
+        h('span', {}, q.labelText[l]!),
+        q.type === 'single' && i < 9 ? h('kbd', { 'aria-hidden': 'true' }, i + 1) : null,
+      ),
+    );
+    parts.push(
+      h(
+        'fieldset',
+        { class: `question ${q.type}` },
+        h('legend', {}, prompt),
+        h('div', { class: 'choices' }, ...options),
+      ),
+    );
     readResponse = () => {
       const chosen = inputs.filter((i) => i.checked).map((i) => i.value);
       if (!chosen.length) return q.type === 'single' ? t('chooseOne') : t('chooseSome');
@@ -80,7 +127,8 @@ export function answerForm(settings: Settings, trial: { readonly prompt?: string
     missing = () => inputs[0] ?? null;
   }
 
-  const intensity = settings.intensity && scaleGroup(`i${n}`, settings.intensity.prompt, settings.intensity, 'intensity');
+  const intensity =
+    settings.intensity && scaleGroup(`i${n}`, settings.intensity.prompt, settings.intensity, 'intensity');
   if (intensity) parts.push(intensity.el);
   let text: HTMLTextAreaElement | undefined;
   if (settings.freeText) {

@@ -24,13 +24,19 @@ import type { Display } from '../study/display.js';
 
 /** A trial's face as the server sends it. */
 export interface StimulusSpec {
-  readonly face: { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
+  readonly face:
+    { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
   /** Values per channel and side in the face's channel order (faces.ts's trialValues). */
   readonly values: readonly number[];
   readonly exaggeration: number;
   readonly size: number;
   readonly fade: number;
-  readonly timing: { readonly iti: number; readonly fixation: number; readonly exposure?: number; readonly mask: number };
+  readonly timing: {
+    readonly iti: number;
+    readonly fixation: number;
+    readonly exposure?: number;
+    readonly mask: number;
+  };
 }
 
 /** The face element's API as this module uses it. */
@@ -56,10 +62,12 @@ const nextFrame = (): Promise<number> => new Promise((resolve) => requestAnimati
 /** The emotion set the values mean on a face with these channels (sides where they differ). */
 export function setFromValues(channels: readonly string[], values: readonly number[]): Record<string, number> {
   const c = channels.length;
-  if (values.length !== 2 * c) throw new Error(`the trial's face has ${values.length / 2} channels, the loaded one ${c}`);
+  if (values.length !== 2 * c)
+    throw new Error(`the trial's face has ${values.length / 2} channels, the loaded one ${c}`);
   const set: Record<string, number> = {};
   for (let i = 0; i < c; i++) {
-    const l = values[i]!, r = values[c + i]!;
+    const l = values[i]!,
+      r = values[c + i]!;
     if (l === r) {
       if (l > 0) set[channels[i]!] = l;
     } else {
@@ -82,10 +90,21 @@ async function loadFace(box: HTMLElement, spec: StimulusSpec, label: string): Pr
   el.style.setProperty('--face-size', `${spec.size}px`);
   box.style.visibility = 'hidden';
   const needsLoad = !('builtin' in spec.face) || spec.face.builtin !== 'default';
-  const loaded = needsLoad ? new Promise<void>((resolve, reject) => {
-    el.addEventListener('loadcomplete', () => resolve(), { once: true });
-    el.addEventListener('error', (ev) => reject(new Error(`the face did not load: ${((ev as unknown as CustomEvent<Error>).detail)?.message ?? 'unknown error'}`)), { once: true });
-  }) : Promise.resolve();
+  const loaded = needsLoad
+    ? new Promise<void>((resolve, reject) => {
+        el.addEventListener('loadcomplete', () => resolve(), { once: true });
+        el.addEventListener(
+          'error',
+          (ev) =>
+            reject(
+              new Error(
+                `the face did not load: ${(ev as unknown as CustomEvent<Error>).detail?.message ?? 'unknown error'}`,
+              ),
+            ),
+          { once: true },
+        );
+      })
+    : Promise.resolve();
   if ('facedata' in spec.face) el.setAttribute('facedata', spec.face.facedata.join(' '));
   else if ('identity' in spec.face) el.setAttribute('identity', spec.face.identity);
   else if (spec.face.builtin !== 'default') el.setAttribute('face', spec.face.builtin);
@@ -106,7 +125,12 @@ async function waitFrames(ms: number): Promise<number> {
   return t;
 }
 
-export async function showStimulus(box: HTMLElement, spec: StimulusSpec, label: string, fixationText = '+'): Promise<ShownStimulus> {
+export async function showStimulus(
+  box: HTMLElement,
+  spec: StimulusSpec,
+  label: string,
+  fixationText = '+',
+): Promise<ShownStimulus> {
   const { timing } = spec;
   const el = await loadFace(box, spec, label);
   const set = setFromValues(el.face.channels, spec.values);
@@ -182,7 +206,10 @@ export async function showStimulus(box: HTMLElement, spec: StimulusSpec, label: 
   return {
     element: el,
     shownAt,
-    display: () => (exposure === undefined ? base : { ...base, exposureFrames: frames, ...(exposureMs !== undefined && { exposureMs }) }),
+    display: () =>
+      exposure === undefined
+        ? base
+        : { ...base, exposureFrames: frames, ...(exposureMs !== undefined && { exposureMs }) },
     ended,
   };
 }

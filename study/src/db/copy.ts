@@ -14,7 +14,17 @@ const TABLES: readonly [string, string][] = [
   ['deletions', 'id'],
 ];
 
-const JSON_COLUMNS = new Set(['spec', 'software', 'plan', 'demographics', 'trial', 'response', 'display', 'client', 'panel']);
+const JSON_COLUMNS = new Set([
+  'spec',
+  'software',
+  'plan',
+  'demographics',
+  'trial',
+  'response',
+  'display',
+  'client',
+  'panel',
+]);
 
 export async function copyDatabase(from: Database, to: Database): Promise<Record<string, number>> {
   await migrate(to);
@@ -27,14 +37,19 @@ export async function copyDatabase(from: Database, to: Database): Promise<Record
         const cols = Object.keys(row);
         const values = cols.map((c) => (JSON_COLUMNS.has(c) && row[c] !== null ? JSON.stringify(row[c]) : row[c]));
         const placeholders = cols.map((_, i) => `$${i + 1}`).join(', ');
-        const done = await tx.query(`INSERT INTO ${table} (${cols.join(', ')}) VALUES (${placeholders}) ON CONFLICT DO NOTHING RETURNING 1`, values);
+        const done = await tx.query(
+          `INSERT INTO ${table} (${cols.join(', ')}) VALUES (${placeholders}) ON CONFLICT DO NOTHING RETURNING 1`,
+          values,
+        );
         n += done.length;
       }
       copied[table] = n;
     }
     // studies.id is a serial: the next new study must not take a copied id.
     for (const table of ['studies', 'deletions']) {
-      await tx.query(`SELECT setval(pg_get_serial_sequence('${table}', 'id'), GREATEST((SELECT max(id) FROM ${table}), 1))`);
+      await tx.query(
+        `SELECT setval(pg_get_serial_sequence('${table}', 'id'), GREATEST((SELECT max(id) FROM ${table}), 1))`,
+      );
     }
   });
   return copied;

@@ -57,7 +57,7 @@ CREATE INDEX answers_study ON answers (study_id, participant_id, position);
   },
   {
     version: 2,
-    name: 'what was shown: the display of each answer, the participant\'s browser',
+    name: "what was shown: the display of each answer, the participant's browser",
     sql: `
 ALTER TABLE answers ADD COLUMN display jsonb;             -- sizes, viewport, DPR, fade played (display.ts)
 ALTER TABLE participants ADD COLUMN client jsonb NOT NULL DEFAULT '{}';  -- the user agent
@@ -105,9 +105,14 @@ export async function migrate(db: Database): Promise<number> {
   for (const m of MIGRATIONS) {
     await db.transaction(async (tx) => {
       await tx.query('SELECT pg_advisory_xact_lock($1)', [LOCK]);
-      const done = await tx.query<{ version: number }>('SELECT version FROM schema_migrations ORDER BY version DESC LIMIT 1');
+      const done = await tx.query<{ version: number }>(
+        'SELECT version FROM schema_migrations ORDER BY version DESC LIMIT 1',
+      );
       const current = done[0]?.version ?? 0;
-      if (current > latest) throw new Error(`the database is at schema version ${current}, newer than this kit knows (${latest}): use a newer kit`);
+      if (current > latest)
+        throw new Error(
+          `the database is at schema version ${current}, newer than this kit knows (${latest}): use a newer kit`,
+        );
       if (m.version <= current) return;
       await tx.exec(m.sql);
       await tx.query('INSERT INTO schema_migrations (version, name) VALUES ($1, $2)', [m.version, m.name]);

@@ -37,7 +37,9 @@ export async function openPostgres(url: string): Promise<Database> {
         await client.query('COMMIT');
       } catch (e) {
         let broken = false;
-        await client.query('ROLLBACK').catch(() => { broken = true; });
+        await client.query('ROLLBACK').catch(() => {
+          broken = true;
+        });
         // A client whose connection is gone is dropped, not handed to the next request.
         client.release(broken ? (e instanceof Error ? e : true) : undefined);
         throw e;

@@ -9,7 +9,20 @@ import { sqlState, type Database } from '../db/queryable.js';
 import { Refusal } from '../refusal.js';
 import { checkAnswerBody, isUuid } from '../study/answer.js';
 import { checkDemographics } from '../study/demographics.js';
-import { counts, createParticipant, deleteParticipant, getParticipant, listAnswers, listDeletions, listParticipants, listVersions, storedRecord, saveAnswer, type ParticipantState, type StudyRecord } from '../store.js';
+import {
+  counts,
+  createParticipant,
+  deleteParticipant,
+  getParticipant,
+  listAnswers,
+  listDeletions,
+  listParticipants,
+  listVersions,
+  storedRecord,
+  saveAnswer,
+  type ParticipantState,
+  type StudyRecord,
+} from '../store.js';
 import { checkPanel, redirectUrl } from '../study/panel.js';
 import { faceKey, trialValues, type StudyFaces } from '../study/faces.js';
 import { exportRows, participantsCsv, toCsv } from '../analysis/export.js';
@@ -90,7 +103,12 @@ function publicParticipant(record: StudyRecord, faces: StudyFaces, state: Partic
     trials: state.trials.map((t) => ({
       position: t.position,
       token: t.token,
-      face: 'builtin' in t.face ? { builtin: t.face.builtin } : 'identity' in t.face ? { identity: t.face.identity } : { facedata: t.face.facedata.map((u) => `/files/${u}`) },
+      face:
+        'builtin' in t.face
+          ? { builtin: t.face.builtin }
+          : 'identity' in t.face
+            ? { identity: t.face.identity }
+            : { facedata: t.face.facedata.map((u) => `/files/${u}`) },
       values: trialValues(faces.get(faceKey(t.face))!, t),
       exaggeration: t.exaggeration,
       size: t.size,
@@ -128,7 +146,10 @@ function sameSecret(given: string, token: string): boolean {
 
 export async function startStudyServer(options: ServerOptions): Promise<StudyServer> {
   const { db, record, token, faces } = options;
-  const assets: Map<string, Asset> = await buildAssets({ lang: record.study.lang, loading: record.study.texts.loading ?? 'Loading…' });
+  const assets: Map<string, Asset> = await buildAssets({
+    lang: record.study.lang,
+    loading: record.study.texts.loading ?? 'Loading…',
+  });
   const bases: LinkBases = linkBases(options.demoUrl);
   const libDir = join(REPO_DIR, 'dist');
   const faceDir = join(REPO_DIR, 'facedata');
@@ -146,7 +167,11 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
     const versions = await listVersions(db, record.study.id);
     if (asked === 'all') return Promise.all(versions.map(async (v) => (await storedRecord(db, record, v.id))!));
     const v = versions.find((x) => String(x.version) === asked);
-    if (!v) throw new Refusal(404, `there is no version ${asked.slice(0, 20)} of this study (versions 1 to ${versions.length}, or all)`);
+    if (!v)
+      throw new Refusal(
+        404,
+        `there is no version ${asked.slice(0, 20)} of this study (versions 1 to ${versions.length}, or all)`,
+      );
     return [(await storedRecord(db, record, v.id))!];
   };
   const exportedOf = async (records: readonly StudyRecord[]) =>
@@ -162,14 +187,19 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
       only('GET', 'HEAD');
       return send(res, 200, asset.body, asset.type);
     }
-    const served = path.startsWith('/lib/') ? fileUnder(libDir, path.slice(5), ['.js'])
-      : path.startsWith('/facedata/') ? fileUnder(faceDir, path.slice(10), ['.xml', '.svg', '.json'])
-      : path.startsWith('/files/') && options.filesDir ? fileUnder(options.filesDir, path.slice(7), ['.xml', '.svg', '.png'])
-      : undefined;
+    const served = path.startsWith('/lib/')
+      ? fileUnder(libDir, path.slice(5), ['.js'])
+      : path.startsWith('/facedata/')
+        ? fileUnder(faceDir, path.slice(10), ['.xml', '.svg', '.json'])
+        : path.startsWith('/files/') && options.filesDir
+          ? fileUnder(options.filesDir, path.slice(7), ['.xml', '.svg', '.png'])
+          : undefined;
     if (served) {
       only('GET', 'HEAD');
       // The library's own scripts run as scripts; face files and uploads are data.
-      const headers = path.startsWith('/lib/') ? { 'Cache-Control': 'no-cache', 'X-Content-Type-Options': 'nosniff' } : FILE_HEADERS;
+      const headers = path.startsWith('/lib/')
+        ? { 'Cache-Control': 'no-cache', 'X-Content-Type-Options': 'nosniff' }
+        : FILE_HEADERS;
       res.writeHead(200, { 'Content-Type': FILE_TYPES[extname(served)] ?? 'application/octet-stream', ...headers });
       if (method === 'HEAD') return void res.end();
       createReadStream(served).pipe(res);
@@ -182,9 +212,11 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
     if (path === '/api/participants') {
       only('POST');
       const body = await readJson(req);
-      if (typeof body !== 'object' || body === null || Array.isArray(body)) throw new Refusal(400, 'the body must be a JSON object');
+      if (typeof body !== 'object' || body === null || Array.isArray(body))
+        throw new Refusal(400, 'the body must be a JSON object');
       const { consent, demographics, panel, ...rest } = body as Record<string, unknown>;
-      if (Object.keys(rest).length) throw new Refusal(400, `unknown field ${JSON.stringify(Object.keys(rest)[0]!.slice(0, 40))}`);
+      if (Object.keys(rest).length)
+        throw new Refusal(400, `unknown field ${JSON.stringify(Object.keys(rest)[0]!.slice(0, 40))}`);
       if (consent !== true) throw new Refusal(400, 'consent must be true to take part');
       const d = checkDemographics(record.study, demographics);
       if (typeof d === 'string') throw new Refusal(400, d);
@@ -197,12 +229,19 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
       // Consent declined: nothing is stored; the panel's code and redirect for "declined".
       only('POST');
       const body = await readJson(req);
-      const raw = typeof body === 'object' && body !== null && !Array.isArray(body) ? (body as Record<string, unknown>).panel : undefined;
+      const raw =
+        typeof body === 'object' && body !== null && !Array.isArray(body)
+          ? (body as Record<string, unknown>).panel
+          : undefined;
       const ids = checkPanel(record.study, raw);
       if (typeof ids === 'string') throw new Refusal(400, ids);
       const code = record.study.end.codes.declined;
       const redirect = redirectUrl(record.study, 'declined', ids);
-      return sendJson(res, 200, { outcome: 'declined', ...(code && { completionCode: code }), ...(redirect && { redirect }) });
+      return sendJson(res, 200, {
+        outcome: 'declined',
+        ...(code && { completionCode: code }),
+        ...(redirect && { redirect }),
+      });
     }
     const p = /^\/api\/participants\/([^/]+)$/.exec(path);
     if (p) {
@@ -220,7 +259,11 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
       // The completion code only now: this answer, the last, is committed.
       const state = saved.completed ? await getParticipant(db, record, input.participantId) : undefined;
       return sendJson(res, saved.outcome === 'stored' ? 201 : 200, {
-        stored: true, duplicate: saved.outcome === 'duplicate', answerId: input.answerId, completed: saved.completed, ...(state && completion(record, state)),
+        stored: true,
+        duplicate: saved.outcome === 'duplicate',
+        answerId: input.answerId,
+        completed: saved.completed,
+        ...(state && completion(record, state)),
       });
     }
     const del = /^\/api\/researcher\/participants\/([^/]+)$/.exec(path);
@@ -239,10 +282,16 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
       requireToken(req);
       const what = path.slice('/api/researcher/'.length);
       if (what === 'deletions') return sendJson(res, 200, { deletions: await listDeletions(db) });
-      if (what === 'versions') return sendJson(res, 200, { current: record.version, versions: await listVersions(db, record.study.id) });
+      if (what === 'versions')
+        return sendJson(res, 200, { current: record.version, versions: await listVersions(db, record.study.id) });
       const records = await recordsFor(query);
       const tag = records.length > 1 ? 'all-versions' : `v${records[0]!.version}`;
-      const peopleOf = async () => (await Promise.all(records.map(async (r) => (await listParticipants(db, r)).map((p) => ({ ...p, version: r.version }))))).flat();
+      const peopleOf = async () =>
+        (
+          await Promise.all(
+            records.map(async (r) => (await listParticipants(db, r)).map((p) => ({ ...p, version: r.version }))),
+          )
+        ).flat();
       if (what === 'participants.csv') {
         return send(res, 200, participantsCsv(record.study, await peopleOf()), 'text/csv; charset=utf-8', {
           'Content-Disposition': `attachment; filename="${record.study.id}-${tag}-participants.csv"`,
@@ -255,13 +304,25 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
         const sum = { participants: 0, completed: 0, answers: 0 };
         for (const c of all) for (const k of ['participants', 'completed', 'answers'] as const) sum[k] += c[k];
         return sendJson(res, 200, {
-          counts: sum, trialsPerParticipant: trialCount(record.study), version: records.length > 1 ? 'all' : records[0]!.version,
-          summary: summarise(record.study, rows, (e, m, x, f, i) => stimulusLinks(bases, e, m, x, f, i)), title: record.study.title,
+          counts: sum,
+          trialsPerParticipant: trialCount(record.study),
+          version: records.length > 1 ? 'all' : records[0]!.version,
+          summary: summarise(record.study, rows, (e, m, x, f, i) => stimulusLinks(bases, e, m, x, f, i)),
+          title: record.study.title,
         });
       }
       if (what === 'export.json') {
         const rows = await exportedOf(records);
-        return sendJson(res, 200, { study: { id: record.study.id, version: records.length > 1 ? 'all' : records[0]!.version, hash: record.hash, title: record.study.title, software: record.software }, answers: rows });
+        return sendJson(res, 200, {
+          study: {
+            id: record.study.id,
+            version: records.length > 1 ? 'all' : records[0]!.version,
+            hash: record.hash,
+            title: record.study.title,
+            software: record.software,
+          },
+          answers: rows,
+        });
       }
       if (what === 'export.csv') {
         return send(res, 200, toCsv(record.study, await exportedOf(records)), 'text/csv; charset=utf-8', {
@@ -269,7 +330,13 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
         });
       }
       if (what === 'study') {
-        return sendJson(res, 200, { id: record.study.id, hash: record.hash, source: record.source, software: record.software, registered: record.createdAt });
+        return sendJson(res, 200, {
+          id: record.study.id,
+          hash: record.hash,
+          source: record.source,
+          software: record.software,
+          registered: record.createdAt,
+        });
       }
     }
     throw new Refusal(404, `nothing at ${path.slice(0, 100)}`);
@@ -313,10 +380,11 @@ export async function startStudyServer(options: ServerOptions): Promise<StudySer
   return {
     url,
     port,
-    close: () => new Promise<void>((resolve) => {
-      server.closeAllConnections();
-      server.close(() => resolve());
-    }),
+    close: () =>
+      new Promise<void>((resolve) => {
+        server.closeAllConnections();
+        server.close(() => resolve());
+      }),
   };
 }
 
@@ -325,7 +393,10 @@ function isConnectionLoss(e: unknown): boolean {
   const code = sqlState(e) ?? '';
   // 57P0x: the administrator, a crash or a shutdown ended the session; 08xxx: connection exceptions.
   if (/^(57P0|08)/.test(code) || ['ECONNREFUSED', 'ECONNRESET', 'EPIPE', 'ETIMEDOUT'].includes(code)) return true;
-  return e instanceof Error && /Connection terminated|connection error|Client has encountered a connection error|not queryable/i.test(e.message);
+  return (
+    e instanceof Error &&
+    /Connection terminated|connection error|Client has encountered a connection error|not queryable/i.test(e.message)
+  );
 }
 
 /** Trials each participant gets: every stimulus's repeats and the checks. */

@@ -17,9 +17,14 @@ export interface PageLanguage {
   readonly loading: string;
 }
 
-export async function buildAssets(language: PageLanguage = { lang: 'en', loading: 'Loading…' }): Promise<Map<string, Asset>> {
+export async function buildAssets(
+  language: PageLanguage = { lang: 'en', loading: 'Loading…' },
+): Promise<Map<string, Asset>> {
   const out = await build({
-    entryPoints: { participant: join(STUDY_DIR, 'src/client/participant.ts'), researcher: join(STUDY_DIR, 'src/client/researcher.ts') },
+    entryPoints: {
+      participant: join(STUDY_DIR, 'src/client/participant.ts'),
+      researcher: join(STUDY_DIR, 'src/client/researcher.ts'),
+    },
     bundle: true,
     format: 'esm',
     platform: 'browser',
@@ -32,9 +37,15 @@ export async function buildAssets(language: PageLanguage = { lang: 'en', loading
   });
   const assets = new Map<string, Asset>();
   for (const f of out.outputFiles) assets.set(f.path, { body: f.text, type: 'text/javascript; charset=utf-8' });
-  assets.set('/assets/study.css', { body: readFileSync(join(STUDY_DIR, 'src/client/study.css'), 'utf8'), type: 'text/css; charset=utf-8' });
+  assets.set('/assets/study.css', {
+    body: readFileSync(join(STUDY_DIR, 'src/client/study.css'), 'utf8'),
+    type: 'text/css; charset=utf-8',
+  });
   assets.set('/', { body: page('Study', 'participant', language), type: 'text/html; charset=utf-8' });
-  assets.set('/researcher', { body: page('Study results', 'researcher', { lang: 'en', loading: 'Loading…' }), type: 'text/html; charset=utf-8' });
+  assets.set('/researcher', {
+    body: page('Study results', 'researcher', { lang: 'en', loading: 'Loading…' }),
+    type: 'text/html; charset=utf-8',
+  });
   return assets;
 }
 

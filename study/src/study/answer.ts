@@ -30,7 +30,8 @@ export function isUuid(x: unknown): x is string {
 }
 
 const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
-const isInt = (x: unknown, min: number, max: number): x is number => Number.isInteger(x) && (x as number) >= min && (x as number) <= max;
+const isInt = (x: unknown, min: number, max: number): x is number =>
+  Number.isInteger(x) && (x as number) >= min && (x as number) <= max;
 const own = (o: object, k: string): boolean => Object.prototype.hasOwnProperty.call(o, k);
 
 /** The response for this question, or a message saying what is wrong with it. */
@@ -55,7 +56,8 @@ export function checkResponse(question: Question, raw: unknown): Response | stri
   const r = raw.ratings;
   const { min, max } = question.scale;
   const names = Object.keys(r);
-  if (names.length !== labels.length || !labels.every((l) => own(r, l))) return `rate every label: ${labels.join(', ')}`;
+  if (names.length !== labels.length || !labels.every((l) => own(r, l)))
+    return `rate every label: ${labels.join(', ')}`;
   if (!names.every((n) => isInt(r[n], min, max))) return `each rating must be a whole number from ${min} to ${max}`;
   return { ratings: Object.fromEntries(labels.map((l) => [l, r[l] as number])) };
 }
@@ -63,13 +65,23 @@ export function checkResponse(question: Question, raw: unknown): Response | stri
 /** A whole answer body: a message for the first thing wrong, or the answer. */
 export function checkAnswerBody(study: Study, body: unknown): AnswerInput | string {
   if (!isObject(body)) return 'the body must be a JSON object';
-  const allowed = ['answerId', 'participantId', 'position', 'token', 'response', 'intensity', 'text', 'rtMs', 'display'];
+  const allowed = [
+    'answerId',
+    'participantId',
+    'position',
+    'token',
+    'response',
+    'intensity',
+    'text',
+    'rtMs',
+    'display',
+  ];
   const extra = Object.keys(body).find((k) => !allowed.includes(k));
   if (extra !== undefined) return `unknown field ${JSON.stringify(extra.slice(0, 40))}`;
   if (!isUuid(body.answerId)) return 'answerId must be a UUID (lower case)';
   if (!isUuid(body.participantId)) return 'participantId must be a UUID (lower case)';
   if (!isInt(body.position, 0, 1_000_000)) return 'position must be a whole number ≥ 0';
-  if (typeof body.token !== 'string' || !/^[0-9a-f]{1,32}$/.test(body.token)) return 'token must be the trial\'s token';
+  if (typeof body.token !== 'string' || !/^[0-9a-f]{1,32}$/.test(body.token)) return "token must be the trial's token";
   if (!isInt(body.rtMs, 0, 86_400_000)) return 'rtMs must be whole milliseconds, 0 to one day';
   const response = checkResponse(study.question, body.response);
   if (typeof response === 'string') return response;
@@ -85,12 +97,14 @@ export function checkAnswerBody(study: Study, body: unknown): AnswerInput | stri
     display,
   };
   if (study.intensity) {
-    if (!isInt(body.intensity, study.intensity.min, study.intensity.max)) return `intensity must be a whole number from ${study.intensity.min} to ${study.intensity.max}`;
+    if (!isInt(body.intensity, study.intensity.min, study.intensity.max))
+      return `intensity must be a whole number from ${study.intensity.min} to ${study.intensity.max}`;
     out.intensity = body.intensity;
   } else if (body.intensity !== undefined) return 'this study asks no intensity';
   if (body.text !== undefined) {
     if (!study.freeText) return 'this study asks no free text';
-    if (typeof body.text !== 'string' || body.text.length > study.freeText.maxLength) return `text must be a string of at most ${study.freeText.maxLength} characters`;
+    if (typeof body.text !== 'string' || body.text.length > study.freeText.maxLength)
+      return `text must be a string of at most ${study.freeText.maxLength} characters`;
     const bad = textProblem('text (your comment)', body.text);
     if (bad) return bad;
     if (body.text.trim()) out.text = body.text;
@@ -104,7 +118,8 @@ export function answeredSet(question: Question, response: Response): EmotionSet 
   if ('choices' in response) return Object.fromEntries(response.choices.map((c) => [c, 1]));
   const { min, max } = question.scale;
   const out: EmotionSet = {};
-  for (const [k, v] of Object.entries(response.ratings)) if (v > min) out[k] = Math.round(((v - min) / (max - min)) * 1000) / 1000;
+  for (const [k, v] of Object.entries(response.ratings))
+    if (v > min) out[k] = Math.round(((v - min) / (max - min)) * 1000) / 1000;
   return out;
 }
 

@@ -20,10 +20,12 @@ export function checkDemographics(study: Study, raw: unknown): Demographics | st
     }
     if (d.type === 'number') {
       if (typeof v !== 'number' || !Number.isFinite(v)) return `${d.label}: must be a number`;
-      if ((d.min !== undefined && v < d.min) || (d.max !== undefined && v > d.max)) return `${d.label}: must be from ${d.min ?? '…'} to ${d.max ?? '…'}`;
+      if ((d.min !== undefined && v < d.min) || (d.max !== undefined && v > d.max))
+        return `${d.label}: must be from ${d.min ?? '…'} to ${d.max ?? '…'}`;
       out[d.id] = v;
     } else if (d.type === 'choice') {
-      if (typeof v !== 'string' || !d.options!.includes(v)) return `${d.label}: must be one of ${d.options!.join(', ')}`;
+      if (typeof v !== 'string' || !d.options!.includes(v))
+        return `${d.label}: must be one of ${d.options!.join(', ')}`;
       out[d.id] = v;
     } else {
       if (typeof v !== 'string' || v.length > 200) return `${d.label}: must be text of at most 200 characters`;

@@ -22,8 +22,10 @@ export interface Display {
   readonly exposureMs?: number;
 }
 
-const isNum = (x: unknown, min: number, max: number): x is number => typeof x === 'number' && Number.isFinite(x) && x >= min && x <= max;
-const pair = (x: unknown, max: number): x is [number, number] => Array.isArray(x) && x.length === 2 && x.every((v) => isNum(v, 0, max));
+const isNum = (x: unknown, min: number, max: number): x is number =>
+  typeof x === 'number' && Number.isFinite(x) && x >= min && x <= max;
+const pair = (x: unknown, max: number): x is [number, number] =>
+  Array.isArray(x) && x.length === 2 && x.every((v) => isNum(v, 0, max));
 
 /** The display record, or a message saying what is wrong with it. */
 export function checkDisplay(raw: unknown): Display | string {
@@ -32,14 +34,22 @@ export function checkDisplay(raw: unknown): Display | string {
   const allowed = ['faceCss', 'faceDevice', 'viewport', 'dpr', 'inView', 'fadePlayed', 'exposureFrames', 'exposureMs'];
   const extra = Object.keys(d).find((k) => !allowed.includes(k));
   if (extra !== undefined) return `display: unknown field ${JSON.stringify(extra.slice(0, 40))}`;
-  if (!pair(d.faceCss, 100_000) || !pair(d.faceDevice, 1_000_000) || !pair(d.viewport, 100_000)) return 'display: faceCss, faceDevice and viewport are [width, height] in pixels';
+  if (!pair(d.faceCss, 100_000) || !pair(d.faceDevice, 1_000_000) || !pair(d.viewport, 100_000))
+    return 'display: faceCss, faceDevice and viewport are [width, height] in pixels';
   if (!isNum(d.dpr, 0.01, 100)) return 'display: dpr must be a number';
   if (typeof d.inView !== 'boolean') return 'display: inView must be true or false';
   if (!isNum(d.fadePlayed, 0, 10)) return 'display: fadePlayed must be seconds, 0 to 10';
-  if (d.exposureFrames !== undefined && !(Number.isInteger(d.exposureFrames) && isNum(d.exposureFrames, 0, 100_000))) return 'display: exposureFrames must be a whole number';
-  if (d.exposureMs !== undefined && !isNum(d.exposureMs, 0, 86_400_000)) return 'display: exposureMs must be milliseconds';
+  if (d.exposureFrames !== undefined && !(Number.isInteger(d.exposureFrames) && isNum(d.exposureFrames, 0, 100_000)))
+    return 'display: exposureFrames must be a whole number';
+  if (d.exposureMs !== undefined && !isNum(d.exposureMs, 0, 86_400_000))
+    return 'display: exposureMs must be milliseconds';
   const out: Display = {
-    faceCss: d.faceCss, faceDevice: d.faceDevice, viewport: d.viewport, dpr: d.dpr, inView: d.inView, fadePlayed: d.fadePlayed,
+    faceCss: d.faceCss,
+    faceDevice: d.faceDevice,
+    viewport: d.viewport,
+    dpr: d.dpr,
+    inView: d.inView,
+    fadePlayed: d.fadePlayed,
     ...(d.exposureFrames !== undefined && { exposureFrames: d.exposureFrames as number }),
     ...(d.exposureMs !== undefined && { exposureMs: d.exposureMs as number }),
   };

@@ -7,7 +7,16 @@
 // numbers in the face's channel order (trialValues), never as emotion names.
 import { readFileSync, statSync } from 'node:fs';
 import { dirname, join, normalize, sep } from 'node:path';
-import { BUILT_IN_FACES, createFace, emotionValues, getBuiltInFace, moodToEmotions, parseFacedata, type BuiltInFaceName, type Face } from 'grimace-face';
+import {
+  BUILT_IN_FACES,
+  createFace,
+  emotionValues,
+  getBuiltInFace,
+  moodToEmotions,
+  parseFacedata,
+  type BuiltInFaceName,
+  type Face,
+} from 'grimace-face';
 import { facePath, locate, readablePath, sortProblems, StudyFileError, type Report } from './read.js';
 import type { EmotionSet, FaceSource, Study, Trial } from './types.js';
 
@@ -16,7 +25,11 @@ export const MAX_FACE_FILE = 2 * 1024 * 1024;
 
 /** One key per distinct face of a study. */
 export function faceKey(f: FaceSource): string {
-  return 'builtin' in f ? `builtin:${f.builtin}` : 'identity' in f ? `identity:${f.identity}` : `facedata:${f.facedata.join(' ')}`;
+  return 'builtin' in f
+    ? `builtin:${f.builtin}`
+    : 'identity' in f
+      ? `identity:${f.identity}`
+      : `facedata:${f.facedata.join(' ')}`;
 }
 
 /** A study's faces by faceKey. */
@@ -37,7 +50,12 @@ function isFile(file: string | undefined): boolean {
 }
 
 /** Loads one face; a problem is reported at `path` and undefined returned. */
-async function loadFace(source: FaceSource, filesDir: string | undefined, path: string, report: Report): Promise<Face | undefined> {
+async function loadFace(
+  source: FaceSource,
+  filesDir: string | undefined,
+  path: string,
+  report: Report,
+): Promise<Face | undefined> {
   const where = readablePath(path);
   if ('builtin' in source) {
     if (!(BUILT_IN_FACES as readonly string[]).includes(source.builtin)) return undefined; // reported by read.ts
@@ -52,7 +70,10 @@ async function loadFace(source: FaceSource, filesDir: string | undefined, path: 
     }
   }
   if (!filesDir) {
-    report(path, `${where}: a face of Facedata files needs the study file's folder (start the server with --study FILE)`);
+    report(
+      path,
+      `${where}: a face of Facedata files needs the study file's folder (start the server with --study FILE)`,
+    );
     return undefined;
   }
   const sources: { xml: string; url: string }[] = [];
@@ -69,7 +90,10 @@ async function loadFace(source: FaceSource, filesDir: string | undefined, path: 
       return undefined;
     }
     if (size > MAX_FACE_FILE) {
-      report(path, `${where}: the face file ${JSON.stringify(rel)} is ${(size / 1048576).toFixed(1)} MB; a Facedata file may be at most ${MAX_FACE_FILE / 1048576} MB`);
+      report(
+        path,
+        `${where}: the face file ${JSON.stringify(rel)} is ${(size / 1048576).toFixed(1)} MB; a Facedata file may be at most ${MAX_FACE_FILE / 1048576} MB`,
+      );
       return undefined;
     }
     sources.push({ xml: readFileSync(file, 'utf8'), url: rel });
@@ -87,14 +111,20 @@ async function loadFace(source: FaceSource, filesDir: string | undefined, path: 
     const at = loc ? `${loc.file}:${loc.line}:${loc.column}: ` : '';
     // The renderer draws overlays from relative paths only; anything else would show a different face.
     if (/^[a-z][a-z0-9+.-]*:/i.test(o.url) || o.url.startsWith('/') || o.url.startsWith('\\')) {
-      report(path, `${where}: ${at}overlay ${JSON.stringify(o.id)} has the URL ${JSON.stringify(o.url.slice(0, 60))}; an overlay is an image at a path relative to its Facedata file`);
+      report(
+        path,
+        `${where}: ${at}overlay ${JSON.stringify(o.id)} has the URL ${JSON.stringify(o.url.slice(0, 60))}; an overlay is an image at a path relative to its Facedata file`,
+      );
       return undefined;
     }
     // A missing image would show the face without it (a bald face): the file must be there.
     const rel = join(dirname(loc?.file ?? source.facedata[0]!), o.url);
     const tries = /\.(svg|png)$/i.test(o.url) ? [rel] : [`${rel}.svg`, `${rel}.png`];
     if (!tries.some((t) => isFile(fileIn(filesDir, t)))) {
-      report(path, `${where}: ${at}overlay ${JSON.stringify(o.id)}: its image ${tries.map((t) => JSON.stringify(t)).join(' or ')} is not there (looked in ${filesDir})`);
+      report(
+        path,
+        `${where}: ${at}overlay ${JSON.stringify(o.id)}: its image ${tries.map((t) => JSON.stringify(t)).join(' or ')} is not there (looked in ${filesDir})`,
+      );
       return undefined;
     }
   }
@@ -103,13 +133,21 @@ async function loadFace(source: FaceSource, filesDir: string | undefined, path: 
 
 /** The mood's emotions that the face defines (what the element's `mood` shows on it). */
 function moodForFace(face: Face, valence: number, arousal: number): EmotionSet {
-  return Object.fromEntries(Object.entries(moodToEmotions(valence, arousal)).filter(([name]) => face.channelIndex.has(name)));
+  return Object.fromEntries(
+    Object.entries(moodToEmotions(valence, arousal)).filter(([name]) => face.channelIndex.has(name)),
+  );
 }
 
 /** What a face cannot show of a presentation (its emotions, or its mood), or undefined. */
-function shownProblem(face: Face, emotions: EmotionSet, mood: readonly [number, number] | undefined): string | undefined {
+function shownProblem(
+  face: Face,
+  emotions: EmotionSet,
+  mood: readonly [number, number] | undefined,
+): string | undefined {
   if (mood && Object.keys(emotions).length === 0) {
-    return Object.keys(moodForFace(face, mood[0], mood[1])).length ? undefined : 'the face defines none of the emotions this mood is made of';
+    return Object.keys(moodForFace(face, mood[0], mood[1])).length
+      ? undefined
+      : 'the face defines none of the emotions this mood is made of';
   }
   try {
     emotionValues(face, emotions);
@@ -120,7 +158,12 @@ function shownProblem(face: Face, emotions: EmotionSet, mood: readonly [number, 
 }
 
 /** Loads every face of the study and checks every stimulus and attention check against its face. */
-export async function checkFaces(study: Study, raw: RawFaces, filesDir: string | undefined, report: Report): Promise<StudyFaces> {
+export async function checkFaces(
+  study: Study,
+  raw: RawFaces,
+  filesDir: string | undefined,
+  report: Report,
+): Promise<StudyFaces> {
   const faces = new Map<string, Face>();
   const failed = new Set<string>();
   const faceOf = async (source: FaceSource, path: string): Promise<Face | undefined> => {
@@ -139,15 +182,29 @@ export async function checkFaces(study: Study, raw: RawFaces, filesDir: string |
   };
   const items = [
     ...study.stimuli.map((s, i) => ({ s, own: `/stimuli/${i}`, raw: raw.stimuli[i]!, what: `stimuli[${i}]` })),
-    ...study.attentionChecks.map((s, i) => ({ s: { ...s, mood: undefined }, own: `/attentionChecks/${i}`, raw: raw.attentionChecks?.[i] ?? {}, what: `attentionChecks[${i}]` })),
+    ...study.attentionChecks.map((s, i) => ({
+      s: { ...s, mood: undefined },
+      own: `/attentionChecks/${i}`,
+      raw: raw.attentionChecks?.[i] ?? {},
+      what: `attentionChecks[${i}]`,
+    })),
   ];
   for (const { s, own, raw: r, what } of items) {
     const face = await faceOf(s.face, facePath(r, own, raw.defaults));
     if (!face) continue;
     const why = shownProblem(face, s.emotions, s.mood);
-    const label = 'builtin' in s.face ? `the built-in face "${s.face.builtin}"` : 'identity' in s.face ? `the person ${s.face.identity}` : `the face ${s.face.facedata.join(' + ')}`;
+    const label =
+      'builtin' in s.face
+        ? `the built-in face "${s.face.builtin}"`
+        : 'identity' in s.face
+          ? `the person ${s.face.identity}`
+          : `the face ${s.face.facedata.join(' + ')}`;
     // The default face's emotions were checked with the file (read.ts), in the same words.
-    if (why && !('builtin' in s.face && s.face.builtin === 'default')) report(`${own}/${s.mood && !Object.keys(s.emotions).length ? 'mood' : 'emotions'}`, `${what}: ${label} cannot show this: ${why}`);
+    if (why && !('builtin' in s.face && s.face.builtin === 'default'))
+      report(
+        `${own}/${s.mood && !Object.keys(s.emotions).length ? 'mood' : 'emotions'}`,
+        `${what}: ${label} cannot show this: ${why}`,
+      );
   }
   return faces;
 }
@@ -160,7 +217,11 @@ export interface RawFaces {
 }
 
 /** Reads a study file's text and loads and checks its faces. Throws StudyFileError with every problem. */
-export async function readStudyWithFaces(text: string, file: string, filesDir: string | undefined): Promise<{ study: Study; faces: StudyFaces }> {
+export async function readStudyWithFaces(
+  text: string,
+  file: string,
+  filesDir: string | undefined,
+): Promise<{ study: Study; faces: StudyFaces }> {
   const read = locate(text, file);
   if (read.problems.length) throw new StudyFileError(sortProblems(read.problems));
   const raw = JSON.parse(text) as RawFaces;
@@ -179,6 +240,9 @@ const PLACES = 1e6;
  * loaded (the same channels), so no name travels.
  */
 export function trialValues(face: Face, trial: Pick<Trial, 'emotions' | 'mood'>): number[] {
-  const set = trial.mood && Object.keys(trial.emotions).length === 0 ? moodForFace(face, trial.mood[0], trial.mood[1]) : trial.emotions;
+  const set =
+    trial.mood && Object.keys(trial.emotions).length === 0
+      ? moodForFace(face, trial.mood[0], trial.mood[1])
+      : trial.emotions;
   return Array.from(emotionValues(face, set), (v) => Math.round(v * PLACES) / PLACES);
 }

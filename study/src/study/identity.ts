@@ -18,7 +18,10 @@ export function identityCode(text: string): string {
     ...Object.keys(identity.styles ?? {}).filter((k) => !IDENTITY_CHOICES.some((c) => c.kind === k)),
     ...Object.keys(identity.colors ?? {}).filter((k) => !IDENTITY_COLORS.some((c) => c.slot === k)),
   ];
-  if (unknown.length) throw new Error(`the built-in face has no ${unknown.map((k) => JSON.stringify(k)).join(', ')} (its parameters: ${IDENTITY_PARAMETERS.map((p) => p.id).join(', ')})`);
+  if (unknown.length)
+    throw new Error(
+      `the built-in face has no ${unknown.map((k) => JSON.stringify(k)).join(', ')} (its parameters: ${IDENTITY_PARAMETERS.map((p) => p.id).join(', ')})`,
+    );
   return formatIdentity(identity);
 }
 

@@ -17,7 +17,10 @@ export interface LocatedJson {
 
 export class JsonSyntaxError extends Error {
   override readonly name = 'JsonSyntaxError';
-  constructor(message: string, readonly position: Position) {
+  constructor(
+    message: string,
+    readonly position: Position,
+  ) {
     super(message);
   }
 }
@@ -48,7 +51,8 @@ export function parseLocated(text: string): LocatedJson {
   const fail = (message: string, offset = i): never => {
     throw new JsonSyntaxError(message, at(offset));
   };
-  const describe = (offset: number): string => (offset >= text.length ? 'the end of the file' : JSON.stringify(text[offset]));
+  const describe = (offset: number): string =>
+    offset >= text.length ? 'the end of the file' : JSON.stringify(text[offset]);
   const space = (): void => {
     while (i < text.length && ' \t\n\r'.includes(text[i]!)) i++;
   };
@@ -66,7 +70,16 @@ export function parseLocated(text: string): LocatedJson {
       if (c < ' ') fail('control character in a string (write it as an escape such as \\n)');
       if (c === '\\') {
         const e = text[i + 1];
-        const simple: Record<string, string> = { '"': '"', '\\': '\\', '/': '/', b: '\b', f: '\f', n: '\n', r: '\r', t: '\t' };
+        const simple: Record<string, string> = {
+          '"': '"',
+          '\\': '\\',
+          '/': '/',
+          b: '\b',
+          f: '\f',
+          n: '\n',
+          r: '\r',
+          t: '\t',
+        };
         if (e !== undefined && e in simple) {
           out += simple[e];
           i += 2;
@@ -101,13 +114,19 @@ export function parseLocated(text: string): LocatedJson {
         const keyAt = i;
         const key = string();
         const child = `${pointer}/${pointerSegment(key)}`;
-        if (Object.prototype.hasOwnProperty.call(obj, key)) fail(`property ${JSON.stringify(key)} is given twice`, keyAt);
+        if (Object.prototype.hasOwnProperty.call(obj, key))
+          fail(`property ${JSON.stringify(key)} is given twice`, keyAt);
         keys.set(child, at(keyAt));
         space();
         if (text[i] !== ':') fail(`expected ":" after the property name, found ${describe(i)}`);
         i++;
         // defineProperty: a key "__proto__" is plain data, not the prototype.
-        Object.defineProperty(obj, key, { value: value(child, depth + 1), enumerable: true, writable: true, configurable: true });
+        Object.defineProperty(obj, key, {
+          value: value(child, depth + 1),
+          enumerable: true,
+          writable: true,
+          configurable: true,
+        });
         space();
         if (text[i] === ',') {
           i++;
@@ -143,7 +162,11 @@ export function parseLocated(text: string): LocatedJson {
       }
     }
     if (c === '"') return string();
-    for (const [word, v] of [['true', true], ['false', false], ['null', null]] as const) {
+    for (const [word, v] of [
+      ['true', true],
+      ['false', false],
+      ['null', null],
+    ] as const) {
       if (text.startsWith(word, i)) {
         i += word.length;
         return v;

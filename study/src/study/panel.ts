@@ -12,7 +12,8 @@ export function checkPanel(study: Study, raw: unknown): PanelIds | string {
   if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) return 'panel must be an object';
   const out: Record<string, string> = {};
   for (const [k, v] of Object.entries(raw as Record<string, unknown>)) {
-    if (!study.panel.params.includes(k)) return `panel: ${JSON.stringify(k.slice(0, 40))} is not a parameter this study stores`;
+    if (!study.panel.params.includes(k))
+      return `panel: ${JSON.stringify(k.slice(0, 40))} is not a parameter this study stores`;
     if (typeof v !== 'string' || v.length > 200) return `panel: ${k} must be text of at most 200 characters`;
     const bad = textProblem(`panel: ${k}`, v);
     if (bad) return bad;

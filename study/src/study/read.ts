@@ -39,7 +39,9 @@ export function readStudyFile(path: string): { study: Study; source: string } {
   try {
     source = readFileSync(path, 'utf8');
   } catch (e) {
-    throw new StudyFileError([{ file: path, line: 0, column: 0, path: '', message: `cannot read the study file: ${(e as Error).message}` }]);
+    throw new StudyFileError([
+      { file: path, line: 0, column: 0, path: '', message: `cannot read the study file: ${(e as Error).message}` },
+    ]);
   }
   return { study: readStudy(source, path), source };
 }
@@ -100,11 +102,17 @@ function nearest(doc: LocatedJson, path: string): Position {
 
 /** `/stimuli/3/emotions` → `stimuli[3].emotions` (how people read it). */
 export function readablePath(pointer: string): string {
-  const parts = pointer.split('/').slice(1).map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'));
+  const parts = pointer
+    .split('/')
+    .slice(1)
+    .map((s) => s.replace(/~1/g, '/').replace(/~0/g, '~'));
   return parts.reduce((out, s) => (/^\d+$/.test(s) ? `${out}[${s}]` : out ? `${out}.${s}` : s), '') || 'the study';
 }
 
-function schemaProblems(errors: readonly ErrorObject[], report: (path: string, message: string, onKey?: boolean) => void): void {
+function schemaProblems(
+  errors: readonly ErrorObject[],
+  report: (path: string, message: string, onKey?: boolean) => void,
+): void {
   const seen = new Set<string>();
   for (const e of errors) {
     const where = readablePath(e.instancePath);
@@ -112,7 +120,11 @@ function schemaProblems(errors: readonly ErrorObject[], report: (path: string, m
     if (e.schemaPath.includes('/properties/face/oneOf')) {
       const face = e.instancePath.replace(/\/face\/.*$/, '/face');
       const key = `face ${face}`;
-      if (!seen.has(key)) report(face, `${readablePath(face)}: a face is a built-in face's name ("default", "rosa") or { "facedata": ["face.xml", …] }`);
+      if (!seen.has(key))
+        report(
+          face,
+          `${readablePath(face)}: a face is a built-in face's name ("default", "rosa") or { "facedata": ["face.xml", …] }`,
+        );
       seen.add(key);
       continue;
     }
@@ -166,17 +178,49 @@ interface RawStudy {
   consent: { text: string; agree?: string; decline?: string; declined?: string };
   panel?: { params?: string[] };
   demographics?: (Omit<Demographic, 'required'> & { required?: boolean })[];
-  question: { type: Question['type']; prompt?: string; labels: string[]; labelText?: Record<string, string>; scale?: Scale };
+  question: {
+    type: Question['type'];
+    prompt?: string;
+    labels: string[];
+    labelText?: Record<string, string>;
+    scale?: Scale;
+  };
   intensity?: Partial<Scale> & { prompt?: string };
   freeText?: { prompt?: string; maxLength?: number };
   defaults?: RawPresentation;
-  stimuli: (RawPresentation & { id: string; emotions?: EmotionSet; mood?: [number, number]; exaggeration?: number; block?: string; practice?: boolean; condition?: string })[];
-  order?: { randomize?: boolean; seed?: string; blocks?: string[]; shuffleBlocks?: boolean; counterbalance?: 'none' | 'latin' };
+  stimuli: (RawPresentation & {
+    id: string;
+    emotions?: EmotionSet;
+    mood?: [number, number];
+    exaggeration?: number;
+    block?: string;
+    practice?: boolean;
+    condition?: string;
+  })[];
+  order?: {
+    randomize?: boolean;
+    seed?: string;
+    blocks?: string[];
+    shuffleBlocks?: boolean;
+    counterbalance?: 'none' | 'latin';
+  };
   conditions?: string[];
   lang?: string;
   texts?: Record<string, string>;
-  attentionChecks?: (Omit<AttentionCheck, 'emotions' | 'face' | 'size'> & { emotions?: EmotionSet; face?: RawFace; identity?: string; size?: number })[];
-  end?: { text?: string; completionCode?: string; codes?: Partial<Record<Outcome, string>>; allowedFailedChecks?: number; redirect?: string; redirectText?: string };
+  attentionChecks?: (Omit<AttentionCheck, 'emotions' | 'face' | 'size'> & {
+    emotions?: EmotionSet;
+    face?: RawFace;
+    identity?: string;
+    size?: number;
+  })[];
+  end?: {
+    text?: string;
+    completionCode?: string;
+    codes?: Partial<Record<Outcome, string>>;
+    allowedFailedChecks?: number;
+    redirect?: string;
+    redirectText?: string;
+  };
 }
 
 const PROMPTS: Record<Question['type'], string> = {
@@ -192,7 +236,12 @@ const PROMPTS: Record<Question['type'], string> = {
  */
 function faceSource(raw: RawFace | undefined, fallback: FaceSource): FaceSource {
   if (raw === undefined) return fallback;
-  if (typeof raw === 'string' && Object.hasOwn(NAMED_IDENTITIES, raw) && !(DRAWN_FACES as readonly string[]).includes(raw)) return { identity: identityCode(raw) };
+  if (
+    typeof raw === 'string' &&
+    Object.hasOwn(NAMED_IDENTITIES, raw) &&
+    !(DRAWN_FACES as readonly string[]).includes(raw)
+  )
+    return { identity: identityCode(raw) };
   if (typeof raw === 'string') return { builtin: raw === 'builtin' ? 'default' : raw };
   return { facedata: raw.facedata };
 }
@@ -202,7 +251,10 @@ function faceSource(raw: RawFace | undefined, fallback: FaceSource): FaceSource 
  * its `face`, else the fallback; the one written closest to the stimulus wins. An identity
  * that names no one stays as written: checkMeaning refuses it.
  */
-function presentedFace(raw: { face?: RawFace | undefined; identity?: string | undefined }, fallback: FaceSource): FaceSource {
+function presentedFace(
+  raw: { face?: RawFace | undefined; identity?: string | undefined },
+  fallback: FaceSource,
+): FaceSource {
   if (raw.identity === undefined) return faceSource(raw.face, fallback);
   try {
     return { identity: identityCode(raw.identity) };
@@ -226,7 +278,9 @@ function normalise(raw: RawStudy): Study {
       text: raw.consent.text,
       agree: raw.consent.agree ?? 'I agree, start',
       decline: raw.consent.decline ?? 'I do not agree',
-      declined: raw.consent.declined ?? 'You have chosen not to take part. Nothing about you has been stored. You can close this page.',
+      declined:
+        raw.consent.declined ??
+        'You have chosen not to take part. Nothing about you has been stored. You can close this page.',
     },
     panel: { params: raw.panel?.params ?? [] },
     demographics: (raw.demographics ?? []).map((x) => ({ ...x, required: x.required ?? false })),
@@ -238,9 +292,21 @@ function normalise(raw: RawStudy): Study {
       scale: q.scale ?? { min: 0, max: 4, minText: 'not at all', maxText: 'very much' },
     },
     ...(raw.intensity && {
-      intensity: { prompt: 'How intense is the expression?', min: 1, max: 5, minText: 'weak', maxText: 'strong', ...raw.intensity },
+      intensity: {
+        prompt: 'How intense is the expression?',
+        min: 1,
+        max: 5,
+        minText: 'weak',
+        maxText: 'strong',
+        ...raw.intensity,
+      },
     }),
-    ...(raw.freeText && { freeText: { prompt: raw.freeText.prompt ?? 'Anything to add? (optional)', maxLength: raw.freeText.maxLength ?? 500 } }),
+    ...(raw.freeText && {
+      freeText: {
+        prompt: raw.freeText.prompt ?? 'Anything to add? (optional)',
+        maxLength: raw.freeText.maxLength ?? 500,
+      },
+    }),
     stimuli: raw.stimuli.map((s) => ({
       id: s.id,
       emotions: s.emotions ?? {},
@@ -270,7 +336,12 @@ function normalise(raw: RawStudy): Study {
     conditions: raw.conditions ?? [],
     lang: raw.lang ?? 'en',
     texts: { ...TEXTS, ...raw.texts },
-    attentionChecks: (raw.attentionChecks ?? []).map(({ identity, ...c }) => ({ ...c, emotions: c.emotions ?? {}, face: presentedFace({ face: c.face, identity }, face), size: c.size ?? size })),
+    attentionChecks: (raw.attentionChecks ?? []).map(({ identity, ...c }) => ({
+      ...c,
+      emotions: c.emotions ?? {},
+      face: presentedFace({ face: c.face, identity }, face),
+      size: c.size ?? size,
+    })),
     end: {
       text: raw.end?.text ?? 'Thank you: every answer is saved. You can close this page.',
       codes: { ...(raw.end?.completionCode && { complete: raw.end.completionCode }), ...raw.end?.codes },
@@ -294,7 +365,11 @@ function builtinProblem(set: EmotionSet): string | undefined {
 const isDefaultFace = (f: FaceSource): boolean => 'builtin' in f && f.builtin === 'default';
 
 /** Where a presentation's face is written: its own `identity` or `face`, else the defaults'. */
-export function facePath(raw: { face?: unknown; identity?: unknown }, own: string, defaults: { identity?: unknown } = {}): string {
+export function facePath(
+  raw: { face?: unknown; identity?: unknown },
+  own: string,
+  defaults: { identity?: unknown } = {},
+): string {
   if (raw.identity !== undefined) return `${own}/identity`;
   if (raw.face !== undefined) return `${own}/face`;
   return defaults.identity !== undefined ? '/defaults/identity' : '/defaults/face';
@@ -308,23 +383,43 @@ function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
     faceChecked.add(path);
     if ('identity' in f) return; // checked with its presentation, below
     if ('builtin' in f) {
-      if (!(BUILT_IN_FACES as readonly string[]).includes(f.builtin)) report(path, `${readablePath(path)}: ${JSON.stringify(f.builtin)} is not a built-in face; use one of ${BUILT_IN_FACES.map((n) => JSON.stringify(n)).join(', ')}, or { "facedata": [...] }`);
+      if (!(BUILT_IN_FACES as readonly string[]).includes(f.builtin))
+        report(
+          path,
+          `${readablePath(path)}: ${JSON.stringify(f.builtin)} is not a built-in face; use one of ${BUILT_IN_FACES.map((n) => JSON.stringify(n)).join(', ')}, or { "facedata": [...] }`,
+        );
       return;
     }
     f.facedata.forEach((u, i) => {
-      if (/^[a-z][a-z0-9+.-]*:/i.test(u) || u.startsWith('/') || u.startsWith('\\') || u.split(/[\\/]/).includes('..')) {
-        report(`${path}/facedata/${i}`, `${readablePath(path)}.facedata[${i}]: ${JSON.stringify(u.slice(0, 80))} must be a path beside the study file (relative, without "..", no URL), so that the face can be checked when the server starts`);
-      } else if (!/\.xml$/i.test(u)) report(`${path}/facedata/${i}`, `${readablePath(path)}.facedata[${i}]: a Facedata file ends in .xml`);
+      if (
+        /^[a-z][a-z0-9+.-]*:/i.test(u) ||
+        u.startsWith('/') ||
+        u.startsWith('\\') ||
+        u.split(/[\\/]/).includes('..')
+      ) {
+        report(
+          `${path}/facedata/${i}`,
+          `${readablePath(path)}.facedata[${i}]: ${JSON.stringify(u.slice(0, 80))} must be a path beside the study file (relative, without "..", no URL), so that the face can be checked when the server starts`,
+        );
+      } else if (!/\.xml$/i.test(u))
+        report(`${path}/facedata/${i}`, `${readablePath(path)}.facedata[${i}]: a Facedata file ends in .xml`);
     });
   };
   // A person: the identity must name one, and a presentation gives a face or a person, not both.
   const checkIdentity = (r: { face?: RawFace; identity?: string } | undefined, own: string): void => {
     if (r?.identity === undefined) return;
-    if (r.face !== undefined) report(`${own}/identity`, `${readablePath(own)}: give "face" or "identity", not both (a person is a person of the built-in face)`);
+    if (r.face !== undefined)
+      report(
+        `${own}/identity`,
+        `${readablePath(own)}: give "face" or "identity", not both (a person is a person of the built-in face)`,
+      );
     try {
       identityCode(r.identity);
     } catch (e) {
-      report(`${own}/identity`, `${readablePath(`${own}/identity`)}: ${JSON.stringify(r.identity.slice(0, 80))} names no one: ${(e as Error).message}; give "seed:" and any text, a named identity, or parameters such as "face_width:0.3 hair:bun"`);
+      report(
+        `${own}/identity`,
+        `${readablePath(`${own}/identity`)}: ${JSON.stringify(r.identity.slice(0, 80))} names no one: ${(e as Error).message}; give "seed:" and any text, a named identity, or parameters such as "face_width:0.3 hair:bun"`,
+      );
     }
   };
   checkIdentity(raw.defaults, '/defaults');
@@ -333,13 +428,23 @@ function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
   if (raw.defaults?.face !== undefined) checkFace(faceSource(raw.defaults.face, DEFAULT_FACE), '/defaults/face');
   study.stimuli.forEach((s, i) => {
     checkFace(s.face, facePath(raw.stimuli[i]!, `/stimuli/${i}`, raw.defaults));
-    if (raw.stimuli[i]!.emotions && raw.stimuli[i]!.mood) report(`/stimuli/${i}/mood`, `stimuli[${i}]: give "emotions" or "mood", not both (which one shows would be a guess)`);
+    if (raw.stimuli[i]!.emotions && raw.stimuli[i]!.mood)
+      report(
+        `/stimuli/${i}/mood`,
+        `stimuli[${i}]: give "emotions" or "mood", not both (which one shows would be a guess)`,
+      );
   });
-  study.attentionChecks.forEach((c, i) => checkFace(c.face, facePath(raw.attentionChecks![i]!, `/attentionChecks/${i}`, raw.defaults)));
+  study.attentionChecks.forEach((c, i) =>
+    checkFace(c.face, facePath(raw.attentionChecks![i]!, `/attentionChecks/${i}`, raw.defaults)),
+  );
   const ids = new Map<string, string>();
   const unique = (id: string, path: string): void => {
     const first = ids.get(id);
-    if (first) report(path, `${readablePath(path)}: id ${JSON.stringify(id)} is already used by ${readablePath(first.replace(/\/id$/, ''))}`);
+    if (first)
+      report(
+        path,
+        `${readablePath(path)}: id ${JSON.stringify(id)} is already used by ${readablePath(first.replace(/\/id$/, ''))}`,
+      );
     else ids.set(id, path);
   };
   study.stimuli.forEach((s, i) => {
@@ -354,54 +459,97 @@ function checkMeaning(study: Study, raw: RawStudy, report: Report): void {
   });
   const labels = study.question.labels;
   labels.forEach((l, i) => {
-    if (labels.indexOf(l) !== i) report(`/question/labels/${i}`, `question.labels[${i}]: ${JSON.stringify(l)} is listed twice`);
+    if (labels.indexOf(l) !== i)
+      report(`/question/labels/${i}`, `question.labels[${i}]: ${JSON.stringify(l)} is listed twice`);
   });
   for (const key of Object.keys(raw.question.labelText ?? {})) {
-    if (!labels.includes(key)) report(`/question/labelText/${key}`, `question.labelText: ${JSON.stringify(key)} is not one of question.labels`, true);
+    if (!labels.includes(key))
+      report(
+        `/question/labelText/${key}`,
+        `question.labelText: ${JSON.stringify(key)} is not one of question.labels`,
+        true,
+      );
   }
   study.order.blocks.forEach((b, i) => {
-    if (!study.stimuli.some((s) => s.block === b)) report(`/order/blocks/${i}`, `order.blocks[${i}]: no stimulus is in block ${JSON.stringify(b)}`);
+    if (!study.stimuli.some((s) => s.block === b))
+      report(`/order/blocks/${i}`, `order.blocks[${i}]: no stimulus is in block ${JSON.stringify(b)}`);
   });
-  const scales: [string, Scale | undefined][] = [['/question/scale', raw.question.scale], ['/intensity', study.intensity]];
+  const scales: [string, Scale | undefined][] = [
+    ['/question/scale', raw.question.scale],
+    ['/intensity', study.intensity],
+  ];
   for (const [path, s] of scales) {
     if (s && s.min >= s.max) report(path, `${readablePath(path)}: min (${s.min}) must be below max (${s.max})`);
   }
-  const trials = Math.min(...(study.conditions.length ? study.conditions : [undefined]).map((c) =>
-    study.stimuli.filter((s) => !s.practice && (c === undefined || s.condition === undefined || s.condition === c)).reduce((n, s) => n + s.repeat, 0)));
+  const trials = Math.min(
+    ...(study.conditions.length ? study.conditions : [undefined]).map((c) =>
+      study.stimuli
+        .filter((s) => !s.practice && (c === undefined || s.condition === undefined || s.condition === c))
+        .reduce((n, s) => n + s.repeat, 0),
+    ),
+  );
   study.attentionChecks.forEach((c, i) => {
     unique(c.id, `/attentionChecks/${i}/id`);
-    if (!labels.includes(c.answer)) report(`/attentionChecks/${i}/answer`, `attentionChecks[${i}].answer: ${JSON.stringify(c.answer)} is not one of question.labels`);
-    if (c.after > trials) report(`/attentionChecks/${i}/after`, `attentionChecks[${i}].after: ${c.after} is past the last of the ${trials} stimulus trials`);
+    if (!labels.includes(c.answer))
+      report(
+        `/attentionChecks/${i}/answer`,
+        `attentionChecks[${i}].answer: ${JSON.stringify(c.answer)} is not one of question.labels`,
+      );
+    if (c.after > trials)
+      report(
+        `/attentionChecks/${i}/after`,
+        `attentionChecks[${i}].after: ${c.after} is past the last of the ${trials} stimulus trials`,
+      );
     if (isDefaultFace(c.face)) {
       const why = builtinProblem(c.emotions);
-      if (why) report(`/attentionChecks/${i}/emotions`, `attentionChecks[${i}].emotions: the built-in face cannot show this: ${why}`);
+      if (why)
+        report(
+          `/attentionChecks/${i}/emotions`,
+          `attentionChecks[${i}].emotions: the built-in face cannot show this: ${why}`,
+        );
     }
   });
-  if (raw.end?.completionCode !== undefined && raw.end.codes?.complete !== undefined) report('/end/completionCode', 'end: give "completionCode" or "codes.complete", not both');
+  if (raw.end?.completionCode !== undefined && raw.end.codes?.complete !== undefined)
+    report('/end/completionCode', 'end: give "completionCode" or "codes.complete", not both');
   if (study.end.redirect) {
     for (const m of study.end.redirect.matchAll(/\{([^}]*)\}/g)) {
-      if (!['code', 'outcome', ...study.panel.params].includes(m[1]!)) report('/end/redirect', `end.redirect: {${m[1]}} is not {code}, {outcome} or a parameter in panel.params`);
+      if (!['code', 'outcome', ...study.panel.params].includes(m[1]!))
+        report('/end/redirect', `end.redirect: {${m[1]}} is not {code}, {outcome} or a parameter in panel.params`);
     }
   }
   study.stimuli.forEach((s, i) => {
-    if (s.condition !== undefined && !study.conditions.includes(s.condition)) report(`/stimuli/${i}/condition`, `stimuli[${i}].condition: ${JSON.stringify(s.condition)} is not in conditions`);
-    if (s.timing.mask > 0 && s.timing.exposure === undefined) report(`/stimuli/${i}`, `stimuli[${i}]: a mask follows a timed exposure: give "exposure" too`);
-    if (s.practice && s.block !== undefined) report(`/stimuli/${i}/block`, `stimuli[${i}]: practice trials come first, in no block`);
+    if (s.condition !== undefined && !study.conditions.includes(s.condition))
+      report(`/stimuli/${i}/condition`, `stimuli[${i}].condition: ${JSON.stringify(s.condition)} is not in conditions`);
+    if (s.timing.mask > 0 && s.timing.exposure === undefined)
+      report(`/stimuli/${i}`, `stimuli[${i}]: a mask follows a timed exposure: give "exposure" too`);
+    if (s.practice && s.block !== undefined)
+      report(`/stimuli/${i}/block`, `stimuli[${i}]: practice trials come first, in no block`);
   });
   if (study.stimuli.every((s) => s.practice)) report('/stimuli', 'stimuli: every stimulus is a practice trial');
   for (const c of study.conditions) {
-    if (!study.stimuli.some((s) => !s.practice && (s.condition === undefined || s.condition === c))) report('/conditions', `conditions: condition ${JSON.stringify(c)} has no stimulus`);
+    if (!study.stimuli.some((s) => !s.practice && (s.condition === undefined || s.condition === c)))
+      report('/conditions', `conditions: condition ${JSON.stringify(c)} has no stimulus`);
   }
-  if (study.order.counterbalance === 'latin' && study.order.blocks.length < 2) report('/order/counterbalance', 'order.counterbalance: a Latin square needs at least two blocks in order.blocks');
-  if (study.order.counterbalance === 'latin' && study.order.shuffleBlocks) report('/order/shuffleBlocks', 'order: shuffle the blocks or counterbalance them, not both');
+  if (study.order.counterbalance === 'latin' && study.order.blocks.length < 2)
+    report('/order/counterbalance', 'order.counterbalance: a Latin square needs at least two blocks in order.blocks');
+  if (study.order.counterbalance === 'latin' && study.order.shuffleBlocks)
+    report('/order/shuffleBlocks', 'order: shuffle the blocks or counterbalance them, not both');
   for (const key of Object.keys(raw.texts ?? {})) {
-    if (!(key in TEXTS)) report(`/texts/${key}`, `texts: ${JSON.stringify(key)} is not a text of the participant page (see the list in study/README.md)`, true);
+    if (!(key in TEXTS))
+      report(
+        `/texts/${key}`,
+        `texts: ${JSON.stringify(key)} is not a text of the participant page (see the list in study/README.md)`,
+        true,
+      );
   }
   const demoIds = new Set<string>();
   study.demographics.forEach((d, i) => {
-    if (demoIds.has(d.id)) report(`/demographics/${i}/id`, `demographics[${i}].id: ${JSON.stringify(d.id)} is used twice`);
+    if (demoIds.has(d.id))
+      report(`/demographics/${i}/id`, `demographics[${i}].id: ${JSON.stringify(d.id)} is used twice`);
     demoIds.add(d.id);
-    if (d.type === 'choice' && !d.options?.length) report(`/demographics/${i}`, `demographics[${i}]: a "choice" needs "options"`);
-    if (d.min !== undefined && d.max !== undefined && d.min > d.max) report(`/demographics/${i}/min`, `demographics[${i}]: min is above max`);
+    if (d.type === 'choice' && !d.options?.length)
+      report(`/demographics/${i}`, `demographics[${i}]: a "choice" needs "options"`);
+    if (d.min !== undefined && d.max !== undefined && d.min > d.max)
+      report(`/demographics/${i}/min`, `demographics[${i}]: min is above max`);
   });
 }

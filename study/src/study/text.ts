@@ -8,7 +8,9 @@ const LONE_SURROGATE = /[\uD800-\uDBFF](?![\uDC00-\uDFFF])|(?<![\uD800-\uDBFF])[
 
 /** A message naming `field` when `text` breaks the rule, else undefined. */
 export function textProblem(field: string, text: string): string | undefined {
-  if (text.includes('\u0000')) return `${field} contains a NUL character, which cannot be stored; remove it and send again`;
-  if (LONE_SURROGATE.test(text)) return `${field} contains a broken character (a lone UTF-16 surrogate), which cannot be stored exactly; remove it and send again`;
+  if (text.includes('\u0000'))
+    return `${field} contains a NUL character, which cannot be stored; remove it and send again`;
+  if (LONE_SURROGATE.test(text))
+    return `${field} contains a broken character (a lone UTF-16 surrogate), which cannot be stored exactly; remove it and send again`;
   return undefined;
 }

@@ -22,7 +22,7 @@ export interface Assignment {
  */
 export function latinSquareRow(n: number, r: number): number[] {
   const first: number[] = [0];
-  for (let lo = 1, hi = n - 1; first.length < n; ) {
+  for (let lo = 1, hi = n - 1; first.length < n;) {
     first.push(lo++);
     if (first.length < n) first.push(hi--);
   }
@@ -35,8 +35,12 @@ export function latinSquareRow(n: number, r: number): number[] {
 export function planTrials(study: Study, participantId: string, assignment: Assignment = {}): Trial[] {
   const random = randomSequence(hashSeed(`${study.order.seed}\u0000${participantId}`));
   const blocks = study.order.blocks;
-  const blockNames = study.order.counterbalance === 'latin' ? latinSquareRow(blocks.length, assignment.index ?? 0).map((i) => blocks[i]!)
-    : study.order.shuffleBlocks ? shuffled(blocks, random) : [...blocks];
+  const blockNames =
+    study.order.counterbalance === 'latin'
+      ? latinSquareRow(blocks.length, assignment.index ?? 0).map((i) => blocks[i]!)
+      : study.order.shuffleBlocks
+        ? shuffled(blocks, random)
+        : [...blocks];
   const mine = study.stimuli.filter((s) => s.condition === undefined || s.condition === assignment.condition);
   const main = mine.filter((s) => !s.practice);
   const groups: Stimulus[][] = blockNames.map((b) => main.filter((s) => s.block === b));
@@ -63,10 +67,21 @@ export function planTrials(study: Study, participantId: string, assignment: Assi
     }
   }
   // Practice trials first, in the file's order, each once.
-  const practice = mine.filter((s) => s.practice).map((s) => ({
-    kind: 'stimulus' as const, stimulusId: s.id, repetition: 1, emotions: s.emotions, ...(s.mood && { mood: s.mood }),
-    exaggeration: s.exaggeration, face: s.face, size: s.size, fade: s.fade, timing: s.timing, practice: true as const,
-  }));
+  const practice = mine
+    .filter((s) => s.practice)
+    .map((s) => ({
+      kind: 'stimulus' as const,
+      stimulusId: s.id,
+      repetition: 1,
+      emotions: s.emotions,
+      ...(s.mood && { mood: s.mood }),
+      exaggeration: s.exaggeration,
+      face: s.face,
+      size: s.size,
+      fade: s.fade,
+      timing: s.timing,
+      practice: true as const,
+    }));
   // Checks go in from the back, so each one's `after` counts stimulus trials only.
   const checks = [...study.attentionChecks].sort((a, b) => b.after - a.after);
   for (const c of checks) {
@@ -84,7 +99,12 @@ export function planTrials(study: Study, participantId: string, assignment: Assi
     });
   }
   shown.unshift(...practice);
-  const token = (): string => Array.from({ length: 3 }, () => Math.floor(random() * 0x10000).toString(16).padStart(4, '0')).join('');
+  const token = (): string =>
+    Array.from({ length: 3 }, () =>
+      Math.floor(random() * 0x10000)
+        .toString(16)
+        .padStart(4, '0'),
+    ).join('');
   return shown.map((t, position) => ({ position, token: token(), ...t }));
 }
 

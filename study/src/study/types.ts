@@ -8,7 +8,8 @@ export type EmotionSet = Record<string, number>;
  * "default"), Facedata files beside the study file, loaded in order as one face, or a person
  * of the built-in face (the file's `identity`, read into its short code: identity.ts).
  */
-export type FaceSource = { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
+export type FaceSource =
+  { readonly builtin: string } | { readonly facedata: readonly string[] } | { readonly identity: string };
 
 /** How a participation ended: every trial answered, too many attention checks failed, or consent declined. */
 export type Outcome = 'complete' | 'failedChecks' | 'declined';
@@ -84,7 +85,12 @@ export interface Study {
   readonly id: string;
   readonly title: string;
   readonly description: string;
-  readonly consent: { readonly text: string; readonly agree: string; readonly decline: string; readonly declined: string };
+  readonly consent: {
+    readonly text: string;
+    readonly agree: string;
+    readonly decline: string;
+    readonly declined: string;
+  };
   /** The URL parameters a panel's link carries, stored with the participant. */
   readonly panel: { readonly params: readonly string[] };
   readonly demographics: readonly Demographic[];
@@ -92,7 +98,13 @@ export interface Study {
   readonly intensity?: Scale & { readonly prompt: string };
   readonly freeText?: { readonly prompt: string; readonly maxLength: number };
   readonly stimuli: readonly Stimulus[];
-  readonly order: { readonly randomize: boolean; readonly seed: string; readonly blocks: readonly string[]; readonly shuffleBlocks: boolean; readonly counterbalance: 'none' | 'latin' };
+  readonly order: {
+    readonly randomize: boolean;
+    readonly seed: string;
+    readonly blocks: readonly string[];
+    readonly shuffleBlocks: boolean;
+    readonly counterbalance: 'none' | 'latin';
+  };
   /** Between-subject conditions (empty: none). */
   readonly conditions: readonly string[];
   /** The page's language (BCP 47). */
@@ -115,7 +127,10 @@ export interface Study {
  * One face shown to one participant, at one position of their sequence: what a stimulus says
  * about the face (an attention check gives the same, with a still face at exaggeration 1).
  */
-export interface Trial extends Pick<Stimulus, 'emotions' | 'mood' | 'exaggeration' | 'face' | 'size' | 'fade' | 'block' | 'timing'> {
+export interface Trial extends Pick<
+  Stimulus,
+  'emotions' | 'mood' | 'exaggeration' | 'face' | 'size' | 'fade' | 'block' | 'timing'
+> {
   readonly position: number;
   /** Opaque: what the page sends back to say which trial it answers (never the stimulus id). */
   readonly token: string;

@@ -17,7 +17,11 @@ import { pgUnavailable, startCluster, type PgCluster } from './pg-cluster.js';
 async function pgliteTemplate(): Promise<string> {
   let version = 'unknown';
   try {
-    version = (JSON.parse(readFileSync(join(REPO_DIR, 'node_modules/@electric-sql/pglite/package.json'), 'utf8')) as { version: string }).version;
+    version = (
+      JSON.parse(readFileSync(join(REPO_DIR, 'node_modules/@electric-sql/pglite/package.json'), 'utf8')) as {
+        version: string;
+      }
+    ).version;
   } catch {
     // another layout of node_modules: the key is only less precise
   }

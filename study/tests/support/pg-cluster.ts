@@ -20,8 +20,10 @@ export function findPgBin(): string | undefined {
 
 /** Why the PostgreSQL tests cannot run here, or undefined when they can. */
 export function pgUnavailable(): string | undefined {
-  if (!findPgBin()) return 'PostgreSQL binaries (initdb, pg_ctl) not found in /usr/lib/postgresql/*/bin: apt-get install postgresql (or set PG_BIN)';
-  if (process.getuid?.() === 0 && spawnSync('id', ['-u', 'postgres']).status !== 0) return 'running as root and there is no "postgres" user to run PostgreSQL as';
+  if (!findPgBin())
+    return 'PostgreSQL binaries (initdb, pg_ctl) not found in /usr/lib/postgresql/*/bin: apt-get install postgresql (or set PG_BIN)';
+  if (process.getuid?.() === 0 && spawnSync('id', ['-u', 'postgres']).status !== 0)
+    return 'running as root and there is no "postgres" user to run PostgreSQL as';
   return undefined;
 }
 
@@ -44,7 +46,9 @@ export async function startCluster(): Promise<PgCluster> {
     chownSync(dir, uid, gid);
   }
   const run = (cmd: string, args: string[]): void => {
-    const [file, argv] = asRoot ? ['setpriv', ['--reuid=postgres', '--regid=postgres', '--init-groups', join(bin, cmd), ...args]] : [join(bin, cmd), args];
+    const [file, argv] = asRoot
+      ? ['setpriv', ['--reuid=postgres', '--regid=postgres', '--init-groups', join(bin, cmd), ...args]]
+      : [join(bin, cmd), args];
     const r = spawnSync(file, argv, { encoding: 'utf8', cwd: dir });
     if (r.status !== 0) throw new Error(`${cmd} failed (${r.status}): ${r.stderr || r.stdout}`);
   };
@@ -56,7 +60,18 @@ export async function startCluster(): Promise<PgCluster> {
     port = await freePort();
     try {
       // fsync stays on: the crash test checks what PostgreSQL promises after a commit.
-      run('pg_ctl', ['-D', data, '-l', join(dir, 'log'), '-w', '-t', '120', '-o', `-p ${port} -k ${dir} -c listen_addresses=127.0.0.1 -c max_connections=100`, 'start']);
+      run('pg_ctl', [
+        '-D',
+        data,
+        '-l',
+        join(dir, 'log'),
+        '-w',
+        '-t',
+        '120',
+        '-o',
+        `-p ${port} -k ${dir} -c listen_addresses=127.0.0.1 -c max_connections=100`,
+        'start',
+      ]);
       break;
     } catch (e) {
       if (attempt === 3) throw e;
@@ -76,7 +91,24 @@ export async function startCluster(): Promise<PgCluster> {
     url: `${base}/postgres`,
     createDatabase(name) {
       const psql = join(bin, 'psql');
-      const r = spawnSync(psql, ['-h', '127.0.0.1', '-p', String(port), '-U', 'study', '-d', 'postgres', '-v', 'ON_ERROR_STOP=1', '-c', `CREATE DATABASE "${name}"`], { encoding: 'utf8' });
+      const r = spawnSync(
+        psql,
+        [
+          '-h',
+          '127.0.0.1',
+          '-p',
+          String(port),
+          '-U',
+          'study',
+          '-d',
+          'postgres',
+          '-v',
+          'ON_ERROR_STOP=1',
+          '-c',
+          `CREATE DATABASE "${name}"`,
+        ],
+        { encoding: 'utf8' },
+      );
       if (r.status !== 0) throw new Error(`CREATE DATABASE failed: ${r.stderr}`);
       return `${base}/${name}`;
     },

@@ -113,10 +113,23 @@ export function runOf(chars: string, prefix = '', suffix = ''): (n: number) => s
 export function counted<T extends object>(object: T): { readonly proxy: T; readonly count: () => number } {
   let n = 0;
   const proxy = new Proxy(object, {
-    get(target, key, receiver) { n++; return Reflect.get(target, key, receiver); },
-    has(target, key) { n++; return Reflect.has(target, key); },
-    ownKeys(target) { const keys = Reflect.ownKeys(target); n += 1 + keys.length; return keys; },
-    getOwnPropertyDescriptor(target, key) { n++; return Reflect.getOwnPropertyDescriptor(target, key); },
+    get(target, key, receiver) {
+      n++;
+      return Reflect.get(target, key, receiver);
+    },
+    has(target, key) {
+      n++;
+      return Reflect.has(target, key);
+    },
+    ownKeys(target) {
+      const keys = Reflect.ownKeys(target);
+      n += 1 + keys.length;
+      return keys;
+    },
+    getOwnPropertyDescriptor(target, key) {
+      n++;
+      return Reflect.getOwnPropertyDescriptor(target, key);
+    },
   });
   return { proxy, count: () => n };
 }

@@ -12,7 +12,8 @@ let validator: DtdValidator | undefined;
 
 /** What libxml2 says about a failure, as xmllint prints it: "file:line: message", one a line. */
 function describe(e: unknown, name: string): string {
-  if (e instanceof XmlLibError) return e.details.map((d) => `${d.file ?? name}:${d.line}: ${d.message.trim()}`).join('\n');
+  if (e instanceof XmlLibError)
+    return e.details.map((d) => `${d.file ?? name}:${d.line}: ${d.message.trim()}`).join('\n');
   throw e;
 }
 
