@@ -10,7 +10,7 @@
 // skin tone, so shape never follows skin.
 import { Random, hashSeed } from '../core/random.js';
 import type { Identity } from './apply.js';
-import { HAIR_GREYS, IDENTITY_COLORS, IDENTITY_PARAMETERS, quantize } from './parameters.js';
+import { HAIR_GREYS, IDENTITY_CHOICES, IDENTITY_COLORS, IDENTITY_PARAMETERS, quantize } from './parameters.js';
 
 /** How each parameter leans with the latent variables: value = age·a + presentation·p + noise·n (then clamped). */
 const LEANS: Readonly<Record<string, readonly [age: number, presentation: number, noise: number]>> = {
@@ -47,8 +47,11 @@ const HAIR_WEIGHTS: Readonly<Record<string, readonly [number, number]>> = {
   ponytail: [0.4, 3],
   receding: [1.5, 0.05],
 };
-const BEARDS = ['stubble', 'full', 'goatee', 'moustache'] as const;
-const GLASSES = ['round', 'rectangular', 'cat_eye'] as const;
+/** A kind's styles but 'none', as the choices table lists them (its order is the draw's). */
+const drawn = (kind: string): readonly string[] =>
+  IDENTITY_CHOICES.find((c) => c.kind === kind)!.options.filter((o) => o !== 'none');
+const BEARDS = drawn('beard');
+const GLASSES = drawn('glasses');
 
 /** A choice by weight (weights ≥ 0, not all 0), from one uniform number. */
 function pick<T extends string>(weights: Readonly<Record<T, number>>, u: number): T {
