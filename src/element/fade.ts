@@ -62,7 +62,7 @@ export class TensionFade {
  * minute a change of expression no longer reads as one (each frame would move the face by less
  * than a thousandth of the way). A slower drift is a chain of fades, started from `emotionset`.
  * The bound is what guarantees that a face leaves the animation loop: a minute after the last
- * call at most, where `fade="1e305"` used to keep it there for good.
+ * call at most (without it, `fade="1e305"` would keep it there for good).
  */
 export const MAX_FADE_SECONDS = 60;
 
