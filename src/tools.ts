@@ -20,7 +20,7 @@ export {
   setNodePosition,
   type NodeUse,
 } from './core/node-identity.js';
-export { checkGeometryRules, type FaceCheckOptions, type RuleViolation } from './core/geometry-rules.js';
+export { checkGeometryRules, type FaceCheckOptions, type RuleViolation } from './core/rule-sweep.js';
 export { GAZE_ACTIONS, gazeSet, hasGaze } from './core/gaze.js';
 export { evaluateMapping } from './core/mapping.js';
 export { moodForFace } from './core/mood.js';

@@ -6,7 +6,8 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { evaluate, getBuiltInFace } from '../../src/index.js';
 import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, EvaluateOptions, Face, Geometry, Vec2 } from '../../src/index.js';
-import { asDefined, half, maxGap, minGap, ruleChecker, sample, type Half } from '../../src/core/geometry-rules.js';
+import { maxGap, minGap, sample } from '../../src/core/curve-measures.js';
+import { asDefined, half, ruleChecker, type Half } from '../../src/core/geometry-rules.js';
 
 // The face under test: set by each describe.each block's beforeAll.
 let face: Face;

@@ -10,7 +10,8 @@ import { expandDefinition, expandMorphs } from '../../src/core/compact-format.js
 import type { CompactDefinition } from '../../src/core/compact-format.js';
 import { compactOf, DRAWN_FACES, faceDir, readBuiltInFace } from './built-in-face-files.js';
 import type { EmotionSet, Face, Geometry, Vec2 } from '../../src/index.js';
-import { maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
+import { maxGap, sample } from '../../src/core/curve-measures.js';
+import { ruleChecker } from '../../src/core/geometry-rules.js';
 
 // The face under test: set by each describe.each block's beforeAll.
 let DIR: string, files: string[], face: Face, compact: CompactDefinition, full: CompactDefinition;

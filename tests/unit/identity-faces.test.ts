@@ -16,7 +16,8 @@ import {
   randomFace,
 } from '../../src/index.js';
 import type { Face, Geometry } from '../../src/index.js';
-import { checkGeometryRules, ruleChecker, type RuleViolation } from '../../src/core/geometry-rules.js';
+import { checkGeometryRules, type RuleViolation } from '../../src/core/rule-sweep.js';
+import { ruleChecker } from '../../src/core/geometry-rules.js';
 import { personDefinition } from '../../src/identity/index.js';
 import { identityDefinition } from '../../src/faces/identity-faces.js';
 

@@ -16,7 +16,9 @@ import {
   writeFacedata,
 } from '../../src/index.js';
 import type { Face, FaceDefinition, Geometry } from '../../src/index.js';
-import { checkGeometryRules, maxGap, ruleChecker, sample } from '../../src/core/geometry-rules.js';
+import { maxGap, sample } from '../../src/core/curve-measures.js';
+import { checkGeometryRules } from '../../src/core/rule-sweep.js';
+import { ruleChecker } from '../../src/core/geometry-rules.js';
 import { VISEMES } from '../../src/facedata/visemes.js';
 import { DRAWN_FACES, readBuiltInFace } from './built-in-face-files.js';
 import { dtdErrors } from './helpers/libxml2.js';
