@@ -1,5 +1,5 @@
 // What a crowd needs of its page, for either kind of crowd: its canvas options checked, its
-// label and colours, where it is, the pointer, reduced motion and whether it is shown.
+// label and colours, where it is, the pointer, reduced motion, the pixel ratio and whether it is shown.
 import type { Face } from '../core/types.js';
 import { fail } from '../core/check.js';
 import { FrameCache } from '../render/frame-cache.js';
@@ -128,6 +128,27 @@ export function watchShown(el: Element, onChange: (shown: boolean) => void): () 
     io?.disconnect();
     doc.removeEventListener('visibilitychange', update);
   };
+}
+
+/**
+ * Calls `onChange` when the display's pixel ratio changes (a zoom, or a move to another display); returns what stops
+ * watching.
+ */
+export function watchResolution(el: Element, onChange: () => void): () => void {
+  let query: MediaQueryList | null = null;
+  const changed = (): void => {
+    query?.removeEventListener('change', changed);
+    watch();
+    onChange();
+  };
+  const watch = (): void => {
+    const view = el.ownerDocument.defaultView;
+    if (!view?.matchMedia) return;
+    query = view.matchMedia(`(resolution: ${view.devicePixelRatio}dppx)`);
+    query.addEventListener('change', changed);
+  };
+  watch();
+  return () => query?.removeEventListener('change', changed);
 }
 
 /**

@@ -127,3 +127,33 @@ export interface CrowdFaceHooks {
   /** The face follows the pointer (`aim` is called with each pointer position) or no longer does. */
   follow(aim: (px: number, py: number) => void, on: boolean): void;
 }
+
+/** Options of `createWorkerCrowd`: those of `createCrowd`, and how many workers draw. */
+export interface WorkerCrowdOptions extends CrowdOptions {
+  /** How many workers (bands) draw the faces: 1 to 8; default 2. */
+  readonly workers?: number;
+}
+
+/**
+ * Many faces drawn in workers, made by `createWorkerCrowd`: a canvas per band of faces, each drawn by a worker of its
+ * own.
+ */
+export interface WorkerCrowd {
+  /** The element the crowd's canvases are in (it is given position: relative when static). */
+  readonly element: HTMLElement;
+  /** One canvas per band, top to bottom. */
+  readonly canvases: readonly HTMLCanvasElement[];
+  /** How many bands are drawn in workers now (fewer than asked where a worker could not be used). */
+  readonly workers: number;
+  readonly faces: readonly CrowdFace[];
+  add(options: CrowdFaceOptions): CrowdFace;
+  refreshTheme(): void;
+  readonly stats: WorkerCrowdStats;
+  destroy(): void;
+}
+
+/** `frames`: the repaints of the band with faces that has repainted least; `cached`, `drawn`: all bands'. */
+export interface WorkerCrowdStats extends CrowdStats {
+  /** Each band's own counts, top to bottom (a band repaints only while one of its faces moves). */
+  readonly bands: readonly CrowdStats[];
+}
