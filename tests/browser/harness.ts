@@ -3,9 +3,11 @@
 // /dist/grimace-face.js and /facedata/*. Tests can add in-memory files (pages, broken XML).
 // Everything that goes wrong in a page is collected: console errors, page errors, failed
 // requests and HTTP errors — tests assert there are none (or only the ones they provoked).
+// useHarness and usePage start a file's harness (and page) in a beforeAll and close it in an afterAll.
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll } from 'vitest';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { launchChromium as launch } from '../../scripts/chromium.mjs';
 // @ts-expect-error: a plain .mjs script without type declarations
@@ -100,4 +102,54 @@ export async function startHarness(): Promise<Harness> {
       await server.close();
     },
   };
+}
+
+/**
+ * A stand-in for a value made in a beforeAll, so that a test file can name it at its top: each use forwards to the
+ * value `get` returns then (methods bound to it).
+ */
+function standIn<T extends object>(what: string, get: () => T | undefined): T {
+  const real = (): T => {
+    const value = get();
+    if (value === undefined) throw new Error(`${what} is made in beforeAll: use it in a test or a hook`);
+    return value;
+  };
+  return new Proxy({} as T, {
+    get(_, key) {
+      const value = Reflect.get(real(), key) as unknown;
+      return typeof value === 'function' ? (value as (...a: unknown[]) => unknown).bind(real()) : value;
+    },
+  });
+}
+
+/**
+ * The harness for a test file: started in a beforeAll (then `setup` runs, given it), closed in an afterAll, both
+ * registered here.
+ */
+export function useHarness(setup?: (h: Harness) => Promise<unknown>): Harness {
+  let started: Harness | undefined;
+  beforeAll(async () => {
+    started = await startHarness();
+    await setup?.(started);
+  });
+  afterAll(async () => {
+    await started?.close();
+  });
+  return standIn('the harness', () => started);
+}
+
+/**
+ * The harness and one page for a test file, as useHarness: the page opened with `body` (and `head`) in the beforeAll,
+ * then `setup` run with it.
+ */
+export function usePage(
+  body = '',
+  options: { readonly head?: string; readonly setup?: (page: Page, h: Harness) => Promise<unknown> } = {},
+): { readonly h: Harness; readonly page: Page } {
+  let page: Page | undefined;
+  const h = useHarness(async (started) => {
+    page = await started.open(body, { head: options.head ?? '' });
+    await options.setup?.(page, started);
+  });
+  return { h, page: standIn('the page', () => page) };
 }

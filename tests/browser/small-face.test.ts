@@ -1,20 +1,9 @@
 // <grimace-face> drawn small: the SVG view draws its lines for the size it is shown at (the
 // rule in src/render/plan-size.ts, loaded when the view is laid out), and again after a resize.
-import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startHarness, type Harness } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness.js';
 
-let h: Harness;
-let page: Page;
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('<main id="box"></main>');
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+const { page } = usePage('<main id="box"></main>');
 
 /** The drawn width of the head's outline (a line) and the brow (a brush: its added stroke), in face units. */
 const widths = () =>
