@@ -5,14 +5,12 @@
 // screen or the page hidden, and goes on when it is shown again.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { createLife } from '../../src/life/life.js';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { ROOT, usePage } from './harness.js';
 import { CROWD_HELPERS, KINDS } from './crowd-helpers.js';
 
-let h: Harness;
-let page: Page;
+const { page } = usePage('<div id="box"></div>', { setup: (page) => page.evaluate(CROWD_HELPERS) });
 
 /** The built-in face's files, and one that gives it eye turns (AU61–AU64) where it has none, pulling muscles any picture shows. */
 const FILES = (JSON.parse(readFileSync(join(ROOT, 'facedata/index.json'), 'utf8')) as { files: string[] }).files.map(
@@ -24,16 +22,6 @@ const GAZE_FILE = {
   url: 'gaze.xml',
   xml: `<facedata>${turn('AU61', 'mouth', 'zygomaticus_major')}${turn('AU62', 'mouth', 'depressor_anguli_oris')}${turn('AU63', 'brow', 'frontalis_medial')}${turn('AU64', 'brow', 'corrugator')}</facedata>`,
 };
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('<div id="box"></div>');
-  await page.evaluate(CROWD_HELPERS);
-});
-
-afterAll(async () => {
-  await h?.close();
-});
 
 describe('life per face in a crowd', () => {
   for (const kind of KINDS) {

@@ -7,26 +7,14 @@
 // change nothing.
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { createMouth } from '../../src/speech/mouth.js';
 import { readTimeline } from '../../src/speech/timeline.js';
 import { VISEMES } from '../../src/facedata/visemes.js';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { ROOT, usePage } from './harness.js';
 import { CROWD_HELPERS, KINDS } from './crowd-helpers.js';
 
-let h: Harness;
-let page: Page;
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('<div id="box"></div>');
-  await page.evaluate(CROWD_HELPERS);
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+const { page } = usePage('<div id="box"></div>', { setup: (page) => page.evaluate(CROWD_HELPERS) });
 
 /** "Wave to me": Polly speech marks, our own, in Polly's documented format (ms, Polly's viseme names). */
 const POLLY = readFileSync(join(ROOT, 'tests/fixtures/speech/polly-wave-to-me.jsonl'), 'utf8');

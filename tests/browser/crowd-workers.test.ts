@@ -6,20 +6,10 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, startHarness, usePage } from './harness.js';
 
-let h: Harness;
-let page: Page;
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('<div id="box"></div>');
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+const { h, page } = usePage('<div id="box"></div>');
 
 /** In the page: helpers the tests share (window.T). */
 const HELPERS = `
