@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, startHarness, usePage } from './harness.js';
+import { ROOT, startHarness, usePage, type Harness } from './harness.js';
 
 const { h, page } = usePage('<div id="box"></div>');
 
