@@ -19,8 +19,9 @@ const PAGE = `<!doctype html><body style="margin:0"><div id="stage"></div><scrip
 
 /**
  * Builds `rev` beside `root` and measures both builds in alternating rounds: evaluateFrame of the
- * same synthetic face (Node) and one live frame, JS only (Chromium). Returns rows [label, before,
- * after] of summaries, or throws when the commit cannot be checked out or built.
+ * same synthetic face (Node); one live frame, JS only, and the crowds of 100 faces fading
+ * (Chromium). Returns rows [label, before, after] of summaries, or throws when the commit cannot
+ * be checked out or built.
  */
 export async function compareBefore(root, rev) {
   const dir = mkdtempSync(join(tmpdir(), 'grimace-before-'));
@@ -50,7 +51,9 @@ export async function compareBefore(root, rev) {
       after: await startStaticServer({ mounts: [['/', root]] }),
     };
     const browser = await launchChromium();
-    const live = { before: [], after: [] };
+    const live = { before: [], after: [] },
+      crowd = { before: [], after: [] },
+      workers = { before: [], after: [] };
     try {
       const pages = {};
       for (const v of ['before', 'after']) {
@@ -65,6 +68,15 @@ export async function compareBefore(root, rev) {
         for (const v of r % 2 ? ['after', 'before'] : ['before', 'after'])
           live[v].push(...(await pages[v].evaluate(() => window.bench.liveFrameJs(3, 200))));
       }
+      // The crowds, 100 faces fading: one canvas (its main-thread time per frame, the first two frames dropped) and
+      // two workers (the crowd's own repaints a second).
+      for (let r = 0; r < 6; r++) {
+        for (const v of r % 2 ? ['after', 'before'] : ['before', 'after']) {
+          const t = await pages[v].evaluate(() => window.bench.manyKind('crowd', 100, 62));
+          crowd[v].push(...t.costs.slice(2));
+          workers[v].push(...(await pages[v].evaluate(() => window.bench.workerCrowd(100, 2, 3))).samples);
+        }
+      }
     } finally {
       await browser.close();
       await Promise.all(Object.values(servers).map((s) => s.close()));
@@ -73,6 +85,8 @@ export async function compareBefore(root, rev) {
     return [
       ['evaluateFrame synthetic: animation sweep', s(node.before, 'µs'), s(node.after, 'µs')],
       ['one live frame, JS only (built-in face, six primaries)', s(live.before, 'µs'), s(live.after, 'µs')],
+      ['crowd of 100, one canvas: main-thread time a frame', s(crowd.before, 'ms'), s(crowd.after, 'ms')],
+      ['worker crowd of 100, two workers: repaints a second', s(workers.before, 'fps'), s(workers.after, 'fps')],
     ];
   } finally {
     try {

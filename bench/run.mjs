@@ -7,6 +7,7 @@
 //   node bench/run.mjs --talk     the Node part and the talking faces (issue 25) only
 //   node bench/run.mjs --identity the Node part only, with generated faces (issue 26) in it
 //   node bench/run.mjs --profile  also CPU profiles (Node: evaluate; Chromium: 100 faces) in bench/profiles/
+//   node bench/run.mjs --compare  the Node part and the comparison with --before only (the crowds are in it)
 //   node bench/run.mjs --before REV  compare with the build of REV (default: the last commit before
 //                                    faces were evaluated per side; --before none skips it)
 import { existsSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
@@ -23,6 +24,7 @@ const root = join(dirname(fileURLToPath(import.meta.url)), '..');
 const argv = process.argv.slice(2);
 const args = new Set(argv);
 if (args.has('--identity')) args.add('--node'); // generated faces are in the Node part
+const compareOnly = args.has('--compare');
 const beforeRev = argv.includes('--before') ? argv[argv.indexOf('--before') + 1] : undefined;
 const profileDir = args.has('--profile') ? join(root, 'bench/profiles') : undefined;
 const lib = await import(pathToFileURL(join(root, 'dist/grimace-face.js')).href);
@@ -201,7 +203,7 @@ for (const [label, min, share] of await elementBreakdown(root)) {
 }
 
 // ── Chromium ──────────────────────────────────────────────────────────────────────────────
-if (!args.has('--node') && !args.has('--life') && !args.has('--talk')) {
+if (!args.has('--node') && !args.has('--life') && !args.has('--talk') && !compareOnly) {
   const { runBrowser } = await import('./browser.mjs');
   const { results: browser, rows } = await runBrowser(root, { profileDir });
   results.browser = browser;
@@ -283,7 +285,7 @@ for (const [kind, skip] of [
   ['living', '--talk'],
   ['talking', '--life'],
 ]) {
-  if (args.has('--node') || args.has(skip)) continue;
+  if (args.has('--node') || args.has(skip) || compareOnly) continue;
   const { MOTION_KINDS, runMotionBrowser } = await import('./browser.mjs');
   const { key, motion, as, issue } = MOTION_KINDS[kind];
   const { results: r, rows, ratios } = await runMotionBrowser(root, kind);
