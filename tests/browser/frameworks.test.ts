@@ -4,18 +4,10 @@
 import { join } from 'node:path';
 import { build } from 'esbuild';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { ROOT, useHarness } from './harness.js';
 
-let h: Harness;
-
-beforeAll(async () => {
-  h = await startHarness();
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 const REACT_APP = `
 import { createRoot } from 'react-dom/client';
