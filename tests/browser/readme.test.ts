@@ -5,20 +5,12 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { describe, expect, it } from 'vitest';
 import { CHECK_SOURCE, blockName, checkCount, checkedScript, docBlocks } from '../readme-blocks.js';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { ROOT, useHarness } from './harness.js';
 
 const blocks = docBlocks();
-let h: Harness;
-
-beforeAll(async () => {
-  h = await startHarness();
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+const h = useHarness();
 
 async function freshPage(body: string): Promise<Page> {
   const page = await h.open(body);
