@@ -4,13 +4,11 @@
 // one speech at a time, stopSpeaking, blinks and expressions through speech (one overlay),
 // pausing when the element leaves the page, the canvas renderer, and lipSyncAudio with
 // generated sound.
-import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startHarness, type Harness } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { usePage } from './harness.js';
 import { SPEECH_PAGE_HELPERS } from './speech-face.js';
 
-let h: Harness;
-let page: Page;
+const { h, page } = usePage('', { setup: (page) => page.evaluate(SPEECH_PAGE_HELPERS) });
 
 // Cues far apart, so that mid-cue the cue's viseme is the one drawn whatever the coarticulation.
 const TIMELINE = [
@@ -27,16 +25,6 @@ const MIDDLES: [number, string][] = [
   [1.7, 'oh'],
   [2.3, 'FF'],
 ];
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('');
-  await page.evaluate(SPEECH_PAGE_HELPERS);
-});
-
-afterAll(async () => {
-  await h?.close();
-});
 
 const js = <T>(fn: string): Promise<T> => page.evaluate(fn) as Promise<T>;
 
