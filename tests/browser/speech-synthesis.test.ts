@@ -4,12 +4,14 @@
 // gives way to silent speech; and without speech synthesis or without voices the text plays
 // silently at its rate and resolves. The test face is tests/browser/speech-face.ts's.
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { startHarness, type Harness } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { useHarness } from './harness.js';
 import { SPEECH_PAGE_HELPERS } from './speech-face.js';
 
-let h: Harness;
 let page: Page;
+const h = useHarness(async () => {
+  page = await open(MOCK_SYNTHESIS);
+});
 
 /** A speech synthesis of the test's: two voices; it speaks nothing, and fires what the test asks on the last utterance. */
 const MOCK_SYNTHESIS = `(() => {
@@ -57,15 +59,6 @@ async function open(init: string): Promise<Page> {
   await p.evaluate(SPEECH_PAGE_HELPERS);
   return p;
 }
-
-beforeAll(async () => {
-  h = await startHarness();
-  page = await open(MOCK_SYNTHESIS);
-});
-
-afterAll(async () => {
-  await h?.close();
-});
 
 const js = <T>(fn: string, p = page): Promise<T> => p.evaluate(fn) as Promise<T>;
 
