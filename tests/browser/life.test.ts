@@ -6,17 +6,15 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { describe, expect, it } from 'vitest';
+import { ROOT, usePage } from './harness.js';
 
-let h: Harness;
-let page: Page;
 const GAZE_XML = readFileSync(join(ROOT, 'tests/fixtures/gaze.xml'), 'utf8');
 const NO_GAZE_XML = readFileSync(join(ROOT, 'tests/fixtures/minimal.xml'), 'utf8'); // no AU61–AU64, no AU45
+const { h, page } = usePage('<div id="box"></div>', { setup: instrument });
 
-beforeAll(async () => {
-  h = await startHarness();
-  page = await h.open('<div id="box"></div>');
+/** The gaze test face and its helpers in the page. */
+async function instrument(page: Page): Promise<void> {
   // Counts the page's pointermove and visibilitychange listeners, to see that none is left.
   await page.evaluate((xml) => {
     const w = window as any;
@@ -53,11 +51,7 @@ beforeAll(async () => {
       return { x: (n[0][0] + n[1][0]) / 2, y: (n[0][1] + n[1][1]) / 2, lid: lid[0][1] };
     };
   }, GAZE_XML);
-});
-
-afterAll(async () => {
-  await h?.close();
-});
+}
 
 const eye = (id = 'f') => page.evaluate((id) => (window as any).eye((window as any)[id]), id);
 
