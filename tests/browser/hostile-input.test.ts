@@ -9,10 +9,10 @@
 import { createServer, type Server, type ServerResponse } from 'node:http';
 import type { AddressInfo } from 'node:net';
 import type { Page } from 'playwright-core';
-import { afterAll, beforeAll, beforeEach, describe, expect, it } from 'vitest';
+import { afterAll, beforeEach, describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { ROOT, startHarness, type Harness } from './harness.js';
+import { ROOT, useHarness } from './harness.js';
 
 // Classic script, before the module: what escapes, and fetch's signals.
 const INSTRUMENT = `<script>
@@ -101,12 +101,11 @@ function startHoldingServer(): Promise<Holding> {
   );
 }
 
-let h: Harness;
 let hold: Holding;
 let page: Page;
 
-beforeAll(async () => {
-  [h, hold] = await Promise.all([startHarness(), startHoldingServer()]);
+const h = useHarness(async (h) => {
+  hold = await startHoldingServer();
   h.server.file('/favicon.ico', Buffer.alloc(0), 'image/x-icon'); // (Chromium asks for it; a 404 would be a console error)
   // A face whose overlay lives on the server that never answers.
   h.server.file(
@@ -126,7 +125,6 @@ beforeAll(async () => {
 });
 
 afterAll(async () => {
-  await h?.close();
   await hold?.close();
 });
 
