@@ -5,20 +5,18 @@ import { describe, expect, it } from 'vitest';
 import { compileFace, evaluate, getBuiltInFace, getDefaultFace } from '../../src/index.js';
 import { DRAWN_FACES } from './built-in-face-files.js';
 import type { FaceDefinition, MappingDef, Vec2 } from '../../src/index.js';
+import { findIrises, pupilOutside, ruleChecker } from '../../src/core/geometry-rules.js';
 import {
-  checkGeometryRules,
   cubic,
-  findIrises,
   headPolygon,
   insidePolygon,
   maxGap,
   minGap,
   monotonicX,
-  pupilOutside,
-  ruleChecker,
   sample,
   yAt,
-} from '../../src/core/geometry-rules.js';
+} from '../../src/core/curve-measures.js';
+import { checkGeometryRules } from '../../src/core/rule-sweep.js';
 import { gazeSet } from '../../src/core/gaze.js';
 import { nodeKeyAt, nodePosition, setNodePosition } from '../../src/core/node-identity.js';
 

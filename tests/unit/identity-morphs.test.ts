@@ -8,16 +8,9 @@ import { compileFace, evaluate } from '../../src/index.js';
 import type { EmotionSet, Face, FaceDefinition, Geometry, MorphDef } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import {
-  asDefined,
-  checkGeometryRules,
-  half,
-  maxGap,
-  minGap,
-  ruleChecker,
-  sample,
-  type Half,
-} from '../../src/core/geometry-rules.js';
+import { asDefined, half, ruleChecker, type Half } from '../../src/core/geometry-rules.js';
+import { maxGap, minGap, sample } from '../../src/core/curve-measures.js';
+import { checkGeometryRules } from '../../src/core/rule-sweep.js';
 import { gazeSet } from '../../src/core/gaze.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
@@ -119,8 +112,8 @@ describe("the built-in face's morph targets (facedata/identity.xml)", () => {
 
   it('draw the face as it is at 0', () => {
     const zero = faceAt(Object.fromEntries(PARAMETERS.map((id) => [id, 0])));
-    for (const set of [{}, { joy: 1 }, { surprise: 0.75, AU45: 1 }])
-      expect(evaluate(zero, set)).toEqual(evaluate(PLAIN, set));
+    const sets: EmotionSet[] = [{}, { joy: 1 }, { surprise: 0.75, AU45: 1 }];
+    for (const set of sets) expect(evaluate(zero, set)).toEqual(evaluate(PLAIN, set));
   });
 
   // A parameter changes the person: at each end it moves what it names by a few face units (the
@@ -154,7 +147,8 @@ describe("the built-in face's morph targets (facedata/identity.xml)", () => {
       [1, 1.15],
     ] as const) {
       const f = faceAt({ eye_size: v });
-      for (const set of [{}, { surprise: 1 }, { joy: 1 }]) expect(open(f, set) / open(PLAIN, set)).toBeCloseTo(k, 1);
+      const sets: EmotionSet[] = [{}, { surprise: 1 }, { joy: 1 }];
+      for (const set of sets) expect(open(f, set) / open(PLAIN, set)).toBeCloseTo(k, 1);
     }
   });
 

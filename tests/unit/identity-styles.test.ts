@@ -9,15 +9,9 @@ import { compileFace, evaluate, renderSVG } from '../../src/index.js';
 import type { EmotionSet, FaceDefinition, Geometry, OverlayDef, StyleDef, Vec2 } from '../../src/index.js';
 import { readFacedata } from '../../src/facedata/read.js';
 import { applyIdentity } from '../../src/identity/apply.js';
-import {
-  checkGeometryRules,
-  cubic,
-  headPolygon,
-  insidePolygon,
-  ruleChecker,
-  sample,
-  yAt,
-} from '../../src/core/geometry-rules.js';
+import { ruleChecker } from '../../src/core/geometry-rules.js';
+import { cubic, headPolygon, insidePolygon, sample, yAt } from '../../src/core/curve-measures.js';
+import { checkGeometryRules } from '../../src/core/rule-sweep.js';
 import { readBuiltInFace } from './built-in-face-files.js';
 
 const { dir, sources } = readBuiltInFace('default');
@@ -91,7 +85,8 @@ describe('beards and moustaches', () => {
     (_, style) => {
       const face = compileFace(withStyle(style));
       const rest = evaluate(face, {});
-      for (const open of [{ aa: 1 }, { surprise: 1 }]) {
+      const opens: EmotionSet[] = [{ aa: 1 }, { surprise: 1 }];
+      for (const open of opens) {
         const g = evaluate(face, open);
         const lip = points(g, 'lip_lower')[3]![1] - points(rest, 'lip_lower')[3]![1];
         expect(lip).toBeGreaterThan(10);
@@ -307,7 +302,8 @@ describe('styles on other faces', () => {
             }
           }
           const rules = ruleChecker(face);
-          for (const set of [{}, { aa: 1 }, { surprise: 1 }, { joy: 1 }])
+          const sets: EmotionSet[] = [{}, { aa: 1 }, { surprise: 1 }, { joy: 1 }];
+          for (const set of sets)
             expect(rules.broken(evaluate(face, set)), `${style.id}, ${m.id} ${v}, ${JSON.stringify(set)}`).toEqual([]);
         }
       }
