@@ -3,6 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+// @ts-expect-error: a plain .mjs script without type declarations
 import { attributeTable, attributeTypings } from '../../scripts/attribute-types.mjs';
 import { GrimaceFaceElement } from '../../src/element/element.js';
 
@@ -16,7 +17,7 @@ describe('the attribute table', () => {
   });
 
   it('gives the observed attributes and a property for each', () => {
-    const table = attributeTable(root);
+    const table: { name: string; property: string }[] = attributeTable(root);
     expect(GrimaceFaceElement.observedAttributes).toEqual([...table.map((a) => a.name), 'aria-label']);
     for (const a of table)
       expect(Object.getOwnPropertyDescriptor(GrimaceFaceElement.prototype, a.property)?.set, a.property).toBeTypeOf(

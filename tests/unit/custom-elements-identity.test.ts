@@ -4,6 +4,7 @@
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+// @ts-expect-error: a plain .mjs script without type declarations
 import { customElementsManifest } from '../../scripts/custom-elements.mjs';
 
 const root = join(import.meta.dirname, '../..');

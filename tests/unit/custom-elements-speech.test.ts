@@ -2,6 +2,7 @@
 // from the source) has the four methods and the three events, with their detail types.
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+// @ts-expect-error: a plain .mjs script without type declarations
 import { customElementsManifest } from '../../scripts/custom-elements.mjs';
 
 const root = join(import.meta.dirname, '../..');

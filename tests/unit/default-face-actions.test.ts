@@ -360,8 +360,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
 
     it('at 0 is the face without it, exactly', () => {
       const zero = { AU61: 0, AU62: 0, AU63: 0, AU64: 0 };
-      for (const set of [{}, { joy: 1 }, { AU12: 1, 'AU45.left': 0.5 }, { doubt: 1 }])
-        expect(geo({ ...set, ...zero }), name(set)).toEqual(geo(set));
+      const sets: EmotionSet[] = [{}, { joy: 1 }, { AU12: 1, 'AU45.left': 0.5 }, { doubt: 1 }];
+      for (const set of sets) expect(geo({ ...set, ...zero }), name(set)).toEqual(geo(set));
     });
 
     it('moves only the irises, pupils, highlights and lids: every other segment and fill stays put', () => {
@@ -417,7 +417,8 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
     it('keeps the eye white under both eyes at every turn', () => {
       const rect = face.fills[EYE_FILL]!.commands.find((c) => c.op === 'drawRect')!;
       if (rect.op !== 'drawRect') throw new Error('no eye white');
-      for (const base of [{}, { AU5: 1 }, { surprise: 1 }]) {
+      const bases: EmotionSet[] = [{}, { AU5: 1 }, { surprise: 1 }];
+      for (const base of bases) {
         for (const x of GRID) {
           for (const y of GRID) {
             const g = geo({ ...base, ...gazeSet(x, y) }, { exaggeration: 2 });
@@ -547,7 +548,7 @@ describe.each(DRAWN_FACES)('the built-in face "%s"', (faceName) => {
           [1, 1],
           [1, 0.5],
           [0.5, 1],
-        ]) {
+        ] as const) {
           for (const exaggeration of [1, 2]) {
             const messages = broken(geo({ contempt: a, [other]: b }, { exaggeration }));
             if (messages.length)

@@ -10,6 +10,7 @@ import {
   writeFacedata,
   type EmotionSet,
   type Face,
+  type Vec2,
 } from '../../src/index.js';
 import { FacedataError } from '../../src/facedata/errors.js';
 import type { DrawCommand, FaceDefinition, MorphDef, OverlayDef, StyleDef } from '../../src/facedata/types.js';
@@ -22,6 +23,7 @@ import {
   SIDE_CODES,
   SPLINE_TYPES,
 } from '../../src/core/compact-format.js';
+// @ts-expect-error: a plain .mjs script without type declarations
 import { compactDefinition } from '../../scripts/default-face.mjs';
 import { dtdErrors } from './helpers/libxml2.js';
 import { setNodePosition } from '../../src/core/node-identity.js';
@@ -304,7 +306,8 @@ describe('compileFace on a face with styles', () => {
     expect(face.definition.styles).toBeUndefined();
     expect(face.definition.morphs).toBeUndefined();
     const written = compileFace(plainDefaults(def));
-    for (const set of [{}, { joy: 1 }]) expect(evaluate(face, set)).toEqual(evaluate(written, set));
+    const sets: EmotionSet[] = [{}, { joy: 1 }];
+    for (const set of sets) expect(evaluate(face, set)).toEqual(evaluate(written, set));
     expect(svg(face, { joy: 0.7 })).toBe(svg(written, { joy: 0.7 }));
   });
 
@@ -335,7 +338,8 @@ describe('applyIdentity', () => {
     expect(same.morphs).toBeUndefined();
     const face = compileFace(same);
     expect(Array.from(face.initialNodes)).toEqual(Array.from(face0.initialNodes));
-    for (const set of [{}, { joy: 0.6 }]) expect(evaluate(face, set)).toEqual(evaluate(face0, set));
+    const sets: EmotionSet[] = [{}, { joy: 0.6 }];
+    for (const set of sets) expect(evaluate(face, set)).toEqual(evaluate(face0, set));
     expect(svg(face, { joy: 0.6 })).toBe(svg(face0, { joy: 0.6 }));
     // all morphs at 0 are no identity either
     expect(svg(compileFace(applyIdentity(def, { values: { width: 0, age: 0 } })))).toBe(svg(face0));
@@ -375,7 +379,7 @@ describe('applyIdentity', () => {
     ]);
     expect(muscle(d, 'jaw').initTension).toBeCloseTo(0.3, 12);
     // a moved end changes how far the muscle pulls: joy moves the lip's end along the longer lift
-    const lip = (x: FaceDefinition): number[] => evaluate(compileFace(x), { joy: 1 }).segments.lip!.points[1]!;
+    const lip = (x: FaceDefinition): Vec2 => evaluate(compileFace(x), { joy: 1 }).segments.lip!.points[1]!;
     expect(lip(def)[1] - 45).toBeCloseTo(-10, 9);
     expect(lip(d)[1] - 45).toBeCloseTo(-14, 9);
   });
@@ -521,7 +525,7 @@ describe('the built-in face for identities (identityDefinition)', () => {
     const full = identityDefinition();
     expect(full.styles!.filter((st) => st.isDefault).map((st) => [st.kind, st.id])).toContainEqual(['hair', 'short']);
     const face = compileFace(applyIdentity(full, {}));
-    for (const set of [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }])
-      expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
+    const sets: EmotionSet[] = [{}, { joy: 1 }, { anger: 0.6, surprise: 0.5 }];
+    for (const set of sets) expect(svg(face, set)).toBe(svg(getDefaultFace(), set));
   });
 });
