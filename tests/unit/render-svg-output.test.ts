@@ -8,6 +8,7 @@ import { XMLValidator } from 'fast-xml-parser';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { Browser } from 'playwright-core';
+import type { EmotionSet } from '../../src/index.js';
 import { getDefaultFace } from '../../src/faces/default-face.js';
 import { evaluateFrame } from '../../src/core/evaluate.js';
 import { faceBounds, renderSVG, renderSVGFrame } from '../../src/render/index.js';
@@ -356,7 +357,7 @@ describe.skipIf(!hasRsvg)(
   `overlays: 'inline' through rsvg-convert${hasRsvg ? '' : ' (skipped: no /usr/bin/rsvg-convert)'}`,
   () => {
     const f = getDefaultFace();
-    const sets = [{}, { joy: 1 }, { anger: 0.8, surprise: 0.4 }];
+    const sets: EmotionSet[] = [{}, { joy: 1 }, { anger: 0.8, surprise: 0.4 }];
 
     it("the hostile overlay's inline form converts without a complaint", () => {
       const g = face({ overlays: [overlay('o', svgData(hostileMarkup))] });
@@ -423,7 +424,8 @@ describe('in Chromium', () => {
 
   it.skipIf(!hasRsvg)('the image form in Chromium and the inline form in rsvg-convert agree', async (ctx) => {
     if (!browser) ctx.skip(`no Chromium (${why})`);
-    for (const set of [{}, { joy: 1 }]) {
+    const sets: EmotionSet[] = [{}, { joy: 1 }];
+    for (const set of sets) {
       const [chromium] = await shots(renderSVG(f(), set));
       const inline = pixels(rsvg(renderSVG(f(), set, { overlays: 'inline' })));
       const d = difference(pixels(chromium!), inline);
