@@ -35,7 +35,7 @@ describe('life per face in a crowd', () => {
         const first: number[] = faces.map(() => -1);
         faces.forEach((f: any, i: number) =>
           f.addEventListener('grimace-blink', () => {
-            if (first[i] < 0) first[i] = performance.now();
+            if (first[i]! < 0) first[i] = performance.now();
           }),
         );
         const before = faces.map((f: any) => f.life);

@@ -28,7 +28,11 @@ const WIDTHS = [
 /** Opens talk.html in a context of its own (`init`: a script run before the page's), recording what goes wrong. */
 async function openTalk(
   viewport: { width: number; height: number },
-  { browser = setup.browser, init, permissions = [] as string[] } = {},
+  {
+    browser = setup.browser,
+    init,
+    permissions = [],
+  }: { browser?: Browser; init?: () => void; permissions?: string[] } = {},
 ): Promise<TalkPage> {
   const context = await browser.newContext({
     viewport,

@@ -502,7 +502,7 @@ describe('a detached element given bad attribute values', () => {
           await H.frames(1);
           el.remove();
         }
-        const events = H.record(el, ['error', 'loadcomplete']);
+        const events: [string, string][] = H.record(el, ['error', 'loadcomplete']);
         for (const [name, value] of BAD) el.setAttribute(name, value);
         if (mode === 'empty') el.setAttribute('emotions', '');
         if (mode === 'loading') el.setAttribute('facedata', '/tests/fixtures/minimal.xml');
@@ -546,7 +546,7 @@ describe('a detached element given bad attribute values', () => {
       const { H } = window as any;
       const el = document.createElement('grimace-face') as any;
       document.getElementById('host')!.append(el);
-      const events = H.record(el, ['error']);
+      const events: [string, string][] = H.record(el, ['error']);
       el.setAttribute('mood', 'calm');
       el.setAttribute('emotions', 'joy:0.5');
       el.setAttribute('emotions', '');
