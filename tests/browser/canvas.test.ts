@@ -107,7 +107,8 @@ describe('the canvas renderer draws what the SVG renderer draws', () => {
 
   // Small faces: both renderers widen the same thin lines (src/render/plan-size.ts).
   for (const W of [32, 64]) {
-    for (const set of [{}, { anger: 1 }, { surprise: 1 }]) {
+    const small: Record<string, number>[] = [{}, { anger: 1 }, { surprise: 1 }];
+    for (const set of small) {
       it(`${JSON.stringify(set)} at ${W} px`, async () => {
         const r = await compare(set, 1, W);
         expect(r.opaque).toBeGreaterThan(0.4);
@@ -159,7 +160,7 @@ describe('the frame cache', () => {
       const c = document.createElement('canvas');
       c.width = 100;
       c.height = 120;
-      const ctx = c.getContext('2d');
+      const ctx = c.getContext('2d')!;
       const renderer = G.createCanvasRenderer(face, { cache });
       const plain = G.createCanvasRenderer(face, { cache: false });
       await new Promise((f) => setTimeout(f, 100)); // the hair image: frames are cached once it is in
@@ -214,7 +215,7 @@ describe('the frame cache', () => {
       const c = document.createElement('canvas');
       c.width = 200;
       c.height = 240;
-      const ctx = c.getContext('2d');
+      const ctx = c.getContext('2d')!;
       const renderer = G.createCanvasRenderer(face, { cache });
       const frame = G.evaluateFrame(face, { joy: 1 });
       const skinAt = () => Array.from(ctx.getImageData(100, 150, 1, 1).data.slice(0, 3));

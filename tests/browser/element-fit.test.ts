@@ -5,6 +5,7 @@ import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { startHarness, type Harness } from './harness.js';
+import type { GrimaceFaceElement } from '../../src/element/element.js';
 
 let h: Harness;
 let page: Page;
@@ -79,7 +80,7 @@ describe('errors', () => {
   it('a bad value fires `error` on the element (the Error in detail), not bubbling and not reaching window', async () => {
     const id = await make();
     const r = await page.evaluate((id) => {
-      const el = document.getElementById(id)!;
+      const el = document.getElementById(id) as GrimaceFaceElement;
       const seen: string[] = [];
       const onWindow = (e: Event) => seen.push('window ' + e.type);
       const onDocument = (e: Event) => seen.push('document ' + e.type);

@@ -79,7 +79,7 @@ describe('createLiveRenderer', () => {
       const set = { joy: 0.9, look: 0.5, sleepy: 0.4 };
       r.update(evaluateFrame(face, set, frame));
       const changed = await flush();
-      const kinds = [...new Set(changed.map((m) => (m.type === 'attributes' ? m.attributeName : m.type)))].sort();
+      const kinds = [...new Set(changed.map((m) => (m.type === 'attributes' ? m.attributeName! : m.type)))].sort();
       const perTarget = new Map<Node, Set<string>>();
       for (const m of changed) {
         const s = perTarget.get(m.target) ?? new Set();
@@ -128,6 +128,7 @@ describe('createLiveRenderer', () => {
       };
     });
     expect(result).not.toHaveProperty('error');
+    if ('error' in result) throw new Error(result.error); // (for the types: the line above has failed)
     expect(result.sameFrame).toBe(0);
     expect(result.kinds.every((k: string) => ['d', 'opacity', 'transform', 'display'].includes(k))).toBe(true);
     expect(result.kinds).toContain('d');
@@ -360,7 +361,7 @@ describe('overlay tint', () => {
         { img, mode },
       );
       // The image decodes when it does: wait for the tinted picture (a white one until then).
-      let shot = Buffer.alloc(0);
+      let shot: Buffer = Buffer.alloc(0);
       await expect
         .poll(async () => near(px((shot = await page.locator('#host').screenshot()), 10, 20), expected[mode]))
         .toBe(true);

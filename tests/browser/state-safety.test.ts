@@ -176,7 +176,7 @@ describe('a failed loadFacedata', () => {
           el.removeAttribute('facedata');
           el.setEmotion({ joy: 0.6, surprise: 0.3 });
           await S.settle(el);
-          const out: Record<string, unknown> = {};
+          const out: Record<string, any> = {};
           const errors: any[] = [];
           const onError = (e: any) => errors.push(e.detail);
           el.addEventListener('error', onError);
