@@ -9,6 +9,7 @@ import ts from 'typescript';
 import { attributeTable } from './attribute-types.mjs';
 
 const ELEMENT = 'src/element/element.ts';
+const MEMBERS = 'src/element/attribute-members.ts';
 const EVENTS = 'src/element/grimace-types.ts';
 
 export function customElementsManifest(root) {
@@ -22,9 +23,10 @@ export function customElementsManifest(root) {
     description: a.description,
     attribute: a.name,
   }));
-  // The methods the element forwards to Grimace as they are (FORWARDED), with Grimace's docs.
-  const list = find(element, (n) => ts.isVariableDeclaration(n) && n.name.getText(element) === 'FORWARDED');
-  const forwarded = new Set([...list.initializer.getText(element).matchAll(/'(\w+)'/g)].map((m) => m[1]));
+  // The methods the element forwards to Grimace as they are (FORWARDED, made in MEMBERS), with Grimace's docs.
+  const made = parse(root, MEMBERS);
+  const list = find(made, (n) => ts.isVariableDeclaration(n) && n.name.getText(made) === 'FORWARDED');
+  const forwarded = new Set([...list.initializer.getText(made).matchAll(/'(\w+)'/g)].map((m) => m[1]));
   const grimace = parse(root, 'src/element/grimace.ts');
   // Their docs are on GrimaceApi, the interface the class implements.
   const types = parse(root, EVENTS);
