@@ -2,7 +2,7 @@
 // forwards to its Grimace, the attributes it observes and the properties a page may set before
 // the element is defined.
 import type { EmotionSet } from '../core/types.js';
-import { ATTRIBUTES } from './attributes.js';
+import { ATTRIBUTE_NAMES, ATTRIBUTES } from './attributes.js';
 import type { Attribute, AttributeHost } from './element-types.js';
 import { formatEmotions } from './emotions-attr.js';
 import type { Grimace } from './grimace.js';
@@ -47,7 +47,7 @@ export function defineMembers<E extends HTMLElement>(
   grimace: (el: E) => Grimace,
 ): void {
   // aria-label too: when the author's label is removed, the live one comes back at once.
-  cls.observedAttributes = [...Object.keys(ATTRIBUTES), 'aria-label'];
+  cls.observedAttributes = [...ATTRIBUTE_NAMES, 'aria-label'];
   // Members as a class's are: configurable, not enumerable.
   const define = (name: string, member: PropertyDescriptor): void =>
     void Object.defineProperty(cls.prototype, name, { configurable: true, ...member });

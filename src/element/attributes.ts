@@ -152,3 +152,6 @@ export const ATTRIBUTES = {
    */
   emotions: { reflect: 'set', again: true, apply: (h, _, fade, g) => h.emotions.apply(g, fade, true) },
 } satisfies Record<GrimaceFaceAttributeName, Attribute>;
+
+/** The attributes' names, in the table's order. */
+export const ATTRIBUTE_NAMES = Object.keys(ATTRIBUTES) as GrimaceFaceAttributeName[];

@@ -22,7 +22,7 @@ import type { Attribute, AttributeHost, GrimaceFaceElementEventMap } from './ele
 import { styleInto } from './host-style.js';
 import { defineMembers, upgradeProperties, type FORWARDED } from './attribute-members.js';
 import { reportAttribute } from './report.js';
-import { ATTRIBUTES } from './attributes.js';
+import { ATTRIBUTE_NAMES as NAMES, ATTRIBUTES } from './attributes.js';
 
 export { SKIN_TONES, type Skin, type SkinTone } from './skin.js';
 export type { GrimaceFaceElementEventMap } from './element-types.js';
@@ -31,8 +31,6 @@ export type { GrimaceFaceElementEventMap } from './element-types.js';
 // customElements exists.
 const Base: typeof HTMLElement =
   'HTMLElement' in globalThis ? globalThis.HTMLElement : (class {} as unknown as typeof HTMLElement);
-
-const NAMES = Object.keys(ATTRIBUTES) as AttributeName[];
 
 // The class has the attribute properties (their types generated from the table's tags), the
 // forwarded methods, and listeners typed by its events.

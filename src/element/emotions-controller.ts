@@ -45,7 +45,7 @@ export function emotionsController(host: Element, report: Report): EmotionsContr
     api() {
       byApi = true;
     },
-    apply(grimace, fadeTime, removed = false) {
+    apply(grimace, fadeTime, removed) {
       byApi = false; // the attribute is the latest word now
       deferred = !grimace.isReady();
       if (deferred) return;
@@ -75,7 +75,10 @@ export function emotionsController(host: Element, report: Report): EmotionsContr
     },
     loaded(grimace, ok) {
       // Applied before the loaded face's loadcomplete, its emotionset is said after it.
-      if (ok && held === undefined) [held, untilLoad] = [null, true];
+      if (ok && held === undefined) {
+        held = null;
+        untilLoad = true;
+      }
       if (deferred && byApi)
         deferred = false; // an API call came after the attribute: it stays
       else if (deferred) c.apply(grimace, 0, true);

@@ -14,7 +14,7 @@ export function reportAttribute<N extends string>(
   error: unknown,
 ): void {
   const value = host.getAttribute(name);
-  if (reported.has(name) && reported.get(name) === value) return; // said already
+  if (reported.get(name) === value) return; // said already (an attribute's value is never undefined)
   reported.set(name, value);
   const given = asError(error);
   // Every report names its attribute, as the attribute parsers' messages do (the event's Error too).
