@@ -8,6 +8,7 @@ import type { Skin } from './skin.js';
 
 /** One element's parts, as its attribute table sees them. */
 export interface AttributeHost {
+  /** The element: the attributes an entry reads besides its own, and the shadow root. */
   readonly el: HTMLElement;
   readonly source: FaceSource;
   readonly emotions: EmotionsController;

@@ -77,6 +77,7 @@ export class GrimaceFaceElement extends Base {
   readonly #reported = new Map<AttributeName, string | null>();
   /** True while the first connection applies the attributes (the initial expression shows at once). */
   #initial = true;
+  /** Says a bad attribute value once (report.ts), for the table and the emotions controller. */
   readonly #report = (name: AttributeName, e: unknown): void => reportAttribute(this, this.#reported, name, e);
   /** When `emotions` and `mood` apply, and which emotionset events are held meanwhile. */
   readonly #emotions = emotionsController(this, this.#report);

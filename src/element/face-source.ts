@@ -14,12 +14,12 @@ import type { Grimace } from './grimace.js';
 export type FaceChoice = readonly [attribute: 'facedata' | 'identity' | 'face', value: string];
 
 /** Which face the three attributes ask for, given their values (null: absent). */
-export function chooseFace(attribute: (name: FaceChoice[0]) => string | null): FaceChoice {
-  const urls = (attribute('facedata') ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
+export function chooseFace(read: (name: FaceChoice[0]) => string | null): FaceChoice {
+  const urls = (read('facedata') ?? '').split(/\s+/).filter((u) => u !== ''); // one character class: linear
   if (urls.length) return ['facedata', urls.join(' ')];
-  const text = attribute('identity')?.trim() ?? '';
+  const text = read('identity')?.trim() ?? '';
   if (text) return ['identity', text];
-  const name = attribute('face')?.trim() || 'default';
+  const name = read('face')?.trim() || 'default';
   // A name that is not one was reported when the attribute was set: the default shows.
   return ['face', isBuiltInFace(name) ? name : 'default'];
 }
