@@ -82,11 +82,12 @@ export function defineMembers<E extends HTMLElement>(
  * Hands the properties a page set on `el` before <grimace-face> was defined to their setters: they are own properties
  * of the element then, which would hide the setters for good.
  */
-export function upgradeProperties(el: object): void {
+export function upgradeProperties(el: Record<string, unknown>): void {
   for (const name of UPGRADED) {
-    if (!Object.hasOwn(el, name)) continue;
-    const value: unknown = (el as Record<string, unknown>)[name];
-    delete (el as Record<string, unknown>)[name];
-    (el as Record<string, unknown>)[name] = value;
+    if (Object.hasOwn(el, name)) {
+      const value = el[name];
+      delete el[name];
+      el[name] = value;
+    }
   }
 }

@@ -105,7 +105,7 @@ export class GrimaceFaceElement extends Base {
 
   constructor() {
     super();
-    upgradeProperties(this);
+    upgradeProperties(this as object as Record<string, unknown>);
   }
 
   connectedCallback(): void {
