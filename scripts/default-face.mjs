@@ -62,7 +62,8 @@ export function builtInFaceDirs(root) {
  * - muscles named by their index (the group follows from the muscle);
  * - node keys implicit: a point that starts a node gets the next number, a point on a node
  *   seen before lists its number; only their identity matters to compileFace;
- * - overlay images inlined as data: URLs, SVG minified and percent-encoded (it gzips, base64 does not).
+ * - overlay images inlined as data: URLs, SVG minified and percent-encoded (it gzips, base64 does not);
+ * - a brush's colour only where it is not its segment's, a polynomial's x0 only where it is not 0.
  * Numbers are written as the reader gives them.
  */
 export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS, SIDE_CODES, MOVE_KINDS }) {
@@ -78,8 +79,8 @@ export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS, SIDE_CODES
       ? [0, m.x0, m.x1, m.y0, m.y1]
       : m.type === 'gauss'
         ? [1, m.mean, m.variance, m.value]
-        : m.terms.every((t, i) => t.exponent === i + 1)
-          ? [2, m.x0, ...m.terms.map((t) => t.value)]
+        : Object.is(m.x0, 0) && m.terms.every((t, i) => t.exponent === i + 1)
+          ? [2, ...m.terms.map((t) => t.value)]
           : [3, m.x0, ...m.terms.flatMap((t) => [t.exponent, t.value])];
   const keys = new Map();
   const spline = (s) => {
@@ -110,7 +111,16 @@ export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS, SIDE_CODES
     ];
     if (s.brush || s.alphaMapping)
       out.push(
-        s.brush ? [s.brush.startWidth, s.brush.maxWidth, s.brush.endWidth, color(s.brush.color), s.brush.alpha] : 0,
+        s.brush
+          ? [
+              s.brush.startWidth,
+              s.brush.maxWidth,
+              s.brush.endWidth,
+              s.brush.alpha,
+              // the brush's colour only where it is not the segment's
+              ...(sameColor(s.brush.color, s.color) ? [] : [color(s.brush.color)]),
+            ]
+          : 0,
       );
     if (s.alphaMapping)
       out.push([
@@ -146,6 +156,7 @@ export function compactDefinition(def, dir, { SPLINE_TYPES, DRAW_OPS, SIDE_CODES
             : [muscle(m.muscle), m.value]),
   ];
   const noLoc = ({ loc, ...rest }) => rest;
+  const sameColor = (a, b) => a.rgb === b.rgb && a.theme === b.theme;
   const influences = (list) =>
     list.flatMap((i) => [muscle(i.muscle), i.priority, mapping(i.mapping), SIDE_CODES.indexOf(i.side)]);
   // In this order: node numbers follow the order of the splines (groups, features, then styles).

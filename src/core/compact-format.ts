@@ -41,8 +41,8 @@ export const SIDE_CODES = [undefined, 'left', 'right'] as const;
 /** rgb, or [rgb, theme] for a themable colour. */
 type CColor = number | readonly [number, string];
 /**
- * [0, x0, x1, y0, y1] sine, [1, mean, variance, value] gauss; a polynomial: [2, x0, value, …]
- * when its exponents are 1, 2, … in order (as in every built-in face), else [3, x0, exponent, value, …].
+ * [0, x0, x1, y0, y1] sine, [1, mean, variance, value] gauss; a polynomial: [2, value, …] when x0 is 0 and its
+ * exponents are 1, 2, … in order (as in every built-in face), else [3, x0, exponent, value, …].
  */
 type CMapping = readonly number[];
 /**
@@ -55,8 +55,8 @@ type CSpline = readonly [number, readonly number[], (readonly number[])?];
 type CMuscle = readonly [string, number, CSpline];
 /** [id, color, width, alpha, visible (0/1), zindex, muscles] */
 type CGroup = readonly [string, CColor, number, number, number, number, readonly CMuscle[]];
-/** [startWidth, maxWidth, endWidth, color, alpha] */
-type CBrush = readonly [number, number, number, CColor, number];
+/** [startWidth, maxWidth, endWidth, alpha, color (left out: the segment's)?] */
+type CBrush = readonly [number, number, number, number, CColor?];
 /**
  * [id, color, width, alpha, spline, [muscle, node (−1: all), weight, …], brush (0: none)?,
  * [muscle, mapping, true (keepsmall)?] (alpha mapping)?]. Muscles are indices in the face's muscle list.
@@ -141,12 +141,12 @@ export function expandDefinition([
   const mapping = (m: CMapping): MappingDef => {
     if (m[0] === 0) return { type: 'sine', x0: m[1]!, x1: m[2]!, y0: m[3]!, y1: m[4]! };
     if (m[0] === 1) return { type: 'gauss', mean: m[1]!, variance: m[2]!, value: m[3]! };
-    // 2: a value for each exponent from 1 up; 3: exponent, value pairs
+    // 2: x0 0 and a value for each exponent from 1 up; 3: x0, then exponent, value pairs
     const pairs = m[0] === 3,
       terms = [];
-    for (let i = 2; i < m.length; i += pairs ? 2 : 1)
-      terms.push({ exponent: pairs ? m[i]! : i - 1, value: m[pairs ? i + 1 : i]! });
-    return { type: 'polynomial', x0: m[1]!, terms };
+    for (let i = pairs ? 2 : 1; i < m.length; i += pairs ? 2 : 1)
+      terms.push({ exponent: pairs ? m[i]! : i, value: m[pairs ? i + 1 : i]! });
+    return { type: 'polynomial', x0: pairs ? m[1]! : 0, terms };
   };
   let nodes = 0;
   const spline = ([type, xy, shared = []]: CSpline): SplineDef => {
@@ -197,8 +197,8 @@ export function expandDefinition([
         startWidth: brush[0],
         maxWidth: brush[1],
         endWidth: brush[2],
-        color: color(brush[3]),
-        alpha: brush[4],
+        color: color(brush[4] ?? c),
+        alpha: brush[3],
       };
     if (alphaMapping)
       def.alphaMapping = { ...muscle(alphaMapping[0]), mapping: mapping(alphaMapping[1]), keepSmall: alphaMapping[2] };
