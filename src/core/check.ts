@@ -113,51 +113,31 @@ export function checkArray(
     fail(fn, what, `a Float64Array of ${length} entries (${expected})`, v);
 }
 
+/** A frame's arrays and their lengths for a face, in one table: createFrame makes them, checkFrame checks them. */
+export const FRAME_ARRAYS: readonly (readonly [Exclude<keyof Frame, 'symmetric'>, (face: Face) => number])[] = [
+  ['tensions', (f) => 2 * f.muscles.length],
+  ['nodes', (f) => 2 * f.nodeCount],
+  ['mirrorNodes', (f) => 2 * f.nodeCount],
+  ['opacities', (f) => f.segments.length],
+  ['mirrorOpacities', (f) => f.segments.length],
+  ['fillOffsets', (f) => 2 * f.fills.length],
+];
+
 /** A frame made for `face`: by createFrame(face), or one with arrays of the face's sizes. */
 export function checkFrame(fn: string, face: Face, frame: unknown, what = 'frame'): asserts frame is Frame {
   const expected = 'a Frame of this face, from createFrame(face) or evaluateFrame(face, …)';
   if (frame === null || typeof frame !== 'object') fail(fn, what, expected, frame);
   const owner = registry.frames.get(frame);
   if (owner !== undefined && owner !== face) fail(fn, what, expected, frame, 'a Frame made for another face');
-  const f = frame as Frame;
-  const m2 = 2 * face.muscles.length,
-    n2 = 2 * face.nodeCount,
-    s = face.segments.length,
-    f2 = 2 * face.fills.length;
-  if (
-    !(f.tensions instanceof Float64Array) ||
-    f.tensions.length !== m2 ||
-    !(f.nodes instanceof Float64Array) ||
-    f.nodes.length !== n2 ||
-    !(f.mirrorNodes instanceof Float64Array) ||
-    f.mirrorNodes.length !== n2 ||
-    !(f.opacities instanceof Float64Array) ||
-    f.opacities.length !== s ||
-    !(f.mirrorOpacities instanceof Float64Array) ||
-    f.mirrorOpacities.length !== s ||
-    !(f.fillOffsets instanceof Float64Array) ||
-    f.fillOffsets.length !== f2
-  ) {
-    fail(fn, what, expected, frame, frameShape(f, m2, n2, s, f2));
-  }
-}
-
-function frameShape(f: Frame, m2: number, n2: number, s: number, f2: number): string {
-  const wrong: string[] = [];
-  const want: [keyof Frame, number][] = [
-    ['tensions', m2],
-    ['nodes', n2],
-    ['mirrorNodes', n2],
-    ['opacities', s],
-    ['mirrorOpacities', s],
-    ['fillOffsets', f2],
-  ];
-  for (const [k, n] of want) {
-    const a = f[k];
+  let wrong = '';
+  for (let i = 0; i < FRAME_ARRAYS.length; i++) {
+    const k = FRAME_ARRAYS[i]![0],
+      n = FRAME_ARRAYS[i]![1](face),
+      a = (frame as Frame)[k];
     if (!(a instanceof Float64Array) || a.length !== n)
-      wrong.push(`${k} is ${describe(a)}, this face needs ${n} entries`);
+      wrong += `${wrong && '; '}${k} is ${describe(a)}, this face needs ${n} entries`;
   }
-  return `a frame of another size or shape (${wrong.join('; ')})`;
+  if (wrong) fail(fn, what, expected, frame, `a frame of another size or shape (${wrong})`);
 }
 
 /** An options object: undefined (the defaults) or an object that is not an array. */

@@ -17,6 +17,7 @@ import {
 } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
 import {
+  FRAME_ARRAYS,
   checkArray,
   checkExaggeration,
   checkFace,
@@ -37,15 +38,9 @@ export function createFrame(face: Face): Frame {
 
 /** createFrame for a face already checked. */
 export function newFrame(face: Face): Frame {
-  const frame: Frame = {
-    tensions: new Float64Array(face.muscles.length * 2),
-    nodes: new Float64Array(face.nodeCount * 2),
-    mirrorNodes: new Float64Array(face.nodeCount * 2),
-    opacities: new Float64Array(face.segments.length),
-    mirrorOpacities: new Float64Array(face.segments.length),
-    fillOffsets: new Float64Array(face.fills.length * 2),
-    symmetric: true,
-  };
+  const frame = {} as { -readonly [K in keyof Frame]: Frame[K] };
+  for (const [k, size] of FRAME_ARRAYS) frame[k] = new Float64Array(size(face));
+  frame.symmetric = true;
   registerFrame(frame, face);
   return frame;
 }
