@@ -42,17 +42,17 @@ export interface InlineOverlay {
 }
 
 /**
- * An overlay drawn inline: its element (a nested <svg>) and its size in face units before its
- * scale; undefined: it stays an image; null: it is not drawn. svg-scene.ts calls it only for the
- * string renderer's 'inline' mode.
+ * An overlay drawn inline: its element (a nested <svg>) and the region a tint's filter covers (a
+ * group's bounding box is only its shapes', so the filter is given the overlay's rectangle, in face
+ * units before its scale); undefined: it stays an image; null: it is not drawn. svg-scene.ts calls
+ * it only for the string renderer's 'inline' mode.
  */
 export type OverlayInliner = (
   overlay: OverlayPlan,
   href: string,
   idPrefix: string,
   warn: (message: string) => void,
-) =>
-  { readonly svg: SceneElement; readonly size: { readonly width: number; readonly height: number } } | null | undefined;
+) => { readonly svg: SceneElement; readonly region: readonly Attr[] } | null | undefined;
 
 // ---------------------------------------------------------------------------------------------
 // The rule: what an inline overlay may hold.
@@ -515,10 +515,13 @@ export const inlineOverlayElement: OverlayInliner = (o, href, idPrefix, warn) =>
     warn('its size is unknown (no width and height in the Facedata or in its <svg>); drawn as an image');
     return undefined;
   }
-  const attrs: Attr[] = [
+  const size: Attr[] = [
     ['width', formatNumber(width)],
     ['height', formatNumber(height)],
   ];
-  if (markup.viewBox !== undefined) attrs.push(['viewBox', markup.viewBox]);
-  return { svg: el('svg', [...attrs, ...markup.attrs], [...markup.children]), size: { width, height } };
+  const attrs = markup.viewBox === undefined ? size : [...size, ['viewBox', markup.viewBox] as const];
+  return {
+    svg: el('svg', [...attrs, ...markup.attrs], [...markup.children]),
+    region: [['filterUnits', 'userSpaceOnUse'], ['x', '0'], ['y', '0'], ...size],
+  };
 };

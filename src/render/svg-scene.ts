@@ -216,9 +216,8 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
     if (o.alpha < 1) attrs.push(['opacity', formatNumber(o.alpha, 3)]);
     if (o.tint) {
       const id = `${prefix}-tint-${tints++}`;
-      // An image's bounding box is its rectangle; a group's is only its shapes' (no strokes),
-      // so the inline form gives the filter the same rectangle in user units.
-      defs.push(tintFilter(id, o.tint, ctx, drawn?.size));
+      // An image's bounding box is its rectangle; the inline form gives its own (drawn.region).
+      defs.push(tintFilter(id, o.tint, ctx, drawn?.region));
       attrs.push(['filter', `url(#${id})`]);
     }
     overlays.push(drawn ? el('g', attrs, [drawn.svg]) : el('image', attrs, [], { source: src }));
@@ -240,22 +239,13 @@ function tintFilter(
   id: string,
   color: Color,
   ctx: PaintContext,
-  size?: { readonly width: number; readonly height: number },
+  region: readonly Attr[] = [
+    ['x', '0'],
+    ['y', '0'],
+    ['width', '1'],
+    ['height', '1'],
+  ],
 ): SceneElement {
-  const region: Attr[] = size
-    ? [
-        ['filterUnits', 'userSpaceOnUse'],
-        ['x', '0'],
-        ['y', '0'],
-        ['width', formatNumber(size.width)],
-        ['height', formatNumber(size.height)],
-      ]
-    : [
-        ['x', '0'],
-        ['y', '0'],
-        ['width', '1'],
-        ['height', '1'],
-      ];
   return el(
     'filter',
     [['id', id], ...region, ['color-interpolation-filters', 'sRGB']],
