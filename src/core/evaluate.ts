@@ -26,7 +26,7 @@ import {
   describe,
   registerFrame,
 } from './check.js';
-import { isSideKey } from '../facedata/emotion-syntax.js';
+import { isPlainObject, isSideKey } from '../facedata/emotion-syntax.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
 
@@ -93,7 +93,7 @@ export function emotionValues(face: Face, set: EmotionSet, out?: Float64Array): 
 /** emotionValues, unchecked but for the set; `fn` (when not '') starts each message. */
 export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: string): Float64Array {
   const p = fn === '' ? '' : `${fn}: `;
-  if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
+  if (Array.isArray(set) || !isPlainObject(set)) {
     throw new TypeError(
       `${p}An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`,
     );
@@ -525,9 +525,4 @@ export function evaluate(face: Face, set: EmotionSet, options?: EvaluateOptions)
   const fn = 'evaluate(face, emotionSet, options)';
   checkFace(fn, face);
   return geometry(face, evaluateInto(face, set, newFrame(face), checkEvaluateOptions(fn, options), fn));
-}
-
-function isPlain(v: object): boolean {
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
 }

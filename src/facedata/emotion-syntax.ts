@@ -122,10 +122,15 @@ export function clip(s: string): string {
   return s.length > 60 ? s.slice(0, 60) + '…' : s;
 }
 
+/** True for a plain object: an object literal's kind, or one made with Object.create(null). */
+export function isPlainObject(v: unknown): v is object {
+  const proto = typeof v === 'object' && v !== null ? Object.getPrototypeOf(v) : undefined;
+  return proto === Object.prototype || proto === null;
+}
+
 /** A set argument of the text functions: a plain object, or a TypeError naming `fn`. */
 export function checkSet(fn: string, set: unknown): void {
-  const proto = typeof set === 'object' && set !== null ? Object.getPrototypeOf(set) : undefined;
-  if (proto !== Object.prototype && proto !== null) {
+  if (!isPlainObject(set)) {
     throw new TypeError(
       `${fn}: set must be an emotion set, a plain object like { joy: 0.75 }; got ${set === null ? 'null' : Array.isArray(set) ? 'an array' : typeof set}`,
     );

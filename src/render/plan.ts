@@ -11,6 +11,7 @@
 // - Fills are drawn once, clipped to both halves of a mirrored feature (the 2009 format draws
 //   both eyes' irises in the fill, so that they look the same way).
 // - Overlays (the hair) go on top of every feature, placed, faded and optionally tinted.
+import { clamp01 } from '../core/compile.js';
 import type { Face } from '../core/types.js';
 import type { Color, DrawCommand } from '../facedata/types.js';
 import type { Paint } from './color.js';
@@ -108,7 +109,7 @@ function buildPlan(face: Face): FacePlan {
   const overlays = face.overlays.map((o): OverlayPlan => ({
     ...o, // id, x, y, scale, tint
     source: overlaySource(o.url, o.baseUrl),
-    alpha: Math.max(0, Math.min(1, o.alpha)),
+    alpha: clamp01(o.alpha),
     width: positive(o.width),
     height: positive(o.height),
   }));

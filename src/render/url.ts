@@ -2,6 +2,7 @@
 // run script (facedata/image-url.ts), and given an extension when the 2009 file left it out
 // (tried as .svg, then .png).
 
+import { clip } from '../facedata/emotion-syntax.js';
 import { ALLOWED_IMAGE_URLS, isAllowedImageUrl, resolveUrl, urlScheme } from '../facedata/image-url.js';
 
 // The rule itself is the facedata layer's: the reader refuses what it refuses.
@@ -36,7 +37,7 @@ export function overlaySource(url: string, baseUrl?: string): OverlaySource | { 
   const resolved = resolveUrl(url, baseUrl);
   if (!isAllowedImageUrl(resolved)) {
     return {
-      error: `overlay URL ${JSON.stringify(resolved.length > 60 ? resolved.slice(0, 60) + '…' : resolved)} is not allowed (${ALLOWED_IMAGE_URLS})`,
+      error: `overlay URL ${JSON.stringify(clip(resolved))} is not allowed (${ALLOWED_IMAGE_URLS})`,
     };
   }
   if (hasExtension(resolved)) return { href: resolved };
