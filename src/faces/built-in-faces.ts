@@ -29,7 +29,8 @@ export const BUILT_IN_FACES: readonly BuiltInFaceName[] = Object.freeze(['defaul
  * The built-in faces drawn in Facedata files of their own (facedata/, facedata/faces/NAME/):
  * "default" and "rosa". The others are named identities, the default face as other people.
  */
-export const DRAWN_FACES: readonly BuiltInFaceName[] = Object.freeze(['default', 'rosa'] as const);
+// Pure: the light entry, which does not export it, leaves it out.
+export const DRAWN_FACES: readonly BuiltInFaceName[] = /* @__PURE__ */ Object.freeze(['default', 'rosa'] as const);
 
 /** The modules of the faces other than the default (each a separate file in the light build). */
 const MODULES: Record<'rosa', () => Promise<{ default: CompactDefinition }>> = {
