@@ -6,9 +6,11 @@
 // network nor the XML parser, and the bundle stays small.
 import { DRAW_COMMANDS, POINT_COUNT, type SplineType } from '../facedata/types.js';
 import type {
+  ActionDef,
   ChannelValueDef,
   Color,
   DrawCommand,
+  EmotionDef,
   InfluenceDef,
   FaceDefinition,
   FeatureDef,
@@ -242,13 +244,15 @@ export function expandDefinition([
     return out;
   };
   const label = (l: string | 0): { label?: string } => (l === 0 ? {} : { label: l });
+  // An emotion, an action or a viseme: its label (an emotion's is its name; 0: none) and influences.
+  const channel = ([id, l, flat]: CAction): ActionDef => ({ id, ...label(l), influences: influences(flat), loc });
 
   return {
     muscleGroups,
     features: featureDefs,
-    emotions: emotions.map(([id, l, flat]) => ({ id, label: l, influences: influences(flat), loc })),
-    actions: actions.map(([id, l, flat]) => ({ id, ...label(l), influences: influences(flat), loc })),
-    visemes: visemes.map(([id, flat]) => ({ id, influences: influences(flat), loc })),
+    emotions: emotions.map(channel) as EmotionDef[],
+    actions: actions.map(channel),
+    visemes: visemes.map(([id, flat]) => channel([id, 0, flat])),
     expressions: expressions.map(([id, l, flat]) => {
       const set: ChannelValueDef[] = [];
       for (let i = 0; i < flat.length; i += 3) {
