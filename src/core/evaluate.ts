@@ -102,15 +102,10 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
     index = face.channelIndex;
   const keys = Object.keys(set);
   // Check everything before the first write, so a bad entry changes nothing.
-  let expressions = false,
-    sides = false;
   for (let k = 0; k < keys.length; k++) {
     const name = keys[k]!;
     checkValue(face, name, set[name], p);
-    if (index.has(name)) continue;
-    if (face.expressionValues.has(name)) expressions = true;
-    else if (isKnownName(face, name)) sides = true;
-    else {
+    if (!isKnownName(face, name)) {
       const dot = name.lastIndexOf('.');
       const what =
         dot > 0 && face.expressionValues.has(name.slice(0, dot))
@@ -120,24 +115,20 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
     }
   }
   out.fill(0);
-  if (expressions) {
-    for (const name of keys) {
-      const e = face.expressionValues.get(name);
-      if (!e) continue;
-      const v = clamp01(set[name]!);
-      for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
-    }
+  for (const name of keys) {
+    const e = face.expressionValues.get(name);
+    if (!e) continue;
+    const v = clamp01(set[name]!);
+    for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
   }
   for (let k = 0; k < keys.length; k++) {
     const i = index.get(keys[k]!);
     if (i !== undefined) out[i] = out[c + i] = clamp01(set[keys[k]!]!);
   }
-  if (sides) {
-    for (const name of keys) {
-      if (index.has(name) || face.expressionValues.has(name)) continue;
-      const dot = name.lastIndexOf('.');
-      out[(name.slice(dot + 1) === 'left' ? 0 : c) + index.get(name.slice(0, dot))!] = clamp01(set[name]!);
-    }
+  for (const name of keys) {
+    if (index.has(name) || face.expressionValues.has(name)) continue;
+    const dot = name.lastIndexOf('.');
+    out[(name.slice(dot + 1) === 'left' ? 0 : c) + index.get(name.slice(0, dot))!] = clamp01(set[name]!);
   }
   return out;
 }
