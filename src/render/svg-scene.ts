@@ -138,6 +138,7 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
           { dyn: { kind: 'fill', fill: fill.fill } },
         ),
       );
+      const attrs: Attr[] = [['class', 'grimace-fills']];
       if (f.clipped) {
         const id = `${prefix}-clip-${f.feature}`;
         children.push(
@@ -147,17 +148,9 @@ export function buildScene(face: Face, options: SceneOptions = {}, inline?: Over
             [el('path', [], [], { dyn: { kind: 'outline', feature: f.feature, mirrored: f.mirrored } })],
           ),
         );
-        children.push(
-          el(
-            'g',
-            [
-              ['class', 'grimace-fills'],
-              ['clip-path', `url(#${id})`],
-            ],
-            fills,
-          ),
-        );
-      } else children.push(el('g', [['class', 'grimace-fills']], fills));
+        attrs.push(['clip-path', `url(#${id})`]);
+      }
+      children.push(el('g', attrs, fills));
     }
     for (const s of f.segments) {
       const attrs: Attr[] = [
