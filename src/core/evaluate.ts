@@ -17,6 +17,7 @@ import {
 } from './types.js';
 import { type CompiledFace, clamp01, deriveJoiner } from './compile.js';
 import {
+  FRAME_ARRAYS,
   checkArray,
   checkExaggeration,
   checkFace,
@@ -25,7 +26,7 @@ import {
   describe,
   registerFrame,
 } from './check.js';
-import { isSideKey } from '../facedata/emotion-syntax.js';
+import { isPlainObject, isSideKey } from '../facedata/emotion-syntax.js';
 import { evaluateMapping } from './mapping.js';
 import { splineAt } from './spline.js';
 
@@ -37,15 +38,9 @@ export function createFrame(face: Face): Frame {
 
 /** createFrame for a face already checked. */
 export function newFrame(face: Face): Frame {
-  const frame: Frame = {
-    tensions: new Float64Array(face.muscles.length * 2),
-    nodes: new Float64Array(face.nodeCount * 2),
-    mirrorNodes: new Float64Array(face.nodeCount * 2),
-    opacities: new Float64Array(face.segments.length),
-    mirrorOpacities: new Float64Array(face.segments.length),
-    fillOffsets: new Float64Array(face.fills.length * 2),
-    symmetric: true,
-  };
+  const frame = {} as { -readonly [K in keyof Frame]: Frame[K] };
+  for (const [k, size] of FRAME_ARRAYS) frame[k] = new Float64Array(size(face));
+  frame.symmetric = true;
   registerFrame(frame, face);
   return frame;
 }
@@ -98,7 +93,7 @@ export function emotionValues(face: Face, set: EmotionSet, out?: Float64Array): 
 /** emotionValues, unchecked but for the set; `fn` (when not '') starts each message. */
 export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: string): Float64Array {
   const p = fn === '' ? '' : `${fn}: `;
-  if (set === null || typeof set !== 'object' || Array.isArray(set) || !isPlain(set)) {
+  if (Array.isArray(set) || !isPlainObject(set)) {
     throw new TypeError(
       `${p}An emotion set is a plain object like { joy: 0.75 }; got ${describe(set)}. ${known(face)}`,
     );
@@ -107,15 +102,10 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
     index = face.channelIndex;
   const keys = Object.keys(set);
   // Check everything before the first write, so a bad entry changes nothing.
-  let expressions = false,
-    sides = false;
   for (let k = 0; k < keys.length; k++) {
     const name = keys[k]!;
     checkValue(face, name, set[name], p);
-    if (index.has(name)) continue;
-    if (face.expressionValues.has(name)) expressions = true;
-    else if (isKnownName(face, name)) sides = true;
-    else {
+    if (!isKnownName(face, name)) {
       const dot = name.lastIndexOf('.');
       const what =
         dot > 0 && face.expressionValues.has(name.slice(0, dot))
@@ -125,24 +115,20 @@ export function readSet(face: Face, set: EmotionSet, out: Float64Array, fn: stri
     }
   }
   out.fill(0);
-  if (expressions) {
-    for (const name of keys) {
-      const e = face.expressionValues.get(name);
-      if (!e) continue;
-      const v = clamp01(set[name]!);
-      for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
-    }
+  for (const name of keys) {
+    const e = face.expressionValues.get(name);
+    if (!e) continue;
+    const v = clamp01(set[name]!);
+    for (let i = 0; i < e.length; i++) if (e[i]! * v > out[i]!) out[i] = e[i]! * v;
   }
   for (let k = 0; k < keys.length; k++) {
     const i = index.get(keys[k]!);
     if (i !== undefined) out[i] = out[c + i] = clamp01(set[keys[k]!]!);
   }
-  if (sides) {
-    for (const name of keys) {
-      if (index.has(name) || face.expressionValues.has(name)) continue;
-      const dot = name.lastIndexOf('.');
-      out[(name.slice(dot + 1) === 'left' ? 0 : c) + index.get(name.slice(0, dot))!] = clamp01(set[name]!);
-    }
+  for (const name of keys) {
+    if (index.has(name) || face.expressionValues.has(name)) continue;
+    const dot = name.lastIndexOf('.');
+    out[(name.slice(dot + 1) === 'left' ? 0 : c) + index.get(name.slice(0, dot))!] = clamp01(set[name]!);
   }
   return out;
 }
@@ -351,31 +337,15 @@ export function applyFrame(face: Face, frame: Frame): Frame {
 
 /**
  * Node positions from the displacements: each node under the tensions of the side it rests
- * on (`flip`: of the other side, for mirror halves); a midline node by the mean of both.
+ * on (`flip`: of the other side, for mirror halves); a midline node by the mean of both. In a
+ * symmetric frame (r = 0, one set of displacements) that is every node's own, exactly.
  */
 function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean, out: Float64Array): void {
   const { start, muscle, weight } = f.nodeMuscles;
   const init = f.initialNodes,
     sides = f.nodeSides,
     count = f.nodeCount;
-  if (r === 0) {
-    // Both sides alike: one displacement per muscle for every node.
-    for (let n = 0; n < count; n++) {
-      let x = init[2 * n]!,
-        y = init[2 * n + 1]!;
-      for (let k = start[n]!, end = start[n + 1]!; k < end; k++) {
-        const d = 2 * muscle[k]!,
-          w = weight[k]!;
-        x += w * disp[d]!;
-        y += w * disp[d + 1]!;
-      }
-      out[2 * n] = x;
-      out[2 * n + 1] = y;
-    }
-    return;
-  }
-  // One side at a time: each node under its own side's displacements (mirror halves: the
-  // other side's, and only the nodes of mirrored features).
+  // Mirror halves: only the nodes of mirrored features.
   const list = flip ? f.mirrorNodeList : null;
   for (let j = 0, end = list ? list.length : count; j < end; j++) {
     const n = list ? list[j]! : j;
@@ -530,9 +500,4 @@ export function evaluate(face: Face, set: EmotionSet, options?: EvaluateOptions)
   const fn = 'evaluate(face, emotionSet, options)';
   checkFace(fn, face);
   return geometry(face, evaluateInto(face, set, newFrame(face), checkEvaluateOptions(fn, options), fn));
-}
-
-function isPlain(v: object): boolean {
-  const proto = Object.getPrototypeOf(v);
-  return proto === Object.prototype || proto === null;
 }
