@@ -1,7 +1,10 @@
 // A face's captures in flight. Each has CAPTURE_TIMEOUT_MS in all; abort() drops them. The
-// capture code itself (capture.ts) loads on the first capture, not with the element.
+// capture code itself (capture.ts) loads on the first capture, not with the element. A capture
+// that ends says so: `capturecomplete` or `error`.
 import type { CaptureRequest } from './capture.js';
-import { abortError, isAbort } from './errors.js';
+import { abortError, asError, isAbort } from './errors.js';
+import type { CaptureFormat } from './grimace-types.js';
+import type { PartHost } from './part.js';
 
 /** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
 export const CAPTURE_TIMEOUT_MS = 10_000;
@@ -12,24 +15,19 @@ export type CaptureSnapshot = Omit<CaptureRequest, 'signal' | 'waiting'>;
 export interface Captures {
   /**
    * Captures what `snapshot` gives (taken now, however long the capture code takes to arrive),
-   * and hands the file to `done` before the promise resolves. A failure that is not an abort
-   * goes to `failed` before it rejects; `dropped`: the face was destroyed (an AbortError).
+   * and says `capturecomplete` before the promise resolves. A failure that is not an abort is
+   * said (`error`) before it rejects; `dropped`: the face was destroyed (an AbortError).
    */
-  run(
-    snapshot: () => CaptureSnapshot,
-    done: (blob: Blob) => void,
-    failed: (e: unknown) => void,
-    dropped: boolean,
-  ): Promise<Blob>;
+  run(snapshot: () => CaptureSnapshot, dropped: boolean): Promise<Blob>;
   /** Drops the captures in flight: they reject with an AbortError whose message ends in `why`. */
   abort(why: string): void;
 }
 
-export function createCaptures(): Captures {
+export function createCaptures(emit: PartHost['emit']): Captures {
   /** Aborting one cancels its overlay fetches and rejects its promise. */
   const inFlight = new Set<AbortController>();
   return {
-    async run(snapshot, done, failed, dropped) {
+    async run(snapshot, dropped) {
       const controller = new AbortController();
       const { signal } = controller;
       if (dropped) controller.abort(abortError('capture: the face was destroyed'));
@@ -57,12 +55,12 @@ export function createCaptures(): Captures {
         waiting.delete('the capture code');
         const blob = await captureFile(request);
         signal.throwIfAborted();
-        done(blob);
+        emit('capturecomplete', { format: request.format as CaptureFormat, blob }); // checked by captureFile
         return blob;
       } catch (e) {
         // Once aborted, the abort's reason is the outcome (whatever the work failed with after it).
         const error: unknown = signal.aborted ? signal.reason : e;
-        if (!isAbort(error)) failed(error);
+        if (!isAbort(error)) emit('error', asError(error));
         throw error;
       } finally {
         clearTimeout(timer);

@@ -132,14 +132,18 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
   /** The direction from the eyes to a point of the page (core/gaze.ts's rule). */
   function towards(px: number, py: number): [number, number] {
     return gazeTowards(
-      eyesIn(host.bounds(), host.picture().getBoundingClientRect(), eyeLine(state!.face, state!.frame)),
+      eyesIn(
+        host.shown.view.bounds,
+        host.shown.view.element.getBoundingClientRect(),
+        eyeLine(state!.face, state!.frame),
+      ),
       px,
       py,
     );
   }
 
   function drive(now: number): boolean {
-    const s = host.state();
+    const s = host.shown.state;
     if (s !== state) {
       state = s;
       overlay = overlayOf(s); // a new face: its overlay (shared with speech), the same gaze and life
@@ -190,7 +194,7 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
    * layout).
    */
   function breathe(share: number): void {
-    const el = host.picture() as HTMLElement;
+    const el = host.shown.view.element as HTMLElement;
     const text = share === 0 ? '' : `0 ${(-share * 100).toFixed(3)}%`;
     if (text === breath && el.style.translate === text) return;
     breath = text;

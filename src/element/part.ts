@@ -1,17 +1,17 @@
 // A part of Grimace loaded on first use (gaze and life: life-controller.ts; speech:
 // speech-controller.ts): what it asks of its Grimace, and what Grimace asks of it. Types only.
 import type { EmotionSet } from '../core/types.js';
+import type { FaceView } from '../render/view.js';
 import type { FaceState } from './state.js';
 import type { GrimaceEventMap, GrimaceEventType } from './grimace-types.js';
 
-/** What a part is given: the face's state and picture, the loop, the events, the expression. */
+/** What a part is given: what the face shows, the loop, the events, the expression. */
 export interface PartHost {
-  /** The state shown now (a new face brings a new one, with an overlay of its own). */
-  state(): FaceState;
-  /** The face's picture (an <svg> or a <canvas>). */
-  picture(): Element;
-  /** The face's bounds in face units, as the picture shows them. */
-  bounds(): { x: number; y: number; width: number; height: number };
+  /**
+   * What the face shows now: its state (a new face brings a new one, with an overlay of its own) and its view (the
+   * picture, an <svg> or a <canvas>, and the face's bounds in face units as the picture shows them).
+   */
+  readonly shown: { readonly state: FaceState; readonly view: Pick<FaceView, 'element' | 'bounds'> };
   /** What is on screen or not: the element (or the container). */
   readonly box: Element;
   /** Puts the face in the animation loop (unless it is suspended). */

@@ -78,7 +78,7 @@ export function createSpeechController(host: PartHost): SpeechController {
   let calls = 0;
 
   function drive(now: number): boolean {
-    const s = host.state();
+    const s = host.shown.state;
     if (s !== state) {
       state = s;
       overlay = overlayOf(s); // a new face: its overlay (shared with gaze and life), the same speech
@@ -115,7 +115,7 @@ export function createSpeechController(host: PartHost): SpeechController {
 
   /** An emoji's expression (only the names this face knows). */
   function cue(emotions: string): void {
-    const face = host.state().face;
+    const face = host.shown.state.face;
     const set = parseEmotions(emotions);
     for (const name of Object.keys(set)) if (!isKnownName(face, name)) delete set[name];
     host.api.setEmotion(set, CUE_FADE_SECONDS);

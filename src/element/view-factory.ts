@@ -3,7 +3,7 @@
 import type { Face, Frame } from '../core/types.js';
 import type { FaceView } from '../render/view.js';
 import type { GrimaceOptions } from './grimace-types.js';
-import { createSvgView } from './render-adapter.js';
+import { createSvgView, type SvgViewOptions } from './render-adapter.js';
 
 export type CanvasViews = typeof import('./canvas-part.js');
 let canvasViews: Promise<CanvasViews> | undefined;
@@ -19,26 +19,20 @@ export function canvasViewsLoaded(): CanvasViews | undefined {
   return loaded;
 }
 
-export interface ViewOptions {
-  /** The canvas view's module: draw on a canvas (null: SVG). */
-  readonly canvas: CanvasViews | null;
-  readonly debug: boolean;
-  /** Makes the SVG's ids unique in the page. */
-  readonly idPrefix: string;
-}
-
-/** A view of `face`, its element not yet in the page. */
-export function createView(doc: Document, face: Face, o: ViewOptions): FaceView {
-  if (o.canvas) return o.canvas.createCanvasView(doc, face, (m) => console.warn(`grimace-face: ${m}`));
-  return createSvgView(doc, face, { debug: o.debug, idPrefix: o.idPrefix });
-}
-
 /**
- * A view of `face` showing `frame`, not yet in the page, with the Grimace's `svgAttributes`.
- * Throws (and lets go of the view) for a face that cannot be drawn.
+ * A view of `face` showing `frame`, not yet in the page, with the Grimace's `svgAttributes`: on a canvas when the
+ * canvas view's module is given, else a live SVG. Throws (and lets go of the view) for a face that cannot be drawn.
  */
-export function drawnView(doc: Document, face: Face, frame: Frame, o: ViewOptions, given: GrimaceOptions): FaceView {
-  const view = createView(doc, face, o);
+export function drawnView(
+  doc: Document,
+  { face, frame }: { readonly face: Face; readonly frame: Frame },
+  canvas: CanvasViews | null,
+  svg: SvgViewOptions,
+  given: GrimaceOptions,
+): FaceView {
+  const view = canvas
+    ? canvas.createCanvasView(doc, face, (m) => console.warn(`grimace-face: ${m}`))
+    : createSvgView(doc, face, svg);
   const el = view.element;
   for (const [k, v] of Object.entries(given.svgAttributes ?? {})) el.setAttribute(k, v);
   // Labelled elsewhere (the element's host): the picture is not a second, unnamed image.
