@@ -75,18 +75,8 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
     const emit = this.emit.bind(this);
     this.#loader = createLoader(options, emit);
     this.#captures = createCaptures(emit);
-    this.#parts = createParts(
-      {
-        shown,
-        get box() {
-          return container instanceof Element ? container : (container as ShadowRoot).host;
-        },
-        wake: () => this.#loop.wake(),
-        emit,
-        api: this,
-      },
-      id,
-    );
+    const box = container instanceof Element ? container : (container as ShadowRoot).host;
+    this.#parts = createParts({ shown, box, wake: () => this.#loop.wake(), emit, api: this }, id);
     this.#loop = createFrameLoop(shown, this.#parts, emit);
     if (options.renderer !== undefined && options.renderer !== 'svg') {
       this.setRenderer(options.renderer).catch((e: unknown) => this.emit('error', asError(e)));
@@ -102,19 +92,15 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   get face(): Face {
     return this.#shown.state.face;
   }
-
   get emotionLabels(): readonly string[] {
     return this.face.emotions;
   }
-
   get emotions(): readonly string[] {
     return this.face.emotions;
   }
-
   get actions(): readonly string[] {
     return this.face.actions;
   }
-
   get expressions(): readonly string[] {
     return this.face.expressions;
   }
@@ -122,11 +108,9 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   get svg(): SVGSVGElement | null {
     return this.#shown.canvas ? null : (this.element as SVGSVGElement);
   }
-
   get element(): SVGSVGElement | HTMLCanvasElement {
     return this.#shown.view.element;
   }
-
   getRenderer(): RendererKind {
     return this.#shown.canvas ? 'canvas' : 'svg';
   }
@@ -143,11 +127,9 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   loadFacedata(urls: string | readonly string[], urlPrefix?: string): Promise<Face> {
     return this.#load(facedataLoad(urls, urlPrefix, this.#options.fetch));
   }
-
   loadBuiltInFace(name: BuiltInFaceName): Promise<Face> {
     return this.#load(madeLoad(() => getBuiltInFace(name)));
   }
-
   loadIdentity(identity: Identity | string): Promise<Face> {
     return this.#load(madeLoad(() => createFace(identity)));
   }
@@ -188,23 +170,18 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   lookAt(x: number | PagePoint | string, y?: number, fadeTime?: number): Promise<void> {
     return this.#parts.life((c) => c.lookAt(x, y, fadeTime));
   }
-
   setLife(options: LifeOptions | false = {}): Promise<void> {
     return this.#parts.life((c) => c.setLife(options), options === false);
   }
-
   speak(text: string, options?: SpeakOptions): Promise<void> {
     return this.#parts.speech((c) => c.speak(text, options));
   }
-
   stopSpeaking(): void {
     void this.#parts.speech((c) => c.stop(), true);
   }
-
   playVisemes(timeline: TimelineInput, options?: PlayVisemesOptions): Promise<void> {
     return this.#parts.speech((c) => c.playVisemes(timeline, options));
   }
-
   lipSyncAudio(source: HTMLMediaElement | MediaStream | false): Promise<void> {
     return this.#parts.speech((c) => c.lipSyncAudio(source), source === false);
   }
@@ -212,11 +189,9 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   getExaggeration(): number {
     return this.#shown.state.exaggeration;
   }
-
   getEmotion(): Record<string, number> {
     return this.#shown.state.getEmotion();
   }
-
   getGeometry(): Geometry {
     return toGeometry(this.face, this.#shown.state.frame);
   }
@@ -243,7 +218,6 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   get debug(): boolean {
     return this.#shown.debug;
   }
-
   setDebug(on: boolean): void {
     this.#shown.view.setDebug((this.#shown.debug = !!on));
   }
@@ -251,7 +225,6 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   setScaleMode(mode: ScaleMode): void {
     this.#shown.layout({ mode: checkScaleMode(mode, 'setScaleMode') });
   }
-
   getScaleMode(): ScaleMode {
     return this.#shown.place.mode;
   }
@@ -260,7 +233,6 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
     if (!(finiteNumber('setScale', 'the scale', scale) > 0)) fail('setScale', 'the scale', '> 0', scale);
     this.#shown.layout({ scale, mode: 'noScale' });
   }
-
   getScale(): number {
     const el = this.element;
     return shownScale(this.#shown.place, this.#shown.view.bounds, () => {
@@ -275,7 +247,6 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
     }
     this.#shown.layout({ maxWidth: width, maxHeight: height });
   }
-
   getMaxBounds(scaled = false): Bounds {
     const b = this.#shown.view.bounds;
     return scaled ? scaledBounds(b, this.getScale()) : { ...b };
@@ -284,7 +255,6 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   setPosition(x: number, y: number): void {
     this.#shown.layout({ x: finiteNumber('setPosition', 'x', x), y: finiteNumber('setPosition', 'y', y) });
   }
-
   getPosition(): { x: number; y: number } {
     const { x, y } = this.#shown.place;
     return { x, y };
@@ -303,11 +273,9 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
   get animating(): boolean {
     return this.#loop.animating;
   }
-
   suspend(): void {
     this.#loop.suspend(true);
   }
-
   resume(): void {
     if (this.#destroyed) return;
     this.#shown.view.connected();
