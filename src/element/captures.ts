@@ -35,12 +35,8 @@ export function createCaptures(emit: PartHost['emit']): Captures {
       const waiting = new Set<string>();
       const timer = setTimeout(() => {
         const what = waiting.size ? [...waiting].join(', ') : 'the capture to finish';
-        controller.abort(
-          Object.assign(
-            new Error(`capture: not done within ${CAPTURE_TIMEOUT_MS / 1000} s, still waiting for ${what}`),
-            { name: 'TimeoutError' },
-          ),
-        );
+        const message = `capture: not done within ${CAPTURE_TIMEOUT_MS / 1000} s, still waiting for ${what}`;
+        controller.abort(new DOMException(message, 'TimeoutError')); // an Error, as AbortSignal.timeout's
       }, CAPTURE_TIMEOUT_MS);
       inFlight.add(controller);
       try {

@@ -256,8 +256,8 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
     this.#shown.layout({ x: finiteNumber('setPosition', 'x', x), y: finiteNumber('setPosition', 'y', y) });
   }
   getPosition(): { x: number; y: number } {
-    const { x, y } = this.#shown.place;
-    return { x, y };
+    const { place } = this.#shown;
+    return { x: place.x, y: place.y };
   }
 
   capture(format: CaptureFormat = 'png', options: CaptureOptions = {}): Promise<Blob> {

@@ -71,7 +71,7 @@ export function parseScaleMode(value: string | null): ScaleMode {
     ? 'showAll'
     : v === 'noscale'
       ? 'noScale'
-      : oneOf('scale-mode', 'scale mode', value, 'showAll', 'noScale');
+      : checkScaleMode(value, 'scale-mode');
 }
 
 /** A scale mode given to the API (`who`: the method or option), checked. */
