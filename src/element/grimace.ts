@@ -117,7 +117,7 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
 
   async setRenderer(kind: RendererKind): Promise<void> {
     oneOf('setRenderer', 'renderer', kind, 'svg', 'canvas');
-    if ((await this.#shown.setRenderer(kind)) && !this.#destroyed) this.#swap(this.#shown.state);
+    await this.#shown.setRenderer(kind, () => this.#destroyed || this.#swap(this.#shown.state));
   }
 
   refreshTheme(): void {

@@ -19,8 +19,8 @@ export interface Shown {
   build(state: FaceState): FaceView;
   /** Shows `state` in `view` (from build) in place of the current ones. */
   swap(state: FaceState, view: FaceView): void;
-  /** Loads the renderer's module if need be: true once the face must be drawn anew (build, swap) for `kind`. */
-  setRenderer(kind: RendererKind): Promise<boolean>;
+  /** Loads the renderer's module if need be, then draws the face anew (`redraw`), unless `kind` is no longer wanted. */
+  setRenderer(kind: RendererKind, redraw: () => void): Promise<void>;
   /** Changes the placement by `change` and applies it to `view` (default: the one shown). */
   layout(change?: Partial<Placement>, view?: FaceView): void;
   /** Labels the face with its emotion set (on the picture or the options' labelTarget). */
@@ -60,12 +60,13 @@ export function createShown(
       old.destroy();
       shown.label();
     },
-    async setRenderer(kind) {
+    async setRenderer(kind, redraw) {
       wanted = kind;
+      // Back to SVG at once; to the canvas once its module has loaded.
       const canvas = kind === 'canvas' ? await loadCanvasViews() : null;
-      if (wanted !== kind || !canvas === !shown.canvas) return false;
+      if (wanted !== kind || !canvas === !shown.canvas) return;
       shown.canvas = canvas;
-      return true;
+      redraw();
     },
     layout(change = {}, view = shown.view) {
       shown.place = { ...shown.place, ...change };

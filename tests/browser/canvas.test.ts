@@ -278,6 +278,8 @@ describe('<grimace-face renderer="canvas">', () => {
       out.themed = pixel();
       out.skinBefore = skinBefore;
       el.setAttribute('renderer', 'svg');
+      // Back to SVG at once: nothing to load.
+      out.atOnce = [el.grimace.svg instanceof SVGSVGElement, el.shadowRoot.querySelector('canvas') === null];
       await until(() => el.shadowRoot.querySelector('svg'));
       out.back = [el.grimace.getRenderer(), el.shadowRoot.querySelector('canvas') === null, el.getEmotion()];
       el.setAttribute('renderer', 'webgl');
@@ -295,6 +297,7 @@ describe('<grimace-face renderer="canvas">', () => {
     expect(r.emotion).toEqual({ anger: 1 });
     expect(r.themed).toEqual([0, 255, 0]);
     expect(r.skinBefore).not.toEqual([0, 255, 0]);
+    expect(r.atOnce).toEqual([true, true]);
     expect(r.back).toEqual(['svg', true, { anger: 1 }]);
     expect(r.afterBad).toBe('svg');
     // The first expression's emotionset comes once listeners added in the same task can hear it.
