@@ -50,10 +50,11 @@ export function createFrameLoop(
     wake: join,
     arrive(progress) {
       shown.label();
-      if (progress === 'fading') return void join();
-      ticker.remove(client);
-      shown.view.update(shown.state.frame);
-      arrived();
+      if (progress === 'arrived') {
+        ticker.remove(client);
+        shown.view.update(shown.state.frame);
+        arrived();
+      } else join();
     },
     swap(state, view, quiet) {
       const wasFading = !quiet && ticker.has(client);
