@@ -72,14 +72,14 @@ export class Grimace extends TypedEvents<GrimaceEventMap> implements GrimaceApi 
     checkExaggeration('new Grimace(container, options)', k, 'options.exaggeration');
     const id = `grimace${++instances}`;
     const shown = (this.#shown = createShown(container, options, state, place, id));
-    const emit = this.emit.bind(this);
+    const emit: typeof this.emit = (type, detail) => this.emit(type, detail);
     this.#loader = createLoader(options, emit);
     this.#captures = createCaptures(emit);
     const box = container instanceof Element ? container : (container as ShadowRoot).host;
     this.#parts = createParts({ shown, box, wake: () => this.#loop.wake(), emit, api: this }, id);
     this.#loop = createFrameLoop(shown, this.#parts, emit);
     if (options.renderer !== undefined && options.renderer !== 'svg') {
-      this.setRenderer(options.renderer).catch((e: unknown) => this.emit('error', asError(e)));
+      this.setRenderer(options.renderer).catch((e: unknown) => emit('error', asError(e)));
     }
     // The first face has loaded too: said once listeners added in this task can hear it,
     // unless a load or another face has come first (that one says so when it is shown).

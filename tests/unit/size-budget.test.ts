@@ -40,7 +40,7 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * and styles), the named identities' names in BUILT_IN_FACES, the element's `identity` attribute and
  * Grimace's loadIdentity, rounded up to the next 10.
  */
-const LIGHT_ENTRY_BUDGET = 28_970;
+const LIGHT_ENTRY_BUDGET = 28_960;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
