@@ -3,8 +3,8 @@
 // that ends says so: `capturecomplete` or `error`.
 import type { CaptureRequest } from './capture.js';
 import { abortError, asError, isAbort } from './errors.js';
-import type { CaptureFormat } from './grimace-types.js';
-import type { PartHost } from './part.js';
+import type { Emit } from './events.js';
+import type { CaptureFormat, GrimaceEventMap } from './grimace-types.js';
 
 /** How long a capture() may take in all (overlay fetches, the capture code, decoding): 10 s. */
 export const CAPTURE_TIMEOUT_MS = 10_000;
@@ -23,7 +23,7 @@ export interface Captures {
   abort(why: string): void;
 }
 
-export function createCaptures(emit: PartHost['emit']): Captures {
+export function createCaptures(emit: Emit<GrimaceEventMap>): Captures {
   /** Aborting one cancels its overlay fetches and rejects its promise. */
   const inFlight = new Set<AbortController>();
   return {

@@ -5,6 +5,9 @@
 /** A map of event names to their events. */
 export type EventMap<M> = { readonly [K in keyof M]: CustomEvent };
 
+/** What says an event of map `M` (TypedEvents' emit, handed to the owner's parts). */
+export type Emit<M extends EventMap<M>> = <K extends keyof M & string>(type: K, detail: M[K]['detail']) => void;
+
 type Listener = EventListenerOrEventListenerObject | null;
 
 /** A base for a class whose events are those of map `M`, dispatched on `target`. */

@@ -1,6 +1,7 @@
 // A face's place in the page's one animation loop (ticker.ts): it is in the loop while a fade runs or a part (gaze,
 // life, speech) moves, and out of it when both are done or the face is suspended. A tick drives the parts, steps the
 // state, updates the view and says `emotionset` when a fade arrives.
+import type { Emit } from './events.js';
 import type { GrimaceEventMap } from './grimace-types.js';
 import type { Parts } from './parts.js';
 import type { Shown } from './shown.js';
@@ -24,11 +25,7 @@ export interface FrameLoop {
   suspend(on: boolean): void;
 }
 
-export function createFrameLoop(
-  shown: Shown,
-  parts: Parts,
-  emit: (type: 'emotionset', detail: GrimaceEventMap['emotionset']['detail']) => void,
-): FrameLoop {
+export function createFrameLoop(shown: Shown, parts: Parts, emit: Emit<GrimaceEventMap>): FrameLoop {
   const ticker = sharedTicker();
   let suspended = false;
   const arrived = (): void => emit('emotionset', { emotions: shown.state.getEmotion() });

@@ -4,8 +4,8 @@
 import { compileFace } from '../core/compile.js';
 import type { Face } from '../core/types.js';
 import { asError, abortError, isAbort } from './errors.js';
-import type { GrimaceOptions } from './grimace-types.js';
-import type { PartHost } from './part.js';
+import type { Emit } from './events.js';
+import type { GrimaceEventMap, GrimaceOptions } from './grimace-types.js';
 
 /** What a load gets: the face, and the URLs it was read from ([] for a face made here). */
 export type Got = [face: Face, urls: string[]];
@@ -23,7 +23,7 @@ export interface Loader {
   drop(why?: string | false): void;
 }
 
-export function createLoader(options: GrimaceOptions, emit: PartHost['emit']): Loader {
+export function createLoader(options: GrimaceOptions, emit: Emit<GrimaceEventMap>): Loader {
   let current: AbortController | undefined;
   const end = (controller: AbortController): void => {
     if (current === controller) current = undefined;

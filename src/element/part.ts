@@ -3,7 +3,8 @@
 import type { EmotionSet } from '../core/types.js';
 import type { FaceView } from '../render/view.js';
 import type { FaceState } from './state.js';
-import type { GrimaceEventMap, GrimaceEventType } from './grimace-types.js';
+import type { Emit } from './events.js';
+import type { GrimaceEventMap } from './grimace-types.js';
 
 /** What a part is given: what the face shows, the loop, the events, the expression. */
 export interface PartHost {
@@ -16,7 +17,7 @@ export interface PartHost {
   readonly box: Element;
   /** Puts the face in the animation loop (unless it is suspended). */
   wake(): void;
-  emit<K extends GrimaceEventType>(type: K, detail: GrimaceEventMap[K]['detail']): void;
+  readonly emit: Emit<GrimaceEventMap>;
   /** The Grimace itself, for its public methods (speech's emoji cues call setEmotion). */
   readonly api: { setEmotion(set: EmotionSet, fadeTime?: number): void };
 }

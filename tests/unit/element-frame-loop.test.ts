@@ -3,6 +3,7 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { getDefaultFace } from '../../src/faces/default-face.js';
 import { createFrameLoop } from '../../src/element/frame-loop.js';
+import type { EmotionSetDetail } from '../../src/element/grimace-types.js';
 import type { Parts } from '../../src/element/parts.js';
 import type { Shown } from '../../src/element/shown.js';
 import { FaceState } from '../../src/element/state.js';
@@ -46,7 +47,8 @@ function setup(partsMove: () => boolean = () => false, partsLoaded = false) {
   };
   const parts = { any: partsLoaded, drive: partsMove, suspend: vi.fn(), destroy: vi.fn() } as unknown as Parts;
   const said: Record<string, number>[] = [];
-  const loop = createFrameLoop(shown as unknown as Shown, parts, (_type, detail) => said.push(detail.emotions));
+  const emit = (_type: string, detail: unknown): unknown => said.push((detail as EmotionSetDetail).emotions);
+  const loop = createFrameLoop(shown as unknown as Shown, parts, emit);
   loops.push(loop);
   return { shown, parts, loop, said, updates, view };
 }
