@@ -15,7 +15,10 @@ const GROUPS = [
   ],
   ['core (compile, evaluate, mappings, splines)', /^src\/core\//],
   ['render (scene, live renderer, brush, fills, paths)', /^src\/render\//],
-  ['Grimace API (grimace, state, fade, ticker)', /^src\/element\/(grimace|state|fade|ticker|render-adapter)\.ts$/],
+  [
+    'Grimace API (grimace and its parts: state, view, loop, loads, events, fades)',
+    /^src\/element\/(grimace|state|fade|ticker|render-adapter|shown|frame-loop|parts|part|events|loader|captures|placement|label|view-factory|random-emotion)\.ts$/,
+  ],
   ['<grimace-face> element and attribute parsing', /^src\/element\/|^src\/facedata\/emotion-syntax\.ts$/],
   ['Facedata rules the core shares (names, limits, the image-URL rule)', /^src\/facedata\//],
 ];
