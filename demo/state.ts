@@ -5,6 +5,7 @@
 // Values are kept as percents per key, the keys the element takes: a channel name (`joy`,
 // `AU12`: both sides) and its side keys (`AU12.left`, `AU12.right`: that side of the face,
 // overriding the plain name). A side key at 0 is left out (that side follows the plain name).
+import { MOOD_ANGLES } from '../src/index.js';
 import { hexColor, themeColors } from '../src/tools.js';
 
 /** Slider values: key (emotion label, action id, or either with .left / .right) → integer percent, 0–100. */
@@ -35,6 +36,13 @@ export function sideValues(values: Percents, channel: string): { left: number; r
   const left = clampPercent(values[`${channel}.left`] ?? 0) || both;
   const right = clampPercent(values[`${channel}.right`] ?? 0) || both;
   return { left, right, sided: left !== right };
+}
+
+/** A slider's readout: "60 %", or "L 60 · R 30" when the sides differ (the face's own left and right); `on` when the face shows it. */
+export function shownValue(values: Percents, channel: string): { text: string; label: string; on: boolean } {
+  const { left, right, sided } = sideValues(values, channel);
+  if (!sided) return { text: `${left} %`, label: `${left} %`, on: left > 0 };
+  return { text: `L ${left} · R ${right}`, label: `left ${left} %, right ${right} %`, on: true };
 }
 
 /**
@@ -415,6 +423,24 @@ export function moodKey(mood: Mood, key: string, shift = false): Mood | undefine
     default:
       return undefined;
   }
+}
+
+/**
+ * The mood pad's colours, like the circumplex: each emotion's tint at its angle (see
+ * MOOD_ANGLES), as a conic gradient; undefined when fewer than two of the face's emotions have one.
+ */
+export function moodWheel(labels: readonly string[]): string | undefined {
+  const stops = Object.entries(MOOD_ANGLES)
+    .filter(([l]) => labels.includes(l) && TINTS[l])
+    .map(([l, deg]) => [(((90 - deg) % 360) + 360) % 360, TINTS[l]!] as const)
+    .sort((a, b) => a[0] - b[0]);
+  if (stops.length < 2) return undefined;
+  // Wrap: the colour at 0° lies between the last stop and the first.
+  const [first, last] = [stops[0]!, stops[stops.length - 1]!];
+  const t = (360 - last[0]) / (360 - last[0] + first[0]);
+  const wrap = `color-mix(in srgb, ${last[1]} ${Math.round((1 - t) * 100)}%, ${first[1]})`;
+  const list = [`${wrap} 0deg`, ...stops.map(([deg, c]) => `${c} ${deg.toFixed(1)}deg`), `${wrap} 360deg`];
+  return `conic-gradient(${list.join(', ')})`;
 }
 
 export function sameValues(a: Percents, b: Percents, labels: readonly string[]): boolean {
