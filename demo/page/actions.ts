@@ -72,7 +72,7 @@ export function createActionsPanel(model: DemoModel, changed: () => void): Actio
       radio.checked = (model.sides[id] ?? 'both') === side;
       radio.addEventListener('change', () => {
         if (!radio.checked) return;
-        model.sides[id] = side;
+        model.setSide(id, side);
         show();
       });
       const span = document.createElement('span');

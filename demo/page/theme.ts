@@ -39,8 +39,7 @@ export function createThemePanel(model: DemoModel, faceEl: GrimaceFaceElement, o
   }
 
   function setProperty(name: string, value: string | undefined): void {
-    if (value === undefined) delete model.themed[name];
-    else model.themed[name] = value;
+    model.setColour(name, value);
     for (const el of allFaces()) {
       if (value === undefined) el.style.removeProperty(name);
       else el.style.setProperty(name, value);
@@ -49,9 +48,9 @@ export function createThemePanel(model: DemoModel, faceEl: GrimaceFaceElement, o
     on.refresh();
   }
 
-  /** Gives every face the named tone ('' = none). */
-  function setSkinTone(tone: string): void {
-    model.setSkinTone(tone);
+  /** Gives every face the theme, after `change` changed the named tone. */
+  function retheme(change: () => void): void {
+    change();
     for (const el of allFaces()) themeFace(el);
     on.recoloured();
     build();
@@ -81,7 +80,7 @@ export function createThemePanel(model: DemoModel, faceEl: GrimaceFaceElement, o
           select.setAttribute('aria-label', 'Skin tone');
           select.append(new Option('Named tone…', ''), ...Object.keys(SKIN_TONES).map((n) => new Option(n, n)));
           select.value = model.skinTone;
-          select.addEventListener('change', () => setSkinTone(select.value));
+          select.addEventListener('change', () => retheme(() => model.setSkinTone(select.value)));
           row.append(select);
         }
         row.append(picker);
@@ -94,10 +93,7 @@ export function createThemePanel(model: DemoModel, faceEl: GrimaceFaceElement, o
     faceEl.toggleAttribute('debug', debugInput.checked);
     on.refresh();
   });
-  $('#theme-reset').addEventListener('click', () => {
-    for (const name of Object.keys(model.themed)) delete model.themed[name];
-    setSkinTone('');
-  });
+  $('#theme-reset').addEventListener('click', () => retheme(() => model.resetTheme()));
 
   return { build, debug: () => debugInput.checked };
 }

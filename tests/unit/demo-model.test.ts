@@ -24,7 +24,7 @@ describe('DemoModel', () => {
 
   it('shows values at its own keys, and an action slider on the one side set alone', () => {
     const model = new DemoModel();
-    model.sides.AU1 = 'right';
+    model.setSide('AU1', 'right');
     model.show({ joy: 60, 'AU12.left': 40, AU1: 20, 'AU1.left': 30, nonsense: 5 }, { valence: 0.5, arousal: 0 });
     expect(model.values.joy).toBe(60);
     expect(model.values['AU12.left']).toBe(40);
@@ -51,7 +51,7 @@ describe('DemoModel', () => {
     const model = new DemoModel();
     const mood = { valence: 0.8, arousal: 0.6 };
     model.show({ ...model.valuesForMood(mood), AU12: 50 }, mood);
-    model.sides.AU12 = 'left';
+    model.setSide('AU12', 'left');
     model.useFace(minimal());
     expect(model.labels).toEqual(['joy']);
     expect(model.actions).toEqual([]);
@@ -81,8 +81,8 @@ describe('DemoModel', () => {
     const model = new DemoModel();
     const defaults = { skin: '#111111', hair: '#222222', iris: '#333333' };
     expect(model.shownColour('skin', defaults)).toBe('#111111');
-    model.themed['--grimace-hair'] = '#abcdef';
-    model.themed['--grimace-iris'] = '#fedcba';
+    model.setColour('--grimace-hair', '#abcdef');
+    model.setColour('--grimace-iris', '#fedcba');
     model.setSkinTone('brown');
     expect(model.shownColour('skin', defaults)).toBe(model.tone().skin);
     // brown sets skin, line and hair: the hair picked goes, the iris stays
@@ -91,6 +91,9 @@ describe('DemoModel', () => {
     expect(model.shownColour('iris', defaults)).toBe('#fedcba');
     model.setSkinTone('');
     expect(model.tone()).toEqual({});
+    model.resetTheme();
+    expect(model.themed).toEqual({});
+    expect(model.shownColour('iris', defaults)).toBe('#333333');
   });
 });
 
