@@ -70,7 +70,11 @@ export async function compareBefore(root, rev) {
       }
       // The crowds, 100 faces fading: one canvas (its main-thread time per frame, the first two frames dropped) and
       // two workers (the crowd's own repaints a second).
-      for (let r = 0; r < 6; r++) {
+      // An older commit's bench page may have no crowd measures: then only the rows above are compared.
+      const crowds = await pages.before.evaluate(
+        () => typeof window.bench.manyKind === 'function' && typeof window.bench.workerCrowd === 'function',
+      );
+      for (let r = 0; crowds && r < 6; r++) {
         for (const v of r % 2 ? ['after', 'before'] : ['before', 'after']) {
           const t = await pages[v].evaluate(() => window.bench.manyKind('crowd', 100, 62));
           crowd[v].push(...t.costs.slice(2));
@@ -85,8 +89,12 @@ export async function compareBefore(root, rev) {
     return [
       ['evaluateFrame synthetic: animation sweep', s(node.before, 'µs'), s(node.after, 'µs')],
       ['one live frame, JS only (built-in face, six primaries)', s(live.before, 'µs'), s(live.after, 'µs')],
-      ['crowd of 100, one canvas: main-thread time a frame', s(crowd.before, 'ms'), s(crowd.after, 'ms')],
-      ['worker crowd of 100, two workers: repaints a second', s(workers.before, 'fps'), s(workers.after, 'fps')],
+      ...(crowd.before.length
+        ? [
+            ['crowd of 100, one canvas: main-thread time a frame', s(crowd.before, 'ms'), s(crowd.after, 'ms')],
+            ['worker crowd of 100, two workers: repaints a second', s(workers.before, 'fps'), s(workers.after, 'fps')],
+          ]
+        : []),
     ];
   } finally {
     try {
