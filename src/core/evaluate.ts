@@ -337,15 +337,31 @@ export function applyFrame(face: Face, frame: Frame): Frame {
 
 /**
  * Node positions from the displacements: each node under the tensions of the side it rests
- * on (`flip`: of the other side, for mirror halves); a midline node by the mean of both. In a
- * symmetric frame (r = 0, one set of displacements) that is every node's own, exactly.
+ * on (`flip`: of the other side, for mirror halves); a midline node by the mean of both.
  */
 function moveNodes(f: CompiledFace, disp: Float64Array, r: number, flip: boolean, out: Float64Array): void {
   const { start, muscle, weight } = f.nodeMuscles;
   const init = f.initialNodes,
     sides = f.nodeSides,
     count = f.nodeCount;
-  // Mirror halves: only the nodes of mirrored features.
+  if (r === 0) {
+    // Both sides alike: one displacement per muscle for every node.
+    for (let n = 0; n < count; n++) {
+      let x = init[2 * n]!,
+        y = init[2 * n + 1]!;
+      for (let k = start[n]!, end = start[n + 1]!; k < end; k++) {
+        const d = 2 * muscle[k]!,
+          w = weight[k]!;
+        x += w * disp[d]!;
+        y += w * disp[d + 1]!;
+      }
+      out[2 * n] = x;
+      out[2 * n + 1] = y;
+    }
+    return;
+  }
+  // One side at a time: each node under its own side's displacements (mirror halves: the
+  // other side's, and only the nodes of mirrored features).
   const list = flip ? f.mirrorNodeList : null;
   for (let j = 0, end = list ? list.length : count; j < end; j++) {
     const n = list ? list[j]! : j;
