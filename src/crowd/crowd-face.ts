@@ -9,7 +9,7 @@ import { fail } from '../core/check.js';
 import { fadeMs } from '../element/fade.js';
 import { FaceState } from '../element/state.js';
 import type { LifeOptions } from '../element/grimace-types.js';
-import { FOLLOW_MS, checkLife, lifeSettings, readLookAt } from '../element/life-controller.js';
+import { FOLLOW_MS, checkLife, lifeSettings, readLookAt } from '../element/life/options.js';
 import { eyeLine, eyesIn, gazeTowards } from '../core/gaze.js';
 import { faceBoundsOf } from '../render/scene.js';
 import { CrowdLife, type LifeCall, applyLifeCall } from './crowd-life.js';

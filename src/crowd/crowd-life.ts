@@ -5,7 +5,7 @@
 // target (FaceState's overlay), so a blink during joy keeps the smile. A speaking face's mouth
 // (crowd-speech.ts) is written into the same overlay in the same frame.
 import { createLife, type Life, type LifeSample, type LifeSettings } from '../life/life.js';
-import { BREATH_SHARE } from '../element/life-controller.js';
+import { BREATH_SHARE } from '../element/life/options.js';
 import { type Overlay, overlayOf } from '../element/overlay.js';
 import { fadeProgress } from '../element/fade.js';
 import type { CanvasBox } from '../render/canvas.js';

@@ -5,15 +5,15 @@
 // nothing to do: no frames, and its listeners and observer only while life or pointer
 // following is on. Life pauses off screen and in a hidden page, and under
 // prefers-reduced-motion keeps only slower blinks (docs/life.md).
-import { BLINK, createLife, type Life, type LifeSample, type LifeSettings } from '../life/life.js';
+import { createLife, type Life, type LifeSample } from '../life/life.js';
 import { eyeLine, eyesIn, gazeTowards } from '../core/gaze.js';
-import { fail } from '../core/check.js';
-import { NUMBER, clip } from '../facedata/emotion-syntax.js';
 import { overlayOf, type Overlay } from './overlay.js';
 import type { FaceState } from './state.js';
-import type { LifeOptions, PagePoint } from './grimace-types.js';
+import type { LifeOptions } from './grimace-types.js';
 import type { Part, PartHost } from './part.js';
-import { fadeMs, fadeProgress } from './fade.js';
+import { fadeProgress } from './fade.js';
+import { BREATH_SHARE, FOLLOW_MS, checkLife, lifeSettings, readLookAt } from './life/options.js';
+import { reducedMotion, watchLife } from './life/watch.js';
 
 /** What the controller needs of its Grimace. */
 export type LifeHost = Omit<PartHost, 'api'>;
@@ -26,15 +26,6 @@ export interface LifeController extends Part {
   lookAt(x: unknown, y: unknown, fadeTime: unknown): void;
   setLife(options: LifeOptions | false): void;
 }
-
-/** How far breathing moves the face, up and down, as a share of its height. */
-export const BREATH_SHARE = 0.004;
-/** How long the eyes take to catch up with the pointer (a short sweep, like a saccade's), in ms. */
-export const FOLLOW_MS = 90;
-const WHO = 'setLife(options)';
-
-const reducedMotion = (): boolean =>
-  typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 
 export function createLifeController(host: LifeHost, defaultSeed: string): LifeController {
   let state: FaceState | null = null;
@@ -64,58 +55,41 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
     reduced = false;
   let options: LifeOptions = {};
   const sample: LifeSample = { blink: 0, gazeX: 0, gazeY: 0, breathe: 0 };
-  let observer: IntersectionObserver | null = null;
-  let motion: MediaQueryList | null = null;
   let breath = '';
   let suspended = false;
 
-  const onPointer = (e: PointerEvent): void => {
-    pointerX = e.clientX;
-    pointerY = e.clientY;
-    pointerNew = true;
-    host.wake();
-  };
-  const onVisibility = (): void => {
-    last = -1; // the clock does not count the time hidden
-    host.wake();
-  };
-  const onMotion = (): void => {
-    configure();
-    host.wake();
-  };
+  const watch = watchLife(host.box, {
+    screen(on) {
+      onScreen = on;
+      last = -1;
+      if (on) host.wake();
+    },
+    visibility() {
+      last = -1; // the clock does not count the time hidden
+      host.wake();
+    },
+    motion() {
+      configure();
+      host.wake();
+    },
+    pointer(x, y) {
+      pointerX = x;
+      pointerY = y;
+      pointerNew = true;
+      host.wake();
+    },
+  });
 
   function configure(): void {
     reduced = reducedMotion();
     life = createLife(lifeSettings(options, defaultSeed, reduced));
   }
 
+  /** Listens to the page only while there is life or the pointer to follow. */
   function listen(): void {
     const on = life !== null && !suspended;
-    if (on && !observer && typeof IntersectionObserver === 'function') {
-      observer = new IntersectionObserver((entries) => {
-        onScreen = entries[entries.length - 1]!.isIntersecting;
-        last = -1;
-        if (onScreen) host.wake();
-      });
-      observer.observe(host.box);
-    } else if (!on && observer) {
-      observer.disconnect();
-      observer = null;
-      onScreen = true;
-    }
-    if (on && !motion && typeof matchMedia === 'function') {
-      motion = matchMedia('(prefers-reduced-motion: reduce)');
-      motion.addEventListener('change', onMotion);
-    } else if (!on && motion) {
-      motion.removeEventListener('change', onMotion);
-      motion = null;
-    }
-    if (typeof document === 'undefined') return;
-    document[on ? 'addEventListener' : 'removeEventListener']('visibilitychange', onVisibility);
-    document[following && !suspended ? 'addEventListener' : 'removeEventListener'](
-      'pointermove',
-      onPointer as EventListener,
-    );
+    watch.set(on, following && !suspended);
+    if (!on) onScreen = true;
   }
 
   function aim(x: number, y: number, ms: number, now: number): void {
@@ -238,82 +212,4 @@ export function createLifeController(host: LifeHost, defaultSeed: string): LifeC
       listen();
     },
   };
-}
-
-/**
- * The engine's settings for setLife's options (each part on unless false), under reduced motion slower blinks only (the
- * crowds use it too).
- */
-export function lifeSettings(options: LifeOptions, defaultSeed: string, reduced: boolean): LifeSettings {
-  const { blink = true, gaze = true, breathe = true, seed = defaultSeed } = options;
-  return reduced
-    ? { blink, gaze: false, breathe: false, seed, blinkRate: BLINK.ratePerMinute / 2 }
-    : { blink, gaze, breathe, seed };
-}
-
-/**
- * The `gaze` attribute (and lookAt's text): "x y" (each −1…1, x to the page's right, y up), "pointer", or '' (straight
- * ahead).
- */
-export function parseGaze(text: string): [number, number] | 'pointer' {
-  const t = text.trim();
-  if (t.toLowerCase() === 'pointer') return 'pointer';
-  if (t === '') return [0, 0];
-  const nums = t.split(/[\s,]+/).map((p) => (NUMBER.test(p) ? Number(p) : NaN));
-  if (nums.length !== 2 || !nums.every((v) => v >= -1 && v <= 1)) {
-    throw new TypeError(
-      `gaze: ${JSON.stringify(clip(t))} — a gaze is two numbers from -1 to 1, x (to the page's right) then y (up), like "0.3 -0.2", or "pointer"`,
-    );
-  }
-  return nums as [number, number];
-}
-
-/**
- * lookAt's arguments, checked (Grimace's and a crowd face's): a direction, a point of the page or 'pointer', and the
- * fade in ms.
- */
-export function readLookAt(
-  x: unknown,
-  y: unknown,
-  fadeTime: unknown,
-): { gaze: [number, number] | PagePoint | 'pointer'; ms: number } {
-  const [gaze, seconds] =
-    typeof x === 'string'
-      ? [parseGaze(x), y]
-      : typeof x === 'object' && x !== null
-        ? [checkPoint(x), y]
-        : [checkDirection(x, y), fadeTime];
-  return { gaze, ms: fadeMs(seconds ?? 0) };
-}
-
-function checkPoint(p: object): PagePoint {
-  const { x, y } = p as PagePoint;
-  if (!Number.isFinite(x) || !Number.isFinite(y))
-    fail('lookAt(point, fadeTime)', 'point', 'an { x, y } of finite client coordinates', p);
-  return { x, y };
-}
-
-export function checkDirection(x: unknown, y: unknown): [number, number] {
-  for (const [n, v] of [
-    ['x', x],
-    ['y', y],
-  ] as const)
-    if (typeof v !== 'number' || !(v >= -1 && v <= 1)) fail('lookAt(x, y, fadeTime)', n, 'a number from -1 to 1', v);
-  return [x as number, y as number];
-}
-
-/** The options, checked: booleans, a seed (string or number), a time ≥ 0. */
-export function checkLife(o: LifeOptions): LifeOptions {
-  if (o === null || typeof o !== 'object')
-    fail(WHO, 'options', 'an object like { blink: true, seed: "a" }, or false', o);
-  for (const k of Object.keys(o))
-    if (!['blink', 'gaze', 'breathe', 'seed', 'at'].includes(k))
-      fail(WHO, `options.${k}`, 'one of blink, gaze, breathe, seed, at', k);
-  for (const k of ['blink', 'gaze', 'breathe'] as const)
-    if (o[k] !== undefined && typeof o[k] !== 'boolean') fail(WHO, `options.${k}`, 'true or false', o[k]);
-  if (o.seed !== undefined && typeof o.seed !== 'string' && !(typeof o.seed === 'number' && Number.isFinite(o.seed)))
-    fail(WHO, 'options.seed', 'a string or a finite number', o.seed);
-  if (o.at !== undefined && !(typeof o.at === 'number' && o.at >= 0 && o.at < Infinity))
-    fail(WHO, 'options.at', 'a time in ms ≥ 0', o.at);
-  return { ...o };
 }
