@@ -11,10 +11,6 @@ export interface Ticker {
   add(client: TickerClient): void;
   remove(client: TickerClient): void;
   has(client: TickerClient): boolean;
-  /** How many clients are in the loop. */
-  readonly size: number;
-  /** Whether an animation frame is requested. */
-  readonly running: boolean;
 }
 
 type RequestFrame = (cb: (now: number) => void) => number;
@@ -71,12 +67,6 @@ export function createTicker(
       }
     },
     has: (client) => clients.has(client),
-    get size() {
-      return clients.size;
-    },
-    get running() {
-      return requested;
-    },
   };
 }
 

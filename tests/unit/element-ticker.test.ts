@@ -27,17 +27,18 @@ describe('ticker', () => {
     const client = (name: string, frames: number): TickerClient => ({
       tick: (now) => (seen.push(`${name}@${now}`), --frames > 0),
     });
-    ticker.add(client('a', 2));
-    ticker.add(client('b', 1));
+    const a = client('a', 2);
+    const b = client('b', 1);
+    ticker.add(a);
+    ticker.add(b);
     expect(frames.count).toBe(1); // one requestAnimationFrame, not one per face
     frames.run(16);
     expect(seen).toEqual(['a@16', 'b@16']);
-    expect(ticker.size).toBe(1);
+    expect([ticker.has(a), ticker.has(b)]).toEqual([true, false]);
     expect(frames.count).toBe(1);
     frames.run(32);
     expect(seen).toEqual(['a@16', 'b@16', 'a@32']);
-    expect(ticker.size).toBe(0);
-    expect(ticker.running).toBe(false);
+    expect(ticker.has(a)).toBe(false);
     expect(frames.count).toBe(0);
   });
   it('requests one frame per frame when a client leaves and another joins during the loop', () => {
@@ -56,7 +57,7 @@ describe('ticker', () => {
     ticker.add(d);
     frames.run(32);
     expect(frames.count).toBe(1);
-    expect(ticker.size).toBe(1);
+    expect([ticker.has(b), ticker.has(d), ticker.has(c)]).toEqual([false, false, true]);
   });
   it('cancels the frame when the last client is removed', () => {
     const frames = fakeFrames();
@@ -64,27 +65,29 @@ describe('ticker', () => {
     const c: TickerClient = { tick: () => true };
     ticker.add(c);
     ticker.add(c);
-    expect(ticker.size).toBe(1);
+    expect(frames.count).toBe(1);
     ticker.remove(c);
     expect(frames.count).toBe(0);
-    expect(ticker.running).toBe(false);
+    expect(ticker.has(c)).toBe(false);
   });
   it('keeps the others going when one client throws', () => {
     const frames = fakeFrames();
     const errors: unknown[] = [];
     const ticker = createTicker(frames.request, frames.cancel, (e) => errors.push(e));
     let ticks = 0;
-    ticker.add({
+    const bad: TickerClient = {
       tick: () => {
         throw new Error('boom');
       },
-    });
-    ticker.add({ tick: () => (ticks++, true) });
+    };
+    const good: TickerClient = { tick: () => (ticks++, true) };
+    ticker.add(bad);
+    ticker.add(good);
     frames.run(1);
     frames.run(2);
     expect(errors).toHaveLength(1);
     expect(ticks).toBe(2);
-    expect(ticker.size).toBe(1);
+    expect([ticker.has(bad), ticker.has(good)]).toEqual([false, true]);
   });
 });
 
