@@ -25,13 +25,14 @@ export const ATTRIBUTES = {
     reflect: 'optional',
     get: (h) => h.source.name,
     apply(h, value, _, g) {
+      const name = value?.trim() ?? '';
       // checked here, so a bad name is reported as the `face` attribute's
-      if (value !== null && value.trim() !== '' && !isBuiltInFace(value.trim())) {
+      if (name && !isBuiltInFace(name)) {
         throw new TypeError(
           `face: ${JSON.stringify(value)} — not a built-in face; use one of ${BUILT_IN_FACES.join(', ')} (or facedata="…" for a face of your own)`,
         );
       }
-      h.source.name = value?.trim() ?? '';
+      h.source.name = name;
       h.source.show(g, 'face');
     },
   },
@@ -131,8 +132,10 @@ export const ATTRIBUTES = {
    */
   alive: {
     reflect: 'boolean',
-    apply: (h, value, _, g) =>
-      void g.setLife(value === null ? false : value.trim() === '' ? {} : { seed: value.trim() }),
+    apply(h, value, _, g) {
+      const seed = value?.trim();
+      void g.setLife(seed === undefined ? false : seed ? { seed } : {});
+    },
   },
   /**
    * "valence arousal", each −1…1 (e.g. "0.6 -0.2"); used when `emotions` is absent or empty. @get string @set string
@@ -142,7 +145,7 @@ export const ATTRIBUTES = {
     reflect: 'optional',
     again: true,
     apply(h, value, fade, g) {
-      if (value !== null && value.trim() !== '') parseMood(value); // a bad mood is reported even while emotions wins
+      if (value?.trim()) parseMood(value); // a bad mood is reported even while emotions wins
       if ((h.el.getAttribute('emotions') ?? '').trim() === '') h.emotions.apply(g, fade, true);
     },
   },

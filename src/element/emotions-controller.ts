@@ -54,7 +54,7 @@ export function emotionsController(host: Element, report: Report): EmotionsContr
       if (text === null && mood === null && !removed) return;
       try {
         const set = parseEmotions(text ?? '');
-        if (Object.keys(set).length > 0 || mood === null || mood.trim() === '') {
+        if (Object.keys(set).length > 0 || !mood?.trim()) {
           grimace.setEmotion(set, fadeTime);
           return;
         }

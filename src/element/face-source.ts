@@ -4,7 +4,7 @@ import type { Face } from '../core/types.js';
 import { builtInFaceIfLoaded, isBuiltInFace, type BuiltInFaceName } from '../faces/built-in-faces.js';
 import { getDefaultFace } from '../faces/default-face.js';
 import type { EmotionsController } from './emotions-controller.js';
-import { isAbort } from './errors.js';
+import { asError, isAbort } from './errors.js';
 import type { Grimace } from './grimace.js';
 
 /**
@@ -83,8 +83,7 @@ export function faceSource(host: Element, emotions: EmotionsController): FaceSou
         (e: unknown) => {
           ended();
           // Grimace has dispatched the error event; the console says what was wrong.
-          if (!isAbort(e))
-            console.warn(`<grimace-face> ${attribute}="${value}": ${e instanceof Error ? e.message : String(e)}`, e);
+          if (!isAbort(e)) console.warn(`<grimace-face> ${attribute}="${value}": ${asError(e).message}`, e);
         },
       );
       token = mine;
