@@ -94,7 +94,7 @@ function sourceFiles(dir) {
 }
 
 /**
- * A second pass with terser over esbuild's minified output: its compressor (two passes) and
+ * A second pass with terser over esbuild's minified output: its compressor (three passes) and
  * mangler find what esbuild's single pass leaves, about 0.6 KB gzip of the element bundle.
  * esbuild stays the bundler (fast, TypeScript); terser only rewrites the finished file.
  */
@@ -102,7 +102,7 @@ async function shrink(file) {
   const { code } = await minify(readFileSync(file, 'utf8'), {
     module: true,
     ecma: 2020,
-    compress: { passes: 2 },
+    compress: { passes: 3 },
     mangle: true,
   });
   writeFileSync(file, code);
