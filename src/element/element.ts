@@ -209,8 +209,7 @@ export class GrimaceFaceElement extends Base {
     this.renderer = kind;
   }
   resetEmotion(fadeTime = 0): void {
-    this.#ensure().resetEmotion(fadeTime);
-    this.#emotions.api();
+    this.setEmotion({}, fadeTime);
   }
   setRandomEmotion(fadeTime = 0): Record<string, number> {
     const set = this.#ensure().setRandomEmotion(fadeTime);
