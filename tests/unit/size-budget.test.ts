@@ -14,7 +14,7 @@ const rosa = join(dist, 'grimace-face.face-rosa.js');
  * capability that can wait loads from a file of its own (the tests below). What each change cost or saved is in the
  * commit that moved this number; where the bytes go, `node bench/size-breakdown.mjs` (through `npm run bench`).
  */
-const LIGHT_ENTRY_BUDGET = 28_760;
+const LIGHT_ENTRY_BUDGET = 28_710;
 
 describe.skipIf(!existsSync(light))('the light entry (dist/grimace-face.element.js)', () => {
   it(`stays within ${LIGHT_ENTRY_BUDGET} bytes gzip`, () => {
