@@ -1,7 +1,7 @@
 // Shared by the demo's browser tests: the demo server (scripts/serve.mjs), a demo page that
-// records console errors and failed requests, and a small pixel comparison for the visual
-// tests. Chromium is launched by the shared harness.
-import type { Browser, BrowserContext, Download, Page } from 'playwright-core';
+// records what goes wrong in it (console errors, page errors, failed requests, HTTP errors), and a
+// small pixel comparison for the visual tests. Chromium is launched by the shared harness.
+import type { Browser, BrowserContext, BrowserContextOptions, Download, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll } from 'vitest';
 // @ts-expect-error: a plain .mjs script without type declarations
@@ -46,9 +46,73 @@ export { launchChromium };
 export interface DemoPage {
   page: Page;
   context: BrowserContext;
-  /** Console errors, page errors, failed requests and HTTP errors seen so far. */
+  /** What went wrong in the page so far, one line each (see recordProblems). */
   problems: string[];
   close(): Promise<void>;
+}
+
+/** What counts as a problem in a page beyond console errors, page errors and HTTP errors. */
+export interface ProblemRules {
+  /** console.warn messages too. */
+  readonly warnings?: boolean;
+  /** Failed requests: every one, every one but blob: URLs (the default), or none. */
+  readonly failedRequests?: 'all' | 'not-blob' | 'none';
+}
+
+/**
+ * Records what goes wrong in `page` from now on, into the array returned: `console error: …`
+ * (and `console warning: …`), `pageerror: …`, `requestfailed: URL reason` and `HTTP status: URL`.
+ */
+export function recordProblems(page: Page, rules: ProblemRules = {}): string[] {
+  const problems: string[] = [];
+  const failed = rules.failedRequests ?? 'not-blob';
+  page.on('console', (m) => {
+    if (m.type() === 'error' || (rules.warnings && m.type() === 'warning'))
+      problems.push(`console ${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('requestfailed', (r) => {
+    if (failed === 'all' || (failed === 'not-blob' && !r.url().startsWith('blob:')))
+      problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`);
+  });
+  page.on('response', (r) => {
+    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
+  });
+  return problems;
+}
+
+/**
+ * Opens `url` in a new context (scale 1, light colour scheme, unless `context` says otherwise;
+ * or in the context given), recording its problems from the start, and waits until the page
+ * says it is ready (html[data-ready="true"]). `init` runs in the page before its own scripts.
+ */
+export async function openPage(
+  browser: Browser,
+  url: string,
+  options: {
+    readonly context?: BrowserContextOptions | BrowserContext;
+    readonly permissions?: string[];
+    readonly init?: () => void;
+    readonly problems?: ProblemRules;
+  } = {},
+): Promise<DemoPage> {
+  const given = options.context;
+  const context =
+    given && 'newPage' in given
+      ? given
+      : await browser.newContext({ deviceScaleFactor: 1, colorScheme: 'light', ...given });
+  if (options.permissions?.length) await context.grantPermissions(options.permissions);
+  const page = await context.newPage();
+  if (options.init) await page.addInitScript(options.init);
+  const problems = recordProblems(page, options.problems);
+  await page.goto(url);
+  await page.waitForSelector('html[data-ready="true"]');
+  return { page, context, problems, close: () => context.close() };
+}
+
+/** Waits until the face of the page (`#face`) has drawn its first path. */
+export async function faceDrawn(page: Page): Promise<void> {
+  await page.waitForFunction(() => !!document.querySelector('#face')?.shadowRoot?.querySelector('svg path'));
 }
 
 /** Opens the demo (optionally with a hash or query) and waits until the face is drawn. */
@@ -60,29 +124,15 @@ export async function openDemo(
     viewport?: { width: number; height: number };
   } = {},
 ): Promise<DemoPage> {
-  const context = await browser.newContext({
-    acceptDownloads: true,
-    reducedMotion: 'reduce',
-    viewport: options.viewport ?? { width: 1280, height: 900 },
-    deviceScaleFactor: 1,
-    colorScheme: 'light',
+  const demo = await openPage(browser, base + suffix, {
+    context: {
+      acceptDownloads: true,
+      reducedMotion: 'reduce',
+      viewport: options.viewport ?? { width: 1280, height: 900 },
+    },
   });
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => {
-    if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`);
-  });
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(base + suffix);
-  await page.waitForSelector('html[data-ready="true"]');
-  await page.waitForFunction(() => !!document.querySelector('#face')?.shadowRoot?.querySelector('svg path'));
-  return { page, context, problems, close: () => context.close() };
+  await faceDrawn(demo.page);
+  return demo;
 }
 
 /**
