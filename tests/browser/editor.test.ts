@@ -7,7 +7,15 @@ import { join } from 'node:path';
 import type { Browser, BrowserContext, Download, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { readFacedata } from 'grimace-face';
-import { type DemoServer, comparePng, downloaded, stableScreenshot, useDemo } from './demo-support.js';
+import {
+  type DemoPage,
+  type DemoServer,
+  comparePng,
+  downloaded,
+  openPage,
+  stableScreenshot,
+  useDemo,
+} from './demo-support.js';
 
 const fixtures = join(import.meta.dirname, '../fixtures/demo');
 
@@ -44,38 +52,16 @@ const OVERLAYS = () => {
 // browser in full runs on a busy machine; one of its own keeps that from reaching other files.
 const setup = useDemo({ ownBrowser: true });
 
-interface EditorPage {
-  page: Page;
-  context: BrowserContext;
-  problems: string[];
-  close(): Promise<void>;
-}
-
-async function openEditor(options: { context?: BrowserContext; width?: number } = {}): Promise<EditorPage> {
-  const context =
-    options.context ??
-    (await setup.browser.newContext({
+async function openEditor(options: { context?: BrowserContext; width?: number } = {}): Promise<DemoPage> {
+  const editor = await openPage(setup.browser, `${setup.server.url}editor.html`, {
+    context: options.context ?? {
       acceptDownloads: true,
       viewport: { width: options.width ?? 1440, height: 1000 },
-      deviceScaleFactor: 1,
       reducedMotion: 'reduce',
-    }));
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
+    },
   });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => {
-    if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()}`);
-  });
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(`${setup.server.url}editor.html`);
-  await page.waitForSelector('html[data-ready="true"]');
-  await page.waitForSelector('.face-layer path', { state: 'attached' });
-  return { page, context, problems, close: () => context.close() };
+  await editor.page.waitForSelector('.face-layer path', { state: 'attached' });
+  return editor;
 }
 
 /** The face as drawn on the canvas (every element of the drawing, as markup). */
