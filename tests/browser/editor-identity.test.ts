@@ -3,7 +3,7 @@
 // (not the face being edited); the short string, pasted back, gives the same person; a string
 // that names no one is said, the person staying; Random is the person of its seed; and Save as
 // Facedata downloads the person as a face of its own that reads back (in Node) as the same drawing.
-import type { BrowserContext, Download, Page } from 'playwright-core';
+import type { Download, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import {
   compileFace,
@@ -13,37 +13,17 @@ import {
   readFacedata,
   renderSVG,
 } from 'grimace-face';
-import { downloaded, useDemo } from './demo-support.js';
+import { type DemoPage, downloaded, openPage, useDemo } from './demo-support.js';
 
 const setup = useDemo();
 
-interface EditorPage {
-  page: Page;
-  context: BrowserContext;
-  problems: string[];
-  close(): Promise<void>;
-}
-
-async function openEditor(width = 1440): Promise<EditorPage> {
-  const context = await setup.browser.newContext({
-    acceptDownloads: true,
-    viewport: { width, height: 1000 },
-    deviceScaleFactor: 1,
-    reducedMotion: 'reduce',
+async function openEditor(width = 1440): Promise<DemoPage> {
+  const editor = await openPage(setup.browser, `${setup.server.url}editor.html`, {
+    context: { acceptDownloads: true, viewport: { width, height: 1000 }, reducedMotion: 'reduce' },
+    problems: { failedRequests: 'none' },
   });
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error') problems.push(`console: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(`${setup.server.url}editor.html`);
-  await page.waitForSelector('html[data-ready="true"]');
-  await page.waitForSelector('#identity .id-face path', { state: 'attached' });
-  return { page, context, problems, close: () => context.close() };
+  await editor.page.waitForSelector('#identity .id-face path', { state: 'attached' });
+  return editor;
 }
 
 /** The person as the panel draws it: every path's `d`, in order. */
