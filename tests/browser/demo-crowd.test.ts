@@ -2,44 +2,22 @@
 // elements or as SVG elements, the frame rate and the frame cache's hit rate on screen, in
 // Debian's Chromium: it loads from the demo's link, draws, animates, measures, switches
 // renderer and motion, pauses, honours reduced motion, and logs no errors.
-import type { Browser, BrowserContext, Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { canvasPicture, useDemo } from './demo-support.js';
+import { type DemoPage, canvasPicture, openPage, useDemo } from './demo-support.js';
 
 const setup = useDemo();
 
-interface CrowdPage {
-  page: Page;
-  context: BrowserContext;
-  problems: string[];
-  close(): Promise<void>;
-}
-
-/** Opens crowd.html (with a query), recording console errors, page errors and failed requests. */
-async function openCrowd(
+/** Opens crowd.html (with a query), recording console errors and warnings, page errors and failed requests. */
+function openCrowd(
   suffix = '',
   reducedMotion: 'reduce' | 'no-preference' = 'no-preference',
   viewport = { width: 1280, height: 900 },
-): Promise<CrowdPage> {
-  const context = await setup.browser.newContext({
-    reducedMotion,
-    viewport,
-    deviceScaleFactor: 1,
-    colorScheme: 'light',
+): Promise<DemoPage> {
+  return openPage(setup.browser, `${setup.server.url}crowd.html${suffix}`, {
+    context: { reducedMotion, viewport },
+    problems: { warnings: true, failedRequests: 'all' },
   });
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(`${setup.server.url}crowd.html${suffix}`);
-  await page.waitForSelector('html[data-ready="true"]');
-  return { page, context, problems, close: () => context.close() };
 }
 
 const CANVAS = '#faces canvas';
