@@ -3,40 +3,18 @@
 // seed (the page's people are the library's, checked here in Node) with an expression of its
 // own; the same set seed gives the same people, Reshuffle gives others; and a face is a link
 // that opens the demo showing that person with that expression.
-import type { BrowserContext, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { createFace, formatIdentity, getDefaultFace, identityFromSeed } from 'grimace-face';
-import { useDemo } from './demo-support.js';
+import { type DemoPage, openPage, useDemo } from './demo-support.js';
 
 const setup = useDemo();
 
-interface PeoplePage {
-  page: Page;
-  context: BrowserContext;
-  problems: string[];
-  close(): Promise<void>;
-}
-
-async function openPeople(suffix = '', viewport = { width: 1280, height: 900 }): Promise<PeoplePage> {
-  const context = await setup.browser.newContext({
-    viewport,
-    deviceScaleFactor: 1,
-    colorScheme: 'light',
-    reducedMotion: 'reduce',
+function openPeople(suffix = '', viewport = { width: 1280, height: 900 }): Promise<DemoPage> {
+  return openPage(setup.browser, `${setup.server.url}people.html${suffix}`, {
+    context: { viewport, reducedMotion: 'reduce' },
+    problems: { warnings: true, failedRequests: 'all' },
   });
-  const page = await context.newPage();
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(`${setup.server.url}people.html${suffix}`);
-  await page.waitForSelector('html[data-ready="true"]');
-  return { page, context, problems, close: () => context.close() };
 }
 
 /** The people shown: each link's person (the short code), seed, target and whether it has a drawn face. */
