@@ -5,20 +5,13 @@
 // gets a message next to its field and the face keeps what it showed; the microphone switch
 // says clearly when there is no microphone or it was refused, and with one (Chromium's fake
 // device, in a Chromium of this file's own) the mouth follows the sound.
-import type { Browser, BrowserContext, Page } from 'playwright-core';
+import type { Browser, Page } from 'playwright-core';
 import { afterAll, describe, expect, it } from 'vitest';
 // @ts-expect-error: a plain .mjs script without type declarations
 import { launchChromium as launchWith } from '../../scripts/chromium.mjs';
-import { facePaths, useDemo } from './demo-support.js';
+import { type DemoPage, faceDrawn, facePaths, openPage, useDemo } from './demo-support.js';
 
 const setup = useDemo();
-
-interface TalkPage {
-  page: Page;
-  context: BrowserContext;
-  problems: string[];
-  close(): Promise<void>;
-}
 
 const WIDTHS = [
   ['desktop', { width: 1280, height: 900 }],
@@ -33,31 +26,15 @@ async function openTalk(
     init,
     permissions = [],
   }: { browser?: Browser; init?: () => void; permissions?: string[] } = {},
-): Promise<TalkPage> {
-  const context = await browser.newContext({
-    viewport,
-    deviceScaleFactor: 1,
-    colorScheme: 'light',
-    reducedMotion: 'no-preference',
+): Promise<DemoPage> {
+  const talk = await openPage(browser, `${setup.server.url}talk.html`, {
+    context: { viewport, reducedMotion: 'no-preference' },
+    permissions,
+    ...(init ? { init } : {}),
+    problems: { warnings: true },
   });
-  if (permissions.length) await context.grantPermissions(permissions);
-  const page = await context.newPage();
-  if (init) await page.addInitScript(init);
-  const problems: string[] = [];
-  page.on('console', (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') problems.push(`console ${m.type()}: ${m.text()}`);
-  });
-  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
-  page.on('requestfailed', (r) => {
-    if (!r.url().startsWith('blob:')) problems.push(`requestfailed: ${r.url()} ${r.failure()?.errorText ?? ''}`);
-  });
-  page.on('response', (r) => {
-    if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`);
-  });
-  await page.goto(`${setup.server.url}talk.html`);
-  await page.waitForSelector('html[data-ready="true"]');
-  await page.waitForFunction(() => !!document.querySelector('#face')?.shadowRoot?.querySelector('svg path'));
-  return { page, context, problems, close: () => context.close() };
+  await faceDrawn(talk.page);
+  return talk;
 }
 
 /** Starts recording, in the page, every drawing of the face and every viseme the readout shows (window.seen). */
