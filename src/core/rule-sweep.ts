@@ -123,19 +123,11 @@ function visemeViolations(face: Face, checker: RuleChecker, visemes: readonly st
     search: for (const mood of moods) {
       for (const v of mood ? [0.5, 1] : [0]) {
         const set = { ...(mood && { [mood]: v }), [viseme]: 1 };
-        for (const exaggeration of [1, 2]) {
-          const messages = checker.broken(evaluate(face, set, { exaggeration }));
-          if (messages.length) {
-            const k = exaggeration === 1 ? '' : ', exaggeration 2';
-            out.push({
-              set,
-              channel: `${mood ? `${mood} ${v} + ` : ''}${viseme}${k}`,
-              intensity: 1,
-              rule: 'shape',
-              message: messages[0]!,
-            });
-            break search;
-          }
+        const broken = brokenAtEither(face, checker, set);
+        if (broken) {
+          const channel = `${mood ? `${mood} ${v} + ` : ''}${viseme}${broken.named}`;
+          out.push({ set, channel, intensity: 1, rule: 'shape', message: broken.message });
+          break search;
         }
       }
     }
@@ -158,22 +150,30 @@ function gazeViolations(
     search: for (const x of grid) {
       for (const y of grid) {
         const set = { ...(channel && { [channel]: 1 }), ...gazeSet(x, y) };
-        for (const exaggeration of [1, 2]) {
-          const messages = checker.broken(evaluate(face, set, { exaggeration }));
-          if (messages.length) {
-            const k = exaggeration === 1 ? '' : ', exaggeration 2';
-            out.push({
-              set,
-              channel: `${channel || 'neutral'} + gaze ${x}, ${y}${k}`,
-              intensity: 1,
-              rule: 'shape',
-              message: messages[0]!,
-            });
-            break search;
-          }
+        const broken = brokenAtEither(face, checker, set);
+        if (broken) {
+          const named = `${channel || 'neutral'} + gaze ${x}, ${y}${broken.named}`;
+          out.push({ set, channel: named, intensity: 1, rule: 'shape', message: broken.message });
+          break search;
         }
       }
     }
   }
   return out;
+}
+
+/**
+ * The first rule `set` breaks at exaggeration 1, else at 2: its message, and what the channel's name adds for it
+ * ('' or ", exaggeration 2").
+ */
+function brokenAtEither(
+  face: Face,
+  checker: RuleChecker,
+  set: EmotionSet,
+): { message: string; named: string } | undefined {
+  for (const exaggeration of [1, 2]) {
+    const [message] = checker.broken(evaluate(face, set, { exaggeration }));
+    if (message !== undefined) return { message, named: exaggeration === 1 ? '' : ', exaggeration 2' };
+  }
+  return undefined;
 }
